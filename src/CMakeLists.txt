@@ -1,0 +1,5 @@
+# One library per module; each links only what it needs (core: Eigen alone).
+add_subdirectory(core)
+add_subdirectory(label)
+add_subdirectory(solve)
+add_subdirectory(io)

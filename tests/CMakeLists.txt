@@ -1,0 +1,20 @@
+include(GoogleTest)
+
+# keysketch_test(NAME SOURCE LIBS...): one test program per source file, registered with CTest.
+function(keysketch_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARGN} keysketch_test_support GTest::gtest GTest::gmock GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_library(keysketch_test_support INTERFACE)
+target_include_directories(keysketch_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(keysketch_test_support INTERFACE
+  KEYSKETCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  KEYSKETCH_TEMPLATE_DIR="${KEYSKETCH_TEMPLATE_DIR}"
+  KEYSKETCH_SHARED_DATA_DIR="${KEYSKETCH_SHARED_DATA_DIR}")
+
+add_subdirectory(core)
+add_subdirectory(label)
+add_subdirectory(solve)
+add_subdirectory(io)
