@@ -7,9 +7,10 @@ function(keysketch_test name source)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-add_library(keysketch_test_support INTERFACE)
-target_include_directories(keysketch_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(keysketch_test_support INTERFACE
+add_library(keysketch_test_support STATIC support/synthetic.cc)
+target_include_directories(keysketch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(keysketch_test_support PUBLIC keysketch_io keysketch_solve keysketch_label keysketch_core)
+target_compile_definitions(keysketch_test_support PUBLIC
   KEYSKETCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   KEYSKETCH_TEMPLATE_DIR="${KEYSKETCH_TEMPLATE_DIR}"
   KEYSKETCH_SHARED_DATA_DIR="${KEYSKETCH_SHARED_DATA_DIR}")

@@ -1,0 +1,69 @@
+#include "cli_options.h"
+
+#include <cstdlib>
+
+#include "keysketch/io/figure_file.h"
+#include "keysketch/io/template_file.h"
+
+namespace keysketch::cli {
+
+void AddCommonOptions(CLI::App* command, CommonOptions* options) {
+  command->add_option("-t,--template", options->template_name,
+                      "Template skeleton: a bundled name (human, quadruped) or a template file")
+      ->capture_default_str();
+  command->add_option("--scale", options->scale,
+                      "Pixels per template unit: auto (robust for template lengths, 1 for drawn lengths), taylor "
+                      "(max drawn/template ratio), robust (85th percentile ratio), or a number")
+      ->capture_default_str();
+  command->add_option("--lengths", options->lengths,
+                      "Bone lengths: template, longest (longest drawn length over the keyframes), or a rest-pose "
+                      "figure file drawn parallel to the image plane")
+      ->capture_default_str();
+  command->add_option("--drawing-error", options->drawing_error,
+                      "How far a drawn joint may be off, as a fraction of the figure's size; widens joint limits")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.5));
+  command->add_option("--margin", options->margin_deg, "Degrees of slack added to every joint limit")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 90.0));
+}
+
+std::string TemplateDir() {
+  const char* env = std::getenv("KEYSKETCH_TEMPLATES");
+  return env && *env ? env : KEYSKETCH_TEMPLATE_DIR;
+}
+
+Result<Skeleton> LoadTemplate(const CommonOptions& options) {
+  return io::LoadSkeleton(options.template_name, TemplateDir());
+}
+
+Result<SequenceOptions> ToSequenceOptions(const CommonOptions& options) {
+  SequenceOptions out;
+  out.scoring.drawing_error = options.drawing_error;
+  out.scoring.limit_margin_deg = options.margin_deg;
+  if (options.lengths == "template") {
+    out.lengths = LengthSource::kTemplate;
+  } else if (options.lengths == "longest") {
+    out.lengths = LengthSource::kLongestDrawn;
+  } else {
+    Result<Figure> rest = io::ReadFigure(options.lengths);
+    if (!rest) return Error{"--lengths: " + rest.error()};
+    out.lengths = LengthSource::kRestDrawing;
+    out.rest_drawing = std::move(*rest);
+  }
+  if (options.scale == "taylor") {
+    out.scale = ScaleOptions{ScaleMode::kTaylor};
+  } else if (options.scale == "robust") {
+    out.scale = ScaleOptions{ScaleMode::kRobust};
+  } else if (options.scale != "auto") {
+    char* end = nullptr;
+    const double s = std::strtod(options.scale.c_str(), &end);
+    if (end == options.scale.c_str() || *end != '\0' || !(s > 0) || !std::isfinite(s)) {
+      return Error{"--scale: '" + options.scale + "' is not auto, taylor, robust or a positive number"};
+    }
+    out.scale = ScaleOptions{ScaleMode::kGiven, s};
+  }
+  return out;
+}
+
+}  // namespace keysketch::cli

@@ -1,0 +1,31 @@
+// Options shared by the keysketch subcommands, and turning them into library options.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "keysketch/core/result.h"
+#include "keysketch/core/skeleton.h"
+#include "keysketch/solve/sequence.h"
+
+namespace keysketch::cli {
+
+struct CommonOptions {
+  std::string template_name = "human";
+  std::string scale = "auto";      // auto | taylor | robust | a number (pixels per template unit)
+  std::string lengths = "template";  // template | longest | a rest-pose figure file
+  double drawing_error = 0.01;
+  double margin_deg = 5;
+};
+
+// Adds --template, --scale, --lengths, --drawing-error and --margin to a subcommand.
+void AddCommonOptions(CLI::App* command, CommonOptions* options);
+
+// The folder of bundled templates: $KEYSKETCH_TEMPLATES, else the source tree's templates/.
+std::string TemplateDir();
+
+Result<Skeleton> LoadTemplate(const CommonOptions& options);
+Result<SequenceOptions> ToSequenceOptions(const CommonOptions& options);
+
+}  // namespace keysketch::cli

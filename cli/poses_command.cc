@@ -1,0 +1,78 @@
+// keysketch poses FIGURE.json: one keyframe's best pose, valid count and single-bone flips.
+#include <iostream>
+
+#include "cli_options.h"
+#include "commands.h"
+#include "keysketch/io/figure_file.h"
+#include "keysketch/io/poses_file.h"
+#include "report.h"
+
+namespace keysketch::cli {
+namespace {
+
+struct PosesOptions {
+  CommonOptions common;
+  std::string figure;
+  std::vector<std::string> pins;
+  bool json = false;
+};
+
+int RunPoses(const PosesOptions& o) {
+  Result<Skeleton> skeleton = LoadTemplate(o.common);
+  if (!skeleton) {
+    std::cerr << "keysketch: " << skeleton.error() << "\n";
+    return 2;
+  }
+  Result<Figure> figure = io::ReadFigure(o.figure);
+  if (!figure) {
+    std::cerr << "keysketch: " << figure.error() << "\n";
+    return 2;
+  }
+  Result<SequenceOptions> options = ToSequenceOptions(o.common);
+  if (!options) {
+    std::cerr << "keysketch: " << options.error() << "\n";
+    return 2;
+  }
+  std::vector<KeyframeChoice> choices(1);
+  if (!o.pins.empty()) {
+    choices[0].pins.assign(skeleton->bone_count(), Pin::kFree);
+    for (const std::string& pin : o.pins) {
+      const size_t eq = pin.find('=');
+      const int bone = eq == std::string::npos ? -1 : skeleton->FindBone(pin.substr(0, eq));
+      const std::string direction = eq == std::string::npos ? "" : pin.substr(eq + 1);
+      if (bone < 0 || (direction != "toward" && direction != "away")) {
+        std::cerr << "keysketch: --pin '" << pin << "': expected BONE=toward or BONE=away with a bone of template `"
+                  << skeleton->name << "`\n";
+        return 2;
+      }
+      choices[0].pins[bone] = direction == "toward" ? Pin::kToward : Pin::kAway;
+    }
+  }
+  Result<std::vector<Keyframe>> keys = ReconstructSequence(*skeleton, {*figure}, {o.figure}, choices, *options);
+  if (!keys) {
+    std::cerr << "keysketch: " << keys.error() << "\n";
+    return 2;
+  }
+  if (o.json) {
+    std::cout << io::KeyframeToJson(*skeleton, (*keys)[0], o.figure).dump(1) << "\n";
+  } else {
+    PrintKeyframe(std::cout, *skeleton, (*keys)[0], o.figure, true);
+  }
+  return 0;
+}
+
+}  // namespace
+
+Action RegisterPoses(CLI::App* app) {
+  auto options = std::make_shared<PosesOptions>();
+  CLI::App* command = app->add_subcommand(
+      "poses", "One drawn keyframe: print the best 3D pose, how many poses pass the joint limits, and the "
+               "best pose with each single bone flipped.");
+  command->add_option("figure", options->figure, "Figure file (docs/figures.md)")->required();
+  AddCommonOptions(command, &options->common);
+  command->add_option("--pin", options->pins, "Pin a bone's direction, e.g. --pin l_forearm=toward (repeatable)");
+  command->add_flag("--json", options->json, "Print JSON (docs/poses.md) instead of tables");
+  return [options] { return RunPoses(*options); };
+}
+
+}  // namespace keysketch::cli

@@ -1,0 +1,30 @@
+// Figure: one drawn keyframe as the scan parser, the app's canvas or a figure file give it — 2D joint points and
+// the bones joining them, not yet labeled against a template.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "keysketch/core/result.h"
+
+namespace keysketch {
+
+struct Figure {
+  std::vector<Eigen::Vector2d> joints_px;     // J image points, pixels, x right, y down
+  std::vector<std::pair<int, int>> bones;     // joint index pairs, unordered
+};
+
+// Joints closer than this are one joint drawn twice: reject the figure instead of guessing.
+inline constexpr double kCoincidentJointPx = 0.5;
+
+// Checks that a figure is a drawable stick figure: finite coordinates, no coincident joints, bones between two
+// different existing joints, no bone twice, and the bones forming one tree (connected, no cycle).
+// `source` names the figure in messages: "walk/03.json: /bones/4: bone joins joint 2 to itself".
+Status ValidateFigure(const Figure& figure, const std::string& source);
+
+// Height of the drawing's bounding box, pixels.
+double FigureHeightPx(const Figure& figure);
+
+}  // namespace keysketch

@@ -1,0 +1,52 @@
+// Joint limits on bone directions: how far a pose lies outside each limit, and how close it is to the preferred
+// angle. Inputs are the pose's 3D bone vectors; everything else comes from the Skeleton.
+//
+// Drawn figures are imprecise, so every limit is widened by the angle that a drawing error could have turned the
+// vectors it reads (DirectionUncertainty): short and foreshortened bones get wide margins, long bones drawn
+// in the image plane narrow ones.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "keysketch/core/skeleton.h"
+
+namespace keysketch {
+
+struct LimitTolerance {
+  double drawing_error = 0;  // how far a drawn joint may be off, world units (pixels / scale)
+  double margin = 0;         // radians added to every limit (anatomical slack)
+};
+
+struct LimitResult {
+  double violation = 0;   // radians outside the widened limit; 0 inside
+  double preference = 1;  // in [0.5, 1]: 1 at the preferred angle, 0.5 at or beyond the limit
+};
+
+// A right-handed body frame in world coordinates: columns x (lateral, towards the left side), y (up), z = x × y.
+struct FrameAxes {
+  Eigen::Matrix3d world_from_frame = Eigen::Matrix3d::Identity();
+  bool valid = false;  // false when the lateral vector is (nearly) parallel to up
+};
+
+// Σ sign · bone vector along a joint vector's path. bone_vectors: one 3D vector (child − parent) per bone.
+Eigen::Vector3d VectorOf(const JointVector& v, const std::vector<Eigen::Vector3d>& bone_vectors);
+
+FrameAxes FrameOf(const BodyFrame& frame, const std::vector<Eigen::Vector3d>& bone_vectors);
+
+// The angle (radians, ≤ π/2) by which a drawing error of `drawing_error` at each end could turn `v`, a 3D vector
+// whose x, y are as drawn and whose z was reconstructed from its drawn length.
+double DirectionUncertainty(const Eigen::Vector3d& v, double drawing_error);
+
+LimitResult EvaluateLimit(const Skeleton& skeleton, const JointLimit& limit,
+                          const std::vector<Eigen::Vector3d>& bone_vectors, const LimitTolerance& tolerance);
+
+// Balance preference in [0.5, 1]: 1 unless the lean vector's end is behind its start (behind = against
+// lateral × world up); then it falls linearly with the lean's angle from world up, to 0.5 at 90°.
+double EvaluateBalance(const BalancePreference& balance, const std::vector<Eigen::Vector3d>& bone_vectors);
+
+// The bones whose direction a limit (or the balance) reads, sorted: its scope for dynamic programming.
+std::vector<int> LimitScope(const Skeleton& skeleton, const JointLimit& limit);
+std::vector<int> BalanceScope(const BalancePreference& balance);
+
+}  // namespace keysketch

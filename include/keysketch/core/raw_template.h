@@ -1,0 +1,74 @@
+// RawTemplate: a template skeleton as written in a template file (docs/templates.md), names and degrees, not yet
+// checked. BuildSkeleton (core/skeleton_builder.h) validates it once into a Skeleton that the rest of the code trusts.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace keysketch {
+
+struct RawBone {
+  std::string name;
+  std::string parent;             // joint name
+  std::string child;              // joint name
+  std::optional<double> length;   // rest length, template units; absent when lengths come from drawings
+};
+
+// A body frame: y along `up` (from → to), x along `lateral` (right joint → left joint) made orthogonal to y,
+// z = x × y (for an upright figure: forward). Joint limits are stated in these frames.
+struct RawFrame {
+  std::string name;
+  std::array<std::string, 2> up;
+  std::array<std::string, 2> lateral;
+};
+
+// One joint-angle limit, applied to each bone in `bones` (mirrored for right-side bones where that matters).
+//   swing: the bone's direction in `frame` lies in an elliptical cone. Angles are from `rest` (frame coords):
+//          `sagittal` towards `flex_toward`, `coronal` towards the lateral side (abduction positive).
+//   hinge: the bone's angle to its parent bone, `flexion` = [min, max]; with `frame` and `axis` the bend is signed
+//          (positive = bending the way the joint bends, negative = hyperextension), else unsigned.
+//   twist: the angle of `frame`'s lateral axis against `reference` frame's, about `frame`'s y axis.
+//   angle: the unsigned angle between vectors `a` and `b` (each: from joint, to joint).
+struct RawLimit {
+  std::string type;    // "swing" | "hinge" | "twist" | "angle"
+  std::string joint;   // a readable name for messages and docs ("shoulder")
+  std::vector<std::string> bones;
+  std::string frame;
+  std::string reference;
+  std::array<double, 3> rest{0, -1, 0};
+  std::array<double, 3> flex_toward{0, 0, 1};
+  std::array<double, 3> axis{1, 0, 0};
+  bool has_axis = false;
+  std::array<double, 2> sagittal{0, 0};   // degrees
+  std::array<double, 2> coronal{0, 0};    // degrees
+  std::array<double, 2> range{0, 0};      // degrees: hinge flexion, twist, angle
+  std::optional<std::array<double, 2>> preferred_swing;  // degrees (sagittal, coronal); default: mid-range
+  std::optional<double> preferred;                        // degrees; default: mid-range
+  std::array<std::string, 2> a;
+  std::array<std::string, 2> b;
+  std::string source;  // where the numbers come from
+};
+
+// Balance preference: when `to` is behind `from` (behind = against lateral × world up), the pose is less likely
+// the further the from→to vector leans from vertical.
+struct RawBalance {
+  std::string from;
+  std::string to;
+  std::array<std::string, 2> lateral;
+};
+
+struct RawTemplate {
+  std::string name;
+  std::string description;
+  std::vector<std::string> joints;
+  std::string root;
+  std::vector<RawBone> bones;
+  std::vector<std::array<std::string, 2>> pairs;  // {left, right}
+  std::vector<RawFrame> frames;
+  std::vector<RawLimit> limits;
+  std::optional<RawBalance> balance;
+};
+
+}  // namespace keysketch

@@ -1,0 +1,47 @@
+// Reading JSON files with messages that name the file and the place: "walk/01.json:3:14: syntax error ..."
+// for malformed text, "walk/01.json: /joints/2/0: expected a number" for a wrong value.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "keysketch/core/result.h"
+
+namespace keysketch::io {
+
+// Files larger than this are refused before they are read.
+inline constexpr long kMaxJsonFileBytes = 64L << 20;
+
+// Reads and parses a JSON file.
+Result<nlohmann::json> ReadJsonFile(const std::string& path);
+// Parses JSON text; `name` stands in for the file name in messages.
+Result<nlohmann::json> ParseJson(const std::string& text, const std::string& name);
+
+// Checked access to one JSON value; every failure becomes "<file>: <pointer>: <reason>".
+class JsonReader {
+ public:
+  explicit JsonReader(std::string file) : file_(std::move(file)) {}
+  const std::string& error() const { return error_; }
+  bool failed() const { return !error_.empty(); }
+  // Records a failure (the first one wins) and returns false.
+  bool Fail(const std::string& place, const std::string& reason);
+
+  // Each returns false (and records why) when `j` is not of the asked type.
+  bool Object(const nlohmann::json& j, const std::string& place);
+  bool Array(const nlohmann::json& j, const std::string& place);
+  bool Number(const nlohmann::json& j, const std::string& place, double* out);  // finite numbers only
+  bool Integer(const nlohmann::json& j, const std::string& place, long long* out);
+  bool String(const nlohmann::json& j, const std::string& place, std::string* out);
+  bool Bool(const nlohmann::json& j, const std::string& place, bool* out);
+  // The member `key` of object `j` (at `place`), or nullptr; when required, its absence is a failure.
+  const nlohmann::json* Member(const nlohmann::json& j, const std::string& place, const std::string& key,
+                               bool required);
+  // Fails on members not in `known` (catches typos such as "lenght").
+  bool OnlyKnown(const nlohmann::json& j, const std::string& place, std::initializer_list<const char*> known);
+
+ private:
+  std::string file_;
+  std::string error_;
+};
+
+}  // namespace keysketch::io

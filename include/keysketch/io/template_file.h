@@ -1,0 +1,20 @@
+// Template files (docs/templates.md): JSON → RawTemplate → Skeleton.
+#pragma once
+
+#include <string>
+
+#include "keysketch/core/raw_template.h"
+#include "keysketch/core/result.h"
+#include "keysketch/core/skeleton.h"
+
+namespace keysketch::io {
+
+// Parses a template file. Unknown fields are errors (a typo must not silently drop a limit).
+Result<RawTemplate> ReadTemplate(const std::string& path);
+Result<RawTemplate> ParseTemplate(const std::string& json_text, const std::string& name);
+
+// A template by name ("human": <template_dir>/human.json) or by path (anything containing '/' or ending in
+// .json), read and validated.
+Result<Skeleton> LoadSkeleton(const std::string& name_or_path, const std::string& template_dir);
+
+}  // namespace keysketch::io

@@ -1,0 +1,82 @@
+// PoseModel: how good each of a keyframe's 2^n poses is, as a sum of factors that each read only a few bones —
+// joint limits (cull), preferred angles, balance and coherence with the previous keyframe (rank). Poses compare
+// first by penalty (pins broken, then degrees outside the limits), then by the product of preferences.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "keysketch/core/joint_limits.h"
+#include "keysketch/core/skeleton.h"
+#include "keysketch/solve/reconstruction.h"
+
+namespace keysketch {
+
+struct ScoringOptions {
+  double drawing_error = 0.01;    // how far a drawn joint may be off, as a fraction of the figure's size
+  double limit_margin_deg = 5;    // slack added to every joint limit, degrees
+  double preferred_weight = 1;    // exponent on each preferred-angle preference
+  double balance_weight = 1;      // exponent on the balance preference
+  double coherence_weight = 1;    // exponent on each bone's coherence with the previous keyframe
+  bool Validate(std::string* error) const;
+};
+
+// Lexicographic score: smaller penalty wins, then larger log preference. Penalty units: micro-degrees outside
+// limits (an integer so that sums are exact), plus kPinPenalty for each pinned bone pointing the other way.
+struct PoseScore {
+  int64_t penalty = 0;
+  double log_preference = 0;
+  bool within_limits() const { return penalty == 0; }
+  PoseScore& operator+=(const PoseScore& o) {
+    penalty += o.penalty;
+    log_preference += o.log_preference;
+    return *this;
+  }
+  PoseScore operator+(const PoseScore& o) const { return PoseScore(*this) += o; }
+  PoseScore operator-(const PoseScore& o) const { return {penalty - o.penalty, log_preference - o.log_preference}; }
+  // True when this score is strictly better than `o`.
+  bool Beats(const PoseScore& o) const {
+    return penalty != o.penalty ? penalty < o.penalty : log_preference > o.log_preference;
+  }
+};
+
+inline constexpr int64_t kPinPenalty = 1'000'000'000'000'000;  // above any sum of limit violations
+
+enum class FactorKind { kLimit, kBalance, kCoherence };
+
+struct Factor {
+  FactorKind kind;
+  int index;               // limit index for kLimit, bone for kCoherence
+  std::vector<int> scope;  // the bones it reads, sorted
+};
+
+class PoseModel {
+ public:
+  // previous_directions: the previous keyframe's chosen unit bone directions (one per bone), or empty.
+  PoseModel(const Skeleton& skeleton, const Reconstruction& reconstruction, const ScoringOptions& options,
+            std::vector<Eigen::Vector3d> previous_directions = {});
+
+  const Skeleton& skeleton() const { return skeleton_; }
+  const Reconstruction& reconstruction() const { return reconstruction_; }
+  const std::vector<Factor>& factors() const { return factors_; }
+  int bone_count() const { return skeleton_.bone_count(); }
+
+  // One factor's contribution for the pose whose bone vectors are given (only the factor's scope is read).
+  PoseScore Evaluate(int factor, const std::vector<Eigen::Vector3d>& bone_vectors) const;
+  // The whole pose's score, pins ignored (the brute-force definition the search must agree with).
+  PoseScore Score(const BoneSigns& signs) const;
+  // Each limit's violation in degrees for a pose (0 inside), for reports.
+  std::vector<double> LimitViolationsDeg(const BoneSigns& signs) const;
+
+ private:
+  const Skeleton& skeleton_;
+  const Reconstruction& reconstruction_;
+  ScoringOptions options_;
+  LimitTolerance tolerance_;
+  std::vector<Eigen::Vector3d> previous_;
+  std::vector<Factor> factors_;
+};
+
+}  // namespace keysketch

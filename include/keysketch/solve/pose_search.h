@@ -1,0 +1,77 @@
+// PoseSearch: the best pose, the number of poses within the limits and, for every bone, the best pose with that
+// bone flipped — without enumerating 2^n poses.
+//
+// Every factor reads one bone, its parent bone and a few torso bones (the bones that span the body frames).
+// Conditioned on the torso bones' 2^k states, the rest is a forest with pairwise factors, solved by max-sum
+// (best pose and, with an outward pass, max-marginals for the flips) and sum-product (the count) in time linear
+// in the bones: O(2^k · (factors + bones)). Materialising the n alternative poses is n² bits on top.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "keysketch/core/result.h"
+#include "keysketch/solve/pose_model.h"
+
+namespace keysketch {
+
+// Per bone: kFree, or the direction the user pinned.
+enum class Pin : int8_t { kFree = -1, kAway = 0, kToward = 1 };
+using BonePins = std::vector<Pin>;
+
+// More torso bones than this would make 2^k too large; such a template is rejected.
+inline constexpr int kMaxTorsoBones = 16;
+
+struct RankedPose {
+  BoneSigns signs;
+  PoseScore score;  // pins included in the penalty
+  bool within_limits = false;
+};
+
+struct FlipSuggestion {
+  int bone = -1;    // the flipped bone
+  RankedPose pose;  // the best pose with this bone flipped, other pins kept (this bone's own pin overridden)
+};
+
+struct SearchResult {
+  RankedPose best;                       // the best pose under the pins
+  double valid_count = 0;                // poses within all limits and pins (exact up to 2^53)
+  std::vector<FlipSuggestion> flips;     // one per bone, in bone order
+};
+
+class PoseSearch {
+ public:
+  // Precomputes the factor tables of one keyframe. Fails when a factor does not fit the tree-plus-torso shape
+  // or the torso needs more than kMaxTorsoBones bones. The model must outlive the search.
+  static Result<PoseSearch> Create(const PoseModel& model);
+
+  SearchResult Run(const BonePins& pins) const;
+  // The bones conditioned on (the torso), in bone order.
+  const std::vector<int>& torso_bones() const { return torso_; }
+
+ private:
+  struct Table {
+    std::vector<PoseScore> values;  // 2^|scope|, bit i = state of scope[i]
+    std::vector<int> torso_slot;    // per scope entry: slot in the torso state, or −1
+    std::vector<int8_t> role;       // per scope entry: 0 torso, 1 the anchor bone, 2 its forest parent
+  };
+  struct Pass;
+
+  explicit PoseSearch(const PoseModel& model) : model_(&model) {}
+  void Forward(uint32_t torso_state, const BonePins& pins, Pass* pass) const;
+  void Outward(Pass* pass) const;
+  BoneSigns Decode(const Pass& pass, int fixed_bone, int fixed_state) const;
+
+  const PoseModel* model_;
+  int n_ = 0;
+  std::vector<int> torso_;          // torso bones
+  std::vector<int> torso_slot_;     // per bone: slot in torso_, or −1
+  std::vector<int> forest_;         // non-torso bones, parents first
+  std::vector<int> forest_parent_;  // per bone: parent bone when both are in the forest, else −1
+  std::vector<std::vector<int>> forest_children_;
+  std::vector<Table> torso_tables_;
+  std::vector<std::vector<Table>> bone_tables_;  // per bone: factors anchored on it
+};
+
+}  // namespace keysketch

@@ -1,0 +1,58 @@
+// A sequence of drawn keyframes from figures to ranked 3D poses: label each keyframe (closest to the previous,
+// else facing the viewer), fix bone lengths, reconstruct, and rank with coherence to the previous keyframe's
+// chosen pose, honouring the user's choices (labeling, pinned bones).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "keysketch/core/figure.h"
+#include "keysketch/core/result.h"
+#include "keysketch/core/skeleton.h"
+#include "keysketch/label/labeling.h"
+#include "keysketch/solve/pose_model.h"
+#include "keysketch/solve/pose_search.h"
+#include "keysketch/solve/reconstruction.h"
+
+namespace keysketch {
+
+enum class LengthSource {
+  kTemplate,      // the template's rest lengths
+  kLongestDrawn,  // each bone's longest drawn length over the keyframes (pixels; scale 1)
+  kRestDrawing,   // a rest-pose figure drawn parallel to the image plane (pixels; scale 1)
+};
+
+struct SequenceOptions {
+  LengthSource lengths = LengthSource::kTemplate;
+  std::optional<Figure> rest_drawing;  // for kRestDrawing
+  // Scale: when unset, kRobust for template lengths and 1 (kGiven) for lengths measured on drawings.
+  std::optional<ScaleOptions> scale;
+  ScoringOptions scoring;
+};
+
+// The user's decisions for one keyframe.
+struct KeyframeChoice {
+  std::optional<Labeling> labeling;  // figure joint → template joint; must be one of the figure's labelings
+  BonePins pins;                     // empty, or one per bone
+};
+
+struct Keyframe {
+  std::vector<Labeling> labelings;       // every labeling of the figure
+  int labeling = 0;                      // the one in use
+  std::vector<Eigen::Vector2d> joints_px;  // the figure's joints in template order, pixels
+  Reconstruction reconstruction;
+  BonePins pins;
+  SearchResult search;                   // search.best is the keyframe's pose
+  std::vector<Eigen::Vector3d> JointPositions(const Skeleton& skeleton) const;
+};
+
+// `sources` name the figures in messages (one per figure). Fails on the first keyframe that cannot be labeled
+// or reconstructed, naming it.
+Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, const std::vector<Figure>& figures,
+                                                  const std::vector<std::string>& sources,
+                                                  const std::vector<KeyframeChoice>& choices,
+                                                  const SequenceOptions& options);
+
+}  // namespace keysketch

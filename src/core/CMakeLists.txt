@@ -1,0 +1,8 @@
+add_library(keysketch_core
+  figure.cc
+  joint_limits.cc
+  skeleton.cc
+  skeleton_builder.cc
+)
+target_include_directories(keysketch_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(keysketch_core PUBLIC Eigen3::Eigen)

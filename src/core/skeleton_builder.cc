@@ -1,0 +1,350 @@
+#include "keysketch/core/skeleton_builder.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace keysketch {
+namespace {
+
+constexpr double kDegree = M_PI / 180.0;
+constexpr int kMaxJoints = 256;
+
+class Builder {
+ public:
+  Builder(const RawTemplate& raw, const std::string& source) : raw_(raw), source_(source) {}
+
+  Result<Skeleton> Run() {
+    if (!Names() || !Tree() || !Pairs() || !Frames() || !Limits() || !Balance()) return Error{error_};
+    return std::move(s_);
+  }
+
+ private:
+  bool Fail(const std::string& place, const std::string& reason) {
+    error_ = source_ + ": " + place + ": " + reason;
+    return false;
+  }
+
+  bool Names() {
+    if (raw_.name.empty()) return Fail("/name", "the template has no name");
+    s_.name = raw_.name;
+    if (raw_.joints.size() < 2) return Fail("/joints", "a template needs at least 2 joints");
+    if (raw_.joints.size() > kMaxJoints) {
+      return Fail("/joints", std::to_string(raw_.joints.size()) + " joints; at most " + std::to_string(kMaxJoints));
+    }
+    for (size_t j = 0; j < raw_.joints.size(); ++j) {
+      const std::string& name = raw_.joints[j];
+      if (name.empty()) return Fail("/joints/" + std::to_string(j), "empty joint name");
+      if (joint_index_.count(name)) return Fail("/joints/" + std::to_string(j), "duplicate joint '" + name + "'");
+      joint_index_[name] = static_cast<int>(j);
+    }
+    s_.joint_names = raw_.joints;
+    return true;
+  }
+
+  bool JointOf(const std::string& name, const std::string& place, int* joint) {
+    auto it = joint_index_.find(name);
+    if (it == joint_index_.end()) return Fail(place, "unknown joint '" + name + "'");
+    *joint = it->second;
+    return true;
+  }
+
+  bool Tree() {
+    const int n = static_cast<int>(raw_.joints.size());
+    if (!JointOf(raw_.root, "/root", &s_.root_joint)) return false;
+    if (static_cast<int>(raw_.bones.size()) != n - 1) {
+      return Fail("/bones", std::to_string(raw_.bones.size()) + " bones for " + std::to_string(n) +
+                                " joints; a tree of " + std::to_string(n) + " joints has " + std::to_string(n - 1));
+    }
+    std::vector<int> into(n, -1);
+    std::vector<Bone> unordered;
+    std::set<std::string> names;
+    for (size_t b = 0; b < raw_.bones.size(); ++b) {
+      const RawBone& rb = raw_.bones[b];
+      const std::string place = "/bones/" + std::to_string(b);
+      Bone bone;
+      bone.name = rb.name;
+      if (rb.name.empty()) return Fail(place + "/name", "empty bone name");
+      if (!names.insert(rb.name).second) return Fail(place + "/name", "duplicate bone '" + rb.name + "'");
+      if (!JointOf(rb.parent, place + "/parent", &bone.parent_joint)) return false;
+      if (!JointOf(rb.child, place + "/child", &bone.child_joint)) return false;
+      if (bone.parent_joint == bone.child_joint) return Fail(place, "bone '" + rb.name + "' joins a joint to itself");
+      if (bone.child_joint == s_.root_joint) return Fail(place + "/child", "the root '" + raw_.root + "' cannot be a child");
+      if (into[bone.child_joint] >= 0) {
+        return Fail(place + "/child", "joint '" + rb.child + "' is already the child of bone '" +
+                                          unordered[into[bone.child_joint]].name + "'");
+      }
+      if (rb.length) {
+        if (!std::isfinite(*rb.length) || *rb.length <= 0) {
+          return Fail(place + "/length", "length must be a positive finite number");
+        }
+        bone.rest_length = *rb.length;
+      }
+      into[bone.child_joint] = static_cast<int>(b);
+      unordered.push_back(bone);
+    }
+    // Order bones parents-first by walking down from the root; a joint never reached means a cycle or a piece
+    // hanging apart from the root.
+    std::vector<std::vector<int>> out(n);
+    for (size_t b = 0; b < unordered.size(); ++b) out[unordered[b].parent_joint].push_back(static_cast<int>(b));
+    s_.bone_into_joint.assign(n, -1);
+    std::vector<int> queue{s_.root_joint};
+    for (size_t q = 0; q < queue.size(); ++q) {
+      for (int b : out[queue[q]]) {
+        Bone bone = unordered[b];
+        bone.parent_bone = s_.bone_into_joint[bone.parent_joint];
+        bone.depth = bone.parent_bone < 0 ? 1 : s_.bones[bone.parent_bone].depth + 1;
+        s_.bone_into_joint[bone.child_joint] = static_cast<int>(s_.bones.size());
+        s_.bones.push_back(bone);
+        queue.push_back(bone.child_joint);
+      }
+    }
+    if (static_cast<int>(queue.size()) != n) {
+      for (int j = 0; j < n; ++j) {
+        if (j != s_.root_joint && s_.bone_into_joint[j] < 0) {
+          return Fail("/bones", "joint '" + raw_.joints[j] + "' is not connected to the root '" + raw_.root +
+                                    "' (the bones form a cycle or a separate piece)");
+        }
+      }
+    }
+    // Either every bone has a length or none has: half a set of lengths is almost always a typo.
+    int with_length = 0;
+    for (const RawBone& rb : raw_.bones) with_length += rb.length.has_value();
+    if (with_length != 0 && with_length != static_cast<int>(raw_.bones.size())) {
+      for (size_t b = 0; b < raw_.bones.size(); ++b) {
+        if (!raw_.bones[b].length) {
+          return Fail("/bones/" + std::to_string(b) + "/length", "missing: give every bone a length, or none");
+        }
+      }
+    }
+    return true;
+  }
+
+  bool Pairs() {
+    const int n = s_.joint_count();
+    s_.joint_side.assign(n, Side::kCenter);
+    s_.mirror_joint.resize(n);
+    for (int j = 0; j < n; ++j) s_.mirror_joint[j] = j;
+    for (size_t p = 0; p < raw_.pairs.size(); ++p) {
+      const std::string place = "/pairs/" + std::to_string(p);
+      int left, right;
+      if (!JointOf(raw_.pairs[p][0], place + "/0", &left) || !JointOf(raw_.pairs[p][1], place + "/1", &right)) {
+        return false;
+      }
+      if (left == right) return Fail(place, "a joint cannot be its own left/right partner");
+      if (s_.joint_side[left] != Side::kCenter || s_.joint_side[right] != Side::kCenter) {
+        return Fail(place, "joint already in another left/right pair");
+      }
+      s_.joint_side[left] = Side::kLeft;
+      s_.joint_side[right] = Side::kRight;
+      s_.mirror_joint[left] = right;
+      s_.mirror_joint[right] = left;
+    }
+    return true;
+  }
+
+  bool Vector(const std::array<std::string, 2>& joints, const std::string& place, JointVector* v) {
+    int a, b;
+    if (!JointOf(joints[0], place + "/0", &a) || !JointOf(joints[1], place + "/1", &b)) return false;
+    if (a == b) return Fail(place, "a vector needs two different joints");
+    *v = s_.Path(a, b);
+    return true;
+  }
+
+  bool Frames() {
+    for (size_t f = 0; f < raw_.frames.size(); ++f) {
+      const RawFrame& rf = raw_.frames[f];
+      const std::string place = "/frames/" + std::to_string(f);
+      if (rf.name.empty()) return Fail(place + "/name", "empty frame name");
+      for (const BodyFrame& other : s_.frames) {
+        if (other.name == rf.name) return Fail(place + "/name", "duplicate frame '" + rf.name + "'");
+      }
+      BodyFrame frame;
+      frame.name = rf.name;
+      if (!Vector(rf.up, place + "/up", &frame.up) || !Vector(rf.lateral, place + "/lateral", &frame.lateral)) {
+        return false;
+      }
+      s_.frames.push_back(frame);
+    }
+    return true;
+  }
+
+  bool FrameOf(const std::string& name, const std::string& place, int* frame) {
+    for (size_t f = 0; f < s_.frames.size(); ++f) {
+      if (s_.frames[f].name == name) {
+        *frame = static_cast<int>(f);
+        return true;
+      }
+    }
+    return Fail(place, name.empty() ? "a frame is required" : "unknown frame '" + name + "'");
+  }
+
+  bool Range(const std::array<double, 2>& r, const std::string& place, double lo, double hi) {
+    if (!std::isfinite(r[0]) || !std::isfinite(r[1])) return Fail(place, "not a finite number");
+    if (r[0] >= r[1]) return Fail(place, "min must be less than max");
+    if (r[0] < lo || r[1] > hi) {
+      return Fail(place, "must lie within [" + std::to_string(static_cast<int>(lo)) + ", " +
+                             std::to_string(static_cast<int>(hi)) + "] degrees");
+    }
+    return true;
+  }
+
+  bool Direction(const std::array<double, 3>& v, const std::string& place, Eigen::Vector3d* out) {
+    Eigen::Vector3d d(v[0], v[1], v[2]);
+    if (!d.allFinite() || d.norm() < 1e-9) return Fail(place, "must be a non-zero finite direction");
+    *out = d.normalized();
+    return true;
+  }
+
+  bool Preferred(const std::optional<double>& p, const std::array<double, 2>& range, const std::string& place,
+                 double* out) {
+    double deg = p ? *p : 0.5 * (range[0] + range[1]);
+    if (!std::isfinite(deg) || deg < range[0] || deg > range[1]) return Fail(place, "must lie within the range");
+    *out = deg * kDegree;
+    return true;
+  }
+
+  bool Limits() {
+    for (size_t l = 0; l < raw_.limits.size(); ++l) {
+      const RawLimit& rl = raw_.limits[l];
+      const std::string place = "/limits/" + std::to_string(l);
+      if (rl.type == "twist") {
+        if (!TwistOf(rl, place)) return false;
+        continue;
+      }
+      if (rl.type == "angle") {
+        if (!AngleOf(rl, place)) return false;
+        continue;
+      }
+      if (rl.type != "swing" && rl.type != "hinge") {
+        return Fail(place + "/type", "unknown limit type '" + rl.type + "' (swing, hinge, twist or angle)");
+      }
+      if (rl.bones.empty()) return Fail(place + "/bones", "a " + rl.type + " limit needs at least one bone");
+      for (size_t i = 0; i < rl.bones.size(); ++i) {
+        int bone = s_.FindBone(rl.bones[i]);
+        const std::string bone_place = place + "/bones/" + std::to_string(i);
+        if (bone < 0) return Fail(bone_place, "unknown bone '" + rl.bones[i] + "'");
+        bool ok = rl.type == "swing" ? SwingOf(rl, place, bone) : HingeOf(rl, place, bone, bone_place);
+        if (!ok) return false;
+      }
+    }
+    return true;
+  }
+
+  bool SwingOf(const RawLimit& rl, const std::string& place, int bone) {
+    JointLimit limit{LimitType::kSwing, s_.bones[bone].name + " " + rl.joint + " swing", {}, {}, {}, {}};
+    SwingLimit& sw = limit.swing;
+    sw.bone = bone;
+    if (!FrameOf(rl.frame, place + "/frame", &sw.frame)) return false;
+    sw.mirrored = s_.joint_side[s_.bones[bone].child_joint] == Side::kRight;
+    Eigen::Vector3d rest, flex;
+    if (!Direction(rl.rest, place + "/rest", &rest) || !Direction(rl.flex_toward, place + "/flex_toward", &flex)) {
+      return false;
+    }
+    flex -= flex.dot(rest) * rest;
+    if (flex.norm() < 1e-6) return Fail(place + "/flex_toward", "must not be parallel to rest");
+    flex.normalize();
+    if (!Range(rl.sagittal, place + "/sagittal", -180, 180) || !Range(rl.coronal, place + "/coronal", -180, 180)) {
+      return false;
+    }
+    // Abduction (positive coronal) turns away from the midline, +x for a left bone: flex × rest for the human
+    // arm (rest −y, flex +z) is +x.
+    const Eigen::Vector3d abduct = flex.cross(rest).normalized();
+    auto direction_at = [&](double sagittal_deg, double coronal_deg, Eigen::Vector3d* s_axis, Eigen::Vector3d* c_axis) {
+      const Eigen::AngleAxisd to_sagittal(sagittal_deg * kDegree, rest.cross(flex).normalized());
+      const Eigen::Vector3d d1 = to_sagittal * rest;
+      const Eigen::AngleAxisd to_coronal(coronal_deg * kDegree, d1.cross(abduct).normalized());
+      if (s_axis) *s_axis = to_coronal * (to_sagittal * flex);
+      if (c_axis) *c_axis = to_coronal * abduct;
+      return Eigen::Vector3d(to_coronal * d1);
+    };
+    const double mid_s = 0.5 * (rl.sagittal[0] + rl.sagittal[1]), mid_c = 0.5 * (rl.coronal[0] + rl.coronal[1]);
+    sw.center = direction_at(mid_s, mid_c, &sw.sagittal_axis, &sw.coronal_axis);
+    sw.half_sagittal = 0.5 * (rl.sagittal[1] - rl.sagittal[0]) * kDegree;
+    sw.half_coronal = 0.5 * (rl.coronal[1] - rl.coronal[0]) * kDegree;
+    if (rl.preferred_swing) {
+      const auto& p = *rl.preferred_swing;
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || p[0] < rl.sagittal[0] || p[0] > rl.sagittal[1] ||
+          p[1] < rl.coronal[0] || p[1] > rl.coronal[1]) {
+        return Fail(place + "/preferred", "must lie within the sagittal and coronal ranges");
+      }
+      sw.preferred = direction_at(p[0], p[1], nullptr, nullptr);
+    } else {
+      sw.preferred = sw.center;
+    }
+    s_.limits.push_back(limit);
+    return true;
+  }
+
+  bool HingeOf(const RawLimit& rl, const std::string& place, int bone, const std::string& bone_place) {
+    JointLimit limit{LimitType::kHinge, s_.bones[bone].name + " " + rl.joint + " hinge", {}, {}, {}, {}};
+    HingeLimit& h = limit.hinge;
+    h.bone = bone;
+    if (s_.bones[bone].parent_bone < 0) return Fail(bone_place, "a hinge needs a bone with a parent bone");
+    if (!rl.frame.empty()) {
+      if (!FrameOf(rl.frame, place + "/frame", &h.frame)) return false;
+      if (!Direction(rl.axis, place + "/axis", &h.axis)) return false;
+      if (!Range(rl.range, place + "/flexion", -180, 180)) return false;
+    } else if (!Range(rl.range, place + "/flexion", 0, 180)) {
+      return false;
+    }
+    h.min = rl.range[0] * kDegree;
+    h.max = rl.range[1] * kDegree;
+    if (!Preferred(rl.preferred, rl.range, place + "/preferred", &h.preferred)) return false;
+    s_.limits.push_back(limit);
+    return true;
+  }
+
+  bool TwistOf(const RawLimit& rl, const std::string& place) {
+    JointLimit limit{LimitType::kTwist, rl.joint + " twist", {}, {}, {}, {}};
+    TwistLimit& t = limit.twist;
+    if (!FrameOf(rl.frame, place + "/frame", &t.frame) || !FrameOf(rl.reference, place + "/reference", &t.reference)) {
+      return false;
+    }
+    if (t.frame == t.reference) return Fail(place + "/reference", "must differ from frame");
+    if (!Range(rl.range, place + "/range", -180, 180)) return false;
+    t.min = rl.range[0] * kDegree;
+    t.max = rl.range[1] * kDegree;
+    if (!Preferred(rl.preferred, rl.range, place + "/preferred", &t.preferred)) return false;
+    s_.limits.push_back(limit);
+    return true;
+  }
+
+  bool AngleOf(const RawLimit& rl, const std::string& place) {
+    JointLimit limit{LimitType::kAngle, rl.joint + " angle", {}, {}, {}, {}};
+    AngleLimit& a = limit.angle;
+    if (!Vector(rl.a, place + "/a", &a.a) || !Vector(rl.b, place + "/b", &a.b)) return false;
+    if (!Range(rl.range, place + "/range", 0, 180)) return false;
+    a.min = rl.range[0] * kDegree;
+    a.max = rl.range[1] * kDegree;
+    if (!Preferred(rl.preferred, rl.range, place + "/preferred", &a.preferred)) return false;
+    s_.limits.push_back(limit);
+    return true;
+  }
+
+  bool Balance() {
+    if (!raw_.balance) return true;
+    const RawBalance& rb = *raw_.balance;
+    std::array<std::string, 2> lean{rb.from, rb.to};
+    if (!Vector(lean, "/balance", &s_.balance.lean) || !Vector(rb.lateral, "/balance/lateral", &s_.balance.lateral)) {
+      return false;
+    }
+    s_.has_balance = true;
+    return true;
+  }
+
+  const RawTemplate& raw_;
+  const std::string& source_;
+  Skeleton s_;
+  std::map<std::string, int> joint_index_;
+  std::string error_;
+};
+
+}  // namespace
+
+Result<Skeleton> BuildSkeleton(const RawTemplate& raw, const std::string& source) {
+  return Builder(raw, source).Run();
+}
+
+}  // namespace keysketch

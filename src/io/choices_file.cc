@@ -1,0 +1,114 @@
+#include "keysketch/io/choices_file.h"
+
+#include <set>
+
+#include "keysketch/io/json_file.h"
+
+namespace keysketch::io {
+namespace {
+
+using nlohmann::json;
+
+Result<std::vector<KeyframeChoice>> FromJson(const json& j, const std::string& name, const Skeleton& skeleton,
+                                             int keyframe_count) {
+  JsonReader r(name);
+  auto fail = [&]() { return Error{r.error()}; };
+  if (!r.Object(j, "") || !r.OnlyKnown(j, "", {"keysketch_choices", "template", "keyframes"})) return fail();
+  const json* version = r.Member(j, "", "keysketch_choices", true);
+  long long v = 0;
+  if (!version || !r.Integer(*version, "/keysketch_choices", &v)) return fail();
+  if (v != 1) {
+    r.Fail("/keysketch_choices", "version " + std::to_string(v) + " is not supported (1 is)");
+    return fail();
+  }
+  if (const json* t = r.Member(j, "", "template", false)) {
+    std::string name_in_file;
+    if (!r.String(*t, "/template", &name_in_file)) return fail();
+    if (name_in_file != skeleton.name) {
+      r.Fail("/template", "choices for template `" + name_in_file + "`, not `" + skeleton.name + "`");
+      return fail();
+    }
+  }
+  std::vector<KeyframeChoice> choices(keyframe_count);
+  const json* keyframes = r.Member(j, "", "keyframes", true);
+  if (!keyframes || !r.Array(*keyframes, "/keyframes")) return fail();
+  std::set<long long> seen;
+  for (size_t i = 0; i < keyframes->size(); ++i) {
+    const std::string place = "/keyframes/" + std::to_string(i);
+    const json& k = (*keyframes)[i];
+    if (!r.Object(k, place) || !r.OnlyKnown(k, place, {"keyframe", "labels", "pins"})) return fail();
+    const json* index = r.Member(k, place, "keyframe", true);
+    long long key = 0;
+    if (!index || !r.Integer(*index, place + "/keyframe", &key)) return fail();
+    if (key < 0 || key >= keyframe_count) {
+      r.Fail(place + "/keyframe", "keyframe " + std::to_string(key) + " does not exist (there are " +
+                                      std::to_string(keyframe_count) + ")");
+      return fail();
+    }
+    if (!seen.insert(key).second) {
+      r.Fail(place + "/keyframe", "keyframe " + std::to_string(key) + " appears twice");
+      return fail();
+    }
+    KeyframeChoice& choice = choices[key];
+    if (const json* labels = r.Member(k, place, "labels", false)) {
+      if (!r.Array(*labels, place + "/labels")) return fail();
+      if (static_cast<int>(labels->size()) != skeleton.joint_count()) {
+        r.Fail(place + "/labels", std::to_string(labels->size()) + " labels; template `" + skeleton.name + "` has " +
+                                      std::to_string(skeleton.joint_count()) + " joints");
+        return fail();
+      }
+      Labeling labeling;
+      for (size_t l = 0; l < labels->size(); ++l) {
+        std::string joint;
+        if (!r.String((*labels)[l], place + "/labels/" + std::to_string(l), &joint)) return fail();
+        const int index_of = skeleton.FindJoint(joint);
+        if (index_of < 0) {
+          r.Fail(place + "/labels/" + std::to_string(l), "unknown joint '" + joint + "'");
+          return fail();
+        }
+        labeling.push_back(index_of);
+      }
+      choice.labeling = labeling;
+    }
+    if (const json* pins = r.Member(k, place, "pins", false)) {
+      if (!r.Object(*pins, place + "/pins")) return fail();
+      choice.pins.assign(skeleton.bone_count(), Pin::kFree);
+      for (auto it = pins->begin(); it != pins->end(); ++it) {
+        const std::string pin_place = place + "/pins/" + it.key();
+        const int bone = skeleton.FindBone(it.key());
+        if (bone < 0) {
+          r.Fail(pin_place, "unknown bone '" + it.key() + "'");
+          return fail();
+        }
+        std::string direction;
+        if (!r.String(it.value(), pin_place, &direction)) return fail();
+        if (direction == "toward") {
+          choice.pins[bone] = Pin::kToward;
+        } else if (direction == "away") {
+          choice.pins[bone] = Pin::kAway;
+        } else {
+          r.Fail(pin_place, "expected \"toward\" or \"away\", not \"" + direction + "\"");
+          return fail();
+        }
+      }
+    }
+  }
+  return choices;
+}
+
+}  // namespace
+
+Result<std::vector<KeyframeChoice>> ParseChoices(const std::string& json_text, const std::string& name,
+                                                 const Skeleton& skeleton, int keyframe_count) {
+  Result<json> j = ParseJson(json_text, name);
+  if (!j) return Error{j.error()};
+  return FromJson(*j, name, skeleton, keyframe_count);
+}
+
+Result<std::vector<KeyframeChoice>> ReadChoices(const std::string& path, const Skeleton& skeleton, int keyframe_count) {
+  Result<json> j = ReadJsonFile(path);
+  if (!j) return Error{j.error()};
+  return FromJson(*j, path, skeleton, keyframe_count);
+}
+
+}  // namespace keysketch::io

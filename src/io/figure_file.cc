@@ -1,0 +1,97 @@
+#include "keysketch/io/figure_file.h"
+
+#include "keysketch/io/json_file.h"
+
+namespace keysketch::io {
+namespace {
+
+using nlohmann::json;
+
+inline constexpr size_t kMaxFigureJoints = 4096;
+
+Result<Figure> FromJson(const json& j, const std::string& name) {
+  JsonReader r(name);
+  Figure figure;
+  auto fail = [&]() { return Error{r.error()}; };
+  if (!r.Object(j, "") || !r.OnlyKnown(j, "", {"keysketch_figure", "joints", "bones", "image", "source"})) return fail();
+  const json* version = r.Member(j, "", "keysketch_figure", true);
+  long long v = 0;
+  if (!version || !r.Integer(*version, "/keysketch_figure", &v)) return fail();
+  if (v != 1) {
+    r.Fail("/keysketch_figure", "version " + std::to_string(v) + " is not supported (1 is)");
+    return fail();
+  }
+  const json* joints = r.Member(j, "", "joints", true);
+  if (!joints || !r.Array(*joints, "/joints")) return fail();
+  if (joints->size() > kMaxFigureJoints) {
+    r.Fail("/joints", std::to_string(joints->size()) + " joints; at most " + std::to_string(kMaxFigureJoints));
+    return fail();
+  }
+  for (size_t i = 0; i < joints->size(); ++i) {
+    const std::string place = "/joints/" + std::to_string(i);
+    const json& p = (*joints)[i];
+    if (!r.Array(p, place)) return fail();
+    if (p.size() != 2) {
+      r.Fail(place, "expected [x, y]");
+      return fail();
+    }
+    double x, y;
+    if (!r.Number(p[0], place + "/0", &x) || !r.Number(p[1], place + "/1", &y)) return fail();
+    figure.joints_px.emplace_back(x, y);
+  }
+  const json* bones = r.Member(j, "", "bones", true);
+  if (!bones || !r.Array(*bones, "/bones")) return fail();
+  for (size_t b = 0; b < bones->size(); ++b) {
+    const std::string place = "/bones/" + std::to_string(b);
+    const json& e = (*bones)[b];
+    if (!r.Array(e, place)) return fail();
+    if (e.size() != 2) {
+      r.Fail(place, "expected [joint, joint]");
+      return fail();
+    }
+    long long a, c;
+    if (!r.Integer(e[0], place + "/0", &a) || !r.Integer(e[1], place + "/1", &c)) return fail();
+    const long long n = static_cast<long long>(figure.joints_px.size());
+    if (a < 0 || a >= n || c < 0 || c >= n) {
+      r.Fail(place, "joint index out of range (the figure has " + std::to_string(n) + " joints)");
+      return fail();
+    }
+    figure.bones.emplace_back(static_cast<int>(a), static_cast<int>(c));
+  }
+  if (const json* image = r.Member(j, "", "image", false)) {
+    if (!r.Object(*image, "/image") || !r.OnlyKnown(*image, "/image", {"width", "height", "path"})) return fail();
+  }
+  if (const json* source = r.Member(j, "", "source", false)) {
+    std::string s;
+    if (!r.String(*source, "/source", &s)) return fail();
+  }
+  Status valid = ValidateFigure(figure, name);
+  if (!valid) return Error{valid.error()};
+  return figure;
+}
+
+}  // namespace
+
+Result<Figure> ParseFigure(const std::string& json_text, const std::string& name) {
+  Result<json> j = ParseJson(json_text, name);
+  if (!j) return Error{j.error()};
+  return FromJson(*j, name);
+}
+
+Result<Figure> ReadFigure(const std::string& path) {
+  Result<json> j = ReadJsonFile(path);
+  if (!j) return Error{j.error()};
+  return FromJson(*j, path);
+}
+
+std::string FigureToJson(const Figure& figure) {
+  json j;
+  j["keysketch_figure"] = 1;
+  j["joints"] = json::array();
+  for (const auto& p : figure.joints_px) j["joints"].push_back({p.x(), p.y()});
+  j["bones"] = json::array();
+  for (auto [a, b] : figure.bones) j["bones"].push_back({a, b});
+  return j.dump(1);
+}
+
+}  // namespace keysketch::io

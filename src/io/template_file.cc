@@ -1,0 +1,244 @@
+#include "keysketch/io/template_file.h"
+
+#include "keysketch/core/skeleton_builder.h"
+#include "keysketch/io/json_file.h"
+
+namespace keysketch::io {
+namespace {
+
+using nlohmann::json;
+
+class TemplateParser {
+ public:
+  explicit TemplateParser(const std::string& name) : r_(name) {}
+
+  Result<RawTemplate> Parse(const json& j) {
+    if (!Top(j)) return Error{r_.error()};
+    return std::move(t_);
+  }
+
+ private:
+  bool Strings(const json& j, const std::string& place, std::vector<std::string>* out) {
+    if (!r_.Array(j, place)) return false;
+    for (size_t i = 0; i < j.size(); ++i) {
+      std::string s;
+      if (!r_.String(j[i], place + "/" + std::to_string(i), &s)) return false;
+      out->push_back(s);
+    }
+    return true;
+  }
+
+  template <size_t N>
+  bool Fixed(const json& j, const std::string& place, std::array<std::string, N>* out) {
+    if (!r_.Array(j, place)) return false;
+    if (j.size() != N) return r_.Fail(place, "expected " + std::to_string(N) + " joint names");
+    for (size_t i = 0; i < N; ++i) {
+      if (!r_.String(j[i], place + "/" + std::to_string(i), &(*out)[i])) return false;
+    }
+    return true;
+  }
+
+  template <size_t N>
+  bool Numbers(const json& j, const std::string& place, std::array<double, N>* out) {
+    if (!r_.Array(j, place)) return false;
+    if (j.size() != N) return r_.Fail(place, "expected " + std::to_string(N) + " numbers");
+    for (size_t i = 0; i < N; ++i) {
+      if (!r_.Number(j[i], place + "/" + std::to_string(i), &(*out)[i])) return false;
+    }
+    return true;
+  }
+
+  bool OptionalString(const json& j, const std::string& place, const char* key, std::string* out) {
+    const json* m = r_.Member(j, place, key, false);
+    return !m || r_.String(*m, place + "/" + key, out);
+  }
+
+  bool Top(const json& j) {
+    if (!r_.Object(j, "")) return false;
+    if (!r_.OnlyKnown(j, "", {"keysketch_template", "name", "description", "joints", "root", "bones", "pairs",
+                              "frames", "limits", "balance", "units", "notes"})) {
+      return false;
+    }
+    const json* version = r_.Member(j, "", "keysketch_template", true);
+    long long v = 0;
+    if (!version || !r_.Integer(*version, "/keysketch_template", &v)) return false;
+    if (v != 1) return r_.Fail("/keysketch_template", "version " + std::to_string(v) + " is not supported (1 is)");
+    const json* name = r_.Member(j, "", "name", true);
+    if (!name || !r_.String(*name, "/name", &t_.name)) return false;
+    if (!OptionalString(j, "", "description", &t_.description)) return false;
+    const json* joints = r_.Member(j, "", "joints", true);
+    if (!joints || !Strings(*joints, "/joints", &t_.joints)) return false;
+    const json* root = r_.Member(j, "", "root", true);
+    if (!root || !r_.String(*root, "/root", &t_.root)) return false;
+    const json* bones = r_.Member(j, "", "bones", true);
+    if (!bones || !r_.Array(*bones, "/bones")) return false;
+    for (size_t b = 0; b < bones->size(); ++b) {
+      if (!Bone((*bones)[b], "/bones/" + std::to_string(b))) return false;
+    }
+    if (const json* pairs = r_.Member(j, "", "pairs", false)) {
+      if (!r_.Array(*pairs, "/pairs")) return false;
+      for (size_t p = 0; p < pairs->size(); ++p) {
+        std::array<std::string, 2> pair;
+        if (!Fixed((*pairs)[p], "/pairs/" + std::to_string(p), &pair)) return false;
+        t_.pairs.push_back(pair);
+      }
+    }
+    if (const json* frames = r_.Member(j, "", "frames", false)) {
+      if (!r_.Array(*frames, "/frames")) return false;
+      for (size_t f = 0; f < frames->size(); ++f) {
+        const std::string place = "/frames/" + std::to_string(f);
+        const json& jf = (*frames)[f];
+        RawFrame frame;
+        if (!r_.Object(jf, place) || !r_.OnlyKnown(jf, place, {"name", "up", "lateral"})) return false;
+        const json* n = r_.Member(jf, place, "name", true);
+        const json* up = r_.Member(jf, place, "up", true);
+        const json* lateral = r_.Member(jf, place, "lateral", true);
+        if (!n || !up || !lateral || !r_.String(*n, place + "/name", &frame.name) ||
+            !Fixed(*up, place + "/up", &frame.up) || !Fixed(*lateral, place + "/lateral", &frame.lateral)) {
+          return false;
+        }
+        t_.frames.push_back(frame);
+      }
+    }
+    if (const json* limits = r_.Member(j, "", "limits", false)) {
+      if (!r_.Array(*limits, "/limits")) return false;
+      for (size_t l = 0; l < limits->size(); ++l) {
+        if (!Limit((*limits)[l], "/limits/" + std::to_string(l))) return false;
+      }
+    }
+    if (const json* balance = r_.Member(j, "", "balance", false)) {
+      RawBalance b;
+      if (!r_.Object(*balance, "/balance") || !r_.OnlyKnown(*balance, "/balance", {"from", "to", "lateral"})) return false;
+      const json* from = r_.Member(*balance, "/balance", "from", true);
+      const json* to = r_.Member(*balance, "/balance", "to", true);
+      const json* lateral = r_.Member(*balance, "/balance", "lateral", true);
+      if (!from || !to || !lateral || !r_.String(*from, "/balance/from", &b.from) ||
+          !r_.String(*to, "/balance/to", &b.to) || !Fixed(*lateral, "/balance/lateral", &b.lateral)) {
+        return false;
+      }
+      t_.balance = b;
+    }
+    return true;
+  }
+
+  bool Bone(const json& j, const std::string& place) {
+    RawBone bone;
+    if (!r_.Object(j, place) || !r_.OnlyKnown(j, place, {"name", "parent", "child", "length"})) return false;
+    const json* name = r_.Member(j, place, "name", true);
+    const json* parent = r_.Member(j, place, "parent", true);
+    const json* child = r_.Member(j, place, "child", true);
+    if (!name || !parent || !child || !r_.String(*name, place + "/name", &bone.name) ||
+        !r_.String(*parent, place + "/parent", &bone.parent) || !r_.String(*child, place + "/child", &bone.child)) {
+      return false;
+    }
+    if (const json* length = r_.Member(j, place, "length", false)) {
+      double l;
+      if (!r_.Number(*length, place + "/length", &l)) return false;
+      bone.length = l;
+    }
+    t_.bones.push_back(bone);
+    return true;
+  }
+
+  bool Limit(const json& j, const std::string& place) {
+    RawLimit l;
+    if (!r_.Object(j, place)) return false;
+    const json* type = r_.Member(j, place, "type", true);
+    if (!type || !r_.String(*type, place + "/type", &l.type)) return false;
+    bool known = true;
+    if (l.type == "swing") {
+      known = r_.OnlyKnown(j, place, {"type", "joint", "bones", "frame", "rest", "flex_toward", "sagittal", "coronal",
+                                      "preferred", "source"});
+    } else if (l.type == "hinge") {
+      known = r_.OnlyKnown(j, place, {"type", "joint", "bones", "frame", "axis", "flexion", "preferred", "source"});
+    } else if (l.type == "twist") {
+      known = r_.OnlyKnown(j, place, {"type", "joint", "frame", "reference", "range", "preferred", "source"});
+    } else if (l.type == "angle") {
+      known = r_.OnlyKnown(j, place, {"type", "joint", "a", "b", "range", "preferred", "source"});
+    } else {
+      return r_.Fail(place + "/type", "unknown limit type '" + l.type + "' (swing, hinge, twist or angle)");
+    }
+    if (!known) return false;
+    if (!OptionalString(j, place, "joint", &l.joint) || !OptionalString(j, place, "frame", &l.frame) ||
+        !OptionalString(j, place, "reference", &l.reference) || !OptionalString(j, place, "source", &l.source)) {
+      return false;
+    }
+    if (const json* bones = r_.Member(j, place, "bones", l.type == "swing" || l.type == "hinge")) {
+      if (!Strings(*bones, place + "/bones", &l.bones)) return false;
+    } else if (l.type == "swing" || l.type == "hinge") {
+      return false;
+    }
+    auto numbers3 = [&](const char* key, std::array<double, 3>* out, bool* present) {
+      const json* m = r_.Member(j, place, key, false);
+      if (present) *present = m != nullptr;
+      return !m || Numbers(*m, place + "/" + key, out);
+    };
+    auto numbers2 = [&](const char* key, std::array<double, 2>* out, bool required) {
+      const json* m = r_.Member(j, place, key, required);
+      if (!m) return !required;
+      return Numbers(*m, place + "/" + key, out);
+    };
+    if (!numbers3("rest", &l.rest, nullptr) || !numbers3("flex_toward", &l.flex_toward, nullptr) ||
+        !numbers3("axis", &l.axis, &l.has_axis)) {
+      return false;
+    }
+    if (l.type == "swing") {
+      if (!numbers2("sagittal", &l.sagittal, true) || !numbers2("coronal", &l.coronal, true)) return false;
+      if (const json* p = r_.Member(j, place, "preferred", false)) {
+        std::array<double, 2> pref;
+        if (!Numbers(*p, place + "/preferred", &pref)) return false;
+        l.preferred_swing = pref;
+      }
+    } else {
+      if (!numbers2(l.type == "hinge" ? "flexion" : "range", &l.range, true)) return false;
+      if (const json* p = r_.Member(j, place, "preferred", false)) {
+        double pref;
+        if (!r_.Number(*p, place + "/preferred", &pref)) return false;
+        l.preferred = pref;
+      }
+    }
+    if (l.type == "hinge" && l.has_axis && l.frame.empty()) return r_.Fail(place + "/axis", "an axis needs a frame");
+    if (l.type == "angle") {
+      const json* a = r_.Member(j, place, "a", true);
+      const json* b = r_.Member(j, place, "b", true);
+      if (!a || !b || !Fixed(*a, place + "/a", &l.a) || !Fixed(*b, place + "/b", &l.b)) return false;
+    }
+    t_.limits.push_back(l);
+    return true;
+  }
+
+  JsonReader r_;
+  RawTemplate t_;
+};
+
+bool LooksLikePath(const std::string& s) {
+  return s.find('/') != std::string::npos || (s.size() > 5 && s.compare(s.size() - 5, 5, ".json") == 0);
+}
+
+}  // namespace
+
+Result<RawTemplate> ParseTemplate(const std::string& json_text, const std::string& name) {
+  Result<json> j = ParseJson(json_text, name);
+  if (!j) return Error{j.error()};
+  return TemplateParser(name).Parse(*j);
+}
+
+Result<RawTemplate> ReadTemplate(const std::string& path) {
+  Result<json> j = ReadJsonFile(path);
+  if (!j) return Error{j.error()};
+  return TemplateParser(path).Parse(*j);
+}
+
+Result<Skeleton> LoadSkeleton(const std::string& name_or_path, const std::string& template_dir) {
+  const std::string path = LooksLikePath(name_or_path) ? name_or_path : template_dir + "/" + name_or_path + ".json";
+  Result<RawTemplate> raw = ReadTemplate(path);
+  if (!raw) {
+    if (!LooksLikePath(name_or_path) && raw.error().find("cannot open") != std::string::npos) {
+      return Error{"unknown template '" + name_or_path + "' (no " + path + ")"};
+    }
+    return Error{raw.error()};
+  }
+  return BuildSkeleton(*raw, path);
+}
+
+}  // namespace keysketch::io

@@ -1,0 +1,81 @@
+#include "keysketch/solve/pose_model.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace keysketch {
+namespace {
+
+constexpr double kMicroDegreesPerRadian = 180.0 / M_PI * 1e6;
+
+}  // namespace
+
+bool ScoringOptions::Validate(std::string* error) const {
+  const double values[] = {drawing_error, limit_margin_deg, preferred_weight, balance_weight, coherence_weight};
+  for (double v : values) {
+    if (!std::isfinite(v) || v < 0) {
+      *error = "scoring options must be finite and not negative";
+      return false;
+    }
+  }
+  if (drawing_error > 0.5 || limit_margin_deg > 90) {
+    *error = "drawing error must be at most 0.5 and the limit margin at most 90 degrees";
+    return false;
+  }
+  return true;
+}
+
+PoseModel::PoseModel(const Skeleton& skeleton, const Reconstruction& reconstruction, const ScoringOptions& options,
+                     std::vector<Eigen::Vector3d> previous_directions)
+    : skeleton_(skeleton), reconstruction_(reconstruction), options_(options), previous_(std::move(previous_directions)) {
+  tolerance_.drawing_error = options.drawing_error * skeleton.Diameter(reconstruction.length);
+  tolerance_.margin = options.limit_margin_deg * M_PI / 180.0;
+  for (size_t l = 0; l < skeleton.limits.size(); ++l) {
+    factors_.push_back({FactorKind::kLimit, static_cast<int>(l), LimitScope(skeleton, skeleton.limits[l])});
+  }
+  if (skeleton.has_balance && options.balance_weight > 0) {
+    factors_.push_back({FactorKind::kBalance, 0, BalanceScope(skeleton.balance)});
+  }
+  if (!previous_.empty() && options.coherence_weight > 0) {
+    for (int b = 0; b < skeleton.bone_count(); ++b) factors_.push_back({FactorKind::kCoherence, b, {b}});
+  }
+}
+
+PoseScore PoseModel::Evaluate(int factor, const std::vector<Eigen::Vector3d>& bone_vectors) const {
+  const Factor& f = factors_[factor];
+  switch (f.kind) {
+    case FactorKind::kLimit: {
+      const LimitResult r = EvaluateLimit(skeleton_, skeleton_.limits[f.index], bone_vectors, tolerance_);
+      return {static_cast<int64_t>(std::llround(r.violation * kMicroDegreesPerRadian)),
+              options_.preferred_weight * std::log(r.preference)};
+    }
+    case FactorKind::kBalance:
+      return {0, options_.balance_weight * std::log(EvaluateBalance(skeleton_.balance, bone_vectors))};
+    case FactorKind::kCoherence: {
+      const Eigen::Vector3d& v = bone_vectors[f.index];
+      const Eigen::Vector3d& before = previous_[f.index];
+      if (v.norm() == 0 || before.norm() == 0) return {};
+      const double angle = std::atan2(v.cross(before).norm(), v.dot(before));
+      return {0, options_.coherence_weight * std::log(1.0 - 0.5 * angle / M_PI)};
+    }
+  }
+  return {};
+}
+
+PoseScore PoseModel::Score(const BoneSigns& signs) const {
+  const std::vector<Eigen::Vector3d> vectors = BoneVectors(reconstruction_, skeleton_, signs);
+  PoseScore total;
+  for (size_t f = 0; f < factors_.size(); ++f) total += Evaluate(static_cast<int>(f), vectors);
+  return total;
+}
+
+std::vector<double> PoseModel::LimitViolationsDeg(const BoneSigns& signs) const {
+  const std::vector<Eigen::Vector3d> vectors = BoneVectors(reconstruction_, skeleton_, signs);
+  std::vector<double> violations;
+  for (const JointLimit& limit : skeleton_.limits) {
+    violations.push_back(EvaluateLimit(skeleton_, limit, vectors, tolerance_).violation * 180.0 / M_PI);
+  }
+  return violations;
+}
+
+}  // namespace keysketch

@@ -1,0 +1,299 @@
+#include "keysketch/solve/pose_search.h"
+
+#include <algorithm>
+#include <map>
+
+namespace keysketch {
+
+// One torso state's messages. psi[b][xp][x]: the factors anchored on bone b (with its pin) for its state x and
+// its forest parent's state xp (xp = 0 when it has none).
+struct PoseSearch::Pass {
+  uint32_t torso_state = 0;
+  PoseScore torso_score;
+  PoseScore total;
+  std::vector<std::array<std::array<PoseScore, 2>, 2>> psi;
+  std::vector<std::array<PoseScore, 2>> inside, up, outside;
+  std::vector<std::array<int8_t, 2>> arg_up;
+  std::vector<PoseScore> root_value;
+  double count = 0;
+};
+
+namespace {
+
+PoseScore PinScore(Pin pin, int state) {
+  return {pin != Pin::kFree && static_cast<int>(pin) != state ? kPinPenalty : 0, 0.0};
+}
+
+}  // namespace
+
+Result<PoseSearch> PoseSearch::Create(const PoseModel& model) {
+  const Skeleton& skeleton = model.skeleton();
+  PoseSearch search(model);
+  const int n = skeleton.bone_count();
+  search.n_ = n;
+  const std::vector<Factor>& factors = model.factors();
+
+  // Torso: the bones spanning the body frames, plus whatever else a factor reads beyond one bone and its parent.
+  std::vector<bool> torso(n, false);
+  for (const BodyFrame& frame : skeleton.frames) {
+    for (const auto* v : {&frame.up, &frame.lateral}) {
+      for (const auto& step : v->path) torso[step.bone] = true;
+    }
+  }
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const Factor& f : factors) {
+      std::vector<int> rest;
+      for (int b : f.scope) {
+        if (!torso[b]) rest.push_back(b);
+      }
+      if (rest.empty()) continue;
+      int anchor = rest[0];
+      for (int b : rest) {
+        if (skeleton.bones[b].depth > skeleton.bones[anchor].depth) anchor = b;
+      }
+      for (int b : rest) {
+        if (b != anchor && b != skeleton.bones[anchor].parent_bone) {
+          torso[b] = true;
+          grew = true;
+        }
+      }
+    }
+  }
+  search.torso_slot_.assign(n, -1);
+  for (int b = 0; b < n; ++b) {
+    if (torso[b]) {
+      search.torso_slot_[b] = static_cast<int>(search.torso_.size());
+      search.torso_.push_back(b);
+    }
+  }
+  if (static_cast<int>(search.torso_.size()) > kMaxTorsoBones) {
+    return Error{"template `" + skeleton.name + "`: its limits read " + std::to_string(search.torso_.size()) +
+                 " torso bones together; at most " + std::to_string(kMaxTorsoBones) +
+                 " (state limits on a bone relative to its parent bone or to the body frames)"};
+  }
+  search.forest_parent_.assign(n, -1);
+  search.forest_children_.assign(n, {});
+  for (int b = 0; b < n; ++b) {
+    if (torso[b]) continue;
+    search.forest_.push_back(b);
+    const int parent = skeleton.bones[b].parent_bone;
+    if (parent >= 0 && !torso[parent]) {
+      search.forest_parent_[b] = parent;
+      search.forest_children_[parent].push_back(b);
+    }
+  }
+
+  // Factor tables over each factor's scope.
+  const Reconstruction& r = model.reconstruction();
+  const std::vector<Eigen::Vector3d> toward = BoneVectors(r, skeleton, BoneSigns(n, true));
+  const std::vector<Eigen::Vector3d> away = BoneVectors(r, skeleton, BoneSigns(n, false));
+  std::vector<Eigen::Vector3d> vectors = toward;
+  search.bone_tables_.assign(n, {});
+  for (size_t fi = 0; fi < factors.size(); ++fi) {
+    const Factor& f = factors[fi];
+    const int m = static_cast<int>(f.scope.size());
+    if (m > 20) return Error{"template `" + skeleton.name + "`: a limit reads " + std::to_string(m) + " bones"};
+    Table table;
+    table.values.resize(size_t{1} << m);
+    for (uint32_t a = 0; a < table.values.size(); ++a) {
+      for (int i = 0; i < m; ++i) vectors[f.scope[i]] = (a >> i & 1) ? toward[f.scope[i]] : away[f.scope[i]];
+      table.values[a] = model.Evaluate(static_cast<int>(fi), vectors);
+    }
+    int anchor = -1;
+    for (int b : f.scope) {
+      if (!torso[b] && (anchor < 0 || skeleton.bones[b].depth > skeleton.bones[anchor].depth)) anchor = b;
+    }
+    for (int b : f.scope) {
+      table.torso_slot.push_back(search.torso_slot_[b]);
+      table.role.push_back(torso[b] ? 0 : (b == anchor ? 1 : 2));
+    }
+    if (anchor < 0) {
+      search.torso_tables_.push_back(std::move(table));
+    } else {
+      search.bone_tables_[anchor].push_back(std::move(table));
+    }
+  }
+  return search;
+}
+
+void PoseSearch::Forward(uint32_t t, const BonePins& pins, Pass* pass) const {
+  pass->torso_state = t;
+  pass->psi.resize(n_);
+  pass->inside.assign(n_, {});
+  pass->up.resize(n_);
+  pass->outside.resize(n_);
+  pass->arg_up.resize(n_);
+  pass->root_value.assign(n_, {});
+
+  auto index = [t](const Table& table, int x, int xp) {
+    uint32_t a = 0;
+    for (size_t i = 0; i < table.role.size(); ++i) {
+      const int bit = table.role[i] == 0 ? (t >> table.torso_slot[i] & 1) : (table.role[i] == 1 ? x : xp);
+      a |= static_cast<uint32_t>(bit) << i;
+    }
+    return a;
+  };
+  PoseScore torso_score;
+  for (const Table& table : torso_tables_) torso_score += table.values[index(table, 0, 0)];
+  for (size_t i = 0; i < torso_.size(); ++i) torso_score += PinScore(pins[torso_[i]], t >> i & 1);
+  pass->torso_score = torso_score;
+
+  for (int b : forest_) {
+    const int parent_states = forest_parent_[b] >= 0 ? 2 : 1;
+    for (int xp = 0; xp < parent_states; ++xp) {
+      for (int x = 0; x < 2; ++x) {
+        PoseScore s = PinScore(pins[b], x);
+        for (const Table& table : bone_tables_[b]) s += table.values[index(table, x, xp)];
+        pass->psi[b][xp][x] = s;
+      }
+    }
+  }
+  PoseScore total = torso_score;
+  double count = torso_score.within_limits() ? 1.0 : 0.0;
+  std::vector<std::array<double, 2>> count_inside(n_, {1.0, 1.0});
+  for (auto it = forest_.rbegin(); it != forest_.rend(); ++it) {
+    const int b = *it;
+    const int parent = forest_parent_[b];
+    const int parent_states = parent >= 0 ? 2 : 1;
+    std::array<double, 2> count_up{0, 0};
+    for (int xp = 0; xp < parent_states; ++xp) {
+      const PoseScore s0 = pass->psi[b][xp][0] + pass->inside[b][0];
+      const PoseScore s1 = pass->psi[b][xp][1] + pass->inside[b][1];
+      pass->arg_up[b][xp] = s1.Beats(s0) ? 1 : 0;
+      pass->up[b][xp] = s1.Beats(s0) ? s1 : s0;
+      for (int x = 0; x < 2; ++x) {
+        if (pass->psi[b][xp][x].within_limits()) count_up[xp] += count_inside[b][x];
+      }
+    }
+    if (parent >= 0) {
+      for (int xp = 0; xp < 2; ++xp) {
+        pass->inside[parent][xp] += pass->up[b][xp];
+        count_inside[parent][xp] *= count_up[xp];
+      }
+    } else {
+      pass->root_value[b] = pass->up[b][0];
+      total += pass->up[b][0];
+      count *= count_up[0];
+    }
+  }
+  pass->total = total;
+  pass->count = count;
+}
+
+void PoseSearch::Outward(Pass* pass) const {
+  for (int b : forest_) {
+    const int parent = forest_parent_[b];
+    for (int x = 0; x < 2; ++x) {
+      if (parent < 0) {
+        pass->outside[b][x] = pass->total - pass->root_value[b] + pass->psi[b][0][x];
+        continue;
+      }
+      PoseScore best;
+      for (int xp = 0; xp < 2; ++xp) {
+        const PoseScore s = pass->psi[b][xp][x] + pass->outside[parent][xp] + pass->inside[parent][xp] - pass->up[b][xp];
+        if (xp == 0 || s.Beats(best)) best = s;
+      }
+      pass->outside[b][x] = best;
+    }
+  }
+}
+
+BoneSigns PoseSearch::Decode(const Pass& pass, int fixed_bone, int fixed_state) const {
+  std::vector<int8_t> state(n_, -1);
+  for (size_t i = 0; i < torso_.size(); ++i) state[torso_[i]] = pass.torso_state >> i & 1;
+  std::vector<int> stack;
+  auto descend = [&](int from) {  // children of already-decided bones take their best given the parent
+    stack.assign(forest_children_[from].begin(), forest_children_[from].end());
+    while (!stack.empty()) {
+      const int c = stack.back();
+      stack.pop_back();
+      if (state[c] >= 0) continue;
+      state[c] = pass.arg_up[c][state[forest_parent_[c]]];
+      stack.insert(stack.end(), forest_children_[c].begin(), forest_children_[c].end());
+    }
+  };
+  if (fixed_bone >= 0 && torso_slot_[fixed_bone] < 0) {
+    state[fixed_bone] = static_cast<int8_t>(fixed_state);
+    descend(fixed_bone);
+    for (int child = fixed_bone; forest_parent_[child] >= 0; child = forest_parent_[child]) {
+      const int p = forest_parent_[child];
+      PoseScore best;
+      int best_xp = 0;
+      for (int xp = 0; xp < 2; ++xp) {
+        const PoseScore s = pass.psi[child][xp][state[child]] + pass.outside[p][xp] + pass.inside[p][xp] - pass.up[child][xp];
+        if (xp == 0 || s.Beats(best)) {
+          best = s;
+          best_xp = xp;
+        }
+      }
+      state[p] = static_cast<int8_t>(best_xp);
+      descend(p);
+    }
+  }
+  for (int b : forest_) {
+    if (forest_parent_[b] < 0 && state[b] < 0) {
+      state[b] = pass.arg_up[b][0];
+      descend(b);
+    }
+  }
+  BoneSigns signs(n_);
+  for (int b = 0; b < n_; ++b) signs[b] = state[b] == 1;
+  return signs;
+}
+
+SearchResult PoseSearch::Run(const BonePins& pins) const {
+  const uint32_t torso_states = uint32_t{1} << torso_.size();
+  // Best over torso states of the whole pose, and of the pose with each bone in each state.
+  struct Best {
+    PoseScore score;
+    uint32_t torso_state = 0;
+    bool set = false;
+  };
+  std::vector<std::array<Best, 2>> marginal(n_);
+  Best best;
+  double count = 0;
+  Pass pass;
+  auto offer = [](Best* b, const PoseScore& s, uint32_t t) {
+    if (!b->set || s.Beats(b->score)) *b = {s, t, true};
+  };
+  for (uint32_t t = 0; t < torso_states; ++t) {
+    Forward(t, pins, &pass);
+    Outward(&pass);
+    count += pass.count;
+    offer(&best, pass.total, t);
+    for (size_t i = 0; i < torso_.size(); ++i) offer(&marginal[torso_[i]][t >> i & 1], pass.total, t);
+    for (int b : forest_) {
+      for (int x = 0; x < 2; ++x) offer(&marginal[b][x], pass.outside[b][x] + pass.inside[b][x], t);
+    }
+  }
+
+  SearchResult result;
+  result.valid_count = count;
+  auto ranked = [](BoneSigns signs, PoseScore score) {
+    return RankedPose{std::move(signs), score, score.within_limits()};
+  };
+  // Decode from each torso state's messages once, however many poses need it.
+  std::map<uint32_t, std::vector<int>> by_state;  // torso state → bones whose flip is decoded there (−1: best)
+  by_state[best.torso_state].push_back(-1);
+  Forward(best.torso_state, pins, &pass);
+  Outward(&pass);
+  const BoneSigns best_signs = Decode(pass, -1, 0);
+  result.best = ranked(best_signs, best.score);
+  for (int b = 0; b < n_; ++b) by_state[marginal[b][!best_signs[b]].torso_state].push_back(b);
+  result.flips.resize(n_);
+  for (const auto& [t, bones] : by_state) {
+    Forward(t, pins, &pass);
+    Outward(&pass);
+    for (int b : bones) {
+      if (b < 0) continue;
+      const int flipped = !best_signs[b];
+      PoseScore score = marginal[b][flipped].score;
+      score.penalty -= PinScore(pins[b], flipped).penalty;  // the click overrides this bone's own pin
+      result.flips[b] = {b, ranked(Decode(pass, b, flipped), score)};
+    }
+  }
+  return result;
+}
+
+}  // namespace keysketch

@@ -1,0 +1,97 @@
+#include "keysketch/solve/sequence.h"
+
+#include <algorithm>
+
+namespace keysketch {
+
+std::vector<Eigen::Vector3d> Keyframe::JointPositions(const Skeleton& skeleton) const {
+  return keysketch::JointPositions(reconstruction, skeleton, search.best.signs);
+}
+
+Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, const std::vector<Figure>& figures,
+                                                  const std::vector<std::string>& sources,
+                                                  const std::vector<KeyframeChoice>& choices,
+                                                  const SequenceOptions& options) {
+  std::string why;
+  if (!options.scoring.Validate(&why)) return Error{"scoring options: " + why};
+  const size_t count = figures.size();
+  std::vector<Keyframe> keyframes(count);
+
+  // Labels first: lengths measured on the drawings need every keyframe labeled.
+  for (size_t k = 0; k < count; ++k) {
+    Keyframe& key = keyframes[k];
+    Result<std::vector<Labeling>> labelings = EnumerateLabelings(skeleton, figures[k], sources[k]);
+    if (!labelings) return Error{labelings.error()};
+    key.labelings = std::move(*labelings);
+    const KeyframeChoice* choice = k < choices.size() ? &choices[k] : nullptr;
+    if (choice && choice->labeling) {
+      auto it = std::find(key.labelings.begin(), key.labelings.end(), *choice->labeling);
+      if (it == key.labelings.end()) {
+        return Error{sources[k] + ": the chosen labels do not match the figure's bones against template `" +
+                     skeleton.name + "`"};
+      }
+      key.labeling = static_cast<int>(it - key.labelings.begin());
+    } else {
+      key.labeling = ChooseLabeling(skeleton, figures[k], key.labelings, k > 0 ? &keyframes[k - 1].joints_px : nullptr);
+    }
+    key.joints_px = LabeledJoints(figures[k], key.labelings[key.labeling]);
+  }
+
+  std::vector<double> lengths;
+  ScaleOptions scale;
+  switch (options.lengths) {
+    case LengthSource::kTemplate:
+      if (!skeleton.HasRestLengths()) {
+        return Error{"template `" + skeleton.name + "` has no bone lengths: measure them on the drawings "
+                     "(longest drawn length, or a rest-pose drawing)"};
+      }
+      for (const Bone& bone : skeleton.bones) lengths.push_back(bone.rest_length);
+      scale.mode = ScaleMode::kRobust;
+      break;
+    case LengthSource::kLongestDrawn: {
+      std::vector<std::vector<Eigen::Vector2d>> drawn;
+      for (const Keyframe& key : keyframes) drawn.push_back(key.joints_px);
+      lengths = LengthsFromLongestDrawn(skeleton, drawn);
+      scale = {ScaleMode::kGiven, 1.0};
+      break;
+    }
+    case LengthSource::kRestDrawing: {
+      if (!options.rest_drawing) return Error{"no rest-pose drawing given for the bone lengths"};
+      Result<std::vector<Labeling>> rest = EnumerateLabelings(skeleton, *options.rest_drawing, "rest-pose drawing");
+      if (!rest) return Error{rest.error()};
+      const Figure& figure = *options.rest_drawing;
+      lengths = LengthsFromRestDrawing(skeleton,
+                                       LabeledJoints(figure, (*rest)[ChooseLabeling(skeleton, figure, *rest, nullptr)]));
+      scale = {ScaleMode::kGiven, 1.0};
+      break;
+    }
+  }
+  if (options.scale) scale = *options.scale;
+  for (size_t b = 0; b < lengths.size(); ++b) {
+    if (!(lengths[b] > 0)) return Error{"bone '" + skeleton.bones[b].name + "' has zero length in every drawing"};
+  }
+
+  std::vector<Eigen::Vector3d> previous;
+  for (size_t k = 0; k < count; ++k) {
+    Keyframe& key = keyframes[k];
+    Result<Reconstruction> r = Reconstruct(skeleton, key.joints_px, lengths, scale);
+    if (!r) return Error{sources[k] + ": " + r.error()};
+    key.reconstruction = std::move(*r);
+    key.pins.assign(skeleton.bone_count(), Pin::kFree);
+    if (k < choices.size() && !choices[k].pins.empty()) {
+      if (choices[k].pins.size() != key.pins.size()) return Error{sources[k] + ": pins for a different template"};
+      key.pins = choices[k].pins;
+    }
+    const PoseModel model(skeleton, key.reconstruction, options.scoring, previous);
+    Result<PoseSearch> search = PoseSearch::Create(model);
+    if (!search) return Error{search.error()};
+    key.search = search->Run(key.pins);
+    previous = BoneVectors(key.reconstruction, skeleton, key.search.best.signs);
+    for (auto& v : previous) {
+      if (v.norm() > 0) v.normalize();
+    }
+  }
+  return keyframes;
+}
+
+}  // namespace keysketch

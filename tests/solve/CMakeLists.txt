@@ -1,0 +1,1 @@
+keysketch_test(pose_search_test pose_search_test.cc)
