@@ -1,0 +1,504 @@
+// BVH reading and writing: a tokenizer that tracks line numbers, a recursive-descent parser for the hierarchy, a
+// line-by-line reader for the motion (one frame per line), forward kinematics, and a writer.
+//
+// Translation rule (as Blender's importer and exporter do): a position channel *replaces* the matching OFFSET
+// component, it is not added to it. Root OFFSETs are zero in almost every file, so this only matters for files
+// like Bandai's, whose non-root `Hips` carries both a non-zero OFFSET and position channels equal to its rest value.
+#include "keysketch/io/bvh.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <optional>
+#include <string_view>
+#include <system_error>
+
+namespace keysketch::io {
+namespace {
+
+// Limits that keep hostile or corrupt input from exhausting memory or the stack; real clips are far below them.
+constexpr int kMaxJoints = 1000;                     // Including End Sites.
+constexpr long long kMaxMotionValues = 10'000'000;  // frames × channels.
+constexpr std::uintmax_t kMaxFileBytes = 1ull << 30;
+
+struct Token {
+  std::string_view text;  // Empty at the end of the input.
+  int line = 0;
+  bool end() const { return text.empty(); }
+};
+
+// Splits text into whitespace-separated tokens; '{' and '}' are tokens of their own even when glued to a word.
+// Counts lines for LF, CRLF and lone CR endings alike.
+class Lexer {
+ public:
+  explicit Lexer(std::string_view text) : text_(text) {}
+
+  // At the end of the input the token is empty and its line is that of the last real token, so "truncated"
+  // messages point at the last line with content rather than past it.
+  Token Next() {
+    SkipSpace(/*stop_at_newline=*/false);
+    if (pos_ >= text_.size()) return Token{{}, last_line_};
+    Token token{{}, line_};
+    const size_t start = pos_;
+    if (text_[pos_] == '{' || text_[pos_] == '}') {
+      ++pos_;
+    } else {
+      while (pos_ < text_.size() && !IsSpace(text_[pos_]) && text_[pos_] != '{' && text_[pos_] != '}') ++pos_;
+    }
+    token.text = text_.substr(start, pos_ - start);
+    last_line_ = line_;
+    return token;
+  }
+
+  Token Peek() {
+    const size_t pos = pos_;
+    const int line = line_;
+    const int last_line = last_line_;
+    Token token = Next();
+    pos_ = pos;
+    line_ = line;
+    last_line_ = last_line;
+    return token;
+  }
+
+  // True when only blanks are left before the next line break (or the end of the input); consumes those blanks.
+  bool AtLineEnd() {
+    SkipSpace(/*stop_at_newline=*/true);
+    return pos_ >= text_.size() || text_[pos_] == '\n' || text_[pos_] == '\r';
+  }
+
+  // Skips blanks and line breaks; true if anything but whitespace is left.
+  bool SkipToToken() {
+    SkipSpace(/*stop_at_newline=*/false);
+    return pos_ < text_.size();
+  }
+
+  int line() const { return line_; }
+  int last_line() const { return last_line_; }
+
+ private:
+  static bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
+
+  void SkipSpace(bool stop_at_newline) {
+    while (pos_ < text_.size() && IsSpace(text_[pos_])) {
+      const char c = text_[pos_];
+      if (c == '\n' || c == '\r') {
+        if (stop_at_newline) return;
+        // CRLF counts once: the LF does the counting.
+        if (!(c == '\r' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '\n')) ++line_;
+      }
+      ++pos_;
+    }
+  }
+
+  std::string_view text_;
+  size_t pos_ = 0;
+  int line_ = 1;
+  int last_line_ = 1;
+};
+
+enum class NumberStatus { kOk, kNotANumber, kNotFinite };
+
+NumberStatus ParseNumber(std::string_view text, double* value) {
+  // from_chars rejects a leading '+', which some writers emit.
+  if (text.size() > 1 && text[0] == '+' && text[1] != '-' && text[1] != '+') text.remove_prefix(1);
+  const char* const end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, *value);
+  if (ptr != end || ec == std::errc::invalid_argument) return NumberStatus::kNotANumber;
+  if (ec == std::errc::result_out_of_range) {
+    // Over- or underflow; strtod tells which (underflow gives a finite, tiny value).
+    *value = std::strtod(std::string(text).c_str(), nullptr);
+  }
+  return std::isfinite(*value) ? NumberStatus::kOk : NumberStatus::kNotFinite;
+}
+
+std::optional<BvhChannel> ChannelFromName(std::string_view name) {
+  static constexpr std::array<std::pair<std::string_view, BvhChannel>, 6> kNames = {{
+      {"xposition", BvhChannel::kXposition},
+      {"yposition", BvhChannel::kYposition},
+      {"zposition", BvhChannel::kZposition},
+      {"xrotation", BvhChannel::kXrotation},
+      {"yrotation", BvhChannel::kYrotation},
+      {"zrotation", BvhChannel::kZrotation},
+  }};
+  if (name.size() != 9) return std::nullopt;
+  std::string lower(name);
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  for (const auto& [n, channel] : kNames) {
+    if (lower == n) return channel;
+  }
+  return std::nullopt;
+}
+
+std::string_view ChannelName(BvhChannel channel) {
+  switch (channel) {
+    case BvhChannel::kXposition: return "Xposition";
+    case BvhChannel::kYposition: return "Yposition";
+    case BvhChannel::kZposition: return "Zposition";
+    case BvhChannel::kXrotation: return "Xrotation";
+    case BvhChannel::kYrotation: return "Yrotation";
+    case BvhChannel::kZrotation: return "Zrotation";
+  }
+  return "?";
+}
+
+// Words that end a CHANNELS list early; seeing one means the count was larger than the list.
+bool IsStructureWord(std::string_view word) {
+  return word.empty() || word == "{" || word == "}" || word == "JOINT" || word == "End" || word == "ROOT" ||
+         word == "OFFSET" || word == "CHANNELS" || word == "MOTION";
+}
+
+// A token quoted for a message, cut short so a binary blob cannot flood the message.
+std::string Quoted(const Token& token) {
+  if (token.end()) return "end of file (truncated file?)";
+  constexpr size_t kMaxShown = 40;
+  std::string shown(token.text.substr(0, kMaxShown));
+  if (token.text.size() > kMaxShown) shown += "...";
+  return "'" + shown + "'";
+}
+
+class Parser {
+ public:
+  Parser(std::string_view text, const std::string& name) : lexer_(text), name_(name) {}
+
+  Result<BvhClip> Parse() {
+    Token token = lexer_.Next();
+    if (token.end()) return Fail(1, "empty file");
+    if (token.text != "HIERARCHY") return Fail(token.line, "expected HIERARCHY at the start, found " + Quoted(token));
+    token = lexer_.Next();
+    if (token.text != "ROOT") return Fail(token.line, "expected ROOT after HIERARCHY, found " + Quoted(token));
+    if (Status status = ParseJoint(token, /*parent=*/-1, /*end_site=*/false); !status) return Error{status.error()};
+
+    token = lexer_.Next();
+    if (token.text == "ROOT") return Fail(token.line, "second ROOT: only one skeleton per file is supported");
+    if (token.text != "MOTION") {
+      return Fail(token.line, "expected MOTION after the hierarchy, found " + Quoted(token));
+    }
+    if (Status status = ParseMotion(); !status) return Error{status.error()};
+    return std::move(clip_);
+  }
+
+ private:
+  Error Fail(int line, const std::string& reason) const {
+    return Error{name_ + ":" + std::to_string(line) + ": " + reason};
+  }
+
+  // "JOINT LeftArm" for messages.
+  std::string Describe(int joint) const {
+    const BvhJoint& j = clip_.joints[joint];
+    if (j.end_site) return "End Site of " + clip_.joints[j.parent].name;
+    return std::string(j.parent < 0 ? "ROOT " : "JOINT ") + j.name;
+  }
+
+  // Parses one ROOT, JOINT or End Site from its keyword (already read) to its closing brace.
+  Status ParseJoint(const Token& keyword, int parent, bool end_site) {
+    if (static_cast<int>(clip_.joints.size()) >= kMaxJoints) {
+      return Fail(keyword.line, "more than " + std::to_string(kMaxJoints) + " joints");
+    }
+    BvhJoint joint;
+    joint.parent = parent;
+    joint.end_site = end_site;
+    if (end_site) {
+      joint.name = clip_.joints[parent].name + "_end";
+    } else {
+      // The name is the rest of the line (some exporters put spaces in names), up to a '{' on the same line.
+      while (!lexer_.AtLineEnd() && lexer_.Peek().text != "{") {
+        if (!joint.name.empty()) joint.name += ' ';
+        joint.name += lexer_.Next().text;
+      }
+      if (joint.name.empty()) return Fail(keyword.line, "expected a name after " + std::string(keyword.text));
+    }
+    const int index = static_cast<int>(clip_.joints.size());
+    clip_.joints.push_back(std::move(joint));
+    const std::string what = Describe(index);
+
+    Token token = lexer_.Next();
+    if (token.text != "{") return Fail(token.line, "expected '{' after " + what + ", found " + Quoted(token));
+
+    token = lexer_.Next();
+    if (token.text != "OFFSET") return Fail(token.line, "expected OFFSET in " + what + ", found " + Quoted(token));
+    const int offset_line = token.line;
+    for (int axis = 0; axis < 3; ++axis) {
+      token = lexer_.Next();
+      double value = 0;
+      const NumberStatus status = ParseNumber(token.text, &value);
+      if (status == NumberStatus::kNotFinite) {
+        return Fail(token.line, "OFFSET of " + what + ": " + Quoted(token) + " is not a finite number");
+      }
+      if (status != NumberStatus::kOk) {
+        return Fail(offset_line, "OFFSET of " + what + " needs 3 numbers, found " + Quoted(token));
+      }
+      clip_.joints[index].offset[axis] = value;
+    }
+
+    if (end_site) {
+      token = lexer_.Next();
+      if (token.text != "}") return Fail(token.line, "expected '}' to close " + what + ", found " + Quoted(token));
+      return Status::Ok();
+    }
+
+    if (Status status = ParseChannels(index); !status) return status;
+
+    for (;;) {
+      token = lexer_.Next();
+      if (token.text == "}") return Status::Ok();
+      if (token.text == "JOINT") {
+        if (Status status = ParseJoint(token, index, /*end_site=*/false); !status) return status;
+      } else if (token.text == "End") {
+        const Token site = lexer_.Next();
+        if (site.text != "Site") return Fail(site.line, "expected 'Site' after 'End', found " + Quoted(site));
+        if (Status status = ParseJoint(site, index, /*end_site=*/true); !status) return status;
+      } else if (token.end()) {
+        return Fail(token.line, "unexpected end of file in " + what + " (missing '}'? truncated file?)");
+      } else {
+        return Fail(token.line, "expected JOINT, End Site or '}' in " + what + ", found " + Quoted(token) +
+                                    (token.text == "MOTION" ? " (missing '}'?)" : ""));
+      }
+    }
+  }
+
+  Status ParseChannels(int index) {
+    const std::string what = Describe(index);
+    Token token = lexer_.Next();
+    if (token.text != "CHANNELS") return Fail(token.line, "expected CHANNELS in " + what + ", found " + Quoted(token));
+    const int line = token.line;
+    token = lexer_.Next();
+    int count = -1;
+    const auto [ptr, ec] = std::from_chars(token.text.data(), token.text.data() + token.text.size(), count);
+    if (ec != std::errc() || ptr != token.text.data() + token.text.size() || count < 0 || count > 6) {
+      return Fail(token.line, "CHANNELS of " + what + " must start with a count from 0 to 6, found " + Quoted(token));
+    }
+    BvhJoint& joint = clip_.joints[index];
+    joint.first_channel = channel_count_;
+    for (int k = 0; k < count; ++k) {
+      token = lexer_.Peek();
+      const std::optional<BvhChannel> channel = ChannelFromName(token.text);
+      if (!channel) {
+        if (IsStructureWord(token.text)) {
+          return Fail(line, "CHANNELS of " + what + " says " + std::to_string(count) + " but lists " +
+                                std::to_string(k));
+        }
+        return Fail(token.line, "unknown channel " + Quoted(token) + " in " + what);
+      }
+      lexer_.Next();
+      if (std::find(joint.channels.begin(), joint.channels.end(), *channel) != joint.channels.end()) {
+        return Fail(token.line, "channel " + Quoted(token) + " appears twice in " + what);
+      }
+      joint.channels.push_back(*channel);
+    }
+    if (ChannelFromName(lexer_.Peek().text)) {
+      return Fail(line, "CHANNELS of " + what + " says " + std::to_string(count) + " but lists more");
+    }
+    channel_count_ += count;
+    return Status::Ok();
+  }
+
+  // Reads the token after a label such as "Frames:", also when glued to it ("Frames:12").
+  Token ValueAfterLabel(const Token& label, std::string_view expected) {
+    if (label.text.size() > expected.size()) return Token{label.text.substr(expected.size()), label.line};
+    return lexer_.Next();
+  }
+
+  Status ParseMotion() {
+    Token token = lexer_.Next();
+    if (!token.text.starts_with("Frames:")) {
+      return Fail(token.line, "expected 'Frames:' after MOTION, found " + Quoted(token));
+    }
+    token = ValueAfterLabel(token, "Frames:");
+    long long frames = -1;
+    const auto [ptr, ec] = std::from_chars(token.text.data(), token.text.data() + token.text.size(), frames);
+    if (ec != std::errc() || ptr != token.text.data() + token.text.size() || frames < 0) {
+      return Fail(token.line, "Frames: expected a whole number of frames, found " + Quoted(token));
+    }
+    if (channel_count_ == 0) return Fail(token.line, "no joint has channels, so there is no motion to read");
+    if (frames > kMaxMotionValues / channel_count_) {
+      return Fail(token.line, "Frames: " + std::to_string(frames) + " frames of " + std::to_string(channel_count_) +
+                                  " channels is more than the limit of " + std::to_string(kMaxMotionValues) +
+                                  " motion values");
+    }
+
+    token = lexer_.Next();
+    const Token time = lexer_.Next();
+    if (token.text != "Frame" || !time.text.starts_with("Time:")) {
+      return Fail(token.line, "expected 'Frame Time:' after the Frames line, found " + Quoted(token));
+    }
+    token = ValueAfterLabel(time, "Time:");
+    double frame_time = 0;
+    if (ParseNumber(token.text, &frame_time) != NumberStatus::kOk || frame_time <= 0) {
+      return Fail(token.line, "Frame Time: expected a positive number of seconds, found " + Quoted(token));
+    }
+    clip_.frame_time_s = frame_time;
+    if (!lexer_.AtLineEnd()) {
+      const Token extra = lexer_.Next();
+      return Fail(extra.line, "unexpected " + Quoted(extra) + " after Frame Time (frames start on the next line)");
+    }
+
+    // One frame per line; values are collected first so a file that lies about its length allocates nothing big.
+    std::vector<double> values;
+    for (long long frame = 0; frame < frames; ++frame) {
+      if (!lexer_.SkipToToken()) {
+        return Fail(lexer_.last_line(), "truncated file: 'Frames: " + std::to_string(frames) + "' but only " +
+                                       std::to_string(frame) + " frame lines");
+      }
+      const int line = lexer_.line();
+      int count = 0;
+      while (!lexer_.AtLineEnd()) {
+        token = lexer_.Next();
+        double value = 0;
+        const NumberStatus status = ParseNumber(token.text, &value);
+        if (status == NumberStatus::kNotFinite) {
+          return Fail(line, "frame " + std::to_string(frame + 1) + ": " + Quoted(token) + " is not a finite number");
+        }
+        if (status != NumberStatus::kOk) {
+          return Fail(line, "frame " + std::to_string(frame + 1) + ": " + Quoted(token) + " is not a number");
+        }
+        if (count < channel_count_) values.push_back(value);
+        ++count;
+      }
+      if (count != channel_count_) {
+        return Fail(line, "frame " + std::to_string(frame + 1) + " has " + std::to_string(count) +
+                              " numbers, expected " + std::to_string(channel_count_) + " (one per channel)");
+      }
+    }
+    if (lexer_.SkipToToken()) {
+      return Fail(lexer_.line(), "more frame lines than 'Frames: " + std::to_string(frames) + "'");
+    }
+
+    clip_.motion.resize(frames, channel_count_);
+    for (long long frame = 0; frame < frames; ++frame) {
+      for (int c = 0; c < channel_count_; ++c) clip_.motion(frame, c) = values[frame * channel_count_ + c];
+    }
+    return Status::Ok();
+  }
+
+  Lexer lexer_;
+  const std::string& name_;
+  BvhClip clip_;
+  int channel_count_ = 0;
+};
+
+std::string FormatNumber(double value) {
+  // Shortest text that reads back to the same double, so WriteBvh → ParseBvh is exact.
+  std::array<char, 32> buffer{};
+  const auto [ptr, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  assert(ec == std::errc());
+  return std::string(buffer.data(), ptr);
+}
+
+void WriteJoint(const BvhClip& clip, const std::vector<std::vector<int>>& children, int index, int depth,
+                std::vector<int>* channel_columns, std::string* out) {
+  const BvhJoint& joint = clip.joints[index];
+  const std::string indent(depth, '\t');
+  if (joint.end_site) {
+    assert(children[index].empty() && joint.channels.empty());
+    *out += indent + "End Site\n";
+  } else {
+    *out += indent + (joint.parent < 0 ? "ROOT " : "JOINT ") + joint.name + "\n";
+  }
+  *out += indent + "{\n";
+  *out += indent + "\tOFFSET " + FormatNumber(joint.offset.x()) + " " + FormatNumber(joint.offset.y()) + " " +
+          FormatNumber(joint.offset.z()) + "\n";
+  if (!joint.end_site) {
+    *out += indent + "\tCHANNELS " + std::to_string(joint.channels.size());
+    for (size_t k = 0; k < joint.channels.size(); ++k) {
+      *out += " ";
+      *out += ChannelName(joint.channels[k]);
+      channel_columns->push_back(joint.first_channel + static_cast<int>(k));
+    }
+    *out += "\n";
+  }
+  for (int child : children[index]) WriteJoint(clip, children, child, depth + 1, channel_columns, out);
+  *out += indent + "}\n";
+}
+
+}  // namespace
+
+Result<BvhClip> ReadBvh(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) return Error{path + ": cannot read file (" + ec.message() + ")"};
+  if (size > kMaxFileBytes) return Error{path + ": file too large (" + std::to_string(size) + " bytes)"};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path + ": cannot open file"};
+  std::string text(size, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  if (in.gcount() != static_cast<std::streamsize>(size)) return Error{path + ": read error"};
+  return ParseBvh(text, path);
+}
+
+Result<BvhClip> ParseBvh(const std::string& text, const std::string& name) { return Parser(text, name).Parse(); }
+
+std::vector<Eigen::Vector3d> BvhWorldPositions(const BvhClip& clip, int frame, NonRootTranslation non_root) {
+  assert(frame >= 0 && frame < clip.frame_count());
+  const size_t n = clip.joints.size();
+  std::vector<Eigen::Isometry3d> world_from_joint(n);
+  std::vector<Eigen::Vector3d> positions(n);
+  for (size_t j = 0; j < n; ++j) {
+    const BvhJoint& joint = clip.joints[j];
+    assert(joint.parent < static_cast<int>(j));
+    assert(joint.first_channel + static_cast<Eigen::Index>(joint.channels.size()) <= clip.motion.cols());
+    const bool use_positions = joint.parent < 0 || non_root == NonRootTranslation::kReplaceOffset;
+    Eigen::Vector3d parent_from_joint_translation = joint.offset;
+    Eigen::Matrix3d parent_from_joint_rotation = Eigen::Matrix3d::Identity();
+    for (size_t k = 0; k < joint.channels.size(); ++k) {
+      const double value = clip.motion(frame, joint.first_channel + static_cast<Eigen::Index>(k));
+      const double radians = value * (std::numbers::pi / 180.0);
+      switch (joint.channels[k]) {
+        case BvhChannel::kXposition: if (use_positions) parent_from_joint_translation.x() = value; break;
+        case BvhChannel::kYposition: if (use_positions) parent_from_joint_translation.y() = value; break;
+        case BvhChannel::kZposition: if (use_positions) parent_from_joint_translation.z() = value; break;
+        // Channels listed first are applied outermost: "Z X Y" gives Rz·Rx·Ry.
+        case BvhChannel::kXrotation:
+          parent_from_joint_rotation *= Eigen::AngleAxisd(radians, Eigen::Vector3d::UnitX()).toRotationMatrix();
+          break;
+        case BvhChannel::kYrotation:
+          parent_from_joint_rotation *= Eigen::AngleAxisd(radians, Eigen::Vector3d::UnitY()).toRotationMatrix();
+          break;
+        case BvhChannel::kZrotation:
+          parent_from_joint_rotation *= Eigen::AngleAxisd(radians, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+          break;
+      }
+    }
+    Eigen::Isometry3d parent_from_joint = Eigen::Isometry3d::Identity();
+    parent_from_joint.linear() = parent_from_joint_rotation;
+    parent_from_joint.translation() = parent_from_joint_translation;
+    world_from_joint[j] = joint.parent < 0 ? parent_from_joint : world_from_joint[joint.parent] * parent_from_joint;
+    positions[j] = world_from_joint[j].translation();
+  }
+  return positions;
+}
+
+std::string WriteBvh(const BvhClip& clip) {
+  std::vector<std::vector<int>> children(clip.joints.size());
+  std::vector<int> roots;
+  for (size_t j = 0; j < clip.joints.size(); ++j) {
+    const int parent = clip.joints[j].parent;
+    (parent < 0 ? roots : children[parent]).push_back(static_cast<int>(j));
+  }
+  assert(roots.size() == 1);
+  std::string out = "HIERARCHY\n";
+  // The motion columns in the order the channels are written, so a clip whose columns are not in file order still
+  // reads back with the same values per channel.
+  std::vector<int> channel_columns;
+  for (int root : roots) WriteJoint(clip, children, root, 0, &channel_columns, &out);
+  out += "MOTION\n";
+  out += "Frames: " + std::to_string(clip.frame_count()) + "\n";
+  out += "Frame Time: " + FormatNumber(clip.frame_time_s) + "\n";
+  for (int frame = 0; frame < clip.frame_count(); ++frame) {
+    for (size_t k = 0; k < channel_columns.size(); ++k) {
+      if (k > 0) out += ' ';
+      out += FormatNumber(clip.motion(frame, channel_columns[k]));
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace keysketch::io
