@@ -1,0 +1,2 @@
+add_executable(pose_search_benchmark pose_search_benchmark.cc)
+target_link_libraries(pose_search_benchmark PRIVATE keysketch_test_support benchmark::benchmark)

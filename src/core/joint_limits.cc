@@ -43,25 +43,41 @@ double Margin(const LimitTolerance& tol, std::initializer_list<Eigen::Vector3d> 
   return tol.margin + std::sqrt(sum);
 }
 
+// Azimuth distance outside [lo, hi] on the circle; 0 inside.
+double AzimuthOutside(double azimuth, double lo, double hi) {
+  const double span = hi - lo;
+  const double from_lo = std::remainder(azimuth - lo - M_PI, 2 * M_PI) + M_PI;  // in [0, 2π)
+  if (from_lo <= span) return 0;
+  return std::min(from_lo - span, 2 * M_PI - from_lo);
+}
+
 LimitResult Swing(const Skeleton& s, const SwingLimit& sw, const std::vector<Eigen::Vector3d>& bv,
                   const LimitTolerance& tol) {
   const FrameAxes axes = FrameOf(s.frames[sw.frame], bv);
   if (!axes.valid || bv[sw.bone].norm() == 0) return {};
   Eigen::Vector3d d = axes.world_from_frame.transpose() * bv[sw.bone].normalized();
   if (sw.mirrored) d.x() = -d.x();
-  const double theta = AngleBetween(sw.center, d);
-  const double along_s = d.dot(sw.sagittal_axis), along_c = d.dot(sw.coronal_axis);
-  // Radius of the elliptical cone in the direction of d around its centre.
-  double alpha;
-  if (std::hypot(along_s, along_c) < 1e-12) {
-    alpha = std::min(sw.half_sagittal, sw.half_coronal);
+  const Eigen::Vector3d c = sw.cone_from_frame * d;
+  const double polar = std::atan2(std::hypot(c.x(), c.y()), c.z());
+  const double azimuth = std::atan2(c.y(), c.x());
+  double outside;
+  if (polar < sw.rows.front().polar) {
+    outside = sw.rows.front().polar - polar;
+  } else if (polar > sw.rows.back().polar) {
+    outside = polar - sw.rows.back().polar;
   } else {
-    const double phi = std::atan2(along_c, along_s);
-    alpha = 1.0 / std::hypot(std::cos(phi) / sw.half_sagittal, std::sin(phi) / sw.half_coronal);
+    size_t i = 0;
+    while (i + 1 < sw.rows.size() && sw.rows[i + 1].polar < polar) ++i;
+    const SwingLimit::Row& a = sw.rows[i];
+    const SwingLimit::Row& b = sw.rows[std::min(i + 1, sw.rows.size() - 1)];
+    const double t = b.polar > a.polar ? (polar - a.polar) / (b.polar - a.polar) : 0;
+    // An azimuth gap is an arc of length gap·sin(polar) on the sphere.
+    outside = std::sin(polar) * AzimuthOutside(azimuth, a.azimuth_min + t * (b.azimuth_min - a.azimuth_min),
+                                               a.azimuth_max + t * (b.azimuth_max - a.azimuth_max));
   }
   const BodyFrame& frame = s.frames[sw.frame];
   const double margin = Margin(tol, {bv[sw.bone], VectorOf(frame.up, bv), VectorOf(frame.lateral, bv)});
-  return {std::max(0.0, theta - alpha - margin), Closeness(AngleBetween(sw.preferred, d), alpha)};
+  return {std::max(0.0, outside - margin), Closeness(AngleBetween(sw.preferred, d), M_PI / 2)};
 }
 
 LimitResult Hinge(const Skeleton& s, const HingeLimit& h, const std::vector<Eigen::Vector3d>& bv,

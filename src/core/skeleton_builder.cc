@@ -1,6 +1,5 @@
 #include "keysketch/core/skeleton_builder.h"
 
-#include <Eigen/Geometry>
 #include <cmath>
 #include <map>
 #include <set>
@@ -238,41 +237,47 @@ class Builder {
     sw.bone = bone;
     if (!FrameOf(rl.frame, place + "/frame", &sw.frame)) return false;
     sw.mirrored = s_.joint_side[s_.bones[bone].child_joint] == Side::kRight;
-    Eigen::Vector3d rest, flex;
-    if (!Direction(rl.rest, place + "/rest", &rest) || !Direction(rl.flex_toward, place + "/flex_toward", &flex)) {
+    Eigen::Vector3d pole, zero, toward;
+    if (!Direction(rl.pole, place + "/pole", &pole) || !Direction(rl.zero, place + "/zero", &zero) ||
+        !Direction(rl.toward, place + "/toward", &toward)) {
       return false;
     }
-    flex -= flex.dot(rest) * rest;
-    if (flex.norm() < 1e-6) return Fail(place + "/flex_toward", "must not be parallel to rest");
-    flex.normalize();
-    if (!Range(rl.sagittal, place + "/sagittal", -180, 180) || !Range(rl.coronal, place + "/coronal", -180, 180)) {
-      return false;
-    }
-    // Abduction (positive coronal) turns away from the midline, +x for a left bone: flex × rest for the human
-    // arm (rest −y, flex +z) is +x.
-    const Eigen::Vector3d abduct = flex.cross(rest).normalized();
-    auto direction_at = [&](double sagittal_deg, double coronal_deg, Eigen::Vector3d* s_axis, Eigen::Vector3d* c_axis) {
-      const Eigen::AngleAxisd to_sagittal(sagittal_deg * kDegree, rest.cross(flex).normalized());
-      const Eigen::Vector3d d1 = to_sagittal * rest;
-      const Eigen::AngleAxisd to_coronal(coronal_deg * kDegree, d1.cross(abduct).normalized());
-      if (s_axis) *s_axis = to_coronal * (to_sagittal * flex);
-      if (c_axis) *c_axis = to_coronal * abduct;
-      return Eigen::Vector3d(to_coronal * d1);
-    };
-    const double mid_s = 0.5 * (rl.sagittal[0] + rl.sagittal[1]), mid_c = 0.5 * (rl.coronal[0] + rl.coronal[1]);
-    sw.center = direction_at(mid_s, mid_c, &sw.sagittal_axis, &sw.coronal_axis);
-    sw.half_sagittal = 0.5 * (rl.sagittal[1] - rl.sagittal[0]) * kDegree;
-    sw.half_coronal = 0.5 * (rl.coronal[1] - rl.coronal[0]) * kDegree;
-    if (rl.preferred_swing) {
-      const auto& p = *rl.preferred_swing;
-      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || p[0] < rl.sagittal[0] || p[0] > rl.sagittal[1] ||
-          p[1] < rl.coronal[0] || p[1] > rl.coronal[1]) {
-        return Fail(place + "/preferred", "must lie within the sagittal and coronal ranges");
+    zero -= zero.dot(pole) * pole;
+    if (zero.norm() < 1e-6) return Fail(place + "/zero", "must not be parallel to the pole");
+    zero.normalize();
+    toward -= toward.dot(pole) * pole + toward.dot(zero) * zero;
+    if (toward.norm() < 1e-6) return Fail(place + "/toward", "must not lie in the plane of pole and zero");
+    toward.normalize();
+    sw.cone_from_frame.row(0) = zero;
+    sw.cone_from_frame.row(1) = toward;
+    sw.cone_from_frame.row(2) = pole;
+    if (rl.ranges.empty()) return Fail(place + "/ranges", "a swing needs at least one row");
+    for (size_t i = 0; i < rl.ranges.size(); ++i) {
+      const auto& row = rl.ranges[i];
+      const std::string row_place = place + "/ranges/" + std::to_string(i);
+      if (!std::isfinite(row[0]) || !std::isfinite(row[1]) || !std::isfinite(row[2])) {
+        return Fail(row_place, "not a finite number");
       }
-      sw.preferred = direction_at(p[0], p[1], nullptr, nullptr);
-    } else {
-      sw.preferred = sw.center;
+      if (row[0] < 0 || row[0] > 180) return Fail(row_place + "/0", "a polar angle lies within [0, 180]");
+      if (i > 0 && row[0] <= rl.ranges[i - 1][0]) return Fail(row_place + "/0", "rows must be sorted by polar angle");
+      if (row[1] > row[2] || row[2] - row[1] > 360) {
+        return Fail(row_place, "azimuth min must not exceed max, and they may span at most 360 degrees");
+      }
+      sw.rows.push_back({row[0] * kDegree, row[1] * kDegree, row[2] * kDegree});
     }
+    double polar, azimuth;
+    if (rl.preferred_swing) {
+      polar = (*rl.preferred_swing)[0];
+      azimuth = (*rl.preferred_swing)[1];
+      if (!std::isfinite(polar) || !std::isfinite(azimuth)) return Fail(place + "/preferred", "not a finite number");
+    } else {
+      polar = 0.5 * (rl.ranges.front()[0] + rl.ranges.back()[0]);
+      const auto& mid = rl.ranges[rl.ranges.size() / 2];
+      azimuth = 0.5 * (mid[1] + mid[2]);
+    }
+    const double p = polar * kDegree, a = azimuth * kDegree;
+    sw.preferred = sw.cone_from_frame.transpose() *
+                   Eigen::Vector3d(std::sin(p) * std::cos(a), std::sin(p) * std::sin(a), std::cos(p));
     s_.limits.push_back(limit);
     return true;
   }

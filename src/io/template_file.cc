@@ -147,7 +147,7 @@ class TemplateParser {
     if (!type || !r_.String(*type, place + "/type", &l.type)) return false;
     bool known = true;
     if (l.type == "swing") {
-      known = r_.OnlyKnown(j, place, {"type", "joint", "bones", "frame", "rest", "flex_toward", "sagittal", "coronal",
+      known = r_.OnlyKnown(j, place, {"type", "joint", "bones", "frame", "pole", "zero", "toward", "ranges",
                                       "preferred", "source"});
     } else if (l.type == "hinge") {
       known = r_.OnlyKnown(j, place, {"type", "joint", "bones", "frame", "axis", "flexion", "preferred", "source"});
@@ -178,12 +178,19 @@ class TemplateParser {
       if (!m) return !required;
       return Numbers(*m, place + "/" + key, out);
     };
-    if (!numbers3("rest", &l.rest, nullptr) || !numbers3("flex_toward", &l.flex_toward, nullptr) ||
+    if (!numbers3("pole", &l.pole, nullptr) || !numbers3("zero", &l.zero, nullptr) ||
+        !numbers3("toward", &l.toward, nullptr) ||
         !numbers3("axis", &l.axis, &l.has_axis)) {
       return false;
     }
     if (l.type == "swing") {
-      if (!numbers2("sagittal", &l.sagittal, true) || !numbers2("coronal", &l.coronal, true)) return false;
+      const json* ranges = r_.Member(j, place, "ranges", true);
+      if (!ranges || !r_.Array(*ranges, place + "/ranges")) return false;
+      for (size_t i = 0; i < ranges->size(); ++i) {
+        std::array<double, 3> row;
+        if (!Numbers((*ranges)[i], place + "/ranges/" + std::to_string(i), &row)) return false;
+        l.ranges.push_back(row);
+      }
       if (const json* p = r_.Member(j, place, "preferred", false)) {
         std::array<double, 2> pref;
         if (!Numbers(*p, place + "/preferred", &pref)) return false;

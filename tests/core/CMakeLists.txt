@@ -1,0 +1,1 @@
+keysketch_test(joint_limits_test joint_limits_test.cc)

@@ -1,0 +1,1 @@
+keysketch_test(labeling_test labeling_test.cc)

@@ -1,1 +1,2 @@
 keysketch_test(pose_search_test pose_search_test.cc)
+keysketch_test(reconstruction_test reconstruction_test.cc)

@@ -52,10 +52,10 @@ RawTemplate Centipede(int bones) {
         swing.joint = "hip";
         swing.bones = {s + "_thigh1"};
         swing.frame = "base";
-        swing.rest = {1, 0, 0};
-        swing.flex_toward = {0, 0, 1};
-        swing.sagittal = {-60, 90};
-        swing.coronal = {-40, 60};
+        swing.pole = {0, 0, 1};
+        swing.zero = {1, 0, 0};
+        swing.toward = {0, 1, 0};
+        swing.ranges = {{30, -60, 90}, {90, -40, 60}, {150, -60, 90}};
         t.limits.push_back(swing);
       } else {
         RawLimit leg;

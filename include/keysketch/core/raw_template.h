@@ -25,8 +25,10 @@ struct RawFrame {
 };
 
 // One joint-angle limit, applied to each bone in `bones` (mirrored for right-side bones where that matters).
-//   swing: the bone's direction in `frame` lies in an elliptical cone. Angles are from `rest` (frame coords):
-//          `sagittal` towards `flex_toward`, `coronal` towards the lateral side (abduction positive).
+//   swing: the bone's direction in `frame`, in spherical coordinates about `pole` (frame coords, left side): its
+//          polar angle from the pole and its azimuth about it, 0 at `zero` and +90 at `toward`. `ranges` lists
+//          rows {polar, azimuth min, azimuth max}, sorted by polar angle: the reach cone (Wilhelms & Van Gelder)
+//          as a table, interpolated between rows; polar angles outside the first..last row are out of range.
 //   hinge: the bone's angle to its parent bone, `flexion` = [min, max]; with `frame` and `axis` the bend is signed
 //          (positive = bending the way the joint bends, negative = hyperextension), else unsigned.
 //   twist: the angle of `frame`'s lateral axis against `reference` frame's, about `frame`'s y axis.
@@ -37,14 +39,14 @@ struct RawLimit {
   std::vector<std::string> bones;
   std::string frame;
   std::string reference;
-  std::array<double, 3> rest{0, -1, 0};
-  std::array<double, 3> flex_toward{0, 0, 1};
+  std::array<double, 3> pole{1, 0, 0};
+  std::array<double, 3> zero{0, -1, 0};
+  std::array<double, 3> toward{0, 0, 1};
   std::array<double, 3> axis{1, 0, 0};
   bool has_axis = false;
-  std::array<double, 2> sagittal{0, 0};   // degrees
-  std::array<double, 2> coronal{0, 0};    // degrees
+  std::vector<std::array<double, 3>> ranges;  // degrees: swing rows {polar, azimuth min, azimuth max}
   std::array<double, 2> range{0, 0};      // degrees: hinge flexion, twist, angle
-  std::optional<std::array<double, 2>> preferred_swing;  // degrees (sagittal, coronal); default: mid-range
+  std::optional<std::array<double, 2>> preferred_swing;  // degrees {polar, azimuth}; default: mid-range
   std::optional<double> preferred;                        // degrees; default: mid-range
   std::array<std::string, 2> a;
   std::array<std::string, 2> b;

@@ -38,15 +38,15 @@ struct BodyFrame {
 };
 
 struct SwingLimit {
+  struct Row {
+    double polar, azimuth_min, azimuth_max;  // radians; azimuth_max − azimuth_min ≤ 2π
+  };
   int bone = -1;
   int frame = -1;
   bool mirrored = false;          // right-side bone: its frame x component is negated before the test
-  Eigen::Vector3d center;         // preferred direction, frame coords (left-side)
-  Eigen::Vector3d sagittal_axis;  // unit, ⊥ center: direction of positive sagittal angle at the center
-  Eigen::Vector3d coronal_axis;   // unit, ⊥ center and sagittal_axis
-  double half_sagittal = 0;       // radians
-  double half_coronal = 0;        // radians
-  Eigen::Vector3d preferred;      // unit, frame coords
+  Eigen::Matrix3d cone_from_frame;  // rows: zero, toward, pole (frame coords, left side)
+  std::vector<Row> rows;          // sorted by polar angle
+  Eigen::Vector3d preferred;      // unit, frame coords (left side)
 };
 
 struct HingeLimit {

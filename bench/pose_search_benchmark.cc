@@ -1,0 +1,60 @@
+// Pose search: the dynamic programme (best pose, valid count, every single-bone flip) on skeletons of 14
+// (human), 32, 64 and 128 bones, against brute force over 2^n where that is feasible (n ≤ 16). Prints per-keyframe
+// times; compare DP and brute-force rows of the same run.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "keysketch/solve/brute_force.h"
+#include "keysketch/solve/pose_search.h"
+#include "synthetic.h"
+
+namespace keysketch {
+namespace {
+
+struct Keyframe {
+  Skeleton skeleton;
+  Reconstruction reconstruction;
+};
+
+Keyframe MakeKeyframe(int bones) {
+  Keyframe k{bones == 14 ? testing::LoadBundled("human") : testing::Build(testing::Centipede(bones)), {}};
+  std::mt19937 random(42);
+  const std::vector<double> lengths = testing::RestLengths(k.skeleton);
+  const Figure f = testing::Draw(k.skeleton, testing::RandomPose(k.skeleton, lengths, &random, 0.8), 300);
+  k.reconstruction = *Reconstruct(k.skeleton, f.joints_px, lengths, {ScaleMode::kRobust});
+  return k;
+}
+
+// Everything a keyframe needs per drawing: the factor tables and the search.
+void BM_DynamicProgramme(benchmark::State& state) {
+  const Keyframe k = MakeKeyframe(static_cast<int>(state.range(0)));
+  const BonePins pins(k.skeleton.bone_count(), Pin::kFree);
+  for (auto _ : state) {
+    const PoseModel model(k.skeleton, k.reconstruction, {});
+    Result<PoseSearch> search = PoseSearch::Create(model);
+    SearchResult r = search->Run(pins);
+    benchmark::DoNotOptimize(r);
+  }
+  state.SetComplexityN(state.range(0));
+  state.counters["bones"] = static_cast<double>(state.range(0));
+}
+BENCHMARK(BM_DynamicProgramme)->Arg(14)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMicrosecond)->Complexity();
+
+// The same outputs by scoring all 2^n poses.
+void BM_BruteForce(benchmark::State& state) {
+  const Keyframe k = MakeKeyframe(static_cast<int>(state.range(0)));
+  const BonePins pins(k.skeleton.bone_count(), Pin::kFree);
+  for (auto _ : state) {
+    const PoseModel model(k.skeleton, k.reconstruction, {});
+    SearchResult r = BruteForceSearch(model, pins);
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["bones"] = static_cast<double>(state.range(0));
+}
+BENCHMARK(BM_BruteForce)->Arg(14)->Arg(16)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace keysketch
+
+BENCHMARK_MAIN();
