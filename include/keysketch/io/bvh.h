@@ -39,17 +39,23 @@ enum class NonRootTranslation {
 };
 
 // Reads a BVH file. On failure the message names the file, the line and the reason,
-// e.g. "run.bvh:12: expected '{' after JOINT LeftArm".
+// e.g. "run.bvh:12: expected '{' after JOINT LeftArm". One ROOT per file; every frame on its own line; at most
+// 1000 joints (End Sites included) and 10 million motion values, so corrupt input cannot exhaust memory.
 Result<BvhClip> ReadBvh(const std::string& path);
 // Same, from text; `name` stands in for the file name in messages.
 Result<BvhClip> ParseBvh(const std::string& text, const std::string& name);
 
 // World positions (file units, file axes) of every joint in frame `frame` (0 ≤ frame < frame_count()).
-// Returns joints.size() points in the order of clip.joints.
+// Returns joints.size() points in the order of clip.joints. parent_from_joint = Translate(t) · R, with R the product
+// of the joint's rotation channels in CHANNELS order ("Zrotation Xrotation Yrotation" → Rz·Rx·Ry, degrees) and t its
+// OFFSET, where each position channel replaces the matching OFFSET component (as Blender does; not added to it).
+// The root always uses its position channels; other joints per `non_root`.
 std::vector<Eigen::Vector3d> BvhWorldPositions(const BvhClip& clip, int frame,
                                                NonRootTranslation non_root = NonRootTranslation::kReplaceOffset);
 
-// Writes a clip as BVH text (used for round trips and exports); ParseBvh(WriteBvh(c)) gives back c.
+// Writes a clip as BVH text (used for round trips and exports); ParseBvh(WriteBvh(c)) gives back c exactly (numbers
+// are written as the shortest decimals that read back to the same doubles) when c's joints are in file order and
+// End Sites are named "<parent>_end". The clip must have one root.
 std::string WriteBvh(const BvhClip& clip);
 
 }  // namespace keysketch::io
