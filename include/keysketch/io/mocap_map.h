@@ -22,13 +22,23 @@ struct MocapMap {
   std::vector<std::pair<std::string, std::string>> joints;
 };
 
+// Reads one joint map (JSON, docs/mocap-maps.md); messages name the file and the JSON pointer, e.g.
+// "bandai.json: /metres_per_unit: must be a positive number".
 Result<MocapMap> ReadMocapMap(const std::string& path);
+// Same, from JSON text; `name` stands in for the file name in messages.
+Result<MocapMap> ParseMocapMap(const std::string& text, const std::string& name);
 // Every *.json map in a folder, sorted by name.
 Result<std::vector<MocapMap>> ReadMocapMaps(const std::string& folder);
 
-// The map whose source joints all exist in the clip (the first in `maps` order if several do).
-// Failure names the clip and lists its first joint names, e.g. "clip.bvh: no joint map fits skeleton (Root, ...)".
+// The map whose source joints all exist in the clip (exact, case-sensitive names; End Sites do not count). If
+// several fit, the one mapping the most joints wins; a tie is an error naming both maps, since it means two
+// conventions cannot be told apart. Failure names the clip, lists its first joint names and the nearest map's
+// missing joints, e.g. "clip.bvh: no joint map fits skeleton (Root, ...; 22 joints); nearest is meta, which lacks ...".
 Result<MocapMap> SelectMocapMap(const std::vector<MocapMap>& maps, const BvhClip& clip, const std::string& clip_name);
+
+// A point in file units and file axes → metres, Y up, right-handed: scales by metres_per_unit and, for Z-up maps,
+// turns (x, y, z) into (x, z, −y) (a rotation about X, so the figure's left stays its left).
+Eigen::Vector3d MetresYUpFromFile(const MocapMap& map, const Eigen::Vector3d& file_point);
 
 // Template joint positions in metres, Y up, X right, Z towards the viewer of a front view (right-handed) for
 // frame `frame`. Returns one point per template joint, in the order of `template_joints` (names); a template
