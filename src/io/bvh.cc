@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -27,6 +28,7 @@ namespace {
 constexpr int kMaxJoints = 1000;                     // Including End Sites.
 constexpr long long kMaxMotionValues = 10'000'000;  // frames × channels.
 constexpr std::uintmax_t kMaxFileBytes = 1ull << 30;
+constexpr size_t kMaxNameLength = 256;
 
 struct Token {
   std::string_view text;  // Empty at the end of the input.
@@ -214,6 +216,10 @@ class Parser {
         joint.name += lexer_.Next().text;
       }
       if (joint.name.empty()) return Fail(keyword.line, "expected a name after " + std::string(keyword.text));
+      // Names appear in every later message about the joint; a binary blob must not.
+      if (joint.name.size() > kMaxNameLength) {
+        return Fail(keyword.line, "joint name longer than " + std::to_string(kMaxNameLength) + " characters");
+      }
     }
     const int index = static_cast<int>(clip_.joints.size());
     clip_.joints.push_back(std::move(joint));

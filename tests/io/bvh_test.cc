@@ -270,6 +270,8 @@ std::vector<Malformed> MalformedCases() {
       {"missing '}'", without_line(23),
        "bad.bvh:24: expected JOINT, End Site or '}' in ROOT hips, found 'MOTION' (missing '}'?)"},
       {"JOINT without name", Replace(kTiny, "JOINT zxy", "JOINT"), "bad.bvh:6: expected a name after JOINT"},
+      {"absurdly long name", Replace(kTiny, "JOINT zxy", "JOINT " + std::string(300, 'x')),
+       "bad.bvh:6: joint name longer than 256 characters"},
       {"no OFFSET", Replace(kTiny, "OFFSET 1 0 0", ""), "bad.bvh:9: expected OFFSET in JOINT zxy, found 'CHANNELS'"},
       {"short OFFSET", Replace(kTiny, "OFFSET -1 0 0", "OFFSET -1 0"),
        "bad.bvh:17: OFFSET of JOINT xyz needs 3 numbers, found 'CHANNELS'"},
