@@ -15,8 +15,8 @@ struct CommonOptions {
   std::string template_name = "human";
   std::string scale = "auto";      // auto | taylor | robust | a number (pixels per template unit)
   std::string lengths = "template";  // template | longest | a rest-pose figure file
-  double drawing_error = 0.01;
-  double margin_deg = 5;
+  double drawing_error = ScoringOptions{}.drawing_error;
+  double margin_deg = ScoringOptions{}.limit_margin_deg;
 };
 
 // Adds --template, --scale, --lengths, --drawing-error and --margin to a subcommand.
