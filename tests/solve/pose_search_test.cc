@@ -32,7 +32,9 @@ PoseScore WithPins(const PoseModel& model, const BoneSigns& signs, const BonePin
 
 void ExpectSameScore(const PoseScore& a, const PoseScore& b, const std::string& what) {
   EXPECT_EQ(a.penalty, b.penalty) << what;
-  if (a.penalty == b.penalty) EXPECT_NEAR(a.log_preference, b.log_preference, 1e-9) << what;
+  if (a.penalty == b.penalty) {
+    EXPECT_NEAR(a.log_preference, b.log_preference, 1e-9) << what;
+  }
 }
 
 struct Stats {
