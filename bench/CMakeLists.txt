@@ -1,2 +1,8 @@
 add_executable(pose_search_benchmark pose_search_benchmark.cc)
 target_link_libraries(pose_search_benchmark PRIVATE keysketch_test_support benchmark::benchmark)
+
+# A short run in the test suite keeps the benchmark building and running; measure with the full program.
+if(KEYSKETCH_BUILD_TESTS)
+  add_test(NAME pose_search_benchmark_smoke
+           COMMAND pose_search_benchmark --benchmark_min_time=0.01 --benchmark_filter=BM_DynamicProgramme/14|BM_BruteForce/14)
+endif()

@@ -35,11 +35,20 @@ std::vector<int> Sorted(std::vector<int> scope) {
   return scope;
 }
 
-// The margin of a limit that reads `vectors`: the fixed slack plus the root-sum-square of what a drawing error
-// could turn each of them by (independent errors rarely all push the same way).
-double Margin(const LimitTolerance& tol, std::initializer_list<Eigen::Vector3d> vectors) {
+double BoneUncertainty(int bone, const std::vector<Eigen::Vector3d>& bv, const LimitTolerance& tol) {
+  return tol.bone_uncertainty ? (*tol.bone_uncertainty)[bone] : DirectionUncertainty(bv[bone], tol.drawing_error);
+}
+
+double VectorUncertainty(const JointVector& v, const std::vector<Eigen::Vector3d>& bv, const LimitTolerance& tol) {
+  if (v.path.size() == 1) return BoneUncertainty(v.path[0].bone, bv, tol);
+  return DirectionUncertainty(VectorOf(v, bv), tol.drawing_error);
+}
+
+// The margin of a limit whose vectors have these uncertainties: the fixed slack plus their root-sum-square
+// (independent errors rarely all push the same way).
+double Margin(const LimitTolerance& tol, std::initializer_list<double> uncertainties) {
   double sum = 0;
-  for (const Eigen::Vector3d& v : vectors) sum += std::pow(DirectionUncertainty(v, tol.drawing_error), 2);
+  for (double u : uncertainties) sum += u * u;
   return tol.margin + std::sqrt(sum);
 }
 
@@ -76,7 +85,8 @@ LimitResult Swing(const Skeleton& s, const SwingLimit& sw, const std::vector<Eig
                                                a.azimuth_max + t * (b.azimuth_max - a.azimuth_max));
   }
   const BodyFrame& frame = s.frames[sw.frame];
-  const double margin = Margin(tol, {bv[sw.bone], VectorOf(frame.up, bv), VectorOf(frame.lateral, bv)});
+  const double margin = Margin(tol, {BoneUncertainty(sw.bone, bv, tol), VectorUncertainty(frame.up, bv, tol),
+                                     VectorUncertainty(frame.lateral, bv, tol)});
   return {std::max(0.0, outside - margin), Closeness(AngleBetween(sw.preferred, d), M_PI / 2)};
 }
 
@@ -86,7 +96,8 @@ LimitResult Hinge(const Skeleton& s, const HingeLimit& h, const std::vector<Eige
   if (bv[h.bone].norm() == 0 || bv[parent].norm() == 0) return {};
   const Eigen::Vector3d p = bv[parent].normalized(), c = bv[h.bone].normalized();
   double flexion = AngleBetween(p, c);
-  double margin = Margin(tol, {bv[h.bone], bv[parent]});
+  const double bone_u = BoneUncertainty(h.bone, bv, tol), parent_u = BoneUncertainty(parent, bv, tol);
+  double margin = Margin(tol, {bone_u, parent_u});
   double lo = h.min, hi = h.max;
   if (h.frame >= 0) {
     const FrameAxes axes = FrameOf(s.frames[h.frame], bv);
@@ -97,7 +108,8 @@ LimitResult Hinge(const Skeleton& s, const HingeLimit& h, const std::vector<Eige
       const Eigen::Vector3d bend = axis.normalized().cross(p);
       flexion = std::atan2(c.dot(bend), c.dot(p));
       const BodyFrame& frame = s.frames[h.frame];
-      margin = Margin(tol, {bv[h.bone], bv[parent], VectorOf(frame.up, bv), VectorOf(frame.lateral, bv)});
+      margin = Margin(tol, {bone_u, parent_u, VectorUncertainty(frame.up, bv, tol),
+                            VectorUncertainty(frame.lateral, bv, tol)});
     } else {
       lo = 0;
       hi = std::max(std::abs(h.min), std::abs(h.max));
@@ -118,7 +130,8 @@ LimitResult Twist(const Skeleton& s, const TwistLimit& t, const std::vector<Eige
   const double twist = std::atan2(ya.dot(xb.cross(xa)), xb.dot(xa));
   const BodyFrame& fa = s.frames[t.frame];
   const BodyFrame& fb = s.frames[t.reference];
-  const double margin = Margin(tol, {VectorOf(fa.up, bv), VectorOf(fa.lateral, bv), VectorOf(fb.lateral, bv)});
+  const double margin = Margin(tol, {VectorUncertainty(fa.up, bv, tol), VectorUncertainty(fa.lateral, bv, tol),
+                                     VectorUncertainty(fb.lateral, bv, tol)});
   return {Outside(twist, t.min - margin, t.max + margin), Closeness(twist - t.preferred, 0.5 * (t.max - t.min))};
 }
 
@@ -126,7 +139,7 @@ LimitResult Angle(const AngleLimit& al, const std::vector<Eigen::Vector3d>& bv, 
   const Eigen::Vector3d a = VectorOf(al.a, bv), b = VectorOf(al.b, bv);
   if (a.norm() == 0 || b.norm() == 0) return {};
   const double angle = AngleBetween(a, b);
-  const double margin = Margin(tol, {a, b});
+  const double margin = Margin(tol, {VectorUncertainty(al.a, bv, tol), VectorUncertainty(al.b, bv, tol)});
   return {Outside(angle, al.min - margin, al.max + margin), Closeness(angle - al.preferred, 0.5 * (al.max - al.min))};
 }
 

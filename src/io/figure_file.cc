@@ -85,13 +85,16 @@ Result<Figure> ReadFigure(const std::string& path) {
 }
 
 std::string FigureToJson(const Figure& figure) {
-  json j;
-  j["keysketch_figure"] = 1;
-  j["joints"] = json::array();
-  for (const auto& p : figure.joints_px) j["joints"].push_back({p.x(), p.y()});
-  j["bones"] = json::array();
-  for (auto [a, b] : figure.bones) j["bones"].push_back({a, b});
-  return j.dump(1);
+  // One joint and one bone a line: figure files are read and edited by people too.
+  std::string text = "{\n \"keysketch_figure\": 1,\n \"joints\": [";
+  for (size_t j = 0; j < figure.joints_px.size(); ++j) {
+    text += (j ? ",\n  " : "\n  ") + json({figure.joints_px[j].x(), figure.joints_px[j].y()}).dump();
+  }
+  text += "\n ],\n \"bones\": [";
+  for (size_t b = 0; b < figure.bones.size(); ++b) {
+    text += (b ? ", " : "") + json({figure.bones[b].first, figure.bones[b].second}).dump();
+  }
+  return text + "]\n}";
 }
 
 }  // namespace keysketch::io

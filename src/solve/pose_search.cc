@@ -1,7 +1,6 @@
 #include "keysketch/solve/pose_search.h"
 
 #include <algorithm>
-#include <map>
 
 namespace keysketch {
 
@@ -104,9 +103,15 @@ Result<PoseSearch> PoseSearch::Create(const PoseModel& model) {
     for (int b : f.scope) {
       if (!torso[b] && (anchor < 0 || skeleton.bones[b].depth > skeleton.bones[anchor].depth)) anchor = b;
     }
-    for (int b : f.scope) {
-      table.torso_slot.push_back(search.torso_slot_[b]);
-      table.role.push_back(torso[b] ? 0 : (b == anchor ? 1 : 2));
+    for (int i = 0; i < m; ++i) {
+      const int b = f.scope[i];
+      if (torso[b]) {
+        table.torso_bits.emplace_back(search.torso_slot_[b], i);
+      } else if (b == anchor) {
+        table.anchor_bit = 1u << i;
+      } else {
+        table.parent_bit = 1u << i;
+      }
     }
     if (anchor < 0) {
       search.torso_tables_.push_back(std::move(table));
@@ -126,26 +131,22 @@ void PoseSearch::Forward(uint32_t t, const BonePins& pins, Pass* pass) const {
   pass->arg_up.resize(n_);
   pass->root_value.assign(n_, {});
 
-  auto index = [t](const Table& table, int x, int xp) {
-    uint32_t a = 0;
-    for (size_t i = 0; i < table.role.size(); ++i) {
-      const int bit = table.role[i] == 0 ? (t >> table.torso_slot[i] & 1) : (table.role[i] == 1 ? x : xp);
-      a |= static_cast<uint32_t>(bit) << i;
-    }
-    return a;
-  };
   PoseScore torso_score;
-  for (const Table& table : torso_tables_) torso_score += table.values[index(table, 0, 0)];
+  for (const Table& table : torso_tables_) torso_score += table.values[table.TorsoIndex(t)];
   for (size_t i = 0; i < torso_.size(); ++i) torso_score += PinScore(pins[torso_[i]], t >> i & 1);
   pass->torso_score = torso_score;
 
   for (int b : forest_) {
-    const int parent_states = forest_parent_[b] >= 0 ? 2 : 1;
-    for (int xp = 0; xp < parent_states; ++xp) {
-      for (int x = 0; x < 2; ++x) {
-        PoseScore s = PinScore(pins[b], x);
-        for (const Table& table : bone_tables_[b]) s += table.values[index(table, x, xp)];
-        pass->psi[b][xp][x] = s;
+    auto& psi = pass->psi[b];
+    for (int xp = 0; xp < 2; ++xp) {
+      for (int x = 0; x < 2; ++x) psi[xp][x] = PinScore(pins[b], x);
+    }
+    for (const Table& table : bone_tables_[b]) {
+      const uint32_t base = table.TorsoIndex(t);
+      for (int xp = 0; xp < 2; ++xp) {
+        for (int x = 0; x < 2; ++x) {
+          psi[xp][x] += table.values[base | (x ? table.anchor_bit : 0) | (xp ? table.parent_bit : 0)];
+        }
       }
     }
   }
@@ -253,11 +254,13 @@ SearchResult PoseSearch::Run(const BonePins& pins) const {
   std::vector<std::array<Best, 2>> marginal(n_);
   Best best;
   double count = 0;
-  Pass pass;
+  // Every torso state's messages are kept: decoding the best pose and the flips reads them again.
+  std::vector<Pass> passes(torso_states);
   auto offer = [](Best* b, const PoseScore& s, uint32_t t) {
     if (!b->set || s.Beats(b->score)) *b = {s, t, true};
   };
   for (uint32_t t = 0; t < torso_states; ++t) {
+    Pass& pass = passes[t];
     Forward(t, pins, &pass);
     Outward(&pass);
     count += pass.count;
@@ -273,25 +276,15 @@ SearchResult PoseSearch::Run(const BonePins& pins) const {
   auto ranked = [](BoneSigns signs, PoseScore score) {
     return RankedPose{std::move(signs), score, score.within_limits()};
   };
-  // Decode from each torso state's messages once, however many poses need it.
-  std::map<uint32_t, std::vector<int>> by_state;  // torso state → bones whose flip is decoded there (−1: best)
-  by_state[best.torso_state].push_back(-1);
-  Forward(best.torso_state, pins, &pass);
-  Outward(&pass);
-  const BoneSigns best_signs = Decode(pass, -1, 0);
+  const BoneSigns best_signs = Decode(passes[best.torso_state], -1, 0);
   result.best = ranked(best_signs, best.score);
-  for (int b = 0; b < n_; ++b) by_state[marginal[b][!best_signs[b]].torso_state].push_back(b);
   result.flips.resize(n_);
-  for (const auto& [t, bones] : by_state) {
-    Forward(t, pins, &pass);
-    Outward(&pass);
-    for (int b : bones) {
-      if (b < 0) continue;
-      const int flipped = !best_signs[b];
-      PoseScore score = marginal[b][flipped].score;
-      score.penalty -= PinScore(pins[b], flipped).penalty;  // the click overrides this bone's own pin
-      result.flips[b] = {b, ranked(Decode(pass, b, flipped), score)};
-    }
+  for (int b = 0; b < n_; ++b) {
+    const int flipped = !best_signs[b];
+    const Best& m = marginal[b][flipped];
+    PoseScore score = m.score;
+    score.penalty -= PinScore(pins[b], flipped).penalty;  // the click overrides this bone's own pin
+    result.flips[b] = {b, ranked(Decode(passes[m.torso_state], b, flipped), score)};
   }
   return result;
 }

@@ -16,6 +16,9 @@ namespace keysketch {
 struct LimitTolerance {
   double drawing_error = 0;  // how far a drawn joint may be off, world units (pixels / scale)
   double margin = 0;         // radians added to every limit (anatomical slack)
+  // Optional: per bone, DirectionUncertainty of its vector (the same for both depth signs), precomputed once per
+  // keyframe because limits are evaluated for many sign combinations.
+  const std::vector<double>* bone_uncertainty = nullptr;
 };
 
 struct LimitResult {

@@ -55,11 +55,14 @@ struct Factor {
   std::vector<int> scope;  // the bones it reads, sorted
 };
 
+// Keeps references to the skeleton and the reconstruction: both must outlive it.
 class PoseModel {
  public:
   // previous_directions: the previous keyframe's chosen unit bone directions (one per bone), or empty.
   PoseModel(const Skeleton& skeleton, const Reconstruction& reconstruction, const ScoringOptions& options,
             std::vector<Eigen::Vector3d> previous_directions = {});
+  PoseModel(const PoseModel&) = delete;  // tolerance_ points into the model itself
+  PoseModel& operator=(const PoseModel&) = delete;
 
   const Skeleton& skeleton() const { return skeleton_; }
   const Reconstruction& reconstruction() const { return reconstruction_; }
@@ -78,6 +81,7 @@ class PoseModel {
   const Reconstruction& reconstruction_;
   ScoringOptions options_;
   LimitTolerance tolerance_;
+  std::vector<double> bone_uncertainty_;
   std::vector<Eigen::Vector3d> previous_;
   std::vector<Factor> factors_;
 };

@@ -53,8 +53,14 @@ class PoseSearch {
  private:
   struct Table {
     std::vector<PoseScore> values;  // 2^|scope|, bit i = state of scope[i]
-    std::vector<int> torso_slot;    // per scope entry: slot in the torso state, or −1
-    std::vector<int8_t> role;       // per scope entry: 0 torso, 1 the anchor bone, 2 its forest parent
+    std::vector<std::pair<int, int>> torso_bits;  // (slot in the torso state, bit of the index) per torso bone
+    uint32_t anchor_bit = 0;        // index bit of the anchor bone, 0 for a torso table
+    uint32_t parent_bit = 0;        // index bit of the anchor's forest parent, 0 when not read
+    uint32_t TorsoIndex(uint32_t torso_state) const {
+      uint32_t a = 0;
+      for (auto [slot, bit] : torso_bits) a |= (torso_state >> slot & 1u) << bit;
+      return a;
+    }
   };
   struct Pass;
 

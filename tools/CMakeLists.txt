@@ -1,0 +1,5 @@
+add_executable(figures_from_mocap figures_from_mocap.cc)
+target_link_libraries(figures_from_mocap PRIVATE keysketch_io CLI11::CLI11)
+target_compile_definitions(figures_from_mocap PRIVATE
+  KEYSKETCH_TEMPLATE_DIR="${KEYSKETCH_TEMPLATE_DIR}"
+  KEYSKETCH_MOCAP_MAP_DIR="${CMAKE_SOURCE_DIR}/data/mocap_maps")
