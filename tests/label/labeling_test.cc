@@ -15,18 +15,10 @@ using testing::Draw;
 using testing::LoadBundled;
 using testing::RestLengths;
 
-// A figure of the human template facing the viewer: left joints at +X (image right).
+// A figure of the human template facing the viewer: left joints at +X.
 std::vector<Eigen::Vector3d> FacingPose(const Skeleton& human) {
   std::mt19937 random(3);
-  std::vector<Eigen::Vector3d> joints = testing::RandomPose(human, RestLengths(human), &random, 0.35);
-  // Put the left side of the body at +X whatever the random tilt did.
-  for (int j = 0; j < human.joint_count(); ++j) {
-    if (human.joint_side[j] == Side::kLeft) {
-      const int r = human.mirror_joint[j];
-      if (joints[j].x() < joints[r].x()) std::swap(joints[j].x(), joints[r].x());
-    }
-  }
-  return joints;
+  return testing::RandomStandingHuman(human, &random, 0.35);
 }
 
 // Shuffles a figure's joints; returns the figure and, per new index, the template joint it shows.

@@ -1,3 +1,4 @@
 keysketch_test(pose_search_test pose_search_test.cc)
 keysketch_test(reconstruction_test reconstruction_test.cc)
 keysketch_test(mocap_culling_test mocap_culling_test.cc)
+keysketch_test(sequence_test sequence_test.cc)

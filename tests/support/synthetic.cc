@@ -115,21 +115,44 @@ std::vector<double> RestLengths(const Skeleton& skeleton) {
   return lengths;
 }
 
+namespace {
+
+// A direction within `max_angle_rad` of `rest`, uniform on that cap.
+Eigen::Vector3d Around(const Eigen::Vector3d& rest, std::mt19937* random, double max_angle_rad) {
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> uniform(0, 1);
+  Eigen::Vector3d axis(normal(*random), normal(*random), normal(*random));
+  axis -= axis.dot(rest) * rest;
+  axis.normalize();
+  const double cos_angle = 1 - uniform(*random) * (1 - std::cos(max_angle_rad));
+  return Eigen::AngleAxisd(std::acos(cos_angle), axis) * rest;
+}
+
+}  // namespace
+
 std::vector<Eigen::Vector3d> RandomPose(const Skeleton& skeleton, const std::vector<double>& lengths,
                                         std::mt19937* random, double max_angle_rad,
                                         const Eigen::Vector3d& rest_direction) {
-  std::normal_distribution<double> normal;
-  std::uniform_real_distribution<double> uniform(0, 1);
   std::vector<Eigen::Vector3d> joints(skeleton.joint_count(), Eigen::Vector3d::Zero());
   for (int b = 0; b < skeleton.bone_count(); ++b) {
     const Bone& bone = skeleton.bones[b];
-    // A uniformly random axis ⊥ rest, and an angle with cos uniform in [cos(max), 1]: uniform on the cap.
-    Eigen::Vector3d axis(normal(*random), normal(*random), normal(*random));
-    axis -= axis.dot(rest_direction) * rest_direction;
-    axis.normalize();
-    const double cos_angle = 1 - uniform(*random) * (1 - std::cos(max_angle_rad));
-    const Eigen::Vector3d direction = Eigen::AngleAxisd(std::acos(cos_angle), axis) * rest_direction;
-    joints[bone.child_joint] = joints[bone.parent_joint] + lengths[b] * direction;
+    joints[bone.child_joint] = joints[bone.parent_joint] + lengths[b] * Around(rest_direction, random, max_angle_rad);
+  }
+  return joints;
+}
+
+std::vector<Eigen::Vector3d> RandomStandingHuman(const Skeleton& human, std::mt19937* random, double max_angle_rad) {
+  std::vector<Eigen::Vector3d> joints(human.joint_count(), Eigen::Vector3d::Zero());
+  for (const Bone& bone : human.bones) {
+    const double side = human.joint_side[bone.child_joint] == Side::kLeft ? 1 : -1;
+    Eigen::Vector3d rest = -Eigen::Vector3d::UnitY();
+    if (bone.name == "spine" || bone.name == "neck") rest = Eigen::Vector3d::UnitY();
+    if (bone.name.find("clavicle") != std::string::npos) rest = {side, 0, 0};
+    if (bone.name.find("pelvis") != std::string::npos) rest = Eigen::Vector3d(side, -0.3, 0).normalized();
+    // Short torso bones stay close to their rest, or the figure stops being a person.
+    const bool torso = bone.name == "spine" || rest.y() > -0.5;
+    const Eigen::Vector3d d = Around(rest, random, torso ? std::min(max_angle_rad, 0.3) : max_angle_rad);
+    joints[bone.child_joint] = joints[bone.parent_joint] + bone.rest_length * d;
   }
   return joints;
 }

@@ -29,6 +29,11 @@ std::vector<Eigen::Vector3d> RandomPose(const Skeleton& skeleton, const std::vec
                                         std::mt19937* random, double max_angle_rad,
                                         const Eigen::Vector3d& rest_direction = -Eigen::Vector3d::UnitY());
 
+// A human (template `human`) standing and facing the viewer, each bone turned from its standing direction by up
+// to `max_angle_rad` at random: spine and neck up, clavicles and pelvis bones out to their side (a little down for
+// the pelvis), limbs down. Left joints end up at +X.
+std::vector<Eigen::Vector3d> RandomStandingHuman(const Skeleton& human, std::mt19937* random, double max_angle_rad);
+
 // Orthographic drawing of a 3D pose seen along −Z: pixels = scale·(X, −Y) + offset; joints in template order and
 // bones as the template's (so the figure's labeling is the identity).
 Figure Draw(const Skeleton& skeleton, const std::vector<Eigen::Vector3d>& joints, double scale_px,

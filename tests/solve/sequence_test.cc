@@ -1,0 +1,125 @@
+#include "keysketch/solve/sequence.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "matchers.h"
+#include "synthetic.h"
+
+namespace keysketch {
+namespace {
+
+using testing::Draw;
+using testing::LoadBundled;
+using testing::RestLengths;
+
+std::vector<Figure> Walk(const Skeleton& human, int count, std::vector<std::vector<Eigen::Vector3d>>* truth = nullptr) {
+  std::mt19937 random(8);
+  std::vector<Figure> figures;
+  for (int k = 0; k < count; ++k) {
+    const auto pose = testing::RandomStandingHuman(human, &random, 0.5);
+    if (truth) truth->push_back(pose);
+    figures.push_back(Draw(human, pose, 300));
+  }
+  return figures;
+}
+
+TEST(SequenceTest, EveryKeyframeIsLabeledReconstructedAndRanked) {
+  const Skeleton human = LoadBundled("human");
+  const std::vector<Figure> figures = Walk(human, 4);
+  Result<std::vector<Keyframe>> keys = ReconstructSequence(human, figures, {"a", "b", "c", "d"}, {}, {});
+  ASSERT_TRUE(keys.ok()) << keys.error();
+  ASSERT_EQ(keys->size(), 4u);
+  for (size_t k = 0; k < keys->size(); ++k) {
+    const Keyframe& key = (*keys)[k];
+    EXPECT_EQ(key.labelings.size(), 4u);
+    // Drawn facing the viewer in template order: the identity labeling.
+    for (int j = 0; j < human.joint_count(); ++j) EXPECT_EQ(key.labelings[key.labeling][j], j);
+    EXPECT_TRUE(testing::ProjectsOnto(key.JointPositions(human), key.joints_px, key.reconstruction.scale, 1e-6));
+    EXPECT_GT(key.search.valid_count, 0);
+    EXPECT_EQ(key.search.flips.size(), static_cast<size_t>(human.bone_count()));
+  }
+}
+
+TEST(SequenceTest, ChoicesArePinnedAndLabelsHonoured) {
+  const Skeleton human = LoadBundled("human");
+  const std::vector<Figure> figures = Walk(human, 2);
+  Result<std::vector<Keyframe>> free = ReconstructSequence(human, figures, {"a", "b"}, {}, {});
+  ASSERT_TRUE(free.ok());
+  const int forearm = human.FindBone("l_forearm");
+  std::vector<KeyframeChoice> choices(2);
+  choices[1].pins.assign(human.bone_count(), Pin::kFree);
+  choices[1].pins[forearm] = (*free)[1].search.best.signs[forearm] ? Pin::kAway : Pin::kToward;
+  Labeling swapped(human.joint_count());
+  for (int j = 0; j < human.joint_count(); ++j) swapped[j] = human.mirror_joint[j];
+  choices[0].labeling = swapped;
+  Result<std::vector<Keyframe>> chosen = ReconstructSequence(human, figures, {"a", "b"}, choices, {});
+  ASSERT_TRUE(chosen.ok()) << chosen.error();
+  EXPECT_EQ((*chosen)[0].labelings[(*chosen)[0].labeling], swapped);
+  EXPECT_NE((*chosen)[1].search.best.signs[forearm], (*free)[1].search.best.signs[forearm]);
+  // A labeling the figure does not have is refused.
+  choices[0].labeling = Labeling(human.joint_count(), 0);
+  Result<std::vector<Keyframe>> bad = ReconstructSequence(human, figures, {"a.json", "b.json"}, choices, {});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error(), "a.json: the chosen labels do not match the figure's bones against template `human`");
+}
+
+TEST(SequenceTest, LengthsFromARestDrawingOrTheLongestDrawnBone) {
+  const Skeleton human = LoadBundled("human");
+  const std::vector<Figure> figures = Walk(human, 3);
+  // A rest pose drawn flat (all bones in the image plane) at 300 px/m: its lengths are the template's × 300.
+  std::vector<Eigen::Vector3d> rest(human.joint_count(), Eigen::Vector3d::Zero());
+  for (const Bone& b : human.bones) {
+    const Eigen::Vector3d d = b.name.find("clavicle") != std::string::npos || b.name.find("pelvis") != std::string::npos
+                                  ? Eigen::Vector3d(human.joint_side[b.child_joint] == Side::kLeft ? 1 : -1, 0, 0)
+                                  : (b.name == "spine" || b.name == "neck" ? Eigen::Vector3d(0, 1, 0)
+                                                                            : Eigen::Vector3d(0, -1, 0));
+    rest[b.child_joint] = rest[b.parent_joint] + b.rest_length * d;
+  }
+  SequenceOptions options;
+  options.lengths = LengthSource::kRestDrawing;
+  options.rest_drawing = Draw(human, rest, 300);
+  Result<std::vector<Keyframe>> keys = ReconstructSequence(human, figures, {"a", "b", "c"}, {}, options);
+  ASSERT_TRUE(keys.ok()) << keys.error();
+  for (const Keyframe& key : *keys) {
+    EXPECT_EQ(key.reconstruction.scale, 1.0);
+    // The drawn poses used the template's lengths at 300 px/m, so the rest drawing gives them back exactly.
+    EXPECT_TRUE(testing::PreservesBoneLengths(human, key.JointPositions(human),
+                                              [&] {
+                                                std::vector<double> l = RestLengths(human);
+                                                for (double& x : l) x *= 300;
+                                                return l;
+                                              }(),
+                                              1e-6));
+  }
+  options = {};
+  options.lengths = LengthSource::kLongestDrawn;
+  keys = ReconstructSequence(human, figures, {"a", "b", "c"}, {}, options);
+  ASSERT_TRUE(keys.ok());
+  for (int b = 0; b < human.bone_count(); ++b) {
+    double longest = 0;
+    for (const Keyframe& key : *keys) {
+      longest = std::max(longest, (key.joints_px[human.bones[b].child_joint] - key.joints_px[human.bones[b].parent_joint]).norm());
+    }
+    EXPECT_NEAR((*keys)[0].reconstruction.length[b], longest, 1e-9);
+  }
+}
+
+TEST(SequenceTest, TemplateWithoutLengthsNeedsDrawnLengths) {
+  RawTemplate raw = testing::Centipede(7);
+  for (RawBone& b : raw.bones) b.length.reset();
+  const Skeleton s = testing::Build(raw);
+  std::mt19937 random(1);
+  std::vector<double> ones(s.bone_count(), 0.3);
+  const Figure f = Draw(s, testing::RandomPose(s, ones, &random, 0.5), 300);
+  Result<std::vector<Keyframe>> keys = ReconstructSequence(s, {f}, {"f"}, {}, {});
+  ASSERT_FALSE(keys.ok());
+  EXPECT_NE(keys.error().find("has no bone lengths"), std::string::npos) << keys.error();
+  SequenceOptions longest;
+  longest.lengths = LengthSource::kLongestDrawn;
+  EXPECT_TRUE(ReconstructSequence(s, {f}, {"f"}, {}, longest).ok());
+}
+
+}  // namespace
+}  // namespace keysketch
