@@ -92,8 +92,8 @@ void CompareMany(const Skeleton& skeleton, int cases) {
   std::mt19937 random(1234);
   Stats stats;
   for (int i = 0; i < cases; ++i) {
-    const double max_angle = (i % 3 == 0) ? M_PI : (i % 3 == 1 ? 1.2 : 0.6);
-    Compare(skeleton, &random, max_angle, i % 2 == 1, i % 4 >= 2, &stats);
+    const double max_angle[] = {M_PI, 1.2, 0.6, 0.25, 0.1};
+    Compare(skeleton, &random, max_angle[i % 5], i % 2 == 1, (i / 2) % 2 == 1, &stats);
     if (::testing::Test::HasFailure()) return;
   }
   // Both regimes were exercised: drawings with valid poses and drawings where every pose violates a limit.
@@ -139,8 +139,10 @@ TEST(PoseSearchTest, PinnedBonesKeepTheirDirection) {
       pins[b] = free.best.signs[b] ? Pin::kAway : Pin::kToward;
       const SearchResult pinned = search->Run(pins);
       EXPECT_EQ(pinned.best.signs[b], !free.best.signs[b]);
-      // The pinned best is the flip suggestion the user clicked.
-      EXPECT_EQ(pinned.best.signs, free.flips[b].pose.signs);
+      // The pinned best is the flip suggestion the user clicked (the same pose, or one of equal score where a
+      // bone drawn in the image plane may point either way).
+      EXPECT_EQ(pinned.best.score.penalty, free.flips[b].pose.score.penalty);
+      EXPECT_NEAR(pinned.best.score.log_preference, free.flips[b].pose.score.log_preference, 1e-9);
     }
   }
 }

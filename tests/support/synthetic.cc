@@ -22,7 +22,7 @@ RawTemplate Centipede(int bones) {
   pelvis.joint = "pelvis";
   pelvis.a = {"s0", "l_h"};
   pelvis.b = {"s0", "r_h"};
-  pelvis.range = {100, 180};
+  pelvis.range = {0, 150};
   t.limits.push_back(pelvis);
   int segment = 0;
   auto add_bone = [&](const std::string& name, const std::string& parent, const std::string& child, double length) {
@@ -55,7 +55,7 @@ RawTemplate Centipede(int bones) {
         swing.pole = {0, 0, 1};
         swing.zero = {1, 0, 0};
         swing.toward = {0, 1, 0};
-        swing.ranges = {{30, -60, 90}, {90, -40, 60}, {150, -60, 90}};
+        swing.ranges = {{30, 0, 150}, {90, 30, 150}, {150, 0, 150}};
         t.limits.push_back(swing);
       } else {
         RawLimit leg;
@@ -63,7 +63,7 @@ RawTemplate Centipede(int bones) {
         leg.joint = s + " leg " + std::to_string(segment);
         leg.a = {prev, cur};
         leg.b = {cur, a};
-        leg.range = {30, 150};
+        leg.range = {0, 120};
         t.limits.push_back(leg);
       }
       if (static_cast<int>(t.bones.size()) >= bones) break;
@@ -121,7 +121,8 @@ namespace {
 Eigen::Vector3d Around(const Eigen::Vector3d& rest, std::mt19937* random, double max_angle_rad) {
   std::normal_distribution<double> normal;
   std::uniform_real_distribution<double> uniform(0, 1);
-  Eigen::Vector3d axis(normal(*random), normal(*random), normal(*random));
+  Eigen::Vector3d axis;
+  for (int i = 0; i < 3; ++i) axis[i] = normal(*random);  // in sequence: argument order is unspecified
   axis -= axis.dot(rest) * rest;
   axis.normalize();
   const double cos_angle = 1 - uniform(*random) * (1 - std::cos(max_angle_rad));
