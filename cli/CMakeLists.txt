@@ -1,9 +1,11 @@
 add_executable(keysketch
   main.cc
   cli_options.cc
+  eval_command.cc
   poses_command.cc
   reconstruct_command.cc
   report.cc
 )
-target_link_libraries(keysketch PRIVATE keysketch_io keysketch_solve keysketch_label CLI11::CLI11)
-target_compile_definitions(keysketch PRIVATE KEYSKETCH_TEMPLATE_DIR="${KEYSKETCH_TEMPLATE_DIR}")
+target_link_libraries(keysketch PRIVATE keysketch_eval keysketch_io keysketch_solve keysketch_label CLI11::CLI11)
+target_compile_definitions(keysketch PRIVATE KEYSKETCH_TEMPLATE_DIR="${KEYSKETCH_TEMPLATE_DIR}"
+  KEYSKETCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

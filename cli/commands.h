@@ -4,12 +4,17 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
 
 namespace keysketch::cli {
 
 using Action = std::function<int()>;
 
+// The command line as typed (set by main), for reports that say how they were made.
+std::string& CommandLine();
+
 Action RegisterPoses(CLI::App* app);
 Action RegisterReconstruct(CLI::App* app);
+Action RegisterEval(CLI::App* app);
 
 }  // namespace keysketch::cli

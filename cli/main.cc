@@ -5,7 +5,15 @@
 
 #include "commands.h"
 
+std::string& keysketch::cli::CommandLine() {
+  static std::string line;
+  return line;
+}
+
 int main(int argc, char** argv) {
+  for (int i = 0; i < argc; ++i) {
+    keysketch::cli::CommandLine() += (i ? " " : "") + std::string(i ? argv[i] : "keysketch");
+  }
   CLI::App app{"keysketch: turn 2D stick-figure drawings into 3D poses.\n"
                "Each drawn bone may point towards or away from the viewer; keysketch culls the impossible poses\n"
                "with joint limits, ranks the rest and suggests one single-bone flip per bone."};
@@ -15,6 +23,7 @@ int main(int argc, char** argv) {
   auto add = [&](keysketch::cli::Action action) { actions[app.get_subcommands({}).back()] = std::move(action); };
   add(keysketch::cli::RegisterPoses(&app));
   add(keysketch::cli::RegisterReconstruct(&app));
+  add(keysketch::cli::RegisterEval(&app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
 add_library(keysketch_solve
   brute_force.cc
   pose_model.cc
+  plausible_labeling.cc
   pose_search.cc
   reconstruction.cc
   sequence.cc

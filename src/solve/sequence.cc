@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "keysketch/solve/plausible_labeling.h"
+
 namespace keysketch {
 
 std::vector<Eigen::Vector3d> Keyframe::JointPositions(const Skeleton& skeleton) const {
@@ -69,6 +71,16 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
   if (options.scale) scale = *options.scale;
   for (size_t b = 0; b < lengths.size(); ++b) {
     if (!(lengths[b] > 0)) return Error{"bone '" + skeleton.bones[b].name + "' has zero length in every drawing"};
+  }
+
+  // With lengths known, prefer labelings under which some pose keeps the joint limits (a side view cannot tell
+  // left from right in 2D; the knees can).
+  for (size_t k = 0; k < count; ++k) {
+    if (k < choices.size() && choices[k].labeling) continue;
+    Keyframe& key = keyframes[k];
+    key.labeling = ChoosePlausibleLabeling(skeleton, figures[k], key.labelings, k > 0 ? &keyframes[k - 1].joints_px : nullptr,
+                                           lengths, scale, options.scoring);
+    key.joints_px = LabeledJoints(figures[k], key.labelings[key.labeling]);
   }
 
   std::vector<Eigen::Vector3d> previous;

@@ -1,0 +1,89 @@
+// keysketch eval CLIPS: the evaluation on motion capture (docs/evaluation.md).
+#include <fstream>
+#include <iostream>
+
+#include "cli_options.h"
+#include "commands.h"
+#include "keysketch/eval/evaluation.h"
+
+namespace keysketch::cli {
+namespace {
+
+struct EvalOptions {
+  std::string template_name = "human";
+  eval::EvaluationOptions eval;
+  std::string selection = "extremes";
+  std::string lengths = "skeleton";
+  std::string json;
+  std::string markdown;
+  bool quiet = false;
+};
+
+int RunEval(EvalOptions o, const std::string& command_line) {
+  auto fail = [](const std::string& m) {
+    std::cerr << "keysketch: " << m << "\n";
+    return 2;
+  };
+  CommonOptions common;
+  common.template_name = o.template_name;
+  Result<Skeleton> skeleton = LoadTemplate(common);
+  if (!skeleton) return fail(skeleton.error());
+  if (o.selection == "even") {
+    o.eval.selection = eval::KeyframeSelection::kEven;
+  } else if (o.selection != "extremes") {
+    return fail("--keyframe-selection: '" + o.selection + "' is not extremes or even");
+  }
+  if (o.lengths == "longest") {
+    o.eval.lengths = eval::LengthChoice::kLongest;
+  } else if (o.lengths != "skeleton") {
+    return fail("--lengths: '" + o.lengths + "' is not skeleton or longest");
+  }
+  if (!o.quiet) o.eval.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+  Result<eval::EvaluationReport> report = eval::RunEvaluation(*skeleton, o.eval);
+  if (!report) return fail(report.error());
+  report->command = command_line;
+  std::cout << report->ToMarkdown();
+  if (!o.json.empty()) {
+    std::ofstream out(o.json);
+    if (!(out << report->ToJson())) return fail(o.json + ": cannot write the file");
+  }
+  if (!o.markdown.empty()) {
+    std::ofstream out(o.markdown);
+    if (!(out << report->ToMarkdown())) return fail(o.markdown + ": cannot write the file");
+  }
+  return 0;
+}
+
+}  // namespace
+
+Action RegisterEval(CLI::App* app) {
+  auto o = std::make_shared<EvalOptions>();
+  o->eval.maps = std::string(KEYSKETCH_SOURCE_DIR) + "/data/mocap_maps";
+  CLI::App* command = app->add_subcommand(
+      "eval", "Measure KeySketch on motion capture: draw each clip's keyframes from several views with drawing "
+              "error, reconstruct them, and let a simulated user click thumbnails until no click helps; print a "
+              "report like the paper's table 2 (docs/evaluation.md).");
+  command->add_option("clips", o->eval.clips, "A folder of BVH clips (read recursively) or one clip")->required();
+  command->add_option("-t,--template", o->template_name, "Template skeleton")->capture_default_str();
+  command->add_option("--maps", o->eval.maps, "Folder of joint maps (docs/mocap-maps.md)")->capture_default_str();
+  command->add_option("-k,--keyframes", o->eval.keyframes, "Keyframes per clip")->capture_default_str();
+  command->add_option("--keyframe-selection", o->selection, "extremes (most different poses) or even")
+      ->capture_default_str();
+  command->add_option("--azimuths", o->eval.azimuths_deg, "View azimuths about the vertical, degrees")
+      ->capture_default_str();
+  command->add_option("--elevations", o->eval.elevations_deg, "View elevations, degrees")->capture_default_str();
+  command->add_option("--noise", o->eval.noise_preset, "Drawing noise: exact, careful or sloppy")->capture_default_str();
+  command->add_option("--lengths", o->lengths, "Template lengths: skeleton (the clip's own) or longest (drawn)")
+      ->capture_default_str();
+  command->add_option("--seed", o->eval.seed, "Random seed for the drawing noise")->capture_default_str();
+  command->add_option("--max-clips", o->eval.max_clips, "Evaluate only the first N clips (0: all)")
+      ->capture_default_str();
+  command->add_option("--drawing-error", o->eval.scoring.drawing_error, "As for poses")->capture_default_str();
+  command->add_option("--margin", o->eval.scoring.limit_margin_deg, "As for poses")->capture_default_str();
+  command->add_option("--json", o->json, "Also write the report as JSON here");
+  command->add_option("--markdown", o->markdown, "Also write the Markdown report here");
+  command->add_flag("-q,--quiet", o->quiet, "No progress lines");
+  return [o] { return RunEval(*o, CommandLine()); };
+}
+
+}  // namespace keysketch::cli

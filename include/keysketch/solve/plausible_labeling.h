@@ -1,0 +1,23 @@
+// Choosing a figure's labeling with the joint limits' help: a labeling under which every pose breaks the limits
+// (a knee bending forwards, say) is not what the artist drew. In a side view left and right cannot be told apart
+// in 2D, but under the wrong labeling the knees bend the wrong way.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "keysketch/core/figure.h"
+#include "keysketch/core/skeleton.h"
+#include "keysketch/label/labeling.h"
+#include "keysketch/solve/pose_model.h"
+#include "keysketch/solve/reconstruction.h"
+
+namespace keysketch {
+
+// Index into `labelings` of the labeling to use: among those whose best pose breaks the joint limits least, the
+// one ChooseLabeling prefers (closest to `previous`, else facing the viewer). lengths: one per bone.
+int ChoosePlausibleLabeling(const Skeleton& skeleton, const Figure& figure, const std::vector<Labeling>& labelings,
+                            const std::vector<Eigen::Vector2d>* previous, const std::vector<double>& lengths,
+                            const ScaleOptions& scale, const ScoringOptions& scoring);
+
+}  // namespace keysketch
