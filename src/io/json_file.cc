@@ -1,5 +1,6 @@
 #include "keysketch/io/json_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -21,26 +22,84 @@ Result<nlohmann::json> ReadJsonFile(const std::string& path) {
   return ParseJson(text, path);
 }
 
+namespace {
+
+// Finds where parsing failed, for the message. nlohmann::json::parse reports syntax errors with a byte offset but
+// a number too large for a double (1e999) only as out_of_range with no place; its SAX interface gives both.
+class ErrorLocator : public nlohmann::json::json_sax_t {
+ public:
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& e) override {
+    position_ = position;
+    token_ = token;
+    id_ = e.id;
+    what_ = e.what();
+    return false;
+  }
+
+  // The message after "[json.exception.parse_error.101] parse error at line 1, column 7: ".
+  std::string Reason() const {
+    std::string reason = what_;
+    const size_t tag = reason.find("] ");
+    if (tag != std::string::npos) reason = reason.substr(tag + 2);
+    if (reason.rfind("parse error", 0) == 0) {
+      const size_t colon = reason.find(": ");
+      if (colon != std::string::npos) reason = reason.substr(colon + 2);
+    }
+    return reason;
+  }
+  // 0-based offset of the offending character: syntax errors point just past it, a number overflow just past the
+  // number.
+  size_t Offset() const {
+    if (id_ == 406) return position_ >= token_.size() ? position_ - token_.size() : 0;
+    return position_ > 0 ? position_ - 1 : 0;
+  }
+  bool number_overflow() const { return id_ == 406; }
+  const std::string& token() const { return token_; }
+
+ private:
+  size_t position_ = 0;
+  std::string token_;
+  int id_ = 0;
+  std::string what_;
+};
+
+}  // namespace
+
 Result<nlohmann::json> ParseJson(const std::string& text, const std::string& name) {
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.byte is 1-based and points just past the offending character.
-    size_t line = 1, column = 1;
-    const size_t end = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    for (size_t i = 0; i < end; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    std::string what = e.what();
-    const size_t colon = what.rfind(": ");
-    if (colon != std::string::npos) what = what.substr(colon + 2);
-    return Error{name + ":" + std::to_string(line) + ":" + std::to_string(column) + ": not valid JSON: " + what};
+  } catch (const nlohmann::json::exception&) {
+    // parse_error for malformed text, out_of_range for a number that overflows a double; located below.
   }
+  ErrorLocator locator;
+  if (nlohmann::json::sax_parse(text, &locator)) return Error{name + ": not valid JSON"};
+  size_t line = 1, column = 1;
+  const size_t end = std::min(locator.Offset(), text.size());
+  for (size_t i = 0; i < end; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  const std::string place = name + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+  if (locator.number_overflow()) {
+    return Error{place + "number " + locator.token() + " is out of range (not a finite number)"};
+  }
+  return Error{place + "not valid JSON: " + locator.Reason()};
 }
 
 bool JsonReader::Fail(const std::string& place, const std::string& reason) {
