@@ -1,6 +1,7 @@
 #include "keysketch/io/json_file.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -126,6 +127,9 @@ bool JsonReader::Number(const nlohmann::json& j, const std::string& place, doubl
 
 bool JsonReader::Integer(const nlohmann::json& j, const std::string& place, long long* out) {
   if (!j.is_number_integer()) return Fail(place, "expected an integer");
+  if (j.is_number_unsigned() && j.get<unsigned long long>() > static_cast<unsigned long long>(LLONG_MAX)) {
+    return Fail(place, "integer too large");
+  }
   *out = j.get<long long>();
   return true;
 }
