@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <map>
+#include <string>
 
 #include "commands.h"
 
@@ -18,7 +19,14 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version
+    // Like every other error: one line, "keysketch: " first.
+    std::string message = e.what();
+    for (char& c : message) c = c == '\n' ? ' ' : c;
+    std::string help = "keysketch";
+    for (const CLI::App* sub : app.get_subcommands()) help += " " + sub->get_name();
+    std::cerr << "keysketch: " << message << " (see " << help << " --help)\n";
+    return e.get_exit_code();
   }
   for (const CLI::App* sub : app.get_subcommands()) return actions.at(sub)();
   return 1;
