@@ -66,6 +66,13 @@ Result<std::vector<KeyframeChoice>> FromJson(const json& j, const std::string& n
           r.Fail(place + "/labels/" + std::to_string(l), "unknown joint '" + joint + "'");
           return fail();
         }
+        for (size_t earlier = 0; earlier < labeling.size(); ++earlier) {
+          if (labeling[earlier] == index_of) {
+            r.Fail(place + "/labels/" + std::to_string(l),
+                   "joint '" + joint + "' is already the label of figure joint " + std::to_string(earlier));
+            return fail();
+          }
+        }
         labeling.push_back(index_of);
       }
       choice.labeling = labeling;
