@@ -60,6 +60,18 @@ Result<Figure> FromJson(const json& j, const std::string& name) {
   }
   if (const json* image = r.Member(j, "", "image", false)) {
     if (!r.Object(*image, "/image") || !r.OnlyKnown(*image, "/image", {"width", "height", "path"})) return fail();
+    for (const char* key : {"width", "height"}) {
+      double size = 0;
+      const json* m = r.Member(*image, "/image", key, false);
+      if (m && !r.Number(*m, std::string("/image/") + key, &size)) return fail();
+      if (m && !(size > 0)) {
+        r.Fail(std::string("/image/") + key, "must be a positive number of pixels");
+        return fail();
+      }
+    }
+    std::string path;
+    const json* m = r.Member(*image, "/image", "path", false);
+    if (m && !r.String(*m, "/image/path", &path)) return fail();
   }
   if (const json* source = r.Member(j, "", "source", false)) {
     std::string s;
