@@ -1,0 +1,414 @@
+// The keysketch program itself, run on temp files: a good figure gives exit code 0 and readable output, --help
+// describes each subcommand, every bad input gives a non-zero exit code and exactly one line on stderr starting
+// with "keysketch: " and naming the file (or the option), and `reconstruct -o` writes its poses file whole or
+// not at all.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "temp_dir.h"
+
+namespace keysketch {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using ::testing::HasSubstr;
+using ::testing::IsEmpty;
+using ::testing::StartsWith;
+
+struct Output {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string Quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Runs `keysketch <args>` in `dir` with the bundled templates; stdout through popen, stderr through a file.
+Output Keysketch(const testing::TempDir& dir, const std::string& args) {
+  const std::string err_file = dir / ".stderr";
+  const std::string command = "cd " + Quoted(dir.path().string()) + " && KEYSKETCH_TEMPLATES=" +
+                              Quoted(KEYSKETCH_TEMPLATE_DIR) + " " + Quoted(KEYSKETCH_CLI) + " " + args + " 2>" +
+                              Quoted(err_file);
+  Output result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) {
+    ADD_FAILURE() << "cannot run " << command;
+    return result;
+  }
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.err = ReadText(err_file);
+  fs::remove(err_file);
+  return result;
+}
+
+// A standing human drawn facing the viewer, joints in the `human` template's order (its left on the image's
+// right), and the template's bones.
+const std::vector<std::pair<double, double>> kHumanJoints = {
+    {500, 400},  // pelvis
+    {500, 250},  // neck
+    {500, 200},  // head
+    {540, 260},  // l_shoulder
+    {550, 330},  // l_elbow
+    {555, 400},  // l_wrist
+    {460, 260},  // r_shoulder
+    {450, 330},  // r_elbow
+    {445, 400},  // r_wrist
+    {520, 410},  // l_hip
+    {522, 500},  // l_knee
+    {524, 590},  // l_ankle
+    {480, 410},  // r_hip
+    {478, 500},  // r_knee
+    {476, 590},  // r_ankle
+};
+const std::vector<std::pair<int, int>> kHumanBones = {{0, 1}, {1, 2},  {1, 3},   {3, 4},   {4, 5},
+                                                      {1, 6}, {6, 7},  {7, 8},   {0, 9},   {9, 10},
+                                                      {10, 11}, {0, 12}, {12, 13}, {13, 14}};
+const std::vector<std::string> kHumanBoneNames = {"spine",    "neck",    "l_clavicle", "l_upper_arm", "l_forearm",
+                                                  "r_clavicle", "r_upper_arm", "r_forearm", "l_pelvis", "l_thigh",
+                                                  "l_shin",   "r_pelvis", "r_thigh",    "r_shin"};
+
+std::string FigureText(const std::vector<std::pair<double, double>>& joints,
+                       const std::vector<std::pair<int, int>>& bones) {
+  json j;
+  j["keysketch_figure"] = 1;
+  j["joints"] = json::array();
+  for (auto [x, y] : joints) j["joints"].push_back({x, y});
+  j["bones"] = json::array();
+  for (auto [a, b] : bones) j["bones"].push_back({a, b});
+  return j.dump(1);
+}
+
+std::string HumanText() { return FigureText(kHumanJoints, kHumanBones); }
+
+// The same human with the left arm raised sideways.
+std::string RaisedArmText() {
+  auto joints = kHumanJoints;
+  joints[4] = {600, 240};
+  joints[5] = {670, 220};
+  return FigureText(joints, kHumanBones);
+}
+
+// Checks the contract for a bad input: non-zero exit, nothing on stdout, one line on stderr starting with
+// "keysketch: " that contains each of `parts`.
+void ExpectOneLineError(const Output& o, const std::vector<std::string>& parts) {
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_THAT(o.out, IsEmpty());
+  EXPECT_THAT(o.err, StartsWith("keysketch: "));
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  EXPECT_FALSE(o.err.empty() || o.err.back() != '\n') << o.err;
+  for (const std::string& part : parts) EXPECT_THAT(o.err, HasSubstr(part));
+}
+
+TEST(CliTest, GoodFigure) {
+  testing::TempDir dir;
+  dir.Write("stand.json", HumanText());
+  const Output o = Keysketch(dir, "poses stand.json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.err, IsEmpty());
+  EXPECT_THAT(o.out, StartsWith("stand.json: template human, labeling "));
+  EXPECT_THAT(o.out, HasSubstr("valid poses: "));
+  EXPECT_THAT(o.out, HasSubstr(" of 16384 ("));  // 2^14 poses for 14 bones
+  EXPECT_THAT(o.out, HasSubstr("best pose: within joint limits"));
+  for (const std::string& bone : kHumanBoneNames) EXPECT_THAT(o.out, HasSubstr("    " + bone + " ")) << bone;
+  EXPECT_THAT(o.out, HasSubstr("single-bone flips"));  // poses always lists them
+}
+
+TEST(CliTest, GoodFigureAsJson) {
+  testing::TempDir dir;
+  dir.Write("stand.json", HumanText());
+  const Output o = Keysketch(dir, "poses --json stand.json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const json j = json::parse(o.out);
+  EXPECT_EQ(j["figure"], "stand.json");
+  ASSERT_EQ(j["labels"].size(), 15u);
+  // Drawn in template order and facing the viewer, the chosen labels are the template's joints in order.
+  EXPECT_EQ(j["labels"][0], "pelvis");
+  EXPECT_EQ(j["labels"][3], "l_shoulder");
+  EXPECT_EQ(j["bones"].size(), 14u);
+  EXPECT_EQ(j["joints"].size(), 15u);
+  EXPECT_EQ(j["total_poses"], 16384);
+  EXPECT_GT(j["valid_poses"].get<double>(), 0);
+  EXPECT_EQ(j["within_limits"], true);
+}
+
+TEST(CliTest, PinnedBone) {
+  testing::TempDir dir;
+  dir.Write("stand.json", HumanText());
+  const Output o = Keysketch(dir, "poses --json stand.json --pin l_thigh=away");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const json j = json::parse(o.out);
+  EXPECT_EQ(j["pinned"], json({{"l_thigh", "away"}}));
+  EXPECT_EQ(j["bones"]["l_thigh"], "away");
+}
+
+TEST(CliTest, Help) {
+  testing::TempDir dir;
+  const Output app = Keysketch(dir, "--help");
+  EXPECT_EQ(app.exit_code, 0);
+  EXPECT_THAT(app.err, IsEmpty());
+  EXPECT_THAT(app.out, HasSubstr("2D stick-figure drawings into 3D poses"));
+  EXPECT_THAT(app.out, HasSubstr("poses"));
+  EXPECT_THAT(app.out, HasSubstr("reconstruct"));
+
+  const Output poses = Keysketch(dir, "poses --help");
+  EXPECT_EQ(poses.exit_code, 0);
+  EXPECT_THAT(poses.err, IsEmpty());
+  EXPECT_THAT(poses.out, HasSubstr("One drawn keyframe"));
+  EXPECT_THAT(poses.out, HasSubstr("how many poses pass the joint limits"));
+  for (const char* option : {"figure", "--template", "--scale", "--lengths", "--drawing-error", "--margin", "--pin",
+                             "--json"}) {
+    EXPECT_THAT(poses.out, HasSubstr(option)) << option;
+  }
+
+  const Output reconstruct = Keysketch(dir, "reconstruct --help");
+  EXPECT_EQ(reconstruct.exit_code, 0);
+  EXPECT_THAT(reconstruct.err, IsEmpty());
+  EXPECT_THAT(reconstruct.out, HasSubstr("A sequence of drawn keyframes"));
+  EXPECT_THAT(reconstruct.out, HasSubstr("poses file"));
+  for (const char* option : {"figures", "--template", "--scale", "--lengths", "--choices", "--output", "--flips",
+                             "--quiet"}) {
+    EXPECT_THAT(reconstruct.out, HasSubstr(option)) << option;
+  }
+}
+
+// One bad input: a file written to the temp folder (none when `file` is empty) beside the good stand.json, the
+// arguments, and what the error line must contain besides "keysketch: ".
+struct BadInput {
+  const char* name;
+  std::string file;
+  std::string text;
+  std::string args;
+  std::vector<std::string> parts;
+};
+
+std::vector<BadInput> BadInputs() {
+  auto joints = kHumanJoints;
+  auto bones = kHumanBones;
+  std::vector<BadInput> cases;
+  cases.push_back({"malformed JSON", "malformed.json", "{\"keysketch_figure\": 1,\n \"joints\": [[0, 0],, ]}",
+                   "poses malformed.json", {"malformed.json:2:20: not valid JSON: syntax error"}});
+  cases.push_back({"missing field", "nobones.json", R"({"keysketch_figure": 1, "joints": [[0, 0], [1, 1]]})",
+                   "poses nobones.json", {"nobones.json: /bones: missing"}});
+  cases.push_back({"unknown field", "typo.json", R"({"keysketch_figure": 1, "joints": [], "bone": []})",
+                   "poses typo.json", {"typo.json: /bone: unknown field"}});
+  {
+    std::string text = HumanText();
+    text.replace(text.find("555"), 3, "1e999");
+    cases.push_back({"non-finite number", "infinite.json", text, "poses infinite.json",
+                     {"infinite.json:", ": number 1e999 is out of range (not a finite number)"}});
+  }
+  {
+    std::string text = HumanText();
+    text.replace(text.find("555"), 3, "NaN");
+    cases.push_back({"NaN", "nan.json", text, "poses nan.json", {"nan.json:", ": not valid JSON: syntax error"}});
+  }
+  {
+    auto j = joints;
+    j[8] = j[5];
+    cases.push_back({"duplicate joint", "duplicate.json", FigureText(j, bones), "poses duplicate.json",
+                     {"duplicate.json: /joints/8: duplicate of joint 5 at (555.0, 400.0)"}});
+  }
+  {
+    auto b = bones;
+    b[4] = {5, 5};
+    cases.push_back({"zero-length bone", "zero.json", FigureText(joints, b), "poses zero.json",
+                     {"zero.json: /bones/4: zero-length bone: it joins joint 5 to itself"}});
+  }
+  {
+    auto b = bones;
+    b[4] = {4, 1};  // l_elbow to the neck instead of to l_wrist: a loop neck, l_shoulder, l_elbow
+    cases.push_back({"cycle", "cycle.json", FigureText(joints, b), "poses cycle.json",
+                     {"cycle.json: /bones/4: bone 4-1 closes a cycle; a stick figure is a tree"}});
+  }
+  {
+    auto b = bones;
+    b.erase(b.begin() + 8);  // no l_pelvis: the left leg apart
+    cases.push_back({"two pieces", "pieces.json", FigureText(joints, b), "poses pieces.json",
+                     {"pieces.json: /bones: the figure is in 2 separate pieces; every joint must be joined"}});
+  }
+  {
+    // Without the right knee and ankle: 13 joints and 12 bones.
+    auto j = joints;
+    j.resize(13);
+    auto b = bones;
+    b.resize(12);
+    cases.push_back({"13 joints", "thirteen.json", FigureText(j, b), "poses thirteen.json",
+                     {"thirteen.json: found 13 joints, template `human` has 15"}});
+  }
+  {
+    // 15 joints in one chain: a tree, but not the human's.
+    std::vector<std::pair<int, int>> chain;
+    for (int i = 0; i < 14; ++i) chain.emplace_back(i, i + 1);
+    cases.push_back({"no template match", "chain.json", FigureText(joints, chain), "poses chain.json",
+                     {"chain.json: its bones do not match template `human`"}});
+  }
+  cases.push_back({"file that does not exist", "", "", "poses absent.json", {"absent.json: cannot open the file"}});
+  cases.push_back({"folder", "", "", "poses .", {".: is a folder, not a file"}});
+  cases.push_back({"unknown template name", "", "", "poses -t robot stand.json",
+                   {std::string("unknown template 'robot' (no ") + KEYSKETCH_TEMPLATE_DIR + "/robot.json)"}});
+  {
+    json human = json::parse(ReadText(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.json"));
+    human["colour"] = "red";
+    cases.push_back({"template file with an unknown field", "colour.json", human.dump(1),
+                     "poses -t colour.json stand.json", {"colour.json: /colour: unknown field"}});
+  }
+  cases.push_back({"bad --scale", "", "", "poses stand.json --scale big",
+                   {"--scale: 'big' is not auto, taylor, robust or a positive number"}});
+  cases.push_back({"zero --scale", "", "", "poses stand.json --scale 0", {"--scale: '0'"}});
+  cases.push_back({"bad --pin direction", "", "", "poses stand.json --pin l_forearm=up",
+                   {"--pin 'l_forearm=up': expected BONE=toward or BONE=away with a bone of template `human`"}});
+  cases.push_back({"bad --pin bone", "", "", "poses stand.json --pin l_arm=toward",
+                   {"--pin 'l_arm=toward'"}});
+  cases.push_back({"bad --lengths file", "", "", "poses stand.json --lengths rest.json",
+                   {"--lengths: rest.json: cannot open the file"}});
+  cases.push_back({"--margin out of range", "", "", "poses stand.json --margin 100",
+                   {"--margin", "(see keysketch poses --help)"}});
+  cases.push_back({"no figure", "", "", "poses", {"figure is required"}});
+  cases.push_back({"no subcommand", "", "", "", {"A subcommand is required"}});
+  cases.push_back({"bad figure in a sequence", "nobones.json", R"({"keysketch_figure": 1, "joints": []})",
+                   "reconstruct nobones.json", {"nobones.json: /bones: missing"}});
+  cases.push_back({"bad choices file", "choices.json",
+                   R"({"keysketch_choices": 1, "keyframes": [{"keyframe": 0, "pins": {"neck": "up"}}]})",
+                   "reconstruct stand.json --choices choices.json",
+                   {"choices.json: /keyframes/0/pins/neck: expected \"toward\" or \"away\", not \"up\""}});
+  return cases;
+}
+
+TEST(CliTest, EachBadInputGivesOneLine) {
+  for (const BadInput& c : BadInputs()) {
+    SCOPED_TRACE(c.name);
+    testing::TempDir dir;
+    dir.Write("stand.json", HumanText());
+    if (!c.file.empty()) dir.Write(c.file, c.text);
+    ExpectOneLineError(Keysketch(dir, c.args), c.parts);
+  }
+}
+
+TEST(CliTest, ChoicesFileErrors) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"({"keysketch_choices": 1, "keyframes": [{"keyframe": 0, "pins": {"tail": "away"}}]})",
+       "choices.json: /keyframes/0/pins/tail: unknown bone 'tail'"},
+      {R"({"keysketch_choices": 1, "keyframes": [{"keyframe": 2}]})",
+       "choices.json: /keyframes/0/keyframe: keyframe 2 does not exist (there are 2)"},
+      {R"({"keysketch_choices": 1, "keyframes": [{"keyframe": 1}, {"keyframe": 1}]})",
+       "choices.json: /keyframes/1/keyframe: keyframe 1 appears twice"},
+      {R"({"keysketch_choices": 1, "keyframes": [{"keyframe": 0, "labels": ["head"]}]})",
+       "choices.json: /keyframes/0/labels: 1 labels; template `human` has 15 joints"},
+      {R"({"keysketch_choices": 1, "template": "quadruped", "keyframes": []})",
+       "choices.json: /template: choices for template `quadruped`, not `human`"},
+      {"{\"keysketch_choices\": 1,", "choices.json:1:25: not valid JSON"},
+  };
+  for (const auto& [text, message] : cases) {
+    SCOPED_TRACE(text);
+    testing::TempDir dir;
+    dir.Write("a.json", HumanText());
+    dir.Write("b.json", RaisedArmText());
+    dir.Write("choices.json", text);
+    ExpectOneLineError(Keysketch(dir, "reconstruct a.json b.json --choices choices.json"), {message});
+  }
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  ExpectOneLineError(Keysketch(dir, "reconstruct a.json --choices none.json"), {"none.json: cannot open the file"});
+}
+
+TEST(CliTest, ReconstructWritesOneKeyframePerFigure) {
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  dir.Write("b.json", RaisedArmText());
+  dir.Write("c.json", HumanText());
+  dir.Write("choices.json",
+            R"({"keysketch_choices": 1, "template": "human", "keyframes": [{"keyframe": 1, "pins": {"neck": "away"}}]})");
+  const Output o = Keysketch(dir, "reconstruct a.json b.json c.json --choices choices.json -o out.json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.err, IsEmpty());
+  EXPECT_THAT(o.out, HasSubstr("a.json: template human"));
+  EXPECT_THAT(o.out, HasSubstr("b.json: template human"));
+  EXPECT_THAT(o.out, HasSubstr("wrote 3 keyframes to out.json"));
+  EXPECT_FALSE(fs::exists(dir / "out.json.tmp"));
+  const json poses = json::parse(ReadText(dir / "out.json"));
+  EXPECT_EQ(poses["keysketch_poses"], 1);
+  EXPECT_EQ(poses["template"], "human");
+  ASSERT_EQ(poses["keyframes"].size(), 3u);
+  EXPECT_EQ(poses["keyframes"][0]["figure"], "a.json");
+  EXPECT_EQ(poses["keyframes"][1]["figure"], "b.json");
+  EXPECT_EQ(poses["keyframes"][2]["figure"], "c.json");
+  EXPECT_EQ(poses["keyframes"][1]["pinned"], json({{"neck", "away"}}));
+  EXPECT_EQ(poses["keyframes"][1]["bones"]["neck"], "away");
+  for (const json& key : poses["keyframes"]) EXPECT_EQ(key["joints"].size(), 15u);
+  // Only the figures, the choices and the poses file are in the folder.
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(dir.path())) files.push_back(entry.path().filename().string());
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{"a.json", "b.json", "c.json", "choices.json", "out.json"}));
+}
+
+TEST(CliTest, ReconstructToStdout) {
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  const Output o = Keysketch(dir, "reconstruct a.json -o -");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const json poses = json::parse(o.out);  // nothing but the poses file
+  EXPECT_EQ(poses["keyframes"].size(), 1u);
+  const Output quiet = Keysketch(dir, "reconstruct -q a.json -o out.json");
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_THAT(quiet.out, IsEmpty());
+  EXPECT_TRUE(fs::exists(dir / "out.json"));
+}
+
+TEST(CliTest, UnwritableOutputLeavesNoFile) {
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  // Into a folder that does not exist.
+  ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o nowhere/out.json"),
+                     {"nowhere/out.json: cannot write the file"});
+  EXPECT_FALSE(fs::exists(dir / "nowhere"));
+  // Onto a folder: the rename fails, and the temporary is removed.
+  fs::create_directory(dir / "taken");
+  ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o taken"), {"taken: cannot write the file ("});
+  EXPECT_TRUE(fs::is_directory(dir / "taken"));
+  EXPECT_TRUE(fs::is_empty(dir / "taken"));
+  EXPECT_FALSE(fs::exists(fs::symlink_status(dir / "taken.tmp")));
+}
+
+TEST(CliTest, FailedWriteKeepsTheOldFile) {
+  // The temporary is a link to /dev/full, so writing it fails as on a full disk: the old poses file stays whole.
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  dir.Write("out.json", "old");
+  fs::create_symlink("/dev/full", dir / "out.json.tmp");
+  ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o out.json"), {"out.json: cannot write the file"});
+  EXPECT_EQ(ReadText(dir / "out.json"), "old");
+  EXPECT_FALSE(fs::exists(fs::symlink_status(dir / "out.json.tmp")));
+}
+
+}  // namespace
+}  // namespace keysketch
