@@ -2,6 +2,7 @@ add_executable(keysketch
   main.cc
   cli_options.cc
   eval_command.cc
+  fit_prior_command.cc
   poses_command.cc
   reconstruct_command.cc
   report.cc

@@ -1,8 +1,10 @@
 #include "cli_options.h"
 
 #include <cstdlib>
+#include <filesystem>
 
 #include "keysketch/io/figure_file.h"
+#include "keysketch/io/prior_file.h"
 #include "keysketch/io/template_file.h"
 
 namespace keysketch::cli {
@@ -26,6 +28,9 @@ void AddCommonOptions(CLI::App* command, CommonOptions* options) {
   command->add_option("--margin", options->margin_deg, "Degrees of slack added to every joint limit")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 90.0));
+  command->add_option("--prior", options->prior,
+                      "Learned bone-direction prior: auto (the template's .prior.json when bundled), none, or a file")
+      ->capture_default_str();
 }
 
 std::string TemplateDir() {
@@ -35,6 +40,20 @@ std::string TemplateDir() {
 
 Result<Skeleton> LoadTemplate(const CommonOptions& options) {
   return io::LoadSkeleton(options.template_name, TemplateDir());
+}
+
+Result<DirectionPrior> LoadPrior(const CommonOptions& options, const Skeleton& skeleton) {
+  if (options.prior == "none") return DirectionPrior{};
+  std::string path = options.prior;
+  if (options.prior == "auto") {
+    const bool bundled = options.template_name.find('/') == std::string::npos &&
+                         options.template_name.find(".json") == std::string::npos;
+    path = TemplateDir() + "/" + options.template_name + ".prior.json";
+    if (!bundled || !std::filesystem::exists(path)) return DirectionPrior{};
+  }
+  Result<DirectionPrior> prior = io::ReadPrior(path, skeleton);
+  if (!prior) return Error{"--prior: " + prior.error()};
+  return prior;
 }
 
 Result<SequenceOptions> ToSequenceOptions(const CommonOptions& options) {

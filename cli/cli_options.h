@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "keysketch/core/direction_prior.h"
 #include "keysketch/core/result.h"
 #include "keysketch/core/skeleton.h"
 #include "keysketch/solve/sequence.h"
@@ -17,6 +18,7 @@ struct CommonOptions {
   std::string lengths = "template";  // template | longest | a rest-pose figure file
   double drawing_error = ScoringOptions{}.drawing_error;
   double margin_deg = ScoringOptions{}.limit_margin_deg;
+  std::string prior = "auto";  // auto | none | a prior file
 };
 
 // Adds --template, --scale, --lengths, --drawing-error and --margin to a subcommand.
@@ -27,5 +29,9 @@ std::string TemplateDir();
 
 Result<Skeleton> LoadTemplate(const CommonOptions& options);
 Result<SequenceOptions> ToSequenceOptions(const CommonOptions& options);
+
+// The learned prior to rank with: --prior auto loads <template dir>/<template>.prior.json for a bundled template
+// when it exists; none gives an empty prior; anything else is a prior file.
+Result<DirectionPrior> LoadPrior(const CommonOptions& options, const Skeleton& skeleton);
 
 }  // namespace keysketch::cli

@@ -16,5 +16,6 @@ std::string& CommandLine();
 Action RegisterPoses(CLI::App* app);
 Action RegisterReconstruct(CLI::App* app);
 Action RegisterEval(CLI::App* app);
+Action RegisterFitPrior(CLI::App* app);
 
 }  // namespace keysketch::cli

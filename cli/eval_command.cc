@@ -14,6 +14,7 @@ struct EvalOptions {
   eval::EvaluationOptions eval;
   std::string selection = "extremes";
   std::string lengths = "skeleton";
+  std::string preferences = "both";
   std::string json;
   std::string markdown;
   bool quiet = false;
@@ -37,6 +38,18 @@ int RunEval(EvalOptions o, const std::string& command_line) {
     o.eval.lengths = eval::LengthChoice::kLongest;
   } else if (o.lengths != "skeleton") {
     return fail("--lengths: '" + o.lengths + "' is not skeleton or longest");
+  }
+  if (o.preferences == "paper") {
+    o.eval.learned_prior = false;
+  } else if (o.preferences == "prior") {
+    o.eval.scoring.preferred_weight = 0;
+    o.eval.scoring.balance_weight = 0;
+  } else if (o.preferences == "none") {
+    o.eval.learned_prior = false;
+    o.eval.scoring.preferred_weight = 0;
+    o.eval.scoring.balance_weight = 0;
+  } else if (o.preferences != "both") {
+    return fail("--preferences: '" + o.preferences + "' is not both, paper, prior or none");
   }
   if (!o.quiet) o.eval.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   Result<eval::EvaluationReport> report = eval::RunEvaluation(*skeleton, o.eval);
@@ -80,6 +93,14 @@ Action RegisterEval(CLI::App* app) {
       ->capture_default_str();
   command->add_option("--drawing-error", o->eval.scoring.drawing_error, "As for poses")->capture_default_str();
   command->add_option("--margin", o->eval.scoring.limit_margin_deg, "As for poses")->capture_default_str();
+  command->add_option("--preferences", o->preferences,
+                      "Ranking: both (the paper's preferences and a learned prior), paper (preferred angle, balance, "
+                      "coherence), prior (learned prior and coherence) or none (coherence only)")
+      ->capture_default_str();
+  command->add_option("--coherence", o->eval.scoring.coherence_weight, "Weight of coherence with the previous keyframe")
+      ->capture_default_str();
+  command->add_option("--prior-weight", o->eval.scoring.prior_weight, "Weight of the learned prior")
+      ->capture_default_str();
   command->add_option("--json", o->json, "Also write the report as JSON here");
   command->add_option("--markdown", o->markdown, "Also write the Markdown report here");
   command->add_flag("-q,--quiet", o->quiet, "No progress lines");

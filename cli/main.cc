@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   add(keysketch::cli::RegisterPoses(&app));
   add(keysketch::cli::RegisterReconstruct(&app));
   add(keysketch::cli::RegisterEval(&app));
+  add(keysketch::cli::RegisterFitPrior(&app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

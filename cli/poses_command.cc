@@ -33,6 +33,12 @@ int RunPoses(const PosesOptions& o) {
     std::cerr << "keysketch: " << options.error() << "\n";
     return 2;
   }
+  Result<DirectionPrior> prior = LoadPrior(o.common, *skeleton);
+  if (!prior) {
+    std::cerr << "keysketch: " << prior.error() << "\n";
+    return 2;
+  }
+  options->prior = &*prior;
   std::vector<KeyframeChoice> choices(1);
   if (!o.pins.empty()) {
     choices[0].pins.assign(skeleton->bone_count(), Pin::kFree);

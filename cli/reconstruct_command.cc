@@ -53,6 +53,9 @@ int RunReconstruct(const ReconstructOptions& o) {
   if (!skeleton) return fail(skeleton.error());
   Result<SequenceOptions> options = ToSequenceOptions(o.common);
   if (!options) return fail(options.error());
+  Result<DirectionPrior> prior = LoadPrior(o.common, *skeleton);
+  if (!prior) return fail(prior.error());
+  options->prior = &*prior;
   std::vector<Figure> figures;
   for (const std::string& path : o.figures) {
     Result<Figure> figure = io::ReadFigure(path);

@@ -1,4 +1,6 @@
 add_library(keysketch_core
+  direction_prior.cc
+  direction_prior_fitter.cc
   figure.cc
   joint_limits.cc
   skeleton.cc

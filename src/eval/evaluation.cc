@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <random>
 
+#include "keysketch/core/direction_prior_fitter.h"
 #include "keysketch/io/bvh.h"
 #include "keysketch/io/mocap_map.h"
 #include "keysketch/label/labeling.h"
@@ -170,7 +171,15 @@ Result<EvaluationReport> RunEvaluation(const Skeleton& skeleton, EvaluationOptio
   EvaluationReport report;
   std::mt19937 random(o.seed);
   const int n = skeleton.bone_count();
-  for (const Clip& clip : *clips) {
+  DirectionPriorFitter fitter(skeleton);
+  if (o.learned_prior) {
+    for (size_t c = 0; c < clips->size(); ++c) {
+      for (const Joints& frame : (*clips)[c].frames) fitter.AddPose(frame, static_cast<int>(c));
+    }
+  }
+  for (size_t clip_index = 0; clip_index < clips->size(); ++clip_index) {
+    const Clip& clip = (*clips)[clip_index];
+    const DirectionPrior prior = o.learned_prior ? fitter.Fit(static_cast<int>(clip_index)) : DirectionPrior{};
     ClipResult clip_result{clip.name, clip.map, {}};
     const std::vector<int> keys = SelectKeyframes(clip.frames, skeleton.root_joint, o.keyframes, o.selection);
     const double height = skeleton.Diameter(clip.lengths);  // head to ankle: the figure's size
@@ -212,7 +221,7 @@ Result<EvaluationReport> RunEvaluation(const Skeleton& skeleton, EvaluationOptio
                                                  lengths, scale, o.scoring);
           Result<Reconstruction> r = Reconstruct(skeleton, drawn[k], lengths, scale);
           if (!r) return Error{clip.name + ": " + r.error()};
-          PoseModel model(skeleton, *r, o.scoring, previous_directions);
+          PoseModel model(skeleton, *r, o.scoring, previous_directions, &prior);
           Result<PoseSearch> search = PoseSearch::Create(model);
           if (!search) return Error{search.error()};
           BonePins pins(n, Pin::kFree);

@@ -5,6 +5,7 @@ add_library(keysketch_io
   json_file.cc
   mocap_map.cc
   poses_file.cc
+  prior_file.cc
   template_file.cc
 )
 target_include_directories(keysketch_io PUBLIC ${CMAKE_SOURCE_DIR}/include)

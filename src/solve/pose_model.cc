@@ -11,7 +11,8 @@ constexpr double kMicroDegreesPerRadian = 180.0 / M_PI * 1e6;
 }  // namespace
 
 bool ScoringOptions::Validate(std::string* error) const {
-  const double values[] = {drawing_error, limit_margin_deg, preferred_weight, balance_weight, coherence_weight};
+  const double values[] = {drawing_error, limit_margin_deg, preferred_weight, balance_weight, coherence_weight,
+                           prior_weight};
   for (double v : values) {
     if (!std::isfinite(v) || v < 0) {
       *error = "scoring options must be finite and not negative";
@@ -26,8 +27,12 @@ bool ScoringOptions::Validate(std::string* error) const {
 }
 
 PoseModel::PoseModel(const Skeleton& skeleton, const Reconstruction& reconstruction, const ScoringOptions& options,
-                     std::vector<Eigen::Vector3d> previous_directions)
-    : skeleton_(skeleton), reconstruction_(reconstruction), options_(options), previous_(std::move(previous_directions)) {
+                     std::vector<Eigen::Vector3d> previous_directions, const DirectionPrior* prior)
+    : skeleton_(skeleton),
+      reconstruction_(reconstruction),
+      options_(options),
+      previous_(std::move(previous_directions)),
+      prior_(prior && !prior->empty() && options.prior_weight > 0 ? prior : nullptr) {
   tolerance_.drawing_error = options.drawing_error * skeleton.Diameter(reconstruction.length);
   tolerance_.margin = options.limit_margin_deg * M_PI / 180.0;
   const std::vector<Eigen::Vector3d> vectors = BoneVectors(reconstruction, skeleton, BoneSigns(skeleton.bone_count(), true));
@@ -41,6 +46,11 @@ PoseModel::PoseModel(const Skeleton& skeleton, const Reconstruction& reconstruct
   }
   if (!previous_.empty() && options.coherence_weight > 0) {
     for (int b = 0; b < skeleton.bone_count(); ++b) factors_.push_back({FactorKind::kCoherence, b, {b}});
+  }
+  if (prior_) {
+    for (size_t t = 0; t < prior_->terms.size(); ++t) {
+      factors_.push_back({FactorKind::kPrior, static_cast<int>(t), PriorScope(skeleton, prior_->terms[t])});
+    }
   }
 }
 
@@ -60,6 +70,13 @@ PoseScore PoseModel::Evaluate(int factor, const std::vector<Eigen::Vector3d>& bo
       if (v.norm() == 0 || before.norm() == 0) return {};
       const double angle = std::atan2(v.cross(before).norm(), v.dot(before));
       return {0, options_.coherence_weight * std::log(1.0 - 0.5 * angle / M_PI)};
+    }
+    case FactorKind::kPrior: {
+      const DirectionPriorTerm& term = prior_->terms[f.index];
+      const Eigen::Vector3d d = PriorDirection(skeleton_, term, bone_vectors);
+      if (d.norm() < 0.5) return {};
+      // Relative to the uniform density, so that a bone the prior knows nothing about scores 0.
+      return {0, options_.prior_weight * (prior_->densities[term.density].LogDensity(d) + std::log(4 * M_PI))};
     }
   }
   return {};

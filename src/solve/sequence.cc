@@ -94,7 +94,7 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
       if (choices[k].pins.size() != key.pins.size()) return Error{sources[k] + ": pins for a different template"};
       key.pins = choices[k].pins;
     }
-    const PoseModel model(skeleton, key.reconstruction, options.scoring, previous);
+    const PoseModel model(skeleton, key.reconstruction, options.scoring, previous, options.prior);
     Result<PoseSearch> search = PoseSearch::Create(model);
     if (!search) return Error{search.error()};
     key.search = search->Run(key.pins);

@@ -1,1 +1,2 @@
 keysketch_test(joint_limits_test joint_limits_test.cc)
+keysketch_test(direction_prior_test direction_prior_test.cc)

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <random>
 
+#include "keysketch/core/direction_prior_fitter.h"
 #include "keysketch/solve/brute_force.h"
 #include "keysketch/solve/pose_search.h"
 #include "synthetic.h"
@@ -43,7 +44,7 @@ struct Stats {
 };
 
 void Compare(const Skeleton& skeleton, std::mt19937* random, double max_angle, bool pins_on, bool coherence,
-             Stats* stats) {
+             Stats* stats, const DirectionPrior* prior = nullptr) {
   const std::vector<double> lengths = RestLengths(skeleton);
   const Figure figure = Draw(skeleton, RandomPose(skeleton, lengths, random, max_angle), 200);
   // Some bones drawn too long, as real drawings have them.
@@ -57,7 +58,7 @@ void Compare(const Skeleton& skeleton, std::mt19937* random, double max_angle, b
     const auto before = RandomPose(skeleton, lengths, random, max_angle);
     for (const Bone& b : skeleton.bones) previous.push_back((before[b.child_joint] - before[b.parent_joint]).normalized());
   }
-  const PoseModel model(skeleton, *r, ScoringOptions{}, previous);
+  const PoseModel model(skeleton, *r, ScoringOptions{}, previous, prior);
   Result<PoseSearch> search = PoseSearch::Create(model);
   ASSERT_TRUE(search.ok()) << search.error();
   BonePins pins(skeleton.bone_count(), Pin::kFree);
@@ -88,12 +89,12 @@ void Compare(const Skeleton& skeleton, std::mt19937* random, double max_angle, b
   stats->within_limits += dp.best.within_limits;
 }
 
-void CompareMany(const Skeleton& skeleton, int cases) {
+void CompareMany(const Skeleton& skeleton, int cases, const DirectionPrior* prior = nullptr) {
   std::mt19937 random(1234);
   Stats stats;
   for (int i = 0; i < cases; ++i) {
     const double max_angle[] = {M_PI, 1.2, 0.6, 0.25, 0.1};
-    Compare(skeleton, &random, max_angle[i % 5], i % 2 == 1, (i / 2) % 2 == 1, &stats);
+    Compare(skeleton, &random, max_angle[i % 5], i % 2 == 1, (i / 2) % 2 == 1, &stats, prior);
     if (::testing::Test::HasFailure()) return;
   }
   // Both regimes were exercised: drawings with valid poses and drawings where every pose violates a limit.
@@ -102,6 +103,14 @@ void CompareMany(const Skeleton& skeleton, int cases) {
 }
 
 TEST(PoseSearchTest, HumanMatchesBruteForce) { CompareMany(LoadBundled("human"), 60); }
+TEST(PoseSearchTest, HumanWithLearnedPriorMatchesBruteForce) {
+  const Skeleton human = LoadBundled("human");
+  DirectionPriorFitter fitter(human);
+  std::mt19937 random(21);
+  for (int i = 0; i < 200; ++i) fitter.AddPose(testing::RandomStandingHuman(human, &random, 0.6), 0);
+  const DirectionPrior prior = fitter.Fit();
+  CompareMany(human, 30, &prior);
+}
 TEST(PoseSearchTest, QuadrupedMatchesBruteForce) { CompareMany(LoadBundled("quadruped"), 30); }
 TEST(PoseSearchTest, SyntheticSkeletonsMatchBruteForce) {
   for (int bones : {7, 9, 12, 16}) CompareMany(Build(Centipede(bones)), 20);

@@ -35,6 +35,8 @@ struct EvaluationOptions {
   DrawingNoise noise;       // set from noise_preset by Validate
   LengthChoice lengths = LengthChoice::kSkeleton;
   ScoringOptions scoring;
+  // A bone-direction prior fitted, for each clip, to all the other clips (never to the clip it scores).
+  bool learned_prior = true;
   double click_gain = 0.005;   // a click must lower the error by this fraction of figure height
   double px_per_m = 250;       // drawing scale
   unsigned seed = 1;

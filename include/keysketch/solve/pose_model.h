@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "keysketch/core/direction_prior.h"
 #include "keysketch/core/joint_limits.h"
 #include "keysketch/core/skeleton.h"
 #include "keysketch/solve/reconstruction.h"
@@ -18,11 +19,12 @@ struct ScoringOptions {
   // How far a drawn joint may be off, as a fraction of the figure's size, and the slack added to every joint
   // limit. Chosen on the shared motion capture (tests/solve/mocap_culling_test.cc): the truth survives in 99.9%
   // of exact and 98.8% of careful-hand drawings while culling removes 57% and 74% of 2^14.
-  double drawing_error = 0.002;
+  double drawing_error = 0.0025;
   double limit_margin_deg = 3;
   double preferred_weight = 1;    // exponent on each preferred-angle preference
   double balance_weight = 1;      // exponent on the balance preference
   double coherence_weight = 1;    // exponent on each bone's coherence with the previous keyframe
+  double prior_weight = 1;        // exponent on each bone's learned direction density (when a prior is given)
   bool Validate(std::string* error) const;
 };
 
@@ -47,11 +49,11 @@ struct PoseScore {
 
 inline constexpr int64_t kPinPenalty = 1'000'000'000'000'000;  // above any sum of limit violations
 
-enum class FactorKind { kLimit, kBalance, kCoherence };
+enum class FactorKind { kLimit, kBalance, kCoherence, kPrior };
 
 struct Factor {
   FactorKind kind;
-  int index;               // limit index for kLimit, bone for kCoherence
+  int index;               // limit index for kLimit, bone for kCoherence, term for kPrior
   std::vector<int> scope;  // the bones it reads, sorted
 };
 
@@ -59,8 +61,10 @@ struct Factor {
 class PoseModel {
  public:
   // previous_directions: the previous keyframe's chosen unit bone directions (one per bone), or empty.
+  // prior: learned bone-direction densities for this skeleton (core/direction_prior.h), or null; it must outlive
+  // the model.
   PoseModel(const Skeleton& skeleton, const Reconstruction& reconstruction, const ScoringOptions& options,
-            std::vector<Eigen::Vector3d> previous_directions = {});
+            std::vector<Eigen::Vector3d> previous_directions = {}, const DirectionPrior* prior = nullptr);
   PoseModel(const PoseModel&) = delete;  // tolerance_ points into the model itself
   PoseModel& operator=(const PoseModel&) = delete;
 
@@ -83,6 +87,7 @@ class PoseModel {
   LimitTolerance tolerance_;
   std::vector<double> bone_uncertainty_;
   std::vector<Eigen::Vector3d> previous_;
+  const DirectionPrior* prior_;
   std::vector<Factor> factors_;
 };
 

@@ -30,6 +30,7 @@ struct SequenceOptions {
   // Scale: when unset, kRobust for template lengths and 1 (kGiven) for lengths measured on drawings.
   std::optional<ScaleOptions> scale;
   ScoringOptions scoring;
+  const DirectionPrior* prior = nullptr;  // learned bone-direction densities (must outlive the call), or none
 };
 
 // The user's decisions for one keyframe.

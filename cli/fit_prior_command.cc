@@ -1,0 +1,102 @@
+// keysketch fit-prior CLIPS... -o FILE: fit a template's bone-direction prior to motion-capture clips.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "cli_options.h"
+#include "commands.h"
+#include "keysketch/core/direction_prior_fitter.h"
+#include "keysketch/io/bvh.h"
+#include "keysketch/io/mocap_map.h"
+#include "keysketch/io/prior_file.h"
+
+namespace keysketch::cli {
+namespace {
+
+struct FitPriorOptions {
+  std::string template_name = "human";
+  std::vector<std::string> clips;
+  std::string maps;
+  std::string output;
+  double kernel_deg = 12;
+  int stride = 4;
+};
+
+int RunFitPrior(const FitPriorOptions& o) {
+  namespace fs = std::filesystem;
+  auto fail = [](const std::string& m) {
+    std::cerr << "keysketch: " << m << "\n";
+    return 2;
+  };
+  CommonOptions common;
+  common.template_name = o.template_name;
+  Result<Skeleton> skeleton = LoadTemplate(common);
+  if (!skeleton) return fail(skeleton.error());
+  Result<std::vector<io::MocapMap>> maps = io::ReadMocapMaps(o.maps);
+  if (!maps) return fail(maps.error());
+  std::vector<fs::path> files;
+  for (const std::string& c : o.clips) {
+    std::error_code ec;
+    if (fs::is_directory(c, ec)) {
+      for (const auto& e : fs::recursive_directory_iterator(c, ec)) {
+        if (e.is_regular_file() && e.path().extension() == ".bvh") files.push_back(e.path());
+      }
+    } else if (fs::is_regular_file(c, ec)) {
+      files.push_back(c);
+    } else {
+      return fail(c + ": no such file or folder");
+    }
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) return fail("no .bvh clips given");
+  DirectionPriorFitter fitter(*skeleton, o.kernel_deg);
+  std::vector<std::string> names;
+  for (size_t i = 0; i < files.size(); ++i) {
+    Result<io::BvhClip> clip = io::ReadBvh(files[i].string());
+    if (!clip) return fail(clip.error());
+    Result<io::MocapMap> map = io::SelectMocapMap(*maps, *clip, files[i].string());
+    if (!map) return fail(map.error());
+    for (int f = 0; f < clip->frame_count(); f += o.stride) {
+      Result<std::vector<Eigen::Vector3d>> joints = io::MapFrame(*clip, *map, f, skeleton->joint_names);
+      if (!joints) return fail(files[i].string() + ": " + joints.error());
+      fitter.AddPose(*joints, 0);
+    }
+    names.push_back(files[i].filename().string());
+    std::cerr << "[" << i + 1 << "/" << files.size() << "] " << files[i].string() << "\n";
+  }
+  const std::string temporary = o.output + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::trunc);
+    if (!(out << io::PriorToJson(fitter.Fit(), *skeleton, names)) || !out.flush()) {
+      fs::remove(temporary);
+      return fail(o.output + ": cannot write the file");
+    }
+  }
+  std::error_code ec;
+  fs::rename(temporary, o.output, ec);
+  if (ec) {
+    fs::remove(temporary);
+    return fail(o.output + ": cannot write the file (" + ec.message() + ")");
+  }
+  std::cout << "fitted the `" << skeleton->name << "` prior to " << files.size() << " clips: " << o.output << "\n";
+  return 0;
+}
+
+}  // namespace
+
+Action RegisterFitPrior(CLI::App* app) {
+  auto o = std::make_shared<FitPriorOptions>();
+  o->maps = std::string(KEYSKETCH_SOURCE_DIR) + "/data/mocap_maps";
+  CLI::App* command = app->add_subcommand(
+      "fit-prior", "Fit a template's learned bone-direction prior (docs/evaluation.md) to motion-capture clips.");
+  command->add_option("clips", o->clips, "BVH clips or folders of them (read recursively)")->required();
+  command->add_option("-o,--output", o->output, "The prior file to write, e.g. templates/human.prior.json")->required();
+  command->add_option("-t,--template", o->template_name, "Template skeleton")->capture_default_str();
+  command->add_option("--maps", o->maps, "Folder of joint maps (docs/mocap-maps.md)")->capture_default_str();
+  command->add_option("--kernel", o->kernel_deg, "Kernel spread, degrees")->capture_default_str()->check(CLI::Range(1.0, 90.0));
+  command->add_option("--stride", o->stride, "Use every Nth frame")->capture_default_str()->check(CLI::Range(1, 1000));
+  return [o] { return RunFitPrior(*o); };
+}
+
+}  // namespace keysketch::cli

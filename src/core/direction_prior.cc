@@ -1,0 +1,154 @@
+#include "keysketch/core/direction_prior.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "keysketch/core/joint_limits.h"
+
+namespace keysketch {
+
+int SphericalDensity::Cell(const Eigen::Vector3d& d) const {
+  const double polar = std::atan2(std::hypot(d.x(), d.z()), d.y());  // [0, π]
+  double azimuth = std::atan2(d.x(), d.z());                         // (−π, π]
+  if (azimuth < 0) azimuth += 2 * M_PI;
+  const int p = std::min(polar_bins - 1, static_cast<int>(polar / M_PI * polar_bins));
+  const int a = std::min(azimuth_bins - 1, static_cast<int>(azimuth / (2 * M_PI) * azimuth_bins));
+  return p * azimuth_bins + a;
+}
+
+Eigen::Vector3d SphericalDensity::CellCentre(int cell) const {
+  const double polar = (cell / azimuth_bins + 0.5) * M_PI / polar_bins;
+  const double azimuth = (cell % azimuth_bins + 0.5) * 2 * M_PI / azimuth_bins;
+  return {std::sin(polar) * std::sin(azimuth), std::cos(polar), std::sin(polar) * std::cos(azimuth)};
+}
+
+double SphericalDensity::LogDensity(const Eigen::Vector3d& d) const {
+  if (log_density.empty()) return 0;
+  return log_density[Cell(d)];
+}
+
+namespace {
+
+// The body frame a bone's direction is best read in: its own swing limit's, else the nearest ancestor's, else
+// the frame whose lateral axis it lies on, else the first.
+int BodyFrameOf(const Skeleton& s, int bone) {
+  for (int b = bone; b >= 0; b = s.bones[b].parent_bone) {
+    for (const JointLimit& l : s.limits) {
+      if (l.type == LimitType::kSwing && l.swing.bone == b) return l.swing.frame;
+    }
+  }
+  for (size_t f = 0; f < s.frames.size(); ++f) {
+    for (const auto& step : s.frames[f].lateral.path) {
+      if (step.bone == bone) return static_cast<int>(f);
+    }
+  }
+  return s.frames.empty() ? -1 : 0;
+}
+
+bool HasSwing(const Skeleton& s, int bone) {
+  return std::any_of(s.limits.begin(), s.limits.end(),
+                     [&](const JointLimit& l) { return l.type == LimitType::kSwing && l.swing.bone == bone; });
+}
+
+bool IsFrameUp(const Skeleton& s, int bone, int* frame) {
+  for (size_t f = 0; f < s.frames.size(); ++f) {
+    if (s.frames[f].up.path.size() == 1 && s.frames[f].up.path[0].bone == bone) {
+      *frame = static_cast<int>(f);
+      return true;
+    }
+  }
+  return false;
+}
+
+bool OnFrameLateral(const Skeleton& s, int bone) {
+  for (const BodyFrame& f : s.frames) {
+    for (const auto& step : f.lateral.path) {
+      if (step.bone == bone) return true;
+    }
+  }
+  return false;
+}
+
+Eigen::Vector3d InFrame(const Eigen::Vector3d& y_axis, const Eigen::Vector3d& lateral, const Eigen::Vector3d& v,
+                        bool mirrored) {
+  if (y_axis.norm() < 1e-12 || v.norm() < 1e-12) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d y = y_axis.normalized();
+  Eigen::Vector3d x = lateral - lateral.dot(y) * y;
+  if (x.norm() < 1e-6 * std::max(1.0, lateral.norm())) return Eigen::Vector3d::Zero();
+  x.normalize();
+  const Eigen::Vector3d z = x.cross(y);
+  const Eigen::Vector3d d = v.normalized();
+  return {mirrored ? -d.dot(x) : d.dot(x), d.dot(y), d.dot(z)};
+}
+
+}  // namespace
+
+DirectionPrior PriorLayout(const Skeleton& s) {
+  DirectionPrior prior;
+  if (s.frames.empty()) return prior;
+  std::map<int, int> density_of_bone;  // left (or centre) bone → density
+  for (int b = 0; b < s.bone_count(); ++b) {
+    DirectionPriorTerm term;
+    term.bone = b;
+    const int child = s.bones[b].child_joint;
+    term.mirrored = s.joint_side[child] == Side::kRight;
+    int frame = -1;
+    if (IsFrameUp(s, b, &frame)) {
+      term.kind = PriorFrame::kWorldUp;
+      term.frame = frame;
+    } else if (HasSwing(s, b) || OnFrameLateral(s, b) || s.bones[b].parent_bone < 0) {
+      term.kind = PriorFrame::kBody;
+      term.frame = BodyFrameOf(s, b);
+    } else {
+      term.kind = PriorFrame::kParent;
+      term.frame = BodyFrameOf(s, b);
+    }
+    // Left and right bones share a density: the bone whose child joint is the left of a pair names it.
+    int key = b;
+    if (term.mirrored) {
+      const int left_child = s.mirror_joint[child];
+      if (s.bone_into_joint[left_child] >= 0) key = s.bone_into_joint[left_child];
+    }
+    auto it = density_of_bone.find(key);
+    if (it == density_of_bone.end()) {
+      it = density_of_bone.emplace(key, static_cast<int>(prior.densities.size())).first;
+      prior.densities.emplace_back();
+      prior.density_names.push_back(s.bones[key].name);
+    }
+    term.density = it->second;
+    prior.terms.push_back(term);
+  }
+  return prior;
+}
+
+Eigen::Vector3d PriorDirection(const Skeleton& s, const DirectionPriorTerm& term,
+                               const std::vector<Eigen::Vector3d>& bv) {
+  const BodyFrame& frame = s.frames[term.frame];
+  const Eigen::Vector3d lateral = VectorOf(frame.lateral, bv);
+  switch (term.kind) {
+    case PriorFrame::kBody:
+      return InFrame(VectorOf(frame.up, bv), lateral, bv[term.bone], term.mirrored);
+    case PriorFrame::kParent:
+      return InFrame(bv[s.bones[term.bone].parent_bone], lateral, bv[term.bone], term.mirrored);
+    case PriorFrame::kWorldUp:
+      return InFrame(Eigen::Vector3d::UnitY(), lateral, bv[term.bone], term.mirrored);
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+std::vector<int> PriorScope(const Skeleton& s, const DirectionPriorTerm& term) {
+  std::vector<int> scope{term.bone};
+  const BodyFrame& frame = s.frames[term.frame];
+  for (const auto& step : frame.lateral.path) scope.push_back(step.bone);
+  if (term.kind == PriorFrame::kBody) {
+    for (const auto& step : frame.up.path) scope.push_back(step.bone);
+  }
+  if (term.kind == PriorFrame::kParent) scope.push_back(s.bones[term.bone].parent_bone);
+  std::sort(scope.begin(), scope.end());
+  scope.erase(std::unique(scope.begin(), scope.end()), scope.end());
+  return scope;
+}
+
+}  // namespace keysketch

@@ -1,0 +1,107 @@
+#include "keysketch/core/direction_prior.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "keysketch/core/direction_prior_fitter.h"
+#include "keysketch/io/prior_file.h"
+#include "synthetic.h"
+
+namespace keysketch {
+namespace {
+
+double Integral(const SphericalDensity& d) {
+  double total = 0;
+  for (int p = 0; p < d.polar_bins; ++p) {
+    const double area = (std::cos(p * M_PI / d.polar_bins) - std::cos((p + 1) * M_PI / d.polar_bins)) *
+                        (2 * M_PI / d.azimuth_bins);
+    for (int a = 0; a < d.azimuth_bins; ++a) total += std::exp(d.log_density[p * d.azimuth_bins + a]) * area;
+  }
+  return total;
+}
+
+TEST(DirectionPriorTest, HumanLayoutReadsEachBoneInAFrameTheSearchCanUse) {
+  const Skeleton human = testing::LoadBundled("human");
+  const DirectionPrior layout = PriorLayout(human);
+  ASSERT_EQ(layout.terms.size(), static_cast<size_t>(human.bone_count()));
+  auto kind = [&](const char* bone) { return layout.terms[human.FindBone(bone)].kind; };
+  EXPECT_EQ(kind("spine"), PriorFrame::kWorldUp);
+  EXPECT_EQ(kind("l_upper_arm"), PriorFrame::kBody);
+  EXPECT_EQ(kind("l_thigh"), PriorFrame::kBody);
+  EXPECT_EQ(kind("l_forearm"), PriorFrame::kParent);
+  EXPECT_EQ(kind("r_shin"), PriorFrame::kParent);
+  // Left and right share: spine, neck, clavicle, upper arm, forearm, pelvis, thigh, shin.
+  EXPECT_EQ(layout.densities.size(), 8u);
+  EXPECT_EQ(layout.terms[human.FindBone("l_forearm")].density, layout.terms[human.FindBone("r_forearm")].density);
+  EXPECT_TRUE(layout.terms[human.FindBone("r_forearm")].mirrored);
+}
+
+TEST(DirectionPriorTest, FittedDensitiesIntegrateToOneAndPeakWhereTheDataIs) {
+  const Skeleton human = testing::LoadBundled("human");
+  DirectionPriorFitter fitter(human);
+  std::mt19937 random(4);
+  for (int i = 0; i < 300; ++i) fitter.AddPose(testing::RandomStandingHuman(human, &random, 0.3), 0);
+  const DirectionPrior prior = fitter.Fit();
+  for (const SphericalDensity& d : prior.densities) EXPECT_NEAR(Integral(d), 1.0, 0.03);
+  // Standing: the upper arm hangs down in the chest frame (−y); pointing up is rare.
+  const SphericalDensity& arm = prior.densities[prior.terms[human.FindBone("l_upper_arm")].density];
+  EXPECT_GT(arm.LogDensity({0, -1, 0}), std::log(1 / (4 * M_PI)) + 1);
+  EXPECT_LT(arm.LogDensity({0, 1, 0}), std::log(1 / (4 * M_PI)));
+  // The floor keeps every direction possible.
+  EXPECT_GT(arm.LogDensity({0, 1, 0}), std::log(0.01 / (4 * M_PI)));
+}
+
+TEST(DirectionPriorTest, LeavingAGroupOutForgetsIt) {
+  const Skeleton human = testing::LoadBundled("human");
+  DirectionPriorFitter fitter(human);
+  std::mt19937 random(5);
+  for (int i = 0; i < 100; ++i) fitter.AddPose(testing::RandomStandingHuman(human, &random, 0.2), 0);
+  // Group 1: arms straight up.
+  for (int i = 0; i < 100; ++i) {
+    auto pose = testing::RandomStandingHuman(human, &random, 0.2);
+    for (const char* side : {"l_", "r_"}) {
+      const std::string s = side;
+      const int shoulder = human.FindJoint(s + "shoulder"), elbow = human.FindJoint(s + "elbow"),
+                wrist = human.FindJoint(s + "wrist");
+      pose[elbow] = pose[shoulder] + Eigen::Vector3d(0, 0.33, 0);
+      pose[wrist] = pose[elbow] + Eigen::Vector3d(0, 0.26, 0);
+    }
+    fitter.AddPose(pose, 1);
+  }
+  const int arm = PriorLayout(human).terms[human.FindBone("l_upper_arm")].density;
+  const Eigen::Vector3d up(0, 1, 0);
+  EXPECT_GT(fitter.Fit().densities[arm].LogDensity(up), std::log(1 / (4 * M_PI)));
+  EXPECT_LT(fitter.Fit(1).densities[arm].LogDensity(up), std::log(1 / (4 * M_PI)) - 2);
+}
+
+TEST(DirectionPriorTest, PriorFilesRoundTripAndRefuseAnotherTemplate) {
+  const Skeleton human = testing::LoadBundled("human");
+  DirectionPriorFitter fitter(human);
+  std::mt19937 random(6);
+  for (int i = 0; i < 50; ++i) fitter.AddPose(testing::RandomStandingHuman(human, &random, 0.4), 0);
+  const DirectionPrior prior = fitter.Fit();
+  const std::string text = io::PriorToJson(prior, human, {"a.bvh"});
+  Result<DirectionPrior> back = io::ParsePrior(text, "p.json", human);
+  ASSERT_TRUE(back.ok()) << back.error();
+  for (size_t d = 0; d < prior.densities.size(); ++d) {
+    for (size_t c = 0; c < prior.densities[d].log_density.size(); ++c) {
+      EXPECT_NEAR(back->densities[d].log_density[c], prior.densities[d].log_density[c], 0.006);
+    }
+  }
+  const Skeleton dog = testing::LoadBundled("quadruped");
+  Result<DirectionPrior> wrong = io::ParsePrior(text, "p.json", dog);
+  ASSERT_FALSE(wrong.ok());
+  EXPECT_EQ(wrong.error(), "p.json: /template: a prior for template `human`, not `quadruped`");
+}
+
+TEST(DirectionPriorTest, TheBundledHumanPriorLoads) {
+  const Skeleton human = testing::LoadBundled("human");
+  Result<DirectionPrior> prior = io::ReadPrior(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.prior.json", human);
+  ASSERT_TRUE(prior.ok()) << prior.error();
+  for (const SphericalDensity& d : prior->densities) EXPECT_NEAR(Integral(d), 1.0, 0.03);
+}
+
+}  // namespace
+}  // namespace keysketch
