@@ -17,8 +17,8 @@ namespace keysketch {
 
 struct ScoringOptions {
   // How far a drawn joint may be off, as a fraction of the figure's size, and the slack added to every joint
-  // limit. Chosen on the shared motion capture (tests/solve/mocap_culling_test.cc): the truth survives in 99.9%
-  // of exact and 98.8% of careful-hand drawings while culling removes 57% and 74% of 2^14.
+  // limit. Chosen on the shared motion capture (tests/solve/mocap_culling_test.cc, keysketch eval): the truth
+  // survives in 100% of exact and 99.2% of careful-hand drawings while culling removes 54% and 71% of 2^14.
   double drawing_error = 0.0025;
   double limit_margin_deg = 3;
   double preferred_weight = 1;    // exponent on each preferred-angle preference
