@@ -29,6 +29,10 @@ double SphericalDensity::LogDensity(const Eigen::Vector3d& d) const {
   return log_density[Cell(d)];
 }
 
+double SphericalDensity::MaxLogDensity() const {
+  return log_density.empty() ? 0 : *std::max_element(log_density.begin(), log_density.end());
+}
+
 namespace {
 
 // The body frame a bone's direction is best read in: its own swing limit's, else the nearest ancestor's, else

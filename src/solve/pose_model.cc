@@ -48,6 +48,7 @@ PoseModel::PoseModel(const Skeleton& skeleton, const Reconstruction& reconstruct
     for (int b = 0; b < skeleton.bone_count(); ++b) factors_.push_back({FactorKind::kCoherence, b, {b}});
   }
   if (prior_) {
+    for (const SphericalDensity& d : prior_->densities) prior_peak_.push_back(d.MaxLogDensity());
     for (size_t t = 0; t < prior_->terms.size(); ++t) {
       factors_.push_back({FactorKind::kPrior, static_cast<int>(t), PriorScope(skeleton, prior_->terms[t])});
     }
@@ -75,8 +76,8 @@ PoseScore PoseModel::Evaluate(int factor, const std::vector<Eigen::Vector3d>& bo
       const DirectionPriorTerm& term = prior_->terms[f.index];
       const Eigen::Vector3d d = PriorDirection(skeleton_, term, bone_vectors);
       if (d.norm() < 0.5) return {};
-      // Relative to the uniform density, so that a bone the prior knows nothing about scores 0.
-      return {0, options_.prior_weight * (prior_->densities[term.density].LogDensity(d) + std::log(4 * M_PI))};
+      // A preference in (0, 1]: the density relative to its peak.
+      return {0, options_.prior_weight * (prior_->densities[term.density].LogDensity(d) - prior_peak_[term.density])};
     }
   }
   return {};

@@ -25,6 +25,8 @@ struct SphericalDensity {
   std::vector<float> log_density;  // polar_bins × azimuth_bins, row-major by polar bin
   // log p(d) for a unit vector d (nearest cell).
   double LogDensity(const Eigen::Vector3d& d) const;
+  // The largest log density: log p(d) − MaxLogDensity() is a preference in (0, 1] on the log scale.
+  double MaxLogDensity() const;
   int Cell(const Eigen::Vector3d& d) const;
   Eigen::Vector3d CellCentre(int cell) const;
 };

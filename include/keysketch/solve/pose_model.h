@@ -88,6 +88,7 @@ class PoseModel {
   std::vector<double> bone_uncertainty_;
   std::vector<Eigen::Vector3d> previous_;
   const DirectionPrior* prior_;
+  std::vector<double> prior_peak_;  // per density: its largest log density
   std::vector<Factor> factors_;
 };
 
