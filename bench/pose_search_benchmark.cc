@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "keysketch/io/prior_file.h"
 #include "keysketch/solve/brute_force.h"
 #include "keysketch/solve/pose_search.h"
 #include "synthetic.h"
@@ -40,6 +41,26 @@ void BM_DynamicProgramme(benchmark::State& state) {
   state.counters["bones"] = static_cast<double>(state.range(0));
 }
 BENCHMARK(BM_DynamicProgramme)->Arg(14)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMicrosecond)->Complexity();
+
+// As the CLI runs it for `human`: with the bundled learned prior and a previous keyframe's directions.
+void BM_DynamicProgrammeHumanWithPrior(benchmark::State& state) {
+  const Keyframe k = MakeKeyframe(14);
+  const BonePins pins(k.skeleton.bone_count(), Pin::kFree);
+  Result<DirectionPrior> prior = io::ReadPrior(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.prior.json", k.skeleton);
+  if (!prior) {
+    state.SkipWithError(prior.error().c_str());
+    return;
+  }
+  std::vector<Eigen::Vector3d> previous;
+  for (const Eigen::Vector3d& v : BoneVectors(k.reconstruction, k.skeleton, BoneSigns(14, true))) previous.push_back(v.normalized());
+  for (auto _ : state) {
+    const PoseModel model(k.skeleton, k.reconstruction, {}, previous, &*prior);
+    Result<PoseSearch> search = PoseSearch::Create(model);
+    SearchResult r = search->Run(pins);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_DynamicProgrammeHumanWithPrior)->Unit(benchmark::kMicrosecond);
 
 // The same outputs by scoring all 2^n poses.
 void BM_BruteForce(benchmark::State& state) {

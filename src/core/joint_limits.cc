@@ -41,6 +41,10 @@ double BoneUncertainty(int bone, const std::vector<Eigen::Vector3d>& bv, const L
 
 double VectorUncertainty(const JointVector& v, const std::vector<Eigen::Vector3d>& bv, const LimitTolerance& tol) {
   if (v.path.size() == 1) return BoneUncertainty(v.path[0].bone, bv, tol);
+  if (tol.vector_uncertainty) {
+    const double cached = tol.vector_uncertainty->Find(v, bv);
+    if (cached >= 0) return cached;
+  }
   return DirectionUncertainty(VectorOf(v, bv), tol.drawing_error);
 }
 
@@ -144,6 +148,39 @@ LimitResult Angle(const AngleLimit& al, const std::vector<Eigen::Vector3d>& bv, 
 }
 
 }  // namespace
+
+VectorUncertaintyCache::VectorUncertaintyCache(const Skeleton& skeleton,
+                                               const std::vector<Eigen::Vector3d>& toward, double drawing_error) {
+  std::vector<const JointVector*> vectors;
+  for (const BodyFrame& f : skeleton.frames) vectors.insert(vectors.end(), {&f.up, &f.lateral});
+  for (const JointLimit& l : skeleton.limits) {
+    if (l.type == LimitType::kAngle) vectors.insert(vectors.end(), {&l.angle.a, &l.angle.b});
+  }
+  for (const JointVector* v : vectors) {
+    if (v->path.size() < 2 || v->path.size() > 8) continue;
+    Entry entry{v, {}};
+    for (uint32_t bits = 0; bits < (1u << v->path.size()); ++bits) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (size_t i = 0; i < v->path.size(); ++i) {
+        Eigen::Vector3d b = toward[v->path[i].bone];
+        if (!(bits >> i & 1)) b.z() = -b.z();
+        sum += v->path[i].sign * b;
+      }
+      entry.by_signs.push_back(DirectionUncertainty(sum, drawing_error));
+    }
+    entries_.push_back(std::move(entry));
+  }
+}
+
+double VectorUncertaintyCache::Find(const JointVector& v, const std::vector<Eigen::Vector3d>& bv) const {
+  for (const Entry& e : entries_) {
+    if (e.vector != &v) continue;
+    uint32_t bits = 0;
+    for (size_t i = 0; i < v.path.size(); ++i) bits |= static_cast<uint32_t>(bv[v.path[i].bone].z() > 0) << i;
+    return e.by_signs[bits];
+  }
+  return -1;
+}
 
 Eigen::Vector3d VectorOf(const JointVector& v, const std::vector<Eigen::Vector3d>& bone_vectors) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();

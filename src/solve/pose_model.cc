@@ -32,12 +32,15 @@ PoseModel::PoseModel(const Skeleton& skeleton, const Reconstruction& reconstruct
       reconstruction_(reconstruction),
       options_(options),
       previous_(std::move(previous_directions)),
-      prior_(prior && !prior->empty() && options.prior_weight > 0 ? prior : nullptr) {
+      prior_(prior && !prior->empty() && options.prior_weight > 0 ? prior : nullptr),
+      vector_uncertainty_(skeleton, BoneVectors(reconstruction, skeleton, BoneSigns(skeleton.bone_count(), true)),
+                          options.drawing_error * skeleton.Diameter(reconstruction.length)) {
   tolerance_.drawing_error = options.drawing_error * skeleton.Diameter(reconstruction.length);
   tolerance_.margin = options.limit_margin_deg * M_PI / 180.0;
   const std::vector<Eigen::Vector3d> vectors = BoneVectors(reconstruction, skeleton, BoneSigns(skeleton.bone_count(), true));
   for (const Eigen::Vector3d& v : vectors) bone_uncertainty_.push_back(DirectionUncertainty(v, tolerance_.drawing_error));
   tolerance_.bone_uncertainty = &bone_uncertainty_;
+  tolerance_.vector_uncertainty = &vector_uncertainty_;
   for (size_t l = 0; l < skeleton.limits.size(); ++l) {
     factors_.push_back({FactorKind::kLimit, static_cast<int>(l), LimitScope(skeleton, skeleton.limits[l])});
   }

@@ -7,13 +7,16 @@ namespace keysketch {
 // One torso state's messages. psi[b][xp][x]: the factors anchored on bone b (with its pin) for its state x and
 // its forest parent's state xp (xp = 0 when it has none).
 struct PoseSearch::Pass {
+  struct Bone {
+    std::array<std::array<PoseScore, 2>, 2> psi;
+    std::array<PoseScore, 2> inside, up, outside;
+    std::array<int8_t, 2> arg_up;
+    PoseScore root_value;
+  };
   uint32_t torso_state = 0;
   PoseScore torso_score;
   PoseScore total;
-  std::vector<std::array<std::array<PoseScore, 2>, 2>> psi;
-  std::vector<std::array<PoseScore, 2>> inside, up, outside;
-  std::vector<std::array<int8_t, 2>> arg_up;
-  std::vector<PoseScore> root_value;
+  std::vector<Bone> bone;  // one allocation per torso state: this runs 2^k times a keyframe
   double count = 0;
 };
 
@@ -124,12 +127,7 @@ Result<PoseSearch> PoseSearch::Create(const PoseModel& model) {
 
 void PoseSearch::Forward(uint32_t t, const BonePins& pins, Pass* pass) const {
   pass->torso_state = t;
-  pass->psi.resize(n_);
-  pass->inside.assign(n_, {});
-  pass->up.resize(n_);
-  pass->outside.resize(n_);
-  pass->arg_up.resize(n_);
-  pass->root_value.assign(n_, {});
+  pass->bone.assign(n_, {});
 
   PoseScore torso_score;
   for (const Table& table : torso_tables_) torso_score += table.values[table.TorsoIndex(t)];
@@ -137,7 +135,7 @@ void PoseSearch::Forward(uint32_t t, const BonePins& pins, Pass* pass) const {
   pass->torso_score = torso_score;
 
   for (int b : forest_) {
-    auto& psi = pass->psi[b];
+    auto& psi = pass->bone[b].psi;
     for (int xp = 0; xp < 2; ++xp) {
       for (int x = 0; x < 2; ++x) psi[xp][x] = PinScore(pins[b], x);
     }
@@ -159,22 +157,22 @@ void PoseSearch::Forward(uint32_t t, const BonePins& pins, Pass* pass) const {
     const int parent_states = parent >= 0 ? 2 : 1;
     std::array<double, 2> count_up{0, 0};
     for (int xp = 0; xp < parent_states; ++xp) {
-      const PoseScore s0 = pass->psi[b][xp][0] + pass->inside[b][0];
-      const PoseScore s1 = pass->psi[b][xp][1] + pass->inside[b][1];
-      pass->arg_up[b][xp] = s1.Beats(s0) ? 1 : 0;
-      pass->up[b][xp] = s1.Beats(s0) ? s1 : s0;
+      const PoseScore s0 = pass->bone[b].psi[xp][0] + pass->bone[b].inside[0];
+      const PoseScore s1 = pass->bone[b].psi[xp][1] + pass->bone[b].inside[1];
+      pass->bone[b].arg_up[xp] = s1.Beats(s0) ? 1 : 0;
+      pass->bone[b].up[xp] = s1.Beats(s0) ? s1 : s0;
       for (int x = 0; x < 2; ++x) {
-        if (pass->psi[b][xp][x].within_limits()) count_up[xp] += count_inside[b][x];
+        if (pass->bone[b].psi[xp][x].within_limits()) count_up[xp] += count_inside[b][x];
       }
     }
     if (parent >= 0) {
       for (int xp = 0; xp < 2; ++xp) {
-        pass->inside[parent][xp] += pass->up[b][xp];
+        pass->bone[parent].inside[xp] += pass->bone[b].up[xp];
         count_inside[parent][xp] *= count_up[xp];
       }
     } else {
-      pass->root_value[b] = pass->up[b][0];
-      total += pass->up[b][0];
+      pass->bone[b].root_value = pass->bone[b].up[0];
+      total += pass->bone[b].up[0];
       count *= count_up[0];
     }
   }
@@ -187,15 +185,15 @@ void PoseSearch::Outward(Pass* pass) const {
     const int parent = forest_parent_[b];
     for (int x = 0; x < 2; ++x) {
       if (parent < 0) {
-        pass->outside[b][x] = pass->total - pass->root_value[b] + pass->psi[b][0][x];
+        pass->bone[b].outside[x] = pass->total - pass->bone[b].root_value + pass->bone[b].psi[0][x];
         continue;
       }
       PoseScore best;
       for (int xp = 0; xp < 2; ++xp) {
-        const PoseScore s = pass->psi[b][xp][x] + pass->outside[parent][xp] + pass->inside[parent][xp] - pass->up[b][xp];
+        const PoseScore s = pass->bone[b].psi[xp][x] + pass->bone[parent].outside[xp] + pass->bone[parent].inside[xp] - pass->bone[b].up[xp];
         if (xp == 0 || s.Beats(best)) best = s;
       }
-      pass->outside[b][x] = best;
+      pass->bone[b].outside[x] = best;
     }
   }
 }
@@ -210,7 +208,7 @@ BoneSigns PoseSearch::Decode(const Pass& pass, int fixed_bone, int fixed_state) 
       const int c = stack.back();
       stack.pop_back();
       if (state[c] >= 0) continue;
-      state[c] = pass.arg_up[c][state[forest_parent_[c]]];
+      state[c] = pass.bone[c].arg_up[state[forest_parent_[c]]];
       stack.insert(stack.end(), forest_children_[c].begin(), forest_children_[c].end());
     }
   };
@@ -222,7 +220,7 @@ BoneSigns PoseSearch::Decode(const Pass& pass, int fixed_bone, int fixed_state) 
       PoseScore best;
       int best_xp = 0;
       for (int xp = 0; xp < 2; ++xp) {
-        const PoseScore s = pass.psi[child][xp][state[child]] + pass.outside[p][xp] + pass.inside[p][xp] - pass.up[child][xp];
+        const PoseScore s = pass.bone[child].psi[xp][state[child]] + pass.bone[p].outside[xp] + pass.bone[p].inside[xp] - pass.bone[child].up[xp];
         if (xp == 0 || s.Beats(best)) {
           best = s;
           best_xp = xp;
@@ -234,7 +232,7 @@ BoneSigns PoseSearch::Decode(const Pass& pass, int fixed_bone, int fixed_state) 
   }
   for (int b : forest_) {
     if (forest_parent_[b] < 0 && state[b] < 0) {
-      state[b] = pass.arg_up[b][0];
+      state[b] = pass.bone[b].arg_up[0];
       descend(b);
     }
   }
@@ -267,7 +265,7 @@ SearchResult PoseSearch::Run(const BonePins& pins) const {
     offer(&best, pass.total, t);
     for (size_t i = 0; i < torso_.size(); ++i) offer(&marginal[torso_[i]][t >> i & 1], pass.total, t);
     for (int b : forest_) {
-      for (int x = 0; x < 2; ++x) offer(&marginal[b][x], pass.outside[b][x] + pass.inside[b][x], t);
+      for (int x = 0; x < 2; ++x) offer(&marginal[b][x], pass.bone[b].outside[x] + pass.bone[b].inside[x], t);
     }
   }
 

@@ -13,12 +13,31 @@
 
 namespace keysketch {
 
+// DirectionUncertainty of multi-bone vectors (shoulder and hip lines, angle limits' vectors) for every depth-sign
+// combination of the bones on their path, precomputed once per keyframe.
+class VectorUncertaintyCache {
+ public:
+  // bone_vectors_toward: the keyframe's bone vectors with every bone pointing towards the viewer.
+  VectorUncertaintyCache(const Skeleton& skeleton, const std::vector<Eigen::Vector3d>& bone_vectors_toward,
+                         double drawing_error);
+  // The uncertainty of `v` for the pose whose bone vectors are given, or a negative number when `v` is not cached.
+  double Find(const JointVector& v, const std::vector<Eigen::Vector3d>& bone_vectors) const;
+
+ private:
+  struct Entry {
+    const JointVector* vector;
+    std::vector<double> by_signs;  // bit i: path[i]'s bone points towards the viewer
+  };
+  std::vector<Entry> entries_;
+};
+
 struct LimitTolerance {
   double drawing_error = 0;  // how far a drawn joint may be off, world units (pixels / scale)
   double margin = 0;         // radians added to every limit (anatomical slack)
   // Optional: per bone, DirectionUncertainty of its vector (the same for both depth signs), precomputed once per
   // keyframe because limits are evaluated for many sign combinations.
   const std::vector<double>* bone_uncertainty = nullptr;
+  const VectorUncertaintyCache* vector_uncertainty = nullptr;  // optional, likewise
 };
 
 struct LimitResult {

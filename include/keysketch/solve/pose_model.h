@@ -84,10 +84,11 @@ class PoseModel {
   const Skeleton& skeleton_;
   const Reconstruction& reconstruction_;
   ScoringOptions options_;
-  LimitTolerance tolerance_;
-  std::vector<double> bone_uncertainty_;
   std::vector<Eigen::Vector3d> previous_;
   const DirectionPrior* prior_;
+  LimitTolerance tolerance_;
+  std::vector<double> bone_uncertainty_;
+  VectorUncertaintyCache vector_uncertainty_;
   std::vector<double> prior_peak_;  // per density: its largest log density
   std::vector<Factor> factors_;
 };
