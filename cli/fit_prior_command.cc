@@ -1,5 +1,4 @@
 // keysketch fit-prior CLIPS... -o FILE: fit a template's bone-direction prior to motion-capture clips.
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -37,19 +36,10 @@ int RunFitPrior(const FitPriorOptions& o) {
   if (!maps) return fail(maps.error());
   std::vector<fs::path> files;
   for (const std::string& c : o.clips) {
-    std::error_code ec;
-    if (fs::is_directory(c, ec)) {
-      for (const auto& e : fs::recursive_directory_iterator(c, ec)) {
-        if (e.is_regular_file() && e.path().extension() == ".bvh") files.push_back(e.path());
-      }
-    } else if (fs::is_regular_file(c, ec)) {
-      files.push_back(c);
-    } else {
-      return fail(c + ": no such file or folder");
-    }
+    Result<std::vector<std::string>> listed = io::ListBvhClips(c);
+    if (!listed) return fail(listed.error());
+    files.insert(files.end(), listed->begin(), listed->end());
   }
-  std::sort(files.begin(), files.end());
-  if (files.empty()) return fail("no .bvh clips given");
   DirectionPriorFitter fitter(*skeleton, o.kernel_deg);
   std::vector<std::string> names;
   for (size_t i = 0; i < files.size(); ++i) {

@@ -79,19 +79,9 @@ struct Clip {
 Result<std::vector<Clip>> LoadClips(const Skeleton& skeleton, const EvaluationOptions& o) {
   Result<std::vector<io::MocapMap>> maps = io::ReadMocapMaps(o.maps);
   if (!maps) return Error{maps.error()};
-  std::vector<fs::path> files;
-  std::error_code ec;
-  if (fs::is_regular_file(o.clips, ec)) {
-    files.push_back(o.clips);
-  } else if (fs::is_directory(o.clips, ec)) {
-    for (const auto& entry : fs::recursive_directory_iterator(o.clips, ec)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".bvh") files.push_back(entry.path());
-    }
-  } else {
-    return Error{o.clips + ": no such file or folder"};
-  }
-  std::sort(files.begin(), files.end());
-  if (files.empty()) return Error{o.clips + ": no .bvh clips found"};
+  Result<std::vector<std::string>> listed = io::ListBvhClips(o.clips);
+  if (!listed) return Error{listed.error()};
+  std::vector<fs::path> files(listed->begin(), listed->end());
   if (o.max_clips > 0 && static_cast<int>(files.size()) > o.max_clips) files.resize(o.max_clips);
   std::vector<Clip> clips;
   for (const fs::path& file : files) {

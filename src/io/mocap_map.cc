@@ -227,4 +227,23 @@ Result<std::vector<Eigen::Vector3d>> MapFrame(const BvhClip& clip, const MocapMa
   return positions;
 }
 
+Result<std::vector<std::string>> ListBvhClips(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> clips;
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) {
+    clips.push_back(path);
+  } else if (fs::is_directory(path, ec)) {
+    for (auto it = fs::recursive_directory_iterator(path, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      if (it->is_regular_file() && it->path().extension() == ".bvh") clips.push_back(it->path().string());
+    }
+    if (ec) return Error{path + ": cannot read the folder (" + ec.message() + ")"};
+  } else {
+    return Error{path + ": no such file or folder"};
+  }
+  std::sort(clips.begin(), clips.end());
+  if (clips.empty()) return Error{path + ": no .bvh clips found"};
+  return clips;
+}
+
 }  // namespace keysketch::io

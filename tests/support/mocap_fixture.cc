@@ -24,12 +24,9 @@ std::vector<MocapClipPoses> LoadSharedMocap(const Skeleton& skeleton, int sample
     std::abort();
   };
   if (!maps) die(maps.error());
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::recursive_directory_iterator(folder)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".bvh") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  for (const fs::path& file : files) {
+  Result<std::vector<std::string>> files = io::ListBvhClips(folder.string());
+  if (!files) die(files.error());
+  for (const fs::path file : *files) {
     Result<io::BvhClip> clip = io::ReadBvh(file.string());
     if (!clip) die(clip.error());
     Result<io::MocapMap> map = io::SelectMocapMap(*maps, *clip, file.string());

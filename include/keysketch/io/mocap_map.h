@@ -27,6 +27,10 @@ struct MocapMap {
 Result<MocapMap> ReadMocapMap(const std::string& path);
 // Same, from JSON text; `name` stands in for the file name in messages.
 Result<MocapMap> ParseMocapMap(const std::string& text, const std::string& name);
+// The .bvh clips at `path`: the file itself, or every .bvh under a folder (recursively), sorted. Fails when the path
+// does not exist or holds no clip.
+Result<std::vector<std::string>> ListBvhClips(const std::string& path);
+
 // Every *.json map in a folder, sorted by name.
 Result<std::vector<MocapMap>> ReadMocapMaps(const std::string& folder);
 
