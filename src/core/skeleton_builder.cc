@@ -331,10 +331,11 @@ class Builder {
   bool Balance() {
     if (!raw_.balance) return true;
     const RawBalance& rb = *raw_.balance;
-    std::array<std::string, 2> lean{rb.from, rb.to};
-    if (!Vector(lean, "/balance", &s_.balance.lean) || !Vector(rb.lateral, "/balance/lateral", &s_.balance.lateral)) {
-      return false;
-    }
+    int from, to;
+    if (!JointOf(rb.from, "/balance/from", &from) || !JointOf(rb.to, "/balance/to", &to)) return false;
+    if (from == to) return Fail("/balance/to", "must differ from /balance/from");
+    s_.balance.lean = s_.Path(from, to);
+    if (!Vector(rb.lateral, "/balance/lateral", &s_.balance.lateral)) return false;
     s_.has_balance = true;
     return true;
   }
