@@ -18,6 +18,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Ceres 2.1 REQUIRED)  # keysketch_optimize only, privately: no public header includes Ceres
 
 # Where the bundled templates and the shared motion-capture data live; the CLI and the tests look there.
 set(KEYSKETCH_TEMPLATE_DIR "${CMAKE_SOURCE_DIR}/templates")

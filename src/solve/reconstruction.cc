@@ -61,6 +61,7 @@ Result<Reconstruction> Reconstruct(const Skeleton& skeleton, const std::vector<E
   r.joint_xy.resize(joints_px.size());
   for (size_t j = 0; j < joints_px.size(); ++j) r.joint_xy[j] = {joints_px[j].x() / r.scale, -joints_px[j].y() / r.scale};
   r.length.resize(n);
+  r.template_length = lengths;
   r.depth_offset.resize(n);
   r.stretched.resize(n);
   for (int b = 0; b < n; ++b) {
