@@ -6,3 +6,10 @@ if(KEYSKETCH_BUILD_TESTS)
   add_test(NAME pose_search_benchmark_smoke
            COMMAND pose_search_benchmark --benchmark_min_time=0.01 --benchmark_filter=BM_DynamicProgramme/14|BM_BruteForce/14)
 endif()
+
+add_executable(optimizer_benchmark optimizer_benchmark.cc)
+target_link_libraries(optimizer_benchmark PRIVATE keysketch_optimize keysketch_test_support benchmark::benchmark)
+if(KEYSKETCH_BUILD_TESTS)
+  add_test(NAME optimizer_benchmark_smoke
+           COMMAND optimizer_benchmark --benchmark_min_time=0.01 --benchmark_filter=/10/|/keyframes:10/)
+endif()

@@ -404,6 +404,7 @@ OptimizationResult KeyframeOptimizer::Solve(double squashiness) {
   const auto t0 = std::chrono::steady_clock::now();
   ceres::Solve(solver, m.problem.get(), &summary);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.jacobian_seconds = summary.jacobian_evaluation_time_in_seconds;
   result.summary = summary.BriefReport();
   result.iterations = static_cast<int>(summary.iterations.size()) - 1;  // iteration 0 is the start
 

@@ -61,7 +61,9 @@ struct OptimizerOptions {
   double direction_margin = 0.005;
   int max_iterations = 200;          // Levenberg–Marquardt iterations per solve
   LinearSolverChoice linear_solver = LinearSolverChoice::kAuto;
-  int dense_max_keyframes = 2;       // kAuto: dense up to this many keyframes (measured: docs/optimization.md)
+  // kAuto: dense up to this many keyframes. Measured (docs/optimization.md), sparse wins from one keyframe up, so
+  // kAuto is sparse unless this is raised.
+  int dense_max_keyframes = 0;
   // Central finite differences instead of automatic differentiation: slower, the same answer; for comparison
   // (the paper used finite differences).
   bool numeric_derivatives = false;
@@ -81,6 +83,7 @@ struct OptimizationResult {
   TermCosts cost_after{};       // at its end (equal to cost_before when it did not converge)
   int iterations = 0;
   double seconds = 0;           // wall time of the solve
+  double jacobian_seconds = 0;  // of which evaluating Jacobians (where automatic and numeric derivatives differ)
   double squashiness = 0;       // the squashiness solved for
   double Total(const TermCosts& costs) const;
 };
