@@ -11,5 +11,5 @@ add_executable(optimizer_benchmark optimizer_benchmark.cc)
 target_link_libraries(optimizer_benchmark PRIVATE keysketch_optimize keysketch_test_support benchmark::benchmark)
 if(KEYSKETCH_BUILD_TESTS)
   add_test(NAME optimizer_benchmark_smoke
-           COMMAND optimizer_benchmark --benchmark_min_time=0.01 --benchmark_filter=/10/|/keyframes:10/)
+           COMMAND optimizer_benchmark --benchmark_min_time=0.01 --benchmark_filter=keyframes:10/|SliderTick/10$)
 endif()

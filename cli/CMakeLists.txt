@@ -7,3 +7,6 @@ add_executable(keysketch
 )
 target_link_libraries(keysketch PRIVATE keysketch_io keysketch_solve keysketch_label CLI11::CLI11)
 target_compile_definitions(keysketch PRIVATE KEYSKETCH_TEMPLATE_DIR="${KEYSKETCH_TEMPLATE_DIR}")
+# Keyframe optimization (Ceres, through keysketch_optimize).
+target_sources(keysketch PRIVATE optimization_report.cc)
+target_link_libraries(keysketch PRIVATE keysketch_optimize)

@@ -3,12 +3,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "cli_options.h"
 #include "commands.h"
 #include "keysketch/io/choices_file.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/poses_file.h"
+#include "keysketch/solve/keyframe_optimizer.h"
+#include "optimization_report.h"
 #include "report.h"
 
 namespace keysketch::cli {
@@ -21,6 +24,9 @@ struct ReconstructOptions {
   std::string output;
   bool flips = false;
   bool quiet = false;
+  bool no_optimize = false;
+  bool verbose = false;
+  OptimizerOptions optimizer;
 };
 
 // Writes next to the target and renames, so a failed write never leaves a half-written file under its name.
@@ -67,13 +73,31 @@ int RunReconstruct(const ReconstructOptions& o) {
   }
   Result<std::vector<Keyframe>> keys = ReconstructSequence(*skeleton, figures, o.figures, choices, *options);
   if (!keys) return fail(keys.error());
-  const std::string json = io::PosesToJson(*skeleton, *keys, o.figures).dump(1) + "\n";
+  nlohmann::json poses = io::PosesToJson(*skeleton, *keys, o.figures);
+  // Optimize the chosen poses together (docs/optimization.md). A solve that fails or does not converge warns and
+  // keeps the unoptimized poses: the command still succeeds and writes them.
+  std::optional<OptimizationResult> optimized;
+  std::optional<ProblemSize> size;
+  if (!o.no_optimize) {
+    Result<KeyframeOptimizer> optimizer = KeyframeOptimizer::Create(*skeleton, *keys, o.optimizer);
+    if (!optimizer) return fail(optimizer.error());
+    optimized = optimizer->Solve();
+    size = optimizer->size();
+    AddOptimization(&poses, *skeleton, *optimized, o.optimizer);
+  }
+  const std::string json = poses.dump(1) + "\n";
   if (o.output == "-") {
+    if (optimized && (!optimized->converged || o.verbose)) PrintOptimization(std::cerr, *optimized, *size, o.verbose);
     std::cout << json;
     return 0;
   }
   if (!o.quiet) {
     for (size_t k = 0; k < keys->size(); ++k) PrintKeyframe(std::cout, *skeleton, (*keys)[k], o.figures[k], o.flips);
+  }
+  if (optimized && !optimized->converged) {
+    PrintOptimization(std::cerr, *optimized, *size, o.verbose);
+  } else if (optimized && !o.quiet) {
+    PrintOptimization(std::cout, *optimized, *size, o.verbose);
   }
   if (!o.output.empty()) {
     std::string error;
@@ -89,13 +113,26 @@ Action RegisterReconstruct(CLI::App* app) {
   auto options = std::make_shared<ReconstructOptions>();
   CLI::App* command = app->add_subcommand(
       "reconstruct", "A sequence of drawn keyframes: label each one, reconstruct it and rank its poses with "
-                     "coherence to the keyframe before; print the chosen poses and write them as a poses file.");
+                     "coherence to the keyframe before, optimize the chosen poses together (eqs. 4-9); print the "
+                     "chosen poses and write them as a poses file.");
   command->add_option("figures", options->figures, "Figure files, in keyframe order (docs/figures.md)")->required();
   AddCommonOptions(command, &options->common);
   command->add_option("--choices", options->choices, "Choices file: labelings and pinned bones (docs/choices.md)");
   command->add_option("-o,--output", options->output, "Write the poses file here (docs/poses.md); - for stdout");
   command->add_flag("--flips", options->flips, "Also print each keyframe's single-bone flips");
-  command->add_flag("-q,--quiet", options->quiet, "Print nothing but errors");
+  command->add_flag("-q,--quiet", options->quiet, "Print nothing but errors and warnings");
+  command->add_option("--squash", options->optimizer.squashiness,
+                      "Squashiness of the bones in the optimization: 0 rigid (template lengths), 1 follow the drawing")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--coincidence", options->optimizer.coincidence_epsilon,
+                      "Joints drawn closer than this fraction of the figure's height touch (eq. 6)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.99));
+  command->add_flag("--no-optimize", options->no_optimize,
+                    "Keep the chosen poses as reconstructed: no optimization over the keyframes");
+  command->add_flag("-v,--verbose", options->verbose,
+                    "Print each optimization term's cost before and after, and the solver's summary line");
   return [options] { return RunReconstruct(*options); };
 }
 
