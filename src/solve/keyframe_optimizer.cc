@@ -48,6 +48,7 @@ bool OptimizerOptions::Validate(std::string* error) const {
     return fail("the direction margin must lie in [0, 1) (a fraction of the figure's height)");
   }
   if (max_iterations < 1) return fail("max_iterations must be at least 1");
+  if (!(function_tolerance > 0 && function_tolerance < 1)) return fail("function_tolerance must lie in (0, 1)");
   if (dense_max_keyframes < 0) return fail("dense_max_keyframes must be ≥ 0");
   return true;
 }
@@ -397,6 +398,7 @@ OptimizationResult KeyframeOptimizer::Solve(double squashiness) {
   solver.linear_solver_type = m.size.linear_solver == "DENSE_NORMAL_CHOLESKY" ? ceres::DENSE_NORMAL_CHOLESKY
                                                                                 : ceres::SPARSE_NORMAL_CHOLESKY;
   solver.max_num_iterations = m.options.max_iterations;
+  solver.function_tolerance = m.options.function_tolerance;
   solver.num_threads = 1;
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;

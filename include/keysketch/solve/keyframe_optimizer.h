@@ -60,6 +60,9 @@ struct OptimizerOptions {
   // min(τ, half its chosen offset) on its chosen side. 0 is the paper's hinge at zero.
   double direction_margin = 0.005;
   int max_iterations = 200;          // Levenberg–Marquardt iterations per solve
+  // A solve has converged when an iteration lowers the cost by less than this fraction of it (Ceres'
+  // function_tolerance).
+  double function_tolerance = 1e-5;
   LinearSolverChoice linear_solver = LinearSolverChoice::kAuto;
   // kAuto: dense up to this many keyframes. Measured (docs/optimization.md), sparse wins from one keyframe up, so
   // kAuto is sparse unless this is raised.
