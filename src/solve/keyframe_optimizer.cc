@@ -83,9 +83,6 @@ struct KeyframeOptimizer::Impl {
   double* Direction(int f, int b) {
     return &parameters[3 * At(keyframes, 0) + keyframes + 3 * (static_cast<size_t>(f) * bones + b)];
   }
-  const double* Get(double* (Impl::*block)(int, int), int f, int j) const {
-    return (const_cast<Impl*>(this)->*block)(f, j);
-  }
 
   // The 1-parameter blocks whose sum is joint j's scene depth in keyframe f: c_f and the z on its path.
   void DepthPath(int f, int j, double sign, std::vector<std::pair<double*, double>>* out) {

@@ -88,6 +88,7 @@ struct OptimizationResult {
   double seconds = 0;           // wall time of the solve
   double jacobian_seconds = 0;  // of which evaluating Jacobians (where automatic and numeric derivatives differ)
   double squashiness = 0;       // the squashiness solved for
+  // Σ over the terms of `costs`: the objective Σ w_i·E_i of eq. 9, template units².
   double Total(const TermCosts& costs) const;
 };
 
