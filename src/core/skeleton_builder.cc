@@ -15,7 +15,8 @@ class Builder {
   Builder(const RawTemplate& raw, const std::string& source) : raw_(raw), source_(source) {}
 
   Result<Skeleton> Run() {
-    if (!Names() || !Tree() || !Pairs() || !Frames() || !Limits() || !Balance()) return Error{error_};
+    if (!Names() || !Tree() || !Pairs() || !Frames() || !Limits() || !Balance() ||
+        !RestPoseOf()) return Error{error_};
     return std::move(s_);
   }
 
@@ -336,6 +337,45 @@ class Builder {
       return false;
     }
     s_.has_balance = true;
+    return true;
+  }
+
+  // The rest pose: every bone a direction (or none given at all), bend axes only on bones with a parent bone and
+  // not along the bone or its parent; each axis is made perpendicular to its bone's rest direction.
+  bool RestPoseOf() {
+    if (!raw_.rest_pose) return true;
+    const RawRestPose& rp = *raw_.rest_pose;
+    RestPose& out = s_.rest_pose;
+    out.description = rp.description;
+    out.direction.assign(s_.bone_count(), Eigen::Vector3d::Zero());
+    out.bend_axis.assign(s_.bone_count(), Eigen::Vector3d::Zero());
+    for (const auto& [name, v] : rp.directions) {
+      const std::string place = "/rest_pose/directions/" + name;
+      const int bone = s_.FindBone(name);
+      if (bone < 0) return Fail(place, "unknown bone '" + name + "'");
+      if (!Direction(v, place, &out.direction[bone])) return false;
+    }
+    for (int b = 0; b < s_.bone_count(); ++b) {
+      if (out.direction[b].isZero()) {
+        return Fail("/rest_pose/directions", "missing bone '" + s_.bones[b].name + "': give every bone a direction");
+      }
+    }
+    for (const auto& [name, v] : rp.bend_axes) {
+      const std::string place = "/rest_pose/bend_axes/" + name;
+      const int bone = s_.FindBone(name);
+      if (bone < 0) return Fail(place, "unknown bone '" + name + "'");
+      if (s_.bones[bone].parent_bone < 0) return Fail(place, "a bend axis needs a bone with a parent bone");
+      Eigen::Vector3d axis;
+      if (!Direction(v, place, &axis)) return false;
+      for (int along : {bone, s_.bones[bone].parent_bone}) {
+        if (std::abs(axis.dot(out.direction[along])) > std::cos(10 * kDegree)) {
+          return Fail(place, "within 10 degrees of the rest direction of '" + s_.bones[along].name +
+                                 "': a flexion axis lies across the bones it joins");
+        }
+      }
+      out.bend_axis[bone] = (axis - axis.dot(out.direction[bone]) * out.direction[bone]).normalized();
+    }
+    s_.has_rest_pose = true;
     return true;
   }
 

@@ -56,7 +56,7 @@ class TemplateParser {
   bool Top(const json& j) {
     if (!r_.Object(j, "")) return false;
     if (!r_.OnlyKnown(j, "", {"keysketch_template", "name", "description", "joints", "root", "bones", "pairs",
-                              "frames", "limits", "balance", "units", "notes"})) {
+                              "frames", "limits", "balance", "units", "notes", "rest_pose"})) {
       return false;
     }
     const json* version = r_.Member(j, "", "keysketch_template", true);
@@ -118,6 +118,32 @@ class TemplateParser {
       }
       t_.balance = b;
     }
+    if (const json* rest = r_.Member(j, "", "rest_pose", false)) {
+      if (!RestPose(*rest)) return false;
+    }
+    return true;
+  }
+
+  // "rest_pose": {"description": "...", "directions": {bone: [x, y, z]}, "bend_axes": {bone: [x, y, z]}}
+  bool RestPose(const json& j) {
+    RawRestPose rest;
+    if (!r_.Object(j, "/rest_pose") ||
+        !r_.OnlyKnown(j, "/rest_pose", {"description", "directions", "bend_axes", "notes"}) ||
+        !OptionalString(j, "/rest_pose", "description", &rest.description)) {
+      return false;
+    }
+    auto vectors = [&](const char* key, bool required, std::map<std::string, std::array<double, 3>>* out) {
+      const std::string place = std::string("/rest_pose/") + key;
+      const json* m = r_.Member(j, "/rest_pose", key, required);
+      if (!m) return !required;
+      if (!r_.Object(*m, place)) return false;
+      for (const auto& [name, value] : m->items()) {
+        if (!Numbers(value, place + "/" + name, &(*out)[name])) return false;
+      }
+      return true;
+    };
+    if (!vectors("directions", true, &rest.directions) || !vectors("bend_axes", false, &rest.bend_axes)) return false;
+    t_.rest_pose = std::move(rest);
     return true;
   }
 

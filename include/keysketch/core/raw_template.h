@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -61,6 +62,15 @@ struct RawBalance {
   std::array<std::string, 2> lateral;
 };
 
+// The rest pose the exports start from (docs/templates.md, docs/export.md): every bone's direction in world axes
+// (X the figure's left, Y up, Z the way the figure faces), and for hinge joints the axis the child bone turns about
+// when the joint flexes, right-handed, in the rest pose. Optional: only export needs it.
+struct RawRestPose {
+  std::string description;                                   // e.g. "T-pose facing +Z"
+  std::map<std::string, std::array<double, 3>> directions;   // bone name → direction (any length but 0)
+  std::map<std::string, std::array<double, 3>> bend_axes;    // hinge child bone name → flexion axis
+};
+
 struct RawTemplate {
   std::string name;
   std::string description;
@@ -71,6 +81,7 @@ struct RawTemplate {
   std::vector<RawFrame> frames;
   std::vector<RawLimit> limits;
   std::optional<RawBalance> balance;
+  std::optional<RawRestPose> rest_pose;
 };
 
 }  // namespace keysketch

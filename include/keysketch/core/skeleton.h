@@ -84,6 +84,14 @@ struct BalancePreference {
   JointVector lateral;  // right → left
 };
 
+// The validated rest pose (RawRestPose): what every exported rotation is measured from. In the rest pose every
+// joint's rotation is the identity, so a bone's rest direction is also its direction in its parent's frame.
+struct RestPose {
+  std::string description;
+  std::vector<Eigen::Vector3d> direction;  // per bone: unit, world axes (X left, Y up, Z forward)
+  std::vector<Eigen::Vector3d> bend_axis;  // per bone: unit flexion axis of the joint at its parent end, or zero
+};
+
 struct Skeleton {
   std::string name;
   std::vector<std::string> joint_names;
@@ -96,6 +104,8 @@ struct Skeleton {
   std::vector<JointLimit> limits;
   bool has_balance = false;
   BalancePreference balance;
+  bool has_rest_pose = false;  // the template gave a rest pose
+  RestPose rest_pose;
 
   int joint_count() const { return static_cast<int>(joint_names.size()); }
   int bone_count() const { return static_cast<int>(bones.size()); }
