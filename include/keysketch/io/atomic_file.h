@@ -1,0 +1,14 @@
+// Writing a file so that a failure never leaves a half-written one under its name.
+#pragma once
+
+#include <string>
+
+#include "keysketch/core/result.h"
+
+namespace keysketch::io {
+
+// Writes `bytes` to `path` + ".tmp" and renames it over `path`. On failure nothing is left behind and the message
+// names the file: "anim.glb: cannot write the file (Permission denied)".
+Status WriteFileAtomically(const std::string& path, const std::string& bytes);
+
+}  // namespace keysketch::io

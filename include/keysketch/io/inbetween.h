@@ -1,0 +1,20 @@
+// In-betweens: the pose of an animation at any frame — local rotations slerped between the keys on either side,
+// bone lengths linear, the root on a line or a cubic Hermite spline through the keys (Animation::root_path).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "keysketch/io/animation.h"
+
+namespace keysketch::io {
+
+// The pose at `frame` (a frame number, fractional allowed). Before the first key and after the last the pose
+// holds still; at a key frame it is that key exactly.
+AnimationPose SampleAnimation(const Animation& animation, double frame);
+
+// The spline's tangent at each key (root units per frame): central differences (p[k+1] − p[k−1]) /
+// (f[k+1] − f[k−1]) inside, one-sided at the ends, zero for a single key. glTF CUBICSPLINE uses these × fps.
+std::vector<Eigen::Vector3d> RootTangents(const Animation& animation);
+
+}  // namespace keysketch::io

@@ -1,0 +1,153 @@
+#include "keysketch/io/animation.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "keysketch/io/rotations_from_positions.h"
+
+namespace keysketch::io {
+namespace {
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+double Animation::FigureHeight() const {
+  std::vector<Eigen::Vector3d> p(skeleton.joint_count(), Eigen::Vector3d::Zero());
+  double lo = 0, hi = 0;
+  for (int b = 0; b < skeleton.bone_count(); ++b) {
+    const Bone& bone = skeleton.bones[b];
+    p[bone.child_joint] = p[bone.parent_joint] + rest_lengths[b] * skeleton.rest_pose.direction[b];
+    lo = std::min(lo, p[bone.child_joint].y());
+    hi = std::max(hi, p[bone.child_joint].y());
+  }
+  return hi - lo;
+}
+
+bool AnimationOptions::Validate(int key_count, std::string* error) const {
+  if (!(fps > 0) || !std::isfinite(fps) || fps > 1000) {
+    *error = "the frame rate must be a number of frames a second above 0 and at most 1000";
+    return false;
+  }
+  if (!std::isfinite(scale) || scale < 0) {
+    *error = "the scale must be 0 (automatic) or a positive number";
+    return false;
+  }
+  if (key_frames.empty()) {
+    if (frame_step < 1) {
+      *error = "keys must be at least one frame apart";
+      return false;
+    }
+    return true;
+  }
+  if (static_cast<int>(key_frames.size()) != key_count) {
+    *error = std::to_string(key_frames.size()) + " frame numbers for " + std::to_string(key_count) +
+             " keyframes: give one per keyframe";
+    return false;
+  }
+  for (size_t k = 0; k < key_frames.size(); ++k) {
+    if (key_frames[k] < 0) {
+      *error = "frame number " + std::to_string(key_frames[k]) + " is negative";
+      return false;
+    }
+    if (k > 0 && key_frames[k] <= key_frames[k - 1]) {
+      *error = "frame numbers must increase: " + std::to_string(key_frames[k]) + " follows " +
+               std::to_string(key_frames[k - 1]);
+      return false;
+    }
+  }
+  return true;
+}
+
+Result<Animation> MakeAnimation(const Skeleton& skeleton, const std::vector<std::vector<Eigen::Vector3d>>& keyframes,
+                                const AnimationOptions& options) {
+  if (!skeleton.has_rest_pose) {
+    return Error{"template `" + skeleton.name + "` has no rest pose (\"rest_pose\", docs/templates.md) to export from"};
+  }
+  if (keyframes.empty()) return Error{"no keyframes to export"};
+  std::string why;
+  if (!options.Validate(static_cast<int>(keyframes.size()), &why)) return Error{why};
+  const int count = static_cast<int>(keyframes.size());
+  for (int k = 0; k < count; ++k) {
+    if (static_cast<int>(keyframes[k].size()) != skeleton.joint_count()) {
+      return Error{"keyframe " + std::to_string(k + 1) + " has " + std::to_string(keyframes[k].size()) +
+                   " joints, template `" + skeleton.name + "` has " + std::to_string(skeleton.joint_count())};
+    }
+    for (int j = 0; j < skeleton.joint_count(); ++j) {
+      if (!keyframes[k][j].allFinite()) {
+        return Error{"keyframe " + std::to_string(k + 1) + ": joint '" + skeleton.joint_names[j] +
+                     "' is not a finite point"};
+      }
+    }
+  }
+
+  Animation a;
+  a.skeleton = skeleton;
+  a.fps = options.fps;
+  a.root_path = options.root_path;
+  for (int k = 0; k < count; ++k) {
+    a.key_frames.push_back(options.key_frames.empty() ? k * options.frame_step : options.key_frames[k]);
+  }
+
+  // Per-bone median length over the keys, and the scale to export units.
+  std::vector<double> median(skeleton.bone_count());
+  for (int b = 0; b < skeleton.bone_count(); ++b) {
+    std::vector<double> lengths;
+    for (const auto& joints : keyframes) {
+      lengths.push_back((joints[skeleton.bones[b].child_joint] - joints[skeleton.bones[b].parent_joint]).norm());
+    }
+    median[b] = Median(lengths);
+  }
+  double scale = options.scale;
+  if (scale == 0) {
+    std::vector<double> ratios;
+    if (skeleton.HasRestLengths()) {
+      for (int b = 0; b < skeleton.bone_count(); ++b) {
+        if (median[b] > 0) ratios.push_back(skeleton.bones[b].rest_length / median[b]);
+      }
+    }
+    scale = ratios.empty() ? 1.0 : Median(ratios);
+  }
+  for (int b = 0; b < skeleton.bone_count(); ++b) a.rest_lengths.push_back(scale * median[b]);
+
+  for (int k = 0; k < count; ++k) {
+    std::vector<Eigen::Vector3d> joints = keyframes[k];
+    for (auto& p : joints) p *= scale;
+    AnimationPose pose = RotationsFromPositions(skeleton, joints);
+    // Keep each quaternion on the side of the previous key's, so interpolation takes the short way round.
+    if (k > 0) {
+      const AnimationPose& before = a.keys.back();
+      if (pose.root_rotation.dot(before.root_rotation) < 0) pose.root_rotation.coeffs() *= -1;
+      for (int b = 0; b < skeleton.bone_count(); ++b) {
+        if (pose.bone_rotation[b].dot(before.bone_rotation[b]) < 0) pose.bone_rotation[b].coeffs() *= -1;
+      }
+    }
+    a.keys.push_back(std::move(pose));
+  }
+  return a;
+}
+
+std::vector<Eigen::Quaterniond> WorldRotations(const Skeleton& skeleton, const AnimationPose& pose) {
+  std::vector<Eigen::Quaterniond> world(skeleton.bone_count());
+  for (int b = 0; b < skeleton.bone_count(); ++b) {
+    const int parent = skeleton.bones[b].parent_bone;
+    world[b] = (parent < 0 ? pose.root_rotation : world[parent]) * pose.bone_rotation[b];
+  }
+  return world;
+}
+
+std::vector<Eigen::Vector3d> JointPositions(const Skeleton& skeleton, const AnimationPose& pose) {
+  const std::vector<Eigen::Quaterniond> world = WorldRotations(skeleton, pose);
+  std::vector<Eigen::Vector3d> p(skeleton.joint_count(), pose.root_position);
+  for (int b = 0; b < skeleton.bone_count(); ++b) {
+    const Bone& bone = skeleton.bones[b];
+    p[bone.child_joint] = p[bone.parent_joint] + world[b] * (pose.bone_length[b] * skeleton.rest_pose.direction[b]);
+  }
+  return p;
+}
+
+}  // namespace keysketch::io

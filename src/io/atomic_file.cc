@@ -1,0 +1,29 @@
+#include "keysketch/io/atomic_file.h"
+
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+namespace keysketch::io {
+
+Status WriteFileAtomically(const std::string& path, const std::string& bytes) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out || !out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())) || !out.flush()) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      return Error{path + ": cannot write the file"};
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    return Error{path + ": cannot write the file (" + ec.message() + ")"};
+  }
+  return Status::Ok();
+}
+
+}  // namespace keysketch::io

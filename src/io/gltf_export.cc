@@ -1,0 +1,179 @@
+// glTF through tinygltf, which stays inside this file (no tinygltf type in a public header).
+#include "keysketch/io/gltf_export.h"
+
+#include <tiny_gltf.h>
+
+#include <cstring>
+#include <sstream>
+
+#include "keysketch/io/export_rig.h"
+#include "keysketch/io/inbetween.h"
+
+namespace keysketch::io {
+namespace {
+
+// Appends float data to the one buffer as its own buffer view and accessor; returns the accessor's index.
+class BufferWriter {
+ public:
+  explicit BufferWriter(tinygltf::Model* model) : model_(model) {
+    model_->buffers.emplace_back();
+  }
+
+  int Add(const std::vector<float>& values, int type, int components, bool with_bounds) {
+    std::vector<unsigned char>& data = model_->buffers[0].data;
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = data.size();  // always a multiple of 4: only floats are written
+    view.byteLength = values.size() * sizeof(float);
+    data.resize(data.size() + view.byteLength);
+    std::memcpy(data.data() + view.byteOffset, values.data(), view.byteLength);
+    model_->bufferViews.push_back(view);
+
+    tinygltf::Accessor accessor;
+    accessor.bufferView = static_cast<int>(model_->bufferViews.size()) - 1;
+    accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    accessor.type = type;
+    accessor.count = values.size() / components;
+    if (with_bounds) {
+      accessor.minValues.assign(components, INFINITY);
+      accessor.maxValues.assign(components, -INFINITY);
+      for (size_t i = 0; i < values.size(); ++i) {
+        accessor.minValues[i % components] = std::min<double>(accessor.minValues[i % components], values[i]);
+        accessor.maxValues[i % components] = std::max<double>(accessor.maxValues[i % components], values[i]);
+      }
+    }
+    model_->accessors.push_back(accessor);
+    return static_cast<int>(model_->accessors.size()) - 1;
+  }
+
+ private:
+  tinygltf::Model* model_;
+};
+
+std::vector<double> Values(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+void Push(std::vector<float>* out, const Eigen::Vector3d& v) {
+  for (int i = 0; i < 3; ++i) out->push_back(static_cast<float>(v[i]));
+}
+
+// glTF stores quaternions as x, y, z, w.
+void Push(std::vector<float>* out, const Eigen::Quaterniond& q) {
+  for (double c : {q.x(), q.y(), q.z(), q.w()}) out->push_back(static_cast<float>(c));
+}
+
+}  // namespace
+
+Result<std::string> AnimationToGltf(const Animation& a, GltfContainer container) {
+  const ExportRig rig = MakeExportRig(a.skeleton);
+  const int nodes = static_cast<int>(rig.nodes.size());
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "KeySketch 0.1.0 (tinygltf)";
+  BufferWriter buffer(&model);
+
+  // Nodes in the rest pose: rotations are the identity, offsets the rest lengths along the rest directions.
+  std::vector<Eigen::Vector3d> rest_world(nodes, Eigen::Vector3d::Zero());
+  for (int n = 0; n < nodes; ++n) {
+    const RigNode& r = rig.nodes[n];
+    tinygltf::Node node;
+    node.name = r.name;
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    if (r.offset_bone >= 0) offset = a.rest_lengths[r.offset_bone] * a.skeleton.rest_pose.direction[r.offset_bone];
+    if (!offset.isZero()) node.translation = Values(offset);
+    if (r.parent >= 0) {
+      rest_world[n] = rest_world[r.parent] + offset;
+      model.nodes[r.parent].children.push_back(n);
+    }
+    model.nodes.push_back(node);
+  }
+
+  // A skin over every node, bound in the rest pose, so importers build an armature from the nodes.
+  std::vector<float> inverse_bind;
+  for (int n = 0; n < nodes; ++n) {
+    Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+    m.block<3, 1>(0, 3) = (-rest_world[n]).cast<float>();
+    inverse_bind.insert(inverse_bind.end(), m.data(), m.data() + 16);  // column-major, as glTF wants
+  }
+  tinygltf::Skin skin;
+  skin.name = a.skeleton.name;
+  skin.skeleton = 0;
+  for (int n = 0; n < nodes; ++n) skin.joints.push_back(n);
+  skin.inverseBindMatrices = buffer.Add(inverse_bind, TINYGLTF_TYPE_MAT4, 16, false);
+  model.skins.push_back(skin);
+
+  tinygltf::Scene scene;
+  scene.name = a.skeleton.name;
+  scene.nodes.push_back(0);
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+
+  // The animation: one sampler per animated property, all on the keys' times.
+  std::vector<float> times;
+  for (int f : a.key_frames) times.push_back(static_cast<float>(f / a.fps));
+  const int input = buffer.Add(times, TINYGLTF_TYPE_SCALAR, 1, true);
+  std::vector<RigPose> poses;
+  for (const AnimationPose& key : a.keys) poses.push_back(PoseRig(rig, a.skeleton, key));
+  tinygltf::Animation animation;
+  animation.name = a.skeleton.name + " keyframes";
+  auto channel = [&](int n, const std::string& path, const std::vector<float>& output, int type, int components,
+                     const std::string& interpolation) {
+    tinygltf::AnimationSampler sampler;
+    sampler.input = input;
+    sampler.output = buffer.Add(output, type, components, false);
+    sampler.interpolation = interpolation;
+    animation.samplers.push_back(sampler);
+    tinygltf::AnimationChannel c;
+    c.sampler = static_cast<int>(animation.samplers.size()) - 1;
+    c.target_node = n;
+    c.target_path = path;
+    animation.channels.push_back(c);
+  };
+  for (int n = 0; n < nodes; ++n) {
+    if (rig.nodes[n].end) continue;  // end nodes never turn
+    std::vector<float> rotations;
+    for (const RigPose& pose : poses) Push(&rotations, pose.rotation[n]);
+    channel(n, "rotation", rotations, TINYGLTF_TYPE_VEC4, 4, "LINEAR");
+  }
+  std::vector<float> root;
+  if (a.root_path == RootPath::kSpline && a.key_count() > 1) {
+    // CUBICSPLINE output per key: in-tangent, value, out-tangent, tangents in units per second.
+    const std::vector<Eigen::Vector3d> tangents = RootTangents(a);
+    for (int k = 0; k < a.key_count(); ++k) {
+      Push(&root, tangents[k] * a.fps);
+      Push(&root, poses[k].translation[0]);
+      Push(&root, tangents[k] * a.fps);
+    }
+    channel(0, "translation", root, TINYGLTF_TYPE_VEC3, 3, "CUBICSPLINE");
+  } else {
+    for (const RigPose& pose : poses) Push(&root, pose.translation[0]);
+    channel(0, "translation", root, TINYGLTF_TYPE_VEC3, 3, "LINEAR");
+  }
+  for (int n = 1; n < nodes; ++n) {
+    if (!OffsetVaries(rig, a, n)) continue;
+    std::vector<float> translations;
+    for (const RigPose& pose : poses) Push(&translations, pose.translation[n]);
+    channel(n, "translation", translations, TINYGLTF_TYPE_VEC3, 3, "LINEAR");
+  }
+  model.animations.push_back(animation);
+  model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4);
+
+  // Timing that glTF itself has no field for, for tools that want the frame numbers back.
+  tinygltf::Value::Object timing;
+  timing["fps"] = tinygltf::Value(a.fps);
+  tinygltf::Value::Array frames;
+  for (int f : a.key_frames) frames.push_back(tinygltf::Value(f));
+  timing["key_frames"] = tinygltf::Value(frames);
+  tinygltf::Value::Object extras;
+  extras["keysketch"] = tinygltf::Value(timing);
+  model.animations[0].extras = tinygltf::Value(extras);
+
+  tinygltf::TinyGLTF writer;
+  std::ostringstream out;
+  const bool binary = container == GltfContainer::kBinary;
+  if (!writer.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/!binary, /*writeBinary=*/binary)) {
+    return Error{"tinygltf could not write the glTF model"};
+  }
+  return out.str();
+}
+
+}  // namespace keysketch::io

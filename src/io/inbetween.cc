@@ -1,0 +1,51 @@
+#include "keysketch/io/inbetween.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace keysketch::io {
+
+std::vector<Eigen::Vector3d> RootTangents(const Animation& a) {
+  const int n = a.key_count();
+  std::vector<Eigen::Vector3d> m(n, Eigen::Vector3d::Zero());
+  if (n < 2) return m;
+  for (int k = 0; k < n; ++k) {
+    const int lo = std::max(0, k - 1), hi = std::min(n - 1, k + 1);
+    m[k] = (a.keys[hi].root_position - a.keys[lo].root_position) / double(a.key_frames[hi] - a.key_frames[lo]);
+  }
+  return m;
+}
+
+AnimationPose SampleAnimation(const Animation& a, double frame) {
+  assert(a.key_count() > 0);
+  const int n = a.key_count();
+  if (n == 1 || frame <= a.key_frames.front()) return a.keys.front();
+  if (frame >= a.key_frames.back()) return a.keys.back();
+  const int k = static_cast<int>(std::upper_bound(a.key_frames.begin(), a.key_frames.end(), frame) -
+                                 a.key_frames.begin()) - 1;
+  const double span = a.key_frames[k + 1] - a.key_frames[k];
+  const double t = (frame - a.key_frames[k]) / span;
+  if (t == 0) return a.keys[k];
+  const AnimationPose& p0 = a.keys[k];
+  const AnimationPose& p1 = a.keys[k + 1];
+  AnimationPose out;
+  out.root_rotation = p0.root_rotation.slerp(t, p1.root_rotation);
+  out.bone_rotation.resize(p0.bone_rotation.size());
+  out.bone_length.resize(p0.bone_length.size());
+  for (size_t b = 0; b < p0.bone_rotation.size(); ++b) {
+    out.bone_rotation[b] = p0.bone_rotation[b].slerp(t, p1.bone_rotation[b]);
+    out.bone_length[b] = (1 - t) * p0.bone_length[b] + t * p1.bone_length[b];
+  }
+  if (a.root_path == RootPath::kLinear) {
+    out.root_position = (1 - t) * p0.root_position + t * p1.root_position;
+  } else {
+    // Cubic Hermite basis, tangents scaled from per-frame to the span.
+    const std::vector<Eigen::Vector3d> m = RootTangents(a);
+    const double t2 = t * t, t3 = t2 * t;
+    out.root_position = (2 * t3 - 3 * t2 + 1) * p0.root_position + (t3 - 2 * t2 + t) * span * m[k] +
+                        (-2 * t3 + 3 * t2) * p1.root_position + (t3 - t2) * span * m[k + 1];
+  }
+  return out;
+}
+
+}  // namespace keysketch::io

@@ -1,0 +1,4 @@
+keysketch_test(rotations_from_positions_test rotations_from_positions_test.cc keysketch_io)
+keysketch_test(inbetween_test inbetween_test.cc keysketch_io)
+keysketch_test(bvh_export_test bvh_export_test.cc keysketch_io)
+keysketch_test(gltf_export_test gltf_export_test.cc keysketch_io)

@@ -1,0 +1,58 @@
+// The glTF files' structure; the Khronos validator and Blender check them for real (tests/clients).
+#include "keysketch/io/gltf_export.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "synthetic.h"
+
+namespace keysketch::io {
+namespace {
+
+Animation Make(RootPath path) {
+  const Skeleton s = testing::LoadBundled("human");
+  std::mt19937 random(21);
+  std::vector<std::vector<Eigen::Vector3d>> keys;
+  for (int k = 0; k < 4; ++k) keys.push_back(testing::RandomStandingHuman(s, &random, 1.5));
+  AnimationOptions options;
+  options.root_path = path;
+  Result<Animation> a = MakeAnimation(s, keys, options);
+  EXPECT_TRUE(a) << a.error();
+  return *a;
+}
+
+TEST(GltfExportTest, TextFileHasTheRigTheSkinAndKeyTimes) {
+  Result<std::string> bytes = AnimationToGltf(Make(RootPath::kSpline), GltfContainer::kText);
+  ASSERT_TRUE(bytes) << bytes.error();
+  const nlohmann::json j = nlohmann::json::parse(*bytes);
+  EXPECT_EQ(j["asset"]["version"], "2.0");
+  EXPECT_EQ(j["nodes"].size(), 1 + 14 + 5u);  // root, bones, leaf ends
+  EXPECT_EQ(j["nodes"][0]["name"], "pelvis");
+  EXPECT_EQ(j["skins"][0]["joints"].size(), 20u);
+  const auto& animation = j["animations"][0];
+  const auto& times = j["accessors"][animation["samplers"][0]["input"].get<int>()];
+  EXPECT_EQ(times["count"], 4);
+  EXPECT_NEAR(times["max"][0].get<double>(), 36 / 24.0, 1e-6);
+  int cubic = 0;
+  for (const auto& sampler : animation["samplers"]) cubic += sampler["interpolation"] == "CUBICSPLINE";
+  EXPECT_EQ(cubic, 1) << "the root's translation";
+  EXPECT_EQ(animation["extras"]["keysketch"]["key_frames"], nlohmann::json({0, 12, 24, 36}));
+  EXPECT_EQ(std::string(j["buffers"][0]["uri"]).rfind("data:application/octet-stream;base64,", 0), 0u);
+}
+
+TEST(GltfExportTest, BinaryFileIsGlb) {
+  Result<std::string> bytes = AnimationToGltf(Make(RootPath::kLinear), GltfContainer::kBinary);
+  ASSERT_TRUE(bytes) << bytes.error();
+  ASSERT_GT(bytes->size(), 20u);
+  EXPECT_EQ(bytes->substr(0, 4), "glTF");
+  uint32_t length = 0;
+  std::memcpy(&length, bytes->data() + 8, 4);
+  EXPECT_EQ(length, bytes->size());
+  EXPECT_EQ(bytes->size() % 4, 0u);
+}
+
+}  // namespace
+}  // namespace keysketch::io
