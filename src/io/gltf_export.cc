@@ -3,6 +3,8 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
@@ -61,9 +63,35 @@ void Push(std::vector<float>* out, const Eigen::Quaterniond& q) {
   for (double c : {q.x(), q.y(), q.z(), q.w()}) out->push_back(static_cast<float>(c));
 }
 
+double Turn(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  return 2 * std::acos(std::min(1.0, std::abs(a.dot(b))));
+}
+
 }  // namespace
 
-Result<std::string> AnimationToGltf(const Animation& a, GltfContainer container) {
+std::vector<double> GltfSampleFrames(const Animation& a, const GltfOptions& options) {
+  std::vector<double> frames;
+  for (int k = 0; k < a.key_count(); ++k) {
+    frames.push_back(a.key_frames[k]);
+    if (k + 1 == a.key_count() || options.samples == GltfSamples::kKeys) continue;
+    const int span = a.key_frames[k + 1] - a.key_frames[k];
+    int pieces = span;
+    if (options.samples == GltfSamples::kAdaptive) {
+      double turn = Turn(a.keys[k].root_rotation, a.keys[k + 1].root_rotation);
+      for (size_t b = 0; b < a.keys[k].bone_rotation.size(); ++b) {
+        turn = std::max(turn, Turn(a.keys[k].bone_rotation[b], a.keys[k + 1].bone_rotation[b]));
+      }
+      pieces = std::min(span, static_cast<int>(std::ceil(turn / (options.max_turn_deg * M_PI / 180) - 1e-9)));
+    }
+    for (int i = 1; i < pieces; ++i) {
+      const double f = a.key_frames[k] + std::round(double(i) * span / pieces);
+      if (f > frames.back()) frames.push_back(f);
+    }
+  }
+  return frames;
+}
+
+Result<std::string> AnimationToGltf(const Animation& a, GltfContainer container, const GltfOptions& options) {
   const ExportRig rig = MakeExportRig(a.skeleton);
   const int nodes = static_cast<int>(rig.nodes.size());
   tinygltf::Model model;
@@ -108,11 +136,12 @@ Result<std::string> AnimationToGltf(const Animation& a, GltfContainer container)
   model.defaultScene = 0;
 
   // The animation: one sampler per animated property, all on the keys' times.
+  const std::vector<double> frames = GltfSampleFrames(a, options);
   std::vector<float> times;
-  for (int f : a.key_frames) times.push_back(static_cast<float>(f / a.fps));
+  for (double f : frames) times.push_back(static_cast<float>(f / a.fps));
   const int input = buffer.Add(times, TINYGLTF_TYPE_SCALAR, 1, true);
   std::vector<RigPose> poses;
-  for (const AnimationPose& key : a.keys) poses.push_back(PoseRig(rig, a.skeleton, key));
+  for (double f : frames) poses.push_back(PoseRig(rig, a.skeleton, SampleAnimation(a, f)));
   tinygltf::Animation animation;
   animation.name = a.skeleton.name + " keyframes";
   auto channel = [&](int n, const std::string& path, const std::vector<float>& output, int type, int components,
@@ -134,17 +163,33 @@ Result<std::string> AnimationToGltf(const Animation& a, GltfContainer container)
     for (const RigPose& pose : poses) Push(&rotations, pose.rotation[n]);
     channel(n, "rotation", rotations, TINYGLTF_TYPE_VEC4, 4, "LINEAR");
   }
-  std::vector<float> root;
   if (a.root_path == RootPath::kSpline && a.key_count() > 1) {
-    // CUBICSPLINE output per key: in-tangent, value, out-tangent, tangents in units per second.
-    const std::vector<Eigen::Vector3d> tangents = RootTangents(a);
-    for (int k = 0; k < a.key_count(); ++k) {
-      Push(&root, tangents[k] * a.fps);
-      Push(&root, poses[k].translation[0]);
-      Push(&root, tangents[k] * a.fps);
+    // CUBICSPLINE output per sample: in-tangent, value, out-tangent, tangents in units per second: our own cubic
+    // split exactly at the samples. Importers that fit their own curve through the values and drop the tangents
+    // (Blender 3.4) follow it only when the values are dense, so unless only keys are asked for the root has a
+    // sample at every whole frame.
+    std::vector<double> root_frames = frames;
+    if (options.samples != GltfSamples::kKeys) root_frames = GltfSampleFrames(a, {GltfSamples::kEveryFrame});
+    std::vector<float> root_times, root;
+    for (double f : root_frames) {
+      root_times.push_back(static_cast<float>(f / a.fps));
+      const Eigen::Vector3d tangent = RootVelocity(a, f) * a.fps;
+      Push(&root, tangent);
+      Push(&root, SampleAnimation(a, f).root_position);
+      Push(&root, tangent);
     }
-    channel(0, "translation", root, TINYGLTF_TYPE_VEC3, 3, "CUBICSPLINE");
+    tinygltf::AnimationSampler sampler;
+    sampler.input = root_frames == frames ? input : buffer.Add(root_times, TINYGLTF_TYPE_SCALAR, 1, true);
+    sampler.output = buffer.Add(root, TINYGLTF_TYPE_VEC3, 3, false);
+    sampler.interpolation = "CUBICSPLINE";
+    animation.samplers.push_back(sampler);
+    tinygltf::AnimationChannel c;
+    c.sampler = static_cast<int>(animation.samplers.size()) - 1;
+    c.target_node = 0;
+    c.target_path = "translation";
+    animation.channels.push_back(c);
   } else {
+    std::vector<float> root;
     for (const RigPose& pose : poses) Push(&root, pose.translation[0]);
     channel(0, "translation", root, TINYGLTF_TYPE_VEC3, 3, "LINEAR");
   }
@@ -160,9 +205,9 @@ Result<std::string> AnimationToGltf(const Animation& a, GltfContainer container)
   // Timing that glTF itself has no field for, for tools that want the frame numbers back.
   tinygltf::Value::Object timing;
   timing["fps"] = tinygltf::Value(a.fps);
-  tinygltf::Value::Array frames;
-  for (int f : a.key_frames) frames.push_back(tinygltf::Value(f));
-  timing["key_frames"] = tinygltf::Value(frames);
+  tinygltf::Value::Array key_frames;
+  for (int f : a.key_frames) key_frames.push_back(tinygltf::Value(f));
+  timing["key_frames"] = tinygltf::Value(key_frames);
   tinygltf::Value::Object extras;
   extras["keysketch"] = tinygltf::Value(timing);
   model.animations[0].extras = tinygltf::Value(extras);

@@ -16,6 +16,26 @@ std::vector<Eigen::Vector3d> RootTangents(const Animation& a) {
   return m;
 }
 
+Eigen::Vector3d RootVelocity(const Animation& a, double frame) {
+  const int n = a.key_count();
+  if (n < 2 || frame < a.key_frames.front() || frame >= a.key_frames.back()) {
+    if (n >= 2 && frame == a.key_frames.back() && a.root_path == RootPath::kSpline) return RootTangents(a).back();
+    return Eigen::Vector3d::Zero();
+  }
+  const int k = static_cast<int>(std::upper_bound(a.key_frames.begin(), a.key_frames.end(), frame) -
+                                 a.key_frames.begin()) - 1;
+  const double span = a.key_frames[k + 1] - a.key_frames[k];
+  const Eigen::Vector3d& p0 = a.keys[k].root_position;
+  const Eigen::Vector3d& p1 = a.keys[k + 1].root_position;
+  if (a.root_path == RootPath::kLinear) return (p1 - p0) / span;
+  const std::vector<Eigen::Vector3d> m = RootTangents(a);
+  const double t = (frame - a.key_frames[k]) / span, t2 = t * t;
+  // d/dt of the Hermite basis, divided by the span for per-frame units.
+  return ((6 * t2 - 6 * t) * p0 + (3 * t2 - 4 * t + 1) * span * m[k] + (-6 * t2 + 6 * t) * p1 +
+          (3 * t2 - 2 * t) * span * m[k + 1]) /
+         span;
+}
+
 AnimationPose SampleAnimation(const Animation& a, double frame) {
   assert(a.key_count() > 0);
   const int n = a.key_count();

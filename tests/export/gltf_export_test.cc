@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "keysketch/io/inbetween.h"
+
 #include "synthetic.h"
 
 namespace keysketch::io {
@@ -25,7 +27,8 @@ Animation Make(RootPath path) {
 }
 
 TEST(GltfExportTest, TextFileHasTheRigTheSkinAndKeyTimes) {
-  Result<std::string> bytes = AnimationToGltf(Make(RootPath::kSpline), GltfContainer::kText);
+  Result<std::string> bytes =
+      AnimationToGltf(Make(RootPath::kSpline), GltfContainer::kText, GltfOptions{GltfSamples::kKeys});
   ASSERT_TRUE(bytes) << bytes.error();
   const nlohmann::json j = nlohmann::json::parse(*bytes);
   EXPECT_EQ(j["asset"]["version"], "2.0");
@@ -41,6 +44,26 @@ TEST(GltfExportTest, TextFileHasTheRigTheSkinAndKeyTimes) {
   EXPECT_EQ(cubic, 1) << "the root's translation";
   EXPECT_EQ(animation["extras"]["keysketch"]["key_frames"], nlohmann::json({0, 12, 24, 36}));
   EXPECT_EQ(std::string(j["buffers"][0]["uri"]).rfind("data:application/octet-stream;base64,", 0), 0u);
+}
+
+TEST(GltfExportTest, AdaptiveSamplesKeepTheKeysAndBoundTheTurns) {
+  const Animation a = Make(RootPath::kSpline);
+  const std::vector<double> frames = GltfSampleFrames(a, GltfOptions{});
+  for (int f : a.key_frames) EXPECT_NE(std::find(frames.begin(), frames.end(), f), frames.end());
+  EXPECT_GT(frames.size(), a.key_frames.size());
+  for (size_t i = 1; i < frames.size(); ++i) {
+    ASSERT_GT(frames[i], frames[i - 1]);
+    EXPECT_EQ(frames[i], std::round(frames[i])) << "whole frames only";
+    if (frames[i] - frames[i - 1] == 1) continue;  // a joint turning faster than 10° a frame: every frame
+    const AnimationPose p0 = SampleAnimation(a, frames[i - 1]), p1 = SampleAnimation(a, frames[i]);
+    for (size_t b = 0; b < p0.bone_rotation.size(); ++b) {
+      const double turn = 2 * std::acos(std::min(1.0, std::abs(p0.bone_rotation[b].dot(p1.bone_rotation[b]))));
+      // Whole frames round the even split, so allow what one frame's rounding adds.
+      EXPECT_LT(turn, 10.5 * M_PI / 180) << "between frames " << frames[i - 1] << " and " << frames[i];
+    }
+  }
+  const std::vector<double> all = GltfSampleFrames(a, GltfOptions{GltfSamples::kEveryFrame});
+  EXPECT_EQ(all.size(), size_t(a.key_frames.back() - a.key_frames.front() + 1));
 }
 
 TEST(GltfExportTest, BinaryFileIsGlb) {

@@ -13,6 +13,10 @@ namespace keysketch::io {
 // holds still; at a key frame it is that key exactly.
 AnimationPose SampleAnimation(const Animation& animation, double frame);
 
+// The root's velocity (units per frame) at `frame`: the spline's derivative, or the line's slope (at a key, the
+// slope of the segment that starts there); zero outside the keys.
+Eigen::Vector3d RootVelocity(const Animation& animation, double frame);
+
 // The spline's tangent at each key (root units per frame): central differences (p[k+1] − p[k−1]) /
 // (f[k+1] − f[k−1]) inside, one-sided at the ends, zero for a single key. glTF CUBICSPLINE uses these × fps.
 std::vector<Eigen::Vector3d> RootTangents(const Animation& animation);
