@@ -11,5 +11,6 @@ using Action = std::function<int()>;
 
 Action RegisterPoses(CLI::App* app);
 Action RegisterReconstruct(CLI::App* app);
+Action RegisterExport(CLI::App* app);
 
 }  // namespace keysketch::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   auto add = [&](keysketch::cli::Action action) { actions[app.get_subcommands({}).back()] = std::move(action); };
   add(keysketch::cli::RegisterPoses(&app));
   add(keysketch::cli::RegisterReconstruct(&app));
+  add(keysketch::cli::RegisterExport(&app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

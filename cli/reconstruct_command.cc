@@ -1,11 +1,11 @@
 // keysketch reconstruct FIGURE.json...: a sequence of keyframes, each labeled and ranked with coherence to the one
 // before, honouring the user's choices.
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "cli_options.h"
 #include "commands.h"
+#include "export_options.h"
+#include "keysketch/io/atomic_file.h"
 #include "keysketch/io/choices_file.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/poses_file.h"
@@ -21,34 +21,16 @@ struct ReconstructOptions {
   std::string output;
   bool flips = false;
   bool quiet = false;
+  ExportOptions animation;  // for -o anim.bvh / .glb / .gltf
 };
-
-// Writes next to the target and renames, so a failed write never leaves a half-written file under its name.
-bool WriteAtomically(const std::string& path, const std::string& text, std::string* error) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!(out << text) || !out.flush()) {
-      *error = path + ": cannot write the file";
-      std::filesystem::remove(temporary);
-      return false;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    *error = path + ": cannot write the file (" + ec.message() + ")";
-    std::filesystem::remove(temporary);
-    return false;
-  }
-  return true;
-}
 
 int RunReconstruct(const ReconstructOptions& o) {
   auto fail = [](const std::string& message) {
     std::cerr << "keysketch: " << message << "\n";
     return 2;
   };
+  const OutputFormat format = o.output.empty() ? OutputFormat::kPoses : FormatOf(o.output);
+  if (format == OutputFormat::kUnknown) return fail(o.output + ": unknown output format (.json, .bvh, .glb or .gltf)");
   Result<Skeleton> skeleton = LoadTemplate(o.common);
   if (!skeleton) return fail(skeleton.error());
   Result<SequenceOptions> options = ToSequenceOptions(o.common);
@@ -75,9 +57,14 @@ int RunReconstruct(const ReconstructOptions& o) {
   if (!o.quiet) {
     for (size_t k = 0; k < keys->size(); ++k) PrintKeyframe(std::cout, *skeleton, (*keys)[k], o.figures[k], o.flips);
   }
-  if (!o.output.empty()) {
-    std::string error;
-    if (!WriteAtomically(o.output, json, &error)) return fail(error);
+  if (IsAnimation(format)) {
+    std::vector<std::vector<Eigen::Vector3d>> joints;
+    for (const Keyframe& key : *keys) joints.push_back(key.JointPositions(*skeleton));
+    Result<io::Animation> written = WriteAnimationFile(o.output, *skeleton, joints, o.animation);
+    if (!written) return fail(written.error());
+    if (!o.quiet) std::cout << DescribeAnimation(*written, o.output) << "\n";
+  } else if (!o.output.empty()) {
+    if (Status written = io::WriteFileAtomically(o.output, json); !written) return fail(written.error());
     if (!o.quiet) std::cout << "wrote " << keys->size() << " keyframes to " << o.output << "\n";
   }
   return 0;
@@ -93,7 +80,10 @@ Action RegisterReconstruct(CLI::App* app) {
   command->add_option("figures", options->figures, "Figure files, in keyframe order (docs/figures.md)")->required();
   AddCommonOptions(command, &options->common);
   command->add_option("--choices", options->choices, "Choices file: labelings and pinned bones (docs/choices.md)");
-  command->add_option("-o,--output", options->output, "Write the poses file here (docs/poses.md); - for stdout");
+  command->add_option("-o,--output", options->output,
+                      "Write the poses here: .json a poses file (docs/poses.md), - for stdout; .bvh, .glb or .gltf an "
+                      "animation (docs/export.md)");
+  AddExportOptions(command, &options->animation);
   command->add_flag("--flips", options->flips, "Also print each keyframe's single-bone flips");
   command->add_flag("-q,--quiet", options->quiet, "Print nothing but errors");
   return [options] { return RunReconstruct(*options); };

@@ -1,0 +1,60 @@
+// keysketch export POSES.json -o anim.glb: a poses file (docs/poses.md) as an animation (docs/export.md).
+#include <iostream>
+
+#include "cli_options.h"
+#include "commands.h"
+#include "export_options.h"
+#include "keysketch/io/poses_reader.h"
+#include "keysketch/io/template_file.h"
+
+namespace keysketch::cli {
+namespace {
+
+struct ExportCommandOptions {
+  std::string poses;
+  std::string template_name;  // empty: the poses file's
+  std::string output;
+  ExportOptions animation;
+  bool quiet = false;
+};
+
+int RunExport(const ExportCommandOptions& o) {
+  auto fail = [](const std::string& message) {
+    std::cerr << "keysketch: " << message << "\n";
+    return 2;
+  };
+  if (!IsAnimation(FormatOf(o.output))) return fail(o.output + ": not an animation file (.bvh, .glb or .gltf)");
+  std::string name = o.template_name;
+  if (name.empty()) {
+    Result<std::string> from_file = io::ReadPosesTemplateName(o.poses);
+    if (!from_file) return fail(from_file.error());
+    name = *from_file;
+  }
+  Result<Skeleton> skeleton = io::LoadSkeleton(name, TemplateDir());
+  if (!skeleton) return fail(skeleton.error());
+  Result<std::vector<std::vector<Eigen::Vector3d>>> keyframes = io::ReadPosesJoints(o.poses, *skeleton);
+  if (!keyframes) return fail(keyframes.error());
+  Result<io::Animation> written = WriteAnimationFile(o.output, *skeleton, *keyframes, o.animation);
+  if (!written) return fail(written.error());
+  if (!o.quiet) std::cout << DescribeAnimation(*written, o.output) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+Action RegisterExport(CLI::App* app) {
+  auto options = std::make_shared<ExportCommandOptions>();
+  CLI::App* command = app->add_subcommand(
+      "export", "A poses file as an animation for Blender, Maya and game engines: BVH, or glTF 2.0 (.glb, .gltf), "
+                "with rotations over the template's rest pose, key timing and in-betweens (docs/export.md).");
+  command->add_option("poses", options->poses, "Poses file written by `keysketch reconstruct -o poses.json`")
+      ->required();
+  command->add_option("-o,--output", options->output, "The animation file: .bvh, .glb or .gltf")->required();
+  command->add_option("-t,--template", options->template_name,
+                      "Template skeleton (default: the one the poses file names)");
+  AddExportOptions(command, &options->animation);
+  command->add_flag("-q,--quiet", options->quiet, "Print nothing but errors");
+  return [options] { return RunExport(*options); };
+}
+
+}  // namespace keysketch::cli

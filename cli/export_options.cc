@@ -1,0 +1,114 @@
+#include "export_options.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <sstream>
+
+#include "keysketch/io/atomic_file.h"
+#include "keysketch/io/bvh_export.h"
+#include "keysketch/io/gltf_export.h"
+
+namespace keysketch::cli {
+namespace {
+
+bool ParseInt(const std::string& s, int* out) {
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), *out);
+  return ec == std::errc() && ptr == s.data() + s.size() && !s.empty();
+}
+
+}  // namespace
+
+void AddExportOptions(CLI::App* command, ExportOptions* options) {
+  command->add_option("--fps", options->fps, "Frames per second of the animation (.bvh, .glb, .gltf)")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1000.0));
+  command->add_option("--timing", options->timing,
+                      "Each keyframe's frame number: N for every N frames from frame 0, or one number per keyframe, "
+                      "comma-separated and increasing (0,12,30,...)")
+      ->capture_default_str();
+  command->add_option("--interpolation", options->interpolation,
+                      "The root's path between keys: linear, or spline (Catmull-Rom through the keys); joint "
+                      "rotations are always slerped")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"linear", "spline"}));
+  command->add_option("--gltf-samples", options->gltf_samples,
+                      "glTF sample times: keys (the keyframes only), adaptive (also whole frames wherever a joint "
+                      "would turn over 10 degrees between samples, so Blender's importer shows our in-betweens), or "
+                      "frames (every frame)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"adaptive", "keys", "frames"}));
+}
+
+OutputFormat FormatOf(const std::string& path) {
+  if (path == "-") return OutputFormat::kPoses;
+  const size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return OutputFormat::kUnknown;
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == "json") return OutputFormat::kPoses;
+  if (ext == "bvh") return OutputFormat::kBvh;
+  if (ext == "glb") return OutputFormat::kGlb;
+  if (ext == "gltf") return OutputFormat::kGltf;
+  return OutputFormat::kUnknown;
+}
+
+bool IsAnimation(OutputFormat format) {
+  return format == OutputFormat::kBvh || format == OutputFormat::kGlb || format == OutputFormat::kGltf;
+}
+
+Result<io::AnimationOptions> ToAnimationOptions(const ExportOptions& options) {
+  io::AnimationOptions out;
+  out.fps = options.fps;
+  out.root_path = options.interpolation == "spline" ? io::RootPath::kSpline : io::RootPath::kLinear;
+  if (options.timing.find(',') == std::string::npos) {
+    if (!ParseInt(options.timing, &out.frame_step) || out.frame_step < 1) {
+      return Error{"--timing: '" + options.timing + "' is neither a whole number of frames ≥ 1 nor a list of frames"};
+    }
+    return out;
+  }
+  std::stringstream list(options.timing);
+  std::string item;
+  while (std::getline(list, item, ',')) {
+    int frame = 0;
+    if (!ParseInt(item, &frame)) return Error{"--timing: '" + item + "' is not a whole frame number"};
+    out.key_frames.push_back(frame);
+  }
+  return out;
+}
+
+Result<io::Animation> WriteAnimationFile(const std::string& path, const Skeleton& skeleton,
+                                         const std::vector<std::vector<Eigen::Vector3d>>& keyframes,
+                                         const ExportOptions& options) {
+  const OutputFormat format = FormatOf(path);
+  if (!IsAnimation(format)) return Error{path + ": not an animation file (.bvh, .glb or .gltf)"};
+  Result<io::AnimationOptions> animation_options = ToAnimationOptions(options);
+  if (!animation_options) return Error{animation_options.error()};
+  Result<io::Animation> animation = io::MakeAnimation(skeleton, keyframes, *animation_options);
+  if (!animation) return Error{(options.timing.find(',') != std::string::npos ? "--timing: " : "") + animation.error()};
+  std::string bytes;
+  if (format == OutputFormat::kBvh) {
+    bytes = io::AnimationToBvh(*animation);
+  } else {
+    io::GltfOptions gltf_options;
+    if (options.gltf_samples == "keys") gltf_options.samples = io::GltfSamples::kKeys;
+    if (options.gltf_samples == "frames") gltf_options.samples = io::GltfSamples::kEveryFrame;
+    Result<std::string> gltf = io::AnimationToGltf(
+        *animation, format == OutputFormat::kGlb ? io::GltfContainer::kBinary : io::GltfContainer::kText,
+        gltf_options);
+    if (!gltf) return Error{path + ": " + gltf.error()};
+    bytes = std::move(*gltf);
+  }
+  if (Status written = io::WriteFileAtomically(path, bytes); !written) return Error{written.error()};
+  return animation;
+}
+
+std::string DescribeAnimation(const io::Animation& a, const std::string& path) {
+  std::ostringstream s;
+  s << "wrote " << a.key_count() << " keyframes, frames " << a.key_frames.front() << "-" << a.key_frames.back()
+    << " at " << a.fps << " fps (" << (a.root_path == io::RootPath::kSpline ? "spline" : "linear") << " root), to "
+    << path;
+  return s.str();
+}
+
+}  // namespace keysketch::cli

@@ -1,0 +1,41 @@
+// Options shared by the subcommands that write animations (reconstruct -o anim.glb, export), and writing one.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "keysketch/core/result.h"
+#include "keysketch/core/skeleton.h"
+#include "keysketch/io/animation.h"
+
+namespace keysketch::cli {
+
+struct ExportOptions {
+  double fps = 24;
+  std::string timing = "12";            // N: every N frames from 0; or frame numbers "0,12,30,..."
+  std::string interpolation = "linear";  // the root's path: linear | spline
+  std::string gltf_samples = "adaptive";  // adaptive | keys | frames (io/gltf_export.h GltfSamples)
+};
+
+// Adds --fps, --timing, --interpolation and --gltf-samples.
+void AddExportOptions(CLI::App* command, ExportOptions* options);
+
+enum class OutputFormat { kPoses, kBvh, kGlb, kGltf, kUnknown };
+// By the file's extension, any case: .json poses, .bvh, .glb, .gltf; "-" is poses on stdout.
+OutputFormat FormatOf(const std::string& path);
+bool IsAnimation(OutputFormat format);
+
+Result<io::AnimationOptions> ToAnimationOptions(const ExportOptions& options);
+
+// Turns keyframe joint positions (K × J, template units) into an animation and writes it atomically in the format
+// `path` names (.bvh, .glb or .gltf): a failure leaves no file. Returns the animation written.
+Result<io::Animation> WriteAnimationFile(const std::string& path, const Skeleton& skeleton,
+                                         const std::vector<std::vector<Eigen::Vector3d>>& keyframes,
+                                         const ExportOptions& options);
+
+// "wrote 8 keyframes, frames 0-84 at 24 fps (linear root), to anim.glb"
+std::string DescribeAnimation(const io::Animation& animation, const std::string& path);
+
+}  // namespace keysketch::cli
