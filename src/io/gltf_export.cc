@@ -21,19 +21,27 @@ class BufferWriter {
     model_->buffers.emplace_back();
   }
 
-  int Add(const std::vector<float>& values, int type, int components, bool with_bounds) {
+  int Add(const std::vector<float>& values, int type, int components, bool with_bounds, int target = 0) {
+    return AddData(values, TINYGLTF_COMPONENT_TYPE_FLOAT, type, components, with_bounds, target);
+  }
+
+  template <class T>
+  int AddData(const std::vector<T>& values, int component_type, int type, int components, bool with_bounds,
+              int target) {
     std::vector<unsigned char>& data = model_->buffers[0].data;
+    data.resize((data.size() + 3) / 4 * 4);  // every view starts on a 4-byte boundary
     tinygltf::BufferView view;
     view.buffer = 0;
-    view.byteOffset = data.size();  // always a multiple of 4: only floats are written
-    view.byteLength = values.size() * sizeof(float);
+    view.byteOffset = data.size();
+    view.byteLength = values.size() * sizeof(T);
+    view.target = target;
     data.resize(data.size() + view.byteLength);
     std::memcpy(data.data() + view.byteOffset, values.data(), view.byteLength);
     model_->bufferViews.push_back(view);
 
     tinygltf::Accessor accessor;
     accessor.bufferView = static_cast<int>(model_->bufferViews.size()) - 1;
-    accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    accessor.componentType = component_type;
     accessor.type = type;
     accessor.count = values.size() / components;
     if (with_bounds) {
@@ -61,6 +69,57 @@ void Push(std::vector<float>* out, const Eigen::Vector3d& v) {
 // glTF stores quaternions as x, y, z, w.
 void Push(std::vector<float>* out, const Eigen::Quaterniond& q) {
   for (double c : {q.x(), q.y(), q.z(), q.w()}) out->push_back(static_cast<float>(c));
+}
+
+// A stick figure to see and skin: each bone a square prism a tenth of its length wide, bound wholly to the bone's
+// node, in the rest pose. Its sides face the rest frame's axes, so a twist of the bone shows as a turn of the prism.
+void AddStickMesh(const Animation& a, const ExportRig& rig, const std::vector<Eigen::Vector3d>& rest_world,
+                  BufferWriter* buffer, tinygltf::Model* model) {
+  std::vector<float> positions;
+  std::vector<uint16_t> joints, indices;
+  std::vector<float> weights;
+  for (int n = 0; n < static_cast<int>(rig.nodes.size()); ++n) {
+    const int b = rig.nodes[n].bone;
+    if (b < 0 || a.rest_lengths[b] <= 1e-9) continue;
+    const Eigen::Vector3d d = a.skeleton.rest_pose.direction[b];
+    const Eigen::Vector3d e1 = d.unitOrthogonal(), e2 = d.cross(e1);
+    const double half = 0.05 * a.rest_lengths[b];
+    const auto base = static_cast<uint16_t>(positions.size() / 3);
+    for (int end = 0; end < 2; ++end) {
+      for (int corner = 0; corner < 4; ++corner) {
+        const double u = (corner == 0 || corner == 3) ? -half : half, v = corner < 2 ? -half : half;
+        const Eigen::Vector3d p = rest_world[n] + end * a.rest_lengths[b] * d + u * e1 + v * e2;
+        for (int i = 0; i < 3; ++i) positions.push_back(static_cast<float>(p[i]));
+        joints.insert(joints.end(), {static_cast<uint16_t>(n), 0, 0, 0});
+        weights.insert(weights.end(), {1, 0, 0, 0});
+      }
+    }
+    // Four sides (two triangles each) and two caps, wound outwards.
+    const int quads[6][4] = {{0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}, {3, 2, 1, 0}, {4, 5, 6, 7}};
+    for (const auto& q : quads) {
+      for (int i : {q[0], q[1], q[2], q[0], q[2], q[3]}) indices.push_back(static_cast<uint16_t>(base + i));
+    }
+  }
+  if (indices.empty()) return;
+  tinygltf::Primitive primitive;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  primitive.attributes["POSITION"] = buffer->Add(positions, TINYGLTF_TYPE_VEC3, 3, true, TINYGLTF_TARGET_ARRAY_BUFFER);
+  primitive.attributes["JOINTS_0"] = buffer->AddData(joints, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4,
+                                                     4, false, TINYGLTF_TARGET_ARRAY_BUFFER);
+  primitive.attributes["WEIGHTS_0"] = buffer->Add(weights, TINYGLTF_TYPE_VEC4, 4, false, TINYGLTF_TARGET_ARRAY_BUFFER);
+  primitive.indices = buffer->AddData(indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR, 1, false,
+                                      TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  tinygltf::Mesh mesh;
+  mesh.name = a.skeleton.name + " sticks";
+  mesh.primitives.push_back(primitive);
+  model->meshes.push_back(mesh);
+  // A skinned mesh's node sits at the scene's root with no transform of its own, as glTF asks.
+  tinygltf::Node node;
+  node.name = a.skeleton.name + " sticks";
+  node.mesh = 0;
+  node.skin = 0;
+  model->nodes.push_back(node);
+  model->scenes[0].nodes.push_back(static_cast<int>(model->nodes.size()) - 1);
 }
 
 double Turn(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
@@ -134,6 +193,7 @@ Result<std::string> AnimationToGltf(const Animation& a, GltfContainer container,
   scene.nodes.push_back(0);
   model.scenes.push_back(scene);
   model.defaultScene = 0;
+  AddStickMesh(a, rig, rest_world, &buffer, &model);
 
   // The animation: one sampler per animated property, all on the keys' times.
   const std::vector<double> frames = GltfSampleFrames(a, options);

@@ -50,6 +50,11 @@ def check(manifest_path, entry):
     if len(armatures) != 1:
         raise RuntimeError(f"{path}: {len(armatures)} armatures imported, expected 1")
     armature = armatures[0]
+    if entry["format"] == "gltf":
+        # The stick-figure mesh comes in skinned to the armature.
+        meshes = [o for o in scene.objects if o.type == "MESH"]
+        if len(meshes) != 1 or not any(m.type == "ARMATURE" and m.object == armature for m in meshes[0].modifiers):
+            raise RuntimeError(f"{path}: expected one mesh deformed by the armature")
     missing = [j["bone"] for j in entry["joints"] if j["bone"] not in armature.pose.bones]
     if missing:
         raise RuntimeError(f"{path}: no bones {missing} in Blender's armature")

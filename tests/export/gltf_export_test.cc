@@ -32,9 +32,14 @@ TEST(GltfExportTest, TextFileHasTheRigTheSkinAndKeyTimes) {
   ASSERT_TRUE(bytes) << bytes.error();
   const nlohmann::json j = nlohmann::json::parse(*bytes);
   EXPECT_EQ(j["asset"]["version"], "2.0");
-  EXPECT_EQ(j["nodes"].size(), 1 + 14 + 5u);  // root, bones, leaf ends
+  EXPECT_EQ(j["nodes"].size(), 1 + 14 + 5 + 1u);  // root, bones, leaf ends, the stick mesh
   EXPECT_EQ(j["nodes"][0]["name"], "pelvis");
   EXPECT_EQ(j["skins"][0]["joints"].size(), 20u);
+  EXPECT_EQ(j["nodes"][20]["skin"], 0);
+  EXPECT_EQ(j["scenes"][0]["nodes"], nlohmann::json({0, 20}));
+  const auto& sticks = j["meshes"][0]["primitives"][0];
+  EXPECT_EQ(j["accessors"][sticks["attributes"]["POSITION"].get<int>()]["count"], 14 * 8);
+  EXPECT_EQ(j["accessors"][sticks["indices"].get<int>()]["count"], 14 * 36);
   const auto& animation = j["animations"][0];
   const auto& times = j["accessors"][animation["samplers"][0]["input"].get<int>()];
   EXPECT_EQ(times["count"], 4);
