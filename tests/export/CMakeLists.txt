@@ -2,3 +2,5 @@ keysketch_test(rotations_from_positions_test rotations_from_positions_test.cc ke
 keysketch_test(inbetween_test inbetween_test.cc keysketch_io)
 keysketch_test(bvh_export_test bvh_export_test.cc keysketch_io)
 keysketch_test(gltf_export_test gltf_export_test.cc keysketch_io)
+keysketch_test(rest_pose_test rest_pose_test.cc keysketch_io)
+keysketch_test(poses_reader_test poses_reader_test.cc keysketch_io)
