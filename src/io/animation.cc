@@ -114,9 +114,18 @@ Result<Animation> MakeAnimation(const Skeleton& skeleton, const std::vector<std:
   }
   for (int b = 0; b < skeleton.bone_count(); ++b) a.rest_lengths.push_back(scale * median[b]);
 
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+  if (options.place_on_ground) {
+    double lowest = INFINITY;
+    for (const auto& joints : keyframes) {
+      for (const Eigen::Vector3d& p : joints) lowest = std::min(lowest, scale * p.y());
+    }
+    const Eigen::Vector3d root = scale * keyframes[0][skeleton.root_joint];
+    shift = Eigen::Vector3d(-root.x(), -lowest, -root.z());
+  }
   for (int k = 0; k < count; ++k) {
     std::vector<Eigen::Vector3d> joints = keyframes[k];
-    for (auto& p : joints) p *= scale;
+    for (auto& p : joints) p = scale * p + shift;
     AnimationPose pose = RotationsFromPositions(skeleton, joints);
     // Keep each quaternion on the side of the previous key's, so interpolation takes the short way round.
     if (k > 0) {

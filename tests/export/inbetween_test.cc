@@ -100,6 +100,33 @@ TEST(AnimationTest, TimingDefaultsAndErrors) {
   EXPECT_NE(MakeAnimation(s, keys, AnimationOptions{}).error().find("not a finite point"), std::string::npos);
 }
 
+TEST(AnimationTest, StandsOnTheGroundAtTheOrigin) {
+  const Skeleton s = testing::LoadBundled("human");
+  std::mt19937 random(6);
+  std::vector<std::vector<Eigen::Vector3d>> keys;
+  for (int k = 0; k < 3; ++k) {
+    keys.push_back(testing::RandomStandingHuman(s, &random, 1.0));
+    for (auto& p : keys.back()) p += Eigen::Vector3d(2.0 + k, -3.0, 0.5);  // where it was drawn on the page
+  }
+  Result<Animation> a = MakeAnimation(s, keys, AnimationOptions{});
+  ASSERT_TRUE(a);
+  EXPECT_NEAR(a->keys[0].root_position.x(), 0, 1e-12);
+  EXPECT_NEAR(a->keys[0].root_position.z(), 0, 1e-12);
+  double lowest = INFINITY;
+  for (const AnimationPose& key : a->keys) {
+    for (const Eigen::Vector3d& p : JointPositions(s, key)) lowest = std::min(lowest, p.y());
+  }
+  EXPECT_NEAR(lowest, 0, 1e-12);
+  // The shift is one vector: the keys keep their places relative to each other.
+  EXPECT_TRUE((a->keys[2].root_position - a->keys[0].root_position)
+                  .isApprox(keys[2][s.root_joint] - keys[0][s.root_joint], 1e-12));
+  AnimationOptions keep;
+  keep.place_on_ground = false;
+  Result<Animation> kept = MakeAnimation(s, keys, keep);
+  ASSERT_TRUE(kept);
+  EXPECT_TRUE(kept->keys[1].root_position.isApprox(keys[1][s.root_joint], 1e-12));
+}
+
 TEST(AnimationTest, PixelPosesComeOutAtTheTemplatesSize) {
   const Skeleton s = testing::LoadBundled("human");
   std::mt19937 random(4);

@@ -49,6 +49,10 @@ struct AnimationOptions {
   // Export units per input unit; 0: the median over bones of template length / keyframe length when the template
   // has lengths (so poses measured in pixels come out at the template's size), else 1.
   double scale = 0;
+  // Move the whole animation (one constant shift, after scaling) so that the first key's root is over the origin
+  // (X = Z = 0) and the lowest joint of any key stands on Y = 0. Poses keep the figure where it was drawn on the
+  // page, which in a 3D package is below the floor and off to the side. False keeps the poses' coordinates.
+  bool place_on_ground = true;
   bool Validate(int key_count, std::string* error) const;
 };
 
