@@ -1,8 +1,8 @@
 add_executable(keysketch
   main.cc
-  cli_options.cc
   export_command.cc
   export_options.cc
+  cli_options.cc
   poses_command.cc
   reconstruct_command.cc
   report.cc

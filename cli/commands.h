@@ -10,7 +10,7 @@ namespace keysketch::cli {
 using Action = std::function<int()>;
 
 Action RegisterPoses(CLI::App* app);
-Action RegisterReconstruct(CLI::App* app);
 Action RegisterExport(CLI::App* app);
+Action RegisterReconstruct(CLI::App* app);
 
 }  // namespace keysketch::cli

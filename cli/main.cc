@@ -14,8 +14,8 @@ int main(int argc, char** argv) {
   std::map<const CLI::App*, keysketch::cli::Action> actions;
   auto add = [&](keysketch::cli::Action action) { actions[app.get_subcommands({}).back()] = std::move(action); };
   add(keysketch::cli::RegisterPoses(&app));
-  add(keysketch::cli::RegisterReconstruct(&app));
   add(keysketch::cli::RegisterExport(&app));
+  add(keysketch::cli::RegisterReconstruct(&app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -18,6 +18,6 @@ target_compile_definitions(keysketch_test_support PUBLIC
 add_subdirectory(core)
 add_subdirectory(label)
 add_subdirectory(solve)
-add_subdirectory(io)
 add_subdirectory(export)
 add_subdirectory(clients)
+add_subdirectory(io)
