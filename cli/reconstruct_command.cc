@@ -29,8 +29,8 @@ int RunReconstruct(const ReconstructOptions& o) {
     std::cerr << "keysketch: " << message << "\n";
     return 2;
   };
-  const OutputFormat format = o.output.empty() ? OutputFormat::kPoses : FormatOf(o.output);
-  if (format == OutputFormat::kUnknown) return fail(o.output + ": unknown output format (.json, .bvh, .glb or .gltf)");
+  // .bvh, .glb and .gltf are animations; any other name gets the poses file, as it always did.
+  const bool animation = !o.output.empty() && IsAnimation(FormatOf(o.output));
   Result<Skeleton> skeleton = LoadTemplate(o.common);
   if (!skeleton) return fail(skeleton.error());
   Result<SequenceOptions> options = ToSequenceOptions(o.common);
@@ -57,7 +57,7 @@ int RunReconstruct(const ReconstructOptions& o) {
   if (!o.quiet) {
     for (size_t k = 0; k < keys->size(); ++k) PrintKeyframe(std::cout, *skeleton, (*keys)[k], o.figures[k], o.flips);
   }
-  if (IsAnimation(format)) {
+  if (animation) {
     std::vector<std::vector<Eigen::Vector3d>> joints;
     for (const Keyframe& key : *keys) joints.push_back(key.JointPositions(*skeleton));
     Result<io::Animation> written = WriteAnimationFile(o.output, *skeleton, joints, o.animation);
@@ -81,8 +81,8 @@ Action RegisterReconstruct(CLI::App* app) {
   AddCommonOptions(command, &options->common);
   command->add_option("--choices", options->choices, "Choices file: labelings and pinned bones (docs/choices.md)");
   command->add_option("-o,--output", options->output,
-                      "Write the poses here: .json a poses file (docs/poses.md), - for stdout; .bvh, .glb or .gltf an "
-                      "animation (docs/export.md)");
+                      "Write the result here: .bvh, .glb or .gltf an animation (docs/export.md); any other name the "
+                      "poses file (docs/poses.md), - for stdout");
   AddExportOptions(command, &options->animation);
   command->add_flag("--flips", options->flips, "Also print each keyframe's single-bone flips");
   command->add_flag("-q,--quiet", options->quiet, "Print nothing but errors");

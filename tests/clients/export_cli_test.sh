@@ -19,6 +19,10 @@ message=$("$keysketch" export "$out/poses.json" -o "$out/export.gltf")
 "$keysketch" export "$out/poses.json" -q -o "$out/timed.bvh" --fps 30 --timing 0,10,20,35,40,50,65,70 --interpolation spline
 head -c 4 "$out/reconstruct.glb" | grep -q glTF || fail "reconstruct.glb is no GLB"
 grep -q "^HIERARCHY" "$out/reconstruct.bvh" || fail "reconstruct.bvh is no BVH"
+# Any name but .bvh/.glb/.gltf gets the poses file, as before export existed.
+"$keysketch" reconstruct "${figures[@]}" --lengths longest -q -o "$out/poses.txt"
+cmp -s "$out/poses.json" "$out/poses.txt" || fail "reconstruct -o poses.txt did not write the poses file"
+rm "$out/poses.txt"
 grep -q "CHANNELS 3 Zrotation Xrotation Yrotation" "$out/timed.bvh" || fail "timed.bvh states no rotation order"
 grep -q "^Frame Time: 0.0333" "$out/timed.bvh" || fail "timed.bvh is not at 30 fps"
 
@@ -35,7 +39,6 @@ expect_refusal "$out/bad.glb" "must increase" "$keysketch" export "$out/poses.js
 expect_refusal "$out/bad.glb" "8 keyframes" "$keysketch" export "$out/poses.json" -o "$out/bad.glb" --timing 0,5
 expect_refusal "$out/bad.glb" "--timing" "$keysketch" export "$out/poses.json" -o "$out/bad.glb" --timing often
 expect_refusal "$out/bad.fbx" "not an animation file" "$keysketch" export "$out/poses.json" -o "$out/bad.fbx"
-expect_refusal "$out/bad.txt" "unknown output format" "$keysketch" reconstruct "${figures[@]}" -o "$out/bad.txt"
 expect_refusal "$out/bad.glb" "missing.json" "$keysketch" export "$out/missing.json" -o "$out/bad.glb"
 expect_refusal "$out/none/bad.glb" "cannot write" "$keysketch" export "$out/poses.json" -o "$out/none/bad.glb"
 
