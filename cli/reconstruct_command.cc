@@ -1,5 +1,7 @@
 // keysketch reconstruct FIGURE.json...: a sequence of keyframes, each labeled and ranked with coherence to the one
 // before, honouring the user's choices.
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "cli_options.h"
@@ -9,6 +11,7 @@
 #include "keysketch/io/choices_file.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/poses_file.h"
+#include "keysketch/io/poses_reader.h"
 #include "report.h"
 
 namespace keysketch::cli {
@@ -19,9 +22,9 @@ struct ReconstructOptions {
   std::vector<std::string> figures;
   std::string choices;
   std::string output;
+  ExportOptions animation;  // for -o anim.bvh / .glb / .gltf
   bool flips = false;
   bool quiet = false;
-  ExportOptions animation;  // for -o anim.bvh / .glb / .gltf
 };
 
 int RunReconstruct(const ReconstructOptions& o) {
@@ -29,8 +32,6 @@ int RunReconstruct(const ReconstructOptions& o) {
     std::cerr << "keysketch: " << message << "\n";
     return 2;
   };
-  // .bvh, .glb and .gltf are animations; any other name gets the poses file, as it always did.
-  const bool animation = !o.output.empty() && IsAnimation(FormatOf(o.output));
   Result<Skeleton> skeleton = LoadTemplate(o.common);
   if (!skeleton) return fail(skeleton.error());
   Result<SequenceOptions> options = ToSequenceOptions(o.common);
@@ -57,13 +58,17 @@ int RunReconstruct(const ReconstructOptions& o) {
   if (!o.quiet) {
     for (size_t k = 0; k < keys->size(); ++k) PrintKeyframe(std::cout, *skeleton, (*keys)[k], o.figures[k], o.flips);
   }
-  if (animation) {
-    std::vector<std::vector<Eigen::Vector3d>> joints;
-    for (const Keyframe& key : *keys) joints.push_back(key.JointPositions(*skeleton));
-    Result<io::Animation> written = WriteAnimationFile(o.output, *skeleton, joints, o.animation);
-    if (!written) return fail(written.error());
-    if (!o.quiet) std::cout << DescribeAnimation(*written, o.output) << "\n";
-  } else if (!o.output.empty()) {
+  if (!o.output.empty()) {
+    if (IsAnimation(FormatOf(o.output))) {
+      // The joints as the poses file has them, so -o anim.glb exports what -o poses.json and then
+      // `keysketch export poses.json` would. Any other name gets the poses file, as it always did.
+      Result<std::vector<std::vector<Eigen::Vector3d>>> joints = io::ParsePosesJoints(json, o.output, *skeleton);
+      if (!joints) return fail(joints.error());
+      Result<io::Animation> written = WriteAnimationFile(o.output, *skeleton, *joints, o.animation);
+      if (!written) return fail(written.error());
+      if (!o.quiet) std::cout << DescribeAnimation(*written, o.output) << "\n";
+      return 0;
+    }
     if (Status written = io::WriteFileAtomically(o.output, json); !written) return fail(written.error());
     if (!o.quiet) std::cout << "wrote " << keys->size() << " keyframes to " << o.output << "\n";
   }

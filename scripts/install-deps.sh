@@ -6,9 +6,9 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libboost-graph-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
   libtinygltf-dev        # glTF export
   blender python3-numpy  # the export tests import every file in Blender (tests/clients)
+  libgtest-dev libgmock-dev libbenchmark-dev
 )
 # The glTF validator is an npm package that the tests install with `npm ci` (tests/clients); Node.js and npm are
 # the machine's own, not Debian's (whose npm would not fit that Node.js).

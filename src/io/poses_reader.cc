@@ -30,9 +30,11 @@ Result<std::string> ReadPosesTemplateName(const std::string& path) {
   return name;
 }
 
-Result<std::vector<std::vector<Eigen::Vector3d>>> ReadPosesJoints(const std::string& path, const Skeleton& skeleton) {
-  Result<json> j = ReadJsonFile(path);
-  if (!j) return Error{j.error()};
+namespace {
+
+Result<std::vector<std::vector<Eigen::Vector3d>>> JointsOf(const json& top, const std::string& path,
+                                                           const Skeleton& skeleton) {
+  const json* j = &top;
   JsonReader r(path);
   if (!Header(*j, &r)) return Error{r.error()};
   const json* keys = r.Member(*j, "", "keyframes", true);
@@ -65,6 +67,21 @@ Result<std::vector<std::vector<Eigen::Vector3d>>> ReadPosesJoints(const std::str
     out.push_back(std::move(points));
   }
   return out;
+}
+
+}  // namespace
+
+Result<std::vector<std::vector<Eigen::Vector3d>>> ReadPosesJoints(const std::string& path, const Skeleton& skeleton) {
+  Result<json> j = ReadJsonFile(path);
+  if (!j) return Error{j.error()};
+  return JointsOf(*j, path, skeleton);
+}
+
+Result<std::vector<std::vector<Eigen::Vector3d>>> ParsePosesJoints(const std::string& text, const std::string& name,
+                                                                   const Skeleton& skeleton) {
+  Result<json> j = ParseJson(text, name);
+  if (!j) return Error{j.error()};
+  return JointsOf(*j, name, skeleton);
 }
 
 }  // namespace keysketch::io

@@ -17,5 +17,8 @@ Result<std::string> ReadPosesTemplateName(const std::string& path);
 // Every keyframe's "joints" (K keyframes × J points in `skeleton`'s joint order, template units, X right, Y up,
 // Z towards the viewer). Fails on a malformed file, a missing or unknown joint, or a non-finite coordinate.
 Result<std::vector<std::vector<Eigen::Vector3d>>> ReadPosesJoints(const std::string& path, const Skeleton& skeleton);
+// Same, from a poses file's text; `name` stands in for the file name in messages.
+Result<std::vector<std::vector<Eigen::Vector3d>>> ParsePosesJoints(const std::string& text, const std::string& name,
+                                                                   const Skeleton& skeleton);
 
 }  // namespace keysketch::io
