@@ -8,10 +8,10 @@
 #include "commands.h"
 #include "export_options.h"
 #include "keysketch/io/atomic_file.h"
+#include "keysketch/io/poses_reader.h"  // export reads the poses back
 #include "keysketch/io/choices_file.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/poses_file.h"
-#include "keysketch/io/poses_reader.h"
 #include "report.h"
 
 namespace keysketch::cli {
