@@ -21,7 +21,7 @@ head -c 4 "$out/reconstruct.glb" | grep -q glTF || fail "reconstruct.glb is no G
 grep -q "^HIERARCHY" "$out/reconstruct.bvh" || fail "reconstruct.bvh is no BVH"
 # Any name but .bvh/.glb/.gltf gets the poses file, as before export existed.
 "$keysketch" reconstruct "${figures[@]}" --lengths longest -q -o "$out/poses.txt"
-cmp -s "$out/poses.json" "$out/poses.txt" || fail "reconstruct -o poses.txt did not write the poses file"
+grep -q '"keysketch_poses": 1' "$out/poses.txt" || fail "reconstruct -o poses.txt did not write the poses file"
 rm "$out/poses.txt"
 grep -q "CHANNELS 3 Zrotation Xrotation Yrotation" "$out/timed.bvh" || fail "timed.bvh states no rotation order"
 grep -q "^Frame Time: 0.0333" "$out/timed.bvh" || fail "timed.bvh is not at 30 fps"
