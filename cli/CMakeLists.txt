@@ -1,5 +1,7 @@
 add_executable(keysketch
   main.cc
+  export_command.cc
+  export_options.cc
   cli_options.cc
   eval_command.cc
   fit_prior_command.cc

@@ -14,6 +14,7 @@ using Action = std::function<int()>;
 std::string& CommandLine();
 
 Action RegisterPoses(CLI::App* app);
+Action RegisterExport(CLI::App* app);
 Action RegisterReconstruct(CLI::App* app);
 Action RegisterEval(CLI::App* app);
 Action RegisterFitPrior(CLI::App* app);

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   std::map<const CLI::App*, keysketch::cli::Action> actions;
   auto add = [&](keysketch::cli::Action action) { actions[app.get_subcommands({}).back()] = std::move(action); };
   add(keysketch::cli::RegisterPoses(&app));
+  add(keysketch::cli::RegisterExport(&app));
   add(keysketch::cli::RegisterReconstruct(&app));
   add(keysketch::cli::RegisterEval(&app));
   add(keysketch::cli::RegisterFitPrior(&app));

@@ -7,6 +7,9 @@
 
 #include "cli_options.h"
 #include "commands.h"
+#include "export_options.h"
+#include "keysketch/io/atomic_file.h"
+#include "keysketch/io/poses_reader.h"  // export reads the poses back
 #include "keysketch/io/choices_file.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/poses_file.h"
@@ -22,33 +25,13 @@ struct ReconstructOptions {
   std::vector<std::string> figures;
   std::string choices;
   std::string output;
+  ExportOptions animation;  // for -o anim.bvh / .glb / .gltf
   bool flips = false;
   bool quiet = false;
   bool no_optimize = false;
   bool verbose = false;
   OptimizerOptions optimizer;
 };
-
-// Writes next to the target and renames, so a failed write never leaves a half-written file under its name.
-bool WriteAtomically(const std::string& path, const std::string& text, std::string* error) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!(out << text) || !out.flush()) {
-      *error = path + ": cannot write the file";
-      std::filesystem::remove(temporary);
-      return false;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    *error = path + ": cannot write the file (" + ec.message() + ")";
-    std::filesystem::remove(temporary);
-    return false;
-  }
-  return true;
-}
 
 int RunReconstruct(const ReconstructOptions& o) {
   auto fail = [](const std::string& message) {
@@ -103,8 +86,17 @@ int RunReconstruct(const ReconstructOptions& o) {
     PrintOptimization(std::cout, *optimized, *size, o.verbose);
   }
   if (!o.output.empty()) {
-    std::string error;
-    if (!WriteAtomically(o.output, json, &error)) return fail(error);
+    if (IsAnimation(FormatOf(o.output))) {
+      // The joints as the poses file has them, so -o anim.glb exports what -o poses.json and then
+      // `keysketch export poses.json` would. Any other name gets the poses file, as it always did.
+      Result<std::vector<std::vector<Eigen::Vector3d>>> joints = io::ParsePosesJoints(json, o.output, *skeleton);
+      if (!joints) return fail(joints.error());
+      Result<io::Animation> written = WriteAnimationFile(o.output, *skeleton, *joints, o.animation);
+      if (!written) return fail(written.error());
+      if (!o.quiet) std::cout << DescribeAnimation(*written, o.output) << "\n";
+      return 0;
+    }
+    if (Status written = io::WriteFileAtomically(o.output, json); !written) return fail(written.error());
     if (!o.quiet) std::cout << "wrote " << keys->size() << " keyframes to " << o.output << "\n";
   }
   return 0;
@@ -121,7 +113,10 @@ Action RegisterReconstruct(CLI::App* app) {
   command->add_option("figures", options->figures, "Figure files, in keyframe order (docs/figures.md)")->required();
   AddCommonOptions(command, &options->common);
   command->add_option("--choices", options->choices, "Choices file: labelings and pinned bones (docs/choices.md)");
-  command->add_option("-o,--output", options->output, "Write the poses file here (docs/poses.md); - for stdout");
+  command->add_option("-o,--output", options->output,
+                      "Write the result here: .bvh, .glb or .gltf an animation (docs/export.md); any other name the "
+                      "poses file (docs/poses.md), - for stdout");
+  AddExportOptions(command, &options->animation);
   command->add_flag("--flips", options->flips, "Also print each keyframe's single-bone flips");
   command->add_flag("-q,--quiet", options->quiet, "Print nothing but errors and warnings");
   command->add_option("--squash", options->optimizer.squashiness,

@@ -10,3 +10,18 @@ add_library(keysketch_io
 )
 target_include_directories(keysketch_io PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(keysketch_io PUBLIC keysketch_core keysketch_solve Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+# Animation export (docs/export.md). glTF is written with tinygltf (Debian's shared build), private to
+# gltf_export.cc.
+target_sources(keysketch_io PRIVATE
+  animation.cc
+  atomic_file.cc
+  bvh_export.cc
+  export_rig.cc
+  gltf_export.cc
+  inbetween.cc
+  poses_reader.cc
+  rotations_from_positions.cc
+)
+find_package(TinyGLTF REQUIRED)
+target_link_libraries(keysketch_io PRIVATE TinyGLTF::TinyGLTF)
