@@ -12,9 +12,11 @@
 #include "keysketch/io/bvh.h"
 #include "keysketch/io/mocap_map.h"
 #include "keysketch/label/labeling.h"
+#include "keysketch/solve/keyframe_optimizer.h"
 #include "keysketch/solve/plausible_labeling.h"
 #include "keysketch/solve/pose_search.h"
 #include "keysketch/solve/reconstruction.h"
+#include "keysketch/solve/sequence.h"
 
 namespace keysketch::eval {
 namespace {
@@ -68,6 +70,28 @@ double MeanJointError(const Joints& a, const Joints& b) {
   double sum = 0;
   for (size_t j = 0; j < a.size(); ++j) sum += ((a[j] - ca) - (b[j] - cb)).norm();
   return sum / a.size();
+}
+
+// Σ over consecutive keyframe pairs of the mean over joints of |depth change − true depth change|, each keyframe's
+// depths centred first (the drawing fixes no depth origin).
+double DepthJitter(const std::vector<Joints>& estimate, const std::vector<Joints>& truth) {
+  auto centred_z = [](const Joints& joints) {
+    double mean = 0;
+    for (const auto& p : joints) mean += p.z();
+    mean /= joints.size();
+    std::vector<double> z;
+    for (const auto& p : joints) z.push_back(p.z() - mean);
+    return z;
+  };
+  double sum = 0;
+  for (size_t k = 0; k + 1 < estimate.size(); ++k) {
+    const auto e0 = centred_z(estimate[k]), e1 = centred_z(estimate[k + 1]);
+    const auto t0 = centred_z(truth[k]), t1 = centred_z(truth[k + 1]);
+    double step = 0;
+    for (size_t j = 0; j < e0.size(); ++j) step += std::abs((e1[j] - e0[j]) - (t1[j] - t0[j]));
+    sum += step / e0.size();
+  }
+  return sum;
 }
 
 struct Clip {
@@ -124,6 +148,11 @@ void Tally::Add(const Tally& o) {
   culled += o.culled;
   error_default += o.error_default;
   error_chosen += o.error_chosen;
+  error_optimized += o.error_optimized;
+  steps += o.steps;
+  jitter_chosen += o.jitter_chosen;
+  jitter_optimized += o.jitter_optimized;
+  optimizations_failed += o.optimizations_failed;
   seconds += o.seconds;
 }
 
@@ -197,6 +226,9 @@ Result<EvaluationReport> RunEvaluation(const Skeleton& skeleton, EvaluationOptio
         }
         std::vector<Eigen::Vector3d> previous_directions;
         std::vector<Eigen::Vector2d> previous_px;
+        std::vector<Keyframe> chosen;  // the view's keyframes as the user left them, for the optimizer
+        std::vector<Joints> chosen_joints;
+        Tally view_tally;
         for (size_t k = 0; k < keys.size(); ++k) {
           Tally t;
           t.keyframes = 1;
@@ -278,13 +310,41 @@ Result<EvaluationReport> RunEvaluation(const Skeleton& skeleton, EvaluationOptio
             ++t.clicks;
           }
           t.error_chosen = error / height;
+          Keyframe key;
+          key.labelings = {identity};
+          key.joints_px = drawn[k];
+          key.reconstruction = *r;
+          key.pins = pins;
+          key.search = result;
+          chosen_joints.push_back(JointPositions(*r, skeleton, result.best.signs));
+          for (auto& q : chosen_joints.back()) q *= metres_per_unit;
+          chosen.push_back(std::move(key));
           previous_px = drawn[k];
           previous_directions = BoneVectors(*r, skeleton, result.best.signs);
           for (auto& v : previous_directions) {
             if (v.norm() > 0) v.normalize();
           }
-          clip_result.tally.Add(t);
+          view_tally.Add(t);
         }
+        // Optimize the view's chosen keyframes together; a failed solve keeps the chosen poses.
+        std::vector<Joints> optimized = chosen_joints;
+        if (o.optimize) {
+          Result<OptimizationResult> solved = OptimizeKeyframes(skeleton, chosen, OptimizerOptions{});
+          if (solved && solved->converged) {
+            for (size_t k = 0; k < optimized.size(); ++k) {
+              optimized[k] = solved->joints[k];
+              for (auto& q : optimized[k]) q *= metres_per_unit;
+            }
+          } else {
+            ++view_tally.optimizations_failed;
+          }
+        }
+        view_tally.error_optimized = 0;
+        for (size_t k = 0; k < optimized.size(); ++k) view_tally.error_optimized += MeanJointError(optimized[k], truth[k]) / height;
+        view_tally.steps = static_cast<int>(optimized.size()) - 1;
+        view_tally.jitter_chosen = DepthJitter(chosen_joints, truth) / height;
+        view_tally.jitter_optimized = DepthJitter(optimized, truth) / height;
+        clip_result.tally.Add(view_tally);
       }
     }
     report.total.Add(clip_result.tally);

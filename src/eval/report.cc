@@ -9,11 +9,15 @@ namespace {
 
 std::string Row(const std::string& name, const Tally& t) {
   const double k = std::max(1, t.keyframes);
-  char line[512];
+  const double steps = std::max(1, t.steps);
+  char line[640];
   std::snprintf(line, sizeof line,
-                "| %s | %d | %d | %.2f | %d | %.0f%% | %.1f%% | %.1f%% | %.2f%% | %.2f%% | %.2f |\n", name.c_str(),
-                t.keyframes, t.clicks, t.clicks / k, t.labeling_cycles, 100 * t.default_right / k, 100 * t.culled / k,
-                100 * t.truth_survived / k, 100 * t.error_default / k, 100 * t.error_chosen / k, 1000 * t.seconds / k);
+                "| %s | %d | %d | %.2f | %d | %.0f%% | %.1f%% | %.1f%% | %.2f%% | %.2f%% | %.2f%% | %.2f%% → %.2f%% | "
+                "%.2f |\n",
+                name.c_str(), t.keyframes, t.clicks, t.clicks / k, t.labeling_cycles, 100 * t.default_right / k,
+                100 * t.culled / k, 100 * t.truth_survived / k, 100 * t.error_default / k, 100 * t.error_chosen / k,
+                100 * t.error_optimized / k, 100 * t.jitter_chosen / steps, 100 * t.jitter_optimized / steps,
+                1000 * t.seconds / k);
   return line;
 }
 
@@ -29,6 +33,10 @@ nlohmann::json ToJson(const Tally& t) {
           {"truth_survived", t.truth_survived / k},
           {"error_default", t.error_default / k},
           {"error_after_choices", t.error_chosen / k},
+          {"error_after_optimization", t.error_optimized / k},
+          {"depth_jitter_before_optimization", t.jitter_chosen / std::max(1, t.steps)},
+          {"depth_jitter_after_optimization", t.jitter_optimized / std::max(1, t.steps)},
+          {"views_not_optimized", t.optimizations_failed},
           {"seconds_per_keyframe", t.seconds / k}};
 }
 
@@ -39,13 +47,16 @@ std::string EvaluationReport::ToMarkdown() const {
   if (!command.empty()) text += "`" + command + "`\n\n";
   text +=
       "| clip | keyframes | user choices | per keyframe | labelings cycled | default pose right | culled of 2^n | "
-      "truth survives culling | joint error, default | after choices | ms per keyframe |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "truth survives culling | joint error, default | after choices | after optimization | depth jitter, "
+      "before → after optimization | ms per keyframe |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ClipResult& c : clips) text += Row(c.name, c.tally);
   text += Row("**all**", total);
   text +=
       "\nJoint error: mean distance between reconstructed and true joints after centring both, as a share of the "
-      "figure's height. A user choice is one thumbnail click; a labeling cycle is one right-click.\n";
+      "figure's height. Depth jitter: the mean error of each joint's depth change between consecutive keyframes (depths "
+      "centred per keyframe), same units. Optimization: docs/optimization.md, squashiness 0.3. A user choice is one "
+      "thumbnail click; a labeling cycle is one right-click.\n";
   return text;
 }
 

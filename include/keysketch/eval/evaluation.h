@@ -37,6 +37,7 @@ struct EvaluationOptions {
   ScoringOptions scoring;
   // A bone-direction prior fitted, for each clip, to all the other clips (never to the clip it scores).
   bool learned_prior = true;
+  bool optimize = true;        // optimize each view's chosen keyframes (docs/optimization.md), squashiness 0.3
   double click_gain = 0.005;   // a click must lower the error by this fraction of figure height
   double px_per_m = 250;       // drawing scale
   unsigned seed = 1;
@@ -56,6 +57,11 @@ struct Tally {
   double culled = 0;           // share of 2^n culled
   double error_default = 0;    // mean per-joint error, fraction of figure height
   double error_chosen = 0;     // after the clicks
+  double error_optimized = 0;  // after optimizing the view's chosen keyframes together
+  int steps = 0;               // consecutive keyframe pairs (for the depth jitter)
+  double jitter_chosen = 0;    // Σ over pairs of the mean |depth change − true depth change|, fraction of height
+  double jitter_optimized = 0; // the same after optimization
+  int optimizations_failed = 0;  // views whose solve did not converge (their poses stay unoptimized)
   double seconds = 0;          // labeling + reconstruction + search, per keyframe
   void Add(const Tally& o);
 };
