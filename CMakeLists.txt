@@ -18,6 +18,19 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+# OpenCV for the scan reader (src/scan) only. Debian ships OpenCVConfig.cmake in libopencv-dev (all modules); with
+# just libopencv-imgproc-dev and libopencv-imgcodecs-dev the headers and libraries are found directly.
+find_package(OpenCV 4 QUIET COMPONENTS core imgproc imgcodecs)
+if(NOT OpenCV_FOUND)
+  find_path(OpenCV_INCLUDE_DIRS opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+  foreach(module core imgproc imgcodecs)
+    find_library(OpenCV_${module}_LIBRARY opencv_${module} REQUIRED)
+    list(APPEND OpenCV_LIBS ${OpenCV_${module}_LIBRARY})
+  endforeach()
+endif()
+add_library(keysketch_opencv INTERFACE)  # OpenCV's headers as system headers: their warnings are not ours
+target_include_directories(keysketch_opencv SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(keysketch_opencv INTERFACE ${OpenCV_LIBS})
 
 # Where the bundled templates and the shared motion-capture data live; the CLI and the tests look there.
 set(KEYSKETCH_TEMPLATE_DIR "${CMAKE_SOURCE_DIR}/templates")

@@ -1,0 +1,54 @@
+// Reading scanned and photographed stick figures (Davis et al. 2003, section 4, "Extract joint locations"): the
+// figure is drawn with thick dots at the joints and thin lines between them. The page is flattened and
+// thresholded, the dots are found by thresholding the ink's distance transform until the number of regions equals
+// the template's joint count (the same answer as eroding step by step), and two joints are joined when the band
+// between them is one connected piece of ink. No OpenCV type appears here; the library links it privately.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "keysketch/core/figure.h"
+#include "keysketch/core/result.h"
+#include "keysketch/core/skeleton.h"
+
+namespace keysketch::scan {
+
+struct ScanOptions {
+  // Joints every figure must have (the template's joint_count()). Required, ≥ 2.
+  int joint_count = 0;
+  // The template's name, for messages ("template `human` has 15").
+  std::string template_name = "the template";
+  // Read only ink of this hue, degrees on the HSV circle (0 red, 120 green, 240 blue); none: dark ink of any hue.
+  std::optional<double> ink_hue_deg;
+  // Pages with more pixels than this are refused before any processing (width × height).
+  std::int64_t max_pixels = 60'000'000;
+  // When set, a picture of what was found (ink, joints, bones, labels) is written here as PNG, also on failure.
+  std::string debug_path;
+  // When set with debug_path, the picture names each joint by its label against this template.
+  const Skeleton* label_with = nullptr;
+
+  // Empty when the options are usable, else why not.
+  std::string Validate() const;
+};
+
+// Parses an ink hue for --ink: a name (red, orange, yellow, green, cyan, blue, purple, magenta) or degrees.
+Result<double> ParseInkHue(const std::string& text);
+
+// Reads every stick figure on a page image (PNG, JPEG, TIFF, BMP; JPEG EXIF orientation honoured).
+// Returns the figures in reading order (rows top to bottom, left to right in a row), each with joints in the
+// image's pixels (x right, y down, after EXIF rotation) and bones, checked by ValidateFigure. Fails with a message
+// naming `path`: unreadable or truncated file, over max_pixels, empty page, a figure in several pieces, or
+// "found 13 joint regions, template has 15".
+Result<std::vector<Figure>> ScanImageFile(const std::string& path, const ScanOptions& options);
+
+// As ScanImageFile for an encoded image held in memory; `name` stands for the file in messages.
+Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::string& name,
+                                           const ScanOptions& options);
+
+// True when the path's extension is one ScanImageFile reads (.png .jpg .jpeg .tif .tiff .bmp, any case).
+bool IsImagePath(const std::string& path);
+
+}  // namespace keysketch::scan

@@ -1,0 +1,100 @@
+// Page → ink mask: background flattening, then a threshold.
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "scan_internal.h"
+
+namespace keysketch::scan::internal {
+namespace {
+
+// Per pixel 0..255: how much it looks like ink before flattening.
+cv::Mat Darkness(const cv::Mat& bgr, std::optional<double> ink_hue_deg) {
+  cv::Mat darkness;
+  if (!ink_hue_deg) {
+    cv::Mat gray;
+    cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+    cv::subtract(cv::Scalar(255), gray, darkness);
+    return darkness;
+  }
+  cv::Mat hsv;
+  cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV_FULL);  // hue 0..255 for the full circle
+  const double target = std::fmod(std::fmod(*ink_hue_deg, 360.0) + 360.0, 360.0) * 256.0 / 360.0;
+  constexpr double kHueWidth = 30.0 * 256.0 / 360.0;  // full weight at the hue, none 30 degrees away
+  darkness.create(bgr.size(), CV_8U);
+  for (int y = 0; y < hsv.rows; ++y) {
+    const cv::Vec3b* in = hsv.ptr<cv::Vec3b>(y);
+    unsigned char* out = darkness.ptr<unsigned char>(y);
+    for (int x = 0; x < hsv.cols; ++x) {
+      double d = std::abs(in[x][0] - target);
+      d = std::min(d, 256.0 - d);
+      const double weight = std::max(0.0, 1.0 - d / kHueWidth);
+      // Saturation counts only where there is colour enough to see: dark pixels have unreliable hue.
+      const double value = in[x][2] / 255.0;
+      out[x] = cv::saturate_cast<unsigned char>(in[x][1] * weight * std::min(1.0, 2.5 * value));
+    }
+  }
+  return darkness;
+}
+
+}  // namespace
+
+cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg) {
+  const cv::Mat darkness = Darkness(bgr, ink_hue_deg);
+  // Background: a grey-level opening (erase anything darker and smaller than the kernel) on a copy about 600 px
+  // across, then smoothed; the kernel (about 1/15 of the page) is wider than any dot.
+  const double reduce = std::max(1.0, std::max(bgr.cols, bgr.rows) / 600.0);
+  cv::Mat small;
+  cv::resize(darkness, small, cv::Size(), 1.0 / reduce, 1.0 / reduce, cv::INTER_AREA);
+  const int k = std::max(15, static_cast<int>(std::max(small.cols, small.rows) / 15) | 1);
+  cv::Mat background;
+  cv::morphologyEx(small, background, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, {k, k}));
+  cv::blur(background, background, {k, k});
+  cv::resize(background, background, darkness.size(), 0, 0, cv::INTER_LINEAR);
+
+  // Flattened darkness: ink's contrast over the local paper, as a fraction of what the paper leaves (division).
+  cv::Mat flat(darkness.size(), CV_8U);
+  for (int y = 0; y < flat.rows; ++y) {
+    const unsigned char* d = darkness.ptr<unsigned char>(y);
+    const unsigned char* b = background.ptr<unsigned char>(y);
+    unsigned char* f = flat.ptr<unsigned char>(y);
+    for (int x = 0; x < flat.cols; ++x) {
+      const int room = std::max(32, 255 - b[x]);
+      f[x] = cv::saturate_cast<unsigned char>(255.0 * std::max(0, d[x] - b[x]) / room);
+    }
+  }
+
+  // Threshold: Otsu, but never inside the paper's own noise (median + 6 robust deviations).
+  int histogram[256] = {};
+  for (int y = 0; y < flat.rows; ++y) {
+    const unsigned char* f = flat.ptr<unsigned char>(y);
+    for (int x = 0; x < flat.cols; ++x) ++histogram[f[x]];
+  }
+  const double total = static_cast<double>(flat.total());
+  auto percentile = [&](double p) {
+    double seen = 0;
+    for (int v = 0; v < 256; ++v) {
+      seen += histogram[v];
+      if (seen >= p * total) return v;
+    }
+    return 255;
+  };
+  const int median = percentile(0.5);
+  int deviation_count[256] = {};
+  for (int v = 0; v < 256; ++v) deviation_count[std::abs(v - median)] += histogram[v];
+  double seen = 0;
+  int mad = 0;
+  for (; mad < 255; ++mad) {
+    seen += deviation_count[mad];
+    if (seen >= 0.5 * total) break;
+  }
+  const double noise_floor = median + 6.0 * 1.4826 * std::max(1, mad);
+  cv::Mat unused;
+  const double otsu = cv::threshold(flat, unused, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  const double level = std::min(200.0, std::max(otsu, noise_floor));
+  cv::Mat ink;
+  cv::threshold(flat, ink, level, 255, cv::THRESH_BINARY);
+  return ink;
+}
+
+}  // namespace keysketch::scan::internal

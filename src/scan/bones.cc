@@ -1,0 +1,76 @@
+// Bones: band connectivity between joint pairs, then the longest edge of every cycle removed.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <opencv2/imgproc.hpp>
+
+#include "scan_internal.h"
+
+namespace keysketch::scan::internal {
+namespace {
+
+// True when the band from a to b (half-width h) holds one 8-connected piece of ink from end to end. The band is
+// resampled into a straight strip, one pixel per step along the segment and across it.
+bool BandConnected(const cv::Mat& ink, cv::Point2d a, cv::Point2d b, double h) {
+  const cv::Point2d along = b - a;
+  const double length = std::hypot(along.x, along.y);
+  if (length < 1) return false;
+  const cv::Point2d u = along / length, n(-u.y, u.x);
+  const int cols = static_cast<int>(std::ceil(length)) + 1;
+  const int half = static_cast<int>(std::ceil(h));
+  cv::Mat strip(2 * half + 1, cols, CV_8U);
+  for (int i = 0; i < cols; ++i) {
+    const cv::Point2d c = a + u * std::min<double>(i, length);
+    bool any = false;
+    for (int j = -half; j <= half; ++j) {
+      const cv::Point2d p = c + n * static_cast<double>(j);
+      const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
+      const bool on = x >= 0 && y >= 0 && x < ink.cols && y < ink.rows && ink.at<unsigned char>(y, x) != 0;
+      strip.at<unsigned char>(j + half, i) = on ? 255 : 0;
+      any |= on;
+    }
+    if (!any) return false;  // a gap across the whole band: no bone (most pairs stop here)
+  }
+  cv::Mat labels;
+  cv::connectedComponents(strip, labels, 8, CV_32S);
+  const int start = labels.at<int>(half, 0), end = labels.at<int>(half, cols - 1);
+  return start != 0 && start == end;
+}
+
+}  // namespace
+
+std::vector<std::pair<int, int>> FindBones(const cv::Mat& ink, const std::vector<cv::Point2d>& centres_px,
+                                           double band_half_px) {
+  struct Edge {
+    double length;
+    int a, b;
+  };
+  std::vector<Edge> edges;
+  const int n = static_cast<int>(centres_px.size());
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      if (BandConnected(ink, centres_px[a], centres_px[b], band_half_px)) {
+        const cv::Point2d d = centres_px[b] - centres_px[a];
+        edges.push_back({std::hypot(d.x, d.y), a, b});
+      }
+    }
+  }
+  // Kruskal: keeping the shortest edges that close no cycle removes exactly the longest edge of every cycle.
+  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) { return x.length < y.length; });
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  std::vector<std::pair<int, int>> bones;
+  for (const Edge& e : edges) {
+    const int ra = find(e.a), rb = find(e.b);
+    if (ra == rb) continue;
+    parent[ra] = rb;
+    bones.emplace_back(e.a, e.b);
+  }
+  return bones;
+}
+
+}  // namespace keysketch::scan::internal

@@ -1,0 +1,143 @@
+// Joint dots: distance-transform threshold chosen in one union-find pass, and the paper's repeated erosion.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <opencv2/imgproc.hpp>
+
+#include "scan_internal.h"
+
+namespace keysketch::scan::internal {
+namespace {
+
+// Centroid of each region of {dist > t}, after dilating the region by a disc of radius t (the ink's opening by
+// that disc, restricted to the region): the dot as drawn, without the lines' stubs.
+std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& dist, double t, int* count) {
+  cv::Mat seeds = dist > t;
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(seeds, labels, stats, centroids, 8, CV_32S);
+  *count = n - 1;
+  const int r = std::max(0, static_cast<int>(std::floor(t)));
+  const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * r + 1, 2 * r + 1});
+  std::vector<cv::Point2d> out;
+  for (int i = 1; i < n; ++i) {
+    const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT) - r - 1, stats.at<int>(i, cv::CC_STAT_TOP) - r - 1,
+                       stats.at<int>(i, cv::CC_STAT_WIDTH) + 2 * r + 2, stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * r + 2);
+    const cv::Rect inside = box & cv::Rect(0, 0, dist.cols, dist.rows);
+    cv::Mat region = labels(inside) == i;
+    cv::Mat dot;
+    cv::dilate(region, dot, disc);
+    const cv::Moments m = cv::moments(dot, true);
+    if (m.m00 <= 0) {
+      out.emplace_back(centroids.at<double>(i, 0), centroids.at<double>(i, 1));
+    } else {
+      out.emplace_back(inside.x + m.m10 / m.m00, inside.y + m.m01 / m.m00);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
+  JointRegions result;
+  cv::Mat padded;
+  cv::copyMakeBorder(ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  cv::Mat dist;
+  cv::distanceTransform(padded, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+
+  // Union-find over the ink pixels from the deepest down: count(t) = regions of {dist ≥ level} for every level.
+  const int w = dist.cols;
+  std::vector<int> order;
+  order.reserve(cv::countNonZero(padded));
+  const float* d = dist.ptr<float>(0);
+  for (int i = 0; i < static_cast<int>(dist.total()); ++i) {
+    if (d[i] > 0) order.push_back(i);
+  }
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return d[a] > d[b]; });
+  std::vector<int> parent(dist.total(), -1);
+  auto find = [&](int a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  struct Level {
+    float value;  // {dist ≥ value} has `count` regions, for thresholds down to the next level
+    int count;
+  };
+  std::vector<Level> levels;
+  int count = 0;
+  for (size_t k = 0; k < order.size();) {
+    const float value = d[order[k]];
+    for (; k < order.size() && d[order[k]] == value; ++k) {
+      const int p = order[k];
+      parent[p] = p;
+      ++count;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int q = p + dy * w + dx;
+          if (q == p || parent[q] < 0) continue;  // the 1-pixel border keeps q inside the image
+          const int a = find(p), b = find(q);
+          if (a != b) {
+            parent[a] = b;
+            --count;
+          }
+        }
+      }
+    }
+    levels.push_back({value, count});
+  }
+  // Thresholds t in [levels[k+1].value, levels[k].value) see levels[k].count regions (t below the shallowest: 0).
+  struct Run {
+    int count = 0;
+    double low = 0, high = 0;
+  };
+  std::vector<Run> runs;
+  for (size_t k = 0; k < levels.size(); ++k) {
+    const double high = levels[k].value;
+    const double low = k + 1 < levels.size() ? levels[k + 1].value : 0.0;
+    if (!runs.empty() && runs.back().count == levels[k].count) {
+      runs.back().low = low;
+    } else {
+      runs.push_back({levels[k].count, low, high});
+    }
+  }
+  const Run* best = nullptr;
+  const Run* longest_other = nullptr;
+  for (const Run& run : runs) {
+    if (run.count == joint_count && (!best || run.high - run.low > best->high - best->low)) best = &run;
+    if (run.count >= 2 && (!longest_other || run.high - run.low > longest_other->high - longest_other->low)) {
+      longest_other = &run;
+    }
+  }
+  const Run* chosen = best ? best : longest_other;
+  if (!chosen) {
+    result.count = runs.empty() ? 0 : 1;
+    return result;
+  }
+  result.threshold_px = 0.5 * (chosen->low + chosen->high);
+  result.centres_px = OpenedCentroids(dist, result.threshold_px, &result.count);
+  for (cv::Point2d& c : result.centres_px) c -= cv::Point2d(1, 1);  // undo the border
+  result.ok = result.count == joint_count;
+  return result;
+}
+
+JointRegions FindJointsByErosion(const cv::Mat& ink, int joint_count) {
+  JointRegions result;
+  const cv::Mat step = cv::getStructuringElement(cv::MORPH_CROSS, {3, 3});
+  cv::Mat current = ink.clone();
+  for (int erosions = 0; cv::countNonZero(current) > 0; ++erosions) {
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(current, labels, stats, centroids, 8, CV_32S) - 1;
+    if (n == joint_count) {
+      result.ok = true;
+      result.count = n;
+      result.threshold_px = erosions;
+      for (int i = 1; i <= n; ++i) result.centres_px.emplace_back(centroids.at<double>(i, 0), centroids.at<double>(i, 1));
+      return result;
+    }
+    result.count = n;
+    cv::erode(current, current, step);
+  }
+  return result;
+}
+
+}  // namespace keysketch::scan::internal

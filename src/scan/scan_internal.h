@@ -1,0 +1,56 @@
+// The scan reader's stages on OpenCV images, for the library's own use, its tests and the benchmark. Not a public
+// header: OpenCV stays behind include/keysketch/scan/scan.h.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace keysketch::scan::internal {
+
+// Ink mask of a BGR page: 255 ink, 0 paper. The background (paper shade, uneven light, shadows) is estimated by a
+// large grey-level opening of the ink darkness on a reduced copy and divided out, then the flattened darkness is
+// thresholded (Otsu, never below six robust noise deviations of the paper). With a hue, the darkness is the
+// saturation of pixels near that hue, so a pencil sketch under coloured ink is ignored.
+cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg);
+
+// One group of ink: the pixel box on the page and its mask (255 ink), cropped to the box.
+struct InkGroup {
+  cv::Rect box;
+  cv::Mat ink;
+  int pieces = 1;  // connected pieces of ink in the group (> 1: a figure drawn in several pieces)
+};
+
+// Splits the page's ink into figures: 8-connected pieces smaller than 2% of the largest are specks and dropped;
+// pieces whose boxes (grown by 10%) touch form one group. Groups come in reading order: rows top to bottom, by x
+// within a row.
+std::vector<InkGroup> SplitInk(const cv::Mat& ink);
+
+// Joint dots of one figure's ink.
+struct JointRegions {
+  std::vector<cv::Point2d> centres_px;  // region centroids, crop pixels
+  double threshold_px = 0;              // distance-transform threshold that gave them
+  int count = 0;                        // regions found (== the wanted count on success)
+  bool ok = false;
+};
+
+// Thresholds the ink's distance transform (computed once) at the level where the number of regions equals
+// `joint_count`: all levels are evaluated in one union-find pass over the ink pixels sorted by distance, and the
+// middle of the longest run of levels with the right count is used. Without such a level, ok is false and count
+// is the count nearest to joint_count, with its regions. Each centroid is that of the dot as an opening of the ink
+// by the threshold restores it, so the lines' stubs do not pull it.
+JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count);
+
+// The paper's method, for comparison: erodes the ink with a 3×3 disc step by step, counting 8-connected regions
+// each time, until there are `joint_count`; centroids of the eroded regions.
+JointRegions FindJointsByErosion(const cv::Mat& ink, int joint_count);
+
+// Bones between joint centres (crop pixels): a pair is joined when the band of half-width `band_half_px` from one
+// centre to the other holds one 8-connected piece of ink joining them; then the longest edge of every cycle is
+// removed (a minimum spanning forest), which drops the spans over collinear joints.
+std::vector<std::pair<int, int>> FindBones(const cv::Mat& ink, const std::vector<cv::Point2d>& centres_px,
+                                           double band_half_px);
+
+}  // namespace keysketch::scan::internal
