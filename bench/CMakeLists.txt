@@ -6,3 +6,10 @@ if(KEYSKETCH_BUILD_TESTS)
   add_test(NAME pose_search_benchmark_smoke
            COMMAND pose_search_benchmark --benchmark_min_time=0.01 --benchmark_filter=BM_DynamicProgramme/14|BM_BruteForce/14)
 endif()
+
+add_executable(scan_benchmark scan_benchmark.cc)
+target_include_directories(scan_benchmark PRIVATE ${CMAKE_SOURCE_DIR}/src/scan)
+target_link_libraries(scan_benchmark PRIVATE keysketch_scan keysketch_scan_pages keysketch_opencv benchmark::benchmark)
+if(KEYSKETCH_BUILD_TESTS)
+  add_test(NAME scan_benchmark_smoke COMMAND scan_benchmark --benchmark_min_time=0.01)
+endif()

@@ -20,3 +20,8 @@ add_subdirectory(label)
 add_subdirectory(solve)
 add_subdirectory(io)
 add_subdirectory(cli)
+
+# Page generator for the scan reader's tests, tool and benchmark (links OpenCV; test support only).
+add_library(keysketch_scan_pages STATIC support/scan_pages.cc)
+target_link_libraries(keysketch_scan_pages PUBLIC keysketch_test_support PRIVATE keysketch_opencv)
+add_subdirectory(scan)

@@ -1,0 +1,2 @@
+keysketch_test(scan_test scan_test.cc keysketch_scan keysketch_scan_pages keysketch_label)
+keysketch_test(scan_accuracy_test scan_accuracy_test.cc keysketch_scan keysketch_scan_pages keysketch_label)

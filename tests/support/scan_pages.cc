@@ -1,0 +1,214 @@
+#include "scan_pages.h"
+
+#include <algorithm>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "synthetic.h"
+
+namespace keysketch::testing {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kShift = 4;  // sub-pixel bits for OpenCV drawing
+constexpr double kOne = 1 << kShift;
+
+cv::Point Fixed(const Eigen::Vector2d& p) {
+  return {static_cast<int>(std::lround(p.x() * kOne)), static_cast<int>(std::lround(p.y() * kOne))};
+}
+
+double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / std::max(1e-12, ab.squaredNorm()), 0.0, 1.0);
+  return (a + t * ab - p).norm();
+}
+
+// A filled blob: radius r(θ) = r·(1 + e·cos 2(θ − φ) + small wobble), centred at c, on the coverage mask.
+void Dot(cv::Mat* coverage, const Eigen::Vector2d& c, double r, bool effects, std::mt19937* random) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const double e = effects ? 0.12 * u(*random) : 0;
+  const double phase = 2 * kPi * u(*random);
+  double wobble[3] = {0, 0, 0}, wobble_phase[3];
+  for (int k = 0; k < 3; ++k) {
+    wobble[k] = effects ? 0.03 * u(*random) : 0;
+    wobble_phase[k] = 2 * kPi * u(*random);
+  }
+  std::vector<cv::Point> outline;
+  const int n = std::max(24, static_cast<int>(r * 2));
+  for (int i = 0; i < n; ++i) {
+    const double th = 2 * kPi * i / n;
+    double rr = r * (1 + e * std::cos(2 * (th - phase)));
+    for (int k = 0; k < 3; ++k) rr += r * wobble[k] * std::cos((k + 3) * th + wobble_phase[k]);
+    outline.push_back(Fixed(c + rr * Eigen::Vector2d(std::cos(th), std::sin(th))));
+  }
+  cv::fillPoly(*coverage, std::vector<std::vector<cv::Point>>{outline}, cv::Scalar(255), cv::LINE_AA, kShift);
+}
+
+// A pen stroke from a to b: bowed and wobbling sideways, overshooting its ends a little, its width varying.
+void Stroke(cv::Mat* coverage, Eigen::Vector2d a, Eigen::Vector2d b, double width, bool effects,
+            std::mt19937* random) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const Eigen::Vector2d d = (b - a).normalized(), n(-d.y(), d.x());
+  if (effects) {  // start a little late or early, overshoot a little
+    a -= d * (u(*random) * 3.0);
+    b += d * (u(*random) * 4.0);
+  }
+  const double length = (b - a).norm();
+  const double bow = effects ? (u(*random) - 0.5) * std::min(6.0, 0.02 * length) : 0;
+  const double f1 = 1 + 3 * u(*random), p1 = 2 * kPi * u(*random);
+  const double amp = effects ? 0.8 * u(*random) : 0;
+  const double wf = 1 + 2 * u(*random), wp = 2 * kPi * u(*random);
+  const double wamp = effects ? 0.3 : 0;
+  const int steps = std::max(2, static_cast<int>(length * 2));
+  std::vector<cv::Point> left, right;
+  for (int i = 0; i <= steps; ++i) {
+    const double s = static_cast<double>(i) / steps;
+    const double side = bow * std::sin(kPi * s) + amp * std::sin(2 * kPi * f1 * s + p1);
+    const double w = width * (1 + wamp * std::sin(2 * kPi * wf * s + wp)) * (effects ? 0.75 + 0.25 * std::sin(kPi * s) : 1);
+    const Eigen::Vector2d c = a + s * (b - a) + side * n;
+    left.push_back(Fixed(c + 0.5 * w * n));
+    right.push_back(Fixed(c - 0.5 * w * n));
+  }
+  std::reverse(right.begin(), right.end());
+  left.insert(left.end(), right.begin(), right.end());
+  cv::fillPoly(*coverage, std::vector<std::vector<cv::Point>>{left}, cv::Scalar(255), cv::LINE_AA, kShift);
+}
+
+}  // namespace
+
+bool Drawable(const Figure& figure, double dot_radius_px) {
+  const auto& p = figure.joints_px;
+  for (size_t i = 0; i < p.size(); ++i) {
+    for (size_t j = i + 1; j < p.size(); ++j) {
+      if ((p[i] - p[j]).norm() < 3.0 * dot_radius_px) return false;
+    }
+    for (const auto& [a, b] : figure.bones) {
+      if (a == static_cast<int>(i) || b == static_cast<int>(i)) continue;
+      if (DistanceToSegment(p[i], p[a], p[b]) < 1.6 * dot_radius_px) return false;
+    }
+  }
+  return true;
+}
+
+Figure PlaceFigure(const Skeleton& human, const std::vector<Eigen::Vector3d>& pose, double azimuth_rad,
+                   double height_px, const Eigen::Vector2d& centre_px) {
+  const std::vector<Eigen::Vector3d> turned = RotateAboutY(pose, azimuth_rad);
+  Figure unit = Draw(human, turned, 1.0, {0, 0});
+  Eigen::Vector2d lo = unit.joints_px[0], hi = lo;
+  for (const auto& q : unit.joints_px) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  const double scale = height_px / std::max(1e-9, hi.y() - lo.y());
+  for (auto& q : unit.joints_px) q = centre_px + scale * (q - 0.5 * (lo + hi));
+  return unit;
+}
+
+DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, std::uint32_t seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  const cv::Size size(style.width_px, style.height_px);
+  DrawnPage page;
+  // Rotation of the sheet about its centre by up to 3 degrees, applied to the coordinates before drawing.
+  const double angle = style.effects ? (u(random) - 0.5) * 6.0 * kPi / 180 : 0;
+  const Eigen::Vector2d centre(0.5 * size.width, 0.5 * size.height);
+  const Eigen::Matrix2d turn = Eigen::Rotation2Dd(angle).toRotationMatrix();
+  cv::Mat coverage = cv::Mat::zeros(size, CV_8U);
+  for (Figure f : figures) {
+    for (auto& q : f.joints_px) q = centre + turn * (q - centre);
+    for (const auto& [a, b] : f.bones) {
+      Stroke(&coverage, f.joints_px[a], f.joints_px[b], style.line_width_px * (style.effects ? 0.8 + 0.4 * u(random) : 1),
+             style.effects, &random);
+    }
+    for (const auto& q : f.joints_px) {
+      Dot(&coverage, q, style.dot_radius_px * (style.effects ? 0.8 + 0.45 * u(random) : 1), style.effects, &random);
+    }
+    page.truth.push_back(std::move(f));
+  }
+  // Paper: white, grey or cream, with fibre texture.
+  cv::Vec3d paper(245, 245, 245);
+  if (style.effects) {
+    const int kind = static_cast<int>(u(random) * 3);
+    paper = kind == 0 ? cv::Vec3d(240, 242, 244) : kind == 1 ? cv::Vec3d(205, 205, 205) : cv::Vec3d(200, 232, 245);
+  }
+  cv::Mat image(size, CV_32FC3, cv::Scalar(paper[0], paper[1], paper[2]));
+  cv::Mat light(size, CV_32F, cv::Scalar(1.0));
+  if (style.effects) {
+    cv::Mat texture(size, CV_32F);
+    cv::randn(texture, 0, 6);
+    cv::GaussianBlur(texture, texture, {0, 0}, 1.0);
+    cv::Mat texture3;
+    cv::cvtColor(texture, texture3, cv::COLOR_GRAY2BGR);
+    image += texture3;
+    // Uneven light: a gradient across the page and a soft shadow (a hand or the phone) over one side.
+    const double gx = (u(random) - 0.5) * 0.4, gy = (u(random) - 0.5) * 0.4;
+    const double sx = u(random), sy = u(random), sa = 2 * kPi * u(random);
+    const double shadow_depth = 0.25 + 0.2 * u(random), shadow_soft = 0.04 * size.width;
+    // Computed on a copy an eighth the size and enlarged: light varies slowly.
+    cv::Mat small(size.height / 8 + 1, size.width / 8 + 1, CV_32F);
+    for (int y = 0; y < small.rows; ++y) {
+      float* l = small.ptr<float>(y);
+      for (int x = 0; x < small.cols; ++x) {
+        const double px = 8.0 * x, py = 8.0 * y;
+        const double nx = px / size.width - 0.5, ny = py / size.height - 0.5;
+        double v = 1.0 + gx * nx + gy * ny - 0.15 * (nx * nx + ny * ny);
+        const double along = (px - sx * size.width) * std::cos(sa) + (py - sy * size.height) * std::sin(sa);
+        v *= 1.0 - shadow_depth / (1.0 + std::exp(-along / shadow_soft));
+        l[x] = static_cast<float>(v);
+      }
+    }
+    cv::resize(small, light, size, 0, 0, cv::INTER_LINEAR);
+  }
+  auto lay = [&](const cv::Mat& cover, cv::Vec3d ink_colour, double strength) {
+    for (int y = 0; y < size.height; ++y) {
+      const unsigned char* c = cover.ptr<unsigned char>(y);
+      cv::Vec3f* px = image.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < size.width; ++x) {
+        if (c[x] == 0) continue;
+        const double a = strength * c[x] / 255.0;
+        for (int k = 0; k < 3; ++k) px[x][k] = static_cast<float>((1 - a) * px[x][k] + a * ink_colour[k]);
+      }
+    }
+  };
+  if (style.sketch_underneath) {  // loose pencil strokes near the figure, as the drawing the artist inked over
+    cv::Mat sketch = cv::Mat::zeros(size, CV_8U);
+    for (const Figure& f : page.truth) {
+      for (const auto& [a, b] : f.bones) {
+        const Eigen::Vector2d off(12 * (u(random) - 0.5), 12 * (u(random) - 0.5));
+        Stroke(&sketch, f.joints_px[a] + off, f.joints_px[b] - off, 2.5 * style.line_width_px, true, &random);
+      }
+      for (const auto& q : f.joints_px) Dot(&sketch, q + Eigen::Vector2d(8, -6), 1.3 * style.dot_radius_px, true, &random);
+    }
+    lay(sketch, {90, 90, 95}, 0.75);
+  }
+  cv::Vec3d ink(30, 30, 30);
+  double strength = 0.95;
+  if (style.ink == PageInk::kPencil) {
+    ink = {80, 80, 85};
+    strength = 0.8;
+  } else if (style.ink == PageInk::kBallpoint) {
+    ink = {150, 60, 25};
+  } else {
+    ink = {40, 40, 200};
+  }
+  lay(coverage, ink, strength);
+  std::vector<cv::Mat> channels;
+  cv::split(image, channels);
+  for (cv::Mat& c : channels) c = c.mul(light);
+  cv::merge(channels, image);
+  if (style.effects) cv::GaussianBlur(image, image, {0, 0}, 0.6 + 0.6 * u(random));
+  cv::Mat bytes8;
+  image.convertTo(bytes8, CV_8UC3);
+  std::vector<unsigned char> encoded;
+  if (style.jpeg) {
+    cv::imencode(".jpg", bytes8, encoded, {cv::IMWRITE_JPEG_QUALITY, 70 + static_cast<int>(22 * u(random))});
+  } else {
+    cv::imencode(".png", bytes8, encoded, {cv::IMWRITE_PNG_COMPRESSION, 1});
+  }
+  page.encoded.assign(encoded.begin(), encoded.end());
+  return page;
+}
+
+}  // namespace keysketch::testing
