@@ -5,8 +5,9 @@ add_executable(keysketch
   fit_prior_command.cc
   poses_command.cc
   reconstruct_command.cc
+  scan_command.cc
   report.cc
 )
-target_link_libraries(keysketch PRIVATE keysketch_eval keysketch_io keysketch_solve keysketch_label CLI11::CLI11)
+target_link_libraries(keysketch PRIVATE keysketch_scan keysketch_eval keysketch_io keysketch_solve keysketch_label CLI11::CLI11)
 target_compile_definitions(keysketch PRIVATE KEYSKETCH_TEMPLATE_DIR="${KEYSKETCH_TEMPLATE_DIR}"
   KEYSKETCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -17,5 +17,6 @@ Action RegisterPoses(CLI::App* app);
 Action RegisterReconstruct(CLI::App* app);
 Action RegisterEval(CLI::App* app);
 Action RegisterFitPrior(CLI::App* app);
+Action RegisterScan(CLI::App* app);
 
 }  // namespace keysketch::cli

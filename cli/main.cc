@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   add(keysketch::cli::RegisterReconstruct(&app));
   add(keysketch::cli::RegisterEval(&app));
   add(keysketch::cli::RegisterFitPrior(&app));
+  add(keysketch::cli::RegisterScan(&app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -10,6 +10,8 @@
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/poses_file.h"
 #include "report.h"
+#include "keysketch/scan/scan.h"
+#include "scan_input.h"
 
 namespace keysketch::cli {
 namespace {
@@ -21,6 +23,7 @@ struct ReconstructOptions {
   std::string output;
   bool flips = false;
   bool quiet = false;
+  std::string ink;  // for page images among the inputs
 };
 
 // Writes next to the target and renames, so a failed write never leaves a half-written file under its name.
@@ -57,10 +60,19 @@ int RunReconstruct(const ReconstructOptions& o) {
   if (!prior) return fail(prior.error());
   options->prior = &*prior;
   std::vector<Figure> figures;
+  std::vector<std::string> names;  // one per keyframe: a page image with several figures gives several
   for (const std::string& path : o.figures) {
+    if (scan::IsImagePath(path)) {
+      Result<ScannedPage> page = ScanPage(path, *skeleton, o.ink, "");
+      if (!page) return fail(page.error());
+      figures.insert(figures.end(), page->figures.begin(), page->figures.end());
+      names.insert(names.end(), page->names.begin(), page->names.end());
+      continue;
+    }
     Result<Figure> figure = io::ReadFigure(path);
     if (!figure) return fail(figure.error());
     figures.push_back(std::move(*figure));
+    names.push_back(path);
   }
   std::vector<KeyframeChoice> choices;
   if (!o.choices.empty()) {
@@ -68,15 +80,15 @@ int RunReconstruct(const ReconstructOptions& o) {
     if (!read) return fail(read.error());
     choices = std::move(*read);
   }
-  Result<std::vector<Keyframe>> keys = ReconstructSequence(*skeleton, figures, o.figures, choices, *options);
+  Result<std::vector<Keyframe>> keys = ReconstructSequence(*skeleton, figures, names, choices, *options);
   if (!keys) return fail(keys.error());
-  const std::string json = io::PosesToJson(*skeleton, *keys, o.figures).dump(1) + "\n";
+  const std::string json = io::PosesToJson(*skeleton, *keys, names).dump(1) + "\n";
   if (o.output == "-") {
     std::cout << json;
     return 0;
   }
   if (!o.quiet) {
-    for (size_t k = 0; k < keys->size(); ++k) PrintKeyframe(std::cout, *skeleton, (*keys)[k], o.figures[k], o.flips);
+    for (size_t k = 0; k < keys->size(); ++k) PrintKeyframe(std::cout, *skeleton, (*keys)[k], names[k], o.flips);
   }
   if (!o.output.empty()) {
     std::string error;
@@ -93,10 +105,14 @@ Action RegisterReconstruct(CLI::App* app) {
   CLI::App* command = app->add_subcommand(
       "reconstruct", "A sequence of drawn keyframes: label each one, reconstruct it and rank its poses with "
                      "coherence to the keyframe before; print the chosen poses and write them as a poses file.");
-  command->add_option("figures", options->figures, "Figure files, in keyframe order (docs/figures.md)")->required();
+  command->add_option("figures", options->figures,
+                      "Figure files (docs/figures.md) or page images (.png .jpg .tif .bmp: each figure on the page "
+                      "in reading order, docs/scanning.md), in keyframe order")
+      ->required();
   AddCommonOptions(command, &options->common);
   command->add_option("--choices", options->choices, "Choices file: labelings and pinned bones (docs/choices.md)");
   command->add_option("-o,--output", options->output, "Write the poses file here (docs/poses.md); - for stdout");
+  command->add_option("--ink", options->ink, "For page images: read only ink of this colour (see keysketch scan)");
   command->add_flag("--flips", options->flips, "Also print each keyframe's single-bone flips");
   command->add_flag("-q,--quiet", options->quiet, "Print nothing but errors");
   return [options] { return RunReconstruct(*options); };

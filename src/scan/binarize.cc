@@ -49,7 +49,8 @@ cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg) {
   const int k = std::max(15, static_cast<int>(std::max(small.cols, small.rows) / 15) | 1);
   cv::Mat background;
   cv::morphologyEx(small, background, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, {k, k}));
-  cv::blur(background, background, {k, k});
+  const int smooth = std::max(3, k / 4) | 1;  // light: a wide blur would lag behind a shadow's edge
+  cv::blur(background, background, {smooth, smooth});
   cv::resize(background, background, darkness.size(), 0, 0, cv::INTER_LINEAR);
 
   // Flattened darkness: ink's contrast over the local paper, as a fraction of what the paper leaves (division).

@@ -23,7 +23,8 @@ struct InkGroup {
   int pieces = 1;  // connected pieces of ink in the group (> 1: a figure drawn in several pieces)
 };
 
-// Splits the page's ink into figures: 8-connected pieces smaller than 2% of the largest are specks and dropped;
+// Splits the page's ink into figures: 8-connected pieces smaller than 2% of the largest are specks and dropped,
+// and so are pieces touching the image's edge (page borders, shadows' rims);
 // pieces whose boxes (grown by 10%) touch form one group. Groups come in reading order: rows top to bottom, by x
 // within a row.
 std::vector<InkGroup> SplitInk(const cv::Mat& ink);

@@ -14,7 +14,11 @@ std::vector<InkGroup> SplitInk(const cv::Mat& ink) {
   for (int i = 1; i < n; ++i) largest = std::max(largest, stats.at<int>(i, cv::CC_STAT_AREA));
   std::vector<int> kept;
   for (int i = 1; i < n; ++i) {
-    if (stats.at<int>(i, cv::CC_STAT_AREA) >= std::max(12.0, 0.02 * largest)) kept.push_back(i);
+    // Ink touching the image's edge is the page's or the scanner's border, a table, a shadow's rim: not a figure.
+    const int x = stats.at<int>(i, cv::CC_STAT_LEFT), y = stats.at<int>(i, cv::CC_STAT_TOP);
+    const bool edge = x == 0 || y == 0 || x + stats.at<int>(i, cv::CC_STAT_WIDTH) == ink.cols ||
+                      y + stats.at<int>(i, cv::CC_STAT_HEIGHT) == ink.rows;
+    if (!edge && stats.at<int>(i, cv::CC_STAT_AREA) >= std::max(12.0, 0.02 * largest)) kept.push_back(i);
   }
   auto box_of = [&](int i) {
     return cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),

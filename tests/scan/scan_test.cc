@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <random>
@@ -54,6 +55,149 @@ TEST(Scan, CleanDrawingGivesTheFigureExactly) {
   EXPECT_TRUE(c.topology);
   EXPECT_TRUE(c.labeling);
   EXPECT_LT(c.sum_error_px / c.joints, 0.5);
+}
+
+
+// Six thumbnails, two rows of three, as in the paper's figure 6: one figure each, in reading order.
+TEST(Scan, SheetOfThumbnailsInReadingOrder) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;
+  style.dot_radius_px = 8;
+  style.line_width_px = 3;
+  std::vector<Figure> figures;
+  std::mt19937 random(21);
+  while (figures.size() < 6) {
+    const int k = static_cast<int>(figures.size());
+    // The second row sits a little higher on the right, as a hand-drawn row does.
+    const Eigen::Vector2d centre(450 + 790 * (k % 3), 800 + 1500 * (k / 3) - 40 * (k % 3));
+    Figure f = PlaceFigure(human, RandomStandingHuman(human, &random, 0.8), 0.3 * (k % 3) - 0.3, 620, centre);
+    if (Drawable(f, 10)) figures.push_back(std::move(f));
+  }
+  const DrawnPage page = DrawPage(figures, style, 4);
+  auto found = scan::ScanImageBytes(page.encoded, "sheet.jpg", HumanOptions(human));
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 6u);
+  for (int k = 0; k < 6; ++k) {
+    const Comparison c = Compare(human, (*found)[k], page.truth[k]);
+    EXPECT_TRUE(c.labeling) << "figure " << k;
+    EXPECT_LT(c.sum_error_px / c.joints, 1.5) << "figure " << k;
+  }
+}
+
+// Red ink over a pencil sketch: with --ink red only the red figure is read; with another hue, nothing.
+TEST(Scan, ColouredInkOverASketch) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;
+  style.ink = PageInk::kRed;
+  style.sketch_underneath = true;
+  const DrawnPage page = DrawPage({Standing(human, 1500, {1240, 1754}, 8)}, style, 5);
+  scan::ScanOptions options = HumanOptions(human);
+  options.ink_hue_deg = *scan::ParseInkHue("red");
+  auto found = scan::ScanImageBytes(page.encoded, "red.jpg", options);
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 1u);
+  const Comparison c = Compare(human, (*found)[0], page.truth[0]);
+  EXPECT_TRUE(c.labeling);
+  EXPECT_LT(c.sum_error_px / c.joints, 1.5);
+  options.ink_hue_deg = *scan::ParseInkHue("green");  // no green on the page
+  EXPECT_THAT(scan::ScanImageBytes(page.encoded, "red.jpg", options).error(), HasSubstr("the page is empty"));
+}
+
+TEST(Scan, ParsesInkHues) {
+  EXPECT_EQ(*scan::ParseInkHue("red"), 0);
+  EXPECT_EQ(*scan::ParseInkHue("Blue"), 225);
+  EXPECT_EQ(*scan::ParseInkHue("140"), 140);
+  EXPECT_THAT(scan::ParseInkHue("mauve").error(), HasSubstr("--ink 'mauve'"));
+  EXPECT_FALSE(scan::ParseInkHue("400"));
+}
+
+// A figure with a joint missing: the count found and the template's, and the debug picture still written.
+TEST(Scan, WrongJointCountSaysHowManyWereFound) {
+  const Skeleton human = LoadBundled("human");
+  Figure f = Standing(human, 1500, {1240, 1754});
+  // Drop the left wrist (template joint 5) and its bone.
+  f.joints_px.erase(f.joints_px.begin() + 5);
+  std::vector<std::pair<int, int>> bones;
+  for (auto [a, b] : f.bones) {
+    if (a == 5 || b == 5) continue;
+    bones.emplace_back(a > 5 ? a - 1 : a, b > 5 ? b - 1 : b);
+  }
+  f.bones = bones;
+  const DrawnPage page = DrawPage({f}, PageStyle{}, 6);
+  TempDir dir;
+  scan::ScanOptions options = HumanOptions(human);
+  options.debug_path = dir / "found.png";
+  options.label_with = &human;
+  auto found = scan::ScanImageBytes(page.encoded, "walk/03.jpg", options);
+  ASSERT_FALSE(found);
+  EXPECT_THAT(found.error(), HasSubstr("walk/03.jpg: "));
+  EXPECT_THAT(found.error(), HasSubstr("found 14 joint regions, template `human` has 15"));
+  EXPECT_TRUE(std::filesystem::exists(options.debug_path));
+}
+
+TEST(Scan, FigureInTwoPieces) {
+  const Skeleton human = LoadBundled("human");
+  Figure f = Standing(human, 1500, {1240, 1754});
+  f.bones.erase(f.bones.begin() + 4);  // the left forearm is not drawn: the wrist's dot floats apart
+  auto found = scan::ScanImageBytes(DrawPage({f}, PageStyle{}, 7).encoded, "broken.jpg", HumanOptions(human));
+  ASSERT_FALSE(found);
+  EXPECT_THAT(found.error(), HasSubstr("in 2 pieces of ink"));
+}
+
+TEST(Scan, EmptyPage) {
+  const Skeleton human = LoadBundled("human");
+  for (std::uint32_t seed : {1u, 2u, 3u}) {
+    auto found = scan::ScanImageBytes(DrawPage({}, PageStyle{}, seed).encoded, "blank.jpg", HumanOptions(human));
+    ASSERT_FALSE(found);
+    EXPECT_THAT(found.error(), HasSubstr("blank.jpg: no ink found: the page is empty"));
+  }
+}
+
+TEST(Scan, UnreadableTruncatedAndOversizedFiles) {
+  const Skeleton human = LoadBundled("human");
+  const scan::ScanOptions options = HumanOptions(human);
+  EXPECT_THAT(scan::ScanImageBytes("not an image at all", "notes.png", options).error(),
+              HasSubstr("notes.png: not a readable PNG, JPEG, TIFF or BMP image"));
+  EXPECT_THAT(scan::ScanImageBytes("", "empty.png", options).error(), HasSubstr("empty.png: the file is empty"));
+  EXPECT_THAT(scan::ScanImageFile("/nonexistent/page.png", options).error(), HasSubstr("cannot open the file"));
+  PageStyle small;
+  small.width_px = 600;
+  small.height_px = 800;
+  const std::string jpeg = DrawPage({}, small, 1).encoded;
+  EXPECT_THAT(scan::ScanImageBytes(jpeg.substr(0, jpeg.size() / 2), "cut.jpg", options).error(),
+              HasSubstr("cut.jpg: the image file is truncated"));
+  small.jpeg = false;
+  const std::string png = DrawPage({}, small, 1).encoded;
+  EXPECT_THAT(scan::ScanImageBytes(png.substr(0, png.size() / 2), "cut.png", options).error(),
+              HasSubstr("cut.png: the image file is truncated"));
+  scan::ScanOptions limited = options;
+  limited.max_pixels = 100'000;
+  EXPECT_THAT(scan::ScanImageBytes(png, "big.png", limited).error(),
+              HasSubstr("big.png: the image has 480000 pixels, over the limit of 100000"));
+  EXPECT_THAT(scan::ScanImageBytes(jpeg, "big.jpg", limited).error(), HasSubstr("over the limit of 100000"));
+}
+
+// A phone photo stored sideways with EXIF orientation 6 (rotate 90 degrees clockwise to view): joints come in
+// the upright picture's pixels.
+TEST(Scan, HonoursExifOrientation) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;
+  style.width_px = 2000;
+  style.height_px = 1500;
+  style.effects = false;
+  const DrawnPage page = DrawPage({Standing(human, 1300, {1000, 750})}, style, 3);
+  // APP1 "Exif", big-endian TIFF, one IFD entry: tag 0x0112 Orientation, SHORT, 1, value 6.
+  const std::string exif("\xFF\xE1\x00\x22" "Exif\0\0" "MM\x00\x2A\x00\x00\x00\x08" "\x00\x01"
+                         "\x01\x12\x00\x03\x00\x00\x00\x01\x00\x06\x00\x00" "\x00\x00\x00\x00", 36);
+  const std::string rotated = page.encoded.substr(0, 2) + exif + page.encoded.substr(2);
+  auto found = scan::ScanImageBytes(rotated, "phone.jpg", HumanOptions(human));
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 1u);
+  Figure upright = page.truth[0];
+  for (auto& q : upright.joints_px) q = Eigen::Vector2d(style.height_px - 1 - q.y(), q.x());
+  const Comparison c = Compare(human, (*found)[0], upright);
+  EXPECT_TRUE(c.topology);
+  EXPECT_LT(c.sum_error_px / c.joints, 1.5);
 }
 
 }  // namespace

@@ -1,0 +1,107 @@
+// keysketch scan IMAGE: read the stick figures on a scanned or photographed page and write them as figure files.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "cli_options.h"
+#include "commands.h"
+#include "keysketch/io/figure_file.h"
+#include "keysketch/scan/scan.h"
+#include "scan_input.h"
+
+namespace keysketch::cli {
+
+Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, const std::string& ink,
+                             const std::string& debug_path) {
+  scan::ScanOptions options;
+  options.joint_count = skeleton.joint_count();
+  options.template_name = skeleton.name;
+  options.debug_path = debug_path;
+  options.label_with = &skeleton;
+  if (!ink.empty()) {
+    Result<double> hue = scan::ParseInkHue(ink);
+    if (!hue) return Error{hue.error()};
+    options.ink_hue_deg = *hue;
+  }
+  Result<std::vector<Figure>> figures = scan::ScanImageFile(path, options);
+  if (!figures) return Error{figures.error()};
+  ScannedPage page;
+  page.figures = std::move(*figures);
+  for (size_t k = 0; k < page.figures.size(); ++k) {
+    page.names.push_back(page.figures.size() == 1 ? path : path + "#" + std::to_string(k + 1));
+  }
+  return page;
+}
+
+namespace {
+
+struct ScanCommandOptions {
+  CommonOptions common;
+  std::string image;
+  std::string output;
+  std::string debug;
+  std::string ink;
+};
+
+// out.json for one figure; out-1.json, out-2.json... for several.
+std::string OutputPath(const std::string& output, size_t k, size_t count) {
+  if (count == 1) return output;
+  const std::filesystem::path p(output);
+  return (p.parent_path() / (p.stem().string() + "-" + std::to_string(k + 1) + p.extension().string())).string();
+}
+
+int RunScan(const ScanCommandOptions& o) {
+  auto fail = [](const std::string& message) {
+    std::cerr << "keysketch: " << message << "\n";
+    return 2;
+  };
+  Result<Skeleton> skeleton = LoadTemplate(o.common);
+  if (!skeleton) return fail(skeleton.error());
+  Result<ScannedPage> page = ScanPage(o.image, *skeleton, o.ink, o.debug);
+  if (!page) {
+    if (!o.debug.empty()) std::cerr << "keysketch: what was found is drawn in " << o.debug << "\n";
+    return fail(page.error());
+  }
+  const size_t count = page->figures.size();
+  if (o.output == "-") {
+    if (count != 1) return fail(o.image + ": the page holds " + std::to_string(count) + " figures; give -o FILE.json");
+    std::cout << io::FigureToJson(page->figures[0]);
+    return 0;
+  }
+  for (size_t k = 0; k < count; ++k) {
+    std::cout << page->names[k] << ": " << page->figures[k].joints_px.size() << " joints, "
+              << page->figures[k].bones.size() << " bones";
+    if (!o.output.empty()) {
+      const std::string path = OutputPath(o.output, k, count);
+      std::ofstream out(path, std::ios::binary | std::ios::trunc);
+      if (!(out << io::FigureToJson(page->figures[k])) || !out.flush()) return fail(path + ": cannot write the file");
+      std::cout << " -> " << path;
+    }
+    std::cout << "\n";
+  }
+  if (!o.debug.empty()) std::cout << "what was found is drawn in " << o.debug << "\n";
+  return 0;
+}
+
+}  // namespace
+
+Action RegisterScan(CLI::App* app) {
+  auto options = std::make_shared<ScanCommandOptions>();
+  CLI::App* command = app->add_subcommand(
+      "scan", "Read the stick figures on a scanned or photographed page (thick dots at the joints, thin lines "
+              "between them; docs/scanning.md) and write each as a figure file, in reading order.");
+  command->add_option("image", options->image, "Page image: PNG, JPEG, TIFF or BMP")->required();
+  command->add_option("-t,--template", options->common.template_name,
+                      "Template name (bundled) or file: how many joints each figure has, and its labels")
+      ->capture_default_str();
+  command->add_option("-o,--output", options->output,
+                      "Figure file to write (docs/figures.md); several figures: NAME-1.json, NAME-2.json...; - for "
+                      "stdout");
+  command->add_option("--debug", options->debug, "Draw the ink, joints, bones and labels found over the page (PNG)");
+  command->add_option("--ink", options->ink,
+                      "Read only ink of this colour: red, orange, yellow, green, cyan, blue, purple, magenta or a "
+                      "hue in degrees (default: dark ink)");
+  return [options] { return RunScan(*options); };
+}
+
+}  // namespace keysketch::cli

@@ -1,0 +1,26 @@
+// Figures read from page images, for `keysketch scan` and for `reconstruct` given images instead of figure files.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "keysketch/core/figure.h"
+#include "keysketch/core/result.h"
+#include "keysketch/core/skeleton.h"
+
+namespace keysketch::cli {
+
+// The figures on one page image, in reading order, each named for messages and reports: the path itself when the
+// page holds one figure, "path#k" (k from 1) when it holds several.
+struct ScannedPage {
+  std::vector<Figure> figures;
+  std::vector<std::string> names;
+};
+
+// Scans `path` for figures of `skeleton`; `ink` is empty (dark ink) or an --ink value; `debug_path` as
+// scan::ScanOptions::debug_path.
+Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, const std::string& ink,
+                             const std::string& debug_path);
+
+}  // namespace keysketch::cli
