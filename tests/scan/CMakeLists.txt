@@ -1,2 +1,7 @@
 keysketch_test(scan_test scan_test.cc keysketch_scan keysketch_scan_pages keysketch_label)
-keysketch_test(scan_accuracy_test scan_accuracy_test.cc keysketch_scan keysketch_scan_pages keysketch_label)
+
+# 240 generated A4 and phone pages: minutes on a busy machine, so a longer timeout than the others.
+add_executable(scan_accuracy_test scan_accuracy_test.cc)
+target_link_libraries(scan_accuracy_test PRIVATE keysketch_scan keysketch_scan_pages keysketch_label
+                      keysketch_test_support GTest::gtest GTest::gtest_main)
+gtest_discover_tests(scan_accuracy_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800)
