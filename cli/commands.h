@@ -18,5 +18,6 @@ Action RegisterExport(CLI::App* app);
 Action RegisterReconstruct(CLI::App* app);
 Action RegisterEval(CLI::App* app);
 Action RegisterFitPrior(CLI::App* app);
+Action RegisterScan(CLI::App* app);
 
 }  // namespace keysketch::cli

@@ -16,6 +16,8 @@
 #include "keysketch/solve/keyframe_optimizer.h"
 #include "optimization_report.h"
 #include "report.h"
+#include "keysketch/scan/scan.h"
+#include "scan_input.h"
 
 namespace keysketch::cli {
 namespace {
@@ -31,6 +33,7 @@ struct ReconstructOptions {
   bool no_optimize = false;
   bool verbose = false;
   OptimizerOptions optimizer;
+  std::string ink;  // for page images among the inputs
 };
 
 int RunReconstruct(const ReconstructOptions& o) {
@@ -46,10 +49,19 @@ int RunReconstruct(const ReconstructOptions& o) {
   if (!prior) return fail(prior.error());
   options->prior = &*prior;
   std::vector<Figure> figures;
+  std::vector<std::string> names;  // one per keyframe: a page image with several figures gives several
   for (const std::string& path : o.figures) {
+    if (scan::IsImagePath(path)) {
+      Result<ScannedPage> page = ScanPage(path, *skeleton, o.ink, "");
+      if (!page) return fail(page.error());
+      figures.insert(figures.end(), page->figures.begin(), page->figures.end());
+      names.insert(names.end(), page->names.begin(), page->names.end());
+      continue;
+    }
     Result<Figure> figure = io::ReadFigure(path);
     if (!figure) return fail(figure.error());
     figures.push_back(std::move(*figure));
+    names.push_back(path);
   }
   std::vector<KeyframeChoice> choices;
   if (!o.choices.empty()) {
@@ -57,9 +69,9 @@ int RunReconstruct(const ReconstructOptions& o) {
     if (!read) return fail(read.error());
     choices = std::move(*read);
   }
-  Result<std::vector<Keyframe>> keys = ReconstructSequence(*skeleton, figures, o.figures, choices, *options);
+  Result<std::vector<Keyframe>> keys = ReconstructSequence(*skeleton, figures, names, choices, *options);
   if (!keys) return fail(keys.error());
-  nlohmann::json poses = io::PosesToJson(*skeleton, *keys, o.figures);
+  nlohmann::json poses = io::PosesToJson(*skeleton, *keys, names);
   // Optimize the chosen poses together (docs/optimization.md). A solve that fails or does not converge warns and
   // keeps the unoptimized poses: the command still succeeds and writes them.
   std::optional<OptimizationResult> optimized;
@@ -78,7 +90,7 @@ int RunReconstruct(const ReconstructOptions& o) {
     return 0;
   }
   if (!o.quiet) {
-    for (size_t k = 0; k < keys->size(); ++k) PrintKeyframe(std::cout, *skeleton, (*keys)[k], o.figures[k], o.flips);
+    for (size_t k = 0; k < keys->size(); ++k) PrintKeyframe(std::cout, *skeleton, (*keys)[k], names[k], o.flips);
   }
   if (optimized && !optimized->converged) {
     PrintOptimization(std::cerr, *optimized, *size, o.verbose);
@@ -110,13 +122,17 @@ Action RegisterReconstruct(CLI::App* app) {
       "reconstruct", "A sequence of drawn keyframes: label each one, reconstruct it and rank its poses with "
                      "coherence to the keyframe before, optimize the chosen poses together (eqs. 4-9); print the "
                      "chosen poses and write them as a poses file.");
-  command->add_option("figures", options->figures, "Figure files, in keyframe order (docs/figures.md)")->required();
+  command->add_option("figures", options->figures,
+                      "Figure files (docs/figures.md) or page images (.png .jpg .tif .bmp: each figure on the page "
+                      "in reading order, docs/scanning.md), in keyframe order")
+      ->required();
   AddCommonOptions(command, &options->common);
   command->add_option("--choices", options->choices, "Choices file: labelings and pinned bones (docs/choices.md)");
   command->add_option("-o,--output", options->output,
                       "Write the result here: .bvh, .glb or .gltf an animation (docs/export.md); any other name the "
                       "poses file (docs/poses.md), - for stdout");
   AddExportOptions(command, &options->animation);
+  command->add_option("--ink", options->ink, "For page images: read only ink of this colour (see keysketch scan)");
   command->add_flag("--flips", options->flips, "Also print each keyframe's single-bone flips");
   command->add_flag("-q,--quiet", options->quiet, "Print nothing but errors and warnings");
   command->add_option("--squash", options->optimizer.squashiness,

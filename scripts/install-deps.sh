@@ -10,6 +10,7 @@ packages=(
   blender python3-numpy  # the export tests import every file in Blender (tests/clients)
   libgtest-dev libgmock-dev libbenchmark-dev
   libceres-dev
+  libopencv-imgproc-dev libopencv-imgcodecs-dev
 )
 # The glTF validator is an npm package that the tests install with `npm ci` (tests/clients); Node.js and npm are
 # the machine's own, not Debian's (whose npm would not fit that Node.js).
