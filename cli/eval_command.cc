@@ -1,10 +1,10 @@
 // keysketch eval CLIPS: the evaluation on motion capture (docs/evaluation.md).
-#include <fstream>
 #include <iostream>
 
 #include "cli_options.h"
 #include "commands.h"
 #include "keysketch/eval/evaluation.h"
+#include "keysketch/io/atomic_file.h"
 
 namespace keysketch::cli {
 namespace {
@@ -56,13 +56,9 @@ int RunEval(EvalOptions o, const std::string& command_line) {
   if (!report) return fail(report.error());
   report->command = command_line;
   std::cout << report->ToMarkdown();
-  if (!o.json.empty()) {
-    std::ofstream out(o.json);
-    if (!(out << report->ToJson())) return fail(o.json + ": cannot write the file");
-  }
-  if (!o.markdown.empty()) {
-    std::ofstream out(o.markdown);
-    if (!(out << report->ToMarkdown())) return fail(o.markdown + ": cannot write the file");
+  for (const auto& [path, text] : {std::pair{o.json, report->ToJson()}, std::pair{o.markdown, report->ToMarkdown()}}) {
+    if (path.empty()) continue;
+    if (Status written = io::WriteFileAtomically(path, text); !written) return fail(written.error());
   }
   return 0;
 }

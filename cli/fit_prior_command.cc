@@ -1,11 +1,11 @@
 // keysketch fit-prior CLIPS... -o FILE: fit a template's bone-direction prior to motion-capture clips.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "cli_options.h"
 #include "commands.h"
 #include "keysketch/core/direction_prior_fitter.h"
+#include "keysketch/io/atomic_file.h"
 #include "keysketch/io/bvh.h"
 #include "keysketch/io/mocap_map.h"
 #include "keysketch/io/prior_file.h"
@@ -55,19 +55,8 @@ int RunFitPrior(const FitPriorOptions& o) {
     names.push_back(files[i].filename().string());
     std::cerr << "[" << i + 1 << "/" << files.size() << "] " << files[i].string() << "\n";
   }
-  const std::string temporary = o.output + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    if (!(out << io::PriorToJson(fitter.Fit(), *skeleton, names)) || !out.flush()) {
-      fs::remove(temporary);
-      return fail(o.output + ": cannot write the file");
-    }
-  }
-  std::error_code ec;
-  fs::rename(temporary, o.output, ec);
-  if (ec) {
-    fs::remove(temporary);
-    return fail(o.output + ": cannot write the file (" + ec.message() + ")");
+  if (Status written = io::WriteFileAtomically(o.output, io::PriorToJson(fitter.Fit(), *skeleton, names)); !written) {
+    return fail(written.error());
   }
   std::cout << "fitted the `" << skeleton->name << "` prior to " << files.size() << " clips: " << o.output << "\n";
   return 0;

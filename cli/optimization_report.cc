@@ -2,16 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
+
+#include "format.h"
 #include <string>
 
 namespace keysketch::cli {
 namespace {
 
-std::string Format(const char* format, auto... args) {
-  char text[256];
-  std::snprintf(text, sizeof text, format, args...);
-  return text;
-}
 
 double Round(double v) { return std::round(v / 1e-6) * 1e-6; }
 

@@ -3,16 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "format.h"
+
 namespace keysketch::cli {
-namespace {
-
-std::string Format(const char* format, auto... args) {
-  char text[256];
-  std::snprintf(text, sizeof text, format, args...);
-  return text;
-}
-
-}  // namespace
 
 void PrintKeyframe(std::ostream& out, const Skeleton& skeleton, const Keyframe& key, const std::string& source,
                    bool flips) {
