@@ -38,8 +38,8 @@ std::string TemplateDir() {
   return env && *env ? env : KEYSKETCH_TEMPLATE_DIR;
 }
 
-Result<Skeleton> LoadTemplate(const CommonOptions& options) {
-  return io::LoadSkeleton(options.template_name, TemplateDir());
+Result<Skeleton> LoadTemplate(const std::string& name_or_path) {
+  return io::LoadSkeleton(name_or_path, TemplateDir());
 }
 
 Result<DirectionPrior> LoadPrior(const CommonOptions& options, const Skeleton& skeleton) {

@@ -27,7 +27,8 @@ void AddCommonOptions(CLI::App* command, CommonOptions* options);
 // The folder of bundled templates: $KEYSKETCH_TEMPLATES, else the source tree's templates/.
 std::string TemplateDir();
 
-Result<Skeleton> LoadTemplate(const CommonOptions& options);
+// A bundled template by name, or a template file (docs/templates.md).
+Result<Skeleton> LoadTemplate(const std::string& name_or_path);
 Result<SequenceOptions> ToSequenceOptions(const CommonOptions& options);
 
 // The learned prior to rank with: --prior auto loads <template dir>/<template>.prior.json for a bundled template

@@ -25,9 +25,7 @@ int RunEval(EvalOptions o, const std::string& command_line) {
     std::cerr << "keysketch: " << m << "\n";
     return 2;
   };
-  CommonOptions common;
-  common.template_name = o.template_name;
-  Result<Skeleton> skeleton = LoadTemplate(common);
+  Result<Skeleton> skeleton = LoadTemplate(o.template_name);
   if (!skeleton) return fail(skeleton.error());
   if (o.selection == "even") {
     o.eval.selection = eval::KeyframeSelection::kEven;

@@ -28,9 +28,7 @@ int RunFitPrior(const FitPriorOptions& o) {
     std::cerr << "keysketch: " << m << "\n";
     return 2;
   };
-  CommonOptions common;
-  common.template_name = o.template_name;
-  Result<Skeleton> skeleton = LoadTemplate(common);
+  Result<Skeleton> skeleton = LoadTemplate(o.template_name);
   if (!skeleton) return fail(skeleton.error());
   Result<std::vector<io::MocapMap>> maps = io::ReadMocapMaps(o.maps);
   if (!maps) return fail(maps.error());

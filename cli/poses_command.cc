@@ -18,7 +18,7 @@ struct PosesOptions {
 };
 
 int RunPoses(const PosesOptions& o) {
-  Result<Skeleton> skeleton = LoadTemplate(o.common);
+  Result<Skeleton> skeleton = LoadTemplate(o.common.template_name);
   if (!skeleton) {
     std::cerr << "keysketch: " << skeleton.error() << "\n";
     return 2;

@@ -41,7 +41,7 @@ int RunReconstruct(const ReconstructOptions& o) {
     std::cerr << "keysketch: " << message << "\n";
     return 2;
   };
-  Result<Skeleton> skeleton = LoadTemplate(o.common);
+  Result<Skeleton> skeleton = LoadTemplate(o.common.template_name);
   if (!skeleton) return fail(skeleton.error());
   Result<SequenceOptions> options = ToSequenceOptions(o.common);
   if (!options) return fail(options.error());

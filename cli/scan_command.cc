@@ -55,7 +55,7 @@ int RunScan(const ScanCommandOptions& o) {
     std::cerr << "keysketch: " << message << "\n";
     return 2;
   };
-  Result<Skeleton> skeleton = LoadTemplate(o.common);
+  Result<Skeleton> skeleton = LoadTemplate(o.common.template_name);
   if (!skeleton) return fail(skeleton.error());
   Result<ScannedPage> page = ScanPage(o.image, *skeleton, o.ink, o.debug);
   if (!page) {
