@@ -10,6 +10,9 @@ namespace keysketch::cli {
 
 using Action = std::function<int()>;
 
+// Prints "keysketch: <message>" as one line on stderr and returns 2, the exit status for bad input.
+int Fail(const std::string& message);
+
 // The command line as typed (set by main), for reports that say how they were made.
 std::string& CommandLine();
 

@@ -21,21 +21,17 @@ struct EvalOptions {
 };
 
 int RunEval(EvalOptions o, const std::string& command_line) {
-  auto fail = [](const std::string& m) {
-    std::cerr << "keysketch: " << m << "\n";
-    return 2;
-  };
   Result<Skeleton> skeleton = LoadTemplate(o.template_name);
-  if (!skeleton) return fail(skeleton.error());
+  if (!skeleton) return Fail(skeleton.error());
   if (o.selection == "even") {
     o.eval.selection = eval::KeyframeSelection::kEven;
   } else if (o.selection != "extremes") {
-    return fail("--keyframe-selection: '" + o.selection + "' is not extremes or even");
+    return Fail("--keyframe-selection: '" + o.selection + "' is not extremes or even");
   }
   if (o.lengths == "longest") {
     o.eval.lengths = eval::LengthChoice::kLongest;
   } else if (o.lengths != "skeleton") {
-    return fail("--lengths: '" + o.lengths + "' is not skeleton or longest");
+    return Fail("--lengths: '" + o.lengths + "' is not skeleton or longest");
   }
   if (o.preferences == "paper") {
     o.eval.learned_prior = false;
@@ -47,16 +43,16 @@ int RunEval(EvalOptions o, const std::string& command_line) {
     o.eval.scoring.preferred_weight = 0;
     o.eval.scoring.balance_weight = 0;
   } else if (o.preferences != "both") {
-    return fail("--preferences: '" + o.preferences + "' is not both, paper, prior or none");
+    return Fail("--preferences: '" + o.preferences + "' is not both, paper, prior or none");
   }
   if (!o.quiet) o.eval.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   Result<eval::EvaluationReport> report = eval::RunEvaluation(*skeleton, o.eval);
-  if (!report) return fail(report.error());
+  if (!report) return Fail(report.error());
   report->command = command_line;
   std::cout << report->ToMarkdown();
   for (const auto& [path, text] : {std::pair{o.json, report->ToJson()}, std::pair{o.markdown, report->ToMarkdown()}}) {
     if (path.empty()) continue;
-    if (Status written = io::WriteFileAtomically(path, text); !written) return fail(written.error());
+    if (Status written = io::WriteFileAtomically(path, text); !written) return Fail(written.error());
   }
   return 0;
 }

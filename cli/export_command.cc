@@ -19,23 +19,19 @@ struct ExportCommandOptions {
 };
 
 int RunExport(const ExportCommandOptions& o) {
-  auto fail = [](const std::string& message) {
-    std::cerr << "keysketch: " << message << "\n";
-    return 2;
-  };
-  if (!IsAnimation(FormatOf(o.output))) return fail(o.output + ": not an animation file (.bvh, .glb or .gltf)");
+  if (!IsAnimation(FormatOf(o.output))) return Fail(o.output + ": not an animation file (.bvh, .glb or .gltf)");
   std::string name = o.template_name;
   if (name.empty()) {
     Result<std::string> from_file = io::ReadPosesTemplateName(o.poses);
-    if (!from_file) return fail(from_file.error());
+    if (!from_file) return Fail(from_file.error());
     name = *from_file;
   }
   Result<Skeleton> skeleton = io::LoadSkeleton(name, TemplateDir());
-  if (!skeleton) return fail(skeleton.error());
+  if (!skeleton) return Fail(skeleton.error());
   Result<std::vector<std::vector<Eigen::Vector3d>>> keyframes = io::ReadPosesJoints(o.poses, *skeleton);
-  if (!keyframes) return fail(keyframes.error());
+  if (!keyframes) return Fail(keyframes.error());
   Result<io::Animation> written = WriteAnimationFile(o.output, *skeleton, *keyframes, o.animation);
-  if (!written) return fail(written.error());
+  if (!written) return Fail(written.error());
   if (!o.quiet) std::cout << DescribeAnimation(*written, o.output) << "\n";
   return 0;
 }

@@ -24,37 +24,33 @@ struct FitPriorOptions {
 
 int RunFitPrior(const FitPriorOptions& o) {
   namespace fs = std::filesystem;
-  auto fail = [](const std::string& m) {
-    std::cerr << "keysketch: " << m << "\n";
-    return 2;
-  };
   Result<Skeleton> skeleton = LoadTemplate(o.template_name);
-  if (!skeleton) return fail(skeleton.error());
+  if (!skeleton) return Fail(skeleton.error());
   Result<std::vector<io::MocapMap>> maps = io::ReadMocapMaps(o.maps);
-  if (!maps) return fail(maps.error());
+  if (!maps) return Fail(maps.error());
   std::vector<fs::path> files;
   for (const std::string& c : o.clips) {
     Result<std::vector<std::string>> listed = io::ListBvhClips(c);
-    if (!listed) return fail(listed.error());
+    if (!listed) return Fail(listed.error());
     files.insert(files.end(), listed->begin(), listed->end());
   }
   DirectionPriorFitter fitter(*skeleton, o.kernel_deg);
   std::vector<std::string> names;
   for (size_t i = 0; i < files.size(); ++i) {
     Result<io::BvhClip> clip = io::ReadBvh(files[i].string());
-    if (!clip) return fail(clip.error());
+    if (!clip) return Fail(clip.error());
     Result<io::MocapMap> map = io::SelectMocapMap(*maps, *clip, files[i].string());
-    if (!map) return fail(map.error());
+    if (!map) return Fail(map.error());
     for (int f = 0; f < clip->frame_count(); f += o.stride) {
       Result<std::vector<Eigen::Vector3d>> joints = io::MapFrame(*clip, *map, f, skeleton->joint_names);
-      if (!joints) return fail(files[i].string() + ": " + joints.error());
+      if (!joints) return Fail(files[i].string() + ": " + joints.error());
       fitter.AddPose(*joints, 0);
     }
     names.push_back(files[i].filename().string());
     std::cerr << "[" << i + 1 << "/" << files.size() << "] " << files[i].string() << "\n";
   }
   if (Status written = io::WriteFileAtomically(o.output, io::PriorToJson(fitter.Fit(), *skeleton, names)); !written) {
-    return fail(written.error());
+    return Fail(written.error());
   }
   std::cout << "fitted the `" << skeleton->name << "` prior to " << files.size() << " clips: " << o.output << "\n";
   return 0;

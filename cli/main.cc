@@ -6,6 +6,11 @@
 
 #include "commands.h"
 
+int keysketch::cli::Fail(const std::string& message) {
+  std::cerr << "keysketch: " << message << "\n";
+  return 2;
+}
+
 std::string& keysketch::cli::CommandLine() {
   static std::string line;
   return line;

@@ -19,25 +19,13 @@ struct PosesOptions {
 
 int RunPoses(const PosesOptions& o) {
   Result<Skeleton> skeleton = LoadTemplate(o.common.template_name);
-  if (!skeleton) {
-    std::cerr << "keysketch: " << skeleton.error() << "\n";
-    return 2;
-  }
+  if (!skeleton) return Fail(skeleton.error());
   Result<Figure> figure = io::ReadFigure(o.figure);
-  if (!figure) {
-    std::cerr << "keysketch: " << figure.error() << "\n";
-    return 2;
-  }
+  if (!figure) return Fail(figure.error());
   Result<SequenceOptions> options = ToSequenceOptions(o.common);
-  if (!options) {
-    std::cerr << "keysketch: " << options.error() << "\n";
-    return 2;
-  }
+  if (!options) return Fail(options.error());
   Result<DirectionPrior> prior = LoadPrior(o.common, *skeleton);
-  if (!prior) {
-    std::cerr << "keysketch: " << prior.error() << "\n";
-    return 2;
-  }
+  if (!prior) return Fail(prior.error());
   options->prior = &*prior;
   std::vector<KeyframeChoice> choices(1);
   if (!o.pins.empty()) {
@@ -47,18 +35,14 @@ int RunPoses(const PosesOptions& o) {
       const int bone = eq == std::string::npos ? -1 : skeleton->FindBone(pin.substr(0, eq));
       const std::string direction = eq == std::string::npos ? "" : pin.substr(eq + 1);
       if (bone < 0 || (direction != "toward" && direction != "away")) {
-        std::cerr << "keysketch: --pin '" << pin << "': expected BONE=toward or BONE=away with a bone of template `"
-                  << skeleton->name << "`\n";
-        return 2;
+        return Fail("--pin '" + pin + "': expected BONE=toward or BONE=away with a bone of template `" +
+                    skeleton->name + "`");
       }
       choices[0].pins[bone] = direction == "toward" ? Pin::kToward : Pin::kAway;
     }
   }
   Result<std::vector<Keyframe>> keys = ReconstructSequence(*skeleton, {*figure}, {o.figure}, choices, *options);
-  if (!keys) {
-    std::cerr << "keysketch: " << keys.error() << "\n";
-    return 2;
-  }
+  if (!keys) return Fail(keys.error());
   if (o.json) {
     std::cout << io::KeyframeToJson(*skeleton, (*keys)[0], o.figure).dump(1) << "\n";
   } else {

@@ -37,40 +37,36 @@ struct ReconstructOptions {
 };
 
 int RunReconstruct(const ReconstructOptions& o) {
-  auto fail = [](const std::string& message) {
-    std::cerr << "keysketch: " << message << "\n";
-    return 2;
-  };
   Result<Skeleton> skeleton = LoadTemplate(o.common.template_name);
-  if (!skeleton) return fail(skeleton.error());
+  if (!skeleton) return Fail(skeleton.error());
   Result<SequenceOptions> options = ToSequenceOptions(o.common);
-  if (!options) return fail(options.error());
+  if (!options) return Fail(options.error());
   Result<DirectionPrior> prior = LoadPrior(o.common, *skeleton);
-  if (!prior) return fail(prior.error());
+  if (!prior) return Fail(prior.error());
   options->prior = &*prior;
   std::vector<Figure> figures;
   std::vector<std::string> names;  // one per keyframe: a page image with several figures gives several
   for (const std::string& path : o.figures) {
     if (scan::IsImagePath(path)) {
       Result<ScannedPage> page = ScanPage(path, *skeleton, o.ink, "");
-      if (!page) return fail(page.error());
+      if (!page) return Fail(page.error());
       figures.insert(figures.end(), page->figures.begin(), page->figures.end());
       names.insert(names.end(), page->names.begin(), page->names.end());
       continue;
     }
     Result<Figure> figure = io::ReadFigure(path);
-    if (!figure) return fail(figure.error());
+    if (!figure) return Fail(figure.error());
     figures.push_back(std::move(*figure));
     names.push_back(path);
   }
   std::vector<KeyframeChoice> choices;
   if (!o.choices.empty()) {
     Result<std::vector<KeyframeChoice>> read = io::ReadChoices(o.choices, *skeleton, static_cast<int>(figures.size()));
-    if (!read) return fail(read.error());
+    if (!read) return Fail(read.error());
     choices = std::move(*read);
   }
   Result<std::vector<Keyframe>> keys = ReconstructSequence(*skeleton, figures, names, choices, *options);
-  if (!keys) return fail(keys.error());
+  if (!keys) return Fail(keys.error());
   nlohmann::json poses = io::PosesToJson(*skeleton, *keys, names);
   // Optimize the chosen poses together (docs/optimization.md). A solve that fails or does not converge warns and
   // keeps the unoptimized poses: the command still succeeds and writes them.
@@ -78,7 +74,7 @@ int RunReconstruct(const ReconstructOptions& o) {
   std::optional<ProblemSize> size;
   if (!o.no_optimize) {
     Result<KeyframeOptimizer> optimizer = KeyframeOptimizer::Create(*skeleton, *keys, o.optimizer);
-    if (!optimizer) return fail(optimizer.error());
+    if (!optimizer) return Fail(optimizer.error());
     optimized = optimizer->Solve();
     size = optimizer->size();
     AddOptimization(&poses, *skeleton, *optimized, o.optimizer);
@@ -102,13 +98,13 @@ int RunReconstruct(const ReconstructOptions& o) {
       // The joints as the poses file has them, so -o anim.glb exports what -o poses.json and then
       // `keysketch export poses.json` would. Any other name gets the poses file, as it always did.
       Result<std::vector<std::vector<Eigen::Vector3d>>> joints = io::ParsePosesJoints(json, o.output, *skeleton);
-      if (!joints) return fail(joints.error());
+      if (!joints) return Fail(joints.error());
       Result<io::Animation> written = WriteAnimationFile(o.output, *skeleton, *joints, o.animation);
-      if (!written) return fail(written.error());
+      if (!written) return Fail(written.error());
       if (!o.quiet) std::cout << DescribeAnimation(*written, o.output) << "\n";
       return 0;
     }
-    if (Status written = io::WriteFileAtomically(o.output, json); !written) return fail(written.error());
+    if (Status written = io::WriteFileAtomically(o.output, json); !written) return Fail(written.error());
     if (!o.quiet) std::cout << "wrote " << keys->size() << " keyframes to " << o.output << "\n";
   }
   return 0;

@@ -51,20 +51,16 @@ std::string OutputPath(const std::string& output, size_t k, size_t count) {
 }
 
 int RunScan(const ScanCommandOptions& o) {
-  auto fail = [](const std::string& message) {
-    std::cerr << "keysketch: " << message << "\n";
-    return 2;
-  };
   Result<Skeleton> skeleton = LoadTemplate(o.common.template_name);
-  if (!skeleton) return fail(skeleton.error());
+  if (!skeleton) return Fail(skeleton.error());
   Result<ScannedPage> page = ScanPage(o.image, *skeleton, o.ink, o.debug);
   if (!page) {
     if (!o.debug.empty()) std::cerr << "keysketch: what was found is drawn in " << o.debug << "\n";
-    return fail(page.error());
+    return Fail(page.error());
   }
   const size_t count = page->figures.size();
   if (o.output == "-") {
-    if (count != 1) return fail(o.image + ": the page holds " + std::to_string(count) + " figures; give -o FILE.json");
+    if (count != 1) return Fail(o.image + ": the page holds " + std::to_string(count) + " figures; give -o FILE.json");
     std::cout << io::FigureToJson(page->figures[0]);
     return 0;
   }
@@ -74,7 +70,7 @@ int RunScan(const ScanCommandOptions& o) {
     if (!o.output.empty()) {
       const std::string path = OutputPath(o.output, k, count);
       std::ofstream out(path, std::ios::binary | std::ios::trunc);
-      if (!(out << io::FigureToJson(page->figures[k])) || !out.flush()) return fail(path + ": cannot write the file");
+      if (!(out << io::FigureToJson(page->figures[k])) || !out.flush()) return Fail(path + ": cannot write the file");
       std::cout << " -> " << path;
     }
     std::cout << "\n";
