@@ -5,6 +5,7 @@ add_library(keysketch_io
   json_file.cc
   mocap_map.cc
   poses_file.cc
+  project_file.cc
   prior_file.cc
   template_file.cc
 )

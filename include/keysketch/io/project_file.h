@@ -1,0 +1,55 @@
+// Project files (docs/project-file.md): what the app saves — the template, the animation settings and every
+// keyframe as drawn (possibly half-drawn), with the user's labeling and pinned bones. Template joint and bone
+// names are resolved against the project's template when read, so a project never refers to a joint that is not
+// there.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "keysketch/core/figure.h"
+#include "keysketch/core/result.h"
+#include "keysketch/core/skeleton.h"
+#include "keysketch/label/labeling.h"
+#include "keysketch/solve/pose_search.h"
+
+namespace keysketch::io {
+
+// More keyframes than this are refused when reading (and the app refuses to add them).
+inline constexpr int kMaxProjectKeyframes = 10000;
+// Joints per drawn keyframe.
+inline constexpr int kMaxProjectJoints = 4096;
+
+struct ProjectKeyframe {
+  int frame = 0;                  // frame number; strictly increasing along the keyframes
+  Figure figure;                  // as drawn; need not be complete (ValidateFigure may fail while drawing)
+  std::vector<int> bone_strokes;  // per bone: the pen stroke that drew it (deleting a stroke deletes its bones)
+  std::string image;              // the scan under the figure, relative to the project file's folder; or empty
+  std::optional<Labeling> labeling;  // the user's labeling (figure joint → template joint), or automatic
+  BonePins pins;                  // empty, or one per template bone
+};
+
+struct Project {
+  std::string template_name = "human";  // a bundled template's name
+  double fps = 24;
+  double squashiness = 0.3;             // [0, 1], eq. 8 (docs/optimization.md)
+  bool optimize = true;                 // optimize the chosen poses together
+  bool longest_lengths = true;          // bone lengths: longest drawn over the keyframes, else the template's
+  std::vector<ProjectKeyframe> keyframes;
+};
+
+// Reads a project; its template (a bundled name) is loaded from `template_dir`. Messages name the file and the
+// place: "walk.keysketch: /keyframes/3/pins/l_shin: unknown bone 'l_shin'".
+Result<Project> ReadProject(const std::string& path, const std::string& template_dir);
+// As ReadProject for text in memory; `name` stands for the file in messages.
+Result<Project> ParseProject(const std::string& json_text, const std::string& name, const std::string& template_dir);
+
+// The project as JSON text (one keyframe per few lines, so that a diff of two saves is readable).
+std::string ProjectToJson(const Project& project, const Skeleton& skeleton);
+
+// Checks a project in memory the way ParseProject checks a file: frames increasing, indices in range, finite
+// coordinates, pins and labelings sized to the template.
+Status ValidateProject(const Project& project, const Skeleton& skeleton, const std::string& name);
+
+}  // namespace keysketch::io

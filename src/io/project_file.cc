@@ -1,0 +1,279 @@
+#include "keysketch/io/project_file.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <set>
+
+#include "keysketch/io/json_file.h"
+#include "keysketch/io/template_file.h"
+
+namespace keysketch::io {
+namespace {
+
+using nlohmann::json;
+
+std::string Str(long long v) { return std::to_string(v); }
+
+// A bundled template's name: letters, digits, '_' and '-' only, so a project cannot point at an arbitrary file.
+bool IsTemplateName(const std::string& name) {
+  if (name.empty() || name.size() > 64) return false;
+  for (char c : name) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  }
+  return true;
+}
+
+bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const Skeleton& skeleton,
+                  ProjectKeyframe* out) {
+  if (!r.Object(k, place) ||
+      !r.OnlyKnown(k, place, {"frame", "joints", "bones", "strokes", "image", "labels", "pins"})) {
+    return false;
+  }
+  long long frame = 0;
+  const json* f = r.Member(k, place, "frame", true);
+  if (!f || !r.Integer(*f, place + "/frame", &frame)) return false;
+  if (frame < 0 || frame > 10'000'000) return r.Fail(place + "/frame", "frame " + Str(frame) + " is not in [0, 10000000]");
+  out->frame = static_cast<int>(frame);
+
+  const json* joints = r.Member(k, place, "joints", true);
+  if (!joints || !r.Array(*joints, place + "/joints")) return false;
+  if (joints->size() > static_cast<size_t>(kMaxProjectJoints)) {
+    return r.Fail(place + "/joints", Str(joints->size()) + " joints; at most " + Str(kMaxProjectJoints));
+  }
+  for (size_t i = 0; i < joints->size(); ++i) {
+    const std::string p = place + "/joints/" + Str(i);
+    const json& xy = (*joints)[i];
+    if (!r.Array(xy, p)) return false;
+    if (xy.size() != 2) return r.Fail(p, "expected [x, y]");
+    double x, y;
+    if (!r.Number(xy[0], p + "/0", &x) || !r.Number(xy[1], p + "/1", &y)) return false;
+    out->figure.joints_px.emplace_back(x, y);
+  }
+  const long long joint_count = static_cast<long long>(out->figure.joints_px.size());
+  const json* bones = r.Member(k, place, "bones", true);
+  if (!bones || !r.Array(*bones, place + "/bones")) return false;
+  std::set<std::pair<int, int>> seen;
+  for (size_t b = 0; b < bones->size(); ++b) {
+    const std::string p = place + "/bones/" + Str(b);
+    const json& e = (*bones)[b];
+    if (!r.Array(e, p)) return false;
+    if (e.size() != 2) return r.Fail(p, "expected [joint, joint]");
+    long long a, c;
+    if (!r.Integer(e[0], p + "/0", &a) || !r.Integer(e[1], p + "/1", &c)) return false;
+    if (a < 0 || a >= joint_count || c < 0 || c >= joint_count) {
+      return r.Fail(p, "joint index out of range (the keyframe has " + Str(joint_count) + " joints)");
+    }
+    if (a == c) return r.Fail(p, "bone joins joint " + Str(a) + " to itself");
+    if (!seen.insert(std::minmax(static_cast<int>(a), static_cast<int>(c))).second) {
+      return r.Fail(p, "bone " + Str(a) + "–" + Str(c) + " appears twice");
+    }
+    out->figure.bones.emplace_back(static_cast<int>(a), static_cast<int>(c));
+  }
+  if (const json* strokes = r.Member(k, place, "strokes", false)) {
+    if (!r.Array(*strokes, place + "/strokes")) return false;
+    if (strokes->size() != bones->size()) {
+      return r.Fail(place + "/strokes", Str(strokes->size()) + " strokes for " + Str(bones->size()) + " bones");
+    }
+    for (size_t b = 0; b < strokes->size(); ++b) {
+      long long s = 0;
+      if (!r.Integer((*strokes)[b], place + "/strokes/" + Str(b), &s)) return false;
+      if (s < 0 || s > 1'000'000) return r.Fail(place + "/strokes/" + Str(b), "stroke " + Str(s) + " is not in [0, 1000000]");
+      out->bone_strokes.push_back(static_cast<int>(s));
+    }
+  } else {
+    for (size_t b = 0; b < bones->size(); ++b) out->bone_strokes.push_back(static_cast<int>(b));
+  }
+  if (const json* image = r.Member(k, place, "image", false)) {
+    if (!r.String(*image, place + "/image", &out->image)) return false;
+  }
+  if (const json* labels = r.Member(k, place, "labels", false)) {
+    if (!r.Array(*labels, place + "/labels")) return false;
+    if (static_cast<long long>(labels->size()) != joint_count || joint_count != skeleton.joint_count()) {
+      return r.Fail(place + "/labels", Str(labels->size()) + " labels for " + Str(joint_count) +
+                                           " drawn joints; template `" + skeleton.name + "` has " +
+                                           Str(skeleton.joint_count()));
+    }
+    Labeling labeling;
+    std::set<int> used;
+    for (size_t l = 0; l < labels->size(); ++l) {
+      const std::string p = place + "/labels/" + Str(l);
+      std::string joint;
+      if (!r.String((*labels)[l], p, &joint)) return false;
+      const int index = skeleton.FindJoint(joint);
+      if (index < 0) return r.Fail(p, "unknown joint '" + joint + "'");
+      if (!used.insert(index).second) return r.Fail(p, "joint '" + joint + "' labels two drawn joints");
+      labeling.push_back(index);
+    }
+    out->labeling = std::move(labeling);
+  }
+  if (const json* pins = r.Member(k, place, "pins", false)) {
+    if (!r.Object(*pins, place + "/pins")) return false;
+    out->pins.assign(skeleton.bone_count(), Pin::kFree);
+    for (auto it = pins->begin(); it != pins->end(); ++it) {
+      const std::string p = place + "/pins/" + it.key();
+      const int bone = skeleton.FindBone(it.key());
+      if (bone < 0) return r.Fail(p, "unknown bone '" + it.key() + "'");
+      std::string direction;
+      if (!r.String(it.value(), p, &direction)) return false;
+      if (direction == "toward") {
+        out->pins[bone] = Pin::kToward;
+      } else if (direction == "away") {
+        out->pins[bone] = Pin::kAway;
+      } else {
+        return r.Fail(p, "expected \"toward\" or \"away\", not \"" + direction + "\"");
+      }
+    }
+  }
+  return true;
+}
+
+Result<Project> FromJson(const json& j, const std::string& name, const std::string& template_dir) {
+  JsonReader r(name);
+  auto fail = [&]() { return Error{r.error()}; };
+  if (!r.Object(j, "") || !r.OnlyKnown(j, "", {"keysketch_project", "template", "fps", "squashiness", "optimize",
+                                                "lengths", "keyframes"})) {
+    return fail();
+  }
+  const json* version = r.Member(j, "", "keysketch_project", true);
+  long long v = 0;
+  if (!version || !r.Integer(*version, "/keysketch_project", &v)) return fail();
+  if (v != 1) {
+    r.Fail("/keysketch_project", "version " + Str(v) + " is not supported (1 is)");
+    return fail();
+  }
+  Project project;
+  const json* t = r.Member(j, "", "template", true);
+  if (!t || !r.String(*t, "/template", &project.template_name)) return fail();
+  if (!IsTemplateName(project.template_name)) {
+    r.Fail("/template", "'" + project.template_name + "' is not a bundled template's name");
+    return fail();
+  }
+  Result<Skeleton> skeleton = LoadSkeleton(project.template_name, template_dir);
+  if (!skeleton) return Error{name + ": /template: " + skeleton.error()};
+  if (const json* fps = r.Member(j, "", "fps", false)) {
+    if (!r.Number(*fps, "/fps", &project.fps)) return fail();
+    if (!(project.fps >= 1 && project.fps <= 1000)) {
+      r.Fail("/fps", "must be in [1, 1000]");
+      return fail();
+    }
+  }
+  if (const json* squash = r.Member(j, "", "squashiness", false)) {
+    if (!r.Number(*squash, "/squashiness", &project.squashiness)) return fail();
+    if (!(project.squashiness >= 0 && project.squashiness <= 1)) {
+      r.Fail("/squashiness", "must be in [0, 1]");
+      return fail();
+    }
+  }
+  if (const json* optimize = r.Member(j, "", "optimize", false)) {
+    if (!r.Bool(*optimize, "/optimize", &project.optimize)) return fail();
+  }
+  if (const json* lengths = r.Member(j, "", "lengths", false)) {
+    std::string l;
+    if (!r.String(*lengths, "/lengths", &l)) return fail();
+    if (l != "longest" && l != "template") {
+      r.Fail("/lengths", "expected \"longest\" or \"template\", not \"" + l + "\"");
+      return fail();
+    }
+    project.longest_lengths = l == "longest";
+  }
+  const json* keyframes = r.Member(j, "", "keyframes", true);
+  if (!keyframes || !r.Array(*keyframes, "/keyframes")) return fail();
+  if (keyframes->size() > static_cast<size_t>(kMaxProjectKeyframes)) {
+    r.Fail("/keyframes", Str(keyframes->size()) + " keyframes; at most " + Str(kMaxProjectKeyframes));
+    return fail();
+  }
+  for (size_t i = 0; i < keyframes->size(); ++i) {
+    ProjectKeyframe keyframe;
+    if (!ReadKeyframe(r, (*keyframes)[i], "/keyframes/" + Str(i), *skeleton, &keyframe)) return fail();
+    project.keyframes.push_back(std::move(keyframe));
+  }
+  Status valid = ValidateProject(project, *skeleton, name);
+  if (!valid) return Error{valid.error()};
+  return project;
+}
+
+}  // namespace
+
+Status ValidateProject(const Project& project, const Skeleton& skeleton, const std::string& name) {
+  if (project.template_name != skeleton.name) {
+    return Error{name + ": /template: the project is for `" + project.template_name + "`, not `" + skeleton.name + "`"};
+  }
+  if (project.keyframes.size() > static_cast<size_t>(kMaxProjectKeyframes)) {
+    return Error{name + ": /keyframes: " + Str(project.keyframes.size()) + " keyframes; at most " +
+                 Str(kMaxProjectKeyframes)};
+  }
+  for (size_t i = 0; i < project.keyframes.size(); ++i) {
+    const ProjectKeyframe& k = project.keyframes[i];
+    const std::string place = name + ": /keyframes/" + Str(i);
+    if (i > 0 && k.frame <= project.keyframes[i - 1].frame) {
+      return Error{place + "/frame: frame " + Str(k.frame) + " is not after the previous keyframe's (" +
+                   Str(project.keyframes[i - 1].frame) + ")"};
+    }
+    for (const Eigen::Vector2d& p : k.figure.joints_px) {
+      if (!p.allFinite()) return Error{place + "/joints: a coordinate is not a finite number"};
+    }
+    const int n = static_cast<int>(k.figure.joints_px.size());
+    for (auto [a, b] : k.figure.bones) {
+      if (a < 0 || a >= n || b < 0 || b >= n || a == b) return Error{place + "/bones: a bone's joints are wrong"};
+    }
+    if (k.bone_strokes.size() != k.figure.bones.size()) return Error{place + "/strokes: not one per bone"};
+    if (k.labeling && static_cast<int>(k.labeling->size()) != skeleton.joint_count()) {
+      return Error{place + "/labels: not one per template joint"};
+    }
+    if (!k.pins.empty() && static_cast<int>(k.pins.size()) != skeleton.bone_count()) {
+      return Error{place + "/pins: not one per template bone"};
+    }
+  }
+  return Status::Ok();
+}
+
+Result<Project> ParseProject(const std::string& json_text, const std::string& name, const std::string& template_dir) {
+  Result<json> j = ParseJson(json_text, name);
+  if (!j) return Error{j.error()};
+  return FromJson(*j, name, template_dir);
+}
+
+Result<Project> ReadProject(const std::string& path, const std::string& template_dir) {
+  Result<json> j = ReadJsonFile(path);
+  if (!j) return Error{j.error()};
+  return FromJson(*j, path, template_dir);
+}
+
+std::string ProjectToJson(const Project& project, const Skeleton& skeleton) {
+  json out;
+  out["keysketch_project"] = 1;
+  out["template"] = project.template_name;
+  out["fps"] = project.fps;
+  out["squashiness"] = project.squashiness;
+  out["optimize"] = project.optimize;
+  out["lengths"] = project.longest_lengths ? "longest" : "template";
+  std::string text = json(out).dump(1);
+  text.resize(text.size() - 2);  // drop "\n}" to append the keyframes by hand, one field a line
+  text += ",\n \"keyframes\": [";
+  for (size_t i = 0; i < project.keyframes.size(); ++i) {
+    const ProjectKeyframe& k = project.keyframes[i];
+    json joints = json::array(), bones = json::array();
+    for (const Eigen::Vector2d& p : k.figure.joints_px) joints.push_back({p.x(), p.y()});
+    for (auto [a, b] : k.figure.bones) bones.push_back({a, b});
+    text += (i ? ",\n  {" : "\n  {") + std::string("\"frame\": ") + Str(k.frame);
+    text += ",\n   \"joints\": " + joints.dump();
+    text += ",\n   \"bones\": " + bones.dump();
+    text += ",\n   \"strokes\": " + json(k.bone_strokes).dump();
+    if (!k.image.empty()) text += ",\n   \"image\": " + json(k.image).dump();
+    if (k.labeling) {
+      json labels = json::array();
+      for (int joint : *k.labeling) labels.push_back(skeleton.joint_names[joint]);
+      text += ",\n   \"labels\": " + labels.dump();
+    }
+    json pins = json::object();
+    for (size_t b = 0; b < k.pins.size(); ++b) {
+      if (k.pins[b] != Pin::kFree) pins[skeleton.bones[b].name] = k.pins[b] == Pin::kToward ? "toward" : "away";
+    }
+    if (!pins.empty()) text += ",\n   \"pins\": " + pins.dump();
+    text += "}";
+  }
+  return text + "\n ]\n}\n";
+}
+
+}  // namespace keysketch::io

@@ -1,0 +1,122 @@
+// Project files: a project written and read back is the same project (a half-drawn keyframe, labels, pins and an
+// image included); every kind of bad project is refused with one message naming the file, the place and the reason.
+#include "keysketch/io/project_file.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "synthetic.h"
+
+namespace keysketch::io {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+const Skeleton& Human() {
+  static const Skeleton human = testing::LoadBundled("human");
+  return human;
+}
+
+Project Sample() {
+  Project p;
+  p.fps = 30;
+  p.squashiness = 0.55;
+  p.optimize = false;
+  p.longest_lengths = false;
+  ProjectKeyframe full;
+  full.frame = 3;
+  for (int j = 0; j < Human().joint_count(); ++j) full.figure.joints_px.emplace_back(10.5 * j, 7.25 * j * j);
+  for (const Bone& b : Human().bones) full.figure.bones.emplace_back(b.parent_joint, b.child_joint);
+  for (int b = 0; b < Human().bone_count(); ++b) full.bone_strokes.push_back(b / 2);
+  Labeling labeling(Human().joint_count());
+  for (int j = 0; j < Human().joint_count(); ++j) labeling[j] = Human().joint_count() - 1 - j;
+  full.labeling = labeling;
+  full.pins.assign(Human().bone_count(), Pin::kFree);
+  full.pins[2] = Pin::kToward;
+  full.pins[7] = Pin::kAway;
+  full.image = "scans/page 1.jpg";
+  ProjectKeyframe half;  // being drawn: three joints, one bone
+  half.frame = 15;
+  half.figure.joints_px = {{0.1, 0.2}, {100, 50}, {-3, 1e6}};
+  half.figure.bones = {{0, 2}};
+  half.bone_strokes = {4};
+  p.keyframes = {full, half};
+  return p;
+}
+
+TEST(ProjectFile, RoundTripKeepsEverything) {
+  const Project p = Sample();
+  Result<Project> back = ParseProject(ProjectToJson(p, Human()), "p.keysketch", KEYSKETCH_TEMPLATE_DIR);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back->template_name, "human");
+  EXPECT_EQ(back->fps, 30);
+  EXPECT_EQ(back->squashiness, 0.55);
+  EXPECT_FALSE(back->optimize);
+  EXPECT_FALSE(back->longest_lengths);
+  ASSERT_EQ(back->keyframes.size(), 2u);
+  for (size_t k = 0; k < 2; ++k) {
+    const ProjectKeyframe& a = p.keyframes[k];
+    const ProjectKeyframe& b = back->keyframes[k];
+    EXPECT_EQ(a.frame, b.frame);
+    EXPECT_EQ(a.figure.joints_px, b.figure.joints_px);  // exact: doubles are written in full
+    EXPECT_EQ(a.figure.bones, b.figure.bones);
+    EXPECT_EQ(a.bone_strokes, b.bone_strokes);
+    EXPECT_EQ(a.image, b.image);
+    EXPECT_EQ(a.labeling, b.labeling);
+    EXPECT_EQ(a.pins, b.pins);
+  }
+}
+
+std::string ErrorOf(const std::string& text) {
+  Result<Project> p = ParseProject(text, "p.keysketch", KEYSKETCH_TEMPLATE_DIR);
+  EXPECT_FALSE(p.ok()) << "accepted: " << text;
+  EXPECT_EQ(p.error().find('\n'), std::string::npos) << p.error();
+  return p.error();
+}
+
+std::string WithKeyframes(const std::string& keyframes) {
+  return R"({"keysketch_project": 1, "template": "human", "keyframes": )" + keyframes + "}";
+}
+
+TEST(ProjectFile, RefusesBadProjects) {
+  EXPECT_THAT(ErrorOf("{"), StartsWith("p.keysketch:1:"));
+  EXPECT_THAT(ErrorOf(R"({"keysketch_project": 2, "template": "human", "keyframes": []})"),
+              StartsWith("p.keysketch: /keysketch_project: version 2"));
+  EXPECT_THAT(ErrorOf(R"({"keysketch_project": 1, "template": "../etc/passwd", "keyframes": []})"),
+              StartsWith("p.keysketch: /template: '../etc/passwd' is not a bundled template"));
+  EXPECT_THAT(ErrorOf(R"({"keysketch_project": 1, "template": "dragon", "keyframes": []})"),
+              StartsWith("p.keysketch: /template: "));
+  EXPECT_THAT(ErrorOf(R"({"keysketch_project": 1, "template": "human", "squashiness": 2, "keyframes": []})"),
+              StartsWith("p.keysketch: /squashiness: must be in [0, 1]"));
+  EXPECT_THAT(ErrorOf(R"({"keysketch_project": 1, "template": "human", "keyframes": [], "fsp": 3})"),
+              StartsWith("p.keysketch: "));
+  EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [[0, 0], [1]], "bones": []}])")),
+              StartsWith("p.keysketch: /keyframes/0/joints/1: expected [x, y]"));
+  EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [[0, 0], [1, 1]], "bones": [[0, 2]]}])")),
+              StartsWith("p.keysketch: /keyframes/0/bones/0: joint index out of range"));
+  EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [[0, 0], [1, 1]], "bones": [[1, 1]]}])")),
+              StartsWith("p.keysketch: /keyframes/0/bones/0: bone joins joint 1 to itself"));
+  EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [[0, 0], [1, 1]], "bones": [[0, 1], [1, 0]]}])")),
+              StartsWith("p.keysketch: /keyframes/0/bones/1: bone 1–0 appears twice"));
+  EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [], "bones": []}, {"frame": 0, "joints": [], "bones": []}])")),
+              StartsWith("p.keysketch: /keyframes/1/frame: frame 0 is not after"));
+  EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [[0, 0]], "bones": [], "labels": ["head"]}])")),
+              HasSubstr("/keyframes/0/labels: 1 labels for 1 drawn joints; template `human` has 15"));
+  EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [], "bones": [], "pins": {"tail": "away"}}])")),
+              StartsWith("p.keysketch: /keyframes/0/pins/tail: unknown bone 'tail'"));
+  EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [[0, 0], [1, 1]], "bones": [[0, 1]], "strokes": []}])")),
+              StartsWith("p.keysketch: /keyframes/0/strokes: 0 strokes for 1 bones"));
+}
+
+TEST(ProjectFile, RefusesTooManyKeyframes) {
+  std::string keyframes = "[";
+  for (int k = 0; k <= kMaxProjectKeyframes; ++k) {
+    keyframes += (k ? ",{\"frame\":" : "{\"frame\":") + std::to_string(k) + ",\"joints\":[],\"bones\":[]}";
+  }
+  EXPECT_THAT(ErrorOf(WithKeyframes(keyframes + "]")),
+              StartsWith("p.keysketch: /keyframes: 10001 keyframes; at most 10000"));
+}
+
+}  // namespace
+}  // namespace keysketch::io
