@@ -40,6 +40,7 @@ set(KEYSKETCH_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "T
 add_subdirectory(src)
 add_subdirectory(cli)
 add_subdirectory(tools)
+add_subdirectory(app)
 
 if(KEYSKETCH_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,31 @@
+# The desktop app (Qt 6 Widgets). Qt stays here: the libraries it uses are Qt-free.
+find_package(Qt6 6.2 COMPONENTS Widgets Test)
+if(NOT Qt6_FOUND)
+  message(STATUS "Qt 6 not found: keysketch-app is not built (apt-get install qt6-base-dev)")
+  return()
+endif()
+set(CMAKE_AUTOMOC ON)
+
+# The app's Qt-free logic (stroke editing, evaluation) and its widgets, as one library the tests link too.
+add_library(keysketch_app_lib STATIC
+  canvas_widget.cc
+  document.cc
+  figure_editing.cc
+  main_window.cc
+  pose_painter.cc
+  pose_view.cc
+  project_evaluation.cc
+  suggestion_strip.cc
+)
+target_include_directories(keysketch_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(keysketch_app_lib PUBLIC Qt6::Widgets keysketch_io keysketch_solve keysketch_label
+  keysketch_optimize keysketch_scan)
+
+add_executable(keysketch-app main.cc)
+target_link_libraries(keysketch-app PRIVATE keysketch_app_lib)
+target_compile_definitions(keysketch-app PRIVATE KEYSKETCH_TEMPLATE_DIR="${KEYSKETCH_TEMPLATE_DIR}"
+  KEYSKETCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+if(KEYSKETCH_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,70 @@
+// The drawing canvas: the current keyframe's stick figure drawn with strokes (mouse or tablet pen), its joints
+// moved, its strokes erased, its labels shown; the previous keyframe faintly beneath (the lightbox) and a scanned
+// page under its figure. A right-click near a joint cycles the labeling there.
+#pragma once
+
+#include <QImage>
+#include <QPointF>
+#include <QTransform>
+#include <QWidget>
+#include <optional>
+#include <vector>
+
+#include "document.h"
+#include "figure_editing.h"
+
+namespace keysketch::app {
+
+class CanvasWidget : public QWidget {
+  Q_OBJECT
+
+ public:
+  enum class Tool { kDraw, kMove, kErase };
+
+  explicit CanvasWidget(Document* document, QWidget* parent = nullptr);
+
+  Tool tool() const { return tool_; }
+  void SetTool(Tool tool);
+  bool lightbox() const { return lightbox_; }
+  void SetLightbox(bool on);
+  // Widget position ↔ figure pixels.
+  QPointF ToWidget(const Eigen::Vector2d& page) const;
+  Eigen::Vector2d ToPage(const QPointF& widget) const;
+
+  QSize sizeHint() const override { return {640, 640}; }
+
+ signals:
+  void toolChanged(Tool tool);
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void tabletEvent(QTabletEvent* event) override;
+
+ private:
+  void Press(const QPointF& at, Qt::MouseButton button, double pressure);
+  void Move(const QPointF& at, double pressure);
+  void Release(const QPointF& at);
+  void UpdateTransform();
+  const io::ProjectKeyframe* Current() const;
+  double WidgetToPageScale() const;
+  const QImage* ImageOf(const io::ProjectKeyframe& keyframe);
+
+  Document* document_;
+  Tool tool_ = Tool::kDraw;
+  bool lightbox_ = true;
+  QTransform page_to_widget_;
+  // The stroke being drawn (page pixels) and the pen pressure along it.
+  std::vector<Eigen::Vector2d> stroke_;
+  std::vector<double> pressure_;
+  // A joint being dragged: its index and where it is now (committed on release).
+  int dragged_joint_ = -1;
+  Eigen::Vector2d dragged_to_ = Eigen::Vector2d::Zero();
+  bool tablet_down_ = false;
+  QString image_path_;  // the cached image's path
+  QImage image_;
+};
+
+}  // namespace keysketch::app

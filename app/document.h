@@ -1,0 +1,70 @@
+// The open project and what it evaluates to. Every edit goes through Edit(), which pushes an undoable snapshot of
+// the project onto the undo stack and re-evaluates; views listen to changed().
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <functional>
+#include <memory>
+
+#include "keysketch/io/project_file.h"
+#include "project_evaluation.h"
+
+namespace keysketch::app {
+
+class Document : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit Document(QString template_dir, QObject* parent = nullptr);
+
+  // Replaces the whole document (no undo): a new, opened or recovered project. Fails, saying why, when its
+  // template cannot be loaded.
+  Status Reset(io::Project project, QString path);
+  Status Open(const QString& path);
+  // Saves atomically to `path` (the document's path from then on).
+  Status Save(const QString& path);
+  // Writes the project to `path` atomically without changing the document's path or clean state (autosave).
+  Status WriteCopy(const QString& path) const;
+
+  const io::Project& project() const { return project_; }
+  const Evaluation& evaluation() const { return evaluation_; }
+  const Skeleton& skeleton() const { return evaluator_->skeleton(); }
+  const QString& path() const { return path_; }
+  QString template_dir() const { return template_dir_; }
+  QUndoStack* undo_stack() { return &undo_; }
+  bool modified() const { return !undo_.isClean(); }
+
+  // The keyframe being edited, or -1 when there is none.
+  int current() const { return current_; }
+  void SetCurrent(int keyframe);
+
+  // Applies `change` to a copy of the project and pushes it as one undoable step named `text`. Commands with the
+  // same non-negative `merge_id` in a row merge into one step (a dragged joint, a slider). Returns false and
+  // changes nothing when `change` returns false or leaves the project invalid.
+  bool Edit(const QString& text, const std::function<bool(io::Project&)>& change, int merge_id = -1);
+
+  // The folder image paths are relative to: the project file's, or the working folder for a new project.
+  QString BaseDir() const;
+
+  // Called by the undo commands: sets the project and re-evaluates (only the optimization when only the
+  // squashiness differs).
+  void Apply(const io::Project& project);
+
+ signals:
+  void changed();          // the project or its evaluation changed
+  void currentChanged(int keyframe);
+  void pathChanged(const QString& path);
+
+ private:
+  QString template_dir_;
+  std::unique_ptr<ProjectEvaluator> evaluator_;
+  io::Project project_;
+  Evaluation evaluation_;
+  QString path_;
+  QUndoStack undo_;
+  int current_ = -1;
+};
+
+}  // namespace keysketch::app

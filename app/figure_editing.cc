@@ -1,0 +1,141 @@
+#include "figure_editing.h"
+
+#include <algorithm>
+#include <limits>
+#include <set>
+
+namespace keysketch::app {
+namespace {
+
+double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+void KeepCorners(const std::vector<Eigen::Vector2d>& points, size_t first, size_t last, double tolerance,
+                 std::vector<bool>* keep) {
+  if (last <= first + 1) return;
+  double worst = -1;
+  size_t at = first;
+  for (size_t i = first + 1; i < last; ++i) {
+    const double d = SegmentDistance(points[i], points[first], points[last]);
+    if (d > worst) worst = d, at = i;
+  }
+  if (worst <= tolerance) return;
+  (*keep)[at] = true;
+  KeepCorners(points, first, at, tolerance, keep);
+  KeepCorners(points, at, last, tolerance, keep);
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> StrokeCorners(const std::vector<Eigen::Vector2d>& points, double tolerance_px) {
+  if (points.size() < 2) return points;
+  std::vector<bool> keep(points.size(), false);
+  keep.front() = keep.back() = true;
+  KeepCorners(points, 0, points.size() - 1, tolerance_px, &keep);
+  std::vector<Eigen::Vector2d> corners;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (keep[i]) corners.push_back(points[i]);
+  }
+  return corners;
+}
+
+int NearestJoint(const Figure& figure, const Eigen::Vector2d& point, double radius_px) {
+  int best = -1;
+  double best_d = radius_px;
+  for (size_t j = 0; j < figure.joints_px.size(); ++j) {
+    const double d = (figure.joints_px[j] - point).norm();
+    if (d <= best_d) best_d = d, best = static_cast<int>(j);
+  }
+  return best;
+}
+
+int NearestBone(const Figure& figure, const Eigen::Vector2d& point, double radius_px) {
+  int best = -1;
+  double best_d = radius_px;
+  for (size_t b = 0; b < figure.bones.size(); ++b) {
+    const auto [i, j] = figure.bones[b];
+    const double d = SegmentDistance(point, figure.joints_px[i], figure.joints_px[j]);
+    if (d <= best_d) best_d = d, best = static_cast<int>(b);
+  }
+  return best;
+}
+
+int AddStroke(io::ProjectKeyframe* keyframe, const std::vector<Eigen::Vector2d>& points, const StrokeOptions& options) {
+  Figure& figure = keyframe->figure;
+  std::vector<Eigen::Vector2d> corners = StrokeCorners(points, options.corner_tolerance_px);
+  // Joint per corner: an existing joint nearby, else a new one (made only when a bone needs it).
+  std::vector<int> chain;
+  std::vector<Eigen::Vector2d> fresh;  // positions of corners not snapped, parallel to chain entries < 0
+  for (const Eigen::Vector2d& c : corners) {
+    const int snapped = NearestJoint(figure, c, options.snap_radius_px);
+    if (snapped >= 0) {
+      if (chain.empty() || chain.back() != snapped) chain.push_back(snapped);
+      continue;
+    }
+    // A new corner too close to the previous one is the same point: drop it.
+    const Eigen::Vector2d previous = chain.empty() ? c
+                                     : chain.back() >= 0 ? figure.joints_px[chain.back()]
+                                                         : fresh[-chain.back() - 1];
+    if (!chain.empty() && (previous - c).norm() < options.min_bone_px) continue;
+    fresh.push_back(c);
+    chain.push_back(-static_cast<int>(fresh.size()));
+  }
+  int stroke = 0;
+  for (int s : keyframe->bone_strokes) stroke = std::max(stroke, s + 1);
+  std::set<std::pair<int, int>> existing;
+  for (auto [a, b] : figure.bones) existing.insert(std::minmax(a, b));
+  std::vector<int> made(fresh.size(), -1);
+  auto joint_of = [&](int c) {
+    if (c >= 0) return c;
+    int& j = made[-c - 1];
+    if (j < 0) {
+      j = static_cast<int>(figure.joints_px.size());
+      figure.joints_px.push_back(fresh[-c - 1]);
+    }
+    return j;
+  };
+  auto position = [&](int c) { return c >= 0 ? figure.joints_px[c] : fresh[-c - 1]; };
+  int added = 0;
+  for (size_t i = 1; i < chain.size(); ++i) {
+    if ((position(chain[i]) - position(chain[i - 1])).norm() < options.min_bone_px) continue;
+    if (chain[i] >= 0 && chain[i - 1] >= 0 && existing.count(std::minmax(chain[i], chain[i - 1]))) continue;
+    const int a = joint_of(chain[i - 1]), b = joint_of(chain[i]);
+    figure.bones.emplace_back(a, b);
+    existing.insert(std::minmax(a, b));
+    keyframe->bone_strokes.push_back(stroke);
+    ++added;
+  }
+  return added;
+}
+
+bool DeleteStroke(io::ProjectKeyframe* keyframe, int stroke) {
+  Figure& figure = keyframe->figure;
+  std::vector<std::pair<int, int>> bones;
+  std::vector<int> strokes;
+  for (size_t b = 0; b < figure.bones.size(); ++b) {
+    if (keyframe->bone_strokes[b] == stroke) continue;
+    bones.push_back(figure.bones[b]);
+    strokes.push_back(keyframe->bone_strokes[b]);
+  }
+  if (bones.size() == figure.bones.size()) return false;
+  std::vector<int> used(figure.joints_px.size(), 0);
+  for (auto [a, b] : bones) used[a] = used[b] = 1;
+  std::vector<int> remap(figure.joints_px.size(), -1);
+  std::vector<Eigen::Vector2d> joints;
+  for (size_t j = 0; j < figure.joints_px.size(); ++j) {
+    if (!used[j]) continue;
+    remap[j] = static_cast<int>(joints.size());
+    joints.push_back(figure.joints_px[j]);
+  }
+  for (auto& [a, b] : bones) a = remap[a], b = remap[b];
+  figure.joints_px = std::move(joints);
+  figure.bones = std::move(bones);
+  keyframe->bone_strokes = std::move(strokes);
+  return true;
+}
+
+}  // namespace keysketch::app

@@ -1,0 +1,97 @@
+// keysketch-app: the desktop app. `keysketch-app [PROJECT.keysketch | PAGE-IMAGES... | FIGURES.json...]`; with no
+// arguments the first run opens the bundled example. `--screenshot out.png` and `--export anim.glb` run it in
+// batch (they work without a display, with QT_QPA_PLATFORM=offscreen).
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+#include <cstdio>
+#include <cstdlib>
+
+#include "keysketch/scan/scan.h"
+#include "main_window.h"
+
+namespace {
+
+QString TemplateDir() {
+  const QByteArray env = qgetenv("KEYSKETCH_TEMPLATES");
+  return env.isEmpty() ? QStringLiteral(KEYSKETCH_TEMPLATE_DIR) : QString::fromLocal8Bit(env);
+}
+
+QString ExampleProject() { return QStringLiteral(KEYSKETCH_SOURCE_DIR "/examples/jumping-jacks.keysketch"); }
+
+int Fail(const QString& message) {
+  std::fprintf(stderr, "keysketch-app: %s\n", qPrintable(message));
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("KeySketch");
+  QApplication::setOrganizationName("KeySketch");
+  QApplication::setApplicationVersion("0.1.0");
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      "KeySketch: draw stick-figure keyframes (or import scans), choose each 3D pose from the suggestions, "
+      "preview the animation and export it (BVH, glTF).");
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument("files", "A project (.keysketch), page images (.png .jpg .tif .bmp) or figure files (.json)",
+                               "[files...]");
+  QCommandLineOption screenshot("screenshot", "Write a picture of the window to <png> and quit (batch).", "png");
+  QCommandLineOption export_to("export", "Export the animation to <file> (.bvh, .glb, .gltf) and quit (batch).", "file");
+  QCommandLineOption no_example("no-example", "Start with an empty project, even on the first run.");
+  parser.addOptions({screenshot, export_to, no_example});
+  parser.process(app);
+  const bool batch = parser.isSet(screenshot) || parser.isSet(export_to);
+
+  keysketch::app::MainWindow window(TemplateDir());
+  const QStringList files = parser.positionalArguments();
+  QSettings settings;
+  if (!files.isEmpty()) {
+    QStringList images, figures;
+    for (const QString& f : files) {
+      if (f.endsWith(".keysketch", Qt::CaseInsensitive)) {
+        if (files.size() > 1) return Fail("give one project, or images and figure files, not both");
+        if (!window.OpenProject(f)) return Fail(window.lastError());
+      } else if (keysketch::scan::IsImagePath(f.toStdString())) {
+        images << f;
+      } else if (f.endsWith(".json", Qt::CaseInsensitive)) {
+        figures << f;
+      } else {
+        return Fail(f + ": not a project, page image or figure file");
+      }
+    }
+    if (!figures.isEmpty() && !window.ImportFigures(figures)) return Fail(window.lastError());
+    if (!images.isEmpty() && !window.ImportImages(images) && batch) return Fail(window.lastError());
+  } else if (!batch && QFile::exists(keysketch::app::MainWindow::AutosavePath())) {
+    const auto answer = QMessageBox::question(nullptr, "KeySketch",
+                                              "KeySketch did not close normally last time. Recover the unsaved work?",
+                                              QMessageBox::Yes | QMessageBox::No);
+    if (answer == QMessageBox::Yes) window.RecoverAutosave();
+  } else if (!parser.isSet(no_example) && !settings.value("first_run_done").toBool() && QFile::exists(ExampleProject())) {
+    window.OpenProject(ExampleProject());
+  }
+  if (!batch) settings.setValue("first_run_done", true);
+
+  if (parser.isSet(export_to)) {
+    if (!window.ExportAnimation(parser.value(export_to))) return Fail(window.lastError());
+    std::printf("%s\n", qPrintable(window.statusBar()->currentMessage()));
+  }
+  if (parser.isSet(screenshot)) {
+    window.show();
+    QApplication::processEvents();
+    const QString path = parser.value(screenshot);
+    if (!window.grab().save(path)) return Fail(path + ": cannot write the picture");
+    std::printf("wrote a %dx%d picture of the window to %s\n", window.width(), window.height(), qPrintable(path));
+  }
+  if (batch) return 0;
+  window.show();
+  return app.exec();
+}

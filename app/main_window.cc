@@ -1,0 +1,780 @@
+#include "main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QClipboard>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSlider>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include "keysketch/io/atomic_file.h"
+#include "keysketch/io/bvh_export.h"
+#include "keysketch/io/figure_file.h"
+#include "keysketch/io/gltf_export.h"
+#include "keysketch/io/inbetween.h"
+#include "keysketch/scan/scan.h"
+
+namespace keysketch::app {
+namespace {
+
+constexpr int kFrameStep = 12;        // a new keyframe comes this many frames after the last
+constexpr int kSquashMerge = 1;       // slider ticks merge into one undo step
+constexpr int kMaxRecent = 8;
+
+std::string Std(const QString& s) { return s.toStdString(); }
+QString Q(const std::string& s) { return QString::fromStdString(s); }
+
+// A small picture of a drawn figure for the keyframe strip.
+QPixmap FigureIcon(const Figure& figure, bool posed) {
+  QPixmap pixmap(72, 72);
+  pixmap.fill(Qt::white);
+  if (figure.joints_px.empty()) return pixmap;
+  Eigen::Vector2d lo = figure.joints_px[0], hi = lo;
+  for (const Eigen::Vector2d& p : figure.joints_px) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double s = 60 / std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1.0});
+  const Eigen::Vector2d c = (lo + hi) / 2;
+  QPainter painter(&pixmap);
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.setPen(QPen(posed ? QColor(30, 30, 30) : QColor(170, 60, 40), 2, Qt::SolidLine, Qt::RoundCap));
+  for (auto [a, b] : figure.bones) {
+    const Eigen::Vector2d p = (figure.joints_px[a] - c) * s, q = (figure.joints_px[b] - c) * s;
+    painter.drawLine(QPointF(36 + p.x(), 36 + p.y()), QPointF(36 + q.x(), 36 + q.y()));
+  }
+  return pixmap;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QString template_dir, QWidget* parent)
+    : QMainWindow(parent), document_(std::move(template_dir)) {
+  setAcceptDrops(true);
+  BuildLayout();
+  BuildActions();
+  connect(&document_, &Document::changed, this, &MainWindow::Refresh);
+  connect(&document_, &Document::currentChanged, this, [this](int k) {
+    if (k >= 0 && KeyframeAtFrame(frame_) != k) SetFrame(document_.project().keyframes[k].frame);
+    Refresh();
+  });
+  connect(&document_, &Document::pathChanged, this, &MainWindow::RefreshTitle);
+  connect(document_.undo_stack(), &QUndoStack::cleanChanged, this, &MainWindow::RefreshTitle);
+  connect(&play_timer_, &QTimer::timeout, this, [this] {
+    int next = frame_ + 1;
+    if (next > FrameRangeEnd()) {
+      if (!loop_->isChecked()) return SetPlaying(false);
+      next = document_.project().keyframes.empty() ? 0 : document_.project().keyframes.front().frame;
+    }
+    SetFrame(next);
+  });
+  autosave_timer_.setInterval(30'000);
+  connect(&autosave_timer_, &QTimer::timeout, this, &MainWindow::WriteAutosave);
+  autosave_timer_.start();
+  Refresh();
+  resize(1400, 900);
+}
+
+void MainWindow::BuildLayout() {
+  strip_ = new QListWidget;
+  strip_->setViewMode(QListView::IconMode);
+  strip_->setFlow(QListView::LeftToRight);
+  strip_->setWrapping(false);
+  strip_->setMovement(QListView::Static);
+  strip_->setIconSize(QSize(72, 72));
+  strip_->setFixedHeight(112);
+  strip_->setSpacing(4);
+  strip_->setContextMenuPolicy(Qt::ActionsContextMenu);
+  connect(strip_, &QListWidget::currentRowChanged, this, [this](int row) {
+    if (!refreshing_ && row >= 0) document_.SetCurrent(row);
+  });
+
+  canvas_ = new CanvasWidget(&document_);
+  front_ = new PoseView(&document_.skeleton(), /*orbit=*/false);
+  front_->SetTitle(tr("Drawn view"));
+  orbit_ = new PoseView(&document_.skeleton(), /*orbit=*/true);
+  orbit_->SetTitle(tr("Orbit (drag to turn)"));
+  suggestions_ = new SuggestionStrip;
+  connect(suggestions_, &SuggestionStrip::flipChosen, this, &MainWindow::AdoptFlip);
+  connect(orbit_, &PoseView::turned, suggestions_, &SuggestionStrip::SetViewAngles);
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(suggestions_);
+  scroll->setWidgetResizable(true);
+  scroll->setMinimumHeight(140);
+
+  squash_ = new QSlider(Qt::Horizontal);
+  squash_->setRange(0, 100);
+  squash_->setToolTip(tr("Squashiness: 0 keeps every bone its length, 1 follows the drawn lengths"));
+  squash_label_ = new QLabel;
+  compare_ = new QCheckBox(tr("Show unoptimized"));
+  compare_->setToolTip(tr("Compare with the poses before the keyframes were optimized together"));
+  connect(squash_, &QSlider::valueChanged, this, [this](int v) {
+    squash_label_->setText(tr("Squashiness %1").arg(v / 100.0, 0, 'f', 2));
+    if (refreshing_) return;
+    document_.Edit(tr("Squashiness"), [v](io::Project& p) {
+      if (p.squashiness == v / 100.0) return false;
+      p.squashiness = v / 100.0;
+      return true;
+    }, kSquashMerge);
+  });
+  connect(compare_, &QCheckBox::toggled, this, &MainWindow::RefreshPoses);
+
+  auto* views = new QHBoxLayout;
+  views->addWidget(front_);
+  views->addWidget(orbit_);
+  auto* squash_row = new QHBoxLayout;
+  squash_row->addWidget(squash_label_);
+  squash_row->addWidget(squash_, 1);
+  squash_row->addWidget(compare_);
+  auto* right = new QVBoxLayout;
+  right->addLayout(views, 3);
+  right->addLayout(squash_row);
+  right->addWidget(new QLabel(tr("Suggestions: click one to flip that bone")));
+  right->addWidget(scroll, 2);
+  auto* right_widget = new QWidget;
+  right_widget->setLayout(right);
+
+  auto* splitter = new QSplitter;
+  splitter->addWidget(canvas_);
+  splitter->addWidget(right_widget);
+  splitter->setStretchFactor(0, 1);
+  splitter->setStretchFactor(1, 1);
+
+  play_button_ = new QToolButton;
+  play_button_->setText(tr("Play"));
+  connect(play_button_, &QToolButton::clicked, this, [this] { SetPlaying(!playing()); });
+  timeline_ = new QSlider(Qt::Horizontal);
+  connect(timeline_, &QSlider::valueChanged, this, [this](int f) {
+    if (!refreshing_) SetFrame(f);
+  });
+  frame_label_ = new QLabel;
+  frame_label_->setMinimumWidth(90);
+  loop_ = new QCheckBox(tr("Loop"));
+  loop_->setChecked(true);
+  key_frame_ = new QSpinBox;
+  key_frame_->setPrefix(tr("keyframe at frame "));
+  key_frame_->setToolTip(tr("The frame of the current keyframe (between its neighbours')"));
+  connect(key_frame_, &QSpinBox::valueChanged, this, [this](int f) {
+    const int k = document_.current();
+    if (refreshing_ || k < 0) return;
+    document_.Edit(tr("Set keyframe frame"), [k, f](io::Project& p) {
+      if (p.keyframes[k].frame == f) return false;
+      p.keyframes[k].frame = f;
+      return true;  // Edit refuses frames out of order
+    });
+    SetFrame(document_.project().keyframes[k].frame);
+  });
+  auto* timeline_row = new QHBoxLayout;
+  timeline_row->addWidget(play_button_);
+  timeline_row->addWidget(timeline_, 1);
+  timeline_row->addWidget(frame_label_);
+  timeline_row->addWidget(loop_);
+  timeline_row->addWidget(key_frame_);
+
+  auto* main = new QVBoxLayout;
+  main->addWidget(strip_);
+  main->addWidget(splitter, 1);
+  main->addLayout(timeline_row);
+  auto* central = new QWidget;
+  central->setLayout(main);
+  setCentralWidget(central);
+  statusBar();
+}
+
+void MainWindow::BuildActions() {
+  auto add = [this](QMenu* menu, const QString& text, const QKeySequence& key, auto slot) {
+    QAction* action = menu->addAction(text);
+    if (!key.isEmpty()) {
+      action->setShortcut(key);
+      shortcut_actions_.append(action);
+    }
+    connect(action, &QAction::triggered, this, slot);
+    addAction(action);  // shortcuts work with the menu bar hidden too
+    return action;
+  };
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  add(file, tr("&New project"), QKeySequence::New, [this] {
+    if (ConfirmDiscard()) (void)document_.Reset(io::Project{}, QString());
+  });
+  add(file, tr("&Open…"), QKeySequence::Open, [this] {
+    if (!ConfirmDiscard()) return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), QString(), tr("KeySketch projects (*.keysketch)"));
+    if (!path.isEmpty()) OpenProject(path);
+  });
+  recent_menu_ = file->addMenu(tr("Open &recent"));
+  add(file, tr("&Save"), QKeySequence::Save, [this] {
+    QString path = document_.path();
+    if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, tr("Save project"), QString(), tr("KeySketch projects (*.keysketch)"));
+    if (!path.isEmpty()) SaveProject(path);
+  });
+  add(file, tr("Save &as…"), QKeySequence::SaveAs, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save project"), document_.path(), tr("KeySketch projects (*.keysketch)"));
+    if (!path.isEmpty()) SaveProject(path);
+  });
+  file->addSeparator();
+  add(file, tr("&Import scans or photos…"), QKeySequence(tr("Ctrl+I")), [this] {
+    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Import drawn pages"), QString(),
+                                                            tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp)"));
+    if (!paths.isEmpty()) ImportImages(paths);
+  });
+  add(file, tr("Import &figure files…"), QKeySequence(), [this] {
+    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Import figure files"), QString(), tr("Figures (*.json)"));
+    if (!paths.isEmpty()) ImportFigures(paths);
+  });
+  add(file, tr("&Export animation…"), QKeySequence(tr("Ctrl+E")), [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export animation"), QString(),
+                                                      tr("glTF binary (*.glb);;glTF (*.gltf);;BVH (*.bvh)"));
+    if (!path.isEmpty()) ExportAnimation(path);
+  });
+  file->addSeparator();
+  add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = document_.undo_stack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = document_.undo_stack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts({QKeySequence::Redo, QKeySequence(tr("Ctrl+Y"))});
+  edit->addAction(undo);
+  edit->addAction(redo);
+  addAction(undo);
+  addAction(redo);
+  shortcut_actions_ << undo << redo;
+  edit->addSeparator();
+  add(edit, tr("&Copy figure"), QKeySequence::Copy, [this] { CopyFigure(); });
+  add(edit, tr("&Paste figure as a new keyframe"), QKeySequence::Paste, [this] { PasteFigure(); });
+  edit->addSeparator();
+  auto tool = [this, edit, add](const QString& text, const QKeySequence& key, CanvasWidget::Tool t) {
+    QAction* a = add(edit, text, key, [this, t] { canvas_->SetTool(t); });
+    a->setCheckable(true);
+    a->setChecked(canvas_->tool() == t);
+    connect(canvas_, &CanvasWidget::toolChanged, a, [a, t](CanvasWidget::Tool now) { a->setChecked(now == t); });
+    return a;
+  };
+  QAction* draw = tool(tr("&Draw strokes"), QKeySequence(tr("P")), CanvasWidget::Tool::kDraw);
+  QAction* move = tool(tr("&Move joints"), QKeySequence(tr("Q")), CanvasWidget::Tool::kMove);
+  QAction* erase = tool(tr("&Erase strokes"), QKeySequence(tr("E")), CanvasWidget::Tool::kErase);
+
+  QMenu* keyframe = menuBar()->addMenu(tr("&Keyframe"));
+  QAction* add_key = add(keyframe, tr("&New keyframe"), QKeySequence(tr("Ctrl+K")), [this] { NewKeyframe(); });
+  QAction* delete_key = add(keyframe, tr("&Delete keyframe"), QKeySequence(tr("Ctrl+Shift+Del")), [this] { DeleteKeyframe(); });
+  QAction* earlier = add(keyframe, tr("Move &earlier"), QKeySequence(tr("Ctrl+[")), [this] { MoveKeyframe(-1); });
+  QAction* later = add(keyframe, tr("Move &later"), QKeySequence(tr("Ctrl+]")), [this] { MoveKeyframe(+1); });
+  add(keyframe, tr("&Clear pinned bones"), QKeySequence(), [this] {
+    const int k = document_.current();
+    if (k < 0) return;
+    document_.Edit(tr("Clear pins"), [k](io::Project& p) {
+      if (p.keyframes[k].pins.empty()) return false;
+      p.keyframes[k].pins.clear();
+      return true;
+    });
+  });
+  strip_->addActions({add_key, delete_key, earlier, later});
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  lightbox_action_ = add(view, tr("&Onion skin (previous keyframe beneath)"), QKeySequence(tr("O")),
+                         [this](bool on) { canvas_->SetLightbox(on); });
+  lightbox_action_->setCheckable(true);
+  lightbox_action_->setChecked(canvas_->lightbox());
+  QAction* compare = add(view, tr("Show &unoptimized poses"), QKeySequence(tr("U")), [this] { compare_->toggle(); });
+  (void)compare;
+
+  QMenu* play = menuBar()->addMenu(tr("&Playback"));
+  add(play, tr("&Play / pause"), QKeySequence(tr("Ctrl+Return")), [this] { SetPlaying(!playing()); });
+  add(play, tr("Previous frame"), QKeySequence(tr(",")), [this] { StepFrame(-1); });
+  add(play, tr("Next frame"), QKeySequence(tr(".")), [this] { StepFrame(+1); });
+  add(play, tr("Previous keyframe"), QKeySequence(tr("Alt+,")), [this] { StepKeyframe(-1); });
+  add(play, tr("Next keyframe"), QKeySequence(tr("Alt+.")), [this] { StepKeyframe(+1); });
+  add(play, tr("&Loop"), QKeySequence(tr("L")), [this] { loop_->toggle(); });
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  add(help, tr("&Shortcuts"), QKeySequence::HelpContents, [this] {
+    QMessageBox box(QMessageBox::NoIcon, tr("KeySketch shortcuts"), ShortcutTable(), QMessageBox::Close, this);
+    box.setTextFormat(Qt::RichText);
+    box.exec();
+  });
+  add(help, tr("&About KeySketch"), QKeySequence(), [this] {
+    QMessageBox::about(this, tr("About KeySketch"),
+                       tr("KeySketch turns drawn stick figures into 3D keyframe animation.\n"
+                          "Method: Davis et al., A Sketching Interface for Articulated Figure Animation (2003)."));
+  });
+
+  QToolBar* bar = addToolBar(tr("Tools"));
+  bar->setMovable(false);
+  bar->addAction(add_key);
+  bar->addSeparator();
+  bar->addAction(draw);
+  bar->addAction(move);
+  bar->addAction(erase);
+  bar->addSeparator();
+  bar->addAction(lightbox_action_);
+  bar->addAction(undo);
+  bar->addAction(redo);
+  RebuildRecentMenu();
+}
+
+QString MainWindow::ShortcutTable() const {
+  QString html = "<table cellspacing=4>";
+  for (QAction* a : shortcut_actions_) {
+    QString text = a->text();
+    text.remove('&');
+    text.remove(QChar(0x2026));
+    html += "<tr><td><b>" + a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped() + "</b></td><td>" +
+            text.toHtmlEscaped() + "</td></tr>";
+  }
+  html += "<tr><td><b>Right-click a joint</b></td><td>Next labeling there</td></tr>";
+  html += "<tr><td><b>Click a suggestion</b></td><td>Flip that bone (pins it)</td></tr>";
+  return html + "</table>";
+}
+
+void MainWindow::Refresh() {
+  refreshing_ = true;
+  const io::Project& p = document_.project();
+  front_->SetSkeleton(&document_.skeleton());
+  orbit_->SetSkeleton(&document_.skeleton());
+  squash_->setValue(static_cast<int>(std::lround(p.squashiness * 100)));
+  squash_label_->setText(tr("Squashiness %1").arg(p.squashiness, 0, 'f', 2));
+  squash_->setEnabled(p.optimize);
+  const int first = p.keyframes.empty() ? 0 : p.keyframes.front().frame;
+  timeline_->setRange(first, FrameRangeEnd());
+  timeline_->setValue(frame_);
+  const int k = document_.current();
+  key_frame_->setEnabled(k >= 0);
+  if (k >= 0) {
+    key_frame_->setRange(k > 0 ? p.keyframes[k - 1].frame + 1 : 0,
+                         k + 1 < static_cast<int>(p.keyframes.size()) ? p.keyframes[k + 1].frame - 1 : 10'000'000);
+    key_frame_->setValue(p.keyframes[k].frame);
+  }
+  RefreshStrip();
+  refreshing_ = false;
+  RefreshPoses();
+  RefreshTitle();
+  const std::string& message = document_.evaluation().optimizer_message;
+  if (!message.empty()) ShowStatus(Q(message));
+}
+
+void MainWindow::RefreshStrip() {
+  const io::Project& p = document_.project();
+  const Evaluation& e = document_.evaluation();
+  strip_->clear();
+  for (size_t k = 0; k < p.keyframes.size(); ++k) {
+    auto* item = new QListWidgetItem(QIcon(FigureIcon(p.keyframes[k].figure, e.keyframes[k].posed)),
+                                     tr("%1 · f%2").arg(k + 1).arg(p.keyframes[k].frame));
+    item->setToolTip(e.keyframes[k].posed ? tr("%1 poses within the limits").arg(e.keyframes[k].keyframe.search.valid_count)
+                                          : Q(e.keyframes[k].problem));
+    strip_->addItem(item);
+  }
+  strip_->setCurrentRow(document_.current());
+}
+
+void MainWindow::RefreshPoses() {
+  const Evaluation& e = document_.evaluation();
+  const bool unoptimized = compare_->isChecked();
+  std::vector<Eigen::Vector3d> frame_joints;
+  for (const KeyframeResult& k : e.keyframes) {
+    if (k.posed) frame_joints.insert(frame_joints.end(), k.optimized.begin(), k.optimized.end());
+  }
+  std::vector<Eigen::Vector3d> joints;
+  const int at_key = KeyframeAtFrame(frame_);
+  if (at_key >= 0 && e.keyframes[at_key].posed) {
+    joints = unoptimized ? e.keyframes[at_key].chosen : e.keyframes[at_key].optimized;
+  } else if (e.animation && at_key < 0) {
+    joints = io::JointPositions(e.animation->skeleton, io::SampleAnimation(*e.animation, frame_));
+  }
+  front_->SetPose(joints, frame_joints);
+  orbit_->SetPose(joints, frame_joints);
+  const int k = document_.current();
+  const KeyframeResult* result = k >= 0 ? &e.keyframes[k] : nullptr;
+  suggestions_->SetSuggestions(&document_.skeleton(), result, k >= 0 ? document_.project().keyframes[k].pins : BonePins{},
+                               orbit_->style());
+  frame_label_->setText(at_key >= 0 ? tr("frame %1 (key %2)").arg(frame_).arg(at_key + 1) : tr("frame %1").arg(frame_));
+}
+
+void MainWindow::RefreshTitle() {
+  const QString name = document_.path().isEmpty() ? tr("Untitled") : QFileInfo(document_.path()).fileName();
+  setWindowTitle(name + (document_.modified() ? "*" : "") + " — KeySketch");
+}
+
+int MainWindow::FrameRangeEnd() const {
+  const io::Project& p = document_.project();
+  return p.keyframes.empty() ? 0 : p.keyframes.back().frame;
+}
+
+int MainWindow::KeyframeAtFrame(int frame) const {
+  const io::Project& p = document_.project();
+  for (size_t k = 0; k < p.keyframes.size(); ++k) {
+    if (p.keyframes[k].frame == frame) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+void MainWindow::SetFrame(int frame) {
+  const io::Project& p = document_.project();
+  if (!p.keyframes.empty()) frame = std::clamp(frame, p.keyframes.front().frame, FrameRangeEnd());
+  frame_ = frame;
+  refreshing_ = true;
+  timeline_->setValue(frame_);
+  refreshing_ = false;
+  const int k = KeyframeAtFrame(frame_);
+  if (k >= 0 && k != document_.current()) document_.SetCurrent(k);  // its own signal refreshes
+  RefreshPoses();
+}
+
+void MainWindow::SetPlaying(bool play) {
+  if (play == playing()) return;
+  if (play) {
+    if (frame_ >= FrameRangeEnd() && !document_.project().keyframes.empty()) SetFrame(document_.project().keyframes.front().frame);
+    play_timer_.start(static_cast<int>(std::lround(1000 / document_.project().fps)));
+  } else {
+    play_timer_.stop();
+  }
+  play_button_->setText(play ? tr("Pause") : tr("Play"));
+}
+
+void MainWindow::StepFrame(int delta) { SetFrame(frame_ + delta); }
+
+void MainWindow::StepKeyframe(int delta) {
+  const io::Project& p = document_.project();
+  if (p.keyframes.empty()) return;
+  int target = -1;
+  if (delta > 0) {
+    for (size_t k = 0; k < p.keyframes.size() && target < 0; ++k) {
+      if (p.keyframes[k].frame > frame_) target = static_cast<int>(k);
+    }
+  } else {
+    for (int k = static_cast<int>(p.keyframes.size()) - 1; k >= 0 && target < 0; --k) {
+      if (p.keyframes[k].frame < frame_) target = k;
+    }
+  }
+  if (target >= 0) SetFrame(p.keyframes[target].frame);
+}
+
+void MainWindow::NewKeyframe() {
+  const int count = static_cast<int>(document_.project().keyframes.size());
+  if (count >= io::kMaxProjectKeyframes) return ShowError(tr("A project holds at most %1 keyframes").arg(io::kMaxProjectKeyframes));
+  const int at = document_.current() + 1;  // after the current one
+  document_.Edit(tr("New keyframe"), [at](io::Project& p) {
+    io::ProjectKeyframe k;
+    const int before = at > 0 ? p.keyframes[at - 1].frame : -kFrameStep;
+    k.frame = before + kFrameStep;
+    if (at < static_cast<int>(p.keyframes.size()) && p.keyframes[at].frame <= k.frame) {
+      for (size_t i = at; i < p.keyframes.size(); ++i) p.keyframes[i].frame += kFrameStep;  // make room
+    }
+    p.keyframes.insert(p.keyframes.begin() + at, std::move(k));
+    return true;
+  });
+  document_.SetCurrent(at);
+}
+
+void MainWindow::DeleteKeyframe() {
+  const int k = document_.current();
+  if (k < 0) return;
+  document_.Edit(tr("Delete keyframe"), [k](io::Project& p) {
+    p.keyframes.erase(p.keyframes.begin() + k);
+    return true;
+  });
+}
+
+void MainWindow::MoveKeyframe(int delta) {
+  const int k = document_.current(), to = k + delta;
+  if (k < 0 || to < 0 || to >= static_cast<int>(document_.project().keyframes.size())) return;
+  // The drawings trade places; the frames stay in order where they are.
+  document_.Edit(delta < 0 ? tr("Move keyframe earlier") : tr("Move keyframe later"), [k, to](io::Project& p) {
+    std::swap(p.keyframes[k].frame, p.keyframes[to].frame);
+    std::swap(p.keyframes[k], p.keyframes[to]);
+    return true;
+  });
+  document_.SetCurrent(to);
+}
+
+void MainWindow::AdoptFlip(int bone) {
+  const int k = document_.current();
+  if (k < 0 || !document_.evaluation().keyframes[k].posed) return;
+  const Keyframe& key = document_.evaluation().keyframes[k].keyframe;
+  const bool toward = key.search.flips[bone].pose.signs[bone];
+  const int bones = document_.skeleton().bone_count();
+  document_.Edit(tr("Flip %1").arg(Q(document_.skeleton().bones[bone].name)), [=](io::Project& p) {
+    BonePins& pins = p.keyframes[k].pins;
+    if (pins.empty()) pins.assign(bones, Pin::kFree);
+    pins[bone] = toward ? Pin::kToward : Pin::kAway;
+    return true;
+  });
+}
+
+bool MainWindow::OpenProject(const QString& path) {
+  if (Status opened = document_.Open(path); !opened) {
+    ShowError(Q(opened.error()));
+    return false;
+  }
+  AddRecent(path);
+  SetFrame(document_.project().keyframes.empty() ? 0 : document_.project().keyframes.front().frame);
+  ShowStatus(tr("Opened %1: %2 keyframes").arg(path).arg(document_.project().keyframes.size()));
+  return true;
+}
+
+bool MainWindow::SaveProject(const QString& path) {
+  if (Status saved = document_.Save(path); !saved) {
+    ShowError(Q(saved.error()));
+    return false;
+  }
+  QFile::remove(AutosavePath());  // the work is safe in the project now
+  AddRecent(path);
+  ShowStatus(tr("Saved %1").arg(path));
+  last_error_.clear();
+  return true;
+}
+
+bool MainWindow::ImportImages(const QStringList& paths) {
+  std::vector<io::ProjectKeyframe> added;
+  QStringList problems;
+  const QDir base(document_.BaseDir());
+  int frame = document_.project().keyframes.empty() ? -kFrameStep : document_.project().keyframes.back().frame;
+  for (const QString& path : paths) {
+    scan::ScanOptions options;
+    options.joint_count = document_.skeleton().joint_count();
+    options.template_name = document_.skeleton().name;
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    Result<std::vector<Figure>> figures = scan::ScanImageFile(Std(path), options);
+    QApplication::restoreOverrideCursor();
+    if (!figures) {
+      problems << Q(figures.error());
+      continue;
+    }
+    for (Figure& figure : *figures) {
+      io::ProjectKeyframe k;
+      k.frame = frame += kFrameStep;
+      for (size_t b = 0; b < figure.bones.size(); ++b) k.bone_strokes.push_back(static_cast<int>(b));
+      k.figure = std::move(figure);
+      k.image = Std(base.relativeFilePath(QFileInfo(path).absoluteFilePath()));
+      added.push_back(std::move(k));
+    }
+  }
+  if (!added.empty()) {
+    const int first = static_cast<int>(document_.project().keyframes.size());
+    const bool ok = document_.Edit(tr("Import %1 keyframes").arg(added.size()), [&](io::Project& p) {
+      if (p.keyframes.size() + added.size() > static_cast<size_t>(io::kMaxProjectKeyframes)) return false;
+      p.keyframes.insert(p.keyframes.end(), added.begin(), added.end());
+      return true;
+    });
+    if (!ok) problems << tr("A project holds at most %1 keyframes").arg(io::kMaxProjectKeyframes);
+    else document_.SetCurrent(first);
+  }
+  if (!problems.isEmpty()) {
+    ShowError(problems.join("\n"));
+    return false;
+  }
+  ShowStatus(tr("Imported %1 keyframes").arg(added.size()));
+  return true;
+}
+
+bool MainWindow::ImportFigures(const QStringList& paths) {
+  std::vector<io::ProjectKeyframe> added;
+  int frame = document_.project().keyframes.empty() ? -kFrameStep : document_.project().keyframes.back().frame;
+  for (const QString& path : paths) {
+    Result<Figure> figure = io::ReadFigure(Std(path));
+    if (!figure) {
+      ShowError(Q(figure.error()));
+      return false;  // nothing added: a half-done import would be a surprise
+    }
+    io::ProjectKeyframe k;
+    k.frame = frame += kFrameStep;
+    for (size_t b = 0; b < figure->bones.size(); ++b) k.bone_strokes.push_back(static_cast<int>(b));
+    k.figure = std::move(*figure);
+    added.push_back(std::move(k));
+  }
+  const int first = static_cast<int>(document_.project().keyframes.size());
+  document_.Edit(tr("Import figures"), [&](io::Project& p) {
+    p.keyframes.insert(p.keyframes.end(), added.begin(), added.end());
+    return !added.empty();
+  });
+  document_.SetCurrent(first);
+  return true;
+}
+
+bool MainWindow::ExportAnimation(const QString& path) {
+  const Evaluation& e = document_.evaluation();
+  std::vector<std::vector<Eigen::Vector3d>> joints;
+  io::AnimationOptions options;
+  options.fps = document_.project().fps;
+  QStringList left_out;
+  for (size_t k = 0; k < e.keyframes.size(); ++k) {
+    if (!e.keyframes[k].posed) {
+      left_out << QString::number(k + 1);
+      continue;
+    }
+    joints.push_back(e.keyframes[k].optimized);
+    options.key_frames.push_back(document_.project().keyframes[k].frame);
+  }
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  if (suffix != "bvh" && suffix != "glb" && suffix != "gltf") {
+    ShowError(tr("%1: not an animation file name (.bvh, .glb or .gltf)").arg(path));
+    return false;
+  }
+  if (joints.empty()) {
+    ShowError(tr("%1: no keyframe has a pose yet; nothing to export").arg(path));
+    return false;
+  }
+  Result<io::Animation> animation = io::MakeAnimation(document_.skeleton(), joints, options);
+  if (!animation) {
+    ShowError(path + ": " + Q(animation.error()));
+    return false;
+  }
+  std::string bytes;
+  if (suffix == "bvh") {
+    bytes = io::AnimationToBvh(*animation);
+  } else {
+    Result<std::string> gltf = io::AnimationToGltf(*animation, suffix == "glb" ? io::GltfContainer::kBinary : io::GltfContainer::kText);
+    if (!gltf) {
+      ShowError(path + ": " + Q(gltf.error()));
+      return false;
+    }
+    bytes = std::move(*gltf);
+  }
+  if (Status written = io::WriteFileAtomically(Std(path), bytes); !written) {
+    ShowError(Q(written.error()));
+    return false;
+  }
+  ShowStatus(left_out.isEmpty() ? tr("Exported %1 keyframes to %2").arg(joints.size()).arg(path)
+                                : tr("Exported %1 keyframes to %2; keyframes %3 have no pose yet and were left out")
+                                      .arg(joints.size()).arg(path, left_out.join(", ")));
+  return true;
+}
+
+void MainWindow::CopyFigure() {
+  const int k = document_.current();
+  if (k < 0) return;
+  QApplication::clipboard()->setText(Q(io::FigureToJson(document_.project().keyframes[k].figure)));
+  ShowStatus(tr("Copied the figure as figure-file JSON"));
+}
+
+void MainWindow::PasteFigure() {
+  Result<Figure> figure = io::ParseFigure(Std(QApplication::clipboard()->text()), "the clipboard");
+  if (!figure) return ShowError(Q(figure.error()));
+  const int at = static_cast<int>(document_.project().keyframes.size());
+  document_.Edit(tr("Paste figure"), [&](io::Project& p) {
+    io::ProjectKeyframe k;
+    k.frame = p.keyframes.empty() ? 0 : p.keyframes.back().frame + kFrameStep;
+    for (size_t b = 0; b < figure->bones.size(); ++b) k.bone_strokes.push_back(static_cast<int>(b));
+    k.figure = *figure;
+    p.keyframes.push_back(std::move(k));
+    return true;
+  });
+  document_.SetCurrent(at);
+}
+
+void MainWindow::ShowError(const QString& message) {
+  last_error_ = message;
+  statusBar()->showMessage(message.section('\n', 0, 0), 15000);
+  if (QGuiApplication::platformName() == "offscreen") return;  // batch and tests: no one to click OK
+  auto* box = new QMessageBox(QMessageBox::Warning, tr("KeySketch"), message, QMessageBox::Ok, this);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+void MainWindow::ShowStatus(const QString& message) { statusBar()->showMessage(message, 8000); }
+
+QString MainWindow::AutosavePath() {
+  return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath("autosave.keysketch");
+}
+
+void MainWindow::WriteAutosave() {
+  if (!document_.modified()) return;
+  QDir().mkpath(QFileInfo(AutosavePath()).absolutePath());
+  if (Status written = document_.WriteCopy(AutosavePath()); !written) return ShowStatus(Q(written.error()));
+  QSettings().setValue("autosave/project", document_.path());
+}
+
+bool MainWindow::RecoverAutosave() {
+  if (!QFile::exists(AutosavePath())) return false;
+  Result<io::Project> project = io::ReadProject(Std(AutosavePath()), Std(document_.template_dir()));
+  if (!project) {
+    ShowError(tr("The autosaved work cannot be read: %1").arg(Q(project.error())));
+    return false;
+  }
+  const QString original = QSettings().value("autosave/project").toString();
+  if (Status reset = document_.Reset(std::move(*project), original); !reset) {
+    ShowError(Q(reset.error()));
+    return false;
+  }
+  document_.undo_stack()->resetClean();  // recovered work is unsaved work
+  RefreshTitle();
+  ShowStatus(tr("Recovered the work autosaved before KeySketch last closed"));
+  return true;
+}
+
+void MainWindow::AddRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value("recent").toStringList();
+  recent.removeAll(QFileInfo(path).absoluteFilePath());
+  recent.prepend(QFileInfo(path).absoluteFilePath());
+  while (recent.size() > kMaxRecent) recent.removeLast();
+  settings.setValue("recent", recent);
+  RebuildRecentMenu();
+}
+
+void MainWindow::RebuildRecentMenu() {
+  recent_menu_->clear();
+  const QStringList recent = QSettings().value("recent").toStringList();
+  for (const QString& path : recent) {
+    recent_menu_->addAction(QFileInfo(path).fileName() + "  (" + QFileInfo(path).absolutePath() + ")", this, [this, path] {
+      if (ConfirmDiscard()) OpenProject(path);
+    });
+  }
+  recent_menu_->setEnabled(!recent.isEmpty());
+}
+
+bool MainWindow::ConfirmDiscard() {
+  if (!document_.modified() || QGuiApplication::platformName() == "offscreen") return true;
+  const auto answer = QMessageBox::question(this, tr("KeySketch"), tr("Save the changes to this project first?"),
+                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) {
+    QString path = document_.path();
+    if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, tr("Save project"), QString(), tr("KeySketch projects (*.keysketch)"));
+    return !path.isEmpty() && SaveProject(path);
+  }
+  return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!ConfirmDiscard()) return event->ignore();
+  if (!document_.modified()) QFile::remove(AutosavePath());  // a clean exit: nothing to recover
+  event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  QStringList images, figures;
+  for (const QUrl& url : event->mimeData()->urls()) {
+    const QString path = url.toLocalFile();
+    if (path.endsWith(".keysketch", Qt::CaseInsensitive)) {
+      if (ConfirmDiscard()) OpenProject(path);
+      return;
+    }
+    if (scan::IsImagePath(Std(path))) images << path;
+    else if (path.endsWith(".json", Qt::CaseInsensitive)) figures << path;
+  }
+  if (!images.isEmpty()) ImportImages(images);
+  if (!figures.isEmpty()) ImportFigures(figures);
+  event->acceptProposedAction();
+}
+
+}  // namespace keysketch::app

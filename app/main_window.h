@@ -1,0 +1,117 @@
+// The KeySketch window: the keyframe strip, the canvas, the pose views, the suggestions, the squashiness slider
+// and the timeline, with menus for projects, import and export. Autosaves, and offers recovery after a crash.
+#pragma once
+
+#include <QMainWindow>
+#include <QPointer>
+#include <QTimer>
+#include <optional>
+
+#include "canvas_widget.h"
+#include "document.h"
+#include "pose_view.h"
+#include "suggestion_strip.h"
+
+class QAction;
+class QCheckBox;
+class QLabel;
+class QListWidget;
+class QMenu;
+class QSlider;
+class QSpinBox;
+class QToolButton;
+
+namespace keysketch::app {
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(QString template_dir, QWidget* parent = nullptr);
+
+  Document* document() { return &document_; }
+  CanvasWidget* canvas() { return canvas_; }
+  SuggestionStrip* suggestions() { return suggestions_; }
+  PoseView* front_view() { return front_; }
+  PoseView* orbit_view() { return orbit_; }
+  QSlider* squash_slider() { return squash_; }
+
+  // Each returns false and shows why (status bar and lastError()) when it fails; nothing is changed then.
+  bool OpenProject(const QString& path);
+  bool SaveProject(const QString& path);
+  // Adds the figures found on each image as keyframes, in reading order, one undo step.
+  bool ImportImages(const QStringList& paths);
+  // Adds figure files (docs/figures.md) as keyframes.
+  bool ImportFigures(const QStringList& paths);
+  // Writes the animation through the posed keyframes: .bvh, .glb or .gltf by the name's extension.
+  bool ExportAnimation(const QString& path);
+  void NewKeyframe();
+  // Adopts the suggestion flipping `bone` in the current keyframe: pins the bone to its flipped direction.
+  void AdoptFlip(int bone);
+
+  int frame() const { return frame_; }
+  void SetFrame(int frame);
+  bool playing() const { return play_timer_.isActive(); }
+  void SetPlaying(bool play);
+  // The last error shown, for tests; empty when none since the last success.
+  const QString& lastError() const { return last_error_; }
+
+  // Autosave file and recovery (one per user).
+  static QString AutosavePath();
+  // When an autosave from a session that did not end cleanly exists: loads it as a modified document.
+  bool RecoverAutosave();
+  void WriteAutosave();
+  // Every shortcut and what it does, as shown by Help › Shortcuts.
+  QString ShortcutTable() const;
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+ private:
+  void BuildActions();
+  void BuildLayout();
+  void Refresh();        // everything from the document
+  void RefreshPoses();   // the pose views and suggestions for the current frame
+  void RefreshStrip();
+  void RefreshTitle();
+  void ShowError(const QString& message);
+  void ShowStatus(const QString& message);
+  void StepFrame(int delta);
+  void StepKeyframe(int delta);
+  void MoveKeyframe(int delta);
+  void DeleteKeyframe();
+  void CopyFigure();
+  void PasteFigure();
+  void AddRecent(const QString& path);
+  void RebuildRecentMenu();
+  bool ConfirmDiscard();
+  int FrameRangeEnd() const;
+  int KeyframeAtFrame(int frame) const;
+
+  Document document_;
+  CanvasWidget* canvas_ = nullptr;
+  PoseView* front_ = nullptr;
+  PoseView* orbit_ = nullptr;
+  SuggestionStrip* suggestions_ = nullptr;
+  QListWidget* strip_ = nullptr;
+  QSlider* squash_ = nullptr;
+  QLabel* squash_label_ = nullptr;
+  QCheckBox* compare_ = nullptr;
+  QSlider* timeline_ = nullptr;
+  QLabel* frame_label_ = nullptr;
+  QSpinBox* key_frame_ = nullptr;
+  QCheckBox* loop_ = nullptr;
+  QToolButton* play_button_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QList<QAction*> shortcut_actions_;
+  QAction* lightbox_action_ = nullptr;
+  QTimer play_timer_;
+  QTimer autosave_timer_;
+  int frame_ = 0;
+  bool refreshing_ = false;
+  QString last_error_;
+};
+
+}  // namespace keysketch::app

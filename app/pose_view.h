@@ -1,0 +1,43 @@
+// A view of the current 3D pose: from the drawn viewpoint, or an orbit view the user turns by dragging, with a
+// ground grid.
+#pragma once
+
+#include <QWidget>
+#include <vector>
+
+#include "pose_painter.h"
+
+namespace keysketch::app {
+
+class PoseView : public QWidget {
+  Q_OBJECT
+
+ public:
+  PoseView(const Skeleton* skeleton, bool orbit, QWidget* parent = nullptr);
+
+  void SetSkeleton(const Skeleton* skeleton);
+  // The pose to show and the joints that set the framing (all keyframes, so playback does not zoom).
+  void SetPose(std::vector<Eigen::Vector3d> joints, std::vector<Eigen::Vector3d> frame_joints);
+  const PoseStyle& style() const { return style_; }
+  void SetTitle(const QString& title);
+
+  QSize sizeHint() const override { return {300, 300}; }
+
+ signals:
+  void turned(double yaw_deg, double pitch_deg);
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+
+ private:
+  const Skeleton* skeleton_;
+  bool orbit_;
+  PoseStyle style_;
+  QString title_;
+  std::vector<Eigen::Vector3d> joints_, frame_joints_;
+  QPointF last_;
+};
+
+}  // namespace keysketch::app

@@ -1,0 +1,148 @@
+#include "project_evaluation.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "keysketch/io/prior_file.h"
+#include "keysketch/io/template_file.h"
+#include "keysketch/label/labeling.h"
+
+namespace keysketch::app {
+
+int Evaluation::posed_count() const {
+  return static_cast<int>(std::count_if(keyframes.begin(), keyframes.end(), [](auto& k) { return k.posed; }));
+}
+
+Result<std::unique_ptr<ProjectEvaluator>> ProjectEvaluator::Create(const std::string& template_name,
+                                                                   const std::string& template_dir) {
+  Result<Skeleton> skeleton = io::LoadSkeleton(template_name, template_dir);
+  if (!skeleton) return Error{skeleton.error()};
+  DirectionPrior prior;
+  const std::string prior_path = template_dir + "/" + template_name + ".prior.json";
+  if (std::filesystem::exists(prior_path)) {
+    Result<DirectionPrior> read = io::ReadPrior(prior_path, *skeleton);
+    if (!read) return Error{read.error()};
+    prior = std::move(*read);
+  }
+  return std::unique_ptr<ProjectEvaluator>(new ProjectEvaluator(std::move(*skeleton), std::move(prior)));
+}
+
+Evaluation ProjectEvaluator::Evaluate(const io::Project& project) {
+  Evaluation evaluation;
+  evaluation.keyframes.resize(project.keyframes.size());
+  std::vector<Figure> figures;
+  std::vector<std::string> names;
+  std::vector<KeyframeChoice> choices;
+  std::vector<int> index;  // project keyframe of each figure handed on
+  for (size_t k = 0; k < project.keyframes.size(); ++k) {
+    const io::ProjectKeyframe& drawn = project.keyframes[k];
+    KeyframeResult& result = evaluation.keyframes[k];
+    const std::string name = "keyframe " + std::to_string(k + 1);
+    const int joints = static_cast<int>(drawn.figure.joints_px.size());
+    if (joints != skeleton_.joint_count()) {
+      result.problem = name + ": " + std::to_string(joints) + " joints drawn; template `" + skeleton_.name +
+                       "` has " + std::to_string(skeleton_.joint_count());
+      continue;
+    }
+    if (Status valid = ValidateFigure(drawn.figure, name); !valid) {
+      result.problem = valid.error();
+      continue;
+    }
+    Result<std::vector<Labeling>> labelings = EnumerateLabelings(skeleton_, drawn.figure, name);
+    if (!labelings) {
+      result.problem = labelings.error();
+      continue;
+    }
+    KeyframeChoice choice;
+    if (drawn.labeling) {
+      if (std::find(labelings->begin(), labelings->end(), *drawn.labeling) == labelings->end()) {
+        result.problem = name + ": the saved labels are not a labeling of the figure as drawn";
+        continue;
+      }
+      choice.labeling = drawn.labeling;
+    }
+    choice.pins = drawn.pins;
+    figures.push_back(drawn.figure);
+    names.push_back(name);
+    choices.push_back(std::move(choice));
+    index.push_back(static_cast<int>(k));
+  }
+  if (!figures.empty()) {
+    SequenceOptions options;
+    options.lengths = project.longest_lengths ? LengthSource::kLongestDrawn : LengthSource::kTemplate;
+    options.prior = prior_.empty() ? nullptr : &prior_;
+    Result<std::vector<Keyframe>> keys = ReconstructSequence(skeleton_, figures, names, choices, options);
+    for (size_t i = 0; i < index.size(); ++i) {
+      KeyframeResult& result = evaluation.keyframes[index[i]];
+      if (!keys) {
+        result.problem = keys.error();
+        continue;
+      }
+      result.posed = true;
+      result.keyframe = std::move((*keys)[i]);
+      result.chosen = result.keyframe.JointPositions(skeleton_);
+      result.optimized = result.chosen;
+    }
+  }
+  Optimize(project, &evaluation, /*warm=*/false);
+  Animate(project, &evaluation);
+  return evaluation;
+}
+
+void ProjectEvaluator::Resolve(const io::Project& project, Evaluation* evaluation) {
+  Optimize(project, evaluation, /*warm=*/true);
+  Animate(project, evaluation);
+}
+
+void ProjectEvaluator::Optimize(const io::Project& project, Evaluation* evaluation, bool warm) {
+  evaluation->optimizer_message.clear();
+  evaluation->optimizer_seconds = 0;
+  for (KeyframeResult& k : evaluation->keyframes) k.optimized = k.chosen;
+  if (!warm) {
+    optimizer_.reset();
+    optimized_keyframes_.clear();
+    if (!project.optimize) return;
+    std::vector<Keyframe> posed;
+    for (size_t k = 0; k < evaluation->keyframes.size(); ++k) {
+      if (!evaluation->keyframes[k].posed) continue;
+      posed.push_back(evaluation->keyframes[k].keyframe);
+      optimized_keyframes_.push_back(static_cast<int>(k));
+    }
+    if (posed.empty()) return;
+    OptimizerOptions options;
+    options.squashiness = project.squashiness;
+    Result<KeyframeOptimizer> optimizer = KeyframeOptimizer::Create(skeleton_, posed, options);
+    if (!optimizer) {
+      evaluation->optimizer_message = optimizer.error();
+      return;
+    }
+    optimizer_.emplace(std::move(*optimizer));
+  }
+  if (!optimizer_ || !project.optimize) return;
+  OptimizationResult solved = optimizer_->Solve(project.squashiness);
+  evaluation->optimizer_seconds = solved.seconds;
+  if (!solved.converged) {
+    evaluation->optimizer_message = "optimization: " + solved.message + "; showing the unoptimized poses";
+    return;
+  }
+  for (size_t i = 0; i < optimized_keyframes_.size(); ++i) {
+    evaluation->keyframes[optimized_keyframes_[i]].optimized = solved.joints[i];
+  }
+}
+
+void ProjectEvaluator::Animate(const io::Project& project, Evaluation* evaluation) const {
+  evaluation->animation.reset();
+  std::vector<std::vector<Eigen::Vector3d>> joints;
+  io::AnimationOptions options;
+  options.fps = project.fps;
+  for (size_t k = 0; k < evaluation->keyframes.size(); ++k) {
+    if (!evaluation->keyframes[k].posed) continue;
+    joints.push_back(evaluation->keyframes[k].optimized);
+    options.key_frames.push_back(project.keyframes[k].frame);
+  }
+  if (joints.empty() || !skeleton_.has_rest_pose) return;
+  Result<io::Animation> animation = io::MakeAnimation(skeleton_, joints, options);
+  if (animation) evaluation->animation = std::move(*animation);
+}
+
+}  // namespace keysketch::app
