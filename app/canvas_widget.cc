@@ -48,7 +48,7 @@ const io::ProjectKeyframe* CanvasWidget::Current() const {
   return k < 0 ? nullptr : &document_->project().keyframes[k];
 }
 
-const QImage* CanvasWidget::ImageOf(const io::ProjectKeyframe& keyframe) {
+const QImage* CanvasWidget::ImageOf(const io::ProjectKeyframe& keyframe) const {
   if (keyframe.image.empty()) return nullptr;
   const QString path = QDir(document_->BaseDir()).filePath(QString::fromStdString(keyframe.image));
   if (path != image_path_) {
@@ -58,10 +58,10 @@ const QImage* CanvasWidget::ImageOf(const io::ProjectKeyframe& keyframe) {
   return image_.isNull() ? nullptr : &image_;
 }
 
-void CanvasWidget::UpdateTransform() {
-  // The page: the scan under the figure, else the drawings of every keyframe with room around them (so that the
-  // view does not jump between keyframes), else an empty 1000 × 1000 page.
-  QRectF page;
+QTransform CanvasWidget::PageToWidget() const {
+  // The page: the scan under the figure, else a 1000 × 1000 page grown to hold every keyframe's drawing. It does
+  // not follow the drawing as it grows, so the view never jumps under the pen.
+  QRectF page(0, 0, kBasePage, kBasePage);
   const io::ProjectKeyframe* current = Current();
   if (current && ImageOf(*current)) {
     page = QRectF(0, 0, image_.width(), image_.height());
@@ -69,43 +69,37 @@ void CanvasWidget::UpdateTransform() {
     for (const io::ProjectKeyframe& k : document_->project().keyframes) {
       for (const Eigen::Vector2d& p : k.figure.joints_px) page = page.united(QRectF(Q(p), QSizeF(1, 1)));
     }
-    if (page.isEmpty()) {
-      page = QRectF(0, 0, kBasePage, kBasePage);
-    } else {
-      const double side = std::max({page.width(), page.height(), 0.4 * kBasePage}) * 1.3;
-      page = QRectF(page.center() - QPointF(side / 2, side / 2), QSizeF(side, side));
-    }
   }
   const double margin = 12;
   const double s = std::min((width() - 2 * margin) / page.width(), (height() - 2 * margin) / page.height());
   const double dx = (width() - s * page.width()) / 2 - s * page.left();
   const double dy = (height() - s * page.height()) / 2 - s * page.top();
-  page_to_widget_ = QTransform(s, 0, 0, s, dx, dy);
+  return QTransform(s, 0, 0, s, dx, dy);
 }
 
-QPointF CanvasWidget::ToWidget(const Eigen::Vector2d& page) const { return page_to_widget_.map(Q(page)); }
+QPointF CanvasWidget::ToWidget(const Eigen::Vector2d& page) const { return PageToWidget().map(Q(page)); }
 
 Eigen::Vector2d CanvasWidget::ToPage(const QPointF& widget) const {
-  const QPointF p = page_to_widget_.inverted().map(widget);
+  const QPointF p = PageToWidget().inverted().map(widget);
   return {p.x(), p.y()};
 }
 
-double CanvasWidget::WidgetToPageScale() const { return 1.0 / page_to_widget_.m11(); }
+double CanvasWidget::WidgetToPageScale() const { return 1.0 / PageToWidget().m11(); }
 
 void CanvasWidget::paintEvent(QPaintEvent*) {
-  UpdateTransform();
+  const QTransform page_to_widget = PageToWidget();
   QPainter painter(this);
   painter.setRenderHint(QPainter::Antialiasing);
   painter.fillRect(rect(), QColor(0xe8, 0xe6, 0xe1));
   const io::ProjectKeyframe* current = Current();
   painter.save();
-  painter.setTransform(page_to_widget_);
+  painter.setTransform(page_to_widget);
   const QImage* image = current ? ImageOf(*current) : nullptr;
   if (image) {
     painter.drawImage(QPointF(0, 0), *image);
     painter.fillRect(QRectF(0, 0, image->width(), image->height()), QColor(255, 255, 255, 110));  // fade the scan
   } else {
-    const QRectF page = page_to_widget_.inverted().mapRect(QRectF(rect()).adjusted(12, 12, -12, -12));
+    const QRectF page = page_to_widget.inverted().mapRect(QRectF(rect()).adjusted(12, 12, -12, -12));
     painter.fillRect(page, Qt::white);
   }
   painter.restore();
@@ -192,7 +186,6 @@ void CanvasWidget::tabletEvent(QTabletEvent* event) {
 }
 
 void CanvasWidget::Press(const QPointF& at, Qt::MouseButton button, double pressure) {
-  UpdateTransform();
   const io::ProjectKeyframe* current = Current();
   if (!current) return;
   const Eigen::Vector2d p = ToPage(at);

@@ -47,15 +47,14 @@ class CanvasWidget : public QWidget {
   void Press(const QPointF& at, Qt::MouseButton button, double pressure);
   void Move(const QPointF& at, double pressure);
   void Release(const QPointF& at);
-  void UpdateTransform();
+  QTransform PageToWidget() const;  // from the current keyframes and widget size, never stale
   const io::ProjectKeyframe* Current() const;
   double WidgetToPageScale() const;
-  const QImage* ImageOf(const io::ProjectKeyframe& keyframe);
+  const QImage* ImageOf(const io::ProjectKeyframe& keyframe) const;
 
   Document* document_;
   Tool tool_ = Tool::kDraw;
   bool lightbox_ = true;
-  QTransform page_to_widget_;
   // The stroke being drawn (page pixels) and the pen pressure along it.
   std::vector<Eigen::Vector2d> stroke_;
   std::vector<double> pressure_;
@@ -63,8 +62,8 @@ class CanvasWidget : public QWidget {
   int dragged_joint_ = -1;
   Eigen::Vector2d dragged_to_ = Eigen::Vector2d::Zero();
   bool tablet_down_ = false;
-  QString image_path_;  // the cached image's path
-  QImage image_;
+  mutable QString image_path_;  // the cached image's path
+  mutable QImage image_;
 };
 
 }  // namespace keysketch::app

@@ -70,8 +70,13 @@ int AddStroke(io::ProjectKeyframe* keyframe, const std::vector<Eigen::Vector2d>&
   // Joint per corner: an existing joint nearby, else a new one (made only when a bone needs it).
   std::vector<int> chain;
   std::vector<Eigen::Vector2d> fresh;  // positions of corners not snapped, parallel to chain entries < 0
-  for (const Eigen::Vector2d& c : corners) {
-    const int snapped = NearestJoint(figure, c, options.snap_radius_px);
+  for (size_t i = 0; i < corners.size(); ++i) {
+    const Eigen::Vector2d& c = corners[i];
+    // Snap within the radius, but never across more than 40% of the bone being drawn, so that a short bone
+    // (a pelvis, a clavicle) can start at a joint and end just beside it.
+    const Eigen::Vector2d& neighbour = corners[i == 0 ? std::min<size_t>(1, corners.size() - 1) : i - 1];
+    const double radius = std::min(options.snap_radius_px, 0.4 * (c - neighbour).norm());
+    const int snapped = NearestJoint(figure, c, radius);
     if (snapped >= 0) {
       if (chain.empty() || chain.back() != snapped) chain.push_back(snapped);
       continue;

@@ -52,6 +52,8 @@ void PaintPose(QPainter& painter, const QRectF& area, const Skeleton& skeleton,
     QColor colour;
     if (b == style.highlight_bone) {
       colour = QColor(40, 230, 60);
+    } else if (std::find(style.also_changed.begin(), style.also_changed.end(), b) != style.also_changed.end()) {
+      colour = QColor(170, 235, 170);
     } else if (style.greyed) {
       colour = QColor::fromHsvF(0, 0, 0.25 + 0.15 * near);
     } else {

@@ -16,6 +16,7 @@ struct PoseStyle {
   double pitch_deg = 0;  // tilt, positive looks down on the figure
   bool grid = false;     // a ground grid under the lowest joint
   int highlight_bone = -1;  // drawn bright green
+  std::vector<int> also_changed;  // drawn pale green: bones that turn with the highlighted one
   bool greyed = false;      // a pose outside the joint limits: dark grey
   double line_width = 4;
 };

@@ -1,6 +1,7 @@
 #include "suggestion_strip.h"
 
 #include <QMouseEvent>
+#include <cmath>
 
 #include "keysketch/solve/reconstruction.h"
 
@@ -25,10 +26,17 @@ void SuggestionStrip::SetSuggestions(const Skeleton* skeleton, const KeyframeRes
   if (result && result->posed) {
     const Keyframe& k = result->keyframe;
     frame_ = result->chosen;
+    const std::vector<Eigen::Vector3d> bones = BoneVectors(k.reconstruction, *skeleton, k.search.best.signs);
     for (const FlipSuggestion& flip : k.search.flips) {
-      thumbnails_.push_back({flip.bone, flip.pose.within_limits,
-                             !pins.empty() && pins[flip.bone] != Pin::kFree,
-                             JointPositions(k.reconstruction, *skeleton, flip.pose.signs)});
+      // A bone drawn at full length lies in the picture plane: flipping it changes nothing, so it gets no thumbnail.
+      if (std::abs(bones[flip.bone].z()) <= 1e-9 * bones[flip.bone].norm()) continue;
+      std::vector<int> also_changed;
+      const std::vector<Eigen::Vector3d> flipped = BoneVectors(k.reconstruction, *skeleton, flip.pose.signs);
+      for (int b = 0; b < skeleton->bone_count(); ++b) {
+        if (b != flip.bone && (flipped[b] - bones[b]).norm() > 1e-9 * bones[b].norm()) also_changed.push_back(b);
+      }
+      thumbnails_.push_back({flip.bone, flip.pose.within_limits, !pins.empty() && pins[flip.bone] != Pin::kFree,
+                             std::move(also_changed), JointPositions(k.reconstruction, *skeleton, flip.pose.signs)});
     }
   }
   updateGeometry();
@@ -70,6 +78,7 @@ void SuggestionStrip::paintEvent(QPaintEvent*) {
     painter.fillRect(r, t.within_limits ? QColor(0x2b, 0x2d, 0x33) : QColor(0x18, 0x18, 0x1a));
     PoseStyle style = style_;
     style.highlight_bone = t.bone;
+    style.also_changed = t.also_changed;
     style.greyed = !t.within_limits;
     PaintPose(painter, QRectF(r).adjusted(4, 4, -4, -20), *skeleton_, t.joints, style, &frame_);
     painter.setPen(t.within_limits ? QColor(220, 220, 220) : QColor(120, 120, 120));

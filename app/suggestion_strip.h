@@ -1,6 +1,9 @@
-// The suggestions under the pose: one thumbnail per single-bone flip of the current best pose, seen from the
-// orbit view's angle (from the drawn viewpoint every flip looks the same). The flipped bone is bright green with
-// its name underneath; a flip outside the joint limits is dark grey. A click adopts the flip.
+// The suggestions under the pose: one thumbnail per bone flip, seen from the orbit view's angle (from the drawn
+// viewpoint every flip looks the same). Each is the best pose with that bone flipped (solve/pose_search.h): the
+// flipped bone is bright green with its name underneath, any other bone that turns with it (because the plain
+// flip would break a limit, or rank far lower) pale green; a thumbnail is dark grey when even its best pose breaks
+// the joint limits. A click adopts exactly the pose shown. Bones drawn at full length (in the picture plane) have
+// no flip to show.
 #pragma once
 
 #include <QWidget>
@@ -25,6 +28,7 @@ class SuggestionStrip : public QWidget {
   // The thumbnail rectangle of suggestion i, and its flipped bone (tests click there).
   QRect ThumbnailRect(int i) const;
   int BoneOf(int i) const { return thumbnails_[i].bone; }
+  const std::vector<Eigen::Vector3d>& JointsOf(int i) const { return thumbnails_[i].joints; }
 
   QSize sizeHint() const override;
   bool hasHeightForWidth() const override { return true; }
@@ -42,6 +46,7 @@ class SuggestionStrip : public QWidget {
     int bone;
     bool within_limits;
     bool pinned;
+    std::vector<int> also_changed;
     std::vector<Eigen::Vector3d> joints;
   };
   int Columns(int width) const;

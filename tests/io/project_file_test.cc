@@ -23,7 +23,7 @@ Project Sample() {
   p.fps = 30;
   p.squashiness = 0.55;
   p.optimize = false;
-  p.longest_lengths = false;
+  p.longest_lengths = true;
   ProjectKeyframe full;
   full.frame = 3;
   for (int j = 0; j < Human().joint_count(); ++j) full.figure.joints_px.emplace_back(10.5 * j, 7.25 * j * j);
@@ -53,7 +53,7 @@ TEST(ProjectFile, RoundTripKeepsEverything) {
   EXPECT_EQ(back->fps, 30);
   EXPECT_EQ(back->squashiness, 0.55);
   EXPECT_FALSE(back->optimize);
-  EXPECT_FALSE(back->longest_lengths);
+  EXPECT_TRUE(back->longest_lengths);
   ASSERT_EQ(back->keyframes.size(), 2u);
   for (size_t k = 0; k < 2; ++k) {
     const ProjectKeyframe& a = p.keyframes[k];

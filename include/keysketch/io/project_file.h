@@ -35,7 +35,8 @@ struct Project {
   double fps = 24;
   double squashiness = 0.3;             // [0, 1], eq. 8 (docs/optimization.md)
   bool optimize = true;                 // optimize the chosen poses together
-  bool longest_lengths = true;          // bone lengths: longest drawn over the keyframes, else the template's
+  bool longest_lengths = false;  // bone lengths: longest drawn over the keyframes, else the template's (a lone keyframe
+                                 // drawn at its longest would be flat)
   std::vector<ProjectKeyframe> keyframes;
 };
 

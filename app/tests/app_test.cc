@@ -1,0 +1,417 @@
+// The app as a user drives it: synthetic mouse and key events on the real widgets, offscreen.
+#include <QSignalSpy>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTest>
+#include <QTemporaryDir>
+#include <csignal>
+#include <fstream>
+#include <random>
+#include <set>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "keysketch/io/bvh.h"
+#include "keysketch/io/project_file.h"
+#include "keysketch/solve/sequence.h"
+#include "main_window.h"
+#include "synthetic.h"
+
+using namespace keysketch;
+using namespace keysketch::app;
+
+namespace {
+
+const QString kExample = QStringLiteral(KEYSKETCH_SOURCE_DIR "/examples/jumping-jacks.keysketch");
+
+std::string ProjectText(Document* d) { return io::ProjectToJson(d->project(), d->skeleton()); }
+
+// Drags the mouse along page points on the canvas (a stroke), the transform re-read first as the app would show it.
+void DrawStroke(CanvasWidget* canvas, const std::vector<Eigen::Vector2d>& page_points) {
+  canvas->repaint();
+  std::vector<QPoint> at;
+  for (const Eigen::Vector2d& p : page_points) at.push_back(canvas->ToWidget(p).toPoint());
+  QTest::mousePress(canvas, Qt::LeftButton, Qt::NoModifier, at.front());
+  for (size_t i = 1; i < at.size(); ++i) {
+    // Intermediate points along the segment, as a real drag sends them.
+    for (int s = 1; s <= 4; ++s) {
+      const QPoint p = at[i - 1] + (at[i] - at[i - 1]) * s / 4;
+      QMouseEvent move(QEvent::MouseMove, p, canvas->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(canvas, &move);
+    }
+  }
+  QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, at.back());
+}
+
+BoneSigns BestSigns(MainWindow& w) {
+  return w.document()->evaluation().keyframes[w.document()->current()].keyframe.search.best.signs;
+}
+
+}  // namespace
+
+class AppTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);  // settings and autosave under a test folder
+    QCoreApplication::setOrganizationName("KeySketchTest");
+    QCoreApplication::setApplicationName("KeySketchTest");
+  }
+
+  // Strokes drawn with the mouse make a figure that is labeled as the 3D pose it was projected from, and posed
+  // as the core library poses that drawing.
+  void drawingAFigureGivesALabeledPose() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.show();
+    w.NewKeyframe();
+    const Skeleton& human = w.document()->skeleton();
+    // A random standing pose whose joints not joined by a bone are drawn at least 35 pixels apart (closer ones
+    // would snap together, for an artist as for this test).
+    std::mt19937 random(7);
+    Figure truth;
+    bool apart = false;
+    for (int tries = 0; tries < 1000 && !apart; ++tries) {
+      truth = testing::Draw(human, testing::RandomStandingHuman(human, &random, 0.35), 400, {500, 450});
+      apart = true;
+      for (int a = 0; a < human.joint_count(); ++a) {
+        for (int b = a + 1; b < human.joint_count(); ++b) {
+          const bool joined = std::any_of(human.bones.begin(), human.bones.end(), [&](const Bone& bone) {
+            return std::minmax(bone.parent_joint, bone.child_joint) == std::minmax(a, b);
+          });
+          apart &= joined || (truth.joints_px[a] - truth.joints_px[b]).norm() >= 35;
+        }
+      }
+    }
+    QVERIFY(apart);
+    // One stroke per bone, in the template's order: every stroke after the first starts on a joint drawn before
+    // and must snap to it.
+    for (const Bone& b : human.bones) {
+      DrawStroke(w.canvas(), {truth.joints_px[b.parent_joint], truth.joints_px[b.child_joint]});
+    }
+    const io::ProjectKeyframe& drawn = w.document()->project().keyframes[0];
+    QCOMPARE(static_cast<int>(drawn.figure.joints_px.size()), human.joint_count());
+    QCOMPARE(static_cast<int>(drawn.figure.bones.size()), human.bone_count());
+    const KeyframeResult& result = w.document()->evaluation().keyframes[0];
+    QVERIFY2(result.posed, result.problem.c_str());
+    // Each drawn joint carries the label of the template joint it was drawn at.
+    for (size_t j = 0; j < drawn.figure.joints_px.size(); ++j) {
+      int nearest = 0;
+      for (int t = 1; t < human.joint_count(); ++t) {
+        if ((truth.joints_px[t] - drawn.figure.joints_px[j]).norm() <
+            (truth.joints_px[nearest] - drawn.figure.joints_px[j]).norm()) {
+          nearest = t;
+        }
+      }
+      QVERIFY((truth.joints_px[nearest] - drawn.figure.joints_px[j]).norm() < 3);  // the mouse is integer pixels
+      QCOMPARE(human.joint_names[result.labeling()[j]], human.joint_names[nearest]);
+    }
+    QVERIFY(result.keyframe.search.best.within_limits);
+    QCOMPARE(static_cast<int>(result.keyframe.search.flips.size()), human.bone_count());
+    // The same pose as the core library gives the drawing directly.
+    SequenceOptions options;  // the template's lengths, as a new project has
+    Result<std::vector<Keyframe>> direct = ReconstructSequence(human, {drawn.figure}, {"direct"}, {}, options);
+    QVERIFY(direct.ok());
+    // (The app uses the learned prior; without it the ranking may differ, but the valid count may not.)
+    QCOMPARE(result.keyframe.search.valid_count, (*direct)[0].search.valid_count);
+    QVERIFY(w.suggestions()->count() > 0);
+    QVERIFY(w.suggestions()->count() <= human.bone_count());
+  }
+
+  // A stroke's corners become joints; its ends snap to joints within the radius; a tap makes nothing; deleting a
+  // stroke removes its bones and the joints left alone.
+  void strokesMakeJointsAtCornersAndSnap() {
+    io::ProjectKeyframe k;
+    StrokeOptions options;
+    // An arm bent at the elbow, drawn as one stroke of many points.
+    std::vector<Eigen::Vector2d> arm;
+    for (int i = 0; i <= 20; ++i) arm.emplace_back(100 + 5 * i, 100);        // shoulder → elbow, right
+    for (int i = 1; i <= 20; ++i) arm.emplace_back(200 + 0.3 * i, 100 + 4 * i);  // elbow → wrist, down
+    QCOMPARE(AddStroke(&k, arm, options), 2);
+    QCOMPARE(static_cast<int>(k.figure.joints_px.size()), 3);
+    QVERIFY((k.figure.joints_px[1] - Eigen::Vector2d(200, 100)).norm() < 1e-9);
+    // A second stroke from near the shoulder snaps onto it.
+    QCOMPARE(AddStroke(&k, {{104, 96}, {100, 20}}, options), 1);
+    QCOMPARE(static_cast<int>(k.figure.joints_px.size()), 4);
+    QCOMPARE(k.figure.bones.back().first, 0);
+    QCOMPARE(AddStroke(&k, {{300, 300}, {302, 301}}, options), 0);  // a tap
+    QCOMPARE(AddStroke(&k, {{101, 99}, {199, 101}}, options), 0);   // a bone already drawn
+    QVERIFY(DeleteStroke(&k, 0));
+    QCOMPARE(static_cast<int>(k.figure.joints_px.size()), 2);
+    QCOMPARE(static_cast<int>(k.figure.bones.size()), 1);
+    QVERIFY(!DeleteStroke(&k, 0));
+  }
+
+  // A click on a thumbnail adopts exactly the pose it shows: the clicked bone turns through the picture plane and
+  // is pinned there; no other pin changes.
+  void clickingAThumbnailFlipsExactlyThatBone() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.show();
+    QVERIFY(w.OpenProject(kExample));
+    w.document()->SetCurrent(2);
+    SuggestionStrip* strip = w.suggestions();
+    QVERIFY(strip->count() > 0);
+    const Skeleton& human = w.document()->skeleton();
+    for (int i : {0, 5, strip->count() - 1}) {
+      const KeyframeResult* result = &w.document()->evaluation().keyframes[2];
+      const std::vector<Eigen::Vector3d> before =
+          BoneVectors(result->keyframe.reconstruction, human, result->keyframe.search.best.signs);
+      const BonePins pins_before = w.document()->project().keyframes[2].pins;
+      const int bone = strip->BoneOf(i);
+      const std::vector<Eigen::Vector3d> shown = strip->JointsOf(i);
+      QTest::mouseClick(strip, Qt::LeftButton, Qt::NoModifier, strip->ThumbnailRect(i).center());
+      result = &w.document()->evaluation().keyframes[2];
+      const std::vector<Eigen::Vector3d> after =
+          BoneVectors(result->keyframe.reconstruction, human, result->keyframe.search.best.signs);
+      QVERIFY(std::abs(before[bone].z()) > 1e-9);
+      QVERIFY((after[bone] - Eigen::Vector3d(before[bone].x(), before[bone].y(), -before[bone].z())).norm() < 1e-9);
+      const std::vector<Eigen::Vector3d> now = result->chosen;
+      for (size_t j = 0; j < now.size(); ++j) QVERIFY((now[j] - shown[j]).norm() < 1e-9);
+      const BonePins& pins = w.document()->project().keyframes[2].pins;
+      for (int b = 0; b < human.bone_count(); ++b) {
+        if (b == bone) {
+          QCOMPARE(pins[b], result->keyframe.search.best.signs[b] ? Pin::kToward : Pin::kAway);
+        } else {
+          QCOMPARE(pins[b], pins_before.empty() ? Pin::kFree : pins_before[b]);
+        }
+      }
+      QVERIFY(strip->count() > 0);  // redrawn for the new pose
+      QVERIFY(strip->count() <= human.bone_count());
+    }
+  }
+
+  // A right-click near a joint moves to the labeling NextLabelingNear names: that joint's label changes.
+  void rightClickCyclesTheLabeling() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.show();
+    QVERIFY(w.OpenProject(kExample));
+    Document* d = w.document();
+    const KeyframeResult& before = d->evaluation().keyframes[0];
+    const Labeling old_labeling = before.labeling();
+    const int wrist = static_cast<int>(std::find(old_labeling.begin(), old_labeling.end(),
+                                                 d->skeleton().FindJoint("l_wrist")) - old_labeling.begin());
+    w.canvas()->repaint();
+    const QPoint at = w.canvas()->ToWidget(d->project().keyframes[0].figure.joints_px[wrist]).toPoint();
+    QTest::mouseClick(w.canvas(), Qt::RightButton, Qt::NoModifier, at);
+    const KeyframeResult& after = d->evaluation().keyframes[0];
+    QVERIFY(after.posed);
+    QVERIFY(after.labeling()[wrist] != old_labeling[wrist]);
+    QCOMPARE(d->skeleton().joint_names[after.labeling()[wrist]], std::string("r_wrist"));
+    QVERIFY(d->project().keyframes[0].labeling.has_value());
+    // Once more swaps it back.
+    QTest::mouseClick(w.canvas(), Qt::RightButton, Qt::NoModifier, at);
+    QCOMPARE(d->evaluation().keyframes[0].labeling()[wrist], old_labeling[wrist]);
+  }
+
+  // Undo brings back every earlier state, redo every later one.
+  void undoAndRedo() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.OpenProject(kExample));
+    Document* d = w.document();
+    std::vector<std::string> states = {ProjectText(d)};
+    w.AdoptFlip(3);
+    states.push_back(ProjectText(d));
+    w.canvas()->SetTool(CanvasWidget::Tool::kErase);
+    w.canvas()->repaint();
+    const Figure& f = d->project().keyframes[0].figure;
+    const QPointF mid = (w.canvas()->ToWidget(f.joints_px[f.bones[2].first]) + w.canvas()->ToWidget(f.joints_px[f.bones[2].second])) / 2;
+    QTest::mouseClick(w.canvas(), Qt::LeftButton, Qt::NoModifier, mid.toPoint());
+    QCOMPARE(d->project().keyframes[0].figure.bones.size(), f.bones.size());  // f is the new figure now
+    states.push_back(ProjectText(d));
+    QVERIFY(states[2] != states[1]);
+    QVERIFY(!d->evaluation().keyframes[0].posed);  // 14 joints now
+    w.squash_slider()->setValue(80);
+    states.push_back(ProjectText(d));
+    QCOMPARE(d->project().squashiness, 0.8);
+    for (int i = static_cast<int>(states.size()) - 2; i >= 0; --i) {
+      QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+      QCOMPARE(ProjectText(d), states[i]);
+    }
+    for (size_t i = 1; i < states.size(); ++i) {
+      QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+      QCOMPARE(ProjectText(d), states[i]);
+    }
+    QVERIFY(!d->evaluation().keyframes[0].posed);
+  }
+
+  // Save, then open: the same document, and it evaluates to the same poses.
+  void saveThenOpenGivesTheSameDocument() {
+    QTemporaryDir dir;
+    MainWindow a(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(a.OpenProject(kExample));
+    a.AdoptFlip(4);
+    a.squash_slider()->setValue(55);
+    QVERIFY(a.document()->modified());
+    const QString path = dir.filePath("jj.keysketch");
+    QVERIFY(a.SaveProject(path));
+    QVERIFY(!a.document()->modified());
+    MainWindow b(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(b.OpenProject(path));
+    QCOMPARE(ProjectText(b.document()), ProjectText(a.document()));
+    for (size_t k = 0; k < a.document()->evaluation().keyframes.size(); ++k) {
+      QCOMPARE(b.document()->evaluation().keyframes[k].keyframe.search.best.signs,
+               a.document()->evaluation().keyframes[k].keyframe.search.best.signs);
+    }
+    // A bad project is refused with one line naming the file, and the open document is kept.
+    const QString bad = dir.filePath("bad.keysketch");
+    std::ofstream(bad.toStdString()) << R"({"keysketch_project": 1, "template": "human", "keyframes": [{"frame": 0}]})";
+    QVERIFY(!b.OpenProject(bad));
+    QVERIFY(b.lastError().startsWith(bad + ": /keyframes/0"));
+    QVERIFY(!b.lastError().contains('\n'));
+    QCOMPARE(ProjectText(b.document()), ProjectText(a.document()));
+  }
+
+  // Killing the app in the middle of saving leaves the old or the new file, whole. A child process saves two
+  // large projects in turn as fast as it can and is killed with SIGKILL at random moments.
+  void killedDuringSaveLeavesOldOrNew() {
+    QTemporaryDir dir;
+    Document a(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(a.Open(kExample).ok());
+    io::Project big = a.project();
+    big.optimize = false;  // the child saves; evaluating is not what is tested
+    while (big.keyframes.size() < 3000) {
+      io::ProjectKeyframe k = big.keyframes[big.keyframes.size() % 8];
+      k.frame = big.keyframes.back().frame + 1;
+      big.keyframes.push_back(k);
+    }
+    io::Project other = big;
+    other.squashiness = 0.9;
+    const std::string text_a = io::ProjectToJson(big, a.skeleton()), text_b = io::ProjectToJson(other, a.skeleton());
+    const QString path = dir.filePath("big.keysketch");
+    Document b(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(a.Reset(big, path).ok());
+    QVERIFY(b.Reset(other, path).ok());
+    QVERIFY(a.Save(path).ok());
+    std::mt19937 random(1);
+    int killed_mid_write = 0;
+    int trials = 0;
+    for (; trials < 400 && killed_mid_write < 5; ++trials) {
+      const pid_t child = fork();
+      if (child == 0) {
+        for (;;) {
+          (void)a.Save(path);
+          (void)b.Save(path);
+        }
+      }
+      if (trials % 2) {
+        usleep(std::uniform_int_distribution<int>(2000, 60000)(random));  // anywhere in the save cycle
+      } else {
+        while (!QFile::exists(path + ".tmp")) {}  // inside the write: as soon as the temporary file appears
+        usleep(std::uniform_int_distribution<int>(0, 800)(random));
+      }
+      kill(child, SIGKILL);
+      waitpid(child, nullptr, 0);
+      if (QFile::exists(path + ".tmp")) ++killed_mid_write;  // killed between writing and renaming
+      QFile::remove(path + ".tmp");
+      std::ifstream in(path.toStdString(), std::ios::binary);
+      const std::string on_disk((std::istreambuf_iterator<char>(in)), {});
+      QVERIFY2(on_disk == text_a || on_disk == text_b, "the project file is neither the old nor the new one");
+    }
+    qInfo("killed %d times, %d of them between writing and renaming", trials, killed_mid_write);
+    QVERIFY(killed_mid_write > 0);  // the kills did land inside saves
+  }
+
+  // Autosaved work comes back after a crash, as unsaved work.
+  void autosaveRecoversWork() {
+    QFile::remove(MainWindow::AutosavePath());
+    std::string expected;
+    {
+      MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+      QVERIFY(w.OpenProject(kExample));
+      w.AdoptFlip(6);
+      w.WriteAutosave();
+      expected = ProjectText(w.document());
+      // No clean close: the window is destroyed as a crash would leave things (the autosave stays).
+    }
+    QVERIFY(QFile::exists(MainWindow::AutosavePath()));
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(w.RecoverAutosave());
+    QCOMPARE(ProjectText(w.document()), expected);
+    QVERIFY(w.document()->modified());
+    QCOMPARE(w.document()->path(), kExample);
+    QFile::remove(MainWindow::AutosavePath());
+  }
+
+  // The timeline shortcuts artists know: , . step frames, Alt+, Alt+. step keyframes, Ctrl+Return plays, O onion.
+  void timelineShortcuts() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.OpenProject(kExample));
+    QCOMPARE(w.frame(), 0);
+    QTest::keyClick(&w, Qt::Key_Period);
+    QCOMPARE(w.frame(), 1);
+    QTest::keyClick(&w, Qt::Key_Period, Qt::AltModifier);
+    QCOMPARE(w.frame(), 12);
+    QCOMPARE(w.document()->current(), 1);
+    QTest::keyClick(&w, Qt::Key_Comma);
+    QCOMPARE(w.frame(), 11);
+    QTest::keyClick(&w, Qt::Key_Comma, Qt::AltModifier);
+    QCOMPARE(w.frame(), 0);
+    const bool onion = w.canvas()->lightbox();
+    QTest::keyClick(&w, Qt::Key_O);
+    QCOMPARE(w.canvas()->lightbox(), !onion);
+    QTest::keyClick(&w, Qt::Key_Return, Qt::ControlModifier);
+    QVERIFY(w.playing());
+    QTest::qWait(300);
+    QVERIFY(w.frame() > 0);
+    QTest::keyClick(&w, Qt::Key_Return, Qt::ControlModifier);
+    QVERIFY(!w.playing());
+    for (const char* key : {",", ".", "Alt+,", "Alt+.", "Ctrl+Return", "O"}) {
+      QVERIFY2(w.ShortcutTable().contains(QKeySequence(key).toString(QKeySequence::NativeText).toHtmlEscaped()), key);
+    }
+  }
+
+  // Export writes an animation our BVH reader reads back with a frame for every frame between the first and last
+  // keys; keyframes without a pose are left out, and said so.
+  void exportWritesTheAnimation() {
+    QTemporaryDir dir;
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(w.OpenProject(kExample));
+    const QString bvh = dir.filePath("jj.bvh");
+    QVERIFY(w.ExportAnimation(bvh));
+    Result<io::BvhClip> clip = io::ReadBvh(bvh.toStdString());
+    QVERIFY2(clip.ok(), clip.error().c_str());
+    QCOMPARE(static_cast<int>(clip->motion.rows()), 85);  // frames 0–84
+    QVERIFY(w.ExportAnimation(dir.filePath("jj.glb")));
+    QVERIFY(QFileInfo(dir.filePath("jj.glb")).size() > 1000);
+    QVERIFY(!w.ExportAnimation(dir.filePath("jj.fbx")));
+    QVERIFY(!QFile::exists(dir.filePath("jj.fbx")));
+  }
+
+  // A picture of the main window with the example loaded: a real picture, kept as a test artefact.
+  void screenshotOfTheMainWindow() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.OpenProject(kExample));
+    const QImage image = w.grab().toImage();
+    QDir().mkpath(APP_TEST_ARTEFACT_DIR);
+    QVERIFY(image.save(APP_TEST_ARTEFACT_DIR "/main_window.png"));
+    std::set<QRgb> colours;
+    int dark = 0;
+    for (int y = 0; y < image.height(); y += 2) {
+      for (int x = 0; x < image.width(); x += 2) {
+        colours.insert(image.pixel(x, y));
+        dark += qGray(image.pixel(x, y)) < 80;
+      }
+    }
+    QVERIFY2(colours.size() > 200, "too few colours for a drawn window");
+    QVERIFY(dark > image.width() * image.height() / 4 / 20);  // the dark pose views and the figure's ink
+    // The canvas shows the figure: dark ink where its bones are.
+    const QImage canvas = w.canvas()->grab().toImage();
+    const Figure& f = w.document()->project().keyframes[0].figure;
+    int inked = 0;
+    for (auto [a, b] : f.bones) {
+      const QPointF mid = (w.canvas()->ToWidget(f.joints_px[a]) + w.canvas()->ToWidget(f.joints_px[b])) / 2;
+      inked += qGray(canvas.pixel(mid.toPoint())) < 100;
+    }
+    QVERIFY(inked >= static_cast<int>(f.bones.size()) - 1);
+  }
+};
+
+QTEST_MAIN(AppTest)
+#include "app_test.moc"
