@@ -29,3 +29,14 @@ target_compile_definitions(keysketch-app PRIVATE KEYSKETCH_TEMPLATE_DIR="${KEYSK
 if(KEYSKETCH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+if(KEYSKETCH_BUILD_BENCHMARKS AND KEYSKETCH_BUILD_TESTS)
+  find_package(benchmark REQUIRED)
+  add_executable(app_benchmark bench/app_benchmark.cc)
+  target_link_libraries(app_benchmark PRIVATE keysketch_app_lib Qt6::Test benchmark::benchmark)
+  target_compile_definitions(app_benchmark PRIVATE KEYSKETCH_TEMPLATE_DIR="${KEYSKETCH_TEMPLATE_DIR}"
+    KEYSKETCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  # A smoke run in the test suite; the numbers come from running it by hand (docs/app.md).
+  add_test(NAME app_benchmark_smoke COMMAND app_benchmark --benchmark_min_time=0.01)
+  set_tests_properties(app_benchmark_smoke PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()

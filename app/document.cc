@@ -31,19 +31,28 @@ class SnapshotCommand : public QUndoCommand {
   int merge_id_;
 };
 
-bool OnlySquashinessDiffers(const io::Project& a, const io::Project& b) {
+// What an edit changed, for re-evaluating no more than it needs.
+struct Change {
+  bool drawings = true;  // anything the labelings and reconstructions read: redo everything
+  int first_pins = -1;   // else: the first keyframe whose pins changed, or -1 when only the squashiness did
+};
+
+Change Compare(const io::Project& a, const io::Project& b) {
+  Change change;
   if (a.keyframes.size() != b.keyframes.size() || a.template_name != b.template_name || a.fps != b.fps ||
       a.optimize != b.optimize || a.longest_lengths != b.longest_lengths) {
-    return false;
+    return change;
   }
   for (size_t k = 0; k < a.keyframes.size(); ++k) {
     const io::ProjectKeyframe &x = a.keyframes[k], &y = b.keyframes[k];
     if (x.frame != y.frame || x.figure.joints_px != y.figure.joints_px || x.figure.bones != y.figure.bones ||
-        x.labeling != y.labeling || x.pins != y.pins) {
-      return false;
+        x.labeling != y.labeling) {
+      return change;
     }
+    if (x.pins != y.pins && change.first_pins < 0) change.first_pins = static_cast<int>(k);
   }
-  return true;
+  change.drawings = false;
+  return change;
 }
 
 }  // namespace
@@ -107,12 +116,14 @@ bool Document::Edit(const QString& text, const std::function<bool(io::Project&)>
 }
 
 void Document::Apply(const io::Project& project) {
-  const bool squash_only = OnlySquashinessDiffers(project_, project) && evaluation_.keyframes.size() == project.keyframes.size();
+  const Change change = Compare(project_, project);
   project_ = project;
-  if (squash_only) {
-    evaluator_->Resolve(project_, &evaluation_);
-  } else {
+  if (change.drawings || evaluation_.keyframes.size() != project_.keyframes.size()) {
     evaluation_ = evaluator_->Evaluate(project_);
+  } else if (change.first_pins >= 0) {
+    evaluator_->Rerank(project_, change.first_pins, &evaluation_);
+  } else {
+    evaluator_->Resolve(project_, &evaluation_);
   }
   const int clamped = project_.keyframes.empty() ? -1 : std::clamp(current_, 0, static_cast<int>(project_.keyframes.size()) - 1);
   emit changed();

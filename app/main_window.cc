@@ -508,11 +508,7 @@ void MainWindow::AdoptFlip(int bone) {
   const Keyframe& key = document_.evaluation().keyframes[k].keyframe;
   const bool toward = key.search.flips[bone].pose.signs[bone];
   const int bones = document_.skeleton().bone_count();
-  const Labeling labeling = key.labelings[key.labeling];
   document_.Edit(tr("Flip %1").arg(Q(document_.skeleton().bones[bone].name)), [=](io::Project& p) {
-    // The flip was shown for this labeling: keep it, or a pin outside the limits could make another labeling look
-    // more plausible and change more than the clicked bone.
-    p.keyframes[k].labeling = labeling;
     BonePins& pins = p.keyframes[k].pins;
     if (pins.empty()) pins.assign(bones, Pin::kFree);
     pins[bone] = toward ? Pin::kToward : Pin::kAway;

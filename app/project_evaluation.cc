@@ -71,6 +71,7 @@ Evaluation ProjectEvaluator::Evaluate(const io::Project& project) {
     SequenceOptions options;
     options.lengths = project.longest_lengths ? LengthSource::kLongestDrawn : LengthSource::kTemplate;
     options.prior = prior_.empty() ? nullptr : &prior_;
+    options.scoring = scoring_;
     Result<std::vector<Keyframe>> keys = ReconstructSequence(skeleton_, figures, names, choices, options);
     for (size_t i = 0; i < index.size(); ++i) {
       KeyframeResult& result = evaluation.keyframes[index[i]];
@@ -87,6 +88,34 @@ Evaluation ProjectEvaluator::Evaluate(const io::Project& project) {
   Optimize(project, &evaluation, /*warm=*/false);
   Animate(project, &evaluation);
   return evaluation;
+}
+
+void ProjectEvaluator::Rerank(const io::Project& project, int first, Evaluation* evaluation) {
+  std::vector<Eigen::Vector3d> previous;  // the chosen unit bone directions of the posed keyframe before
+  for (size_t k = 0; k < evaluation->keyframes.size(); ++k) {
+    KeyframeResult& result = evaluation->keyframes[k];
+    if (!result.posed) continue;
+    Keyframe& key = result.keyframe;
+    if (static_cast<int>(k) >= first) {
+      key.pins = project.keyframes[k].pins.empty() ? BonePins(skeleton_.bone_count(), Pin::kFree)
+                                                   : project.keyframes[k].pins;
+      const PoseModel model(skeleton_, key.reconstruction, scoring_, previous, prior_.empty() ? nullptr : &prior_);
+      Result<PoseSearch> search = PoseSearch::Create(model);
+      if (!search) {  // cannot happen for a template that evaluated before; say so rather than keep a stale pose
+        result.posed = false;
+        result.problem = search.error();
+        continue;
+      }
+      key.search = search->Run(key.pins);
+      result.chosen = key.JointPositions(skeleton_);
+    }
+    previous = BoneVectors(key.reconstruction, skeleton_, key.search.best.signs);
+    for (auto& v : previous) {
+      if (v.norm() > 0) v.normalize();
+    }
+  }
+  Optimize(project, evaluation, /*warm=*/false);
+  Animate(project, evaluation);
 }
 
 void ProjectEvaluator::Resolve(const io::Project& project, Evaluation* evaluation) {

@@ -46,6 +46,11 @@ class ProjectEvaluator {
 
   // Everything, from the drawings.
   Evaluation Evaluate(const io::Project& project);
+  // As Evaluate, after a change to pins alone (a click on a thumbnail) from keyframe `first` on: the labelings and
+  // reconstructions are kept, and the keyframes from `first` on are ranked again (each one's ranking reads the
+  // pose chosen before it). `evaluation` must come from the last Evaluate of this evaluator, for the project as
+  // it was before the pins changed.
+  void Rerank(const io::Project& project, int first, Evaluation* evaluation);
   // Only the optimization and the animation again, for a new squashiness (the slider); warm-started from the last
   // solve. `evaluation` must come from the last Evaluate of this evaluator.
   void Resolve(const io::Project& project, Evaluation* evaluation);
@@ -57,6 +62,7 @@ class ProjectEvaluator {
 
   Skeleton skeleton_;
   DirectionPrior prior_;
+  ScoringOptions scoring_;
   std::optional<KeyframeOptimizer> optimizer_;
   std::vector<int> optimized_keyframes_;  // project keyframe index of each optimizer keyframe
 };

@@ -178,6 +178,18 @@ class AppTest : public QObject {
       QVERIFY(strip->count() > 0);  // redrawn for the new pose
       QVERIFY(strip->count() <= human.bone_count());
     }
+    // A click re-ranks only from its keyframe on; a full evaluation of the same project agrees exactly.
+    auto fresh = ProjectEvaluator::Create("human", KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(fresh.ok());
+    const Evaluation full = (*fresh)->Evaluate(w.document()->project());
+    const Evaluation& incremental = w.document()->evaluation();
+    for (size_t k = 0; k < full.keyframes.size(); ++k) {
+      QCOMPARE(incremental.keyframes[k].keyframe.search.best.signs, full.keyframes[k].keyframe.search.best.signs);
+      QCOMPARE(incremental.keyframes[k].keyframe.search.valid_count, full.keyframes[k].keyframe.search.valid_count);
+      for (size_t j = 0; j < full.keyframes[k].optimized.size(); ++j) {
+        QVERIFY((incremental.keyframes[k].optimized[j] - full.keyframes[k].optimized[j]).norm() < 1e-9);
+      }
+    }
   }
 
   // A right-click near a joint moves to the labeling NextLabelingNear names: that joint's label changes.

@@ -1,0 +1,101 @@
+// From a click on a suggestion thumbnail to the repainted views (issue: ≤ 16 ms for `human`): the click's whole
+// path — pin, re-rank every keyframe, re-optimize them together, rebuild the animation — and then a synchronous
+// repaint of the canvas, both pose views and the suggestions. Offscreen, the example project (8 keyframes).
+#include <benchmark/benchmark.h>
+
+#include <QApplication>
+#include <QTest>
+
+#include "main_window.h"
+
+namespace {
+
+keysketch::app::MainWindow* Window() {
+  static keysketch::app::MainWindow* window = [] {
+    auto* w = new keysketch::app::MainWindow(KEYSKETCH_TEMPLATE_DIR);
+    w->resize(1400, 900);
+    w->show();
+    if (!w->OpenProject(KEYSKETCH_SOURCE_DIR "/examples/jumping-jacks.keysketch")) std::abort();
+    w->document()->SetCurrent(3);
+    QApplication::processEvents();
+    return w;
+  }();
+  return window;
+}
+
+void RepaintViews(keysketch::app::MainWindow* w) {
+  w->canvas()->repaint();
+  w->front_view()->repaint();
+  w->orbit_view()->repaint();
+  w->suggestions()->repaint();
+}
+
+// A click on the first thumbnail, then the repaint; the next iteration's click flips the same bone back.
+void BM_ClickThumbnailToRepaint(benchmark::State& state) {
+  keysketch::app::MainWindow* w = Window();
+  for (auto _ : state) {
+    auto* strip = w->suggestions();
+    QTest::mouseClick(strip, Qt::LeftButton, Qt::NoModifier, strip->ThumbnailRect(0).center());
+    RepaintViews(w);
+  }
+  state.counters["optimizer_ms"] = w->document()->evaluation().optimizer_seconds * 1e3;
+}
+BENCHMARK(BM_ClickThumbnailToRepaint)->Unit(benchmark::kMillisecond)->MinTime(2);
+
+// The same without the optimizer (the project's "optimize" off), to show where the time goes.
+void BM_ClickThumbnailToRepaintUnoptimized(benchmark::State& state) {
+  keysketch::app::MainWindow* w = Window();
+  w->document()->Edit("no optimize", [](keysketch::io::Project& p) {
+    p.optimize = false;
+    return true;
+  });
+  for (auto _ : state) {
+    auto* strip = w->suggestions();
+    QTest::mouseClick(strip, Qt::LeftButton, Qt::NoModifier, strip->ThumbnailRect(0).center());
+    RepaintViews(w);
+  }
+  w->document()->undo_stack()->undo();
+}
+BENCHMARK(BM_ClickThumbnailToRepaintUnoptimized)->Unit(benchmark::kMillisecond)->MinTime(2);
+
+// Re-evaluating the project from its drawings (labeling, reconstruction, ranking of every keyframe), without the
+// optimizer, and the optimizer's warm re-solve alone (a squashiness slider tick).
+void BM_EvaluateUnoptimized(benchmark::State& state) {
+  keysketch::app::MainWindow* w = Window();
+  auto evaluator = keysketch::app::ProjectEvaluator::Create("human", KEYSKETCH_TEMPLATE_DIR);
+  keysketch::io::Project project = w->document()->project();
+  project.optimize = false;
+  for (auto _ : state) benchmark::DoNotOptimize((*evaluator)->Evaluate(project));
+}
+BENCHMARK(BM_EvaluateUnoptimized)->Unit(benchmark::kMillisecond)->MinTime(1);
+
+void BM_SquashinessTick(benchmark::State& state) {
+  keysketch::app::MainWindow* w = Window();
+  auto evaluator = keysketch::app::ProjectEvaluator::Create("human", KEYSKETCH_TEMPLATE_DIR);
+  keysketch::io::Project project = w->document()->project();
+  keysketch::app::Evaluation evaluation = (*evaluator)->Evaluate(project);
+  int tick = 0;
+  for (auto _ : state) {
+    project.squashiness = 0.3 + 0.01 * (tick++ % 20);
+    (*evaluator)->Resolve(project, &evaluation);
+  }
+}
+BENCHMARK(BM_SquashinessTick)->Unit(benchmark::kMillisecond)->MinTime(1);
+
+// The repaint alone.
+void BM_RepaintViews(benchmark::State& state) {
+  keysketch::app::MainWindow* w = Window();
+  for (auto _ : state) RepaintViews(w);
+}
+BENCHMARK(BM_RepaintViews)->Unit(benchmark::kMillisecond)->MinTime(1);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  qputenv("QT_QPA_PLATFORM", qgetenv("QT_QPA_PLATFORM").isEmpty() ? "offscreen" : qgetenv("QT_QPA_PLATFORM"));
+  QApplication app(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
