@@ -164,7 +164,7 @@ void MainWindow::BuildLayout() {
     if (!refreshing_) SetFrame(f);
   });
   frame_label_ = new QLabel;
-  frame_label_->setMinimumWidth(90);
+  frame_label_->setMinimumWidth(130);
   loop_ = new QCheckBox(tr("Loop"));
   loop_->setChecked(true);
   key_frame_ = new QSpinBox;
@@ -762,18 +762,24 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
 }
 
 void MainWindow::dropEvent(QDropEvent* event) {
-  QStringList images, figures;
+  // A project opens; images and figure files become keyframes in the order they were dropped.
   for (const QUrl& url : event->mimeData()->urls()) {
     const QString path = url.toLocalFile();
     if (path.endsWith(".keysketch", Qt::CaseInsensitive)) {
       if (ConfirmDiscard()) OpenProject(path);
-      return;
+      return event->acceptProposedAction();
     }
-    if (scan::IsImagePath(Std(path))) images << path;
-    else if (path.endsWith(".json", Qt::CaseInsensitive)) figures << path;
   }
-  if (!images.isEmpty()) ImportImages(images);
-  if (!figures.isEmpty()) ImportFigures(figures);
+  for (const QUrl& url : event->mimeData()->urls()) {
+    const QString path = url.toLocalFile();
+    if (scan::IsImagePath(Std(path))) {
+      ImportImages({path});
+    } else if (path.endsWith(".json", Qt::CaseInsensitive)) {
+      ImportFigures({path});
+    } else {
+      ShowError(tr("%1: not a project, page image or figure file").arg(path));
+    }
+  }
   event->acceptProposedAction();
 }
 

@@ -1,4 +1,6 @@
 // The app as a user drives it: synthetic mouse and key events on the real widgets, offscreen.
+#include <QClipboard>
+#include <QMimeData>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
@@ -12,6 +14,7 @@
 #include <unistd.h>
 
 #include "keysketch/io/bvh.h"
+#include "keysketch/io/figure_file.h"
 #include "keysketch/io/project_file.h"
 #include "keysketch/solve/sequence.h"
 #include "main_window.h"
@@ -140,6 +143,74 @@ class AppTest : public QObject {
     QCOMPARE(static_cast<int>(k.figure.joints_px.size()), 2);
     QCOMPARE(static_cast<int>(k.figure.bones.size()), 1);
     QVERIFY(!DeleteStroke(&k, 0));
+  }
+
+  // A tablet pen draws as the mouse does; its pressure is read.
+  void tabletPenDrawsAStroke() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.NewKeyframe();
+    CanvasWidget* canvas = w.canvas();
+    const QPointF a = canvas->ToWidget({300, 300}), b = canvas->ToWidget({300, 600});
+    auto pen = [&](QEvent::Type type, QPointF at, double pressure) {
+      QTabletEvent event(type, QPointingDevice::primaryPointingDevice(), at, canvas->mapToGlobal(at), pressure, 0, 0,
+                         0, 0, 0, Qt::NoModifier, type == QEvent::TabletRelease ? Qt::NoButton : Qt::LeftButton,
+                         type == QEvent::TabletRelease ? Qt::NoButton : Qt::LeftButton);
+      QApplication::sendEvent(canvas, &event);
+    };
+    pen(QEvent::TabletPress, a, 0.2);
+    for (int i = 1; i <= 10; ++i) pen(QEvent::TabletMove, a + (b - a) * i / 10.0, 0.2 + 0.07 * i);
+    pen(QEvent::TabletRelease, b, 0.0);
+    const Figure& f = w.document()->project().keyframes[0].figure;
+    QCOMPARE(static_cast<int>(f.bones.size()), 1);
+    QVERIFY((f.joints_px[0] - Eigen::Vector2d(300, 300)).norm() < 2);
+    QVERIFY((f.joints_px[1] - Eigen::Vector2d(300, 600)).norm() < 2);
+  }
+
+  // Keyframes are added by pasting a figure file and by dropping files on the window, reordered and deleted.
+  void keyframesArePastedDroppedReorderedAndDeleted() {
+    QTemporaryDir dir;
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    Document* d = w.document();
+    Result<Figure> first = io::ReadFigure(KEYSKETCH_SOURCE_DIR "/examples/jumping-jacks/01.json");
+    Result<Figure> third = io::ReadFigure(KEYSKETCH_SOURCE_DIR "/examples/jumping-jacks/03.json");
+    QVERIFY(first.ok() && third.ok());
+    QApplication::clipboard()->setText(QString::fromStdString(io::FigureToJson(*first)));
+    QTest::keyClick(&w, Qt::Key_V, Qt::ControlModifier);
+    QCOMPARE(d->project().keyframes.size(), size_t{1});
+    QVERIFY(d->evaluation().keyframes[0].posed);
+    QApplication::clipboard()->setText("not a figure");
+    QTest::keyClick(&w, Qt::Key_V, Qt::ControlModifier);
+    QCOMPARE(d->project().keyframes.size(), size_t{1});
+    QVERIFY(w.lastError().startsWith("the clipboard:1:"));
+    // Drop two figure files and a page image.
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(KEYSKETCH_SOURCE_DIR "/examples/jumping-jacks/02.json"),
+                  QUrl::fromLocalFile(KEYSKETCH_SOURCE_DIR "/examples/jumping-jacks/03.json"),
+                  QUrl::fromLocalFile(KEYSKETCH_SOURCE_DIR "/examples/scans/a4-ballpoint.jpg")});
+    QDragEnterEvent enter(QPoint(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&w, &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(QPointF(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&w, &drop);
+    QVERIFY2(d->project().keyframes.size() == 4, qPrintable(w.lastError()));
+    QVERIFY(!d->project().keyframes[3].image.empty());  // the scan is kept under its figure
+    QVERIFY(d->evaluation().keyframes[3].posed);
+    for (size_t k = 1; k < 4; ++k) QVERIFY(d->project().keyframes[k].frame > d->project().keyframes[k - 1].frame);
+    // Move keyframe 3 (the third figure) earlier: it trades places with keyframe 2; frames stay in order.
+    d->SetCurrent(2);
+    const std::vector<int> frames = {d->project().keyframes[0].frame, d->project().keyframes[1].frame,
+                                     d->project().keyframes[2].frame};
+    QTest::keyClick(&w, Qt::Key_BracketLeft, Qt::ControlModifier);
+    QCOMPARE(d->current(), 1);
+    QCOMPARE(d->project().keyframes[1].figure.joints_px, third->joints_px);
+    for (int k = 0; k < 3; ++k) QCOMPARE(d->project().keyframes[k].frame, frames[k]);
+    QTest::keyClick(&w, Qt::Key_Delete, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(d->project().keyframes.size(), size_t{3});
+    QVERIFY(d->project().keyframes[1].figure.joints_px != third->joints_px);
   }
 
   // A click on a thumbnail adopts exactly the pose it shows: the clicked bone turns through the picture plane and
