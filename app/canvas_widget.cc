@@ -34,6 +34,7 @@ CanvasWidget::CanvasWidget(Document* document, QWidget* parent) : QWidget(parent
 void CanvasWidget::SetTool(Tool tool) {
   if (tool == tool_) return;
   tool_ = tool;
+  update();
   setCursor(tool == Tool::kDraw ? Qt::CrossCursor : tool == Tool::kMove ? Qt::OpenHandCursor : Qt::PointingHandCursor);
   emit toolChanged(tool);
 }
@@ -144,6 +145,13 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
       painter.drawLine(ToWidget(stroke_[i - 1]), ToWidget(stroke_[i]));
     }
   }
+  // What the tool does, in a corner.
+  painter.setPen(QColor(110, 110, 110));
+  const QString hint = tool_ == Tool::kDraw  ? tr("Draw: drag a stroke per bone or limb; corners become joints")
+                       : tool_ == Tool::kMove ? tr("Move: drag a joint")
+                                              : tr("Erase: click a stroke");
+  painter.drawText(rect().adjusted(16, 14, -16, 0), Qt::AlignTop | Qt::AlignLeft,
+                   hint + tr("  ·  right-click a joint: next labeling"));
   // What keeps this keyframe from a pose.
   if (!result.posed && !result.problem.empty()) {
     painter.setPen(QColor(150, 40, 30));

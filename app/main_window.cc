@@ -753,7 +753,7 @@ bool MainWindow::ConfirmDiscard() {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (!ConfirmDiscard()) return event->ignore();
-  if (!document_.modified()) QFile::remove(AutosavePath());  // a clean exit: nothing to recover
+  QFile::remove(AutosavePath());  // saved or knowingly discarded: a clean exit leaves nothing to recover
   event->accept();
 }
 

@@ -20,8 +20,9 @@ void PaintPose(QPainter& painter, const QRectF& area, const Skeleton& skeleton,
   Eigen::Vector3d lo = frame[0], hi = frame[0];
   for (const Eigen::Vector3d& p : frame) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   const Eigen::Vector3d centre = (lo + hi) / 2;
-  const double size = std::max((hi - lo).norm(), 1e-9);
-  const double s = 0.9 * std::min(area.width(), area.height()) / size;
+  // The largest extent, not the diagonal: the figure fills the view; a turn can push a limb past the edge a little.
+  const double size = std::max((hi - lo).maxCoeff(), 1e-9);
+  const double s = 0.92 * std::min(area.width(), area.height()) / size;
   auto project = [&](const Eigen::Vector3d& p) {
     const Eigen::Vector3d v = view * (p - centre);
     return Eigen::Vector3d(area.center().x() + s * v.x(), area.center().y() - s * v.y(), v.z() / size);
