@@ -1,5 +1,6 @@
 // The app as a user drives it: synthetic mouse and key events on the real widgets, offscreen.
 #include <QClipboard>
+#include <QElapsedTimer>
 #include <QMimeData>
 #include <QSignalSpy>
 #include <QSlider>
@@ -381,7 +382,9 @@ class AppTest : public QObject {
       if (trials % 2) {
         usleep(std::uniform_int_distribution<int>(2000, 60000)(random));  // anywhere in the save cycle
       } else {
-        while (!QFile::exists(path + ".tmp")) {}  // inside the write: as soon as the temporary file appears
+        QElapsedTimer waited;  // inside the write: as soon as the temporary file appears
+        waited.start();
+        while (!QFile::exists(path + ".tmp") && waited.elapsed() < 5000) {}
         usleep(std::uniform_int_distribution<int>(0, 800)(random));
       }
       kill(child, SIGKILL);
