@@ -323,8 +323,15 @@ void MainWindow::BuildActions() {
   bar->addAction(erase);
   bar->addSeparator();
   bar->addAction(lightbox_action_);
-  bar->addAction(undo);
-  bar->addAction(redo);
+  // The toolbar's own undo and redo: fixed names, so the bar does not change width with each command's name.
+  QAction* bar_undo = bar->addAction(tr("Undo"), document_.undo_stack(), &QUndoStack::undo);
+  QAction* bar_redo = bar->addAction(tr("Redo"), document_.undo_stack(), &QUndoStack::redo);
+  bar_undo->setEnabled(false);
+  bar_redo->setEnabled(false);
+  connect(document_.undo_stack(), &QUndoStack::canUndoChanged, bar_undo, &QAction::setEnabled);
+  connect(document_.undo_stack(), &QUndoStack::canRedoChanged, bar_redo, &QAction::setEnabled);
+  connect(document_.undo_stack(), &QUndoStack::undoTextChanged, bar_undo,
+          [bar_undo](const QString& text) { bar_undo->setToolTip(tr("Undo %1").arg(text)); });
   RebuildRecentMenu();
 }
 

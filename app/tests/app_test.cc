@@ -120,6 +120,8 @@ class AppTest : public QObject {
     QCOMPARE(result.keyframe.search.valid_count, (*direct)[0].search.valid_count);
     QVERIFY(w.suggestions()->count() > 0);
     QVERIFY(w.suggestions()->count() <= human.bone_count());
+    QDir().mkpath(APP_TEST_ARTEFACT_DIR);
+    QVERIFY(w.grab().save(APP_TEST_ARTEFACT_DIR "/drawn_figure.png"));
   }
 
   // A stroke's corners become joints; its ends snap to joints within the radius; a tap makes nothing; deleting a
