@@ -43,6 +43,15 @@ constexpr int kMaxRecent = 8;
 std::string Std(const QString& s) { return s.toStdString(); }
 QString Q(const std::string& s) { return QString::fromStdString(s); }
 
+// A keyframe at `frame` holding a figure read from a file, a scan or the clipboard: each bone its own stroke.
+io::ProjectKeyframe KeyframeOf(Figure figure, int frame) {
+  io::ProjectKeyframe k;
+  k.frame = frame;
+  for (size_t b = 0; b < figure.bones.size(); ++b) k.bone_strokes.push_back(static_cast<int>(b));
+  k.figure = std::move(figure);
+  return k;
+}
+
 // A small picture of a drawn figure for the keyframe strip.
 QPixmap FigureIcon(const Figure& figure, bool posed) {
   QPixmap pixmap(72, 72);
@@ -563,10 +572,7 @@ bool MainWindow::ImportImages(const QStringList& paths) {
       continue;
     }
     for (Figure& figure : *figures) {
-      io::ProjectKeyframe k;
-      k.frame = frame += kFrameStep;
-      for (size_t b = 0; b < figure.bones.size(); ++b) k.bone_strokes.push_back(static_cast<int>(b));
-      k.figure = std::move(figure);
+      io::ProjectKeyframe k = KeyframeOf(std::move(figure), frame += kFrameStep);
       k.image = Std(base.relativeFilePath(QFileInfo(path).absoluteFilePath()));
       added.push_back(std::move(k));
     }
@@ -598,11 +604,7 @@ bool MainWindow::ImportFigures(const QStringList& paths) {
       ShowError(Q(figure.error()));
       return false;  // nothing added: a half-done import would be a surprise
     }
-    io::ProjectKeyframe k;
-    k.frame = frame += kFrameStep;
-    for (size_t b = 0; b < figure->bones.size(); ++b) k.bone_strokes.push_back(static_cast<int>(b));
-    k.figure = std::move(*figure);
-    added.push_back(std::move(k));
+    added.push_back(KeyframeOf(std::move(*figure), frame += kFrameStep));
   }
   const int first = static_cast<int>(document_.project().keyframes.size());
   document_.Edit(tr("Import figures"), [&](io::Project& p) {
@@ -674,11 +676,7 @@ void MainWindow::PasteFigure() {
   if (!figure) return ShowError(Q(figure.error()));
   const int at = static_cast<int>(document_.project().keyframes.size());
   document_.Edit(tr("Paste figure"), [&](io::Project& p) {
-    io::ProjectKeyframe k;
-    k.frame = p.keyframes.empty() ? 0 : p.keyframes.back().frame + kFrameStep;
-    for (size_t b = 0; b < figure->bones.size(); ++b) k.bone_strokes.push_back(static_cast<int>(b));
-    k.figure = *figure;
-    p.keyframes.push_back(std::move(k));
+    p.keyframes.push_back(KeyframeOf(*figure, p.keyframes.empty() ? 0 : p.keyframes.back().frame + kFrameStep));
     return true;
   });
   document_.SetCurrent(at);
