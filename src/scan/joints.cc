@@ -11,7 +11,7 @@ namespace {
 
 // Centroid of each region of {dist > t}, after dilating the region by a disc of radius t (the ink's opening by
 // that disc, restricted to the region): the dot as drawn, without the lines' stubs.
-std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& dist, double t, int* count) {
+std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& dist, double t, int* count, std::vector<double>* radii) {
   cv::Mat seeds = dist > t;
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(seeds, labels, stats, centroids, 8, CV_32S);
@@ -24,6 +24,9 @@ std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& dist, double t, int* cou
                        stats.at<int>(i, cv::CC_STAT_WIDTH) + 2 * r + 2, stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * r + 2);
     const cv::Rect inside = box & cv::Rect(0, 0, dist.cols, dist.rows);
     cv::Mat region = labels(inside) == i;
+    double deepest = 0;
+    cv::minMaxLoc(dist(inside), nullptr, &deepest, nullptr, nullptr, region);
+    radii->push_back(deepest);
     cv::Mat dot;
     cv::dilate(region, dot, disc);
     const cv::Moments m = cv::moments(dot, true);
@@ -114,7 +117,7 @@ JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
     return result;
   }
   result.threshold_px = 0.5 * (chosen->low + chosen->high);
-  result.centres_px = OpenedCentroids(dist, result.threshold_px, &result.count);
+  result.centres_px = OpenedCentroids(dist, result.threshold_px, &result.count, &result.radii_px);
   for (cv::Point2d& c : result.centres_px) c -= cv::Point2d(1, 1);  // undo the border
   result.ok = result.count == joint_count;
   return result;

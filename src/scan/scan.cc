@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -21,27 +23,9 @@ std::string Lower(std::string s) {
   return s;
 }
 
-// A file cut short: JPEG without its end-of-image marker after the last scan, PNG without IEND.
-bool LooksTruncated(const std::string& bytes) {
-  auto starts = [&](const char* magic, size_t n) { return bytes.size() >= n && bytes.compare(0, n, magic, n) == 0; };
-  if (starts("\xFF\xD8\xFF", 3)) {
-    const size_t eoi = bytes.rfind("\xFF\xD9");
-    const size_t sos = bytes.rfind("\xFF\xDA");
-    return eoi == std::string::npos || sos == std::string::npos || eoi < sos;
-  }
-  if (starts("\x89PNG\r\n\x1A\n", 8)) return bytes.find("IEND", bytes.size() >= 64 ? bytes.size() - 64 : 0) == std::string::npos;
-  return false;
-}
-
-// Width and height from a PNG's header without decoding, so an oversized page is refused cheaply; 0 when unknown.
-std::int64_t PngPixels(const std::string& bytes) {
-  if (bytes.size() < 24 || bytes.compare(0, 8, "\x89PNG\r\n\x1A\n", 8) != 0) return 0;
-  auto be32 = [&](size_t at) {
-    return (std::int64_t{static_cast<unsigned char>(bytes[at])} << 24) |
-           (std::int64_t{static_cast<unsigned char>(bytes[at + 1])} << 16) |
-           (std::int64_t{static_cast<unsigned char>(bytes[at + 2])} << 8) | static_cast<unsigned char>(bytes[at + 3]);
-  };
-  return be32(16) * be32(20);
+// No page within the pixel limit needs more: 8 bytes a pixel is uncompressed 16-bit RGBA, the largest we decode.
+std::int64_t MaxFileBytes(const ScanOptions& options) {
+  return std::min<std::int64_t>(std::numeric_limits<int>::max(), 8 * options.max_pixels + (1 << 20));
 }
 
 std::string Place(const cv::Rect& box, int index, int total) {
@@ -51,91 +35,130 @@ std::string Place(const cv::Rect& box, int index, int total) {
   return s.str();
 }
 
-struct Found {
-  cv::Rect box;
-  std::vector<cv::Point2d> joints;  // page pixels
-  std::vector<std::pair<int, int>> bones;
-  bool ok = false;
-};
+using Found = internal::FoundFigure;
 
-void WriteDebug(const cv::Mat& page, const cv::Mat& ink, const std::vector<Found>& found, const ScanOptions& options,
-                const std::string& message) {
-  cv::Mat picture = page.clone();
-  picture.setTo(cv::Scalar(150, 200, 150), ink);  // the ink that was read, in pale green
-  const double unit = std::max(1.0, std::max(page.cols, page.rows) / 1000.0);
-  const int thick = std::max(1, static_cast<int>(std::lround(unit * 1.5)));
-  for (size_t f = 0; f < found.size(); ++f) {
-    const Found& fig = found[f];
-    const cv::Scalar colour = fig.ok ? cv::Scalar(200, 60, 0) : cv::Scalar(0, 0, 230);
-    cv::rectangle(picture, fig.box, colour, thick);
-    cv::putText(picture, std::to_string(f + 1), fig.box.tl() + cv::Point(0, -static_cast<int>(4 * unit)),
-                cv::FONT_HERSHEY_SIMPLEX, 0.8 * unit, colour, thick);
-    for (const auto& [a, b] : fig.bones) cv::line(picture, fig.joints[a], fig.joints[b], colour, thick, cv::LINE_AA);
-    std::vector<std::string> names(fig.joints.size());
-    if (fig.ok && options.label_with) {
-      Figure figure;
-      for (const cv::Point2d& p : fig.joints) figure.joints_px.emplace_back(p.x, p.y);
-      figure.bones = fig.bones;
-      if (ValidateFigure(figure, "").ok()) {
-        Result<std::vector<Labeling>> labelings = EnumerateLabelings(*options.label_with, figure, "");
-        if (labelings) {
-          const Labeling& l = (*labelings)[ChooseLabeling(*options.label_with, figure, *labelings, nullptr)];
-          for (size_t j = 0; j < names.size(); ++j) names[j] = options.label_with->joint_names[l[j]];
-        }
+// Each joint's label against the template, by labeling as usual; the joint's index when it cannot be labeled.
+std::vector<std::vector<std::string>> JointNames(const std::vector<Found>& found, const Skeleton* skeleton) {
+  std::vector<std::vector<std::string>> names;
+  for (const Found& fig : found) {
+    names.emplace_back(fig.joints.size());
+    for (size_t j = 0; j < fig.joints.size(); ++j) names.back()[j] = std::to_string(j);
+    if (!fig.ok || !skeleton) continue;
+    Figure figure;
+    for (const cv::Point2d& p : fig.joints) figure.joints_px.emplace_back(p.x, p.y);
+    figure.bones = fig.bones;
+    Result<std::vector<Labeling>> labelings = EnumerateLabelings(*skeleton, figure, "");
+    if (!labelings || labelings->empty()) continue;
+    const Labeling& l = (*labelings)[ChooseLabeling(*skeleton, figure, *labelings, nullptr)];
+    for (size_t j = 0; j < fig.joints.size(); ++j) names.back()[j] = skeleton->joint_names[l[j]];
+  }
+  return names;
+}
+
+// Writes the debug picture; empty when written, else the one-line error.
+std::string WriteDebug(const cv::Mat& page, const cv::Mat& ink, const std::vector<Found>& found,
+                       const ScanOptions& options, const std::string& message) {
+  const std::string png =
+      internal::DebugPicturePng(page, ink, found, JointNames(found, options.label_with), message);
+  std::ofstream out(options.debug_path, std::ios::binary | std::ios::trunc);
+  if (!(out << png) || !out.flush()) return options.debug_path + ": cannot write the debug picture";
+  return "";
+}
+
+// Reads one group of ink as a figure into `fig`; empty when it worked, else why not (naming `place`).
+// A figure at the page's edge is whole when all its ink on the edge belongs to joint dots (a dot drawn over the
+// edge); a line running into the edge means the figure goes on beyond it. Empty when whole, else where it runs off.
+std::string RunsOffThePage(const internal::InkGroup& group, const internal::JointRegions& regions, cv::Size page) {
+  const cv::Rect& box = group.box;
+  for (int y = 0; y < box.height; ++y) {
+    const unsigned char* row = group.ink.ptr<unsigned char>(y);
+    const bool edge_row = box.y + y == 0 || box.y + y == page.height - 1;
+    for (int x = 0; x < box.width; ++x) {
+      if (!row[x] || !(edge_row || box.x + x == 0 || box.x + x == page.width - 1)) continue;
+      bool in_dot = false;
+      for (size_t j = 0; j < regions.centres_px.size() && !in_dot; ++j) {
+        // The dot's radius as drawn, with room for a lopsided dot and for its part past the edge.
+        const double reach = 1.5 * regions.radii_px[j] + 3;
+        in_dot = cv::norm(cv::Point2d(x, y) - regions.centres_px[j]) <= reach;
       }
-    }
-    for (size_t j = 0; j < fig.joints.size(); ++j) {
-      cv::circle(picture, fig.joints[j], static_cast<int>(4 * unit), cv::Scalar(0, 0, 230), cv::FILLED, cv::LINE_AA);
-      const std::string text = names[j].empty() ? std::to_string(j) : names[j];
-      cv::putText(picture, text, fig.joints[j] + cv::Point2d(6 * unit, -3 * unit), cv::FONT_HERSHEY_SIMPLEX,
-                  0.45 * unit, cv::Scalar(120, 0, 120), std::max(1, thick / 2), cv::LINE_AA);
+      if (!in_dot) return "(x " + std::to_string(box.x + x) + ", y " + std::to_string(box.y + y) + " px)";
     }
   }
-  if (!message.empty()) {
-    cv::putText(picture, message, cv::Point(static_cast<int>(10 * unit), static_cast<int>(25 * unit)),
-                cv::FONT_HERSHEY_SIMPLEX, 0.6 * unit, cv::Scalar(0, 0, 230), thick, cv::LINE_AA);
+  return "";
+}
+
+std::string ReadGroup(const internal::InkGroup& group, cv::Size page, const std::string& place,
+                      const ScanOptions& options, Found* fig, Figure* figure) {
+  fig->box = group.box;
+  const internal::JointRegions regions = internal::FindJointsByDistance(group.ink, options.joint_count);
+  for (const cv::Point2d& c : regions.centres_px) fig->joints.push_back(c + cv::Point2d(group.box.tl()));
+  if (group.pieces > 1) {
+    return place + ": the figure is in " + std::to_string(group.pieces) +
+           " pieces of ink; every bone must be one unbroken line";
   }
-  cv::imwrite(options.debug_path, picture);
+  if (!regions.ok) {
+    return place + ": found " + std::to_string(regions.count) + " joint regions, template `" +
+           options.template_name + "` has " + std::to_string(options.joint_count);
+  }
+  if (group.touches_edge) {
+    if (const std::string where = RunsOffThePage(group, regions, page); !where.empty()) {
+      return place + ": a line runs into the page's edge at " + where + ": the figure is cut off";
+    }
+  }
+  fig->bones = internal::FindBones(group.ink, regions.centres_px, std::max(3.0, regions.threshold_px));
+  for (const cv::Point2d& p : fig->joints) figure->joints_px.emplace_back(p.x, p.y);
+  figure->bones = fig->bones;
+  if (figure->bones.size() + 1 != figure->joints_px.size()) {
+    return place + ": the bones found (" + std::to_string(figure->bones.size()) + ") do not join all " +
+           std::to_string(figure->joints_px.size()) + " joints into one figure";
+  }
+  if (Status valid = ValidateFigure(*figure, place); !valid) return valid.error();
+  fig->ok = true;
+  return "";
 }
 
 Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& name, const ScanOptions& options) {
   const cv::Mat ink = internal::BinarizeInk(page, options.ink_hue_deg);
-  std::vector<internal::InkGroup> groups = internal::SplitInk(ink);
+  std::vector<cv::Rect> borders;
+  std::vector<internal::InkGroup> groups = internal::SplitInk(ink, &borders);
+  std::vector<std::string> warnings;
+  for (const cv::Rect& box : borders) {
+    warnings.push_back(name + ": ink along the page's edge " + Place(box, 0, 1) +
+                       " is taken for the page's or the scanner's border and not read");
+  }
   std::vector<Found> found;
   std::vector<Figure> figures;
   std::string error;
-  if (groups.empty()) error = name + ": no ink found: the page is empty";
+  if (groups.empty()) {
+    error = borders.empty() ? name + ": no ink found: the page is empty"
+                            : warnings.front() + "; no other ink found";
+    if (!borders.empty()) warnings.erase(warnings.begin());
+  }
   for (size_t g = 0; g < groups.size() && error.empty(); ++g) {
-    const internal::InkGroup& group = groups[g];
-    const std::string place = name + ": " + Place(group.box, static_cast<int>(g), static_cast<int>(groups.size()));
+    const std::string place = name + ": " + Place(groups[g].box, static_cast<int>(g), static_cast<int>(groups.size()));
     Found fig;
-    fig.box = group.box;
-    const internal::JointRegions regions = internal::FindJointsByDistance(group.ink, options.joint_count);
-    for (const cv::Point2d& c : regions.centres_px) fig.joints.push_back(c + cv::Point2d(group.box.tl()));
-    if (group.pieces > 1) {
-      error = place + ": the figure is in " + std::to_string(group.pieces) +
-              " pieces of ink; every bone must be one unbroken line";
-    } else if (!regions.ok) {
-      error = place + ": found " + std::to_string(regions.count) + " joint regions, template `" +
-              options.template_name + "` has " + std::to_string(options.joint_count);
+    Figure figure;
+    const std::string why = ReadGroup(groups[g], page.size(), place, options, &fig, &figure);
+    if (why.empty()) {
+      figures.push_back(std::move(figure));
+    } else if (groups[g].touches_edge) {
+      // Edge ink may be a figure cut off by the page or something that is not a figure: the page's other figures
+      // are still read, and this one is reported, not lost.
+      warnings.push_back(why + "; it touches the page's edge and is not read");
     } else {
-      fig.bones = internal::FindBones(group.ink, regions.centres_px, std::max(3.0, regions.threshold_px));
-      Figure figure;
-      for (const cv::Point2d& p : fig.joints) figure.joints_px.emplace_back(p.x, p.y);
-      figure.bones = fig.bones;
-      if (figure.bones.size() + 1 != figure.joints_px.size()) {
-        error = place + ": the bones found (" + std::to_string(figure.bones.size()) + ") do not join all " +
-                std::to_string(figure.joints_px.size()) + " joints into one figure";
-      } else if (Status valid = ValidateFigure(figure, place); !valid) {
-        error = valid.error();
-      } else {
-        fig.ok = true;
-        figures.push_back(std::move(figure));
-      }
+      error = why;
     }
     found.push_back(std::move(fig));
   }
-  if (!options.debug_path.empty()) WriteDebug(page, ink, found, options, error.empty() ? "" : error.substr(name.size() + 2));
+  if (error.empty() && figures.empty()) {  // only edge ink that could not be read: that is the page's error
+    error = name + ": no figure found; " + warnings.back().substr(name.size() + 2);
+    warnings.pop_back();
+  }
+  if (!options.debug_path.empty()) {
+    const std::string written = WriteDebug(page, ink, found, options, error.empty() ? "" : error.substr(name.size() + 2));
+    if (error.empty()) error = written;
+  }
+  if (options.warnings) options.warnings->insert(options.warnings->end(), warnings.begin(), warnings.end());
   if (!error.empty()) return Error{error};
   return figures;
 }
@@ -173,12 +196,25 @@ Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::
                                            const ScanOptions& options) {
   if (const std::string why = options.Validate(); !why.empty()) return Error{name + ": " + why};
   if (bytes.empty()) return Error{name + ": the file is empty"};
-  if (LooksTruncated(bytes)) return Error{name + ": the image file is truncated"};
-  const std::int64_t header_pixels = PngPixels(bytes);
-  if (header_pixels > options.max_pixels) {
-    return Error{name + ": the image has " + std::to_string(header_pixels) + " pixels, over the limit of " +
-                 std::to_string(options.max_pixels)};
+  if (bytes.size() > static_cast<size_t>(MaxFileBytes(options))) return Error{name + ": the file is too large"};
+  // Everything the decoder would allocate for is checked from the header first; only the four formats are read.
+  const internal::ImageHeader header = internal::ReadImageHeader(bytes);
+  if (header.format == internal::ImageFormat::kUnknown) {
+    return Error{name + ": not a readable PNG, JPEG, TIFF or BMP image"};
   }
+  const auto over = [&](std::uint64_t width, std::uint64_t height) {
+    const bool fits = height == 0 || width <= UINT64_MAX / height;
+    return Error{name + ": the image is " + std::to_string(width) + " × " + std::to_string(height) +
+                 (fits ? " = " + std::to_string(width * height) : std::string()) + " pixels, over the limit of " +
+                 std::to_string(options.max_pixels)};
+  };
+  // Compared without multiplying: sides up to 2^64 (BigTIFF) would overflow.
+  const auto limit = static_cast<std::uint64_t>(options.max_pixels);
+  if (header.width > 0 && (header.width > limit || header.height > limit / header.width)) {
+    return over(header.width, header.height);
+  }
+  if (header.truncated) return Error{name + ": the image file is truncated"};
+  if (header.width == 0 || header.height == 0) return Error{name + ": the image header gives no width and height"};
   cv::Mat page;
   try {
     const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
@@ -186,12 +222,8 @@ Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::
   } catch (const cv::Exception& e) {
     return Error{name + ": cannot decode the image (" + e.msg + ")"};
   }
-  if (page.empty()) return Error{name + ": not a readable PNG, JPEG, TIFF or BMP image"};
-  const std::int64_t pixels = std::int64_t{page.cols} * page.rows;
-  if (pixels > options.max_pixels) {
-    return Error{name + ": the image has " + std::to_string(pixels) + " pixels, over the limit of " +
-                 std::to_string(options.max_pixels)};
-  }
+  if (page.empty()) return Error{name + ": not a readable PNG, JPEG, TIFF or BMP image (the decoder failed)"};
+  if (std::int64_t{page.cols} * page.rows > options.max_pixels) return over(page.cols, page.rows);  // never, by the header
   try {
     return ScanDecoded(page, name, options);
   } catch (const cv::Exception& e) {
@@ -202,6 +234,11 @@ Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::
 Result<std::vector<Figure>> ScanImageFile(const std::string& path, const ScanOptions& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path + ": cannot open the file"};
+  std::error_code unknown;
+  const std::uintmax_t size = std::filesystem::file_size(path, unknown);  // not for a pipe: then read it all
+  if (!unknown && size > static_cast<std::uintmax_t>(MaxFileBytes(options))) {
+    return Error{path + ": the file is too large (" + std::to_string(size) + " bytes)"};
+  }
   std::ostringstream bytes;
   bytes << in.rdbuf();
   return ScanImageBytes(bytes.str(), path, options);

@@ -2,6 +2,7 @@
 // header: OpenCV stays behind include/keysketch/scan/scan.h.
 #pragma once
 
+#include <cstdint>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
@@ -9,6 +10,19 @@
 #include <vector>
 
 namespace keysketch::scan::internal {
+
+enum class ImageFormat { kUnknown, kPng, kJpeg, kTiff, kBmp };
+
+// What an image file's first bytes say, read without decoding it.
+struct ImageHeader {
+  ImageFormat format = ImageFormat::kUnknown;
+  std::uint64_t width = 0, height = 0;  // 0: not found in the header
+  bool truncated = false;  // PNG without IEND, JPEG without its end marker after the last scan, BMP short of its rows
+};
+
+// The format by its magic number, the size from PNG's IHDR, JPEG's frame header, TIFF's first directory (classic
+// or BigTIFF) or BMP's info header. Never reads past `bytes`.
+ImageHeader ReadImageHeader(const std::string& bytes);
 
 // Ink mask of a BGR page: 255 ink, 0 paper. The background (paper shade, uneven light, shadows) is estimated by a
 // large grey-level opening of the ink darkness on a reduced copy and divided out, then the flattened darkness is
@@ -20,18 +34,20 @@ cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg);
 struct InkGroup {
   cv::Rect box;
   cv::Mat ink;
-  int pieces = 1;  // connected pieces of ink in the group (> 1: a figure drawn in several pieces)
+  int pieces = 1;             // connected pieces of ink in the group (> 1: a figure drawn in several pieces)
+  bool touches_edge = false;  // the box reaches the image's edge: the figure may be cut off, or not be a figure
 };
 
-// Splits the page's ink into figures: 8-connected pieces smaller than 2% of the largest are specks and dropped,
-// and so are pieces touching the image's edge (page borders, shadows' rims);
-// pieces whose boxes (grown by 10%) touch form one group. Groups come in reading order: rows top to bottom, by x
-// within a row.
-std::vector<InkGroup> SplitInk(const cv::Mat& ink);
+// Splits the page's ink into figures: 8-connected pieces smaller than 2% of the largest are specks and dropped;
+// pieces covering half of one of the image's edges are the page's or scanner's border
+// and set aside (their boxes go to `borders`); pieces whose boxes (grown by 10%) touch form one group. Groups come
+// in reading order: rows top to bottom, by x within a row.
+std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* borders = nullptr);
 
 // Joint dots of one figure's ink.
 struct JointRegions {
   std::vector<cv::Point2d> centres_px;  // region centroids, crop pixels
+  std::vector<double> radii_px;         // each region's deepest distance to paper: the dot's radius as drawn
   double threshold_px = 0;              // distance-transform threshold that gave them
   int count = 0;                        // regions found (== the wanted count on success)
   bool ok = false;
@@ -53,5 +69,19 @@ JointRegions FindJointsByErosion(const cv::Mat& ink, int joint_count);
 // removed (a minimum spanning forest), which drops the spans over collinear joints.
 std::vector<std::pair<int, int>> FindBones(const cv::Mat& ink, const std::vector<cv::Point2d>& centres_px,
                                            double band_half_px);
+
+// What was read of one figure, for the debug picture.
+struct FoundFigure {
+  cv::Rect box;
+  std::vector<cv::Point2d> joints;  // page pixels
+  std::vector<std::pair<int, int>> bones;
+  bool ok = false;  // read as a figure; else drawn in red
+};
+
+// The debug picture as PNG bytes: the page greyed, lightened and reduced to at most 1600 px a side, the ink that
+// was read in pale green, each figure's box and number, bones, joints and `labels` (per figure, per joint), and
+// `message` (an error) at the top.
+std::string DebugPicturePng(const cv::Mat& page, const cv::Mat& ink, const std::vector<FoundFigure>& found,
+                            const std::vector<std::vector<std::string>>& labels, const std::string& message);
 
 }  // namespace keysketch::scan::internal

@@ -144,12 +144,66 @@ TEST(Scan, FigureInTwoPieces) {
   EXPECT_THAT(found.error(), HasSubstr("in 2 pieces of ink"));
 }
 
+// `figure` moved right so that its rightmost joint is at x = `right_px`.
+Figure ShiftedRight(Figure figure, double right_px) {
+  double right = -1e9;
+  for (const auto& q : figure.joints_px) right = std::max(right, q.x());
+  for (auto& q : figure.joints_px) q.x() += right_px - right;
+  return figure;
+}
+
+// A figure whose rightmost dot runs off the page (its centre 10 px from the edge, radius 13–21 px) is read like
+// any other, and gives no warning.
+TEST(Scan, FigureTouchingThePageEdgeIsRead) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;
+  style.effects = false;  // no rotation: the dot is cut by the edge by a known amount
+  const Figure figure = ShiftedRight(Standing(human, 1300, {1240, 1754}, 4), style.width_px - 10);
+  const DrawnPage page = DrawPage({figure}, style, 12);
+  std::vector<std::string> warnings;
+  scan::ScanOptions options = HumanOptions(human);
+  options.warnings = &warnings;
+  auto found = scan::ScanImageBytes(page.encoded, "edge.jpg", options);
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 1u);
+  const Comparison c = Compare(human, (*found)[0], page.truth[0]);
+  EXPECT_TRUE(c.labeling);
+  EXPECT_LT(c.sum_error_px / c.joints, 1.5);
+  EXPECT_THAT(warnings, ::testing::IsEmpty());
+}
+
+// A figure cut off by the page's edge (a wrist beyond it) cannot be read: it is a warning naming the page and the
+// place, the page's other figure is still read; alone on its page, it is the error.
+TEST(Scan, FigureCutOffByThePageEdgeIsReported) {
+  const Skeleton human = LoadBundled("human");
+  const Figure inside = Standing(human, 1300, {700, 1754}, 5);
+  const Figure cut = ShiftedRight(Standing(human, 1300, {1240, 1754}, 6), 2480 + 60);
+  const DrawnPage page = DrawPage({inside, cut}, PageStyle{}, 13);
+  std::vector<std::string> warnings;
+  scan::ScanOptions options = HumanOptions(human);
+  options.warnings = &warnings;
+  auto found = scan::ScanImageBytes(page.encoded, "cut.jpg", options);
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 1u);
+  EXPECT_TRUE(Compare(human, (*found)[0], page.truth[0]).labeling);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_THAT(warnings[0], ::testing::StartsWith("cut.jpg: figure 2 of 2 (x "));
+  EXPECT_THAT(warnings[0], HasSubstr("–2480, y "));
+  EXPECT_THAT(warnings[0], ::testing::EndsWith("; it touches the page's edge and is not read"));
+  auto alone = scan::ScanImageBytes(DrawPage({cut}, PageStyle{}, 14).encoded, "alone.jpg", options);
+  ASSERT_FALSE(alone);
+  EXPECT_THAT(alone.error(), ::testing::StartsWith("alone.jpg: no figure found; (x "));
+  EXPECT_THAT(alone.error(), HasSubstr("; it touches the page's edge and is not read"));
+}
+
 TEST(Scan, EmptyPage) {
   const Skeleton human = LoadBundled("human");
   for (std::uint32_t seed : {1u, 2u, 3u}) {
     auto found = scan::ScanImageBytes(DrawPage({}, PageStyle{}, seed).encoded, "blank.jpg", HumanOptions(human));
     ASSERT_FALSE(found);
-    EXPECT_THAT(found.error(), HasSubstr("blank.jpg: no ink found: the page is empty"));
+    // Ink at the edge (the generator's shadow) is read and reported too.
+    EXPECT_THAT(found.error(), ::testing::AnyOf(HasSubstr("blank.jpg: no ink found: the page is empty"),
+                                                ::testing::StartsWith("blank.jpg: no figure found; ")));
   }
 }
 
@@ -173,8 +227,110 @@ TEST(Scan, UnreadableTruncatedAndOversizedFiles) {
   scan::ScanOptions limited = options;
   limited.max_pixels = 100'000;
   EXPECT_THAT(scan::ScanImageBytes(png, "big.png", limited).error(),
-              HasSubstr("big.png: the image has 480000 pixels, over the limit of 100000"));
+              HasSubstr("big.png: the image is 600 × 800 = 480000 pixels, over the limit of 100000"));
   EXPECT_THAT(scan::ScanImageBytes(jpeg, "big.jpg", limited).error(), HasSubstr("over the limit of 100000"));
+}
+
+// Page files as the four formats store them, with the drawn size as the truth: the size is read from each header
+// (a limit of exactly width × height passes, one pixel less refuses it), and TIFF and BMP pages read like PNG.
+TEST(Scan, ReadsEachFormatAndItsSizeFromTheHeader) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;
+  style.width_px = 1300;
+  style.height_px = 1700;
+  const Figure figure = Standing(human, 1300, {650, 850});
+  for (const char* format : {".jpg", ".png", ".tif", ".bmp"}) {
+    style.jpeg = std::string(format) == ".jpg";
+    style.lossless = format;
+    const DrawnPage page = DrawPage({figure}, style, 11);
+    scan::ScanOptions options = HumanOptions(human);
+    options.max_pixels = 1300 * 1700;
+    auto found = scan::ScanImageBytes(page.encoded, std::string("page") + format, options);
+    ASSERT_TRUE(found) << format << ": " << found.error();
+    ASSERT_EQ(found->size(), 1u) << format;
+    const Comparison c = Compare(human, (*found)[0], page.truth[0]);
+    EXPECT_TRUE(c.labeling) << format;
+    EXPECT_LT(c.sum_error_px / c.joints, 1.5) << format;
+    options.max_pixels = 1300 * 1700 - 1;
+    EXPECT_THAT(scan::ScanImageBytes(page.encoded, "page", options).error(),
+                HasSubstr("page: the image is 1300 × 1700 = 2210000 pixels, over the limit of 2209999"))
+        << format;
+  }
+}
+
+// Tiny files whose headers claim 60000 × 60000 pixels (3.6 gigapixels) are refused from the header with our
+// message, which decoding could not give: the decoder is never reached. Headers of a small image with no pixel
+// data after them are refused as truncated or unreadable.
+TEST(Scan, RefusesHugeAndTruncatedHeadersBeforeDecoding) {
+  const Skeleton human = LoadBundled("human");
+  const scan::ScanOptions options = HumanOptions(human);
+  auto be16 = [](int v) { return std::string{static_cast<char>(v >> 8), static_cast<char>(v & 255)}; };
+  auto le32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v & 255), static_cast<char>((v >> 8) & 255), static_cast<char>((v >> 16) & 255),
+                       static_cast<char>(v >> 24)};
+  };
+  auto be32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>((v >> 16) & 255), static_cast<char>((v >> 8) & 255),
+                       static_cast<char>(v & 255)};
+  };
+  // JPEG: SOI, an APP0 segment, SOF0 (8 bits, height, width, 3 components), then EOI.
+  auto jpeg = [&](int w, int h) {
+    return std::string("\xFF\xD8\xFF\xE0\x00\x10JFIF\x00\x01\x01\x00\x00\x01\x00\x01\x00\x00", 20) +
+           std::string("\xFF\xC0\x00\x11\x08", 5) + be16(h) + be16(w) +
+           std::string("\x03\x01\x22\x00\x02\x11\x01\x03\x11\x01\xFF\xD9", 12);
+  };
+  // PNG: signature and IHDR (8-bit RGB), then IEND.
+  auto png = [&](std::uint32_t w, std::uint32_t h) {
+    return std::string("\x89PNG\r\n\x1A\n\x00\x00\x00\x0DIHDR", 16) + be32(w) + be32(h) +
+           std::string("\x08\x02\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00IEND\xAE\x42\x60\x82", 21);
+  };
+  // TIFF, little-endian: one directory with ImageWidth and ImageLength as LONG, no strips.
+  auto tiff = [&](std::uint32_t w, std::uint32_t h) {
+    return std::string("II*\x00", 4) + le32(8) + std::string("\x02\x00", 2) +
+           std::string("\x00\x01\x04\x00\x01\x00\x00\x00", 8) + le32(w) +
+           std::string("\x01\x01\x04\x00\x01\x00\x00\x00", 8) + le32(h) + le32(0);
+  };
+  // BMP: file header and BITMAPINFOHEADER (24 bits, uncompressed), no rows.
+  auto bmp = [&](std::uint32_t w, std::uint32_t h) {
+    return std::string("BM", 2) + le32(54) + le32(0) + le32(54) + le32(40) + le32(w) + le32(h) +
+           std::string("\x01\x00\x18\x00", 4) + std::string(24, '\0');
+  };
+  const std::vector<std::pair<std::string, std::string>> huge = {
+      {"huge.jpg", jpeg(60000, 60000)}, {"huge.png", png(60000, 60000)},
+      {"huge.tif", tiff(60000, 60000)}, {"huge.bmp", bmp(60000, 60000)}};
+  for (const auto& [name, bytes] : huge) {
+    ASSERT_LT(bytes.size(), 100u);
+    EXPECT_THAT(scan::ScanImageBytes(bytes, name, options).error(),
+                HasSubstr(name + ": the image is 60000 × 60000 = 3600000000 pixels, over the limit of 60000000"));
+  }
+  // A TIFF side is 32 bits: 2^32 − 1 squared must not overflow into a small count.
+  EXPECT_THAT(scan::ScanImageBytes(tiff(0xFFFFFFFF, 0xFFFFFFFF), "wrap.tif", options).error(),
+              HasSubstr("over the limit"));
+  EXPECT_THAT(scan::ScanImageBytes(bmp(100, 100), "rows.bmp", options).error(),
+              HasSubstr("rows.bmp: the image file is truncated"));
+  EXPECT_THAT(scan::ScanImageBytes(jpeg(100, 100), "noscan.jpg", options).error(),
+              HasSubstr("noscan.jpg: the image file is truncated"));
+  EXPECT_THAT(scan::ScanImageBytes(tiff(100, 100), "nostrips.tif", options).error(),
+              HasSubstr("nostrips.tif: not a readable PNG, JPEG, TIFF or BMP image"));
+  EXPECT_THAT(scan::ScanImageBytes(tiff(0, 100), "zero.tif", options).error(),
+              HasSubstr("zero.tif: the image header gives no width and height"));
+  EXPECT_THAT(scan::ScanImageBytes(std::string("II*\x00\xFF\xFF\xFF\x7F", 8), "far.tif", options).error(),
+              HasSubstr("far.tif: the image file is truncated"));
+
+  // Real TIFF and BMP pages cut in half.
+  PageStyle small;
+  small.width_px = 600;
+  small.height_px = 800;
+  small.jpeg = false;
+  for (const char* format : {".tif", ".bmp"}) {
+    small.lossless = format;
+    const std::string whole = DrawPage({}, small, 1).encoded;
+    const std::string name = std::string("cut") + format;
+    const Result<std::vector<Figure>> cut = scan::ScanImageBytes(whole.substr(0, whole.size() / 2), name, options);
+    ASSERT_FALSE(cut) << format;
+    EXPECT_THAT(cut.error(), ::testing::StartsWith(name + ": "));
+    EXPECT_THAT(cut.error(), ::testing::AnyOf(HasSubstr("truncated"), HasSubstr("not a readable"))) << cut.error();
+  }
 }
 
 // A phone photo stored sideways with EXIF orientation 6 (rotate 90 degrees clockwise to view): joints come in

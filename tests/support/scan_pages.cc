@@ -205,7 +205,7 @@ DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, s
   if (style.jpeg) {
     cv::imencode(".jpg", bytes8, encoded, {cv::IMWRITE_JPEG_QUALITY, 70 + static_cast<int>(22 * u(random))});
   } else {
-    cv::imencode(".png", bytes8, encoded, {cv::IMWRITE_PNG_COMPRESSION, 1});
+    cv::imencode(style.lossless, bytes8, encoded, style.lossless == ".png" ? std::vector<int>{cv::IMWRITE_PNG_COMPRESSION, 1} : std::vector<int>{});
   }
   page.encoded.assign(encoded.begin(), encoded.end());
   return page;

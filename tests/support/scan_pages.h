@@ -26,6 +26,7 @@ struct PageStyle {
   bool effects = true;          // paper texture, light, shadow, rotation, blur, wobble; false: clean drawing
   bool sketch_underneath = false;  // a pencil sketch under the figure (for coloured ink)
   bool jpeg = true;             // encode as JPEG (quality 70–92), else PNG
+  std::string lossless = ".png";  // when not JPEG: ".png", ".tif" or ".bmp"
 };
 
 struct DrawnPage {

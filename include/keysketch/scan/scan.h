@@ -29,6 +29,9 @@ struct ScanOptions {
   std::string debug_path;
   // When set with debug_path, the picture names each joint by its label against this template.
   const Skeleton* label_with = nullptr;
+  // When set, one line is appended here for each piece of ink that was not read without failing the page: ink
+  // along the page's edge taken for its border, and a figure touching the edge that could not be read.
+  std::vector<std::string>* warnings = nullptr;
 
   // Empty when the options are usable, else why not.
   std::string Validate() const;
@@ -40,8 +43,10 @@ Result<double> ParseInkHue(const std::string& text);
 // Reads every stick figure on a page image (PNG, JPEG, TIFF, BMP; JPEG EXIF orientation honoured).
 // Returns the figures in reading order (rows top to bottom, left to right in a row), each with joints in the
 // image's pixels (x right, y down, after EXIF rotation) and bones, checked by ValidateFigure. Fails with a message
-// naming `path`: unreadable or truncated file, over max_pixels, empty page, a figure in several pieces, or
-// "found 13 joint regions, template has 15".
+// naming `path`: unreadable or truncated file, over max_pixels (checked from the header, before decoding), empty
+// page, a figure in several pieces, or "found 13 joint regions, template has 15". A figure touching the page's
+// edge is read like any other; when it cannot be, that is a warning (options.warnings) and the page's other
+// figures are still returned — or the error, when the page holds no other figure.
 Result<std::vector<Figure>> ScanImageFile(const std::string& path, const ScanOptions& options);
 
 // As ScanImageFile for an encoded image held in memory; `name` stands for the file in messages.

@@ -1,0 +1,73 @@
+// The picture of what was found. Drawn over a reduced, pale grey copy of the page quantised to a few shades, so the
+// PNG stays small (a full-size colour page with its paper texture does not compress) while the marks and labels,
+// drawn after reducing, stay sharp.
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "scan_internal.h"
+
+namespace keysketch::scan::internal {
+namespace {
+
+constexpr int kMaxSide = 1600;
+
+// OpenCV's Hershey fonts draw ASCII only: the messages' dashes and multiplication signs, spelled out.
+std::string Ascii(const std::string& text) {
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text.compare(i, 3, "\u2013") == 0) out += '-', i += 2;
+    else if (text.compare(i, 2, "\u00d7") == 0) out += 'x', i += 1;
+    else if (static_cast<unsigned char>(text[i]) < 0x80) out += text[i];
+    else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) out += '?';
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string DebugPicturePng(const cv::Mat& page, const cv::Mat& ink, const std::vector<FoundFigure>& found,
+                            const std::vector<std::vector<std::string>>& labels, const std::string& message) {
+  const double scale = std::min(1.0, static_cast<double>(kMaxSide) / std::max(page.cols, page.rows));
+  const cv::Size size(std::max(1, static_cast<int>(std::lround(page.cols * scale))),
+                      std::max(1, static_cast<int>(std::lround(page.rows * scale))));
+  cv::Mat grey, small_ink;
+  cv::cvtColor(page, grey, cv::COLOR_BGR2GRAY);
+  cv::resize(grey, grey, size, 0, 0, cv::INTER_AREA);
+  cv::resize(ink, small_ink, size, 0, 0, cv::INTER_AREA);
+  // Paper and pencil kept faint (175..255), in steps of 16: texture and JPEG noise flatten into few shades.
+  grey.forEach<unsigned char>([](unsigned char& g, const int*) { g = static_cast<unsigned char>(175 + (g * 80 / 255) / 16 * 16); });
+  cv::Mat picture;
+  cv::cvtColor(grey, picture, cv::COLOR_GRAY2BGR);
+  picture.setTo(cv::Scalar(120, 200, 120), small_ink > 96);  // the ink that was read, in pale green
+
+  const double unit = std::max(1.0, std::max(size.width, size.height) / 1000.0);
+  const int thick = std::max(1, static_cast<int>(std::lround(unit * 1.5)));
+  auto at = [&](const cv::Point2d& p) { return cv::Point2d(p.x * scale, p.y * scale); };
+  for (size_t f = 0; f < found.size(); ++f) {
+    const FoundFigure& fig = found[f];
+    const cv::Scalar colour = fig.ok ? cv::Scalar(200, 60, 0) : cv::Scalar(0, 0, 230);
+    const cv::Rect box(at(fig.box.tl()), at(fig.box.br()));
+    cv::rectangle(picture, box, colour, thick);
+    cv::putText(picture, std::to_string(f + 1), box.tl() + cv::Point(0, -static_cast<int>(4 * unit)),
+                cv::FONT_HERSHEY_SIMPLEX, 0.8 * unit, colour, thick, cv::LINE_AA);
+    for (const auto& [a, b] : fig.bones) cv::line(picture, at(fig.joints[a]), at(fig.joints[b]), colour, thick, cv::LINE_AA);
+    for (size_t j = 0; j < fig.joints.size(); ++j) {
+      const cv::Point2d p = at(fig.joints[j]);
+      cv::circle(picture, p, static_cast<int>(std::lround(3 * unit)), cv::Scalar(0, 0, 230), cv::FILLED, cv::LINE_AA);
+      const std::string& text = f < labels.size() && j < labels[f].size() ? labels[f][j] : std::to_string(j);
+      cv::putText(picture, text, p + cv::Point2d(5 * unit, -3 * unit), cv::FONT_HERSHEY_SIMPLEX, 0.45 * unit,
+                  cv::Scalar(120, 0, 120), 1, cv::LINE_AA);
+    }
+  }
+  if (!message.empty()) {
+    cv::putText(picture, Ascii(message), cv::Point(static_cast<int>(10 * unit), static_cast<int>(25 * unit)),
+                cv::FONT_HERSHEY_SIMPLEX, 0.6 * unit, cv::Scalar(0, 0, 230), thick, cv::LINE_AA);
+  }
+  std::vector<unsigned char> png;
+  cv::imencode(".png", picture, png, {cv::IMWRITE_PNG_COMPRESSION, 6});
+  return std::string(png.begin(), png.end());
+}
+
+}  // namespace keysketch::scan::internal

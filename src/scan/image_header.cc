@@ -1,0 +1,135 @@
+// Width and height from an image file's header, without decoding: so a page over the pixel limit is refused before
+// any decoder allocates for it. OpenCV's own limit (OPENCV_IO_MAX_IMAGE_PIXELS) is read once per process from the
+// environment, so it cannot carry a per-call limit.
+#include <cstdint>
+
+#include "scan_internal.h"
+
+namespace keysketch::scan::internal {
+namespace {
+
+struct Bytes {
+  const std::string& s;
+  bool little = false;
+  bool Has(size_t at, size_t n) const { return at <= s.size() && n <= s.size() - at; }
+  std::uint64_t U(size_t at, int n) const {  // caller checked Has(at, n)
+    std::uint64_t v = 0;
+    for (int k = 0; k < n; ++k) {
+      const std::uint64_t byte = static_cast<unsigned char>(s[at + k]);
+      v |= little ? byte << (8 * k) : byte << (8 * (n - 1 - k));
+    }
+    return v;
+  }
+};
+
+bool StartsWith(const std::string& s, const char* magic, size_t n) { return s.size() >= n && s.compare(0, n, magic, n) == 0; }
+
+ImageHeader Png(const std::string& s) {
+  ImageHeader h{ImageFormat::kPng};
+  const Bytes b{s};
+  if (b.Has(12, 12) && s.compare(12, 4, "IHDR") == 0) h.width = b.U(16, 4), h.height = b.U(20, 4);
+  return h;
+}
+
+// Markers up to the first frame header (SOF0–SOF15 but DHT C4, JPG C8, DAC CC); none before the scan: unknown.
+ImageHeader Jpeg(const std::string& s) {
+  ImageHeader h{ImageFormat::kJpeg};
+  const Bytes b{s};
+  size_t i = 2;
+  while (b.Has(i, 2)) {
+    if (static_cast<unsigned char>(s[i]) != 0xFF) return h;
+    const unsigned m = static_cast<unsigned char>(s[i + 1]);
+    if (m == 0xFF) {  // fill byte
+      ++i;
+      continue;
+    }
+    if (m == 0x01 || (m >= 0xD0 && m <= 0xD8)) {  // markers without a length
+      i += 2;
+      continue;
+    }
+    if (m == 0xD9 || m == 0xDA || !b.Has(i + 2, 2)) return h;
+    const size_t length = b.U(i + 2, 2);
+    if (length < 2) return h;
+    if (m >= 0xC0 && m <= 0xCF && m != 0xC4 && m != 0xC8 && m != 0xCC) {
+      if (b.Has(i + 5, 4)) h.height = b.U(i + 5, 2), h.width = b.U(i + 7, 2);
+      return h;
+    }
+    i += 2 + length;
+  }
+  return h;
+}
+
+// The first image file directory's ImageWidth (256) and ImageLength (257); classic TIFF and BigTIFF.
+ImageHeader Tiff(const std::string& s) {
+  ImageHeader h{ImageFormat::kTiff};
+  Bytes b{s, s[0] == 'I'};
+  if (!b.Has(0, 8)) return h;
+  const bool big = b.U(2, 2) == 43;
+  if (big && !b.Has(8, 8)) return h;
+  const std::uint64_t ifd = big ? b.U(8, 8) : b.U(4, 4);
+  const size_t count_size = big ? 8 : 2, entry_size = big ? 20 : 12, value_at = big ? 12 : 8;
+  // Writers may put the directory after the pixel data: a file cut short loses it.
+  h.truncated = true;
+  if (!b.Has(ifd, count_size)) return h;
+  const std::uint64_t entries = b.U(ifd, static_cast<int>(count_size));
+  if (entries > s.size() / entry_size) return h;
+  for (std::uint64_t e = 0; e < entries; ++e) {
+    const size_t at = ifd + count_size + e * entry_size;
+    if (!b.Has(at, entry_size)) return h;
+    const std::uint64_t tag = b.U(at, 2), type = b.U(at + 2, 2);
+    const int n = type == 3 ? 2 : type == 4 ? 4 : type == 16 ? 8 : 0;  // SHORT, LONG, LONG8
+    if (n == 0 || (tag != 256 && tag != 257)) continue;
+    (tag == 256 ? h.width : h.height) = b.U(at + value_at, n);
+  }
+  h.truncated = false;
+  return h;
+}
+
+// BITMAPCOREHEADER (12 bytes: 16-bit sizes) or the later headers (32-bit, height negative for top-down rows).
+ImageHeader Bmp(const std::string& s) {
+  ImageHeader h{ImageFormat::kBmp};
+  const Bytes b{s, true};
+  if (!b.Has(14, 4)) return h;
+  const std::uint64_t header_size = b.U(14, 4);
+  std::uint64_t bits = 0, compression = 0;
+  if (header_size == 12 && b.Has(18, 8)) {
+    h.width = b.U(18, 2), h.height = b.U(20, 2), bits = b.U(24, 2);
+  } else if (header_size >= 40 && b.Has(18, 16)) {
+    const auto width = static_cast<std::int32_t>(b.U(18, 4)), height = static_cast<std::int32_t>(b.U(22, 4));
+    h.width = width < 0 ? 0 : static_cast<std::uint64_t>(width);
+    h.height = static_cast<std::uint64_t>(height < 0 ? -std::int64_t{height} : std::int64_t{height});
+    bits = b.U(28, 2), compression = b.U(30, 4);
+  }
+  // Uncompressed rows (BI_RGB, BI_BITFIELDS) have a known size: a file shorter than its pixel data is truncated.
+  if ((compression == 0 || compression == 3) && bits > 0 && h.width < (1u << 24) && h.height < (1u << 24)) {
+    const std::uint64_t row = (h.width * bits + 31) / 32 * 4;
+    h.truncated = b.U(10, 4) + row * h.height > s.size();
+  }
+  return h;
+}
+
+}  // namespace
+
+ImageHeader ReadImageHeader(const std::string& bytes) {
+  if (StartsWith(bytes, "\x89PNG\r\n\x1A\n", 8)) {
+    ImageHeader h = Png(bytes);
+    // A PNG ends with its IEND chunk (allowing a little trailing junk).
+    h.truncated = bytes.find("IEND", bytes.size() >= 64 ? bytes.size() - 64 : 0) == std::string::npos;
+    return h;
+  }
+  if (StartsWith(bytes, "\xFF\xD8\xFF", 3)) {
+    ImageHeader h = Jpeg(bytes);
+    // A JPEG ends with its end-of-image marker after the last scan.
+    const size_t eoi = bytes.rfind("\xFF\xD9"), sos = bytes.rfind("\xFF\xDA");
+    h.truncated = eoi == std::string::npos || sos == std::string::npos || eoi < sos;
+    return h;
+  }
+  if (StartsWith(bytes, "II*\0", 4) || StartsWith(bytes, "MM\0*", 4) || StartsWith(bytes, "II+\0", 4) ||
+      StartsWith(bytes, "MM\0+", 4)) {
+    return Tiff(bytes);
+  }
+  if (StartsWith(bytes, "BM", 2)) return Bmp(bytes);
+  return {};
+}
+
+}  // namespace keysketch::scan::internal
