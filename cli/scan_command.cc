@@ -11,6 +11,8 @@
 
 namespace keysketch::cli {
 
+namespace fs = std::filesystem;
+
 Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, const std::string& ink,
                              const std::string& debug_path) {
   scan::ScanOptions options;
@@ -18,13 +20,16 @@ Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, 
   options.template_name = skeleton.name;
   options.debug_path = debug_path;
   options.label_with = &skeleton;
+  std::vector<std::string> warnings;
+  options.warnings = &warnings;
   if (!ink.empty()) {
     Result<double> hue = scan::ParseInkHue(ink);
     if (!hue) return Error{hue.error()};
     options.ink_hue_deg = *hue;
   }
   Result<std::vector<Figure>> figures = scan::ScanImageFile(path, options);
-  if (!figures) return Error{figures.error()};
+  if (!figures) return Error{figures.error()};  // one line: the error alone, without the page's warnings
+  for (const std::string& w : warnings) std::cerr << "keysketch: warning: " << w << "\n";
   ScannedPage page;
   page.figures = std::move(*figures);
   for (size_t k = 0; k < page.figures.size(); ++k) {
@@ -53,10 +58,15 @@ std::string OutputPath(const std::string& output, size_t k, size_t count) {
 int RunScan(const ScanCommandOptions& o) {
   Result<Skeleton> skeleton = LoadTemplate(o.common.template_name);
   if (!skeleton) return Fail(skeleton.error());
+  std::error_code absent_before;
+  const auto before = fs::last_write_time(o.debug, absent_before);  // the picture is drawn only once the page is decoded
   Result<ScannedPage> page = ScanPage(o.image, *skeleton, o.ink, o.debug);
   if (!page) {
-    if (!o.debug.empty()) std::cerr << "keysketch: what was found is drawn in " << o.debug << "\n";
-    return Fail(page.error());
+    std::error_code missing;
+    const auto after = fs::last_write_time(o.debug, missing);
+    const bool drawn = !o.debug.empty() && !missing && (absent_before || after != before);
+    // One line still: where to look is part of it.
+    return Fail(page.error() + (drawn ? " (what was found is drawn in " + o.debug + ")" : ""));
   }
   const size_t count = page->figures.size();
   if (o.output == "-") {

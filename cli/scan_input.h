@@ -19,7 +19,8 @@ struct ScannedPage {
 };
 
 // Scans `path` for figures of `skeleton`; `ink` is empty (dark ink) or an --ink value; `debug_path` as
-// scan::ScanOptions::debug_path.
+// scan::ScanOptions::debug_path. On success, ink that was not read (a figure at the page's edge, a border) is
+// reported on stderr, one "keysketch: warning: " line each.
 Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, const std::string& ink,
                              const std::string& debug_path);
 

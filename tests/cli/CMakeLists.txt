@@ -3,6 +3,12 @@ keysketch_test(cli_test cli_test.cc)
 target_compile_definitions(cli_test PRIVATE KEYSKETCH_CLI="$<TARGET_FILE:keysketch>")
 add_dependencies(cli_test keysketch)
 
+# keysketch scan and reconstruct on the example pages in examples/scans; zlib checks the debug PNG.
+find_package(ZLIB REQUIRED)
+keysketch_test(scan_cli_test scan_cli_test.cc ZLIB::ZLIB)
+target_compile_definitions(scan_cli_test PRIVATE KEYSKETCH_CLI="$<TARGET_FILE:keysketch>")
+add_dependencies(scan_cli_test keysketch)
+
 # The evaluation on a small subset of the shared motion capture: the report must be produced (docs/evaluation.md).
 add_test(NAME keysketch_eval_subset
          COMMAND bash -c "if [ ! -d '${KEYSKETCH_SHARED_DATA_DIR}/mocap' ]; then echo 'no shared motion capture: skipped'; exit 77; fi; \

@@ -4,11 +4,8 @@
 // not at all.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -17,57 +14,18 @@
 #include <utility>
 #include <vector>
 
+#include "run_keysketch.h"
 #include "temp_dir.h"
 
 namespace keysketch {
 namespace {
 
 namespace fs = std::filesystem;
+using namespace cli_testing;
 using nlohmann::json;
 using ::testing::HasSubstr;
 using ::testing::IsEmpty;
 using ::testing::StartsWith;
-
-struct Output {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string Quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// Runs `keysketch <args>` in `dir` with the bundled templates; stdout through popen, stderr through a file.
-Output Keysketch(const testing::TempDir& dir, const std::string& args) {
-  const std::string err_file = dir / ".stderr";
-  const std::string command = "cd " + Quoted(dir.path().string()) + " && KEYSKETCH_TEMPLATES=" +
-                              Quoted(KEYSKETCH_TEMPLATE_DIR) + " " + Quoted(KEYSKETCH_CLI) + " " + args + " 2>" +
-                              Quoted(err_file);
-  Output result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) {
-    ADD_FAILURE() << "cannot run " << command;
-    return result;
-  }
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.err = ReadText(err_file);
-  fs::remove(err_file);
-  return result;
-}
 
 // A standing human drawn facing the viewer, joints in the `human` template's order (its left on the image's
 // right), and the template's bones.
@@ -114,17 +72,6 @@ std::string RaisedArmText() {
   joints[4] = {600, 240};
   joints[5] = {670, 220};
   return FigureText(joints, kHumanBones);
-}
-
-// Checks the contract for a bad input: non-zero exit, nothing on stdout, one line on stderr starting with
-// "keysketch: " that contains each of `parts`.
-void ExpectOneLineError(const Output& o, const std::vector<std::string>& parts) {
-  EXPECT_NE(o.exit_code, 0);
-  EXPECT_THAT(o.out, IsEmpty());
-  EXPECT_THAT(o.err, StartsWith("keysketch: "));
-  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
-  EXPECT_FALSE(o.err.empty() || o.err.back() != '\n') << o.err;
-  for (const std::string& part : parts) EXPECT_THAT(o.err, HasSubstr(part));
 }
 
 TEST(CliTest, GoodFigure) {

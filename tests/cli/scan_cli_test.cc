@@ -1,0 +1,204 @@
+// `keysketch scan` and `keysketch reconstruct` on page images, run as a user runs them: the example pages read to
+// their truth files, --ink and sheets, the --debug picture is a whole PNG (every chunk's CRC and the pixel data
+// inflated by zlib to its exact size), and each bad input gives its one-line error.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "keysketch/io/figure_file.h"
+#include "run_keysketch.h"
+#include "scan/scan_accuracy_common.h"
+#include "synthetic.h"
+#include "temp_dir.h"
+
+namespace keysketch {
+namespace {
+
+using namespace cli_testing;
+using nlohmann::json;
+using ::testing::HasSubstr;
+using ::testing::IsEmpty;
+
+const std::string kScans = std::string(KEYSKETCH_SOURCE_DIR) + "/examples/scans/";
+
+void ExpectMatchesTruth(const std::string& found_path, const std::string& truth_path) {
+  const Skeleton human = testing::LoadBundled("human");
+  Result<Figure> found = io::ReadFigure(found_path);
+  Result<Figure> truth = io::ReadFigure(truth_path);
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_TRUE(truth) << truth.error();
+  const testing::Comparison c = testing::Compare(human, *found, *truth);
+  EXPECT_TRUE(c.topology) << found_path;
+  EXPECT_TRUE(c.labeling) << found_path;
+  EXPECT_LT(c.sum_error_px / std::max(1, c.joints), 1.5) << found_path;
+}
+
+std::uint32_t Be32(const std::string& s, size_t at) {
+  std::uint32_t v = 0;
+  for (int k = 0; k < 4; ++k) v = v << 8 | static_cast<unsigned char>(s[at + k]);
+  return v;
+}
+
+struct PngCheck {
+  bool whole = false;  // signature, IHDR first, IEND last, every CRC right, IDAT inflates to the exact size
+  std::uint32_t width = 0, height = 0;
+  std::string why;
+};
+
+// Walks the chunks of an 8-bit RGB PNG and inflates its pixel data with zlib: independent of the writer.
+PngCheck CheckPng(const std::string& png) {
+  PngCheck r;
+  if (png.compare(0, 8, "\x89PNG\r\n\x1A\n", 8) != 0) return r.why = "no PNG signature", r;
+  std::string idat;
+  bool end = false;
+  for (size_t at = 8; at < png.size() && !end;) {
+    if (at + 12 > png.size()) return r.why = "a chunk runs past the file", r;
+    const std::uint32_t length = Be32(png, at);
+    if (at + 12 + length > png.size()) return r.why = "a chunk runs past the file", r;
+    const std::string type = png.substr(at + 4, 4);
+    const std::uint32_t crc = static_cast<std::uint32_t>(
+        crc32(0, reinterpret_cast<const Bytef*>(png.data() + at + 4), static_cast<uInt>(length + 4)));
+    if (crc != Be32(png, at + 8 + length)) return r.why = "bad CRC in " + type, r;
+    if (at == 8 && type != "IHDR") return r.why = "IHDR is not first", r;
+    if (type == "IHDR") {
+      r.width = Be32(png, at + 8), r.height = Be32(png, at + 12);
+      if (png[at + 16] != 8 || png[at + 17] != 2) return r.why = "not 8-bit RGB", r;
+    }
+    if (type == "IDAT") idat += png.substr(at + 8, length);
+    end = type == "IEND";
+    at += 12 + length;
+  }
+  if (!end) return r.why = "no IEND", r;
+  const uLongf expected = static_cast<uLongf>(r.height) * (1 + 3 * static_cast<uLongf>(r.width));
+  std::string pixels(expected + 1, '\0');
+  uLongf got = pixels.size();
+  if (uncompress(reinterpret_cast<Bytef*>(pixels.data()), &got, reinterpret_cast<const Bytef*>(idat.data()),
+                 static_cast<uLong>(idat.size())) != Z_OK) {
+    return r.why = "IDAT does not inflate", r;
+  }
+  if (got != expected) return r.why = "IDAT inflates to " + std::to_string(got) + " bytes, not " + std::to_string(expected), r;
+  r.whole = true;
+  return r;
+}
+
+// A blank white page as an uncompressed 24-bit BMP.
+std::string BlankBmp(int width, int height) {
+  auto le32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v & 255), static_cast<char>((v >> 8) & 255),
+                       static_cast<char>((v >> 16) & 255), static_cast<char>(v >> 24)};
+  };
+  const std::uint32_t row = (3 * width + 3) / 4 * 4;
+  return "BM" + le32(54 + row * height) + le32(0) + le32(54) + le32(40) + le32(width) + le32(height) +
+         std::string("\x01\x00\x18\x00", 4) + std::string(24, '\0') + std::string(row * height, '\xFF');
+}
+
+TEST(ScanCli, ReadsAnExamplePageToItsTruth) {
+  testing::TempDir dir;
+  const Output o = Keysketch(dir, "scan " + Quoted(kScans + "a4-ballpoint.jpg") + " -o fig.json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.err, IsEmpty());
+  EXPECT_THAT(o.out, HasSubstr("a4-ballpoint.jpg: 15 joints, 14 bones -> fig.json"));
+  ExpectMatchesTruth(dir / "fig.json", kScans + "a4-ballpoint.truth.json");
+
+  const Output stdout_json = Keysketch(dir, "scan " + Quoted(kScans + "a4-ballpoint.jpg") + " -o -");
+  ASSERT_EQ(stdout_json.exit_code, 0) << stdout_json.err;
+  dir.Write("stdout.json", stdout_json.out);
+  ExpectMatchesTruth(dir / "stdout.json", kScans + "a4-ballpoint.truth.json");
+}
+
+TEST(ScanCli, RedInkAndASheetOfSix) {
+  testing::TempDir dir;
+  const Output red = Keysketch(dir, "scan " + Quoted(kScans + "red-over-sketch.jpg") + " --ink red -o red.json");
+  ASSERT_EQ(red.exit_code, 0) << red.err;
+  ExpectMatchesTruth(dir / "red.json", kScans + "red-over-sketch.truth.json");
+
+  const Output sheet = Keysketch(dir, "scan " + Quoted(kScans + "sheet-of-six.jpg") + " -o key.json");
+  ASSERT_EQ(sheet.exit_code, 0) << sheet.err;
+  for (int k = 1; k <= 6; ++k) {
+    EXPECT_THAT(sheet.out, HasSubstr("sheet-of-six.jpg#" + std::to_string(k) + ": 15 joints, 14 bones -> key-" +
+                                     std::to_string(k) + ".json"));
+    ExpectMatchesTruth(dir / ("key-" + std::to_string(k) + ".json"),
+                       kScans + "sheet-of-six.truth-" + std::to_string(k) + ".json");
+  }
+}
+
+TEST(ScanCli, DebugPictureIsAWholeSmallPng) {
+  testing::TempDir dir;
+  const Output o = Keysketch(dir, "scan " + Quoted(kScans + "a4-ballpoint.jpg") + " --debug found.png");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("what was found is drawn in found.png"));
+  const std::string png = ReadText(dir / "found.png");
+  const PngCheck check = CheckPng(png);
+  EXPECT_TRUE(check.whole) << check.why;
+  // The page is 2480 × 3508: reduced to 1600 px on its long side, keeping its shape.
+  EXPECT_EQ(check.height, 1600u);
+  EXPECT_EQ(check.width, 1131u);
+  EXPECT_LT(png.size(), 1'000'000u);
+}
+
+TEST(ScanCli, WrongJointCountNamesTheCountAndThePicture) {
+  testing::TempDir dir;
+  // The human page read against the 17-joint quadruped.
+  const Output o =
+      Keysketch(dir, "scan " + Quoted(kScans + "a4-ballpoint.jpg") + " --template quadruped --debug found.png");
+  ExpectOneLineError(o, {"a4-ballpoint.jpg: (x ", "found 15 joint regions, template `quadruped` has 17",
+                         "(what was found is drawn in found.png)"});
+  EXPECT_TRUE(CheckPng(ReadText(dir / "found.png")).whole);
+}
+
+TEST(ScanCli, EachBadInputHasItsOneLineError) {
+  testing::TempDir dir;
+  dir.Write("blank.bmp", BlankBmp(400, 300));
+  ExpectOneLineError(Keysketch(dir, "scan blank.bmp"), {"blank.bmp: no ink found: the page is empty"});
+  dir.Write("notes.png", "not an image at all\n");
+  ExpectOneLineError(Keysketch(dir, "scan notes.png"), {"notes.png: not a readable PNG, JPEG, TIFF or BMP image"});
+  const std::string page = ReadText(kScans + "a4-ballpoint.jpg");
+  dir.Write("cut.jpg", page.substr(0, page.size() / 2));
+  ExpectOneLineError(Keysketch(dir, "scan cut.jpg --debug found.png"), {"cut.jpg: the image file is truncated"});
+  EXPECT_FALSE(std::filesystem::exists(dir / "found.png"));  // nothing decoded, nothing drawn, none claimed
+  // A JPEG header claiming 60000 × 60000 pixels, then the end marker.
+  dir.Write("huge.jpg", std::string("\xFF\xD8\xFF\xC0\x00\x11\x08\xEA\x60\xEA\x60\x03\x01\x22\x00\x02\x11\x01\x03"
+                                    "\x11\x01\xFF\xD9", 23));
+  ExpectOneLineError(Keysketch(dir, "scan huge.jpg"),
+                     {"huge.jpg: the image is 60000 × 60000 = 3600000000 pixels, over the limit of 60000000"});
+  ExpectOneLineError(Keysketch(dir, "scan missing.png"), {"missing.png: cannot open the file"});
+  ExpectOneLineError(Keysketch(dir, "scan " + Quoted(kScans + "red-over-sketch.jpg") + " --ink mauve"),
+                     {"--ink 'mauve'"});
+}
+
+// reconstruct given the sheet's image makes the same keyframes as given its six truth files: the same labels,
+// and joints within the scan's error (1.5 px at the fixed scale of 300 px a unit; no optimization, so each
+// keyframe's joints are its own).
+TEST(ScanCli, ReconstructReadsImagesAsKeyframes) {
+  testing::TempDir dir;
+  const std::string options = " --scale 300 --no-optimize -q";
+  const Output scanned = Keysketch(dir, "reconstruct " + Quoted(kScans + "sheet-of-six.jpg") + options + " -o scanned.json");
+  ASSERT_EQ(scanned.exit_code, 0) << scanned.err;
+  std::string truths;
+  for (int k = 1; k <= 6; ++k) truths += " " + Quoted(kScans + "sheet-of-six.truth-" + std::to_string(k) + ".json");
+  const Output truth = Keysketch(dir, "reconstruct" + truths + options + " -o truth.json");
+  ASSERT_EQ(truth.exit_code, 0) << truth.err;
+  const json s = json::parse(ReadText(dir / "scanned.json")), t = json::parse(ReadText(dir / "truth.json"));
+  ASSERT_EQ(s["keyframes"].size(), 6u);
+  ASSERT_EQ(t["keyframes"].size(), 6u);
+  for (int k = 0; k < 6; ++k) {
+    const json& ks = s["keyframes"][k];
+    const json& kt = t["keyframes"][k];
+    EXPECT_THAT(ks["figure"].get<std::string>(), HasSubstr("sheet-of-six.jpg#" + std::to_string(k + 1)));
+    ASSERT_EQ(kt["joints"].size(), 15u);
+    for (const auto& [joint, xyz] : kt["joints"].items()) {
+      ASSERT_TRUE(ks["joints"].contains(joint)) << joint;
+      for (int axis = 0; axis < 2; ++axis) {  // X = u / s, Y = −v / s: the drawn joint, not the chosen depth
+        EXPECT_NEAR(ks["joints"][joint][axis].get<double>(), xyz[axis].get<double>(), 1.5 / 300) << k << " " << joint;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace keysketch
