@@ -11,7 +11,10 @@ namespace {
 
 // Centroid of each region of {dist > t}, after dilating the region by a disc of radius t (the ink's opening by
 // that disc, restricted to the region): the dot as drawn, without the lines' stubs.
-std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& dist, double t, int* count, std::vector<double>* radii) {
+// Also each region's depth (radius as drawn) and the largest elongation: the region's area over that of the disc
+// {dist > t} of a round dot as deep, π (R − t)².
+std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& dist, double t, int* count, std::vector<double>* radii,
+                                         double* elongation) {
   cv::Mat seeds = dist > t;
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(seeds, labels, stats, centroids, 8, CV_32S);
@@ -27,6 +30,8 @@ std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& dist, double t, int* cou
     double deepest = 0;
     cv::minMaxLoc(dist(inside), nullptr, &deepest, nullptr, nullptr, region);
     radii->push_back(deepest);
+    const double inner = std::max(0.5, deepest - t);
+    *elongation = std::max(*elongation, stats.at<int>(i, cv::CC_STAT_AREA) / (CV_PI * inner * inner));
     cv::Mat dot;
     cv::dilate(region, dot, disc);
     const cv::Moments m = cv::moments(dot, true);
@@ -117,7 +122,8 @@ JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
     return result;
   }
   result.threshold_px = 0.5 * (chosen->low + chosen->high);
-  result.centres_px = OpenedCentroids(dist, result.threshold_px, &result.count, &result.radii_px);
+  result.centres_px = OpenedCentroids(dist, result.threshold_px, &result.count, &result.radii_px,
+                                      &result.elongation);
   for (cv::Point2d& c : result.centres_px) c -= cv::Point2d(1, 1);  // undo the border
   result.ok = result.count == joint_count;
   return result;

@@ -66,6 +66,10 @@ std::string WriteDebug(const cv::Mat& page, const cv::Mat& ink, const std::vecto
 }
 
 // Reads one group of ink as a figure into `fig`; empty when it worked, else why not (naming `place`).
+// Drawn dots measure at most about 4 (generated pages: 4.1 on the smallest, 8 px dots); lines without dots, 34
+// (the pencil figure of a real phone photo).
+constexpr double kMaxDotElongation = 10;
+
 // A figure at the page's edge is whole when all its ink on the edge belongs to joint dots (a dot drawn over the
 // edge); a line running into the edge means the figure goes on beyond it. Empty when whole, else where it runs off.
 std::string RunsOffThePage(const internal::InkGroup& group, const internal::JointRegions& regions, cv::Size page) {
@@ -92,6 +96,11 @@ std::string ReadGroup(const internal::InkGroup& group, cv::Size page, const std:
   fig->box = group.box;
   const internal::JointRegions regions = internal::FindJointsByDistance(group.ink, options.joint_count);
   for (const cv::Point2d& c : regions.centres_px) fig->joints.push_back(c + cv::Point2d(group.box.tl()));
+  // Checked first: without dots, every other message would be a consequence of it.
+  if (regions.count >= 2 && regions.elongation > kMaxDotElongation) {
+    return place + ": no joint dots found (the thickest ink is stretches of line, not round dots); draw a filled "
+                   "dot at each joint, three times as wide as the lines (docs/scanning.md)";
+  }
   if (group.pieces > 1) {
     return place + ": the figure is in " + std::to_string(group.pieces) +
            " pieces of ink; every bone must be one unbroken line";

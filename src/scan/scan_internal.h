@@ -48,6 +48,9 @@ std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* border
 struct JointRegions {
   std::vector<cv::Point2d> centres_px;  // region centroids, crop pixels
   std::vector<double> radii_px;         // each region's deepest distance to paper: the dot's radius as drawn
+  // Largest region area over that of a round dot as deep: 1.5–4 for drawn dots, tens for stretches of line
+  // (a figure drawn without dots, whose thickest places are where lines cross or the pencil pressed).
+  double elongation = 0;
   double threshold_px = 0;              // distance-transform threshold that gave them
   int count = 0;                        // regions found (== the wanted count on success)
   bool ok = false;

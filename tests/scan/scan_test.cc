@@ -196,6 +196,31 @@ TEST(Scan, FigureCutOffByThePageEdgeIsReported) {
   EXPECT_THAT(alone.error(), HasSubstr("; it touches the page's edge and is not read"));
 }
 
+// A figure drawn without dots (dots no wider than the lines) is refused for what it is, not for a consequence.
+TEST(Scan, FigureWithoutDotsSaysSo) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;
+  style.dot_radius_px = 2.5;
+  style.line_width_px = 6;
+  auto found = scan::ScanImageBytes(DrawPage({Standing(human, 1500, {1240, 1754})}, style, 15).encoded, "lines.jpg",
+                                    HumanOptions(human));
+  ASSERT_FALSE(found);
+  EXPECT_THAT(found.error(), HasSubstr("lines.jpg: (x "));
+  EXPECT_THAT(found.error(), HasSubstr("no joint dots found"));
+}
+
+// The shared data's real phone photo of a pencil stick figure (AnimatedDrawings char4, MIT), cropped to the figure
+// as its annotation is: drawn without dots, so it cannot be read, and the message says why.
+TEST(Scan, RealPencilFigureWithoutDots) {
+  const std::string path = std::string(KEYSKETCH_SHARED_DATA_DIR) + "/drawings/characters/char4/texture.png";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no shared drawings at " << path;
+  const Skeleton human = LoadBundled("human");
+  auto found = scan::ScanImageFile(path, HumanOptions(human));
+  ASSERT_FALSE(found);
+  EXPECT_THAT(found.error(), HasSubstr("texture.png: no figure found; (x "));
+  EXPECT_THAT(found.error(), HasSubstr("no joint dots found"));
+}
+
 TEST(Scan, EmptyPage) {
   const Skeleton human = LoadBundled("human");
   for (std::uint32_t seed : {1u, 2u, 3u}) {
