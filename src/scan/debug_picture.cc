@@ -5,6 +5,7 @@
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 #include "scan_internal.h"
 
@@ -17,10 +18,18 @@ constexpr int kMaxSide = 1600;
 std::string Ascii(const std::string& text) {
   std::string out;
   for (size_t i = 0; i < text.size(); ++i) {
-    if (text.compare(i, 3, "\u2013") == 0) out += '-', i += 2;
-    else if (text.compare(i, 2, "\u00d7") == 0) out += 'x', i += 1;
-    else if (static_cast<unsigned char>(text[i]) < 0x80) out += text[i];
-    else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) out += '?';
+    const auto byte = static_cast<unsigned char>(text[i]);
+    if (text.compare(i, 3, "\u2013") == 0) {
+      out += '-';
+      i += 2;
+    } else if (text.compare(i, 2, "\u00d7") == 0) {
+      out += 'x';
+      i += 1;
+    } else if (byte < 0x80) {
+      out += text[i];
+    } else if ((byte & 0xC0) != 0x80) {  // any other character, once
+      out += '?';
+    }
   }
   return out;
 }
@@ -61,10 +70,27 @@ std::string DebugPicturePng(const cv::Mat& page, const cv::Mat& ink, const std::
                   cv::Scalar(120, 0, 120), 1, cv::LINE_AA);
     }
   }
-  if (!message.empty()) {
-    cv::putText(picture, Ascii(message), cv::Point(static_cast<int>(10 * unit), static_cast<int>(25 * unit)),
-                cv::FONT_HERSHEY_SIMPLEX, 0.6 * unit, cv::Scalar(0, 0, 230), thick, cv::LINE_AA);
+  // The message, wrapped at word breaks to the picture's width.
+  std::istringstream words(Ascii(message));
+  std::string word, line;
+  int y = static_cast<int>(25 * unit);
+  const auto flush = [&] {
+    cv::putText(picture, line, cv::Point(static_cast<int>(10 * unit), y), cv::FONT_HERSHEY_SIMPLEX, 0.6 * unit,
+                cv::Scalar(0, 0, 230), thick, cv::LINE_AA);
+    y += static_cast<int>(24 * unit);
+  };
+  while (words >> word) {
+    const std::string longer = line.empty() ? word : line + " " + word;
+    int baseline = 0;
+    if (!line.empty() && cv::getTextSize(longer, cv::FONT_HERSHEY_SIMPLEX, 0.6 * unit, thick, &baseline).width >
+                             picture.cols - 20 * unit) {
+      flush();
+      line = word;
+    } else {
+      line = longer;
+    }
   }
+  if (!line.empty()) flush();
   std::vector<unsigned char> png;
   cv::imencode(".png", picture, png, {cv::IMWRITE_PNG_COMPRESSION, 6});
   return std::string(png.begin(), png.end());
