@@ -57,6 +57,10 @@ void BM_Decode(benchmark::State& state) {
                                           cv::IMREAD_COLOR));
   }
 }
+void BM_FindPage(benchmark::State& state) {  // looking for a photographed page's outline (none on a scan)
+  Fixture& f = Get();
+  for (auto _ : state) benchmark::DoNotOptimize(scan::internal::FindPage(f.page));
+}
 void BM_Binarize(benchmark::State& state) {
   Fixture& f = Get();
   for (auto _ : state) benchmark::DoNotOptimize(scan::internal::BinarizeInk(f.page, std::nullopt));
@@ -92,6 +96,7 @@ void BM_Bones(benchmark::State& state) {
 
 BENCHMARK(BM_ScanPageJpeg)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Decode)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FindPage)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Binarize)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SplitInk)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_JointsByDistanceTransform)->Unit(benchmark::kMillisecond);

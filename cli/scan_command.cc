@@ -1,7 +1,9 @@
 // keysketch scan IMAGE: read the stick figures on a scanned or photographed page and write them as figure files.
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <iostream>
+#include <sstream>
 
 #include "cli_options.h"
 #include "commands.h"
@@ -22,6 +24,8 @@ Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, 
   options.label_with = &skeleton;
   std::vector<std::string> warnings;
   options.warnings = &warnings;
+  scan::ScanPageInfo info;
+  options.page_info = &info;
   if (!ink.empty()) {
     Result<double> hue = scan::ParseInkHue(ink);
     if (!hue) return Error{hue.error()};
@@ -32,6 +36,13 @@ Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, 
   for (const std::string& w : warnings) std::cerr << "keysketch: warning: " << w << "\n";
   ScannedPage page;
   page.figures = std::move(*figures);
+  if (info.rectified) {
+    std::ostringstream note;
+    note << path << ": a photo at an angle: the page's corners";
+    for (const auto& c : info.corners_px) note << " (" << std::lround(c[0]) << ", " << std::lround(c[1]) << ")";
+    note << " mapped to a " << info.width_px << " × " << info.height_px << " px page, whose pixels the joints are in";
+    page.rectified = note.str();
+  }
   for (size_t k = 0; k < page.figures.size(); ++k) {
     page.names.push_back(page.figures.size() == 1 ? path : path + "#" + std::to_string(k + 1));
   }
@@ -74,6 +85,7 @@ int RunScan(const ScanCommandOptions& o) {
     std::cout << io::FigureToJson(page->figures[0]);
     return 0;
   }
+  if (!page->rectified.empty()) std::cout << page->rectified << "\n";
   for (size_t k = 0; k < count; ++k) {
     std::cout << page->names[k] << ": " << page->figures[k].joints_px.size() << " joints, "
               << page->figures[k].bones.size() << " bones";

@@ -16,6 +16,7 @@ namespace keysketch::cli {
 struct ScannedPage {
   std::vector<Figure> figures;
   std::vector<std::string> names;
+  std::string rectified;  // when the page was a photo at an angle: one line saying from where it was rectified
 };
 
 // Scans `path` for figures of `skeleton`; `ink` is empty (dark ink) or an --ink value; `debug_path` as

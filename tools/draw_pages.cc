@@ -1,6 +1,7 @@
 // draw_pages: generated pen-on-paper pages of stick figures, for trying the scan reader and for examples/scans/.
-//   draw_pages OUT_DIR [--count N] [--seed S] [--kind a4|phone|sheet|red] [--png]
-// Writes OUT_DIR/page-NN.jpg (or .png) and OUT_DIR/page-NN.truth-K.json: the true figure, template order.
+//   draw_pages OUT_DIR [--count N] [--seed S] [--kind a4|phone|sheet|red|tilted] [--png]
+// Writes OUT_DIR/page-NN.jpg (or .png) and OUT_DIR/page-NN.truth-K.json: the true figure, template order (for
+// tilted photos, as photographed, and page-NN.flat-K.json: on the flat page).
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <fstream>
@@ -24,7 +25,8 @@ int main(int argc, char** argv) {
   app.add_option("--count", count, "Pages")->capture_default_str();
   app.add_option("--seed", seed, "Random seed")->capture_default_str();
   app.add_option("--kind", kind, "a4 (one figure, 300 dpi), phone (3024x4032), sheet (six thumbnails), red (red ink "
-                 "over a pencil sketch)")->check(CLI::IsMember({"a4", "phone", "sheet", "red"}))->capture_default_str();
+                 "over a pencil sketch), tilted (an A4 page photographed at an angle on a table)")
+      ->check(CLI::IsMember({"a4", "phone", "sheet", "red", "tilted"}))->capture_default_str();
   app.add_flag("--png", png, "PNG instead of JPEG");
   CLI11_PARSE(app, argc, argv);
 
@@ -39,6 +41,8 @@ int main(int argc, char** argv) {
     style.width_px = 3024, style.height_px = 4032, style.dot_radius_px = 20, style.line_width_px = 6;
   } else if (kind == "sheet") {
     style.dot_radius_px = 8, style.line_width_px = 3;
+  } else if (kind == "tilted") {
+    style.tilt = 0.06;
   } else if (kind == "red") {
     style.ink = testing::PageInk::kRed, style.sketch_underneath = true;
   }
@@ -62,6 +66,9 @@ int main(int argc, char** argv) {
     std::ofstream(base + (png ? ".png" : ".jpg"), std::ios::binary) << page.encoded;
     for (size_t k = 0; k < page.truth.size(); ++k) {
       std::ofstream(base + ".truth-" + std::to_string(k + 1) + ".json") << io::FigureToJson(page.truth[k]);
+      if (!page.truth_flat.empty()) {
+        std::ofstream(base + ".flat-" + std::to_string(k + 1) + ".json") << io::FigureToJson(page.truth_flat[k]);
+      }
     }
     std::cout << base << (png ? ".png" : ".jpg") << ": " << page.truth.size() << " figures\n";
   }

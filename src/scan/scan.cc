@@ -234,6 +234,16 @@ Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::
   if (page.empty()) return Error{name + ": not a readable PNG, JPEG, TIFF or BMP image (the decoder failed)"};
   if (std::int64_t{page.cols} * page.rows > options.max_pixels) return over(page.cols, page.rows);  // never, by the header
   try {
+    std::optional<internal::PageQuad> quad;
+    if (options.rectify) quad = internal::FindPage(page);
+    if (quad) page = internal::RectifyPage(page, *quad);
+    if (options.page_info) {
+      *options.page_info = {page.cols, page.rows, quad.has_value(), {}};
+      for (int k = 0; quad && k < 4; ++k) {
+        options.page_info->corners_px[k][0] = quad->corners[k].x;
+        options.page_info->corners_px[k][1] = quad->corners[k].y;
+      }
+    }
     return ScanDecoded(page, name, options);
   } catch (const cv::Exception& e) {
     return Error{name + ": cannot process the image (" + e.msg + ")"};

@@ -2,6 +2,7 @@
 // header: OpenCV stays behind include/keysketch/scan/scan.h.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <opencv2/core.hpp>
 #include <optional>
@@ -72,6 +73,22 @@ JointRegions FindJointsByErosion(const cv::Mat& ink, int joint_count);
 // removed (a minimum spanning forest), which drops the spans over collinear joints.
 std::vector<std::pair<int, int>> FindBones(const cv::Mat& ink, const std::vector<cv::Point2d>& centres_px,
                                            double band_half_px);
+
+// A page seen in perspective: its corners in the photo (top-left, top-right, bottom-right, bottom-left) and the
+// size of the rectangle it is mapped to (the mean lengths of opposite sides; taken as √2, A4's, when within 12% of it).
+struct PageQuad {
+  std::array<cv::Point2d, 4> corners;
+  cv::Size size;
+};
+
+// The page of a phone photo, on a copy 1000 px across: when the middle's paper (90th percentile) is at least 60
+// grey levels brighter than the photo's rim, the largest region brighter than a quarter of the way from rim to
+// paper (ink closed over) whose convex outline is a quadrilateral of 20–97% of the photo, wholly inside it;
+// corners where lines fitted to the outline's sides meet. None for scans and for pages filling the photo.
+std::optional<PageQuad> FindPage(const cv::Mat& bgr);
+
+// The page mapped to its upright rectangle (cv::warpPerspective).
+cv::Mat RectifyPage(const cv::Mat& bgr, const PageQuad& page);
 
 // What was read of one figure, for the debug picture.
 struct FoundFigure {

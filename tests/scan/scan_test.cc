@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -356,6 +357,72 @@ TEST(Scan, RefusesHugeAndTruncatedHeadersBeforeDecoding) {
     EXPECT_THAT(cut.error(), ::testing::StartsWith(name + ": "));
     EXPECT_THAT(cut.error(), ::testing::AnyOf(HasSubstr("truncated"), HasSubstr("not a readable"))) << cut.error();
   }
+}
+
+// Mean distance from `a` to `b` (joint k to joint k) after the best similarity of a onto b (Umeyama's least
+// squares: rotation, scale, shift): what is left is the figure's shape error.
+double ShapeError(const Figure& a, const Figure& b) {
+  Eigen::Matrix2Xd from(2, a.joints_px.size()), to(2, a.joints_px.size());
+  for (size_t i = 0; i < a.joints_px.size(); ++i) from.col(i) = a.joints_px[i], to.col(i) = b.joints_px[i];
+  const Eigen::Matrix3d t = Eigen::umeyama(from, to, true);
+  const Eigen::Matrix2Xd moved = (t.topLeftCorner<2, 2>() * from).colwise() + t.topRightCorner<2, 1>();
+  return (moved - to).colwise().norm().mean();
+}
+
+// `found` in the order of `truth`'s joints, each the found joint nearest to it.
+Figure InTruthOrder(const Figure& found, const Figure& truth) {
+  Figure ordered = truth;
+  for (size_t j = 0; j < truth.joints_px.size(); ++j) {
+    double best = 1e18;
+    for (const auto& q : found.joints_px) {
+      if ((q - truth.joints_px[j]).norm() < best) best = (q - truth.joints_px[j]).norm(), ordered.joints_px[j] = q;
+    }
+  }
+  return ordered;
+}
+
+// Photos of an A4 page taken at an angle (each corner moved by up to 6% of the page): the page is found and
+// rectified, and the figure read has the drawn figure's shape (error after a similarity, against the joints on the
+// flat page), where the dots as photographed keep the camera's foreshortening.
+TEST(Scan, TiltedPhotoIsRectified) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;  // an A4 page at 300 dpi, photographed into a frame as large
+  style.tilt = 0.06;
+  double rectified_sum = 0, plain_sum = 0;
+  const int photos = 8;
+  int read = 0;
+  for (int k = 0; k < photos; ++k) {
+    const DrawnPage page = DrawPage({Standing(human, 2200, {1240, 1754}, 30 + k)}, style, 40 + k);
+    scan::ScanOptions options = HumanOptions(human);
+    scan::ScanPageInfo info;
+    options.page_info = &info;
+    auto found = scan::ScanImageBytes(page.encoded, "tilted.jpg", options);
+    if (!found || !info.rectified) {  // the page's outline not found (a shadow over a corner): counted, not read
+      std::cout << "photo " << k << ": " << (info.rectified ? "" : "page not found; ") << (found ? "" : found.error()) << "\n";
+      continue;
+    }
+    ASSERT_EQ(found->size(), 1u);
+    ++read;
+    EXPECT_NEAR(static_cast<double>(info.height_px) / info.width_px, std::sqrt(2.0), 1e-2) << k;  // A4's shape
+    Figure scaled = (*found)[0];  // the rectified page scaled to the flat one
+    for (auto& q : scaled.joints_px) q = q.cwiseProduct(Eigen::Vector2d(2480.0 / info.width_px, 3508.0 / info.height_px));
+    EXPECT_TRUE(Compare(human, scaled, page.truth_flat[0]).labeling) << k;
+    // Matched on the page scaled back, measured as rectified: a wrong aspect ratio counts.
+    Figure as_read = InTruthOrder(scaled, page.truth_flat[0]);
+    for (auto& q : as_read.joints_px) q = q.cwiseQuotient(Eigen::Vector2d(2480.0 / info.width_px, 3508.0 / info.height_px));
+    const double rectified = ShapeError(as_read, page.truth_flat[0]);
+    // Without rectifying, even a perfect reader would give the dots as photographed: the camera's foreshortening.
+    const double unrectified = ShapeError(page.truth[0], page.truth_flat[0]);
+    std::cout << "photo " << k << ": shape error " << rectified << " px rectified, " << unrectified
+              << " px as photographed\n";
+    rectified_sum += rectified;
+    plain_sum += unrectified;
+  }
+  std::cout << "tilted photos: " << read << " of " << photos << " rectified and read; mean shape error "
+            << rectified_sum / read << " px rectified, " << plain_sum / read << " px as photographed\n";
+  EXPECT_GE(read, 6);
+  EXPECT_LT(rectified_sum / read, 2.0);
+  EXPECT_GT(plain_sum / read, 5 * rectified_sum / read);
 }
 
 // A phone photo stored sideways with EXIF orientation 6 (rotate 90 degrees clockwise to view): joints come in

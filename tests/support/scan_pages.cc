@@ -198,6 +198,32 @@ DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, s
   cv::split(image, channels);
   for (cv::Mat& c : channels) c = c.mul(light);
   cv::merge(channels, image);
+  if (style.tilt > 0) {
+    const float w = static_cast<float>(size.width), h = static_cast<float>(size.height);
+    const std::vector<cv::Point2f> flat = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+    std::vector<cv::Point2f> seen;
+    for (const cv::Point2f& c : flat) {
+      const cv::Point2f jitter(static_cast<float>((2 * u(random) - 1) * style.tilt * w),
+                               static_cast<float>((2 * u(random) - 1) * style.tilt * h));
+      seen.push_back(cv::Point2f(0.5f * w, 0.5f * h) + 0.8f * (c - cv::Point2f(0.5f * w, 0.5f * h)) + jitter);
+    }
+    const cv::Mat homography = cv::getPerspectiveTransform(flat, seen);
+    cv::Mat table(size, CV_32FC3, cv::Scalar(70, 85, 100)), grain(size, CV_32F);
+    cv::randn(grain, 0, 10);
+    cv::GaussianBlur(grain, grain, {0, 0}, 2.0);
+    cv::Mat grain3;
+    cv::cvtColor(grain, grain3, cv::COLOR_GRAY2BGR);
+    table += grain3;
+    cv::warpPerspective(image, table, homography, size, cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
+    image = table;
+    page.truth_flat = page.truth;
+    for (Figure& f : page.truth) {
+      std::vector<cv::Point2d> in, out;
+      for (const auto& q : f.joints_px) in.emplace_back(q.x(), q.y());
+      cv::perspectiveTransform(in, out, homography);
+      for (size_t j = 0; j < out.size(); ++j) f.joints_px[j] = Eigen::Vector2d(out[j].x, out[j].y);
+    }
+  }
   if (style.effects) cv::GaussianBlur(image, image, {0, 0}, 0.6 + 0.6 * u(random));
   cv::Mat bytes8;
   image.convertTo(bytes8, CV_8UC3);

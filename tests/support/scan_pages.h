@@ -27,11 +27,15 @@ struct PageStyle {
   bool sketch_underneath = false;  // a pencil sketch under the figure (for coloured ink)
   bool jpeg = true;             // encode as JPEG (quality 70–92), else PNG
   std::string lossless = ".png";  // when not JPEG: ".png", ".tif" or ".bmp"
+  // A phone photo taken at an angle: > 0 shows the page in perspective on a dark table, filling about 80% of the
+  // frame, each corner moved by up to this fraction of the page's size.
+  double tilt = 0;
 };
 
 struct DrawnPage {
   std::string encoded;           // the image file's bytes
   std::vector<Figure> truth;     // per figure, reading order: joints in template order, page pixels; template bones
+  std::vector<Figure> truth_flat;  // with tilt: the same joints on the page before the perspective, else empty
 };
 
 // Draws `figures` (page pixels, template order, e.g. from Draw) on one page. The page's rotation is applied to

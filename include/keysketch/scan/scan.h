@@ -16,6 +16,13 @@
 
 namespace keysketch::scan {
 
+// The page as read: its size, and when it was a photo taken at an angle, the page's corners in the photo.
+struct ScanPageInfo {
+  int width_px = 0, height_px = 0;  // the page the joints are in: the rectified page when rectified
+  bool rectified = false;
+  double corners_px[4][2] = {};  // when rectified: top-left, top-right, bottom-right, bottom-left, photo pixels
+};
+
 struct ScanOptions {
   // Joints every figure must have (the template's joint_count()). Required, ≥ 2.
   int joint_count = 0;
@@ -29,6 +36,11 @@ struct ScanOptions {
   std::string debug_path;
   // When set with debug_path, the picture names each joint by its label against this template.
   const Skeleton* label_with = nullptr;
+  // Find the page in a photo taken at an angle (a bright quadrilateral on a darker surround, wholly inside the
+  // photo) and map it to its rectangle before reading; the joints are then in the rectified page's pixels.
+  bool rectify = true;
+  // When set, filled with the page's size and whether (and from where) it was rectified.
+  ScanPageInfo* page_info = nullptr;
   // When set, one line is appended here for each piece of ink that was not read without failing the page: ink
   // along the page's edge taken for its border, and a figure touching the edge that could not be read.
   std::vector<std::string>* warnings = nullptr;
