@@ -65,7 +65,6 @@ std::string WriteDebug(const cv::Mat& page, const cv::Mat& ink, const std::vecto
   return "";
 }
 
-// Reads one group of ink as a figure into `fig`; empty when it worked, else why not (naming `place`).
 // Drawn dots measure at most about 4 (generated pages: 4.1 on the smallest, 8 px dots); lines without dots, 34
 // (the pencil figure of a real phone photo).
 constexpr double kMaxDotElongation = 10;
@@ -91,6 +90,7 @@ std::string RunsOffThePage(const internal::InkGroup& group, const internal::Join
   return "";
 }
 
+// Reads one group of ink as a figure into `fig`; empty when it worked, else why not (naming `place`).
 std::string ReadGroup(const internal::InkGroup& group, cv::Size page, const std::string& place,
                       const ScanOptions& options, Found* fig, Figure* figure) {
   fig->box = group.box;
