@@ -47,7 +47,7 @@ std::optional<PageQuad> FindPage(const cv::Mat& bgr) {
   cv::resize(grey, grey, cv::Size(), f, f, cv::INTER_AREA);
   cv::GaussianBlur(grey, grey, {5, 5}, 0);
   // The surround is what lies along the photo's border (the page is wholly inside); the paper is the bright end of
-  // the photo's middle. The cut sits a quarter of the way up from the surround, below the paper under a shadow.
+  // the photo's middle. The cut sits 15% of the way up from the surround, below paper under a deep shadow.
   std::vector<unsigned char> rim, middle;
   const int b = std::max(2, std::max(grey.cols, grey.rows) / 50);
   for (int y = 0; y < grey.rows; ++y) {
@@ -64,7 +64,7 @@ std::optional<PageQuad> FindPage(const cv::Mat& bgr) {
   };
   const double surround = percentile(rim, 0.5), paper = percentile(middle, 0.9);
   if (paper - surround < 60) return std::nullopt;  // a scan, or a page on something as pale as itself
-  cv::Mat bright = grey > surround + 0.25 * (paper - surround);
+  cv::Mat bright = grey > surround + 0.15 * (paper - surround);
   // The ink and its dots are holes in the page: closed over, so the page's outline is its edge alone.
   cv::morphologyEx(bright, bright, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {15, 15}));
   std::vector<std::vector<cv::Point>> contours;

@@ -82,7 +82,7 @@ struct PageQuad {
 };
 
 // The page of a phone photo, on a copy 1000 px across: when the middle's paper (90th percentile) is at least 60
-// grey levels brighter than the photo's rim, the largest region brighter than a quarter of the way from rim to
+// grey levels brighter than the photo's rim, the largest region brighter than 15% of the way from rim to
 // paper (ink closed over) whose convex outline is a quadrilateral of 20–97% of the photo, wholly inside it;
 // corners where lines fitted to the outline's sides meet. None for scans and for pages filling the photo.
 std::optional<PageQuad> FindPage(const cv::Mat& bgr);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -26,7 +27,7 @@ using ::testing::IsEmpty;
 
 const std::string kScans = std::string(KEYSKETCH_SOURCE_DIR) + "/examples/scans/";
 
-void ExpectMatchesTruth(const std::string& found_path, const std::string& truth_path) {
+void ExpectMatchesTruth(const std::string& found_path, const std::string& truth_path, double max_mean_px = 1.5) {
   const Skeleton human = testing::LoadBundled("human");
   Result<Figure> found = io::ReadFigure(found_path);
   Result<Figure> truth = io::ReadFigure(truth_path);
@@ -35,7 +36,7 @@ void ExpectMatchesTruth(const std::string& found_path, const std::string& truth_
   const testing::Comparison c = testing::Compare(human, *found, *truth);
   EXPECT_TRUE(c.topology) << found_path;
   EXPECT_TRUE(c.labeling) << found_path;
-  EXPECT_LT(c.sum_error_px / std::max(1, c.joints), 1.5) << found_path;
+  EXPECT_LT(c.sum_error_px / std::max(1, c.joints), max_mean_px) << found_path;
 }
 
 std::uint32_t Be32(const std::string& s, size_t at) {
@@ -125,6 +126,25 @@ TEST(ScanCli, RedInkAndASheetOfSix) {
     ExpectMatchesTruth(dir / ("key-" + std::to_string(k) + ".json"),
                        kScans + "sheet-of-six.truth-" + std::to_string(k) + ".json");
   }
+}
+
+// A photo of an A4 page at an angle (draw_pages --kind tilted): scan says it rectified the page and into what
+// size; scaled from that size to the flat A4 page (2480 × 3508), the joints are those drawn on it.
+TEST(ScanCli, TiltedPhotoIsRectified) {
+  testing::TempDir dir;
+  const Output o = Keysketch(dir, "scan " + Quoted(kScans + "tilted-photo.jpg") + " -o fig.json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const std::string says = "a photo at an angle: the page's corners";
+  ASSERT_THAT(o.out, HasSubstr(says));
+  const size_t at = o.out.find(" mapped to a ");
+  ASSERT_NE(at, std::string::npos);
+  int width = 0, height = 0;
+  ASSERT_EQ(std::sscanf(o.out.c_str() + at, " mapped to a %d \xC3\x97 %d px page", &width, &height), 2) << o.out;
+  Result<Figure> found = io::ReadFigure(dir / "fig.json");
+  ASSERT_TRUE(found) << found.error();
+  for (auto& q : found->joints_px) q = q.cwiseProduct(Eigen::Vector2d(2480.0 / width, 3508.0 / height));
+  dir.Write("scaled.json", io::FigureToJson(*found));
+  ExpectMatchesTruth(dir / "scaled.json", kScans + "tilted-photo.flat.json", 3.0);
 }
 
 TEST(ScanCli, DebugPictureIsAWholeSmallPng) {

@@ -397,7 +397,7 @@ TEST(Scan, TiltedPhotoIsRectified) {
     scan::ScanPageInfo info;
     options.page_info = &info;
     auto found = scan::ScanImageBytes(page.encoded, "tilted.jpg", options);
-    if (!found || !info.rectified) {  // the page's outline not found (a shadow over a corner): counted, not read
+    if (!found || !info.rectified) {  // counted and said, so the others' numbers still print
       std::cout << "photo " << k << ": " << (info.rectified ? "" : "page not found; ") << (found ? "" : found.error()) << "\n";
       continue;
     }
@@ -420,7 +420,7 @@ TEST(Scan, TiltedPhotoIsRectified) {
   }
   std::cout << "tilted photos: " << read << " of " << photos << " rectified and read; mean shape error "
             << rectified_sum / read << " px rectified, " << plain_sum / read << " px as photographed\n";
-  EXPECT_GE(read, 6);
+  EXPECT_EQ(read, photos);
   EXPECT_LT(rectified_sum / read, 2.0);
   EXPECT_GT(plain_sum / read, 5 * rectified_sum / read);
 }
