@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <tuple>
+#include <utility>
+#include <vector>
 #include <opencv2/imgproc.hpp>
 
 #include "scan_internal.h"
@@ -38,23 +41,18 @@ cv::Point2d Meet(const cv::Vec4f& l, const cv::Vec4f& m) {
   return p + d * ((w.x * e.y - w.y * e.x) / cross);
 }
 
-}  // namespace
-
-std::optional<PageQuad> FindPage(const cv::Mat& bgr) {
-  const double f = std::min(1.0, static_cast<double>(kWorkSide) / std::max(bgr.cols, bgr.rows));
-  cv::Mat grey;
-  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-  cv::resize(grey, grey, cv::Size(), f, f, cv::INTER_AREA);
-  cv::GaussianBlur(grey, grey, {5, 5}, 0);
-  // The surround is what lies along the photo's border (the page is wholly inside); the paper is the bright end of
-  // the photo's middle. The cut sits 15% of the way up from the surround, below paper under a deep shadow.
+// The surround is what lies along the photo's border (the page is wholly inside): its median; the paper is the
+// bright end of the photo's middle: its 90th percentile.
+std::pair<double, double> RimAndPaper(const cv::Mat& grey) {
   std::vector<unsigned char> rim, middle;
   const int b = std::max(2, std::max(grey.cols, grey.rows) / 50);
   for (int y = 0; y < grey.rows; ++y) {
     const unsigned char* row = grey.ptr<unsigned char>(y);
     for (int x = 0; x < grey.cols; ++x) {
       if (x < b || y < b || x >= grey.cols - b || y >= grey.rows - b) rim.push_back(row[x]);
-      if (std::abs(x - grey.cols / 2) < grey.cols / 4 && std::abs(y - grey.rows / 2) < grey.rows / 4) middle.push_back(row[x]);
+      if (std::abs(x - grey.cols / 2) < grey.cols / 4 && std::abs(y - grey.rows / 2) < grey.rows / 4) {
+        middle.push_back(row[x]);
+      }
     }
   }
   auto percentile = [](std::vector<unsigned char>& v, double p) {
@@ -62,8 +60,26 @@ std::optional<PageQuad> FindPage(const cv::Mat& bgr) {
     std::nth_element(v.begin(), at, v.end());
     return static_cast<double>(*at);
   };
-  const double surround = percentile(rim, 0.5), paper = percentile(middle, 0.9);
+  return {percentile(rim, 0.5), percentile(middle, 0.9)};
+}
+
+}  // namespace
+
+std::optional<PageQuad> FindPage(const cv::Mat& bgr) {
+  const double f = std::min(1.0, static_cast<double>(kWorkSide) / std::max(bgr.cols, bgr.rows));
+  // First on a copy of sampled pixels, a tenth of the cost of the careful copy: a scan stops here.
+  cv::Mat grey;
+  cv::resize(bgr, grey, cv::Size(), f, f, cv::INTER_NEAREST);
+  cv::cvtColor(grey, grey, cv::COLOR_BGR2GRAY);
+  cv::GaussianBlur(grey, grey, {5, 5}, 0);
+  auto [surround, paper] = RimAndPaper(grey);
   if (paper - surround < 60) return std::nullopt;  // a scan, or a page on something as pale as itself
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  cv::resize(grey, grey, cv::Size(), f, f, cv::INTER_AREA);
+  cv::GaussianBlur(grey, grey, {5, 5}, 0);
+  std::tie(surround, paper) = RimAndPaper(grey);
+  if (paper - surround < 60) return std::nullopt;
+  // The cut sits 15% of the way up from the surround to the paper: below paper under a deep shadow.
   cv::Mat bright = grey > surround + 0.15 * (paper - surround);
   // The ink and its dots are holes in the page: closed over, so the page's outline is its edge alone.
   cv::morphologyEx(bright, bright, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {15, 15}));
