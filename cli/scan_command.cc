@@ -1,7 +1,9 @@
 // keysketch scan IMAGE: read the stick figures on a scanned or photographed page and write them as figure files.
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <iostream>
+#include <sstream>
 
 #include "cli_options.h"
 #include "commands.h"
@@ -11,6 +13,8 @@
 
 namespace keysketch::cli {
 
+namespace fs = std::filesystem;
+
 Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, const std::string& ink,
                              const std::string& debug_path) {
   scan::ScanOptions options;
@@ -18,15 +22,27 @@ Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, 
   options.template_name = skeleton.name;
   options.debug_path = debug_path;
   options.label_with = &skeleton;
+  std::vector<std::string> warnings;
+  options.warnings = &warnings;
+  scan::ScanPageInfo info;
+  options.page_info = &info;
   if (!ink.empty()) {
     Result<double> hue = scan::ParseInkHue(ink);
     if (!hue) return Error{hue.error()};
     options.ink_hue_deg = *hue;
   }
   Result<std::vector<Figure>> figures = scan::ScanImageFile(path, options);
-  if (!figures) return Error{figures.error()};
+  if (!figures) return Error{figures.error()};  // one line: the error alone, without the page's warnings
+  for (const std::string& w : warnings) std::cerr << "keysketch: warning: " << w << "\n";
   ScannedPage page;
   page.figures = std::move(*figures);
+  if (info.rectified) {
+    std::ostringstream note;
+    note << path << ": a photo at an angle: the page's corners";
+    for (const auto& c : info.corners_px) note << " (" << std::lround(c[0]) << ", " << std::lround(c[1]) << ")";
+    note << " mapped to a " << info.width_px << " × " << info.height_px << " px page, whose pixels the joints are in";
+    page.rectified = note.str();
+  }
   for (size_t k = 0; k < page.figures.size(); ++k) {
     page.names.push_back(page.figures.size() == 1 ? path : path + "#" + std::to_string(k + 1));
   }
@@ -53,10 +69,15 @@ std::string OutputPath(const std::string& output, size_t k, size_t count) {
 int RunScan(const ScanCommandOptions& o) {
   Result<Skeleton> skeleton = LoadTemplate(o.common.template_name);
   if (!skeleton) return Fail(skeleton.error());
+  std::error_code absent_before;
+  const auto before = fs::last_write_time(o.debug, absent_before);  // the picture is drawn only once the page is decoded
   Result<ScannedPage> page = ScanPage(o.image, *skeleton, o.ink, o.debug);
   if (!page) {
-    if (!o.debug.empty()) std::cerr << "keysketch: what was found is drawn in " << o.debug << "\n";
-    return Fail(page.error());
+    std::error_code missing;
+    const auto after = fs::last_write_time(o.debug, missing);
+    const bool drawn = !o.debug.empty() && !missing && (absent_before || after != before);
+    // One line still: where to look is part of it.
+    return Fail(page.error() + (drawn ? " (what was found is drawn in " + o.debug + ")" : ""));
   }
   const size_t count = page->figures.size();
   if (o.output == "-") {
@@ -64,6 +85,7 @@ int RunScan(const ScanCommandOptions& o) {
     std::cout << io::FigureToJson(page->figures[0]);
     return 0;
   }
+  if (!page->rectified.empty()) std::cout << page->rectified << "\n";
   for (size_t k = 0; k < count; ++k) {
     std::cout << page->names[k] << ": " << page->figures[k].joints_px.size() << " joints, "
               << page->figures[k].bones.size() << " bones";

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -144,12 +145,91 @@ TEST(Scan, FigureInTwoPieces) {
   EXPECT_THAT(found.error(), HasSubstr("in 2 pieces of ink"));
 }
 
+// `figure` moved right so that its rightmost joint is at x = `right_px`.
+Figure ShiftedRight(Figure figure, double right_px) {
+  double right = -1e9;
+  for (const auto& q : figure.joints_px) right = std::max(right, q.x());
+  for (auto& q : figure.joints_px) q.x() += right_px - right;
+  return figure;
+}
+
+// A figure whose rightmost dot runs off the page (its centre 10 px from the edge, radius 13–21 px) is read like
+// any other, and gives no warning.
+TEST(Scan, FigureTouchingThePageEdgeIsRead) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;
+  style.effects = false;  // no rotation: the dot is cut by the edge by a known amount
+  const Figure figure = ShiftedRight(Standing(human, 1300, {1240, 1754}, 4), style.width_px - 10);
+  const DrawnPage page = DrawPage({figure}, style, 12);
+  std::vector<std::string> warnings;
+  scan::ScanOptions options = HumanOptions(human);
+  options.warnings = &warnings;
+  auto found = scan::ScanImageBytes(page.encoded, "edge.jpg", options);
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 1u);
+  const Comparison c = Compare(human, (*found)[0], page.truth[0]);
+  EXPECT_TRUE(c.labeling);
+  EXPECT_LT(c.sum_error_px / c.joints, 1.5);
+  EXPECT_THAT(warnings, ::testing::IsEmpty());
+}
+
+// A figure cut off by the page's edge (a wrist beyond it) cannot be read: it is a warning naming the page and the
+// place, the page's other figure is still read; alone on its page, it is the error.
+TEST(Scan, FigureCutOffByThePageEdgeIsReported) {
+  const Skeleton human = LoadBundled("human");
+  const Figure inside = Standing(human, 1300, {700, 1754}, 5);
+  const Figure cut = ShiftedRight(Standing(human, 1300, {1240, 1754}, 6), 2480 + 60);
+  const DrawnPage page = DrawPage({inside, cut}, PageStyle{}, 13);
+  std::vector<std::string> warnings;
+  scan::ScanOptions options = HumanOptions(human);
+  options.warnings = &warnings;
+  auto found = scan::ScanImageBytes(page.encoded, "cut.jpg", options);
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 1u);
+  EXPECT_TRUE(Compare(human, (*found)[0], page.truth[0]).labeling);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_THAT(warnings[0], ::testing::StartsWith("cut.jpg: figure 2 of 2 (x "));
+  EXPECT_THAT(warnings[0], HasSubstr("–2480, y "));
+  EXPECT_THAT(warnings[0], ::testing::EndsWith("; it touches the page's edge and is not read"));
+  auto alone = scan::ScanImageBytes(DrawPage({cut}, PageStyle{}, 14).encoded, "alone.jpg", options);
+  ASSERT_FALSE(alone);
+  EXPECT_THAT(alone.error(), ::testing::StartsWith("alone.jpg: no figure found; (x "));
+  EXPECT_THAT(alone.error(), HasSubstr("; it touches the page's edge and is not read"));
+}
+
+// A figure drawn without dots (dots no wider than the lines) is refused for what it is, not for a consequence.
+TEST(Scan, FigureWithoutDotsSaysSo) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;
+  style.dot_radius_px = 2.5;
+  style.line_width_px = 6;
+  auto found = scan::ScanImageBytes(DrawPage({Standing(human, 1500, {1240, 1754})}, style, 15).encoded, "lines.jpg",
+                                    HumanOptions(human));
+  ASSERT_FALSE(found);
+  EXPECT_THAT(found.error(), HasSubstr("lines.jpg: (x "));
+  EXPECT_THAT(found.error(), HasSubstr("no joint dots found"));
+}
+
+// The shared data's real phone photo of a pencil stick figure (AnimatedDrawings char4, MIT), cropped to the figure
+// as its annotation is: drawn without dots, so it cannot be read, and the message says why.
+TEST(Scan, RealPencilFigureWithoutDots) {
+  const std::string path = std::string(KEYSKETCH_SHARED_DATA_DIR) + "/drawings/characters/char4/texture.png";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no shared drawings at " << path;
+  const Skeleton human = LoadBundled("human");
+  auto found = scan::ScanImageFile(path, HumanOptions(human));
+  ASSERT_FALSE(found);
+  EXPECT_THAT(found.error(), HasSubstr("texture.png: no figure found; (x "));
+  EXPECT_THAT(found.error(), HasSubstr("no joint dots found"));
+}
+
 TEST(Scan, EmptyPage) {
   const Skeleton human = LoadBundled("human");
   for (std::uint32_t seed : {1u, 2u, 3u}) {
     auto found = scan::ScanImageBytes(DrawPage({}, PageStyle{}, seed).encoded, "blank.jpg", HumanOptions(human));
     ASSERT_FALSE(found);
-    EXPECT_THAT(found.error(), HasSubstr("blank.jpg: no ink found: the page is empty"));
+    // Ink at the edge (the generator's shadow) is read and reported too.
+    EXPECT_THAT(found.error(), ::testing::AnyOf(HasSubstr("blank.jpg: no ink found: the page is empty"),
+                                                ::testing::StartsWith("blank.jpg: no figure found; ")));
   }
 }
 
@@ -173,8 +253,176 @@ TEST(Scan, UnreadableTruncatedAndOversizedFiles) {
   scan::ScanOptions limited = options;
   limited.max_pixels = 100'000;
   EXPECT_THAT(scan::ScanImageBytes(png, "big.png", limited).error(),
-              HasSubstr("big.png: the image has 480000 pixels, over the limit of 100000"));
+              HasSubstr("big.png: the image is 600 × 800 = 480000 pixels, over the limit of 100000"));
   EXPECT_THAT(scan::ScanImageBytes(jpeg, "big.jpg", limited).error(), HasSubstr("over the limit of 100000"));
+}
+
+// Page files as the four formats store them, with the drawn size as the truth: the size is read from each header
+// (a limit of exactly width × height passes, one pixel less refuses it), and TIFF and BMP pages read like PNG.
+TEST(Scan, ReadsEachFormatAndItsSizeFromTheHeader) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;
+  style.width_px = 1300;
+  style.height_px = 1700;
+  const Figure figure = Standing(human, 1300, {650, 850});
+  for (const char* format : {".jpg", ".png", ".tif", ".bmp"}) {
+    style.jpeg = std::string(format) == ".jpg";
+    style.lossless = format;
+    const DrawnPage page = DrawPage({figure}, style, 11);
+    scan::ScanOptions options = HumanOptions(human);
+    options.max_pixels = 1300 * 1700;
+    auto found = scan::ScanImageBytes(page.encoded, std::string("page") + format, options);
+    ASSERT_TRUE(found) << format << ": " << found.error();
+    ASSERT_EQ(found->size(), 1u) << format;
+    const Comparison c = Compare(human, (*found)[0], page.truth[0]);
+    EXPECT_TRUE(c.labeling) << format;
+    EXPECT_LT(c.sum_error_px / c.joints, 1.5) << format;
+    options.max_pixels = 1300 * 1700 - 1;
+    EXPECT_THAT(scan::ScanImageBytes(page.encoded, "page", options).error(),
+                HasSubstr("page: the image is 1300 × 1700 = 2210000 pixels, over the limit of 2209999"))
+        << format;
+  }
+}
+
+// Tiny files whose headers claim 60000 × 60000 pixels (3.6 gigapixels) are refused from the header with our
+// message, which decoding could not give: the decoder is never reached. Headers of a small image with no pixel
+// data after them are refused as truncated or unreadable.
+TEST(Scan, RefusesHugeAndTruncatedHeadersBeforeDecoding) {
+  const Skeleton human = LoadBundled("human");
+  const scan::ScanOptions options = HumanOptions(human);
+  auto be16 = [](int v) { return std::string{static_cast<char>(v >> 8), static_cast<char>(v & 255)}; };
+  auto le32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v & 255), static_cast<char>((v >> 8) & 255), static_cast<char>((v >> 16) & 255),
+                       static_cast<char>(v >> 24)};
+  };
+  auto be32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>((v >> 16) & 255), static_cast<char>((v >> 8) & 255),
+                       static_cast<char>(v & 255)};
+  };
+  // JPEG: SOI, an APP0 segment, SOF0 (8 bits, height, width, 3 components), then EOI.
+  auto jpeg = [&](int w, int h) {
+    return std::string("\xFF\xD8\xFF\xE0\x00\x10JFIF\x00\x01\x01\x00\x00\x01\x00\x01\x00\x00", 20) +
+           std::string("\xFF\xC0\x00\x11\x08", 5) + be16(h) + be16(w) +
+           std::string("\x03\x01\x22\x00\x02\x11\x01\x03\x11\x01\xFF\xD9", 12);
+  };
+  // PNG: signature and IHDR (8-bit RGB), then IEND.
+  auto png = [&](std::uint32_t w, std::uint32_t h) {
+    return std::string("\x89PNG\r\n\x1A\n\x00\x00\x00\x0DIHDR", 16) + be32(w) + be32(h) +
+           std::string("\x08\x02\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00IEND\xAE\x42\x60\x82", 21);
+  };
+  // TIFF, little-endian: one directory with ImageWidth and ImageLength as LONG, no strips.
+  auto tiff = [&](std::uint32_t w, std::uint32_t h) {
+    return std::string("II*\x00", 4) + le32(8) + std::string("\x02\x00", 2) +
+           std::string("\x00\x01\x04\x00\x01\x00\x00\x00", 8) + le32(w) +
+           std::string("\x01\x01\x04\x00\x01\x00\x00\x00", 8) + le32(h) + le32(0);
+  };
+  // BMP: file header and BITMAPINFOHEADER (24 bits, uncompressed), no rows.
+  auto bmp = [&](std::uint32_t w, std::uint32_t h) {
+    return std::string("BM", 2) + le32(54) + le32(0) + le32(54) + le32(40) + le32(w) + le32(h) +
+           std::string("\x01\x00\x18\x00", 4) + std::string(24, '\0');
+  };
+  const std::vector<std::pair<std::string, std::string>> huge = {
+      {"huge.jpg", jpeg(60000, 60000)}, {"huge.png", png(60000, 60000)},
+      {"huge.tif", tiff(60000, 60000)}, {"huge.bmp", bmp(60000, 60000)}};
+  for (const auto& [name, bytes] : huge) {
+    ASSERT_LT(bytes.size(), 100u);
+    EXPECT_THAT(scan::ScanImageBytes(bytes, name, options).error(),
+                HasSubstr(name + ": the image is 60000 × 60000 = 3600000000 pixels, over the limit of 60000000"));
+  }
+  // A TIFF side is 32 bits: 2^32 − 1 squared must not overflow into a small count.
+  EXPECT_THAT(scan::ScanImageBytes(tiff(0xFFFFFFFF, 0xFFFFFFFF), "wrap.tif", options).error(),
+              HasSubstr("over the limit"));
+  EXPECT_THAT(scan::ScanImageBytes(bmp(100, 100), "rows.bmp", options).error(),
+              HasSubstr("rows.bmp: the image file is truncated"));
+  EXPECT_THAT(scan::ScanImageBytes(jpeg(100, 100), "noscan.jpg", options).error(),
+              HasSubstr("noscan.jpg: the image file is truncated"));
+  EXPECT_THAT(scan::ScanImageBytes(tiff(100, 100), "nostrips.tif", options).error(),
+              HasSubstr("nostrips.tif: not a readable PNG, JPEG, TIFF or BMP image"));
+  EXPECT_THAT(scan::ScanImageBytes(tiff(0, 100), "zero.tif", options).error(),
+              HasSubstr("zero.tif: the image header gives no width and height"));
+  EXPECT_THAT(scan::ScanImageBytes(std::string("II*\x00\xFF\xFF\xFF\x7F", 8), "far.tif", options).error(),
+              HasSubstr("far.tif: the image file is truncated"));
+
+  // Real TIFF and BMP pages cut in half.
+  PageStyle small;
+  small.width_px = 600;
+  small.height_px = 800;
+  small.jpeg = false;
+  for (const char* format : {".tif", ".bmp"}) {
+    small.lossless = format;
+    const std::string whole = DrawPage({}, small, 1).encoded;
+    const std::string name = std::string("cut") + format;
+    const Result<std::vector<Figure>> cut = scan::ScanImageBytes(whole.substr(0, whole.size() / 2), name, options);
+    ASSERT_FALSE(cut) << format;
+    EXPECT_THAT(cut.error(), ::testing::StartsWith(name + ": "));
+    EXPECT_THAT(cut.error(), ::testing::AnyOf(HasSubstr("truncated"), HasSubstr("not a readable"))) << cut.error();
+  }
+}
+
+// Mean distance from `a` to `b` (joint k to joint k) after the best similarity of a onto b (Umeyama's least
+// squares: rotation, scale, shift): what is left is the figure's shape error.
+double ShapeError(const Figure& a, const Figure& b) {
+  Eigen::Matrix2Xd from(2, a.joints_px.size()), to(2, a.joints_px.size());
+  for (size_t i = 0; i < a.joints_px.size(); ++i) from.col(i) = a.joints_px[i], to.col(i) = b.joints_px[i];
+  const Eigen::Matrix3d t = Eigen::umeyama(from, to, true);
+  const Eigen::Matrix2Xd moved = (t.topLeftCorner<2, 2>() * from).colwise() + t.topRightCorner<2, 1>();
+  return (moved - to).colwise().norm().mean();
+}
+
+// `found` in the order of `truth`'s joints, each the found joint nearest to it.
+Figure InTruthOrder(const Figure& found, const Figure& truth) {
+  Figure ordered = truth;
+  for (size_t j = 0; j < truth.joints_px.size(); ++j) {
+    double best = 1e18;
+    for (const auto& q : found.joints_px) {
+      if ((q - truth.joints_px[j]).norm() < best) best = (q - truth.joints_px[j]).norm(), ordered.joints_px[j] = q;
+    }
+  }
+  return ordered;
+}
+
+// Photos of an A4 page taken at an angle (each corner moved by up to 6% of the page): the page is found and
+// rectified, and the figure read has the drawn figure's shape (error after a similarity, against the joints on the
+// flat page), where the dots as photographed keep the camera's foreshortening.
+TEST(Scan, TiltedPhotoIsRectified) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;  // an A4 page at 300 dpi, photographed into a frame as large
+  style.tilt = 0.06;
+  double rectified_sum = 0, plain_sum = 0;
+  const int photos = 8;
+  int read = 0;
+  for (int k = 0; k < photos; ++k) {
+    const DrawnPage page = DrawPage({Standing(human, 2200, {1240, 1754}, 30 + k)}, style, 40 + k);
+    scan::ScanOptions options = HumanOptions(human);
+    scan::ScanPageInfo info;
+    options.page_info = &info;
+    auto found = scan::ScanImageBytes(page.encoded, "tilted.jpg", options);
+    if (!found || !info.rectified) {  // counted and said, so the others' numbers still print
+      std::cout << "photo " << k << ": " << (info.rectified ? "" : "page not found; ") << (found ? "" : found.error()) << "\n";
+      continue;
+    }
+    ASSERT_EQ(found->size(), 1u);
+    ++read;
+    EXPECT_NEAR(static_cast<double>(info.height_px) / info.width_px, std::sqrt(2.0), 1e-2) << k;  // A4's shape
+    Figure scaled = (*found)[0];  // the rectified page scaled to the flat one
+    for (auto& q : scaled.joints_px) q = q.cwiseProduct(Eigen::Vector2d(2480.0 / info.width_px, 3508.0 / info.height_px));
+    EXPECT_TRUE(Compare(human, scaled, page.truth_flat[0]).labeling) << k;
+    // Matched on the page scaled back, measured as rectified: a wrong aspect ratio counts.
+    Figure as_read = InTruthOrder(scaled, page.truth_flat[0]);
+    for (auto& q : as_read.joints_px) q = q.cwiseQuotient(Eigen::Vector2d(2480.0 / info.width_px, 3508.0 / info.height_px));
+    const double rectified = ShapeError(as_read, page.truth_flat[0]);
+    // Without rectifying, even a perfect reader would give the dots as photographed: the camera's foreshortening.
+    const double unrectified = ShapeError(page.truth[0], page.truth_flat[0]);
+    std::cout << "photo " << k << ": shape error " << rectified << " px rectified, " << unrectified
+              << " px as photographed\n";
+    rectified_sum += rectified;
+    plain_sum += unrectified;
+  }
+  std::cout << "tilted photos: " << read << " of " << photos << " rectified and read; mean shape error "
+            << rectified_sum / read << " px rectified, " << plain_sum / read << " px as photographed\n";
+  EXPECT_EQ(read, photos);
+  EXPECT_LT(rectified_sum / read, 2.0);
+  EXPECT_GT(plain_sum / read, 5 * rectified_sum / read);
 }
 
 // A phone photo stored sideways with EXIF orientation 6 (rotate 90 degrees clockwise to view): joints come in
