@@ -564,9 +564,12 @@ bool MainWindow::ImportImages(const QStringList& paths) {
     scan::ScanOptions options;
     options.joint_count = document_.skeleton().joint_count();
     options.template_name = document_.skeleton().name;
+    std::vector<std::string> warnings;  // figures cut by the page's edge, borders: said, never silently dropped
+    options.warnings = &warnings;
     QApplication::setOverrideCursor(Qt::WaitCursor);
     Result<std::vector<Figure>> figures = scan::ScanImageFile(Std(path), options);
     QApplication::restoreOverrideCursor();
+    for (const std::string& w : warnings) problems << Q(w);
     if (!figures) {
       problems << Q(figures.error());
       continue;
