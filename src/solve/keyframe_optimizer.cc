@@ -67,11 +67,10 @@ struct KeyframeOptimizer::Impl {
   std::vector<std::vector<Eigen::Vector3d>> initial;  // the chosen poses
   // The unknowns (optimization_terms.h), never resized once the problem is built (it points into them): per
   // keyframe 2 per joint (X, Y), then per keyframe 1 per joint (z, relative to the parent; the root's is unused),
-  // then one placement c per keyframe, then per keyframe 3 per bone (its unit direction).
+  // then one placement c per keyframe.
   std::vector<double> parameters;
   std::vector<double> start;  // where the next solve starts: the last converged solution
   ceres::LossFunctionWrapper length_loss{nullptr, ceres::TAKE_OWNERSHIP};  // eq. 8's weight, changed per solve
-  ceres::SphereManifold<3> sphere;                                        // bone directions
   std::unique_ptr<ceres::Problem> problem;
   std::array<std::vector<ceres::ResidualBlockId>, kTermCount> blocks;
   ProblemSize size;
@@ -80,9 +79,6 @@ struct KeyframeOptimizer::Impl {
   double* XY(int f, int j) { return &parameters[2 * At(f, j)]; }
   double* Z(int f, int j) { return &parameters[2 * At(keyframes, 0) + At(f, j)]; }
   double* Offset(int f) { return &parameters[3 * At(keyframes, 0) + f]; }
-  double* Direction(int f, int b) {
-    return &parameters[3 * At(keyframes, 0) + keyframes + 3 * (static_cast<size_t>(f) * bones + b)];
-  }
 
   // The 1-parameter blocks whose sum is joint j's scene depth in keyframe f: c_f and the z on its path.
   void DepthPath(int f, int j, double sign, std::vector<std::pair<double*, double>>* out) {
@@ -90,23 +86,18 @@ struct KeyframeOptimizer::Impl {
     for (int i = j; i != root; i = parent_of[i]) out->emplace_back(Z(f, i), sign);
   }
 
-  // The chosen poses as a start: relative depths as chosen, placements 0, directions along the bones.
+  // The chosen poses as a start: relative depths as chosen, placements 0.
   std::vector<double> InitialParameters() const {
-    std::vector<double> p(2 * At(keyframes, 0), 0.0), z(At(keyframes, 0), 0.0), u;
+    std::vector<double> p(2 * At(keyframes, 0), 0.0), z(At(keyframes, 0), 0.0);
     for (int f = 0; f < keyframes; ++f) {
       for (int j = 0; j < joints; ++j) {
         p[2 * At(f, j)] = initial[f][j].x();
         p[2 * At(f, j) + 1] = initial[f][j].y();
         if (j != root) z[At(f, j)] = initial[f][j].z() - initial[f][parent_of[j]].z();
       }
-      for (auto [parent, child] : bone_joints) {
-        const Eigen::Vector3d d = (initial[f][child] - initial[f][parent]).normalized();
-        u.insert(u.end(), {d.x(), d.y(), d.z()});
-      }
     }
     p.insert(p.end(), z.begin(), z.end());
     p.insert(p.end(), keyframes, 0.0);
-    p.insert(p.end(), u.begin(), u.end());
     return p;
   }
 
@@ -252,7 +243,6 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
 
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // length_loss is a member
-  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;      // so is the sphere
   m.problem = std::make_unique<ceres::Problem>(problem_options);
   ceres::Problem& problem = *m.problem;
 
@@ -264,7 +254,6 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
       if (j != m.root) problem.AddParameterBlock(m.Z(f, j), 1);
     }
     problem.AddParameterBlock(m.Offset(f), 1);
-    for (int b = 0; b < n; ++b) problem.AddParameterBlock(m.Direction(f, b), 3, &m.sphere);
   }
   problem.SetParameterBlockConstant(m.Offset(0));
 
@@ -357,13 +346,12 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
       const double l = keyframes[f].reconstruction.template_length[b];
       auto it = std::find_if(length_costs.begin(), length_costs.end(), [&](const auto& c) { return c.first == l; });
       if (it == length_costs.end()) {
-        length_costs.emplace_back(l, MakeCost<opt::LengthTerm, 3, 2, 2, 1, 3>(numeric, opt::LengthTerm(l)));
+        length_costs.emplace_back(l, MakeCost<opt::LengthTerm, 3, 2, 2, 1>(numeric, opt::LengthTerm(l)));
         it = length_costs.end() - 1;
       }
       const Bone& bone = skeleton.bones[b];
       m.blocks[4].push_back(problem.AddResidualBlock(it->second, &m.length_loss, m.XY(f, bone.parent_joint),
-                                                     m.XY(f, bone.child_joint), m.Z(f, bone.child_joint),
-                                                     m.Direction(f, b)));
+                                                     m.XY(f, bone.child_joint), m.Z(f, bone.child_joint)));
     }
   }
 

@@ -6,8 +6,7 @@
 //   (X_j, Y_j)  each joint's place in the image plane                            — a block of 2 per joint;
 //   z_j         each non-root joint's depth relative to its parent joint,
 //               z_j = Z_j − Z_parent(j): the depth offset of the bone ending at j — a block of 1 per non-root joint;
-//   c_f         the keyframe's depth placement: the root's depth, Z_root = c_f   — a block of 1 per keyframe;
-//   u_b         each bone's unit direction (eq. 8's lifted form)                 — a block of 3 on the sphere.
+//   c_f         the keyframe's depth placement: the root's depth, Z_root = c_f   — a block of 1 per keyframe.
 // A joint's depth in the scene is then Z_j = c_f + Σ z_i over the joints i on the path from the root to j. This is
 // the paper's unknown p_jf = (X, Y, Z) under a linear change of variables, so the objective is the paper's; it
 // makes the soft motions — a whole keyframe, or a limb below one bone, moving in depth — single variables, which
@@ -127,21 +126,27 @@ struct DirectionTerm {
   double sign, margin, width, k;
 };
 
-// Eq. 8, bone length (l_b − ‖p_child − p_parent‖)², l_b the bone's template length (template units), in the
-// lifted form with the bone's unit direction u as an extra unknown:
-//   r = sqrt(2) · (p_child − p_parent − l_b·u),        p_child − p_parent = (X_c − X_p, Y_c − Y_p, z_c),  ‖u‖ = 1
-// Minimised over u (u = the bone's own direction) ½‖r‖² is exactly (l_b − ‖p_child − p_parent‖)², so the objective
-// is the paper's; but Gauss–Newton steps turn u along the sphere instead of linearising the length, which
-// converges where the plain form crawls along the curved valley of a bone trading its depth for its drawn extent.
-// The weight w8 (from the squashiness) is applied by the optimizer's loss function. Residuals: 3. Blocks: the
-// parent's (X, Y) (2), the child's (X, Y) (2), the child's z (1), the direction u (3, on the unit sphere).
+// Eq. 8, bone length (l_b − ‖d‖)², d = p_child − p_parent = (X_c − X_p, Y_c − Y_p, z_c), l_b the bone's template
+// length (template units), as a 3-vector along the bone:
+//   r = sqrt(2) · (1 − l_b/‖d‖) · d,        so  ½‖r‖² = (‖d‖ − l_b)²  exactly: the paper's term.
+// This is the lifted form p_child − p_parent − l_b·u (u a unit vector) with u eliminated in closed form (u = d/‖d‖,
+// its minimiser). Unlike the scalar residual l_b − ‖d‖, whose Jacobian sees only the change of length, the vector's
+// Jacobian also sees the bone turning (factor 1 − l_b/‖d‖ across it), which keeps Gauss–Newton from crawling along
+// the curved valley of a bone trading its depth for its drawn extent — without the extra unknowns u.
+// ‖d‖ is taken as sqrt(‖d‖² + 1e-24) so that a bone of zero extent (direction undefined) gives a finite residual. The weight w8 (from the
+// squashiness) is applied by the optimizer's loss function. Residuals: 3. Blocks: the parent's (X, Y) (2), the
+// child's (X, Y) (2), the child's z (1).
 struct LengthTerm {
   explicit LengthTerm(double length) : length(length) {}
   template <typename T>
-  bool operator()(const T* parent_xy, const T* child_xy, const T* child_z, const T* u, T* r) const {
-    r[0] = T(M_SQRT2) * (child_xy[0] - parent_xy[0] - T(length) * u[0]);
-    r[1] = T(M_SQRT2) * (child_xy[1] - parent_xy[1] - T(length) * u[1]);
-    r[2] = T(M_SQRT2) * (child_z[0] - T(length) * u[2]);
+  bool operator()(const T* parent_xy, const T* child_xy, const T* child_z, T* r) const {
+    using std::sqrt;
+    const T dx = child_xy[0] - parent_xy[0], dy = child_xy[1] - parent_xy[1], dz = child_z[0];
+    const T norm = sqrt(dx * dx + dy * dy + dz * dz + T(1e-24));
+    const T scale = T(M_SQRT2) * (T(1) - T(length) / norm);
+    r[0] = scale * dx;
+    r[1] = scale * dy;
+    r[2] = scale * dz;
     return true;
   }
   double length;

@@ -1,6 +1,6 @@
 // Each cost functor of the keyframe optimization (src/solve/optimization_terms.h) against finite differences
-// (ceres::GradientChecker) at random points — eq. 7 on both sides of its hinge and in its rounded corner, eq. 8 on
-// the sphere of directions — and each residual against the formula in its comment.
+// (ceres::GradientChecker) at random points — eq. 7 on both sides of its hinge and in its rounded corner — and
+// each residual against the formula in its comment.
 #include "optimization_terms.h"
 
 #include <ceres/ceres.h>
@@ -120,29 +120,29 @@ TEST(OptimizationTermsTest, DirectionTermMatchesFiniteDifferencesAroundItsHinge)
   EXPECT_GT(inactive, 10);
 }
 
-TEST(OptimizationTermsTest, LengthTermMatchesFiniteDifferencesOnTheSphereAndItsFormula) {
+TEST(OptimizationTermsTest, LengthTermMatchesFiniteDifferencesAndItsFormula) {
   std::mt19937 random(9);
-  const ceres::SphereManifold<3> sphere;
   for (int trial = 0; trial < 20; ++trial) {
     const double l = 0.43;
     const LengthTerm term(l);
-    const ceres::AutoDiffCostFunction<LengthTerm, 3, 2, 2, 1, 3> cost(new LengthTerm(term));
+    const ceres::AutoDiffCostFunction<LengthTerm, 3, 2, 2, 1> cost(new LengthTerm(term));
     const std::vector<double> parent = Random(&random, 2), child = Random(&random, 2), z = Random(&random, 1);
-    std::vector<double> u = Random(&random, 3);
-    const double norm = std::hypot(u[0], u[1], u[2]);
-    for (double& c : u) c /= norm;
-    EXPECT_TRUE(MatchesFiniteDifferences(cost, {parent, child, z, u}, {nullptr, nullptr, nullptr, &sphere}));
+    EXPECT_TRUE(MatchesFiniteDifferences(cost, {parent, child, z}));
     double r[3];
-    term(parent.data(), child.data(), z.data(), u.data(), r);
+    term(parent.data(), child.data(), z.data(), r);
+    // ½‖r‖² is the paper's (l − ‖p_child − p_parent‖)², and r points along the bone.
     const double dx = child[0] - parent[0], dy = child[1] - parent[1], dz = z[0];
-    EXPECT_NEAR(r[0], M_SQRT2 * (dx - l * u[0]), 1e-12);
-    EXPECT_NEAR(r[2], M_SQRT2 * (dz - l * u[2]), 1e-12);
-    // At the best direction, u along the bone, ½‖r‖² is the paper's (l − ‖p_child − p_parent‖)².
     const double d = std::hypot(dx, dy, dz);
-    const std::vector<double> along = {dx / d, dy / d, dz / d};
-    term(parent.data(), child.data(), z.data(), along.data(), r);
     EXPECT_NEAR(0.5 * (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]), (l - d) * (l - d), 1e-12);
+    EXPECT_NEAR(r[0] * dy - r[1] * dx, 0, 1e-12);
+    EXPECT_NEAR(r[1] * dz - r[2] * dy, 0, 1e-12);
   }
+  // A bone of zero extent, whose direction is undefined: still a finite residual.
+  const LengthTerm term(0.43);
+  const double zero[2] = {0, 0}, z0 = 0;
+  double r[3];
+  term(zero, zero, &z0, r);
+  EXPECT_TRUE(std::isfinite(r[0]) && std::isfinite(r[1]) && std::isfinite(r[2]));
 }
 
 }  // namespace
