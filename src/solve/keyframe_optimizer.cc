@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "depth_cost.h"
 #include "optimization_terms.h"
 
 namespace keysketch {
@@ -59,6 +60,8 @@ double OptimizationResult::Total(const TermCosts& costs) const {
   return total;
 }
 
+namespace opt = optimization;
+
 struct KeyframeOptimizer::Impl {
   OptimizerOptions options;
   int keyframes = 0, joints = 0, bones = 0, root = 0;
@@ -70,9 +73,11 @@ struct KeyframeOptimizer::Impl {
   // then one placement c per keyframe.
   std::vector<double> parameters;
   std::vector<double> start;  // where the next solve starts: the last converged solution
-  ceres::LossFunctionWrapper length_loss{nullptr, ceres::TAKE_OWNERSHIP};  // eq. 8's weight, changed per solve
+  double length_scale = 1;  // sqrt(w8): eq. 8's weight, read by every BoneTerms, changed per solve
   std::unique_ptr<ceres::Problem> problem;
-  std::array<std::vector<ceres::ResidualBlockId>, kTermCount> blocks;
+  // Every residual block with what it holds: one term, or (kBone) a BoneTerms' eqs. 4, 7 and 8.
+  static constexpr int kBone = -1;
+  std::vector<std::pair<ceres::ResidualBlockId, int>> blocks;
   ProblemSize size;
 
   size_t At(int f, int j) const { return static_cast<size_t>(f) * joints + j; }
@@ -101,15 +106,24 @@ struct KeyframeOptimizer::Impl {
     return p;
   }
 
+  // w_i·E_i per term at the current parameters: ½Σr² over each term's residuals.
   TermCosts Evaluate() {
     TermCosts costs{};
-    for (int t = 0; t < kTermCount; ++t) {
-      if (blocks[t].empty()) continue;  // an empty list would mean every block
-      ceres::Problem::EvaluateOptions evaluate;
-      evaluate.residual_blocks = blocks[t];
+    double r[opt::BoneTerms::kResiduals];
+    for (auto [id, term] : blocks) {
       double cost = 0;
-      problem->Evaluate(evaluate, &cost, nullptr, nullptr, nullptr);
-      costs[t] = cost;
+      problem->EvaluateResidualBlock(id, false, &cost, r, nullptr);
+      if (term != kBone) {
+        costs[term] += cost;
+        continue;
+      }
+      using B = opt::BoneTerms;
+      costs[static_cast<int>(Term::kFidelity)] += 0.5 * (r[B::kFidelity] * r[B::kFidelity] +
+                                                         r[B::kFidelity + 1] * r[B::kFidelity + 1]);
+      costs[static_cast<int>(Term::kDirection)] += 0.5 * r[B::kDirection] * r[B::kDirection];
+      costs[static_cast<int>(Term::kLength)] +=
+          0.5 * (r[B::kLength] * r[B::kLength] + r[B::kLength + 1] * r[B::kLength + 1] +
+                 r[B::kLength + 2] * r[B::kLength + 2]);
     }
     return costs;
   }
@@ -129,8 +143,6 @@ struct KeyframeOptimizer::Impl {
 
 namespace {
 
-namespace opt = optimization;
-
 // A cost function for a fixed-size functor: automatic or central numeric derivatives.
 template <class Functor, int kResiduals, int... kBlocks>
 ceres::CostFunction* MakeCost(bool numeric, const Functor& functor) {
@@ -145,15 +157,7 @@ template <class Functor>
 ceres::CostFunction* MakeDepthCost(bool numeric, const std::vector<std::pair<double*, double>>& path, double k) {
   std::vector<double> signs;
   for (const auto& step : path) signs.push_back(step.second);
-  ceres::DynamicCostFunction* cost;
-  if (numeric) {
-    cost = new ceres::DynamicNumericDiffCostFunction<Functor, ceres::CENTRAL>(new Functor(signs, k));
-  } else {
-    cost = new ceres::DynamicAutoDiffCostFunction<Functor, 8>(new Functor(signs, k));
-  }
-  for (size_t i = 0; i < path.size(); ++i) cost->AddParameterBlock(1);
-  cost->SetNumResiduals(1);
-  return cost;
+  return opt::MakeDepthCost<Functor>(numeric, signs, k);
 }
 
 // Z_a − Z_b as signed blocks, blocks on both paths cancelled.
@@ -242,7 +246,6 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
   optimizer.Reset();
 
   ceres::Problem::Options problem_options;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // length_loss is a member
   m.problem = std::make_unique<ceres::Problem>(problem_options);
   ceres::Problem& problem = *m.problem;
 
@@ -265,16 +268,15 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
   const double epsilon_px = options.coincidence_epsilon * height_px;
   std::vector<std::pair<double*, double>> path;
 
-  // Eq. 4.
+  // Eq. 4 for the root; every other joint's is in its bone's BoneTerms (below).
   const double k4 = opt::ResidualScale(w.fidelity);
   for (int f = 0; f < F; ++f) {
     const Keyframe& key = keyframes[f];
-    for (int j = 0; j < J; ++j) {
-      const Eigen::Vector2d& q = key.joints_px[j];
-      m.blocks[0].push_back(problem.AddResidualBlock(
-          MakeCost<opt::FidelityTerm, 2, 2>(numeric, {q.x(), q.y(), key.reconstruction.scale, k4}), nullptr,
-          m.XY(f, j)));
-    }
+    const Eigen::Vector2d& q = key.joints_px[m.root];
+    m.blocks.emplace_back(problem.AddResidualBlock(MakeCost<opt::FidelityTerm, 2, 2>(
+                                                       numeric, {q.x(), q.y(), key.reconstruction.scale, k4}),
+                                                   nullptr, m.XY(f, m.root)),
+                          static_cast<int>(Term::kFidelity));
   }
   // Eq. 5.
   if (w.coherence > 0) {
@@ -284,8 +286,9 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
         path.clear();
         m.DepthPath(f, j, +1, &path);
         m.DepthPath(f + 1, j, -1, &path);
-        m.blocks[1].push_back(
-            problem.AddResidualBlock(MakeDepthCost<opt::DepthCoherenceTerm>(numeric, path, k5), nullptr, Blocks(path)));
+        m.blocks.emplace_back(
+            problem.AddResidualBlock(MakeDepthCost<opt::DepthCoherenceTerm>(numeric, path, k5), nullptr, Blocks(path)),
+            static_cast<int>(Term::kCoherence));
       }
     }
   }
@@ -301,34 +304,46 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
           m.DepthPath(f, j, +1, &path);
           m.DepthPath(f, k, -1, &path);
           path = Cancel(path);
-          m.blocks[2].push_back(
-              problem.AddResidualBlock(MakeDepthCost<opt::CoincidenceTerm>(numeric, path, k6), nullptr, Blocks(path)));
+          m.blocks.emplace_back(
+              problem.AddResidualBlock(MakeDepthCost<opt::CoincidenceTerm>(numeric, path, k6), nullptr, Blocks(path)),
+              static_cast<int>(Term::kCoincidence));
           ++m.size.coincident_in_frame;
         }
         if (f + 1 < F && (q[j] - keyframes[f + 1].joints_px[j]).norm() < epsilon_px) {
           path.clear();
           m.DepthPath(f, j, +1, &path);
           m.DepthPath(f + 1, j, -1, &path);
-          m.blocks[2].push_back(
-              problem.AddResidualBlock(MakeDepthCost<opt::StationaryTerm>(numeric, path, k6), nullptr, Blocks(path)));
+          m.blocks.emplace_back(
+              problem.AddResidualBlock(MakeDepthCost<opt::StationaryTerm>(numeric, path, k6), nullptr, Blocks(path)),
+              static_cast<int>(Term::kCoincidence));
           ++m.size.coincident_across;
         }
       }
     }
   }
+  // Eqs. 4 (the child joint), 7 and 8 of every bone, one block each (BoneTerms).
   // Eq. 7: bones drawn in the image plane (depth offset 0, e.g. stretched ones) have no direction to keep.
+  // Eq. 8: the template length l_b, also for a bone drawn stretched (see docs/optimization.md).
   const double k7 = opt::ResidualScale(w.direction);
-  for (int f = 0; f < F && w.direction > 0; ++f) {
+  for (int f = 0; f < F; ++f) {
     const Keyframe& key = keyframes[f];
     const double margin = options.direction_margin * height_px / key.reconstruction.scale;
     for (int b = 0; b < n; ++b) {
+      const Bone& bone = skeleton.bones[b];
+      const Eigen::Vector2d& q = key.joints_px[bone.child_joint];
       const double offset = key.reconstruction.depth_offset[b];
-      if (!(offset > 0)) continue;
-      const bool toward = key.search.best.signs[b];
-      double* z = m.Z(f, skeleton.bones[b].child_joint);
-      m.blocks[3].push_back(problem.AddResidualBlock(
-          MakeCost<opt::DirectionTerm, 1, 1>(numeric, opt::DirectionTerm(toward, std::min(margin, offset / 2), k7)),
-          nullptr, z));
+      const bool toward = key.search.best.signs[b], has_direction = w.direction > 0 && offset > 0;
+      const opt::BoneTerms terms{{q.x(), q.y(), key.reconstruction.scale, k4},
+                                 opt::DirectionTerm(toward, std::min(margin, offset / 2), k7),
+                                 has_direction,
+                                 opt::LengthTerm(key.reconstruction.template_length[b]),
+                                 &m.length_scale};
+      double* z = m.Z(f, bone.child_joint);
+      m.blocks.emplace_back(problem.AddResidualBlock(MakeCost<opt::BoneTerms, opt::BoneTerms::kResiduals, 2, 2, 1>(
+                                                         numeric, terms),
+                                                     nullptr, m.XY(f, bone.parent_joint), m.XY(f, bone.child_joint), z),
+                            Impl::kBone);
+      if (!has_direction) continue;
       // And a hard stop at the image plane, which the relative depths make a bound on one variable: whatever the
       // other terms pull, no bone turns against its chosen direction.
       if (toward) {
@@ -336,22 +351,6 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
       } else {
         problem.SetParameterUpperBound(z, 0, 0.0);
       }
-    }
-  }
-  // Eq. 8: the template length l_b, also for a bone drawn stretched (see docs/optimization.md); one cost function
-  // per length serves every keyframe.
-  std::vector<std::pair<double, ceres::CostFunction*>> length_costs;
-  for (int f = 0; f < F; ++f) {
-    for (int b = 0; b < n; ++b) {
-      const double l = keyframes[f].reconstruction.template_length[b];
-      auto it = std::find_if(length_costs.begin(), length_costs.end(), [&](const auto& c) { return c.first == l; });
-      if (it == length_costs.end()) {
-        length_costs.emplace_back(l, MakeCost<opt::LengthTerm, 3, 2, 2, 1>(numeric, opt::LengthTerm(l)));
-        it = length_costs.end() - 1;
-      }
-      const Bone& bone = skeleton.bones[b];
-      m.blocks[4].push_back(problem.AddResidualBlock(it->second, &m.length_loss, m.XY(f, bone.parent_joint),
-                                                     m.XY(f, bone.child_joint), m.Z(f, bone.child_joint)));
     }
   }
 
@@ -372,8 +371,7 @@ OptimizationResult KeyframeOptimizer::Solve(double squashiness) {
   Impl& m = *impl_;
   OptimizationResult result;
   result.squashiness = std::clamp(squashiness, 0.0, 1.0);
-  const double w8 = LengthWeight(m.options.weights, result.squashiness);
-  m.length_loss.Reset(new ceres::ScaledLoss(nullptr, w8, ceres::TAKE_OWNERSHIP), ceres::TAKE_OWNERSHIP);
+  m.length_scale = std::sqrt(LengthWeight(m.options.weights, result.squashiness));
   std::copy(m.start.begin(), m.start.end(), m.parameters.begin());
   result.cost_before = m.Evaluate();
 

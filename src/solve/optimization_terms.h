@@ -13,8 +13,8 @@
 // Levenberg–Marquardt's per-variable damping otherwise slows to a crawl.
 //
 // Every residual is in template units and carries its weight as sqrt(2·w), so that Ceres' cost ½·Σ r² equals the
-// paper's objective Σ w_i·E_i (eq. 9) term by term. Eq. 8's weight depends on the squashiness; it is applied by a
-// loss function the optimizer can change without rebuilding the problem, so LengthTerm carries only the sqrt(2).
+// paper's objective Σ w_i·E_i (eq. 9) term by term. Eq. 8's weight depends on the squashiness; BoneTerms applies it
+// through a pointer the optimizer can change without rebuilding the problem, so LengthTerm carries only the sqrt(2).
 #pragma once
 
 #include <cmath>
@@ -150,6 +150,35 @@ struct LengthTerm {
     return true;
   }
   double length;
+};
+
+// Eqs. 4, 7 and 8 of one bone, on the blocks they share, as one residual block: the fidelity of the bone's child
+// joint (eq. 4), its direction (eq. 7, when it has one) and its length (eq. 8, times sqrt(w8)):
+//   r = (FidelityTerm(child_xy) [2],  DirectionTerm(child_z) [1; 0 for a bone without one],
+//        sqrt(w8) · LengthTerm(parent_xy, child_xy, child_z) [3])
+// The residuals are the three functors' own, so the objective is their sum; one block instead of three is a third
+// of the blocks Ceres visits per evaluation (its per-block work dominated the Jacobians' time). sqrt(w8) is read
+// through `length_scale` at every evaluation: the slider changes eq. 8's weight without rebuilding the problem.
+// Residuals: 6. Blocks: the parent's (X, Y) (2), the child's (X, Y) (2), the child's z (1).
+struct BoneTerms {
+  static constexpr int kResiduals = 6, kFidelity = 0, kDirection = 2, kLength = 3;
+  FidelityTerm fidelity;
+  DirectionTerm direction;
+  bool has_direction;
+  LengthTerm length;
+  const double* length_scale;  // sqrt(w8)
+  template <typename T>
+  bool operator()(const T* parent_xy, const T* child_xy, const T* child_z, T* r) const {
+    fidelity(child_xy, r + kFidelity);
+    if (has_direction) {
+      direction(child_z, r + kDirection);
+    } else {
+      r[kDirection] = T(0);
+    }
+    length(parent_xy, child_xy, child_z, r + kLength);
+    for (int i = kLength; i < kLength + 3; ++i) r[i] *= *length_scale;
+    return true;
+  }
 };
 
 }  // namespace keysketch::optimization

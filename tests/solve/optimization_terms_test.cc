@@ -145,5 +145,32 @@ TEST(OptimizationTermsTest, LengthTermMatchesFiniteDifferencesAndItsFormula) {
   EXPECT_TRUE(std::isfinite(r[0]) && std::isfinite(r[1]) && std::isfinite(r[2]));
 }
 
+TEST(OptimizationTermsTest, BoneTermsMatchFiniteDifferencesAndAreTheThreeTermsTogether) {
+  std::mt19937 random(10);
+  for (int trial = 0; trial < 20; ++trial) {
+    const double length_scale = std::sqrt(0.1 + trial), l = 0.33, margin = 0.01;
+    const bool toward = trial % 2 == 0, has_direction = trial % 3 != 0;
+    const FidelityTerm fidelity(480 + trial, 310 - trial, 250, ResidualScale(200));
+    const DirectionTerm direction(toward, margin, ResidualScale(200));
+    const BoneTerms terms{fidelity, direction, has_direction, LengthTerm(l), &length_scale};
+    const ceres::AutoDiffCostFunction<BoneTerms, BoneTerms::kResiduals, 2, 2, 1> cost(new BoneTerms(terms));
+    const std::vector<double> parent = Random(&random, 2), child = Random(&random, 2);
+    std::vector<double> z = Random(&random, 1);
+    const double x = margin - (toward ? 1 : -1) * z[0];
+    if (std::abs(std::abs(x) - margin / 4) < 2e-3) z[0] += 0.01;  // off eq. 7's seams
+    EXPECT_TRUE(MatchesFiniteDifferences(cost, {parent, child, z}));
+    double r[BoneTerms::kResiduals], f[2], d = 0, len[3];
+    terms(parent.data(), child.data(), z.data(), r);
+    fidelity(child.data(), f);
+    if (has_direction) direction(z.data(), &d);
+    const LengthTerm length(l);
+    length(parent.data(), child.data(), z.data(), len);
+    EXPECT_EQ(r[0], f[0]);
+    EXPECT_EQ(r[1], f[1]);
+    EXPECT_EQ(r[2], d);
+    for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(r[3 + i], length_scale * len[i]);
+  }
+}
+
 }  // namespace
 }  // namespace keysketch::optimization
