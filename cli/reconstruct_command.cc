@@ -86,7 +86,12 @@ int RunReconstruct(const ReconstructOptions& o) {
     return 0;
   }
   if (!o.quiet) {
-    for (size_t k = 0; k < keys->size(); ++k) PrintKeyframe(std::cout, *skeleton, (*keys)[k], names[k], o.flips);
+    // The joints written: the optimized ones when the solve converged, else the chosen poses'.
+    const bool show_optimized = optimized && optimized->converged;
+    for (size_t k = 0; k < keys->size(); ++k) {
+      PrintKeyframe(std::cout, *skeleton, (*keys)[k], names[k], o.flips,
+                    show_optimized ? &optimized->joints[k] : nullptr);
+    }
   }
   if (optimized && !optimized->converged) {
     PrintOptimization(std::cerr, *optimized, *size, o.verbose);

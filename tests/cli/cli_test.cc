@@ -370,6 +370,45 @@ TEST(CliTest, ReconstructWritesOneKeyframePerFigure) {
   EXPECT_EQ(files, (std::vector<std::string>{"a.json", "b.json", "c.json", "choices.json", "out.json"}));
 }
 
+// The tables `reconstruct` prints show the joints it wrote: the optimized ones, not the chosen poses'.
+TEST(CliTest, ReconstructPrintsTheOptimizedJointsItWrites) {
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  dir.Write("b.json", RaisedArmText());
+  const Output o = Keysketch(dir, "reconstruct a.json b.json -o out.json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const json poses = json::parse(ReadText(dir / "out.json"));
+  ASSERT_TRUE(poses["optimization"]["converged"].get<bool>());
+  // Each keyframe's table: rows "bone points depth joint X Y Z", after the figure's header line.
+  int rows = 0;
+  double moved = 0;  // the largest difference between a written joint and its unoptimized place
+  for (size_t k = 0; k < 2; ++k) {
+    const std::string name = k == 0 ? "a.json" : "b.json";
+    const size_t header = o.out.find(name + ": template human");
+    ASSERT_NE(header, std::string::npos) << o.out;
+    EXPECT_NE(o.out.find("after the optimization", header), std::string::npos);
+    std::istringstream table(o.out.substr(header));
+    std::string line;
+    const json& key = poses["keyframes"][k];
+    while (std::getline(table, line)) {
+      std::istringstream row(line);
+      std::string bone, points, joint;
+      double depth, x, y, z;
+      if (!(row >> bone >> points >> depth >> joint >> x >> y >> z) || !key["joints"].contains(joint)) continue;
+      const json& written = key["joints"][joint];
+      const json& chosen = key["joints_unoptimized"][joint];
+      EXPECT_NEAR(x, written[0].get<double>(), 6e-4) << name << " " << joint;
+      EXPECT_NEAR(y, written[1].get<double>(), 6e-4) << name << " " << joint;
+      EXPECT_NEAR(z, written[2].get<double>(), 6e-4) << name << " " << joint;
+      for (int c = 0; c < 3; ++c) moved = std::max(moved, std::abs(written[c].get<double>() - chosen[c].get<double>()));
+      ++rows;
+      if (rows == 14 * static_cast<int>(k + 1)) break;
+    }
+  }
+  EXPECT_EQ(rows, 28);
+  EXPECT_GT(moved, 0.005);  // the optimization moved some joint visibly: the check above tells them apart
+}
+
 TEST(CliTest, ReconstructToStdout) {
   testing::TempDir dir;
   dir.Write("a.json", HumanText());
