@@ -385,6 +385,10 @@ OptimizationResult KeyframeOptimizer::Solve(double squashiness) {
   solver.num_threads = 1;
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;
+  // The bounds (eq. 7) make Ceres follow each step with a projected Armijo line search; its default cubic
+  // interpolation evaluates the Jacobian at every trial point (a quarter of a solve, profiled), quadratic
+  // interpolation only the cost.
+  solver.line_search_interpolation_type = ceres::QUADRATIC;
   ceres::Solver::Summary summary;
   const auto t0 = std::chrono::steady_clock::now();
   ceres::Solve(solver, m.problem.get(), &summary);
