@@ -353,6 +353,39 @@ TEST(KeyframeOptimizerTest, TheSliderReSolvesWarmAsWellAsAColdSolveAndMovesLittl
   EXPECT_LT(largest_step, 0.05);
 }
 
+// The default tolerance stops where a much tighter one would still creep along the objective's flat valleys (bones
+// trading depth for drawn extent near the image plane): the joints it gives are within a small fraction of the
+// figure's height of the tight solve's, and its cost within a small fraction of the tight one's.
+TEST(KeyframeOptimizerTest, TheDefaultToleranceEndsNearTheTightSolution) {
+  const Skeleton human = testing::LoadBundled("human");
+  DrawOptions draw;
+  draw.jitter = 0.01;
+  draw.robust_scale = true;
+  double worst_step = 0, worst_cost = 0;
+  int iterations = 0, tight_iterations = 0;
+  for (uint32_t seed = 1; seed <= 3; ++seed) {
+    Result<std::vector<Keyframe>> keys = Reconstruct(human, testing::SmoothMotion(human, 10, seed), draw, seed);
+    ASSERT_TRUE(keys.ok()) << keys.error();
+    OptimizerOptions tight;
+    tight.function_tolerance = 1e-10;
+    tight.max_iterations = 1000;
+    const OptimizationResult a = Optimize(human, *keys), b = Optimize(human, *keys, tight);
+    iterations += a.iterations;
+    tight_iterations += b.iterations;
+    const double height = testing::FigureHeight(*keys);
+    for (size_t k = 0; k < keys->size(); ++k) {
+      for (int j = 0; j < human.joint_count(); ++j) {
+        worst_step = std::max(worst_step, (a.joints[k][j] - b.joints[k][j]).norm() / height);
+      }
+    }
+    worst_cost = std::max(worst_cost, a.Total(a.cost_after) / b.Total(b.cost_after) - 1);
+  }
+  std::printf("default tolerance: %d iterations against %d; joints within %.3f%% of the figure's height of the tight "
+              "solve's, cost within %.3f%%\n", iterations, tight_iterations, 100 * worst_step, 100 * worst_cost);
+  EXPECT_LT(worst_step, 0.005);
+  EXPECT_LT(worst_cost, 0.005);
+}
+
 TEST(KeyframeOptimizerTest, BadOptionsAndInputsAreRefused) {
   const Skeleton human = testing::LoadBundled("human");
   std::string why;

@@ -61,8 +61,9 @@ struct OptimizerOptions {
   double direction_margin = 0.005;
   int max_iterations = 200;          // Levenberg–Marquardt iterations per solve
   // A solve has converged when an iteration lowers the cost by less than this fraction of it (Ceres'
-  // function_tolerance).
-  double function_tolerance = 1e-5;
+  // function_tolerance). Measured (docs/optimization.md): 1e-4 ends within 0.3% of the figure's height of a 1e-10
+  // solve in a third of its iterations; the rest creeps along flat valleys.
+  double function_tolerance = 1e-4;
   LinearSolverChoice linear_solver = LinearSolverChoice::kAuto;
   // kAuto: dense up to this many keyframes. Measured (docs/optimization.md), sparse wins from one keyframe up, so
   // kAuto is sparse unless this is raised.
