@@ -41,6 +41,7 @@ void AddOptimization(nlohmann::json* poses, const Skeleton& skeleton, const Opti
   nlohmann::json info;
   info["squashiness"] = r.squashiness;
   info["coincidence_epsilon"] = options.coincidence_epsilon;
+  info["touch_epsilon"] = options.touch_epsilon;
   info["converged"] = r.converged;
   if (!r.converged) info["message"] = r.message;
   info["cost_before"] = r.Total(r.cost_before);

@@ -141,7 +141,13 @@ Action RegisterReconstruct(CLI::App* app) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--coincidence", options->optimizer.coincidence_epsilon,
-                      "Joints drawn closer than this fraction of the figure's height touch (eq. 6)")
+                      "A joint drawn within this fraction of the figure's height of its place in the next keyframe keeps "
+                      "its depth (eq. 6, planted feet)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.99));
+  command->add_option("--touch", options->optimizer.touch_epsilon,
+                      "Two joints drawn within this fraction of the figure's height in one keyframe share a depth "
+                      "(eq. 6, hands together)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.99));
   command->add_flag("--no-optimize", options->no_optimize,

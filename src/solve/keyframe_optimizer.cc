@@ -33,7 +33,7 @@ bool OptimizerOptions::Validate(std::string* error) const {
     return false;
   };
   const OptimizerWeights& w = weights;
-  for (double v : {w.fidelity, w.coherence, w.coincidence, w.direction}) {
+  for (double v : {w.fidelity, w.coherence, w.touch, w.coincidence, w.direction}) {
     if (!(std::isfinite(v) && v >= 0)) return fail("optimizer weights must be finite and ≥ 0");
   }
   if (!(std::isfinite(w.length_rigid) && std::isfinite(w.length_free) && w.length_free > 0 &&
@@ -44,6 +44,9 @@ bool OptimizerOptions::Validate(std::string* error) const {
   if (!(squashiness >= 0 && squashiness <= 1)) return fail("squashiness must lie in [0, 1]");
   if (!(coincidence_epsilon >= 0 && coincidence_epsilon < 1)) {
     return fail("the coincidence ε must lie in [0, 1) (a fraction of the figure's height)");
+  }
+  if (!(touch_epsilon >= 0 && touch_epsilon < 1)) {
+    return fail("the touch ε must lie in [0, 1) (a fraction of the figure's height)");
   }
   if (!(direction_margin >= 0 && direction_margin < 1)) {
     return fail("the direction margin must lie in [0, 1) (a fraction of the figure's height)");
@@ -265,7 +268,7 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
   std::vector<double> heights;
   for (const Keyframe& key : keyframes) heights.push_back(BoxHeight(key.joints_px));
   const double height_px = Median(heights);
-  const double epsilon_px = options.coincidence_epsilon * height_px;
+  const double epsilon_px = options.coincidence_epsilon * height_px, touch_px = options.touch_epsilon * height_px;
   std::vector<std::pair<double*, double>> path;
 
   // Eq. 4 for the root; every other joint's is in its bone's BoneTerms (below).
@@ -293,23 +296,25 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
     }
   }
   // Eq. 6. Joints joined by a bone are left to eqs. 7–8: a bone pointing at the viewer is drawn short, not touching.
-  if (w.coincidence > 0 && epsilon_px > 0) {
-    const double k6 = opt::ResidualScale(w.coincidence);
+  {
+    const double k6_touch = opt::ResidualScale(w.touch), k6 = opt::ResidualScale(w.coincidence);
     for (int f = 0; f < F; ++f) {
       const auto& q = keyframes[f].joints_px;
       for (int j = 0; j < J; ++j) {
-        for (int k = j + 1; k < J; ++k) {
-          if (m.parent_of[j] == k || m.parent_of[k] == j || (q[j] - q[k]).norm() >= epsilon_px) continue;
+        for (int k = j + 1; k < J && w.touch > 0 && touch_px > 0; ++k) {
+          if (m.parent_of[j] == k || m.parent_of[k] == j || (q[j] - q[k]).norm() >= touch_px) continue;
           path.clear();
           m.DepthPath(f, j, +1, &path);
           m.DepthPath(f, k, -1, &path);
           path = Cancel(path);
           m.blocks.emplace_back(
-              problem.AddResidualBlock(MakeDepthCost<opt::CoincidenceTerm>(numeric, path, k6), nullptr, Blocks(path)),
+              problem.AddResidualBlock(MakeDepthCost<opt::CoincidenceTerm>(numeric, path, k6_touch), nullptr,
+                                       Blocks(path)),
               static_cast<int>(Term::kCoincidence));
           ++m.size.coincident_in_frame;
         }
-        if (f + 1 < F && (q[j] - keyframes[f + 1].joints_px[j]).norm() < epsilon_px) {
+        if (w.coincidence > 0 && epsilon_px > 0 && f + 1 < F &&
+            (q[j] - keyframes[f + 1].joints_px[j]).norm() < epsilon_px) {
           path.clear();
           m.DepthPath(f, j, +1, &path);
           m.DepthPath(f + 1, j, -1, &path);

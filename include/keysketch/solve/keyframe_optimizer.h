@@ -32,7 +32,12 @@ const char* TermName(Term term);
 struct OptimizerWeights {
   double fidelity = 200;     // eq. 4
   double coherence = 1;      // eq. 5
-  double coincidence = 25;   // eq. 6
+  // Eq. 6, two joints drawn touching within one keyframe (hands together). Table 1 gives 25 for both halves of
+  // eq. 6; with 25 the touch is a weak pull against the six bones between two hands (drawn touching with 1% noise,
+  // they ended up to 1.5% of the figure's height apart in depth), 250 holds them within 0.2%
+  // (docs/optimization.md). Paired with a tighter touch_epsilon, which keeps it off joints merely drawn near.
+  double touch = 250;
+  double coincidence = 25;   // eq. 6, a joint drawn in one place in neighbouring keyframes (planted feet)
   double direction = 200;    // eq. 7
   double length_rigid = 1e4; // eq. 8 at squashiness 0: bones hold their length 50× harder than joints their place
   double length_free = 1e-2; // eq. 8 at squashiness 1: bones follow the drawing and the coherence of depth
@@ -54,8 +59,12 @@ struct OptimizerOptions {
   OptimizerWeights weights;
   double squashiness = 0.3;          // [0, 1]: 0 rigid bones, 1 follow the drawn lengths
   // Eq. 6's ε as a fraction of the figure's height (the median over keyframes of the drawn bounding-box height):
-  // joints drawn closer than this are taken to touch.
+  // a joint drawn closer than this to its place in the next keyframe stays put in depth (planted feet).
   double coincidence_epsilon = 0.02;
+  // Eq. 6's ε for two joints within one keyframe, the paper's "drawn as exactly coincident": closer than this
+  // they touch (weights.touch). Half the other ε: on the real-motion test, 2% paired joints merely drawn near each
+  // other (a hand passing the hip) and raised the 3D error on more clips (docs/optimization.md).
+  double touch_epsilon = 0.01;
   // Eq. 7's margin τ as a fraction of the figure's height: a bone's depth offset is held at least
   // min(τ, half its chosen offset) on its chosen side. 0 is the paper's hinge at zero.
   double direction_margin = 0.005;
