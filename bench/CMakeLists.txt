@@ -8,7 +8,8 @@ if(KEYSKETCH_BUILD_TESTS)
 endif()
 
 add_executable(optimizer_benchmark optimizer_benchmark.cc)
-target_link_libraries(optimizer_benchmark PRIVATE keysketch_optimize keysketch_test_support benchmark::benchmark)
+target_link_libraries(optimizer_benchmark PRIVATE keysketch_optimize keysketch_test_support benchmark::benchmark
+                      Ceres::ceres)  # the whole-objective baseline's GradientProblemSolver
 if(KEYSKETCH_BUILD_TESTS)
   add_test(NAME optimizer_benchmark_smoke
            COMMAND optimizer_benchmark --benchmark_min_time=0.01 --benchmark_filter=keyframes:10/|SliderTick/10$)

@@ -370,6 +370,28 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
   return optimizer;
 }
 
+double KeyframeOptimizer::Objective(const std::vector<std::vector<Eigen::Vector3d>>& joints, double squashiness) {
+  Impl& m = *impl_;
+  m.length_scale = std::sqrt(LengthWeight(m.options.weights, std::clamp(squashiness, 0.0, 1.0)));
+  // p → the unknowns: (X, Y), z = Z − Z_parent, c_f = Z_root. c_0 is held at 0 by the gauge, which every term
+  // ignores (they read only depth differences), so the whole sequence is shifted to put the first root there.
+  const double shift = joints[0][m.root].z();
+  for (int f = 0; f < m.keyframes; ++f) {
+    for (int j = 0; j < m.joints; ++j) {
+      m.XY(f, j)[0] = joints[f][j].x();
+      m.XY(f, j)[1] = joints[f][j].y();
+      *m.Z(f, j) = j == m.root ? 0.0 : joints[f][j].z() - joints[f][m.parent_of[j]].z();
+    }
+    *m.Offset(f) = joints[f][m.root].z() - shift;
+  }
+  double total = 0, cost;
+  for (const auto& block : m.blocks) {
+    m.problem->EvaluateResidualBlock(block.first, false, &cost, nullptr, nullptr);
+    total += cost;
+  }
+  return total;
+}
+
 OptimizationResult KeyframeOptimizer::Solve() { return Solve(impl_->options.squashiness); }
 
 OptimizationResult KeyframeOptimizer::Solve(double squashiness) {

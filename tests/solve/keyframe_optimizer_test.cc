@@ -388,6 +388,29 @@ TEST(KeyframeOptimizerTest, TheDefaultToleranceEndsNearTheTightSolution) {
   EXPECT_LT(worst_cost, 0.005);
 }
 
+// Objective(p) is the cost a solve reports, at the chosen poses and at the solution, wherever the sequence sits in
+// depth (every term reads depth differences).
+TEST(KeyframeOptimizerTest, TheObjectiveOfTheJointsIsTheCostASolveReports) {
+  const Skeleton human = testing::LoadBundled("human");
+  DrawOptions draw;
+  draw.jitter = 0.01;
+  Result<std::vector<Keyframe>> keys = Reconstruct(human, Grip(human, 3), draw, 4);
+  ASSERT_TRUE(keys.ok()) << keys.error();
+  Result<KeyframeOptimizer> optimizer = KeyframeOptimizer::Create(human, *keys, {});
+  ASSERT_TRUE(optimizer.ok()) << optimizer.error();
+  const OptimizationResult r = optimizer->Solve(0.3);
+  ASSERT_TRUE(r.converged) << r.message;
+  EXPECT_NEAR(optimizer->Objective(Unoptimized(human, *keys), 0.3), r.Total(r.cost_before), 1e-9 * r.Total(r.cost_before));
+  Poses shifted = r.joints;
+  for (auto& pose : shifted) {
+    for (auto& p : pose) p.z() += 0.7;
+  }
+  EXPECT_NEAR(optimizer->Objective(shifted, 0.3), r.Total(r.cost_after), 1e-9 * r.Total(r.cost_after));
+  EXPECT_GT(optimizer->Objective(r.joints, 0), r.Total(r.cost_after));  // stiffer bones cost more off their length
+  // The next solve still starts from the last solution: a warm re-solve at the same squashiness is done at once.
+  EXPECT_LE(optimizer->Solve(0.3).iterations, 1);
+}
+
 TEST(KeyframeOptimizerTest, BadOptionsAndInputsAreRefused) {
   const Skeleton human = testing::LoadBundled("human");
   std::string why;

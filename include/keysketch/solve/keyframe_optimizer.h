@@ -132,6 +132,11 @@ class KeyframeOptimizer {
 
   const ProblemSize& size() const;
 
+  // The objective Σ w_i·E_i (eq. 9, template units²) at `joints` — per keyframe J joints in the scene, the paper's
+  // unknowns p = (X, Y, Z) — with eq. 8's weight for `squashiness`: what a solve minimises, as a plain function of p
+  // (for baselines that differentiate it themselves). Leaves the start of the next solve as it was.
+  double Objective(const std::vector<std::vector<Eigen::Vector3d>>& joints, double squashiness);
+
  private:
   struct Impl;
   explicit KeyframeOptimizer(std::unique_ptr<Impl> impl);
