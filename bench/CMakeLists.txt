@@ -12,7 +12,7 @@ target_link_libraries(optimizer_benchmark PRIVATE keysketch_optimize keysketch_t
                       Ceres::ceres)  # the whole-objective baseline's GradientProblemSolver
 if(KEYSKETCH_BUILD_TESTS)
   add_test(NAME optimizer_benchmark_smoke
-           COMMAND optimizer_benchmark --benchmark_min_time=0.01 --benchmark_filter=keyframes:10/|SliderTick/10$)
+           COMMAND optimizer_benchmark --benchmark_min_time=0.01 --benchmark_filter=BM_Optimize/keyframes:10/|SliderTick/10$)
 endif()
 
 add_executable(scan_benchmark scan_benchmark.cc)
