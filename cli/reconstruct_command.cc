@@ -86,7 +86,12 @@ int RunReconstruct(const ReconstructOptions& o) {
     return 0;
   }
   if (!o.quiet) {
-    for (size_t k = 0; k < keys->size(); ++k) PrintKeyframe(std::cout, *skeleton, (*keys)[k], names[k], o.flips);
+    // The joints written: the optimized ones when the solve converged, else the chosen poses'.
+    const bool show_optimized = optimized && optimized->converged;
+    for (size_t k = 0; k < keys->size(); ++k) {
+      PrintKeyframe(std::cout, *skeleton, (*keys)[k], names[k], o.flips,
+                    show_optimized ? &optimized->joints[k] : nullptr);
+    }
   }
   if (optimized && !optimized->converged) {
     PrintOptimization(std::cerr, *optimized, *size, o.verbose);
@@ -136,7 +141,13 @@ Action RegisterReconstruct(CLI::App* app) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--coincidence", options->optimizer.coincidence_epsilon,
-                      "Joints drawn closer than this fraction of the figure's height touch (eq. 6)")
+                      "A joint drawn within this fraction of the figure's height of its place in the next keyframe keeps "
+                      "its depth (eq. 6, planted feet)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.99));
+  command->add_option("--touch", options->optimizer.touch_epsilon,
+                      "Two joints drawn within this fraction of the figure's height in one keyframe share a depth "
+                      "(eq. 6, hands together)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.99));
   command->add_flag("--no-optimize", options->no_optimize,

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "depth_cost.h"
 #include "optimization_terms.h"
 
 namespace keysketch {
@@ -32,7 +33,7 @@ bool OptimizerOptions::Validate(std::string* error) const {
     return false;
   };
   const OptimizerWeights& w = weights;
-  for (double v : {w.fidelity, w.coherence, w.coincidence, w.direction}) {
+  for (double v : {w.fidelity, w.coherence, w.touch, w.coincidence, w.direction}) {
     if (!(std::isfinite(v) && v >= 0)) return fail("optimizer weights must be finite and ≥ 0");
   }
   if (!(std::isfinite(w.length_rigid) && std::isfinite(w.length_free) && w.length_free > 0 &&
@@ -43,6 +44,9 @@ bool OptimizerOptions::Validate(std::string* error) const {
   if (!(squashiness >= 0 && squashiness <= 1)) return fail("squashiness must lie in [0, 1]");
   if (!(coincidence_epsilon >= 0 && coincidence_epsilon < 1)) {
     return fail("the coincidence ε must lie in [0, 1) (a fraction of the figure's height)");
+  }
+  if (!(touch_epsilon >= 0 && touch_epsilon < 1)) {
+    return fail("the touch ε must lie in [0, 1) (a fraction of the figure's height)");
   }
   if (!(direction_margin >= 0 && direction_margin < 1)) {
     return fail("the direction margin must lie in [0, 1) (a fraction of the figure's height)");
@@ -59,6 +63,8 @@ double OptimizationResult::Total(const TermCosts& costs) const {
   return total;
 }
 
+namespace opt = optimization;
+
 struct KeyframeOptimizer::Impl {
   OptimizerOptions options;
   int keyframes = 0, joints = 0, bones = 0, root = 0;
@@ -67,22 +73,20 @@ struct KeyframeOptimizer::Impl {
   std::vector<std::vector<Eigen::Vector3d>> initial;  // the chosen poses
   // The unknowns (optimization_terms.h), never resized once the problem is built (it points into them): per
   // keyframe 2 per joint (X, Y), then per keyframe 1 per joint (z, relative to the parent; the root's is unused),
-  // then one placement c per keyframe, then per keyframe 3 per bone (its unit direction).
+  // then one placement c per keyframe.
   std::vector<double> parameters;
   std::vector<double> start;  // where the next solve starts: the last converged solution
-  ceres::LossFunctionWrapper length_loss{nullptr, ceres::TAKE_OWNERSHIP};  // eq. 8's weight, changed per solve
-  ceres::SphereManifold<3> sphere;                                        // bone directions
+  double length_scale = 1;  // sqrt(w8): eq. 8's weight, read by every BoneTerms, changed per solve
   std::unique_ptr<ceres::Problem> problem;
-  std::array<std::vector<ceres::ResidualBlockId>, kTermCount> blocks;
+  // Every residual block with what it holds: one term, or (kBone) a BoneTerms' eqs. 4, 7 and 8.
+  static constexpr int kBone = -1;
+  std::vector<std::pair<ceres::ResidualBlockId, int>> blocks;
   ProblemSize size;
 
   size_t At(int f, int j) const { return static_cast<size_t>(f) * joints + j; }
   double* XY(int f, int j) { return &parameters[2 * At(f, j)]; }
   double* Z(int f, int j) { return &parameters[2 * At(keyframes, 0) + At(f, j)]; }
   double* Offset(int f) { return &parameters[3 * At(keyframes, 0) + f]; }
-  double* Direction(int f, int b) {
-    return &parameters[3 * At(keyframes, 0) + keyframes + 3 * (static_cast<size_t>(f) * bones + b)];
-  }
 
   // The 1-parameter blocks whose sum is joint j's scene depth in keyframe f: c_f and the z on its path.
   void DepthPath(int f, int j, double sign, std::vector<std::pair<double*, double>>* out) {
@@ -90,35 +94,39 @@ struct KeyframeOptimizer::Impl {
     for (int i = j; i != root; i = parent_of[i]) out->emplace_back(Z(f, i), sign);
   }
 
-  // The chosen poses as a start: relative depths as chosen, placements 0, directions along the bones.
+  // The chosen poses as a start: relative depths as chosen, placements 0.
   std::vector<double> InitialParameters() const {
-    std::vector<double> p(2 * At(keyframes, 0), 0.0), z(At(keyframes, 0), 0.0), u;
+    std::vector<double> p(2 * At(keyframes, 0), 0.0), z(At(keyframes, 0), 0.0);
     for (int f = 0; f < keyframes; ++f) {
       for (int j = 0; j < joints; ++j) {
         p[2 * At(f, j)] = initial[f][j].x();
         p[2 * At(f, j) + 1] = initial[f][j].y();
         if (j != root) z[At(f, j)] = initial[f][j].z() - initial[f][parent_of[j]].z();
       }
-      for (auto [parent, child] : bone_joints) {
-        const Eigen::Vector3d d = (initial[f][child] - initial[f][parent]).normalized();
-        u.insert(u.end(), {d.x(), d.y(), d.z()});
-      }
     }
     p.insert(p.end(), z.begin(), z.end());
     p.insert(p.end(), keyframes, 0.0);
-    p.insert(p.end(), u.begin(), u.end());
     return p;
   }
 
+  // w_i·E_i per term at the current parameters: ½Σr² over each term's residuals.
   TermCosts Evaluate() {
     TermCosts costs{};
-    for (int t = 0; t < kTermCount; ++t) {
-      if (blocks[t].empty()) continue;  // an empty list would mean every block
-      ceres::Problem::EvaluateOptions evaluate;
-      evaluate.residual_blocks = blocks[t];
+    double r[opt::BoneTerms::kResiduals];
+    for (auto [id, term] : blocks) {
       double cost = 0;
-      problem->Evaluate(evaluate, &cost, nullptr, nullptr, nullptr);
-      costs[t] = cost;
+      problem->EvaluateResidualBlock(id, false, &cost, r, nullptr);
+      if (term != kBone) {
+        costs[term] += cost;
+        continue;
+      }
+      using B = opt::BoneTerms;
+      costs[static_cast<int>(Term::kFidelity)] += 0.5 * (r[B::kFidelity] * r[B::kFidelity] +
+                                                         r[B::kFidelity + 1] * r[B::kFidelity + 1]);
+      costs[static_cast<int>(Term::kDirection)] += 0.5 * r[B::kDirection] * r[B::kDirection];
+      costs[static_cast<int>(Term::kLength)] +=
+          0.5 * (r[B::kLength] * r[B::kLength] + r[B::kLength + 1] * r[B::kLength + 1] +
+                 r[B::kLength + 2] * r[B::kLength + 2]);
     }
     return costs;
   }
@@ -138,8 +146,6 @@ struct KeyframeOptimizer::Impl {
 
 namespace {
 
-namespace opt = optimization;
-
 // A cost function for a fixed-size functor: automatic or central numeric derivatives.
 template <class Functor, int kResiduals, int... kBlocks>
 ceres::CostFunction* MakeCost(bool numeric, const Functor& functor) {
@@ -154,15 +160,7 @@ template <class Functor>
 ceres::CostFunction* MakeDepthCost(bool numeric, const std::vector<std::pair<double*, double>>& path, double k) {
   std::vector<double> signs;
   for (const auto& step : path) signs.push_back(step.second);
-  ceres::DynamicCostFunction* cost;
-  if (numeric) {
-    cost = new ceres::DynamicNumericDiffCostFunction<Functor, ceres::CENTRAL>(new Functor(signs, k));
-  } else {
-    cost = new ceres::DynamicAutoDiffCostFunction<Functor, 8>(new Functor(signs, k));
-  }
-  for (size_t i = 0; i < path.size(); ++i) cost->AddParameterBlock(1);
-  cost->SetNumResiduals(1);
-  return cost;
+  return opt::MakeDepthCost<Functor>(numeric, signs, k);
 }
 
 // Z_a − Z_b as signed blocks, blocks on both paths cancelled.
@@ -251,8 +249,6 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
   optimizer.Reset();
 
   ceres::Problem::Options problem_options;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // length_loss is a member
-  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;      // so is the sphere
   m.problem = std::make_unique<ceres::Problem>(problem_options);
   ceres::Problem& problem = *m.problem;
 
@@ -264,7 +260,6 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
       if (j != m.root) problem.AddParameterBlock(m.Z(f, j), 1);
     }
     problem.AddParameterBlock(m.Offset(f), 1);
-    for (int b = 0; b < n; ++b) problem.AddParameterBlock(m.Direction(f, b), 3, &m.sphere);
   }
   problem.SetParameterBlockConstant(m.Offset(0));
 
@@ -273,19 +268,18 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
   std::vector<double> heights;
   for (const Keyframe& key : keyframes) heights.push_back(BoxHeight(key.joints_px));
   const double height_px = Median(heights);
-  const double epsilon_px = options.coincidence_epsilon * height_px;
+  const double epsilon_px = options.coincidence_epsilon * height_px, touch_px = options.touch_epsilon * height_px;
   std::vector<std::pair<double*, double>> path;
 
-  // Eq. 4.
+  // Eq. 4 for the root; every other joint's is in its bone's BoneTerms (below).
   const double k4 = opt::ResidualScale(w.fidelity);
   for (int f = 0; f < F; ++f) {
     const Keyframe& key = keyframes[f];
-    for (int j = 0; j < J; ++j) {
-      const Eigen::Vector2d& q = key.joints_px[j];
-      m.blocks[0].push_back(problem.AddResidualBlock(
-          MakeCost<opt::FidelityTerm, 2, 2>(numeric, {q.x(), q.y(), key.reconstruction.scale, k4}), nullptr,
-          m.XY(f, j)));
-    }
+    const Eigen::Vector2d& q = key.joints_px[m.root];
+    m.blocks.emplace_back(problem.AddResidualBlock(MakeCost<opt::FidelityTerm, 2, 2>(
+                                                       numeric, {q.x(), q.y(), key.reconstruction.scale, k4}),
+                                                   nullptr, m.XY(f, m.root)),
+                          static_cast<int>(Term::kFidelity));
   }
   // Eq. 5.
   if (w.coherence > 0) {
@@ -295,51 +289,66 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
         path.clear();
         m.DepthPath(f, j, +1, &path);
         m.DepthPath(f + 1, j, -1, &path);
-        m.blocks[1].push_back(
-            problem.AddResidualBlock(MakeDepthCost<opt::DepthCoherenceTerm>(numeric, path, k5), nullptr, Blocks(path)));
+        m.blocks.emplace_back(
+            problem.AddResidualBlock(MakeDepthCost<opt::DepthCoherenceTerm>(numeric, path, k5), nullptr, Blocks(path)),
+            static_cast<int>(Term::kCoherence));
       }
     }
   }
   // Eq. 6. Joints joined by a bone are left to eqs. 7–8: a bone pointing at the viewer is drawn short, not touching.
-  if (w.coincidence > 0 && epsilon_px > 0) {
-    const double k6 = opt::ResidualScale(w.coincidence);
+  {
+    const double k6_touch = opt::ResidualScale(w.touch), k6 = opt::ResidualScale(w.coincidence);
     for (int f = 0; f < F; ++f) {
       const auto& q = keyframes[f].joints_px;
       for (int j = 0; j < J; ++j) {
-        for (int k = j + 1; k < J; ++k) {
-          if (m.parent_of[j] == k || m.parent_of[k] == j || (q[j] - q[k]).norm() >= epsilon_px) continue;
+        for (int k = j + 1; k < J && w.touch > 0 && touch_px > 0; ++k) {
+          if (m.parent_of[j] == k || m.parent_of[k] == j || (q[j] - q[k]).norm() >= touch_px) continue;
           path.clear();
           m.DepthPath(f, j, +1, &path);
           m.DepthPath(f, k, -1, &path);
           path = Cancel(path);
-          m.blocks[2].push_back(
-              problem.AddResidualBlock(MakeDepthCost<opt::CoincidenceTerm>(numeric, path, k6), nullptr, Blocks(path)));
+          m.blocks.emplace_back(
+              problem.AddResidualBlock(MakeDepthCost<opt::CoincidenceTerm>(numeric, path, k6_touch), nullptr,
+                                       Blocks(path)),
+              static_cast<int>(Term::kCoincidence));
           ++m.size.coincident_in_frame;
         }
-        if (f + 1 < F && (q[j] - keyframes[f + 1].joints_px[j]).norm() < epsilon_px) {
+        if (w.coincidence > 0 && epsilon_px > 0 && f + 1 < F &&
+            (q[j] - keyframes[f + 1].joints_px[j]).norm() < epsilon_px) {
           path.clear();
           m.DepthPath(f, j, +1, &path);
           m.DepthPath(f + 1, j, -1, &path);
-          m.blocks[2].push_back(
-              problem.AddResidualBlock(MakeDepthCost<opt::StationaryTerm>(numeric, path, k6), nullptr, Blocks(path)));
+          m.blocks.emplace_back(
+              problem.AddResidualBlock(MakeDepthCost<opt::StationaryTerm>(numeric, path, k6), nullptr, Blocks(path)),
+              static_cast<int>(Term::kCoincidence));
           ++m.size.coincident_across;
         }
       }
     }
   }
+  // Eqs. 4 (the child joint), 7 and 8 of every bone, one block each (BoneTerms).
   // Eq. 7: bones drawn in the image plane (depth offset 0, e.g. stretched ones) have no direction to keep.
+  // Eq. 8: the template length l_b, also for a bone drawn stretched (see docs/optimization.md).
   const double k7 = opt::ResidualScale(w.direction);
-  for (int f = 0; f < F && w.direction > 0; ++f) {
+  for (int f = 0; f < F; ++f) {
     const Keyframe& key = keyframes[f];
     const double margin = options.direction_margin * height_px / key.reconstruction.scale;
     for (int b = 0; b < n; ++b) {
+      const Bone& bone = skeleton.bones[b];
+      const Eigen::Vector2d& q = key.joints_px[bone.child_joint];
       const double offset = key.reconstruction.depth_offset[b];
-      if (!(offset > 0)) continue;
-      const bool toward = key.search.best.signs[b];
-      double* z = m.Z(f, skeleton.bones[b].child_joint);
-      m.blocks[3].push_back(problem.AddResidualBlock(
-          MakeCost<opt::DirectionTerm, 1, 1>(numeric, opt::DirectionTerm(toward, std::min(margin, offset / 2), k7)),
-          nullptr, z));
+      const bool toward = key.search.best.signs[b], has_direction = w.direction > 0 && offset > 0;
+      const opt::BoneTerms terms{{q.x(), q.y(), key.reconstruction.scale, k4},
+                                 opt::DirectionTerm(toward, std::min(margin, offset / 2), k7),
+                                 has_direction,
+                                 opt::LengthTerm(key.reconstruction.template_length[b]),
+                                 &m.length_scale};
+      double* z = m.Z(f, bone.child_joint);
+      m.blocks.emplace_back(problem.AddResidualBlock(MakeCost<opt::BoneTerms, opt::BoneTerms::kResiduals, 2, 2, 1>(
+                                                         numeric, terms),
+                                                     nullptr, m.XY(f, bone.parent_joint), m.XY(f, bone.child_joint), z),
+                            Impl::kBone);
+      if (!has_direction) continue;
       // And a hard stop at the image plane, which the relative depths make a bound on one variable: whatever the
       // other terms pull, no bone turns against its chosen direction.
       if (toward) {
@@ -347,23 +356,6 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
       } else {
         problem.SetParameterUpperBound(z, 0, 0.0);
       }
-    }
-  }
-  // Eq. 8: the template length l_b, also for a bone drawn stretched (see docs/optimization.md); one cost function
-  // per length serves every keyframe.
-  std::vector<std::pair<double, ceres::CostFunction*>> length_costs;
-  for (int f = 0; f < F; ++f) {
-    for (int b = 0; b < n; ++b) {
-      const double l = keyframes[f].reconstruction.template_length[b];
-      auto it = std::find_if(length_costs.begin(), length_costs.end(), [&](const auto& c) { return c.first == l; });
-      if (it == length_costs.end()) {
-        length_costs.emplace_back(l, MakeCost<opt::LengthTerm, 3, 2, 2, 1, 3>(numeric, opt::LengthTerm(l)));
-        it = length_costs.end() - 1;
-      }
-      const Bone& bone = skeleton.bones[b];
-      m.blocks[4].push_back(problem.AddResidualBlock(it->second, &m.length_loss, m.XY(f, bone.parent_joint),
-                                                     m.XY(f, bone.child_joint), m.Z(f, bone.child_joint),
-                                                     m.Direction(f, b)));
     }
   }
 
@@ -378,14 +370,35 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
   return optimizer;
 }
 
+double KeyframeOptimizer::Objective(const std::vector<std::vector<Eigen::Vector3d>>& joints, double squashiness) {
+  Impl& m = *impl_;
+  m.length_scale = std::sqrt(LengthWeight(m.options.weights, std::clamp(squashiness, 0.0, 1.0)));
+  // p → the unknowns: (X, Y), z = Z − Z_parent, c_f = Z_root. c_0 is held at 0 by the gauge, which every term
+  // ignores (they read only depth differences), so the whole sequence is shifted to put the first root there.
+  const double shift = joints[0][m.root].z();
+  for (int f = 0; f < m.keyframes; ++f) {
+    for (int j = 0; j < m.joints; ++j) {
+      m.XY(f, j)[0] = joints[f][j].x();
+      m.XY(f, j)[1] = joints[f][j].y();
+      *m.Z(f, j) = j == m.root ? 0.0 : joints[f][j].z() - joints[f][m.parent_of[j]].z();
+    }
+    *m.Offset(f) = joints[f][m.root].z() - shift;
+  }
+  double total = 0, cost;
+  for (const auto& block : m.blocks) {
+    m.problem->EvaluateResidualBlock(block.first, false, &cost, nullptr, nullptr);
+    total += cost;
+  }
+  return total;
+}
+
 OptimizationResult KeyframeOptimizer::Solve() { return Solve(impl_->options.squashiness); }
 
 OptimizationResult KeyframeOptimizer::Solve(double squashiness) {
   Impl& m = *impl_;
   OptimizationResult result;
   result.squashiness = std::clamp(squashiness, 0.0, 1.0);
-  const double w8 = LengthWeight(m.options.weights, result.squashiness);
-  m.length_loss.Reset(new ceres::ScaledLoss(nullptr, w8, ceres::TAKE_OWNERSHIP), ceres::TAKE_OWNERSHIP);
+  m.length_scale = std::sqrt(LengthWeight(m.options.weights, result.squashiness));
   std::copy(m.start.begin(), m.start.end(), m.parameters.begin());
   result.cost_before = m.Evaluate();
 
@@ -399,6 +412,10 @@ OptimizationResult KeyframeOptimizer::Solve(double squashiness) {
   solver.num_threads = 1;
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;
+  // The bounds (eq. 7) make Ceres follow each step with a projected Armijo line search; its default cubic
+  // interpolation evaluates the Jacobian at every trial point (a quarter of a solve, profiled), quadratic
+  // interpolation only the cost.
+  solver.line_search_interpolation_type = ceres::QUADRATIC;
   ceres::Solver::Summary summary;
   const auto t0 = std::chrono::steady_clock::now();
   ceres::Solve(solver, m.problem.get(), &summary);

@@ -122,10 +122,10 @@ TEST(KeyframeOptimizerTest, HandsDrawnTouchingStayTouching) {
   }
   std::printf("touching hands: depths apart by up to %.2f%% of the figure's height before, %.3f%% after\n",
               100 * worst_before, 100 * worst_after);
-  // Drawn within ε (2% of the figure's height) of each other, they end within ε in depth too; the reconstruction
-  // alone had them ten times as far apart.
+  // Drawn touching, they end touching in 3D: within 0.5% of the figure's height in depth, as the planted foot; the
+  // reconstruction alone had them forty times as far apart.
   EXPECT_GT(worst_before, 0.1);
-  EXPECT_LT(worst_after, OptimizerOptions{}.coincidence_epsilon);
+  EXPECT_LT(worst_after, 0.005);
 }
 
 // Random standing people with careful-hand noise, the robust scale (some bones drawn stretched).
@@ -335,8 +335,10 @@ TEST(KeyframeOptimizerTest, TheSliderReSolvesWarmAsWellAsAColdSolveAndMovesLittl
     const OptimizationResult cold = Optimize(human, *keys, options);
     warm_iterations += warm.iterations;
     cold_iterations += cold.iterations;
-    // A minimum as good as the cold solve's (the objective has many shallow ones, a tick's worth apart)…
-    EXPECT_LT(warm.Total(warm.cost_after), 1.001 * cold.Total(cold.cost_after)) << squash;
+    // A minimum as good as the cold solve's (the objective has many shallow ones, a tick's worth apart), to within
+    // what the function tolerance (1e-4) leaves: measured, a warm solve ended 0.21% above the cold one at one tick
+    // (0.44), and within 0.02% at every tick with a tolerance of 1e-6…
+    EXPECT_LT(warm.Total(warm.cost_after), 1.003 * cold.Total(cold.cost_after)) << squash;
     // …reached by moving little from the last tick's: the poses follow the slider smoothly.
     for (size_t k = 0; k < keys->size(); ++k) {
       for (int j = 0; j < human.joint_count(); ++j) {
@@ -351,6 +353,62 @@ TEST(KeyframeOptimizerTest, TheSliderReSolvesWarmAsWellAsAColdSolveAndMovesLittl
   // A tick moves the poses by a fraction of what the slider's whole travel does; a bone settling into the image plane
   // at some tick can jump by a few percent of the figure's height (measured: under 4%).
   EXPECT_LT(largest_step, 0.05);
+}
+
+// The default tolerance stops where a much tighter one would still creep along the objective's flat valleys (bones
+// trading depth for drawn extent near the image plane): the joints it gives are within a small fraction of the
+// figure's height of the tight solve's, and its cost within a small fraction of the tight one's.
+TEST(KeyframeOptimizerTest, TheDefaultToleranceEndsNearTheTightSolution) {
+  const Skeleton human = testing::LoadBundled("human");
+  DrawOptions draw;
+  draw.jitter = 0.01;
+  draw.robust_scale = true;
+  double worst_step = 0, worst_cost = 0;
+  int iterations = 0, tight_iterations = 0;
+  for (uint32_t seed = 1; seed <= 3; ++seed) {
+    Result<std::vector<Keyframe>> keys = Reconstruct(human, testing::SmoothMotion(human, 10, seed), draw, seed);
+    ASSERT_TRUE(keys.ok()) << keys.error();
+    OptimizerOptions tight;
+    tight.function_tolerance = 1e-10;
+    tight.max_iterations = 1000;
+    const OptimizationResult a = Optimize(human, *keys), b = Optimize(human, *keys, tight);
+    iterations += a.iterations;
+    tight_iterations += b.iterations;
+    const double height = testing::FigureHeight(*keys);
+    for (size_t k = 0; k < keys->size(); ++k) {
+      for (int j = 0; j < human.joint_count(); ++j) {
+        worst_step = std::max(worst_step, (a.joints[k][j] - b.joints[k][j]).norm() / height);
+      }
+    }
+    worst_cost = std::max(worst_cost, a.Total(a.cost_after) / b.Total(b.cost_after) - 1);
+  }
+  std::printf("default tolerance: %d iterations against %d; joints within %.3f%% of the figure's height of the tight "
+              "solve's, cost within %.3f%%\n", iterations, tight_iterations, 100 * worst_step, 100 * worst_cost);
+  EXPECT_LT(worst_step, 0.005);
+  EXPECT_LT(worst_cost, 0.005);
+}
+
+// Objective(p) is the cost a solve reports, at the chosen poses and at the solution, wherever the sequence sits in
+// depth (every term reads depth differences).
+TEST(KeyframeOptimizerTest, TheObjectiveOfTheJointsIsTheCostASolveReports) {
+  const Skeleton human = testing::LoadBundled("human");
+  DrawOptions draw;
+  draw.jitter = 0.01;
+  Result<std::vector<Keyframe>> keys = Reconstruct(human, Grip(human, 3), draw, 4);
+  ASSERT_TRUE(keys.ok()) << keys.error();
+  Result<KeyframeOptimizer> optimizer = KeyframeOptimizer::Create(human, *keys, {});
+  ASSERT_TRUE(optimizer.ok()) << optimizer.error();
+  const OptimizationResult r = optimizer->Solve(0.3);
+  ASSERT_TRUE(r.converged) << r.message;
+  EXPECT_NEAR(optimizer->Objective(Unoptimized(human, *keys), 0.3), r.Total(r.cost_before), 1e-9 * r.Total(r.cost_before));
+  Poses shifted = r.joints;
+  for (auto& pose : shifted) {
+    for (auto& p : pose) p.z() += 0.7;
+  }
+  EXPECT_NEAR(optimizer->Objective(shifted, 0.3), r.Total(r.cost_after), 1e-9 * r.Total(r.cost_after));
+  EXPECT_GT(optimizer->Objective(r.joints, 0), r.Total(r.cost_after));  // stiffer bones cost more off their length
+  // The next solve still starts from the last solution: a warm re-solve at the same squashiness is done at once.
+  EXPECT_LE(optimizer->Solve(0.3).iterations, 1);
 }
 
 TEST(KeyframeOptimizerTest, BadOptionsAndInputsAreRefused) {
