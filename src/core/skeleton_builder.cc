@@ -1,5 +1,7 @@
 #include "keysketch/core/skeleton_builder.h"
 
+#include "keysketch/io/limits.h"  // constants only
+
 #include <cmath>
 #include <map>
 #include <set>
@@ -8,7 +10,7 @@ namespace keysketch {
 namespace {
 
 constexpr double kDegree = M_PI / 180.0;
-constexpr int kMaxJoints = 256;
+constexpr int kMaxJoints = io::kMaxTemplateJoints;
 
 class Builder {
  public:
@@ -30,7 +32,7 @@ class Builder {
     if (raw_.name.empty()) return Fail("/name", "the template has no name");
     s_.name = raw_.name;
     if (raw_.joints.size() < 2) return Fail("/joints", "a template needs at least 2 joints");
-    if (raw_.joints.size() > kMaxJoints) {
+    if (raw_.joints.size() > static_cast<size_t>(kMaxJoints)) {
       return Fail("/joints", std::to_string(raw_.joints.size()) + " joints; at most " + std::to_string(kMaxJoints));
     }
     for (size_t j = 0; j < raw_.joints.size(); ++j) {

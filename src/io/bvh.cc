@@ -21,14 +21,16 @@
 #include <string_view>
 #include <system_error>
 
+#include "keysketch/io/limits.h"
+
 namespace keysketch::io {
 namespace {
 
-// Limits that keep hostile or corrupt input from exhausting memory or the stack; real clips are far below them.
-constexpr int kMaxJoints = 1000;                     // Including End Sites.
-constexpr long long kMaxMotionValues = 10'000'000;  // frames × channels.
-constexpr std::uintmax_t kMaxFileBytes = 1ull << 30;
-constexpr size_t kMaxNameLength = 256;
+// Limits that keep hostile or corrupt input from exhausting memory or the stack (keysketch/io/limits.h).
+constexpr int kMaxJoints = kMaxBvhJoints;
+constexpr long long kMaxMotionValues = kMaxBvhMotionValues;
+constexpr std::uintmax_t kMaxFileBytes = kMaxBvhFileBytes;
+constexpr size_t kMaxNameLength = kMaxBvhNameLength;
 
 struct Token {
   std::string_view text;  // Empty at the end of the input.
@@ -430,7 +432,10 @@ Result<BvhClip> ReadBvh(const std::string& path) {
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) return Error{path + ": cannot read file (" + ec.message() + ")"};
-  if (size > kMaxFileBytes) return Error{path + ": file too large (" + std::to_string(size) + " bytes)"};
+  if (size > kMaxFileBytes) {
+    return Error{path + ": the file is " + std::to_string(size) + " bytes; at most " + std::to_string(kMaxFileBytes) +
+                 " are read"};
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path + ": cannot open file"};
   std::string text(size, '\0');

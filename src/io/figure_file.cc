@@ -1,13 +1,12 @@
 #include "keysketch/io/figure_file.h"
 
 #include "keysketch/io/json_file.h"
+#include "keysketch/io/limits.h"
 
 namespace keysketch::io {
 namespace {
 
 using nlohmann::json;
-
-inline constexpr size_t kMaxFigureJoints = 4096;
 
 Result<Figure> FromJson(const json& j, const std::string& name) {
   JsonReader r(name);
@@ -23,7 +22,7 @@ Result<Figure> FromJson(const json& j, const std::string& name) {
   }
   const json* joints = r.Member(j, "", "joints", true);
   if (!joints || !r.Array(*joints, "/joints")) return fail();
-  if (joints->size() > kMaxFigureJoints) {
+  if (joints->size() > static_cast<size_t>(kMaxFigureJoints)) {
     r.Fail("/joints", std::to_string(joints->size()) + " joints; at most " + std::to_string(kMaxFigureJoints));
     return fail();
   }

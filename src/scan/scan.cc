@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "keysketch/io/limits.h"  // constants only
 #include "keysketch/label/labeling.h"
 #include "scan_internal.h"
 
@@ -200,6 +201,13 @@ Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::
 }
 
 Result<std::vector<Figure>> ScanImageFile(const std::string& path, const ScanOptions& options) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return Error{path + ": is a folder, not a file"};
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > static_cast<std::uintmax_t>(io::kMaxImageFileBytes)) {
+    return Error{path + ": the file is " + std::to_string(size) + " bytes; at most " +
+                 std::to_string(io::kMaxImageFileBytes) + " are read"};
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path + ": cannot open the file"};
   std::ostringstream bytes;

@@ -6,13 +6,11 @@
 #include <string>
 
 #include "keysketch/core/result.h"
+#include "keysketch/io/limits.h"
 
 namespace keysketch::io {
 
-// Files larger than this are refused before they are read.
-inline constexpr long kMaxJsonFileBytes = 64L << 20;
-
-// Reads and parses a JSON file.
+// Reads and parses a JSON file; one larger than kMaxJsonFileBytes is refused before it is read.
 Result<nlohmann::json> ReadJsonFile(const std::string& path);
 // Parses JSON text; `name` stands in for the file name in messages.
 Result<nlohmann::json> ParseJson(const std::string& text, const std::string& name);

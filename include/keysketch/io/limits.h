@@ -1,0 +1,30 @@
+// The limits every reader of outside input enforces (docs/limits.md). Each is far above real use and low enough
+// that a corrupt or hostile file cannot exhaust memory or time; crossing one is an error naming the file, the
+// place and the limit, never a crash. Constants only, so any library may include this header.
+#pragma once
+
+#include <cstdint>
+
+namespace keysketch::io {
+
+// File sizes, checked before a file is read into memory.
+inline constexpr std::int64_t kMaxJsonFileBytes = 64LL << 20;    // templates, figures, choices, poses, priors, maps
+inline constexpr std::int64_t kMaxBvhFileBytes = 256LL << 20;    // ~10 million motion values with room to spare
+inline constexpr std::int64_t kMaxImageFileBytes = 256LL << 20;  // a page image, before it is decoded
+
+// Skeletons. A template's joint count bounds every figure that can match it.
+inline constexpr int kMaxTemplateJoints = 256;
+inline constexpr int kMaxFigureJoints = kMaxTemplateJoints;
+
+// Keyframes in one sequence: a reconstruct run, a choices file, a poses file, an export.
+inline constexpr int kMaxKeyframes = 10'000;
+
+// BVH motion capture.
+inline constexpr int kMaxBvhJoints = 1000;                    // End Sites included
+inline constexpr long long kMaxBvhMotionValues = 10'000'000;  // frames × channels
+inline constexpr int kMaxBvhNameLength = 256;                 // characters in a joint's name
+
+// Page images: at most scan::ScanOptions::max_pixels pixels (width × height, 60 million by default), checked by
+// the scan reader before processing.
+
+}  // namespace keysketch::io
