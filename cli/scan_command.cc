@@ -5,6 +5,7 @@
 
 #include "cli_options.h"
 #include "commands.h"
+#include "keysketch/io/atomic_file.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/scan/scan.h"
 #include "scan_input.h"
@@ -69,8 +70,9 @@ int RunScan(const ScanCommandOptions& o) {
               << page->figures[k].bones.size() << " bones";
     if (!o.output.empty()) {
       const std::string path = OutputPath(o.output, k, count);
-      std::ofstream out(path, std::ios::binary | std::ios::trunc);
-      if (!(out << io::FigureToJson(page->figures[k])) || !out.flush()) return Fail(path + ": cannot write the file");
+      if (Status written = io::WriteFileAtomically(path, io::FigureToJson(page->figures[k])); !written) {
+        return Fail(written.error());
+      }
       std::cout << " -> " << path;
     }
     std::cout << "\n";
