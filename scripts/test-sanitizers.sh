@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Builds everything CMake configures with AddressSanitizer and UndefinedBehaviorSanitizer in ./build-asan and runs
+# the whole test suite there. Any sanitizer report (memory error, leak, undefined behaviour) aborts the test that
+# hit it, so the run fails.
+#
+# RelWithDebInfo, not Debug: an unoptimized ASan build makes the brute-force cross-checks far too slow. Skipped
+# here: the tests of the real clients alone (gltf_validator_install, gltf_validator, blender_import) — they run
+# npm, Node.js and Blender on files our code already wrote in this pass (export_fixtures, export_cli), so the
+# sanitizers would watch only programs that are not ours.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+dir=build-asan
+sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all"
+if [[ ! -f $dir/CMakeCache.txt ]]; then
+  cmake -S . -B $dir -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS="$sanitize -fno-omit-frame-pointer" \
+    -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" >/dev/null
+fi
+cmake --build $dir --parallel "$(nproc)" -- -k 0 >$dir.log 2>&1 ||
+  { tail -n 40 $dir.log >&2; echo "sanitizer build failed (see $dir.log)" >&2; exit 1; }
+
+# halt_on_error and abort: the first report ends the test with a failure; leaks are reported at exit.
+export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_init_order=1
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+cd $dir
+ctest --output-on-failure --parallel "$(nproc)" -E '^(gltf_validator_install|gltf_validator|blender_import)$'
