@@ -11,6 +11,7 @@ endif()
 
 option(KEYSKETCH_BUILD_TESTS "Build the tests" ON)
 option(KEYSKETCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(KEYSKETCH_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -38,6 +39,11 @@ set(KEYSKETCH_TEMPLATE_DIR "${CMAKE_SOURCE_DIR}/templates")
 set(KEYSKETCH_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "The shared data folder (motion capture)")
 
 add_subdirectory(src)
+if(KEYSKETCH_FUZZ)
+  # A fuzzing build holds the libraries and the fuzz targets only: the program and its tests are built elsewhere.
+  add_subdirectory(fuzz)
+  return()
+endif()
 add_subdirectory(cli)
 add_subdirectory(tools)
 
@@ -45,6 +51,7 @@ if(KEYSKETCH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+  add_subdirectory(fuzz)  # the fuzz targets replayed over their corpora
 endif()
 if(KEYSKETCH_BUILD_BENCHMARKS AND KEYSKETCH_BUILD_TESTS)
   find_package(benchmark REQUIRED)

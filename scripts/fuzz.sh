@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (fuzz/) with clang, AddressSanitizer and UndefinedBehaviorSanitizer in ./build-fuzz
+# and runs each for a fixed time from its seed corpus (fuzz/corpus/NAME). Any crash, sanitizer report, failed check
+# or leak fails the run and leaves the input in build-fuzz/findings/NAME/ — add it to fuzz/regressions/NAME/ with
+# the fix. Usage: scripts/fuzz.sh [SECONDS_PER_TARGET (default 30)] [TARGET...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-30}
+shift || true
+targets=("$@")
+((${#targets[@]})) || targets=(template figure choices bvh poses scan_image scan_pixels)
+bash scripts/install-deps.sh
+dir=build-fuzz
+sanitize="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all"
+if [[ ! -f $dir/CMakeCache.txt ]]; then
+  # Asserts stay on (no NDEBUG): a broken invariant is a finding too.
+  cmake -S . -B $dir -G Ninja -DKEYSKETCH_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+    -DCMAKE_CXX_FLAGS="$sanitize -fno-omit-frame-pointer" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" \
+    -DKEYSKETCH_BUILD_TESTS=OFF -DKEYSKETCH_BUILD_BENCHMARKS=OFF >/dev/null
+fi
+cmake --build $dir --parallel "$(nproc)" --target keysketch_fuzzers >$dir.log 2>&1 ||
+  { tail -n 40 $dir.log >&2; echo "fuzz build failed (see $dir.log)" >&2; exit 1; }
+
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+failed=()
+for name in "${targets[@]}"; do
+  # New inputs go to the build folder's corpus; the repository's seeds are only read.
+  mkdir -p $dir/corpus/$name $dir/findings/$name
+  inputs=($dir/corpus/$name fuzz/corpus/$name)
+  [[ -d fuzz/regressions/$name ]] && inputs+=(fuzz/regressions/$name)
+  log=$dir/$name.log
+  if $dir/fuzz/${name}_fuzzer -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+      -print_final_stats=1 -artifact_prefix=$dir/findings/$name/ "${inputs[@]}" >$log 2>&1; then
+    execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' $log | grep -o '[0-9]*$' || echo "?")
+    echo "fuzz $name: $execs inputs in ${seconds}s ($((execs / seconds))/s), no finding"
+  else
+    echo "fuzz $name: FINDING (see $log, input in $dir/findings/$name/)" >&2
+    grep -m3 -E 'ERROR|runtime error|check failed|SUMMARY' $log >&2 || tail -n 5 $log >&2
+    failed+=("$name")
+  fi
+done
+((${#failed[@]} == 0)) || { echo "fuzz: findings in ${failed[*]}" >&2; exit 1; }
