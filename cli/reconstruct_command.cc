@@ -12,6 +12,7 @@
 #include "keysketch/io/poses_reader.h"  // export reads the poses back
 #include "keysketch/io/choices_file.h"
 #include "keysketch/io/figure_file.h"
+#include "keysketch/io/limits.h"
 #include "keysketch/io/poses_file.h"
 #include "keysketch/solve/keyframe_optimizer.h"
 #include "optimization_report.h"
@@ -46,12 +47,19 @@ int RunReconstruct(const ReconstructOptions& o) {
   options->prior = &*prior;
   std::vector<Figure> figures;
   std::vector<std::string> names;  // one per keyframe: a page image with several figures gives several
+  auto over_limit = [](const std::string& path) {
+    return Fail(path + ": keyframe " + std::to_string(io::kMaxKeyframes + 1) + " is over the limit of " +
+                std::to_string(io::kMaxKeyframes) + " keyframes per sequence");
+  };
+  // Checked before any file is read, and again as pages add figures.
+  if (o.figures.size() > static_cast<size_t>(io::kMaxKeyframes)) return over_limit(o.figures[io::kMaxKeyframes]);
   for (const std::string& path : o.figures) {
     if (scan::IsImagePath(path)) {
       Result<ScannedPage> page = ScanPage(path, *skeleton, o.ink, "");
       if (!page) return Fail(page.error());
       figures.insert(figures.end(), page->figures.begin(), page->figures.end());
       names.insert(names.end(), page->names.begin(), page->names.end());
+      if (figures.size() > static_cast<size_t>(io::kMaxKeyframes)) return over_limit(path);
       continue;
     }
     Result<Figure> figure = io::ReadFigure(path);

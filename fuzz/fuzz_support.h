@@ -7,6 +7,7 @@
 #include <string>
 
 #include "keysketch/core/skeleton.h"
+#include "keysketch/io/limits.h"
 #include "keysketch/io/template_file.h"
 
 namespace keysketch::fuzz {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "keysketch/io/limits.h"
 #include "keysketch/io/rotations_from_positions.h"
 
 namespace keysketch::io {
@@ -37,12 +38,23 @@ bool AnimationOptions::Validate(int key_count, std::string* error) const {
     *error = "the scale must be 0 (automatic) or a positive number";
     return false;
   }
+  if (key_count > kMaxKeyframes) {
+    *error = std::to_string(key_count) + " keyframes; at most " + std::to_string(kMaxKeyframes) + " are exported";
+    return false;
+  }
+  // Every frame is sampled, so the last frame number bounds the file's size; 64 bits, as steps × keys may not fit.
+  auto too_long = [&](long long last) {
+    if (last <= kMaxAnimationFrames) return false;
+    *error = "a key at frame " + std::to_string(last) + " is over the limit of " +
+             std::to_string(kMaxAnimationFrames) + " frames per animation";
+    return true;
+  };
   if (key_frames.empty()) {
     if (frame_step < 1) {
       *error = "keys must be at least one frame apart";
       return false;
     }
-    return true;
+    return !too_long(static_cast<long long>(frame_step) * std::max(0, key_count - 1));
   }
   if (static_cast<int>(key_frames.size()) != key_count) {
     *error = std::to_string(key_frames.size()) + " frame numbers for " + std::to_string(key_count) +
@@ -50,6 +62,7 @@ bool AnimationOptions::Validate(int key_count, std::string* error) const {
     return false;
   }
   for (size_t k = 0; k < key_frames.size(); ++k) {
+    if (too_long(key_frames[k])) return false;
     if (key_frames[k] < 0) {
       *error = "frame number " + std::to_string(key_frames[k]) + " is negative";
       return false;

@@ -3,6 +3,7 @@
 #include <set>
 
 #include "keysketch/io/json_file.h"
+#include "keysketch/io/limits.h"
 
 namespace keysketch::io {
 namespace {
@@ -29,9 +30,13 @@ Result<std::vector<KeyframeChoice>> FromJson(const json& j, const std::string& n
       return fail();
     }
   }
-  std::vector<KeyframeChoice> choices(keyframe_count);
   const json* keyframes = r.Member(j, "", "keyframes", true);
   if (!keyframes || !r.Array(*keyframes, "/keyframes")) return fail();
+  if (keyframes->size() > static_cast<size_t>(kMaxKeyframes)) {
+    r.Fail("/keyframes", std::to_string(keyframes->size()) + " keyframes; at most " + std::to_string(kMaxKeyframes));
+    return fail();
+  }
+  std::vector<KeyframeChoice> choices(std::max(keyframe_count, 0));
   std::set<long long> seen;
   for (size_t i = 0; i < keyframes->size(); ++i) {
     const std::string place = "/keyframes/" + std::to_string(i);

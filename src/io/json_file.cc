@@ -10,6 +10,12 @@
 namespace keysketch::io {
 
 Result<nlohmann::json> ReadJsonFile(const std::string& path) {
+  Result<std::string> text = ReadJsonText(path);
+  if (!text) return Error{text.error()};
+  return ParseJson(*text, path);
+}
+
+Result<std::string> ReadJsonText(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) return Error{path + ": is a folder, not a file"};
   std::ifstream in(path, std::ios::binary | std::ios::ate);
@@ -23,7 +29,7 @@ Result<nlohmann::json> ReadJsonFile(const std::string& path) {
   in.seekg(0);
   std::string text(static_cast<size_t>(size), '\0');
   if (!in.read(text.data(), size)) return Error{path + ": cannot read the file"};
-  return ParseJson(text, path);
+  return text;
 }
 
 namespace {

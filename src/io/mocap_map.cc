@@ -11,6 +11,8 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "keysketch/io/json_file.h"
+
 namespace keysketch::io {
 namespace {
 
@@ -103,19 +105,19 @@ int FindJoint(const BvhClip& clip, const std::string& name) {
 }  // namespace
 
 Result<MocapMap> ReadMocapMap(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open file"};
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseMocapMap(text.str(), path);
+  Result<std::string> text = ReadJsonText(path);  // with the size limit of every JSON file
+  if (!text) return Error{text.error()};
+  return ParseMocapMap(*text, path);
 }
 
 Result<MocapMap> ParseMocapMap(const std::string& text, const std::string& name) {
   Json json;
   try {
     json = Json::parse(text);
-  } catch (const Json::exception& e) {  // Caught here: no exception leaves the module.
-    return Error{name + ": not valid JSON: " + e.what()};
+  } catch (const Json::exception&) {  // Caught here: no exception leaves the module.
+    // The shared parser says where (line and column) and why, and names a number that is not finite.
+    Result<nlohmann::json> located = ParseJson(text, name);
+    return Error{located ? name + ": not valid JSON" : located.error()};
   }
   return MapFromJson(json, name);
 }

@@ -1,6 +1,7 @@
 #include "keysketch/io/poses_reader.h"
 
 #include "keysketch/io/json_file.h"
+#include "keysketch/io/limits.h"
 
 namespace keysketch::io {
 namespace {
@@ -40,6 +41,10 @@ Result<std::vector<std::vector<Eigen::Vector3d>>> JointsOf(const json& top, cons
   const json* keys = r.Member(*j, "", "keyframes", true);
   if (!keys || !r.Array(*keys, "/keyframes")) return Error{r.error()};
   if (keys->empty()) return Error{path + ": /keyframes: no keyframes"};
+  if (keys->size() > static_cast<size_t>(kMaxKeyframes)) {
+    return Error{path + ": /keyframes: " + std::to_string(keys->size()) + " keyframes; at most " +
+                 std::to_string(kMaxKeyframes)};
+  }
   std::vector<std::vector<Eigen::Vector3d>> out;
   for (size_t k = 0; k < keys->size(); ++k) {
     const std::string place = "/keyframes/" + std::to_string(k);

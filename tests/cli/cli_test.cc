@@ -398,6 +398,18 @@ TEST(CliTest, UnwritableOutputLeavesNoFile) {
   EXPECT_FALSE(fs::exists(fs::symlink_status(dir / "taken.tmp")));
 }
 
+TEST(CliTest, KeyframesOverTheLimitAreRefusedBeforeAnyIsRead) {
+  // keysketch/io/limits.h: kMaxKeyframes = 10000. The 10001st figure is named; none is read (they do not exist).
+  testing::TempDir dir;
+  std::string args = "reconstruct -q -o out.json";
+  for (int k = 0; k < 10'000; ++k) args += " f" + std::to_string(k) + ".json";
+  // At the limit the count passes and the first file is read.
+  ExpectOneLineError(Keysketch(dir, args), {"f0.json: cannot open the file"});
+  args += " f10000.json";
+  ExpectOneLineError(Keysketch(dir, args), {"f10000.json: keyframe 10001 is over the limit of 10000 keyframes"});
+  EXPECT_FALSE(fs::exists(dir / "out.json"));
+}
+
 TEST(CliTest, FailedWriteKeepsTheOldFile) {
   // The temporary is a link to /dev/full, so writing it fails as on a full disk: the old poses file stays whole.
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";

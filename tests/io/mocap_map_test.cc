@@ -170,7 +170,8 @@ TEST(ParseMocapMap, ErrorsNameTheFileTheFieldAndTheReason) {
   }
   Result<MocapMap> broken = ParseMocapMap("{\"name\": ", "m.json");
   ASSERT_FALSE(broken.ok());
-  EXPECT_EQ(broken.error().rfind("m.json: not valid JSON: ", 0), 0u) << broken.error();
+  // Located like every JSON reader's errors: line 1, column 10, just past the end.
+  EXPECT_EQ(broken.error().rfind("m.json:1:10: not valid JSON: ", 0), 0u) << broken.error();
 }
 
 TEST(ReadMocapMaps, MissingFolderOrFileIsAnError) {
@@ -180,7 +181,7 @@ TEST(ReadMocapMaps, MissingFolderOrFileIsAnError) {
   EXPECT_EQ(maps.error().rfind(folder + ": cannot list joint maps", 0), 0u) << maps.error();
   Result<MocapMap> map = ReadMocapMap(folder + "/x.json");
   ASSERT_FALSE(map.ok());
-  EXPECT_EQ(map.error(), folder + "/x.json: cannot open file");
+  EXPECT_EQ(map.error(), folder + "/x.json: cannot open the file");
 }
 
 // ---- Choosing a map.

@@ -12,6 +12,8 @@ namespace keysketch::io {
 
 // Reads and parses a JSON file; one larger than kMaxJsonFileBytes is refused before it is read.
 Result<nlohmann::json> ReadJsonFile(const std::string& path);
+// Reads a JSON file's text, with the same size limit and messages, for readers that parse it themselves.
+Result<std::string> ReadJsonText(const std::string& path);
 // Parses JSON text; `name` stands in for the file name in messages.
 Result<nlohmann::json> ParseJson(const std::string& text, const std::string& name);
 

@@ -18,6 +18,9 @@ inline constexpr int kMaxFigureJoints = kMaxTemplateJoints;
 
 // Keyframes in one sequence: a reconstruct run, a choices file, a poses file, an export.
 inline constexpr int kMaxKeyframes = 10'000;
+// Frames in an exported animation (the last key's frame number), as BVH stores every frame: room for kMaxKeyframes
+// keys at the default 12 frames apart; 2.3 hours at 24 fps.
+inline constexpr int kMaxAnimationFrames = 200'000;
 
 // BVH motion capture.
 inline constexpr int kMaxBvhJoints = 1000;                    // End Sites included

@@ -1,0 +1,197 @@
+// Every limit of keysketch/io/limits.h (docs/limits.md), checked at the reader that enforces it: input at the limit
+// is read, input one over it is refused with one line naming the file, the place and the limit; a number that is
+// not finite is refused where it stands in every kind of file.
+#include "keysketch/io/limits.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "keysketch/core/skeleton_builder.h"
+#include "keysketch/io/animation.h"
+#include "keysketch/io/bvh.h"
+#include "keysketch/io/choices_file.h"
+#include "keysketch/io/figure_file.h"
+#include "keysketch/io/mocap_map.h"
+#include "keysketch/io/poses_reader.h"
+#include "keysketch/io/template_file.h"
+#include "keysketch/scan/scan.h"
+#include "temp_dir.h"
+
+namespace keysketch::io {
+namespace {
+
+using nlohmann::json;
+using ::testing::HasSubstr;
+
+// A file of `bytes` bytes (sparse: nothing is written), for the file size limits.
+std::string SparseFile(const testing::TempDir& dir, const std::string& name, std::int64_t bytes) {
+  const std::string path = dir.Write(name, "");
+  std::filesystem::resize_file(path, static_cast<std::uintmax_t>(bytes));
+  return path;
+}
+
+std::string TooBig(const std::string& path, std::int64_t limit) {
+  return path + ": the file is " + std::to_string(limit + 1) + " bytes; at most " + std::to_string(limit) +
+         " are read";
+}
+
+TEST(LimitsTest, FileSizeOfEveryReader) {
+  testing::TempDir dir;
+  const Skeleton human = *LoadSkeleton("human", KEYSKETCH_TEMPLATE_DIR);
+  const std::string json_path = SparseFile(dir, "big.json", kMaxJsonFileBytes + 1);
+  EXPECT_EQ(ReadTemplate(json_path).error(), TooBig(json_path, kMaxJsonFileBytes));
+  EXPECT_EQ(ReadFigure(json_path).error(), TooBig(json_path, kMaxJsonFileBytes));
+  EXPECT_EQ(ReadChoices(json_path, human, 8).error(), TooBig(json_path, kMaxJsonFileBytes));
+  EXPECT_EQ(ReadPosesJoints(json_path, human).error(), TooBig(json_path, kMaxJsonFileBytes));
+  EXPECT_EQ(ReadMocapMap(json_path).error(), TooBig(json_path, kMaxJsonFileBytes));
+  const std::string bvh_path = SparseFile(dir, "big.bvh", kMaxBvhFileBytes + 1);
+  EXPECT_EQ(ReadBvh(bvh_path).error(), TooBig(bvh_path, kMaxBvhFileBytes));
+  const std::string image_path = SparseFile(dir, "big.png", kMaxImageFileBytes + 1);
+  scan::ScanOptions options;
+  options.joint_count = 15;
+  EXPECT_EQ(scan::ScanImageFile(image_path, options).error(), TooBig(image_path, kMaxImageFileBytes));
+  // At the limit the size is no reason to refuse: the file is read (and its zero bytes are not JSON).
+  const std::string at_limit = SparseFile(dir, "at.json", kMaxJsonFileBytes);
+  EXPECT_THAT(ReadFigure(at_limit).error(), HasSubstr("not valid JSON"));
+}
+
+// A chain template of `joints` joints: j0 - j1 - ... with unit bones.
+std::string ChainTemplate(int joints) {
+  json j = {{"keysketch_template", 1}, {"name", "chain"}, {"root", "j0"}};
+  for (int i = 0; i < joints; ++i) j["joints"].push_back("j" + std::to_string(i));
+  for (int i = 1; i < joints; ++i) {
+    j["bones"].push_back({{"name", "b" + std::to_string(i)},
+                          {"parent", "j" + std::to_string(i - 1)},
+                          {"child", "j" + std::to_string(i)},
+                          {"length", 1.0}});
+  }
+  return j.dump();
+}
+
+std::string TemplateError(const std::string& text) {
+  Result<RawTemplate> raw = ParseTemplate(text, "t.json");
+  if (!raw) return raw.error();
+  Result<Skeleton> skeleton = BuildSkeleton(*raw, "t.json");
+  return skeleton ? "" : skeleton.error();
+}
+
+TEST(LimitsTest, JointsPerTemplate) {
+  EXPECT_EQ(TemplateError(ChainTemplate(kMaxTemplateJoints)), "");
+  EXPECT_EQ(TemplateError(ChainTemplate(kMaxTemplateJoints + 1)),
+            "t.json: /joints: " + std::to_string(kMaxTemplateJoints + 1) + " joints; at most " +
+                std::to_string(kMaxTemplateJoints));
+}
+
+// A zig-zag figure of `joints` joints, 10 px apart, joined in a chain.
+std::string ChainFigure(int joints) {
+  json j = {{"keysketch_figure", 1}, {"joints", json::array()}, {"bones", json::array()}};
+  for (int i = 0; i < joints; ++i) j["joints"].push_back({10.0 * i, 10.0 * (i % 2)});
+  for (int i = 1; i < joints; ++i) j["bones"].push_back({i - 1, i});
+  return j.dump();
+}
+
+TEST(LimitsTest, JointsPerFigure) {
+  EXPECT_TRUE(ParseFigure(ChainFigure(kMaxFigureJoints), "f.json").ok());
+  EXPECT_EQ(ParseFigure(ChainFigure(kMaxFigureJoints + 1), "f.json").error(),
+            "f.json: /joints: " + std::to_string(kMaxFigureJoints + 1) + " joints; at most " +
+                std::to_string(kMaxFigureJoints));
+}
+
+// A poses file of `keyframes` keyframes of `human`, every joint at its own place.
+std::string PosesFile(const Skeleton& human, int keyframes) {
+  json key;
+  for (int j = 0; j < human.joint_count(); ++j) key["joints"][human.joint_names[j]] = {0.1 * j, 0.2 * j, 0.0};
+  json poses = {{"keysketch_poses", 1}, {"template", "human"}, {"keyframes", json::array()}};
+  for (int k = 0; k < keyframes; ++k) poses["keyframes"].push_back(key);
+  return poses.dump();
+}
+
+TEST(LimitsTest, KeyframesPerPosesFile) {
+  const Skeleton human = *LoadSkeleton("human", KEYSKETCH_TEMPLATE_DIR);
+  Result<std::vector<std::vector<Eigen::Vector3d>>> at = ParsePosesJoints(PosesFile(human, kMaxKeyframes), "p.json", human);
+  ASSERT_TRUE(at.ok()) << at.error();
+  EXPECT_EQ(at->size(), static_cast<size_t>(kMaxKeyframes));
+  EXPECT_EQ(ParsePosesJoints(PosesFile(human, kMaxKeyframes + 1), "p.json", human).error(),
+            "p.json: /keyframes: " + std::to_string(kMaxKeyframes + 1) + " keyframes; at most " +
+                std::to_string(kMaxKeyframes));
+}
+
+TEST(LimitsTest, KeyframesPerChoicesFile) {
+  const Skeleton human = *LoadSkeleton("human", KEYSKETCH_TEMPLATE_DIR);
+  json choices = {{"keysketch_choices", 1}, {"keyframes", json::array()}};
+  for (int k = 0; k < kMaxKeyframes; ++k) choices["keyframes"].push_back({{"keyframe", k}});
+  EXPECT_TRUE(ParseChoices(choices.dump(), "c.json", human, kMaxKeyframes).ok());
+  choices["keyframes"].push_back({{"keyframe", kMaxKeyframes}});
+  EXPECT_EQ(ParseChoices(choices.dump(), "c.json", human, kMaxKeyframes + 1).error(),
+            "c.json: /keyframes: " + std::to_string(kMaxKeyframes + 1) + " keyframes; at most " +
+                std::to_string(kMaxKeyframes));
+}
+
+TEST(LimitsTest, KeyframesAndFramesPerAnimation) {
+  AnimationOptions options;
+  std::string error;
+  EXPECT_TRUE(options.Validate(kMaxKeyframes, &error)) << error;
+  EXPECT_FALSE(options.Validate(kMaxKeyframes + 1, &error));
+  EXPECT_EQ(error, std::to_string(kMaxKeyframes + 1) + " keyframes; at most " + std::to_string(kMaxKeyframes) +
+                       " are exported");
+  // Keys every frame_step frames: the last key at frame_step × (keys − 1), computed without overflow.
+  options.frame_step = kMaxAnimationFrames;
+  EXPECT_TRUE(options.Validate(2, &error)) << error;
+  EXPECT_FALSE(options.Validate(3, &error));
+  EXPECT_EQ(error, "a key at frame " + std::to_string(2LL * kMaxAnimationFrames) + " is over the limit of " +
+                       std::to_string(kMaxAnimationFrames) + " frames per animation");
+  options.frame_step = 2'000'000'000;  // × 7 does not fit in an int
+  EXPECT_FALSE(options.Validate(8, &error));
+  EXPECT_EQ(error, "a key at frame 14000000000 is over the limit of " + std::to_string(kMaxAnimationFrames) +
+                       " frames per animation");
+  options.key_frames = {0, kMaxAnimationFrames};
+  EXPECT_TRUE(options.Validate(2, &error)) << error;
+  options.key_frames = {0, kMaxAnimationFrames + 1};
+  EXPECT_FALSE(options.Validate(2, &error));
+  EXPECT_THAT(error, HasSubstr("a key at frame " + std::to_string(kMaxAnimationFrames + 1) + " is over the limit"));
+}
+
+// 1e999 is JSON syntax but no finite double; each reader refuses it at its line and column.
+TEST(LimitsTest, NonFiniteNumbersInEveryJsonFile) {
+  const Skeleton human = *LoadSkeleton("human", KEYSKETCH_TEMPLATE_DIR);
+  const std::string out_of_range = "number 1e999 is out of range (not a finite number)";
+  std::string chain = ChainTemplate(3);
+  chain.replace(chain.find("1.0"), 3, "1e999");
+  EXPECT_THAT(TemplateError(chain), ::testing::StartsWith("t.json:1:"));
+  EXPECT_THAT(TemplateError(chain), HasSubstr(out_of_range));
+  std::string figure = ChainFigure(3);
+  figure.replace(figure.find("10.0"), 4, "-1e999");
+  EXPECT_THAT(ParseFigure(figure, "f.json").error(), HasSubstr("number -1e999 is out of range (not a finite number)"));
+  std::string poses = PosesFile(human, 2);
+  poses.insert(poses.rfind('[') + 1, "1e999, ");
+  EXPECT_THAT(ParsePosesJoints(poses, "p.json", human).error(),
+              ::testing::AllOf(::testing::StartsWith("p.json:1:"), HasSubstr(out_of_range)));
+  EXPECT_THAT(ParseChoices(R"({"keysketch_choices": 1, "keyframes": [{"keyframe": 1e999}]})", "c.json", human, 8)
+                  .error(),
+              ::testing::AllOf(::testing::StartsWith("c.json:1:"), HasSubstr(out_of_range)));
+  EXPECT_THAT(ParseMocapMap(R"({"metres_per_unit": 1e999})", "m.json").error(),
+              ::testing::AllOf(::testing::StartsWith("m.json:1:"), HasSubstr(out_of_range)));
+}
+
+TEST(LimitsTest, NonFiniteNumbersInBvh) {
+  const std::string clip =
+      "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n End Site\n {\n  OFFSET 0 1 0\n"
+      " }\n}\nMOTION\nFrames: 1\nFrame Time: 0.04\n1 2 3\n";
+  ASSERT_TRUE(ParseBvh(clip, "c.bvh").ok());
+  for (const char* bad : {"nan", "-inf", "1e999", "infinity"}) {
+    std::string offset = clip;
+    offset.replace(offset.find("OFFSET 0 1 0") + 9, 1, bad);
+    EXPECT_EQ(ParseBvh(offset, "c.bvh").error(),
+              "c.bvh:8: OFFSET of End Site of a: '" + std::string(bad) + "' is not a finite number");
+    std::string motion = clip;
+    motion.replace(motion.rfind("2"), 1, bad);
+    EXPECT_EQ(ParseBvh(motion, "c.bvh").error(), "c.bvh:14: frame 1: '" + std::string(bad) + "' is not a finite number");
+  }
+}
+
+}  // namespace
+}  // namespace keysketch::io
