@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libceres-dev
   libopencv-imgproc-dev libopencv-imgcodecs-dev
+  clang-14 libclang-rt-14-dev  # the fuzz targets (scripts/fuzz.sh): libFuzzer and clang's sanitizer runtimes
 )
 # The glTF validator is an npm package that the tests install with `npm ci` (tests/clients); Node.js and npm are
 # the machine's own, not Debian's (whose npm would not fit that Node.js).
