@@ -46,6 +46,7 @@ if(KEYSKETCH_FUZZ)
 endif()
 add_subdirectory(cli)
 add_subdirectory(tools)
+add_subdirectory(app)
 
 if(KEYSKETCH_BUILD_TESTS)
   enable_testing()
