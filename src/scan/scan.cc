@@ -34,13 +34,14 @@ bool LooksTruncated(const std::string& bytes) {
   return false;
 }
 
-// Width and height from a PNG's header without decoding, so an oversized page is refused cheaply; 0 when unknown.
-std::int64_t PngPixels(const std::string& bytes) {
+// Width × height from a PNG's header without decoding, so an oversized page is refused cheaply; 0 when unknown.
+// Unsigned 64 bits: two 32-bit sides always fit, where a signed product overflowed (fuzz/regressions/scan_image).
+std::uint64_t PngPixels(const std::string& bytes) {
   if (bytes.size() < 24 || bytes.compare(0, 8, "\x89PNG\r\n\x1A\n", 8) != 0) return 0;
   auto be32 = [&](size_t at) {
-    return (std::int64_t{static_cast<unsigned char>(bytes[at])} << 24) |
-           (std::int64_t{static_cast<unsigned char>(bytes[at + 1])} << 16) |
-           (std::int64_t{static_cast<unsigned char>(bytes[at + 2])} << 8) | static_cast<unsigned char>(bytes[at + 3]);
+    return (std::uint64_t{static_cast<unsigned char>(bytes[at])} << 24) |
+           (std::uint64_t{static_cast<unsigned char>(bytes[at + 1])} << 16) |
+           (std::uint64_t{static_cast<unsigned char>(bytes[at + 2])} << 8) | static_cast<unsigned char>(bytes[at + 3]);
   };
   return be32(16) * be32(20);
 }
@@ -175,8 +176,8 @@ Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::
   if (const std::string why = options.Validate(); !why.empty()) return Error{name + ": " + why};
   if (bytes.empty()) return Error{name + ": the file is empty"};
   if (LooksTruncated(bytes)) return Error{name + ": the image file is truncated"};
-  const std::int64_t header_pixels = PngPixels(bytes);
-  if (header_pixels > options.max_pixels) {
+  const std::uint64_t header_pixels = PngPixels(bytes);
+  if (header_pixels > static_cast<std::uint64_t>(options.max_pixels)) {
     return Error{name + ": the image has " + std::to_string(header_pixels) + " pixels, over the limit of " +
                  std::to_string(options.max_pixels)};
   }

@@ -59,6 +59,18 @@ TEST(LimitsTest, FileSizeOfEveryReader) {
   EXPECT_THAT(ReadFigure(at_limit).error(), HasSubstr("not valid JSON"));
 }
 
+// A PNG whose header claims 4294967295 × 4294967295 pixels (the product overflowed a signed 64-bit count before;
+// found by fuzzing, fuzz/regressions/scan_image/): refused from the header with the exact count.
+TEST(LimitsTest, ImagePixelsFromAPngHeaderOfTheLargestSides) {
+  const std::string png = "\x89PNG\r\n\x1A\n" + std::string("\0\0\0\x0DIHDR", 8) + std::string(8, '\xFF') + std::string(5, '\0') +
+        std::string(4, '\0') + std::string("\0\0\0\0IEND\xAE\x42\x60\x82", 12);
+  scan::ScanOptions options;
+  options.joint_count = 15;
+  EXPECT_EQ(scan::ScanImageBytes(png, "huge.png", options).error(),
+            "huge.png: the image has 18446744065119617025 pixels, over the limit of " +
+                std::to_string(options.max_pixels));
+}
+
 // A chain template of `joints` joints: j0 - j1 - ... with unit bones.
 std::string ChainTemplate(int joints) {
   json j = {{"keysketch_template", 1}, {"name", "chain"}, {"root", "j0"}};

@@ -15,8 +15,10 @@ inline constexpr std::int64_t kMaxImageFileBytes = 256LL << 20;  // a page image
 // Skeletons. A template's joint count bounds every figure that can match it.
 inline constexpr int kMaxTemplateJoints = 256;
 inline constexpr int kMaxFigureJoints = kMaxTemplateJoints;
+// A keyframe being drawn in the app (a project file) may hold stray joints before it is tidied up.
+inline constexpr int kMaxDrawnJoints = 4096;
 
-// Keyframes in one sequence: a reconstruct run, a choices file, a poses file, an export.
+// Keyframes in one sequence: a reconstruct run, a choices file, a poses file, a project, an export.
 inline constexpr int kMaxKeyframes = 10'000;
 // Frames in an exported animation (the last key's frame number), as BVH stores every frame: room for kMaxKeyframes
 // keys at the default 12 frames apart; 2.3 hours at 24 fps.

@@ -11,15 +11,16 @@
 #include "keysketch/core/figure.h"
 #include "keysketch/core/result.h"
 #include "keysketch/core/skeleton.h"
+#include "keysketch/io/limits.h"
 #include "keysketch/label/labeling.h"
 #include "keysketch/solve/pose_search.h"
 
 namespace keysketch::io {
 
-// More keyframes than this are refused when reading (and the app refuses to add them).
-inline constexpr int kMaxProjectKeyframes = 10000;
-// Joints per drawn keyframe.
-inline constexpr int kMaxProjectJoints = 4096;
+// More keyframes than this are refused when reading (and the app refuses to add them); docs/limits.md.
+inline constexpr int kMaxProjectKeyframes = kMaxKeyframes;
+// Joints per drawn keyframe (keysketch/io/limits.h).
+inline constexpr int kMaxProjectJoints = kMaxDrawnJoints;
 
 struct ProjectKeyframe {
   int frame = 0;                  // frame number; strictly increasing along the keyframes
