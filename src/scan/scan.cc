@@ -35,7 +35,7 @@ bool LooksTruncated(const std::string& bytes) {
 }
 
 // Width × height from a PNG's header without decoding, so an oversized page is refused cheaply; 0 when unknown.
-// Unsigned 64 bits: two 32-bit sides always fit, where a signed product overflowed (fuzz/regressions/scan_image).
+// Unsigned 64 bits: two 32-bit sides always fit; a signed product overflowed (UBSan; fuzz/regressions/scan_image).
 std::uint64_t PngPixels(const std::string& bytes) {
   if (bytes.size() < 24 || bytes.compare(0, 8, "\x89PNG\r\n\x1A\n", 8) != 0) return 0;
   auto be32 = [&](size_t at) {

@@ -59,8 +59,9 @@ TEST(LimitsTest, FileSizeOfEveryReader) {
   EXPECT_THAT(ReadFigure(at_limit).error(), HasSubstr("not valid JSON"));
 }
 
-// A PNG whose header claims 4294967295 × 4294967295 pixels (the product overflowed a signed 64-bit count before;
-// found by fuzzing, fuzz/regressions/scan_image/): refused from the header with the exact count.
+// A PNG whose header claims 4294967295 × 4294967295 pixels: refused from the header with the exact count. The
+// product once overflowed a signed 64-bit count (undefined behaviour, reported by UBSan in the image fuzz target
+// on a hand-made input; fuzz/regressions/scan_image/).
 TEST(LimitsTest, ImagePixelsFromAPngHeaderOfTheLargestSides) {
   const std::string png = "\x89PNG\r\n\x1A\n" + std::string("\0\0\0\x0DIHDR", 8) + std::string(8, '\xFF') + std::string(5, '\0') +
         std::string(4, '\0') + std::string("\0\0\0\0IEND\xAE\x42\x60\x82", 12);
