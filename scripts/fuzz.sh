@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (fuzz/) with clang, AddressSanitizer and UndefinedBehaviorSanitizer in ./build-fuzz
-# and runs each for a fixed time from its seed corpus (fuzz/corpus/NAME). Any crash, sanitizer report, failed check
-# or leak fails the run and leaves the input in build-fuzz/findings/NAME/ — add it to fuzz/regressions/NAME/ with
-# the fix. Usage: scripts/fuzz.sh [SECONDS_PER_TARGET (default 30)] [TARGET...]
+# and runs each for a fixed time from its seed corpus (fuzz/corpus/NAME), as many at once as there are cores. Any
+# crash, sanitizer report, failed check or leak fails the run and leaves the input in build-fuzz/findings/NAME/ —
+# add it to fuzz/regressions/NAME/ with the fix. Usage: scripts/fuzz.sh [SECONDS_PER_TARGET (default 30)] [TARGET...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
@@ -24,20 +24,34 @@ cmake --build $dir --parallel "$(nproc)" --target keysketch_fuzzers >$dir.log 2>
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-failed=()
-for name in "${targets[@]}"; do
+# One target: its result ("ok EXECS" or "finding") goes to $dir/NAME.result.
+fuzz_one() {
+  local name=$1
   # New inputs go to the build folder's corpus; the repository's seeds are only read.
   mkdir -p $dir/corpus/$name $dir/findings/$name
-  inputs=($dir/corpus/$name fuzz/corpus/$name)
+  local inputs=($dir/corpus/$name fuzz/corpus/$name) log=$dir/$name.log
   [[ -d fuzz/regressions/$name ]] && inputs+=(fuzz/regressions/$name)
-  log=$dir/$name.log
   if $dir/fuzz/${name}_fuzzer -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix=$dir/findings/$name/ "${inputs[@]}" >$log 2>&1; then
-    execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' $log | grep -o '[0-9]*$' || echo "?")
-    echo "fuzz $name: $execs inputs in ${seconds}s ($((execs / seconds))/s), no finding"
+    echo "ok $(grep -o 'stat::number_of_executed_units: *[0-9]*' $log | grep -o '[0-9]*$')" >$dir/$name.result
   else
-    echo "fuzz $name: FINDING (see $log, input in $dir/findings/$name/)" >&2
-    grep -m3 -E 'ERROR|runtime error|check failed|SUMMARY' $log >&2 || tail -n 5 $log >&2
+    echo finding >$dir/$name.result
+  fi
+}
+# As many targets at once as there are cores.
+for name in "${targets[@]}"; do
+  while (($(jobs -rp | wc -l) >= $(nproc))); do wait -n || true; done
+  fuzz_one "$name" &
+done
+wait
+failed=()
+for name in "${targets[@]}"; do
+  read -r result execs <$dir/$name.result
+  if [[ $result == ok ]]; then
+    echo "fuzz $name: $execs inputs in ${seconds} s ($((execs / seconds))/s), no finding"
+  else
+    echo "fuzz $name: FINDING (see $dir/$name.log, input in $dir/findings/$name/)" >&2
+    grep -m3 -E 'ERROR|runtime error|check failed|SUMMARY' $dir/$name.log >&2 || tail -n 5 $dir/$name.log >&2
     failed+=("$name")
   fi
 done
