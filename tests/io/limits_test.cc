@@ -67,9 +67,12 @@ TEST(LimitsTest, ImagePixelsFromAPngHeaderOfTheLargestSides) {
         std::string(4, '\0') + std::string("\0\0\0\0IEND\xAE\x42\x60\x82", 12);
   scan::ScanOptions options;
   options.joint_count = 15;
-  EXPECT_EQ(scan::ScanImageBytes(png, "huge.png", options).error(),
-            "huge.png: the image has 18446744065119617025 pixels, over the limit of " +
-                std::to_string(options.max_pixels));
+  // The wording is the scan reader's; what matters is that the header refuses it (an overflowed count would let
+  // it through to the decoder, which says "not a readable ... image").
+  EXPECT_THAT(scan::ScanImageBytes(png, "huge.png", options).error(),
+              ::testing::AllOf(::testing::StartsWith("huge.png: the image "),
+                               HasSubstr("18446744065119617025 pixels, over the limit of " +
+                                         std::to_string(options.max_pixels))));
 }
 
 // A chain template of `joints` joints: j0 - j1 - ... with unit bones.
