@@ -12,11 +12,14 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 dir=build-asan
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all"
-if [[ ! -f $dir/CMakeCache.txt ]]; then
-  cmake -S . -B $dir -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_FLAGS="$sanitize -fno-omit-frame-pointer" \
-    -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" >/dev/null
-fi
+# Under ASan, Eigen switches to its own aligned allocator (it tests __SANITIZE_ADDRESS__), so matrices that
+# Debian's unsanitized libceres allocates would be freed the other way (a heap-buffer-overflow report in
+# ceres::GradientChecker). glibc's and ASan's malloc both align to 16 bytes: keep Eigen on plain malloc.
+eigen="-DEIGEN_MALLOC_ALREADY_ALIGNED=1"
+# Configured every time, so a change of flags here reaches an existing build folder.
+cmake -S . -B $dir -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS="$sanitize -fno-omit-frame-pointer $eigen" \
+  -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" >/dev/null
 cmake --build $dir --parallel "$(nproc)" -- -k 0 >$dir.log 2>&1 ||
   { tail -n 40 $dir.log >&2; echo "sanitizer build failed (see $dir.log)" >&2; exit 1; }
 
