@@ -13,6 +13,7 @@ packages=(
   libopencv-imgproc-dev libopencv-imgcodecs-dev
   qt6-base-dev fonts-dejavu-core  # the desktop app (app/); its tests run offscreen
   zlib1g-dev             # the scan CLI test checks the debug PNG with zlib
+  clang-14 libclang-rt-14-dev  # the fuzz targets (scripts/fuzz.sh): libFuzzer and clang's sanitizer runtimes
 )
 # The glTF validator is an npm package that the tests install with `npm ci` (tests/clients); Node.js and npm are
 # the machine's own, not Debian's (whose npm would not fit that Node.js).
