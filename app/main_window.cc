@@ -373,7 +373,7 @@ void MainWindow::Refresh() {
   key_frame_->setEnabled(k >= 0);
   if (k >= 0) {
     key_frame_->setRange(k > 0 ? p.keyframes[k - 1].frame + 1 : 0,
-                         k + 1 < static_cast<int>(p.keyframes.size()) ? p.keyframes[k + 1].frame - 1 : 10'000'000);
+                         k + 1 < static_cast<int>(p.keyframes.size()) ? p.keyframes[k + 1].frame - 1 : io::kMaxAnimationFrames - 1);
     key_frame_->setValue(p.keyframes[k].frame);
   }
   RefreshStrip();

@@ -33,7 +33,10 @@ bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const 
   long long frame = 0;
   const json* f = r.Member(k, place, "frame", true);
   if (!f || !r.Integer(*f, place + "/frame", &frame)) return false;
-  if (frame < 0 || frame > 10'000'000) return r.Fail(place + "/frame", "frame " + Str(frame) + " is not in [0, 10000000]");
+  // Frames as far as an export can go (keysketch/io/limits.h), so every project that opens also exports.
+  if (frame < 0 || frame >= kMaxAnimationFrames) {
+    return r.Fail(place + "/frame", "frame " + Str(frame) + " is not in [0, " + Str(kMaxAnimationFrames - 1) + "]");
+  }
   out->frame = static_cast<int>(frame);
 
   const json* joints = r.Member(k, place, "joints", true);

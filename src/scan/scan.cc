@@ -254,18 +254,16 @@ Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::
 Result<std::vector<Figure>> ScanImageFile(const std::string& path, const ScanOptions& options) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) return Error{path + ": is a folder, not a file"};
+  // The stated limit (docs/limits.md), or less when the pixel limit says no page can need that many bytes. A pipe
+  // has no size: it is read whole and checked in ScanImageBytes.
+  const std::uintmax_t limit = std::min<std::uintmax_t>(io::kMaxImageFileBytes, MaxFileBytes(options));
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (!ec && size > static_cast<std::uintmax_t>(io::kMaxImageFileBytes)) {
-    return Error{path + ": the file is " + std::to_string(size) + " bytes; at most " +
-                 std::to_string(io::kMaxImageFileBytes) + " are read"};
+  if (!ec && size > limit) {
+    return Error{path + ": the file is " + std::to_string(size) + " bytes; at most " + std::to_string(limit) +
+                 " are read"};
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path + ": cannot open the file"};
-  std::error_code unknown;
-  const std::uintmax_t size = std::filesystem::file_size(path, unknown);  // not for a pipe: then read it all
-  if (!unknown && size > static_cast<std::uintmax_t>(MaxFileBytes(options))) {
-    return Error{path + ": the file is too large (" + std::to_string(size) + " bytes)"};
-  }
   std::ostringstream bytes;
   bytes << in.rdbuf();
   return ScanImageBytes(bytes.str(), path, options);
