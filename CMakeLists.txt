@@ -46,7 +46,6 @@ if(KEYSKETCH_FUZZ)
 endif()
 add_subdirectory(cli)
 add_subdirectory(tools)
-add_subdirectory(app)
 
 if(KEYSKETCH_BUILD_TESTS)
   enable_testing()
@@ -58,3 +57,6 @@ if(KEYSKETCH_BUILD_BENCHMARKS AND KEYSKETCH_BUILD_TESTS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# The desktop app last: its tests need enable_testing() and the test support library above.
+add_subdirectory(app)

@@ -17,7 +17,8 @@ sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all"
 # ceres::GradientChecker). glibc's and ASan's malloc both align to 16 bytes: keep Eigen on plain malloc.
 eigen="-DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 # Configured every time, so a change of flags here reaches an existing build folder.
-cmake -S . -B $dir -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# -g1 (line tables: what a sanitizer report's stack needs) instead of -g halves the debug info to build.
+cmake -S . -B $dir -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="$sanitize -fno-omit-frame-pointer $eigen" \
   -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" >/dev/null
 cmake --build $dir --parallel "$(nproc)" -- -k 0 >$dir.log 2>&1 ||
