@@ -20,7 +20,8 @@ eigen="-DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 # -g1 (line tables: what a sanitizer report's stack needs) instead of -g halves the debug info to build.
 cmake -S . -B $dir -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="$sanitize -fno-omit-frame-pointer $eigen" \
-  -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" >/dev/null
+  -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" \
+  -DKEYSKETCH_BUILD_BENCHMARKS=OFF >/dev/null  # timings mean nothing here; their smoke runs are in scripts/test.sh
 cmake --build $dir --parallel "$(nproc)" -- -k 0 >$dir.log 2>&1 ||
   { tail -n 40 $dir.log >&2; echo "sanitizer build failed (see $dir.log)" >&2; exit 1; }
 
