@@ -112,8 +112,30 @@ Result<nlohmann::json> ParseJson(const std::string& text, const std::string& nam
   return Error{place + "not valid JSON: " + locator.Reason()};
 }
 
+namespace {
+
+// Keys and strings from the file are quoted in messages; a control character in one (a JSON "\n") must not break
+// the message's single line, so it is shown escaped.
+std::string OneLine(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) {
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else {
+      static const char* hex = "0123456789abcdef";
+      out += std::string("\\x") + hex[u >> 4] + hex[u & 15];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 bool JsonReader::Fail(const std::string& place, const std::string& reason) {
-  if (error_.empty()) error_ = file_ + ": " + (place.empty() ? "/" : place) + ": " + reason;
+  if (error_.empty()) error_ = file_ + ": " + OneLine(place.empty() ? "/" : place) + ": " + OneLine(reason);
   return false;
 }
 

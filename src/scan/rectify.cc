@@ -56,6 +56,7 @@ std::pair<double, double> RimAndPaper(const cv::Mat& grey) {
     }
   }
   auto percentile = [](std::vector<unsigned char>& v, double p) {
+    if (v.empty()) return 0.0;  // a photo a few pixels wide has no middle (FindPage refuses those first)
     const auto at = v.begin() + static_cast<std::ptrdiff_t>(p * (v.size() - 1));
     std::nth_element(v.begin(), at, v.end());
     return static_cast<double>(*at);
@@ -66,6 +67,7 @@ std::pair<double, double> RimAndPaper(const cv::Mat& grey) {
 }  // namespace
 
 std::optional<PageQuad> FindPage(const cv::Mat& bgr) {
+  if (std::min(bgr.cols, bgr.rows) < 64) return std::nullopt;  // too small to hold a photographed page's outline
   const double f = std::min(1.0, static_cast<double>(kWorkSide) / std::max(bgr.cols, bgr.rows));
   // First on a copy of sampled pixels, a tenth of the cost of the careful copy: a scan stops here.
   cv::Mat grey;
