@@ -2,8 +2,7 @@
 // The decoders are OpenCV's (not instrumented); what is fuzzed is our handling of whatever they return.
 #include <opencv2/core/utility.hpp>
 
-#include "fuzz_support.h"
-#include "keysketch/scan/scan.h"
+#include "scan_fuzz_support.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   // Keep OpenCV's decoders from allocating a claimed 2^30-pixel page before our pixel check can refuse it.
@@ -19,12 +18,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.template_name = "star";
   options.max_pixels = 1'000'000;
   Result<std::vector<Figure>> figures = scan::ScanImageBytes(fuzz::Text(data, size), "fuzz.png", options);
-  if (!figures) {
-    KEYSKETCH_FUZZ_CHECK(!figures.error().empty() && figures.error().find('\n') == std::string::npos);
-    return 0;
-  }
-  for (const Figure& f : *figures) {
-    KEYSKETCH_FUZZ_CHECK(static_cast<int>(f.joints_px.size()) == options.joint_count && ValidateFigure(f, "").ok());
-  }
+  fuzz::CheckScanResult(figures, options);
   return 0;
 }

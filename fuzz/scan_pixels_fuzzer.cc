@@ -4,8 +4,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "fuzz_support.h"
-#include "keysketch/scan/scan.h"
+#include "scan_fuzz_support.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   cv::setNumThreads(1);
@@ -26,12 +25,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (data[1] & 1) options.ink_hue_deg = (data[1] >> 1) * 360.0 / 128;
   Result<std::vector<Figure>> figures =
       scan::ScanImageBytes(std::string(png.begin(), png.end()), "fuzz.png", options);
-  if (!figures) {
-    KEYSKETCH_FUZZ_CHECK(!figures.error().empty() && figures.error().find('\n') == std::string::npos);
-    return 0;
-  }
-  for (const Figure& f : *figures) {
-    KEYSKETCH_FUZZ_CHECK(static_cast<int>(f.joints_px.size()) == options.joint_count && ValidateFigure(f, "").ok());
-  }
+  fuzz::CheckScanResult(figures, options);
   return 0;
 }
