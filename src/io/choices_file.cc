@@ -3,6 +3,7 @@
 #include <set>
 
 #include "keysketch/io/json_file.h"
+#include "pins_json.h"
 #include "keysketch/io/limits.h"
 
 namespace keysketch::io {
@@ -83,26 +84,7 @@ Result<std::vector<KeyframeChoice>> FromJson(const json& j, const std::string& n
       choice.labeling = labeling;
     }
     if (const json* pins = r.Member(k, place, "pins", false)) {
-      if (!r.Object(*pins, place + "/pins")) return fail();
-      choice.pins.assign(skeleton.bone_count(), Pin::kFree);
-      for (auto it = pins->begin(); it != pins->end(); ++it) {
-        const std::string pin_place = place + "/pins/" + it.key();
-        const int bone = skeleton.FindBone(it.key());
-        if (bone < 0) {
-          r.Fail(pin_place, "unknown bone '" + it.key() + "'");
-          return fail();
-        }
-        std::string direction;
-        if (!r.String(it.value(), pin_place, &direction)) return fail();
-        if (direction == "toward") {
-          choice.pins[bone] = Pin::kToward;
-        } else if (direction == "away") {
-          choice.pins[bone] = Pin::kAway;
-        } else {
-          r.Fail(pin_place, "expected \"toward\" or \"away\", not \"" + direction + "\"");
-          return fail();
-        }
-      }
+      if (!ReadPins(r, *pins, place + "/pins", skeleton, &choice.pins)) return fail();
     }
   }
   return choices;

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "keysketch/io/json_file.h"
+#include "pins_json.h"
 #include "keysketch/io/template_file.h"
 
 namespace keysketch::io {
@@ -111,22 +112,7 @@ bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const 
     out->labeling = std::move(labeling);
   }
   if (const json* pins = r.Member(k, place, "pins", false)) {
-    if (!r.Object(*pins, place + "/pins")) return false;
-    out->pins.assign(skeleton.bone_count(), Pin::kFree);
-    for (auto it = pins->begin(); it != pins->end(); ++it) {
-      const std::string p = place + "/pins/" + it.key();
-      const int bone = skeleton.FindBone(it.key());
-      if (bone < 0) return r.Fail(p, "unknown bone '" + it.key() + "'");
-      std::string direction;
-      if (!r.String(it.value(), p, &direction)) return false;
-      if (direction == "toward") {
-        out->pins[bone] = Pin::kToward;
-      } else if (direction == "away") {
-        out->pins[bone] = Pin::kAway;
-      } else {
-        return r.Fail(p, "expected \"toward\" or \"away\", not \"" + direction + "\"");
-      }
-    }
+    if (!ReadPins(r, *pins, place + "/pins", skeleton, &out->pins)) return false;
   }
   return true;
 }
