@@ -12,9 +12,10 @@ targets=("$@")
 bash scripts/install-deps.sh
 dir=build-fuzz
 sanitize="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all"
+source scripts/compiler-cache.sh
 if [[ ! -f $dir/CMakeCache.txt ]]; then
   # Asserts stay on (no NDEBUG): a broken invariant is a finding too.
-  cmake -S . -B $dir -G Ninja -DKEYSKETCH_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  cmake -S . -B $dir -G Ninja "${launcher[@]}" -DKEYSKETCH_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
     -DCMAKE_CXX_FLAGS="$sanitize -fno-omit-frame-pointer" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" \
     -DKEYSKETCH_BUILD_TESTS=OFF -DKEYSKETCH_BUILD_BENCHMARKS=OFF >/dev/null

@@ -18,7 +18,8 @@ sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all"
 eigen="-DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 # Configured every time, so a change of flags here reaches an existing build folder.
 # -g1 (line tables: what a sanitizer report's stack needs) instead of -g halves the debug info to build.
-cmake -S . -B $dir -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+source scripts/compiler-cache.sh
+cmake -S . -B $dir -G Ninja "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="$sanitize -fno-omit-frame-pointer $eigen" \
   -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" \
   -DKEYSKETCH_BUILD_BENCHMARKS=OFF >/dev/null  # timings mean nothing here; their smoke runs are in scripts/test.sh
