@@ -125,12 +125,13 @@ void Document::Apply(const io::Project& project) {
   } else {
     evaluator_->Resolve(project_, &evaluation_);
   }
+  // The current keyframe is brought into range before anyone hears of the change: a view refreshed with the last
+  // keyframe deleted would index past the end.
   const int clamped = project_.keyframes.empty() ? -1 : std::clamp(current_, 0, static_cast<int>(project_.keyframes.size()) - 1);
+  const bool moved = clamped != current_;
+  current_ = clamped;
   emit changed();
-  if (clamped != current_) {
-    current_ = clamped;
-    emit currentChanged(current_);
-  }
+  if (moved) emit currentChanged(current_);
 }
 
 QString Document::BaseDir() const {
