@@ -16,8 +16,10 @@ class PoseView : public QWidget {
   PoseView(const Skeleton* skeleton, bool orbit, QWidget* parent = nullptr);
 
   void SetSkeleton(const Skeleton* skeleton);
-  // The pose to show and the joints that set the framing (all keyframes, so playback does not zoom).
+  // The pose to show and the joints that set the framing (the pose itself, or the keys around it while playing).
   void SetPose(std::vector<Eigen::Vector3d> joints, std::vector<Eigen::Vector3d> frame_joints);
+  const std::vector<Eigen::Vector3d>& joints() const { return joints_; }
+  const std::vector<Eigen::Vector3d>& frame_joints() const { return frame_joints_; }
   const PoseStyle& style() const { return style_; }
   void SetTitle(const QString& title);
 

@@ -164,6 +164,10 @@ void ProjectEvaluator::Animate(const io::Project& project, Evaluation* evaluatio
   std::vector<std::vector<Eigen::Vector3d>> joints;
   io::AnimationOptions options;
   options.fps = project.fps;
+  // The animation is shown beside the keyframes' own poses: it stays in their units and where they stand, so an
+  // in-between falls between its keys on screen (an export scales and places it on the ground instead).
+  options.scale = 1;
+  options.place_on_ground = false;
   for (size_t k = 0; k < evaluation->keyframes.size(); ++k) {
     if (!evaluation->keyframes[k].posed) continue;
     joints.push_back(evaluation->keyframes[k].optimized);

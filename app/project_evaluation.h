@@ -32,7 +32,9 @@ struct Evaluation {
   std::vector<KeyframeResult> keyframes;  // one per project keyframe
   std::string optimizer_message;          // why the optimization failed or did not converge; empty when fine
   double optimizer_seconds = 0;
-  std::optional<io::Animation> animation;  // through the posed keyframes (none when fewer than one is posed)
+  // Through the posed keyframes, in their units and place (none when no keyframe is posed): a sample at a key's
+  // frame is that key's optimized pose.
+  std::optional<io::Animation> animation;
   int posed_count() const;
 };
 
