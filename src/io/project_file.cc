@@ -25,10 +25,37 @@ bool IsTemplateName(const std::string& name) {
   return true;
 }
 
+// Two finite numbers [x, y] at `place`.
+bool ReadPoint(JsonReader& r, const json& xy, const std::string& place, Eigen::Vector2d* out) {
+  if (!r.Array(xy, place)) return false;
+  if (xy.size() != 2) return r.Fail(place, "expected [x, y]");
+  return r.Number(xy[0], place + "/0", &out->x()) && r.Number(xy[1], place + "/1", &out->y());
+}
+
+// {"corners": [4 × [x, y]], "size": [width, height]}: where a photographed page lies in its photo.
+bool ReadImagePage(JsonReader& r, const json& page, const std::string& place, ProjectKeyframe* out) {
+  if (!r.Object(page, place) || !r.OnlyKnown(page, place, {"corners", "size"})) return false;
+  const json* corners = r.Member(page, place, "corners", true);
+  const json* size = r.Member(page, place, "size", true);
+  if (!corners || !size || !r.Array(*corners, place + "/corners")) return false;
+  if (corners->size() != 4) return r.Fail(place + "/corners", "expected the page's 4 corners");
+  for (size_t i = 0; i < 4; ++i) {
+    Eigen::Vector2d corner;
+    if (!ReadPoint(r, (*corners)[i], place + "/corners/" + Str(i), &corner)) return false;
+    out->image_corners.push_back(corner);
+  }
+  if (!ReadPoint(r, *size, place + "/size", &out->image_page_size)) return false;
+  const double side = 1e6;  // far above any page's pixels
+  if (!(out->image_page_size.array() >= 1).all() || !(out->image_page_size.array() <= side).all()) {
+    return r.Fail(place + "/size", "a page's width and height are from 1 to " + Str(static_cast<long long>(side)) + " pixels");
+  }
+  return true;
+}
+
 bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const Skeleton& skeleton,
                   ProjectKeyframe* out) {
   if (!r.Object(k, place) ||
-      !r.OnlyKnown(k, place, {"frame", "joints", "bones", "strokes", "image", "labels", "pins"})) {
+      !r.OnlyKnown(k, place, {"frame", "joints", "bones", "strokes", "image", "image_page", "labels", "pins"})) {
     return false;
   }
   long long frame = 0;
@@ -90,6 +117,9 @@ bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const 
   }
   if (const json* image = r.Member(k, place, "image", false)) {
     if (!r.String(*image, place + "/image", &out->image)) return false;
+  }
+  if (const json* page = r.Member(k, place, "image_page", false)) {
+    if (!ReadImagePage(r, *page, place + "/image_page", out)) return false;
   }
   if (const json* labels = r.Member(k, place, "labels", false)) {
     if (!r.Array(*labels, place + "/labels")) return false;
@@ -250,6 +280,12 @@ std::string ProjectToJson(const Project& project, const Skeleton& skeleton) {
     text += ",\n   \"bones\": " + bones.dump();
     text += ",\n   \"strokes\": " + json(k.bone_strokes).dump();
     if (!k.image.empty()) text += ",\n   \"image\": " + json(k.image).dump();
+    if (k.image_corners.size() == 4) {
+      json corners = json::array();
+      for (const Eigen::Vector2d& c : k.image_corners) corners.push_back({c.x(), c.y()});
+      text += ",\n   \"image_page\": " +
+              json{{"corners", corners}, {"size", {k.image_page_size.x(), k.image_page_size.y()}}}.dump();
+    }
     if (k.labeling) {
       json labels = json::array();
       for (int joint : *k.labeling) labels.push_back(skeleton.joint_names[joint]);

@@ -36,6 +36,8 @@ Project Sample() {
   full.pins[2] = Pin::kToward;
   full.pins[7] = Pin::kAway;
   full.image = "scans/page 1.jpg";
+  full.image_corners = {{12.5, 30}, {2400.25, 41}, {2390, 3300.5}, {20, 3310}};  // a photo taken at an angle
+  full.image_page_size = {2480, 3508};
   ProjectKeyframe half;  // being drawn: three joints, one bone
   half.frame = 15;
   half.figure.joints_px = {{0.1, 0.2}, {100, 50}, {-3, 1e6}};
@@ -63,6 +65,8 @@ TEST(ProjectFile, RoundTripKeepsEverything) {
     EXPECT_EQ(a.figure.bones, b.figure.bones);
     EXPECT_EQ(a.bone_strokes, b.bone_strokes);
     EXPECT_EQ(a.image, b.image);
+    EXPECT_EQ(a.image_corners, b.image_corners);
+    EXPECT_EQ(a.image_page_size, b.image_page_size);
     EXPECT_EQ(a.labeling, b.labeling);
     EXPECT_EQ(a.pins, b.pins);
   }
@@ -107,6 +111,12 @@ TEST(ProjectFile, RefusesBadProjects) {
               StartsWith("p.keysketch: /keyframes/0/pins/tail: unknown bone 'tail'"));
   EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [[0, 0], [1, 1]], "bones": [[0, 1]], "strokes": []}])")),
               StartsWith("p.keysketch: /keyframes/0/strokes: 0 strokes for 1 bones"));
+  EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [], "bones": [], "image": "a.jpg",
+                                        "image_page": {"corners": [[0, 0], [1, 0], [1, 1]], "size": [10, 10]}}])")),
+              StartsWith("p.keysketch: /keyframes/0/image_page/corners: expected the page's 4 corners"));
+  EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [], "bones": [], "image": "a.jpg",
+                                        "image_page": {"corners": [[0, 0], [1, 0], [1, 1], [0, 1]], "size": [0, 10]}}])")),
+              StartsWith("p.keysketch: /keyframes/0/image_page/size: a page's width and height are from 1 to"));
 }
 
 TEST(ProjectFile, RefusesTooManyKeyframes) {

@@ -27,6 +27,10 @@ struct ProjectKeyframe {
   Figure figure;                  // as drawn; need not be complete (ValidateFigure may fail while drawing)
   std::vector<int> bone_strokes;  // per bone: the pen stroke that drew it (deleting a stroke deletes its bones)
   std::string image;              // the scan under the figure, relative to the project file's folder; or empty
+  // When the image is a photo taken at an angle: the page's corners in it (top-left, top-right, bottom-right,
+  // bottom-left, photo pixels) and the size of the flattened page the joints are in; else empty.
+  std::vector<Eigen::Vector2d> image_corners;
+  Eigen::Vector2d image_page_size = Eigen::Vector2d::Zero();
   std::optional<Labeling> labeling;  // the user's labeling (figure joint → template joint), or automatic
   BonePins pins;                  // empty, or one per template bone
 };
