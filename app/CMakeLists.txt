@@ -1,5 +1,5 @@
 # The desktop app (Qt 6 Widgets). Qt stays here: the libraries it uses are Qt-free.
-find_package(Qt6 6.2 COMPONENTS Widgets Test)
+find_package(Qt6 6.2 COMPONENTS Widgets Test Concurrent)
 if(NOT Qt6_FOUND)
   message(STATUS "Qt 6 not found: keysketch-app is not built (apt-get install qt6-base-dev)")
   return()
@@ -11,6 +11,7 @@ add_library(keysketch_app_lib STATIC
   canvas_widget.cc
   document.cc
   figure_editing.cc
+  autosave.cc
   main_window.cc
   pose_painter.cc
   pose_view.cc
@@ -18,7 +19,7 @@ add_library(keysketch_app_lib STATIC
   suggestion_strip.cc
 )
 target_include_directories(keysketch_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(keysketch_app_lib PUBLIC Qt6::Widgets keysketch_io keysketch_solve keysketch_label
+target_link_libraries(keysketch_app_lib PUBLIC Qt6::Widgets Qt6::Concurrent keysketch_io keysketch_solve keysketch_label
   keysketch_optimize keysketch_scan)
 
 add_executable(keysketch-app main.cc)

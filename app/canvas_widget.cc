@@ -1,11 +1,14 @@
 #include "canvas_widget.h"
 
 #include <QDir>
+#include <QFontMetrics>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
 #include <QTabletEvent>
+#include <QWheelEvent>
 #include <algorithm>
+#include <cmath>
 
 #include "keysketch/label/labeling.h"
 
@@ -15,6 +18,44 @@ namespace {
 constexpr double kBasePage = 1000;  // an empty canvas shows a 1000 × 1000 pixel page
 
 QPointF Q(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
+
+// Where each joint's label goes: beside its joint, on the first of eight sides where it covers no label placed
+// before it and no joint, else where it covers least. Joints drawn close (shoulders, hips) get labels apart.
+std::vector<QRectF> PlaceLabels(const std::vector<QPointF>& joints, const QStringList& names, const QFontMetrics& metrics) {
+  std::vector<QRectF> placed;
+  const double gap = 7, dot = 6;
+  auto cover = [&](const QRectF& r) {
+    double area = 0;
+    for (const QRectF& other : placed) {
+      const QRectF both = r.intersected(other);
+      area += both.width() * both.height();
+    }
+    for (const QPointF& j : joints) {
+      const QRectF both = r.intersected(QRectF(j - QPointF(dot, dot), QSizeF(2 * dot, 2 * dot)));
+      area += both.width() * both.height();
+    }
+    return area;
+  };
+  for (size_t i = 0; i < joints.size(); ++i) {
+    const QSizeF size(metrics.horizontalAdvance(names[i]) + 2, metrics.height());
+    const QPointF& j = joints[i];
+    const double w = size.width(), h = size.height();
+    // Right-up first (where labels always went), then round the joint.
+    const QPointF corners[] = {{j.x() + gap, j.y() - gap - h}, {j.x() + gap, j.y() + gap}, {j.x() - gap - w, j.y() - gap - h},
+                               {j.x() - gap - w, j.y() + gap}, {j.x() + gap, j.y() - h / 2}, {j.x() - gap - w, j.y() - h / 2},
+                               {j.x() - w / 2, j.y() - gap - h}, {j.x() - w / 2, j.y() + gap}};
+    QRectF best;
+    double least = -1;
+    for (const QPointF& corner : corners) {
+      const QRectF r(corner, size);
+      const double c = cover(r);
+      if (least < 0 || c < least) best = r, least = c;
+      if (c == 0) break;
+    }
+    placed.push_back(best);
+  }
+  return placed;
+}
 
 }  // namespace
 
@@ -59,13 +100,18 @@ const QImage* CanvasWidget::ImageOf(const io::ProjectKeyframe& keyframe) const {
   return image_.isNull() ? nullptr : &image_;
 }
 
+QSizeF CanvasWidget::PageSize(const io::ProjectKeyframe& keyframe) const {
+  if (keyframe.image_corners.size() == 4) return {keyframe.image_page_size.x(), keyframe.image_page_size.y()};
+  return image_.size();
+}
+
 QTransform CanvasWidget::PageToWidget() const {
   // The page: the scan under the figure, else a 1000 × 1000 page grown to hold every keyframe's drawing. It does
   // not follow the drawing as it grows, so the view never jumps under the pen.
   QRectF page(0, 0, kBasePage, kBasePage);
   const io::ProjectKeyframe* current = Current();
   if (current && ImageOf(*current)) {
-    page = QRectF(0, 0, image_.width(), image_.height());
+    page = QRectF(QPointF(0, 0), PageSize(*current));
   } else {
     for (const io::ProjectKeyframe& k : document_->project().keyframes) {
       for (const Eigen::Vector2d& p : k.figure.joints_px) page = page.united(QRectF(Q(p), QSizeF(1, 1)));
@@ -75,7 +121,43 @@ QTransform CanvasWidget::PageToWidget() const {
   const double s = std::min((width() - 2 * margin) / page.width(), (height() - 2 * margin) / page.height());
   const double dx = (width() - s * page.width()) / 2 - s * page.left();
   const double dy = (height() - s * page.height()) / 2 - s * page.top();
-  return QTransform(s, 0, 0, s, dx, dy);
+  return QTransform(s, 0, 0, s, dx, dy) * view_;
+}
+
+void CanvasWidget::ZoomAbout(const QPointF& widget, double factor) {
+  // Between a tenth of the fitted page and 40 times it: far enough to read a sheet's figure, never lost.
+  factor = std::clamp(view_.m11() * factor, 0.1, 40.0) / view_.m11();
+  view_ *= QTransform::fromTranslate(-widget.x(), -widget.y()) * QTransform::fromScale(factor, factor) *
+           QTransform::fromTranslate(widget.x(), widget.y());
+  update();
+}
+
+void CanvasWidget::FitFigure() {
+  const io::ProjectKeyframe* current = Current();
+  if (!current || current->figure.joints_px.size() < 2) return ResetView();
+  view_.reset();
+  QRectF box;
+  for (const Eigen::Vector2d& p : current->figure.joints_px) box = box.united(QRectF(Q(p), QSizeF(1, 1)));
+  const QRectF on_widget = PageToWidget().mapRect(box);
+  const double margin = 40;
+  const double factor = std::min((width() - 2 * margin) / std::max(on_widget.width(), 1.0),
+                                 (height() - 2 * margin) / std::max(on_widget.height(), 1.0));
+  view_ = QTransform::fromTranslate(-on_widget.center().x(), -on_widget.center().y()) *
+          QTransform::fromScale(factor, factor) * QTransform::fromTranslate(width() / 2.0, height() / 2.0);
+  if (view_.m11() > 40 || view_.m11() < 0.1) view_.reset();
+  update();
+}
+
+void CanvasWidget::ResetView() {
+  view_.reset();
+  update();
+}
+
+void CanvasWidget::wheelEvent(QWheelEvent* event) {
+  // As in Blender and Krita: the wheel zooms about the pointer, 15% a notch (touchpads send fractions of one).
+  const double notches = event->angleDelta().y() / 120.0;
+  if (notches != 0) ZoomAbout(event->position(), std::pow(1.15, notches));
+  event->accept();
 }
 
 QPointF CanvasWidget::ToWidget(const Eigen::Vector2d& page) const { return PageToWidget().map(Q(page)); }
@@ -97,16 +179,36 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
   painter.setTransform(page_to_widget);
   const QImage* image = current ? ImageOf(*current) : nullptr;
   if (image) {
+    const QSizeF size = PageSize(*current);
+    QTransform flatten;  // a photo taken at an angle: its page flattened, as the figure was read from it
+    if (current->image_corners.size() == 4) {
+      QPolygonF photo, flat;
+      for (const Eigen::Vector2d& c : current->image_corners) photo << Q(c);
+      flat << QPointF(0, 0) << QPointF(size.width(), 0) << QPointF(size.width(), size.height()) << QPointF(0, size.height());
+      if (!QTransform::quadToQuad(photo, flat, flatten)) flatten.reset();
+    }
+    painter.setRenderHint(QPainter::SmoothPixmapTransform);
+    painter.setClipRect(QRectF(QPointF(0, 0), size));
+    painter.setTransform(flatten * page_to_widget);
     painter.drawImage(QPointF(0, 0), *image);
-    painter.fillRect(QRectF(0, 0, image->width(), image->height()), QColor(255, 255, 255, 110));  // fade the scan
+    painter.setTransform(page_to_widget);
+    painter.fillRect(QRectF(QPointF(0, 0), size), QColor(255, 255, 255, 110));  // fade the scan
   } else {
     const QRectF page = page_to_widget.inverted().mapRect(QRectF(rect()).adjusted(12, 12, -12, -12));
     painter.fillRect(page, Qt::white);
   }
   painter.restore();
+  // The stroke being drawn, its width following the pen's pressure.
+  auto draw_stroke = [&] {
+    for (size_t i = 1; i < stroke_.size(); ++i) {
+      painter.setPen(QPen(QColor(30, 30, 30), 1.5 + 3 * pressure_[i], Qt::SolidLine, Qt::RoundCap));
+      painter.drawLine(ToWidget(stroke_[i - 1]), ToWidget(stroke_[i]));
+    }
+  };
   if (!current) {
+    draw_stroke();
     painter.setPen(QColor(90, 90, 90));
-    painter.drawText(rect(), Qt::AlignCenter, tr("No keyframe yet.\nKeyframe › New keyframe (Ctrl+K), then draw."));
+    painter.drawText(rect(), Qt::AlignCenter, tr("Draw here to start the first keyframe.\nStrokes snap at their ends; corners become joints."));
     return;
   }
   const double unit = 1.0;  // widget pixels
@@ -133,18 +235,16 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
     painter.setFont(font);
     painter.setPen(QColor(20, 70, 160));
     const Labeling& labeling = result.labeling();
+    std::vector<QPointF> at;
+    QStringList names;
     for (size_t j = 0; j < current->figure.joints_px.size(); ++j) {
-      painter.drawText(ToWidget(current->figure.joints_px[j]) + QPointF(7, -6),
-                       QString::fromStdString(document_->skeleton().joint_names[labeling[j]]));
+      at.push_back(ToWidget(current->figure.joints_px[j]));
+      names << QString::fromStdString(document_->skeleton().joint_names[labeling[j]]);
     }
+    const std::vector<QRectF> boxes = PlaceLabels(at, names, painter.fontMetrics());
+    for (size_t j = 0; j < boxes.size(); ++j) painter.drawText(boxes[j], Qt::AlignCenter, names[j]);
   }
-  // The stroke being drawn, its width following the pen's pressure.
-  if (stroke_.size() > 1) {
-    for (size_t i = 1; i < stroke_.size(); ++i) {
-      painter.setPen(QPen(QColor(30, 30, 30), 1.5 + 3 * pressure_[i], Qt::SolidLine, Qt::RoundCap));
-      painter.drawLine(ToWidget(stroke_[i - 1]), ToWidget(stroke_[i]));
-    }
-  }
+  draw_stroke();
   // What the tool does, in a corner.
   painter.setPen(QColor(110, 110, 110));
   const QString hint = tool_ == Tool::kDraw  ? tr("Draw: drag a stroke per bone or limb; corners become joints")
@@ -161,14 +261,31 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
 }
 
 void CanvasWidget::mousePressEvent(QMouseEvent* event) {
+  if (event->button() == Qt::MiddleButton) {  // middle drag pans, whatever the tool
+    panning_from_ = event->position();
+    setCursor(Qt::ClosedHandCursor);
+    return;
+  }
   if (tablet_down_) return;
   Press(event->position(), event->button(), 0.5);
 }
 void CanvasWidget::mouseMoveEvent(QMouseEvent* event) {
+  if (panning_from_) {
+    const QPointF d = event->position() - *panning_from_;
+    panning_from_ = event->position();
+    view_ *= QTransform::fromTranslate(d.x(), d.y());
+    update();
+    return;
+  }
   if (tablet_down_) return;
   Move(event->position(), 0.5);
 }
 void CanvasWidget::mouseReleaseEvent(QMouseEvent* event) {
+  if (panning_from_ && event->button() == Qt::MiddleButton) {
+    panning_from_.reset();
+    setCursor(tool_ == Tool::kDraw ? Qt::CrossCursor : tool_ == Tool::kMove ? Qt::OpenHandCursor : Qt::PointingHandCursor);
+    return;
+  }
   if (tablet_down_) return;
   Release(event->position());
 }
@@ -195,8 +312,16 @@ void CanvasWidget::tabletEvent(QTabletEvent* event) {
 
 void CanvasWidget::Press(const QPointF& at, Qt::MouseButton button, double pressure) {
   const io::ProjectKeyframe* current = Current();
-  if (!current) return;
   const Eigen::Vector2d p = ToPage(at);
+  if (!current) {
+    // An empty project invites drawing: the first stroke starts the first keyframe (Release adds it).
+    if (button == Qt::LeftButton && tool_ == Tool::kDraw && document_->project().keyframes.empty()) {
+      stroke_ = {p};
+      pressure_ = {pressure};
+      update();
+    }
+    return;
+  }
   const double radius = 10 * WidgetToPageScale();
   if (button == Qt::RightButton) {
     // Cycle the labeling near the joint under the pointer.
@@ -269,7 +394,7 @@ void CanvasWidget::Release(const QPointF& at) {
     update();
     return;
   }
-  if (stroke_.empty() || k < 0) return;
+  if (stroke_.empty()) return;
   std::vector<Eigen::Vector2d> points = std::move(stroke_);
   stroke_.clear();
   pressure_.clear();
@@ -278,6 +403,17 @@ void CanvasWidget::Release(const QPointF& at) {
   options.snap_radius_px *= scale;
   options.corner_tolerance_px *= scale;
   options.min_bone_px *= scale;
+  if (k < 0) {  // the first stroke of an empty project: one undo step makes the keyframe and draws it
+    if (document_->Edit(tr("Draw stroke"), [&](io::Project& project) {
+          if (!project.keyframes.empty()) return false;
+          project.keyframes.emplace_back();
+          return AddStroke(&project.keyframes[0], points, options) > 0;
+        })) {
+      document_->SetCurrent(0);
+    }
+    update();
+    return;
+  }
   document_->Edit(tr("Draw stroke"), [&](io::Project& project) {
     if (AddStroke(&project.keyframes[k], points, options) == 0) return false;
     project.keyframes[k].labeling.reset();

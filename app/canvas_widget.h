@@ -31,6 +31,13 @@ class CanvasWidget : public QWidget {
   QPointF ToWidget(const Eigen::Vector2d& page) const;
   Eigen::Vector2d ToPage(const QPointF& widget) const;
 
+  // Zoom by `factor` about a widget point (the wheel does this about the pointer), fit the current figure to the
+  // view (F), or show the whole page again (Home).
+  void ZoomAbout(const QPointF& widget, double factor);
+  void FitFigure();
+  void ResetView();
+  double zoom() const { return view_.m11(); }
+
   QSize sizeHint() const override { return {640, 640}; }
 
  signals:
@@ -42,6 +49,7 @@ class CanvasWidget : public QWidget {
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void tabletEvent(QTabletEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
 
  private:
   void Press(const QPointF& at, Qt::MouseButton button, double pressure);
@@ -51,6 +59,7 @@ class CanvasWidget : public QWidget {
   const io::ProjectKeyframe* Current() const;
   double WidgetToPageScale() const;
   const QImage* ImageOf(const io::ProjectKeyframe& keyframe) const;
+  QSizeF PageSize(const io::ProjectKeyframe& keyframe) const;  // the flattened page, or the image (ImageOf first)
 
   Document* document_;
   Tool tool_ = Tool::kDraw;
@@ -62,6 +71,9 @@ class CanvasWidget : public QWidget {
   int dragged_joint_ = -1;
   Eigen::Vector2d dragged_to_ = Eigen::Vector2d::Zero();
   bool tablet_down_ = false;
+  // The user's zoom and pan, applied after fitting the page to the widget; and a middle-button pan under way.
+  QTransform view_;
+  std::optional<QPointF> panning_from_;
   mutable QString image_path_;  // the cached image's path
   mutable QImage image_;
 };

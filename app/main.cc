@@ -5,7 +5,6 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
-#include <QMessageBox>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -52,6 +51,7 @@ int main(int argc, char** argv) {
   const bool batch = parser.isSet(screenshot) || parser.isSet(export_to);
 
   keysketch::app::MainWindow window(TemplateDir());
+  window.SetBatch(batch);
   const QStringList files = parser.positionalArguments();
   QSettings settings;
   if (!files.isEmpty()) {
@@ -70,11 +70,8 @@ int main(int argc, char** argv) {
     }
     if (!figures.isEmpty() && !window.ImportFigures(figures)) return Fail(window.lastError());
     if (!images.isEmpty() && !window.ImportImages(images) && batch) return Fail(window.lastError());
-  } else if (!batch && QFile::exists(keysketch::app::MainWindow::AutosavePath())) {
-    const auto answer = QMessageBox::question(nullptr, "KeySketch",
-                                              "KeySketch did not close normally last time. Recover the unsaved work?",
-                                              QMessageBox::Yes | QMessageBox::No);
-    if (answer == QMessageBox::Yes) window.RecoverAutosave();
+  } else if (!batch && window.RecoverAutosave()) {
+    // Work lost in a crash came back; a project opened by name offers its own (MainWindow::OpenProject).
   } else if (!parser.isSet(no_example) && !settings.value("first_run_done").toBool() && QFile::exists(ExampleProject())) {
     window.OpenProject(ExampleProject());
   }
@@ -92,6 +89,7 @@ int main(int argc, char** argv) {
     std::printf("wrote a %dx%d picture of the window to %s\n", window.width(), window.height(), qPrintable(path));
   }
   if (batch) return 0;
+  window.RestoreLayout();
   window.show();
   return app.exec();
 }

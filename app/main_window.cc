@@ -7,14 +7,20 @@
 #include <QCloseEvent>
 #include <QDir>
 #include <QDragEnterEvent>
+#include <QEventLoop>
+#include <QFutureWatcher>
+#include <QProgressDialog>
+#include <QtConcurrent/QtConcurrentRun>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
@@ -31,6 +37,7 @@
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/gltf_export.h"
 #include "keysketch/io/inbetween.h"
+#include "keysketch/io/project_file.h"
 #include "keysketch/scan/scan.h"
 
 namespace keysketch::app {
@@ -74,7 +81,14 @@ QPixmap FigureIcon(const Figure& figure, bool posed) {
 }  // namespace
 
 MainWindow::MainWindow(QString template_dir, QWidget* parent)
-    : QMainWindow(parent), document_(std::move(template_dir)) {
+    : QMainWindow(parent), document_(std::move(template_dir)), autosave_(AutosaveFolder()) {
+  prompt_ = [this](const QString& question) {
+    if (QGuiApplication::platformName() == "offscreen") return Recovery::kNotAsked;  // no one to answer
+    return QMessageBox::question(this, tr("KeySketch"), question, QMessageBox::Yes | QMessageBox::No) ==
+                   QMessageBox::Yes
+               ? Recovery::kRecover
+               : Recovery::kDiscard;
+  };
   setAcceptDrops(true);
   BuildLayout();
   BuildActions();
@@ -97,7 +111,41 @@ MainWindow::MainWindow(QString template_dir, QWidget* parent)
   connect(&autosave_timer_, &QTimer::timeout, this, &MainWindow::WriteAutosave);
   autosave_timer_.start();
   Refresh();
-  resize(1400, 900);
+  FitToScreen();
+}
+
+void MainWindow::FitToScreen() {
+  // 1400 × 900 where there is room; on a smaller screen (1280 × 800) all of it within the screen's free area.
+  const QScreen* screen = this->screen() ? this->screen() : QGuiApplication::primaryScreen();
+  QSize size(1400, 900);
+  if (screen) {
+    const QRect free = screen->availableGeometry();
+    size = size.boundedTo(free.size() - QSize(16, 48));  // room for the window manager's frame and title
+  }
+  resize(size.expandedTo(minimumSizeHint()));
+}
+
+void MainWindow::RestoreLayout() {
+  const QSettings settings;
+  if (settings.contains("window/geometry")) restoreGeometry(settings.value("window/geometry").toByteArray());
+  main_splitter_->restoreState(settings.value("window/main_splitter").toByteArray());
+  side_splitter_->restoreState(settings.value("window/side_splitter").toByteArray());
+  // A layout saved on a larger screen is brought back within this one.
+  if (const QScreen* screen = this->screen()) {
+    const QRect free = screen->availableGeometry();
+    if (!free.contains(frameGeometry())) {
+      resize(size().boundedTo(free.size() - QSize(16, 48)));
+      move(free.topLeft());
+    }
+  }
+}
+
+void MainWindow::SaveLayout() const {
+  if (batch_) return;
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/main_splitter", main_splitter_->saveState());
+  settings.setValue("window/side_splitter", side_splitter_->saveState());
 }
 
 void MainWindow::BuildLayout() {
@@ -125,7 +173,7 @@ void MainWindow::BuildLayout() {
   auto* scroll = new QScrollArea;
   scroll->setWidget(suggestions_);
   scroll->setWidgetResizable(true);
-  scroll->setMinimumHeight(140);
+  scroll->setMinimumHeight(110);
 
   squash_ = new QSlider(Qt::Horizontal);
   squash_->setRange(0, 100);
@@ -144,26 +192,44 @@ void MainWindow::BuildLayout() {
   });
   connect(compare_, &QCheckBox::toggled, this, &MainWindow::RefreshPoses);
 
+  // The pose views over the suggestions, the line between them dragged to give either more room; every part
+  // keeps a size it can be used at, and the suggestions scroll.
   auto* views = new QHBoxLayout;
+  views->setContentsMargins(0, 0, 0, 0);
   views->addWidget(front_);
   views->addWidget(orbit_);
   auto* squash_row = new QHBoxLayout;
   squash_row->addWidget(squash_label_);
   squash_row->addWidget(squash_, 1);
   squash_row->addWidget(compare_);
-  auto* right = new QVBoxLayout;
-  right->addLayout(views, 3);
-  right->addLayout(squash_row);
-  right->addWidget(new QLabel(tr("Suggestions: click one to flip that bone")));
-  right->addWidget(scroll, 2);
-  auto* right_widget = new QWidget;
-  right_widget->setLayout(right);
+  auto* poses = new QVBoxLayout;
+  poses->setContentsMargins(0, 0, 0, 0);
+  poses->addLayout(views, 1);
+  poses->addLayout(squash_row);
+  auto* poses_widget = new QWidget;
+  poses_widget->setLayout(poses);
+  auto* suggestions = new QVBoxLayout;
+  suggestions->setContentsMargins(0, 0, 0, 0);
+  suggestions_label_ = new QLabel;
+  suggestions_label_->setWordWrap(true);
+  suggestions->addWidget(suggestions_label_);
+  suggestions->addWidget(scroll, 1);
+  auto* suggestions_widget = new QWidget;
+  suggestions_widget->setLayout(suggestions);
+  side_splitter_ = new QSplitter(Qt::Vertical);
+  side_splitter_->addWidget(poses_widget);
+  side_splitter_->addWidget(suggestions_widget);
+  side_splitter_->setStretchFactor(0, 3);
+  side_splitter_->setStretchFactor(1, 2);
+  side_splitter_->setChildrenCollapsible(false);
 
-  auto* splitter = new QSplitter;
+  main_splitter_ = new QSplitter;
+  QSplitter* splitter = main_splitter_;
   splitter->addWidget(canvas_);
-  splitter->addWidget(right_widget);
+  splitter->addWidget(side_splitter_);
   splitter->setStretchFactor(0, 1);
   splitter->setStretchFactor(1, 1);
+  splitter->setChildrenCollapsible(false);
 
   play_button_ = new QToolButton;
   play_button_->setText(tr("Play"));
@@ -219,35 +285,38 @@ void MainWindow::BuildActions() {
   };
   QMenu* file = menuBar()->addMenu(tr("&File"));
   add(file, tr("&New project"), QKeySequence::New, [this] {
-    if (ConfirmDiscard()) (void)document_.Reset(io::Project{}, QString());
+    if (!ConfirmDiscard()) return;
+    autosave_.Discard();
+    (void)document_.Reset(io::Project{}, QString());
+    SetFrame(0);
   });
   add(file, tr("&Open…"), QKeySequence::Open, [this] {
     if (!ConfirmDiscard()) return;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), QString(), tr("KeySketch projects (*.keysketch)"));
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), DialogFolder(), tr("KeySketch projects (*.keysketch)"));
     if (!path.isEmpty()) OpenProject(path);
   });
   recent_menu_ = file->addMenu(tr("Open &recent"));
   add(file, tr("&Save"), QKeySequence::Save, [this] {
     QString path = document_.path();
-    if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, tr("Save project"), QString(), tr("KeySketch projects (*.keysketch)"));
+    if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, tr("Save project"), DialogFolder(), tr("KeySketch projects (*.keysketch)"));
     if (!path.isEmpty()) SaveProject(path);
   });
   add(file, tr("Save &as…"), QKeySequence::SaveAs, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save project"), document_.path(), tr("KeySketch projects (*.keysketch)"));
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save project"), document_.path().isEmpty() ? DialogFolder() : document_.path(), tr("KeySketch projects (*.keysketch)"));
     if (!path.isEmpty()) SaveProject(path);
   });
   file->addSeparator();
   add(file, tr("&Import scans or photos…"), QKeySequence(tr("Ctrl+I")), [this] {
-    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Import drawn pages"), QString(),
+    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Import drawn pages"), DialogFolder(),
                                                             tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp)"));
     if (!paths.isEmpty()) ImportImages(paths);
   });
   add(file, tr("Import &figure files…"), QKeySequence(), [this] {
-    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Import figure files"), QString(), tr("Figures (*.json)"));
+    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Import figure files"), DialogFolder(), tr("Figures (*.json)"));
     if (!paths.isEmpty()) ImportFigures(paths);
   });
   add(file, tr("&Export animation…"), QKeySequence(tr("Ctrl+E")), [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export animation"), QString(),
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export animation"), DialogFolder(),
                                                       tr("glTF binary (*.glb);;glTF (*.gltf);;BVH (*.bvh)"));
     if (!path.isEmpty()) ExportAnimation(path);
   });
@@ -300,8 +369,13 @@ void MainWindow::BuildActions() {
                          [this](bool on) { canvas_->SetLightbox(on); });
   lightbox_action_->setCheckable(true);
   lightbox_action_->setChecked(canvas_->lightbox());
-  QAction* compare = add(view, tr("Show &unoptimized poses"), QKeySequence(tr("U")), [this] { compare_->toggle(); });
-  (void)compare;
+  add(view, tr("Show &unoptimized poses"), QKeySequence(tr("U")), [this] { compare_->toggle(); });
+  view->addSeparator();
+  const auto centre = [this] { return QPointF(canvas_->width() / 2.0, canvas_->height() / 2.0); };
+  add(view, tr("Zoom &in (wheel)"), QKeySequence(tr("=")), [this, centre] { canvas_->ZoomAbout(centre(), 1.25); });
+  add(view, tr("Zoom &out (wheel)"), QKeySequence(tr("-")), [this, centre] { canvas_->ZoomAbout(centre(), 0.8); });
+  add(view, tr("&Frame the figure"), QKeySequence(tr("F")), [this] { canvas_->FitFigure(); });
+  add(view, tr("&Whole page (middle drag pans)"), QKeySequence(tr("Home")), [this] { canvas_->ResetView(); });
 
   QMenu* play = menuBar()->addMenu(tr("&Playback"));
   add(play, tr("&Play / pause"), QKeySequence(tr("Ctrl+Return")), [this] { SetPlaying(!playing()); });
@@ -400,17 +474,28 @@ void MainWindow::RefreshStrip() {
 
 void MainWindow::RefreshPoses() {
   const Evaluation& e = document_.evaluation();
+  const io::Project& p = document_.project();
   const bool unoptimized = compare_->isChecked();
-  std::vector<Eigen::Vector3d> frame_joints;
-  for (const KeyframeResult& k : e.keyframes) {
-    if (k.posed) frame_joints.insert(frame_joints.end(), k.optimized.begin(), k.optimized.end());
-  }
   std::vector<Eigen::Vector3d> joints;
   const int at_key = KeyframeAtFrame(frame_);
   if (at_key >= 0 && e.keyframes[at_key].posed) {
     joints = unoptimized ? e.keyframes[at_key].chosen : e.keyframes[at_key].optimized;
-  } else if (e.animation && at_key < 0) {
+  } else if (e.animation) {
     joints = io::JointPositions(e.animation->skeleton, io::SampleAnimation(*e.animation, frame_));
+  }
+  // Framed on the pose at hand: a keyframe being edited alone, so it fills the view; while playing or between
+  // keys, the posed keys on either side as well, so the figure neither leaves the view nor zooms every frame.
+  std::vector<Eigen::Vector3d> frame_joints = joints;
+  if (playing() || at_key < 0 || !e.keyframes[at_key].posed) {
+    int before = -1, after = -1;
+    for (size_t k = 0; k < e.keyframes.size(); ++k) {
+      if (!e.keyframes[k].posed) continue;
+      if (p.keyframes[k].frame <= frame_) before = static_cast<int>(k);
+      if (p.keyframes[k].frame > frame_ && after < 0) after = static_cast<int>(k);
+    }
+    for (int k : {before, after}) {
+      if (k >= 0) frame_joints.insert(frame_joints.end(), e.keyframes[k].optimized.begin(), e.keyframes[k].optimized.end());
+    }
   }
   front_->SetPose(joints, frame_joints);
   orbit_->SetPose(joints, frame_joints);
@@ -418,6 +503,14 @@ void MainWindow::RefreshPoses() {
   const KeyframeResult* result = k >= 0 ? &e.keyframes[k] : nullptr;
   suggestions_->SetSuggestions(&document_.skeleton(), result, k >= 0 ? document_.project().keyframes[k].pins : BonePins{},
                                orbit_->style());
+  // When every pose of the labeling breaks a joint limit, all is grey: say why and what to try.
+  if (result && result->posed && result->keyframe.search.valid_count == 0) {
+    suggestions_label_->setText(tr("<span style='color:#b03020'>No pose of this labeling keeps within the joint limits, "
+                                   "so every suggestion is grey. Right-click a joint for another labeling, or check "
+                                   "the drawing for a joint in the wrong place.</span>"));
+  } else {
+    suggestions_label_->setText(tr("Suggestions: click one to flip that bone"));
+  }
   frame_label_->setText(at_key >= 0 ? tr("frame %1 (key %2)").arg(frame_).arg(at_key + 1) : tr("frame %1").arg(frame_));
 }
 
@@ -533,9 +626,17 @@ void MainWindow::AdoptFlip(int bone) {
 }
 
 bool MainWindow::OpenProject(const QString& path) {
+  const std::optional<Autosave::Orphan> lost = autosave_.NewerThan(path);
   if (Status opened = document_.Open(path); !opened) {
     ShowError(Q(opened.error()));
     return false;
+  }
+  autosave_.Discard();  // the window's earlier work was saved or knowingly discarded (ConfirmDiscard)
+  autosave_.Own(path);
+  if (lost) {
+    OfferRecovery(*lost, tr("%1 has changes autosaved on %2 that were never saved (KeySketch did not close "
+                            "normally). Recover them?")
+                             .arg(QFileInfo(path).fileName(), QLocale().toString(lost->written, QLocale::ShortFormat)));
   }
   AddRecent(path);
   SetFrame(document_.project().keyframes.empty() ? 0 : document_.project().keyframes.front().frame);
@@ -543,12 +644,20 @@ bool MainWindow::OpenProject(const QString& path) {
   return true;
 }
 
-bool MainWindow::SaveProject(const QString& path) {
+QString MainWindow::DialogFolder() const {
+  // The project's folder, as Blender and Pencil2D open theirs; a new project's is the working folder.
+  return document_.BaseDir();
+}
+
+bool MainWindow::SaveProject(const QString& given) {
+  // A name typed without the extension still makes a file that opens again, in the app and the CLI.
+  const QString path = given.endsWith(".keysketch", Qt::CaseInsensitive) ? given : given + ".keysketch";
   if (Status saved = document_.Save(path); !saved) {
     ShowError(Q(saved.error()));
     return false;
   }
-  QFile::remove(AutosavePath());  // the work is safe in the project now
+  autosave_.Discard();  // the work is safe in the project now
+  autosave_.Own(path);
   AddRecent(path);
   ShowStatus(tr("Saved %1").arg(path));
   last_error_.clear();
@@ -560,26 +669,63 @@ bool MainWindow::ImportImages(const QStringList& paths) {
   QStringList problems;
   const QDir base(document_.BaseDir());
   int frame = document_.project().keyframes.empty() ? -kFrameStep : document_.project().keyframes.back().frame;
-  for (const QString& path : paths) {
+  // Pages are read on another thread (a sheet takes seconds) while the window keeps drawing, with a progress
+  // dialog that can cancel between pages and a busy cursor.
+  QProgressDialog progress(tr("Reading pages…"), tr("Cancel"), 0, static_cast<int>(paths.size()), this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(400);
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  for (int i = 0; i < paths.size() && !progress.wasCanceled(); ++i) {
+    const QString& path = paths[i];
+    progress.setLabelText(tr("Reading %1 (page %2 of %3)…").arg(QFileInfo(path).fileName()).arg(i + 1).arg(paths.size()));
+    progress.setValue(i);
+    struct Page {
+      Result<std::vector<Figure>> figures = Error{""};
+      std::vector<std::string> warnings;  // figures cut by the page's edge, borders: said, never silently dropped
+      scan::ScanPageInfo info;            // where the page lay in a photo taken at an angle
+    };
     scan::ScanOptions options;
     options.joint_count = document_.skeleton().joint_count();
     options.template_name = document_.skeleton().name;
-    std::vector<std::string> warnings;  // figures cut by the page's edge, borders: said, never silently dropped
-    options.warnings = &warnings;
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    Result<std::vector<Figure>> figures = scan::ScanImageFile(Std(path), options);
-    QApplication::restoreOverrideCursor();
-    for (const std::string& w : warnings) problems << Q(w);
-    if (!figures) {
-      problems << Q(figures.error());
+    // The job owns everything it touches: a cancelled page finishes on its own and is dropped.
+    QFuture<Page> job = QtConcurrent::run([options, file = Std(path)]() mutable {
+      Page page;
+      options.warnings = &page.warnings;
+      options.page_info = &page.info;
+      page.figures = scan::ScanImageFile(file, options);
+      return page;
+    });
+    QFutureWatcher<Page> watcher;
+    QEventLoop wait;
+    connect(&watcher, &QFutureWatcher<Page>::finished, &wait, &QEventLoop::quit);
+    connect(&progress, &QProgressDialog::canceled, &wait, &QEventLoop::quit);
+    watcher.setFuture(job);
+    if (!job.isFinished()) wait.exec(QEventLoop::ExcludeUserInputEvents);
+    if (!job.isFinished()) {
+      problems << tr("Import cancelled at %1; the pages before it were imported").arg(QFileInfo(path).fileName());
+      break;
+    }
+    Page page = job.result();
+    for (const std::string& w : page.warnings) problems << Q(w);
+    if (!page.figures) {
+      problems << Q(page.figures.error());
       continue;
     }
-    for (Figure& figure : *figures) {
+    for (Figure& figure : *page.figures) {
       io::ProjectKeyframe k = KeyframeOf(std::move(figure), frame += kFrameStep);
       k.image = Std(base.relativeFilePath(QFileInfo(path).absoluteFilePath()));
+      if (page.info.rectified) {  // the canvas shows the page flattened, as the figure was read from it
+        for (const auto& corner : page.info.corners_px) k.image_corners.emplace_back(corner[0], corner[1]);
+        k.image_page_size = {page.info.width_px, page.info.height_px};
+      }
       added.push_back(std::move(k));
     }
   }
+  QApplication::restoreOverrideCursor();
+  const bool shown = progress.isVisible();
+  progress.setValue(static_cast<int>(paths.size()));
+  progress.close();
+  if (shown) activateWindow();  // the keys go to the window again, not to the closed dialog
   if (!added.empty()) {
     const int first = static_cast<int>(document_.project().keyframes.size());
     const bool ok = document_.Edit(tr("Import %1 keyframes").arg(added.size()), [&](io::Project& p) {
@@ -587,8 +733,12 @@ bool MainWindow::ImportImages(const QStringList& paths) {
       p.keyframes.insert(p.keyframes.end(), added.begin(), added.end());
       return true;
     });
-    if (!ok) problems << tr("A project holds at most %1 keyframes").arg(io::kMaxProjectKeyframes);
-    else document_.SetCurrent(first);
+    if (!ok) {
+      problems << tr("A project holds at most %1 keyframes").arg(io::kMaxProjectKeyframes);
+    } else {
+      document_.SetCurrent(first);
+      canvas_->FitFigure();  // a figure on a sheet of several, or on a big page, fills the view
+    }
   }
   if (!problems.isEmpty()) {
     ShowError(problems.join("\n"));
@@ -687,45 +837,75 @@ void MainWindow::PasteFigure() {
 
 void MainWindow::ShowError(const QString& message) {
   last_error_ = message;
-  statusBar()->showMessage(message.section('\n', 0, 0), 15000);
+  const QStringList lines = message.split('\n', Qt::SkipEmptyParts);
+  const QString first = lines.isEmpty() ? message : lines.front();
+  statusBar()->showMessage(lines.size() > 1 ? tr("%1 (and %2 more)").arg(first).arg(lines.size() - 1) : first, 15000);
   if (QGuiApplication::platformName() == "offscreen") return;  // batch and tests: no one to click OK
+  // Every word of a long report is kept: the dialog says the first problem and holds the rest under Details.
   auto* box = new QMessageBox(QMessageBox::Warning, tr("KeySketch"), message, QMessageBox::Ok, this);
+  if (lines.size() > 3 || message.size() > 400) {
+    box->setText(tr("%1\n\n%2 problems in all: see Details.").arg(first).arg(lines.size()));
+    box->setDetailedText(message);
+  }
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();
 }
 
 void MainWindow::ShowStatus(const QString& message) { statusBar()->showMessage(message, 8000); }
 
-QString MainWindow::AutosavePath() {
-  return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath("autosave.keysketch");
+QString MainWindow::AutosaveFolder() {
+  return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath("autosave");
 }
 
 void MainWindow::WriteAutosave() {
-  if (!document_.modified()) return;
-  QDir().mkpath(QFileInfo(AutosavePath()).absolutePath());
-  if (Status written = document_.WriteCopy(AutosavePath()); !written) return ShowStatus(Q(written.error()));
-  QSettings().setValue("autosave/project", document_.path());
+  if (!document_.modified() || batch_) return;
+  const std::string bytes = io::ProjectToJson(document_.project(), document_.skeleton());
+  QString error;
+  if (!autosave_.Write(QByteArray::fromStdString(bytes), document_.path(), &error)) ShowStatus(error);
 }
 
-bool MainWindow::RecoverAutosave() {
-  if (!QFile::exists(AutosavePath())) return false;
-  Result<io::Project> project = io::ReadProject(Std(AutosavePath()), Std(document_.template_dir()));
+bool MainWindow::OfferRecovery(const Autosave::Orphan& orphan, const QString& question) {
+  const Recovery answer = prompt_(question);
+  if (answer == Recovery::kNotAsked) return false;  // kept for when someone can answer
+  if (answer == Recovery::kDiscard) {
+    Autosave::Remove(orphan.autosave);
+    return false;
+  }
+  Result<io::Project> project = io::ReadProject(Std(orphan.autosave), Std(document_.template_dir()));
   if (!project) {
     ShowError(tr("The autosaved work cannot be read: %1").arg(Q(project.error())));
     return false;
   }
-  const QString original = QSettings().value("autosave/project").toString();
-  if (Status reset = document_.Reset(std::move(*project), original); !reset) {
+  if (Status reset = document_.Reset(std::move(*project), orphan.project_path); !reset) {
     ShowError(Q(reset.error()));
     return false;
   }
+  autosave_.Adopt(orphan.autosave);
   document_.undo_stack()->resetClean();  // recovered work is unsaved work
   RefreshTitle();
-  ShowStatus(tr("Recovered the work autosaved before KeySketch last closed"));
+  SetFrame(document_.project().keyframes.empty() ? 0 : document_.project().keyframes.front().frame);
+  ShowStatus(tr("Recovered the work autosaved on %1").arg(QLocale().toString(orphan.written, QLocale::ShortFormat)));
   return true;
 }
 
+bool MainWindow::RecoverAutosave() {
+  const std::vector<Autosave::Orphan> orphans = autosave_.Orphans();
+  if (orphans.empty()) return false;
+  const Autosave::Orphan& newest = orphans.front();
+  const QString name = newest.project_path.isEmpty() ? tr("an unsaved project") : QFileInfo(newest.project_path).fileName();
+  return OfferRecovery(newest, tr("KeySketch did not close normally. Recover the work on %1 autosaved on %2?")
+                                   .arg(name, QLocale().toString(newest.written, QLocale::ShortFormat)));
+}
+
+void MainWindow::SetBatch(bool batch) {
+  batch_ = batch;
+  if (!batch) return;
+  autosave_timer_.stop();
+  prompt_ = [](const QString&) { return Recovery::kNotAsked; };
+}
+
 void MainWindow::AddRecent(const QString& path) {
+  if (batch_) return;
   QSettings settings;
   QStringList recent = settings.value("recent").toStringList();
   recent.removeAll(QFileInfo(path).absoluteFilePath());
@@ -753,7 +933,7 @@ bool MainWindow::ConfirmDiscard() {
   if (answer == QMessageBox::Cancel) return false;
   if (answer == QMessageBox::Save) {
     QString path = document_.path();
-    if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, tr("Save project"), QString(), tr("KeySketch projects (*.keysketch)"));
+    if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, tr("Save project"), DialogFolder(), tr("KeySketch projects (*.keysketch)"));
     return !path.isEmpty() && SaveProject(path);
   }
   return true;
@@ -761,7 +941,8 @@ bool MainWindow::ConfirmDiscard() {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (!ConfirmDiscard()) return event->ignore();
-  QFile::remove(AutosavePath());  // saved or knowingly discarded: a clean exit leaves nothing to recover
+  autosave_.Discard();  // saved or knowingly discarded: a clean exit leaves nothing to recover
+  SaveLayout();
   event->accept();
 }
 

@@ -5,8 +5,10 @@
 #include <QMainWindow>
 #include <QPointer>
 #include <QTimer>
+#include <functional>
 #include <optional>
 
+#include "autosave.h"
 #include "canvas_widget.h"
 #include "document.h"
 #include "pose_view.h"
@@ -19,6 +21,7 @@ class QListWidget;
 class QMenu;
 class QSlider;
 class QSpinBox;
+class QSplitter;
 class QToolButton;
 
 namespace keysketch::app {
@@ -38,6 +41,7 @@ class MainWindow : public QMainWindow {
 
   // Each returns false and shows why (status bar and lastError()) when it fails; nothing is changed then.
   bool OpenProject(const QString& path);
+  // Adds `.keysketch` to a name without it.
   bool SaveProject(const QString& path);
   // Adds the figures found on each image as keyframes, in reading order, one undo step.
   bool ImportImages(const QStringList& paths);
@@ -56,11 +60,23 @@ class MainWindow : public QMainWindow {
   // The last error shown, for tests; empty when none since the last success.
   const QString& lastError() const { return last_error_; }
 
-  // Autosave file and recovery (one per user).
-  static QString AutosavePath();
-  // When an autosave from a session that did not end cleanly exists: loads it as a modified document.
+  // Autosave (app/autosave.h): one file per project and per unsaved window, in AutosaveFolder().
+  static QString AutosaveFolder();
+  const Autosave& autosave() const { return autosave_; }
+  // What the user answers when lost work is found: recover it, discard it, or nobody was asked (batch, tests).
+  enum class Recovery { kRecover, kDiscard, kNotAsked };
+  void SetRecoveryPrompt(std::function<Recovery(const QString& question)> prompt) { prompt_ = std::move(prompt); }
+  // At a start with nothing to open: offers the newest autosave no running window holds. True when recovered.
   bool RecoverAutosave();
   void WriteAutosave();
+  // Batch runs (--export, --screenshot) leave the user's settings (recent files, window layout) alone.
+  void SetBatch(bool batch);
+  // The window's size, place and splitters as the user left them (kept in the settings at a normal close).
+  void RestoreLayout();
+  void SaveLayout() const;
+  // Panels a test checks are on screen.
+  QSlider* timeline() { return timeline_; }
+  QListWidget* keyframe_strip() { return strip_; }
   // Every shortcut and what it does, as shown by Help › Shortcuts.
   QString ShortcutTable() const;
 
@@ -72,6 +88,7 @@ class MainWindow : public QMainWindow {
  private:
   void BuildActions();
   void BuildLayout();
+  void FitToScreen();
   void Refresh();        // everything from the document
   void RefreshPoses();   // the pose views and suggestions for the current frame
   void RefreshStrip();
@@ -87,6 +104,9 @@ class MainWindow : public QMainWindow {
   void AddRecent(const QString& path);
   void RebuildRecentMenu();
   bool ConfirmDiscard();
+  QString DialogFolder() const;
+  // Loads `orphan` as unsaved work of its project when the user says so; removes it when they decline.
+  bool OfferRecovery(const Autosave::Orphan& orphan, const QString& question);
   int FrameRangeEnd() const;
   int KeyframeAtFrame(int frame) const;
 
@@ -96,8 +116,11 @@ class MainWindow : public QMainWindow {
   PoseView* orbit_ = nullptr;
   SuggestionStrip* suggestions_ = nullptr;
   QListWidget* strip_ = nullptr;
+  QSplitter* main_splitter_ = nullptr;
+  QSplitter* side_splitter_ = nullptr;
   QSlider* squash_ = nullptr;
   QLabel* squash_label_ = nullptr;
+  QLabel* suggestions_label_ = nullptr;
   QCheckBox* compare_ = nullptr;
   QSlider* timeline_ = nullptr;
   QLabel* frame_label_ = nullptr;
@@ -109,6 +132,9 @@ class MainWindow : public QMainWindow {
   QAction* lightbox_action_ = nullptr;
   QTimer play_timer_;
   QTimer autosave_timer_;
+  Autosave autosave_;
+  std::function<Recovery(const QString&)> prompt_;
+  bool batch_ = false;
   int frame_ = 0;
   bool refreshing_ = false;
   QString last_error_;

@@ -1,7 +1,10 @@
 // The app as a user drives it: synthetic mouse and key events on the real widgets, offscreen.
 #include <QClipboard>
 #include <QElapsedTimer>
+#include <QListWidget>
 #include <QMimeData>
+#include <QScreen>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
@@ -45,10 +48,6 @@ void DrawStroke(CanvasWidget* canvas, const std::vector<Eigen::Vector2d>& page_p
     }
   }
   QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, at.back());
-}
-
-BoneSigns BestSigns(MainWindow& w) {
-  return w.document()->evaluation().keyframes[w.document()->current()].keyframe.search.best.signs;
 }
 
 }  // namespace
@@ -199,6 +198,7 @@ class AppTest : public QObject {
     QVERIFY(enter.isAccepted());
     QDropEvent drop(QPointF(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(&w, &drop);
+    QVERIFY(QTest::qWaitForWindowActive(&w));  // the import's progress dialog has closed
     QVERIFY2(d->project().keyframes.size() == 4, qPrintable(w.lastError()));
     QVERIFY(!d->project().keyframes[3].image.empty());  // the scan is kept under its figure
     QVERIFY(d->evaluation().keyframes[3].posed);
@@ -401,25 +401,268 @@ class AppTest : public QObject {
     QVERIFY(killed_mid_write > 0);  // the kills did land inside saves
   }
 
-  // Autosaved work comes back after a crash, as unsaved work.
+  // Autosaved work comes back after a crash, as unsaved work, when its project is opened again; each project and
+  // each unsaved window has its own autosave, and only work that was offered is ever removed.
   void autosaveRecoversWork() {
-    QFile::remove(MainWindow::AutosavePath());
+    QDir(MainWindow::AutosaveFolder()).removeRecursively();
+    QTemporaryDir dir;
+    const QString project = dir.filePath("jj.keysketch"), other = dir.filePath("other.keysketch");
+    QVERIFY(QFile::copy(kExample, project) && QFile::copy(kExample, other));
     std::string expected;
+    QString lost;
     {
       MainWindow w(KEYSKETCH_TEMPLATE_DIR);
-      QVERIFY(w.OpenProject(kExample));
+      QVERIFY(w.OpenProject(project));
       w.AdoptFlip(6);
       w.WriteAutosave();
       expected = ProjectText(w.document());
+      lost = w.autosave().owned();
+      QVERIFY(QFile::exists(lost));
       // No clean close: the window is destroyed as a crash would leave things (the autosave stays).
     }
-    QVERIFY(QFile::exists(MainWindow::AutosavePath()));
+    {  // Another project opened and closed normally: not offered that work, and does not delete it.
+      MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+      w.SetRecoveryPrompt([](const QString&) -> MainWindow::Recovery { qFatal("offered another project's work"); });
+      QVERIFY(w.OpenProject(other));
+      w.AdoptFlip(3);
+      w.WriteAutosave();
+      QVERIFY(w.autosave().owned() != lost);
+      QVERIFY(w.close());
+      QVERIFY(!QFile::exists(w.autosave().owned()));
+    }
+    QVERIFY(QFile::exists(lost));
+    {  // Nobody to ask (batch): the work stays for later.
+      MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+      w.SetBatch(true);
+      QVERIFY(w.OpenProject(project));
+      QVERIFY(!w.document()->modified());
+    }
+    QVERIFY(QFile::exists(lost));
+    {  // Opening the project again offers it.
+      MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+      QString asked;
+      w.SetRecoveryPrompt([&](const QString& question) {
+        asked = question;
+        return MainWindow::Recovery::kRecover;
+      });
+      QVERIFY(w.OpenProject(project));
+      QVERIFY2(asked.contains("jj.keysketch"), qPrintable(asked));
+      QCOMPARE(ProjectText(w.document()), expected);
+      QVERIFY(w.document()->modified());
+      QCOMPARE(w.document()->path(), project);
+      // While this window holds it, a second window on the same project writes its own.
+      MainWindow second(KEYSKETCH_TEMPLATE_DIR);
+      second.SetRecoveryPrompt([](const QString&) -> MainWindow::Recovery { qFatal("offered a held autosave"); });
+      QVERIFY(second.OpenProject(project));
+      second.AdoptFlip(2);
+      second.WriteAutosave();
+      QVERIFY(second.autosave().owned() != w.autosave().owned());
+      QVERIFY(w.SaveProject(project));  // saved: nothing left to recover
+      QVERIFY(!QFile::exists(lost));
+      QVERIFY(second.close());
+    }
+    {  // Unsaved work of a window that crashed is offered at the next start; declined, it is removed.
+      QString untitled;
+      {
+        MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        Result<Figure> figure = io::ReadFigure(KEYSKETCH_SOURCE_DIR "/examples/jumping-jacks/01.json");
+        QVERIFY(figure.ok());
+        QApplication::clipboard()->setText(QString::fromStdString(io::FigureToJson(*figure)));
+        QTest::keyClick(&w, Qt::Key_V, Qt::ControlModifier);
+        QCOMPARE(w.document()->project().keyframes.size(), size_t{1});
+        w.WriteAutosave();
+        untitled = w.autosave().owned();
+        QVERIFY(QFile::exists(untitled));
+        expected = ProjectText(w.document());
+      }
+      MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+      w.SetRecoveryPrompt([](const QString&) { return MainWindow::Recovery::kRecover; });
+      QVERIFY(w.RecoverAutosave());
+      QCOMPARE(ProjectText(w.document()), expected);
+      QVERIFY(w.document()->path().isEmpty());
+      QCOMPARE(w.autosave().owned(), untitled);  // adopted: written again there, removed at a clean close
+      QVERIFY(w.close());
+      QVERIFY(!QFile::exists(untitled));
+    }
+    QDir(MainWindow::AutosaveFolder()).removeRecursively();
+  }
+
+  // Deleting keyframes in any order, the last one among them, never takes the app down; undo brings them back.
+  void deletingKeyframesInAnyOrder() {
     MainWindow w(KEYSKETCH_TEMPLATE_DIR);
-    QVERIFY(w.RecoverAutosave());
-    QCOMPARE(ProjectText(w.document()), expected);
-    QVERIFY(w.document()->modified());
-    QCOMPARE(w.document()->path(), kExample);
-    QFile::remove(MainWindow::AutosavePath());
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.OpenProject(kExample));
+    Document* d = w.document();
+    const std::string start = ProjectText(d);
+    const int count = static_cast<int>(d->project().keyframes.size());
+    std::mt19937 random(3);
+    for (int order = 0; order < 4; ++order) {
+      for (int left = count; left > 0; --left) {
+        // The last keyframe first, then the first, then at random.
+        d->SetCurrent(order == 0 ? left - 1 : order == 1 ? 0 : static_cast<int>(random() % left));
+        const int at = d->current();
+        w.SetFrame(d->project().keyframes[at].frame);
+        QTest::keyClick(&w, Qt::Key_Delete, Qt::ControlModifier | Qt::ShiftModifier);
+        QCOMPARE(static_cast<int>(d->project().keyframes.size()), left - 1);
+        QCOMPARE(d->current(), left == 1 ? -1 : std::min(at, left - 2));  // the next one, or the new last
+        w.grab();  // every view paints the state left
+      }
+      QCOMPARE(d->current(), -1);
+      for (int k = 0; k < count; ++k) d->undo_stack()->undo();
+      QCOMPARE(ProjectText(d), start);
+      w.grab();
+    }
+  }
+
+  // Playing or scrubbing, every frame shows a pose: the keys' own, and between them the in-between, which lies
+  // among its keys and fills a good part of the view.
+  void everyFrameShowsAPose() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.OpenProject(kExample));
+    const io::Project& p = w.document()->project();
+    const Evaluation& e = w.document()->evaluation();
+    const int joints = w.document()->skeleton().joint_count();
+    for (int f = p.keyframes.front().frame; f <= p.keyframes.back().frame; ++f) {
+      w.SetFrame(f);
+      const std::vector<Eigen::Vector3d>& shown = w.front_view()->joints();
+      QCOMPARE(static_cast<int>(shown.size()), joints);
+      size_t before = 0;
+      while (before + 1 < p.keyframes.size() && p.keyframes[before + 1].frame <= f) ++before;
+      const size_t after = std::min(before + 1, p.keyframes.size() - 1);
+      if (p.keyframes[before].frame == f) {
+        for (int j = 0; j < joints; ++j) QVERIFY((shown[j] - e.keyframes[before].optimized[j]).norm() < 1e-6);
+        continue;
+      }
+      // Between the keys: within their joints' box, grown by a tenth of the figure's height.
+      Eigen::Vector3d lo = e.keyframes[before].optimized[0], hi = lo;
+      for (size_t k : {before, after}) {
+        for (const Eigen::Vector3d& q : e.keyframes[k].optimized) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+      }
+      const double margin = 0.1 * (hi.y() - lo.y());
+      for (const Eigen::Vector3d& q : shown) {
+        QVERIFY2((q.array() >= lo.array() - margin).all() && (q.array() <= hi.array() + margin).all(),
+                 qPrintable(QString("frame %1: a joint outside its keys").arg(f)));
+      }
+    }
+    // Frame 5 of the example, as the artist sees it: bright bones over the dark view, not an empty view.
+    w.SetFrame(5);
+    const QImage view = w.front_view()->grab().toImage();
+    int bright = 0;
+    for (int y = 0; y < view.height(); ++y) {
+      for (int x = 0; x < view.width(); ++x) bright += qGray(view.pixel(x, y)) > 120;
+    }
+    QVERIFY2(bright > view.width() * view.height() / 200, qPrintable(QString("%1 bright pixels").arg(bright)));
+  }
+
+  // At 1280 × 800 and 1920 × 1080 every panel is on screen with room to use it; the layout the user leaves is
+  // the one the next start shows.
+  void everyPanelFitsTheScreen() {
+    QSettings().remove("window");
+    QDir().mkpath(APP_TEST_ARTEFACT_DIR);
+    for (const QSize size : {QSize(1280, 800), QSize(1920, 1080)}) {
+      MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+      w.resize(size);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      QVERIFY(w.OpenProject(kExample));
+      QApplication::processEvents();
+      QCOMPARE(w.size(), size);
+      const QRect window = w.rect();
+      const std::vector<std::pair<const char*, QWidget*>> panels = {
+          {"canvas", w.canvas()}, {"drawn view", w.front_view()}, {"orbit view", w.orbit_view()},
+          {"suggestions", w.suggestions()->parentWidget()}, {"squashiness", w.squash_slider()},
+          {"timeline", w.timeline()}, {"keyframes", w.keyframe_strip()}};
+      for (const auto& [name, panel] : panels) {
+        const QRect at(panel->mapTo(&w, QPoint(0, 0)), panel->size());
+        QVERIFY2(panel->isVisible() && window.contains(at) && at.width() >= 100 && at.height() >= 12,
+                 qPrintable(QString("%1 at %2x%3: %4,%5 %6x%7").arg(name).arg(size.width()).arg(size.height())
+                                .arg(at.x()).arg(at.y()).arg(at.width()).arg(at.height())));
+      }
+      QVERIFY(w.grab().save(QString(APP_TEST_ARTEFACT_DIR "/window-%1x%2.png").arg(size.width()).arg(size.height())));
+    }
+    // A layout that fits the screen comes back as it was; one saved on a larger screen is brought within this one.
+    const QRect screen = QGuiApplication::primaryScreen()->availableGeometry();
+    for (const bool larger : {false, true}) {
+      QSize size;
+      QList<int> sides;
+      {
+        MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+        size = larger ? screen.size() + QSize(400, 300) : (screen.size() - QSize(120, 120)).expandedTo(w.minimumSizeHint());
+        w.resize(size);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.SaveLayout();
+      }
+      MainWindow again(KEYSKETCH_TEMPLATE_DIR);
+      again.RestoreLayout();
+      if (larger) {
+        QVERIFY2(again.width() <= screen.width() && again.height() <= screen.height(),
+                 qPrintable(QString("%1x%2 on a %3x%4 screen").arg(again.width()).arg(again.height())
+                                .arg(screen.width()).arg(screen.height())));
+      } else {
+        QCOMPARE(again.size(), size);
+      }
+    }
+    QSettings().remove("window");
+  }
+
+  // A photo taken at an angle is shown flattened, as the figure was read from it, and the view frames the figure.
+  void importedPhotoIsShownFlattened() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.ImportImages({KEYSKETCH_SOURCE_DIR "/examples/scans/tilted-photo.jpg"});  // warns of the photo's dark border
+    QVERIFY2(w.document()->project().keyframes.size() == 1, qPrintable(w.lastError()));
+    const io::ProjectKeyframe& k = w.document()->project().keyframes.at(0);
+    QCOMPARE(k.image_corners.size(), size_t{4});
+    const QImage photo(KEYSKETCH_SOURCE_DIR "/examples/scans/tilted-photo.jpg");
+    for (const Eigen::Vector2d& c : k.image_corners) {
+      QVERIFY(c.x() >= 0 && c.y() >= 0 && c.x() <= photo.width() && c.y() <= photo.height());
+    }
+    for (const Eigen::Vector2d& j : k.figure.joints_px) {
+      QVERIFY(j.x() >= 0 && j.y() >= 0 && j.x() <= k.image_page_size.x() && j.y() <= k.image_page_size.y());
+    }
+    QVERIFY(w.canvas()->zoom() > 1);  // framed on the figure, not the whole photo
+    QDir().mkpath(APP_TEST_ARTEFACT_DIR);
+    QVERIFY(w.canvas()->grab().save(APP_TEST_ARTEFACT_DIR "/tilted-photo-canvas.png"));
+  }
+
+  // Small things artists expect: a name saved without the extension gets it; File › New empties the timeline;
+  // the first stroke on an empty project starts a keyframe; batch runs leave the recent files alone.
+  void savingNewDrawingAndBatch() {
+    QTemporaryDir dir;
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.OpenProject(kExample));
+    QVERIFY(w.SaveProject(dir.filePath("shot")));
+    QCOMPARE(w.document()->path(), dir.filePath("shot.keysketch"));
+    QVERIFY(io::ReadProject(dir.filePath("shot.keysketch").toStdString(), KEYSKETCH_TEMPLATE_DIR).ok());
+    w.SetFrame(40);
+    QTest::keyClick(&w, Qt::Key_N, Qt::ControlModifier);
+    QCOMPARE(w.document()->project().keyframes.size(), size_t{0});
+    QCOMPARE(w.frame(), 0);
+    QCOMPARE(w.timeline()->maximum(), 0);
+    DrawStroke(w.canvas(), {{300, 300}, {300, 600}});
+    QCOMPARE(w.document()->project().keyframes.size(), size_t{1});
+    QCOMPARE(w.document()->current(), 0);
+    QCOMPARE(w.document()->project().keyframes[0].figure.joints_px.size(), size_t{2});
+    w.document()->undo_stack()->undo();
+    QCOMPARE(w.document()->project().keyframes.size(), size_t{0});
+
+    const QStringList recent = QSettings().value("recent").toStringList();
+    MainWindow batch(KEYSKETCH_TEMPLATE_DIR);
+    batch.SetBatch(true);
+    QVERIFY(batch.OpenProject(kExample));
+    QVERIFY(batch.SaveProject(dir.filePath("batch.keysketch")));
+    QCOMPARE(QSettings().value("recent").toStringList(), recent);
   }
 
   // The timeline shortcuts artists know: , . step frames, Alt+, Alt+. step keyframes, Ctrl+Return plays, O onion.
