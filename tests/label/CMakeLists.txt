@@ -1,1 +1,2 @@
 keysketch_test(labeling_test labeling_test.cc)
+keysketch_test(figure_difference_test figure_difference_test.cc keysketch_label)

@@ -1,0 +1,251 @@
+#include "keysketch/label/figure_difference.h"
+
+#include <algorithm>
+#include <map>
+#include <tuple>
+
+namespace keysketch {
+namespace {
+
+// A tree (or forest) as neighbour lists: for each joint, (neighbour, bone index).
+using Adjacency = std::vector<std::vector<std::pair<int, int>>>;
+
+Adjacency Neighbours(int joints, const std::vector<std::pair<int, int>>& bones) {
+  Adjacency adjacency(joints);
+  for (size_t b = 0; b < bones.size(); ++b) {
+    const auto [p, q] = bones[b];
+    if (p < 0 || q < 0 || p >= joints || q >= joints || p == q) continue;
+    adjacency[p].emplace_back(q, static_cast<int>(b));
+    adjacency[q].emplace_back(p, static_cast<int>(b));
+  }
+  return adjacency;
+}
+
+struct Piece {
+  std::vector<int> joints, bones;
+};
+
+std::vector<Piece> Pieces(const Adjacency& adjacency) {
+  std::vector<int> piece_of(adjacency.size(), -1);
+  std::vector<Piece> pieces;
+  for (size_t start = 0; start < adjacency.size(); ++start) {
+    if (piece_of[start] >= 0) continue;
+    Piece piece;
+    std::vector<int> stack = {static_cast<int>(start)};
+    piece_of[start] = static_cast<int>(pieces.size());
+    while (!stack.empty()) {
+      const int j = stack.back();
+      stack.pop_back();
+      piece.joints.push_back(j);
+      for (auto [k, b] : adjacency[j]) {
+        if (j < k) piece.bones.push_back(b);
+        if (piece_of[k] < 0) {
+          piece_of[k] = piece_of[start];
+          stack.push_back(k);
+        }
+      }
+    }
+    pieces.push_back(std::move(piece));
+  }
+  std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) { return a.joints.size() > b.joints.size(); });
+  return pieces;
+}
+
+// A limb: the joints from a branch joint (not included) out to a free end, and the bones along it.
+struct Limb {
+  int branch = -1;  // -1: the piece has no branch joint (a chain)
+  std::vector<int> joints, bones;
+};
+
+std::vector<Limb> Limbs(const Adjacency& adjacency, const std::vector<int>& joints) {
+  std::vector<Limb> limbs;
+  for (int leaf : joints) {
+    if (adjacency[leaf].size() != 1) continue;
+    Limb limb;
+    int at = leaf, from = -1;
+    while (true) {
+      limb.joints.push_back(at);
+      int next = -1, bone = -1;
+      for (auto [k, b] : adjacency[at]) {
+        if (k != from) next = k, bone = b;
+      }
+      if (next < 0) break;  // the other end of a chain
+      limb.bones.push_back(bone);
+      from = at;
+      at = next;
+      if (adjacency[at].size() >= 3) {
+        limb.branch = at;
+        break;
+      }
+    }
+    std::reverse(limb.joints.begin(), limb.joints.end());
+    std::reverse(limb.bones.begin(), limb.bones.end());
+    limbs.push_back(std::move(limb));
+  }
+  return limbs;
+}
+
+// "l_wrist" → "wrist": the name without its side.
+std::string Plain(std::string name) {
+  for (const char* prefix : {"left_", "right_", "l_", "r_", "L_", "R_"}) {
+    if (name.rfind(prefix, 0) == 0 && name.size() > std::string(prefix).size()) return name.substr(std::string(prefix).size());
+  }
+  for (const char* suffix : {"_l", "_r", ".L", ".R", "_L", "_R"}) {
+    const std::string s = suffix;
+    if (name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0) return name.substr(0, name.size() - s.size());
+  }
+  return name;
+}
+
+std::string Words(const std::vector<std::string>& items) {
+  std::string text;
+  for (size_t i = 0; i < items.size(); ++i) {
+    text += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
+  }
+  return text;
+}
+
+std::string Joints(size_t n) { return std::to_string(n) + (n == 1 ? " joint" : " joints"); }
+
+// The branch joints of a piece, heaviest first (most limbs), then from the top of the figure down.
+std::vector<int> Branches(const Adjacency& adjacency, const std::vector<int>& joints, const std::vector<double>& height) {
+  std::vector<int> branches;
+  for (int j : joints) {
+    if (adjacency[j].size() >= 3) branches.push_back(j);
+  }
+  std::sort(branches.begin(), branches.end(), [&](int a, int b) {
+    return std::make_tuple(-adjacency[a].size(), -height[a], a) < std::make_tuple(-adjacency[b].size(), -height[b], b);
+  });
+  return branches;
+}
+
+}  // namespace
+
+std::vector<FigureDifference> CompareWithTemplate(const Skeleton& skeleton, const Figure& figure) {
+  std::vector<FigureDifference> differences;
+  const int drawn_count = static_cast<int>(figure.joints_px.size());
+  const Adjacency drawn = Neighbours(drawn_count, figure.bones);
+  std::vector<std::pair<int, int>> template_bones;
+  for (const Bone& b : skeleton.bones) template_bones.emplace_back(b.parent_joint, b.child_joint);
+  const Adjacency model = Neighbours(skeleton.joint_count(), template_bones);
+  const std::string name = "template `" + skeleton.name + "`";
+
+  const std::vector<Piece> pieces = Pieces(drawn);
+  if (pieces.empty()) return {{"nothing is drawn yet", {}, {}}};
+  for (size_t p = 1; p < pieces.size(); ++p) {
+    differences.push_back({pieces[p].joints.size() == 1 ? "this joint is not joined to the figure"
+                                                        : "this stroke is not joined to the figure: start or end it on one of the figure's joints",
+                           pieces[p].joints, pieces[p].bones});
+  }
+  const Piece& body = pieces.front();
+  if (body.bones.size() >= body.joints.size()) {
+    differences.push_back({"these bones close a loop; a stick figure's bones branch but never meet again", body.joints, body.bones});
+    return differences;
+  }
+
+  // Heights, to tell branch joints of equal weight apart: drawn y is down, a template's rest pose y is up.
+  std::vector<double> drawn_height(drawn_count), model_height(skeleton.joint_count(), 0.0);
+  for (int j = 0; j < drawn_count; ++j) drawn_height[j] = -figure.joints_px[j].y();
+  if (skeleton.has_rest_pose) {  // bones come parents first: heights down the tree
+    for (size_t b = 0; b < skeleton.bones.size(); ++b) {
+      const Bone& bone = skeleton.bones[b];
+      model_height[bone.child_joint] = model_height[bone.parent_joint] +
+                                       std::max(bone.rest_length, 1.0) * skeleton.rest_pose.direction[b].y();
+    }
+  }
+  std::vector<int> all_model(skeleton.joint_count());
+  for (int j = 0; j < skeleton.joint_count(); ++j) all_model[j] = j;
+  const std::vector<int> drawn_branches = Branches(drawn, body.joints, drawn_height);
+  const std::vector<int> model_branches = Branches(model, all_model, model_height);
+  const std::vector<Limb> drawn_limbs = Limbs(drawn, body.joints), model_limbs = Limbs(model, all_model);
+
+  if (drawn_branches.size() != model_branches.size()) {
+    std::vector<std::string> where;
+    for (int j : model_branches) where.push_back(skeleton.joint_names[j]);
+    FigureDifference d;
+    d.joints = drawn_branches;
+    d.message = drawn_branches.empty()
+                    ? "the figure does not branch yet; " + name + "'s limbs meet at " + Words(where)
+                    : "limbs meet at " + std::to_string(drawn_branches.size()) + " joints of the figure; " + name +
+                          "'s meet at " + std::to_string(model_branches.size()) + ": " + Words(where);
+    if (drawn_branches.empty()) {
+      d.message += " (the figure has " + Joints(body.joints.size()) + ", " + name + " " + Joints(skeleton.joint_count()) + ")";
+    }
+    differences.push_back(std::move(d));
+    return differences;
+  }
+  if (drawn_branches.empty()) {  // both are chains
+    if (body.joints.size() != static_cast<size_t>(skeleton.joint_count())) {
+      differences.push_back({"the figure is a chain of " + Joints(body.joints.size()) + "; " + name + " is a chain of " +
+                                 Joints(skeleton.joint_count()),
+                             body.joints, body.bones});
+    }
+    return differences;
+  }
+
+  // Branch joints paired in order; at each pair, the limbs paired shortest to shortest.
+  for (size_t i = 0; i < drawn_branches.size(); ++i) {
+    const int d = drawn_branches[i], m = model_branches[i];
+    std::vector<const Limb*> dl, ml;
+    for (const Limb& l : drawn_limbs) {
+      if (l.branch == d) dl.push_back(&l);
+    }
+    for (const Limb& l : model_limbs) {
+      if (l.branch == m) ml.push_back(&l);
+    }
+    if (dl.size() != ml.size()) {
+      differences.push_back({std::to_string(dl.size()) + (dl.size() == 1 ? " limb starts" : " limbs start") +
+                                 " at this joint; at " + name + "'s " + skeleton.joint_names[m] + " " +
+                                 std::to_string(ml.size()) + (ml.size() == 1 ? " does" : " do"),
+                             {d}, {}});
+      continue;
+    }
+    auto shorter = [](const Limb* a, const Limb* b) { return a->joints.size() < b->joints.size(); };
+    std::stable_sort(dl.begin(), dl.end(), shorter);
+    std::stable_sort(ml.begin(), ml.end(), shorter);
+    // Mismatched limbs grouped by what they should be: a left and a right arm drawn alike are said once.
+    struct Group {
+      int count = 0;
+      size_t model_joints = 0;
+      std::string end;  // the template limb's last joint, without its side: "wrist"
+      FigureDifference difference;
+    };
+    std::map<std::pair<std::string, size_t>, Group> groups;
+    for (size_t l = 0; l < dl.size(); ++l) {
+      if (dl[l]->joints.size() == ml[l]->joints.size()) continue;
+      std::vector<std::string> names;
+      for (int j : ml[l]->joints) names.push_back(Plain(skeleton.joint_names[j]));
+      Group& g = groups[{Words(names), dl[l]->joints.size()}];
+      ++g.count;
+      g.model_joints = ml[l]->joints.size();
+      g.end = names.back();
+      g.difference.joints.insert(g.difference.joints.end(), dl[l]->joints.begin(), dl[l]->joints.end());
+      g.difference.bones.insert(g.difference.bones.end(), dl[l]->bones.begin(), dl[l]->bones.end());
+    }
+    for (auto& [key, g] : groups) {
+      const bool one = g.count == 1;
+      g.difference.message = (one ? "the limb ending in the " + g.end + " has " + Joints(key.second) + "; "
+                                  : "the " + std::to_string(g.count) + " limbs ending in the " + g.end + "s have " +
+                                        Joints(key.second) + " each; ") +
+                             name + "'s " + (one ? "has " : "have ") + std::to_string(g.model_joints) + ": " + key.first;
+      differences.push_back(std::move(g.difference));
+    }
+  }
+  // Limbs alike: what is left is the body between the joints where limbs meet.
+  if (differences.empty() && body.joints.size() != static_cast<size_t>(skeleton.joint_count())) {
+    std::vector<int> in_limbs(drawn_count, 0);
+    for (const Limb& l : drawn_limbs) {
+      for (int j : l.joints) in_limbs[j] = 1;
+    }
+    FigureDifference d;
+    for (int j : body.joints) {
+      if (!in_limbs[j]) d.joints.push_back(j);
+    }
+    d.message = "the body, where the limbs meet, has " + Joints(d.joints.size()) + "; " + name + "'s has " +
+                Joints(skeleton.joint_count() - (body.joints.size() - d.joints.size()));
+    differences.push_back(std::move(d));
+  }
+  return differences;
+}
+
+}  // namespace keysketch
