@@ -252,11 +252,43 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
                                               : tr("Erase: click a stroke");
   painter.drawText(rect().adjusted(16, 14, -16, 0), Qt::AlignTop | Qt::AlignLeft,
                    hint + tr("  ·  right-click a joint: next labeling"));
-  // What keeps this keyframe from a pose.
+  // What keeps this keyframe from a pose: each place where the drawing and the template differ is marked and
+  // numbered on the figure, and said in words beneath.
   if (!result.posed && !result.problem.empty()) {
+    QStringList lines;
+    const QColor mark(230, 120, 20);
+    for (size_t i = 0; i < result.differences.size(); ++i) {
+      const FigureDifference& d = result.differences[i];
+      painter.setPen(QPen(QColor(230, 120, 20, 140), 10, Qt::SolidLine, Qt::RoundCap));
+      for (int b : d.bones) {
+        if (b < 0 || b >= static_cast<int>(current->figure.bones.size())) continue;
+        const auto [p, q] = current->figure.bones[b];
+        painter.drawLine(ToWidget(current->figure.joints_px[p]), ToWidget(current->figure.joints_px[q]));
+      }
+      painter.setPen(QPen(mark, 2.5));
+      painter.setBrush(Qt::NoBrush);
+      QPointF badge;
+      for (int j : d.joints) {
+        if (j < 0 || j >= static_cast<int>(current->figure.joints_px.size())) continue;
+        const QPointF at = ToWidget(current->figure.joints_px[j]);
+        painter.drawEllipse(at, 10, 10);
+        if (badge.isNull() || at.y() < badge.y()) badge = at;
+      }
+      const QString number = QString::number(i + 1);
+      if (!badge.isNull()) {
+        const QRectF circle(badge + QPointF(-26, -26), QSizeF(18, 18));
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(mark);
+        painter.drawEllipse(circle);
+        painter.setPen(Qt::white);
+        painter.drawText(circle, Qt::AlignCenter, number);
+      }
+      lines << (result.differences.size() > 1 ? number + ". " : QString()) + QString::fromStdString(d.message);
+    }
+    if (lines.isEmpty()) lines << QString::fromStdString(result.problem);
     painter.setPen(QColor(150, 40, 30));
     painter.drawText(rect().adjusted(16, 0, -16, -16), Qt::AlignBottom | Qt::AlignLeft | Qt::TextWordWrap,
-                     QString::fromStdString(result.problem));
+                     lines.join('\n'));
   }
 }
 

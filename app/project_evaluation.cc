@@ -1,6 +1,7 @@
 #include "project_evaluation.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 
 #include "keysketch/io/prior_file.h"
@@ -38,10 +39,12 @@ Evaluation ProjectEvaluator::Evaluate(const io::Project& project) {
     const io::ProjectKeyframe& drawn = project.keyframes[k];
     KeyframeResult& result = evaluation.keyframes[k];
     const std::string name = "keyframe " + std::to_string(k + 1);
-    const int joints = static_cast<int>(drawn.figure.joints_px.size());
-    if (joints != skeleton_.joint_count()) {
-      result.problem = name + ": " + std::to_string(joints) + " joints drawn; template `" + skeleton_.name +
-                       "` has " + std::to_string(skeleton_.joint_count());
+    // A drawing whose tree is not the template's says where they differ (the canvas marks the places).
+    result.differences = CompareWithTemplate(skeleton_, drawn.figure);
+    if (!result.differences.empty()) {
+      result.problem = result.differences.front().message;
+      if (result.differences.size() > 1) result.problem += " (and " + std::to_string(result.differences.size() - 1) + " more)";
+      result.problem[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(result.problem[0])));
       continue;
     }
     if (Status valid = ValidateFigure(drawn.figure, name); !valid) {

@@ -13,6 +13,7 @@
 #include "keysketch/core/skeleton.h"
 #include "keysketch/io/animation.h"
 #include "keysketch/io/project_file.h"
+#include "keysketch/label/figure_difference.h"
 #include "keysketch/solve/keyframe_optimizer.h"
 #include "keysketch/solve/sequence.h"
 
@@ -20,7 +21,9 @@ namespace keysketch::app {
 
 struct KeyframeResult {
   bool posed = false;      // labeled and reconstructed; the fields below are set
-  std::string problem;     // why not ("12 joints drawn; template `human` has 15"), when !posed
+  std::string problem;     // why not, in a person's words, when !posed
+  // Where the drawing and the template differ, for the canvas to mark (empty when the tree matches).
+  std::vector<FigureDifference> differences;
   Keyframe keyframe;       // labelings, reconstruction, search (best pose and flips)
   std::vector<Eigen::Vector3d> chosen;     // the chosen pose's joints, template units (x right, y up, z to viewer)
   std::vector<Eigen::Vector3d> optimized;  // after optimization; equal to `chosen` when not optimized

@@ -612,6 +612,37 @@ class AppTest : public QObject {
     QSettings().remove("window");
   }
 
+  // A figure that does not fit the template says where, in words, and marks the places on the canvas.
+  void aFigureThatDoesNotFitSaysWhere() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    // The stick figure people draw: arms from the neck, both legs from one hip point.
+    Figure f;
+    f.joints_px = {{500, 100}, {500, 180}, {500, 400}, {430, 260}, {570, 260}, {400, 340}, {600, 340},
+                   {460, 520}, {540, 520}, {450, 650}, {550, 650}};
+    f.bones = {{1, 0}, {1, 2}, {1, 3}, {3, 5}, {1, 4}, {4, 6}, {2, 7}, {7, 9}, {2, 8}, {8, 10}};
+    QApplication::clipboard()->setText(QString::fromStdString(io::FigureToJson(f)));
+    QTest::keyClick(&w, Qt::Key_V, Qt::ControlModifier);
+    const KeyframeResult& r = w.document()->evaluation().keyframes.at(0);
+    QVERIFY(!r.posed);
+    QCOMPARE(r.differences.size(), size_t{2});
+    QVERIFY2(QString::fromStdString(r.problem).contains("have 2 joints each; template `human`'s have 3"), r.problem.c_str());
+    QVERIFY(r.problem.find('/') == std::string::npos);
+    const QImage canvas = w.canvas()->grab().toImage();
+    int orange = 0;
+    for (int y = 0; y < canvas.height(); ++y) {
+      for (int x = 0; x < canvas.width(); ++x) {
+        const QColor c = canvas.pixelColor(x, y);
+        orange += c.red() > 200 && c.green() > 90 && c.green() < 170 && c.blue() < 90;
+      }
+    }
+    QVERIFY2(orange > 500, qPrintable(QString("%1 orange pixels").arg(orange)));
+    QDir().mkpath(APP_TEST_ARTEFACT_DIR);
+    canvas.save(APP_TEST_ARTEFACT_DIR "/figure-differences.png");
+  }
+
   // A photo taken at an angle is shown flattened, as the figure was read from it, and the view frames the figure.
   void importedPhotoIsShownFlattened() {
     MainWindow w(KEYSKETCH_TEMPLATE_DIR);
