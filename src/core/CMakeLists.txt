@@ -1,4 +1,5 @@
 add_library(keysketch_core
+  check.cc
   direction_prior.cc
   direction_prior_fitter.cc
   figure.cc

@@ -5,11 +5,11 @@
 // component, it is not added to it. Root OFFSETs are zero in almost every file, so this only matters for files
 // like Bandai's, whose non-root `Hips` carries both a non-zero OFFSET and position channels equal to its rest value.
 #include "keysketch/io/bvh.h"
+#include "keysketch/core/check.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
-#include <cassert>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -396,7 +396,7 @@ std::string FormatNumber(double value) {
   // Shortest text that reads back to the same double, so WriteBvh → ParseBvh is exact.
   std::array<char, 32> buffer{};
   const auto [ptr, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  assert(ec == std::errc());
+  KS_CHECK(ec == std::errc(), "a number too long to format");
   return std::string(buffer.data(), ptr);
 }
 
@@ -405,7 +405,7 @@ void WriteJoint(const BvhClip& clip, const std::vector<std::vector<int>>& childr
   const BvhJoint& joint = clip.joints[index];
   const std::string indent(depth, '\t');
   if (joint.end_site) {
-    assert(children[index].empty() && joint.channels.empty());
+    KS_CHECK(children[index].empty() && joint.channels.empty(), "an End Site with children or channels");
     *out += indent + "End Site\n";
   } else {
     *out += indent + (joint.parent < 0 ? "ROOT " : "JOINT ") + joint.name + "\n";
@@ -447,14 +447,15 @@ Result<BvhClip> ReadBvh(const std::string& path) {
 Result<BvhClip> ParseBvh(const std::string& text, const std::string& name) { return Parser(text, name).Parse(); }
 
 std::vector<Eigen::Vector3d> BvhWorldPositions(const BvhClip& clip, int frame, NonRootTranslation non_root) {
-  assert(frame >= 0 && frame < clip.frame_count());
+  KS_CHECK(frame >= 0 && frame < clip.frame_count(), "a frame outside the clip");
   const size_t n = clip.joints.size();
   std::vector<Eigen::Isometry3d> world_from_joint(n);
   std::vector<Eigen::Vector3d> positions(n);
   for (size_t j = 0; j < n; ++j) {
     const BvhJoint& joint = clip.joints[j];
-    assert(joint.parent < static_cast<int>(j));
-    assert(joint.first_channel + static_cast<Eigen::Index>(joint.channels.size()) <= clip.motion.cols());
+    KS_CHECK(joint.parent < static_cast<int>(j), "a joint before its parent");
+    KS_CHECK(joint.first_channel + static_cast<Eigen::Index>(joint.channels.size()) <= clip.motion.cols(),
+             "a joint's channels past the motion's columns");
     const bool use_positions = joint.parent < 0 || non_root == NonRootTranslation::kReplaceOffset;
     Eigen::Vector3d parent_from_joint_translation = joint.offset;
     Eigen::Matrix3d parent_from_joint_rotation = Eigen::Matrix3d::Identity();
@@ -493,7 +494,7 @@ std::string WriteBvh(const BvhClip& clip) {
     const int parent = clip.joints[j].parent;
     (parent < 0 ? roots : children[parent]).push_back(static_cast<int>(j));
   }
-  assert(roots.size() == 1);
+  KS_CHECK(roots.size() == 1, "a hierarchy with other than one root");
   std::string out = "HIERARCHY\n";
   // The motion columns in the order the channels are written, so a clip whose columns are not in file order still
   // reads back with the same values per channel.

@@ -1,7 +1,7 @@
 #include "keysketch/io/inbetween.h"
+#include "keysketch/core/check.h"
 
 #include <algorithm>
-#include <cassert>
 
 namespace keysketch::io {
 
@@ -37,7 +37,7 @@ Eigen::Vector3d RootVelocity(const Animation& a, double frame) {
 }
 
 AnimationPose SampleAnimation(const Animation& a, double frame) {
-  assert(a.key_count() > 0);
+  KS_CHECK(a.key_count() > 0, "an animation without keys");
   const int n = a.key_count();
   if (n == 1 || frame <= a.key_frames.front()) return a.keys.front();
   if (frame >= a.key_frames.back()) return a.keys.back();

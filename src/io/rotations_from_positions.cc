@@ -3,9 +3,9 @@
 // perpendicular to it; only the reference differs from rule to rule. The same rule evaluated on the rest pose
 // gives the rest reference, so the rest pose itself gets identity rotations everywhere.
 #include "keysketch/io/rotations_from_positions.h"
+#include "keysketch/core/check.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 
 namespace keysketch::io {
@@ -122,7 +122,7 @@ std::vector<Eigen::Vector3d> RestJoints(const Skeleton& s, const std::vector<dou
 }  // namespace
 
 AnimationPose RotationsFromPositions(const Skeleton& s, const std::vector<Eigen::Vector3d>& joints) {
-  assert(s.has_rest_pose && static_cast<int>(joints.size()) == s.joint_count());
+  KS_CHECK(s.has_rest_pose && static_cast<int>(joints.size()) == s.joint_count(), "positions for another skeleton");
   const int bones = s.bone_count();
   AnimationPose pose;
   pose.root_position = joints[s.root_joint];

@@ -1,12 +1,12 @@
 #include "keysketch/solve/brute_force.h"
+#include "keysketch/core/check.h"
 
-#include <cassert>
 
 namespace keysketch {
 
 SearchResult BruteForceSearch(const PoseModel& model, const BonePins& pins) {
   const int n = model.bone_count();
-  assert(n <= kMaxBruteForceBones);
+  KS_CHECK(n <= kMaxBruteForceBones, "too many bones to enumerate");
   const uint32_t count = uint32_t{1} << n;
   std::vector<PoseScore> scores(count);
   BoneSigns signs(n);

@@ -1,2 +1,3 @@
 keysketch_test(joint_limits_test joint_limits_test.cc)
 keysketch_test(direction_prior_test direction_prior_test.cc)
+keysketch_test(check_test check_test.cc keysketch_core)

@@ -1,14 +1,15 @@
 // Result<T>: a value, or a readable message saying why there is none.
 //
 // Expected failures (a bad file, a figure that matches no template) come back as a Result; a programmer's error
-// (an index out of range, a broken invariant) fails loudly with an assert. No exception crosses a module boundary.
+// (an index out of range, a broken invariant) stops the program with KS_CHECK, in every build. No exception crosses a module boundary.
 // Messages name the place and the reason, e.g. "walk/01.json: /joints/3: x is not a finite number".
 #pragma once
 
-#include <cassert>
 #include <optional>
 #include <string>
 #include <utility>
+
+#include "keysketch/core/check.h"
 
 namespace keysketch {
 
@@ -25,9 +26,10 @@ class [[nodiscard]] Result {
   bool ok() const { return value_.has_value(); }
   explicit operator bool() const { return ok(); }
 
-  const T& value() const& { assert(ok()); return *value_; }
-  T& value() & { assert(ok()); return *value_; }
-  T&& value() && { assert(ok()); return std::move(*value_); }
+  // The value; asking for it when there is none is a programmer's error, caught in every build.
+  const T& value() const& { KS_CHECK(ok(), "Result::value() on an error"); return *value_; }
+  T& value() & { KS_CHECK(ok(), "Result::value() on an error"); return *value_; }
+  T&& value() && { KS_CHECK(ok(), "Result::value() on an error"); return std::move(*value_); }
   const T& operator*() const& { return value(); }
   T& operator*() & { return value(); }
   const T* operator->() const { return &value(); }
