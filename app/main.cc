@@ -10,6 +10,8 @@
 #include <QTimer>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
+#include <new>
 
 #include "keysketch/scan/scan.h"
 #include "main_window.h"
@@ -30,8 +32,35 @@ int Fail(const QString& message) {
 
 }  // namespace
 
+// An event handler that runs out of memory (a huge import, a runaway project) or meets any other exception
+// must not take the work with it: the exception stops at the event, the work is autosaved and the user is told.
+class Application : public QApplication {
+ public:
+  using QApplication::QApplication;
+  keysketch::app::MainWindow* window = nullptr;
+
+  bool notify(QObject* receiver, QEvent* event) override {
+    try {
+      return QApplication::notify(receiver, event);
+    } catch (const std::bad_alloc&) {
+      Report("KeySketch ran out of memory doing that; nothing was changed by it.");
+    } catch (const std::exception& e) {
+      Report(QString("KeySketch stopped doing that: %1").arg(e.what()));
+    }
+    return false;
+  }
+
+ private:
+  void Report(const QString& message) {
+    std::fprintf(stderr, "keysketch-app: %s\n", qPrintable(message));
+    if (!window) return;
+    window->WriteAutosave();
+    window->ShowError(message + " Your work is autosaved.");
+  }
+};
+
 int main(int argc, char** argv) {
-  QApplication app(argc, argv);
+  Application app(argc, argv);
   QApplication::setApplicationName("KeySketch");
   QApplication::setOrganizationName("KeySketch");
   QApplication::setApplicationVersion("0.1.0");
@@ -51,6 +80,7 @@ int main(int argc, char** argv) {
   const bool batch = parser.isSet(screenshot) || parser.isSet(export_to);
 
   keysketch::app::MainWindow window(TemplateDir());
+  app.window = &window;
   window.SetBatch(batch);
   const QStringList files = parser.positionalArguments();
   QSettings settings;
