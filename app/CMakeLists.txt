@@ -15,11 +15,10 @@ add_library(keysketch_app_lib STATIC
   main_window.cc
   pose_painter.cc
   pose_view.cc
-  project_evaluation.cc
   suggestion_strip.cc
 )
 target_include_directories(keysketch_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(keysketch_app_lib PUBLIC Qt6::Widgets Qt6::Concurrent keysketch_io keysketch_solve keysketch_label
+target_link_libraries(keysketch_app_lib PUBLIC Qt6::Widgets Qt6::Concurrent keysketch_shot keysketch_io keysketch_solve keysketch_label
   keysketch_optimize keysketch_scan)
 
 add_executable(keysketch-app main.cc)

@@ -31,46 +31,25 @@ class SnapshotCommand : public QUndoCommand {
   int merge_id_;
 };
 
-// What an edit changed, for re-evaluating no more than it needs.
-struct Change {
-  bool drawings = true;  // anything the labelings and reconstructions read: redo everything
-  int first_pins = -1;   // else: the first keyframe whose pins changed, or -1 when only the squashiness did
-};
-
-Change Compare(const io::Project& a, const io::Project& b) {
-  Change change;
-  if (a.keyframes.size() != b.keyframes.size() || a.template_name != b.template_name || a.fps != b.fps ||
-      a.optimize != b.optimize || a.longest_lengths != b.longest_lengths) {
-    return change;
-  }
-  for (size_t k = 0; k < a.keyframes.size(); ++k) {
-    const io::ProjectKeyframe &x = a.keyframes[k], &y = b.keyframes[k];
-    if (x.frame != y.frame || x.figure.joints_px != y.figure.joints_px || x.figure.bones != y.figure.bones ||
-        x.labeling != y.labeling) {
-      return change;
-    }
-    if (x.pins != y.pins && change.first_pins < 0) change.first_pins = static_cast<int>(k);
-  }
-  change.drawings = false;
-  return change;
-}
-
 }  // namespace
 
 Document::Document(QString template_dir, QObject* parent) : QObject(parent), template_dir_(std::move(template_dir)) {
   Status ok = Reset(io::Project{}, QString());
-  Q_ASSERT(ok.ok());
+  KS_CHECK(ok.ok(), "an empty project did not load");
 }
 
 Status Document::Reset(io::Project project, QString path) {
-  if (!evaluator_ || evaluator_->skeleton().name != project.template_name) {
-    auto evaluator = ProjectEvaluator::Create(project.template_name, template_dir_.toStdString());
-    if (!evaluator) return Error{evaluator.error()};
-    evaluator_ = std::move(*evaluator);
+  std::unique_ptr<Shot> shot;
+  if (!shot_ || shot_->skeleton().name != project.template_name) {
+    auto created = Shot::Create(project.template_name, template_dir_.toStdString());
+    if (!created) return Error{created.error()};
+    shot = std::move(*created);
   }
-  if (Status valid = io::ValidateProject(project, evaluator_->skeleton(), path.toStdString()); !valid) return valid;
+  const Skeleton& skeleton = shot ? shot->skeleton() : shot_->skeleton();
+  if (Status valid = io::ValidateProject(project, skeleton, path.toStdString()); !valid) return valid;
+  if (shot) shot_ = std::move(shot);
   project_ = std::move(project);
-  evaluation_ = evaluator_->Evaluate(project_);
+  shot_->Update(project_);
   undo_.clear();
   path_ = std::move(path);
   current_ = project_.keyframes.empty() ? -1 : 0;
@@ -116,15 +95,8 @@ bool Document::Edit(const QString& text, const std::function<bool(io::Project&)>
 }
 
 void Document::Apply(const io::Project& project) {
-  const Change change = Compare(project_, project);
   project_ = project;
-  if (change.drawings || evaluation_.keyframes.size() != project_.keyframes.size()) {
-    evaluation_ = evaluator_->Evaluate(project_);
-  } else if (change.first_pins >= 0) {
-    evaluator_->Rerank(project_, change.first_pins, &evaluation_);
-  } else {
-    evaluator_->Resolve(project_, &evaluation_);
-  }
+  shot_->Update(project_);
   // The current keyframe is brought into range before anyone hears of the change: a view refreshed with the last
   // keyframe deleted would index past the end.
   const int clamped = project_.keyframes.empty() ? -1 : std::clamp(current_, 0, static_cast<int>(project_.keyframes.size()) - 1);

@@ -1,5 +1,5 @@
-// The open project and what it evaluates to. Every edit goes through Edit(), which pushes an undoable snapshot of
-// the project onto the undo stack and re-evaluates; views listen to changed().
+// The open project and what it evaluates to (its Shot). Every edit goes through Edit(), which pushes an undoable
+// snapshot of the project onto the undo stack and brings the shot up to date; views listen to changed().
 #pragma once
 
 #include <QObject>
@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "keysketch/io/project_file.h"
-#include "project_evaluation.h"
+#include "keysketch/shot/shot.h"
 
 namespace keysketch::app {
 
@@ -29,8 +29,9 @@ class Document : public QObject {
   Status WriteCopy(const QString& path) const;
 
   const io::Project& project() const { return project_; }
-  const Evaluation& evaluation() const { return evaluation_; }
-  const Skeleton& skeleton() const { return evaluator_->skeleton(); }
+  const ShotResult& evaluation() const { return shot_->result(); }
+  const Shot& shot() const { return *shot_; }
+  const Skeleton& skeleton() const { return shot_->skeleton(); }
   const QString& path() const { return path_; }
   QString template_dir() const { return template_dir_; }
   QUndoStack* undo_stack() { return &undo_; }
@@ -48,8 +49,7 @@ class Document : public QObject {
   // The folder image paths are relative to: the project file's, or the working folder for a new project.
   QString BaseDir() const;
 
-  // Called by the undo commands: sets the project and re-evaluates (only the optimization when only the
-  // squashiness differs).
+  // Called by the undo commands: sets the project and updates the shot (which recomputes only what changed).
   void Apply(const io::Project& project);
 
  signals:
@@ -59,9 +59,8 @@ class Document : public QObject {
 
  private:
   QString template_dir_;
-  std::unique_ptr<ProjectEvaluator> evaluator_;
+  std::unique_ptr<Shot> shot_;
   io::Project project_;
-  Evaluation evaluation_;
   QString path_;
   QUndoStack undo_;
   int current_ = -1;

@@ -460,7 +460,7 @@ void MainWindow::Refresh() {
 
 void MainWindow::RefreshStrip() {
   const io::Project& p = document_.project();
-  const Evaluation& e = document_.evaluation();
+  const ShotResult& e = document_.evaluation();
   strip_->clear();
   for (size_t k = 0; k < p.keyframes.size(); ++k) {
     auto* item = new QListWidgetItem(QIcon(FigureIcon(p.keyframes[k].figure, e.keyframes[k].posed)),
@@ -473,7 +473,7 @@ void MainWindow::RefreshStrip() {
 }
 
 void MainWindow::RefreshPoses() {
-  const Evaluation& e = document_.evaluation();
+  const ShotResult& e = document_.evaluation();
   const io::Project& p = document_.project();
   const bool unoptimized = compare_->isChecked();
   std::vector<Eigen::Vector3d> joints;
@@ -692,7 +692,11 @@ bool MainWindow::ImportImages(const QStringList& paths) {
       Page page;
       options.warnings = &page.warnings;
       options.page_info = &page.info;
-      page.figures = scan::ScanImageFile(file, options);
+      try {
+        page.figures = scan::ScanImageFile(file, options);
+      } catch (const std::bad_alloc&) {
+        page.figures = Error{file + ": there is not enough memory to read this page"};
+      }
       return page;
     });
     QFutureWatcher<Page> watcher;
@@ -769,7 +773,7 @@ bool MainWindow::ImportFigures(const QStringList& paths) {
 }
 
 bool MainWindow::ExportAnimation(const QString& path) {
-  const Evaluation& e = document_.evaluation();
+  const ShotResult& e = document_.evaluation();
   std::vector<std::vector<Eigen::Vector3d>> joints;
   io::AnimationOptions options;
   options.fps = document_.project().fps;

@@ -57,6 +57,8 @@ class MainWindow : public QMainWindow {
   void SetFrame(int frame);
   bool playing() const { return play_timer_.isActive(); }
   void SetPlaying(bool play);
+  // Says what went wrong: the status bar, and a dialog with the whole report when someone can see it.
+  void ShowError(const QString& message);
   // The last error shown, for tests; empty when none since the last success.
   const QString& lastError() const { return last_error_; }
 
@@ -93,7 +95,6 @@ class MainWindow : public QMainWindow {
   void RefreshPoses();   // the pose views and suggestions for the current frame
   void RefreshStrip();
   void RefreshTitle();
-  void ShowError(const QString& message);
   void ShowStatus(const QString& message);
   void StepFrame(int delta);
   void StepKeyframe(int delta);

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "pose_painter.h"
-#include "project_evaluation.h"
+#include "keysketch/shot/shot.h"
 
 namespace keysketch::app {
 

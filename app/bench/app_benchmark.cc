@@ -62,22 +62,27 @@ BENCHMARK(BM_ClickThumbnailToRepaintUnoptimized)->Unit(benchmark::kMillisecond)-
 // optimizer, and the optimizer's warm re-solve alone (a squashiness slider tick).
 void BM_EvaluateUnoptimized(benchmark::State& state) {
   keysketch::app::MainWindow* w = Window();
-  auto evaluator = keysketch::app::ProjectEvaluator::Create("human", KEYSKETCH_TEMPLATE_DIR);
+  auto shot = keysketch::Shot::Create("human", KEYSKETCH_TEMPLATE_DIR);
   keysketch::io::Project project = w->document()->project();
   project.optimize = false;
-  for (auto _ : state) benchmark::DoNotOptimize((*evaluator)->Evaluate(project));
+  int tick = 0;
+  for (auto _ : state) {
+    // A joint nudged by a thousandth of a pixel: the drawings changed, so everything is recomputed.
+    project.keyframes[0].figure.joints_px[0].x() += (tick++ % 2 ? 1e-3 : -1e-3);
+    benchmark::DoNotOptimize((*shot)->Update(project));
+  }
 }
 BENCHMARK(BM_EvaluateUnoptimized)->Unit(benchmark::kMillisecond)->MinTime(1);
 
 void BM_SquashinessTick(benchmark::State& state) {
   keysketch::app::MainWindow* w = Window();
-  auto evaluator = keysketch::app::ProjectEvaluator::Create("human", KEYSKETCH_TEMPLATE_DIR);
+  auto shot = keysketch::Shot::Create("human", KEYSKETCH_TEMPLATE_DIR);
   keysketch::io::Project project = w->document()->project();
-  keysketch::app::Evaluation evaluation = (*evaluator)->Evaluate(project);
+  (*shot)->Update(project);
   int tick = 0;
   for (auto _ : state) {
-    project.squashiness = 0.3 + 0.01 * (tick++ % 20);
-    (*evaluator)->Resolve(project, &evaluation);
+    project.squashiness = 0.3 + 0.01 * (1 + tick++ % 20);
+    (*shot)->Update(project);
   }
 }
 BENCHMARK(BM_SquashinessTick)->Unit(benchmark::kMillisecond)->MinTime(1);

@@ -253,10 +253,10 @@ class AppTest : public QObject {
       QVERIFY(strip->count() <= human.bone_count());
     }
     // A click re-ranks only from its keyframe on; a full evaluation of the same project agrees exactly.
-    auto fresh = ProjectEvaluator::Create("human", KEYSKETCH_TEMPLATE_DIR);
+    auto fresh = Shot::Create("human", KEYSKETCH_TEMPLATE_DIR);
     QVERIFY(fresh.ok());
-    const Evaluation full = (*fresh)->Evaluate(w.document()->project());
-    const Evaluation& incremental = w.document()->evaluation();
+    const ShotResult& full = (*fresh)->Update(w.document()->project());
+    const ShotResult& incremental = w.document()->evaluation();
     for (size_t k = 0; k < full.keyframes.size(); ++k) {
       QCOMPARE(incremental.keyframes[k].keyframe.search.best.signs, full.keyframes[k].keyframe.search.best.signs);
       QCOMPARE(incremental.keyframes[k].keyframe.search.valid_count, full.keyframes[k].keyframe.search.valid_count);
@@ -526,7 +526,7 @@ class AppTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QVERIFY(w.OpenProject(kExample));
     const io::Project& p = w.document()->project();
-    const Evaluation& e = w.document()->evaluation();
+    const ShotResult& e = w.document()->evaluation();
     const int joints = w.document()->skeleton().joint_count();
     for (int f = p.keyframes.front().frame; f <= p.keyframes.back().frame; ++f) {
       w.SetFrame(f);

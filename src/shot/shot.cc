@@ -1,4 +1,4 @@
-#include "project_evaluation.h"
+#include "keysketch/shot/shot.h"
 
 #include <algorithm>
 #include <cctype>
@@ -8,14 +8,43 @@
 #include "keysketch/io/template_file.h"
 #include "keysketch/label/labeling.h"
 
-namespace keysketch::app {
+namespace keysketch {
 
-int Evaluation::posed_count() const {
+namespace {
+
+// What an edit changed, for recomputing no more than it needs.
+struct Change {
+  bool drawings = true;  // anything the labelings and reconstructions read: redo everything
+  int first_pins = -1;   // else: the first keyframe whose pins changed, or -1 when none did
+  bool squashiness = false;
+};
+
+Change Compare(const io::Project& a, const io::Project& b) {
+  Change change;
+  if (a.keyframes.size() != b.keyframes.size() || a.template_name != b.template_name || a.fps != b.fps ||
+      a.optimize != b.optimize || a.longest_lengths != b.longest_lengths) {
+    return change;
+  }
+  for (size_t k = 0; k < a.keyframes.size(); ++k) {
+    const io::ProjectKeyframe &x = a.keyframes[k], &y = b.keyframes[k];
+    if (x.frame != y.frame || x.figure.joints_px != y.figure.joints_px || x.figure.bones != y.figure.bones ||
+        x.labeling != y.labeling) {
+      return change;
+    }
+    if (x.pins != y.pins && change.first_pins < 0) change.first_pins = static_cast<int>(k);
+  }
+  change.drawings = false;
+  change.squashiness = a.squashiness != b.squashiness;
+  return change;
+}
+
+}  // namespace
+
+int ShotResult::posed_count() const {
   return static_cast<int>(std::count_if(keyframes.begin(), keyframes.end(), [](auto& k) { return k.posed; }));
 }
 
-Result<std::unique_ptr<ProjectEvaluator>> ProjectEvaluator::Create(const std::string& template_name,
-                                                                   const std::string& template_dir) {
+Result<std::unique_ptr<Shot>> Shot::Create(const std::string& template_name, const std::string& template_dir) {
   Result<Skeleton> skeleton = io::LoadSkeleton(template_name, template_dir);
   if (!skeleton) return Error{skeleton.error()};
   DirectionPrior prior;
@@ -25,19 +54,38 @@ Result<std::unique_ptr<ProjectEvaluator>> ProjectEvaluator::Create(const std::st
     if (!read) return Error{read.error()};
     prior = std::move(*read);
   }
-  return std::unique_ptr<ProjectEvaluator>(new ProjectEvaluator(std::move(*skeleton), std::move(prior)));
+  return std::unique_ptr<Shot>(new Shot(std::move(*skeleton), std::move(prior)));
 }
 
-Evaluation ProjectEvaluator::Evaluate(const io::Project& project) {
-  Evaluation evaluation;
-  evaluation.keyframes.resize(project.keyframes.size());
+const ShotResult& Shot::Update(const io::Project& project) {
+  const Change change = project_ ? Compare(*project_, project) : Change{};
+  if (change.drawings) {
+    last_work_ = Work::kEverything;
+    Evaluate(project);
+  } else if (change.first_pins >= 0) {
+    last_work_ = Work::kRerank;
+    Rerank(project, change.first_pins);
+  } else if (change.squashiness) {
+    last_work_ = Work::kResolve;
+    Optimize(project, /*warm=*/true);
+    Animate(project);
+  } else {
+    last_work_ = Work::kNothing;  // image paths and other fields no result reads
+  }
+  project_ = project;
+  return result_;
+}
+
+void Shot::Evaluate(const io::Project& project) {
+  result_ = ShotResult{};
+  result_.keyframes.resize(project.keyframes.size());
   std::vector<Figure> figures;
   std::vector<std::string> names;
   std::vector<KeyframeChoice> choices;
   std::vector<int> index;  // project keyframe of each figure handed on
   for (size_t k = 0; k < project.keyframes.size(); ++k) {
     const io::ProjectKeyframe& drawn = project.keyframes[k];
-    KeyframeResult& result = evaluation.keyframes[k];
+    KeyframeResult& result = result_.keyframes[k];
     const std::string name = "keyframe " + std::to_string(k + 1);
     // A drawing whose tree is not the template's says where they differ (the canvas marks the places).
     result.differences = CompareWithTemplate(skeleton_, drawn.figure);
@@ -77,7 +125,7 @@ Evaluation ProjectEvaluator::Evaluate(const io::Project& project) {
     options.scoring = scoring_;
     Result<std::vector<Keyframe>> keys = ReconstructSequence(skeleton_, figures, names, choices, options);
     for (size_t i = 0; i < index.size(); ++i) {
-      KeyframeResult& result = evaluation.keyframes[index[i]];
+      KeyframeResult& result = result_.keyframes[index[i]];
       if (!keys) {
         result.problem = keys.error();
         continue;
@@ -88,15 +136,14 @@ Evaluation ProjectEvaluator::Evaluate(const io::Project& project) {
       result.optimized = result.chosen;
     }
   }
-  Optimize(project, &evaluation, /*warm=*/false);
-  Animate(project, &evaluation);
-  return evaluation;
+  Optimize(project, /*warm=*/false);
+  Animate(project);
 }
 
-void ProjectEvaluator::Rerank(const io::Project& project, int first, Evaluation* evaluation) {
+void Shot::Rerank(const io::Project& project, int first) {
   std::vector<Eigen::Vector3d> previous;  // the chosen unit bone directions of the posed keyframe before
-  for (size_t k = 0; k < evaluation->keyframes.size(); ++k) {
-    KeyframeResult& result = evaluation->keyframes[k];
+  for (size_t k = 0; k < result_.keyframes.size(); ++k) {
+    KeyframeResult& result = result_.keyframes[k];
     if (!result.posed) continue;
     Keyframe& key = result.keyframe;
     if (static_cast<int>(k) >= first) {
@@ -117,27 +164,22 @@ void ProjectEvaluator::Rerank(const io::Project& project, int first, Evaluation*
       if (v.norm() > 0) v.normalize();
     }
   }
-  Optimize(project, evaluation, /*warm=*/false);
-  Animate(project, evaluation);
+  Optimize(project, /*warm=*/false);
+  Animate(project);
 }
 
-void ProjectEvaluator::Resolve(const io::Project& project, Evaluation* evaluation) {
-  Optimize(project, evaluation, /*warm=*/true);
-  Animate(project, evaluation);
-}
-
-void ProjectEvaluator::Optimize(const io::Project& project, Evaluation* evaluation, bool warm) {
-  evaluation->optimizer_message.clear();
-  evaluation->optimizer_seconds = 0;
-  for (KeyframeResult& k : evaluation->keyframes) k.optimized = k.chosen;
+void Shot::Optimize(const io::Project& project, bool warm) {
+  result_.optimizer_message.clear();
+  result_.optimizer_seconds = 0;
+  for (KeyframeResult& k : result_.keyframes) k.optimized = k.chosen;
   if (!warm) {
     optimizer_.reset();
     optimized_keyframes_.clear();
     if (!project.optimize) return;
     std::vector<Keyframe> posed;
-    for (size_t k = 0; k < evaluation->keyframes.size(); ++k) {
-      if (!evaluation->keyframes[k].posed) continue;
-      posed.push_back(evaluation->keyframes[k].keyframe);
+    for (size_t k = 0; k < result_.keyframes.size(); ++k) {
+      if (!result_.keyframes[k].posed) continue;
+      posed.push_back(result_.keyframes[k].keyframe);
       optimized_keyframes_.push_back(static_cast<int>(k));
     }
     if (posed.empty()) return;
@@ -145,25 +187,25 @@ void ProjectEvaluator::Optimize(const io::Project& project, Evaluation* evaluati
     options.squashiness = project.squashiness;
     Result<KeyframeOptimizer> optimizer = KeyframeOptimizer::Create(skeleton_, posed, options);
     if (!optimizer) {
-      evaluation->optimizer_message = optimizer.error();
+      result_.optimizer_message = optimizer.error();
       return;
     }
     optimizer_.emplace(std::move(*optimizer));
   }
   if (!optimizer_ || !project.optimize) return;
   OptimizationResult solved = optimizer_->Solve(project.squashiness);
-  evaluation->optimizer_seconds = solved.seconds;
+  result_.optimizer_seconds = solved.seconds;
   if (!solved.converged) {
-    evaluation->optimizer_message = "optimization: " + solved.message + "; showing the unoptimized poses";
+    result_.optimizer_message = "optimization: " + solved.message + "; showing the unoptimized poses";
     return;
   }
   for (size_t i = 0; i < optimized_keyframes_.size(); ++i) {
-    evaluation->keyframes[optimized_keyframes_[i]].optimized = solved.joints[i];
+    result_.keyframes[optimized_keyframes_[i]].optimized = solved.joints[i];
   }
 }
 
-void ProjectEvaluator::Animate(const io::Project& project, Evaluation* evaluation) const {
-  evaluation->animation.reset();
+void Shot::Animate(const io::Project& project) {
+  result_.animation.reset();
   std::vector<std::vector<Eigen::Vector3d>> joints;
   io::AnimationOptions options;
   options.fps = project.fps;
@@ -171,14 +213,14 @@ void ProjectEvaluator::Animate(const io::Project& project, Evaluation* evaluatio
   // in-between falls between its keys on screen (an export scales and places it on the ground instead).
   options.scale = 1;
   options.place_on_ground = false;
-  for (size_t k = 0; k < evaluation->keyframes.size(); ++k) {
-    if (!evaluation->keyframes[k].posed) continue;
-    joints.push_back(evaluation->keyframes[k].optimized);
+  for (size_t k = 0; k < result_.keyframes.size(); ++k) {
+    if (!result_.keyframes[k].posed) continue;
+    joints.push_back(result_.keyframes[k].optimized);
     options.key_frames.push_back(project.keyframes[k].frame);
   }
   if (joints.empty() || !skeleton_.has_rest_pose) return;
   Result<io::Animation> animation = io::MakeAnimation(skeleton_, joints, options);
-  if (animation) evaluation->animation = std::move(*animation);
+  if (animation) result_.animation = std::move(*animation);
 }
 
-}  // namespace keysketch::app
+}  // namespace keysketch

@@ -1,6 +1,8 @@
-// What a project's drawings become (Qt-free): for each keyframe its labelings, ranked poses and flips, the chosen
-// poses optimized together, and the animation through them. The app re-evaluates after every edit; a squashiness
-// change re-solves the optimization alone, warm-started.
+// A shot: the animator's unit of work, a project's keyframes, choices and settings, and what they become — for
+// each keyframe its labelings, ranked poses and flips, the chosen poses optimized together, and the animation
+// through them. Qt-free: the app's document drives it after every edit. Update() recomputes only what an edit
+// invalidates: new pins re-rank from the first keyframe they touch, a new squashiness re-solves the optimization
+// alone (warm-started), anything the drawings are read from redoes everything.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,7 +19,7 @@
 #include "keysketch/solve/keyframe_optimizer.h"
 #include "keysketch/solve/sequence.h"
 
-namespace keysketch::app {
+namespace keysketch {
 
 struct KeyframeResult {
   bool posed = false;      // labeled and reconstructed; the fields below are set
@@ -31,7 +33,7 @@ struct KeyframeResult {
   const Labeling& labeling() const { return keyframe.labelings[keyframe.labeling]; }
 };
 
-struct Evaluation {
+struct ShotResult {
   std::vector<KeyframeResult> keyframes;  // one per project keyframe
   std::string optimizer_message;          // why the optimization failed or did not converge; empty when fine
   double optimizer_seconds = 0;
@@ -41,35 +43,41 @@ struct Evaluation {
   int posed_count() const;
 };
 
-class ProjectEvaluator {
+class Shot {
  public:
   // Loads `template_name` and its prior (`<name>.prior.json` beside it, when there is one) from `template_dir`.
-  static Result<std::unique_ptr<ProjectEvaluator>> Create(const std::string& template_name,
-                                                          const std::string& template_dir);
+  static Result<std::unique_ptr<Shot>> Create(const std::string& template_name, const std::string& template_dir);
 
   const Skeleton& skeleton() const { return skeleton_; }
+  const ShotResult& result() const { return result_; }
 
-  // Everything, from the drawings.
-  Evaluation Evaluate(const io::Project& project);
-  // As Evaluate, after a change to pins alone (a click on a thumbnail) from keyframe `first` on: the labelings and
-  // reconstructions are kept, and the keyframes from `first` on are ranked again (each one's ranking reads the
-  // pose chosen before it). `evaluation` must come from the last Evaluate of this evaluator, for the project as
-  // it was before the pins changed.
-  void Rerank(const io::Project& project, int first, Evaluation* evaluation);
-  // Only the optimization and the animation again, for a new squashiness (the slider); warm-started from the last
-  // solve. `evaluation` must come from the last Evaluate of this evaluator.
-  void Resolve(const io::Project& project, Evaluation* evaluation);
+  // What the last Update had to recompute.
+  enum class Work {
+    kNothing,     // the project was as before
+    kResolve,     // the optimization and the animation (the squashiness changed)
+    kRerank,      // the ranking from the first keyframe whose pins changed on, then the optimization
+    kEverything,  // labelings, reconstructions, ranking, optimization (the drawings, frames or settings changed)
+  };
+  // Brings the result up to date with `project` (of this shot's template), recomputing only what changed since
+  // the last Update; the result equals a fresh shot's for the same project.
+  const ShotResult& Update(const io::Project& project);
+  Work last_work() const { return last_work_; }
 
  private:
-  ProjectEvaluator(Skeleton skeleton, DirectionPrior prior) : skeleton_(std::move(skeleton)), prior_(std::move(prior)) {}
-  void Optimize(const io::Project& project, Evaluation* evaluation, bool warm);
-  void Animate(const io::Project& project, Evaluation* evaluation) const;
+  Shot(Skeleton skeleton, DirectionPrior prior) : skeleton_(std::move(skeleton)), prior_(std::move(prior)) {}
+  void Evaluate(const io::Project& project);
+  void Rerank(const io::Project& project, int first);
+  void Optimize(const io::Project& project, bool warm);
+  void Animate(const io::Project& project);
 
   Skeleton skeleton_;
   DirectionPrior prior_;
   ScoringOptions scoring_;
+  std::optional<io::Project> project_;  // as of the last Update
+  ShotResult result_;
+  Work last_work_ = Work::kNothing;
   std::optional<KeyframeOptimizer> optimizer_;
   std::vector<int> optimized_keyframes_;  // project keyframe index of each optimizer keyframe
 };
 
-}  // namespace keysketch::app
+}  // namespace keysketch

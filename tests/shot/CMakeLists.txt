@@ -1,0 +1,1 @@
+keysketch_test(shot_test shot_test.cc keysketch_shot)
