@@ -78,7 +78,7 @@ class Monkey {
   std::string Check() {
     if (!problem_.empty()) return problem_;
     const io::Project& p = d_->project();
-    const Evaluation& e = d_->evaluation();
+    const ShotResult& e = d_->evaluation();
     if (Status valid = io::ValidateProject(p, d_->skeleton(), "the document"); !valid) return valid.error();
     if (e.keyframes.size() != p.keyframes.size()) return "the evaluation has another number of keyframes";
     const int k = d_->current();
@@ -124,8 +124,9 @@ class Monkey {
   // One random action, named for the log.
   std::string Act() {
     w_->canvas()->repaint();  // the canvas's page transform as the user would see it
-    const bool crowded = KeyframeCount() > 10;
-    switch (Pick(crowded ? 22 : 20)) {
+    // Past 8 keyframes deleting wins over adding, so the project stays the size an animator works at.
+    const bool crowded = KeyframeCount() > 8;
+    switch (Pick(crowded ? 30 : 20)) {
       case 0:
       case 1: {  // a stroke of 2–4 points, often from a joint
         w_->canvas()->SetTool(CanvasWidget::Tool::kDraw);
