@@ -1,3 +1,9 @@
+# The bounded file reader alone, so the scan reader can read page images through it without linking the rest of
+# keysketch_io (it includes keysketch/io/limits.h the same way: io's foundations, nothing above them).
+add_library(keysketch_read_file read_file.cc)
+target_include_directories(keysketch_read_file PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(keysketch_read_file PUBLIC keysketch_core)
+
 add_library(keysketch_io
   bvh.cc
   choices_file.cc
@@ -10,7 +16,8 @@ add_library(keysketch_io
   template_file.cc
 )
 target_include_directories(keysketch_io PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(keysketch_io PUBLIC keysketch_core keysketch_solve Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(keysketch_io PUBLIC keysketch_core keysketch_read_file keysketch_solve Eigen3::Eigen
+  nlohmann_json::nlohmann_json)
 
 # Animation export (docs/export.md). glTF is written with tinygltf (Debian's shared build), private to
 # gltf_export.cc.

@@ -22,6 +22,7 @@
 #include <system_error>
 
 #include "keysketch/io/limits.h"
+#include "keysketch/io/read_file.h"
 
 namespace keysketch::io {
 namespace {
@@ -29,7 +30,7 @@ namespace {
 // Limits that keep hostile or corrupt input from exhausting memory or the stack (keysketch/io/limits.h).
 constexpr int kMaxJoints = kMaxBvhJoints;
 constexpr long long kMaxMotionValues = kMaxBvhMotionValues;
-constexpr std::uintmax_t kMaxFileBytes = kMaxBvhFileBytes;
+constexpr std::int64_t kMaxFileBytes = kMaxBvhFileBytes;
 constexpr size_t kMaxNameLength = kMaxBvhNameLength;
 
 struct Token {
@@ -429,19 +430,9 @@ void WriteJoint(const BvhClip& clip, const std::vector<std::vector<int>>& childr
 }  // namespace
 
 Result<BvhClip> ReadBvh(const std::string& path) {
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec) return Error{path + ": cannot read file (" + ec.message() + ")"};
-  if (size > kMaxFileBytes) {
-    return Error{path + ": the file is " + std::to_string(size) + " bytes; at most " + std::to_string(kMaxFileBytes) +
-                 " are read"};
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open file"};
-  std::string text(size, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(size));
-  if (in.gcount() != static_cast<std::streamsize>(size)) return Error{path + ": read error"};
-  return ParseBvh(text, path);
+  Result<std::string> text = ReadFileBounded(path, kMaxFileBytes);
+  if (!text) return Error{text.error()};
+  return ParseBvh(*text, path);
 }
 
 Result<BvhClip> ParseBvh(const std::string& text, const std::string& name) { return Parser(text, name).Parse(); }

@@ -1,5 +1,7 @@
 #include "keysketch/io/json_file.h"
 
+#include "keysketch/io/read_file.h"
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -15,22 +17,7 @@ Result<nlohmann::json> ReadJsonFile(const std::string& path) {
   return ParseJson(*text, path);
 }
 
-Result<std::string> ReadJsonText(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return Error{path + ": is a folder, not a file"};
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) return Error{path + ": cannot open the file"};
-  const std::streamoff size = in.tellg();
-  if (size < 0) return Error{path + ": cannot read the file"};
-  if (size > kMaxJsonFileBytes) {
-    return Error{path + ": the file is " + std::to_string(size) + " bytes; at most " +
-                 std::to_string(kMaxJsonFileBytes) + " are read"};
-  }
-  in.seekg(0);
-  std::string text(static_cast<size_t>(size), '\0');
-  if (!in.read(text.data(), size)) return Error{path + ": cannot read the file"};
-  return text;
-}
+Result<std::string> ReadJsonText(const std::string& path) { return ReadFileBounded(path, kMaxJsonFileBytes); }
 
 namespace {
 

@@ -12,7 +12,8 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "keysketch/io/limits.h"  // constants only
+#include "keysketch/io/limits.h"     // constants only
+#include "keysketch/io/read_file.h"  // the bounded reader alone (keysketch_read_file)
 #include "keysketch/label/labeling.h"
 #include "scan_internal.h"
 
@@ -252,21 +253,12 @@ Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::
 }
 
 Result<std::vector<Figure>> ScanImageFile(const std::string& path, const ScanOptions& options) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return Error{path + ": is a folder, not a file"};
-  // The stated limit (docs/limits.md), or less when the pixel limit says no page can need that many bytes. A pipe
-  // has no size: it is read whole and checked in ScanImageBytes.
-  const std::uintmax_t limit = std::min<std::uintmax_t>(io::kMaxImageFileBytes, MaxFileBytes(options));
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (!ec && size > limit) {
-    return Error{path + ": the file is " + std::to_string(size) + " bytes; at most " + std::to_string(limit) +
-                 " are read"};
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open the file"};
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return ScanImageBytes(bytes.str(), path, options);
+  // The stated limit (docs/limits.md), or less when the pixel limit says no page can need that many bytes. Devices
+  // and pipes are refused unread (keysketch/io/read_file.h).
+  const std::int64_t limit = std::min<std::int64_t>(io::kMaxImageFileBytes, MaxFileBytes(options));
+  Result<std::string> bytes = io::ReadFileBounded(path, limit);
+  if (!bytes) return Error{bytes.error()};
+  return ScanImageBytes(*bytes, path, options);
 }
 
 }  // namespace keysketch::scan

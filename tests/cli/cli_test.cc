@@ -4,6 +4,7 @@
 // not at all.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -406,6 +407,34 @@ TEST(CliTest, FailedWriteKeepsTheOldFile) {
   ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o out.json"), {"out.json: cannot write the file"});
   EXPECT_EQ(ReadText(dir / "out.json"), "old");
   EXPECT_FALSE(fs::exists(fs::symlink_status(dir / "out.json.tmp")));
+}
+
+// "prlimit --as=BYTES --" to cap a run's memory, or nothing under AddressSanitizer, which reserves terabytes of
+// address space for its shadow memory and cannot start under a cap.
+std::string AddressSpaceCap(long long bytes) {
+#if defined(__SANITIZE_ADDRESS__)
+  (void)bytes;
+  return "";
+#else
+  return "prlimit --as=" + std::to_string(bytes) + " --";
+#endif
+}
+
+// Issue 13: `scan /dev/zero` grew past 6 GB and a FIFO blocked forever. Each is refused before it is opened; the
+// timeout and the address-space cap only keep a regression from taking the machine with it.
+TEST(CliTest, DevicesAndPipesAreRefusedUnread) {
+  testing::TempDir dir;
+  dir.Write("stand.json", HumanText());
+  ASSERT_EQ(::mkfifo((dir / "fifo.json").c_str(), 0600), 0);
+  ASSERT_EQ(::mkfifo((dir / "fifo.png").c_str(), 0600), 0);
+  const std::string bounded = "timeout 20 " + AddressSpaceCap(4'000'000'000);
+  ExpectOneLineError(Keysketch(dir, "scan /dev/zero", bounded), {"/dev/zero: is a device, not a file"});
+  ExpectOneLineError(Keysketch(dir, "scan fifo.png -o out.json", bounded), {"fifo.png: is a pipe (FIFO), not a file"});
+  ExpectOneLineError(Keysketch(dir, "poses fifo.json", bounded), {"fifo.json: is a pipe (FIFO), not a file"});
+  ExpectOneLineError(Keysketch(dir, "reconstruct stand.json fifo.png -o out.json", bounded),
+                     {"fifo.png: is a pipe (FIFO), not a file"});
+  ExpectOneLineError(Keysketch(dir, "poses stand.json -t /dev/zero", bounded), {"/dev/zero: is a device, not a file"});
+  EXPECT_FALSE(fs::exists(dir / "out.json"));
 }
 
 }  // namespace

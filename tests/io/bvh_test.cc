@@ -370,7 +370,7 @@ TEST(ReadBvh, MissingFileIsAnError) {
   const std::string path = KEYSKETCH_SOURCE_DIR "/no-such-file.bvh";
   Result<BvhClip> clip = ReadBvh(path);
   ASSERT_FALSE(clip.ok());
-  EXPECT_EQ(clip.error().rfind(path + ": cannot read file", 0), 0u) << clip.error();
+  EXPECT_EQ(clip.error(), path + ": cannot open the file");  // as every reader says it (io::ReadFileBounded)
 }
 
 // Every prefix of a valid file and thousands of corrupted copies must come back as a value or a message, never a

@@ -6,9 +6,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <filesystem>
+#include <future>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "keysketch/core/skeleton_builder.h"
 #include "keysketch/io/animation.h"
@@ -17,6 +24,7 @@
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/mocap_map.h"
 #include "keysketch/io/poses_reader.h"
+#include "keysketch/io/read_file.h"
 #include "keysketch/io/template_file.h"
 #include "keysketch/scan/scan.h"
 #include "temp_dir.h"
@@ -57,6 +65,52 @@ TEST(LimitsTest, FileSizeOfEveryReader) {
   // At the limit the size is no reason to refuse: the file is read (and its zero bytes are not JSON).
   const std::string at_limit = SparseFile(dir, "at.json", kMaxJsonFileBytes);
   EXPECT_THAT(ReadFigure(at_limit).error(), HasSubstr("not valid JSON"));
+}
+
+// A device has no end and a FIFO blocks its reader until a writer comes: each reader refuses both before opening
+// them (issue 13: `keysketch scan /dev/zero` grew past 6 GB; a FIFO blocked forever).
+TEST(LimitsTest, DevicesAndPipesAreRefusedUnread) {
+  testing::TempDir dir;
+  const Skeleton human = *LoadSkeleton("human", KEYSKETCH_TEMPLATE_DIR);
+  scan::ScanOptions options;
+  options.joint_count = 15;
+  EXPECT_EQ(ReadFigure("/dev/zero").error(), "/dev/zero: is a device, not a file");
+  EXPECT_EQ(ReadBvh("/dev/zero").error(), "/dev/zero: is a device, not a file");
+  EXPECT_EQ(scan::ScanImageFile("/dev/zero", options).error(), "/dev/zero: is a device, not a file");
+  const std::string fifo = dir / "fifo.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // Run aside: should a reader block on the FIFO, opening its writing end below lets it go and the test fails
+  // instead of hanging.
+  auto read = std::async(std::launch::async, [&] {
+    return std::vector<std::string>{ReadFigure(fifo).error(), ReadTemplate(fifo).error(),
+                                    ReadChoices(fifo, human, 8).error(), ReadBvh(fifo).error(),
+                                    scan::ScanImageFile(fifo, options).error()};
+  });
+  if (read.wait_for(std::chrono::seconds(10)) != std::future_status::ready) {
+    ADD_FAILURE() << "a reader blocked on the FIFO";
+    for (int k = 0; k < 5 && read.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready; ++k) {
+      const int writer = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+      if (writer >= 0) ::close(writer);
+    }
+  }
+  for (const std::string& error : read.get()) EXPECT_EQ(error, fifo + ": is a pipe (FIFO), not a file");
+}
+
+// The bound holds for what is read, not only for the size reported up front: /proc files say they are 0 bytes.
+TEST(LimitsTest, ReadFileBoundedStopsAtTheBoundWhileReading) {
+  struct stat s {};
+  ASSERT_EQ(::stat("/proc/self/maps", &s), 0);
+  ASSERT_EQ(s.st_size, 0);
+  EXPECT_EQ(ReadFileBounded("/proc/self/maps", 16).error(),
+            "/proc/self/maps: the file grew past 16 bytes while it was read; at most 16 are read");
+  Result<std::string> whole = ReadFileBounded("/proc/self/maps", 1 << 20);
+  ASSERT_TRUE(whole.ok()) << whole.error();
+  EXPECT_GT(whole->size(), 16u);
+  // At the bound exactly: read whole.
+  testing::TempDir dir;
+  const std::string path = dir.Write("sixteen.txt", "0123456789abcdef");
+  EXPECT_EQ(*ReadFileBounded(path, 16), "0123456789abcdef");
+  EXPECT_EQ(ReadFileBounded(path, 15).error(), path + ": the file is 16 bytes; at most 15 are read");
 }
 
 // A PNG whose header claims 4294967295 × 4294967295 pixels: refused from the header with the exact count. The
