@@ -1,5 +1,6 @@
 // The app as a user drives it: synthetic mouse and key events on the real widgets, offscreen.
 #include <QClipboard>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QMimeData>
 #include <QSignalSpy>
@@ -371,6 +372,10 @@ class AppTest : public QObject {
     QVERIFY(b.Reset(other, path).ok());
     QVERIFY(a.Save(path).ok());
     std::mt19937 random(1);
+    // A save's temporary is a new ".big.keysketch.XXXXXX" each time (io::WriteFileAtomically).
+    auto temporaries = [&] {
+      return QDir(dir.path()).entryList({".big.keysketch.*"}, QDir::Files | QDir::Hidden | QDir::System);
+    };
     int killed_mid_write = 0;
     int trials = 0;
     for (; trials < 400 && killed_mid_write < 5; ++trials) {
@@ -386,13 +391,14 @@ class AppTest : public QObject {
       } else {
         QElapsedTimer waited;  // inside the write: as soon as the temporary file appears
         waited.start();
-        while (!QFile::exists(path + ".tmp") && waited.elapsed() < 5000) {}
+        while (temporaries().isEmpty() && waited.elapsed() < 5000) {}
         usleep(std::uniform_int_distribution<int>(0, 800)(random));
       }
       kill(child, SIGKILL);
       waitpid(child, nullptr, 0);
-      if (QFile::exists(path + ".tmp")) ++killed_mid_write;  // killed between writing and renaming
-      QFile::remove(path + ".tmp");
+      const QStringList left = temporaries();
+      if (!left.isEmpty()) ++killed_mid_write;  // killed between writing and renaming
+      for (const QString& name : left) QFile::remove(dir.filePath(name));
       std::ifstream in(path.toStdString(), std::ios::binary);
       const std::string on_disk((std::istreambuf_iterator<char>(in)), {});
       QVERIFY2(on_disk == text_a || on_disk == text_b, "the project file is neither the old nor the new one");

@@ -1,6 +1,7 @@
 #include "keysketch/io/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 
 // For the interrupted-write tests only (tests/cli/interrupted_write_test.sh): KEYSKETCH_TEST_PAUSE_WRITE=half
 // stops after writing half the temporary, =rename after writing all of it but before the rename; either says so
-// on stderr and waits to be killed.
+// on stderr, naming the temporary, and waits to be killed.
 void PauseForTest(std::string_view when, const std::string& temporary) {
   const char* pause = std::getenv("KEYSKETCH_TEST_PAUSE_WRITE");
   if (!pause || when != pause) return;
@@ -40,7 +41,27 @@ bool WriteAll(int fd, std::string_view bytes) {
 
 std::string Reason(int error) { return std::string(" (") + std::strerror(error) + ")"; }
 
+// The process's umask, read without changing it (umask(2) can only set it, which would race with other threads
+// creating files); 022 where /proc does not say.
+mode_t CurrentUmask() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("Umask:", 0) == 0) return static_cast<mode_t>(std::strtoul(line.c_str() + 6, nullptr, 8));
+  }
+  return 022;
+}
+
+// The folder of `target` and the prefix of its temporaries there: "dir/.name." (hidden, and named for the target
+// so a leftover says whose it was).
+std::string TemporaryPrefix(const fs::path& target) {
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  return (folder / ("." + target.filename().string() + ".")).string();
+}
+
 }  // namespace
+
+std::string TemporaryPattern(const std::string& path) { return TemporaryPrefix(path) + "XXXXXX"; }
 
 Status WriteFileAtomically(const std::string& path, const std::string& bytes) {
   // A link is followed, so the file it names is replaced and the link stays. A device or a pipe (-o /dev/stdout)
@@ -59,17 +80,30 @@ Status WriteFileAtomically(const std::string& path, const std::string& bytes) {
     }
     return Status::Ok();
   }
-  // The temporary sits beside the target so the rename stays on one file system; it is flushed to the disk
-  // before the rename and the folder after, so a power cut also leaves the old or the new file.
-  const std::string temporary = target.string() + ".tmp";
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  // The temporary sits beside the target so the rename stays on one file system. Its name is new for every write
+  // (mkostemp: O_CREAT | O_EXCL, so nothing planted under it, a link included, is ever opened or followed), so
+  // two writers to one target never share one and whichever renames last leaves its whole file. It is flushed to
+  // the disk before the rename and the folder after, so a power cut also leaves the old or the new file.
+  std::string temporary = TemporaryPattern(target.string());
+  const int fd = ::mkostemp(temporary.data(), O_CLOEXEC);
   if (fd < 0) return Error{path + ": cannot write the file" + Reason(errno)};
+  // mkostemp makes it 0600; the new file gets the old one's permissions (and owner, where we may), or what a new
+  // file would get under the umask.
+  struct stat old {};
+  int error = 0;
+  if (::stat(target.c_str(), &old) == 0 && S_ISREG(old.st_mode)) {
+    // The owner first: fchown may clear set-user-ID bits that fchmod then sets back.
+    if (old.st_uid != ::geteuid() || old.st_gid != ::getegid()) (void)!::fchown(fd, old.st_uid, old.st_gid);
+    if (::fchmod(fd, old.st_mode & 07777) != 0) error = errno;
+  } else if (::fchmod(fd, 0666 & ~CurrentUmask()) != 0) {
+    error = errno;
+  }
   const std::string_view all(bytes);
-  bool ok = WriteAll(fd, all.substr(0, all.size() / 2));
+  bool ok = error == 0 && WriteAll(fd, all.substr(0, all.size() / 2));
   if (ok) PauseForTest("half", temporary);
   ok = ok && WriteAll(fd, all.substr(all.size() / 2));
-  int error = ok ? 0 : errno;
-  if (ok && ::fsync(fd) != 0 && errno != EINVAL) {  // EINVAL: a file (such as /dev/full) that cannot be synced
+  if (!ok && error == 0) error = errno;
+  if (ok && ::fsync(fd) != 0) {
     ok = false;
     error = errno;
   }
@@ -78,13 +112,13 @@ Status WriteFileAtomically(const std::string& path, const std::string& bytes) {
     error = errno;
   }
   if (!ok) {
-    fs::remove(temporary, ec);
+    ::unlink(temporary.c_str());
     return Error{path + ": cannot write the file" + Reason(error)};
   }
   PauseForTest("rename", temporary);
   if (::rename(temporary.c_str(), target.c_str()) != 0) {
     error = errno;
-    fs::remove(temporary, ec);
+    ::unlink(temporary.c_str());
     return Error{path + ": cannot write the file" + Reason(error)};
   }
   const std::string folder = target.has_parent_path() ? target.parent_path().string() : ".";

@@ -20,3 +20,9 @@ set_tests_properties(keysketch_eval_subset PROPERTIES SKIP_RETURN_CODE 77 TIMEOU
 add_test(NAME interrupted_write
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupted_write_test.sh $<TARGET_FILE:keysketch> ${CMAKE_SOURCE_DIR})
 set_tests_properties(interrupted_write PROPERTIES TIMEOUT 300)
+
+# Two writers to one target, 50 times: the file left is whole and is the file of a writer that exited 0.
+add_test(NAME concurrent_write
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_write_test.sh $<TARGET_FILE:keysketch> ${CMAKE_SOURCE_DIR}
+                 50)
+set_tests_properties(concurrent_write PROPERTIES TIMEOUT 120)

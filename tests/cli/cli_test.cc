@@ -75,6 +75,14 @@ std::string RaisedArmText() {
   return FigureText(joints, kHumanBones);
 }
 
+// The names in the folder, sorted (hidden ones too: a leftover temporary is ".NAME.XXXXXX").
+std::vector<std::string> Listing(const testing::TempDir& dir) {
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(dir.path())) files.push_back(entry.path().filename().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 TEST(CliTest, GoodFigure) {
   testing::TempDir dir;
   dir.Write("stand.json", HumanText());
@@ -382,7 +390,7 @@ TEST(CliTest, UnwritableOutputLeavesNoFile) {
   ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o taken"), {"taken: cannot write the file ("});
   EXPECT_TRUE(fs::is_directory(dir / "taken"));
   EXPECT_TRUE(fs::is_empty(dir / "taken"));
-  EXPECT_FALSE(fs::exists(fs::symlink_status(dir / "taken.tmp")));
+  EXPECT_EQ(Listing(dir), (std::vector<std::string>{"a.json", "taken"}));  // no temporary left
 }
 
 TEST(CliTest, KeyframesOverTheLimitAreRefusedBeforeAnyIsRead) {
@@ -398,15 +406,49 @@ TEST(CliTest, KeyframesOverTheLimitAreRefusedBeforeAnyIsRead) {
 }
 
 TEST(CliTest, FailedWriteKeepsTheOldFile) {
-  // The temporary is a link to /dev/full, so writing it fails as on a full disk: the old poses file stays whole.
-  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  // A file size limit of 1 KiB (SIGXFSZ ignored, so write fails with EFBIG as on a full disk): the poses file does
+  // not fit, the old one stays whole and the temporary is removed.
   testing::TempDir dir;
   dir.Write("a.json", HumanText());
   dir.Write("out.json", "old");
-  fs::create_symlink("/dev/full", dir / "out.json.tmp");
-  ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o out.json"), {"out.json: cannot write the file"});
+  ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o out.json",
+                               "bash -c 'trap \"\" XFSZ; ulimit -f 1; exec \"$0\" \"$@\"'"),
+                     {"out.json: cannot write the file (File too large)"});
   EXPECT_EQ(ReadText(dir / "out.json"), "old");
-  EXPECT_FALSE(fs::exists(fs::symlink_status(dir / "out.json.tmp")));
+  EXPECT_EQ(Listing(dir), (std::vector<std::string>{"a.json", "out.json"}));
+}
+
+// Issue 13: the temporary was the fixed name OUT.tmp, opened with O_CREAT | O_TRUNC, so a link planted there made
+// the write overwrite the file it named. Now the temporary is new for every write and nothing planted is followed.
+TEST(CliTest, LinkPlantedAtTheOldTemporaryNameIsNotFollowed) {
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  dir.Write("victim.txt", "precious");
+  fs::create_symlink(dir / "victim.txt", dir / "out.json.tmp");
+  fs::create_symlink(dir / "victim.txt", dir / ".out.json.tmp");
+  const Output o = Keysketch(dir, "reconstruct -q a.json -o out.json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_EQ(ReadText(dir / "victim.txt"), "precious");
+  EXPECT_EQ(json::parse(ReadText(dir / "out.json"))["keyframes"].size(), 1u);
+  EXPECT_TRUE(fs::is_symlink(dir / "out.json.tmp"));
+  EXPECT_EQ(Listing(dir), (std::vector<std::string>{".out.json.tmp", "a.json", "out.json", "out.json.tmp",
+                                                    "victim.txt"}));
+}
+
+// The temporary is made 0600; the file written gets the old file's permissions, or a new file's under the umask.
+TEST(CliTest, OutputKeepsItsPermissions) {
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  dir.Write("old.json", "old");
+  fs::permissions(dir / "old.json", fs::perms(0640));
+  ASSERT_EQ(Keysketch(dir, "reconstruct -q a.json -o old.json").exit_code, 0);
+  EXPECT_EQ(fs::status(dir / "old.json").permissions(), fs::perms(0640));
+  ASSERT_EQ(Keysketch(dir, "reconstruct -q a.json -o new.json", "bash -c 'umask 027; exec \"$0\" \"$@\"'").exit_code,
+            0);
+  EXPECT_EQ(fs::status(dir / "new.json").permissions(), fs::perms(0640));
+  ASSERT_EQ(Keysketch(dir, "reconstruct -q a.json -o new2.json", "bash -c 'umask 022; exec \"$0\" \"$@\"'").exit_code,
+            0);
+  EXPECT_EQ(fs::status(dir / "new2.json").permissions(), fs::perms(0644));
 }
 
 // "prlimit --as=BYTES --" to cap a run's memory, or nothing under AddressSanitizer, which reserves terabytes of

@@ -14,7 +14,8 @@ fail() { echo "FAILED: $*" >&2; exit 1; }
 passed=0
 
 # Runs keysketch paused at $1 (half or rename) with the remaining arguments, waits until it says it is paused,
-# and kills it.
+# and kills it; $temporary is then the temporary it was writing, as its "paused writing" line names it (a new
+# ".NAME.XXXXXX" beside the target for every write).
 kill_while_writing() {
   local when=$1; shift
   rm -f paused.err  # else the last run's "paused" line could be read before this run truncates the file
@@ -27,6 +28,8 @@ kill_while_writing() {
   done
   kill -KILL $pid
   wait $pid 2>/dev/null && fail "$* was not killed"
+  temporary=$(sed -n 's/^keysketch: paused writing \(.*\) ([a-z]*)$/\1/p' paused.err)
+  [[ -f $temporary ]] || fail "$* paused writing '$temporary', which is not there: $(cat paused.err)"
   true
 }
 
@@ -42,22 +45,28 @@ for target in poses.json anim.glb anim.bvh; do
   cp "$target" old
   kill_while_writing half reconstruct "${figures[@]}" -q -o "$target"
   cmp -s "$target" old || fail "$target changed after a kill halfway through writing"
-  part=$(size "$target.tmp")
-  ((part > 0 && part < full)) || fail "$target.tmp is $part bytes of $full: the kill did not come halfway"
+  [[ $(basename "$temporary") == .$target.?????? ]] || fail "the temporary $temporary is not .$target.XXXXXX"
+  part=$(size "$temporary")
+  ((part > 0 && part < full)) || fail "$temporary is $part bytes of $full: the kill did not come halfway"
+  half=$temporary
 
   # Killed after the temporary is complete, before the rename: the old file still stays.
   kill_while_writing rename reconstruct "${figures[@]}" -q -o "$target"
   cmp -s "$target" old || fail "$target changed after a kill before the rename"
-  (($(size "$target.tmp") == full)) || fail "$target.tmp is not complete before the rename"
+  (($(size "$temporary") == full)) || fail "$temporary is not complete before the rename"
+  [[ $temporary != "$half" && -f $half ]] || fail "the second write reused the first one's temporary $half"
+  rm -f "$half" "$temporary"  # a killed run leaves its temporary; nothing else removes it
 
   # The next run replaces the old file with the whole new one and leaves no temporary.
   "$keysketch" reconstruct "${figures[@]}" -q -o "$target"
   cmp -s "$target" "full-$target" || fail "$target is not the whole new file after a normal run"
-  [[ ! -e $target.tmp ]] || fail "$target.tmp left behind by a normal run"
+  leftovers=(.$target.*)
+  [[ ! -e ${leftovers[0]} ]] || fail "${leftovers[*]} left behind by a normal run"
 
   # Killed while writing a file that did not exist: nothing appears under its name.
   kill_while_writing half reconstruct "${figures[@]}" -q -o "new-$target"
   [[ ! -e new-$target ]] || fail "new-$target appeared after a kill"
+  rm -f "$temporary"
   passed=$((passed + 1))
 done
 
@@ -67,7 +76,7 @@ cp anim.glb old.glb
 kill_while_writing half export poses.json -q -o anim.glb --fps 30
 cmp -s anim.glb old.glb || fail "anim.glb changed after export was killed"
 passed=$((passed + 1))
-rm -f ./*.tmp  # what the kills left; the failed runs below must leave none of their own
+rm -f "$temporary"  # what the kill left; the failed runs below must leave none of their own
 
 # A failed export: exit status 2, one line, the old file untouched and no temporary, or no file at all.
 expect_refusal() {
@@ -78,7 +87,8 @@ expect_refusal() {
   [[ $status == 2 ]] || fail "$* exited $status, not 2"
   [[ $err == *"$pattern"* && $(printf '%s\n' "$err" | wc -l) == 1 ]] || fail "$* said '$err', not one line with '$pattern'"
   if [[ -e before ]]; then cmp -s "$target" before || fail "$* changed $target"; else [[ ! -e $target ]] || fail "$* left $target"; fi
-  [[ ! -e $target.tmp ]] || fail "$* left $target.tmp"
+  local leftovers=("$(dirname "$target")"/.$(basename "$target").*)
+  [[ ! -e ${leftovers[0]} ]] || fail "$* left ${leftovers[*]}"
   passed=$((passed + 1))
 }
 # The last keyframe lacks a joint: found only after every other keyframe was read.

@@ -33,7 +33,8 @@ expect_refusal() {
   err=$("$@" 2>&1 >/dev/null) || status=$?
   [[ $status == 2 ]] || fail "$* exited $status, not 2"
   [[ $err == *"$pattern"* ]] || fail "$* said '$err', not '$pattern'"
-  [[ ! -e $target && ! -e $target.tmp ]] || fail "$* left $target behind"
+  local leftovers=("$(dirname "$target")"/.$(basename "$target").*)  # a temporary: .NAME.XXXXXX
+  [[ ! -e $target && ! -e ${leftovers[0]} ]] || fail "$* left $target behind"
 }
 expect_refusal "$out/bad.glb" "must increase" "$keysketch" export "$out/poses.json" -o "$out/bad.glb" --timing 0,5,5,9,10,11,12,13
 expect_refusal "$out/bad.glb" "8 keyframes" "$keysketch" export "$out/poses.json" -o "$out/bad.glb" --timing 0,5
