@@ -1,7 +1,14 @@
 // keysketch: from drawn stick figures to ranked 3D poses, on the command line.
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
 #include <iostream>
 #include <map>
+#include <new>
+#include <streambuf>
 #include <string>
 
 #include "commands.h"
@@ -16,7 +23,78 @@ std::string& keysketch::cli::CommandLine() {
   return line;
 }
 
+namespace {
+
+// A standard stream the caller closed (`>&-`) gets /dev/null opened the wrong way round in its place: writes fail
+// with EBADF as they would on the closed descriptor, and the first file keysketch opens cannot become descriptor 1
+// and receive what is printed.
+void KeepStandardStreamsClosed() {
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    const int null = ::open("/dev/null", (fd == 0 ? O_WRONLY : O_RDONLY) | O_CLOEXEC);
+    if (null >= 0 && null != fd) {
+      ::dup2(null, fd);
+      ::close(null);
+    }
+  }
+}
+
+// Standard output for std::cout, written with write(2) so the first error is kept with its errno: stdio's own
+// buffer loses why a write failed by the time the failure shows. After an error nothing more is written.
+class StdoutBuffer : public std::streambuf {
+ public:
+  StdoutBuffer() { setp(buffer_, buffer_ + sizeof buffer_); }
+  int error() const { return error_; }
+
+ protected:
+  int overflow(int c) override {
+    if (!Flush()) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return Flush() ? 0 : -1; }
+
+ private:
+  bool Flush() {
+    const char* p = pbase();
+    size_t n = static_cast<size_t>(pptr() - pbase());
+    setp(buffer_, buffer_ + sizeof buffer_);
+    while (n > 0 && error_ == 0) {
+      const ssize_t written = ::write(STDOUT_FILENO, p, n);
+      if (written < 0 && errno == EINTR) continue;
+      if (written <= 0) {
+        error_ = written < 0 ? errno : EIO;
+        break;
+      }
+      p += written;
+      n -= static_cast<size_t>(written);
+    }
+    return error_ == 0;
+  }
+
+  char buffer_[1 << 16];
+  int error_ = 0;
+};
+
+// Whatever a command printed must have reached standard output: `keysketch reconstruct ... -o - > /dev/full` once
+// exited 0 having written nothing. Status 2 and one line when it did not (unless the command failed already: its
+// own line is the one to read).
+int CheckStandardOutput(int code, const StdoutBuffer& out) {
+  std::cout.flush();
+  if (out.error() == 0 || code != 0) return code;
+  return keysketch::cli::Fail(std::string("cannot write to standard output (") + std::strerror(out.error()) + ")");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  KeepStandardStreamsClosed();
+  // Never destroyed: std::cout is flushed at exit, after main's statics are gone.
+  auto* const out = new StdoutBuffer;
+  std::cout.rdbuf(out);
   for (int i = 0; i < argc; ++i) {
     keysketch::cli::CommandLine() += (i ? " " : "") + std::string(i ? argv[i] : "keysketch");
   }
@@ -45,6 +123,16 @@ int main(int argc, char** argv) {
     std::cerr << "keysketch: " << message << " (see " << help << " --help)\n";
     return e.get_exit_code();
   }
-  for (const CLI::App* sub : app.get_subcommands()) return actions.at(sub)();
+  for (const CLI::App* sub : app.get_subcommands()) {
+    // Every reader is bounded, but a bound is not a promise that memory is there: running out is one line and
+    // status 2 like any other failure, never an abort with std::bad_alloc.
+    int code = 2;
+    try {
+      code = actions.at(sub)();
+    } catch (const std::bad_alloc&) {
+      code = keysketch::cli::Fail("out of memory while running `keysketch " + sub->get_name() + "`");
+    }
+    return CheckStandardOutput(code, *out);
+  }
   return 1;
 }

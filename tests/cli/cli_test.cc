@@ -479,5 +479,45 @@ TEST(CliTest, DevicesAndPipesAreRefusedUnread) {
   EXPECT_FALSE(fs::exists(dir / "out.json"));
 }
 
+// Every reader is bounded, but memory can still run out: std::bad_alloc is one line and status 2, not an abort.
+TEST(CliTest, OutOfMemoryIsOneLine) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "no address-space cap under AddressSanitizer";
+#endif
+  testing::TempDir dir;
+  json figure = json::parse(HumanText());
+  figure["source"] = std::string(60'000'000, 'x');  // within the 64 MiB a JSON file may have
+  dir.Write("big.json", figure.dump());
+  const Output o = Keysketch(dir, "poses big.json", AddressSpaceCap(350'000'000));
+  if (o.exit_code == 127 && o.err.find("error while loading shared libraries") != std::string::npos) {
+    GTEST_SKIP() << "350 MB of address space are too few to start keysketch here: " << o.err;
+  }
+  ExpectOneLineError(o, {"keysketch: out of memory while running `keysketch poses`"});
+}
+
+// Issue 13: a write error on standard output was ignored (`reconstruct ... -o - > /dev/full` exited 0). What a
+// command prints must arrive; when it cannot, one line and status 2.
+TEST(CliTest, WriteErrorsOnStandardOutputAreReported) {
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  for (const std::string command : {"reconstruct a.json -o -", "reconstruct a.json -o out.json", "poses a.json",
+                                     "poses --json a.json"}) {
+    SCOPED_TRACE(command);
+    const Output full = Keysketch(dir, command + " >/dev/full");
+    EXPECT_EQ(full.exit_code, 2);
+    EXPECT_EQ(full.err, "keysketch: cannot write to standard output (No space left on device)\n");
+    const Output closed = Keysketch(dir, command + " >&-");
+    EXPECT_EQ(closed.exit_code, 2);
+    EXPECT_EQ(closed.err, "keysketch: cannot write to standard output (Bad file descriptor)\n");
+  }
+  // With stdout closed, the poses file opened for writing must not become descriptor 1 and take the tables.
+  const Output quiet = Keysketch(dir, "reconstruct -q a.json -o out.json >&-");
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.err;  // nothing to print, nothing lost
+  EXPECT_EQ(json::parse(ReadText(dir / "out.json"))["keyframes"].size(), 1u);
+  const Output tables = Keysketch(dir, "reconstruct a.json -o tables.json >&-");
+  EXPECT_EQ(tables.exit_code, 2);
+  EXPECT_EQ(json::parse(ReadText(dir / "tables.json"))["keyframes"].size(), 1u);
+}
+
 }  // namespace
 }  // namespace keysketch
