@@ -1,5 +1,9 @@
 #include "cli_options.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 
@@ -83,6 +87,49 @@ Result<SequenceOptions> ToSequenceOptions(const CommonOptions& options) {
     out.scale = ScaleOptions{ScaleMode::kGiven, s};
   }
   return out;
+}
+
+std::vector<std::string> CommonInputs(const CommonOptions& options) {
+  std::vector<std::string> inputs = {io::TemplateFilePath(options.template_name, TemplateDir())};
+  if (options.lengths != "template" && options.lengths != "longest") inputs.push_back(options.lengths);
+  if (options.prior == "auto") {
+    inputs.push_back(TemplateDir() + "/" + options.template_name + ".prior.json");
+  } else if (options.prior != "none") {
+    inputs.push_back(options.prior);
+  }
+  return inputs;
+}
+
+std::vector<std::string> FilesIn(const std::string& folder, const std::string& extension) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->path().extension() == extension) files.push_back(it->path().string());
+  }
+  return files;
+}
+
+void AddForceOption(CLI::App* command, bool* force) {
+  command->add_flag("--force", *force, "Replace an output file even when it is read-only");
+}
+
+Status CheckOutput(const std::string& output, const std::vector<std::string>& inputs, bool force) {
+  if (output.empty() || output == "-") return Status::Ok();
+  struct stat s {};
+  if (::stat(output.c_str(), &s) != 0) return Status::Ok();  // nothing there yet (or unreachable: the write says)
+  if (!S_ISREG(s.st_mode)) return Status::Ok();               // a folder fails at the write; a device is written to
+  for (const std::string& input : inputs) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(output, input, ec) && !ec) {
+      const std::string same = input == output ? "" : " (" + input + ")";
+      return Error{output + ": is also an input" + same + "; writing it would replace what is read"};
+    }
+  }
+  // Mode bits, not access(2): as root access(W_OK) always succeeds, yet a 0444 file says "do not replace me".
+  const bool read_only = (s.st_mode & 0222) == 0 || (::geteuid() != 0 && ::access(output.c_str(), W_OK) != 0 &&
+                                                     errno == EACCES);
+  if (read_only && !force) return Error{output + ": is read-only; pass --force to replace it"};
+  return Status::Ok();
 }
 
 }  // namespace keysketch::cli

@@ -35,4 +35,19 @@ Result<SequenceOptions> ToSequenceOptions(const CommonOptions& options);
 // when it exists; none gives an empty prior; anything else is a prior file.
 Result<DirectionPrior> LoadPrior(const CommonOptions& options, const Skeleton& skeleton);
 
+// What a command reads besides its figures, for CheckOutput: the template file, a --lengths rest-pose figure and
+// a --prior file (the bundled prior too, when --prior auto would load it).
+std::vector<std::string> CommonInputs(const CommonOptions& options);
+// The files of `folder` (not below it) ending in `extension`, as a reader of the whole folder reads them.
+std::vector<std::string> FilesIn(const std::string& folder, const std::string& extension);
+
+// Adds --force (replace a read-only output) to a subcommand that writes files.
+void AddForceOption(CLI::App* command, bool* force);
+
+// Called by every command before it writes `output`: refuses an output that is one of `inputs` (the same file, also
+// through a link or another name: "a.json: is also an input; writing it would replace what is read"), and a
+// read-only output (no write permission bit, as root too) unless `force`. Standard output ("-"), an output that
+// does not exist yet and a device or pipe always pass; so does an empty name (no output).
+Status CheckOutput(const std::string& output, const std::vector<std::string>& inputs, bool force);
+
 }  // namespace keysketch::cli

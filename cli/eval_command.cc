@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "keysketch/eval/evaluation.h"
 #include "keysketch/io/atomic_file.h"
+#include "keysketch/io/template_file.h"
 
 namespace keysketch::cli {
 namespace {
@@ -18,9 +19,17 @@ struct EvalOptions {
   std::string json;
   std::string markdown;
   bool quiet = false;
+  bool force = false;
 };
 
 int RunEval(EvalOptions o, const std::string& command_line) {
+  // The clips (a clip, or a folder whose .bvh files are read), the maps and the template are what is read.
+  std::vector<std::string> inputs = FilesIn(o.eval.maps, ".json");
+  inputs.push_back(o.eval.clips);
+  inputs.push_back(io::TemplateFilePath(o.template_name, TemplateDir()));
+  for (const std::string& output : {o.json, o.markdown}) {
+    if (Status ok = CheckOutput(output, inputs, o.force); !ok) return Fail(ok.error());
+  }
   Result<Skeleton> skeleton = LoadTemplate(o.template_name);
   if (!skeleton) return Fail(skeleton.error());
   if (o.selection == "even") {
@@ -94,6 +103,7 @@ Action RegisterEval(CLI::App* app) {
   command->add_option("--json", o->json, "Also write the report as JSON here");
   command->add_option("--markdown", o->markdown, "Also write the Markdown report here");
   command->add_flag("-q,--quiet", o->quiet, "No progress lines");
+  AddForceOption(command, &o->force);
   return [o] { return RunEval(*o, CommandLine()); };
 }
 

@@ -16,6 +16,7 @@ struct ExportCommandOptions {
   std::string output;
   ExportOptions animation;
   bool quiet = false;
+  bool force = false;
 };
 
 int RunExport(const ExportCommandOptions& o) {
@@ -25,6 +26,9 @@ int RunExport(const ExportCommandOptions& o) {
     Result<std::string> from_file = io::ReadPosesTemplateName(o.poses);
     if (!from_file) return Fail(from_file.error());
     name = *from_file;
+  }
+  if (Status ok = CheckOutput(o.output, {o.poses, io::TemplateFilePath(name, TemplateDir())}, o.force); !ok) {
+    return Fail(ok.error());
   }
   Result<Skeleton> skeleton = io::LoadSkeleton(name, TemplateDir());
   if (!skeleton) return Fail(skeleton.error());
@@ -50,6 +54,7 @@ Action RegisterExport(CLI::App* app) {
                       "Template skeleton (default: the one the poses file names)");
   AddExportOptions(command, &options->animation);
   command->add_flag("-q,--quiet", options->quiet, "Print nothing but errors");
+  AddForceOption(command, &options->force);
   return [options] { return RunExport(*options); };
 }
 

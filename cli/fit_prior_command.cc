@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "keysketch/core/direction_prior_fitter.h"
 #include "keysketch/io/atomic_file.h"
+#include "keysketch/io/template_file.h"
 #include "keysketch/io/bvh.h"
 #include "keysketch/io/mocap_map.h"
 #include "keysketch/io/prior_file.h"
@@ -20,6 +21,7 @@ struct FitPriorOptions {
   std::string output;
   double kernel_deg = 12;
   int stride = 4;
+  bool force = false;
 };
 
 int RunFitPrior(const FitPriorOptions& o) {
@@ -34,6 +36,10 @@ int RunFitPrior(const FitPriorOptions& o) {
     if (!listed) return Fail(listed.error());
     files.insert(files.end(), listed->begin(), listed->end());
   }
+  std::vector<std::string> inputs = FilesIn(o.maps, ".json");
+  inputs.push_back(io::TemplateFilePath(o.template_name, TemplateDir()));
+  for (const fs::path& file : files) inputs.push_back(file.string());
+  if (Status ok = CheckOutput(o.output, inputs, o.force); !ok) return Fail(ok.error());
   DirectionPriorFitter fitter(*skeleton, o.kernel_deg);
   std::vector<std::string> names;
   for (size_t i = 0; i < files.size(); ++i) {
@@ -69,6 +75,7 @@ Action RegisterFitPrior(CLI::App* app) {
   command->add_option("--maps", o->maps, "Folder of joint maps (docs/mocap-maps.md)")->capture_default_str();
   command->add_option("--kernel", o->kernel_deg, "Kernel spread, degrees")->capture_default_str()->check(CLI::Range(1.0, 90.0));
   command->add_option("--stride", o->stride, "Use every Nth frame")->capture_default_str()->check(CLI::Range(1, 1000));
+  AddForceOption(command, &o->force);
   return [o] { return RunFitPrior(*o); };
 }
 

@@ -33,11 +33,16 @@ struct ReconstructOptions {
   bool quiet = false;
   bool no_optimize = false;
   bool verbose = false;
+  bool force = false;
   OptimizerOptions optimizer;
   std::string ink;  // for page images among the inputs
 };
 
 int RunReconstruct(const ReconstructOptions& o) {
+  std::vector<std::string> inputs = CommonInputs(o.common);
+  inputs.insert(inputs.end(), o.figures.begin(), o.figures.end());
+  if (!o.choices.empty()) inputs.push_back(o.choices);
+  if (Status output = CheckOutput(o.output, inputs, o.force); !output) return Fail(output.error());
   Result<Skeleton> skeleton = LoadTemplate(o.common.template_name);
   if (!skeleton) return Fail(skeleton.error());
   Result<SequenceOptions> options = ToSequenceOptions(o.common);
@@ -144,6 +149,7 @@ Action RegisterReconstruct(CLI::App* app) {
   command->add_option("--ink", options->ink, "For page images: read only ink of this colour (see keysketch scan)");
   command->add_flag("--flips", options->flips, "Also print each keyframe's single-bone flips");
   command->add_flag("-q,--quiet", options->quiet, "Print nothing but errors and warnings");
+  AddForceOption(command, &options->force);
   command->add_option("--squash", options->optimizer.squashiness,
                       "Squashiness of the bones in the optimization: 0 rigid (template lengths), 1 follow the drawing")
       ->capture_default_str()

@@ -8,6 +8,7 @@
 #include "cli_options.h"
 #include "commands.h"
 #include "keysketch/io/atomic_file.h"
+#include "keysketch/io/template_file.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/scan/scan.h"
 #include "scan_input.h"
@@ -58,6 +59,7 @@ struct ScanCommandOptions {
   std::string output;
   std::string debug;
   std::string ink;
+  bool force = false;
 };
 
 // out.json for one figure; out-1.json, out-2.json... for several.
@@ -68,6 +70,10 @@ std::string OutputPath(const std::string& output, size_t k, size_t count) {
 }
 
 int RunScan(const ScanCommandOptions& o) {
+  const std::vector<std::string> inputs = {o.image, io::TemplateFilePath(o.common.template_name, TemplateDir())};
+  for (const std::string& output : {o.output, o.debug}) {
+    if (Status ok = CheckOutput(output, inputs, o.force); !ok) return Fail(ok.error());
+  }
   Result<Skeleton> skeleton = LoadTemplate(o.common.template_name);
   if (!skeleton) return Fail(skeleton.error());
   std::error_code absent_before;
@@ -85,6 +91,10 @@ int RunScan(const ScanCommandOptions& o) {
     if (count != 1) return Fail(o.image + ": the page holds " + std::to_string(count) + " figures; give -o FILE.json");
     std::cout << io::FigureToJson(page->figures[0]);
     return 0;
+  }
+  // Several figures write NAME-1.json, NAME-2.json...: each is checked before any is written.
+  for (size_t k = 0; !o.output.empty() && k < count; ++k) {
+    if (Status ok = CheckOutput(OutputPath(o.output, k, count), inputs, o.force); !ok) return Fail(ok.error());
   }
   if (!page->rectified.empty()) std::cout << page->rectified << "\n";
   for (size_t k = 0; k < count; ++k) {
@@ -121,6 +131,7 @@ Action RegisterScan(CLI::App* app) {
   command->add_option("--ink", options->ink,
                       "Read only ink of this colour: red, orange, yellow, green, cyan, blue, purple, magenta or a "
                       "hue in degrees (default: dark ink)");
+  AddForceOption(command, &options->force);
   return [options] { return RunScan(*options); };
 }
 

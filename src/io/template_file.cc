@@ -262,8 +262,12 @@ Result<RawTemplate> ReadTemplate(const std::string& path) {
   return TemplateParser(path).Parse(*j);
 }
 
+std::string TemplateFilePath(const std::string& name_or_path, const std::string& template_dir) {
+  return LooksLikePath(name_or_path) ? name_or_path : template_dir + "/" + name_or_path + ".json";
+}
+
 Result<Skeleton> LoadSkeleton(const std::string& name_or_path, const std::string& template_dir) {
-  const std::string path = LooksLikePath(name_or_path) ? name_or_path : template_dir + "/" + name_or_path + ".json";
+  const std::string path = TemplateFilePath(name_or_path, template_dir);
   Result<RawTemplate> raw = ReadTemplate(path);
   if (!raw) {
     if (!LooksLikePath(name_or_path) && raw.error().find("cannot open") != std::string::npos) {

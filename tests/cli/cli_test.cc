@@ -519,5 +519,69 @@ TEST(CliTest, WriteErrorsOnStandardOutputAreReported) {
   EXPECT_EQ(json::parse(ReadText(dir / "tables.json"))["keyframes"].size(), 1u);
 }
 
+// Issue 13: `reconstruct a.json b.json -o a.json` replaced a drawing with the poses. Every input of every command
+// that writes is refused as its output, also through a link; nothing is read or written.
+TEST(CliTest, AnOutputThatIsAnInputIsRefused) {
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  dir.Write("b.json", RaisedArmText());
+  dir.Write("choices.json", R"({"keysketch_choices": 1, "keyframes": []})");
+  dir.Write("human.json", ReadText(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.json"));
+  dir.Write("prior.json", "{}");
+  dir.Write("page.png", "not really a page");
+  dir.Write("poses.bvh", "{}");
+  dir.Write("clip.bvh", "HIERARCHY");
+  fs::create_symlink("a.json", dir / "link.json");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"reconstruct a.json b.json -o a.json", "a.json: is also an input; writing it would replace what is read"},
+      {"reconstruct a.json b.json -o b.json --force", "b.json: is also an input"},
+      {"reconstruct a.json -o link.json", "link.json: is also an input (a.json)"},
+      {"reconstruct ./a.json -o a.json", "a.json: is also an input (./a.json)"},
+      {"reconstruct a.json --choices choices.json -o choices.json", "choices.json: is also an input"},
+      {"reconstruct a.json --lengths b.json -o b.json", "b.json: is also an input"},
+      {"reconstruct a.json -t human.json --prior none -o human.json", "human.json: is also an input"},
+      {"reconstruct a.json --prior prior.json -o prior.json", "prior.json: is also an input"},
+      {"reconstruct page.png -o page.png", "page.png: is also an input"},
+      {"scan page.png -o page.png", "page.png: is also an input"},
+      {"scan page.png --debug page.png", "page.png: is also an input"},
+      {"scan page.png -t human.json -o human.json", "human.json: is also an input"},
+      {"export poses.bvh -t human -o poses.bvh", "poses.bvh: is also an input"},
+      {"fit-prior clip.bvh -o clip.bvh", "clip.bvh: is also an input"},
+      {"eval clip.bvh --json clip.bvh", "clip.bvh: is also an input"},
+  };
+  std::vector<std::pair<std::string, std::string>> before;
+  for (const std::string& name : Listing(dir)) before.emplace_back(name, ReadText(dir / name));
+  for (const auto& [command, message] : cases) {
+    SCOPED_TRACE(command);
+    ExpectOneLineError(Keysketch(dir, command), {message});
+  }
+  std::vector<std::pair<std::string, std::string>> after;
+  for (const std::string& name : Listing(dir)) after.emplace_back(name, ReadText(dir / name));
+  EXPECT_EQ(after, before);  // every file as it was, and no new one
+}
+
+// A read-only output (no write bit, so also as root) is not replaced without --force; with it, it is, and keeps
+// its mode.
+TEST(CliTest, AReadOnlyOutputNeedsForce) {
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  dir.Write("out.json", "old");
+  fs::permissions(dir / "out.json", fs::perms(0444));
+  ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o out.json"),
+                     {"out.json: is read-only; pass --force to replace it"});
+  EXPECT_EQ(ReadText(dir / "out.json"), "old");
+  const Output forced = Keysketch(dir, "reconstruct -q a.json -o out.json --force");
+  ASSERT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_EQ(json::parse(ReadText(dir / "out.json"))["keyframes"].size(), 1u);
+  EXPECT_EQ(fs::status(dir / "out.json").permissions(), fs::perms(0444));
+  // The same helper guards every command that writes.
+  dir.Write("anim.bvh", "old");
+  fs::permissions(dir / "anim.bvh", fs::perms(0444));
+  ExpectOneLineError(Keysketch(dir, "export out.json -o anim.bvh"), {"anim.bvh: is read-only; pass --force"});
+  EXPECT_EQ(ReadText(dir / "anim.bvh"), "old");
+  ASSERT_EQ(Keysketch(dir, "export out.json -q -o anim.bvh --force").exit_code, 0);
+  EXPECT_THAT(ReadText(dir / "anim.bvh"), StartsWith("HIERARCHY"));
+}
+
 }  // namespace
 }  // namespace keysketch
