@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "keysketch/io/figure_file.h"
+#include "keysketch/io/message_text.h"
 #include "keysketch/io/prior_file.h"
 #include "keysketch/io/template_file.h"
 
@@ -82,7 +83,8 @@ Result<SequenceOptions> ToSequenceOptions(const CommonOptions& options) {
     char* end = nullptr;
     const double s = std::strtod(options.scale.c_str(), &end);
     if (end == options.scale.c_str() || *end != '\0' || !(s > 0) || !std::isfinite(s)) {
-      return Error{"--scale: '" + options.scale + "' is not auto, taylor, robust or a positive number"};
+      return Error{"--scale: " + io::QuoteForMessage(options.scale) +
+                   " is not auto, taylor, robust or a positive number"};
     }
     out.scale = ScaleOptions{ScaleMode::kGiven, s};
   }

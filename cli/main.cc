@@ -12,9 +12,12 @@
 #include <string>
 
 #include "commands.h"
+#include "keysketch/io/message_text.h"
 
 int keysketch::cli::Fail(const std::string& message) {
-  std::cerr << "keysketch: " << message << "\n";
+  // The readers quote what they show of a file short and escaped; this holds for every message whatever it says
+  // (a path or an option value as typed, too): one line, of bounded length.
+  std::cerr << "keysketch: " << keysketch::io::ForMessage(message, keysketch::io::kMaxMessageChars) << "\n";
   return 2;
 }
 

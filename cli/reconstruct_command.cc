@@ -86,7 +86,9 @@ int RunReconstruct(const ReconstructOptions& o) {
   std::optional<OptimizationResult> optimized;
   std::optional<ProblemSize> size;
   if (!o.no_optimize) {
-    Result<KeyframeOptimizer> optimizer = KeyframeOptimizer::Create(*skeleton, *keys, o.optimizer);
+    OptimizerOptions optimizer_options = o.optimizer;
+    optimizer_options.library_logs = o.verbose;
+    Result<KeyframeOptimizer> optimizer = KeyframeOptimizer::Create(*skeleton, *keys, optimizer_options);
     if (!optimizer) return Fail(optimizer.error());
     optimized = optimizer->Solve();
     size = optimizer->size();
@@ -167,7 +169,8 @@ Action RegisterReconstruct(CLI::App* app) {
   command->add_flag("--no-optimize", options->no_optimize,
                     "Keep the chosen poses as reconstructed: no optimization over the keyframes");
   command->add_flag("-v,--verbose", options->verbose,
-                    "Print each optimization term's cost before and after, and the solver's summary line");
+                    "Print each optimization term's cost before and after, the solver's summary line and its own log "
+                    "lines");
   return [options] { return RunReconstruct(*options); };
 }
 

@@ -9,6 +9,7 @@ add_library(keysketch_io
   choices_file.cc
   figure_file.cc
   json_file.cc
+  message_text.cc
   mocap_map.cc
   poses_file.cc
   project_file.cc

@@ -22,6 +22,7 @@
 #include <system_error>
 
 #include "keysketch/io/limits.h"
+#include "keysketch/io/message_text.h"
 #include "keysketch/io/read_file.h"
 
 namespace keysketch::io {
@@ -160,13 +161,10 @@ bool IsStructureWord(std::string_view word) {
          word == "OFFSET" || word == "CHANNELS" || word == "MOTION";
 }
 
-// A token quoted for a message, cut short so a binary blob cannot flood the message.
+// A token quoted for a message as every message quotes (io/message_text.h): cut short, control bytes escaped.
 std::string Quoted(const Token& token) {
   if (token.end()) return "end of file (truncated file?)";
-  constexpr size_t kMaxShown = 40;
-  std::string shown(token.text.substr(0, kMaxShown));
-  if (token.text.size() > kMaxShown) shown += "...";
-  return "'" + shown + "'";
+  return QuoteForMessage(token.text);
 }
 
 class Parser {
@@ -198,8 +196,8 @@ class Parser {
   // "JOINT LeftArm" for messages.
   std::string Describe(int joint) const {
     const BvhJoint& j = clip_.joints[joint];
-    if (j.end_site) return "End Site of " + clip_.joints[j.parent].name;
-    return std::string(j.parent < 0 ? "ROOT " : "JOINT ") + j.name;
+    if (j.end_site) return "End Site of " + ForMessage(clip_.joints[j.parent].name);
+    return std::string(j.parent < 0 ? "ROOT " : "JOINT ") + ForMessage(j.name);
   }
 
   // Parses one ROOT, JOINT or End Site from its keyword (already read) to its closing brace.
@@ -218,7 +216,7 @@ class Parser {
         if (!joint.name.empty()) joint.name += ' ';
         joint.name += lexer_.Next().text;
       }
-      if (joint.name.empty()) return Fail(keyword.line, "expected a name after " + std::string(keyword.text));
+      if (joint.name.empty()) return Fail(keyword.line, "expected a name after " + ForMessage(keyword.text));
       // Names appear in every later message about the joint; a binary blob must not.
       if (joint.name.size() > kMaxNameLength) {
         return Fail(keyword.line, "joint name longer than " + std::to_string(kMaxNameLength) + " characters");

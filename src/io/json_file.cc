@@ -1,5 +1,6 @@
 #include "keysketch/io/json_file.h"
 
+#include "keysketch/io/message_text.h"
 #include "keysketch/io/read_file.h"
 
 #include <algorithm>
@@ -46,6 +47,7 @@ class ErrorLocator : public nlohmann::json::json_sax_t {
   }
 
   // The message after "[json.exception.parse_error.101] parse error at line 1, column 7: ".
+  // What nlohmann quotes ("last read: '...'") is the file's text, of any length: quoted as every message quotes.
   std::string Reason() const {
     std::string reason = what_;
     const size_t tag = reason.find("] ");
@@ -54,7 +56,13 @@ class ErrorLocator : public nlohmann::json::json_sax_t {
       const size_t colon = reason.find(": ");
       if (colon != std::string::npos) reason = reason.substr(colon + 2);
     }
-    return reason;
+    const std::string last_read = "; last read: '";
+    if (const size_t at = reason.find(last_read); at != std::string::npos && reason.back() == '\'') {
+      const size_t from = at + last_read.size();
+      return ForMessage(reason.substr(0, at), 4 * kMaxQuotedChars) + "; last read: " +
+             QuoteForMessage(std::string_view(reason).substr(from, reason.size() - 1 - from));
+    }
+    return ForMessage(reason, 4 * kMaxQuotedChars);
   }
   // 0-based offset of the offending character: syntax errors point just past it, a number overflow just past the
   // number.
@@ -94,35 +102,23 @@ Result<nlohmann::json> ParseJson(const std::string& text, const std::string& nam
   }
   const std::string place = name + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
   if (locator.number_overflow()) {
-    return Error{place + "number " + locator.token() + " is out of range (not a finite number)"};
+    return Error{place + "number " + ForMessage(locator.token()) + " is out of range (not a finite number)"};
   }
   return Error{place + "not valid JSON: " + locator.Reason()};
 }
 
-namespace {
-
-// Keys and strings from the file are quoted in messages; a control character in one (a JSON "\n") must not break
-// the message's single line, so it is shown escaped.
-std::string OneLine(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u >= 0x20 && u != 0x7f) {
-      out += c;
-    } else if (c == '\n') {
-      out += "\\n";
-    } else {
-      static const char* hex = "0123456789abcdef";
-      out += std::string("\\x") + hex[u >> 4] + hex[u & 15];
-    }
-  }
-  return out;
-}
-
-}  // namespace
-
 bool JsonReader::Fail(const std::string& place, const std::string& reason) {
-  if (error_.empty()) error_ = file_ + ": " + OneLine(place.empty() ? "/" : place) + ": " + OneLine(reason);
+  if (!error_.empty()) return false;
+  // Keys and strings from the file appear in the place and the reason: each key is shown as ForMessage shows it
+  // (a control character in a JSON "\n" must not break the message's single line), the reason whole up to a few
+  // quoted values' worth.
+  std::string shown_place;
+  for (size_t start = 1; start <= place.size();) {
+    const size_t end = std::min(place.find('/', start), place.size());
+    shown_place += "/" + ForMessage(std::string_view(place).substr(start, end - start));
+    start = end + 1;
+  }
+  error_ = file_ + ": " + (shown_place.empty() ? "/" : shown_place) + ": " + ForMessage(reason, 4 * kMaxQuotedChars);
   return false;
 }
 

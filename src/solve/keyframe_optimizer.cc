@@ -1,6 +1,7 @@
 #include "keysketch/solve/keyframe_optimizer.h"
 
 #include <ceres/ceres.h>
+#include <glog/logging.h>
 
 #include <algorithm>
 #include <chrono>
@@ -396,6 +397,11 @@ OptimizationResult KeyframeOptimizer::Solve() { return Solve(impl_->options.squa
 
 OptimizationResult KeyframeOptimizer::Solve(double squashiness) {
   Impl& m = *impl_;
+  // Ceres logs through glog, which without InitGoogleLogging writes every warning to stderr ("WARNING: Logging
+  // before InitGoogleLogging() is written to STDERR", then one line per non-finite cost evaluation). logging_type
+  // below silences only the per-iteration report; the warnings go by glog's level, set before anything is
+  // evaluated (a process with its own glog set-up keeps it; only the level is raised, or restored for --verbose).
+  FLAGS_minloglevel = m.options.library_logs ? google::GLOG_INFO : google::GLOG_FATAL;
   OptimizationResult result;
   result.squashiness = std::clamp(squashiness, 0.0, 1.0);
   m.length_scale = std::sqrt(LengthWeight(m.options.weights, result.squashiness));

@@ -249,6 +249,13 @@ std::vector<BadInput> BadInputs() {
                    {"--margin", "(see keysketch poses --help)"}});
   cases.push_back({"no figure", "", "", "poses", {"figure is required"}});
   cases.push_back({"no subcommand", "", "", "", {"A subcommand is required"}});
+  {
+    // A number of a million digits: the message quotes 60 characters of it.
+    std::string text = HumanText();
+    text.replace(text.find("555"), 3, "1" + std::string(1'000'000, '0'));
+    cases.push_back({"a million digits", "digits.json", text, "poses digits.json",
+                     {": number 1" + std::string(59, '0') + "… is out of range (not a finite number)"}});
+  }
   cases.push_back({"bad figure in a sequence", "nobones.json", R"({"keysketch_figure": 1, "joints": []})",
                    "reconstruct nobones.json", {"nobones.json: /bones: missing"}});
   cases.push_back({"bad choices file", "choices.json",
@@ -264,7 +271,9 @@ TEST(CliTest, EachBadInputGivesOneLine) {
     testing::TempDir dir;
     dir.Write("stand.json", HumanText());
     if (!c.file.empty()) dir.Write(c.file, c.text);
-    ExpectOneLineError(Keysketch(dir, c.args), c.parts);
+    const Output o = Keysketch(dir, c.args);
+    ExpectOneLineError(o, c.parts);
+    EXPECT_LT(o.err.size(), 400u);  // what is quoted of the file is cut short
   }
 }
 

@@ -22,6 +22,7 @@
 #include "keysketch/io/bvh.h"
 #include "keysketch/io/choices_file.h"
 #include "keysketch/io/figure_file.h"
+#include "keysketch/io/message_text.h"
 #include "keysketch/io/mocap_map.h"
 #include "keysketch/io/poses_reader.h"
 #include "keysketch/io/read_file.h"
@@ -261,6 +262,29 @@ TEST(LimitsTest, NonFiniteNumbersInBvh) {
     motion.replace(motion.rfind("2"), 1, bad);
     EXPECT_EQ(ParseBvh(motion, "c.bvh").error(), "c.bvh:14: frame 1: '" + std::string(bad) + "' is not a finite number");
   }
+}
+
+// Issue 13: a million-digit number gave a one-megabyte "line", and BVH messages embedded raw control bytes. What a
+// message quotes of a file is cut at 60 characters and escaped.
+TEST(LimitsTest, MessagesQuoteShortAndEscaped) {
+  EXPECT_EQ(ForMessage(std::string(100, 'a')), std::string(60, 'a') + "…");
+  EXPECT_EQ(ForMessage(std::string(60, 'a')), std::string(60, 'a'));
+  EXPECT_EQ(ForMessage("é" + std::string(70, 'e'), 2), "ée…");  // a UTF-8 sequence is one character, never split
+  EXPECT_EQ(QuoteForMessage("a\nb\x1b[31m\x7f"), "'a\\nb\\x1b[31m\\x7f'");
+  const std::string digits = "1" + std::string(1'000'000, '0');
+  const std::string error = ParseFigure("{\"joints\": [[" + digits + ", 0]]}", "d.json").error();
+  EXPECT_EQ(error, "d.json:1:14: number 1" + std::string(59, '0') + "… is out of range (not a finite number)");
+  // nlohmann quotes what it last read: here a string of 100,000 characters, a control character at its end.
+  const std::string long_string = "{\"joints\": [[\"" + std::string(100'000, 's') + "\x01\"]]}";
+  EXPECT_EQ(ParseFigure(long_string, "m.json").error(),
+            "m.json:1:100015: not valid JSON: syntax error while parsing value - invalid string: control character "
+            "U+0001 (SOH) must be escaped to \\u0001; last read: '\"" + std::string(59, 's') + "…'");
+  EXPECT_EQ(ParseBvh("HIERARCHY\nROOT Hips\x1b[31m\nOFFSET 0 0 0", "b.bvh").error(),
+            "b.bvh:3: expected '{' after ROOT Hips\\x1b[31m, found 'OFFSET'");
+  EXPECT_EQ(ParseBvh(std::string(100, 'A'), "b.bvh").error(),
+            "b.bvh:1: expected HIERARCHY at the start, found '" + std::string(60, 'A') + "…'");
+  const std::string key(1000, 'k');
+  EXPECT_EQ(ParseFigure("{\"" + key + "\": 1}", "k.json").error(), "k.json: /" + std::string(60, 'k') + "…: unknown field");
 }
 
 }  // namespace

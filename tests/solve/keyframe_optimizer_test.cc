@@ -439,5 +439,32 @@ TEST(KeyframeOptimizerTest, BadOptionsAndInputsAreRefused) {
   EXPECT_NEAR(LengthWeight({}, 0.5), 10, 1e-9);
 }
 
+// Issue 13: a solve whose costs went non-finite printed ~900 lines of Ceres' glog warnings ("WARNING: Logging before
+// InitGoogleLogging() is written to STDERR", then one per failed evaluation) into the user's terminal. They are
+// kept out unless asked for (reconstruct --verbose). The drawn joints below are past what the readers accept
+// (io/limits.h), so that the solve does go non-finite.
+TEST(KeyframeOptimizerTest, LibraryLogsStayOutOfTheTerminalUnlessAskedFor) {
+  const Skeleton human = testing::LoadBundled("human");
+  Result<std::vector<Keyframe>> keys = Reconstruct(human, Step(human), DrawOptions{});
+  ASSERT_TRUE(keys.ok()) << keys.error();
+  for (Keyframe& key : *keys) {
+    for (Eigen::Vector2d& p : key.joints_px) p *= 1e300;
+  }
+  for (const bool logs : {false, true}) {
+    SCOPED_TRACE(logs ? "library logs on" : "library logs off");
+    OptimizerOptions options;
+    options.library_logs = logs;
+    ::testing::internal::CaptureStderr();
+    Result<OptimizationResult> r = OptimizeKeyframes(human, *keys, options);
+    const std::string logged = ::testing::internal::GetCapturedStderr();
+    ASSERT_TRUE(r.ok()) << r.error();
+    if (logs) {
+      EXPECT_NE(logged.find("WARNING"), std::string::npos) << "the test no longer makes Ceres warn";
+    } else {
+      EXPECT_EQ(logged, "");
+    }
+  }
+}
+
 }  // namespace
 }  // namespace keysketch

@@ -3,6 +3,7 @@
 // place and the limit, never a crash. Constants only, so any library may include this header.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace keysketch::io {
@@ -28,6 +29,11 @@ inline constexpr int kMaxAnimationFrames = 200'000;
 inline constexpr int kMaxBvhJoints = 1000;                    // End Sites included
 inline constexpr long long kMaxBvhMotionValues = 10'000'000;  // frames × channels
 inline constexpr int kMaxBvhNameLength = 256;                 // characters in a joint's name
+
+// Messages: text from a file (a number, a key, a name, a token) is quoted up to this many characters, then "…".
+inline constexpr size_t kMaxQuotedChars = 60;
+// A whole message line, whatever it quotes: the command line's last guard (cli/main.cc).
+inline constexpr size_t kMaxMessageChars = 1000;
 
 // Page images: at most scan::ScanOptions::max_pixels pixels (width × height, 60 million by default), checked by
 // the scan reader before processing.

@@ -80,6 +80,9 @@ struct OptimizerOptions {
   // Central finite differences instead of automatic differentiation: slower, the same answer; for comparison
   // (the paper used finite differences).
   bool numeric_derivatives = false;
+  // Let Ceres' own log lines (glog warnings, such as one per non-finite residual evaluation: hundreds in a bad
+  // solve) through to stderr, for `reconstruct --verbose`. Off, only a fatal error would print.
+  bool library_logs = false;
   // Returns false and sets *error when the options make no sense.
   bool Validate(std::string* error) const;
 };
