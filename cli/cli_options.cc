@@ -7,7 +7,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "format.h"
 #include "keysketch/io/figure_file.h"
+#include "keysketch/io/limits.h"
 #include "keysketch/io/message_text.h"
 #include "keysketch/io/prior_file.h"
 #include "keysketch/io/template_file.h"
@@ -85,6 +87,10 @@ Result<SequenceOptions> ToSequenceOptions(const CommonOptions& options) {
     if (end == options.scale.c_str() || *end != '\0' || !(s > 0) || !std::isfinite(s)) {
       return Error{"--scale: " + io::QuoteForMessage(options.scale) +
                    " is not auto, taylor, robust or a positive number"};
+    }
+    if (s < io::kMinScale || s > io::kMaxScale) {
+      return Error{"--scale: " + io::ForMessage(options.scale) + " pixels per template unit is out of range (" +
+                   Format("%g", io::kMinScale) + " to " + Format("%g", io::kMaxScale) + ")"};
     }
     out.scale = ScaleOptions{ScaleMode::kGiven, s};
   }

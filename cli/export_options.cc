@@ -88,7 +88,12 @@ Result<io::Animation> WriteAnimationFile(const std::string& path, const Skeleton
   if (!animation) return Error{(options.timing.find(',') != std::string::npos ? "--timing: " : "") + animation.error()};
   std::string bytes;
   if (format == OutputFormat::kBvh) {
-    bytes = io::AnimationToBvh(*animation);
+    // Every number the file holds, checked before it is written: a "-nan" in a BVH is a file no reader takes.
+    const io::BvhClip clip = io::AnimationToBvhClip(*animation);
+    bool finite = clip.motion.allFinite();
+    for (const io::BvhJoint& joint : clip.joints) finite = finite && joint.offset.allFinite();
+    if (!finite) return Error{path + ": the animation's motion comes out as no finite number; nothing was written"};
+    bytes = io::WriteBvh(clip);
   } else {
     io::GltfOptions gltf_options;
     if (options.gltf_samples == "keys") gltf_options.samples = io::GltfSamples::kKeys;

@@ -12,6 +12,7 @@
 #include "keysketch/io/poses_reader.h"  // export reads the poses back
 #include "keysketch/io/choices_file.h"
 #include "keysketch/io/figure_file.h"
+#include "keysketch/io/json_file.h"
 #include "keysketch/io/limits.h"
 #include "keysketch/io/poses_file.h"
 #include "keysketch/solve/keyframe_optimizer.h"
@@ -93,6 +94,11 @@ int RunReconstruct(const ReconstructOptions& o) {
     optimized = optimizer->Solve();
     size = optimizer->size();
     AddOptimization(&poses, *skeleton, *optimized, o.optimizer);
+  }
+  // A number that overflowed on the way is refused here, not written as null for `export` to refuse later.
+  if (Status finite = io::CheckFiniteNumbers(poses, o.output.empty() || o.output == "-" ? "the poses" : o.output);
+      !finite) {
+    return Fail(finite.error());
   }
   const std::string json = poses.dump(1) + "\n";
   if (o.output == "-") {

@@ -3,8 +3,10 @@
 #include "keysketch/io/limits.h"  // constants only
 
 #include <cmath>
+#include <iomanip>
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace keysketch {
 namespace {
@@ -80,6 +82,13 @@ class Builder {
       if (rb.length) {
         if (!std::isfinite(*rb.length) || *rb.length <= 0) {
           return Fail(place + "/length", "length must be a positive finite number");
+        }
+        // Far beyond any template, near enough that the reconstruction's squares and products stay finite.
+        if (*rb.length < io::kMinBoneLength || *rb.length > io::kMaxBoneLength) {
+          std::ostringstream why;
+          why << "length " << std::setprecision(10) << *rb.length << std::setprecision(6) << " is out of range: bone lengths are " << io::kMinBoneLength << " to "
+              << io::kMaxBoneLength << " template units";
+          return Fail(place + "/length", why.str());
         }
         bone.rest_length = *rb.length;
       }

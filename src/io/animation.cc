@@ -150,6 +150,30 @@ Result<Animation> MakeAnimation(const Skeleton& skeleton, const std::vector<std:
     }
     a.keys.push_back(std::move(pose));
   }
+  // Joints that are finite can still give a scale or a rotation that is not (joints a hair apart, or ones at
+  // 1e308, whose differences overflow): refused here rather than written as "nan" into a BVH or a glTF. Within the
+  // coordinate limit, in-betweens of the keys are finite too.
+  auto bad = [](double v) { return !std::isfinite(v) || std::abs(v) > kMaxPoseCoordinate; };
+  for (int k = 0; k < count; ++k) {
+    const AnimationPose& pose = a.keys[k];
+    std::string what;
+    for (int i = 0; i < 3 && what.empty(); ++i) {
+      if (bad(pose.root_position[i])) what = "the root's position";
+    }
+    for (int i = 0; i < 4 && what.empty(); ++i) {
+      if (!std::isfinite(pose.root_rotation.coeffs()[i])) what = "the root's rotation";
+    }
+    for (int b = 0; b < skeleton.bone_count() && what.empty(); ++b) {
+      const std::string bone = "bone '" + skeleton.bones[b].name + "'";
+      if (!pose.bone_rotation[b].coeffs().allFinite()) what = "the rotation of " + bone;
+      if (bad(pose.bone_length[b]) || bad(a.rest_lengths[b])) what = "the length of " + bone;
+    }
+    if (!what.empty()) {
+      return Error{"keyframe " + std::to_string(k + 1) + ": " + what +
+                   " is not a finite number within ±1e15 in export units (the joints are too far apart, or too close "
+                   "together, to export)"};
+    }
+  }
   return a;
 }
 

@@ -35,7 +35,10 @@ Result<Figure> FromJson(const json& j, const std::string& name) {
       return fail();
     }
     double x, y;
-    if (!r.Number(p[0], place + "/0", &x) || !r.Number(p[1], place + "/1", &y)) return fail();
+    if (!r.NumberWithin(p[0], place + "/0", kMaxDrawnCoordinate, "a drawn coordinate (pixels)", &x) ||
+        !r.NumberWithin(p[1], place + "/1", kMaxDrawnCoordinate, "a drawn coordinate (pixels)", &y)) {
+      return fail();
+    }
     figure.joints_px.emplace_back(x, y);
   }
   const json* bones = r.Member(j, "", "bones", true);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 namespace keysketch::io {
@@ -107,6 +108,39 @@ Result<nlohmann::json> ParseJson(const std::string& text, const std::string& nam
   return Error{place + "not valid JSON: " + locator.Reason()};
 }
 
+namespace {
+
+// The first number in `j` that is not finite, as a JSON pointer below `place` and the value; false when none.
+bool FindNonFinite(const nlohmann::json& j, const std::string& place, std::string* where, double* value) {
+  if (j.is_number_float()) {
+    *where = place;
+    *value = j.get<double>();
+    return !std::isfinite(*value);
+  }
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (FindNonFinite(it.value(), place + "/" + it.key(), where, value)) return true;
+    }
+  } else if (j.is_array()) {
+    for (size_t i = 0; i < j.size(); ++i) {
+      if (FindNonFinite(j[i], place + "/" + std::to_string(i), where, value)) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+Status CheckFiniteNumbers(const nlohmann::json& j, const std::string& name) {
+  std::string where;
+  double value = 0;
+  if (!FindNonFinite(j, "", &where, &value)) return Status::Ok();
+  std::ostringstream message;
+  message << name << ": " << ForMessage(where.empty() ? "/" : where, 4 * kMaxQuotedChars) << ": " << value
+          << " is not a finite number; refused rather than written as null";
+  return Error{message.str()};
+}
+
 bool JsonReader::Fail(const std::string& place, const std::string& reason) {
   if (!error_.empty()) return false;
   // Keys and strings from the file appear in the place and the reason: each key is shown as ForMessage shows it
@@ -134,6 +168,16 @@ bool JsonReader::Number(const nlohmann::json& j, const std::string& place, doubl
   if (!j.is_number()) return Fail(place, "expected a number");
   *out = j.get<double>();
   return std::isfinite(*out) || Fail(place, "not a finite number");
+}
+
+bool JsonReader::NumberWithin(const nlohmann::json& j, const std::string& place, double bound,
+                              const std::string& what, double* out) {
+  if (!Number(j, place, out)) return false;
+  if (std::abs(*out) <= bound) return true;
+  std::ostringstream message;
+  message << std::setprecision(10) << *out << std::setprecision(6) << " is out of range: " << what << " is at most "
+          << bound << " from 0";
+  return Fail(place, message.str());
 }
 
 bool JsonReader::Integer(const nlohmann::json& j, const std::string& place, long long* out) {

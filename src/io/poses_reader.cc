@@ -61,7 +61,10 @@ Result<std::vector<std::vector<Eigen::Vector3d>>> JointsOf(const json& top, cons
       if (!p || !r.Array(*p, at)) return Error{r.error()};
       if (p->size() != 3) return Error{path + ": " + at + ": expected 3 numbers"};
       for (int i = 0; i < 3; ++i) {
-        if (!r.Number((*p)[i], at + "/" + std::to_string(i), &points[t][i])) return Error{r.error()};
+        if (!r.NumberWithin((*p)[i], at + "/" + std::to_string(i), kMaxPoseCoordinate,
+                            "a joint coordinate (template units)", &points[t][i])) {
+          return Error{r.error()};
+        }
       }
     }
     for (const auto& [name, value] : joints->items()) {

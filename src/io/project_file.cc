@@ -51,7 +51,10 @@ bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const 
     if (!r.Array(xy, p)) return false;
     if (xy.size() != 2) return r.Fail(p, "expected [x, y]");
     double x, y;
-    if (!r.Number(xy[0], p + "/0", &x) || !r.Number(xy[1], p + "/1", &y)) return false;
+    if (!r.NumberWithin(xy[0], p + "/0", kMaxDrawnCoordinate, "a drawn coordinate (pixels)", &x) ||
+        !r.NumberWithin(xy[1], p + "/1", kMaxDrawnCoordinate, "a drawn coordinate (pixels)", &y)) {
+      return false;
+    }
     out->figure.joints_px.emplace_back(x, y);
   }
   const long long joint_count = static_cast<long long>(out->figure.joints_px.size());

@@ -249,6 +249,21 @@ std::vector<BadInput> BadInputs() {
                    {"--margin", "(see keysketch poses --help)"}});
   cases.push_back({"no figure", "", "", "poses", {"figure is required"}});
   cases.push_back({"no subcommand", "", "", "", {"A subcommand is required"}});
+  // Issue 13, items 5-7: numbers out of range, keys given twice, and what a message may quote.
+  {
+    std::string text = HumanText();
+    text.replace(text.find("555.0"), 5, "1e308");
+    cases.push_back({"drawn coordinate out of range", "far.json", text, "poses far.json",
+                     {"far.json: /joints/5/0: 1e+308 is out of range: a drawn coordinate (pixels) is at most 1e+08"}});
+  }
+  {
+    json human = json::parse(ReadText(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.json"));
+    human["bones"][3]["length"] = 1e308;
+    cases.push_back({"template bone length out of range", "long.json", human.dump(1), "poses -t long.json stand.json",
+                     {"long.json: /bones/3/length: length 1e+308 is out of range: bone lengths are 1e-06 to 1e+06"}});
+  }
+  cases.push_back({"--scale out of range", "", "", "poses stand.json --scale 1e-300",
+                   {"--scale: 1e-300 pixels per template unit is out of range (1e-06 to 1e+12)"}});
   {
     // A number of a million digits: the message quotes 60 characters of it.
     std::string text = HumanText();
@@ -590,6 +605,23 @@ TEST(CliTest, AReadOnlyOutputNeedsForce) {
   EXPECT_EQ(ReadText(dir / "anim.bvh"), "old");
   ASSERT_EQ(Keysketch(dir, "export out.json -q -o anim.bvh --force").exit_code, 0);
   EXPECT_THAT(ReadText(dir / "anim.bvh"), StartsWith("HIERARCHY"));
+}
+
+// Issue 13: a poses joint at 1e308 made `export` write "-nan" into a BVH with exit status 0. Refused where it
+// stands, and no file is written.
+TEST(CliTest, APosesJointOutOfRangeIsNotExported) {
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  ASSERT_EQ(Keysketch(dir, "reconstruct -q a.json -o poses.json").exit_code, 0);
+  json poses = json::parse(ReadText(dir / "poses.json"));
+  poses["keyframes"][0]["joints"]["head"][1] = 1e308;
+  dir.Write("far.json", poses.dump(1));
+  for (const char* animation : {"anim.bvh", "anim.glb"}) {
+    ExpectOneLineError(Keysketch(dir, std::string("export far.json -o ") + animation),
+                       {"far.json: /keyframes/0/joints/head/1: 1e+308 is out of range: a joint coordinate (template "
+                        "units) is at most 1e+15 from 0"});
+    EXPECT_FALSE(fs::exists(dir / animation));
+  }
 }
 
 }  // namespace

@@ -22,6 +22,7 @@
 #include "keysketch/io/bvh.h"
 #include "keysketch/io/choices_file.h"
 #include "keysketch/io/figure_file.h"
+#include "keysketch/io/json_file.h"
 #include "keysketch/io/message_text.h"
 #include "keysketch/io/mocap_map.h"
 #include "keysketch/io/poses_reader.h"
@@ -285,6 +286,49 @@ TEST(LimitsTest, MessagesQuoteShortAndEscaped) {
             "b.bvh:1: expected HIERARCHY at the start, found '" + std::string(60, 'A') + "…'");
   const std::string key(1000, 'k');
   EXPECT_EQ(ParseFigure("{\"" + key + "\": 1}", "k.json").error(), "k.json: /" + std::string(60, 'k') + "…: unknown field");
+}
+
+Result<Skeleton> LoadSkeletonText(const std::string& text) {
+  Result<RawTemplate> raw = ParseTemplate(text, "t.json");
+  if (!raw) return Error{raw.error()};
+  return BuildSkeleton(*raw, "t.json");
+}
+
+// Issue 13: magnitudes that overflow on the way (a bone of 1e308, a joint at 1e308) are refused where they stand,
+// and nothing non-finite is written: a poses file refuses NaN before nlohmann would write it as null, an export a
+// key whose rotation or length overflowed.
+TEST(LimitsTest, MagnitudesAndNumbersWritten) {
+  const Skeleton human = *LoadSkeleton("human", KEYSKETCH_TEMPLATE_DIR);
+  EXPECT_THAT(ParseFigure(R"({"keysketch_figure": 1, "joints": [[1e8, -1e8], [100000001, 0]], "bones": []})", "f.json")
+                  .error(),
+              HasSubstr("f.json: /joints/1/0: 100000001 is out of range: a drawn coordinate (pixels) is at most 1e+08"));
+  json t = json::parse(*ReadFileBounded(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.json", 1 << 20));
+  t["bones"][0]["length"] = kMaxBoneLength;
+  t["bones"][1]["length"] = kMinBoneLength;
+  EXPECT_TRUE(LoadSkeletonText(t.dump()).ok());
+  t["bones"][0]["length"] = 1.000001e6;
+  EXPECT_THAT(LoadSkeletonText(t.dump()).error(), HasSubstr("/bones/0/length: length 1000001 is out of range"));
+  t["bones"][0]["length"] = 9.9e-7;
+  EXPECT_THAT(LoadSkeletonText(t.dump()).error(), HasSubstr("/bones/0/length: length 9.9e-07 is out of range"));
+
+  json poses = {{"keysketch_poses", 1}, {"keyframes", json::array({{{"joints", {{"head", {0.0, 1e308, 0.0}}}}}})}};
+  EXPECT_TRUE(CheckFiniteNumbers(poses, "p.json").ok());
+  poses["keyframes"][0]["joints"]["head"][1] = std::nan("");
+  EXPECT_EQ(CheckFiniteNumbers(poses, "p.json").error(),
+            "p.json: /keyframes/0/joints/head/1: nan is not a finite number; refused rather than written as null");
+
+  // Joints within the limits, scaled by 1e300 to export units: the key's root lands at 1e300 and its bones are
+  // 1e299 long, past what the in-betweens can be formed from.
+  std::vector<Eigen::Vector3d> joints(human.joint_count(), Eigen::Vector3d::Zero());
+  for (int j = 0; j < human.joint_count(); ++j) joints[j] = Eigen::Vector3d(0.1 * j, 0.01 * j * j + 1, 0);
+  AnimationOptions scaled;
+  scaled.scale = 1e300;
+  scaled.place_on_ground = false;
+  EXPECT_EQ(MakeAnimation(human, {joints, joints}, scaled).error(),
+            "keyframe 1: the root's position is not a finite number within ±1e15 in export units (the joints are "
+            "too far apart, or too close together, to export)");
+  scaled.scale = 1;
+  EXPECT_TRUE(MakeAnimation(human, {joints, joints}, scaled).ok());
 }
 
 }  // namespace

@@ -17,6 +17,10 @@ Result<std::string> ReadJsonText(const std::string& path);
 // Parses JSON text; `name` stands in for the file name in messages.
 Result<nlohmann::json> ParseJson(const std::string& text, const std::string& name);
 
+// Before JSON is written: every number in `j` must be finite, as nlohmann writes NaN and infinity as null (a file
+// that no reader takes back). Fails with "<name>: /keyframes/3/joints/head/2: not a finite number (nan)".
+Status CheckFiniteNumbers(const nlohmann::json& j, const std::string& name);
+
 // Checked access to one JSON value; every failure becomes "<file>: <pointer>: <reason>".
 class JsonReader {
  public:
@@ -30,6 +34,10 @@ class JsonReader {
   bool Object(const nlohmann::json& j, const std::string& place);
   bool Array(const nlohmann::json& j, const std::string& place);
   bool Number(const nlohmann::json& j, const std::string& place, double* out);  // finite numbers only
+  // A finite number with |value| ≤ bound; `what` names the quantity and its unit for the message ("a drawn
+  // coordinate, in pixels,").
+  bool NumberWithin(const nlohmann::json& j, const std::string& place, double bound, const std::string& what,
+                    double* out);
   bool Integer(const nlohmann::json& j, const std::string& place, long long* out);
   bool String(const nlohmann::json& j, const std::string& place, std::string* out);
   bool Bool(const nlohmann::json& j, const std::string& place, bool* out);

@@ -30,6 +30,16 @@ inline constexpr int kMaxBvhJoints = 1000;                    // End Sites inclu
 inline constexpr long long kMaxBvhMotionValues = 10'000'000;  // frames × channels
 inline constexpr int kMaxBvhNameLength = 256;                 // characters in a joint's name
 
+// Magnitudes. Each range is wide beyond any drawing or template and narrow enough that every product and square the
+// reconstruction, the optimizer and the export form stays a finite double (1e308 once gave null joints, NaN depths
+// and "-nan" in a BVH, all with exit status 0).
+inline constexpr double kMinBoneLength = 1e-6;       // template units (the bundled templates: 0.1 to 0.6)
+inline constexpr double kMaxBoneLength = 1e6;
+inline constexpr double kMaxDrawnCoordinate = 1e8;   // pixels, |x| and |y| of a drawn joint (a page's side is < 1e8)
+inline constexpr double kMinScale = 1e-6;            // --scale, pixels per template unit
+inline constexpr double kMaxScale = 1e12;
+inline constexpr double kMaxPoseCoordinate = 1e15;   // |x|, |y|, |z| of a poses file's joint, and of an export's
+
 // Messages: text from a file (a number, a key, a name, a token) is quoted up to this many characters, then "…".
 inline constexpr size_t kMaxQuotedChars = 60;
 // A whole message line, whatever it quotes: the command line's last guard (cli/main.cc).
