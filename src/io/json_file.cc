@@ -6,10 +6,15 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <optional>
+#include <set>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace keysketch::io {
 
@@ -81,18 +86,10 @@ class ErrorLocator : public nlohmann::json::json_sax_t {
   std::string what_;
 };
 
-}  // namespace
-
-Result<nlohmann::json> ParseJson(const std::string& text, const std::string& name) {
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception&) {
-    // parse_error for malformed text, out_of_range for a number that overflows a double; located below.
-  }
-  ErrorLocator locator;
-  if (nlohmann::json::sax_parse(text, &locator)) return Error{name + ": not valid JSON"};
+// "name:line:column: " for the byte at `offset` (lines and columns from 1, columns in bytes).
+std::string PlaceOf(const std::string& text, size_t offset, const std::string& name) {
   size_t line = 1, column = 1;
-  const size_t end = std::min(locator.Offset(), text.size());
+  const size_t end = std::min(offset, text.size());
   for (size_t i = 0; i < end; ++i) {
     if (text[i] == '\n') {
       ++line;
@@ -101,7 +98,62 @@ Result<nlohmann::json> ParseJson(const std::string& text, const std::string& nam
       ++column;
     }
   }
-  const std::string place = name + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+  return name + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+}
+
+// The offset of the opening quote of the `ordinal`-th key (from 0, in document order) of valid JSON text: a string
+// followed by ':' is a key, and in valid JSON nothing else is.
+size_t KeyOffset(const std::string& text, size_t ordinal) {
+  size_t keys = 0;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '"') continue;
+    const size_t open = i;
+    for (++i; i < text.size() && text[i] != '"'; ++i) {
+      if (text[i] == '\\') ++i;
+    }
+    size_t next = i + 1;
+    while (next < text.size() && std::strchr(" \t\n\r", text[next]) && text[next] != '\0') ++next;
+    if (next < text.size() && text[next] == ':' && keys++ == ordinal) return open;
+  }
+  return text.size();
+}
+
+}  // namespace
+
+Result<nlohmann::json> ParseJson(const std::string& text, const std::string& name) {
+  // nlohmann keeps the last of two equal keys in an object and says nothing; a second "joints" or two pins for one
+  // bone are a mistake in the file, refused here for every reader. The callback sees each key as it is parsed.
+  std::vector<std::set<std::string>> open_objects;
+  size_t key_count = 0;
+  std::optional<std::pair<size_t, std::string>> duplicate;  // the first: its ordinal among all keys, and the key
+  auto find_duplicates = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    if (event == Event::object_start) {
+      open_objects.emplace_back();
+    } else if (event == Event::object_end) {
+      if (!open_objects.empty()) open_objects.pop_back();
+    } else if (event == Event::key) {
+      const std::string& key = parsed.get_ref<const std::string&>();
+      if (!open_objects.empty() && !open_objects.back().insert(key).second && !duplicate) {
+        duplicate.emplace(key_count, key);
+      }
+      ++key_count;
+    }
+    return true;
+  };
+  try {
+    nlohmann::json j = nlohmann::json::parse(text, find_duplicates);
+    if (!duplicate) return j;
+  } catch (const nlohmann::json::exception&) {
+    // parse_error for malformed text, out_of_range for a number that overflows a double; located below.
+  }
+  if (duplicate) {
+    return Error{PlaceOf(text, KeyOffset(text, duplicate->first), name) + "key \"" + ForMessage(duplicate->second) +
+                 "\" appears twice in one object; give it once"};
+  }
+  ErrorLocator locator;
+  if (nlohmann::json::sax_parse(text, &locator)) return Error{name + ": not valid JSON"};
+  const std::string place = PlaceOf(text, locator.Offset(), name);
   if (locator.number_overflow()) {
     return Error{place + "number " + ForMessage(locator.token()) + " is out of range (not a finite number)"};
   }

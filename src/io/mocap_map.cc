@@ -111,13 +111,14 @@ Result<MocapMap> ReadMocapMap(const std::string& path) {
 }
 
 Result<MocapMap> ParseMocapMap(const std::string& text, const std::string& name) {
+  // The shared parser first: it says where (line and column) and why, names a number that is not finite and
+  // refuses a key given twice. Maps are small; the ordered parse below keeps the file's order.
+  if (Result<nlohmann::json> checked = ParseJson(text, name); !checked) return Error{checked.error()};
   Json json;
   try {
     json = Json::parse(text);
   } catch (const Json::exception&) {  // Caught here: no exception leaves the module.
-    // The shared parser says where (line and column) and why, and names a number that is not finite.
-    Result<nlohmann::json> located = ParseJson(text, name);
-    return Error{located ? name + ": not valid JSON" : located.error()};
+    return Error{name + ": not valid JSON"};
   }
   return MapFromJson(json, name);
 }

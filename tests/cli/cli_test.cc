@@ -264,6 +264,14 @@ std::vector<BadInput> BadInputs() {
   }
   cases.push_back({"--scale out of range", "", "", "poses stand.json --scale 1e-300",
                    {"--scale: 1e-300 pixels per template unit is out of range (1e-06 to 1e+12)"}});
+  cases.push_back({"key given twice", "twice.json",
+                   "{\"keysketch_figure\": 1,\n \"joints\": [],\n  \"joints\": [[0, 0]], \"bones\": []}",
+                   "poses twice.json", {"twice.json:3:3: key \"joints\" appears twice in one object"}});
+  cases.push_back({"pin given twice", "pins.json",
+                   R"({"keysketch_choices": 1, "keyframes": [{"keyframe": 0, "pins": {"neck": "away", )"
+                   R"("neck": "toward"}}]})",
+                   "reconstruct stand.json --choices pins.json",
+                   {"pins.json:1:81: key \"neck\" appears twice in one object"}});
   {
     // A number of a million digits: the message quotes 60 characters of it.
     std::string text = HumanText();
@@ -486,6 +494,22 @@ std::string AddressSpaceCap(long long bytes) {
 #endif
 }
 
+// Every reader is bounded, but memory can still run out: std::bad_alloc is one line and status 2, not an abort.
+TEST(CliTest, OutOfMemoryIsOneLine) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "no address-space cap under AddressSanitizer";
+#endif
+  testing::TempDir dir;
+  json figure = json::parse(HumanText());
+  figure["source"] = std::string(60'000'000, 'x');  // within the 64 MiB a JSON file may have
+  dir.Write("big.json", figure.dump());
+  const Output o = Keysketch(dir, "poses big.json", AddressSpaceCap(350'000'000));
+  if (o.exit_code == 127 && o.err.find("error while loading shared libraries") != std::string::npos) {
+    GTEST_SKIP() << "350 MB of address space are too few to start keysketch here: " << o.err;
+  }
+  ExpectOneLineError(o, {"keysketch: out of memory while running `keysketch poses`"});
+}
+
 // Issue 13: `scan /dev/zero` grew past 6 GB and a FIFO blocked forever. Each is refused before it is opened; the
 // timeout and the address-space cap only keep a regression from taking the machine with it.
 TEST(CliTest, DevicesAndPipesAreRefusedUnread) {
@@ -501,22 +525,6 @@ TEST(CliTest, DevicesAndPipesAreRefusedUnread) {
                      {"fifo.png: is a pipe (FIFO), not a file"});
   ExpectOneLineError(Keysketch(dir, "poses stand.json -t /dev/zero", bounded), {"/dev/zero: is a device, not a file"});
   EXPECT_FALSE(fs::exists(dir / "out.json"));
-}
-
-// Every reader is bounded, but memory can still run out: std::bad_alloc is one line and status 2, not an abort.
-TEST(CliTest, OutOfMemoryIsOneLine) {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "no address-space cap under AddressSanitizer";
-#endif
-  testing::TempDir dir;
-  json figure = json::parse(HumanText());
-  figure["source"] = std::string(60'000'000, 'x');  // within the 64 MiB a JSON file may have
-  dir.Write("big.json", figure.dump());
-  const Output o = Keysketch(dir, "poses big.json", AddressSpaceCap(350'000'000));
-  if (o.exit_code == 127 && o.err.find("error while loading shared libraries") != std::string::npos) {
-    GTEST_SKIP() << "350 MB of address space are too few to start keysketch here: " << o.err;
-  }
-  ExpectOneLineError(o, {"keysketch: out of memory while running `keysketch poses`"});
 }
 
 // Issue 13: a write error on standard output was ignored (`reconstruct ... -o - > /dev/full` exited 0). What a

@@ -26,6 +26,7 @@
 #include "keysketch/io/message_text.h"
 #include "keysketch/io/mocap_map.h"
 #include "keysketch/io/poses_reader.h"
+#include "keysketch/io/project_file.h"
 #include "keysketch/io/read_file.h"
 #include "keysketch/io/template_file.h"
 #include "keysketch/scan/scan.h"
@@ -113,6 +114,95 @@ TEST(LimitsTest, ReadFileBoundedStopsAtTheBoundWhileReading) {
   const std::string path = dir.Write("sixteen.txt", "0123456789abcdef");
   EXPECT_EQ(*ReadFileBounded(path, 16), "0123456789abcdef");
   EXPECT_EQ(ReadFileBounded(path, 15).error(), path + ": the file is 16 bytes; at most 15 are read");
+}
+
+Result<Skeleton> LoadSkeletonText(const std::string& text) {
+  Result<RawTemplate> raw = ParseTemplate(text, "t.json");
+  if (!raw) return Error{raw.error()};
+  return BuildSkeleton(*raw, "t.json");
+}
+
+// Issue 13: nlohmann keeps the last of two equal keys and says nothing. ParseJson refuses the second, by line and
+// column, for every JSON reader.
+TEST(LimitsTest, KeysGivenTwiceInEveryJsonFile) {
+  const Skeleton human = *LoadSkeleton("human", KEYSKETCH_TEMPLATE_DIR);
+  EXPECT_EQ(ParseFigure("{\"keysketch_figure\": 1,\n \"joints\": [],\n \"joints\": [], \"bones\": []}", "f.json").error(),
+            "f.json:3:2: key \"joints\" appears twice in one object; give it once");
+  std::string human_text = ReadFileBounded(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.json", 1 << 20).value();
+  human_text.replace(human_text.find("\"name\""), 6, "\"name\": \"x\", \"name\"");
+  EXPECT_THAT(ParseTemplate(human_text, "t.json").error(), HasSubstr(": key \"name\" appears twice in one object"));
+  EXPECT_EQ(ParseChoices(R"({"keysketch_choices": 1, "keyframes": [{"keyframe": 0, "pins": {"neck": "away",)"
+                         "\n\t\"neck\": \"away\"}}]})",
+                         "c.json", human, 1)
+                .error(),
+            "c.json:2:2: key \"neck\" appears twice in one object; give it once");
+  EXPECT_THAT(ParsePosesJoints(R"({"keysketch_poses": 1, "keysketch_poses": 1})", "p.json", human).error(),
+              HasSubstr("p.json:1:24: key \"keysketch_poses\" appears twice"));
+  EXPECT_THAT(ParseProject(R"({"a": {"b": 1, "c": {"b": 2}, "b": 3}})", "x.keysketch", KEYSKETCH_TEMPLATE_DIR).error(),
+              HasSubstr("x.keysketch:1:31: key \"b\" appears twice"));
+  EXPECT_THAT(ParseMocapMap(R"({"name": "a", "name": "b"})", "m.json").error(), HasSubstr("m.json:1:15: key \"name\""));
+  // The same key in different objects is no duplicate; neither is a key's text appearing as a string value.
+  EXPECT_TRUE(ParseJson(R"({"a": "b", "b": {"a": "a"}, "c": [{"a": 1}, {"a": 2}]})", "ok.json").ok());
+}
+
+// Issue 13: a million-digit number gave a one-megabyte "line", and BVH messages embedded raw control bytes. What a
+// message quotes of a file is cut at 60 characters and escaped.
+TEST(LimitsTest, MessagesQuoteShortAndEscaped) {
+  EXPECT_EQ(ForMessage(std::string(100, 'a')), std::string(60, 'a') + "…");
+  EXPECT_EQ(ForMessage(std::string(60, 'a')), std::string(60, 'a'));
+  EXPECT_EQ(ForMessage("é" + std::string(70, 'e'), 2), "ée…");  // a UTF-8 sequence is one character, never split
+  EXPECT_EQ(QuoteForMessage("a\nb\x1b[31m\x7f"), "'a\\nb\\x1b[31m\\x7f'");
+  const std::string digits = "1" + std::string(1'000'000, '0');
+  const std::string error = ParseFigure("{\"joints\": [[" + digits + ", 0]]}", "d.json").error();
+  EXPECT_EQ(error, "d.json:1:14: number 1" + std::string(59, '0') + "… is out of range (not a finite number)");
+  // nlohmann quotes what it last read: here a string of 100,000 characters, a control character at its end.
+  const std::string long_string = "{\"joints\": [[\"" + std::string(100'000, 's') + "\x01\"]]}";
+  EXPECT_EQ(ParseFigure(long_string, "m.json").error(),
+            "m.json:1:100015: not valid JSON: syntax error while parsing value - invalid string: control character "
+            "U+0001 (SOH) must be escaped to \\u0001; last read: '\"" + std::string(59, 's') + "…'");
+  EXPECT_EQ(ParseBvh("HIERARCHY\nROOT Hips\x1b[31m\nOFFSET 0 0 0", "b.bvh").error(),
+            "b.bvh:3: expected '{' after ROOT Hips\\x1b[31m, found 'OFFSET'");
+  EXPECT_EQ(ParseBvh(std::string(100, 'A'), "b.bvh").error(),
+            "b.bvh:1: expected HIERARCHY at the start, found '" + std::string(60, 'A') + "…'");
+  const std::string key(1000, 'k');
+  EXPECT_EQ(ParseFigure("{\"" + key + "\": 1}", "k.json").error(), "k.json: /" + std::string(60, 'k') + "…: unknown field");
+}
+
+// Issue 13: magnitudes that overflow on the way (a bone of 1e308, a joint at 1e308) are refused where they stand,
+// and nothing non-finite is written: a poses file refuses NaN before nlohmann would write it as null, an export a
+// key whose rotation or length overflowed.
+TEST(LimitsTest, MagnitudesAndNumbersWritten) {
+  const Skeleton human = *LoadSkeleton("human", KEYSKETCH_TEMPLATE_DIR);
+  EXPECT_THAT(ParseFigure(R"({"keysketch_figure": 1, "joints": [[1e8, -1e8], [100000001, 0]], "bones": []})", "f.json")
+                  .error(),
+              HasSubstr("f.json: /joints/1/0: 100000001 is out of range: a drawn coordinate (pixels) is at most 1e+08"));
+  json t = json::parse(*ReadFileBounded(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.json", 1 << 20));
+  t["bones"][0]["length"] = kMaxBoneLength;
+  t["bones"][1]["length"] = kMinBoneLength;
+  EXPECT_TRUE(LoadSkeletonText(t.dump()).ok());
+  t["bones"][0]["length"] = 1.000001e6;
+  EXPECT_THAT(LoadSkeletonText(t.dump()).error(), HasSubstr("/bones/0/length: length 1000001 is out of range"));
+  t["bones"][0]["length"] = 9.9e-7;
+  EXPECT_THAT(LoadSkeletonText(t.dump()).error(), HasSubstr("/bones/0/length: length 9.9e-07 is out of range"));
+
+  json poses = {{"keysketch_poses", 1}, {"keyframes", json::array({{{"joints", {{"head", {0.0, 1e308, 0.0}}}}}})}};
+  EXPECT_TRUE(CheckFiniteNumbers(poses, "p.json").ok());
+  poses["keyframes"][0]["joints"]["head"][1] = std::nan("");
+  EXPECT_EQ(CheckFiniteNumbers(poses, "p.json").error(),
+            "p.json: /keyframes/0/joints/head/1: nan is not a finite number; refused rather than written as null");
+
+  // Joints within the limits, scaled by 1e300 to export units: the key's root lands at 1e300 and its bones are
+  // 1e299 long, past what the in-betweens can be formed from.
+  std::vector<Eigen::Vector3d> joints(human.joint_count(), Eigen::Vector3d::Zero());
+  for (int j = 0; j < human.joint_count(); ++j) joints[j] = Eigen::Vector3d(0.1 * j, 0.01 * j * j + 1, 0);
+  AnimationOptions scaled;
+  scaled.scale = 1e300;
+  scaled.place_on_ground = false;
+  EXPECT_EQ(MakeAnimation(human, {joints, joints}, scaled).error(),
+            "keyframe 1: the root's position is not a finite number within ±1e15 in export units (the joints are "
+            "too far apart, or too close together, to export)");
+  scaled.scale = 1;
+  EXPECT_TRUE(MakeAnimation(human, {joints, joints}, scaled).ok());
 }
 
 // A PNG whose header claims 4294967295 × 4294967295 pixels: refused from the header with the exact count. The
@@ -263,72 +353,6 @@ TEST(LimitsTest, NonFiniteNumbersInBvh) {
     motion.replace(motion.rfind("2"), 1, bad);
     EXPECT_EQ(ParseBvh(motion, "c.bvh").error(), "c.bvh:14: frame 1: '" + std::string(bad) + "' is not a finite number");
   }
-}
-
-// Issue 13: a million-digit number gave a one-megabyte "line", and BVH messages embedded raw control bytes. What a
-// message quotes of a file is cut at 60 characters and escaped.
-TEST(LimitsTest, MessagesQuoteShortAndEscaped) {
-  EXPECT_EQ(ForMessage(std::string(100, 'a')), std::string(60, 'a') + "…");
-  EXPECT_EQ(ForMessage(std::string(60, 'a')), std::string(60, 'a'));
-  EXPECT_EQ(ForMessage("é" + std::string(70, 'e'), 2), "ée…");  // a UTF-8 sequence is one character, never split
-  EXPECT_EQ(QuoteForMessage("a\nb\x1b[31m\x7f"), "'a\\nb\\x1b[31m\\x7f'");
-  const std::string digits = "1" + std::string(1'000'000, '0');
-  const std::string error = ParseFigure("{\"joints\": [[" + digits + ", 0]]}", "d.json").error();
-  EXPECT_EQ(error, "d.json:1:14: number 1" + std::string(59, '0') + "… is out of range (not a finite number)");
-  // nlohmann quotes what it last read: here a string of 100,000 characters, a control character at its end.
-  const std::string long_string = "{\"joints\": [[\"" + std::string(100'000, 's') + "\x01\"]]}";
-  EXPECT_EQ(ParseFigure(long_string, "m.json").error(),
-            "m.json:1:100015: not valid JSON: syntax error while parsing value - invalid string: control character "
-            "U+0001 (SOH) must be escaped to \\u0001; last read: '\"" + std::string(59, 's') + "…'");
-  EXPECT_EQ(ParseBvh("HIERARCHY\nROOT Hips\x1b[31m\nOFFSET 0 0 0", "b.bvh").error(),
-            "b.bvh:3: expected '{' after ROOT Hips\\x1b[31m, found 'OFFSET'");
-  EXPECT_EQ(ParseBvh(std::string(100, 'A'), "b.bvh").error(),
-            "b.bvh:1: expected HIERARCHY at the start, found '" + std::string(60, 'A') + "…'");
-  const std::string key(1000, 'k');
-  EXPECT_EQ(ParseFigure("{\"" + key + "\": 1}", "k.json").error(), "k.json: /" + std::string(60, 'k') + "…: unknown field");
-}
-
-Result<Skeleton> LoadSkeletonText(const std::string& text) {
-  Result<RawTemplate> raw = ParseTemplate(text, "t.json");
-  if (!raw) return Error{raw.error()};
-  return BuildSkeleton(*raw, "t.json");
-}
-
-// Issue 13: magnitudes that overflow on the way (a bone of 1e308, a joint at 1e308) are refused where they stand,
-// and nothing non-finite is written: a poses file refuses NaN before nlohmann would write it as null, an export a
-// key whose rotation or length overflowed.
-TEST(LimitsTest, MagnitudesAndNumbersWritten) {
-  const Skeleton human = *LoadSkeleton("human", KEYSKETCH_TEMPLATE_DIR);
-  EXPECT_THAT(ParseFigure(R"({"keysketch_figure": 1, "joints": [[1e8, -1e8], [100000001, 0]], "bones": []})", "f.json")
-                  .error(),
-              HasSubstr("f.json: /joints/1/0: 100000001 is out of range: a drawn coordinate (pixels) is at most 1e+08"));
-  json t = json::parse(*ReadFileBounded(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.json", 1 << 20));
-  t["bones"][0]["length"] = kMaxBoneLength;
-  t["bones"][1]["length"] = kMinBoneLength;
-  EXPECT_TRUE(LoadSkeletonText(t.dump()).ok());
-  t["bones"][0]["length"] = 1.000001e6;
-  EXPECT_THAT(LoadSkeletonText(t.dump()).error(), HasSubstr("/bones/0/length: length 1000001 is out of range"));
-  t["bones"][0]["length"] = 9.9e-7;
-  EXPECT_THAT(LoadSkeletonText(t.dump()).error(), HasSubstr("/bones/0/length: length 9.9e-07 is out of range"));
-
-  json poses = {{"keysketch_poses", 1}, {"keyframes", json::array({{{"joints", {{"head", {0.0, 1e308, 0.0}}}}}})}};
-  EXPECT_TRUE(CheckFiniteNumbers(poses, "p.json").ok());
-  poses["keyframes"][0]["joints"]["head"][1] = std::nan("");
-  EXPECT_EQ(CheckFiniteNumbers(poses, "p.json").error(),
-            "p.json: /keyframes/0/joints/head/1: nan is not a finite number; refused rather than written as null");
-
-  // Joints within the limits, scaled by 1e300 to export units: the key's root lands at 1e300 and its bones are
-  // 1e299 long, past what the in-betweens can be formed from.
-  std::vector<Eigen::Vector3d> joints(human.joint_count(), Eigen::Vector3d::Zero());
-  for (int j = 0; j < human.joint_count(); ++j) joints[j] = Eigen::Vector3d(0.1 * j, 0.01 * j * j + 1, 0);
-  AnimationOptions scaled;
-  scaled.scale = 1e300;
-  scaled.place_on_ground = false;
-  EXPECT_EQ(MakeAnimation(human, {joints, joints}, scaled).error(),
-            "keyframe 1: the root's position is not a finite number within ±1e15 in export units (the joints are "
-            "too far apart, or too close together, to export)");
-  scaled.scale = 1;
-  EXPECT_TRUE(MakeAnimation(human, {joints, joints}, scaled).ok());
 }
 
 }  // namespace
