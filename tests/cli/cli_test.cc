@@ -542,6 +542,17 @@ TEST(CliTest, WriteErrorsOnStandardOutputAreReported) {
     EXPECT_EQ(closed.exit_code, 2);
     EXPECT_EQ(closed.err, "keysketch: cannot write to standard output (Bad file descriptor)\n");
   }
+  // scan -o - and eval print too (eval on one clip of the shared motion capture, when it is there).
+  const std::string page = std::string(KEYSKETCH_SOURCE_DIR) + "/examples/scans/a4-ballpoint.jpg";
+  std::vector<std::string> more = {"scan " + Quoted(page) + " -o -"};
+  const std::string mocap = std::string(KEYSKETCH_SHARED_DATA_DIR) + "/mocap";
+  if (fs::is_directory(mocap)) more.push_back("eval " + Quoted(mocap) + " --max-clips 1 --keyframes 4 -q");
+  for (const std::string& command : more) {
+    SCOPED_TRACE(command);
+    const Output full = Keysketch(dir, command + " >/dev/full");
+    EXPECT_EQ(full.exit_code, 2);
+    EXPECT_EQ(full.err, "keysketch: cannot write to standard output (No space left on device)\n");
+  }
   // With stdout closed, the poses file opened for writing must not become descriptor 1 and take the tables.
   const Output quiet = Keysketch(dir, "reconstruct -q a.json -o out.json >&-");
   EXPECT_EQ(quiet.exit_code, 0) << quiet.err;  // nothing to print, nothing lost
