@@ -12,6 +12,7 @@
 #include "keysketch/io/poses_reader.h"  // export reads the poses back
 #include "keysketch/io/choices_file.h"
 #include "keysketch/io/figure_file.h"
+#include "keysketch/io/json_file.h"
 #include "keysketch/io/limits.h"
 #include "keysketch/io/poses_file.h"
 #include "keysketch/solve/keyframe_optimizer.h"
@@ -33,11 +34,16 @@ struct ReconstructOptions {
   bool quiet = false;
   bool no_optimize = false;
   bool verbose = false;
+  bool force = false;
   OptimizerOptions optimizer;
   std::string ink;  // for page images among the inputs
 };
 
 int RunReconstruct(const ReconstructOptions& o) {
+  std::vector<std::string> inputs = CommonInputs(o.common);
+  inputs.insert(inputs.end(), o.figures.begin(), o.figures.end());
+  if (!o.choices.empty()) inputs.push_back(o.choices);
+  if (Status output = CheckOutput(o.output, inputs, o.force); !output) return Fail(output.error());
   Result<Skeleton> skeleton = LoadTemplate(o.common.template_name);
   if (!skeleton) return Fail(skeleton.error());
   Result<SequenceOptions> options = ToSequenceOptions(o.common);
@@ -81,11 +87,18 @@ int RunReconstruct(const ReconstructOptions& o) {
   std::optional<OptimizationResult> optimized;
   std::optional<ProblemSize> size;
   if (!o.no_optimize) {
-    Result<KeyframeOptimizer> optimizer = KeyframeOptimizer::Create(*skeleton, *keys, o.optimizer);
+    OptimizerOptions optimizer_options = o.optimizer;
+    optimizer_options.library_logs = o.verbose;
+    Result<KeyframeOptimizer> optimizer = KeyframeOptimizer::Create(*skeleton, *keys, optimizer_options);
     if (!optimizer) return Fail(optimizer.error());
     optimized = optimizer->Solve();
     size = optimizer->size();
     AddOptimization(&poses, *skeleton, *optimized, o.optimizer);
+  }
+  // A number that overflowed on the way is refused here, not written as null for `export` to refuse later.
+  if (Status finite = io::CheckFiniteNumbers(poses, o.output.empty() || o.output == "-" ? "the poses" : o.output);
+      !finite) {
+    return Fail(finite.error());
   }
   const std::string json = poses.dump(1) + "\n";
   if (o.output == "-") {
@@ -144,6 +157,7 @@ Action RegisterReconstruct(CLI::App* app) {
   command->add_option("--ink", options->ink, "For page images: read only ink of this colour (see keysketch scan)");
   command->add_flag("--flips", options->flips, "Also print each keyframe's single-bone flips");
   command->add_flag("-q,--quiet", options->quiet, "Print nothing but errors and warnings");
+  AddForceOption(command, &options->force);
   command->add_option("--squash", options->optimizer.squashiness,
                       "Squashiness of the bones in the optimization: 0 rigid (template lengths), 1 follow the drawing")
       ->capture_default_str()
@@ -161,7 +175,8 @@ Action RegisterReconstruct(CLI::App* app) {
   command->add_flag("--no-optimize", options->no_optimize,
                     "Keep the chosen poses as reconstructed: no optimization over the keyframes");
   command->add_flag("-v,--verbose", options->verbose,
-                    "Print each optimization term's cost before and after, and the solver's summary line");
+                    "Print each optimization term's cost before and after, the solver's summary line and its own log "
+                    "lines");
   return [options] { return RunReconstruct(*options); };
 }
 

@@ -22,6 +22,8 @@
 #include <system_error>
 
 #include "keysketch/io/limits.h"
+#include "keysketch/io/message_text.h"
+#include "keysketch/io/read_file.h"
 
 namespace keysketch::io {
 namespace {
@@ -29,7 +31,7 @@ namespace {
 // Limits that keep hostile or corrupt input from exhausting memory or the stack (keysketch/io/limits.h).
 constexpr int kMaxJoints = kMaxBvhJoints;
 constexpr long long kMaxMotionValues = kMaxBvhMotionValues;
-constexpr std::uintmax_t kMaxFileBytes = kMaxBvhFileBytes;
+constexpr std::int64_t kMaxFileBytes = kMaxBvhFileBytes;
 constexpr size_t kMaxNameLength = kMaxBvhNameLength;
 
 struct Token {
@@ -159,13 +161,10 @@ bool IsStructureWord(std::string_view word) {
          word == "OFFSET" || word == "CHANNELS" || word == "MOTION";
 }
 
-// A token quoted for a message, cut short so a binary blob cannot flood the message.
+// A token quoted for a message as every message quotes (io/message_text.h): cut short, control bytes escaped.
 std::string Quoted(const Token& token) {
   if (token.end()) return "end of file (truncated file?)";
-  constexpr size_t kMaxShown = 40;
-  std::string shown(token.text.substr(0, kMaxShown));
-  if (token.text.size() > kMaxShown) shown += "...";
-  return "'" + shown + "'";
+  return QuoteForMessage(token.text);
 }
 
 class Parser {
@@ -197,8 +196,8 @@ class Parser {
   // "JOINT LeftArm" for messages.
   std::string Describe(int joint) const {
     const BvhJoint& j = clip_.joints[joint];
-    if (j.end_site) return "End Site of " + clip_.joints[j.parent].name;
-    return std::string(j.parent < 0 ? "ROOT " : "JOINT ") + j.name;
+    if (j.end_site) return "End Site of " + ForMessage(clip_.joints[j.parent].name);
+    return std::string(j.parent < 0 ? "ROOT " : "JOINT ") + ForMessage(j.name);
   }
 
   // Parses one ROOT, JOINT or End Site from its keyword (already read) to its closing brace.
@@ -217,7 +216,7 @@ class Parser {
         if (!joint.name.empty()) joint.name += ' ';
         joint.name += lexer_.Next().text;
       }
-      if (joint.name.empty()) return Fail(keyword.line, "expected a name after " + std::string(keyword.text));
+      if (joint.name.empty()) return Fail(keyword.line, "expected a name after " + ForMessage(keyword.text));
       // Names appear in every later message about the joint; a binary blob must not.
       if (joint.name.size() > kMaxNameLength) {
         return Fail(keyword.line, "joint name longer than " + std::to_string(kMaxNameLength) + " characters");
@@ -429,19 +428,9 @@ void WriteJoint(const BvhClip& clip, const std::vector<std::vector<int>>& childr
 }  // namespace
 
 Result<BvhClip> ReadBvh(const std::string& path) {
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec) return Error{path + ": cannot read file (" + ec.message() + ")"};
-  if (size > kMaxFileBytes) {
-    return Error{path + ": the file is " + std::to_string(size) + " bytes; at most " + std::to_string(kMaxFileBytes) +
-                 " are read"};
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open file"};
-  std::string text(size, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(size));
-  if (in.gcount() != static_cast<std::streamsize>(size)) return Error{path + ": read error"};
-  return ParseBvh(text, path);
+  Result<std::string> text = ReadFileBounded(path, kMaxFileBytes);
+  if (!text) return Error{text.error()};
+  return ParseBvh(*text, path);
 }
 
 Result<BvhClip> ParseBvh(const std::string& text, const std::string& name) { return Parser(text, name).Parse(); }

@@ -1,11 +1,20 @@
 #include "keysketch/io/json_file.h"
 
+#include "keysketch/io/message_text.h"
+#include "keysketch/io/read_file.h"
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <optional>
+#include <set>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace keysketch::io {
 
@@ -15,22 +24,7 @@ Result<nlohmann::json> ReadJsonFile(const std::string& path) {
   return ParseJson(*text, path);
 }
 
-Result<std::string> ReadJsonText(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return Error{path + ": is a folder, not a file"};
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) return Error{path + ": cannot open the file"};
-  const std::streamoff size = in.tellg();
-  if (size < 0) return Error{path + ": cannot read the file"};
-  if (size > kMaxJsonFileBytes) {
-    return Error{path + ": the file is " + std::to_string(size) + " bytes; at most " +
-                 std::to_string(kMaxJsonFileBytes) + " are read"};
-  }
-  in.seekg(0);
-  std::string text(static_cast<size_t>(size), '\0');
-  if (!in.read(text.data(), size)) return Error{path + ": cannot read the file"};
-  return text;
-}
+Result<std::string> ReadJsonText(const std::string& path) { return ReadFileBounded(path, kMaxJsonFileBytes); }
 
 namespace {
 
@@ -59,6 +53,7 @@ class ErrorLocator : public nlohmann::json::json_sax_t {
   }
 
   // The message after "[json.exception.parse_error.101] parse error at line 1, column 7: ".
+  // What nlohmann quotes ("last read: '...'") is the file's text, of any length: quoted as every message quotes.
   std::string Reason() const {
     std::string reason = what_;
     const size_t tag = reason.find("] ");
@@ -67,7 +62,13 @@ class ErrorLocator : public nlohmann::json::json_sax_t {
       const size_t colon = reason.find(": ");
       if (colon != std::string::npos) reason = reason.substr(colon + 2);
     }
-    return reason;
+    const std::string last_read = "; last read: '";
+    if (const size_t at = reason.find(last_read); at != std::string::npos && reason.back() == '\'') {
+      const size_t from = at + last_read.size();
+      return ForMessage(reason.substr(0, at), 4 * kMaxQuotedChars) + "; last read: " +
+             QuoteForMessage(std::string_view(reason).substr(from, reason.size() - 1 - from));
+    }
+    return ForMessage(reason, 4 * kMaxQuotedChars);
   }
   // 0-based offset of the offending character: syntax errors point just past it, a number overflow just past the
   // number.
@@ -85,18 +86,10 @@ class ErrorLocator : public nlohmann::json::json_sax_t {
   std::string what_;
 };
 
-}  // namespace
-
-Result<nlohmann::json> ParseJson(const std::string& text, const std::string& name) {
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception&) {
-    // parse_error for malformed text, out_of_range for a number that overflows a double; located below.
-  }
-  ErrorLocator locator;
-  if (nlohmann::json::sax_parse(text, &locator)) return Error{name + ": not valid JSON"};
+// "name:line:column: " for the byte at `offset` (lines and columns from 1, columns in bytes).
+std::string PlaceOf(const std::string& text, size_t offset, const std::string& name) {
   size_t line = 1, column = 1;
-  const size_t end = std::min(locator.Offset(), text.size());
+  const size_t end = std::min(offset, text.size());
   for (size_t i = 0; i < end; ++i) {
     if (text[i] == '\n') {
       ++line;
@@ -105,37 +98,113 @@ Result<nlohmann::json> ParseJson(const std::string& text, const std::string& nam
       ++column;
     }
   }
-  const std::string place = name + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+  return name + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+}
+
+// The offset of the opening quote of the `ordinal`-th key (from 0, in document order) of valid JSON text: a string
+// followed by ':' is a key, and in valid JSON nothing else is.
+size_t KeyOffset(const std::string& text, size_t ordinal) {
+  size_t keys = 0;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '"') continue;
+    const size_t open = i;
+    for (++i; i < text.size() && text[i] != '"'; ++i) {
+      if (text[i] == '\\') ++i;
+    }
+    size_t next = i + 1;
+    while (next < text.size() && std::strchr(" \t\n\r", text[next]) && text[next] != '\0') ++next;
+    if (next < text.size() && text[next] == ':' && keys++ == ordinal) return open;
+  }
+  return text.size();
+}
+
+}  // namespace
+
+Result<nlohmann::json> ParseJson(const std::string& text, const std::string& name) {
+  // nlohmann keeps the last of two equal keys in an object and says nothing; a second "joints" or two pins for one
+  // bone are a mistake in the file, refused here for every reader. The callback sees each key as it is parsed.
+  std::vector<std::set<std::string>> open_objects;
+  size_t key_count = 0;
+  std::optional<std::pair<size_t, std::string>> duplicate;  // the first: its ordinal among all keys, and the key
+  auto find_duplicates = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    if (event == Event::object_start) {
+      open_objects.emplace_back();
+    } else if (event == Event::object_end) {
+      if (!open_objects.empty()) open_objects.pop_back();
+    } else if (event == Event::key) {
+      const std::string& key = parsed.get_ref<const std::string&>();
+      if (!open_objects.empty() && !open_objects.back().insert(key).second && !duplicate) {
+        duplicate.emplace(key_count, key);
+      }
+      ++key_count;
+    }
+    return true;
+  };
+  try {
+    nlohmann::json j = nlohmann::json::parse(text, find_duplicates);
+    if (!duplicate) return j;
+  } catch (const nlohmann::json::exception&) {
+    // parse_error for malformed text, out_of_range for a number that overflows a double; located below.
+  }
+  if (duplicate) {
+    return Error{PlaceOf(text, KeyOffset(text, duplicate->first), name) + "key \"" + ForMessage(duplicate->second) +
+                 "\" appears twice in one object; give it once"};
+  }
+  ErrorLocator locator;
+  if (nlohmann::json::sax_parse(text, &locator)) return Error{name + ": not valid JSON"};
+  const std::string place = PlaceOf(text, locator.Offset(), name);
   if (locator.number_overflow()) {
-    return Error{place + "number " + locator.token() + " is out of range (not a finite number)"};
+    return Error{place + "number " + ForMessage(locator.token()) + " is out of range (not a finite number)"};
   }
   return Error{place + "not valid JSON: " + locator.Reason()};
 }
 
 namespace {
 
-// Keys and strings from the file are quoted in messages; a control character in one (a JSON "\n") must not break
-// the message's single line, so it is shown escaped.
-std::string OneLine(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u >= 0x20 && u != 0x7f) {
-      out += c;
-    } else if (c == '\n') {
-      out += "\\n";
-    } else {
-      static const char* hex = "0123456789abcdef";
-      out += std::string("\\x") + hex[u >> 4] + hex[u & 15];
+// The first number in `j` that is not finite, as a JSON pointer below `place` and the value; false when none.
+bool FindNonFinite(const nlohmann::json& j, const std::string& place, std::string* where, double* value) {
+  if (j.is_number_float()) {
+    *where = place;
+    *value = j.get<double>();
+    return !std::isfinite(*value);
+  }
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (FindNonFinite(it.value(), place + "/" + it.key(), where, value)) return true;
+    }
+  } else if (j.is_array()) {
+    for (size_t i = 0; i < j.size(); ++i) {
+      if (FindNonFinite(j[i], place + "/" + std::to_string(i), where, value)) return true;
     }
   }
-  return out;
+  return false;
 }
 
 }  // namespace
 
+Status CheckFiniteNumbers(const nlohmann::json& j, const std::string& name) {
+  std::string where;
+  double value = 0;
+  if (!FindNonFinite(j, "", &where, &value)) return Status::Ok();
+  std::ostringstream message;
+  message << name << ": " << ForMessage(where.empty() ? "/" : where, 4 * kMaxQuotedChars) << ": " << value
+          << " is not a finite number; refused rather than written as null";
+  return Error{message.str()};
+}
+
 bool JsonReader::Fail(const std::string& place, const std::string& reason) {
-  if (error_.empty()) error_ = file_ + ": " + OneLine(place.empty() ? "/" : place) + ": " + OneLine(reason);
+  if (!error_.empty()) return false;
+  // Keys and strings from the file appear in the place and the reason: each key is shown as ForMessage shows it
+  // (a control character in a JSON "\n" must not break the message's single line), the reason whole up to a few
+  // quoted values' worth.
+  std::string shown_place;
+  for (size_t start = 1; start <= place.size();) {
+    const size_t end = std::min(place.find('/', start), place.size());
+    shown_place += "/" + ForMessage(std::string_view(place).substr(start, end - start));
+    start = end + 1;
+  }
+  error_ = file_ + ": " + (shown_place.empty() ? "/" : shown_place) + ": " + ForMessage(reason, 4 * kMaxQuotedChars);
   return false;
 }
 
@@ -151,6 +220,16 @@ bool JsonReader::Number(const nlohmann::json& j, const std::string& place, doubl
   if (!j.is_number()) return Fail(place, "expected a number");
   *out = j.get<double>();
   return std::isfinite(*out) || Fail(place, "not a finite number");
+}
+
+bool JsonReader::NumberWithin(const nlohmann::json& j, const std::string& place, double bound,
+                              const std::string& what, double* out) {
+  if (!Number(j, place, out)) return false;
+  if (std::abs(*out) <= bound) return true;
+  std::ostringstream message;
+  message << std::setprecision(10) << *out << std::setprecision(6) << " is out of range: " << what << " is at most "
+          << bound << " from 0";
+  return Fail(place, message.str());
 }
 
 bool JsonReader::Integer(const nlohmann::json& j, const std::string& place, long long* out) {

@@ -4,6 +4,7 @@
 // not at all.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -72,6 +73,14 @@ std::string RaisedArmText() {
   joints[4] = {600, 240};
   joints[5] = {670, 220};
   return FigureText(joints, kHumanBones);
+}
+
+// The names in the folder, sorted (hidden ones too: a leftover temporary is ".NAME.XXXXXX").
+std::vector<std::string> Listing(const testing::TempDir& dir) {
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(dir.path())) files.push_back(entry.path().filename().string());
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 TEST(CliTest, GoodFigure) {
@@ -240,6 +249,36 @@ std::vector<BadInput> BadInputs() {
                    {"--margin", "(see keysketch poses --help)"}});
   cases.push_back({"no figure", "", "", "poses", {"figure is required"}});
   cases.push_back({"no subcommand", "", "", "", {"A subcommand is required"}});
+  // Issue 13, items 5-7: numbers out of range, keys given twice, and what a message may quote.
+  {
+    std::string text = HumanText();
+    text.replace(text.find("555.0"), 5, "1e308");
+    cases.push_back({"drawn coordinate out of range", "far.json", text, "poses far.json",
+                     {"far.json: /joints/5/0: 1e+308 is out of range: a drawn coordinate (pixels) is at most 1e+08"}});
+  }
+  {
+    json human = json::parse(ReadText(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.json"));
+    human["bones"][3]["length"] = 1e308;
+    cases.push_back({"template bone length out of range", "long.json", human.dump(1), "poses -t long.json stand.json",
+                     {"long.json: /bones/3/length: length 1e+308 is out of range: bone lengths are 1e-06 to 1e+06"}});
+  }
+  cases.push_back({"--scale out of range", "", "", "poses stand.json --scale 1e-300",
+                   {"--scale: 1e-300 pixels per template unit is out of range (1e-06 to 1e+12)"}});
+  cases.push_back({"key given twice", "twice.json",
+                   "{\"keysketch_figure\": 1,\n \"joints\": [],\n  \"joints\": [[0, 0]], \"bones\": []}",
+                   "poses twice.json", {"twice.json:3:3: key \"joints\" appears twice in one object"}});
+  cases.push_back({"pin given twice", "pins.json",
+                   R"({"keysketch_choices": 1, "keyframes": [{"keyframe": 0, "pins": {"neck": "away", )"
+                   R"("neck": "toward"}}]})",
+                   "reconstruct stand.json --choices pins.json",
+                   {"pins.json:1:81: key \"neck\" appears twice in one object"}});
+  {
+    // A number of a million digits: the message quotes 60 characters of it.
+    std::string text = HumanText();
+    text.replace(text.find("555"), 3, "1" + std::string(1'000'000, '0'));
+    cases.push_back({"a million digits", "digits.json", text, "poses digits.json",
+                     {": number 1" + std::string(59, '0') + "… is out of range (not a finite number)"}});
+  }
   cases.push_back({"bad figure in a sequence", "nobones.json", R"({"keysketch_figure": 1, "joints": []})",
                    "reconstruct nobones.json", {"nobones.json: /bones: missing"}});
   cases.push_back({"bad choices file", "choices.json",
@@ -255,7 +294,9 @@ TEST(CliTest, EachBadInputGivesOneLine) {
     testing::TempDir dir;
     dir.Write("stand.json", HumanText());
     if (!c.file.empty()) dir.Write(c.file, c.text);
-    ExpectOneLineError(Keysketch(dir, c.args), c.parts);
+    const Output o = Keysketch(dir, c.args);
+    ExpectOneLineError(o, c.parts);
+    EXPECT_LT(o.err.size(), 400u);  // what is quoted of the file is cut short
   }
 }
 
@@ -381,7 +422,7 @@ TEST(CliTest, UnwritableOutputLeavesNoFile) {
   ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o taken"), {"taken: cannot write the file ("});
   EXPECT_TRUE(fs::is_directory(dir / "taken"));
   EXPECT_TRUE(fs::is_empty(dir / "taken"));
-  EXPECT_FALSE(fs::exists(fs::symlink_status(dir / "taken.tmp")));
+  EXPECT_EQ(Listing(dir), (std::vector<std::string>{"a.json", "taken"}));  // no temporary left
 }
 
 TEST(CliTest, KeyframesOverTheLimitAreRefusedBeforeAnyIsRead) {
@@ -397,15 +438,209 @@ TEST(CliTest, KeyframesOverTheLimitAreRefusedBeforeAnyIsRead) {
 }
 
 TEST(CliTest, FailedWriteKeepsTheOldFile) {
-  // The temporary is a link to /dev/full, so writing it fails as on a full disk: the old poses file stays whole.
-  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  // A file size limit of 1 KiB (SIGXFSZ ignored, so write fails with EFBIG as on a full disk): the poses file does
+  // not fit, the old one stays whole and the temporary is removed.
   testing::TempDir dir;
   dir.Write("a.json", HumanText());
   dir.Write("out.json", "old");
-  fs::create_symlink("/dev/full", dir / "out.json.tmp");
-  ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o out.json"), {"out.json: cannot write the file"});
+  ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o out.json",
+                               "bash -c 'trap \"\" XFSZ; ulimit -f 1; exec \"$0\" \"$@\"'"),
+                     {"out.json: cannot write the file (File too large)"});
   EXPECT_EQ(ReadText(dir / "out.json"), "old");
-  EXPECT_FALSE(fs::exists(fs::symlink_status(dir / "out.json.tmp")));
+  EXPECT_EQ(Listing(dir), (std::vector<std::string>{"a.json", "out.json"}));
+}
+
+// Issue 13: the temporary was the fixed name OUT.tmp, opened with O_CREAT | O_TRUNC, so a link planted there made
+// the write overwrite the file it named. Now the temporary is new for every write and nothing planted is followed.
+TEST(CliTest, LinkPlantedAtTheOldTemporaryNameIsNotFollowed) {
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  dir.Write("victim.txt", "precious");
+  fs::create_symlink(dir / "victim.txt", dir / "out.json.tmp");
+  fs::create_symlink(dir / "victim.txt", dir / ".out.json.tmp");
+  const Output o = Keysketch(dir, "reconstruct -q a.json -o out.json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_EQ(ReadText(dir / "victim.txt"), "precious");
+  EXPECT_EQ(json::parse(ReadText(dir / "out.json"))["keyframes"].size(), 1u);
+  EXPECT_TRUE(fs::is_symlink(dir / "out.json.tmp"));
+  EXPECT_EQ(Listing(dir), (std::vector<std::string>{".out.json.tmp", "a.json", "out.json", "out.json.tmp",
+                                                    "victim.txt"}));
+}
+
+// The temporary is made 0600; the file written gets the old file's permissions, or a new file's under the umask.
+TEST(CliTest, OutputKeepsItsPermissions) {
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  dir.Write("old.json", "old");
+  fs::permissions(dir / "old.json", fs::perms(0640));
+  ASSERT_EQ(Keysketch(dir, "reconstruct -q a.json -o old.json").exit_code, 0);
+  EXPECT_EQ(fs::status(dir / "old.json").permissions(), fs::perms(0640));
+  ASSERT_EQ(Keysketch(dir, "reconstruct -q a.json -o new.json", "bash -c 'umask 027; exec \"$0\" \"$@\"'").exit_code,
+            0);
+  EXPECT_EQ(fs::status(dir / "new.json").permissions(), fs::perms(0640));
+  ASSERT_EQ(Keysketch(dir, "reconstruct -q a.json -o new2.json", "bash -c 'umask 022; exec \"$0\" \"$@\"'").exit_code,
+            0);
+  EXPECT_EQ(fs::status(dir / "new2.json").permissions(), fs::perms(0644));
+}
+
+// "prlimit --as=BYTES --" to cap a run's memory, or nothing under AddressSanitizer, which reserves terabytes of
+// address space for its shadow memory and cannot start under a cap.
+std::string AddressSpaceCap(long long bytes) {
+#if defined(__SANITIZE_ADDRESS__)
+  (void)bytes;
+  return "";
+#else
+  return "prlimit --as=" + std::to_string(bytes) + " --";
+#endif
+}
+
+// Every reader is bounded, but memory can still run out: std::bad_alloc is one line and status 2, not an abort.
+TEST(CliTest, OutOfMemoryIsOneLine) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "no address-space cap under AddressSanitizer";
+#endif
+  testing::TempDir dir;
+  json figure = json::parse(HumanText());
+  figure["source"] = std::string(60'000'000, 'x');  // within the 64 MiB a JSON file may have
+  dir.Write("big.json", figure.dump());
+  const Output o = Keysketch(dir, "poses big.json", AddressSpaceCap(350'000'000));
+  if (o.exit_code == 127 && o.err.find("error while loading shared libraries") != std::string::npos) {
+    GTEST_SKIP() << "350 MB of address space are too few to start keysketch here: " << o.err;
+  }
+  ExpectOneLineError(o, {"keysketch: out of memory while running `keysketch poses`"});
+}
+
+// Issue 13: `scan /dev/zero` grew past 6 GB and a FIFO blocked forever. Each is refused before it is opened; the
+// timeout and the address-space cap only keep a regression from taking the machine with it.
+TEST(CliTest, DevicesAndPipesAreRefusedUnread) {
+  testing::TempDir dir;
+  dir.Write("stand.json", HumanText());
+  ASSERT_EQ(::mkfifo((dir / "fifo.json").c_str(), 0600), 0);
+  ASSERT_EQ(::mkfifo((dir / "fifo.png").c_str(), 0600), 0);
+  const std::string bounded = "timeout 20 " + AddressSpaceCap(4'000'000'000);
+  ExpectOneLineError(Keysketch(dir, "scan /dev/zero", bounded), {"/dev/zero: is a device, not a file"});
+  ExpectOneLineError(Keysketch(dir, "scan fifo.png -o out.json", bounded), {"fifo.png: is a pipe (FIFO), not a file"});
+  ExpectOneLineError(Keysketch(dir, "poses fifo.json", bounded), {"fifo.json: is a pipe (FIFO), not a file"});
+  ExpectOneLineError(Keysketch(dir, "reconstruct stand.json fifo.png -o out.json", bounded),
+                     {"fifo.png: is a pipe (FIFO), not a file"});
+  ExpectOneLineError(Keysketch(dir, "poses stand.json -t /dev/zero", bounded), {"/dev/zero: is a device, not a file"});
+  EXPECT_FALSE(fs::exists(dir / "out.json"));
+}
+
+// Issue 13: a write error on standard output was ignored (`reconstruct ... -o - > /dev/full` exited 0). What a
+// command prints must arrive; when it cannot, one line and status 2.
+TEST(CliTest, WriteErrorsOnStandardOutputAreReported) {
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  for (const std::string command : {"reconstruct a.json -o -", "reconstruct a.json -o out.json", "poses a.json",
+                                     "poses --json a.json"}) {
+    SCOPED_TRACE(command);
+    const Output full = Keysketch(dir, command + " >/dev/full");
+    EXPECT_EQ(full.exit_code, 2);
+    EXPECT_EQ(full.err, "keysketch: cannot write to standard output (No space left on device)\n");
+    const Output closed = Keysketch(dir, command + " >&-");
+    EXPECT_EQ(closed.exit_code, 2);
+    EXPECT_EQ(closed.err, "keysketch: cannot write to standard output (Bad file descriptor)\n");
+  }
+  // scan -o - and eval print too (eval on one clip of the shared motion capture, when it is there).
+  const std::string page = std::string(KEYSKETCH_SOURCE_DIR) + "/examples/scans/a4-ballpoint.jpg";
+  std::vector<std::string> more = {"scan " + Quoted(page) + " -o -"};
+  const std::string mocap = std::string(KEYSKETCH_SHARED_DATA_DIR) + "/mocap";
+  if (fs::is_directory(mocap)) more.push_back("eval " + Quoted(mocap) + " --max-clips 1 --keyframes 4 -q");
+  for (const std::string& command : more) {
+    SCOPED_TRACE(command);
+    const Output full = Keysketch(dir, command + " >/dev/full");
+    EXPECT_EQ(full.exit_code, 2);
+    EXPECT_EQ(full.err, "keysketch: cannot write to standard output (No space left on device)\n");
+  }
+  // With stdout closed, the poses file opened for writing must not become descriptor 1 and take the tables.
+  const Output quiet = Keysketch(dir, "reconstruct -q a.json -o out.json >&-");
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.err;  // nothing to print, nothing lost
+  EXPECT_EQ(json::parse(ReadText(dir / "out.json"))["keyframes"].size(), 1u);
+  const Output tables = Keysketch(dir, "reconstruct a.json -o tables.json >&-");
+  EXPECT_EQ(tables.exit_code, 2);
+  EXPECT_EQ(json::parse(ReadText(dir / "tables.json"))["keyframes"].size(), 1u);
+}
+
+// Issue 13: `reconstruct a.json b.json -o a.json` replaced a drawing with the poses. Every input of every command
+// that writes is refused as its output, also through a link; nothing is read or written.
+TEST(CliTest, AnOutputThatIsAnInputIsRefused) {
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  dir.Write("b.json", RaisedArmText());
+  dir.Write("choices.json", R"({"keysketch_choices": 1, "keyframes": []})");
+  dir.Write("human.json", ReadText(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.json"));
+  dir.Write("prior.json", "{}");
+  dir.Write("page.png", "not really a page");
+  dir.Write("poses.bvh", "{}");
+  dir.Write("clip.bvh", "HIERARCHY");
+  fs::create_symlink("a.json", dir / "link.json");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"reconstruct a.json b.json -o a.json", "a.json: is also an input; writing it would replace what is read"},
+      {"reconstruct a.json b.json -o b.json --force", "b.json: is also an input"},
+      {"reconstruct a.json -o link.json", "link.json: is also an input (a.json)"},
+      {"reconstruct ./a.json -o a.json", "a.json: is also an input (./a.json)"},
+      {"reconstruct a.json --choices choices.json -o choices.json", "choices.json: is also an input"},
+      {"reconstruct a.json --lengths b.json -o b.json", "b.json: is also an input"},
+      {"reconstruct a.json -t human.json --prior none -o human.json", "human.json: is also an input"},
+      {"reconstruct a.json --prior prior.json -o prior.json", "prior.json: is also an input"},
+      {"reconstruct page.png -o page.png", "page.png: is also an input"},
+      {"scan page.png -o page.png", "page.png: is also an input"},
+      {"scan page.png --debug page.png", "page.png: is also an input"},
+      {"scan page.png -t human.json -o human.json", "human.json: is also an input"},
+      {"export poses.bvh -t human -o poses.bvh", "poses.bvh: is also an input"},
+      {"fit-prior clip.bvh -o clip.bvh", "clip.bvh: is also an input"},
+      {"eval clip.bvh --json clip.bvh", "clip.bvh: is also an input"},
+  };
+  std::vector<std::pair<std::string, std::string>> before;
+  for (const std::string& name : Listing(dir)) before.emplace_back(name, ReadText(dir / name));
+  for (const auto& [command, message] : cases) {
+    SCOPED_TRACE(command);
+    ExpectOneLineError(Keysketch(dir, command), {message});
+  }
+  std::vector<std::pair<std::string, std::string>> after;
+  for (const std::string& name : Listing(dir)) after.emplace_back(name, ReadText(dir / name));
+  EXPECT_EQ(after, before);  // every file as it was, and no new one
+}
+
+// A read-only output (no write bit, so also as root) is not replaced without --force; with it, it is, and keeps
+// its mode.
+TEST(CliTest, AReadOnlyOutputNeedsForce) {
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  dir.Write("out.json", "old");
+  fs::permissions(dir / "out.json", fs::perms(0444));
+  ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o out.json"),
+                     {"out.json: is read-only; pass --force to replace it"});
+  EXPECT_EQ(ReadText(dir / "out.json"), "old");
+  const Output forced = Keysketch(dir, "reconstruct -q a.json -o out.json --force");
+  ASSERT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_EQ(json::parse(ReadText(dir / "out.json"))["keyframes"].size(), 1u);
+  EXPECT_EQ(fs::status(dir / "out.json").permissions(), fs::perms(0444));
+  // The same helper guards every command that writes.
+  dir.Write("anim.bvh", "old");
+  fs::permissions(dir / "anim.bvh", fs::perms(0444));
+  ExpectOneLineError(Keysketch(dir, "export out.json -o anim.bvh"), {"anim.bvh: is read-only; pass --force"});
+  EXPECT_EQ(ReadText(dir / "anim.bvh"), "old");
+  ASSERT_EQ(Keysketch(dir, "export out.json -q -o anim.bvh --force").exit_code, 0);
+  EXPECT_THAT(ReadText(dir / "anim.bvh"), StartsWith("HIERARCHY"));
+}
+
+// Issue 13: a poses joint at 1e308 made `export` write "-nan" into a BVH with exit status 0. Refused where it
+// stands, and no file is written.
+TEST(CliTest, APosesJointOutOfRangeIsNotExported) {
+  testing::TempDir dir;
+  dir.Write("a.json", HumanText());
+  ASSERT_EQ(Keysketch(dir, "reconstruct -q a.json -o poses.json").exit_code, 0);
+  json poses = json::parse(ReadText(dir / "poses.json"));
+  poses["keyframes"][0]["joints"]["head"][1] = 1e308;
+  dir.Write("far.json", poses.dump(1));
+  for (const char* animation : {"anim.bvh", "anim.glb"}) {
+    ExpectOneLineError(Keysketch(dir, std::string("export far.json -o ") + animation),
+                       {"far.json: /keyframes/0/joints/head/1: 1e+308 is out of range: a joint coordinate (template "
+                        "units) is at most 1e+15 from 0"});
+    EXPECT_FALSE(fs::exists(dir / animation));
+  }
 }
 
 }  // namespace
