@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "keysketch/io/limits.h"
+#include "keysketch/io/read_file.h"
 #include "keysketch/label/labeling.h"
 
 namespace keysketch::app {
@@ -95,7 +97,10 @@ const QImage* CanvasWidget::ImageOf(const io::ProjectKeyframe& keyframe) const {
   const QString path = QDir(document_->BaseDir()).filePath(QString::fromStdString(keyframe.image));
   if (path != image_path_) {
     image_path_ = path;
-    image_ = QImage(path);  // a missing or unreadable image shows as no image; the figure stays
+    // Through the bounded reader: a project naming a pipe or a device as its image must not hang or fill memory.
+    // A missing or unreadable image shows as no image; the figure stays.
+    Result<std::string> bytes = io::ReadFileBounded(path.toStdString(), io::kMaxImageFileBytes);
+    image_ = bytes ? QImage::fromData(QByteArray::fromStdString(*bytes)) : QImage();
   }
   return image_.isNull() ? nullptr : &image_;
 }

@@ -14,6 +14,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
+#include <QInputDialog>
 #include <QLabel>
 #include <QListWidget>
 #include <QLocale>
@@ -319,6 +320,15 @@ void MainWindow::BuildActions() {
     const QString path = QFileDialog::getSaveFileName(this, tr("Export animation"), DialogFolder(),
                                                       tr("glTF binary (*.glb);;glTF (*.gltf);;BVH (*.bvh)"));
     if (!path.isEmpty()) ExportAnimation(path);
+  });
+  add(file, tr("Largest &page to read…"), QKeySequence(), [this] {
+    // The scan reader refuses bigger pages before decoding them (docs/limits.md); an A3 page at 600 dpi is 70 MP.
+    bool ok = false;
+    const int megapixels = QInputDialog::getInt(this, tr("Largest page to read"),
+                                                tr("Pages with more pixels than this are refused before they are read "
+                                                   "(megapixels; an A4 page at 600 dpi is 35, A3 70):"),
+                                                static_cast<int>(MaxPagePixels() / 1'000'000), 1, 1000, 10, &ok);
+    if (ok && !batch_) QSettings().setValue("scan/max_megapixels", megapixels);
   });
   file->addSeparator();
   add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
@@ -644,6 +654,11 @@ bool MainWindow::OpenProject(const QString& path) {
   return true;
 }
 
+std::int64_t MainWindow::MaxPagePixels() const {
+  const int megapixels = QSettings().value("scan/max_megapixels", 0).toInt();
+  return megapixels > 0 ? std::int64_t{megapixels} * 1'000'000 : scan::ScanOptions{}.max_pixels;
+}
+
 QString MainWindow::DialogFolder() const {
   // The project's folder, as Blender and Pencil2D open theirs; a new project's is the working folder.
   return document_.BaseDir();
@@ -687,6 +702,7 @@ bool MainWindow::ImportImages(const QStringList& paths) {
     scan::ScanOptions options;
     options.joint_count = document_.skeleton().joint_count();
     options.template_name = document_.skeleton().name;
+    options.max_pixels = MaxPagePixels();
     // The job owns everything it touches: a cancelled page finishes on its own and is dropped.
     QFuture<Page> job = QtConcurrent::run([options, file = Std(path)]() mutable {
       Page page;

@@ -5,6 +5,7 @@
 #include <QMainWindow>
 #include <QPointer>
 #include <QTimer>
+#include <cstdint>
 #include <functional>
 #include <optional>
 
@@ -106,6 +107,8 @@ class MainWindow : public QMainWindow {
   void RebuildRecentMenu();
   bool ConfirmDiscard();
   QString DialogFolder() const;
+  // The largest page an import reads (File › Largest page to read), pixels.
+  std::int64_t MaxPagePixels() const;
   // Loads `orphan` as unsaved work of its project when the user says so; removes it when they decline.
   bool OfferRecovery(const Autosave::Orphan& orphan, const QString& question);
   int FrameRangeEnd() const;

@@ -15,9 +15,11 @@
 #include <fstream>
 #include <random>
 #include <set>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "keysketch/io/atomic_file.h"
 #include "keysketch/io/bvh.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/project_file.h"
@@ -31,6 +33,8 @@ using namespace keysketch::app;
 namespace {
 
 const QString kExample = QStringLiteral(KEYSKETCH_SOURCE_DIR "/examples/jumping-jacks.keysketch");
+
+std::string Std(const QString& s) { return s.toStdString(); }
 
 std::string ProjectText(Document* d) { return io::ProjectToJson(d->project(), d->skeleton()); }
 
@@ -647,6 +651,39 @@ class AppTest : public QObject {
     QVERIFY2(orange > 500, qPrintable(QString("%1 orange pixels").arg(orange)));
     QDir().mkpath(APP_TEST_ARTEFACT_DIR);
     canvas.save(APP_TEST_ARTEFACT_DIR "/figure-differences.png");
+  }
+
+  // A project whose keyframe names a pipe as its image opens and paints without waiting on the pipe.
+  void aPipeAsAKeyframeImageDoesNotHang() {
+    QTemporaryDir dir;
+    const QString fifo = dir.filePath("page.png");
+    QVERIFY(::mkfifo(fifo.toLocal8Bit().constData(), 0600) == 0);
+    Result<io::Project> project = io::ReadProject(Std(kExample), KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(project.ok());
+    project->keyframes[0].image = "page.png";
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const Skeleton human = testing::LoadBundled("human");
+    QVERIFY(io::WriteFileAtomically(Std(dir.filePath("pipe.keysketch")), io::ProjectToJson(*project, human)).ok());
+    QVERIFY(w.OpenProject(dir.filePath("pipe.keysketch")));
+    QElapsedTimer timer;
+    timer.start();
+    w.canvas()->repaint();  // reads the image
+    QVERIFY(timer.elapsed() < 5000);
+    QCOMPARE(w.document()->project().keyframes[0].image, std::string("page.png"));
+  }
+
+  // The largest page an import reads is a setting: a page over it is refused before it is decoded, in words.
+  void theLargestPageIsASetting() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    QSettings().setValue("scan/max_megapixels", 1);
+    QVERIFY(!w.ImportImages({KEYSKETCH_SOURCE_DIR "/examples/scans/a4-ballpoint.jpg"}));
+    QCOMPARE(w.document()->project().keyframes.size(), size_t{0});
+    QVERIFY2(w.lastError().contains("a4-ballpoint.jpg") && w.lastError().contains("1000000"), qPrintable(w.lastError()));
+    QSettings().remove("scan/max_megapixels");
+    w.ImportImages({KEYSKETCH_SOURCE_DIR "/examples/scans/a4-ballpoint.jpg"});
+    QCOMPARE(w.document()->project().keyframes.size(), size_t{1});
   }
 
   // A photo taken at an angle is shown flattened, as the figure was read from it, and the view frames the figure.
