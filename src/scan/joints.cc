@@ -13,9 +13,10 @@ namespace {
 // that disc, restricted to the region): the dot as drawn, without the lines' stubs.
 // Also each region's depth (radius as drawn) and the largest elongation: the region's area over that of the disc
 // {dist > t} of a round dot as deep, π (R − t)².
-std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& dist, double t, int* count, std::vector<double>* radii,
-                                         double* elongation) {
-  cv::Mat seeds = dist > t;
+// Only ink pixels are seeds: the distance of paper is not trusted (OpenCV 4.6 gives some of it 1, see below).
+std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& ink, const cv::Mat& dist, double t, int* count,
+                                         std::vector<double>* radii, double* elongation) {
+  const cv::Mat seeds = (dist > t) & ink;
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(seeds, labels, stats, centroids, 8, CV_32S);
   *count = n - 1;
@@ -46,20 +47,78 @@ std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& dist, double t, int* cou
 
 }  // namespace
 
+cv::Mat DistanceToPaper(const cv::Mat& ink) {
+  CV_Assert(ink.type() == CV_8U);
+  cv::Mat dist;
+  // OpenCV 4.6's DIST_MASK_PRECISE is wrong past column 4096 (opencv/opencv#22732, fixed in 4.8): paper pixels get
+  // 1 or √2 and ink is off by up to 0.41. Narrower masks keep OpenCV's transform, as measured in docs/scanning.md.
+  if (ink.cols <= 4096) {
+    cv::distanceTransform(ink, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+    return dist;
+  }
+  // Exact transform of Felzenszwalb and Huttenlocher: per column the distance to the nearest paper pixel along it
+  // (kept in `dist`, exact integers), then per row the lower envelope of the parabolas (x − p)² + g(p)².
+  const int rows = ink.rows, cols = ink.cols;
+  const float far = static_cast<float>(rows + cols);  // no paper in the column: farther than any paper could be
+  dist.create(ink.size(), CV_32F);
+  for (int y = 0; y < rows; ++y) {
+    const unsigned char* in = ink.ptr<unsigned char>(y);
+    const float* above = y > 0 ? dist.ptr<float>(y - 1) : nullptr;
+    float* out = dist.ptr<float>(y);
+    for (int x = 0; x < cols; ++x) out[x] = !in[x] ? 0.0f : above ? std::min(far, above[x] + 1) : far;
+  }
+  for (int y = rows - 2; y >= 0; --y) {
+    const float* below = dist.ptr<float>(y + 1);
+    float* out = dist.ptr<float>(y);
+    for (int x = 0; x < cols; ++x) out[x] = std::min(out[x], below[x] + 1);
+  }
+  std::vector<double> f(cols), z(cols + 1);
+  std::vector<int> v(cols);
+  for (int y = 0; y < rows; ++y) {
+    float* out = dist.ptr<float>(y);
+    for (int x = 0; x < cols; ++x) f[x] = static_cast<double>(out[x]) * out[x];
+    int k = 0;
+    v[0] = 0;
+    z[0] = -HUGE_VAL;
+    z[1] = HUGE_VAL;
+    for (int q = 1; q < cols; ++q) {
+      double s = 0;
+      for (;; --k) {  // k ≥ 0 always: z[0] is −∞
+        const int p = v[k];
+        const double dq = q, dp = p;
+        s = ((f[q] + dq * dq) - (f[p] + dp * dp)) / (2.0 * (dq - dp));
+        if (s > z[k]) break;
+      }
+      ++k;
+      v[k] = q;
+      z[k] = s;
+      z[k + 1] = HUGE_VAL;
+    }
+    for (int q = 0, j = 0; q < cols; ++q) {
+      while (z[j + 1] < q) ++j;
+      const double dx = q - v[j];
+      out[q] = static_cast<float>(std::sqrt(dx * dx + f[v[j]]));
+    }
+  }
+  return dist;
+}
+
 JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
   JointRegions result;
   cv::Mat padded;
   cv::copyMakeBorder(ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
-  cv::Mat dist;
-  cv::distanceTransform(padded, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  const cv::Mat dist = DistanceToPaper(padded);
 
   // Union-find over the ink pixels from the deepest down: count(t) = regions of {dist ≥ level} for every level.
-  const int w = dist.cols;
+  // The ink is the mask's, not {dist > 0}: a distance transform that errs on paper must not make it ink.
+  const int w = dist.cols, h = dist.rows;
+  CV_Assert(padded.isContinuous() && dist.isContinuous());
   std::vector<int> order;
   order.reserve(cv::countNonZero(padded));
   const float* d = dist.ptr<float>(0);
-  for (int i = 0; i < static_cast<int>(dist.total()); ++i) {
-    if (d[i] > 0) order.push_back(i);
+  const unsigned char* inked = padded.ptr<unsigned char>(0);
+  for (int i = 0; i < static_cast<int>(padded.total()); ++i) {
+    if (inked[i]) order.push_back(i);
   }
   std::sort(order.begin(), order.end(), [&](int a, int b) { return d[a] > d[b]; });
   std::vector<int> parent(dist.total(), -1);
@@ -76,13 +135,16 @@ JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
   for (size_t k = 0; k < order.size();) {
     const float value = d[order[k]];
     for (; k < order.size() && d[order[k]] == value; ++k) {
-      const int p = order[k];
+      const int p = order[k], px = p % w, py = p / w;
       parent[p] = p;
       ++count;
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
-          const int q = p + dy * w + dx;
-          if (q == p || parent[q] < 0) continue;  // the 1-pixel border keeps q inside the image
+          // Bounded by coordinates, not by trusting the border to be paper: a row's end is no neighbour of the next.
+          const int qx = px + dx, qy = py + dy;
+          if ((dx == 0 && dy == 0) || qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
+          const int q = qy * w + qx;
+          if (parent[q] < 0) continue;
           const int a = find(p), b = find(q);
           if (a != b) {
             parent[a] = b;
@@ -122,7 +184,7 @@ JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
     return result;
   }
   result.threshold_px = 0.5 * (chosen->low + chosen->high);
-  result.centres_px = OpenedCentroids(dist, result.threshold_px, &result.count, &result.radii_px,
+  result.centres_px = OpenedCentroids(padded, dist, result.threshold_px, &result.count, &result.radii_px,
                                       &result.elongation);
   for (cv::Point2d& c : result.centres_px) c -= cv::Point2d(1, 1);  // undo the border
   result.ok = result.count == joint_count;

@@ -57,6 +57,11 @@ struct JointRegions {
   bool ok = false;
 };
 
+// Each pixel's Euclidean distance to the nearest paper (0) pixel, exact, as CV_32F. Pixels past the image are not
+// paper: callers pad the mask. cv::distanceTransform (DIST_MASK_PRECISE) up to 4096 columns; wider, our own, since
+// OpenCV 4.6's is wrong there.
+cv::Mat DistanceToPaper(const cv::Mat& ink);
+
 // Thresholds the ink's distance transform (computed once) at the level where the number of regions equals
 // `joint_count`: all levels are evaluated in one union-find pass over the ink pixels sorted by distance, and the
 // middle of the longest run of levels with the right count is used. Without such a level, ok is false and count

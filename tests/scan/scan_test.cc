@@ -10,9 +10,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "scan_accuracy_common.h"
+#include "scan_internal.h"
 #include "scan_pages.h"
 #include "synthetic.h"
 #include "temp_dir.h"
@@ -21,6 +24,7 @@ namespace keysketch::testing {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 scan::ScanOptions HumanOptions(const Skeleton& human) {
   scan::ScanOptions options;
@@ -110,6 +114,95 @@ TEST(Scan, ParsesInkHues) {
   EXPECT_EQ(*scan::ParseInkHue("140"), 140);
   EXPECT_THAT(scan::ParseInkHue("mauve").error(), HasSubstr("--ink 'mauve'"));
   EXPECT_FALSE(scan::ParseInkHue("400"));
+}
+
+// What every failure of the reader is: one line, naming the page, without OpenCV's own text (its source file and
+// assertion, two lines).
+void ExpectCleanError(const Result<std::vector<Figure>>& found, const std::string& name) {
+  ASSERT_FALSE(found);
+  EXPECT_THAT(found.error(), ::testing::StartsWith(name + ": "));
+  EXPECT_EQ(found.error().find('\n'), std::string::npos) << found.error();
+  EXPECT_THAT(found.error(), Not(HasSubstr("OpenCV(")));
+  EXPECT_THAT(found.error(), Not(HasSubstr("Assertion failed")));
+}
+
+// A line 5200 px long and 12 px wide with 14 filled dots along it, on a 6000 × 800 page (a valid PNG of a few KB).
+cv::Mat WideInkPage(int width = 6000, int height = 800) {
+  cv::Mat page(height, width, CV_8U, cv::Scalar(255));
+  cv::line(page, {400, height / 2}, {5600, height / 2}, cv::Scalar(0), 12);
+  for (int k = 0; k < 14; ++k) cv::circle(page, {400 + 400 * k, height / 2}, 14, cv::Scalar(0), cv::FILLED);
+  return page;
+}
+
+// Past column 4096 OpenCV 4.6's precise distance transform gives paper a distance of 1 or √2
+// (opencv/opencv#22732), which the joint search once took for ink: it read and wrote outside the image (a heap
+// overflow under ASan, an abort or a crash without). Read against `human` it is a clean error; read with 14 joints
+// it is a figure, each dot where it was drawn.
+TEST(Scan, InkWiderThan4096PixelsIsReadAsDrawn) {
+  testing::TempDir dir;
+  const std::string path = dir / "wide.png";
+  ASSERT_TRUE(cv::imwrite(path, WideInkPage()));
+  ASSERT_LT(std::filesystem::file_size(path), 20'000u);
+  const Skeleton human = LoadBundled("human");
+  const auto as_human = scan::ScanImageFile(path, HumanOptions(human));
+  ExpectCleanError(as_human, path);
+  EXPECT_THAT(as_human.error(), HasSubstr("found 14 joint regions, template `human` has 15"));
+
+  scan::ScanOptions chain;
+  chain.joint_count = 14;
+  const auto found = scan::ScanImageFile(path, chain);
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 1u);
+  const Figure& f = (*found)[0];
+  ASSERT_EQ(f.joints_px.size(), 14u);
+  EXPECT_EQ(f.bones.size(), 13u);
+  std::vector<double> xs;
+  for (const auto& p : f.joints_px) {
+    xs.push_back(p.x());
+    EXPECT_NEAR(p.y(), 400, 0.5);
+  }
+  std::sort(xs.begin(), xs.end());
+  for (int k = 0; k < 14; ++k) EXPECT_NEAR(xs[k], 400 + 400 * k, 1.0) << "dot " << k;
+}
+
+// The same page as a JPEG whose frame header says 7745 × 7745 (just under the default limit): once a crash at the
+// same place; now the page is read.
+TEST(Scan, LargeJpegWithWideInk) {
+  cv::Mat page(7745, 7745, CV_8U, cv::Scalar(255));
+  WideInkPage(7745, 800).copyTo(page(cv::Rect(0, 3500, 7745, 800)));
+  std::vector<unsigned char> jpeg;
+  ASSERT_TRUE(cv::imencode(".jpg", page, jpeg, {cv::IMWRITE_JPEG_QUALITY, 90}));
+  const std::string bytes(jpeg.begin(), jpeg.end());
+  scan::ScanOptions chain;
+  chain.joint_count = 14;
+  const auto found = scan::ScanImageBytes(bytes, "large.jpg", chain);
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 1u);
+  EXPECT_EQ((*found)[0].joints_px.size(), 14u);
+  EXPECT_EQ((*found)[0].bones.size(), 13u);
+}
+
+// Our transform past 4096 columns against OpenCV's on the transposed mask (OpenCV errs on columns, not rows): the
+// same to float rounding, paper exactly 0. Up to 4096 columns it is OpenCV's own.
+TEST(Scan, DistanceToPaperIsExactOnWideMasks) {
+  cv::Mat ink(300, 6000, CV_8U, cv::Scalar(0));
+  cv::RNG random(7);
+  for (int k = 0; k < 400; ++k) {
+    cv::circle(ink, {random.uniform(0, 6000), random.uniform(0, 300)}, random.uniform(2, 40), 255, cv::FILLED);
+  }
+  cv::line(ink, {0, 150}, {5999, 150}, 255, 9);
+  cv::copyMakeBorder(ink, ink, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  const cv::Mat ours = scan::internal::DistanceToPaper(ink);
+  cv::Mat reference;
+  cv::distanceTransform(ink.t(), reference, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  reference = reference.t();
+  EXPECT_LT(cv::norm(ours, reference, cv::NORM_INF), 1e-3);
+  cv::Mat paper_distance;
+  ours.copyTo(paper_distance, ink == 0);
+  EXPECT_EQ(cv::countNonZero(paper_distance), 0);  // paper is paper
+  cv::Mat narrow = ink(cv::Rect(0, 0, 4096, ink.rows)).clone(), opencv;
+  cv::distanceTransform(narrow, opencv, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  EXPECT_EQ(cv::norm(scan::internal::DistanceToPaper(narrow), opencv, cv::NORM_INF), 0);
 }
 
 // A figure with a joint missing: the count found and the template's, and the debug picture still written.
