@@ -1,7 +1,10 @@
 // Width and height from an image file's header, without decoding: so a page over the pixel limit is refused before
 // any decoder allocates for it. OpenCV's own limit (OPENCV_IO_MAX_IMAGE_PIXELS) is read once per process from the
 // environment, so it cannot carry a per-call limit.
+#include <bitset>
 #include <cstdint>
+#include <set>
+#include <string>
 
 #include "scan_internal.h"
 
@@ -25,7 +28,8 @@ struct Bytes {
 bool StartsWith(const std::string& s, const char* magic, size_t n) { return s.size() >= n && s.compare(0, n, magic, n) == 0; }
 
 ImageHeader Png(const std::string& s) {
-  ImageHeader h{ImageFormat::kPng};
+  ImageHeader h;
+  h.format = ImageFormat::kPng;
   const Bytes b{s};
   if (b.Has(12, 12) && s.compare(12, 4, "IHDR") == 0) h.width = b.U(16, 4), h.height = b.U(20, 4);
   return h;
@@ -33,7 +37,8 @@ ImageHeader Png(const std::string& s) {
 
 // Markers up to the first frame header (SOF0–SOF15 but DHT C4, JPG C8, DAC CC); none before the scan: unknown.
 ImageHeader Jpeg(const std::string& s) {
-  ImageHeader h{ImageFormat::kJpeg};
+  ImageHeader h;
+  h.format = ImageFormat::kJpeg;
   const Bytes b{s};
   size_t i = 2;
   while (b.Has(i, 2)) {
@@ -59,35 +64,74 @@ ImageHeader Jpeg(const std::string& s) {
   return h;
 }
 
-// The first image file directory's ImageWidth (256) and ImageLength (257); classic TIFF and BigTIFF.
+// Every image file directory (page), classic TIFF and BigTIFF: the page with the most pixels gives the size, so a
+// small first page cannot hide a huge later one. A directory listing a tag twice is refused: readers disagree on
+// which entry counts (libtiff decodes with the first ImageWidth while a check of the last would pass).
+constexpr int kMaxTiffPages = 1000;
+
 ImageHeader Tiff(const std::string& s) {
-  ImageHeader h{ImageFormat::kTiff};
+  ImageHeader h;
+  h.format = ImageFormat::kTiff;
   Bytes b{s, s[0] == 'I'};
   if (!b.Has(0, 8)) return h;
   const bool big = b.U(2, 2) == 43;
   if (big && !b.Has(8, 8)) return h;
-  const std::uint64_t ifd = big ? b.U(8, 8) : b.U(4, 4);
-  const size_t count_size = big ? 8 : 2, entry_size = big ? 20 : 12, value_at = big ? 12 : 8;
-  // Writers may put the directory after the pixel data: a file cut short loses it.
-  h.truncated = true;
-  if (!b.Has(ifd, count_size)) return h;
-  const std::uint64_t entries = b.U(ifd, static_cast<int>(count_size));
-  if (entries > s.size() / entry_size) return h;
-  for (std::uint64_t e = 0; e < entries; ++e) {
-    const size_t at = ifd + count_size + e * entry_size;
-    if (!b.Has(at, entry_size)) return h;
-    const std::uint64_t tag = b.U(at, 2), type = b.U(at + 2, 2);
-    const int n = type == 3 ? 2 : type == 4 ? 4 : type == 16 ? 8 : 0;  // SHORT, LONG, LONG8
-    if (n == 0 || (tag != 256 && tag != 257)) continue;
-    (tag == 256 ? h.width : h.height) = b.U(at + value_at, n);
+  std::uint64_t ifd = big ? b.U(8, 8) : b.U(4, 4);
+  const size_t count_size = big ? 8 : 2, entry_size = big ? 20 : 12, value_at = big ? 12 : 8, next_size = big ? 8 : 4;
+  std::set<std::uint64_t> seen_ifds;
+  std::uint64_t entries_read = 0;  // directories that do not overlap hold at most the file's size in entries
+  std::bitset<65536> tags;
+  for (int page = 1; ifd != 0; ++page) {
+    if (page > kMaxTiffPages) {
+      h.malformed = "the TIFF file has more than " + std::to_string(kMaxTiffPages) + " pages";
+      return h;
+    }
+    if (!seen_ifds.insert(ifd).second) {
+      h.malformed = "the TIFF file's directories form a loop (page " + std::to_string(page) + ")";
+      return h;
+    }
+    // Writers may put the directory after the pixel data: a file cut short loses it.
+    if (!b.Has(ifd, count_size)) return h.truncated = true, h;
+    const std::uint64_t entries = b.U(ifd, static_cast<int>(count_size));
+    if (entries > s.size() / entry_size || !b.Has(ifd + count_size, entries * entry_size + next_size)) {
+      return h.truncated = true, h;
+    }
+    entries_read += entries;
+    if (entries_read > s.size() / entry_size) {
+      h.malformed = "the TIFF file's directories overlap (page " + std::to_string(page) + ")";
+      return h;
+    }
+    std::uint64_t width = 0, height = 0;
+    tags.reset();
+    for (std::uint64_t e = 0; e < entries; ++e) {
+      const size_t at = ifd + count_size + e * entry_size;
+      const std::uint64_t tag = b.U(at, 2), type = b.U(at + 2, 2);
+      if (tags.test(tag)) {
+        h.malformed = "the TIFF directory of page " + std::to_string(page) + " lists tag " + std::to_string(tag) +
+                      (tag == 256 ? " (ImageWidth)" : tag == 257 ? " (ImageLength)" : "") + " twice";
+        return h;
+      }
+      tags.set(tag);
+      const int n = type == 3 ? 2 : type == 4 ? 4 : type == 16 ? 8 : 0;  // SHORT, LONG, LONG8
+      if (n == 0 || (tag != 256 && tag != 257)) continue;
+      (tag == 256 ? width : height) = b.U(at + value_at, n);
+    }
+    // The largest page, compared without multiplying exactly (BigTIFF sides may overflow a 64-bit product). A
+    // first page without a size leaves the file sizeless, which is refused; a later one holds nothing to decode.
+    if (page == 1 && (width == 0 || height == 0)) return h;
+    if (width > 0 && height > 0 &&
+        static_cast<long double>(width) * height > static_cast<long double>(h.width) * h.height) {
+      h.width = width, h.height = height;
+    }
+    ifd = b.U(ifd + count_size + entries * entry_size, static_cast<int>(next_size));
   }
-  h.truncated = false;
   return h;
 }
 
 // BITMAPCOREHEADER (12 bytes: 16-bit sizes) or the later headers (32-bit, height negative for top-down rows).
 ImageHeader Bmp(const std::string& s) {
-  ImageHeader h{ImageFormat::kBmp};
+  ImageHeader h;
+  h.format = ImageFormat::kBmp;
   const Bytes b{s, true};
   if (!b.Has(14, 4)) return h;
   const std::uint64_t header_size = b.U(14, 4);

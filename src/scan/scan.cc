@@ -212,6 +212,7 @@ Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::
   if (header.format == internal::ImageFormat::kUnknown) {
     return Error{name + ": not a readable PNG, JPEG, TIFF or BMP image"};
   }
+  if (!header.malformed.empty()) return Error{name + ": " + header.malformed};
   const auto over = [&](std::uint64_t width, std::uint64_t height) {
     const bool fits = height == 0 || width <= UINT64_MAX / height;
     return Error{name + ": the image is " + std::to_string(width) + " × " + std::to_string(height) +

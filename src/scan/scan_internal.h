@@ -19,10 +19,11 @@ struct ImageHeader {
   ImageFormat format = ImageFormat::kUnknown;
   std::uint64_t width = 0, height = 0;  // 0: not found in the header
   bool truncated = false;  // PNG without IEND, JPEG without its end marker after the last scan, BMP short of its rows
+  std::string malformed;   // why the header cannot be trusted (a TIFF tag listed twice), one line; empty when fine
 };
 
-// The format by its magic number, the size from PNG's IHDR, JPEG's frame header, TIFF's first directory (classic
-// or BigTIFF) or BMP's info header. Never reads past `bytes`.
+// The format by its magic number, the size from PNG's IHDR, JPEG's frame header, the largest page of a TIFF's
+// directories (classic or BigTIFF) or BMP's info header. Never reads past `bytes`.
 ImageHeader ReadImageHeader(const std::string& bytes);
 
 // Ink mask of a BGR page: 255 ink, 0 paper. The background (paper shade, uneven light, shadows) is estimated by a

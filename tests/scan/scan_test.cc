@@ -182,6 +182,51 @@ TEST(Scan, LargeJpegWithWideInk) {
   EXPECT_EQ((*found)[0].bones.size(), 13u);
 }
 
+// TIFF, little-endian, from directories of (tag, value) LONG entries, each directory followed by the next's offset.
+std::string Tiff(const std::vector<std::vector<std::pair<int, std::uint32_t>>>& pages) {
+  auto le = [](std::uint32_t v, int n) {
+    std::string s;
+    for (int k = 0; k < n; ++k) s += static_cast<char>((v >> (8 * k)) & 255);
+    return s;
+  };
+  std::string t = "II*" + std::string(1, '\0') + le(8, 4);
+  for (size_t p = 0; p < pages.size(); ++p) {
+    t += le(static_cast<std::uint32_t>(pages[p].size()), 2);
+    for (const auto& [tag, value] : pages[p]) t += le(tag, 2) + le(4, 2) + le(1, 4) + le(value, 4);
+    t += le(p + 1 < pages.size() ? static_cast<std::uint32_t>(t.size() + 4) : 0, 4);
+  }
+  return t;
+}
+
+// A decompression bomb: the directory lists ImageWidth and ImageLength twice, 30000 then 100. libtiff decodes with
+// the first while a check of the last passed it (issue 13: 11 s and 2.7 GB for a 270 KB file before it was
+// refused). Refused from the header, as is a small first page hiding a huge later one, and directories in a loop.
+TEST(Scan, TiffSizeListedTwiceOrOnALaterPageIsRefused) {
+  const Skeleton human = LoadBundled("human");
+  const scan::ScanOptions options = HumanOptions(human);
+  const std::string bomb = Tiff({{{256, 30000}, {257, 30000}, {256, 100}, {257, 100}, {259, 1}, {262, 1}}});
+  const auto start = std::chrono::steady_clock::now();
+  const auto twice = scan::ScanImageBytes(bomb, "bomb.tif", options);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+  ExpectCleanError(twice, "bomb.tif");
+  EXPECT_EQ(twice.error(), "bomb.tif: the TIFF directory of page 1 lists tag 256 (ImageWidth) twice");
+  const std::string any_tag = Tiff({{{256, 100}, {257, 100}, {262, 1}, {262, 1}}});
+  EXPECT_THAT(scan::ScanImageBytes(any_tag, "tag.tif", options).error(), HasSubstr("lists tag 262 twice"));
+
+  const std::string hidden = Tiff({{{256, 100}, {257, 100}}, {{256, 30000}, {257, 30000}}});
+  const auto second = scan::ScanImageBytes(hidden, "pages.tif", options);
+  ExpectCleanError(second, "pages.tif");
+  EXPECT_THAT(second.error(), HasSubstr("pages.tif: the image is 30000 × 30000 = 900000000 pixels, over the limit"));
+  const std::string third = Tiff({{{256, 100}, {257, 100}}, {{256, 200}, {257, 200}}, {{256, 100}, {257, 120}, {256, 9}}});
+  EXPECT_THAT(scan::ScanImageBytes(third, "3.tif", options).error(),
+              HasSubstr("3.tif: the TIFF directory of page 3 lists tag 256 (ImageWidth) twice"));
+
+  std::string loop = Tiff({{{256, 100}, {257, 100}}});
+  loop.replace(loop.size() - 4, 4, std::string("\x08\0\0\0", 4));  // the next directory is the first again
+  EXPECT_THAT(scan::ScanImageBytes(loop, "loop.tif", options).error(),
+              HasSubstr("loop.tif: the TIFF file's directories form a loop (page 2)"));
+}
+
 // Our transform past 4096 columns against OpenCV's on the transposed mask (OpenCV errs on columns, not rows): the
 // same to float rounding, paper exactly 0. Up to 4096 columns it is OpenCV's own.
 TEST(Scan, DistanceToPaperIsExactOnWideMasks) {
