@@ -45,7 +45,10 @@ cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg) {
   // across, then smoothed; the kernel (about 1/15 of the page) is wider than any dot.
   const double reduce = std::max(1.0, std::max(bgr.cols, bgr.rows) / 600.0);
   cv::Mat small;
-  cv::resize(darkness, small, cv::Size(), 1.0 / reduce, 1.0 / reduce, cv::INTER_AREA);
+  // The size given, at least 1 × 1: from the factor alone a very thin page reduces to no pixels, which resize refuses.
+  const cv::Size reduced(std::max(1, static_cast<int>(std::lround(bgr.cols / reduce))),
+                         std::max(1, static_cast<int>(std::lround(bgr.rows / reduce))));
+  cv::resize(darkness, small, reduced, 0, 0, cv::INTER_AREA);
   const int k = std::max(15, static_cast<int>(std::max(small.cols, small.rows) / 15) | 1);
   cv::Mat background;
   cv::morphologyEx(small, background, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, {k, k}));

@@ -67,8 +67,9 @@ std::pair<double, double> RimAndPaper(const cv::Mat& grey) {
 }  // namespace
 
 std::optional<PageQuad> FindPage(const cv::Mat& bgr) {
-  if (std::min(bgr.cols, bgr.rows) < 64) return std::nullopt;  // too small to hold a photographed page's outline
   const double f = std::min(1.0, static_cast<double>(kWorkSide) / std::max(bgr.cols, bgr.rows));
+  // Too small to hold a photographed page's outline, on the photo or on the copy (a thin strip reduces to nothing).
+  if (std::min(bgr.cols, bgr.rows) * f < 64) return std::nullopt;
   // First on a copy of sampled pixels, a tenth of the cost of the careful copy: a scan stops here.
   cv::Mat grey;
   cv::resize(bgr, grey, cv::Size(), f, f, cv::INTER_NEAREST);

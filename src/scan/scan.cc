@@ -202,8 +202,16 @@ bool IsImagePath(const std::string& path) {
   return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff" || ext == ".bmp";
 }
 
-Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::string& name,
-                                           const ScanOptions& options) {
+namespace {
+
+// What OpenCV said, as a person can read it: its message names its own source file and assertion, two lines.
+std::string OpenCvFailure(const std::string& name, const char* stage, const cv::Exception& e) {
+  std::string where = e.func.empty() ? std::string() : " in `" + e.func + "`";
+  for (char& c : where) c = c == '\n' || c == '\r' ? ' ' : c;
+  return name + ": cannot " + stage + " the image (OpenCV failed" + where + "; please report it with the image)";
+}
+
+Result<std::vector<Figure>> ScanBytes(const std::string& bytes, const std::string& name, const ScanOptions& options) {
   if (const std::string why = options.Validate(); !why.empty()) return Error{name + ": " + why};
   if (bytes.empty()) return Error{name + ": the file is empty"};
   if (bytes.size() > static_cast<size_t>(MaxFileBytes(options))) return Error{name + ": the file is too large"};
@@ -219,6 +227,10 @@ Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::
                  (fits ? " = " + std::to_string(width * height) : std::string()) + " pixels, over the limit of " +
                  std::to_string(options.max_pixels)};
   };
+  const auto small = [&](std::uint64_t width, std::uint64_t height) {
+    return Error{name + ": the image is " + std::to_string(width) + " × " + std::to_string(height) +
+                 " pixels; a page must be at least " + std::to_string(kMinPageSide) + " pixels on each side"};
+  };
   // Compared without multiplying: sides up to 2^64 (BigTIFF) would overflow.
   const auto limit = static_cast<std::uint64_t>(options.max_pixels);
   if (header.width > 0 && (header.width > limit || header.height > limit / header.width)) {
@@ -226,15 +238,18 @@ Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::
   }
   if (header.truncated) return Error{name + ": the image file is truncated"};
   if (header.width == 0 || header.height == 0) return Error{name + ": the image header gives no width and height"};
+  if (header.width < kMinPageSide || header.height < kMinPageSide) return small(header.width, header.height);
   cv::Mat page;
   try {
     const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
     page = cv::imdecode(raw, cv::IMREAD_COLOR);  // applies the EXIF orientation
   } catch (const cv::Exception& e) {
-    return Error{name + ": cannot decode the image (" + e.msg + ")"};
+    return Error{OpenCvFailure(name, "decode", e)};
   }
   if (page.empty()) return Error{name + ": not a readable PNG, JPEG, TIFF or BMP image (the decoder failed)"};
   if (std::int64_t{page.cols} * page.rows > options.max_pixels) return over(page.cols, page.rows);  // never, by the header
+  // A TIFF's first page, the one decoded, may be smaller than its largest.
+  if (page.cols < kMinPageSide || page.rows < kMinPageSide) return small(page.cols, page.rows);
   try {
     std::optional<internal::PageQuad> quad;
     if (options.rectify) quad = internal::FindPage(page);
@@ -248,7 +263,21 @@ Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::
     }
     return ScanDecoded(page, name, options);
   } catch (const cv::Exception& e) {
-    return Error{name + ": cannot process the image (" + e.msg + ")"};
+    return Error{OpenCvFailure(name, "process", e)};
+  }
+}
+
+}  // namespace
+
+Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::string& name,
+                                           const ScanOptions& options) {
+  // Nothing OpenCV throws leaves the library: every failure is one line naming the page.
+  try {
+    return ScanBytes(bytes, name, options);
+  } catch (const cv::Exception& e) {
+    return Error{OpenCvFailure(name, "read", e)};
+  } catch (const std::bad_alloc&) {
+    return Error{name + ": not enough memory to read the image"};
   }
 }
 

@@ -1,5 +1,6 @@
 keysketch_test(scan_test scan_test.cc keysketch_scan keysketch_scan_pages keysketch_label keysketch_opencv)
-target_include_directories(scan_test PRIVATE ${CMAKE_SOURCE_DIR}/src/scan)  # the reader's stages, for the wide-ink transform
+# The reader's stages (scan_internal.h), for the distance transform of wide ink.
+target_include_directories(scan_test PRIVATE ${CMAKE_SOURCE_DIR}/src/scan)
 
 # 240 generated A4 and phone pages: minutes on a busy machine, so a longer timeout than the others.
 add_executable(scan_accuracy_test scan_accuracy_test.cc)

@@ -217,7 +217,8 @@ TEST(Scan, TiffSizeListedTwiceOrOnALaterPageIsRefused) {
   const auto second = scan::ScanImageBytes(hidden, "pages.tif", options);
   ExpectCleanError(second, "pages.tif");
   EXPECT_THAT(second.error(), HasSubstr("pages.tif: the image is 30000 × 30000 = 900000000 pixels, over the limit"));
-  const std::string third = Tiff({{{256, 100}, {257, 100}}, {{256, 200}, {257, 200}}, {{256, 100}, {257, 120}, {256, 9}}});
+  const std::string third =
+      Tiff({{{256, 100}, {257, 100}}, {{256, 200}, {257, 200}}, {{256, 100}, {257, 120}, {256, 9}}});
   EXPECT_THAT(scan::ScanImageBytes(third, "3.tif", options).error(),
               HasSubstr("3.tif: the TIFF directory of page 3 lists tag 256 (ImageWidth) twice"));
 
@@ -248,6 +249,34 @@ TEST(Scan, DistanceToPaperIsExactOnWideMasks) {
   cv::Mat narrow = ink(cv::Rect(0, 0, 4096, ink.rows)).clone(), opencv;
   cv::distanceTransform(narrow, opencv, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   EXPECT_EQ(cv::norm(scan::internal::DistanceToPaper(narrow), opencv, cv::NORM_INF), 0);
+}
+
+// A page a pixel high or wide once reached cv::resize with an empty size, and OpenCV's assertion (its source
+// path, two lines) was the message. Now it is refused with the smallest side a page may have; at that side the
+// page is read.
+TEST(Scan, ThinPagesAreRefusedInOneLine) {
+  const Skeleton human = LoadBundled("human");
+  auto png = [](int width, int height) {
+    std::vector<unsigned char> bytes;
+    cv::imencode(".png", cv::Mat(height, width, CV_8U, cv::Scalar(255)), bytes);
+    return std::string(bytes.begin(), bytes.end());
+  };
+  const auto tall = scan::ScanImageBytes(png(1, 30000), "PAGE.png", HumanOptions(human));
+  ExpectCleanError(tall, "PAGE.png");
+  EXPECT_EQ(tall.error(), "PAGE.png: the image is 1 × 30000 pixels; a page must be at least " +
+                              std::to_string(scan::kMinPageSide) + " pixels on each side");
+  const auto wide = scan::ScanImageBytes(png(30000, 1), "wide.png", HumanOptions(human));
+  ExpectCleanError(wide, "wide.png");
+  EXPECT_THAT(wide.error(), HasSubstr("the image is 30000 × 1 pixels"));
+  const auto at_least = scan::ScanImageBytes(png(scan::kMinPageSide, 30000), "strip.png", HumanOptions(human));
+  ExpectCleanError(at_least, "strip.png");
+  EXPECT_EQ(at_least.error(), "strip.png: no ink found: the page is empty");
+  cv::Mat strip(30000, scan::kMinPageSide, CV_8U, cv::Scalar(255));
+  strip(cv::Rect(0, 100, scan::kMinPageSide, 5000)).setTo(0);  // ink down the strip, any answer but a clean line
+  std::vector<unsigned char> inked;
+  cv::imencode(".png", strip, inked);
+  const auto read = scan::ScanImageBytes(std::string(inked.begin(), inked.end()), "inked.png", HumanOptions(human));
+  if (!read) ExpectCleanError(read, "inked.png");
 }
 
 // A figure with a joint missing: the count found and the template's, and the debug picture still written.

@@ -23,6 +23,9 @@ struct ScanPageInfo {
   double corners_px[4][2] = {};  // when rectified: top-left, top-right, bottom-right, bottom-left, photo pixels
 };
 
+// Pages with a side shorter than this are refused: none can hold a figure, and OpenCV's reductions fail on them.
+inline constexpr int kMinPageSide = 16;
+
 struct ScanOptions {
   // Joints every figure must have (the template's joint_count()). Required, ≥ 2.
   int joint_count = 0;
