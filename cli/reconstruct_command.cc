@@ -34,7 +34,7 @@ struct ReconstructOptions {
   bool no_optimize = false;
   bool verbose = false;
   OptimizerOptions optimizer;
-  std::string ink;  // for page images among the inputs
+  PageOptions page;  // for page images among the inputs
 };
 
 int RunReconstruct(const ReconstructOptions& o) {
@@ -55,7 +55,7 @@ int RunReconstruct(const ReconstructOptions& o) {
   if (o.figures.size() > static_cast<size_t>(io::kMaxKeyframes)) return over_limit(o.figures[io::kMaxKeyframes]);
   for (const std::string& path : o.figures) {
     if (scan::IsImagePath(path)) {
-      Result<ScannedPage> page = ScanPage(path, *skeleton, o.ink, "");
+      Result<ScannedPage> page = ScanPage(path, *skeleton, o.page);
       if (!page) return Fail(page.error());
       figures.insert(figures.end(), page->figures.begin(), page->figures.end());
       names.insert(names.end(), page->names.begin(), page->names.end());
@@ -141,7 +141,8 @@ Action RegisterReconstruct(CLI::App* app) {
                       "Write the result here: .bvh, .glb or .gltf an animation (docs/export.md); any other name the "
                       "poses file (docs/poses.md), - for stdout");
   AddExportOptions(command, &options->animation);
-  command->add_option("--ink", options->ink, "For page images: read only ink of this colour (see keysketch scan)");
+  command->add_option("--ink", options->page.ink, "For page images: read only ink of this colour (see keysketch scan)");
+  AddMaxPixelsOption(command, &options->page.max_pixels);
   command->add_flag("--flips", options->flips, "Also print each keyframe's single-bone flips");
   command->add_flag("-q,--quiet", options->quiet, "Print nothing but errors and warnings");
   command->add_option("--squash", options->optimizer.squashiness,

@@ -16,12 +16,22 @@ namespace keysketch::cli {
 
 namespace fs = std::filesystem;
 
-Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, const std::string& ink,
-                             const std::string& debug_path) {
+void AddMaxPixelsOption(CLI::App* command, std::int64_t* max_pixels) {
+  command
+      ->add_option("--max-pixels", *max_pixels,
+                   "Page images with more pixels (width x height) are refused before decoding (docs/limits.md)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::int64_t{1}, scan::kMaxPixelsLimit));
+}
+
+Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, const PageOptions& page_options) {
+  const std::string& ink = page_options.ink;
   scan::ScanOptions options;
   options.joint_count = skeleton.joint_count();
   options.template_name = skeleton.name;
-  options.debug_path = debug_path;
+  options.debug_path = page_options.debug_path;
+  options.max_pixels = page_options.max_pixels;
+  options.max_pixels_setting = "--max-pixels";
   options.label_with = &skeleton;
   std::vector<std::string> warnings;
   options.warnings = &warnings;
@@ -56,8 +66,7 @@ struct ScanCommandOptions {
   CommonOptions common;
   std::string image;
   std::string output;
-  std::string debug;
-  std::string ink;
+  PageOptions page;
 };
 
 // out.json for one figure; out-1.json, out-2.json... for several.
@@ -71,14 +80,15 @@ int RunScan(const ScanCommandOptions& o) {
   Result<Skeleton> skeleton = LoadTemplate(o.common.template_name);
   if (!skeleton) return Fail(skeleton.error());
   std::error_code absent_before;
-  const auto before = fs::last_write_time(o.debug, absent_before);  // the picture is drawn only once the page is decoded
-  Result<ScannedPage> page = ScanPage(o.image, *skeleton, o.ink, o.debug);
+  const std::string& debug = o.page.debug_path;
+  const auto before = fs::last_write_time(debug, absent_before);  // the picture is drawn only once the page is decoded
+  Result<ScannedPage> page = ScanPage(o.image, *skeleton, o.page);
   if (!page) {
     std::error_code missing;
-    const auto after = fs::last_write_time(o.debug, missing);
-    const bool drawn = !o.debug.empty() && !missing && (absent_before || after != before);
+    const auto after = fs::last_write_time(debug, missing);
+    const bool drawn = !debug.empty() && !missing && (absent_before || after != before);
     // One line still: where to look is part of it.
-    return Fail(page.error() + (drawn ? " (what was found is drawn in " + o.debug + ")" : ""));
+    return Fail(page.error() + (drawn ? " (what was found is drawn in " + debug + ")" : ""));
   }
   const size_t count = page->figures.size();
   if (o.output == "-") {
@@ -99,7 +109,7 @@ int RunScan(const ScanCommandOptions& o) {
     }
     std::cout << "\n";
   }
-  if (!o.debug.empty()) std::cout << "what was found is drawn in " << o.debug << "\n";
+  if (!debug.empty()) std::cout << "what was found is drawn in " << debug << "\n";
   return 0;
 }
 
@@ -117,10 +127,12 @@ Action RegisterScan(CLI::App* app) {
   command->add_option("-o,--output", options->output,
                       "Figure file to write (docs/figures.md); several figures: NAME-1.json, NAME-2.json...; - for "
                       "stdout");
-  command->add_option("--debug", options->debug, "Draw the ink, joints, bones and labels found over the page (PNG)");
-  command->add_option("--ink", options->ink,
+  command->add_option("--debug", options->page.debug_path,
+                      "Draw the ink, joints, bones and labels found over the page (PNG)");
+  command->add_option("--ink", options->page.ink,
                       "Read only ink of this colour: red, orange, yellow, green, cyan, blue, purple, magenta or a "
                       "hue in degrees (default: dark ink)");
+  AddMaxPixelsOption(command, &options->page.max_pixels);
   return [options] { return RunScan(*options); };
 }
 

@@ -1,6 +1,7 @@
 // Figures read from page images, for `keysketch scan` and for `reconstruct` given images instead of figure files.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -8,6 +9,11 @@
 #include "keysketch/core/figure.h"
 #include "keysketch/core/result.h"
 #include "keysketch/core/skeleton.h"
+#include "keysketch/scan/scan.h"
+
+namespace CLI {
+class App;
+}
 
 namespace keysketch::cli {
 
@@ -19,10 +25,18 @@ struct ScannedPage {
   std::string rectified;  // when the page was a photo at an angle: one line saying from where it was rectified
 };
 
-// Scans `path` for figures of `skeleton`; `ink` is empty (dark ink) or an --ink value; `debug_path` as
-// scan::ScanOptions::debug_path. On success, ink that was not read (a figure at the page's edge, a border) is
-// reported on stderr, one "keysketch: warning: " line each.
-Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, const std::string& ink,
-                             const std::string& debug_path);
+// How page images are read, as the commands that read them are told.
+struct PageOptions {
+  std::string ink;         // empty (dark ink) or an --ink value
+  std::string debug_path;  // as scan::ScanOptions::debug_path
+  std::int64_t max_pixels = scan::kDefaultMaxPixels;
+};
+
+// --max-pixels, the same for every command that reads page images.
+void AddMaxPixelsOption(CLI::App* command, std::int64_t* max_pixels);
+
+// Scans `path` for figures of `skeleton`. On success, ink that was not read (a figure at the page's edge, a border)
+// is reported on stderr, one "keysketch: warning: " line each.
+Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, const PageOptions& options);
 
 }  // namespace keysketch::cli

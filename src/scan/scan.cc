@@ -177,7 +177,9 @@ Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& 
 
 std::string ScanOptions::Validate() const {
   if (joint_count < 2) return "joint_count must be at least 2";
-  if (max_pixels < 1) return "max_pixels must be positive";
+  if (max_pixels < 1 || max_pixels > kMaxPixelsLimit) {
+    return "max_pixels must be from 1 to " + std::to_string(kMaxPixelsLimit);
+  }
   return "";
 }
 
@@ -225,7 +227,8 @@ Result<std::vector<Figure>> ScanBytes(const std::string& bytes, const std::strin
     const bool fits = height == 0 || width <= UINT64_MAX / height;
     return Error{name + ": the image is " + std::to_string(width) + " × " + std::to_string(height) +
                  (fits ? " = " + std::to_string(width * height) : std::string()) + " pixels, over the limit of " +
-                 std::to_string(options.max_pixels)};
+                 std::to_string(options.max_pixels) +
+                 (options.max_pixels_setting.empty() ? "" : "; " + options.max_pixels_setting + " raises it")};
   };
   const auto small = [&](std::uint64_t width, std::uint64_t height) {
     return Error{name + ": the image is " + std::to_string(width) + " × " + std::to_string(height) +

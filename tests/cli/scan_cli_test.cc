@@ -98,6 +98,42 @@ std::string BlankBmp(int width, int height) {
          std::string("\x01\x00\x18\x00", 4) + std::string(24, '\0') + std::string(row * height, '\xFF');
 }
 
+// An 8-bit grey PNG, `ink(x, y)` black on white, encoded with zlib: a page of any size without an image library.
+template <typename Ink>
+std::string GreyPng(std::uint32_t width, std::uint32_t height, Ink ink) {
+  auto be32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>((v >> 16) & 255),
+                       static_cast<char>((v >> 8) & 255), static_cast<char>(v & 255)};
+  };
+  auto chunk = [&](const std::string& type, const std::string& data) {
+    const std::string body = type + data;
+    return be32(static_cast<std::uint32_t>(data.size())) + body +
+           be32(static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()),
+                                                 static_cast<uInt>(body.size()))));
+  };
+  std::string rows;
+  for (std::uint32_t y = 0; y < height; ++y) {
+    rows += '\0';  // no filter
+    for (std::uint32_t x = 0; x < width; ++x) rows += ink(x, y) ? '\0' : '\xFF';
+  }
+  uLongf size = compressBound(static_cast<uLong>(rows.size()));
+  std::string packed(size, '\0');
+  compress2(reinterpret_cast<Bytef*>(packed.data()), &size, reinterpret_cast<const Bytef*>(rows.data()),
+            static_cast<uLong>(rows.size()), 9);
+  packed.resize(size);
+  return "\x89PNG\r\n\x1A\n" + chunk("IHDR", be32(width) + be32(height) + std::string("\x08\x00\x00\x00\x00", 5)) +
+         chunk("IDAT", packed) + chunk("IEND", "");
+}
+
+// A 6000 × 800 page with a line 5200 px long and 12 px wide and 14 dots of radius 14 along it.
+std::string WideInkPng() {
+  return GreyPng(6000, 800, [](int x, int y) {
+    if (x >= 400 && x <= 5600 && std::abs(y - 400) <= 6) return true;
+    const int k = std::clamp((x - 200) / 400, 0, 13), dx = x - (400 + 400 * k), dy = y - 400;
+    return dx * dx + dy * dy <= 14 * 14;
+  });
+}
+
 TEST(ScanCli, ReadsAnExamplePageToItsTruth) {
   testing::TempDir dir;
   const Output o = Keysketch(dir, "scan " + Quoted(kScans + "a4-ballpoint.jpg") + " -o fig.json");
@@ -185,10 +221,46 @@ TEST(ScanCli, EachBadInputHasItsOneLineError) {
   dir.Write("huge.jpg", std::string("\xFF\xD8\xFF\xC0\x00\x11\x08\xEA\x60\xEA\x60\x03\x01\x22\x00\x02\x11\x01\x03"
                                     "\x11\x01\xFF\xD9", 23));
   ExpectOneLineError(Keysketch(dir, "scan huge.jpg"),
-                     {"huge.jpg: the image is 60000 × 60000 = 3600000000 pixels, over the limit of 60000000"});
+                     {"huge.jpg: the image is 60000 × 60000 = 3600000000 pixels, over the limit of 100000000; "
+                      "--max-pixels raises it"});
   ExpectOneLineError(Keysketch(dir, "scan missing.png"), {"missing.png: cannot open the file"});
   ExpectOneLineError(Keysketch(dir, "scan " + Quoted(kScans + "red-over-sketch.jpg") + " --ink mauve"),
                      {"--ink 'mauve'"});
+}
+
+// Ink wider than 4096 px once made scan and reconstruct abort (a heap overflow in the joint search, docs/scanning.md):
+// now both read the page and say what they found, in one line.
+TEST(ScanCli, InkWiderThan4096PixelsGivesItsOneLineError) {
+  testing::TempDir dir;
+  const std::string png = WideInkPng();
+  ASSERT_LT(png.size(), 20'000u);
+  dir.Write("wide.png", png);
+  const std::vector<std::string> says = {"wide.png: (x 386–5615, y 386–415 px): found 14 joint regions, template "
+                                         "`human` has 15"};
+  ExpectOneLineError(Keysketch(dir, "scan wide.png -o fig.json"), says);
+  EXPECT_FALSE(std::filesystem::exists(dir / "fig.json"));
+  ExpectOneLineError(Keysketch(dir, "reconstruct wide.png -q -o poses.json"), says);
+  dir.Write("thin.png", GreyPng(1, 30000, [](int, int) { return false; }));
+  ExpectOneLineError(Keysketch(dir, "scan thin.png"),
+                     {"thin.png: the image is 1 × 30000 pixels; a page must be at least 16 pixels on each side"});
+}
+
+// --max-pixels, for scan and for reconstruct: a page of exactly the limit is read (here: found empty), a pixel over
+// it is refused before decoding, naming the option that lifts it.
+TEST(ScanCli, MaxPixelsAtAndOverTheLimit) {
+  testing::TempDir dir;
+  dir.Write("blank.bmp", BlankBmp(400, 300));
+  for (const std::string command : {"scan blank.bmp", "reconstruct blank.bmp -q"}) {
+    ExpectOneLineError(Keysketch(dir, command + " --max-pixels 120000"),
+                       {"blank.bmp: no ink found: the page is empty"});
+    ExpectOneLineError(Keysketch(dir, command + " --max-pixels 119999"),
+                       {"blank.bmp: the image is 400 × 300 = 120000 pixels, over the limit of 119999; --max-pixels "
+                        "raises it"});
+    ExpectOneLineError(Keysketch(dir, command + " --max-pixels 0"),
+                       {"--max-pixels: Value 0 not in range 1 to 1073741824"});
+  }
+  EXPECT_THAT(Keysketch(dir, "scan --help").out, HasSubstr("--max-pixels"));
+  EXPECT_THAT(Keysketch(dir, "reconstruct --help").out, HasSubstr("--max-pixels"));
 }
 
 // reconstruct given the sheet's image makes the same keyframes as given its six truth files: the same labels,

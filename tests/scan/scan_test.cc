@@ -494,7 +494,7 @@ TEST(Scan, RefusesHugeAndTruncatedHeadersBeforeDecoding) {
   for (const auto& [name, bytes] : huge) {
     ASSERT_LT(bytes.size(), 100u);
     EXPECT_THAT(scan::ScanImageBytes(bytes, name, options).error(),
-                HasSubstr(name + ": the image is 60000 × 60000 = 3600000000 pixels, over the limit of 60000000"));
+                HasSubstr(name + ": the image is 60000 × 60000 = 3600000000 pixels, over the limit of 100000000"));
   }
   // A TIFF side is 32 bits: 2^32 − 1 squared must not overflow into a small count.
   EXPECT_THAT(scan::ScanImageBytes(tiff(0xFFFFFFFF, 0xFFFFFFFF), "wrap.tif", options).error(),

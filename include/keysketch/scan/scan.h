@@ -25,6 +25,12 @@ struct ScanPageInfo {
 
 // Pages with a side shorter than this are refused: none can hold a figure, and OpenCV's reductions fail on them.
 inline constexpr int kMinPageSide = 16;
+// The largest pixel limit a caller may set: OpenCV's decoders refuse more (OPENCV_IO_MAX_IMAGE_PIXELS, 2^30 by
+// default), and the reader's pixel indices stay within int.
+inline constexpr std::int64_t kMaxPixelsLimit = std::int64_t{1} << 30;
+// An A3 page at 600 dpi (7016 × 9933 = 69.7 MP) reads by default; its peak memory is 3.4–6.3 times the decoded
+// page (docs/limits.md).
+inline constexpr std::int64_t kDefaultMaxPixels = 100'000'000;
 
 struct ScanOptions {
   // Joints every figure must have (the template's joint_count()). Required, ≥ 2.
@@ -33,8 +39,10 @@ struct ScanOptions {
   std::string template_name = "the template";
   // Read only ink of this hue, degrees on the HSV circle (0 red, 120 green, 240 blue); none: dark ink of any hue.
   std::optional<double> ink_hue_deg;
-  // Pages with more pixels than this are refused before any processing (width × height).
-  std::int64_t max_pixels = 60'000'000;
+  // Pages with more pixels than this are refused before any processing (width × height); 1 to kMaxPixelsLimit.
+  std::int64_t max_pixels = kDefaultMaxPixels;
+  // How the user sets max_pixels (`--max-pixels` for keysketch), named in the message refusing a page over it.
+  std::string max_pixels_setting;
   // When set, a picture of what was found (ink, joints, bones, labels) is written here as PNG, also on failure.
   std::string debug_path;
   // When set with debug_path, the picture names each joint by its label against this template.
