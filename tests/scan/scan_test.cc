@@ -10,9 +10,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "scan_accuracy_common.h"
+#include "scan_internal.h"
 #include "scan_pages.h"
 #include "synthetic.h"
 #include "temp_dir.h"
@@ -21,6 +24,7 @@ namespace keysketch::testing {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 scan::ScanOptions HumanOptions(const Skeleton& human) {
   scan::ScanOptions options;
@@ -110,6 +114,169 @@ TEST(Scan, ParsesInkHues) {
   EXPECT_EQ(*scan::ParseInkHue("140"), 140);
   EXPECT_THAT(scan::ParseInkHue("mauve").error(), HasSubstr("--ink 'mauve'"));
   EXPECT_FALSE(scan::ParseInkHue("400"));
+}
+
+// What every failure of the reader is: one line, naming the page, without OpenCV's own text (its source file and
+// assertion, two lines).
+void ExpectCleanError(const Result<std::vector<Figure>>& found, const std::string& name) {
+  ASSERT_FALSE(found);
+  EXPECT_THAT(found.error(), ::testing::StartsWith(name + ": "));
+  EXPECT_EQ(found.error().find('\n'), std::string::npos) << found.error();
+  EXPECT_THAT(found.error(), Not(HasSubstr("OpenCV(")));
+  EXPECT_THAT(found.error(), Not(HasSubstr("Assertion failed")));
+}
+
+// A line 5200 px long and 12 px wide with 14 filled dots along it, on a 6000 × 800 page (a valid PNG of a few KB).
+cv::Mat WideInkPage(int width = 6000, int height = 800) {
+  cv::Mat page(height, width, CV_8U, cv::Scalar(255));
+  cv::line(page, {400, height / 2}, {5600, height / 2}, cv::Scalar(0), 12);
+  for (int k = 0; k < 14; ++k) cv::circle(page, {400 + 400 * k, height / 2}, 14, cv::Scalar(0), cv::FILLED);
+  return page;
+}
+
+// Past column 4096 OpenCV 4.6's precise distance transform gives paper a distance of 1 or √2
+// (opencv/opencv#22732), which the joint search once took for ink: it read and wrote outside the image (a heap
+// overflow under ASan, an abort or a crash without). Read against `human` it is a clean error; read with 14 joints
+// it is a figure, each dot where it was drawn.
+TEST(Scan, InkWiderThan4096PixelsIsReadAsDrawn) {
+  testing::TempDir dir;
+  const std::string path = dir / "wide.png";
+  ASSERT_TRUE(cv::imwrite(path, WideInkPage()));
+  ASSERT_LT(std::filesystem::file_size(path), 20'000u);
+  const Skeleton human = LoadBundled("human");
+  const auto as_human = scan::ScanImageFile(path, HumanOptions(human));
+  ExpectCleanError(as_human, path);
+  EXPECT_THAT(as_human.error(), HasSubstr("found 14 joint regions, template `human` has 15"));
+
+  scan::ScanOptions chain;
+  chain.joint_count = 14;
+  const auto found = scan::ScanImageFile(path, chain);
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 1u);
+  const Figure& f = (*found)[0];
+  ASSERT_EQ(f.joints_px.size(), 14u);
+  EXPECT_EQ(f.bones.size(), 13u);
+  std::vector<double> xs;
+  for (const auto& p : f.joints_px) {
+    xs.push_back(p.x());
+    EXPECT_NEAR(p.y(), 400, 0.5);
+  }
+  std::sort(xs.begin(), xs.end());
+  for (int k = 0; k < 14; ++k) EXPECT_NEAR(xs[k], 400 + 400 * k, 1.0) << "dot " << k;
+}
+
+// The same page as a JPEG whose frame header says 7745 × 7745 (just under the default limit): once a crash at the
+// same place; now the page is read.
+TEST(Scan, LargeJpegWithWideInk) {
+  cv::Mat page(7745, 7745, CV_8U, cv::Scalar(255));
+  WideInkPage(7745, 800).copyTo(page(cv::Rect(0, 3500, 7745, 800)));
+  std::vector<unsigned char> jpeg;
+  ASSERT_TRUE(cv::imencode(".jpg", page, jpeg, {cv::IMWRITE_JPEG_QUALITY, 90}));
+  const std::string bytes(jpeg.begin(), jpeg.end());
+  scan::ScanOptions chain;
+  chain.joint_count = 14;
+  const auto found = scan::ScanImageBytes(bytes, "large.jpg", chain);
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 1u);
+  EXPECT_EQ((*found)[0].joints_px.size(), 14u);
+  EXPECT_EQ((*found)[0].bones.size(), 13u);
+}
+
+// TIFF, little-endian, from directories of (tag, value) LONG entries, each directory followed by the next's offset.
+std::string Tiff(const std::vector<std::vector<std::pair<int, std::uint32_t>>>& pages) {
+  auto le = [](std::uint32_t v, int n) {
+    std::string s;
+    for (int k = 0; k < n; ++k) s += static_cast<char>((v >> (8 * k)) & 255);
+    return s;
+  };
+  std::string t = "II*" + std::string(1, '\0') + le(8, 4);
+  for (size_t p = 0; p < pages.size(); ++p) {
+    t += le(static_cast<std::uint32_t>(pages[p].size()), 2);
+    for (const auto& [tag, value] : pages[p]) t += le(tag, 2) + le(4, 2) + le(1, 4) + le(value, 4);
+    t += le(p + 1 < pages.size() ? static_cast<std::uint32_t>(t.size() + 4) : 0, 4);
+  }
+  return t;
+}
+
+// A decompression bomb: the directory lists ImageWidth and ImageLength twice, 30000 then 100. libtiff decodes with
+// the first while a check of the last passed it (issue 13: 11 s and 2.7 GB for a 270 KB file before it was
+// refused). Refused from the header, as is a small first page hiding a huge later one, and directories in a loop.
+TEST(Scan, TiffSizeListedTwiceOrOnALaterPageIsRefused) {
+  const Skeleton human = LoadBundled("human");
+  const scan::ScanOptions options = HumanOptions(human);
+  const std::string bomb = Tiff({{{256, 30000}, {257, 30000}, {256, 100}, {257, 100}, {259, 1}, {262, 1}}});
+  const auto start = std::chrono::steady_clock::now();
+  const auto twice = scan::ScanImageBytes(bomb, "bomb.tif", options);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+  ExpectCleanError(twice, "bomb.tif");
+  EXPECT_EQ(twice.error(), "bomb.tif: the TIFF directory of page 1 lists tag 256 (ImageWidth) twice");
+  const std::string any_tag = Tiff({{{256, 100}, {257, 100}, {262, 1}, {262, 1}}});
+  EXPECT_THAT(scan::ScanImageBytes(any_tag, "tag.tif", options).error(), HasSubstr("lists tag 262 twice"));
+
+  const std::string hidden = Tiff({{{256, 100}, {257, 100}}, {{256, 30000}, {257, 30000}}});
+  const auto second = scan::ScanImageBytes(hidden, "pages.tif", options);
+  ExpectCleanError(second, "pages.tif");
+  EXPECT_THAT(second.error(), HasSubstr("pages.tif: the image is 30000 × 30000 = 900000000 pixels, over the limit"));
+  const std::string third =
+      Tiff({{{256, 100}, {257, 100}}, {{256, 200}, {257, 200}}, {{256, 100}, {257, 120}, {256, 9}}});
+  EXPECT_THAT(scan::ScanImageBytes(third, "3.tif", options).error(),
+              HasSubstr("3.tif: the TIFF directory of page 3 lists tag 256 (ImageWidth) twice"));
+
+  std::string loop = Tiff({{{256, 100}, {257, 100}}});
+  loop.replace(loop.size() - 4, 4, std::string("\x08\0\0\0", 4));  // the next directory is the first again
+  EXPECT_THAT(scan::ScanImageBytes(loop, "loop.tif", options).error(),
+              HasSubstr("loop.tif: the TIFF file's directories form a loop (page 2)"));
+}
+
+// Our transform past 4096 columns against OpenCV's on the transposed mask (OpenCV errs on columns, not rows): the
+// same to float rounding, paper exactly 0. Up to 4096 columns it is OpenCV's own.
+TEST(Scan, DistanceToPaperIsExactOnWideMasks) {
+  cv::Mat ink(300, 6000, CV_8U, cv::Scalar(0));
+  cv::RNG random(7);
+  for (int k = 0; k < 400; ++k) {
+    cv::circle(ink, {random.uniform(0, 6000), random.uniform(0, 300)}, random.uniform(2, 40), 255, cv::FILLED);
+  }
+  cv::line(ink, {0, 150}, {5999, 150}, 255, 9);
+  cv::copyMakeBorder(ink, ink, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  const cv::Mat ours = scan::internal::DistanceToPaper(ink);
+  cv::Mat reference;
+  cv::distanceTransform(ink.t(), reference, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  reference = reference.t();
+  EXPECT_LT(cv::norm(ours, reference, cv::NORM_INF), 1e-3);
+  cv::Mat paper_distance;
+  ours.copyTo(paper_distance, ink == 0);
+  EXPECT_EQ(cv::countNonZero(paper_distance), 0);  // paper is paper
+  cv::Mat narrow = ink(cv::Rect(0, 0, 4096, ink.rows)).clone(), opencv;
+  cv::distanceTransform(narrow, opencv, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  EXPECT_EQ(cv::norm(scan::internal::DistanceToPaper(narrow), opencv, cv::NORM_INF), 0);
+}
+
+// A page a pixel high or wide once reached cv::resize with an empty size, and OpenCV's assertion (its source
+// path, two lines) was the message. Now it is refused with the smallest side a page may have; at that side the
+// page is read.
+TEST(Scan, ThinPagesAreRefusedInOneLine) {
+  const Skeleton human = LoadBundled("human");
+  auto png = [](int width, int height) {
+    std::vector<unsigned char> bytes;
+    cv::imencode(".png", cv::Mat(height, width, CV_8U, cv::Scalar(255)), bytes);
+    return std::string(bytes.begin(), bytes.end());
+  };
+  const auto tall = scan::ScanImageBytes(png(1, 30000), "PAGE.png", HumanOptions(human));
+  ExpectCleanError(tall, "PAGE.png");
+  EXPECT_EQ(tall.error(), "PAGE.png: the image is 1 × 30000 pixels; a page must be at least " +
+                              std::to_string(scan::kMinPageSide) + " pixels on each side");
+  const auto wide = scan::ScanImageBytes(png(30000, 1), "wide.png", HumanOptions(human));
+  ExpectCleanError(wide, "wide.png");
+  EXPECT_THAT(wide.error(), HasSubstr("the image is 30000 × 1 pixels"));
+  const auto at_least = scan::ScanImageBytes(png(scan::kMinPageSide, 30000), "strip.png", HumanOptions(human));
+  ExpectCleanError(at_least, "strip.png");
+  EXPECT_EQ(at_least.error(), "strip.png: no ink found: the page is empty");
+  cv::Mat strip(30000, scan::kMinPageSide, CV_8U, cv::Scalar(255));
+  strip(cv::Rect(0, 100, scan::kMinPageSide, 5000)).setTo(0);  // ink down the strip, any answer but a clean line
+  std::vector<unsigned char> inked;
+  cv::imencode(".png", strip, inked);
+  const auto read = scan::ScanImageBytes(std::string(inked.begin(), inked.end()), "inked.png", HumanOptions(human));
+  if (!read) ExpectCleanError(read, "inked.png");
 }
 
 // A figure with a joint missing: the count found and the template's, and the debug picture still written.
@@ -327,7 +494,7 @@ TEST(Scan, RefusesHugeAndTruncatedHeadersBeforeDecoding) {
   for (const auto& [name, bytes] : huge) {
     ASSERT_LT(bytes.size(), 100u);
     EXPECT_THAT(scan::ScanImageBytes(bytes, name, options).error(),
-                HasSubstr(name + ": the image is 60000 × 60000 = 3600000000 pixels, over the limit of 60000000"));
+                HasSubstr(name + ": the image is 60000 × 60000 = 3600000000 pixels, over the limit of 100000000"));
   }
   // A TIFF side is 32 bits: 2^32 − 1 squared must not overflow into a small count.
   EXPECT_THAT(scan::ScanImageBytes(tiff(0xFFFFFFFF, 0xFFFFFFFF), "wrap.tif", options).error(),
