@@ -17,6 +17,7 @@ add_library(keysketch_app_lib STATIC
   pose_view.cc
   project_evaluation.cc
   suggestion_strip.cc
+  timeline_widget.cc
 )
 target_include_directories(keysketch_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(keysketch_app_lib PUBLIC Qt6::Widgets Qt6::Concurrent keysketch_io keysketch_solve keysketch_label

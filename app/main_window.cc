@@ -234,10 +234,8 @@ void MainWindow::BuildLayout() {
   play_button_ = new QToolButton;
   play_button_->setText(tr("Play"));
   connect(play_button_, &QToolButton::clicked, this, [this] { SetPlaying(!playing()); });
-  timeline_ = new QSlider(Qt::Horizontal);
-  connect(timeline_, &QSlider::valueChanged, this, [this](int f) {
-    if (!refreshing_) SetFrame(f);
-  });
+  timeline_ = new TimelineWidget(&document_);
+  connect(timeline_, &TimelineWidget::frameChosen, this, &MainWindow::SetFrame);
   frame_label_ = new QLabel;
   frame_label_->setMinimumWidth(130);
   loop_ = new QCheckBox(tr("Loop"));
@@ -440,9 +438,7 @@ void MainWindow::Refresh() {
   squash_->setValue(static_cast<int>(std::lround(p.squashiness * 100)));
   squash_label_->setText(tr("Squashiness %1").arg(p.squashiness, 0, 'f', 2));
   squash_->setEnabled(p.optimize);
-  const int first = p.keyframes.empty() ? 0 : p.keyframes.front().frame;
-  timeline_->setRange(first, FrameRangeEnd());
-  timeline_->setValue(frame_);
+  timeline_->SetFrame(frame_);
   const int k = document_.current();
   key_frame_->setEnabled(k >= 0);
   if (k >= 0) {
@@ -536,9 +532,7 @@ void MainWindow::SetFrame(int frame) {
   const io::Project& p = document_.project();
   if (!p.keyframes.empty()) frame = std::clamp(frame, p.keyframes.front().frame, FrameRangeEnd());
   frame_ = frame;
-  refreshing_ = true;
-  timeline_->setValue(frame_);
-  refreshing_ = false;
+  timeline_->SetFrame(frame_);
   const int k = KeyframeAtFrame(frame_);
   if (k >= 0 && k != document_.current()) document_.SetCurrent(k);  // its own signal refreshes
   RefreshPoses();

@@ -13,6 +13,7 @@
 #include "document.h"
 #include "pose_view.h"
 #include "suggestion_strip.h"
+#include "timeline_widget.h"
 
 class QAction;
 class QCheckBox;
@@ -75,7 +76,7 @@ class MainWindow : public QMainWindow {
   void RestoreLayout();
   void SaveLayout() const;
   // Panels a test checks are on screen.
-  QSlider* timeline() { return timeline_; }
+  TimelineWidget* timeline() { return timeline_; }
   QListWidget* keyframe_strip() { return strip_; }
   // Every shortcut and what it does, as shown by Help › Shortcuts.
   QString ShortcutTable() const;
@@ -122,7 +123,7 @@ class MainWindow : public QMainWindow {
   QLabel* squash_label_ = nullptr;
   QLabel* suggestions_label_ = nullptr;
   QCheckBox* compare_ = nullptr;
-  QSlider* timeline_ = nullptr;
+  TimelineWidget* timeline_ = nullptr;
   QLabel* frame_label_ = nullptr;
   QSpinBox* key_frame_ = nullptr;
   QCheckBox* loop_ = nullptr;

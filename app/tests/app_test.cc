@@ -22,6 +22,7 @@
 #include "keysketch/io/project_file.h"
 #include "keysketch/solve/sequence.h"
 #include "main_window.h"
+#include "timeline_widget.h"
 #include "synthetic.h"
 
 using namespace keysketch;
@@ -48,6 +49,17 @@ void DrawStroke(CanvasWidget* canvas, const std::vector<Eigen::Vector2d>& page_p
     }
   }
   QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, at.back());
+}
+
+// A left-button drag on any widget: press, moves along the way as a real drag sends them, release.
+void DragOn(QWidget* widget, QPoint from, QPoint to, int steps = 6) {
+  QTest::mousePress(widget, Qt::LeftButton, Qt::NoModifier, from);
+  for (int s = 1; s <= steps; ++s) {
+    const QPoint p = from + (to - from) * s / steps;
+    QMouseEvent move(QEvent::MouseMove, p, widget->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(widget, &move);
+  }
+  QTest::mouseRelease(widget, Qt::LeftButton, Qt::NoModifier, to);
 }
 
 }  // namespace
@@ -634,6 +646,116 @@ class AppTest : public QObject {
     QVERIFY(w.canvas()->grab().save(APP_TEST_ARTEFACT_DIR "/tilted-photo-canvas.png"));
   }
 
+  // Dragging a keyframe's diamond on the timeline retimes it, one undo step, never past its neighbours; a press on
+  // the ruler goes to that frame and a drag scrubs; posed keys are filled, unposed ones hollow.
+  void timelineRetimesAndScrubs() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.OpenProject(kExample));
+    Document* d = w.document();
+    TimelineWidget* t = w.timeline();
+    QCOMPARE(t->first_frame(), 0);
+    QCOMPARE(t->last_frame(), 84);
+    const std::string start = ProjectText(d);
+    const int steps = d->undo_stack()->count();
+    const int y = t->MarkerCentre(2).y();
+    // Keyframe 3 (frame 24) to frame 30.
+    DragOn(t, t->MarkerCentre(2), QPoint(std::lround(t->XOf(30)), y));
+    QCOMPARE(d->project().keyframes[2].frame, 30);
+    QCOMPARE(d->current(), 2);
+    QCOMPARE(w.frame(), 30);
+    QCOMPARE(d->undo_stack()->count(), steps + 1);
+    // Past the next keyframe (36): it stops a frame before it; past the previous (12): a frame after it.
+    DragOn(t, t->MarkerCentre(2), QPoint(std::lround(t->XOf(50)), y));
+    QCOMPARE(d->project().keyframes[2].frame, 35);
+    DragOn(t, t->MarkerCentre(2), QPoint(std::lround(t->XOf(2)), y));
+    QCOMPARE(d->project().keyframes[2].frame, 13);
+    // The last keyframe can go later than the last frame shown so far, and the range follows.
+    DragOn(t, t->MarkerCentre(7), QPoint(t->width() - 1, y));
+    QVERIFY(d->project().keyframes[7].frame > 84);
+    QCOMPARE(t->last_frame(), d->project().keyframes[7].frame);
+    // A press and release without moving only goes to the keyframe.
+    const int before_click = d->undo_stack()->count();
+    QTest::mouseClick(t, Qt::LeftButton, Qt::NoModifier, t->MarkerCentre(4));
+    QCOMPARE(d->undo_stack()->count(), before_click);
+    QCOMPARE(w.frame(), 48);
+    QCOMPARE(d->current(), 4);
+    for (int i = 0; i < 4; ++i) d->undo_stack()->undo();
+    QCOMPARE(ProjectText(d), start);
+    QCOMPARE(d->undo_stack()->index(), steps);
+    // The ruler: a press goes to the frame under it, a drag scrubs through the frames (keys become current).
+    const int ruler = 8;
+    QTest::mousePress(t, Qt::LeftButton, Qt::NoModifier, QPoint(std::lround(t->XOf(5)), ruler));
+    QCOMPARE(w.frame(), 5);
+    for (int f : {9, 12, 17}) {
+      const QPoint p(std::lround(t->XOf(f)), ruler);
+      QMouseEvent move(QEvent::MouseMove, p, t->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(t, &move);
+      QCOMPARE(w.frame(), f);
+      QCOMPARE(t->frame(), f);
+      if (f == 12) QCOMPARE(d->current(), 1);
+    }
+    QTest::mouseRelease(t, Qt::LeftButton, Qt::NoModifier, QPoint(std::lround(t->XOf(17)), ruler));
+    QCOMPARE(ProjectText(d), start);  // scrubbing edits nothing
+    // Posed keys are filled, a new empty keyframe's diamond is hollow (white inside, red edge).
+    d->SetCurrent(7);
+    w.NewKeyframe();
+    QCOMPARE(d->current(), 8);
+    w.SetFrame(0);
+    const QImage strip = t->grab().toImage();
+    const QPoint posed = t->MarkerCentre(3), empty = t->MarkerCentre(8);
+    QVERIFY(qGray(strip.pixel(posed)) < 120);
+    QCOMPARE(strip.pixel(empty), qRgb(255, 255, 255));
+    const QRgb edge = strip.pixel(empty + QPoint(0, 5));
+    QVERIFY2(qRed(edge) > 150 && qGreen(edge) < 120, qPrintable(QString::number(edge, 16)));
+    QDir().mkpath(APP_TEST_ARTEFACT_DIR);
+    QVERIFY(t->grab().toImage().scaled(t->size() * 2).save(APP_TEST_ARTEFACT_DIR "/timeline-2x.png"));
+  }
+
+  // The ruler's numbers never overlap, whatever the width and the number of frames, and are no further apart
+  // than they need be (1, 2, 5 × 10ⁿ frames).
+  void timelineNumbersNeverOverlap() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.OpenProject(kExample));
+    Document* d = w.document();
+    TimelineWidget* t = w.timeline();
+    for (const int last : {84, 300, 2000, 150000}) {
+      if (last != 84) {
+        QVERIFY(d->Edit("far", [last](io::Project& p) {
+          p.keyframes.back().frame = last;
+          return true;
+        }));
+      }
+      for (const int width : {160, 400, 850, 1800}) {
+        t->resize(width, t->height());
+        for (const int frame : {0, last / 2, last}) {
+          w.SetFrame(frame);
+          const std::vector<TimelineWidget::Label> labels = t->Labels();
+          QVERIFY2(labels.size() >= (width >= 400 ? 3u : 1u), qPrintable(QString("%1 frames at %2 px").arg(last).arg(width)));
+          for (size_t i = 1; i < labels.size(); ++i) {
+            QVERIFY(labels[i - 1].rect.right() + 4 < labels[i].rect.left());
+            QCOMPARE(labels[i].text.toInt() - labels[i - 1].text.toInt() >= t->label_step(), true);
+          }
+          for (const TimelineWidget::Label& label : labels) QVERIFY(t->rect().contains(label.rect));
+        }
+        // Had the step been the next smaller one, two numbers would touch.
+        const int step = t->label_step();
+        if (step > 1) {
+          const int smaller = step % 5 == 0 && QString::number(step).startsWith('5') ? step * 2 / 5 : step / 2;
+          QFont font = t->font();
+          font.setPointSizeF(8);  // the ruler's
+          const QFontMetrics metrics(font);
+          QVERIFY(t->XOf(smaller) - t->XOf(0) < metrics.horizontalAdvance(QString::number(last)) + 12);
+        }
+      }
+    }
+  }
+
   // Small things artists expect: a name saved without the extension gets it; File › New empties the timeline;
   // the first stroke on an empty project starts a keyframe; batch runs leave the recent files alone.
   void savingNewDrawingAndBatch() {
@@ -649,7 +771,7 @@ class AppTest : public QObject {
     QTest::keyClick(&w, Qt::Key_N, Qt::ControlModifier);
     QCOMPARE(w.document()->project().keyframes.size(), size_t{0});
     QCOMPARE(w.frame(), 0);
-    QCOMPARE(w.timeline()->maximum(), 0);
+    QCOMPARE(w.timeline()->last_frame(), 0);
     DrawStroke(w.canvas(), {{300, 300}, {300, 600}});
     QCOMPARE(w.document()->project().keyframes.size(), size_t{1});
     QCOMPARE(w.document()->current(), 0);
