@@ -11,6 +11,7 @@ add_library(keysketch_app_lib STATIC
   canvas_widget.cc
   document.cc
   figure_editing.cc
+  keyframe_strip.cc
   autosave.cc
   main_window.cc
   pose_painter.cc

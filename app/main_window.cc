@@ -149,11 +149,7 @@ void MainWindow::SaveLayout() const {
 }
 
 void MainWindow::BuildLayout() {
-  strip_ = new QListWidget;
-  strip_->setViewMode(QListView::IconMode);
-  strip_->setFlow(QListView::LeftToRight);
-  strip_->setWrapping(false);
-  strip_->setMovement(QListView::Static);
+  strip_ = new KeyframeStrip;
   strip_->setIconSize(QSize(72, 72));
   strip_->setFixedHeight(112);
   strip_->setSpacing(4);
@@ -161,6 +157,7 @@ void MainWindow::BuildLayout() {
   connect(strip_, &QListWidget::currentRowChanged, this, [this](int row) {
     if (!refreshing_ && row >= 0) document_.SetCurrent(row);
   });
+  connect(strip_, &KeyframeStrip::keyframeMoved, this, &MainWindow::MoveKeyframe);
 
   canvas_ = new CanvasWidget(&document_);
   front_ = new PoseView(&document_.skeleton(), /*orbit=*/false);
@@ -349,8 +346,12 @@ void MainWindow::BuildActions() {
   QMenu* keyframe = menuBar()->addMenu(tr("&Keyframe"));
   QAction* add_key = add(keyframe, tr("&New keyframe"), QKeySequence(tr("Ctrl+K")), [this] { NewKeyframe(); });
   QAction* delete_key = add(keyframe, tr("&Delete keyframe"), QKeySequence(tr("Ctrl+Shift+Del")), [this] { DeleteKeyframe(); });
-  QAction* earlier = add(keyframe, tr("Move &earlier"), QKeySequence(tr("Ctrl+[")), [this] { MoveKeyframe(-1); });
-  QAction* later = add(keyframe, tr("Move &later"), QKeySequence(tr("Ctrl+]")), [this] { MoveKeyframe(+1); });
+  QAction* earlier = add(keyframe, tr("Move &earlier"), QKeySequence(tr("Ctrl+[")), [this] {
+    MoveKeyframe(document_.current(), document_.current() - 1);
+  });
+  QAction* later = add(keyframe, tr("Move &later"), QKeySequence(tr("Ctrl+]")), [this] {
+    MoveKeyframe(document_.current(), document_.current() + 1);
+  });
   add(keyframe, tr("&Clear pinned bones"), QKeySequence(), [this] {
     const int k = document_.current();
     if (k < 0) return;
@@ -457,13 +458,17 @@ void MainWindow::Refresh() {
 void MainWindow::RefreshStrip() {
   const io::Project& p = document_.project();
   const Evaluation& e = document_.evaluation();
-  strip_->clear();
-  for (size_t k = 0; k < p.keyframes.size(); ++k) {
-    auto* item = new QListWidgetItem(QIcon(FigureIcon(p.keyframes[k].figure, e.keyframes[k].posed)),
-                                     tr("%1 · f%2").arg(k + 1).arg(p.keyframes[k].frame));
+  // The items are updated in place, not made anew: a press on a thumbnail makes it current, which refreshes the
+  // strip, and the drag that may follow needs the pressed item still there.
+  const int count = static_cast<int>(p.keyframes.size());
+  while (strip_->count() > count) delete strip_->takeItem(strip_->count() - 1);
+  while (strip_->count() < count) strip_->addItem(new QListWidgetItem);
+  for (int k = 0; k < count; ++k) {
+    QListWidgetItem* item = strip_->item(k);
+    item->setIcon(QIcon(FigureIcon(p.keyframes[k].figure, e.keyframes[k].posed)));
+    item->setText(tr("%1 · f%2").arg(k + 1).arg(p.keyframes[k].frame));
     item->setToolTip(e.keyframes[k].posed ? tr("%1 poses within the limits").arg(e.keyframes[k].keyframe.search.valid_count)
                                           : Q(e.keyframes[k].problem));
-    strip_->addItem(item);
   }
   strip_->setCurrentRow(document_.current());
 }
@@ -593,13 +598,21 @@ void MainWindow::DeleteKeyframe() {
   });
 }
 
-void MainWindow::MoveKeyframe(int delta) {
-  const int k = document_.current(), to = k + delta;
-  if (k < 0 || to < 0 || to >= static_cast<int>(document_.project().keyframes.size())) return;
-  // The drawings trade places; the frames stay in order where they are.
-  document_.Edit(delta < 0 ? tr("Move keyframe earlier") : tr("Move keyframe later"), [k, to](io::Project& p) {
-    std::swap(p.keyframes[k].frame, p.keyframes[to].frame);
-    std::swap(p.keyframes[k], p.keyframes[to]);
+void MainWindow::MoveKeyframe(int from, int to) {
+  const int count = static_cast<int>(document_.project().keyframes.size());
+  if (from < 0 || from >= count || to < 0 || to >= count || to == from) return;
+  // The drawing (with its labeling and pins) goes to its new place; the frames stay in order where they are, so
+  // the timing is kept and only what is drawn at each key changes.
+  const QString text = to == from - 1 ? tr("Move keyframe earlier")
+                       : to == from + 1 ? tr("Move keyframe later")
+                                        : tr("Move keyframe %1 to %2").arg(from + 1).arg(to + 1);
+  document_.Edit(text, [from, to](io::Project& p) {
+    std::vector<int> frames;
+    for (const io::ProjectKeyframe& k : p.keyframes) frames.push_back(k.frame);
+    io::ProjectKeyframe moved = std::move(p.keyframes[from]);
+    p.keyframes.erase(p.keyframes.begin() + from);
+    p.keyframes.insert(p.keyframes.begin() + to, std::move(moved));
+    for (size_t k = 0; k < frames.size(); ++k) p.keyframes[k].frame = frames[k];
     return true;
   });
   document_.SetCurrent(to);

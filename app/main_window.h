@@ -11,6 +11,7 @@
 #include "autosave.h"
 #include "canvas_widget.h"
 #include "document.h"
+#include "keyframe_strip.h"
 #include "pose_view.h"
 #include "suggestion_strip.h"
 #include "timeline_widget.h"
@@ -77,7 +78,7 @@ class MainWindow : public QMainWindow {
   void SaveLayout() const;
   // Panels a test checks are on screen.
   TimelineWidget* timeline() { return timeline_; }
-  QListWidget* keyframe_strip() { return strip_; }
+  KeyframeStrip* keyframe_strip() { return strip_; }
   // Every shortcut and what it does, as shown by Help › Shortcuts.
   QString ShortcutTable() const;
 
@@ -98,7 +99,8 @@ class MainWindow : public QMainWindow {
   void ShowStatus(const QString& message);
   void StepFrame(int delta);
   void StepKeyframe(int delta);
-  void MoveKeyframe(int delta);
+  // Moves keyframe `from`'s drawing to place `to`; the frames stay in order where they are.
+  void MoveKeyframe(int from, int to);
   void DeleteKeyframe();
   void CopyFigure();
   void PasteFigure();
@@ -116,7 +118,7 @@ class MainWindow : public QMainWindow {
   PoseView* front_ = nullptr;
   PoseView* orbit_ = nullptr;
   SuggestionStrip* suggestions_ = nullptr;
-  QListWidget* strip_ = nullptr;
+  KeyframeStrip* strip_ = nullptr;
   QSplitter* main_splitter_ = nullptr;
   QSplitter* side_splitter_ = nullptr;
   QSlider* squash_ = nullptr;

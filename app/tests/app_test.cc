@@ -756,6 +756,93 @@ class AppTest : public QObject {
     }
   }
 
+  // A thumbnail dragged along the strip moves that drawing there in one undo step; the frames stay where they
+  // were. The offscreen platform's QDrag ends every drag at once (it has no drag loop), so the press and moves
+  // that start the drag are sent to the strip for real and the drag's own events (enter, move, drop) are
+  // synthesized with what the strip's drag carries. Drops of other things are not moves.
+  void stripDragReordersKeyframes() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.OpenProject(kExample));
+    Document* d = w.document();
+    KeyframeStrip* strip = w.keyframe_strip();
+    QWidget* viewport = strip->viewport();
+    const io::Project start = d->project();
+    const std::string start_text = ProjectText(d);
+    const int steps = d->undo_stack()->count();
+    // Keyframe 2 onto the left half of keyframe 5's thumbnail: it goes in front of it, fourth.
+    const QPoint from = strip->visualItemRect(strip->item(1)).center();
+    const QPoint to(strip->visualItemRect(strip->item(4)).left() + 8, from.y());
+    QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, from);
+    QCOMPARE(strip->currentRow(), 1);
+    QCOMPARE(d->current(), 1);
+    for (int s = 1; s <= 2; ++s) {  // the view takes the first as a drag's start, the second starts it
+      const QPoint p = from + QPoint(s * QApplication::startDragDistance(), 0);
+      QMouseEvent move(QEvent::MouseMove, p, viewport->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(viewport, &move);
+    }
+    QTest::mouseRelease(viewport, Qt::LeftButton, Qt::NoModifier, to);
+    QCOMPARE(ProjectText(d), start_text);
+    QCOMPARE(strip->count(), 8);
+    std::unique_ptr<QMimeData> carried(strip->DragData(1));
+    QDragEnterEvent enter(from, Qt::MoveAction, carried.get(), Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(viewport, &enter);
+    QVERIFY(enter.isAccepted());
+    QDragMoveEvent over(to, Qt::MoveAction, carried.get(), Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(viewport, &over);
+    QVERIFY(over.isAccepted());
+    // The insertion line, in front of keyframe 5.
+    const QImage shown = viewport->grab().toImage();
+    const QRgb line = shown.pixel(strip->visualItemRect(strip->item(4)).left() - 2, from.y());
+    QVERIFY2(qBlue(line) > 150 && qRed(line) < 100, qPrintable(QString::number(line, 16)));
+    QDropEvent dropped(to, Qt::MoveAction, carried.get(), Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(viewport, &dropped);
+    QVERIFY(dropped.isAccepted());
+    QCOMPARE(d->undo_stack()->count(), steps + 1);
+    const std::vector<int> order = {0, 2, 3, 1, 4, 5, 6, 7};  // where each place's drawing came from
+    for (size_t k = 0; k < order.size(); ++k) {
+      QCOMPARE(d->project().keyframes[k].figure.joints_px, start.keyframes[order[k]].figure.joints_px);
+      QCOMPARE(d->project().keyframes[k].frame, start.keyframes[k].frame);
+    }
+    QCOMPARE(d->current(), 3);
+    QCOMPARE(strip->currentRow(), 3);
+    QCOMPARE(strip->count(), 8);
+    QVERIFY(strip->item(3)->text().endsWith("f36"));
+    d->undo_stack()->undo();
+    QCOMPARE(ProjectText(d), start_text);
+    // The drop handler: a keyframe to the end; one of another strip (another window) and files are not moves here.
+    auto drop = [&](QMimeData* mime, QPoint at) {  // as a drag ends: it enters, then drops
+      QDragEnterEvent enter(at, Qt::MoveAction, mime, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(viewport, &enter);
+      QDropEvent event(at, Qt::MoveAction, mime, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(viewport, &event);
+      delete mime;
+      return event.isAccepted();
+    };
+    const QPoint end(strip->visualItemRect(strip->item(7)).right() + 20, from.y());
+    QVERIFY(drop(strip->DragData(0), end));
+    QCOMPARE(d->project().keyframes[7].figure.joints_px, start.keyframes[0].figure.joints_px);
+    QCOMPARE(d->project().keyframes[0].figure.joints_px, start.keyframes[1].figure.joints_px);
+    QCOMPARE(d->current(), 7);
+    d->undo_stack()->undo();
+    KeyframeStrip other;
+    other.addItem("a");
+    other.addItem("b");
+    QVERIFY(!drop(other.DragData(1), end));
+    auto* files = new QMimeData;
+    files->setUrls({QUrl::fromLocalFile("/nonexistent.json")});
+    drop(files, end);  // goes on to the window, which tries to import it
+    QVERIFY2(w.lastError().contains("nonexistent.json"), qPrintable(w.lastError()));
+    QCOMPARE(ProjectText(d), start_text);
+    // Ctrl+] still moves the current keyframe one place.
+    d->SetCurrent(0);
+    QTest::keyClick(&w, Qt::Key_BracketRight, Qt::ControlModifier);
+    QCOMPARE(d->current(), 1);
+    QCOMPARE(d->project().keyframes[1].figure.joints_px, start.keyframes[0].figure.joints_px);
+  }
+
   // Small things artists expect: a name saved without the extension gets it; File › New empties the timeline;
   // the first stroke on an empty project starts a keyframe; batch runs leave the recent files alone.
   void savingNewDrawingAndBatch() {
