@@ -14,6 +14,7 @@ add_library(keysketch_app_lib STATIC
   keyframe_strip.cc
   autosave.cc
   main_window.cc
+  onion_skin_menu.cc
   pose_painter.cc
   pose_view.cc
   project_evaluation.cc

@@ -85,6 +85,13 @@ void CanvasWidget::SetLightbox(bool on) {
   update();
 }
 
+void CanvasWidget::SetOnionSkin(const OnionSkin& onion) {
+  onion_ = onion;
+  onion_.count = std::clamp(onion_.count, 1, 3);
+  onion_.opacity = std::clamp(onion_.opacity, 0.0, 1.0);
+  update();
+}
+
 const io::ProjectKeyframe* CanvasWidget::Current() const {
   const int k = document_->current();
   return k < 0 ? nullptr : &document_->project().keyframes[k];
@@ -220,11 +227,18 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
     painter.setBrush(joint);
     for (size_t j = 0; j < k.figure.joints_px.size(); ++j) painter.drawEllipse(at(static_cast<int>(j)), width * 1.6, width * 1.6);
   };
-  // The lightbox: the keyframe before, faintly.
+  // The onion skin: the farthest keyframes first, so the nearest lie on top; each step away fainter.
   const int index = document_->current();
-  if (lightbox_ && index > 0) {
-    draw_figure(document_->project().keyframes[index - 1], QColor(120, 160, 230, 90), QColor(120, 160, 230, 90), 3 * unit,
-                -1, {});
+  const std::vector<io::ProjectKeyframe>& keyframes = document_->project().keyframes;
+  if (lightbox_) {
+    for (int away = onion_.count; away >= 1; --away) {
+      const int alpha = static_cast<int>(std::lround(255 * onion_.opacity * (onion_.count + 1 - away) / onion_.count));
+      const QColor before(60, 110, 230, alpha), after(40, 170, 70, alpha);
+      if (onion_.previous && index - away >= 0) draw_figure(keyframes[index - away], before, before, 3 * unit, -1, {});
+      if (onion_.next && index + away < static_cast<int>(keyframes.size())) {
+        draw_figure(keyframes[index + away], after, after, 3 * unit, -1, {});
+      }
+    }
   }
   draw_figure(*current, QColor(30, 30, 30), QColor(200, 60, 40), 3.5 * unit, dragged_joint_, dragged_to_);
   // Labels, when the figure is labeled.

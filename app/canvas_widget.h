@@ -25,8 +25,19 @@ class CanvasWidget : public QWidget {
 
   Tool tool() const { return tool_; }
   void SetTool(Tool tool);
+  // The onion skin (lightbox): keyframes before the current one in blue and after it in green, beneath it and
+  // fainter with distance, as Pencil2D draws them. lightbox() turns it all on or off (O).
+  struct OnionSkin {
+    bool previous = true;
+    bool next = false;
+    int count = 1;         // keyframes on each side, 1–3
+    double opacity = 0.5;  // of the nearest; the further ones fade towards nothing
+    bool operator==(const OnionSkin&) const = default;
+  };
   bool lightbox() const { return lightbox_; }
   void SetLightbox(bool on);
+  const OnionSkin& onion_skin() const { return onion_; }
+  void SetOnionSkin(const OnionSkin& onion);
   // Widget position ↔ figure pixels.
   QPointF ToWidget(const Eigen::Vector2d& page) const;
   Eigen::Vector2d ToPage(const QPointF& widget) const;
@@ -64,6 +75,7 @@ class CanvasWidget : public QWidget {
   Document* document_;
   Tool tool_ = Tool::kDraw;
   bool lightbox_ = true;
+  OnionSkin onion_;
   // The stroke being drawn (page pixels) and the pen pressure along it.
   std::vector<Eigen::Vector2d> stroke_;
   std::vector<double> pressure_;

@@ -39,6 +39,7 @@
 #include "keysketch/io/inbetween.h"
 #include "keysketch/io/project_file.h"
 #include "keysketch/scan/scan.h"
+#include "onion_skin_menu.h"
 
 namespace keysketch::app {
 namespace {
@@ -364,10 +365,14 @@ void MainWindow::BuildActions() {
   strip_->addActions({add_key, delete_key, earlier, later});
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  lightbox_action_ = add(view, tr("&Onion skin (previous keyframe beneath)"), QKeySequence(tr("O")),
-                         [this](bool on) { canvas_->SetLightbox(on); });
+  lightbox_action_ = add(view, tr("&Onion skin"), QKeySequence(tr("O")), [this](bool on) { canvas_->SetLightbox(on); });
   lightbox_action_->setCheckable(true);
   lightbox_action_->setChecked(canvas_->lightbox());
+  canvas_->SetOnionSkin(ReadOnionSkin());
+  AddOnionSkinMenu(view, canvas_, [this] {
+    lightbox_action_->setChecked(canvas_->lightbox());
+    if (!batch_) WriteOnionSkin(canvas_->onion_skin());  // batch runs leave the settings alone
+  });
   add(view, tr("Show &unoptimized poses"), QKeySequence(tr("U")), [this] { compare_->toggle(); });
   view->addSeparator();
   const auto centre = [this] { return QPointF(canvas_->width() / 2.0, canvas_->height() / 2.0); };

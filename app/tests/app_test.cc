@@ -2,6 +2,7 @@
 #include <QClipboard>
 #include <QElapsedTimer>
 #include <QListWidget>
+#include <QMenu>
 #include <QMimeData>
 #include <QScreen>
 #include <QSettings>
@@ -22,6 +23,7 @@
 #include "keysketch/io/project_file.h"
 #include "keysketch/solve/sequence.h"
 #include "main_window.h"
+#include "onion_skin_menu.h"
 #include "timeline_widget.h"
 #include "synthetic.h"
 
@@ -60,6 +62,42 @@ void DragOn(QWidget* widget, QPoint from, QPoint to, int steps = 6) {
     QApplication::sendEvent(widget, &move);
   }
   QTest::mouseRelease(widget, Qt::LeftButton, Qt::NoModifier, to);
+}
+
+// Opens the menu holding `action` and clicks it, as a user picks a menu entry.
+void ClickMenuAction(QAction* action) {
+  QMenu* menu = nullptr;
+  for (QObject* o : action->associatedObjects()) {
+    if (auto* m = qobject_cast<QMenu*>(o)) menu = m;
+  }
+  QVERIFY(menu);
+  menu->popup(QPoint(40, 40));
+  QVERIFY(QTest::qWaitForWindowExposed(menu));
+  QTest::mouseClick(menu, Qt::LeftButton, Qt::NoModifier, menu->actionGeometry(action).center());
+  QTRY_VERIFY(!menu->isVisible());
+}
+
+// Pixels of the onion skin's colours on a grab: blue (keyframes before) and green (after); `strong` counts only
+// the deeply coloured ones an opaque onion skin gives.
+int CountBlue(const QImage& image, bool strong = false) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const QRgb p = image.pixel(x, y);
+      n += qBlue(p) > qRed(p) + (strong ? 90 : 25) && qBlue(p) > qGreen(p) + 15;
+    }
+  }
+  return n;
+}
+int CountGreen(const QImage& image) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const QRgb p = image.pixel(x, y);
+      n += qGreen(p) > qRed(p) + 25 && qGreen(p) > qBlue(p) + 25;
+    }
+  }
+  return n;
 }
 
 }  // namespace
@@ -841,6 +879,76 @@ class AppTest : public QObject {
     QTest::keyClick(&w, Qt::Key_BracketRight, Qt::ControlModifier);
     QCOMPARE(d->current(), 1);
     QCOMPARE(d->project().keyframes[1].figure.joints_px, start.keyframes[0].figure.joints_px);
+  }
+
+  // The View menu's onion-skin options change what the canvas draws: previous keyframes in blue, next in green,
+  // more of them with a larger count, deeper with more opacity; they are remembered, but not by batch runs.
+  void onionSkinOptionsChangeTheCanvas() {
+    QSettings().remove("onion");
+    {
+      MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+      w.resize(1280, 800);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      QVERIFY(w.OpenProject(kExample));
+      w.document()->SetCurrent(3);
+      CanvasWidget* canvas = w.canvas();
+      QVERIFY(canvas->lightbox());
+      QCOMPARE(canvas->onion_skin(), CanvasWidget::OnionSkin{});  // the previous keyframe, half opaque
+      auto grab = [&] { return canvas->grab().toImage(); };
+      QTest::keyClick(&w, Qt::Key_O);  // off: the labels' blue only
+      QVERIFY(!canvas->lightbox());
+      const QImage off = grab();
+      const int blue_off = CountBlue(off), strong_off = CountBlue(off, true);
+      QCOMPARE(CountGreen(off), 0);
+      QTest::keyClick(&w, Qt::Key_O);
+      const QImage one = grab();
+      const int blue_one = CountBlue(one);
+      QVERIFY2(blue_one > blue_off + 300, qPrintable(QString("%1 vs %2").arg(blue_one).arg(blue_off)));
+      QCOMPARE(CountGreen(one), 0);
+      // Next keyframes too, through the menu.
+      ClickMenuAction(w.findChild<QAction*>("onion-next"));
+      QVERIFY(canvas->onion_skin().next);
+      const int green_one = CountGreen(grab());
+      QVERIFY2(green_one > 300, qPrintable(QString::number(green_one)));
+      // Three on each side: more of both.
+      ClickMenuAction(w.findChild<QAction*>("onion-count-3"));
+      QCOMPARE(canvas->onion_skin().count, 3);
+      const QImage three = grab();
+      QVERIFY(CountBlue(three) - blue_off > 1.5 * (blue_one - blue_off));
+      QVERIFY(CountGreen(three) > 1.5 * green_one);
+      // Opacity: at 75% the nearest keyframes are deep blue, at 25% hardly any pixel is.
+      ClickMenuAction(w.findChild<QAction*>("onion-opacity-75"));
+      const int strong_75 = CountBlue(grab(), true) - strong_off;
+      ClickMenuAction(w.findChild<QAction*>("onion-opacity-25"));
+      const int strong_25 = CountBlue(grab(), true) - strong_off;
+      QVERIFY2(strong_75 > 300 && strong_25 < strong_75 / 10, qPrintable(QString("%1 vs %2").arg(strong_75).arg(strong_25)));
+      // Previous off: no blue beyond the labels', the green stays.
+      ClickMenuAction(w.findChild<QAction*>("onion-previous"));
+      const QImage next_only = grab();
+      QVERIFY(CountBlue(next_only) < blue_off + 20);
+      QVERIFY(CountGreen(next_only) > 300);
+      QVERIFY(canvas->grab().save(APP_TEST_ARTEFACT_DIR "/onion-next-only.png"));
+    }
+    // The next window starts with them.
+    const CanvasWidget::OnionSkin expected{false, true, 3, 0.25};
+    {
+      MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+      QCOMPARE(w.canvas()->onion_skin(), expected);
+      QVERIFY(w.findChild<QAction*>("onion-count-3")->isChecked());
+      QVERIFY(w.findChild<QAction*>("onion-opacity-25")->isChecked());
+      QVERIFY(!w.findChild<QAction*>("onion-previous")->isChecked());
+    }
+    {  // A batch run changes its own, not the settings.
+      MainWindow batch(KEYSKETCH_TEMPLATE_DIR);
+      batch.SetBatch(true);
+      batch.findChild<QAction*>("onion-count-1")->trigger();
+      batch.findChild<QAction*>("onion-previous")->trigger();
+      QCOMPARE(batch.canvas()->onion_skin().count, 1);
+      QVERIFY(batch.canvas()->onion_skin().previous);
+    }
+    QCOMPARE(ReadOnionSkin(), expected);
+    QSettings().remove("onion");
   }
 
   // Small things artists expect: a name saved without the extension gets it; File › New empties the timeline;
