@@ -10,6 +10,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(keysketch_app_lib STATIC
   canvas_widget.cc
   document.cc
+  export_dialog.cc
   figure_editing.cc
   keyframe_strip.cc
   autosave.cc

@@ -314,7 +314,11 @@ void MainWindow::BuildActions() {
   add(file, tr("&Export animation…"), QKeySequence(tr("Ctrl+E")), [this] {
     const QString path = QFileDialog::getSaveFileName(this, tr("Export animation"), DialogFolder(),
                                                       tr("glTF binary (*.glb);;glTF (*.gltf);;BVH (*.bvh)"));
-    if (!path.isEmpty()) ExportAnimation(path);
+    if (path.isEmpty()) return;
+    // The frame rate and range; tests and batch runs (offscreen) export with the project's.
+    std::optional<ExportOptions> options = ExportOptions{};
+    if (QGuiApplication::platformName() != "offscreen") options = ExportDialog::Ask(document_, this);
+    if (options) ExportAnimation(path, *options);
   });
   file->addSeparator();
   add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
@@ -780,11 +784,11 @@ bool MainWindow::ImportFigures(const QStringList& paths) {
   return true;
 }
 
-bool MainWindow::ExportAnimation(const QString& path) {
+bool MainWindow::ExportAnimation(const QString& path, const ExportOptions& asked) {
   const Evaluation& e = document_.evaluation();
   std::vector<std::vector<Eigen::Vector3d>> joints;
   io::AnimationOptions options;
-  options.fps = document_.project().fps;
+  options.fps = asked.fps > 0 ? asked.fps : document_.project().fps;
   QStringList left_out;
   for (size_t k = 0; k < e.keyframes.size(); ++k) {
     if (!e.keyframes[k].posed) {
@@ -803,10 +807,21 @@ bool MainWindow::ExportAnimation(const QString& path) {
     ShowError(tr("%1: no keyframe has a pose yet; nothing to export").arg(path));
     return false;
   }
+  const int first = asked.first_frame.value_or(options.key_frames.front());
+  const int last = asked.last_frame.value_or(options.key_frames.back());
+  if (first > last || first < options.key_frames.front() || last > options.key_frames.back()) {
+    ShowError(tr("%1: frames %2–%3 are not within the animation, frames %4–%5")
+                  .arg(path).arg(first).arg(last).arg(options.key_frames.front()).arg(options.key_frames.back()));
+    return false;
+  }
   Result<io::Animation> animation = io::MakeAnimation(document_.skeleton(), joints, options);
   if (!animation) {
     ShowError(path + ": " + Q(animation.error()));
     return false;
+  }
+  // A range inside the keys: cut after the whole animation is made, so its frames are the whole one's.
+  if (first != options.key_frames.front() || last != options.key_frames.back()) {
+    *animation = CutAnimation(*animation, first, last);
   }
   std::string bytes;
   if (suffix == "bvh") {
@@ -823,9 +838,9 @@ bool MainWindow::ExportAnimation(const QString& path) {
     ShowError(Q(written.error()));
     return false;
   }
-  ShowStatus(left_out.isEmpty() ? tr("Exported %1 keyframes to %2").arg(joints.size()).arg(path)
-                                : tr("Exported %1 keyframes to %2; keyframes %3 have no pose yet and were left out")
-                                      .arg(joints.size()).arg(path, left_out.join(", ")));
+  const QString exported = tr("Exported frames %1–%2 at %3 fps to %4").arg(first).arg(last).arg(options.fps).arg(path);
+  ShowStatus(left_out.isEmpty() ? exported
+                                : tr("%1; keyframes %2 have no pose yet and were left out").arg(exported, left_out.join(", ")));
   return true;
 }
 

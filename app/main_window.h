@@ -11,6 +11,7 @@
 #include "autosave.h"
 #include "canvas_widget.h"
 #include "document.h"
+#include "export_dialog.h"
 #include "keyframe_strip.h"
 #include "pose_view.h"
 #include "suggestion_strip.h"
@@ -49,8 +50,9 @@ class MainWindow : public QMainWindow {
   bool ImportImages(const QStringList& paths);
   // Adds figure files (docs/figures.md) as keyframes.
   bool ImportFigures(const QStringList& paths);
-  // Writes the animation through the posed keyframes: .bvh, .glb or .gltf by the name's extension.
-  bool ExportAnimation(const QString& path);
+  // Writes the animation through the posed keyframes: .bvh, .glb or .gltf by the name's extension; by default at
+  // the project's fps from the first posed keyframe to the last, else as `options` say (File › Export asks).
+  bool ExportAnimation(const QString& path, const ExportOptions& options = {});
   void NewKeyframe();
   // Adopts the suggestion flipping `bone` in the current keyframe: pins the bone to its flipped direction.
   void AdoptFlip(int bone);

@@ -8,6 +8,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTest>
 #include <QTemporaryDir>
@@ -19,6 +20,8 @@
 #include <unistd.h>
 
 #include "keysketch/io/bvh.h"
+#include "keysketch/io/bvh_export.h"
+#include "keysketch/io/inbetween.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/project_file.h"
 #include "keysketch/solve/sequence.h"
@@ -1027,6 +1030,93 @@ class AppTest : public QObject {
     QVERIFY(QFileInfo(dir.filePath("jj.glb")).size() > 1000);
     QVERIFY(!w.ExportAnimation(dir.filePath("jj.fbx")));
     QVERIFY(!QFile::exists(dir.filePath("jj.fbx")));
+  }
+
+  // The export's frame rate and range: frames 5–30 of the example give a BVH of 26 frames at the asked rate whose
+  // first frame is the in-between the whole animation has at frame 5, a key inside where it was, and its last
+  // frame the whole animation's frame 30; a range outside the keys is refused.
+  void exportRangeAndFrameRate() {
+    QTemporaryDir dir;
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(w.OpenProject(kExample));
+    const QString whole_path = dir.filePath("whole.bvh"), range_path = dir.filePath("range.bvh");
+    QVERIFY(w.ExportAnimation(whole_path));
+    ExportOptions options;
+    options.fps = 30;
+    options.first_frame = 5;
+    options.last_frame = 30;
+    QVERIFY2(w.ExportAnimation(range_path, options), qPrintable(w.lastError()));
+    Result<io::BvhClip> whole = io::ReadBvh(whole_path.toStdString());
+    Result<io::BvhClip> range = io::ReadBvh(range_path.toStdString());
+    QVERIFY(whole.ok() && range.ok());
+    QCOMPARE(whole->frame_count(), 85);
+    QCOMPARE(range->frame_count(), 26);
+    QVERIFY(std::abs(range->frame_time_s - 1 / 30.0) < 1e-9);
+    QVERIFY(std::abs(whole->frame_time_s - 1 / 24.0) < 1e-9);
+    auto same = [](const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+      if (a.size() != b.size()) return false;
+      for (size_t j = 0; j < a.size(); ++j) {
+        if ((a[j] - b[j]).norm() > 1e-6) return false;
+      }
+      return true;
+    };
+    for (const auto [in_range, in_whole] : {std::pair{0, 5}, {3, 8}, {7, 12}, {19, 24}, {25, 30}}) {
+      QVERIFY2(same(io::BvhWorldPositions(*range, in_range), io::BvhWorldPositions(*whole, in_whole)),
+               qPrintable(QString("range frame %1 is not frame %2").arg(in_range).arg(in_whole)));
+    }
+    // The first frame is the sampled in-between at frame 5, joint by joint.
+    const Document* d = w.document();
+    std::vector<std::vector<Eigen::Vector3d>> keys;
+    io::AnimationOptions made;
+    for (size_t k = 0; k < d->project().keyframes.size(); ++k) {
+      keys.push_back(d->evaluation().keyframes[k].optimized);
+      made.key_frames.push_back(d->project().keyframes[k].frame);
+    }
+    Result<io::Animation> animation = io::MakeAnimation(d->skeleton(), keys, made);
+    QVERIFY(animation.ok());
+    const std::vector<Eigen::Vector3d> sampled = io::JointPositions(d->skeleton(), io::SampleAnimation(*animation, 5));
+    const std::vector<std::string> names = io::BvhJointNames(*animation);
+    const std::vector<Eigen::Vector3d> first = io::BvhWorldPositions(*range, 0);
+    for (size_t j = 0; j < names.size(); ++j) {
+      const auto at = std::find_if(range->joints.begin(), range->joints.end(),
+                                   [&](const io::BvhJoint& b) { return b.name == names[j]; });
+      QVERIFY2(at != range->joints.end(), names[j].c_str());
+      QVERIFY2((first[at - range->joints.begin()] - sampled[j]).norm() < 1e-6, names[j].c_str());
+    }
+    // The frame rate alone, and one frame.
+    options = {};
+    options.fps = 12;
+    QVERIFY(w.ExportAnimation(range_path, options));
+    QCOMPARE(io::ReadBvh(range_path.toStdString())->frame_count(), 85);
+    options.first_frame = options.last_frame = 40;
+    QVERIFY(w.ExportAnimation(range_path, options));
+    range = io::ReadBvh(range_path.toStdString());
+    QCOMPARE(range->frame_count(), 1);
+    QVERIFY(same(io::BvhWorldPositions(*range, 0), io::BvhWorldPositions(*whole, 40)));
+    QVERIFY(w.ExportAnimation(dir.filePath("range.glb"), {24, 5, 30}));
+    QVERIFY(QFileInfo(dir.filePath("range.glb")).size() > 1000);
+    // The dialog offers the project's rate and the posed keys' frames, and keeps the range the right way round.
+    ExportDialog dialog(d->project().fps, 0, 84, &w);
+    QCOMPARE(dialog.options().fps, 24.0);
+    QCOMPARE(dialog.options().first_frame, std::optional<int>(0));
+    QCOMPARE(dialog.options().last_frame, std::optional<int>(84));
+    const QList<QSpinBox*> boxes = dialog.findChildren<QSpinBox*>();
+    QCOMPARE(boxes.size(), 2);
+    boxes[0]->setValue(50);
+    boxes[1]->setValue(20);
+    QCOMPARE(dialog.options().first_frame, std::optional<int>(20));
+    boxes[1]->setValue(200);
+    QCOMPARE(dialog.options().last_frame, std::optional<int>(84));
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    QDir().mkpath(APP_TEST_ARTEFACT_DIR);
+    QVERIFY(dialog.grab().save(APP_TEST_ARTEFACT_DIR "/export-dialog.png"));
+    // Outside the keys, or the wrong way round: refused, nothing written.
+    for (const ExportOptions& wrong : {ExportOptions{0, -1, 30}, ExportOptions{0, 5, 85}, ExportOptions{0, 30, 5}}) {
+      QVERIFY(!w.ExportAnimation(dir.filePath("wrong.bvh"), wrong));
+      QVERIFY(w.lastError().contains("not within the animation"));
+      QVERIFY(!QFile::exists(dir.filePath("wrong.bvh")));
+    }
   }
 
   // A picture of the main window with the example loaded: a real picture, kept as a test artefact.
