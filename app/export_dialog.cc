@@ -34,7 +34,8 @@ io::Animation CutAnimation(const io::Animation& animation, int first, int last) 
   };
   add(first, io::SampleAnimation(animation, first));
   for (int k = 0; k < animation.key_count(); ++k) {
-    if (animation.key_frames[k] > first && animation.key_frames[k] < last) add(animation.key_frames[k], animation.keys[k]);
+    const int frame = animation.key_frames[k];
+    if (frame > first && frame < last) add(frame, animation.keys[k]);
   }
   if (last > first) add(last, io::SampleAnimation(animation, last));
   return cut;

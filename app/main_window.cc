@@ -838,9 +838,11 @@ bool MainWindow::ExportAnimation(const QString& path, const ExportOptions& asked
     ShowError(Q(written.error()));
     return false;
   }
-  const QString exported = tr("Exported frames %1–%2 at %3 fps to %4").arg(first).arg(last).arg(options.fps).arg(path);
-  ShowStatus(left_out.isEmpty() ? exported
-                                : tr("%1; keyframes %2 have no pose yet and were left out").arg(exported, left_out.join(", ")));
+  const QString exported =
+      tr("Exported frames %1–%2 at %3 fps to %4").arg(first).arg(last).arg(options.fps).arg(path);
+  ShowStatus(left_out.isEmpty()
+                 ? exported
+                 : tr("%1; keyframes %2 have no pose yet and were left out").arg(exported, left_out.join(", ")));
   return true;
 }
 

@@ -42,7 +42,8 @@ QMenu* AddOnionSkinMenu(QMenu* menu, CanvasWidget* canvas, std::function<void()>
   previous->setObjectName("onion-previous");
   previous->setCheckable(true);
   previous->setChecked(now.previous);
-  QObject::connect(previous, &QAction::triggered, canvas, change([](CanvasWidget::OnionSkin& o, bool on) { o.previous = on; }));
+  QObject::connect(previous, &QAction::triggered, canvas,
+                   change([](CanvasWidget::OnionSkin& o, bool on) { o.previous = on; }));
   QAction* next = options->addAction(QObject::tr("&Next keyframes (green)"));
   next->setObjectName("onion-next");
   next->setCheckable(true);
@@ -51,7 +52,8 @@ QMenu* AddOnionSkinMenu(QMenu* menu, CanvasWidget* canvas, std::function<void()>
   options->addSeparator();
   auto* counts = new QActionGroup(options);
   for (int n = 1; n <= 3; ++n) {
-    QAction* a = options->addAction(n == 1 ? QObject::tr("&1 keyframe each side") : QObject::tr("&%1 keyframes each side").arg(n));
+    QAction* a = options->addAction(n == 1 ? QObject::tr("&1 keyframe each side")
+                                           : QObject::tr("&%1 keyframes each side").arg(n));
     a->setObjectName(QString("onion-count-%1").arg(n));
     a->setCheckable(true);
     a->setChecked(now.count == n);

@@ -183,7 +183,8 @@ void TimelineWidget::paintEvent(QPaintEvent*) {
     if (k == current) {
       painter.setPen(Qt::NoPen);
       painter.setBrush(QColor(240, 150, 30, 90));
-      painter.drawRoundedRect(QRectF(c.x() - kDiamond - 4, kRulerHeight + 2, 2 * kDiamond + 8, height() - kRulerHeight - 4), 3, 3);
+      const QRectF under(c.x() - kDiamond - 4, kRulerHeight + 2, 2 * kDiamond + 8, height() - kRulerHeight - 4);
+      painter.drawRoundedRect(under, 3, 3);
     }
     const double r = k == current ? kDiamond + 1 : kDiamond;
     if (posed) {

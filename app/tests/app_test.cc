@@ -753,6 +753,8 @@ class AppTest : public QObject {
     QVERIFY2(qRed(edge) > 150 && qGreen(edge) < 120, qPrintable(QString::number(edge, 16)));
     QDir().mkpath(APP_TEST_ARTEFACT_DIR);
     QVERIFY(t->grab().toImage().scaled(t->size() * 2).save(APP_TEST_ARTEFACT_DIR "/timeline-2x.png"));
+    w.SetFrame(33);  // the playhead's number among the ruler's, which make room for it
+    QVERIFY(t->grab().toImage().scaled(t->size() * 2).save(APP_TEST_ARTEFACT_DIR "/timeline-frame33-2x.png"));
   }
 
   // The ruler's numbers never overlap, whatever the width and the number of frames, and are no further apart
@@ -777,7 +779,8 @@ class AppTest : public QObject {
         for (const int frame : {0, last / 2, last}) {
           w.SetFrame(frame);
           const std::vector<TimelineWidget::Label> labels = t->Labels();
-          QVERIFY2(labels.size() >= (width >= 400 ? 3u : 1u), qPrintable(QString("%1 frames at %2 px").arg(last).arg(width)));
+          QVERIFY2(labels.size() >= (width >= 400 ? 3u : 1u),
+                   qPrintable(QString("%1 frames at %2 px").arg(last).arg(width)));
           for (size_t i = 1; i < labels.size(); ++i) {
             QVERIFY(labels[i - 1].rect.right() + 4 < labels[i].rect.left());
             QCOMPARE(labels[i].text.toInt() - labels[i - 1].text.toInt() >= t->label_step(), true);
@@ -925,7 +928,8 @@ class AppTest : public QObject {
       const int strong_75 = CountBlue(grab(), true) - strong_off;
       ClickMenuAction(w.findChild<QAction*>("onion-opacity-25"));
       const int strong_25 = CountBlue(grab(), true) - strong_off;
-      QVERIFY2(strong_75 > 300 && strong_25 < strong_75 / 10, qPrintable(QString("%1 vs %2").arg(strong_75).arg(strong_25)));
+      QVERIFY2(strong_75 > 300 && strong_25 < strong_75 / 10,
+               qPrintable(QString("%1 vs %2").arg(strong_75).arg(strong_25)));
       // Previous off: no blue beyond the labels', the green stays.
       ClickMenuAction(w.findChild<QAction*>("onion-previous"));
       const QImage next_only = grab();
@@ -1060,7 +1064,7 @@ class AppTest : public QObject {
       }
       return true;
     };
-    for (const auto [in_range, in_whole] : {std::pair{0, 5}, {3, 8}, {7, 12}, {19, 24}, {25, 30}}) {
+    for (const auto& [in_range, in_whole] : {std::pair{0, 5}, {3, 8}, {7, 12}, {19, 24}, {25, 30}}) {
       QVERIFY2(same(io::BvhWorldPositions(*range, in_range), io::BvhWorldPositions(*whole, in_whole)),
                qPrintable(QString("range frame %1 is not frame %2").arg(in_range).arg(in_whole)));
     }

@@ -1,6 +1,7 @@
 // The monkey: thousands of random actions on the real window, as a restless user would make them — strokes, joint
 // moves, erasing, right-clicks, suggestion clicks, keyframes made, deleted, reordered, copied and pasted, runs of
-// undo and redo, squashiness drags, play and scrub, save, reopen, export. After every action the document must be
+// undo and redo, squashiness drags, play and scrub, save, reopen, export, keyframe diamonds dragged on the timeline,
+// drags on its ruler, thumbnails dragged along the strip, onion-skin options. After every action the document must be
 // valid and the views must agree with it; after every save, reading the file gives the same document; at the end,
 // undoing everything gives the document as it was last opened. Any crash, sanitizer report or broken invariant
 // fails the run, which prints the seed and the actions to replay it.
@@ -9,13 +10,17 @@
 //   KEYSKETCH_MONKEY_ACTIONS=N  how many actions (default 10000)
 #include <QApplication>
 #include <QClipboard>
+#include <QAction>
 #include <QDir>
+#include <QDragEnterEvent>
+#include <QMimeData>
 #include <QSlider>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -90,6 +95,17 @@ class Monkey {
         if (!q.allFinite()) return "a posed keyframe with a joint that is not finite";
       }
     }
+    // The timeline and the strip show the document as it is.
+    if (w_->timeline()->last_frame() != (p.keyframes.empty() ? 0 : p.keyframes.back().frame)) {
+      return "the timeline's range is not the keyframes'";
+    }
+    if (w_->timeline()->frame() != w_->frame()) return "the timeline's playhead is not the window's frame";
+    if (w_->keyframe_strip()->count() != KeyframeCount()) return "the strip has another number of thumbnails";
+    if (w_->keyframe_strip()->currentRow() != k) return "the strip's current thumbnail is not the current keyframe";
+    const CanvasWidget::OnionSkin& onion = w_->canvas()->onion_skin();
+    if (onion.count < 1 || onion.count > 3 || !(onion.opacity > 0 && onion.opacity <= 1)) {
+      return "onion skin options out of range";
+    }
     const size_t shown = w_->front_view()->joints().size();
     if (shown != 0 && static_cast<int>(shown) != d_->skeleton().joint_count()) return "the drawn view shows a part pose";
     if (e.animation && shown == 0) return "frame " + std::to_string(w_->frame()) + " shows no pose, though keyframes are posed";
@@ -121,11 +137,22 @@ class Monkey {
 
   void Key(Qt::Key key, Qt::KeyboardModifiers modifiers = Qt::NoModifier) { QTest::keyClick(w_, key, modifiers); }
 
+  // A left-button drag on a widget other than the canvas (the timeline).
+  void DragOn(QWidget* widget, QPoint from, QPoint to) {
+    QTest::mousePress(widget, Qt::LeftButton, Qt::NoModifier, from);
+    for (int s = 1; s <= 3; ++s) {
+      const QPoint p = from + (to - from) * s / 3;
+      QMouseEvent move(QEvent::MouseMove, p, widget->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(widget, &move);
+    }
+    QTest::mouseRelease(widget, Qt::LeftButton, Qt::NoModifier, to);
+  }
+
   // One random action, named for the log.
   std::string Act() {
     w_->canvas()->repaint();  // the canvas's page transform as the user would see it
     const bool crowded = KeyframeCount() > 10;
-    switch (Pick(crowded ? 22 : 20)) {
+    switch (Pick(crowded ? 26 : 24)) {
       case 0:
       case 1: {  // a stroke of 2–4 points, often from a joint
         w_->canvas()->SetTool(CanvasWidget::Tool::kDraw);
@@ -231,6 +258,52 @@ class Monkey {
       case 19:
         if (KeyframeCount() > 0) d_->SetCurrent(Pick(KeyframeCount()));
         return "select a keyframe";
+      case 20: {  // a keyframe's diamond dragged along the timeline
+        TimelineWidget* t = w_->timeline();
+        if (KeyframeCount() == 0) return "no keyframe to retime";
+        const int k = Pick(KeyframeCount());
+        const QPoint from = t->MarkerCentre(k);
+        DragOn(t, from, QPoint(Pick(t->width()), from.y() + Pick(9) - 4));
+        return "drag keyframe " + std::to_string(k) + "'s diamond";
+      }
+      case 21: {  // a press and drag on the ruler: scrubbing
+        TimelineWidget* t = w_->timeline();
+        DragOn(t, QPoint(Pick(t->width()), 2 + Pick(16)), QPoint(Pick(t->width()), 2 + Pick(16)));
+        if (t->frame() != w_->frame()) problem_ = "the timeline's playhead is not the window's frame";
+        return "scrub on the ruler";
+      }
+      case 22: {  // a thumbnail dragged along the strip: the drag's events, as offscreen QDrag has no drag loop
+        KeyframeStrip* strip = w_->keyframe_strip();
+        if (strip->count() == 0) return "no thumbnail to drag";
+        const int from = Pick(strip->count());
+        const QRect target = strip->visualItemRect(strip->item(Pick(strip->count())));
+        const QPoint at(target.left() + Pick(target.width() + 1), target.center().y());
+        std::unique_ptr<QMimeData> carried(strip->DragData(from));
+        QDragEnterEvent enter(at, Qt::MoveAction, carried.get(), Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(strip->viewport(), &enter);
+        QDragMoveEvent over(at, Qt::MoveAction, carried.get(), Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(strip->viewport(), &over);
+        QDropEvent drop(at, Qt::MoveAction, carried.get(), Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(strip->viewport(), &drop);
+        return "drag thumbnail " + std::to_string(from) + " in the strip";
+      }
+      case 23: {  // an onion-skin option, or the onion skin on or off
+        static const char* const kOptions[] = {"onion-previous", "onion-next", "onion-count-1", "onion-count-2",
+                                               "onion-count-3", "onion-opacity-25", "onion-opacity-50",
+                                               "onion-opacity-75"};
+        if (Pick(4) == 0) {
+          Key(Qt::Key_O);
+          return "onion skin on or off";
+        }
+        const char* name = kOptions[Pick(8)];
+        QAction* action = w_->findChild<QAction*>(name);
+        if (!action) {
+          problem_ = std::string("no action ") + name;
+          return "onion option";
+        }
+        action->trigger();
+        return std::string("onion option ") + name;
+      }
       default:  // a crowded project thins out
         Key(Qt::Key_Delete, Qt::ControlModifier | Qt::ShiftModifier);
         return "delete keyframe (crowded)";
