@@ -109,6 +109,8 @@ int AddStroke(io::ProjectKeyframe* keyframe, const std::vector<Eigen::Vector2d>&
     if ((position(chain[i]) - position(chain[i - 1])).norm() < options.min_bone_px) continue;
     if (chain[i] >= 0 && chain[i - 1] >= 0 && existing.count(std::minmax(chain[i], chain[i - 1]))) continue;
     const int a = joint_of(chain[i - 1]), b = joint_of(chain[i]);
+    // A stroke out to a new point and back to where it began would draw that bone twice (a file then refused).
+    if (existing.count(std::minmax(a, b))) continue;
     figure.bones.emplace_back(a, b);
     existing.insert(std::minmax(a, b));
     keyframe->bone_strokes.push_back(stroke);

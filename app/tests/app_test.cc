@@ -193,6 +193,19 @@ class AppTest : public QObject {
     QCOMPARE(static_cast<int>(k.figure.joints_px.size()), 4);
     QCOMPARE(k.figure.bones.back().first, 0);
     QCOMPARE(AddStroke(&k, {{300, 300}, {302, 301}}, options), 0);  // a tap
+    {  // Out from a joint to a corner and back onto it: one bone, not the same bone twice.
+      io::ProjectKeyframe there;
+      QCOMPARE(AddStroke(&there, {{100, 100}, {300, 100}}, options), 1);
+      std::vector<Eigen::Vector2d> back;
+      for (int i = 0; i <= 20; ++i) back.emplace_back(300, 100 + 10 * i);
+      for (int i = 1; i <= 20; ++i) back.emplace_back(300 + 0.1 * i, 300 - 10 * i + 1);
+      QCOMPARE(AddStroke(&there, back, options), 1);
+      QCOMPARE(there.figure.bones.size(), size_t{2});
+      io::Project project;
+      project.keyframes = {there};
+      const std::string text = io::ProjectToJson(project, testing::LoadBundled("human"));
+      QVERIFY(io::ParseProject(text, "p", KEYSKETCH_TEMPLATE_DIR).ok());  // the file reader takes it
+    }
     QCOMPARE(AddStroke(&k, {{101, 99}, {199, 101}}, options), 0);   // a bone already drawn
     QVERIFY(DeleteStroke(&k, 0));
     QCOMPARE(static_cast<int>(k.figure.joints_px.size()), 2);
