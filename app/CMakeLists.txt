@@ -10,12 +10,16 @@ set(CMAKE_AUTOMOC ON)
 add_library(keysketch_app_lib STATIC
   canvas_widget.cc
   document.cc
+  export_dialog.cc
   figure_editing.cc
+  keyframe_strip.cc
   autosave.cc
   main_window.cc
+  onion_skin_menu.cc
   pose_painter.cc
   pose_view.cc
   suggestion_strip.cc
+  timeline_widget.cc
 )
 target_include_directories(keysketch_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(keysketch_app_lib PUBLIC Qt6::Widgets Qt6::Concurrent keysketch_shot keysketch_io keysketch_solve keysketch_label

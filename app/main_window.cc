@@ -40,6 +40,7 @@
 #include "keysketch/io/inbetween.h"
 #include "keysketch/io/project_file.h"
 #include "keysketch/scan/scan.h"
+#include "onion_skin_menu.h"
 
 namespace keysketch::app {
 namespace {
@@ -150,11 +151,7 @@ void MainWindow::SaveLayout() const {
 }
 
 void MainWindow::BuildLayout() {
-  strip_ = new QListWidget;
-  strip_->setViewMode(QListView::IconMode);
-  strip_->setFlow(QListView::LeftToRight);
-  strip_->setWrapping(false);
-  strip_->setMovement(QListView::Static);
+  strip_ = new KeyframeStrip;
   strip_->setIconSize(QSize(72, 72));
   strip_->setFixedHeight(112);
   strip_->setSpacing(4);
@@ -162,6 +159,7 @@ void MainWindow::BuildLayout() {
   connect(strip_, &QListWidget::currentRowChanged, this, [this](int row) {
     if (!refreshing_ && row >= 0) document_.SetCurrent(row);
   });
+  connect(strip_, &KeyframeStrip::keyframeMoved, this, &MainWindow::MoveKeyframe);
 
   canvas_ = new CanvasWidget(&document_);
   front_ = new PoseView(&document_.skeleton(), /*orbit=*/false);
@@ -235,10 +233,8 @@ void MainWindow::BuildLayout() {
   play_button_ = new QToolButton;
   play_button_->setText(tr("Play"));
   connect(play_button_, &QToolButton::clicked, this, [this] { SetPlaying(!playing()); });
-  timeline_ = new QSlider(Qt::Horizontal);
-  connect(timeline_, &QSlider::valueChanged, this, [this](int f) {
-    if (!refreshing_) SetFrame(f);
-  });
+  timeline_ = new TimelineWidget(&document_);
+  connect(timeline_, &TimelineWidget::frameChosen, this, &MainWindow::SetFrame);
   frame_label_ = new QLabel;
   frame_label_->setMinimumWidth(130);
   loop_ = new QCheckBox(tr("Loop"));
@@ -319,7 +315,11 @@ void MainWindow::BuildActions() {
   add(file, tr("&Export animation…"), QKeySequence(tr("Ctrl+E")), [this] {
     const QString path = QFileDialog::getSaveFileName(this, tr("Export animation"), DialogFolder(),
                                                       tr("glTF binary (*.glb);;glTF (*.gltf);;BVH (*.bvh)"));
-    if (!path.isEmpty()) ExportAnimation(path);
+    if (path.isEmpty()) return;
+    // The frame rate and range; tests and batch runs (offscreen) export with the project's.
+    std::optional<ExportOptions> options = ExportOptions{};
+    if (QGuiApplication::platformName() != "offscreen") options = ExportDialog::Ask(document_, this);
+    if (options) ExportAnimation(path, *options);
   });
   add(file, tr("Largest &page to read…"), QKeySequence(), [this] {
     // The scan reader refuses bigger pages before decoding them (docs/limits.md); an A3 page at 600 dpi is 70 MP.
@@ -361,8 +361,12 @@ void MainWindow::BuildActions() {
   QMenu* keyframe = menuBar()->addMenu(tr("&Keyframe"));
   QAction* add_key = add(keyframe, tr("&New keyframe"), QKeySequence(tr("Ctrl+K")), [this] { NewKeyframe(); });
   QAction* delete_key = add(keyframe, tr("&Delete keyframe"), QKeySequence(tr("Ctrl+Shift+Del")), [this] { DeleteKeyframe(); });
-  QAction* earlier = add(keyframe, tr("Move &earlier"), QKeySequence(tr("Ctrl+[")), [this] { MoveKeyframe(-1); });
-  QAction* later = add(keyframe, tr("Move &later"), QKeySequence(tr("Ctrl+]")), [this] { MoveKeyframe(+1); });
+  QAction* earlier = add(keyframe, tr("Move &earlier"), QKeySequence(tr("Ctrl+[")), [this] {
+    MoveKeyframe(document_.current(), document_.current() - 1);
+  });
+  QAction* later = add(keyframe, tr("Move &later"), QKeySequence(tr("Ctrl+]")), [this] {
+    MoveKeyframe(document_.current(), document_.current() + 1);
+  });
   add(keyframe, tr("&Clear pinned bones"), QKeySequence(), [this] {
     const int k = document_.current();
     if (k < 0) return;
@@ -375,10 +379,14 @@ void MainWindow::BuildActions() {
   strip_->addActions({add_key, delete_key, earlier, later});
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  lightbox_action_ = add(view, tr("&Onion skin (previous keyframe beneath)"), QKeySequence(tr("O")),
-                         [this](bool on) { canvas_->SetLightbox(on); });
+  lightbox_action_ = add(view, tr("&Onion skin"), QKeySequence(tr("O")), [this](bool on) { canvas_->SetLightbox(on); });
   lightbox_action_->setCheckable(true);
   lightbox_action_->setChecked(canvas_->lightbox());
+  canvas_->SetOnionSkin(ReadOnionSkin());
+  AddOnionSkinMenu(view, canvas_, [this] {
+    lightbox_action_->setChecked(canvas_->lightbox());
+    if (!batch_) WriteOnionSkin(canvas_->onion_skin());  // batch runs leave the settings alone
+  });
   add(view, tr("Show &unoptimized poses"), QKeySequence(tr("U")), [this] { compare_->toggle(); });
   view->addSeparator();
   const auto centre = [this] { return QPointF(canvas_->width() / 2.0, canvas_->height() / 2.0); };
@@ -450,9 +458,7 @@ void MainWindow::Refresh() {
   squash_->setValue(static_cast<int>(std::lround(p.squashiness * 100)));
   squash_label_->setText(tr("Squashiness %1").arg(p.squashiness, 0, 'f', 2));
   squash_->setEnabled(p.optimize);
-  const int first = p.keyframes.empty() ? 0 : p.keyframes.front().frame;
-  timeline_->setRange(first, FrameRangeEnd());
-  timeline_->setValue(frame_);
+  timeline_->SetFrame(frame_);
   const int k = document_.current();
   key_frame_->setEnabled(k >= 0);
   if (k >= 0) {
@@ -471,13 +477,17 @@ void MainWindow::Refresh() {
 void MainWindow::RefreshStrip() {
   const io::Project& p = document_.project();
   const ShotResult& e = document_.evaluation();
-  strip_->clear();
-  for (size_t k = 0; k < p.keyframes.size(); ++k) {
-    auto* item = new QListWidgetItem(QIcon(FigureIcon(p.keyframes[k].figure, e.keyframes[k].posed)),
-                                     tr("%1 · f%2").arg(k + 1).arg(p.keyframes[k].frame));
+  // The items are updated in place, not made anew: a press on a thumbnail makes it current, which refreshes the
+  // strip, and the drag that may follow needs the pressed item still there.
+  const int count = static_cast<int>(p.keyframes.size());
+  while (strip_->count() > count) delete strip_->takeItem(strip_->count() - 1);
+  while (strip_->count() < count) strip_->addItem(new QListWidgetItem);
+  for (int k = 0; k < count; ++k) {
+    QListWidgetItem* item = strip_->item(k);
+    item->setIcon(QIcon(FigureIcon(p.keyframes[k].figure, e.keyframes[k].posed)));
+    item->setText(tr("%1 · f%2").arg(k + 1).arg(p.keyframes[k].frame));
     item->setToolTip(e.keyframes[k].posed ? tr("%1 poses within the limits").arg(e.keyframes[k].keyframe.search.valid_count)
                                           : Q(e.keyframes[k].problem));
-    strip_->addItem(item);
   }
   strip_->setCurrentRow(document_.current());
 }
@@ -546,9 +556,7 @@ void MainWindow::SetFrame(int frame) {
   const io::Project& p = document_.project();
   if (!p.keyframes.empty()) frame = std::clamp(frame, p.keyframes.front().frame, FrameRangeEnd());
   frame_ = frame;
-  refreshing_ = true;
-  timeline_->setValue(frame_);
-  refreshing_ = false;
+  timeline_->SetFrame(frame_);
   const int k = KeyframeAtFrame(frame_);
   if (k >= 0 && k != document_.current()) document_.SetCurrent(k);  // its own signal refreshes
   RefreshPoses();
@@ -609,13 +617,21 @@ void MainWindow::DeleteKeyframe() {
   });
 }
 
-void MainWindow::MoveKeyframe(int delta) {
-  const int k = document_.current(), to = k + delta;
-  if (k < 0 || to < 0 || to >= static_cast<int>(document_.project().keyframes.size())) return;
-  // The drawings trade places; the frames stay in order where they are.
-  document_.Edit(delta < 0 ? tr("Move keyframe earlier") : tr("Move keyframe later"), [k, to](io::Project& p) {
-    std::swap(p.keyframes[k].frame, p.keyframes[to].frame);
-    std::swap(p.keyframes[k], p.keyframes[to]);
+void MainWindow::MoveKeyframe(int from, int to) {
+  const int count = static_cast<int>(document_.project().keyframes.size());
+  if (from < 0 || from >= count || to < 0 || to >= count || to == from) return;
+  // The drawing (with its labeling and pins) goes to its new place; the frames stay in order where they are, so
+  // the timing is kept and only what is drawn at each key changes.
+  const QString text = to == from - 1 ? tr("Move keyframe earlier")
+                       : to == from + 1 ? tr("Move keyframe later")
+                                        : tr("Move keyframe %1 to %2").arg(from + 1).arg(to + 1);
+  document_.Edit(text, [from, to](io::Project& p) {
+    std::vector<int> frames;
+    for (const io::ProjectKeyframe& k : p.keyframes) frames.push_back(k.frame);
+    io::ProjectKeyframe moved = std::move(p.keyframes[from]);
+    p.keyframes.erase(p.keyframes.begin() + from);
+    p.keyframes.insert(p.keyframes.begin() + to, std::move(moved));
+    for (size_t k = 0; k < frames.size(); ++k) p.keyframes[k].frame = frames[k];
     return true;
   });
   document_.SetCurrent(to);
@@ -788,11 +804,11 @@ bool MainWindow::ImportFigures(const QStringList& paths) {
   return true;
 }
 
-bool MainWindow::ExportAnimation(const QString& path) {
+bool MainWindow::ExportAnimation(const QString& path, const ExportOptions& asked) {
   const ShotResult& e = document_.evaluation();
   std::vector<std::vector<Eigen::Vector3d>> joints;
   io::AnimationOptions options;
-  options.fps = document_.project().fps;
+  options.fps = asked.fps > 0 ? asked.fps : document_.project().fps;
   QStringList left_out;
   for (size_t k = 0; k < e.keyframes.size(); ++k) {
     if (!e.keyframes[k].posed) {
@@ -811,10 +827,21 @@ bool MainWindow::ExportAnimation(const QString& path) {
     ShowError(tr("%1: no keyframe has a pose yet; nothing to export").arg(path));
     return false;
   }
+  const int first = asked.first_frame.value_or(options.key_frames.front());
+  const int last = asked.last_frame.value_or(options.key_frames.back());
+  if (first > last || first < options.key_frames.front() || last > options.key_frames.back()) {
+    ShowError(tr("%1: frames %2–%3 are not within the animation, frames %4–%5")
+                  .arg(path).arg(first).arg(last).arg(options.key_frames.front()).arg(options.key_frames.back()));
+    return false;
+  }
   Result<io::Animation> animation = io::MakeAnimation(document_.skeleton(), joints, options);
   if (!animation) {
     ShowError(path + ": " + Q(animation.error()));
     return false;
+  }
+  // A range inside the keys: cut after the whole animation is made, so its frames are the whole one's.
+  if (first != options.key_frames.front() || last != options.key_frames.back()) {
+    *animation = CutAnimation(*animation, first, last);
   }
   std::string bytes;
   if (suffix == "bvh") {
@@ -831,9 +858,11 @@ bool MainWindow::ExportAnimation(const QString& path) {
     ShowError(Q(written.error()));
     return false;
   }
-  ShowStatus(left_out.isEmpty() ? tr("Exported %1 keyframes to %2").arg(joints.size()).arg(path)
-                                : tr("Exported %1 keyframes to %2; keyframes %3 have no pose yet and were left out")
-                                      .arg(joints.size()).arg(path, left_out.join(", ")));
+  const QString exported =
+      tr("Exported frames %1–%2 at %3 fps to %4").arg(first).arg(last).arg(options.fps).arg(path);
+  ShowStatus(left_out.isEmpty()
+                 ? exported
+                 : tr("%1; keyframes %2 have no pose yet and were left out").arg(exported, left_out.join(", ")));
   return true;
 }
 

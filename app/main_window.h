@@ -12,8 +12,11 @@
 #include "autosave.h"
 #include "canvas_widget.h"
 #include "document.h"
+#include "export_dialog.h"
+#include "keyframe_strip.h"
 #include "pose_view.h"
 #include "suggestion_strip.h"
+#include "timeline_widget.h"
 
 class QAction;
 class QCheckBox;
@@ -48,8 +51,9 @@ class MainWindow : public QMainWindow {
   bool ImportImages(const QStringList& paths);
   // Adds figure files (docs/figures.md) as keyframes.
   bool ImportFigures(const QStringList& paths);
-  // Writes the animation through the posed keyframes: .bvh, .glb or .gltf by the name's extension.
-  bool ExportAnimation(const QString& path);
+  // Writes the animation through the posed keyframes: .bvh, .glb or .gltf by the name's extension; by default at
+  // the project's fps from the first posed keyframe to the last, else as `options` say (File › Export asks).
+  bool ExportAnimation(const QString& path, const ExportOptions& options = {});
   void NewKeyframe();
   // Adopts the suggestion flipping `bone` in the current keyframe: pins the bone to its flipped direction.
   void AdoptFlip(int bone);
@@ -78,8 +82,8 @@ class MainWindow : public QMainWindow {
   void RestoreLayout();
   void SaveLayout() const;
   // Panels a test checks are on screen.
-  QSlider* timeline() { return timeline_; }
-  QListWidget* keyframe_strip() { return strip_; }
+  TimelineWidget* timeline() { return timeline_; }
+  KeyframeStrip* keyframe_strip() { return strip_; }
   // Every shortcut and what it does, as shown by Help › Shortcuts.
   QString ShortcutTable() const;
 
@@ -99,7 +103,8 @@ class MainWindow : public QMainWindow {
   void ShowStatus(const QString& message);
   void StepFrame(int delta);
   void StepKeyframe(int delta);
-  void MoveKeyframe(int delta);
+  // Moves keyframe `from`'s drawing to place `to`; the frames stay in order where they are.
+  void MoveKeyframe(int from, int to);
   void DeleteKeyframe();
   void CopyFigure();
   void PasteFigure();
@@ -119,14 +124,14 @@ class MainWindow : public QMainWindow {
   PoseView* front_ = nullptr;
   PoseView* orbit_ = nullptr;
   SuggestionStrip* suggestions_ = nullptr;
-  QListWidget* strip_ = nullptr;
+  KeyframeStrip* strip_ = nullptr;
   QSplitter* main_splitter_ = nullptr;
   QSplitter* side_splitter_ = nullptr;
   QSlider* squash_ = nullptr;
   QLabel* squash_label_ = nullptr;
   QLabel* suggestions_label_ = nullptr;
   QCheckBox* compare_ = nullptr;
-  QSlider* timeline_ = nullptr;
+  TimelineWidget* timeline_ = nullptr;
   QLabel* frame_label_ = nullptr;
   QSpinBox* key_frame_ = nullptr;
   QCheckBox* loop_ = nullptr;

@@ -3,11 +3,13 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QListWidget>
+#include <QMenu>
 #include <QMimeData>
 #include <QScreen>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTest>
 #include <QTemporaryDir>
@@ -21,10 +23,14 @@
 
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/bvh.h"
+#include "keysketch/io/bvh_export.h"
+#include "keysketch/io/inbetween.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/project_file.h"
 #include "keysketch/solve/sequence.h"
 #include "main_window.h"
+#include "onion_skin_menu.h"
+#include "timeline_widget.h"
 #include "synthetic.h"
 
 using namespace keysketch;
@@ -53,6 +59,53 @@ void DrawStroke(CanvasWidget* canvas, const std::vector<Eigen::Vector2d>& page_p
     }
   }
   QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, at.back());
+}
+
+// A left-button drag on any widget: press, moves along the way as a real drag sends them, release.
+void DragOn(QWidget* widget, QPoint from, QPoint to, int steps = 6) {
+  QTest::mousePress(widget, Qt::LeftButton, Qt::NoModifier, from);
+  for (int s = 1; s <= steps; ++s) {
+    const QPoint p = from + (to - from) * s / steps;
+    QMouseEvent move(QEvent::MouseMove, p, widget->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(widget, &move);
+  }
+  QTest::mouseRelease(widget, Qt::LeftButton, Qt::NoModifier, to);
+}
+
+// Opens the menu holding `action` and clicks it, as a user picks a menu entry.
+void ClickMenuAction(QAction* action) {
+  QMenu* menu = nullptr;
+  for (QObject* o : action->associatedObjects()) {
+    if (auto* m = qobject_cast<QMenu*>(o)) menu = m;
+  }
+  QVERIFY(menu);
+  menu->popup(QPoint(40, 40));
+  QVERIFY(QTest::qWaitForWindowExposed(menu));
+  QTest::mouseClick(menu, Qt::LeftButton, Qt::NoModifier, menu->actionGeometry(action).center());
+  QTRY_VERIFY(!menu->isVisible());
+}
+
+// Pixels of the onion skin's colours on a grab: blue (keyframes before) and green (after); `strong` counts only
+// the deeply coloured ones an opaque onion skin gives.
+int CountBlue(const QImage& image, bool strong = false) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const QRgb p = image.pixel(x, y);
+      n += qBlue(p) > qRed(p) + (strong ? 90 : 25) && qBlue(p) > qGreen(p) + 15;
+    }
+  }
+  return n;
+}
+int CountGreen(const QImage& image) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const QRgb p = image.pixel(x, y);
+      n += qGreen(p) > qRed(p) + 25 && qGreen(p) > qBlue(p) + 25;
+    }
+  }
+  return n;
 }
 
 }  // namespace
@@ -145,6 +198,19 @@ class AppTest : public QObject {
     QCOMPARE(static_cast<int>(k.figure.joints_px.size()), 4);
     QCOMPARE(k.figure.bones.back().first, 0);
     QCOMPARE(AddStroke(&k, {{300, 300}, {302, 301}}, options), 0);  // a tap
+    {  // Out from a joint to a corner and back onto it: one bone, not the same bone twice.
+      io::ProjectKeyframe there;
+      QCOMPARE(AddStroke(&there, {{100, 100}, {300, 100}}, options), 1);
+      std::vector<Eigen::Vector2d> back;
+      for (int i = 0; i <= 20; ++i) back.emplace_back(300, 100 + 10 * i);
+      for (int i = 1; i <= 20; ++i) back.emplace_back(300 + 0.1 * i, 300 - 10 * i + 1);
+      QCOMPARE(AddStroke(&there, back, options), 1);
+      QCOMPARE(there.figure.bones.size(), size_t{2});
+      io::Project project;
+      project.keyframes = {there};
+      const std::string text = io::ProjectToJson(project, testing::LoadBundled("human"));
+      QVERIFY(io::ParseProject(text, "p", KEYSKETCH_TEMPLATE_DIR).ok());  // the file reader takes it
+    }
     QCOMPARE(AddStroke(&k, {{101, 99}, {199, 101}}, options), 0);   // a bone already drawn
     QVERIFY(DeleteStroke(&k, 0));
     QCOMPARE(static_cast<int>(k.figure.joints_px.size()), 2);
@@ -708,6 +774,277 @@ class AppTest : public QObject {
     QVERIFY(w.canvas()->grab().save(APP_TEST_ARTEFACT_DIR "/tilted-photo-canvas.png"));
   }
 
+  // Dragging a keyframe's diamond on the timeline retimes it, one undo step, never past its neighbours; a press on
+  // the ruler goes to that frame and a drag scrubs; posed keys are filled, unposed ones hollow.
+  void timelineRetimesAndScrubs() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.OpenProject(kExample));
+    Document* d = w.document();
+    TimelineWidget* t = w.timeline();
+    QCOMPARE(t->first_frame(), 0);
+    QCOMPARE(t->last_frame(), 84);
+    const std::string start = ProjectText(d);
+    const int steps = d->undo_stack()->count();
+    const int y = t->MarkerCentre(2).y();
+    // Keyframe 3 (frame 24) to frame 30.
+    DragOn(t, t->MarkerCentre(2), QPoint(std::lround(t->XOf(30)), y));
+    QCOMPARE(d->project().keyframes[2].frame, 30);
+    QCOMPARE(d->current(), 2);
+    QCOMPARE(w.frame(), 30);
+    QCOMPARE(d->undo_stack()->count(), steps + 1);
+    // Past the next keyframe (36): it stops a frame before it; past the previous (12): a frame after it.
+    DragOn(t, t->MarkerCentre(2), QPoint(std::lround(t->XOf(50)), y));
+    QCOMPARE(d->project().keyframes[2].frame, 35);
+    DragOn(t, t->MarkerCentre(2), QPoint(std::lround(t->XOf(2)), y));
+    QCOMPARE(d->project().keyframes[2].frame, 13);
+    // The last keyframe can go later than the last frame shown so far, and the range follows.
+    DragOn(t, t->MarkerCentre(7), QPoint(t->width() - 1, y));
+    QVERIFY(d->project().keyframes[7].frame > 84);
+    QCOMPARE(t->last_frame(), d->project().keyframes[7].frame);
+    // A press and release without moving only goes to the keyframe.
+    const int before_click = d->undo_stack()->count();
+    QTest::mouseClick(t, Qt::LeftButton, Qt::NoModifier, t->MarkerCentre(4));
+    QCOMPARE(d->undo_stack()->count(), before_click);
+    QCOMPARE(w.frame(), 48);
+    QCOMPARE(d->current(), 4);
+    for (int i = 0; i < 4; ++i) d->undo_stack()->undo();
+    QCOMPARE(ProjectText(d), start);
+    QCOMPARE(d->undo_stack()->index(), steps);
+    // The ruler: a press goes to the frame under it, a drag scrubs through the frames (keys become current).
+    const int ruler = 8;
+    QTest::mousePress(t, Qt::LeftButton, Qt::NoModifier, QPoint(std::lround(t->XOf(5)), ruler));
+    QCOMPARE(w.frame(), 5);
+    for (int f : {9, 12, 17}) {
+      const QPoint p(std::lround(t->XOf(f)), ruler);
+      QMouseEvent move(QEvent::MouseMove, p, t->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(t, &move);
+      QCOMPARE(w.frame(), f);
+      QCOMPARE(t->frame(), f);
+      if (f == 12) QCOMPARE(d->current(), 1);
+    }
+    QTest::mouseRelease(t, Qt::LeftButton, Qt::NoModifier, QPoint(std::lround(t->XOf(17)), ruler));
+    QCOMPARE(ProjectText(d), start);  // scrubbing edits nothing
+    // Posed keys are filled, a new empty keyframe's diamond is hollow (white inside, red edge).
+    d->SetCurrent(7);
+    w.NewKeyframe();
+    QCOMPARE(d->current(), 8);
+    w.SetFrame(0);
+    const QImage strip = t->grab().toImage();
+    const QPoint posed = t->MarkerCentre(3), empty = t->MarkerCentre(8);
+    QVERIFY(qGray(strip.pixel(posed)) < 120);
+    QCOMPARE(strip.pixel(empty), qRgb(255, 255, 255));
+    const QRgb edge = strip.pixel(empty + QPoint(0, 5));
+    QVERIFY2(qRed(edge) > 150 && qGreen(edge) < 120, qPrintable(QString::number(edge, 16)));
+    QDir().mkpath(APP_TEST_ARTEFACT_DIR);
+    QVERIFY(t->grab().toImage().scaled(t->size() * 2).save(APP_TEST_ARTEFACT_DIR "/timeline-2x.png"));
+    w.SetFrame(33);  // the playhead's number among the ruler's, which make room for it
+    QVERIFY(t->grab().toImage().scaled(t->size() * 2).save(APP_TEST_ARTEFACT_DIR "/timeline-frame33-2x.png"));
+  }
+
+  // The ruler's numbers never overlap, whatever the width and the number of frames, and are no further apart
+  // than they need be (1, 2, 5 × 10ⁿ frames).
+  void timelineNumbersNeverOverlap() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.OpenProject(kExample));
+    Document* d = w.document();
+    TimelineWidget* t = w.timeline();
+    for (const int last : {84, 300, 2000, 150000}) {
+      if (last != 84) {
+        QVERIFY(d->Edit("far", [last](io::Project& p) {
+          p.keyframes.back().frame = last;
+          return true;
+        }));
+      }
+      for (const int width : {160, 400, 850, 1800}) {
+        t->resize(width, t->height());
+        for (const int frame : {0, last / 2, last}) {
+          w.SetFrame(frame);
+          const std::vector<TimelineWidget::Label> labels = t->Labels();
+          QVERIFY2(labels.size() >= (width >= 400 ? 3u : 1u),
+                   qPrintable(QString("%1 frames at %2 px").arg(last).arg(width)));
+          for (size_t i = 1; i < labels.size(); ++i) {
+            QVERIFY(labels[i - 1].rect.right() + 4 < labels[i].rect.left());
+            QCOMPARE(labels[i].text.toInt() - labels[i - 1].text.toInt() >= t->label_step(), true);
+          }
+          for (const TimelineWidget::Label& label : labels) QVERIFY(t->rect().contains(label.rect));
+        }
+        // Had the step been the next smaller one, two numbers would touch.
+        const int step = t->label_step();
+        if (step > 1) {
+          const int smaller = step % 5 == 0 && QString::number(step).startsWith('5') ? step * 2 / 5 : step / 2;
+          QFont font = t->font();
+          font.setPointSizeF(8);  // the ruler's
+          const QFontMetrics metrics(font);
+          QVERIFY(t->XOf(smaller) - t->XOf(0) < metrics.horizontalAdvance(QString::number(last)) + 12);
+        }
+      }
+    }
+  }
+
+  // A thumbnail dragged along the strip moves that drawing there in one undo step; the frames stay where they
+  // were. The offscreen platform's QDrag ends every drag at once (it has no drag loop), so the press and moves
+  // that start the drag are sent to the strip for real and the drag's own events (enter, move, drop) are
+  // synthesized with what the strip's drag carries. Drops of other things are not moves.
+  void stripDragReordersKeyframes() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.OpenProject(kExample));
+    Document* d = w.document();
+    KeyframeStrip* strip = w.keyframe_strip();
+    QWidget* viewport = strip->viewport();
+    const io::Project start = d->project();
+    const std::string start_text = ProjectText(d);
+    const int steps = d->undo_stack()->count();
+    // Keyframe 2 onto the left half of keyframe 5's thumbnail: it goes in front of it, fourth.
+    const QPoint from = strip->visualItemRect(strip->item(1)).center();
+    const QPoint to(strip->visualItemRect(strip->item(4)).left() + 8, from.y());
+    QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, from);
+    QCOMPARE(strip->currentRow(), 1);
+    QCOMPARE(d->current(), 1);
+    for (int s = 1; s <= 2; ++s) {  // the view takes the first as a drag's start, the second starts it
+      const QPoint p = from + QPoint(s * QApplication::startDragDistance(), 0);
+      QMouseEvent move(QEvent::MouseMove, p, viewport->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(viewport, &move);
+    }
+    QTest::mouseRelease(viewport, Qt::LeftButton, Qt::NoModifier, to);
+    QCOMPARE(ProjectText(d), start_text);
+    QCOMPARE(strip->count(), 8);
+    std::unique_ptr<QMimeData> carried(strip->DragData(1));
+    QDragEnterEvent enter(from, Qt::MoveAction, carried.get(), Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(viewport, &enter);
+    QVERIFY(enter.isAccepted());
+    QDragMoveEvent over(to, Qt::MoveAction, carried.get(), Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(viewport, &over);
+    QVERIFY(over.isAccepted());
+    // The insertion line, in front of keyframe 5.
+    const QImage shown = viewport->grab().toImage();
+    const QRgb line = shown.pixel(strip->visualItemRect(strip->item(4)).left() - 2, from.y());
+    QVERIFY2(qBlue(line) > 150 && qRed(line) < 100, qPrintable(QString::number(line, 16)));
+    QDropEvent dropped(to, Qt::MoveAction, carried.get(), Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(viewport, &dropped);
+    QVERIFY(dropped.isAccepted());
+    QCOMPARE(d->undo_stack()->count(), steps + 1);
+    const std::vector<int> order = {0, 2, 3, 1, 4, 5, 6, 7};  // where each place's drawing came from
+    for (size_t k = 0; k < order.size(); ++k) {
+      QCOMPARE(d->project().keyframes[k].figure.joints_px, start.keyframes[order[k]].figure.joints_px);
+      QCOMPARE(d->project().keyframes[k].frame, start.keyframes[k].frame);
+    }
+    QCOMPARE(d->current(), 3);
+    QCOMPARE(strip->currentRow(), 3);
+    QCOMPARE(strip->count(), 8);
+    QVERIFY(strip->item(3)->text().endsWith("f36"));
+    d->undo_stack()->undo();
+    QCOMPARE(ProjectText(d), start_text);
+    // The drop handler: a keyframe to the end; one of another strip (another window) and files are not moves here.
+    auto drop = [&](QMimeData* mime, QPoint at) {  // as a drag ends: it enters, then drops
+      QDragEnterEvent enter(at, Qt::MoveAction, mime, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(viewport, &enter);
+      QDropEvent event(at, Qt::MoveAction, mime, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(viewport, &event);
+      delete mime;
+      return event.isAccepted();
+    };
+    const QPoint end(strip->visualItemRect(strip->item(7)).right() + 20, from.y());
+    QVERIFY(drop(strip->DragData(0), end));
+    QCOMPARE(d->project().keyframes[7].figure.joints_px, start.keyframes[0].figure.joints_px);
+    QCOMPARE(d->project().keyframes[0].figure.joints_px, start.keyframes[1].figure.joints_px);
+    QCOMPARE(d->current(), 7);
+    d->undo_stack()->undo();
+    KeyframeStrip other;
+    other.addItem("a");
+    other.addItem("b");
+    QVERIFY(!drop(other.DragData(1), end));
+    auto* files = new QMimeData;
+    files->setUrls({QUrl::fromLocalFile("/nonexistent.json")});
+    drop(files, end);  // goes on to the window, which tries to import it
+    QVERIFY2(w.lastError().contains("nonexistent.json"), qPrintable(w.lastError()));
+    QCOMPARE(ProjectText(d), start_text);
+    // Ctrl+] still moves the current keyframe one place.
+    d->SetCurrent(0);
+    QTest::keyClick(&w, Qt::Key_BracketRight, Qt::ControlModifier);
+    QCOMPARE(d->current(), 1);
+    QCOMPARE(d->project().keyframes[1].figure.joints_px, start.keyframes[0].figure.joints_px);
+  }
+
+  // The View menu's onion-skin options change what the canvas draws: previous keyframes in blue, next in green,
+  // more of them with a larger count, deeper with more opacity; they are remembered, but not by batch runs.
+  void onionSkinOptionsChangeTheCanvas() {
+    QSettings().remove("onion");
+    {
+      MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+      w.resize(1280, 800);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      QVERIFY(w.OpenProject(kExample));
+      w.document()->SetCurrent(3);
+      CanvasWidget* canvas = w.canvas();
+      QVERIFY(canvas->lightbox());
+      QCOMPARE(canvas->onion_skin(), CanvasWidget::OnionSkin{});  // the previous keyframe, half opaque
+      auto grab = [&] { return canvas->grab().toImage(); };
+      QTest::keyClick(&w, Qt::Key_O);  // off: the labels' blue only
+      QVERIFY(!canvas->lightbox());
+      const QImage off = grab();
+      const int blue_off = CountBlue(off), strong_off = CountBlue(off, true);
+      QCOMPARE(CountGreen(off), 0);
+      QTest::keyClick(&w, Qt::Key_O);
+      const QImage one = grab();
+      const int blue_one = CountBlue(one);
+      QVERIFY2(blue_one > blue_off + 300, qPrintable(QString("%1 vs %2").arg(blue_one).arg(blue_off)));
+      QCOMPARE(CountGreen(one), 0);
+      // Next keyframes too, through the menu.
+      ClickMenuAction(w.findChild<QAction*>("onion-next"));
+      QVERIFY(canvas->onion_skin().next);
+      const int green_one = CountGreen(grab());
+      QVERIFY2(green_one > 300, qPrintable(QString::number(green_one)));
+      // Three on each side: more of both.
+      ClickMenuAction(w.findChild<QAction*>("onion-count-3"));
+      QCOMPARE(canvas->onion_skin().count, 3);
+      const QImage three = grab();
+      QVERIFY(CountBlue(three) - blue_off > 1.5 * (blue_one - blue_off));
+      QVERIFY(CountGreen(three) > 1.5 * green_one);
+      // Opacity: at 75% the nearest keyframes are deep blue, at 25% hardly any pixel is.
+      ClickMenuAction(w.findChild<QAction*>("onion-opacity-75"));
+      const int strong_75 = CountBlue(grab(), true) - strong_off;
+      ClickMenuAction(w.findChild<QAction*>("onion-opacity-25"));
+      const int strong_25 = CountBlue(grab(), true) - strong_off;
+      QVERIFY2(strong_75 > 300 && strong_25 < strong_75 / 10,
+               qPrintable(QString("%1 vs %2").arg(strong_75).arg(strong_25)));
+      // Previous off: no blue beyond the labels', the green stays.
+      ClickMenuAction(w.findChild<QAction*>("onion-previous"));
+      const QImage next_only = grab();
+      QVERIFY(CountBlue(next_only) < blue_off + 20);
+      QVERIFY(CountGreen(next_only) > 300);
+      QVERIFY(canvas->grab().save(APP_TEST_ARTEFACT_DIR "/onion-next-only.png"));
+    }
+    // The next window starts with them.
+    const CanvasWidget::OnionSkin expected{false, true, 3, 0.25};
+    {
+      MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+      QCOMPARE(w.canvas()->onion_skin(), expected);
+      QVERIFY(w.findChild<QAction*>("onion-count-3")->isChecked());
+      QVERIFY(w.findChild<QAction*>("onion-opacity-25")->isChecked());
+      QVERIFY(!w.findChild<QAction*>("onion-previous")->isChecked());
+    }
+    {  // A batch run changes its own, not the settings.
+      MainWindow batch(KEYSKETCH_TEMPLATE_DIR);
+      batch.SetBatch(true);
+      batch.findChild<QAction*>("onion-count-1")->trigger();
+      batch.findChild<QAction*>("onion-previous")->trigger();
+      QCOMPARE(batch.canvas()->onion_skin().count, 1);
+      QVERIFY(batch.canvas()->onion_skin().previous);
+    }
+    QCOMPARE(ReadOnionSkin(), expected);
+    QSettings().remove("onion");
+  }
+
   // Small things artists expect: a name saved without the extension gets it; File › New empties the timeline;
   // the first stroke on an empty project starts a keyframe; batch runs leave the recent files alone.
   void savingNewDrawingAndBatch() {
@@ -723,7 +1060,7 @@ class AppTest : public QObject {
     QTest::keyClick(&w, Qt::Key_N, Qt::ControlModifier);
     QCOMPARE(w.document()->project().keyframes.size(), size_t{0});
     QCOMPARE(w.frame(), 0);
-    QCOMPARE(w.timeline()->maximum(), 0);
+    QCOMPARE(w.timeline()->last_frame(), 0);
     DrawStroke(w.canvas(), {{300, 300}, {300, 600}});
     QCOMPARE(w.document()->project().keyframes.size(), size_t{1});
     QCOMPARE(w.document()->current(), 0);
@@ -784,6 +1121,93 @@ class AppTest : public QObject {
     QVERIFY(QFileInfo(dir.filePath("jj.glb")).size() > 1000);
     QVERIFY(!w.ExportAnimation(dir.filePath("jj.fbx")));
     QVERIFY(!QFile::exists(dir.filePath("jj.fbx")));
+  }
+
+  // The export's frame rate and range: frames 5–30 of the example give a BVH of 26 frames at the asked rate whose
+  // first frame is the in-between the whole animation has at frame 5, a key inside where it was, and its last
+  // frame the whole animation's frame 30; a range outside the keys is refused.
+  void exportRangeAndFrameRate() {
+    QTemporaryDir dir;
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(w.OpenProject(kExample));
+    const QString whole_path = dir.filePath("whole.bvh"), range_path = dir.filePath("range.bvh");
+    QVERIFY(w.ExportAnimation(whole_path));
+    ExportOptions options;
+    options.fps = 30;
+    options.first_frame = 5;
+    options.last_frame = 30;
+    QVERIFY2(w.ExportAnimation(range_path, options), qPrintable(w.lastError()));
+    Result<io::BvhClip> whole = io::ReadBvh(whole_path.toStdString());
+    Result<io::BvhClip> range = io::ReadBvh(range_path.toStdString());
+    QVERIFY(whole.ok() && range.ok());
+    QCOMPARE(whole->frame_count(), 85);
+    QCOMPARE(range->frame_count(), 26);
+    QVERIFY(std::abs(range->frame_time_s - 1 / 30.0) < 1e-9);
+    QVERIFY(std::abs(whole->frame_time_s - 1 / 24.0) < 1e-9);
+    auto same = [](const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+      if (a.size() != b.size()) return false;
+      for (size_t j = 0; j < a.size(); ++j) {
+        if ((a[j] - b[j]).norm() > 1e-6) return false;
+      }
+      return true;
+    };
+    for (const auto& [in_range, in_whole] : {std::pair{0, 5}, {3, 8}, {7, 12}, {19, 24}, {25, 30}}) {
+      QVERIFY2(same(io::BvhWorldPositions(*range, in_range), io::BvhWorldPositions(*whole, in_whole)),
+               qPrintable(QString("range frame %1 is not frame %2").arg(in_range).arg(in_whole)));
+    }
+    // The first frame is the sampled in-between at frame 5, joint by joint.
+    const Document* d = w.document();
+    std::vector<std::vector<Eigen::Vector3d>> keys;
+    io::AnimationOptions made;
+    for (size_t k = 0; k < d->project().keyframes.size(); ++k) {
+      keys.push_back(d->evaluation().keyframes[k].optimized);
+      made.key_frames.push_back(d->project().keyframes[k].frame);
+    }
+    Result<io::Animation> animation = io::MakeAnimation(d->skeleton(), keys, made);
+    QVERIFY(animation.ok());
+    const std::vector<Eigen::Vector3d> sampled = io::JointPositions(d->skeleton(), io::SampleAnimation(*animation, 5));
+    const std::vector<std::string> names = io::BvhJointNames(*animation);
+    const std::vector<Eigen::Vector3d> first = io::BvhWorldPositions(*range, 0);
+    for (size_t j = 0; j < names.size(); ++j) {
+      const auto at = std::find_if(range->joints.begin(), range->joints.end(),
+                                   [&](const io::BvhJoint& b) { return b.name == names[j]; });
+      QVERIFY2(at != range->joints.end(), names[j].c_str());
+      QVERIFY2((first[at - range->joints.begin()] - sampled[j]).norm() < 1e-6, names[j].c_str());
+    }
+    // The frame rate alone, and one frame.
+    options = {};
+    options.fps = 12;
+    QVERIFY(w.ExportAnimation(range_path, options));
+    QCOMPARE(io::ReadBvh(range_path.toStdString())->frame_count(), 85);
+    options.first_frame = options.last_frame = 40;
+    QVERIFY(w.ExportAnimation(range_path, options));
+    range = io::ReadBvh(range_path.toStdString());
+    QCOMPARE(range->frame_count(), 1);
+    QVERIFY(same(io::BvhWorldPositions(*range, 0), io::BvhWorldPositions(*whole, 40)));
+    QVERIFY(w.ExportAnimation(dir.filePath("range.glb"), {24, 5, 30}));
+    QVERIFY(QFileInfo(dir.filePath("range.glb")).size() > 1000);
+    // The dialog offers the project's rate and the posed keys' frames, and keeps the range the right way round.
+    ExportDialog dialog(d->project().fps, 0, 84, &w);
+    QCOMPARE(dialog.options().fps, 24.0);
+    QCOMPARE(dialog.options().first_frame, std::optional<int>(0));
+    QCOMPARE(dialog.options().last_frame, std::optional<int>(84));
+    const QList<QSpinBox*> boxes = dialog.findChildren<QSpinBox*>();
+    QCOMPARE(boxes.size(), 2);
+    boxes[0]->setValue(50);
+    boxes[1]->setValue(20);
+    QCOMPARE(dialog.options().first_frame, std::optional<int>(20));
+    boxes[1]->setValue(200);
+    QCOMPARE(dialog.options().last_frame, std::optional<int>(84));
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    QDir().mkpath(APP_TEST_ARTEFACT_DIR);
+    QVERIFY(dialog.grab().save(APP_TEST_ARTEFACT_DIR "/export-dialog.png"));
+    // Outside the keys, or the wrong way round: refused, nothing written.
+    for (const ExportOptions& wrong : {ExportOptions{0, -1, 30}, ExportOptions{0, 5, 85}, ExportOptions{0, 30, 5}}) {
+      QVERIFY(!w.ExportAnimation(dir.filePath("wrong.bvh"), wrong));
+      QVERIFY(w.lastError().contains("not within the animation"));
+      QVERIFY(!QFile::exists(dir.filePath("wrong.bvh")));
+    }
   }
 
   // A picture of the main window with the example loaded: a real picture, kept as a test artefact.
