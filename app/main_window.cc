@@ -719,6 +719,7 @@ bool MainWindow::ImportImages(const QStringList& paths) {
     options.joint_count = document_.skeleton().joint_count();
     options.template_name = document_.skeleton().name;
     options.max_pixels = MaxPagePixels();
+    options.max_pixels_setting = Std(tr("File › Largest page to read"));
     // The job owns everything it touches: a cancelled page finishes on its own and is dropped.
     QFuture<Page> job = QtConcurrent::run([options, file = Std(path)]() mutable {
       Page page;

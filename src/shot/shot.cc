@@ -66,8 +66,10 @@ const ShotResult& Shot::Update(const io::Project& project) {
     last_work_ = Work::kRerank;
     Rerank(project, change.first_pins);
   } else if (change.squashiness) {
+    // Solved afresh, not warm from the last solution: the solver stops within a tolerance, so a warm start would
+    // make the poses depend on the path the slider took (undo would not give back the poses it showed).
     last_work_ = Work::kResolve;
-    Optimize(project, /*warm=*/true);
+    Optimize(project);
     Animate(project);
   } else {
     last_work_ = Work::kNothing;  // image paths and other fields no result reads
@@ -136,7 +138,7 @@ void Shot::Evaluate(const io::Project& project) {
       result.optimized = result.chosen;
     }
   }
-  Optimize(project, /*warm=*/false);
+  Optimize(project);
   Animate(project);
 }
 
@@ -164,44 +166,37 @@ void Shot::Rerank(const io::Project& project, int first) {
       if (v.norm() > 0) v.normalize();
     }
   }
-  Optimize(project, /*warm=*/false);
+  Optimize(project);
   Animate(project);
 }
 
-void Shot::Optimize(const io::Project& project, bool warm) {
+void Shot::Optimize(const io::Project& project) {
   result_.optimizer_message.clear();
   result_.optimizer_seconds = 0;
   for (KeyframeResult& k : result_.keyframes) k.optimized = k.chosen;
-  if (!warm) {
-    optimizer_.reset();
-    optimized_keyframes_.clear();
-    if (!project.optimize) return;
-    std::vector<Keyframe> posed;
-    for (size_t k = 0; k < result_.keyframes.size(); ++k) {
-      if (!result_.keyframes[k].posed) continue;
-      posed.push_back(result_.keyframes[k].keyframe);
-      optimized_keyframes_.push_back(static_cast<int>(k));
-    }
-    if (posed.empty()) return;
-    OptimizerOptions options;
-    options.squashiness = project.squashiness;
-    Result<KeyframeOptimizer> optimizer = KeyframeOptimizer::Create(skeleton_, posed, options);
-    if (!optimizer) {
-      result_.optimizer_message = optimizer.error();
-      return;
-    }
-    optimizer_.emplace(std::move(*optimizer));
+  if (!project.optimize) return;
+  std::vector<Keyframe> posed;
+  std::vector<int> index;  // project keyframe of each optimized keyframe
+  for (size_t k = 0; k < result_.keyframes.size(); ++k) {
+    if (!result_.keyframes[k].posed) continue;
+    posed.push_back(result_.keyframes[k].keyframe);
+    index.push_back(static_cast<int>(k));
   }
-  if (!optimizer_ || !project.optimize) return;
-  OptimizationResult solved = optimizer_->Solve(project.squashiness);
+  if (posed.empty()) return;
+  OptimizerOptions options;
+  options.squashiness = project.squashiness;
+  Result<KeyframeOptimizer> optimizer = KeyframeOptimizer::Create(skeleton_, posed, options);
+  if (!optimizer) {
+    result_.optimizer_message = optimizer.error();
+    return;
+  }
+  OptimizationResult solved = optimizer->Solve(project.squashiness);
   result_.optimizer_seconds = solved.seconds;
   if (!solved.converged) {
     result_.optimizer_message = "optimization: " + solved.message + "; showing the unoptimized poses";
     return;
   }
-  for (size_t i = 0; i < optimized_keyframes_.size(); ++i) {
-    result_.keyframes[optimized_keyframes_[i]].optimized = solved.joints[i];
-  }
+  for (size_t i = 0; i < index.size(); ++i) result_.keyframes[index[i]].optimized = solved.joints[i];
 }
 
 void Shot::Animate(const io::Project& project) {

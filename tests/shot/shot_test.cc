@@ -61,11 +61,15 @@ TEST(Shot, EachEditRecomputesOnlyWhatItInvalidates) {
   EXPECT_EQ(shot->last_work(), Shot::Work::kRerank);
   ExpectSame(shot->result(), NewShot()->Update(p), 0);
 
-  // A new squashiness: the optimization alone, warm-started, within the solver's tolerance of a cold solve.
+  // A new squashiness: the optimization alone, and the same poses as a fresh shot's (not warm-started, which left
+  // joints up to 8 cm off a fresh solve: the poses depended on the slider's path).
   p.squashiness = 0.8;
   shot->Update(p);
   EXPECT_EQ(shot->last_work(), Shot::Work::kResolve);
-  ExpectSame(shot->result(), NewShot()->Update(p), 0.005);
+  ExpectSame(shot->result(), NewShot()->Update(p), 0);
+  p.squashiness = 0.3;  // and back, as an undo does: the poses it showed before
+  shot->Update(p);
+  ExpectSame(shot->result(), NewShot()->Update(p), 0);
 
   // A moved joint: everything.
   p.keyframes[5].figure.joints_px[2].x() += 12;

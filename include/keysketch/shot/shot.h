@@ -2,7 +2,7 @@
 // each keyframe its labelings, ranked poses and flips, the chosen poses optimized together, and the animation
 // through them. Qt-free: the app's document drives it after every edit. Update() recomputes only what an edit
 // invalidates: new pins re-rank from the first keyframe they touch, a new squashiness re-solves the optimization
-// alone (warm-started), anything the drawings are read from redoes everything.
+// alone, anything the drawings are read from redoes everything. The result never depends on the path taken.
 #pragma once
 
 #include <Eigen/Core>
@@ -54,7 +54,7 @@ class Shot {
   // What the last Update had to recompute.
   enum class Work {
     kNothing,     // the project was as before
-    kResolve,     // the optimization and the animation (the squashiness changed)
+    kResolve,     // the optimization and the animation, solved afresh (the squashiness changed)
     kRerank,      // the ranking from the first keyframe whose pins changed on, then the optimization
     kEverything,  // labelings, reconstructions, ranking, optimization (the drawings, frames or settings changed)
   };
@@ -67,7 +67,7 @@ class Shot {
   Shot(Skeleton skeleton, DirectionPrior prior) : skeleton_(std::move(skeleton)), prior_(std::move(prior)) {}
   void Evaluate(const io::Project& project);
   void Rerank(const io::Project& project, int first);
-  void Optimize(const io::Project& project, bool warm);
+  void Optimize(const io::Project& project);
   void Animate(const io::Project& project);
 
   Skeleton skeleton_;
@@ -76,8 +76,6 @@ class Shot {
   std::optional<io::Project> project_;  // as of the last Update
   ShotResult result_;
   Work last_work_ = Work::kNothing;
-  std::optional<KeyframeOptimizer> optimizer_;
-  std::vector<int> optimized_keyframes_;  // project keyframe index of each optimizer keyframe
 };
 
 }  // namespace keysketch
