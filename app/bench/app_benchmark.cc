@@ -4,7 +4,10 @@
 #include <benchmark/benchmark.h>
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QTest>
+#include <QTimer>
+#include <algorithm>
 
 #include "main_window.h"
 
@@ -78,6 +81,7 @@ void BM_SquashinessTick(benchmark::State& state) {
   keysketch::app::MainWindow* w = Window();
   auto shot = keysketch::Shot::Create("human", KEYSKETCH_TEMPLATE_DIR);
   keysketch::io::Project project = w->document()->project();
+  project.optimize = true;  // the unoptimized benchmark before turns it off in the window's project
   (*shot)->Update(project);
   int tick = 0;
   for (auto _ : state) {
@@ -86,6 +90,31 @@ void BM_SquashinessTick(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SquashinessTick)->Unit(benchmark::kMillisecond)->MinTime(1);
+
+// An A4 page imported while the window keeps answering: the longest gap between two ticks of a 2 ms timer on the
+// event loop during the import (the issue asks for no stall over 50 ms), beside the import's own time.
+void BM_ImportA4KeepsTheWindowAnswering(benchmark::State& state) {
+  double longest_ms = 0;
+  for (auto _ : state) {
+    keysketch::app::MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.SetBatch(true);
+    QElapsedTimer since;
+    QTimer tick;
+    double longest = 0;
+    QObject::connect(&tick, &QTimer::timeout, [&] {
+      longest = std::max(longest, static_cast<double>(since.nsecsElapsed()) / 1e6);
+      since.restart();
+    });
+    tick.start(2);
+    since.start();
+    w.ImportImages({KEYSKETCH_SOURCE_DIR "/examples/scans/a4-ballpoint.jpg"});
+    tick.stop();
+    if (w.document()->project().keyframes.size() != 1) state.SkipWithError("the page did not import");
+    longest_ms = std::max(longest_ms, longest);
+  }
+  state.counters["longest_stall_ms"] = longest_ms;
+}
+BENCHMARK(BM_ImportA4KeepsTheWindowAnswering)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
 // The repaint alone.
 void BM_RepaintViews(benchmark::State& state) {
