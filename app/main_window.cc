@@ -658,12 +658,14 @@ bool MainWindow::OpenProject(const QString& path) {
     return false;
   }
   autosave_.Discard();  // the window's earlier work was saved or knowingly discarded (ConfirmDiscard)
-  autosave_.Own(path);
-  if (lost) {
-    OfferRecovery(*lost, tr("%1 has changes autosaved on %2 that were never saved (KeySketch did not close "
-                            "normally). Recover them?")
-                             .arg(QFileInfo(path).fileName(), QLocale().toString(lost->written, QLocale::ShortFormat)));
-  }
+  const bool recovered =
+      lost && OfferRecovery(*lost, tr("%1 has changes autosaved on %2 that were never saved (KeySketch did not "
+                                      "close normally). Recover them?")
+                                       .arg(QFileInfo(path).fileName(),
+                                            QLocale().toString(lost->written, QLocale::ShortFormat)));
+  // Recovered, the window writes where the lost work was (adopted). Lost work that stays (nobody was asked, or
+  // it cannot be read) is never written over: the window autosaves to a file of its own.
+  if (!recovered) autosave_.Own(lost && QFile::exists(lost->autosave) ? QString() : path);
   AddRecent(path);
   SetFrame(document_.project().keyframes.empty() ? 0 : document_.project().keyframes.front().frame);
   ShowStatus(tr("Opened %1: %2 keyframes").arg(path).arg(document_.project().keyframes.size()));

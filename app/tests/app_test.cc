@@ -514,6 +514,20 @@ class AppTest : public QObject {
       QVERIFY(!w.document()->modified());
     }
     QVERIFY(QFile::exists(lost));
+    {  // Nobody asked in a window that then edits, autosaves and closes: the lost work is neither written over nor
+       // removed.
+      MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+      w.SetRecoveryPrompt([](const QString&) { return MainWindow::Recovery::kNotAsked; });
+      QVERIFY(w.OpenProject(project));
+      w.AdoptFlip(4);
+      w.WriteAutosave();
+      QVERIFY(w.autosave().owned() != lost);
+      QVERIFY(w.close());
+    }
+    QVERIFY(QFile::exists(lost));
+    QFile kept(lost);
+    QVERIFY(kept.open(QIODevice::ReadOnly));
+    QCOMPARE(kept.readAll().toStdString(), expected);  // the lost work, byte for byte
     {  // Opening the project again offers it.
       MainWindow w(KEYSKETCH_TEMPLATE_DIR);
       QString asked;
