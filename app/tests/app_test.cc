@@ -42,6 +42,13 @@ const QString kExample = QStringLiteral(KEYSKETCH_SOURCE_DIR "/examples/jumping-
 
 std::string Std(const QString& s) { return s.toStdString(); }
 
+// The window at the smallest screen size the app is made for, shown, with the example open.
+[[nodiscard]] bool ShowExample(MainWindow& w) {
+  w.resize(1280, 800);
+  w.show();
+  return QTest::qWaitForWindowExposed(&w) && w.OpenProject(kExample);
+}
+
 std::string ProjectText(Document* d) { return io::ProjectToJson(d->project(), d->skeleton()); }
 
 // Drags the mouse along page points on the canvas (a stroke), the transform re-read first as the app would show it.
@@ -611,10 +618,7 @@ class AppTest : public QObject {
   // among its keys and fills a good part of the view.
   void everyFrameShowsAPose() {
     MainWindow w(KEYSKETCH_TEMPLATE_DIR);
-    w.resize(1280, 800);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.OpenProject(kExample));
+    QVERIFY(ShowExample(w));
     const io::Project& p = w.document()->project();
     const ShotResult& e = w.document()->evaluation();
     const int joints = w.document()->skeleton().joint_count();
@@ -792,10 +796,7 @@ class AppTest : public QObject {
   // the ruler goes to that frame and a drag scrubs; posed keys are filled, unposed ones hollow.
   void timelineRetimesAndScrubs() {
     MainWindow w(KEYSKETCH_TEMPLATE_DIR);
-    w.resize(1280, 800);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.OpenProject(kExample));
+    QVERIFY(ShowExample(w));
     Document* d = w.document();
     TimelineWidget* t = w.timeline();
     QCOMPARE(t->first_frame(), 0);
@@ -862,10 +863,7 @@ class AppTest : public QObject {
   // than they need be (1, 2, 5 × 10ⁿ frames).
   void timelineNumbersNeverOverlap() {
     MainWindow w(KEYSKETCH_TEMPLATE_DIR);
-    w.resize(1280, 800);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.OpenProject(kExample));
+    QVERIFY(ShowExample(w));
     Document* d = w.document();
     TimelineWidget* t = w.timeline();
     for (const int last : {84, 300, 2000, 150000}) {
@@ -907,10 +905,7 @@ class AppTest : public QObject {
   // synthesized with what the strip's drag carries. Drops of other things are not moves.
   void stripDragReordersKeyframes() {
     MainWindow w(KEYSKETCH_TEMPLATE_DIR);
-    w.resize(1280, 800);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.OpenProject(kExample));
+    QVERIFY(ShowExample(w));
     Document* d = w.document();
     KeyframeStrip* strip = w.keyframe_strip();
     QWidget* viewport = strip->viewport();
