@@ -183,6 +183,8 @@ double CanvasWidget::WidgetToPageScale() const { return 1.0 / PageToWidget().m11
 
 void CanvasWidget::paintEvent(QPaintEvent*) {
   const QTransform page_to_widget = PageToWidget();
+  // Computed once a paint: PageToWidget reads every keyframe's joints when there is no scan.
+  const auto to_widget = [&](const Eigen::Vector2d& page) { return page_to_widget.map(Q(page)); };
   QPainter painter(this);
   painter.setRenderHint(QPainter::Antialiasing);
   painter.fillRect(rect(), QColor(0xe8, 0xe6, 0xe1));
@@ -214,7 +216,7 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
   auto draw_stroke = [&] {
     for (size_t i = 1; i < stroke_.size(); ++i) {
       painter.setPen(QPen(QColor(30, 30, 30), 1.5 + 3 * pressure_[i], Qt::SolidLine, Qt::RoundCap));
-      painter.drawLine(ToWidget(stroke_[i - 1]), ToWidget(stroke_[i]));
+      painter.drawLine(to_widget(stroke_[i - 1]), to_widget(stroke_[i]));
     }
   };
   if (!current) {
@@ -225,7 +227,7 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
   }
   const double unit = 1.0;  // widget pixels
   auto draw_figure = [&](const io::ProjectKeyframe& k, QColor bone, QColor joint, double width, int moved, Eigen::Vector2d to) {
-    auto at = [&](int j) { return ToWidget(j == moved ? to : k.figure.joints_px[j]); };
+    auto at = [&](int j) { return to_widget(j == moved ? to : k.figure.joints_px[j]); };
     painter.setPen(QPen(bone, width, Qt::SolidLine, Qt::RoundCap));
     for (auto [a, b] : k.figure.bones) painter.drawLine(at(a), at(b));
     painter.setPen(Qt::NoPen);
@@ -257,7 +259,7 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
     std::vector<QPointF> at;
     QStringList names;
     for (size_t j = 0; j < current->figure.joints_px.size(); ++j) {
-      at.push_back(ToWidget(current->figure.joints_px[j]));
+      at.push_back(to_widget(current->figure.joints_px[j]));
       names << QString::fromStdString(document_->skeleton().joint_names[labeling[j]]);
     }
     const std::vector<QRectF> boxes = PlaceLabels(at, names, painter.fontMetrics());
@@ -282,14 +284,14 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
       for (int b : d.bones) {
         if (b < 0 || b >= static_cast<int>(current->figure.bones.size())) continue;
         const auto [p, q] = current->figure.bones[b];
-        painter.drawLine(ToWidget(current->figure.joints_px[p]), ToWidget(current->figure.joints_px[q]));
+        painter.drawLine(to_widget(current->figure.joints_px[p]), to_widget(current->figure.joints_px[q]));
       }
       painter.setPen(QPen(mark, 2.5));
       painter.setBrush(Qt::NoBrush);
       QPointF badge;
       for (int j : d.joints) {
         if (j < 0 || j >= static_cast<int>(current->figure.joints_px.size())) continue;
-        const QPointF at = ToWidget(current->figure.joints_px[j]);
+        const QPointF at = to_widget(current->figure.joints_px[j]);
         painter.drawEllipse(at, 10, 10);
         if (badge.isNull() || at.y() < badge.y()) badge = at;
       }
