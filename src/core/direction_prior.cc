@@ -35,17 +35,18 @@ double SphericalDensity::MaxLogDensity() const {
 
 namespace {
 
-// The body frame a bone's direction is best read in: its own swing limit's, else the nearest ancestor's, else
-// the frame whose lateral axis it lies on, else the first.
+// The body frame a bone's direction is best read in: its own swing limit's or the frame whose lateral axis it
+// lies on, else the nearest ancestor's by the same rule (a stick figure's shin reads the frame across the knees
+// its thigh spans), else the first.
 int BodyFrameOf(const Skeleton& s, int bone) {
   for (int b = bone; b >= 0; b = s.bones[b].parent_bone) {
     for (const JointLimit& l : s.limits) {
       if (l.type == LimitType::kSwing && l.swing.bone == b) return l.swing.frame;
     }
-  }
-  for (size_t f = 0; f < s.frames.size(); ++f) {
-    for (const auto& step : s.frames[f].lateral.path) {
-      if (step.bone == bone) return static_cast<int>(f);
+    for (size_t f = 0; f < s.frames.size(); ++f) {
+      for (const auto& step : s.frames[f].lateral.path) {
+        if (step.bone == b) return static_cast<int>(f);
+      }
     }
   }
   return s.frames.empty() ? -1 : 0;
