@@ -3,7 +3,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 
@@ -13,12 +15,14 @@
 #include "keysketch/io/message_text.h"
 #include "keysketch/io/prior_file.h"
 #include "keysketch/io/template_file.h"
+#include "keysketch/label/template_choice.h"
 
 namespace keysketch::cli {
 
 void AddCommonOptions(CLI::App* command, CommonOptions* options) {
   command->add_option("-t,--template", options->template_name,
-                      "Template skeleton: a bundled name (human, quadruped) or a template file")
+                      "Template skeleton: auto (the bundled template whose tree the drawings have: human, stick or "
+                      "quadruped), a bundled name, or a template file")
       ->capture_default_str();
   command->add_option("--scale", options->scale,
                       "Pixels per template unit: auto (robust for template lengths, 1 for drawn lengths), taylor "
@@ -47,6 +51,71 @@ std::string TemplateDir() {
 
 Result<Skeleton> LoadTemplate(const std::string& name_or_path) {
   return io::LoadSkeleton(name_or_path, TemplateDir());
+}
+
+Result<Skeleton> ReadWithTemplate(CommonOptions* options, const std::function<Result<Drawings>(const Skeleton&)>& read,
+                                  Drawings* drawings) {
+  if (options->template_name != kAutoTemplate) {
+    Result<Skeleton> skeleton = LoadTemplate(options->template_name);
+    if (!skeleton) return skeleton;
+    Result<Drawings> drawn = read(*skeleton);
+    if (!drawn) return Error{drawn.error()};
+    *drawings = std::move(*drawn);
+    return skeleton;
+  }
+  std::vector<Skeleton> candidates;
+  for (const std::string& name : io::BundledTemplateNames(TemplateDir())) {
+    Result<Skeleton> skeleton = LoadTemplate(name);
+    if (!skeleton) return skeleton;
+    candidates.push_back(std::move(*skeleton));
+  }
+  if (candidates.empty()) return Error{"--template auto: no templates in " + TemplateDir()};
+  // `human` first, the template most drawings are of (each page read costs a decode); then most joints first.
+  std::stable_sort(candidates.begin(), candidates.end(), [](const Skeleton& a, const Skeleton& b) {
+    if ((a.name == "human") != (b.name == "human")) return a.name == "human";
+    return a.joint_count() > b.joint_count();
+  });
+  // Failing all, the nearest is said: the one whose joint count is closest to the drawings' (a drawing that does
+  // not read with a template is farthest), and where the drawings differ from it.
+  std::string nearest_misfit;
+  std::string nearest_name;
+  size_t nearest_distance = SIZE_MAX;
+  std::vector<std::string> names, errors;
+  for (Skeleton& candidate : candidates) {
+    names.push_back(candidate.name);
+    Result<Drawings> drawn = read(candidate);
+    const std::string misfit = drawn ? TemplateMisfit(candidate, drawn->figures, drawn->names) : drawn.error();
+    if (misfit.empty()) {
+      *drawings = std::move(*drawn);
+      options->template_name = candidate.name;
+      return std::move(candidate);
+    }
+    errors.push_back(misfit);
+    size_t distance = SIZE_MAX - 1;
+    if (drawn) {
+      distance = 0;
+      for (const Figure& f : drawn->figures) {
+        distance += static_cast<size_t>(std::abs(static_cast<int>(f.joints_px.size()) - candidate.joint_count()));
+      }
+    }
+    if (distance < nearest_distance) {
+      nearest_distance = distance;
+      nearest_misfit = misfit;
+      nearest_name = candidate.name;
+    }
+  }
+  std::string all;
+  for (const std::string& name : names) all += (all.empty() ? "" : ", ") + name;
+  // A file that cannot be read fails alike for every template: that is the message.
+  if (std::all_of(errors.begin(), errors.end(), [&](const std::string& e) { return e == errors[0]; })) {
+    return Error{errors[0]};
+  }
+  return Error{"the drawings fit none of the templates (" + all + "); the closest, `" + nearest_name +
+               "`: " + nearest_misfit};
+}
+
+std::string TemplateChosen(const Skeleton& skeleton) {
+  return "template `" + skeleton.name + "`: the one the drawings fit";
 }
 
 Result<DirectionPrior> LoadPrior(const CommonOptions& options, const Skeleton& skeleton) {
@@ -98,10 +167,13 @@ Result<SequenceOptions> ToSequenceOptions(const CommonOptions& options) {
 }
 
 std::vector<std::string> CommonInputs(const CommonOptions& options) {
-  std::vector<std::string> inputs = {io::TemplateFilePath(options.template_name, TemplateDir())};
+  std::vector<std::string> templates = {options.template_name};
+  if (options.template_name == kAutoTemplate) templates = io::BundledTemplateNames(TemplateDir());
+  std::vector<std::string> inputs;
+  for (const std::string& name : templates) inputs.push_back(io::TemplateFilePath(name, TemplateDir()));
   if (options.lengths != "template" && options.lengths != "longest") inputs.push_back(options.lengths);
   if (options.prior == "auto") {
-    inputs.push_back(TemplateDir() + "/" + options.template_name + ".prior.json");
+    for (const std::string& name : templates) inputs.push_back(TemplateDir() + "/" + name + ".prior.json");
   } else if (options.prior != "none") {
     inputs.push_back(options.prior);
   }

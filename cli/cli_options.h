@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,8 +13,11 @@
 
 namespace keysketch::cli {
 
+// --template auto: the template the drawings fit, among the bundled ones.
+inline constexpr const char* kAutoTemplate = "auto";
+
 struct CommonOptions {
-  std::string template_name = "human";
+  std::string template_name = kAutoTemplate;
   std::string scale = "auto";      // auto | taylor | robust | a number (pixels per template unit)
   std::string lengths = "template";  // template | longest | a rest-pose figure file
   double drawing_error = ScoringOptions{}.drawing_error;
@@ -29,6 +33,23 @@ std::string TemplateDir();
 
 // A bundled template by name, or a template file (docs/templates.md).
 Result<Skeleton> LoadTemplate(const std::string& name_or_path);
+// What a command read with one template: the figures, each with its name for messages and reports.
+struct Drawings {
+  std::vector<Figure> figures;
+  std::vector<std::string> names;
+};
+
+// The template for a command's drawings, and the drawings read with it. A named template is loaded and `read`
+// runs with it, its errors as they are. With auto, `read` runs with each bundled template in turn (`human`, then
+// most joints first) and the first whose drawings all fit its tree is chosen: a page read for the wrong joint count
+// fails or gives a tree that does not fit. `options->template_name` becomes the chosen name. None fitting is one
+// line: each template and where the drawings differ from it.
+Result<Skeleton> ReadWithTemplate(CommonOptions* options, const std::function<Result<Drawings>(const Skeleton&)>& read,
+                                  Drawings* drawings);
+
+// "template `stick`: the one the drawings fit", for commands to print when --template auto chose it.
+std::string TemplateChosen(const Skeleton& skeleton);
+
 Result<SequenceOptions> ToSequenceOptions(const CommonOptions& options);
 
 // The learned prior to rank with: --prior auto loads <template dir>/<template>.prior.json for a bundled template

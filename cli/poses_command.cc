@@ -18,13 +18,21 @@ struct PosesOptions {
 };
 
 int RunPoses(const PosesOptions& o) {
-  Result<Skeleton> skeleton = LoadTemplate(o.common.template_name);
+  CommonOptions common = o.common;
+  Drawings drawn;
+  Result<Skeleton> skeleton = ReadWithTemplate(
+      &common,
+      [&](const Skeleton&) -> Result<Drawings> {
+        Result<Figure> figure = io::ReadFigure(o.figure);
+        if (!figure) return Error{figure.error()};
+        return Drawings{{std::move(*figure)}, {o.figure}};
+      },
+      &drawn);
   if (!skeleton) return Fail(skeleton.error());
-  Result<Figure> figure = io::ReadFigure(o.figure);
-  if (!figure) return Fail(figure.error());
-  Result<SequenceOptions> options = ToSequenceOptions(o.common);
+  const Figure& figure = drawn.figures[0];
+  Result<SequenceOptions> options = ToSequenceOptions(common);
   if (!options) return Fail(options.error());
-  Result<DirectionPrior> prior = LoadPrior(o.common, *skeleton);
+  Result<DirectionPrior> prior = LoadPrior(common, *skeleton);
   if (!prior) return Fail(prior.error());
   options->prior = &*prior;
   std::vector<KeyframeChoice> choices(1);
@@ -41,7 +49,7 @@ int RunPoses(const PosesOptions& o) {
       choices[0].pins[bone] = direction == "toward" ? Pin::kToward : Pin::kAway;
     }
   }
-  Result<std::vector<Keyframe>> keys = ReconstructSequence(*skeleton, {*figure}, {o.figure}, choices, *options);
+  Result<std::vector<Keyframe>> keys = ReconstructSequence(*skeleton, {figure}, {o.figure}, choices, *options);
   if (!keys) return Fail(keys.error());
   if (o.json) {
     std::cout << io::KeyframeToJson(*skeleton, (*keys)[0], o.figure).dump(1) << "\n";

@@ -44,35 +44,41 @@ int RunReconstruct(const ReconstructOptions& o) {
   inputs.insert(inputs.end(), o.figures.begin(), o.figures.end());
   if (!o.choices.empty()) inputs.push_back(o.choices);
   if (Status output = CheckOutput(o.output, inputs, o.force); !output) return Fail(output.error());
-  Result<Skeleton> skeleton = LoadTemplate(o.common.template_name);
+  // Checked before any file is read, and again as pages add figures.
+  auto over_limit = [](const std::string& path) {
+    return Error{path + ": keyframe " + std::to_string(io::kMaxKeyframes + 1) + " is over the limit of " +
+                 std::to_string(io::kMaxKeyframes) + " keyframes per sequence"};
+  };
+  if (o.figures.size() > static_cast<size_t>(io::kMaxKeyframes)) return Fail(over_limit(o.figures[io::kMaxKeyframes]).message);
+  auto read = [&](const Skeleton& skeleton) -> Result<Drawings> {
+    Drawings drawn;  // one figure per keyframe: a page image with several figures gives several
+    for (const std::string& path : o.figures) {
+      if (scan::IsImagePath(path)) {
+        Result<ScannedPage> page = ScanPage(path, skeleton, o.page);
+        if (!page) return Error{page.error()};
+        drawn.figures.insert(drawn.figures.end(), page->figures.begin(), page->figures.end());
+        drawn.names.insert(drawn.names.end(), page->names.begin(), page->names.end());
+        if (drawn.figures.size() > static_cast<size_t>(io::kMaxKeyframes)) return over_limit(path);
+        continue;
+      }
+      Result<Figure> figure = io::ReadFigure(path);
+      if (!figure) return Error{figure.error()};
+      drawn.figures.push_back(std::move(*figure));
+      drawn.names.push_back(path);
+    }
+    return drawn;
+  };
+  CommonOptions common = o.common;
+  Drawings drawn;
+  Result<Skeleton> skeleton = ReadWithTemplate(&common, read, &drawn);
   if (!skeleton) return Fail(skeleton.error());
-  Result<SequenceOptions> options = ToSequenceOptions(o.common);
+  Result<SequenceOptions> options = ToSequenceOptions(common);
   if (!options) return Fail(options.error());
-  Result<DirectionPrior> prior = LoadPrior(o.common, *skeleton);
+  Result<DirectionPrior> prior = LoadPrior(common, *skeleton);
   if (!prior) return Fail(prior.error());
   options->prior = &*prior;
-  std::vector<Figure> figures;
-  std::vector<std::string> names;  // one per keyframe: a page image with several figures gives several
-  auto over_limit = [](const std::string& path) {
-    return Fail(path + ": keyframe " + std::to_string(io::kMaxKeyframes + 1) + " is over the limit of " +
-                std::to_string(io::kMaxKeyframes) + " keyframes per sequence");
-  };
-  // Checked before any file is read, and again as pages add figures.
-  if (o.figures.size() > static_cast<size_t>(io::kMaxKeyframes)) return over_limit(o.figures[io::kMaxKeyframes]);
-  for (const std::string& path : o.figures) {
-    if (scan::IsImagePath(path)) {
-      Result<ScannedPage> page = ScanPage(path, *skeleton, o.page);
-      if (!page) return Fail(page.error());
-      figures.insert(figures.end(), page->figures.begin(), page->figures.end());
-      names.insert(names.end(), page->names.begin(), page->names.end());
-      if (figures.size() > static_cast<size_t>(io::kMaxKeyframes)) return over_limit(path);
-      continue;
-    }
-    Result<Figure> figure = io::ReadFigure(path);
-    if (!figure) return Fail(figure.error());
-    figures.push_back(std::move(*figure));
-    names.push_back(path);
-  }
+  const std::vector<Figure>& figures = drawn.figures;
+  const std::vector<std::string>& names = drawn.names;
   std::vector<KeyframeChoice> choices;
   if (!o.choices.empty()) {
     Result<std::vector<KeyframeChoice>> read = io::ReadChoices(o.choices, *skeleton, static_cast<int>(figures.size()));

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "cli_options.h"
@@ -79,22 +80,32 @@ std::string OutputPath(const std::string& output, size_t k, size_t count) {
 }
 
 int RunScan(const ScanCommandOptions& o) {
-  const std::vector<std::string> inputs = {o.image, io::TemplateFilePath(o.common.template_name, TemplateDir())};
+  std::vector<std::string> inputs = CommonInputs(o.common);
+  inputs.push_back(o.image);
   for (const std::string& output : {o.output, o.page.debug_path}) {
     if (Status ok = CheckOutput(output, inputs, o.force); !ok) return Fail(ok.error());
   }
-  Result<Skeleton> skeleton = LoadTemplate(o.common.template_name);
-  if (!skeleton) return Fail(skeleton.error());
   std::error_code absent_before;
   const std::string& debug = o.page.debug_path;
   const auto before = fs::last_write_time(debug, absent_before);  // the picture is drawn only once the page is decoded
-  Result<ScannedPage> page = ScanPage(o.image, *skeleton, o.page);
-  if (!page) {
+  CommonOptions common = o.common;
+  Drawings drawn;
+  std::optional<ScannedPage> page;
+  Result<Skeleton> skeleton = ReadWithTemplate(
+      &common,
+      [&](const Skeleton& skeleton) -> Result<Drawings> {
+        Result<ScannedPage> read = ScanPage(o.image, skeleton, o.page);
+        if (!read) return Error{read.error()};
+        page = *read;
+        return Drawings{read->figures, read->names};
+      },
+      &drawn);
+  if (!skeleton) {
     std::error_code missing;
     const auto after = fs::last_write_time(debug, missing);
-    const bool drawn = !debug.empty() && !missing && (absent_before || after != before);
+    const bool drawn_picture = !debug.empty() && !missing && (absent_before || after != before);
     // One line still: where to look is part of it.
-    return Fail(page.error() + (drawn ? " (what was found is drawn in " + debug + ")" : ""));
+    return Fail(skeleton.error() + (drawn_picture ? " (what was found is drawn in " + debug + ")" : ""));
   }
   const size_t count = page->figures.size();
   if (o.output == "-") {
@@ -107,6 +118,7 @@ int RunScan(const ScanCommandOptions& o) {
     if (Status ok = CheckOutput(OutputPath(o.output, k, count), inputs, o.force); !ok) return Fail(ok.error());
   }
   if (!page->rectified.empty()) std::cout << page->rectified << "\n";
+  if (o.common.template_name == kAutoTemplate) std::cout << TemplateChosen(*skeleton) << "\n";
   for (size_t k = 0; k < count; ++k) {
     std::cout << page->names[k] << ": " << page->figures[k].joints_px.size() << " joints, "
               << page->figures[k].bones.size() << " bones";
@@ -132,7 +144,8 @@ Action RegisterScan(CLI::App* app) {
               "between them; docs/scanning.md) and write each as a figure file, in reading order.");
   command->add_option("image", options->image, "Page image: PNG, JPEG, TIFF or BMP")->required();
   command->add_option("-t,--template", options->common.template_name,
-                      "Template name (bundled) or file: how many joints each figure has, and its labels")
+                      "Template: auto (the bundled one the figures fit: human, stick or quadruped), a bundled name or a "
+                      "file: how many joints each figure has, and its labels")
       ->capture_default_str();
   command->add_option("-o,--output", options->output,
                       "Figure file to write (docs/figures.md); several figures: NAME-1.json, NAME-2.json...; - for "

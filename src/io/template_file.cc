@@ -1,5 +1,8 @@
 #include "keysketch/io/template_file.h"
 
+#include <algorithm>
+#include <filesystem>
+
 #include "keysketch/core/skeleton_builder.h"
 #include "keysketch/io/json_file.h"
 
@@ -264,6 +267,19 @@ Result<RawTemplate> ReadTemplate(const std::string& path) {
 
 std::string TemplateFilePath(const std::string& name_or_path, const std::string& template_dir) {
   return LooksLikePath(name_or_path) ? name_or_path : template_dir + "/" + name_or_path + ".json";
+}
+
+std::vector<std::string> BundledTemplateNames(const std::string& template_dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(template_dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string stem = it->path().stem().string();
+    if (it->path().extension() == ".json" && stem.find('.') == std::string::npos && it->is_regular_file(ec)) {
+      names.push_back(stem);
+    }
+  }
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 Result<Skeleton> LoadSkeleton(const std::string& name_or_path, const std::string& template_dir) {

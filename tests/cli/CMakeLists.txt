@@ -5,7 +5,7 @@ add_dependencies(cli_test keysketch)
 
 # keysketch scan and reconstruct on the example pages in examples/scans; zlib checks the debug PNG.
 find_package(ZLIB REQUIRED)
-keysketch_test(scan_cli_test scan_cli_test.cc ZLIB::ZLIB)
+keysketch_test(scan_cli_test scan_cli_test.cc ZLIB::ZLIB keysketch_scan_pages)
 target_compile_definitions(scan_cli_test PRIVATE KEYSKETCH_CLI="$<TARGET_FILE:keysketch>")
 add_dependencies(scan_cli_test keysketch)
 

@@ -115,6 +115,55 @@ TEST(CliTest, GoodFigureAsJson) {
   EXPECT_EQ(j["within_limits"], true);
 }
 
+// A stick figure as people draw one by habit (issue 16): arms from the neck, both legs from one hip point, no
+// collar bones; the joints in an order of the drawer's, not a template's.
+std::string StickText(double lean_px = 0) {
+  return FigureText({{300 + lean_px, 60},    // head
+                     {300 + lean_px, 110},   // neck
+                     {300, 230},             // pelvis
+                     {350 + lean_px, 170},   // left elbow (image right)
+                     {372 + lean_px, 232},   // left wrist
+                     {250 + lean_px, 160},   // right elbow
+                     {222 + lean_px, 118},   // right wrist
+                     {330, 320},             // left knee
+                     {334, 410},             // left ankle
+                     {268, 318},             // right knee
+                     {252, 405}},            // right ankle
+                    {{1, 0}, {2, 1}, {1, 3}, {3, 4}, {1, 5}, {5, 6}, {2, 7}, {7, 8}, {2, 9}, {9, 10}});
+}
+
+TEST(CliTest, AStickFigureIsPosedOnTheStickTemplateItFits) {
+  testing::TempDir dir;
+  dir.Write("stick.json", StickText());
+  const Output o = Keysketch(dir, "poses --json stick.json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const json j = json::parse(o.out);
+  ASSERT_EQ(j["labels"].size(), 11u);
+  EXPECT_EQ(j["total_poses"], 1024);  // 2^10 for its 10 bones
+  EXPECT_EQ(j["within_limits"], true);
+  // Drawn facing the viewer: its left arm is on the image's right.
+  EXPECT_EQ(j["labels"][3], "l_elbow");
+  EXPECT_EQ(j["labels"][9], "r_knee");
+  // Named, the human template refuses it and says where it differs.
+  const Output human = Keysketch(dir, "poses -t human stick.json");
+  EXPECT_NE(human.exit_code, 0);
+  EXPECT_THAT(human.err, HasSubstr("template `human`"));
+}
+
+TEST(CliTest, StickFiguresReconstructAndExportAsAnAnimation) {
+  testing::TempDir dir;
+  dir.Write("a.json", StickText());
+  dir.Write("b.json", StickText(30));
+  const Output o = Keysketch(dir, "reconstruct a.json b.json -o walk.bvh");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("a.json: template stick, labeling "));
+  const std::string bvh = ReadText((dir.path() / "walk.bvh").string());
+  for (const char* joint : {"ROOT pelvis", "JOINT spine", "JOINT l_upper_arm", "JOINT r_thigh"}) {
+    EXPECT_NE(bvh.find(joint), std::string::npos) << joint;
+  }
+  EXPECT_EQ(bvh.find("clavicle"), std::string::npos) << "a stick figure has no collar bones";
+}
+
 TEST(CliTest, PinnedBone) {
   testing::TempDir dir;
   dir.Write("stand.json", HumanText());
@@ -216,15 +265,22 @@ std::vector<BadInput> BadInputs() {
     j.resize(13);
     auto b = bones;
     b.resize(12);
-    cases.push_back({"13 joints", "thirteen.json", FigureText(j, b), "poses thirteen.json",
+    cases.push_back({"13 joints", "thirteen.json", FigureText(j, b), "poses -t human thirteen.json",
                      {"thirteen.json: found 13 joints, template `human` has 15"}});
+    // With the template chosen from the drawing: none fits, and the closest says where the drawing differs.
+    cases.push_back({"13 joints, template auto", "thirteen.json", FigureText(j, b), "poses thirteen.json",
+                     {"the drawings fit none of the templates (human, quadruped, stick); the closest, `human`: "
+                      "thirteen.json: the limb ending in the ankle has 1 joint; template `human`'s has 3: hip, knee "
+                      "and ankle"}});
   }
   {
     // 15 joints in one chain: a tree, but not the human's.
     std::vector<std::pair<int, int>> chain;
     for (int i = 0; i < 14; ++i) chain.emplace_back(i, i + 1);
-    cases.push_back({"no template match", "chain.json", FigureText(joints, chain), "poses chain.json",
+    cases.push_back({"no template match", "chain.json", FigureText(joints, chain), "poses -t human chain.json",
                      {"chain.json: its bones do not match template `human`"}});
+    cases.push_back({"no template match, template auto", "chain.json", FigureText(joints, chain), "poses chain.json",
+                     {"the closest, `human`: chain.json: the figure does not branch yet"}});
   }
   cases.push_back({"file that does not exist", "", "", "poses absent.json", {"absent.json: cannot open the file"}});
   cases.push_back({"folder", "", "", "poses .", {".: is a folder, not a file"}});

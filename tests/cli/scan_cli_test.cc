@@ -13,6 +13,7 @@
 
 #include "keysketch/io/figure_file.h"
 #include "run_keysketch.h"
+#include "scan_pages.h"
 #include "scan/scan_accuracy_common.h"
 #include "synthetic.h"
 #include "temp_dir.h"
@@ -132,6 +133,33 @@ std::string WideInkPng() {
     const int k = std::clamp((x - 200) / 400, 0, 13), dx = x - (400 + 400 * k), dy = y - 400;
     return dx * dx + dy * dy <= 14 * 14;
   });
+}
+
+// A stick figure as people draw one (arms from the neck, legs from one hip point), dots at its 11 joints, on an A4
+// page: `scan` and `reconstruct` choose the `stick` template from it without being told.
+TEST(ScanCli, AStickFigurePageIsReadWithTheStickTemplate) {
+  const Skeleton stick = testing::LoadBundled("stick");
+  Figure figure;  // stick's joint order; its left on the image's right, 5 px to the drawing's 1
+  for (auto [x, y] : std::vector<std::pair<double, double>>{{300, 230}, {300, 110}, {300, 50},  {352, 168},
+                                                           {380, 232}, {248, 160}, {214, 112}, {332, 322},
+                                                           {338, 414}, {266, 320}, {248, 410}}) {
+    figure.joints_px.emplace_back(1240 + 5 * (x - 300), 1754 + 5 * (y - 230));
+  }
+  for (const Bone& bone : stick.bones) figure.bones.emplace_back(bone.parent_joint, bone.child_joint);
+  ASSERT_TRUE(testing::Drawable(figure, 17));
+  testing::TempDir dir;
+  dir.Write("stick.jpg", testing::DrawPage({figure}, testing::PageStyle{}, 5).encoded);
+  const Output scanned = Keysketch(dir, "scan stick.jpg -o stick.json");
+  ASSERT_EQ(scanned.exit_code, 0) << scanned.err;
+  EXPECT_THAT(scanned.out, HasSubstr("template `stick`: the one the drawings fit"));
+  EXPECT_THAT(scanned.out, HasSubstr("stick.jpg: 11 joints, 10 bones"));
+  const Output posed = Keysketch(dir, "reconstruct stick.jpg -o stick.bvh");
+  ASSERT_EQ(posed.exit_code, 0) << posed.err;
+  EXPECT_THAT(posed.out, HasSubstr("stick.jpg: template stick, labeling "));
+  // Told `human`, the page is refused with what was found.
+  const Output human = Keysketch(dir, "scan -t human stick.jpg");
+  EXPECT_NE(human.exit_code, 0);
+  EXPECT_THAT(human.err, HasSubstr("human"));
 }
 
 TEST(ScanCli, ReadsAnExamplePageToItsTruth) {

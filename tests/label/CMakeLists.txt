@@ -1,2 +1,3 @@
 keysketch_test(labeling_test labeling_test.cc)
 keysketch_test(figure_difference_test figure_difference_test.cc keysketch_label)
+keysketch_test(template_choice_test template_choice_test.cc keysketch_label)
