@@ -19,6 +19,7 @@ add_library(keysketch_app_lib STATIC
   pose_painter.cc
   pose_view.cc
   suggestion_strip.cc
+  template_menu.cc
   timeline_widget.cc
 )
 target_include_directories(keysketch_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,10 +1,14 @@
 #include "document.h"
 
 #include <QDir>
+#include <algorithm>
 #include <QFileInfo>
 #include <QUndoCommand>
 
 #include "keysketch/io/atomic_file.h"
+#include "keysketch/io/template_file.h"
+#include "keysketch/label/template_choice.h"
+#include "keysketch/shot/template_for_drawings.h"
 
 namespace keysketch::app {
 namespace {
@@ -34,20 +38,34 @@ class SnapshotCommand : public QUndoCommand {
 }  // namespace
 
 Document::Document(QString template_dir, QObject* parent) : QObject(parent), template_dir_(std::move(template_dir)) {
+  // A template that does not load is left out of the choice; Reset below says so if it is `human`.
+  for (const std::string& name : io::BundledTemplateNames(template_dir_.toStdString())) {
+    if (Result<Skeleton> s = io::LoadSkeleton(name, template_dir_.toStdString())) templates_.push_back(std::move(*s));
+  }
+  std::stable_sort(templates_.begin(), templates_.end(), TriedBefore);
   Status ok = Reset(io::Project{}, QString());
   KS_CHECK(ok.ok(), "an empty project did not load");
 }
 
-Status Document::Reset(io::Project project, QString path) {
-  std::unique_ptr<Shot> shot;
-  if (!shot_ || shot_->skeleton().name != project.template_name) {
-    auto created = Shot::Create(project.template_name, template_dir_.toStdString());
-    if (!created) return Error{created.error()};
-    shot = std::move(*created);
+Shot* Document::ShotFor(const std::string& name, std::string* error) {
+  for (const auto& shot : shots_) {
+    if (shot->skeleton().name == name) return shot.get();
   }
-  const Skeleton& skeleton = shot ? shot->skeleton() : shot_->skeleton();
-  if (Status valid = io::ValidateProject(project, skeleton, path.toStdString()); !valid) return valid;
-  if (shot) shot_ = std::move(shot);
+  Result<std::unique_ptr<Shot>> created = Shot::Create(name, template_dir_.toStdString());
+  if (!created) {
+    if (error) *error = created.error();
+    return nullptr;
+  }
+  shots_.push_back(std::move(*created));
+  return shots_.back().get();
+}
+
+Status Document::Reset(io::Project project, QString path) {
+  std::string error;
+  Shot* shot = ShotFor(project.template_name, &error);
+  if (!shot) return Error{error};
+  if (Status valid = io::ValidateProject(project, shot->skeleton(), path.toStdString()); !valid) return valid;
+  shot_ = shot;
   project_ = std::move(project);
   shot_->Update(project_);
   undo_.clear();
@@ -89,13 +107,33 @@ void Document::SetCurrent(int keyframe) {
 bool Document::Edit(const QString& text, const std::function<bool(io::Project&)>& change, int merge_id) {
   io::Project next = project_;
   if (!change(next)) return false;
-  if (!io::ValidateProject(next, skeleton(), "edit").ok()) return false;
+  if (next.template_auto) {
+    std::vector<const Skeleton*> candidates;
+    for (const Skeleton& s : templates_) candidates.push_back(&s);
+    MoveToTemplate(&next, TemplateForDrawings(next, candidates));
+  }
+  const Shot* shot = ShotFor(next.template_name);
+  if (!shot || !io::ValidateProject(next, shot->skeleton(), "edit").ok()) return false;
   undo_.push(new SnapshotCommand(this, project_, std::move(next), text, merge_id));  // redo() applies it
   return true;
 }
 
+bool Document::ChooseTemplate(const std::string& name) {
+  return Edit(name.empty() ? tr("Template from the drawing") : tr("Template %1").arg(QString::fromStdString(name)),
+              [&](io::Project& p) {
+                const bool was_auto = p.template_auto;
+                const std::string was = p.template_name;
+                p.template_auto = name.empty();
+                if (!name.empty()) MoveToTemplate(&p, name);
+                return p.template_auto != was_auto || p.template_name != was;
+              });
+}
+
 void Document::Apply(const io::Project& project) {
   project_ = project;
+  // Undo and redo cross template changes too: the edit made that template's shot, which is kept.
+  shot_ = ShotFor(project_.template_name);
+  KS_CHECK(shot_ != nullptr, "a project's template has no shot");
   shot_->Update(project_);
   // The current keyframe is brought into range before anyone hears of the change: a view refreshed with the last
   // keyframe deleted would index past the end.

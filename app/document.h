@@ -7,6 +7,8 @@
 #include <QUndoStack>
 #include <functional>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "keysketch/io/project_file.h"
 #include "keysketch/shot/shot.h"
@@ -34,6 +36,12 @@ class Document : public QObject {
   const Skeleton& skeleton() const { return shot_->skeleton(); }
   const QString& path() const { return path_; }
   QString template_dir() const { return template_dir_; }
+  // The bundled templates, in the order the automatic choice tries them.
+  const std::vector<Skeleton>& templates() const { return templates_; }
+  // Puts the project on template `name` chosen by the artist (one undoable step; the project's labelings and
+  // pins are dropped), or with an empty name lets the template follow the drawings again. False when nothing
+  // changed.
+  bool ChooseTemplate(const std::string& name);
   QUndoStack* undo_stack() { return &undo_; }
   bool modified() const { return !undo_.isClean(); }
 
@@ -58,8 +66,14 @@ class Document : public QObject {
   void pathChanged(const QString& path);
 
  private:
+  // The shot for template `name`, made on first use and kept (a view may hold its skeleton); null when the
+  // template does not load, with `error` saying why.
+  Shot* ShotFor(const std::string& name, std::string* error = nullptr);
+
   QString template_dir_;
-  std::unique_ptr<Shot> shot_;
+  std::vector<Skeleton> templates_;
+  std::vector<std::unique_ptr<Shot>> shots_;
+  Shot* shot_ = nullptr;  // the current template's, one of shots_
   io::Project project_;
   QString path_;
   QUndoStack undo_;

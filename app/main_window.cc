@@ -41,6 +41,7 @@
 #include "keysketch/io/project_file.h"
 #include "keysketch/scan/scan.h"
 #include "onion_skin_menu.h"
+#include "template_menu.h"
 
 namespace keysketch::app {
 namespace {
@@ -377,6 +378,8 @@ void MainWindow::BuildActions() {
     });
   });
   strip_->addActions({add_key, delete_key, earlier, later});
+
+  AddTemplateMenu(menuBar(), statusBar(), &document_);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   lightbox_action_ = add(view, tr("&Onion skin"), QKeySequence(tr("O")), [this](bool on) { canvas_->SetLightbox(on); });

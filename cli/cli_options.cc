@@ -70,11 +70,7 @@ Result<Skeleton> ReadWithTemplate(CommonOptions* options, const std::function<Re
     candidates.push_back(std::move(*skeleton));
   }
   if (candidates.empty()) return Error{"--template auto: no templates in " + TemplateDir()};
-  // `human` first, the template most drawings are of (each page read costs a decode); then most joints first.
-  std::stable_sort(candidates.begin(), candidates.end(), [](const Skeleton& a, const Skeleton& b) {
-    if ((a.name == "human") != (b.name == "human")) return a.name == "human";
-    return a.joint_count() > b.joint_count();
-  });
+  std::stable_sort(candidates.begin(), candidates.end(), TriedBefore);
   // Failing all, the nearest is said: the one whose joint count is closest to the drawings' (a drawing that does
   // not read with a template is farthest), and where the drawings differ from it.
   std::string nearest_misfit;

@@ -2,6 +2,7 @@
 #include <QClipboard>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QListWidget>
 #include <QMenu>
 #include <QMimeData>
@@ -125,6 +126,60 @@ class AppTest : public QObject {
     QStandardPaths::setTestModeEnabled(true);  // settings and autosave under a test folder
     QCoreApplication::setOrganizationName("KeySketchTest");
     QCoreApplication::setApplicationName("KeySketchTest");
+  }
+
+  // A stick figure drawn as people draw one by habit (issue 16): a body line, a head, each arm one stroke from the
+  // neck bending at the elbow, each leg one stroke from the same hip point. The project moves to the `stick`
+  // template it fits and the keyframe is posed; the Template menu then lets the artist choose, undoably.
+  void aStickFigureDrawnByHabitIsPosedOnTheStickTemplate() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    Document* d = w.document();
+    QCOMPARE(d->project().template_auto, true);
+    using P = Eigen::Vector2d;
+    const P head(500, 170), neck(500, 260), pelvis(500, 480);
+    DrawStroke(w.canvas(), {neck, pelvis});
+    DrawStroke(w.canvas(), {neck, head});
+    DrawStroke(w.canvas(), {neck, P(590, 370), P(620, 480)});   // its left arm, on the image's right
+    DrawStroke(w.canvas(), {neck, P(400, 350), P(350, 270)});   // its right arm, raised
+    DrawStroke(w.canvas(), {pelvis, P(560, 640), P(570, 800)});
+    QCOMPARE(d->project().template_name, std::string("human"));  // still drawing: nothing to decide by yet
+    DrawStroke(w.canvas(), {pelvis, P(440, 640), P(420, 800)});
+    const io::ProjectKeyframe& drawn = d->project().keyframes[0];
+    QCOMPARE(static_cast<int>(drawn.figure.joints_px.size()), 11);
+    QCOMPARE(d->project().template_name, std::string("stick"));
+    QCOMPARE(d->skeleton().name, std::string("stick"));
+    const KeyframeResult& result = d->evaluation().keyframes[0];
+    QVERIFY2(result.posed, result.problem.c_str());
+    QCOMPARE(d->skeleton().joint_names[result.labeling()[drawn.figure.joints_px.size() - 1]], std::string("r_ankle"));
+    auto* label = w.findChild<QLabel*>("template-label");
+    QVERIFY(label);
+    QCOMPARE(label->text(), QString("Template: stick (from the drawing)"));
+    // The artist chooses `human`: the drawing no longer fits, and the canvas says where it differs.
+    auto* human = w.findChild<QAction*>("template-human");
+    QVERIFY(human);
+    human->trigger();
+    QCOMPARE(d->project().template_name, std::string("human"));
+    QCOMPARE(d->project().template_auto, false);
+    QVERIFY(!d->evaluation().keyframes[0].posed);
+    QVERIFY(!d->evaluation().keyframes[0].differences.empty());
+    QCOMPARE(label->text(), QString("Template: human"));
+    // Saved and opened, the choice stays; undone, the template follows the drawing again.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("stick.keysketch");
+    QVERIFY(d->Save(path).ok());
+    Result<io::Project> reread = io::ReadProject(Std(path), KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(reread.ok());
+    QCOMPARE(reread->template_name, std::string("human"));
+    QCOMPARE(reread->template_auto, false);
+    d->undo_stack()->undo();
+    QCOMPARE(d->project().template_name, std::string("stick"));
+    QCOMPARE(d->project().template_auto, true);
+    QVERIFY(d->evaluation().keyframes[0].posed);
+    QDir().mkpath(APP_TEST_ARTEFACT_DIR);
+    QVERIFY(w.grab().save(APP_TEST_ARTEFACT_DIR "/stick_figure.png"));
   }
 
   // Strokes drawn with the mouse make a figure that is labeled as the 3D pose it was projected from, and posed
@@ -712,7 +767,9 @@ class AppTest : public QObject {
     w.resize(1280, 800);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    // The stick figure people draw: arms from the neck, both legs from one hip point.
+    // The stick figure people draw, arms from the neck and both legs from one hip point, in a project whose
+    // artist chose `human` (left to follow the drawing, it would move to `stick`).
+    w.findChild<QAction*>("template-human")->trigger();
     Figure f;
     f.joints_px = {{500, 100}, {500, 180}, {500, 400}, {430, 260}, {570, 260}, {400, 340}, {600, 340},
                    {460, 520}, {540, 520}, {450, 650}, {550, 650}};

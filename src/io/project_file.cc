@@ -7,6 +7,7 @@
 
 #include "keysketch/io/json_file.h"
 #include "pins_json.h"
+#include "keysketch/io/message_text.h"
 #include "keysketch/io/template_file.h"
 
 namespace keysketch::io {
@@ -153,8 +154,8 @@ bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const 
 Result<Project> FromJson(const json& j, const std::string& name, const std::string& template_dir) {
   JsonReader r(name);
   auto fail = [&]() { return Error{r.error()}; };
-  if (!r.Object(j, "") || !r.OnlyKnown(j, "", {"keysketch_project", "template", "fps", "squashiness", "optimize",
-                                                "lengths", "keyframes"})) {
+  if (!r.Object(j, "") || !r.OnlyKnown(j, "", {"keysketch_project", "template", "template_choice", "fps",
+                                                "squashiness", "optimize", "lengths", "keyframes"})) {
     return fail();
   }
   const json* version = r.Member(j, "", "keysketch_project", true);
@@ -173,6 +174,15 @@ Result<Project> FromJson(const json& j, const std::string& name, const std::stri
   }
   Result<Skeleton> skeleton = LoadSkeleton(project.template_name, template_dir);
   if (!skeleton) return Error{name + ": /template: " + skeleton.error()};
+  if (const json* choice = r.Member(j, "", "template_choice", false)) {
+    std::string c;
+    if (!r.String(*choice, "/template_choice", &c)) return fail();
+    if (c != "auto" && c != "chosen") {
+      r.Fail("/template_choice", "expected \"auto\" or \"chosen\", not " + QuoteForMessage(c));
+      return fail();
+    }
+    project.template_auto = c == "auto";
+  }
   if (const json* fps = r.Member(j, "", "fps", false)) {
     if (!r.Number(*fps, "/fps", &project.fps)) return fail();
     if (!(project.fps >= 1 && project.fps <= 1000)) {
@@ -266,6 +276,7 @@ std::string ProjectToJson(const Project& project, const Skeleton& skeleton) {
   json out;
   out["keysketch_project"] = 1;
   out["template"] = project.template_name;
+  out["template_choice"] = project.template_auto ? "auto" : "chosen";
   out["fps"] = project.fps;
   out["squashiness"] = project.squashiness;
   out["optimize"] = project.optimize;

@@ -17,6 +17,11 @@ std::string Misfit(const Skeleton& skeleton, const Figure& figure) {
 
 }  // namespace
 
+bool TriedBefore(const Skeleton& a, const Skeleton& b) {
+  if ((a.name == "human") != (b.name == "human")) return a.name == "human";
+  return a.joint_count() > b.joint_count();
+}
+
 std::string TemplateMisfit(const Skeleton& skeleton, const std::vector<Figure>& figures,
                            const std::vector<std::string>& names) {
   KS_CHECK(names.size() == figures.size(), "one name per figure");

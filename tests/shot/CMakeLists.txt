@@ -1,1 +1,2 @@
 keysketch_test(shot_test shot_test.cc keysketch_shot)
+keysketch_test(template_for_drawings_test template_for_drawings_test.cc keysketch_shot)

@@ -37,6 +37,7 @@ struct ProjectKeyframe {
 
 struct Project {
   std::string template_name = "human";  // a bundled template's name
+  bool template_auto = true;  // the template follows the drawings (the one they fit), else the artist chose it
   double fps = 24;
   double squashiness = 0.3;             // [0, 1], eq. 8 (docs/optimization.md)
   bool optimize = true;                 // optimize the chosen poses together

@@ -11,6 +11,10 @@
 
 namespace keysketch {
 
+// The order templates are tried in: `human` first, the template most drawings are of (a page image is read once
+// per template tried), then the most joints first. A strict weak order for std::stable_sort.
+bool TriedBefore(const Skeleton& a, const Skeleton& b);
+
 // Why `figures` do not all fit `skeleton`: the first that does not, named by `names`, and where it differs
 // ("key 2: the 2 limbs ending in the wrists have 3 joints each; ..."); empty when they all fit.
 std::string TemplateMisfit(const Skeleton& skeleton, const std::vector<Figure>& figures,

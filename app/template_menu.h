@@ -1,0 +1,17 @@
+// The Template menu: whether the project's template follows the drawings (the one they fit) or is the artist's
+// choice, and which it is; with a status-bar label naming the template in use, as the project's other settings are
+// shown beside the work.
+#pragma once
+
+class QMenuBar;
+class QStatusBar;
+
+namespace keysketch::app {
+
+class Document;
+
+// Adds the menu to `bar` and the label to `status`, both kept up to date with the document. The actions are named
+// template-auto and template-NAME, one per bundled template.
+void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document);
+
+}  // namespace keysketch::app

@@ -1,0 +1,23 @@
+// A project whose template follows its drawings (io::Project::template_auto): which template that is, and moving
+// the project onto it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "keysketch/core/skeleton.h"
+#include "keysketch/io/project_file.h"
+
+namespace keysketch {
+
+// The project's own template while every whole figure (one tree: ValidateFigure) fits it; else the first of
+// `candidates` (tried in TriedBefore order) that every whole figure fits; else the project's own, for the canvas to
+// mark where the drawings differ from it. A figure still being drawn (in pieces) decides nothing.
+std::string TemplateForDrawings(const io::Project& project, const std::vector<const Skeleton*>& candidates);
+
+// Moves `project` onto the template `name`: the labelings and pins, one per joint and bone of the old template, are
+// dropped. No keyframe loses a choice it could keep: a keyframe that fits the new template did not fit the old one,
+// so it had no pose to label or pin.
+void MoveToTemplate(io::Project* project, const std::string& name);
+
+}  // namespace keysketch

@@ -1,0 +1,37 @@
+#include "keysketch/shot/template_for_drawings.h"
+
+#include <algorithm>
+
+#include "keysketch/label/template_choice.h"
+
+namespace keysketch {
+
+std::string TemplateForDrawings(const io::Project& project, const std::vector<const Skeleton*>& candidates) {
+  std::vector<Figure> whole;
+  std::vector<std::string> names;
+  for (size_t k = 0; k < project.keyframes.size(); ++k) {
+    const Figure& figure = project.keyframes[k].figure;
+    if (figure.joints_px.size() < 2 || !ValidateFigure(figure, "").ok()) continue;
+    whole.push_back(figure);
+    names.push_back("keyframe " + std::to_string(k + 1));
+  }
+  if (whole.empty()) return project.template_name;
+  auto own = std::find_if(candidates.begin(), candidates.end(),
+                          [&](const Skeleton* s) { return s->name == project.template_name; });
+  if (own != candidates.end() && TemplateMisfit(**own, whole, names).empty()) return project.template_name;
+  std::vector<const Skeleton*> tried = candidates;
+  std::stable_sort(tried.begin(), tried.end(), [](const Skeleton* a, const Skeleton* b) { return TriedBefore(*a, *b); });
+  Result<int> chosen = ChooseTemplate(tried, whole, names);
+  return chosen ? tried[*chosen]->name : project.template_name;
+}
+
+void MoveToTemplate(io::Project* project, const std::string& name) {
+  if (project->template_name == name) return;
+  project->template_name = name;
+  for (io::ProjectKeyframe& k : project->keyframes) {
+    k.labeling.reset();
+    k.pins.clear();
+  }
+}
+
+}  // namespace keysketch
