@@ -16,6 +16,7 @@ add_library(keysketch_app_lib STATIC
   autosave.cc
   main_window.cc
   onion_skin_menu.cc
+  page_reader.cc
   pose_painter.cc
   pose_view.cc
   suggestion_strip.cc

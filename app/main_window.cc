@@ -41,6 +41,7 @@
 #include "keysketch/io/project_file.h"
 #include "keysketch/scan/scan.h"
 #include "onion_skin_menu.h"
+#include "page_reader.h"
 #include "template_menu.h"
 
 namespace keysketch::app {
@@ -715,31 +716,21 @@ bool MainWindow::ImportImages(const QStringList& paths) {
     const QString& path = paths[i];
     progress.setLabelText(tr("Reading %1 (page %2 of %3)…").arg(QFileInfo(path).fileName()).arg(i + 1).arg(paths.size()));
     progress.setValue(i);
-    struct Page {
-      Result<std::vector<Figure>> figures = Error{""};
-      std::vector<std::string> warnings;  // figures cut by the page's edge, borders: said, never silently dropped
-      scan::ScanPageInfo info;            // where the page lay in a photo taken at an angle
-    };
     scan::ScanOptions options;
-    options.joint_count = document_.skeleton().joint_count();
-    options.template_name = document_.skeleton().name;
     options.max_pixels = MaxPagePixels();
     options.max_pixels_setting = Std(tr("File › Largest page to read"));
+    // The project's template first; following the drawings, the others after it (the edit below then moves the
+    // project to the template the page's figures fit).
+    std::vector<Skeleton> templates = {document_.skeleton()};
+    for (const Skeleton& s : document_.templates()) {
+      if (document_.project().template_auto && s.name != templates[0].name) templates.push_back(s);
+    }
     // The job owns everything it touches: a cancelled page finishes on its own and is dropped.
-    QFuture<Page> job = QtConcurrent::run([options, file = Std(path)]() mutable {
-      Page page;
-      options.warnings = &page.warnings;
-      options.page_info = &page.info;
-      try {
-        page.figures = scan::ScanImageFile(file, options);
-      } catch (const std::bad_alloc&) {
-        page.figures = Error{file + ": there is not enough memory to read this page"};
-      }
-      return page;
-    });
-    QFutureWatcher<Page> watcher;
+    QFuture<PageRead> job = QtConcurrent::run(
+        [options, templates = std::move(templates), file = Std(path)] { return ReadPage(file, options, templates); });
+    QFutureWatcher<PageRead> watcher;
     QEventLoop wait;
-    connect(&watcher, &QFutureWatcher<Page>::finished, &wait, &QEventLoop::quit);
+    connect(&watcher, &QFutureWatcher<PageRead>::finished, &wait, &QEventLoop::quit);
     connect(&progress, &QProgressDialog::canceled, &wait, &QEventLoop::quit);
     watcher.setFuture(job);
     if (!job.isFinished()) wait.exec(QEventLoop::ExcludeUserInputEvents);
@@ -747,7 +738,7 @@ bool MainWindow::ImportImages(const QStringList& paths) {
       problems << tr("Import cancelled at %1; the pages before it were imported").arg(QFileInfo(path).fileName());
       break;
     }
-    Page page = job.result();
+    PageRead page = job.result();
     for (const std::string& w : page.warnings) problems << Q(w);
     if (!page.figures) {
       problems << Q(page.figures.error());

@@ -32,6 +32,7 @@
 #include "main_window.h"
 #include "onion_skin_menu.h"
 #include "timeline_widget.h"
+#include "scan_pages.h"
 #include "synthetic.h"
 
 using namespace keysketch;
@@ -180,6 +181,28 @@ class AppTest : public QObject {
     QVERIFY(d->evaluation().keyframes[0].posed);
     QDir().mkpath(APP_TEST_ARTEFACT_DIR);
     QVERIFY(w.grab().save(APP_TEST_ARTEFACT_DIR "/stick_figure.png"));
+  }
+
+  // A scanned page of a stick figure imported into a new project: read for `stick` (after `human` fails to find
+  // its 15 dots) and posed on it, the project moved to it.
+  void aStickFigurePageImportsOntoTheStickTemplate() {
+    const Skeleton stick = testing::LoadBundled("stick");
+    Figure figure;  // stick's joint order; its left on the image's right
+    for (auto [x, y] : std::vector<std::pair<double, double>>{{300, 230}, {300, 110}, {300, 50},  {352, 168},
+                                                             {380, 232}, {248, 160}, {214, 112}, {332, 322},
+                                                             {338, 414}, {266, 320}, {248, 410}}) {
+      figure.joints_px.emplace_back(1240 + 5 * (x - 300), 1754 + 5 * (y - 230));
+    }
+    for (const Bone& bone : stick.bones) figure.bones.emplace_back(bone.parent_joint, bone.child_joint);
+    QTemporaryDir dir;
+    const QString page = dir.filePath("stick.jpg");
+    std::ofstream(Std(page), std::ios::binary) << testing::DrawPage({figure}, testing::PageStyle{}, 5).encoded;
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.SetBatch(true);
+    QVERIFY(w.ImportImages({page}));
+    QCOMPARE(w.document()->project().template_name, std::string("stick"));
+    QCOMPARE(static_cast<int>(w.document()->project().keyframes.size()), 1);
+    QVERIFY(w.document()->evaluation().keyframes[0].posed);
   }
 
   // Strokes drawn with the mouse make a figure that is labeled as the 3D pose it was projected from, and posed
