@@ -269,7 +269,7 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
   // What the tool does, in a corner.
   painter.setPen(QColor(110, 110, 110));
   const QString hint = tool_ == Tool::kDraw  ? tr("Draw: drag a stroke per bone or limb; corners become joints")
-                       : tool_ == Tool::kMove ? tr("Move: drag a joint")
+                       : tool_ == Tool::kMove ? tr("Move: drag a joint (onto another to merge them); click a bone to add a joint")
                                               : tr("Erase: click a stroke");
   painter.drawText(rect().adjusted(16, 14, -16, 0), Qt::AlignTop | Qt::AlignLeft,
                    hint + tr("  ·  right-click a joint: next labeling"));
@@ -406,6 +406,19 @@ void CanvasWidget::Press(const QPointF& at, Qt::MouseButton button, double press
   }
   if (tool_ == Tool::kMove) {
     dragged_joint_ = NearestJoint(current->figure, p, 1.5 * radius);
+    if (dragged_joint_ < 0) {
+      // A click on a bone adds a joint there (a limb drawn as one line gets its elbow).
+      const int bone = NearestBone(current->figure, p, radius);
+      if (bone < 0) return;
+      const int k = document_->current();
+      document_->Edit(tr("Add joint"), [&](io::Project& project) {
+        SplitBone(&project.keyframes[k], bone, p);
+        project.keyframes[k].labeling.reset();
+        return true;
+      });
+      update();
+      return;
+    }
     dragged_to_ = p;
     if (dragged_joint_ >= 0) setCursor(Qt::ClosedHandCursor);
     update();
@@ -436,14 +449,31 @@ void CanvasWidget::Release(const QPointF& at) {
     const Eigen::Vector2d to = ToPage(at);
     dragged_joint_ = -1;
     setCursor(Qt::OpenHandCursor);
-    document_->Edit(tr("Move joint"), [&](io::Project& project) {
-      Figure& figure = project.keyframes[k].figure;
+    // Dropped on another joint, the two are merged (a limb drawn from beside the joint it belongs to).
+    const int onto = [&] {
+      const Figure& figure = document_->project().keyframes[k].figure;
+      const double radius = 10 * WidgetToPageScale();
+      int nearest = -1;
       for (size_t j = 0; j < figure.joints_px.size(); ++j) {
-        if (static_cast<int>(j) != joint && (figure.joints_px[j] - to).norm() < 1) return false;  // onto another
+        const double d = (figure.joints_px[j] - to).norm();
+        if (static_cast<int>(j) != joint && d <= radius && (nearest < 0 || d < (figure.joints_px[nearest] - to).norm())) {
+          nearest = static_cast<int>(j);
+        }
       }
-      figure.joints_px[joint] = to;
-      return true;
-    });
+      return nearest;
+    }();
+    if (onto >= 0) {
+      document_->Edit(tr("Merge joints"), [&](io::Project& project) {
+        if (!MergeJoints(&project.keyframes[k], onto, joint)) return false;
+        project.keyframes[k].labeling.reset();
+        return true;
+      });
+    } else {
+      document_->Edit(tr("Move joint"), [&](io::Project& project) {
+        project.keyframes[k].figure.joints_px[joint] = to;
+        return true;
+      });
+    }
     update();
     return;
   }

@@ -1,7 +1,11 @@
 #include "figure_editing.h"
 
+#include "keysketch/core/check.h"
+
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 
 namespace keysketch::app {
@@ -29,7 +33,95 @@ void KeepCorners(const std::vector<Eigen::Vector2d>& points, size_t first, size_
   KeepCorners(points, at, last, tolerance, keep);
 }
 
+struct Loop {
+  Eigen::Vector2d centre;
+  double radius;
+};
+
+// A drawn circle: its ends meet, and it encloses a good share of the square on its extent (a stroke out and back
+// meets itself too, but encloses nothing).
+std::optional<Loop> AsLoop(const std::vector<Eigen::Vector2d>& points, const StrokeOptions& options) {
+  if (points.size() < 8) return std::nullopt;
+  Eigen::Vector2d low = points[0], high = points[0];
+  for (const Eigen::Vector2d& p : points) low = low.cwiseMin(p), high = high.cwiseMax(p);
+  const double extent = (high - low).norm();
+  if (extent < 3 * options.min_bone_px) return std::nullopt;
+  if ((points.front() - points.back()).norm() > std::max(options.snap_radius_px, 0.25 * extent)) return std::nullopt;
+  double area = 0;  // shoelace, and the area's centroid
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d& a = points[i];
+    const Eigen::Vector2d& b = points[(i + 1) % points.size()];
+    const double cross = a.x() * b.y() - b.x() * a.y();
+    area += cross / 2;
+    centroid += (a + b) * cross / 6;
+  }
+  // A circle encloses 0.39 of the square on its bounding box's diagonal, a flattened ellipse (1 : 3) 0.2.
+  if (std::abs(area) < 0.15 * extent * extent) return std::nullopt;
+  return Loop{centroid / area, std::sqrt(std::abs(area) / M_PI)};
+}
+
+std::vector<int> BonesAt(const Figure& figure) {
+  std::vector<int> count(figure.joints_px.size(), 0);
+  for (auto [a, b] : figure.bones) ++count[a], ++count[b];
+  return count;
+}
+
+// A head: a joint at the loop's centre, joined to the joint nearest its outline when one is near it.
+int AddHead(io::ProjectKeyframe* keyframe, const Loop& loop, const StrokeOptions& options) {
+  Figure& figure = keyframe->figure;
+  if (NearestJoint(figure, loop.centre, kCoincidentJointPx) >= 0) return 0;
+  int touched = -1;
+  double best = options.snap_radius_px;
+  for (size_t j = 0; j < figure.joints_px.size(); ++j) {
+    const double off_outline = std::abs((figure.joints_px[j] - loop.centre).norm() - loop.radius);
+    if (off_outline <= best) best = off_outline, touched = static_cast<int>(j);
+  }
+  const int head = static_cast<int>(figure.joints_px.size());
+  figure.joints_px.push_back(loop.centre);
+  if (touched < 0) return 1;  // drawn before the body: a joint of its own until a stroke joins it
+  int stroke = 0;
+  for (int s : keyframe->bone_strokes) stroke = std::max(stroke, s + 1);
+  figure.bones.emplace_back(touched, head);
+  keyframe->bone_strokes.push_back(stroke);
+  return 1;
+}
+
 }  // namespace
+
+int SplitBone(io::ProjectKeyframe* keyframe, int bone, const Eigen::Vector2d& at) {
+  Figure& figure = keyframe->figure;
+  KS_CHECK(bone >= 0 && bone < static_cast<int>(figure.bones.size()), "a bone of the keyframe");
+  const auto [a, b] = figure.bones[bone];
+  const Eigen::Vector2d pa = figure.joints_px[a], ab = figure.joints_px[b] - pa;
+  const double t = std::clamp((at - pa).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.1, 0.9);
+  const int joint = static_cast<int>(figure.joints_px.size());
+  figure.joints_px.push_back(pa + t * ab);
+  figure.bones[bone] = {a, joint};
+  figure.bones.emplace_back(joint, b);
+  keyframe->bone_strokes.push_back(keyframe->bone_strokes[bone]);
+  return joint;
+}
+
+bool MergeJoints(io::ProjectKeyframe* keyframe, int keep, int drop) {
+  Figure& figure = keyframe->figure;
+  const int n = static_cast<int>(figure.joints_px.size());
+  if (keep == drop || keep < 0 || drop < 0 || keep >= n || drop >= n) return false;
+  std::vector<std::pair<int, int>> bones;
+  std::vector<int> strokes;
+  std::set<std::pair<int, int>> seen;
+  auto renumber = [&](int j) { return j == drop ? (keep > drop ? keep - 1 : keep) : (j > drop ? j - 1 : j); };
+  for (size_t i = 0; i < figure.bones.size(); ++i) {
+    const int a = renumber(figure.bones[i].first), c = renumber(figure.bones[i].second);
+    if (a == c || !seen.insert(std::minmax(a, c)).second) continue;
+    bones.emplace_back(a, c);
+    strokes.push_back(keyframe->bone_strokes[i]);
+  }
+  figure.joints_px.erase(figure.joints_px.begin() + drop);
+  figure.bones = std::move(bones);
+  keyframe->bone_strokes = std::move(strokes);
+  return true;
+}
 
 std::vector<Eigen::Vector2d> StrokeCorners(const std::vector<Eigen::Vector2d>& points, double tolerance_px) {
   if (points.size() < 2) return points;
@@ -65,7 +157,9 @@ int NearestBone(const Figure& figure, const Eigen::Vector2d& point, double radiu
 }
 
 int AddStroke(io::ProjectKeyframe* keyframe, const std::vector<Eigen::Vector2d>& points, const StrokeOptions& options) {
+  if (std::optional<Loop> loop = AsLoop(points, options)) return AddHead(keyframe, *loop, options);
   Figure& figure = keyframe->figure;
+  const std::vector<int> bones_at = BonesAt(figure);
   std::vector<Eigen::Vector2d> corners = StrokeCorners(points, options.corner_tolerance_px);
   // Joint per corner: an existing joint nearby, else a new one (made only when a bone needs it).
   std::vector<int> chain;
@@ -76,7 +170,19 @@ int AddStroke(io::ProjectKeyframe* keyframe, const std::vector<Eigen::Vector2d>&
     // (a pelvis, a clavicle) can start at a joint and end just beside it.
     const Eigen::Vector2d& neighbour = corners[i == 0 ? std::min<size_t>(1, corners.size() - 1) : i - 1];
     const double radius = std::min(options.snap_radius_px, 0.4 * (c - neighbour).norm());
-    const int snapped = NearestJoint(figure, c, radius);
+    int snapped = NearestJoint(figure, c, radius);
+    const bool end = i == 0 || i + 1 == corners.size();
+    if (snapped < 0 && end) {
+      // A head drawn before the body is joined from as far as its outline would be.
+      const int lone = NearestJoint(figure, c, 3 * options.snap_radius_px);
+      if (lone >= 0 && lone < static_cast<int>(bones_at.size()) && bones_at[lone] == 0) snapped = lone;
+    }
+    if (snapped < 0 && i == 0) {
+      // A start on a bone's middle: the limb starts there (arms drawn from the body line). Only the start: a limb
+      // drawn out from the body may end beside another bone (a hand by the hip) without joining it.
+      const int bone = NearestBone(figure, c, radius);
+      if (bone >= 0) snapped = SplitBone(keyframe, bone, c);
+    }
     if (snapped >= 0) {
       if (chain.empty() || chain.back() != snapped) chain.push_back(snapped);
       continue;

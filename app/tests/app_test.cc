@@ -183,6 +183,93 @@ class AppTest : public QObject {
     QVERIFY(w.grab().save(APP_TEST_ARTEFACT_DIR "/stick_figure.png"));
   }
 
+  // The drawing rules people expect (issue 16), Qt-free: a circle is a head, a stroke from a bone's middle splits
+  // it, a joint can be added on a bone and two merged.
+  void strokesDrawAsPeopleDraw() {
+    using P = Eigen::Vector2d;
+    const StrokeOptions options;
+    auto circle = [](P centre, double r, double start_deg = 90) {
+      std::vector<P> points;
+      for (int i = 0; i <= 36; ++i) {
+        const double a = (start_deg + 10 * i) * M_PI / 180;
+        points.push_back(centre + r * P(std::cos(a), std::sin(a)));
+      }
+      return points;
+    };
+    {  // Body line, then a head circle drawn on its top end: one joint at the centre, a bone to the neck.
+      io::ProjectKeyframe k;
+      QCOMPARE(AddStroke(&k, {{300, 150}, {300, 350}}, options), 1);
+      QCOMPARE(AddStroke(&k, circle({300, 120}, 30), options), 1);
+      QCOMPARE(static_cast<int>(k.figure.joints_px.size()), 3);
+      QVERIFY((k.figure.joints_px[2] - P(300, 120)).norm() < 1.5);
+      QVERIFY(k.figure.bones.back() == std::make_pair(0, 2));
+      // A stroke out and back meets itself too, but is no circle.
+      io::ProjectKeyframe back;
+      QVERIFY(AddStroke(&back, {{100, 100}, {200, 100}, {300, 100}, {200, 101}, {110, 101}, {101, 100}, {100, 101},
+                                {100, 100}},
+                        options) >= 1);
+      QVERIFY(back.figure.joints_px.size() >= 2);
+    }
+    {  // The head first, then the body from below it: the body line joins the head's centre.
+      io::ProjectKeyframe k;
+      QCOMPARE(AddStroke(&k, circle({300, 120}, 30), options), 1);
+      QCOMPARE(static_cast<int>(k.figure.joints_px.size()), 1);
+      QVERIFY(k.figure.bones.empty());
+      QCOMPARE(AddStroke(&k, {{300, 152}, {300, 350}}, options), 1);
+      QCOMPARE(static_cast<int>(k.figure.joints_px.size()), 2);
+      QVERIFY(k.figure.bones[0] == std::make_pair(0, 1));
+    }
+    {  // An arm from the middle of the body line splits it there: a neck joint.
+      io::ProjectKeyframe k;
+      QCOMPARE(AddStroke(&k, {{300, 100}, {300, 400}}, options), 1);
+      QCOMPARE(AddStroke(&k, {{303, 160}, {380, 240}}, options), 1);
+      QCOMPARE(static_cast<int>(k.figure.joints_px.size()), 4);
+      QCOMPARE(static_cast<int>(k.figure.bones.size()), 3);
+      QVERIFY((k.figure.joints_px[2] - P(300, 160)).norm() < 1e-9);
+      QCOMPARE(k.bone_strokes, (std::vector<int>{0, 0, 1}));  // both halves are still the first stroke
+      QVERIFY(ValidateFigure(k.figure, "t").ok());
+      // A joint added on the arm, and merged away again.
+      const int elbow = SplitBone(&k, 2, {340, 200});
+      QCOMPARE(elbow, 4);
+      QCOMPARE(static_cast<int>(k.figure.bones.size()), 4);
+      QVERIFY(MergeJoints(&k, 3, elbow));
+      QCOMPARE(static_cast<int>(k.figure.joints_px.size()), 4);
+      QCOMPARE(static_cast<int>(k.figure.bones.size()), 3);
+      QVERIFY(ValidateFigure(k.figure, "t").ok());
+      QVERIFY(!MergeJoints(&k, 2, 2));
+    }
+  }
+
+  // The stick figure people draw, drawn with the mouse in their order: a head circle, one line down to the hips,
+  // both arms from the middle of that line, both legs from its end. It comes out as the 11 joints of `stick`,
+  // posed.
+  void aStickFigureDrawnHeadFirstWithTJunctionsIsPosed() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    using P = Eigen::Vector2d;
+    std::vector<P> head;
+    for (int i = 0; i <= 36; ++i) {
+      const double a = (90 + 10 * i) * M_PI / 180;
+      head.push_back(P(500, 200) + 40 * P(std::cos(a), std::sin(a)));
+    }
+    DrawStroke(w.canvas(), head);
+    DrawStroke(w.canvas(), {P(500, 242), P(500, 480)});
+    DrawStroke(w.canvas(), {P(500, 290), P(590, 380), P(620, 480)});
+    DrawStroke(w.canvas(), {P(500, 290), P(410, 370), P(360, 300)});
+    DrawStroke(w.canvas(), {P(500, 480), P(560, 640), P(570, 800)});
+    DrawStroke(w.canvas(), {P(500, 480), P(440, 640), P(420, 800)});
+    const io::ProjectKeyframe& drawn = w.document()->project().keyframes[0];
+    QCOMPARE(static_cast<int>(drawn.figure.joints_px.size()), 11);
+    QCOMPARE(w.document()->project().template_name, std::string("stick"));
+    const KeyframeResult& result = w.document()->evaluation().keyframes[0];
+    QVERIFY2(result.posed, result.problem.c_str());
+    QCOMPARE(w.document()->skeleton().joint_names[result.labeling()[0]], std::string("head"));
+    QDir().mkpath(APP_TEST_ARTEFACT_DIR);
+    QVERIFY(w.grab().save(APP_TEST_ARTEFACT_DIR "/stick_figure_by_habit.png"));
+  }
+
   // A scanned page of a stick figure imported into a new project: read for `stick` (after `human` fails to find
   // its 15 dots) and posed on it, the project moved to it.
   void aStickFigurePageImportsOntoTheStickTemplate() {
