@@ -8,6 +8,7 @@ add_executable(keysketch
   poses_command.cc
   reconstruct_command.cc
   scan_command.cc
+  template_command.cc
   report.cc
 )
 target_link_libraries(keysketch PRIVATE keysketch_scan keysketch_eval keysketch_io keysketch_solve keysketch_label CLI11::CLI11)

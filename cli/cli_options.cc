@@ -114,14 +114,18 @@ std::string TemplateChosen(const Skeleton& skeleton) {
   return "template `" + skeleton.name + "`: the one the drawings fit";
 }
 
+std::string AutoPriorPath(const std::string& template_name) {
+  std::string file = io::TemplateFilePath(template_name, TemplateDir());
+  if (file.size() > 5 && file.compare(file.size() - 5, 5, ".json") == 0) file.resize(file.size() - 5);
+  return file + ".prior.json";
+}
+
 Result<DirectionPrior> LoadPrior(const CommonOptions& options, const Skeleton& skeleton) {
   if (options.prior == "none") return DirectionPrior{};
   std::string path = options.prior;
   if (options.prior == "auto") {
-    const bool bundled = options.template_name.find('/') == std::string::npos &&
-                         options.template_name.find(".json") == std::string::npos;
-    path = TemplateDir() + "/" + options.template_name + ".prior.json";
-    if (!bundled || !std::filesystem::exists(path)) return DirectionPrior{};
+    path = AutoPriorPath(options.template_name);
+    if (!std::filesystem::exists(path)) return DirectionPrior{};
   }
   Result<DirectionPrior> prior = io::ReadPrior(path, skeleton);
   if (!prior) return Error{"--prior: " + prior.error()};
@@ -169,7 +173,7 @@ std::vector<std::string> CommonInputs(const CommonOptions& options) {
   for (const std::string& name : templates) inputs.push_back(io::TemplateFilePath(name, TemplateDir()));
   if (options.lengths != "template" && options.lengths != "longest") inputs.push_back(options.lengths);
   if (options.prior == "auto") {
-    for (const std::string& name : templates) inputs.push_back(TemplateDir() + "/" + name + ".prior.json");
+    for (const std::string& name : templates) inputs.push_back(AutoPriorPath(name));
   } else if (options.prior != "none") {
     inputs.push_back(options.prior);
   }

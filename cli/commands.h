@@ -22,5 +22,6 @@ Action RegisterReconstruct(CLI::App* app);
 Action RegisterEval(CLI::App* app);
 Action RegisterFitPrior(CLI::App* app);
 Action RegisterScan(CLI::App* app);
+Action RegisterTemplate(CLI::App* app);
 
 }  // namespace keysketch::cli

@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
   add(keysketch::cli::RegisterEval(&app));
   add(keysketch::cli::RegisterFitPrior(&app));
   add(keysketch::cli::RegisterScan(&app));
+  add(keysketch::cli::RegisterTemplate(&app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -17,15 +17,6 @@ using nlohmann::json;
 
 std::string Str(long long v) { return std::to_string(v); }
 
-// A bundled template's name: letters, digits, '_' and '-' only, so a project cannot point at an arbitrary file.
-bool IsTemplateName(const std::string& name) {
-  if (name.empty() || name.size() > 64) return false;
-  for (char c : name) {
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
-  }
-  return true;
-}
-
 // Two finite numbers [x, y] at `place`.
 bool ReadPoint(JsonReader& r, const json& xy, const std::string& place, Eigen::Vector2d* out) {
   if (!r.Array(xy, place)) return false;

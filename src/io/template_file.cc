@@ -1,7 +1,10 @@
 #include "keysketch/io/template_file.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <filesystem>
+#include <map>
 
 #include "keysketch/core/skeleton_builder.h"
 #include "keysketch/io/json_file.h"
@@ -267,6 +270,42 @@ Result<RawTemplate> ReadTemplate(const std::string& path) {
 
 std::string TemplateFilePath(const std::string& name_or_path, const std::string& template_dir) {
   return LooksLikePath(name_or_path) ? name_or_path : template_dir + "/" + name_or_path + ".json";
+}
+
+bool IsTemplateName(const std::string& name) {
+  if (name.empty() || name.size() > 64) return false;
+  for (char c : name) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  }
+  return true;
+}
+
+Result<std::string> TemplateWithLengths(const std::string& base_path, const std::string& name,
+                                        const std::string& description,
+                                        const std::map<std::string, double>& lengths) {
+  Result<std::string> base_text = ReadJsonText(base_path);
+  if (!base_text) return Error{base_text.error()};
+  // Ordered, so that the file reads as its base does.
+  nlohmann::ordered_json base = nlohmann::ordered_json::parse(*base_text, nullptr, false);
+  if (base.is_discarded() || !base.is_object() || !base["bones"].is_array()) {
+    return Error{base_path + ": not a template file"};
+  }
+  base["name"] = name;
+  base["description"] = description;
+  size_t set = 0;
+  for (auto& bone : base["bones"]) {
+    const auto it = bone.is_object() && bone["name"].is_string() ? lengths.find(bone["name"].get<std::string>())
+                                                                 : lengths.end();
+    if (it == lengths.end()) continue;
+    bone["length"] = it->second;
+    ++set;
+  }
+  if (set != lengths.size() || set != base["bones"].size()) {
+    return Error{base_path + ": /bones: not the bones the lengths were measured for"};
+  }
+  std::string text = base.dump(1) + "\n";
+  if (Result<RawTemplate> back = ParseTemplate(text, name); !back) return Error{back.error()};
+  return text;
 }
 
 std::vector<std::string> BundledTemplateNames(const std::string& template_dir) {

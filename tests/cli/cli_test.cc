@@ -15,7 +15,9 @@
 #include <utility>
 #include <vector>
 
+#include "keysketch/io/template_file.h"
 #include "run_keysketch.h"
+#include "synthetic.h"
 #include "temp_dir.h"
 
 namespace keysketch {
@@ -162,6 +164,74 @@ TEST(CliTest, StickFiguresReconstructAndExportAsAnAnimation) {
     EXPECT_NE(bvh.find(joint), std::string::npos) << joint;
   }
   EXPECT_EQ(bvh.find("clavicle"), std::string::npos) << "a stick figure has no collar bones";
+}
+
+// A template's rest pose drawn from the front, `px` pixels to the template unit, joints in reverse order (a
+// drawing's order is the drawer's).
+std::string RestDrawingText(const Skeleton& s, double px) {
+  std::vector<Eigen::Vector3d> at(s.joint_count(), Eigen::Vector3d::Zero());
+  for (size_t b = 0; b < s.bones.size(); ++b) {
+    at[s.bones[b].child_joint] = at[s.bones[b].parent_joint] + s.bones[b].rest_length * s.rest_pose.direction[b];
+  }
+  const int n = s.joint_count();
+  std::vector<std::pair<double, double>> joints;
+  for (int j = n - 1; j >= 0; --j) joints.emplace_back(500 + px * at[j].x(), 500 - px * at[j].y());
+  std::vector<std::pair<int, int>> bones;
+  for (const Bone& b : s.bones) bones.emplace_back(n - 1 - b.parent_joint, n - 1 - b.child_joint);
+  return FigureText(joints, bones);
+}
+
+// Issue 16, item 5: a character's template from one rest drawing. Drawn in `human`'s own rest pose, it gives
+// `human`'s lengths and exactly its limits, and its prior, so it poses drawings as `human` does.
+TEST(CliTest, TemplateFromARestDrawingOfHumansRestPose) {
+  testing::TempDir dir;
+  const Skeleton human = testing::LoadBundled("human");
+  dir.Write("rest.json", RestDrawingText(human, 333));
+  const Output o = Keysketch(dir, "template from-drawing rest.json -o hero.json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("wrote template `hero` (15 joints, from `human`) to hero.json"));
+  Result<Skeleton> hero = io::LoadSkeleton((dir.path() / "hero.json").string(), KEYSKETCH_TEMPLATE_DIR);
+  ASSERT_TRUE(hero) << hero.error();
+  EXPECT_EQ(hero->name, "hero");
+  ASSERT_EQ(hero->bone_count(), human.bone_count());
+  for (int b = 0; b < human.bone_count(); ++b) {
+    EXPECT_EQ(hero->bones[b].name, human.bones[b].name);
+    EXPECT_NEAR(hero->bones[b].rest_length / human.bones[b].rest_length, 1.0, 0.02) << human.bones[b].name;
+  }
+  const json made = json::parse(ReadText((dir.path() / "hero.json").string()));
+  const json bundled = json::parse(ReadText(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.json"));
+  EXPECT_EQ(made["limits"], bundled["limits"]);
+  EXPECT_EQ(made["frames"], bundled["frames"]);
+  EXPECT_EQ(made["rest_pose"], bundled["rest_pose"]);
+  // Its prior sits beside it and is found by --prior auto: the drawing poses as on `human`.
+  ASSERT_TRUE(fs::exists(dir.path() / "hero.prior.json"));
+  dir.Write("stand.json", HumanText());
+  const Output on_hero = Keysketch(dir, "poses --json -t hero.json stand.json");
+  const Output on_human = Keysketch(dir, "poses --json -t human stand.json");
+  ASSERT_EQ(on_hero.exit_code, 0) << on_hero.err;
+  ASSERT_EQ(on_human.exit_code, 0) << on_human.err;
+  const json a = json::parse(on_hero.out), b = json::parse(on_human.out);
+  EXPECT_EQ(a["bones"], b["bones"]);
+  EXPECT_EQ(a["valid_poses"], b["valid_poses"]);
+  EXPECT_EQ(a["labels"], b["labels"]);
+}
+
+TEST(CliTest, TemplateFromARestDrawingThatFitsNoTemplateSaysWhere) {
+  testing::TempDir dir;
+  const Skeleton stick = testing::LoadBundled("stick");
+  dir.Write("stick.json", RestDrawingText(stick, 300));
+  const Output made = Keysketch(dir, "template from-drawing stick.json -o mine.json --name my-stick");
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  EXPECT_THAT(made.out, HasSubstr("`my-stick` (11 joints, from `stick`)"));
+  // A tail: a joint more than any bundled template has on that limb.
+  auto joints = kHumanJoints;
+  auto bones = kHumanBones;
+  joints.emplace_back(500, 470);
+  bones.emplace_back(0, 15);
+  dir.Write("tail.json", FigureText(joints, bones));
+  const Output tail = Keysketch(dir, "template from-drawing tail.json -o tail-out.json");
+  ExpectOneLineError(tail, {"the drawings fit no template", "tail.json: "});
+  EXPECT_FALSE(fs::exists(dir.path() / "tail-out.json"));
 }
 
 TEST(CliTest, PinnedBone) {

@@ -1,6 +1,7 @@
 // Template files (docs/templates.md): JSON → RawTemplate → Skeleton.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,16 @@ Result<RawTemplate> ParseTemplate(const std::string& json_text, const std::strin
 // A template by name ("human": <template_dir>/human.json) or by path (anything containing '/' or ending in
 // .json), read and validated.
 Result<Skeleton> LoadSkeleton(const std::string& name_or_path, const std::string& template_dir);
+// A template's name: letters, digits, '_' and '-' only (at most 64), so that a name cannot point at another file.
+bool IsTemplateName(const std::string& name);
+
+// The template file at `base_path` made another character's: `name`, `description`, and each bone's length from
+// `lengths` (by bone name, every bone); joints, frames, limits and rest pose are kept as they are, in the base's
+// order. The text is checked by parsing it back.
+Result<std::string> TemplateWithLengths(const std::string& base_path, const std::string& name,
+                                        const std::string& description,
+                                        const std::map<std::string, double>& lengths);
+
 // The names of the templates in `template_dir` (NAME.json beside its optional NAME.prior.json), sorted.
 std::vector<std::string> BundledTemplateNames(const std::string& template_dir);
 // The file LoadSkeleton reads for `name_or_path`: the value itself when it is a path, else the bundled template.
