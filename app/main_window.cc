@@ -39,6 +39,7 @@
 #include "keysketch/io/gltf_export.h"
 #include "keysketch/io/inbetween.h"
 #include "keysketch/io/project_file.h"
+#include "keysketch/label/labeling.h"
 #include "keysketch/scan/scan.h"
 #include "onion_skin_menu.h"
 #include "page_reader.h"
@@ -369,6 +370,7 @@ void MainWindow::BuildActions() {
   QAction* later = add(keyframe, tr("Move &later"), QKeySequence(tr("Ctrl+]")), [this] {
     MoveKeyframe(document_.current(), document_.current() + 1);
   });
+  add(keyframe, tr("&Turn around (left and right swapped)"), QKeySequence(tr("T")), [this] { TurnAround(); });
   add(keyframe, tr("&Clear pinned bones"), QKeySequence(), [this] {
     const int k = document_.current();
     if (k < 0) return;
@@ -639,6 +641,24 @@ void MainWindow::MoveKeyframe(int from, int to) {
     return true;
   });
   document_.SetCurrent(to);
+}
+
+void MainWindow::TurnAround() {
+  const int k = document_.current();
+  if (k < 0 || !document_.evaluation().keyframes[k].posed) return;
+  const Keyframe& key = document_.evaluation().keyframes[k].keyframe;
+  const int turned = TurnedAroundIndex(document_.skeleton(), key.labelings, key.labeling);
+  if (turned < 0) {
+    ShowStatus(tr("Template %1 has no left and right to swap").arg(Q(document_.skeleton().name)));
+    return;
+  }
+  // The keyframes after it are labeled closest to it, so the turn carries on to them.
+  const Labeling labeling = key.labelings[turned];
+  document_.Edit(tr("Turn around"), [&](io::Project& p) {
+    p.keyframes[k].labeling = labeling;
+    p.keyframes[k].pins = TurnedAroundPins(document_.skeleton(), p.keyframes[k].pins);
+    return true;
+  });
 }
 
 void MainWindow::AdoptFlip(int bone) {

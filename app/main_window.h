@@ -57,6 +57,9 @@ class MainWindow : public QMainWindow {
   void NewKeyframe();
   // Adopts the suggestion flipping `bone` in the current keyframe: pins the bone to its flipped direction.
   void AdoptFlip(int bone);
+  // Keyframe › Turn around: the current keyframe's figure seen from behind — left and right swapped, depths
+  // reversed — in one undoable step.
+  void TurnAround();
 
   int frame() const { return frame_; }
   void SetFrame(int frame);

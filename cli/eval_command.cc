@@ -100,6 +100,8 @@ Action RegisterEval(CLI::App* app) {
       ->capture_default_str();
   command->add_option("--prior-weight", o->eval.scoring.prior_weight, "Weight of the learned prior")
       ->capture_default_str();
+  command->add_flag("!--no-turn-around", o->eval.turn_around,
+                    "The simulated user fixes a labeling with right-clicks only, never turning the figure around");
   command->add_option("--json", o->json, "Also write the report as JSON here");
   command->add_option("--markdown", o->markdown, "Also write the Markdown report here");
   command->add_flag("-q,--quiet", o->quiet, "No progress lines");

@@ -270,6 +270,26 @@ class AppTest : public QObject {
     QVERIFY(w.grab().save(APP_TEST_ARTEFACT_DIR "/stick_figure_by_habit.png"));
   }
 
+  // Keyframe › Turn around (T): the figure seen from behind, left and right swapped, in one undo step; the
+  // keyframes after it, labeled closest to it, turn with it.
+  void turnAroundSwapsLeftAndRightAndCarriesOn() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(ShowExample(w));
+    Document* d = w.document();
+    d->SetCurrent(0);
+    QCOMPARE(d->current(), 0);
+    const Skeleton& s = d->skeleton();
+    const Labeling first = d->evaluation().keyframes[0].labeling();
+    const Labeling second = d->evaluation().keyframes[1].labeling();
+    QTest::keyClick(&w, Qt::Key_T);
+    QCOMPARE(d->evaluation().keyframes[0].labeling(), TurnedAround(s, first));
+    QVERIFY(d->evaluation().keyframes[0].posed);
+    QCOMPARE(d->evaluation().keyframes[1].labeling(), TurnedAround(s, second));
+    QCOMPARE(d->undo_stack()->undoText(), QString("Turn around"));
+    d->undo_stack()->undo();
+    QCOMPARE(d->evaluation().keyframes[0].labeling(), first);
+  }
+
   // A scanned page of a stick figure imported into a new project: read for `stick` (after `human` fails to find
   // its 15 dots) and posed on it, the project moved to it.
   void aStickFigurePageImportsOntoTheStickTemplate() {

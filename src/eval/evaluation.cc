@@ -142,6 +142,7 @@ void Tally::Add(const Tally& o) {
   keyframes += o.keyframes;
   clicks += o.clicks;
   labeling_cycles += o.labeling_cycles;
+  turn_arounds += o.turn_arounds;
   mislabeled += o.mislabeled;
   default_right += o.default_right;
   truth_survived += o.truth_survived;
@@ -259,11 +260,24 @@ Result<EvaluationReport> RunEvaluation(const Skeleton& skeleton, EvaluationOptio
           }();
           if ((*labelings)[labeling] != identity) {
             ++t.mislabeled;
-            for (int cycles = 0; cycles < 8 && (*labelings)[labeling] != identity; ++cycles) {
-              int wrong = 0;
-              while ((*labelings)[labeling][wrong] == wrong) ++wrong;
-              labeling = NextLabelingNear(*labelings, labeling, wrong);
-              ++t.labeling_cycles;
+            // Right-clicks from a labeling until it is the true one (at most 8: the user gives up).
+            auto cycles_from = [&](int start) {
+              int cycles = 0;
+              for (int l = start; cycles < 8 && (*labelings)[l] != identity; ++cycles) {
+                int wrong = 0;
+                while ((*labelings)[l][wrong] == wrong) ++wrong;
+                l = NextLabelingNear(*labelings, l, wrong);
+              }
+              return cycles;
+            };
+            // The user turns the figure around first when that and the right-clicks after it are fewer actions.
+            const int plain = cycles_from(labeling);
+            const int turned = TurnedAroundIndex(skeleton, *labelings, labeling);
+            if (o.turn_around && turned >= 0 && 1 + cycles_from(turned) < plain) {
+              ++t.turn_arounds;
+              t.labeling_cycles += cycles_from(turned);
+            } else {
+              t.labeling_cycles += plain;
             }
           }
           // (The pose search ran on the drawing's joints in template order, which is the true labeling.)

@@ -132,4 +132,17 @@ int NextLabelingNear(const std::vector<Labeling>& labelings, int current, int fi
   return best;
 }
 
+Labeling TurnedAround(const Skeleton& skeleton, const Labeling& labeling) {
+  Labeling turned(labeling.size());
+  for (size_t j = 0; j < labeling.size(); ++j) turned[j] = skeleton.mirror_joint[labeling[j]];
+  return turned;
+}
+
+int TurnedAroundIndex(const Skeleton& skeleton, const std::vector<Labeling>& labelings, int current) {
+  const Labeling turned = TurnedAround(skeleton, labelings[current]);
+  if (turned == labelings[current]) return -1;  // a template without sides
+  const auto it = std::find(labelings.begin(), labelings.end(), turned);
+  return it == labelings.end() ? -1 : static_cast<int>(it - labelings.begin());
+}
+
 }  // namespace keysketch

@@ -28,6 +28,17 @@ PoseScore PinScore(Pin pin, int state) {
 
 }  // namespace
 
+BonePins TurnedAroundPins(const Skeleton& skeleton, const BonePins& pins) {
+  if (pins.empty()) return pins;
+  BonePins turned(pins.size(), Pin::kFree);
+  for (size_t b = 0; b < pins.size(); ++b) {
+    if (pins[b] == Pin::kFree) continue;
+    const int partner = skeleton.bone_into_joint[skeleton.mirror_joint[skeleton.bones[b].child_joint]];
+    turned[partner] = pins[b] == Pin::kToward ? Pin::kAway : Pin::kToward;
+  }
+  return turned;
+}
+
 Result<PoseSearch> PoseSearch::Create(const PoseModel& model) {
   const Skeleton& skeleton = model.skeleton();
   PoseSearch search(model);

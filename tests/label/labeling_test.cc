@@ -6,6 +6,7 @@
 #include <numeric>
 #include <random>
 
+#include "keysketch/solve/pose_search.h"
 #include "synthetic.h"
 
 namespace keysketch {
@@ -148,6 +149,52 @@ TEST(LabelingTest, QuadrupedTellsHeadFromTail) {
   Result<std::vector<Labeling>> labelings = EnumerateLabelings(dog, f, "dog");
   ASSERT_TRUE(labelings.ok()) << labelings.error();
   EXPECT_EQ(labelings->size(), 4u);  // front pair × hind pair; withers and pelvis never swap
+}
+
+}  // namespace
+}  // namespace keysketch
+
+namespace keysketch {
+namespace {
+
+// The other side's joint name: l_elbow ↔ r_elbow; a centre joint is itself.
+std::string OtherSide(const std::string& name) {
+  if (name.rfind("l_", 0) == 0) return "r_" + name.substr(2);
+  if (name.rfind("r_", 0) == 0) return "l_" + name.substr(2);
+  return name;
+}
+
+TEST(LabelingTest, TurningAroundSwapsEveryJointWithItsPartner) {
+  for (const char* name : {"human", "stick", "quadruped"}) {
+    SCOPED_TRACE(name);
+    const Skeleton s = LoadBundled(name);
+    std::mt19937 random(9);
+    const Figure f = Draw(s, testing::RandomPose(s, RestLengths(s), &random, 1.0), 300);
+    Result<std::vector<Labeling>> labelings = EnumerateLabelings(s, f, "figure");
+    ASSERT_TRUE(labelings.ok()) << labelings.error();
+    for (int current = 0; current < static_cast<int>(labelings->size()); ++current) {
+      const int turned = TurnedAroundIndex(s, *labelings, current);
+      ASSERT_GE(turned, 0);
+      ASSERT_NE(turned, current);
+      for (size_t j = 0; j < f.joints_px.size(); ++j) {
+        EXPECT_EQ(s.joint_names[(*labelings)[turned][j]], OtherSide(s.joint_names[(*labelings)[current][j]]));
+      }
+      EXPECT_EQ(TurnedAroundIndex(s, *labelings, turned), current) << "turning around twice is no turn";
+    }
+  }
+}
+
+TEST(LabelingTest, TurningAroundMovesEachPinToThePartnerBonePointingTheOtherWay) {
+  const Skeleton human = LoadBundled("human");
+  BonePins pins(human.bone_count(), Pin::kFree);
+  pins[human.FindBone("l_thigh")] = Pin::kToward;
+  pins[human.FindBone("spine")] = Pin::kAway;
+  const BonePins turned = TurnedAroundPins(human, pins);
+  EXPECT_EQ(turned[human.FindBone("r_thigh")], Pin::kAway);
+  EXPECT_EQ(turned[human.FindBone("l_thigh")], Pin::kFree);
+  EXPECT_EQ(turned[human.FindBone("spine")], Pin::kToward);
+  EXPECT_EQ(TurnedAroundPins(human, turned), pins);
+  EXPECT_TRUE(TurnedAroundPins(human, {}).empty());
 }
 
 }  // namespace

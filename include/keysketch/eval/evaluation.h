@@ -38,6 +38,7 @@ struct EvaluationOptions {
   // A bone-direction prior fitted, for each clip, to all the other clips (never to the clip it scores).
   bool learned_prior = true;
   bool optimize = true;        // optimize each view's chosen keyframes (docs/optimization.md), squashiness 0.3
+  bool turn_around = true;     // the simulated user may turn a figure around (one action) instead of right-clicks
   double click_gain = 0.005;   // a click must lower the error by this fraction of figure height
   double px_per_m = 250;       // drawing scale
   unsigned seed = 1;
@@ -51,6 +52,7 @@ struct Tally {
   int keyframes = 0;
   int clicks = 0;              // thumbnail clicks by the simulated user
   int labeling_cycles = 0;     // right-clicks where the default labeling was wrong
+  int turn_arounds = 0;        // whole-figure turn arounds (left and right swapped), one action each
   int mislabeled = 0;          // keyframes whose default labeling was wrong
   int default_right = 0;       // default pose right on every bone out of the image plane by more than 10°
   int truth_survived = 0;      // the true directions pass the joint limits

@@ -33,6 +33,12 @@ std::vector<Eigen::Vector2d> LabeledJoints(const Figure& figure, const Labeling&
 int ChooseLabeling(const Skeleton& skeleton, const Figure& figure, const std::vector<Labeling>& labelings,
                    const std::vector<Eigen::Vector2d>* previous);
 
+// The figure turned around: every joint given its left/right partner (left and right swapped, as the same lines
+// drawn by a figure seen from behind). The template's mirror is an automorphism of its tree, so this is a labeling
+// too. TurnedAroundIndex: its index in `labelings`, or -1 when it was not enumerated.
+Labeling TurnedAround(const Skeleton& skeleton, const Labeling& labeling);
+int TurnedAroundIndex(const Skeleton& skeleton, const std::vector<Labeling>& labelings, int current);
+
 // The labeling to cycle to from `current` when the user asks near figure joint `figure_joint`: among the
 // labelings giving that joint a different template joint, the one changing the fewest joints (ties: next in
 // order after `current`). Returns `current` when no labeling differs there.

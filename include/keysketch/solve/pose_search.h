@@ -20,6 +20,10 @@ namespace keysketch {
 enum class Pin : int8_t { kFree = -1, kAway = 0, kToward = 1 };
 using BonePins = std::vector<Pin>;
 
+// The pins of a figure turned around (labeling.h's TurnedAround): each pinned bone's pin moves to its left/right
+// partner, pointing the other way (the same stroke, seen from behind).
+BonePins TurnedAroundPins(const Skeleton& skeleton, const BonePins& pins);
+
 // More torso bones than this would make 2^k too large; such a template is rejected.
 inline constexpr int kMaxTorsoBones = 16;
 
