@@ -9,16 +9,20 @@
 namespace keysketch::scan::internal {
 namespace {
 
-// True when the band from a to b (half-width h) holds one 8-connected piece of ink from end to end. The band is
-// resampled into a straight strip, one pixel per step along the segment and across it.
-bool BandConnected(const cv::Mat& ink, cv::Point2d a, cv::Point2d b, double h) {
+// True when the band from a to b (half-width h) holds one 8-connected piece of ink from end to end, once gaps
+// along it of up to `max_gap` pixels are closed (a pencil line fading, a ballpoint skipping) — as long as they are
+// under a quarter of the band's length together. The band is resampled into a straight strip, one pixel per step along
+// the segment and across it.
+bool BandConnected(const cv::Mat& ink, cv::Point2d a, cv::Point2d b, double h, double max_gap) {
   const cv::Point2d along = b - a;
   const double length = std::hypot(along.x, along.y);
   if (length < 1) return false;
   const cv::Point2d u = along / length, n(-u.y, u.x);
   const int cols = static_cast<int>(std::ceil(length)) + 1;
   const int half = static_cast<int>(std::ceil(h));
+  const int gap_allowed = static_cast<int>(std::floor(max_gap));
   cv::Mat strip(2 * half + 1, cols, CV_8U);
+  int gap = 0, gaps = 0;
   for (int i = 0; i < cols; ++i) {
     const cv::Point2d c = a + u * std::min<double>(i, length);
     bool any = false;
@@ -29,7 +33,14 @@ bool BandConnected(const cv::Mat& ink, cv::Point2d a, cv::Point2d b, double h) {
       strip.at<unsigned char>(j + half, i) = on ? 255 : 0;
       any |= on;
     }
-    if (!any) return false;  // a gap across the whole band: no bone (most pairs stop here)
+    gap = any ? 0 : gap + 1;
+    gaps += any ? 0 : 1;
+    // A gap across the whole band longer than a stroke's skip: no bone (most pairs stop here).
+    if (gap > gap_allowed || 4 * gaps > cols) return false;
+  }
+  if (gaps > 0) {  // close the gaps along the band, not across it
+    cv::morphologyEx(strip, strip, cv::MORPH_CLOSE,
+                     cv::getStructuringElement(cv::MORPH_RECT, cv::Size(gap_allowed + 2, 1)));
   }
   cv::Mat labels;
   cv::connectedComponents(strip, labels, 8, CV_32S);
@@ -40,7 +51,7 @@ bool BandConnected(const cv::Mat& ink, cv::Point2d a, cv::Point2d b, double h) {
 }  // namespace
 
 std::vector<std::pair<int, int>> FindBones(const cv::Mat& ink, const std::vector<cv::Point2d>& centres_px,
-                                           double band_half_px) {
+                                           double band_half_px, double max_gap_px) {
   struct Edge {
     double length;
     int a, b;
@@ -49,7 +60,7 @@ std::vector<std::pair<int, int>> FindBones(const cv::Mat& ink, const std::vector
   const int n = static_cast<int>(centres_px.size());
   for (int a = 0; a < n; ++a) {
     for (int b = a + 1; b < n; ++b) {
-      if (BandConnected(ink, centres_px[a], centres_px[b], band_half_px)) {
+      if (BandConnected(ink, centres_px[a], centres_px[b], band_half_px, max_gap_px)) {
         const cv::Point2d d = centres_px[b] - centres_px[a];
         edges.push_back({std::hypot(d.x, d.y), a, b});
       }

@@ -62,6 +62,11 @@ std::string DebugPicturePng(const cv::Mat& page, const cv::Mat& ink, const std::
     cv::putText(picture, std::to_string(f + 1), box.tl() + cv::Point(0, -static_cast<int>(4 * unit)),
                 cv::FONT_HERSHEY_SIMPLEX, 0.8 * unit, colour, thick, cv::LINE_AA);
     for (const auto& [a, b] : fig.bones) cv::line(picture, at(fig.joints[a]), at(fig.joints[b]), colour, thick, cv::LINE_AA);
+    for (const Bridge& gap : fig.bridges) {  // gaps closed in the ink, ringed in orange so they are easy to find
+      cv::line(picture, at(gap.from), at(gap.to), cv::Scalar(0, 140, 255), 2 * thick, cv::LINE_AA);
+      cv::circle(picture, (at(gap.from) + at(gap.to)) * 0.5, static_cast<int>(std::lround(8 * unit)),
+                 cv::Scalar(0, 140, 255), thick, cv::LINE_AA);
+    }
     for (size_t j = 0; j < fig.joints.size(); ++j) {
       const cv::Point2d p = at(fig.joints[j]);
       cv::circle(picture, p, static_cast<int>(std::lround(3 * unit)), cv::Scalar(0, 0, 230), cv::FILLED, cv::LINE_AA);

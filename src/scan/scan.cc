@@ -93,9 +93,21 @@ std::string RunsOffThePage(const internal::InkGroup& group, const internal::Join
 }
 
 // Reads one group of ink as a figure into `fig`; empty when it worked, else why not (naming `place`).
-std::string ReadGroup(const internal::InkGroup& group, cv::Size page, const std::string& place,
+std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std::string& place,
                       const ScanOptions& options, Found* fig, Figure* figure) {
-  fig->box = group.box;
+  fig->box = drawn.box;
+  // A stroke that fades or skips for a few pixels is closed where its pieces line up: gaps up to 3% of the
+  // figure's size (docs/scanning.md).
+  internal::InkGroup group = drawn;
+  const double max_gap = 0.03 * std::max(group.box.width, group.box.height);
+  if (group.pieces > 1) {
+    group.ink = drawn.ink.clone();
+    for (const internal::Bridge& b : internal::BridgeGaps(&group.ink, max_gap)) {
+      fig->bridges.push_back({b.from + cv::Point2d(group.box.tl()), b.to + cv::Point2d(group.box.tl())});
+    }
+    cv::Mat labels;
+    group.pieces = cv::connectedComponents(group.ink, labels, 8, CV_32S) - 1;
+  }
   const internal::JointRegions regions = internal::FindJointsByDistance(group.ink, options.joint_count);
   for (const cv::Point2d& c : regions.centres_px) fig->joints.push_back(c + cv::Point2d(group.box.tl()));
   // Checked first: without dots, every other message would be a consequence of it.
@@ -105,7 +117,8 @@ std::string ReadGroup(const internal::InkGroup& group, cv::Size page, const std:
   }
   if (group.pieces > 1) {
     return place + ": the figure is in " + std::to_string(group.pieces) +
-           " pieces of ink; every bone must be one unbroken line";
+           " pieces of ink; every bone must be one unbroken line" +
+           (fig->bridges.empty() ? std::string() : " (" + std::to_string(fig->bridges.size()) + " short gaps were closed)");
   }
   if (!regions.ok) {
     return place + ": found " + std::to_string(regions.count) + " joint regions, template `" +
@@ -116,7 +129,10 @@ std::string ReadGroup(const internal::InkGroup& group, cv::Size page, const std:
       return place + ": a line runs into the page's edge at " + where + ": the figure is cut off";
     }
   }
-  fig->bones = internal::FindBones(group.ink, regions.centres_px, std::max(3.0, regions.threshold_px));
+  // Gaps along a bone are closed only in a figure whose strokes were seen to break: an unbroken drawing keeps the
+  // strict test, where joints drawn close together (a hand by the hip) are never joined across paper.
+  fig->bones = internal::FindBones(group.ink, regions.centres_px, std::max(3.0, regions.threshold_px),
+                                   drawn.pieces > 1 ? max_gap : 0);
   for (const cv::Point2d& p : fig->joints) figure->joints_px.emplace_back(p.x, p.y);
   figure->bones = fig->bones;
   if (figure->bones.size() + 1 != figure->joints_px.size()) {
@@ -145,6 +161,9 @@ Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& 
                             : warnings.front() + "; no other ink found";
     if (!borders.empty()) warnings.erase(warnings.begin());
   }
+  // Each figure is read or refused on its own: one bad figure on a sheet does not lose the good ones. The page
+  // fails only when none reads, with the first figure's reason (a figure inside the page before edge ink).
+  std::string first_failure;
   for (size_t g = 0; g < groups.size() && error.empty(); ++g) {
     const std::string place = name + ": " + Place(groups[g].box, static_cast<int>(g), static_cast<int>(groups.size()));
     Found fig;
@@ -153,17 +172,22 @@ Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& 
     if (why.empty()) {
       figures.push_back(std::move(figure));
     } else if (groups[g].touches_edge) {
-      // Edge ink may be a figure cut off by the page or something that is not a figure: the page's other figures
-      // are still read, and this one is reported, not lost.
+      // Edge ink may be a figure cut off by the page or something that is not a figure: reported, not lost.
       warnings.push_back(why + "; it touches the page's edge and is not read");
     } else {
-      error = why;
+      warnings.push_back(why + "; it is not read");
+      if (first_failure.empty()) first_failure = why;
     }
     found.push_back(std::move(fig));
   }
-  if (error.empty() && figures.empty()) {  // only edge ink that could not be read: that is the page's error
-    error = name + ": no figure found; " + warnings.back().substr(name.size() + 2);
-    warnings.pop_back();
+  if (error.empty() && figures.empty()) {
+    if (!first_failure.empty()) {
+      error = first_failure;
+      warnings.erase(std::find(warnings.begin(), warnings.end(), first_failure + "; it is not read"));
+    } else {  // only edge ink that could not be read: that is the page's error
+      error = name + ": no figure found; " + warnings.back().substr(name.size() + 2);
+      warnings.pop_back();
+    }
   }
   if (!options.debug_path.empty()) {
     const std::string written = WriteDebug(page, ink, found, options, error.empty() ? "" : error.substr(name.size() + 2));

@@ -46,6 +46,18 @@ struct InkGroup {
 // in reading order: rows top to bottom, by x within a row.
 std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* borders = nullptr);
 
+// A gap closed between two pieces of one figure's ink: page pixels (or crop pixels, as the caller's ink is).
+struct Bridge {
+  cv::Point2d from, to;
+};
+
+// Closes the gaps where a pencil or ballpoint stroke fades or skips: repeatedly joins the two pieces of `ink`
+// (255 ink) with the shortest gap that is at most `max_gap_px` and at most eight stroke widths long, when both ends
+// point along the gap (each piece's ink near its end runs within 35° of the gap's direction and lies behind the
+// end, not beside it; a round dot may be met from any side, by a line's end: two dots are never joined). The gap is drawn in at the stroke's width. Returns the
+// bridges made, in crop pixels; `ink` keeps its other pieces apart.
+std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px);
+
 // Joint dots of one figure's ink.
 struct JointRegions {
   std::vector<cv::Point2d> centres_px;  // region centroids, crop pixels
@@ -75,10 +87,11 @@ JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count);
 JointRegions FindJointsByErosion(const cv::Mat& ink, int joint_count);
 
 // Bones between joint centres (crop pixels): a pair is joined when the band of half-width `band_half_px` from one
-// centre to the other holds one 8-connected piece of ink joining them; then the longest edge of every cycle is
-// removed (a minimum spanning forest), which drops the spans over collinear joints.
+// centre to the other holds one 8-connected piece of ink joining them, gaps along the band of up to `max_gap_px`
+// closed (together under a quarter of its length); then the longest edge of every cycle is removed (a minimum spanning
+// forest), which drops the spans over collinear joints.
 std::vector<std::pair<int, int>> FindBones(const cv::Mat& ink, const std::vector<cv::Point2d>& centres_px,
-                                           double band_half_px);
+                                           double band_half_px, double max_gap_px = 0);
 
 // A page seen in perspective: its corners in the photo (top-left, top-right, bottom-right, bottom-left) and the
 // size of the rectangle it is mapped to (the mean lengths of opposite sides; taken as √2, A4's, when within 12% of it).
@@ -101,6 +114,7 @@ struct FoundFigure {
   cv::Rect box;
   std::vector<cv::Point2d> joints;  // page pixels
   std::vector<std::pair<int, int>> bones;
+  std::vector<Bridge> bridges;  // page pixels: gaps closed in its ink (drawn in orange)
   bool ok = false;  // read as a figure; else drawn in red
 };
 

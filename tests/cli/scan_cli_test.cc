@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include "keysketch/io/figure_file.h"
@@ -21,6 +23,7 @@
 namespace keysketch {
 namespace {
 
+namespace fs = std::filesystem;
 using namespace cli_testing;
 using nlohmann::json;
 using ::testing::HasSubstr;
@@ -160,6 +163,78 @@ TEST(ScanCli, AStickFigurePageIsReadWithTheStickTemplate) {
   const Output human = Keysketch(dir, "scan -t human stick.jpg");
   EXPECT_NE(human.exit_code, 0);
   EXPECT_THAT(human.err, HasSubstr("human"));
+}
+
+// Issue 15: pages as users bring them, in styles the reader was not built around (../shared/data/pages, with
+// their truth). Each must read to its truth: every joint within 5 px of its dot's centre (0.4 mm at 300 dpi; a
+// smudged pencil dot's ink centroid moves) and 1.5 px on average, the bones the truth's.
+// The refuse page (two dots drawn over each other) must be refused.
+struct SharedPage {
+  std::string image;
+  std::string extra_args;
+};
+
+void ExpectSharedPageReadsToTruth(const SharedPage& page) {
+  const std::string folder = std::string(KEYSKETCH_SHARED_DATA_DIR) + "/pages/";
+  const std::string image = folder + page.image;
+  if (!fs::exists(image)) GTEST_SKIP() << image << " is absent: the shared pages are not here (../shared/data)";
+  const std::string stem = page.image.substr(0, page.image.rfind('.'));
+  const json truth = json::parse(ReadText(folder + stem + ".json"));
+  testing::TempDir dir;
+  const Output o = Keysketch(dir, "scan -t human " + page.extra_args + " " + Quoted(image) + " -o fig.json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const size_t count = truth["figures"].size();
+  for (size_t k = 0; k < count; ++k) {
+    const std::string file = count == 1 ? "fig.json" : "fig-" + std::to_string(k + 1) + ".json";
+    Result<Figure> found = io::ReadFigure((dir.path() / file).string());
+    ASSERT_TRUE(found) << found.error();
+    const json& figure = truth["figures"][k];
+    std::vector<std::string> names;
+    double sum = 0;
+    for (const Eigen::Vector2d& p : found->joints_px) {
+      std::string nearest;
+      double best = 1e18;
+      for (const auto& [name, xy] : figure["joints"].items()) {
+        const double d = (p - Eigen::Vector2d(xy[0].get<double>(), xy[1].get<double>())).norm();
+        if (d < best) best = d, nearest = name;
+      }
+      EXPECT_LT(best, 5.0) << page.image << " figure " << k + 1 << ": a joint found " << best << " px from any dot";
+      sum += best;
+      names.push_back(nearest);
+    }
+    EXPECT_LT(sum / std::max<size_t>(1, names.size()), 1.5) << page.image << " figure " << k + 1;
+    std::set<std::set<std::string>> bones, true_bones;
+    for (auto [a, b] : found->bones) bones.insert({names[a], names[b]});
+    for (const auto& b : figure["bones"]) true_bones.insert({b[0].get<std::string>(), b[1].get<std::string>()});
+    EXPECT_EQ(bones, true_bones) << page.image << " figure " << k + 1;
+  }
+}
+
+TEST(ScanCli, SoftPencilWithBrokenStrokesReadsToItsTruth) { ExpectSharedPageReadsToTruth({"pencil.png", ""}); }
+TEST(ScanCli, FeltTipPhonePhotoReadsToItsTruth) { ExpectSharedPageReadsToTruth({"marker-photo.jpg", ""}); }
+TEST(ScanCli, RedInkOverPencilReadsToItsTruth) { ExpectSharedPageReadsToTruth({"ink-over-pencil.png", "--ink red"}); }
+
+TEST(ScanCli, TwoDotsDrawnOverEachOtherAreRefused) {
+  const std::string image = std::string(KEYSKETCH_SHARED_DATA_DIR) + "/pages/ballpoint-ruled-refuse.png";
+  if (!fs::exists(image)) GTEST_SKIP() << image << " is absent: the shared pages are not here (../shared/data)";
+  testing::TempDir dir;
+  const Output o = Keysketch(dir, "scan -t human " + Quoted(image) + " -o fig.json");
+  ExpectOneLineError(o, {"ballpoint-ruled-refuse.png: ", "found 13 joint regions, template `human` has 15"});
+  EXPECT_FALSE(fs::exists(dir.path() / "fig.json"));
+}
+
+// A sheet where one figure cannot be read keeps the others: each is read or refused on its own, with a warning
+// naming the one refused (the pencil sheet's last two figures are drawn too close to be told apart).
+TEST(ScanCli, ASheetWithAnUnreadableFigureKeepsTheOthers) {
+  const std::string image = std::string(KEYSKETCH_SHARED_DATA_DIR) + "/pages/pencil-sheet.png";
+  if (!fs::exists(image)) GTEST_SKIP() << image << " is absent: the shared pages are not here (../shared/data)";
+  testing::TempDir dir;
+  const Output o = Keysketch(dir, "scan -t human " + Quoted(image) + " -o fig.json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.err, HasSubstr("keysketch: warning: "));
+  EXPECT_THAT(o.err, HasSubstr("; it is not read"));
+  EXPECT_THAT(o.out, HasSubstr("pencil-sheet.png#1: 15 joints, 14 bones -> fig-1.json"));
+  EXPECT_THAT(o.out, HasSubstr("pencil-sheet.png#2: 15 joints, 14 bones -> fig-2.json"));
 }
 
 TEST(ScanCli, ReadsAnExamplePageToItsTruth) {

@@ -312,6 +312,69 @@ TEST(Scan, FigureInTwoPieces) {
   EXPECT_THAT(found.error(), HasSubstr("in 2 pieces of ink"));
 }
 
+// `page` (PNG) with paper painted over the middle of bones `bones` of `truth` by a disc `gap_px` across: strokes
+// that fade or skip there.
+std::string WithGaps(const std::string& page, const Figure& truth, const std::vector<int>& bones, double gap_px) {
+  cv::Mat image = cv::imdecode(std::vector<unsigned char>(page.begin(), page.end()), cv::IMREAD_COLOR);
+  for (int b : bones) {
+    const auto [i, j] = truth.bones[b];
+    const Eigen::Vector2d mid = 0.5 * (truth.joints_px[i] + truth.joints_px[j]);
+    cv::circle(image, cv::Point(static_cast<int>(mid.x()), static_cast<int>(mid.y())), static_cast<int>(gap_px / 2),
+               cv::Scalar(250, 250, 250), cv::FILLED);
+  }
+  std::vector<unsigned char> png;
+  cv::imencode(".png", image, png);
+  return std::string(png.begin(), png.end());
+}
+
+// Issue 15, item 1: gaps where a stroke fades (here 1.5% of the figure's height, in three bones) are bridged and
+// the figure reads as drawn; a gap of 6% is a figure in pieces, not a faded stroke, and is refused.
+TEST(Scan, ShortGapsInStrokesAreBridgedLongOnesAreNot) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;
+  style.effects = false;
+  style.jpeg = false;
+  const Figure figure = Standing(human, 1500, {1240, 1754});
+  const DrawnPage page = DrawPage({figure}, style, 3);
+  const std::vector<int> bones = {0, 9, 12};  // the spine, a thigh, a shin: long bones, where strokes fade
+  scan::ScanOptions options = HumanOptions(human);
+  auto bridged = scan::ScanImageBytes(WithGaps(page.encoded, page.truth[0], bones, 22), "faded.png", options);
+  ASSERT_TRUE(bridged) << bridged.error();
+  ASSERT_EQ(bridged->size(), 1u);
+  const Comparison c = Compare(human, (*bridged)[0], page.truth[0]);
+  EXPECT_TRUE(c.topology);
+  EXPECT_TRUE(c.labeling);
+  EXPECT_LT(c.sum_error_px / c.joints, 1.0);
+  auto apart = scan::ScanImageBytes(WithGaps(page.encoded, page.truth[0], bones, 90), "apart.png", options);
+  ASSERT_FALSE(apart);
+  EXPECT_THAT(apart.error(), HasSubstr("pieces of ink"));
+}
+
+// Issue 15, item 4: on a sheet each figure is read or refused on its own. One figure drawn in two pieces is a
+// warning naming it; the other two are read.
+TEST(Scan, ASheetKeepsItsGoodFiguresWhenOneIsRefused) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;  // A4 landscape, three figures across
+  style.width_px = 3508;
+  style.height_px = 2480;
+  std::vector<Figure> figures = {Standing(human, 1300, {600, 1240}, 3), Standing(human, 1300, {1754, 1240}, 4),
+                                 Standing(human, 1300, {2900, 1240}, 5)};
+  figures[1].bones.erase(figures[1].bones.begin() + 4);  // its left forearm is not drawn
+  const DrawnPage page = DrawPage(figures, style, 9);
+  std::vector<std::string> warnings;
+  scan::ScanOptions options = HumanOptions(human);
+  options.warnings = &warnings;
+  auto found = scan::ScanImageBytes(page.encoded, "sheet.jpg", options);
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 2u);
+  EXPECT_TRUE(Compare(human, (*found)[0], page.truth[0]).labeling);
+  EXPECT_TRUE(Compare(human, (*found)[1], page.truth[2]).labeling);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_THAT(warnings[0], ::testing::StartsWith("sheet.jpg: figure 2 of 3 (x "));
+  EXPECT_THAT(warnings[0], HasSubstr("in 2 pieces of ink"));
+  EXPECT_THAT(warnings[0], ::testing::EndsWith("; it is not read"));
+}
+
 // `figure` moved right so that its rightmost joint is at x = `right_px`.
 Figure ShiftedRight(Figure figure, double right_px) {
   double right = -1e9;

@@ -1,0 +1,124 @@
+// Bridging broken strokes (scan_internal.h, BridgeGaps).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+
+#include "scan_internal.h"
+
+namespace keysketch::scan::internal {
+namespace {
+
+// The stroke's width: four times the median depth of ink pixels (along a line of width w the depths run evenly
+// from 0 to w/2; the dots are a small share of a figure's ink).
+double StrokeWidth(const cv::Mat& ink) {
+  cv::Mat padded;
+  cv::copyMakeBorder(ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  const cv::Mat depth = DistanceToPaper(padded);
+  std::vector<float> depths;
+  for (int y = 1; y + 1 < padded.rows; ++y) {
+    const unsigned char* m = padded.ptr<unsigned char>(y);
+    const float* d = depth.ptr<float>(y);
+    for (int x = 1; x + 1 < padded.cols; ++x) {
+      if (m[x]) depths.push_back(d[x]);
+    }
+  }
+  if (depths.empty()) return 1;
+  std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
+  return std::max(1.0, 4.0 * depths[depths.size() / 2]);
+}
+
+enum class End { kAlong, kRound, kNot };
+
+// Does the piece's ink near `end` run along `direction` (unit, pointing away from the piece) and lie behind it?
+// A round blob (a joint dot) may be met from any side.
+End EndKind(const cv::Mat& labels, int piece, const cv::Point& end, const cv::Point2d& direction, double radius) {
+  const int r = static_cast<int>(std::ceil(radius));
+  cv::Point2d mean(0, 0);
+  std::vector<cv::Point2d> near;
+  for (int y = std::max(0, end.y - r); y <= std::min(labels.rows - 1, end.y + r); ++y) {
+    const int* l = labels.ptr<int>(y);
+    for (int x = std::max(0, end.x - r); x <= std::min(labels.cols - 1, end.x + r); ++x) {
+      if (l[x] != piece) continue;
+      const cv::Point2d p(x - end.x, y - end.y);
+      if (p.dot(p) > radius * radius) continue;
+      near.push_back(p);
+      mean += p;
+    }
+  }
+  if (near.size() < 3) return End::kRound;  // a speck at the end: nothing to say
+  mean *= 1.0 / static_cast<double>(near.size());
+  double xx = 0, xy = 0, yy = 0;
+  for (const cv::Point2d& p : near) {
+    const cv::Point2d q = p - mean;
+    xx += q.x * q.x, xy += q.x * q.y, yy += q.y * q.y;
+  }
+  // Principal axis of the ink near the end, and how much longer than wide it is.
+  const double trace = xx + yy, det = xx * yy - xy * xy;
+  const double gap = std::sqrt(std::max(0.0, trace * trace / 4 - det));
+  const double major = trace / 2 + gap, minor = trace / 2 - gap;
+  if (major < 4 * std::max(minor, 1e-9)) return End::kRound;  // a dot
+  const double angle = 0.5 * std::atan2(2 * xy, xx - yy);
+  const cv::Point2d axis(std::cos(angle), std::sin(angle));
+  const bool along = std::abs(axis.dot(direction)) >= std::cos(35 * M_PI / 180) && mean.dot(direction) < 0;
+  return along ? End::kAlong : End::kNot;
+}
+
+}  // namespace
+
+std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px) {
+  std::vector<Bridge> bridges;
+  const double width = StrokeWidth(*ink);
+  const double longest = std::min(max_gap_px, 8 * width);
+  for (int round = 0; round < 32; ++round) {
+    cv::Mat labels;
+    const int count = cv::connectedComponents(*ink, labels, 8, CV_32S);
+    if (count <= 2) break;  // background and one piece
+    struct Candidate {
+      double gap = std::numeric_limits<double>::max();
+      cv::Point a, b;
+    } best;
+    for (int piece = 1; piece < count; ++piece) {
+      // Every pixel's distance to this piece, and which of its pixels is nearest.
+      const cv::Mat not_piece = labels != piece;
+      cv::Mat distance, nearest;
+      cv::distanceTransform(not_piece, distance, nearest, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
+      std::vector<cv::Point> piece_pixels;  // DIST_LABEL_PIXEL numbers the zero pixels in raster order from 1
+      for (int y = 0; y < labels.rows; ++y) {
+        const int* l = labels.ptr<int>(y);
+        for (int x = 0; x < labels.cols; ++x) {
+          if (l[x] == piece) piece_pixels.emplace_back(x, y);
+        }
+      }
+      // Each later piece's pixel nearest to this one: the two ends of a gap, when it is a gap.
+      std::vector<float> closest(count, std::numeric_limits<float>::max());
+      std::vector<cv::Point> at(count);
+      for (int y = 0; y < labels.rows; ++y) {
+        const int* l = labels.ptr<int>(y);
+        const float* d = distance.ptr<float>(y);
+        for (int x = 0; x < labels.cols; ++x) {
+          if (l[x] > piece && d[x] < closest[l[x]]) closest[l[x]] = d[x], at[l[x]] = {x, y};
+        }
+      }
+      for (int other = piece + 1; other < count; ++other) {
+        if (closest[other] > longest || closest[other] >= best.gap) continue;
+        const cv::Point a = at[other];
+        const int k = nearest.at<int>(a) - 1;
+        if (k < 0 || k >= static_cast<int>(piece_pixels.size())) continue;
+        const cv::Point b = piece_pixels[k];
+        const cv::Point2d along = cv::Point2d(b - a) * (1.0 / std::max(1e-9, cv::norm(b - a)));
+        const double reach = std::max(3 * width, static_cast<double>(closest[other]));
+        // A line's end meets a line or a dot; two dots apart are two joints, not a faded stroke.
+        const End at_a = EndKind(labels, other, a, along, reach), at_b = EndKind(labels, piece, b, -along, reach);
+        if (at_a == End::kNot || at_b == End::kNot || (at_a == End::kRound && at_b == End::kRound)) continue;
+        best = {closest[other], a, b};
+      }
+    }
+    if (best.gap == std::numeric_limits<double>::max()) break;
+    cv::line(*ink, best.a, best.b, 255, std::max(1, static_cast<int>(std::lround(width))), cv::LINE_8);
+    bridges.push_back({cv::Point2d(best.a), cv::Point2d(best.b)});
+  }
+  return bridges;
+}
+
+}  // namespace keysketch::scan::internal
