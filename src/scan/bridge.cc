@@ -90,28 +90,35 @@ std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px) {
           if (l[x] == piece) piece_pixels.emplace_back(x, y);
         }
       }
-      // Each later piece's pixel nearest to this one: the two ends of a gap, when it is a gap.
-      std::vector<float> closest(count, std::numeric_limits<float>::max());
-      std::vector<cv::Point> at(count);
+      // Later pieces' pixels near this one, nearest first; the nearest that is a gap's end wins.
+      struct Near {
+        float gap;
+        cv::Point at;
+        int piece;
+      };
+      std::vector<Near> near;
       for (int y = 0; y < labels.rows; ++y) {
         const int* l = labels.ptr<int>(y);
         const float* d = distance.ptr<float>(y);
         for (int x = 0; x < labels.cols; ++x) {
-          if (l[x] > piece && d[x] < closest[l[x]]) closest[l[x]] = d[x], at[l[x]] = {x, y};
+          if (l[x] > piece && d[x] <= longest && d[x] < best.gap) near.push_back({d[x], {x, y}, l[x]});
         }
       }
-      for (int other = piece + 1; other < count; ++other) {
-        if (closest[other] > longest || closest[other] >= best.gap) continue;
-        const cv::Point a = at[other];
-        const int k = nearest.at<int>(a) - 1;
+      std::sort(near.begin(), near.end(), [](const Near& p, const Near& q) { return p.gap < q.gap; });
+      // At most a few thousand tries a piece: a figure's pieces meet at a handful of gaps.
+      int tries = 0;
+      for (const Near& n : near) {
+        if (n.gap >= best.gap || ++tries > 4000) break;
+        const int k = nearest.at<int>(n.at) - 1;
         if (k < 0 || k >= static_cast<int>(piece_pixels.size())) continue;
-        const cv::Point b = piece_pixels[k];
+        const cv::Point a = n.at, b = piece_pixels[k];
         const cv::Point2d along = cv::Point2d(b - a) * (1.0 / std::max(1e-9, cv::norm(b - a)));
-        const double reach = std::max(3 * width, static_cast<double>(closest[other]));
+        const double reach = std::max(3 * width, static_cast<double>(n.gap));
         // A line's end meets a line or a dot; two dots apart are two joints, not a faded stroke.
-        const End at_a = EndKind(labels, other, a, along, reach), at_b = EndKind(labels, piece, b, -along, reach);
+        const End at_a = EndKind(labels, n.piece, a, along, reach), at_b = EndKind(labels, piece, b, -along, reach);
         if (at_a == End::kNot || at_b == End::kNot || (at_a == End::kRound && at_b == End::kRound)) continue;
-        best = {closest[other], a, b};
+        best = {n.gap, a, b};
+        break;
       }
     }
     if (best.gap == std::numeric_limits<double>::max()) break;
