@@ -71,23 +71,32 @@ std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px) {
   const double width = StrokeWidth(*ink);
   const double longest = std::min(max_gap_px, 8 * width);
   for (int round = 0; round < 32; ++round) {
-    cv::Mat labels;
-    const int count = cv::connectedComponents(*ink, labels, 8, CV_32S);
-    if (count <= 2) break;  // background and one piece
+    cv::Mat labels, stats, centroids;
+    const int count = cv::connectedComponentsWithStats(*ink, labels, stats, centroids, 8, CV_32S);
+    // Background and one piece: done. Dozens of pieces are not a stroke that skipped but scattered ink (noise,
+    // hatching): left as they are, and bounded work for any page.
+    if (count <= 2 || count > 25) break;
     struct Candidate {
       double gap = std::numeric_limits<double>::max();
       cv::Point a, b;
     } best;
+    const int reach_px = static_cast<int>(std::ceil(longest)) + 2;
     for (int piece = 1; piece < count; ++piece) {
+      // Only pixels within the longest gap of the piece's box can close a gap to it.
+      const cv::Rect box(stats.at<int>(piece, cv::CC_STAT_LEFT), stats.at<int>(piece, cv::CC_STAT_TOP),
+                         stats.at<int>(piece, cv::CC_STAT_WIDTH), stats.at<int>(piece, cv::CC_STAT_HEIGHT));
+      const cv::Rect roi = cv::Rect(box.x - reach_px, box.y - reach_px, box.width + 2 * reach_px,
+                                    box.height + 2 * reach_px) & cv::Rect(0, 0, labels.cols, labels.rows);
+      const cv::Mat local = labels(roi);
       // Every pixel's distance to this piece, and which of its pixels is nearest.
-      const cv::Mat not_piece = labels != piece;
+      const cv::Mat not_piece = local != piece;
       cv::Mat distance, nearest;
       cv::distanceTransform(not_piece, distance, nearest, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
       std::vector<cv::Point> piece_pixels;  // DIST_LABEL_PIXEL numbers the zero pixels in raster order from 1
-      for (int y = 0; y < labels.rows; ++y) {
-        const int* l = labels.ptr<int>(y);
-        for (int x = 0; x < labels.cols; ++x) {
-          if (l[x] == piece) piece_pixels.emplace_back(x, y);
+      for (int y = 0; y < local.rows; ++y) {
+        const int* l = local.ptr<int>(y);
+        for (int x = 0; x < local.cols; ++x) {
+          if (l[x] == piece) piece_pixels.emplace_back(roi.x + x, roi.y + y);
         }
       }
       // Later pieces' pixels near this one, nearest first; the nearest that is a gap's end wins.
@@ -97,11 +106,11 @@ std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px) {
         int piece;
       };
       std::vector<Near> near;
-      for (int y = 0; y < labels.rows; ++y) {
-        const int* l = labels.ptr<int>(y);
+      for (int y = 0; y < local.rows; ++y) {
+        const int* l = local.ptr<int>(y);
         const float* d = distance.ptr<float>(y);
-        for (int x = 0; x < labels.cols; ++x) {
-          if (l[x] > piece && d[x] <= longest && d[x] < best.gap) near.push_back({d[x], {x, y}, l[x]});
+        for (int x = 0; x < local.cols; ++x) {
+          if (l[x] > piece && d[x] <= longest && d[x] < best.gap) near.push_back({d[x], {roi.x + x, roi.y + y}, l[x]});
         }
       }
       std::sort(near.begin(), near.end(), [](const Near& p, const Near& q) { return p.gap < q.gap; });
@@ -109,7 +118,7 @@ std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px) {
       int tries = 0;
       for (const Near& n : near) {
         if (n.gap >= best.gap || ++tries > 4000) break;
-        const int k = nearest.at<int>(n.at) - 1;
+        const int k = nearest.at<int>(n.at - roi.tl()) - 1;
         if (k < 0 || k >= static_cast<int>(piece_pixels.size())) continue;
         const cv::Point a = n.at, b = piece_pixels[k];
         const cv::Point2d along = cv::Point2d(b - a) * (1.0 / std::max(1e-9, cv::norm(b - a)));

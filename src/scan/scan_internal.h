@@ -55,7 +55,8 @@ struct Bridge {
 // (255 ink) with the shortest gap that is at most `max_gap_px` and at most eight stroke widths long, when both ends
 // point along the gap (each piece's ink near its end runs within 35° of the gap's direction and lies behind the
 // end, not beside it; a round dot may be met from any side, by a line's end: two dots are never joined). The gap is drawn in at the stroke's width. Returns the
-// bridges made, in crop pixels; `ink` keeps its other pieces apart.
+// bridges made, in crop pixels; `ink` keeps its other pieces apart. Ink in more than 24 pieces is scattered ink, not
+// a broken stroke, and is left as it is.
 std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px);
 
 // Joint dots of one figure's ink.
