@@ -21,3 +21,10 @@ target_link_libraries(scan_benchmark PRIVATE keysketch_scan keysketch_scan_pages
 if(KEYSKETCH_BUILD_TESTS)
   add_test(NAME scan_benchmark_smoke COMMAND scan_benchmark --benchmark_min_time=0.01)
 endif()
+
+add_executable(retarget_benchmark retarget_benchmark.cc)
+target_link_libraries(retarget_benchmark PRIVATE keysketch_retarget keysketch_test_support benchmark::benchmark)
+if(KEYSKETCH_BUILD_TESTS)
+  add_test(NAME retarget_benchmark_smoke COMMAND retarget_benchmark --benchmark_min_time=0.01)
+  set_tests_properties(retarget_benchmark_smoke PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR OCCURRED|wrong result")
+endif()

@@ -11,7 +11,7 @@ add_executable(keysketch
   template_command.cc
   report.cc
 )
-target_link_libraries(keysketch PRIVATE keysketch_scan keysketch_eval keysketch_io keysketch_solve keysketch_label CLI11::CLI11)
+target_link_libraries(keysketch PRIVATE keysketch_scan keysketch_eval keysketch_io keysketch_solve keysketch_label keysketch_retarget CLI11::CLI11)
 target_compile_definitions(keysketch PRIVATE KEYSKETCH_TEMPLATE_DIR="${KEYSKETCH_TEMPLATE_DIR}"
   KEYSKETCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Keyframe optimization (Ceres, through keysketch_optimize).

@@ -4,7 +4,7 @@
 # hit it, so the run fails.
 #
 # RelWithDebInfo, not Debug: an unoptimized ASan build makes the brute-force cross-checks far too slow. Skipped
-# here: the tests of the real clients alone (gltf_validator_install, gltf_validator, blender_import) — they run
+# here: the tests of the real clients alone (gltf_validator_install, gltf_validator, blender_import, blender_retarget) — they run
 # npm, Node.js and Blender on files our code already wrote in this pass (export_fixtures, export_cli), so the
 # sanitizers would watch only programs that are not ours.
 set -euo pipefail
@@ -32,4 +32,4 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # The monkey's fixed budget here: a sanitized action costs about five plain ones; scripts/test.sh runs 10,000.
 export KEYSKETCH_MONKEY_ACTIONS=${KEYSKETCH_MONKEY_ACTIONS:-2000}
 cd $dir
-ctest --output-on-failure --parallel "$(nproc)" -E '^(gltf_validator_install|gltf_validator|blender_import)$'
+ctest --output-on-failure --parallel "$(nproc)" -E '^(gltf_validator_install|gltf_validator|blender_import|blender_retarget)$'

@@ -23,6 +23,7 @@ add_subdirectory(export)
 add_subdirectory(clients)
 add_subdirectory(io)
 add_subdirectory(shot)
+add_subdirectory(retarget)
 add_subdirectory(cli)
 
 # Page generator for the scan reader's tests, tool and benchmark (links OpenCV; test support only).

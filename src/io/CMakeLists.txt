@@ -27,6 +27,7 @@ target_sources(keysketch_io PRIVATE
   atomic_file.cc
   bvh_export.cc
   export_rig.cc
+  gltf_character.cc
   gltf_export.cc
   inbetween.cc
   poses_reader.cc

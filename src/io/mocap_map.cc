@@ -31,7 +31,11 @@ Result<std::string> RequiredString(const Json& json, const std::string& key, con
   return it->get<std::string>();
 }
 
-Result<MocapMap> MapFromJson(const Json& json, const std::string& path) {
+Result<MocapMap> JointsFromJson(const Json& json, const std::string& path, MocapMap map);
+
+// A rig's map (`units_required` false) may leave out the unit, up axis and translation rule: the rig's own rest
+// pose gives its size and axes (retarget/bone_map.h).
+Result<MocapMap> MapFromJson(const Json& json, const std::string& path, bool units_required) {
   if (!json.is_object()) return MapError(path, "", "must be a JSON object");
   static const std::set<std::string> kKeys = {"name",   "template", "metres_per_unit", "up_axis",
                                               "non_root_translation", "joints", "notes"};
@@ -51,6 +55,10 @@ Result<MocapMap> MapFromJson(const Json& json, const std::string& path) {
   if (!template_name) return Error{template_name.error()};
   map.template_name = *template_name;
 
+  if (!units_required && !json.contains("metres_per_unit") && !json.contains("up_axis") &&
+      !json.contains("non_root_translation")) {
+    return JointsFromJson(json, path, std::move(map));
+  }
   const auto unit = json.find("metres_per_unit");
   if (unit == json.end()) return MapError(path, "/metres_per_unit", "missing");
   if (!unit->is_number() || !std::isfinite(unit->get<double>()) || unit->get<double>() <= 0) {
@@ -73,7 +81,11 @@ Result<MocapMap> MapFromJson(const Json& json, const std::string& path) {
     return MapError(path, "/non_root_translation",
                     "must be \"replace_offset\" or \"ignore\", not \"" + *non_root + "\"");
   }
+  return JointsFromJson(json, path, std::move(map));
+}
 
+// The "joints" object: template joint → source joint, each source used once.
+Result<MocapMap> JointsFromJson(const Json& json, const std::string& path, MocapMap map) {
   const auto joints = json.find("joints");
   if (joints == json.end()) return MapError(path, "/joints", "missing");
   if (!joints->is_object() || joints->empty()) {
@@ -102,15 +114,7 @@ int FindJoint(const BvhClip& clip, const std::string& name) {
   return -1;
 }
 
-}  // namespace
-
-Result<MocapMap> ReadMocapMap(const std::string& path) {
-  Result<std::string> text = ReadJsonText(path);  // with the size limit of every JSON file
-  if (!text) return Error{text.error()};
-  return ParseMocapMap(*text, path);
-}
-
-Result<MocapMap> ParseMocapMap(const std::string& text, const std::string& name) {
+Result<MocapMap> ParseMap(const std::string& text, const std::string& name, bool units_required) {
   // The shared parser first: it says where (line and column) and why, names a number that is not finite and
   // refuses a key given twice. Maps are small; the ordered parse below keeps the file's order.
   if (Result<nlohmann::json> checked = ParseJson(text, name); !checked) return Error{checked.error()};
@@ -120,10 +124,16 @@ Result<MocapMap> ParseMocapMap(const std::string& text, const std::string& name)
   } catch (const Json::exception&) {  // Caught here: no exception leaves the module.
     return Error{name + ": not valid JSON"};
   }
-  return MapFromJson(json, name);
+  return MapFromJson(json, name, units_required);
 }
 
-Result<std::vector<MocapMap>> ReadMocapMaps(const std::string& folder) {
+Result<MocapMap> ReadMap(const std::string& path, bool units_required) {
+  Result<std::string> text = ReadJsonText(path);  // with the size limit of every JSON file
+  if (!text) return Error{text.error()};
+  return ParseMap(*text, path, units_required);
+}
+
+Result<std::vector<MocapMap>> ReadMaps(const std::string& folder, bool units_required) {
   std::error_code ec;
   std::vector<std::filesystem::path> paths;
   for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
@@ -134,7 +144,7 @@ Result<std::vector<MocapMap>> ReadMocapMaps(const std::string& folder) {
   std::sort(paths.begin(), paths.end());
   std::vector<MocapMap> maps;
   for (const auto& path : paths) {
-    Result<MocapMap> map = ReadMocapMap(path.string());
+    Result<MocapMap> map = ReadMap(path.string(), units_required);
     if (!map) return Error{map.error()};
     for (const MocapMap& other : maps) {
       if (other.name == map->name) return Error{path.string() + ": /name: \"" + map->name + "\" is used twice"};
@@ -143,6 +153,15 @@ Result<std::vector<MocapMap>> ReadMocapMaps(const std::string& folder) {
   }
   return maps;
 }
+
+}  // namespace
+
+Result<MocapMap> ReadMocapMap(const std::string& path) { return ReadMap(path, true); }
+Result<MocapMap> ParseMocapMap(const std::string& text, const std::string& name) { return ParseMap(text, name, true); }
+Result<std::vector<MocapMap>> ReadMocapMaps(const std::string& folder) { return ReadMaps(folder, true); }
+Result<MocapMap> ReadRigMap(const std::string& path) { return ReadMap(path, false); }
+Result<MocapMap> ParseRigMap(const std::string& text, const std::string& name) { return ParseMap(text, name, false); }
+Result<std::vector<MocapMap>> ReadRigMaps(const std::string& folder) { return ReadMaps(folder, false); }
 
 Result<MocapMap> SelectMocapMap(const std::vector<MocapMap>& maps, const BvhClip& clip, const std::string& clip_name) {
   std::unordered_set<std::string> clip_joints;

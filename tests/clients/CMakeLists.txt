@@ -30,3 +30,20 @@ add_test(NAME blender_import
                  ${KEYSKETCH_CLIENT_DIR}/library/manifest.json ${KEYSKETCH_CLIENT_DIR}/cli/manifest.json)
 set_tests_properties(blender_import PROPERTIES FIXTURES_REQUIRED export_files TIMEOUT 900
                      FAIL_REGULAR_EXPRESSION "Traceback|Error:|FAILED")
+
+# Retargeting onto characters Blender builds (docs/retargeting.md): written into the exports folder, so the
+# validator checks them too; Blender then checks every keyframe against the poses file.
+add_test(NAME retarget_characters
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/retarget_test.sh $<TARGET_FILE:keysketch> ${CMAKE_SOURCE_DIR}
+                 ${KEYSKETCH_CLIENT_DIR}/retarget)
+set_tests_properties(retarget_characters PROPERTIES FIXTURES_SETUP export_files TIMEOUT 300)
+set(KEYSKETCH_RETARGETED ${KEYSKETCH_CLIENT_DIR}/retarget)
+add_test(NAME blender_retarget
+         COMMAND blender -b --factory-startup --python-exit-code 1 --python ${CMAKE_CURRENT_SOURCE_DIR}/check_retarget.py --
+                 ${KEYSKETCH_RETARGETED}/poses.json ${CMAKE_SOURCE_DIR}/data/rig_maps
+                 ${KEYSKETCH_RETARGETED}/rigs/mixamo.glb ${KEYSKETCH_RETARGETED}/mixamo.glb mixamo
+                 ${KEYSKETCH_RETARGETED}/rigs/mixamo.glb ${KEYSKETCH_RETARGETED}/mixamo-text.gltf mixamo
+                 ${KEYSKETCH_RETARGETED}/rigs/character-creator.glb ${KEYSKETCH_RETARGETED}/character-creator.glb character-creator
+                 ${KEYSKETCH_RETARGETED}/rigs/unreal.glb ${KEYSKETCH_RETARGETED}/unreal.glb unreal)
+set_tests_properties(blender_retarget PROPERTIES FIXTURES_REQUIRED export_files TIMEOUT 600
+                     FAIL_REGULAR_EXPRESSION "Traceback|Error:|FAILED")

@@ -12,6 +12,7 @@ namespace keysketch::io {
 inline constexpr std::int64_t kMaxJsonFileBytes = 64LL << 20;    // templates, figures, choices, poses, priors, maps
 inline constexpr std::int64_t kMaxBvhFileBytes = 256LL << 20;    // ~10 million motion values with room to spare
 inline constexpr std::int64_t kMaxImageFileBytes = 256LL << 20;  // a page image, before it is decoded
+inline constexpr std::int64_t kMaxGltfFileBytes = 512LL << 20;   // a character (.glb, .gltf) with its meshes and textures
 
 // Skeletons. A template's joint count bounds every figure that can match it.
 inline constexpr int kMaxTemplateJoints = 256;

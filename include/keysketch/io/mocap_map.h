@@ -34,6 +34,13 @@ Result<std::vector<std::string>> ListBvhClips(const std::string& path);
 // Every *.json map in a folder, sorted by name.
 Result<std::vector<MocapMap>> ReadMocapMaps(const std::string& folder);
 
+// A character rig's bone map (data/rig_maps, docs/retargeting.md): the same format, template joint ← rig bone, with
+// the unit, up axis and translation rule optional (a rig's rest pose gives its size and axes). A mocap map reads as
+// a rig map too, so a CMU or Bandai skeleton can be a character.
+Result<MocapMap> ReadRigMap(const std::string& path);
+Result<MocapMap> ParseRigMap(const std::string& text, const std::string& name);
+Result<std::vector<MocapMap>> ReadRigMaps(const std::string& folder);
+
 // The map whose source joints all exist in the clip (exact, case-sensitive names; End Sites do not count). If
 // several fit, the one mapping the most joints wins; a tie is an error naming both maps, since it means two
 // conventions cannot be told apart. Failure names the clip, lists its first joint names and the nearest map's

@@ -1,0 +1,44 @@
+// A character in a glTF file (.glb or .gltf): its skeleton read as plain nodes, and the same file written back with
+// an animation added — meshes, skins, materials, textures and any animations it had come through untouched
+// (docs/retargeting.md). tinygltf stays inside gltf_character.cc.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "keysketch/core/result.h"
+#include "keysketch/io/gltf_export.h"
+
+namespace keysketch::io {
+
+struct GltfSkeletonNode {
+  std::string name;
+  int parent = -1;  // index into the returned nodes, parents first; -1 at a scene root
+  int node = -1;    // the glTF node
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  double scale = 1;
+};
+
+// The joints of the file's largest skin and every node above them, parents first, each with its rest transform
+// (a node's matrix is split into translation, rotation and scale). Fails, naming the file and the reason, on a
+// file larger than kMaxGltfFileBytes, one tinygltf cannot read, one with no skin ("no skeleton"), or a skeleton
+// node scaled unevenly along its axes.
+Result<std::vector<GltfSkeletonNode>> ReadGltfSkeleton(const std::string& path);
+
+// One node's animation: a value per frame, frame i at time i / fps; an empty vector leaves that property alone.
+struct NodeTrack {
+  int node = -1;
+  std::vector<Eigen::Quaterniond> rotation;
+  std::vector<Eigen::Vector3d> translation;
+};
+
+// The file at `path` with one more animation, named `name`, made of `tracks` (LINEAR). Every buffer is merged
+// into one and every image embedded, so the result stands alone wherever it is written; a node given as a matrix
+// that a track animates is rewritten as translation, rotation and scale, as glTF requires.
+Result<std::string> GltfWithAnimation(const std::string& path, const std::vector<NodeTrack>& tracks, double fps,
+                                      const std::string& name, GltfContainer container);
+
+}  // namespace keysketch::io

@@ -1,0 +1,97 @@
+#include "keysketch/retarget/character.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "keysketch/io/gltf_character.h"
+#include "keysketch/io/mocap_map.h"
+#include "keysketch/retarget/bvh_character.h"
+
+namespace keysketch::retarget {
+namespace {
+
+std::string Extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+}  // namespace
+
+Result<Character> ReadCharacter(const std::string& path) {
+  Character character;
+  character.path = path;
+  const std::string ext = Extension(path);
+  if (ext == ".bvh") {
+    Result<io::BvhClip> clip = io::ReadBvh(path);
+    if (!clip) return Error{clip.error()};
+    character.bvh = std::move(*clip);
+    character.rig = RigFromBvh(character.bvh);
+    return character;
+  }
+  if (ext != ".glb" && ext != ".gltf") return Error{path + ": not a character file (.glb, .gltf or .bvh)"};
+  Result<std::vector<io::GltfSkeletonNode>> nodes = io::ReadGltfSkeleton(path);
+  if (!nodes) return Error{nodes.error()};
+  character.gltf = true;
+  for (const io::GltfSkeletonNode& node : *nodes) {
+    character.rig.bones.push_back({node.name, node.parent, node.node, node.translation, node.rotation, node.scale});
+  }
+  return character;
+}
+
+Result<BoneMap> CharacterBoneMap(const Character& character, const Skeleton& skeleton, const std::string& map_file,
+                                 const std::vector<std::string>& map_folders) {
+  if (!map_file.empty()) {
+    Result<io::MocapMap> map = io::ReadRigMap(map_file);
+    if (!map) return Error{map.error()};
+    return ApplyBoneMap(character.rig, skeleton, *map, character.path);
+  }
+  std::vector<io::MocapMap> maps;
+  for (const std::string& folder : map_folders) {
+    Result<std::vector<io::MocapMap>> more = io::ReadRigMaps(folder);
+    if (!more) return Error{more.error()};
+    maps.insert(maps.end(), more->begin(), more->end());
+  }
+  return ChooseBoneMap(character.rig, skeleton, maps, character.path);
+}
+
+Result<std::string> RetargetedFile(const Character& character, const BoneMap& map, const io::Animation& animation,
+                                   const std::string& output) {
+  const std::string ext = Extension(output);
+  if (character.gltf && ext != ".glb" && ext != ".gltf") {
+    return Error{output + ": a glTF character is written as .glb or .gltf"};
+  }
+  if (!character.gltf && ext != ".bvh") return Error{output + ": a BVH character is written as .bvh"};
+  const Eigen::Quaterniond axes = character.gltf ? Eigen::Quaterniond::Identity()  // glTF is Y up by definition
+                                                 : BvhRigAxes(character.bvh, animation.skeleton, map);
+  Result<RigAnimation> retargeted = Retarget(animation, character.rig, map, axes);
+  if (!retargeted) return Error{character.path + ": " + retargeted.error()};
+  if (!character.gltf) {
+    Result<io::BvhClip> clip = RetargetedBvh(character.bvh, *retargeted, character.path);
+    if (!clip) return Error{clip.error()};
+    return io::WriteBvh(*clip);
+  }
+  std::vector<io::NodeTrack> tracks;
+  for (int b = 0; b < character.rig.bone_count(); ++b) {
+    if (!retargeted->moves[b]) continue;
+    io::NodeTrack track{character.rig.bones[b].source, {}, {}};
+    bool moved = false;
+    for (const RigPose& pose : retargeted->frames) {
+      track.rotation.push_back(pose.rotation[b]);
+      track.translation.push_back(pose.translation[b]);
+      moved |= (pose.translation[b] - character.rig.bones[b].translation).norm() > 0;
+    }
+    if (!moved) track.translation.clear();
+    tracks.push_back(std::move(track));
+  }
+  for (const io::NodeTrack& track : tracks) {
+    for (const Eigen::Quaterniond& q : track.rotation) {
+      if (!q.coeffs().allFinite()) return Error{output + ": the retargeted motion comes out as no finite number"};
+    }
+  }
+  return io::GltfWithAnimation(character.path, tracks, retargeted->fps, animation.skeleton.name + " on character",
+                               ext == ".glb" ? io::GltfContainer::kBinary : io::GltfContainer::kText);
+}
+
+}  // namespace keysketch::retarget

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Retargeting end to end (docs/retargeting.md): Blender builds three characters (make_rigs.py), KeySketch drives
+# each with the example, and bad characters are refused with a message and no file. check_retarget.py then checks
+# the results in Blender, and validate.js with the Khronos validator.
+#   retarget_test.sh KEYSKETCH SOURCE_DIR OUT_DIR
+set -euo pipefail
+keysketch=$1 source=$2 out=$3
+rm -rf "$out" && mkdir -p "$out/rigs"
+blender -b --factory-startup --python-exit-code 1 --python "$source/tests/clients/make_rigs.py" -- "$out/rigs" \
+  >"$out/make_rigs.log" 2>&1 || { tail -20 "$out/make_rigs.log"; exit 1; }
+"$keysketch" reconstruct "$source"/examples/jumping-jacks/0*.json --lengths longest -q -o "$out/poses.json"
+for rig in mixamo character-creator unreal; do
+  message=$("$keysketch" export "$out/poses.json" --rig "$out/rigs/$rig.glb" -o "$out/$rig.glb" --print-map)
+  grep -q "bone map: $rig" <<<"$message" || { echo "$rig: chose the wrong map: $message"; exit 1; }
+done
+"$keysketch" export "$out/poses.json" --rig "$out/rigs/mixamo.glb" -q -o "$out/mixamo-text.gltf"
+
+fails() {  # fails EXPECTED_MESSAGE_PART ARGS...: the command fails, says so in one line, and writes no file
+  local expected=$1
+  shift
+  local output status=0
+  output=$("$keysketch" "$@" 2>&1) || status=$?
+  [[ $status -ne 0 ]] || { echo "accepted: $*"; exit 1; }
+  [[ $(wc -l <<<"$output") -eq 1 ]] || { echo "more than one line: $output"; exit 1; }
+  grep -qF -- "$expected" <<<"$output" || { echo "unexpected message for $*: $output"; exit 1; }
+  [[ ! -e "$out/bad.glb" && ! -e "$out/bad.bvh" ]] || { echo "a file was left by: $*"; exit 1; }
+}
+# The template's own export: a skinned character whose bone names no map knows.
+"$keysketch" export "$out/poses.json" -q -o "$out/rigs/keysketch.glb"
+fails "no bone map knows this rig's bone names" export "$out/poses.json" --rig "$out/rigs/keysketch.glb" -o "$out/bad.glb"
+printf 'not a glTF file' >"$out/rigs/text.glb"
+fails "not a glTF file that can be read" export "$out/poses.json" --rig "$out/rigs/text.glb" -o "$out/bad.glb"
+fails "a glTF character is written as .glb or .gltf" export "$out/poses.json" --rig "$out/rigs/mixamo.glb" -o "$out/bad.bvh"
+printf '{"name": "half", "template": "human", "joints": {"pelvis": "Hips"}}' >"$out/rigs/half.json"
+fails "bone map half names no bone for the template's joint neck" \
+  export "$out/poses.json" --rig "$out/rigs/mixamo.glb" --map "$out/rigs/half.json" -o "$out/bad.glb"
+fails "is also an input" export "$out/poses.json" --rig "$out/rigs/mixamo.glb" -o "$out/rigs/mixamo.glb"
+# The rigs themselves are inputs, not outputs: keep only what KeySketch wrote in the validator's way.
+rm "$out/rigs/text.glb"
+echo "retarget_test: 4 characters written, 5 bad inputs refused"

@@ -1,0 +1,1 @@
+keysketch_test(retarget_test retarget_test.cc keysketch_retarget)

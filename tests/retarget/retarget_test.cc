@@ -1,0 +1,248 @@
+// Retargeting checked against ground truth: motion capture mapped onto the template and driven back onto the
+// capture's own skeleton must point every limb bone as the capture did; rigs with rolls, an A-pose, extra spine
+// segments and twist bones must point every template bone exactly, with bones the template does not know at rest.
+#include "keysketch/retarget/retarget.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <numbers>
+#include <random>
+
+#include "keysketch/io/bvh.h"
+#include "keysketch/io/inbetween.h"
+#include "keysketch/io/mocap_map.h"
+#include "keysketch/retarget/bvh_character.h"
+#include "synthetic.h"
+
+namespace keysketch::retarget {
+namespace {
+
+namespace fs = std::filesystem;
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
+double DegreesBetween(const Vector3d& a, const Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180 / std::numbers::pi;
+}
+
+int FindJoint(const io::BvhClip& clip, const std::string& name) {
+  for (size_t j = 0; j < clip.joints.size(); ++j) {
+    if (clip.joints[j].name == name && !clip.joints[j].end_site) return static_cast<int>(j);
+  }
+  return -1;
+}
+
+// One clip per convention: CMU (Hahne's names), Bandai Namco (centimetres), Meta (inches, Z up).
+const char* kClips[] = {"cmu/cmu131_01_start_walk_stop.bvh", "bandai/dataset-1_punch_normal_001.bvh",
+                        "meta/twirling.bvh"};
+
+TEST(Retarget, MotionCaptureDrivenBackOntoItsOwnSkeletonPointsEveryLimbAsCaptured) {
+  const fs::path mocap = fs::path(KEYSKETCH_SHARED_DATA_DIR) / "mocap";
+  if (!fs::exists(mocap)) GTEST_SKIP() << "SKIPPED LOUDLY: the shared motion capture is absent (" << mocap << ")";
+  const Skeleton skeleton = testing::LoadBundled("human");
+  Result<std::vector<io::MocapMap>> maps = io::ReadMocapMaps(KEYSKETCH_SOURCE_DIR "/data/mocap_maps");
+  ASSERT_TRUE(maps) << maps.error();
+  for (const char* name : kClips) {
+    SCOPED_TRACE(name);
+    Result<io::BvhClip> clip = io::ReadBvh((mocap / name).string());
+    ASSERT_TRUE(clip) << clip.error();
+    Result<io::MocapMap> map = io::SelectMocapMap(*maps, *clip, name);
+    ASSERT_TRUE(map) << map.error();
+    // Ten keys 12 frames apart, from capture frames 15 apart: the rig's frames between keys are in-betweens.
+    std::vector<std::vector<Vector3d>> keys;
+    std::vector<int> source_frames;
+    for (int k = 0; k < 10; ++k) {
+      source_frames.push_back(k * std::min(15, clip->frame_count() / 10));
+      Result<std::vector<Vector3d>> joints = io::MapFrame(*clip, *map, source_frames.back(), skeleton.joint_names);
+      ASSERT_TRUE(joints) << joints.error();
+      keys.push_back(*joints);
+    }
+    io::AnimationOptions options;
+    options.scale = 1;
+    Result<io::Animation> animation = io::MakeAnimation(skeleton, keys, options);
+    ASSERT_TRUE(animation) << animation.error();
+
+    const CharacterRig rig = RigFromBvh(*clip);
+    Result<BoneMap> bones = ApplyBoneMap(rig, skeleton, *map, name);
+    ASSERT_TRUE(bones) << bones.error();
+    Result<RigAnimation> retargeted = Retarget(*animation, rig, *bones, BvhRigAxes(*clip, skeleton, *bones));
+    ASSERT_TRUE(retargeted) << retargeted.error();
+    ASSERT_EQ(retargeted->frames.size(), 109u);
+    Result<io::BvhClip> out = RetargetedBvh(*clip, *retargeted, name);
+    ASSERT_TRUE(out) << out.error();
+    // Through the file and back: the project's BVH reader and forward kinematics, not the retargeter's.
+    Result<io::BvhClip> read = io::ParseBvh(io::WriteBvh(*out), "retargeted.bvh");
+    ASSERT_TRUE(read) << read.error();
+    ASSERT_EQ(read->joints.size(), clip->joints.size());
+    for (size_t j = 0; j < clip->joints.size(); ++j) EXPECT_EQ(read->joints[j].name, clip->joints[j].name);
+
+    double worst = 0;
+    int compared = 0;
+    for (int k = 0; k < 10; ++k) {
+      const std::vector<Vector3d> captured = io::BvhWorldPositions(*clip, source_frames[k], map->non_root);
+      const std::vector<Vector3d> shown = io::BvhWorldPositions(*read, 12 * k);
+      for (const auto& [joint, source] : map->joints) {
+        // Each mapped joint whose parent in the capture is also mapped: a limb bone of the capture itself.
+        const int child = FindJoint(*clip, source);
+        const int parent = clip->joints[child].parent;
+        if (parent < 0) continue;
+        bool parent_mapped = false;
+        for (const auto& entry : map->joints) parent_mapped |= entry.second == clip->joints[parent].name;
+        if (!parent_mapped) continue;
+        worst = std::max(worst, DegreesBetween(captured[child] - captured[parent], shown[child] - shown[parent]));
+        ++compared;
+      }
+    }
+    EXPECT_GE(compared, 60);
+    EXPECT_LT(worst, 1.0) << "degrees, the worst limb bone";
+  }
+}
+
+// A rig built here: the template's joints as bones, with two extra spine segments, a twist bone in each upper
+// arm, fingers and toes, every bone turned about itself by a random roll, and the arms hanging 45° down (an
+// A-pose). World positions come from its own forward kinematics below, not the retargeter's.
+struct TestRig {
+  CharacterRig rig;
+  BoneMap map;
+  std::vector<bool> template_knows;  // per bone: at a template joint or on a chain between two
+};
+
+TestRig MakeTestRig(const Skeleton& skeleton, std::mt19937* random) {
+  TestRig out;
+  std::vector<Vector3d> joints(skeleton.joint_count(), Vector3d(0, 1, 0));
+  for (const Bone& bone : skeleton.bones) {
+    const int b = skeleton.FindBone(bone.name);
+    Vector3d direction = skeleton.rest_pose.direction[b];
+    if (bone.name.find("arm") != std::string::npos) direction = Vector3d(direction.x(), -std::abs(direction.x()), 0);
+    joints[bone.child_joint] = joints[bone.parent_joint] + bone.rest_length * 100 * direction.normalized();
+  }
+  std::vector<Vector3d> world_origin;
+  std::vector<Quaterniond> world_rotation;
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
+  auto add = [&](const std::string& name, int parent, const Vector3d& at, bool known) {
+    // A roll: the bone's frame turned about a random axis, as rigs made in different packages differ.
+    const Quaterniond world(Eigen::AngleAxisd(angle(*random), Vector3d::Random().normalized()));
+    RigBone bone;
+    bone.name = name;
+    bone.parent = parent;
+    const Quaterniond parent_rotation = parent < 0 ? Quaterniond::Identity() : world_rotation[parent];
+    const Vector3d parent_origin = parent < 0 ? Vector3d::Zero() : world_origin[parent];
+    bone.translation = parent_rotation.conjugate() * (at - parent_origin);
+    bone.rotation = parent_rotation.conjugate() * world;
+    out.rig.bones.push_back(bone);
+    world_origin.push_back(at);
+    world_rotation.push_back(world);
+    out.template_knows.push_back(known);
+    return out.rig.bone_count() - 1;
+  };
+  out.map.name = "test";
+  out.map.bone_of_joint.assign(skeleton.joint_count(), -1);
+  const int root = skeleton.root_joint;
+  out.map.bone_of_joint[root] = add("hips", -1, joints[root], true);
+  for (const Bone& bone : skeleton.bones) {
+    int parent = out.map.bone_of_joint[bone.parent_joint];
+    const Vector3d from = joints[bone.parent_joint], to = joints[bone.child_joint];
+    if (bone.name == "spine") {  // two extra segments
+      parent = add("spine.001", parent, from + (to - from) / 3, true);
+      parent = add("spine.002", parent, from + 2 * (to - from) / 3, true);
+    }
+    if (bone.name.find("forearm") != std::string::npos) {  // a twist bone halfway down the upper arm
+      const Vector3d shoulder = joints[skeleton.bones[bone.parent_bone].parent_joint];
+      const int twist = add(bone.name + "_twist", parent, (shoulder + from) / 2, false);
+      (void)twist;
+    }
+    out.map.bone_of_joint[bone.child_joint] = add("bone_" + skeleton.joint_names[bone.child_joint], parent, to, true);
+  }
+  for (int j = 0; j < skeleton.joint_count(); ++j) {  // a finger or toe at every leaf
+    bool leaf = true;
+    for (const Bone& bone : skeleton.bones) leaf &= bone.parent_joint != j;
+    if (leaf) add("tip_" + skeleton.joint_names[j], out.map.bone_of_joint[j], joints[j] + Vector3d(3, -4, 2), false);
+  }
+  return out;
+}
+
+std::vector<Vector3d> Origins(const CharacterRig& rig, const RigPose& pose) {
+  std::vector<Eigen::Affine3d> world(rig.bone_count());
+  std::vector<Vector3d> origins;
+  for (int b = 0; b < rig.bone_count(); ++b) {
+    Eigen::Affine3d local = Eigen::Translation3d(pose.translation[b]) * pose.rotation[b];
+    world[b] = rig.bones[b].parent < 0 ? local : world[rig.bones[b].parent] * local;
+    origins.push_back(world[b].translation());
+  }
+  return origins;
+}
+
+TEST(Retarget, RigsWithRollsAnAPoseAndExtraBonesPointEveryTemplateBone) {
+  std::mt19937 random(7);
+  for (const char* name : {"human", "stick"}) {
+    SCOPED_TRACE(name);
+    const Skeleton skeleton = testing::LoadBundled(name);
+    const TestRig test = MakeTestRig(skeleton, &random);
+    std::vector<std::vector<Vector3d>> keys;
+    std::vector<double> lengths;
+    for (const Bone& bone : skeleton.bones) lengths.push_back(bone.rest_length);
+    for (int k = 0; k < 6; ++k) keys.push_back(testing::RandomPose(skeleton, lengths, &random, 2.0));
+    io::AnimationOptions options;
+    options.frame_step = 5;
+    Result<io::Animation> animation = io::MakeAnimation(skeleton, keys, options);
+    ASSERT_TRUE(animation) << animation.error();
+    Result<RigAnimation> retargeted = Retarget(*animation, test.rig, test.map);
+    ASSERT_TRUE(retargeted) << retargeted.error();
+    EXPECT_TRUE(retargeted->rotation.isApprox(Quaterniond::Identity(), 1e-12)) << "the rig faces as the template";
+    const std::vector<DrivenBone> driven = DrivenBones(test.rig, skeleton, test.map);
+    const RigPose rest = RestPose(test.rig);
+    double worst = 0;
+    for (int f = 0; f < static_cast<int>(retargeted->frames.size()); ++f) {
+      const RigPose& pose = retargeted->frames[f];
+      const std::vector<Vector3d> origins = Origins(test.rig, pose);
+      const std::vector<Vector3d> joints = io::JointPositions(skeleton, io::SampleAnimation(*animation, f));
+      for (const DrivenBone& d : driven) {
+        if (d.chain.empty()) continue;
+        const Bone& bone = skeleton.bones[d.template_bone];
+        worst = std::max(worst, DegreesBetween(joints[bone.child_joint] - joints[bone.parent_joint],
+                                               origins[d.end] - origins[d.chain.front()]));
+      }
+      for (int b = 0; b < test.rig.bone_count(); ++b) {
+        if (test.template_knows[b]) continue;
+        EXPECT_NEAR(std::abs(pose.rotation[b].dot(rest.rotation[b])), 1, 1e-12) << test.rig.bones[b].name;
+      }
+    }
+    EXPECT_LT(worst, 1e-6) << "degrees";
+  }
+}
+
+TEST(Retarget, BoneMapsSayWhatTheRigLacks) {
+  const Skeleton skeleton = testing::LoadBundled("human");
+  std::mt19937 random(3);
+  TestRig test = MakeTestRig(skeleton, &random);
+  Result<io::MocapMap> map = io::ParseRigMap(
+      R"({"name": "mine", "template": "human", "joints": {"pelvis": "hips", "neck": "bone_neck"}})", "mine.json");
+  ASSERT_TRUE(map) << map.error();
+  Result<BoneMap> applied = ApplyBoneMap(test.rig, skeleton, *map, "hero.glb");
+  ASSERT_FALSE(applied);
+  EXPECT_EQ(applied.error(), "hero.glb: bone map mine names no bone for the template's joint head");
+  Result<BoneMap> chosen = ChooseBoneMap(test.rig, skeleton, {*map}, "hero.glb");
+  ASSERT_FALSE(chosen);
+  EXPECT_NE(chosen.error().find("the nearest, mine, lacks (no bone for head)"), std::string::npos) << chosen.error();
+  EXPECT_EQ(PlainBoneName("mixamorig1:LeftArm"), "LeftArm");
+}
+
+TEST(Retarget, ABvhJointTheAnimationTurnsNeedsThreeRotationChannels) {
+  Result<io::BvhClip> clip = io::ParseBvh(
+      "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation "
+      "Yrotation\n JOINT Knee\n {\n  OFFSET 0 -40 0\n  CHANNELS 1 Xrotation\n  End Site\n  {\n   OFFSET 0 -40 0\n"
+      "  }\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.04\n0 0 0 0 0 0 0\n",
+      "leg.bvh");
+  ASSERT_TRUE(clip) << clip.error();
+  const CharacterRig rig = RigFromBvh(*clip);
+  RigAnimation animation;
+  animation.frames = {RestPose(rig)};
+  animation.moves = {true, true, false};
+  Result<io::BvhClip> out = RetargetedBvh(*clip, animation, "leg.bvh");
+  ASSERT_FALSE(out);
+  EXPECT_EQ(out.error(), "leg.bvh: joint Knee has 1 rotation channels; a joint the animation turns needs three");
+}
+
+}  // namespace
+}  // namespace keysketch::retarget
