@@ -114,10 +114,12 @@ std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px) {
         }
       }
       std::sort(near.begin(), near.end(), [](const Near& p, const Near& q) { return p.gap < q.gap; });
-      // At most a few thousand tries a piece: a figure's pieces meet at a handful of gaps.
+      // At most 512 tries a piece, nearest first: a figure's pieces meet at a handful of gaps, and each try looks
+      // at the ink around both ends, so the tries bound the work on any page (4000 once took 15 s on a fuzzed
+      // 6000 × 800 page under the sanitizers).
       int tries = 0;
       for (const Near& n : near) {
-        if (n.gap >= best.gap || ++tries > 4000) break;
+        if (n.gap >= best.gap || ++tries > 512) break;
         const int k = nearest.at<int>(n.at - roi.tl()) - 1;
         if (k < 0 || k >= static_cast<int>(piece_pixels.size())) continue;
         const cv::Point a = n.at, b = piece_pixels[k];
