@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <iostream>
 #include <sstream>
 
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/bvh_export.h"
 #include "keysketch/io/gltf_export.h"
+#include "keysketch/retarget/bone_map.h"
+#include "keysketch/retarget/character.h"
 
 namespace keysketch::cli {
 namespace {
@@ -38,6 +41,24 @@ void AddExportOptions(CLI::App* command, ExportOptions* options) {
                       "frames (every frame)")
       ->capture_default_str()
       ->check(CLI::IsMember({"adaptive", "keys", "frames"}));
+  command->add_option("--rig", options->rig,
+                      "Your own character to animate instead of the template's skeleton: a .glb or .gltf (e.g. a "
+                      "Mixamo, Character Creator, Rigify or Unreal rig exported from Blender), written back as .glb "
+                      "or .gltf with its meshes and materials, or a .bvh skeleton, written back as .bvh "
+                      "(docs/retargeting.md)")
+      ->check(CLI::ExistingFile);
+  command->add_option("--map", options->map,
+                      "The character's bone map (template joint: bone name, as in data/rig_maps); default: the map "
+                      "that fits its bone names")
+      ->check(CLI::ExistingFile);
+  command->add_flag("--print-map", options->print_map, "Print which of the character's bones stands at each joint");
+}
+
+std::vector<std::string> ExportInputs(const ExportOptions& options) {
+  std::vector<std::string> inputs;
+  if (!options.rig.empty()) inputs.push_back(options.rig);
+  if (!options.map.empty()) inputs.push_back(options.map);
+  return inputs;
 }
 
 OutputFormat FormatOf(const std::string& path) {
@@ -87,7 +108,18 @@ Result<io::Animation> WriteAnimationFile(const std::string& path, const Skeleton
   Result<io::Animation> animation = io::MakeAnimation(skeleton, keyframes, *animation_options);
   if (!animation) return Error{(options.timing.find(',') != std::string::npos ? "--timing: " : "") + animation.error()};
   std::string bytes;
-  if (format == OutputFormat::kBvh) {
+  if (!options.rig.empty()) {
+    Result<retarget::Character> character = retarget::ReadCharacter(options.rig);
+    if (!character) return Error{character.error()};
+    Result<retarget::BoneMap> map = retarget::CharacterBoneMap(
+        *character, skeleton, options.map,
+        {std::string(KEYSKETCH_SOURCE_DIR) + "/data/rig_maps", std::string(KEYSKETCH_SOURCE_DIR) + "/data/mocap_maps"});
+    if (!map) return Error{map.error()};
+    if (options.print_map) std::cout << retarget::DescribeBoneMap(*map, character->rig, skeleton);
+    Result<std::string> retargeted = retarget::RetargetedFile(*character, *map, *animation, path);
+    if (!retargeted) return Error{retargeted.error()};
+    bytes = std::move(*retargeted);
+  } else if (format == OutputFormat::kBvh) {
     // Every number the file holds, checked before it is written: a "-nan" in a BVH is a file no reader takes.
     const io::BvhClip clip = io::AnimationToBvhClip(*animation);
     bool finite = clip.motion.allFinite();
@@ -108,11 +140,11 @@ Result<io::Animation> WriteAnimationFile(const std::string& path, const Skeleton
   return animation;
 }
 
-std::string DescribeAnimation(const io::Animation& a, const std::string& path) {
+std::string DescribeAnimation(const io::Animation& a, const std::string& path, const ExportOptions& options) {
   std::ostringstream s;
   s << "wrote " << a.key_count() << " keyframes, frames " << a.key_frames.front() << "-" << a.key_frames.back()
-    << " at " << a.fps << " fps (" << (a.root_path == io::RootPath::kSpline ? "spline" : "linear") << " root), to "
-    << path;
+    << " at " << a.fps << " fps (" << (a.root_path == io::RootPath::kSpline ? "spline" : "linear") << " root), "
+    << (options.rig.empty() ? "" : "on " + options.rig + ", ") << "to " << path;
   return s.str();
 }
 

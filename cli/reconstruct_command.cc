@@ -43,6 +43,7 @@ int RunReconstruct(const ReconstructOptions& o) {
   std::vector<std::string> inputs = CommonInputs(o.common);
   inputs.insert(inputs.end(), o.figures.begin(), o.figures.end());
   if (!o.choices.empty()) inputs.push_back(o.choices);
+  for (const std::string& input : ExportInputs(o.animation)) inputs.push_back(input);
   if (Status output = CheckOutput(o.output, inputs, o.force); !output) return Fail(output.error());
   // Checked before any file is read, and again as pages add figures.
   auto over_limit = [](const std::string& path) {
@@ -133,7 +134,7 @@ int RunReconstruct(const ReconstructOptions& o) {
       if (!joints) return Fail(joints.error());
       Result<io::Animation> written = WriteAnimationFile(o.output, *skeleton, *joints, o.animation);
       if (!written) return Fail(written.error());
-      if (!o.quiet) std::cout << DescribeAnimation(*written, o.output) << "\n";
+      if (!o.quiet) std::cout << DescribeAnimation(*written, o.output, o.animation) << "\n";
       return 0;
     }
     if (Status written = io::WriteFileAtomically(o.output, json); !written) return Fail(written.error());

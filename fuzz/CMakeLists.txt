@@ -1,7 +1,7 @@
 # One fuzz target per reader of outside input (docs/limits.md, "Fuzzing"). With KEYSKETCH_FUZZ (scripts/fuzz.sh:
 # clang, libFuzzer and the sanitizers) each becomes a libFuzzer program; in every other build each becomes a
 # replay program, and a test runs it over its seed corpus and the inputs of past findings (fuzz/regressions/).
-set(KEYSKETCH_FUZZERS template figure choices bvh poses project scan_image scan_pixels)
+set(KEYSKETCH_FUZZERS template figure choices bvh poses project scan_image scan_pixels character)
 add_custom_target(keysketch_fuzzers)
 foreach(name ${KEYSKETCH_FUZZERS})
   set(target ${name}_fuzzer)

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-30}
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(template figure choices bvh poses project scan_image scan_pixels)
+((${#targets[@]})) || targets=(template figure choices bvh poses project scan_image scan_pixels character)
 bash scripts/install-deps.sh
 dir=build-fuzz
 sanitize="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all"

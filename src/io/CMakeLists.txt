@@ -26,6 +26,7 @@ target_sources(keysketch_io PRIVATE
   animation.cc
   atomic_file.cc
   bvh_export.cc
+  euler_angles.cc
   export_rig.cc
   gltf_character.cc
   gltf_export.cc

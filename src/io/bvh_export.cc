@@ -6,6 +6,7 @@
 #include <functional>
 #include <numbers>
 
+#include "keysketch/io/euler_angles.h"
 #include "keysketch/io/export_rig.h"
 #include "keysketch/io/inbetween.h"
 
@@ -15,38 +16,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 using Euler = std::array<double, 3>;  // radians: z, x, y of R = Rz(z)·Rx(x)·Ry(y)
-
-// The two Z X Y decompositions of a rotation; the second is (z + π, π − x, y + π).
-std::array<Euler, 2> ZxyAngles(const Eigen::Matrix3d& r) {
-  const double x = std::asin(std::clamp(r(2, 1), -1.0, 1.0));
-  double z, y;
-  if (std::abs(r(2, 1)) < 1 - 1e-12) {
-    z = std::atan2(-r(0, 1), r(1, 1));
-    y = std::atan2(-r(2, 0), r(2, 2));
-  } else {  // gimbal lock: only z ± y is defined; put it all in z
-    y = 0;
-    z = std::atan2(r(1, 0), r(0, 0));
-  }
-  return {Euler{z, x, y}, Euler{z + kPi, kPi - x, y + kPi}};
-}
-
-// The decomposition nearest `previous`, each angle moved by whole turns to lie within π of its previous value.
-Euler Continuous(const Eigen::Matrix3d& r, const Euler& previous) {
-  Euler best{};
-  double best_distance = INFINITY;
-  for (Euler e : ZxyAngles(r)) {
-    double distance = 0;
-    for (int i = 0; i < 3; ++i) {
-      e[i] -= 2 * kPi * std::round((e[i] - previous[i]) / (2 * kPi));
-      distance += (e[i] - previous[i]) * (e[i] - previous[i]);
-    }
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = e;
-    }
-  }
-  return best;
-}
+constexpr std::array<int, 3> kZxy = {2, 0, 1};
 
 struct Column {
   int node;
@@ -117,7 +87,7 @@ BvhClip AnimationToBvhClip(const Animation& a) {
     const RigPose pose = PoseRig(rig, a.skeleton, SampleAnimation(a, f));
     std::vector<Euler> angles(nodes);
     for (int n = 0; n < nodes; ++n) {
-      angles[n] = Continuous(pose.rotation[n].toRotationMatrix(), previous[n]);
+      angles[n] = ContinuousEulerAngles(pose.rotation[n].toRotationMatrix(), kZxy, previous[n]);
     }
     previous = angles;
     for (size_t c = 0; c < columns.size();) {

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
 
 namespace keysketch::io {
@@ -68,6 +69,23 @@ inline void Push(std::vector<float>* out, const Eigen::Vector3d& v) {
 // glTF stores quaternions as x, y, z, w.
 inline void Push(std::vector<float>* out, const Eigen::Quaterniond& q) {
   for (double c : {q.x(), q.y(), q.z(), q.w()}) out->push_back(static_cast<float>(c));
+}
+
+// Adds to `animation` a sampler from the times at accessor `input` to `output` (written to the buffer) and a
+// channel that drives `path` ("rotation", "translation") of node `node` with it.
+inline void AddChannel(tinygltf::Animation* animation, BufferWriter* buffer, int input, int node,
+                       const std::string& path, const std::vector<float>& output, int type, int components,
+                       const std::string& interpolation = "LINEAR") {
+  tinygltf::AnimationSampler sampler;
+  sampler.input = input;
+  sampler.output = buffer->Add(output, type, components, false);
+  sampler.interpolation = interpolation;
+  animation->samplers.push_back(sampler);
+  tinygltf::AnimationChannel channel;
+  channel.sampler = static_cast<int>(animation->samplers.size()) - 1;
+  channel.target_node = node;
+  channel.target_path = path;
+  animation->channels.push_back(channel);
 }
 
 }  // namespace keysketch::io

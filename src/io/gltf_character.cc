@@ -11,6 +11,8 @@
 namespace keysketch::io {
 namespace {
 
+Result<std::vector<GltfSkeletonNode>> SkeletonOf(const tinygltf::Model& model, const std::string& path);
+
 // Images are carried, never decoded: the loader keeps each one's bytes (a PNG stays the same PNG).
 bool KeepImageBytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
                     const unsigned char* bytes, int size, void*) {
@@ -19,26 +21,44 @@ bool KeepImageBytes(tinygltf::Image* image, const int, std::string*, std::string
   return true;
 }
 
+// Parses a glTF or GLB file's bytes. `folder` is where its external buffers and images are looked up; nullptr:
+// nowhere (a file that names one is refused), for bytes that did not come from a file.
+Result<tinygltf::Model> Parse(const std::string& bytes, const std::string& name, const std::string* folder) {
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(KeepImageBytes, nullptr);
+  if (folder == nullptr) {
+    tinygltf::FsCallbacks no_files = {
+        [](const std::string&, void*) { return false; },
+        [](const std::string& path, void*) { return path; },
+        [](std::vector<unsigned char>*, std::string* error, const std::string&, void*) {
+          *error = "names another file";
+          return false;
+        },
+        [](std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; },
+        nullptr};
+    loader.SetFsCallbacks(no_files);
+  }
+  tinygltf::Model model;
+  std::string error, warning;
+  const bool binary = bytes.rfind("glTF", 0) == 0;
+  const std::string base = folder == nullptr ? "" : *folder;
+  const bool ok =
+      binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                           static_cast<unsigned int>(bytes.size()), base)
+             : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
+                                          static_cast<unsigned int>(bytes.size()), base);
+  if (!ok) {
+    const std::string first_line = error.substr(0, error.find('\n'));
+    return Error{name + ": not a glTF file that can be read (" + ForMessage(first_line, 120) + ")"};
+  }
+  return model;
+}
+
 Result<tinygltf::Model> Load(const std::string& path) {
   Result<std::string> bytes = ReadFileBounded(path, kMaxGltfFileBytes);
   if (!bytes) return Error{bytes.error()};
-  tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(KeepImageBytes, nullptr);
-  tinygltf::Model model;
-  std::string error, warning;
   const std::string folder = std::filesystem::path(path).parent_path().string();
-  const bool binary = bytes->rfind("glTF", 0) == 0;
-  const bool ok =
-      binary ? loader.LoadBinaryFromMemory(&model, &error, &warning,
-                                           reinterpret_cast<const unsigned char*>(bytes->data()),
-                                           static_cast<unsigned int>(bytes->size()), folder)
-             : loader.LoadASCIIFromString(&model, &error, &warning, bytes->data(),
-                                          static_cast<unsigned int>(bytes->size()), folder);
-  if (!ok) {
-    const std::string first_line = error.substr(0, error.find('\n'));
-    return Error{path + ": not a glTF file that can be read (" + ForMessage(first_line, 120) + ")"};
-  }
-  return model;
+  return Parse(*bytes, path, &folder);
 }
 
 struct Trs {
@@ -116,17 +136,30 @@ void EmbedEverything(tinygltf::Model* model) {
 Result<std::vector<GltfSkeletonNode>> ReadGltfSkeleton(const std::string& path) {
   Result<tinygltf::Model> model = Load(path);
   if (!model) return Error{model.error()};
+  return SkeletonOf(*model, path);
+}
+
+Result<std::vector<GltfSkeletonNode>> ParseGltfSkeleton(const std::string& bytes, const std::string& name) {
+  if (static_cast<std::int64_t>(bytes.size()) > kMaxGltfFileBytes) return Error{name + ": larger than a glTF may be"};
+  Result<tinygltf::Model> model = Parse(bytes, name, nullptr);
+  if (!model) return Error{model.error()};
+  return SkeletonOf(*model, name);
+}
+
+namespace {
+
+Result<std::vector<GltfSkeletonNode>> SkeletonOf(const tinygltf::Model& model, const std::string& path) {
   const tinygltf::Skin* skin = nullptr;
-  for (const tinygltf::Skin& s : model->skins) {
+  for (const tinygltf::Skin& s : model.skins) {
     if (skin == nullptr || s.joints.size() > skin->joints.size()) skin = &s;
   }
   if (skin == nullptr || skin->joints.empty()) {
     return Error{path + ": no skeleton: the file has no skin (export the character with its armature and mesh)"};
   }
-  const int count = static_cast<int>(model->nodes.size());
+  const int count = static_cast<int>(model.nodes.size());
   std::vector<int> parent(count, -1);
   for (int n = 0; n < count; ++n) {
-    for (int child : model->nodes[n].children) {
+    for (int child : model.nodes[n].children) {
       if (child >= 0 && child < count) parent[child] = n;
     }
   }
@@ -146,7 +179,7 @@ Result<std::vector<GltfSkeletonNode>> ReadGltfSkeleton(const std::string& path) 
     stack.pop_back();
     if (index_of[n] >= 0) continue;  // a node listed as a child twice
     Trs trs;
-    const tinygltf::Node& node = model->nodes[n];
+    const tinygltf::Node& node = model.nodes[n];
     const std::string name = node.name.empty() ? "node " + std::to_string(n) : node.name;
     if (!TrsOf(node, &trs)) return Error{path + ": node " + QuoteForMessage(name) + " mirrors or shears its bones"};
     if ((trs.scale.array() - trs.scale.mean()).abs().maxCoeff() > 1e-4 * trs.scale.mean()) {
@@ -162,6 +195,8 @@ Result<std::vector<GltfSkeletonNode>> ReadGltfSkeleton(const std::string& path) 
   return out;
 }
 
+}  // namespace
+
 Result<std::string> GltfWithAnimation(const std::string& path, const std::vector<NodeTrack>& tracks, double fps,
                                       const std::string& name, GltfContainer container) {
   Result<tinygltf::Model> loaded = Load(path);
@@ -176,18 +211,6 @@ Result<std::string> GltfWithAnimation(const std::string& path, const std::vector
   const int input = buffer.Add(times, TINYGLTF_TYPE_SCALAR, 1, true);
   tinygltf::Animation animation;
   animation.name = name;
-  auto channel = [&](int node, const std::string& target, const std::vector<float>& output, int type, int components) {
-    tinygltf::AnimationSampler sampler;
-    sampler.input = input;
-    sampler.output = buffer.Add(output, type, components, false);
-    sampler.interpolation = "LINEAR";
-    animation.samplers.push_back(sampler);
-    tinygltf::AnimationChannel c;
-    c.sampler = static_cast<int>(animation.samplers.size()) - 1;
-    c.target_node = node;
-    c.target_path = target;
-    animation.channels.push_back(c);
-  };
   for (const NodeTrack& track : tracks) {
     if (track.node < 0 || track.node >= static_cast<int>(model.nodes.size())) {
       return Error{path + ": an animation track names node " + std::to_string(track.node) + ", which is not there"};
@@ -204,12 +227,12 @@ Result<std::string> GltfWithAnimation(const std::string& path, const std::vector
     if (!track.rotation.empty()) {
       std::vector<float> rotations;
       for (const Eigen::Quaterniond& q : track.rotation) Push(&rotations, q.normalized());
-      channel(track.node, "rotation", rotations, TINYGLTF_TYPE_VEC4, 4);
+      AddChannel(&animation, &buffer, input, track.node, "rotation", rotations, TINYGLTF_TYPE_VEC4, 4);
     }
     if (!track.translation.empty()) {
       std::vector<float> translations;
       for (const Eigen::Vector3d& t : track.translation) Push(&translations, t);
-      channel(track.node, "translation", translations, TINYGLTF_TYPE_VEC3, 3);
+      AddChannel(&animation, &buffer, input, track.node, "translation", translations, TINYGLTF_TYPE_VEC3, 3);
     }
   }
   if (!animation.channels.empty()) model.animations.push_back(animation);

@@ -148,24 +148,11 @@ Result<std::string> AnimationToGltf(const Animation& a, GltfContainer container,
   for (double f : frames) poses.push_back(PoseRig(rig, a.skeleton, SampleAnimation(a, f)));
   tinygltf::Animation animation;
   animation.name = a.skeleton.name + " keyframes";
-  auto channel = [&](int n, const std::string& path, const std::vector<float>& output, int type, int components,
-                     const std::string& interpolation) {
-    tinygltf::AnimationSampler sampler;
-    sampler.input = input;
-    sampler.output = buffer.Add(output, type, components, false);
-    sampler.interpolation = interpolation;
-    animation.samplers.push_back(sampler);
-    tinygltf::AnimationChannel c;
-    c.sampler = static_cast<int>(animation.samplers.size()) - 1;
-    c.target_node = n;
-    c.target_path = path;
-    animation.channels.push_back(c);
-  };
   for (int n = 0; n < nodes; ++n) {
     if (rig.nodes[n].end) continue;  // end nodes never turn
     std::vector<float> rotations;
     for (const RigPose& pose : poses) Push(&rotations, pose.rotation[n]);
-    channel(n, "rotation", rotations, TINYGLTF_TYPE_VEC4, 4, "LINEAR");
+    AddChannel(&animation, &buffer, input, n, "rotation", rotations, TINYGLTF_TYPE_VEC4, 4);
   }
   if (a.root_path == RootPath::kSpline && a.key_count() > 1) {
     // CUBICSPLINE output per sample: in-tangent, value, out-tangent, tangents in units per second: our own cubic
@@ -182,26 +169,18 @@ Result<std::string> AnimationToGltf(const Animation& a, GltfContainer container,
       Push(&root, SampleAnimation(a, f).root_position);
       Push(&root, tangent);
     }
-    tinygltf::AnimationSampler sampler;
-    sampler.input = root_frames == frames ? input : buffer.Add(root_times, TINYGLTF_TYPE_SCALAR, 1, true);
-    sampler.output = buffer.Add(root, TINYGLTF_TYPE_VEC3, 3, false);
-    sampler.interpolation = "CUBICSPLINE";
-    animation.samplers.push_back(sampler);
-    tinygltf::AnimationChannel c;
-    c.sampler = static_cast<int>(animation.samplers.size()) - 1;
-    c.target_node = 0;
-    c.target_path = "translation";
-    animation.channels.push_back(c);
+    const int root_input = root_frames == frames ? input : buffer.Add(root_times, TINYGLTF_TYPE_SCALAR, 1, true);
+    AddChannel(&animation, &buffer, root_input, 0, "translation", root, TINYGLTF_TYPE_VEC3, 3, "CUBICSPLINE");
   } else {
     std::vector<float> root;
     for (const RigPose& pose : poses) Push(&root, pose.translation[0]);
-    channel(0, "translation", root, TINYGLTF_TYPE_VEC3, 3, "LINEAR");
+    AddChannel(&animation, &buffer, input, 0, "translation", root, TINYGLTF_TYPE_VEC3, 3);
   }
   for (int n = 1; n < nodes; ++n) {
     if (!OffsetVaries(rig, a, n)) continue;
     std::vector<float> translations;
     for (const RigPose& pose : poses) Push(&translations, pose.translation[n]);
-    channel(n, "translation", translations, TINYGLTF_TYPE_VEC3, 3, "LINEAR");
+    AddChannel(&animation, &buffer, input, n, "translation", translations, TINYGLTF_TYPE_VEC3, 3);
   }
   model.animations.push_back(animation);
   model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4);

@@ -1,8 +1,9 @@
 #include "keysketch/retarget/bvh_character.h"
 
 #include <array>
-#include <cmath>
 #include <numbers>
+
+#include "keysketch/io/euler_angles.h"
 
 namespace keysketch::retarget {
 namespace {
@@ -21,31 +22,6 @@ int AxisOf(BvhChannel c) {
     case BvhChannel::kYrotation: return 1;
     default: return 2;
   }
-}
-
-// Angles (radians) of R = R_a0(e0)·R_a1(e1)·R_a2(e2) nearest `previous`: both decompositions of the rotation, each
-// angle moved by whole turns to lie within π of the previous frame's, so the curves have no jumps.
-std::array<double, 3> ContinuousAngles(const Eigen::Matrix3d& r, const std::array<int, 3>& axes,
-                                       const std::array<double, 3>& previous) {
-  const Eigen::Vector3d e = r.eulerAngles(axes[0], axes[1], axes[2]);
-  const bool proper = axes[0] == axes[2];  // X Y X and the like
-  const std::array<std::array<double, 3>, 2> candidates = {
-      std::array<double, 3>{e[0], e[1], e[2]},
-      std::array<double, 3>{e[0] + kPi, proper ? -e[1] : kPi - e[1], e[2] + kPi}};
-  std::array<double, 3> best{};
-  double best_distance = INFINITY;
-  for (std::array<double, 3> c : candidates) {
-    double distance = 0;
-    for (int i = 0; i < 3; ++i) {
-      c[i] -= 2 * kPi * std::round((c[i] - previous[i]) / (2 * kPi));
-      distance += (c[i] - previous[i]) * (c[i] - previous[i]);
-    }
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = c;
-    }
-  }
-  return best;
 }
 
 }  // namespace
@@ -117,7 +93,7 @@ Result<io::BvhClip> RetargetedBvh(const io::BvhClip& rig_clip, const RigAnimatio
         }
       }
       if (rotations != 3) continue;
-      previous = ContinuousAngles(pose.rotation[j].toRotationMatrix(), axes, previous);
+      previous = io::ContinuousEulerAngles(pose.rotation[j].toRotationMatrix(), axes, previous);
       for (int i = 0; i < 3; ++i) out.motion(f, columns_of[i]) = previous[i] * 180 / kPi;
     }
   }

@@ -44,6 +44,8 @@ add_test(NAME blender_retarget
                  ${KEYSKETCH_RETARGETED}/rigs/mixamo.glb ${KEYSKETCH_RETARGETED}/mixamo.glb mixamo
                  ${KEYSKETCH_RETARGETED}/rigs/mixamo.glb ${KEYSKETCH_RETARGETED}/mixamo-text.gltf mixamo
                  ${KEYSKETCH_RETARGETED}/rigs/character-creator.glb ${KEYSKETCH_RETARGETED}/character-creator.glb character-creator
-                 ${KEYSKETCH_RETARGETED}/rigs/unreal.glb ${KEYSKETCH_RETARGETED}/unreal.glb unreal)
+                 ${KEYSKETCH_RETARGETED}/rigs/unreal.glb ${KEYSKETCH_RETARGETED}/unreal.glb unreal
+                 ${KEYSKETCH_RETARGETED}/rigs/unreal.glb ${KEYSKETCH_RETARGETED}/unreal-reconstructed.glb unreal
+                 ${KEYSKETCH_RETARGETED}/rigs/rigify-metarig.glb ${KEYSKETCH_RETARGETED}/rigify-metarig.glb rigify-metarig)
 set_tests_properties(blender_retarget PROPERTIES FIXTURES_REQUIRED export_files TIMEOUT 600
                      FAIL_REGULAR_EXPRESSION "Traceback|Error:|FAILED")

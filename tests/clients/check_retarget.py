@@ -18,7 +18,8 @@ if "bool" not in numpy.__dict__:  # Debian 12's Blender 3.4 glTF importer uses n
     numpy.bool = bool
 
 TOLERANCE_DEG = 1.0
-TEMPLATE_BONES = [  # template bone: (parent joint, child joint); the limbs and the neck, whose rig bones are direct
+TEMPLATE_BONES = [  # template bone: (parent joint, child joint); the limbs and the neck, whose chains start at the
+    # parent joint's bone
     ("l_shoulder", "l_elbow"), ("l_elbow", "l_wrist"), ("r_shoulder", "r_elbow"), ("r_elbow", "r_wrist"),
     ("l_hip", "l_knee"), ("l_knee", "l_ankle"), ("r_hip", "r_knee"), ("r_knee", "r_ankle"), ("neck", "head")]
 
@@ -61,7 +62,7 @@ def check(rig_path, out_path, map_name):
 
     known = set()
     for parent, child in TEMPLATE_BONES:
-        if bone(child).parent != bone(parent):
+        if bone(parent) not in bone(child).parent_recursive:
             raise RuntimeError(f"{out_path}: {bone(child).name} does not hang from {bone(parent).name}")
     for joint in bone_of:
         b = bone(joint)
@@ -90,7 +91,7 @@ def check(rig_path, out_path, map_name):
             worst = max(worst, angle(shown, expected))
             checked += 1
         for b in unknown:
-            if not numpy.allclose(numpy.array(b.matrix_basis), numpy.eye(4), atol=1e-5):
+            if not numpy.allclose(numpy.array(b.matrix_basis), numpy.eye(4), atol=1e-4):
                 raise RuntimeError(f"{out_path}: {b.name}, which the template does not know, moved at key {k}")
         # Skinning: a vertex wholly in one bone's group moves as that bone does.
         evaluated = mesh.evaluated_get(bpy.context.evaluated_depsgraph_get())

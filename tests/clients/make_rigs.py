@@ -6,6 +6,7 @@
 # - mixamo.glb: Mixamo's bone names (mixamorig:), a T-pose, three spine segments, fingers;
 # - character-creator.glb: Character Creator's names, an A-pose, twist bones in the arms, odd rolls;
 # - unreal.glb: the Unreal mannequin's names, arms reaching forward, a root bone on the floor, rolls on every bone.
+# - rigify-metarig.glb: Blender's Rigify human metarig, face and finger bones included, automatic weights.
 # The mesh is not parented to the armature (only deformed by it), so the files validate without warnings.
 import math
 import os
@@ -130,6 +131,26 @@ UNREAL = dict(
     r_hand="hand_r", r_finger="index_01_r", l_thigh="thigh_l", l_shin="calf_l", l_foot="foot_l", l_toe="ball_l",
     r_thigh="thigh_r", r_shin="calf_r", r_foot="foot_r", r_toe="ball_r")
 
+def rigify_metarig():
+    """Blender's own Rigify human metarig (Add > Armature > Human), with a body bound by automatic weights."""
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    bpy.ops.preferences.addon_enable(module="rigify")
+    bpy.ops.object.armature_human_metarig_add()
+    rig = bpy.context.object
+    bpy.ops.object.mode_set(mode="OBJECT")
+    bpy.ops.mesh.primitive_cylinder_add(radius=0.15, depth=1.6, location=(0, 0, 0.9), vertices=12)
+    body = bpy.context.object
+    body.select_set(True)
+    rig.select_set(True)
+    bpy.context.view_layer.objects.active = rig
+    bpy.ops.object.parent_set(type="ARMATURE_AUTO")
+    body.parent = None  # deformed by the armature, not its child (no validator warning)
+    path = os.path.join(out, "rigify-metarig.glb")
+    bpy.ops.export_scene.gltf(filepath=path, export_format="GLB", export_animations=False, export_yup=True)
+    print("made", path)
+
+
 build("mixamo", MIXAMO, "T", 0.0, False)
 build("character-creator", CC, "A", 0.7, True)
 build("unreal", UNREAL, "forward", 1.3, False)
+rigify_metarig()

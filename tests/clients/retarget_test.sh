@@ -9,11 +9,14 @@ rm -rf "$out" && mkdir -p "$out/rigs"
 blender -b --factory-startup --python-exit-code 1 --python "$source/tests/clients/make_rigs.py" -- "$out/rigs" \
   >"$out/make_rigs.log" 2>&1 || { tail -20 "$out/make_rigs.log"; exit 1; }
 "$keysketch" reconstruct "$source"/examples/jumping-jacks/0*.json --lengths longest -q -o "$out/poses.json"
-for rig in mixamo character-creator unreal; do
+for rig in mixamo character-creator unreal rigify-metarig; do
   message=$("$keysketch" export "$out/poses.json" --rig "$out/rigs/$rig.glb" -o "$out/$rig.glb" --print-map)
   grep -q "bone map: $rig" <<<"$message" || { echo "$rig: chose the wrong map: $message"; exit 1; }
 done
 "$keysketch" export "$out/poses.json" --rig "$out/rigs/mixamo.glb" -q -o "$out/mixamo-text.gltf"
+# reconstruct takes --rig too: straight from the drawings onto the character.
+"$keysketch" reconstruct "$source"/examples/jumping-jacks/0*.json --lengths longest -q --rig "$out/rigs/unreal.glb" \
+  -o "$out/unreal-reconstructed.glb"
 
 fails() {  # fails EXPECTED_MESSAGE_PART ARGS...: the command fails, says so in one line, and writes no file
   local expected=$1
@@ -37,4 +40,4 @@ fails "bone map half names no bone for the template's joint neck" \
 fails "is also an input" export "$out/poses.json" --rig "$out/rigs/mixamo.glb" -o "$out/rigs/mixamo.glb"
 # The rigs themselves are inputs, not outputs: keep only what KeySketch wrote in the validator's way.
 rm "$out/rigs/text.glb"
-echo "retarget_test: 4 characters written, 5 bad inputs refused"
+echo "retarget_test: 6 characters written, 5 bad inputs refused"

@@ -27,6 +27,8 @@ struct GltfSkeletonNode {
 // file larger than kMaxGltfFileBytes, one tinygltf cannot read, one with no skin ("no skeleton"), or a skeleton
 // node scaled unevenly along its axes.
 Result<std::vector<GltfSkeletonNode>> ReadGltfSkeleton(const std::string& path);
+// Same, from the bytes of a file (`name` stands in for it in messages); a file naming other files is refused.
+Result<std::vector<GltfSkeletonNode>> ParseGltfSkeleton(const std::string& bytes, const std::string& name);
 
 // One node's animation: a value per frame, frame i at time i / fps; an empty vector leaves that property alone.
 struct NodeTrack {
