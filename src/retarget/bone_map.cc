@@ -5,13 +5,6 @@
 namespace keysketch::retarget {
 namespace {
 
-bool IsAbove(const CharacterRig& rig, int ancestor, int bone) {
-  for (int b = rig.bones[bone].parent; b >= 0; b = rig.bones[b].parent) {
-    if (b == ancestor) return true;
-  }
-  return false;
-}
-
 int FindPlain(const CharacterRig& rig, const std::string& plain) {
   for (int b = 0; b < rig.bone_count(); ++b) {
     if (PlainBoneName(rig.bones[b].name) == plain) return b;
@@ -55,23 +48,37 @@ Result<BoneMap> ApplyBoneMap(const CharacterRig& rig, const Skeleton& skeleton, 
                    ")"};
     }
   }
-  const int root = out.bone_of_joint[skeleton.root_joint];
+  if (Status ok = CheckBoneMap(rig, skeleton, out, rig_name); !ok) return Error{ok.error()};
+  return out;
+}
+
+Status CheckBoneMap(const CharacterRig& rig, const Skeleton& skeleton, const BoneMap& map,
+                    const std::string& rig_name) {
   for (int j = 0; j < skeleton.joint_count(); ++j) {
-    if (j != skeleton.root_joint && !IsAbove(rig, root, out.bone_of_joint[j])) {
-      return Error{rig_name + ": the rig's bone " + rig.bones[out.bone_of_joint[j]].name + " (the template's " +
+    for (int k = 0; k < j; ++k) {
+      if (map.bone_of_joint[j] == map.bone_of_joint[k]) {
+        return Error{rig_name + ": bone map " + map.name + " puts the template's " + skeleton.joint_names[k] +
+                     " and " + skeleton.joint_names[j] + " on one bone, " + rig.bones[map.bone_of_joint[j]].name};
+      }
+    }
+  }
+  const int root = map.bone_of_joint[skeleton.root_joint];
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    if (j != skeleton.root_joint && !rig.IsAbove(root, map.bone_of_joint[j])) {
+      return Error{rig_name + ": the rig's bone " + rig.bones[map.bone_of_joint[j]].name + " (the template's " +
                    skeleton.joint_names[j] + ") is not below its bone " + rig.bones[root].name + " (the " +
                    skeleton.joint_names[skeleton.root_joint] + "); bone map " + map.name + " does not fit this rig"};
     }
   }
   for (const Bone& bone : skeleton.bones) {
-    const int parent = out.bone_of_joint[bone.parent_joint], child = out.bone_of_joint[bone.child_joint];
-    if (IsAbove(rig, child, parent)) {
+    const int parent = map.bone_of_joint[bone.parent_joint], child = map.bone_of_joint[bone.child_joint];
+    if (rig.IsAbove(child, parent)) {
       return Error{rig_name + ": the rig's bone " + rig.bones[child].name + " (the template's " +
                    skeleton.joint_names[bone.child_joint] + ") is above " + rig.bones[parent].name + " (the " +
                    skeleton.joint_names[bone.parent_joint] + "); bone map " + map.name + " does not fit this rig"};
     }
   }
-  return out;
+  return {};
 }
 
 Result<BoneMap> ChooseBoneMap(const CharacterRig& rig, const Skeleton& skeleton,

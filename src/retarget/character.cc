@@ -7,6 +7,7 @@
 #include "keysketch/io/gltf_character.h"
 #include "keysketch/io/mocap_map.h"
 #include "keysketch/retarget/bvh_character.h"
+#include "keysketch/retarget/shape_map.h"
 
 namespace keysketch::retarget {
 namespace {
@@ -53,7 +54,18 @@ Result<BoneMap> CharacterBoneMap(const Character& character, const Skeleton& ske
     if (!more) return Error{more.error()};
     maps.insert(maps.end(), more->begin(), more->end());
   }
-  return ChooseBoneMap(character.rig, skeleton, maps, character.path);
+  Result<BoneMap> by_name = ChooseBoneMap(character.rig, skeleton, maps, character.path);
+  if (by_name || !character.gltf) return by_name;
+  // Names no map knows: a glTF character (Y up, facing +Z) can still be read by the tree's shape.
+  Result<BoneMap> by_shape = MapBonesByShape(character.rig, skeleton, character.path);
+  if (by_shape) return by_shape;
+  // "<file>: no bone map knows ...; <why not by shape>; give the bones with --map ..."
+  std::string message = by_name.error();
+  const std::string advice = "; give the bones with --map (docs/retargeting.md)";
+  if (message.size() >= advice.size() && message.compare(message.size() - advice.size(), advice.size(), advice) == 0) {
+    message.resize(message.size() - advice.size());
+  }
+  return Error{message + "; " + by_shape.error().substr(character.path.size() + 2) + advice};
 }
 
 Result<std::string> RetargetedFile(const Character& character, const BoneMap& map, const io::Animation& animation,

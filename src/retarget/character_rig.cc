@@ -1,5 +1,7 @@
 #include "keysketch/retarget/character_rig.h"
 
+#include <algorithm>
+
 namespace keysketch::retarget {
 
 int CharacterRig::FindBone(const std::string& name) const {
@@ -7,6 +9,27 @@ int CharacterRig::FindBone(const std::string& name) const {
     if (bones[b].name == name) return b;
   }
   return -1;
+}
+
+std::vector<int> CharacterRig::PathFromRoot(int bone) const {
+  std::vector<int> path;
+  for (int b = bone; b >= 0; b = bones[b].parent) path.push_back(b);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+bool CharacterRig::IsAbove(int ancestor, int bone) const {
+  for (int b = bones[bone].parent; b >= 0; b = bones[b].parent) {
+    if (b == ancestor) return true;
+  }
+  return false;
+}
+
+int CharacterRig::CommonAncestor(int a, int b) const {
+  const std::vector<int> to_a = PathFromRoot(a), to_b = PathFromRoot(b);
+  int common = -1;
+  for (size_t i = 0; i < to_a.size() && i < to_b.size() && to_a[i] == to_b[i]; ++i) common = to_a[i];
+  return common;
 }
 
 RigPose RestPose(const CharacterRig& rig) {

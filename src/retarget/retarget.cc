@@ -14,13 +14,6 @@ namespace {
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
-std::vector<int> PathFromRoot(const CharacterRig& rig, int bone) {
-  std::vector<int> path;
-  for (int b = bone; b >= 0; b = rig.bones[b].parent) path.push_back(b);
-  std::reverse(path.begin(), path.end());
-  return path;
-}
-
 // The template's rest pose, root at the origin, in its rest lengths.
 std::vector<Vector3d> TemplateRest(const io::Animation& animation) {
   const Skeleton& skeleton = animation.skeleton;
@@ -81,12 +74,12 @@ bool OnSiblingPath(const CharacterRig& rig, const Skeleton& skeleton, const Bone
 
 std::vector<DrivenBone> DrivenBones(const CharacterRig& rig, const Skeleton& skeleton, const BoneMap& map) {
   std::vector<bool> taken(rig.bone_count(), false);
-  for (int b : PathFromRoot(rig, map.bone_of_joint[skeleton.root_joint])) taken[b] = true;
+  for (int b : rig.PathFromRoot(map.bone_of_joint[skeleton.root_joint])) taken[b] = true;
   std::vector<DrivenBone> driven;
   for (int t = 0; t < skeleton.bone_count(); ++t) {
     const Bone& bone = skeleton.bones[t];
-    const std::vector<int> to_parent = PathFromRoot(rig, map.bone_of_joint[bone.parent_joint]);
-    const std::vector<int> to_end = PathFromRoot(rig, map.bone_of_joint[bone.child_joint]);
+    const std::vector<int> to_parent = rig.PathFromRoot(map.bone_of_joint[bone.parent_joint]);
+    const std::vector<int> to_end = rig.PathFromRoot(map.bone_of_joint[bone.child_joint]);
     size_t common = 0;  // the paths agree on their first `common` bones; the last of those is where they part
     while (common < to_parent.size() && common < to_end.size() && to_parent[common] == to_end[common]) ++common;
     DrivenBone d{t, {}, to_end.back()};

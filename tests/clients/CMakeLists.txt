@@ -46,6 +46,8 @@ add_test(NAME blender_retarget
                  ${KEYSKETCH_RETARGETED}/rigs/character-creator.glb ${KEYSKETCH_RETARGETED}/character-creator.glb character-creator
                  ${KEYSKETCH_RETARGETED}/rigs/unreal.glb ${KEYSKETCH_RETARGETED}/unreal.glb unreal
                  ${KEYSKETCH_RETARGETED}/rigs/unreal.glb ${KEYSKETCH_RETARGETED}/unreal-reconstructed.glb unreal
-                 ${KEYSKETCH_RETARGETED}/rigs/rigify-metarig.glb ${KEYSKETCH_RETARGETED}/rigify-metarig.glb rigify-metarig)
+                 ${KEYSKETCH_RETARGETED}/rigs/rigify-metarig.glb ${KEYSKETCH_RETARGETED}/rigify-metarig.glb rigify-metarig
+                 ${KEYSKETCH_RETARGETED}/rigs/anonymous.glb ${KEYSKETCH_RETARGETED}/anonymous.glb
+                 ${KEYSKETCH_RETARGETED}/rigs/anonymous-truth.json)
 set_tests_properties(blender_retarget PROPERTIES FIXTURES_REQUIRED export_files TIMEOUT 600
                      FAIL_REGULAR_EXPRESSION "Traceback|Error:|FAILED")

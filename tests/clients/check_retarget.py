@@ -4,7 +4,7 @@
 # with their bones; the bone names and hierarchy are the character's own.
 #
 #   blender -b --factory-startup --python-exit-code 1 --python check_retarget.py -- POSES.json MAPS_DIR \
-#       RIG.glb RETARGETED.glb MAP_NAME [RIG.glb RETARGETED.glb MAP_NAME ...]
+#       RIG.glb RETARGETED.glb MAP [RIG.glb RETARGETED.glb MAP ...]     (MAP: a name in MAPS_DIR, or a .json file)
 import json
 import math
 import os
@@ -49,7 +49,8 @@ def angle(a, b):
 
 
 def check(rig_path, out_path, map_name):
-    bone_of = json.load(open(os.path.join(maps_dir, map_name + ".json")))["joints"]
+    map_path = map_name if map_name.endswith(".json") else os.path.join(maps_dir, map_name + ".json")
+    bone_of = json.load(open(map_path))["joints"]
     rest_tree = hierarchy(load(rig_path))
     armature = load(out_path)
     tree = hierarchy(armature)

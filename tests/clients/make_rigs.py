@@ -7,7 +7,9 @@
 # - character-creator.glb: Character Creator's names, an A-pose, twist bones in the arms, odd rolls;
 # - unreal.glb: the Unreal mannequin's names, arms reaching forward, a root bone on the floor, rolls on every bone.
 # - rigify-metarig.glb: Blender's Rigify human metarig, face and finger bones included, automatic weights.
+# - anonymous.glb: the Character Creator rig with bones named bone.000, ...; anonymous-truth.json its map.
 # The mesh is not parented to the armature (only deformed by it), so the files validate without warnings.
+import json
 import math
 import os
 import sys
@@ -150,7 +152,18 @@ def rigify_metarig():
     print("made", path)
 
 
+# The Character Creator rig again with names no map knows, and the map its construction gives, as the truth for
+# the bone map read from the tree's shape.
+ANONYMOUS = {k: f"bone.{i:03d}" for i, k in enumerate(CC)}
+TRUTH = dict(pelvis="hips", neck="neck", head="head", l_shoulder="l_upper_arm", l_elbow="l_forearm",
+             l_wrist="l_hand", r_shoulder="r_upper_arm", r_elbow="r_forearm", r_wrist="r_hand", l_hip="l_thigh",
+             l_knee="l_shin", l_ankle="l_foot", r_hip="r_thigh", r_knee="r_shin", r_ankle="r_foot")
+with open(os.path.join(out, "anonymous-truth.json"), "w") as f:
+    json.dump({"name": "anonymous-truth", "template": "human",
+               "joints": {joint: ANONYMOUS[key] for joint, key in TRUTH.items()}}, f, indent=2)
+
 build("mixamo", MIXAMO, "T", 0.0, False)
 build("character-creator", CC, "A", 0.7, True)
 build("unreal", UNREAL, "forward", 1.3, False)
+build("anonymous", ANONYMOUS, "A", 0.7, True)
 rigify_metarig()

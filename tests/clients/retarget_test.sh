@@ -14,6 +14,10 @@ for rig in mixamo character-creator unreal rigify-metarig; do
   grep -q "bone map: $rig" <<<"$message" || { echo "$rig: chose the wrong map: $message"; exit 1; }
 done
 "$keysketch" export "$out/poses.json" --rig "$out/rigs/mixamo.glb" -q -o "$out/mixamo-text.gltf"
+# Bone names no map knows: the map comes from the tree's shape, and must be the one the rig was built with.
+message=$("$keysketch" export "$out/poses.json" --rig "$out/rigs/anonymous.glb" -o "$out/anonymous.glb" --print-map)
+grep -q "bone map: by the tree's shape" <<<"$message" || { echo "anonymous: not mapped by shape: $message"; exit 1; }
+python3 "$source/tests/clients/same_map.py" "$out/rigs/anonymous-truth.json" <<<"$message"
 # reconstruct takes --rig too: straight from the drawings onto the character.
 "$keysketch" reconstruct "$source"/examples/jumping-jacks/0*.json --lengths longest -q --rig "$out/rigs/unreal.glb" \
   -o "$out/unreal-reconstructed.glb"
@@ -28,9 +32,11 @@ fails() {  # fails EXPECTED_MESSAGE_PART ARGS...: the command fails, says so in 
   grep -qF -- "$expected" <<<"$output" || { echo "unexpected message for $*: $output"; exit 1; }
   [[ ! -e "$out/bad.glb" && ! -e "$out/bad.bvh" ]] || { echo "a file was left by: $*"; exit 1; }
 }
-# The template's own export: a skinned character whose bone names no map knows.
-"$keysketch" export "$out/poses.json" -q -o "$out/rigs/keysketch.glb"
-fails "no bone map knows this rig's bone names" export "$out/poses.json" --rig "$out/rigs/keysketch.glb" -o "$out/bad.glb"
+# A skinned skeleton of two bones: no names any map knows, and no body's shape.
+cp "$source/fuzz/corpus/character/tiny.gltf" "$out/rigs/tiny.gltf"
+fails "no bone map knows this rig's bone names" export "$out/poses.json" --rig "$out/rigs/tiny.gltf" -o "$out/bad.glb"
+fails "its limbs cannot be told by the tree's shape (it has 1 end, a body has five)" \
+  export "$out/poses.json" --rig "$out/rigs/tiny.gltf" -o "$out/bad.glb"
 printf 'not a glTF file' >"$out/rigs/text.glb"
 fails "not a glTF file that can be read" export "$out/poses.json" --rig "$out/rigs/text.glb" -o "$out/bad.glb"
 fails "a glTF character is written as .glb or .gltf" export "$out/poses.json" --rig "$out/rigs/mixamo.glb" -o "$out/bad.bvh"
@@ -40,4 +46,4 @@ fails "bone map half names no bone for the template's joint neck" \
 fails "is also an input" export "$out/poses.json" --rig "$out/rigs/mixamo.glb" -o "$out/rigs/mixamo.glb"
 # The rigs themselves are inputs, not outputs: keep only what KeySketch wrote in the validator's way.
 rm "$out/rigs/text.glb"
-echo "retarget_test: 6 characters written, 5 bad inputs refused"
+echo "retarget_test: 7 characters written (one mapped by its shape), 6 bad inputs refused"

@@ -13,6 +13,7 @@
 #include "keysketch/io/inbetween.h"
 #include "keysketch/io/mocap_map.h"
 #include "keysketch/retarget/bvh_character.h"
+#include "keysketch/retarget/shape_map.h"
 #include "synthetic.h"
 
 namespace keysketch::retarget {
@@ -147,10 +148,9 @@ TestRig MakeTestRig(const Skeleton& skeleton, std::mt19937* random) {
       parent = add("spine.001", parent, from + (to - from) / 3, true);
       parent = add("spine.002", parent, from + 2 * (to - from) / 3, true);
     }
-    if (bone.name.find("forearm") != std::string::npos) {  // a twist bone halfway down the upper arm
-      const Vector3d shoulder = joints[skeleton.bones[bone.parent_bone].parent_joint];
-      const int twist = add(bone.name + "_twist", parent, (shoulder + from) / 2, false);
-      (void)twist;
+    if (bone.name.find("forearm") != std::string::npos) {  // a twist bone halfway down the upper arm, hung from it
+      const int shoulder = skeleton.bones[bone.parent_bone].parent_joint;
+      add(bone.name + "_twist", out.map.bone_of_joint[shoulder], (joints[shoulder] + from) / 2, false);
     }
     out.map.bone_of_joint[bone.child_joint] = add("bone_" + skeleton.joint_names[bone.child_joint], parent, to, true);
   }
@@ -210,6 +210,59 @@ TEST(Retarget, RigsWithRollsAnAPoseAndExtraBonesPointEveryTemplateBone) {
     }
     EXPECT_LT(worst, 1e-6) << "degrees";
   }
+}
+
+// The shape of the tree gives the same bones as the names do: on the rig built above (A-pose, rolls, twist bones,
+// fingertips), for `human` and for `stick`, and on CMU's skeleton (T-pose, Y up, facing +Z, a spine of several bones, hands
+// with fingers), with its joint map as the truth.
+TEST(Retarget, TheTreesShapeFindsTheBonesTheNamesDo) {
+  std::mt19937 random(5);
+  const Skeleton human_skeleton = testing::LoadBundled("human");
+  const TestRig test = MakeTestRig(human_skeleton, &random);
+  for (const char* name : {"human", "stick"}) {  // a human rig driven by either template
+    SCOPED_TRACE(name);
+    const Skeleton skeleton = testing::LoadBundled(name);
+    Result<BoneMap> shape = MapBonesByShape(test.rig, skeleton, "test.glb");
+    ASSERT_TRUE(shape) << shape.error();
+    for (int j = 0; j < skeleton.joint_count(); ++j) {
+      const int truth = test.map.bone_of_joint[human_skeleton.FindJoint(skeleton.joint_names[j])];
+      EXPECT_EQ(test.rig.bones[shape->bone_of_joint[j]].name, test.rig.bones[truth].name) << skeleton.joint_names[j];
+    }
+  }
+  const fs::path clip_path = fs::path(KEYSKETCH_SHARED_DATA_DIR) / "mocap" / kClips[0];
+  if (!fs::exists(clip_path)) GTEST_SKIP() << "SKIPPED LOUDLY: the shared motion capture is absent";
+  const Skeleton human = testing::LoadBundled("human");
+  Result<io::BvhClip> clip = io::ReadBvh(clip_path.string());
+  ASSERT_TRUE(clip) << clip.error();
+  Result<std::vector<io::MocapMap>> maps = io::ReadMocapMaps(KEYSKETCH_SOURCE_DIR "/data/mocap_maps");
+  ASSERT_TRUE(maps) << maps.error();
+  Result<io::MocapMap> map = io::SelectMocapMap(*maps, *clip, "cmu");
+  ASSERT_TRUE(map) << map.error();
+  const CharacterRig rig = RigFromBvh(*clip);
+  Result<BoneMap> named = ApplyBoneMap(rig, human, *map, "cmu.bvh");
+  ASSERT_TRUE(named) << named.error();
+  Result<BoneMap> shape = MapBonesByShape(rig, human, "cmu.bvh");
+  ASSERT_TRUE(shape) << shape.error();
+  for (int j = 0; j < human.joint_count(); ++j) {
+    const std::string& found = rig.bones[shape->bone_of_joint[j]].name;
+    if (human.joint_names[j] == "neck") {
+      // CMU's neck starts with a joint of no length at the chest (lowerneck, the map's choice) and goes on from
+      // level with the shoulders (Neck, where Mixamo's map puts it): either is the neck's base.
+      EXPECT_TRUE(found == "lowerneck" || found == "Neck") << found;
+      continue;
+    }
+    EXPECT_EQ(found, rig.bones[named->bone_of_joint[j]].name) << human.joint_names[j];
+  }
+}
+
+TEST(Retarget, ATreeThatIsNoBodySaysSo) {
+  CharacterRig rig;
+  rig.bones = {{"a", -1, -1, Vector3d::Zero(), Quaterniond::Identity(), 1},
+               {"b", 0, -1, Vector3d(0, 1, 0), Quaterniond::Identity(), 1},
+               {"c", 1, -1, Vector3d(0, 1, 0), Quaterniond::Identity(), 1}};
+  Result<BoneMap> shape = MapBonesByShape(rig, testing::LoadBundled("human"), "snake.glb");
+  ASSERT_FALSE(shape);
+  EXPECT_EQ(shape.error(), "snake.glb: its limbs cannot be told by the tree's shape (it has 1 end, a body has five)");
 }
 
 TEST(Retarget, BoneMapsSayWhatTheRigLacks) {
