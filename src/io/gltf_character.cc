@@ -163,6 +163,11 @@ Result<std::vector<GltfSkeletonNode>> SkeletonOf(const tinygltf::Model& model, c
       if (child >= 0 && child < count) parent[child] = n;
     }
   }
+  for (int joint : skin->joints) {
+    if (joint < 0 || joint >= count) {
+      return Error{path + ": the skin names node " + std::to_string(joint) + ", which the file does not have"};
+    }
+  }
   std::vector<bool> wanted(count, false);
   for (int joint : skin->joints) {
     for (int n = joint; n >= 0 && n < count && !wanted[n]; n = parent[n]) wanted[n] = true;
@@ -191,6 +196,9 @@ Result<std::vector<GltfSkeletonNode>> SkeletonOf(const tinygltf::Model& model, c
     for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) {
       if (*it >= 0 && *it < count && wanted[*it]) stack.push_back(*it);
     }
+  }
+  for (int joint : skin->joints) {
+    if (index_of[joint] < 0) return Error{path + ": the skeleton's nodes form a loop (node " + std::to_string(joint) + ")"};
   }
   return out;
 }
