@@ -40,6 +40,9 @@ struct ReconstructOptions {
 };
 
 int RunReconstruct(const ReconstructOptions& o) {
+  if (!o.animation.rig.empty() && !IsAnimation(FormatOf(o.output))) {
+    return Fail(o.output + ": --rig writes an animation; give -o a .glb, .gltf or .bvh file");
+  }
   std::vector<std::string> inputs = CommonInputs(o.common);
   inputs.insert(inputs.end(), o.figures.begin(), o.figures.end());
   if (!o.choices.empty()) inputs.push_back(o.choices);

@@ -30,7 +30,7 @@ fails() {  # fails EXPECTED_MESSAGE_PART ARGS...: the command fails, says so in 
   [[ $status -ne 0 ]] || { echo "accepted: $*"; exit 1; }
   [[ $(wc -l <<<"$output") -eq 1 ]] || { echo "more than one line: $output"; exit 1; }
   grep -qF -- "$expected" <<<"$output" || { echo "unexpected message for $*: $output"; exit 1; }
-  [[ ! -e "$out/bad.glb" && ! -e "$out/bad.bvh" ]] || { echo "a file was left by: $*"; exit 1; }
+  [[ ! -e "$out/bad.glb" && ! -e "$out/bad.bvh" && ! -e "$out/bad.json" ]] || { echo "a file was left by: $*"; exit 1; }
 }
 # A skinned skeleton of two bones: no names any map knows, and no body's shape.
 cp "$source/fuzz/corpus/character/tiny.gltf" "$out/rigs/tiny.gltf"
@@ -43,7 +43,9 @@ fails "a glTF character is written as .glb or .gltf" export "$out/poses.json" --
 printf '{"name": "half", "template": "human", "joints": {"pelvis": "Hips"}}' >"$out/rigs/half.json"
 fails "bone map half names no bone for the template's joint neck" \
   export "$out/poses.json" --rig "$out/rigs/mixamo.glb" --map "$out/rigs/half.json" -o "$out/bad.glb"
+fails "--rig writes an animation" reconstruct "$source"/examples/jumping-jacks/0*.json --rig "$out/rigs/mixamo.glb" \
+  -o "$out/bad.json"
 fails "is also an input" export "$out/poses.json" --rig "$out/rigs/mixamo.glb" -o "$out/rigs/mixamo.glb"
 # The rigs themselves are inputs, not outputs: keep only what KeySketch wrote in the validator's way.
 rm "$out/rigs/text.glb"
-echo "retarget_test: 7 characters written (one mapped by its shape), 6 bad inputs refused"
+echo "retarget_test: 7 characters written (one mapped by its shape), 7 bad inputs refused"
