@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -22,13 +23,26 @@ struct GltfSkeletonNode {
   double scale = 1;
 };
 
+// The triangles the skin deforms, for a view to draw (never written back: the file's own meshes are). A vertex
+// follows up to four skeleton nodes: posed = Σ weight · world(node) · inverse_bind(node) · position.
+struct GltfSkinnedMesh {
+  std::vector<Eigen::Vector3f> positions;     // the bind pose, the mesh's space
+  std::vector<std::array<int, 3>> triangles;  // into positions
+  std::vector<std::array<int, 4>> joints;     // per vertex: indices into the skeleton's nodes
+  std::vector<Eigen::Vector4f> weights;       // per vertex, summing to 1
+  std::vector<Eigen::Matrix4d> inverse_bind;  // per skeleton node (identity for the nodes the skin does not name)
+};
+
 // The joints of the file's largest skin and every node above them, parents first, each with its rest transform
 // (a node's matrix is split into translation, rotation and scale). Fails, naming the file and the reason, on a
 // file larger than kMaxGltfFileBytes, one tinygltf cannot read, one with no skin ("no skeleton"), or a skeleton
-// node scaled unevenly along its axes.
-Result<std::vector<GltfSkeletonNode>> ReadGltfSkeleton(const std::string& path);
+// node scaled unevenly along its axes. `mesh`, when given, receives the triangles that skin deforms: those of
+// every primitive it can read (triangles with positions, JOINTS_0 and WEIGHTS_0, in bounds), up to
+// kMaxGltfPreviewTriangles; it is left empty when there are none, which is not an error.
+Result<std::vector<GltfSkeletonNode>> ReadGltfSkeleton(const std::string& path, GltfSkinnedMesh* mesh = nullptr);
 // Same, from the bytes of a file (`name` stands in for it in messages); a file naming other files is refused.
-Result<std::vector<GltfSkeletonNode>> ParseGltfSkeleton(const std::string& bytes, const std::string& name);
+Result<std::vector<GltfSkeletonNode>> ParseGltfSkeleton(const std::string& bytes, const std::string& name,
+                                                        GltfSkinnedMesh* mesh = nullptr);
 
 // One node's animation: a value per frame, frame i at time i / fps; an empty vector leaves that property alone.
 struct NodeTrack {

@@ -13,6 +13,7 @@ inline constexpr std::int64_t kMaxJsonFileBytes = 64LL << 20;    // templates, f
 inline constexpr std::int64_t kMaxBvhFileBytes = 256LL << 20;    // ~10 million motion values with room to spare
 inline constexpr std::int64_t kMaxImageFileBytes = 256LL << 20;  // a page image, before it is decoded
 inline constexpr std::int64_t kMaxGltfFileBytes = 512LL << 20;   // a character (.glb, .gltf) with its meshes and textures
+inline constexpr int kMaxGltfPreviewTriangles = 100000;  // of a character's skinned mesh, drawn in the app; the rest are left out
 
 // Skeletons. A template's joint count bounds every figure that can match it.
 inline constexpr int kMaxTemplateJoints = 256;
