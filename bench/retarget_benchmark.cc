@@ -6,6 +6,8 @@
 #include <random>
 
 #include "keysketch/io/animation.h"
+#include "keysketch/retarget/character.h"
+#include "keysketch/retarget/character_pose.h"
 #include "keysketch/retarget/retarget.h"
 #include "synthetic.h"
 
@@ -66,6 +68,35 @@ void BM_Retarget1000Frames60Bones(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Retarget1000Frames60Bones)->Unit(benchmark::kMillisecond);
+
+// One frame of the app's orbit view on a character: a Mixamo-named rig (65 bones) whose skinned mesh is its own
+// repeated to 23,040 vertices and 11,520 triangles, the size of a game character. Target: well under a 60 fps
+// frame (16 ms), as the view poses the frame and the two keys around it.
+void BM_PoseCharacterWithMesh(benchmark::State& state) {
+  const Skeleton skeleton = testing::LoadBundled("human");
+  Result<Character> character = ReadCharacter(KEYSKETCH_SOURCE_DIR "/fuzz/corpus/character/mixamo.glb");
+  if (!character) return state.SkipWithError(character.error().c_str());
+  io::GltfSkinnedMesh& mesh = character->mesh;
+  const io::GltfSkinnedMesh one = mesh;
+  for (int copy = 1; copy < 40; ++copy) {
+    const int first = static_cast<int>(mesh.positions.size());
+    mesh.positions.insert(mesh.positions.end(), one.positions.begin(), one.positions.end());
+    mesh.joints.insert(mesh.joints.end(), one.joints.begin(), one.joints.end());
+    mesh.weights.insert(mesh.weights.end(), one.weights.begin(), one.weights.end());
+    for (auto t : one.triangles) mesh.triangles.push_back({t[0] + first, t[1] + first, t[2] + first});
+  }
+  Result<BoneMap> map = CharacterBoneMap(*character, skeleton, "", BundledMapFolders(KEYSKETCH_SOURCE_DIR "/data"));
+  if (!map) return state.SkipWithError(map.error().c_str());
+  Result<CharacterPoser> poser = CharacterPoser::Create(std::move(*character), std::move(*map), skeleton);
+  std::mt19937 random(2);
+  const std::vector<Eigen::Vector3d> pose = testing::RandomStandingHuman(skeleton, &random, 0.8);
+  for (auto _ : state) {
+    Result<PosedCharacter> posed = poser->Pose(pose);
+    if (!posed || posed->vertices.size() != 23040) state.SkipWithError("wrong result");
+    benchmark::DoNotOptimize(posed);
+  }
+}
+BENCHMARK(BM_PoseCharacterWithMesh)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace keysketch::retarget

@@ -112,8 +112,7 @@ Result<io::Animation> WriteAnimationFile(const std::string& path, const Skeleton
     Result<retarget::Character> character = retarget::ReadCharacter(options.rig);
     if (!character) return Error{character.error()};
     Result<retarget::BoneMap> map = retarget::CharacterBoneMap(
-        *character, skeleton, options.map,
-        {std::string(KEYSKETCH_SOURCE_DIR) + "/data/rig_maps", std::string(KEYSKETCH_SOURCE_DIR) + "/data/mocap_maps"});
+        *character, skeleton, options.map, retarget::BundledMapFolders(KEYSKETCH_SOURCE_DIR "/data"));
     if (!map) return Error{map.error()};
     if (options.print_map) std::cout << retarget::DescribeBoneMap(*map, character->rig, skeleton);
     Result<std::string> retargeted = retarget::RetargetedFile(*character, *map, *animation, path);

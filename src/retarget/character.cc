@@ -32,13 +32,17 @@ Result<Character> ReadCharacter(const std::string& path) {
     return character;
   }
   if (ext != ".glb" && ext != ".gltf") return Error{path + ": not a character file (.glb, .gltf or .bvh)"};
-  Result<std::vector<io::GltfSkeletonNode>> nodes = io::ReadGltfSkeleton(path);
+  Result<std::vector<io::GltfSkeletonNode>> nodes = io::ReadGltfSkeleton(path, &character.mesh);
   if (!nodes) return Error{nodes.error()};
   character.gltf = true;
   for (const io::GltfSkeletonNode& node : *nodes) {
     character.rig.bones.push_back({node.name, node.parent, node.node, node.translation, node.rotation, node.scale});
   }
   return character;
+}
+
+std::vector<std::string> BundledMapFolders(const std::string& data_dir) {
+  return {data_dir + "/rig_maps", data_dir + "/mocap_maps"};
 }
 
 Result<BoneMap> CharacterBoneMap(const Character& character, const Skeleton& skeleton, const std::string& map_file,

@@ -1,1 +1,2 @@
 keysketch_test(retarget_test retarget_test.cc keysketch_retarget)
+keysketch_test(character_pose_test character_pose_test.cc keysketch_retarget)

@@ -7,6 +7,7 @@
 
 #include "keysketch/core/result.h"
 #include "keysketch/io/bvh.h"
+#include "keysketch/io/gltf_character.h"
 #include "keysketch/retarget/character_rig.h"
 #include "keysketch/retarget/retarget.h"
 
@@ -17,10 +18,14 @@ struct Character {
   bool gltf = false;   // else BVH
   CharacterRig rig;
   io::BvhClip bvh;     // a BVH character's file, whose hierarchy and channels the output keeps
+  io::GltfSkinnedMesh mesh;  // a glTF character's skinned mesh (joints are rig bones), to draw; may be empty
 };
 
 // By the extension, any case: .bvh, .glb, .gltf. Messages name the file.
 Result<Character> ReadCharacter(const std::string& path);
+
+// The folders of bone maps that come with KeySketch, under its `data` folder: rig families, then motion capture.
+std::vector<std::string> BundledMapFolders(const std::string& data_dir);
 
 // The bone map for a character: `map_file` when given (the joint-map format), else the map in `map_folders` whose
 // bone names the rig has (retarget/bone_map.h).
