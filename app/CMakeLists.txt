@@ -25,7 +25,9 @@ add_library(keysketch_app_lib STATIC
 )
 target_include_directories(keysketch_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(keysketch_app_lib PUBLIC Qt6::Widgets Qt6::Concurrent keysketch_shot keysketch_io keysketch_solve keysketch_label
-  keysketch_optimize keysketch_scan)
+  keysketch_optimize keysketch_scan keysketch_retarget)
+# The bone maps that come with KeySketch (rig families, motion capture), for the user's character.
+target_compile_definitions(keysketch_app_lib PRIVATE KEYSKETCH_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 
 add_executable(keysketch-app main.cc)
 target_link_libraries(keysketch-app PRIVATE keysketch_app_lib)

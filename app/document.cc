@@ -8,6 +8,7 @@
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/template_file.h"
 #include "keysketch/label/template_choice.h"
+#include "keysketch/retarget/character.h"
 #include "keysketch/shot/template_for_drawings.h"
 
 namespace keysketch::app {
@@ -34,6 +35,28 @@ class SnapshotCommand : public QUndoCommand {
   io::Project before_, after_;
   int merge_id_;
 };
+
+// The character's path in memory is absolute; on disk it is relative to the project file's folder.
+std::string Absolute(const std::string& path, const QString& folder) {
+  if (path.empty()) return path;
+  return QDir::cleanPath(QDir(folder).absoluteFilePath(QString::fromStdString(path))).toStdString();
+}
+
+std::string Relative(const std::string& path, const QString& folder) {
+  if (path.empty()) return path;
+  return QDir(folder).relativeFilePath(QString::fromStdString(path)).toStdString();
+}
+
+Result<std::unique_ptr<retarget::CharacterPoser>> ReadPoser(const std::string& path, const Skeleton& skeleton) {
+  Result<retarget::Character> character = retarget::ReadCharacter(path);
+  if (!character) return Error{character.error()};
+  Result<retarget::BoneMap> map =
+      retarget::CharacterBoneMap(*character, skeleton, "", retarget::BundledMapFolders(KEYSKETCH_DATA_DIR));
+  if (!map) return Error{map.error()};
+  Result<retarget::CharacterPoser> poser = retarget::CharacterPoser::Create(std::move(*character), std::move(*map), skeleton);
+  if (!poser) return Error{path + ": " + poser.error()};
+  return std::make_unique<retarget::CharacterPoser>(std::move(*poser));
+}
 
 }  // namespace
 
@@ -67,7 +90,10 @@ Status Document::Reset(io::Project project, QString path) {
   if (Status valid = io::ValidateProject(project, shot->skeleton(), path.toStdString()); !valid) return valid;
   shot_ = shot;
   project_ = std::move(project);
+  project_.character = Absolute(project_.character, path.isEmpty() ? QDir::currentPath() : QFileInfo(path).absolutePath());
   shot_->Update(project_);
+  character_key_.clear();  // read afresh: the character may have been exported again since
+  LoadCharacter();
   undo_.clear();
   path_ = std::move(path);
   current_ = project_.keyframes.empty() ? -1 : 0;
@@ -84,7 +110,9 @@ Status Document::Open(const QString& path) {
 }
 
 Status Document::WriteCopy(const QString& path) const {
-  return io::WriteFileAtomically(path.toStdString(), io::ProjectToJson(project_, skeleton()));
+  io::Project on_disk = project_;
+  on_disk.character = Relative(on_disk.character, QFileInfo(path).absolutePath());
+  return io::WriteFileAtomically(path.toStdString(), io::ProjectToJson(on_disk, skeleton()));
 }
 
 Status Document::Save(const QString& path) {
@@ -135,6 +163,7 @@ void Document::Apply(const io::Project& project) {
   shot_ = ShotFor(project_.template_name);
   KS_CHECK(shot_ != nullptr, "a project's template has no shot");
   shot_->Update(project_);
+  LoadCharacter();
   // The current keyframe is brought into range before anyone hears of the change: a view refreshed with the last
   // keyframe deleted would index past the end.
   const int clamped = project_.keyframes.empty() ? -1 : std::clamp(current_, 0, static_cast<int>(project_.keyframes.size()) - 1);
@@ -142,6 +171,40 @@ void Document::Apply(const io::Project& project) {
   current_ = clamped;
   emit changed();
   if (moved) emit currentChanged(current_);
+}
+
+void Document::LoadCharacter() {
+  const std::string key = project_.character + "\n" + project_.template_name;
+  if (key == character_key_) return;
+  character_key_ = key;
+  character_.reset();
+  character_problem_.clear();
+  if (project_.character.empty()) return;
+  Result<std::unique_ptr<retarget::CharacterPoser>> poser = ReadPoser(project_.character, skeleton());
+  if (poser) {
+    character_ = std::move(*poser);
+  } else {
+    character_problem_ = QString::fromStdString(poser.error());
+  }
+}
+
+Status Document::SetCharacter(const QString& path) {
+  const std::string absolute = path.isEmpty() ? std::string() : Absolute(path.toStdString(), QDir::currentPath());
+  if (absolute == project_.character) return Status::Ok();
+  if (!absolute.empty()) {
+    // Read before the edit, so a character that does not load leaves the project as it was; the edit then finds
+    // it read.
+    Result<std::unique_ptr<retarget::CharacterPoser>> poser = ReadPoser(absolute, skeleton());
+    if (!poser) return Error{poser.error()};
+    character_ = std::move(*poser);
+    character_key_ = absolute + "\n" + project_.template_name;
+    character_problem_.clear();
+  }
+  Edit(absolute.empty() ? tr("No character") : tr("Character %1").arg(QFileInfo(path).fileName()), [&](io::Project& p) {
+    p.character = absolute;
+    return true;
+  });
+  return Status::Ok();
 }
 
 QString Document::BaseDir() const {

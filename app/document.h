@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "keysketch/io/project_file.h"
+#include "keysketch/retarget/character_pose.h"
 #include "keysketch/shot/shot.h"
 
 namespace keysketch::app {
@@ -57,6 +58,15 @@ class Document : public QObject {
   // The folder image paths are relative to: the project file's, or the working folder for a new project.
   QString BaseDir() const;
 
+  // The user's character (File › Character…), read and mapped onto the template, or null: none is chosen, or it
+  // does not load (character_problem() says why, naming the file). The project holds its absolute path in memory
+  // and the path relative to the project's folder on disk.
+  const retarget::CharacterPoser* character() const { return character_.get(); }
+  const QString& character_problem() const { return character_problem_; }
+  // Puts the project on the character at `path` (one undoable step), after reading and mapping it; an empty path
+  // goes back to the template's skeleton. Fails, saying why, when the character does not load; nothing changes then.
+  Status SetCharacter(const QString& path);
+
   // Called by the undo commands: sets the project and updates the shot (which recomputes only what changed).
   void Apply(const io::Project& project);
 
@@ -69,6 +79,8 @@ class Document : public QObject {
   // The shot for template `name`, made on first use and kept (a view may hold its skeleton); null when the
   // template does not load, with `error` saying why.
   Shot* ShotFor(const std::string& name, std::string* error = nullptr);
+  // Reads and maps project_'s character when it or the template changed.
+  void LoadCharacter();
 
   QString template_dir_;
   std::vector<Skeleton> templates_;
@@ -78,6 +90,9 @@ class Document : public QObject {
   QString path_;
   QUndoStack undo_;
   int current_ = -1;
+  std::unique_ptr<retarget::CharacterPoser> character_;
+  std::string character_key_;  // the path and template character_ was made for
+  QString character_problem_;
 };
 
 }  // namespace keysketch::app

@@ -75,7 +75,8 @@ int main(int argc, char** argv) {
   QCommandLineOption screenshot("screenshot", "Write a picture of the window to <png> and quit (batch).", "png");
   QCommandLineOption export_to("export", "Export the animation to <file> (.bvh, .glb, .gltf) and quit (batch).", "file");
   QCommandLineOption no_example("no-example", "Start with an empty project, even on the first run.");
-  parser.addOptions({screenshot, export_to, no_example});
+  QCommandLineOption character("character", "Show and export the animation on the character in <file> (.glb, .gltf, .bvh), as File > Character does.", "file");
+  parser.addOptions({screenshot, export_to, no_example, character});
   parser.process(app);
   const bool batch = parser.isSet(screenshot) || parser.isSet(export_to);
 
@@ -106,6 +107,7 @@ int main(int argc, char** argv) {
     window.OpenProject(ExampleProject());
   }
   if (!batch) settings.setValue("first_run_done", true);
+  if (parser.isSet(character) && !window.ChooseCharacter(parser.value(character)) && batch) return Fail(window.lastError());
 
   if (parser.isSet(export_to)) {
     if (!window.ExportAnimation(parser.value(export_to))) return Fail(window.lastError());

@@ -37,6 +37,7 @@
 #include "keysketch/io/bvh_export.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/gltf_export.h"
+#include "keysketch/retarget/character.h"
 #include "keysketch/io/inbetween.h"
 #include "keysketch/io/project_file.h"
 #include "keysketch/label/labeling.h"
@@ -324,6 +325,12 @@ void MainWindow::BuildActions() {
     if (QGuiApplication::platformName() != "offscreen") options = ExportDialog::Ask(document_, this);
     if (options) ExportAnimation(path, *options);
   });
+  add(file, tr("&Character…"), QKeySequence(), [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Show and export on a character"), DialogFolder(),
+                                                      tr("Characters (*.glb *.gltf *.bvh)"));
+    if (!path.isEmpty()) ChooseCharacter(path);
+  });
+  add(file, tr("&No character"), QKeySequence(), [this] { ChooseCharacter(QString()); });
   add(file, tr("Largest &page to read…"), QKeySequence(), [this] {
     // The scan reader refuses bigger pages before decoding them (docs/limits.md); an A3 page at 600 dpi is 70 MP.
     bool ok = false;
@@ -461,6 +468,10 @@ void MainWindow::Refresh() {
   const io::Project& p = document_.project();
   front_->SetSkeleton(&document_.skeleton());
   orbit_->SetSkeleton(&document_.skeleton());
+  const QString character = QFileInfo(Q(p.character)).fileName();
+  orbit_->SetTitle(character.isEmpty() ? tr("Orbit (drag to turn)")
+                   : document_.character() ? tr("Orbit · %1").arg(character)
+                                           : tr("Orbit · %1 does not load").arg(character));
   squash_->setValue(static_cast<int>(std::lround(p.squashiness * 100)));
   squash_label_->setText(tr("Squashiness %1").arg(p.squashiness, 0, 'f', 2));
   squash_->setEnabled(p.optimize);
@@ -511,7 +522,7 @@ void MainWindow::RefreshPoses() {
   }
   // Framed on the pose at hand: a keyframe being edited alone, so it fills the view; while playing or between
   // keys, the posed keys on either side as well, so the figure neither leaves the view nor zooms every frame.
-  std::vector<Eigen::Vector3d> frame_joints = joints;
+  std::vector<const std::vector<Eigen::Vector3d>*> framing = {&joints};
   if (playing() || at_key < 0 || !e.keyframes[at_key].posed) {
     int before = -1, after = -1;
     for (size_t k = 0; k < e.keyframes.size(); ++k) {
@@ -520,11 +531,26 @@ void MainWindow::RefreshPoses() {
       if (p.keyframes[k].frame > frame_ && after < 0) after = static_cast<int>(k);
     }
     for (int k : {before, after}) {
-      if (k >= 0) frame_joints.insert(frame_joints.end(), e.keyframes[k].optimized.begin(), e.keyframes[k].optimized.end());
+      if (k >= 0) framing.push_back(&e.keyframes[k].optimized);
     }
   }
+  std::vector<Eigen::Vector3d> frame_joints;
+  for (const auto* pose : framing) frame_joints.insert(frame_joints.end(), pose->begin(), pose->end());
   front_->SetPose(joints, frame_joints);
+  // The orbit view shows the character, when there is one, framed on it in the same poses.
+  std::optional<retarget::PosedCharacter> posed;
+  const retarget::CharacterPoser* character = document_.character();
+  if (character && !joints.empty()) {
+    for (const auto* pose : framing) {
+      Result<retarget::PosedCharacter> at = character->Pose(*pose);
+      if (!at) break;
+      for (const auto& bone : at->bones) frame_joints.push_back(bone.to);
+      frame_joints.insert(frame_joints.end(), at->vertices.begin(), at->vertices.end());
+      if (pose == &joints) posed = std::move(*at);
+    }
+  }
   orbit_->SetPose(joints, frame_joints);
+  orbit_->SetCharacter(std::move(posed));
   const int k = document_.current();
   const KeyframeResult* result = k >= 0 ? &e.keyframes[k] : nullptr;
   suggestions_->SetSuggestions(&document_.skeleton(), result, k >= 0 ? document_.project().keyframes[k].pins : BonePins{},
@@ -692,7 +718,11 @@ bool MainWindow::OpenProject(const QString& path) {
   if (!recovered) autosave_.Own(lost && QFile::exists(lost->autosave) ? QString() : path);
   AddRecent(path);
   SetFrame(document_.project().keyframes.empty() ? 0 : document_.project().keyframes.front().frame);
-  ShowStatus(tr("Opened %1: %2 keyframes").arg(path).arg(document_.project().keyframes.size()));
+  if (!document_.character_problem().isEmpty()) {
+    ShowError(tr("Opened %1, but its character does not load: %2").arg(path, document_.character_problem()));
+  } else {
+    ShowStatus(tr("Opened %1: %2 keyframes").arg(path).arg(document_.project().keyframes.size()));
+  }
   return true;
 }
 
@@ -821,6 +851,21 @@ bool MainWindow::ImportFigures(const QStringList& paths) {
   return true;
 }
 
+bool MainWindow::ChooseCharacter(const QString& path) {
+  QGuiApplication::setOverrideCursor(Qt::WaitCursor);  // a character of many megabytes takes a moment to read
+  const Status chosen = document_.SetCharacter(path);
+  QGuiApplication::restoreOverrideCursor();
+  if (!chosen) {
+    ShowError(Q(chosen.error()));
+    return false;
+  }
+  const retarget::CharacterPoser* character = document_.character();
+  ShowStatus(character ? tr("Showing and exporting on %1 (its bones mapped by %2)")
+                             .arg(QFileInfo(path).fileName(), Q(character->map().name))
+                       : tr("Showing and exporting on the template's skeleton"));
+  return true;
+}
+
 bool MainWindow::ExportAnimation(const QString& path, const ExportOptions& asked) {
   const ShotResult& e = document_.evaluation();
   std::vector<std::vector<Eigen::Vector3d>> joints;
@@ -861,7 +906,20 @@ bool MainWindow::ExportAnimation(const QString& path, const ExportOptions& asked
     *animation = CutAnimation(*animation, first, last);
   }
   std::string bytes;
-  if (suffix == "bvh") {
+  if (!document_.project().character.empty()) {
+    // The project's character, or a refusal: an export on the template's skeleton would not be what was asked for.
+    const retarget::CharacterPoser* character = document_.character();
+    if (!character) {
+      ShowError(tr("%1: not exported: %2").arg(path, document_.character_problem()));
+      return false;
+    }
+    Result<std::string> file = retarget::RetargetedFile(character->character(), character->map(), *animation, Std(path));
+    if (!file) {
+      ShowError(Q(file.error()));
+      return false;
+    }
+    bytes = std::move(*file);
+  } else if (suffix == "bvh") {
     bytes = io::AnimationToBvh(*animation);
   } else {
     Result<std::string> gltf = io::AnimationToGltf(*animation, suffix == "glb" ? io::GltfContainer::kBinary : io::GltfContainer::kText);

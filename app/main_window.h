@@ -54,6 +54,9 @@ class MainWindow : public QMainWindow {
   // Writes the animation through the posed keyframes: .bvh, .glb or .gltf by the name's extension; by default at
   // the project's fps from the first posed keyframe to the last, else as `options` say (File › Export asks).
   bool ExportAnimation(const QString& path, const ExportOptions& options = {});
+  // Shows and exports the animation on the character at `path` (.glb, .gltf, .bvh); an empty path goes back to
+  // the template's skeleton. False, with the reason shown, when it does not load.
+  bool ChooseCharacter(const QString& path);
   void NewKeyframe();
   // Adopts the suggestion flipping `bone` in the current keyframe: pins the bone to its flipped direction.
   void AdoptFlip(int bone);

@@ -1,5 +1,6 @@
 // Drawing a 3D pose with QPainter: an orthographic view turned by yaw and pitch, bones sorted back to front and
-// shaded by depth (nearer bones brighter and wider), an optional ground grid, one bone highlighted.
+// shaded by depth (nearer bones brighter and wider), an optional ground grid, one bone highlighted; and the user's
+// character in the same view, its skinned mesh shaded flat, or its bones when it has none.
 #pragma once
 
 #include <Eigen/Core>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "keysketch/core/skeleton.h"
+#include "keysketch/retarget/character_pose.h"
 
 namespace keysketch::app {
 
@@ -22,9 +24,11 @@ struct PoseStyle {
 };
 
 // Draws joints (template units: x right, y up, z toward the viewer) fitted into `area`. `frame_joints`, when
-// given, sets the fit (centre and size) instead, so that several poses share one framing.
+// given, sets the fit (centre and size) instead, so that several poses share one framing. `character`, when
+// given, is drawn in the same view under a thin stick figure.
 void PaintPose(QPainter& painter, const QRectF& area, const Skeleton& skeleton,
                const std::vector<Eigen::Vector3d>& joints, const PoseStyle& style,
-               const std::vector<Eigen::Vector3d>* frame_joints = nullptr);
+               const std::vector<Eigen::Vector3d>* frame_joints = nullptr,
+               const retarget::PosedCharacter* character = nullptr);
 
 }  // namespace keysketch::app

@@ -28,6 +28,11 @@ void PoseView::SetPose(std::vector<Eigen::Vector3d> joints, std::vector<Eigen::V
   update();
 }
 
+void PoseView::SetCharacter(std::optional<retarget::PosedCharacter> character) {
+  character_ = std::move(character);
+  update();
+}
+
 void PoseView::SetTitle(const QString& title) {
   title_ = title;
   update();
@@ -39,7 +44,7 @@ void PoseView::paintEvent(QPaintEvent*) {
   painter.fillRect(rect(), QColor(0x2b, 0x2d, 0x33));
   if (skeleton_ && !joints_.empty()) {
     PaintPose(painter, QRectF(rect()).adjusted(8, 24, -8, -8), *skeleton_, joints_, style_,
-              frame_joints_.empty() ? nullptr : &frame_joints_);
+              frame_joints_.empty() ? nullptr : &frame_joints_, character_ ? &*character_ : nullptr);
   } else {
     painter.setPen(QColor(150, 150, 150));
     painter.drawText(rect(), Qt::AlignCenter, tr("No pose yet"));

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <QWidget>
+#include <optional>
 #include <vector>
 
 #include "pose_painter.h"
@@ -18,6 +19,9 @@ class PoseView : public QWidget {
   void SetSkeleton(const Skeleton* skeleton);
   // The pose to show and the joints that set the framing (the pose itself, or the keys around it while playing).
   void SetPose(std::vector<Eigen::Vector3d> joints, std::vector<Eigen::Vector3d> frame_joints);
+  // The user's character in the same pose, drawn under a thin stick figure; nullopt: the stick figure alone.
+  void SetCharacter(std::optional<retarget::PosedCharacter> character);
+  const std::optional<retarget::PosedCharacter>& character() const { return character_; }
   const std::vector<Eigen::Vector3d>& joints() const { return joints_; }
   const std::vector<Eigen::Vector3d>& frame_joints() const { return frame_joints_; }
   const PoseStyle& style() const { return style_; }
@@ -39,6 +43,7 @@ class PoseView : public QWidget {
   PoseStyle style_;
   QString title_;
   std::vector<Eigen::Vector3d> joints_, frame_joints_;
+  std::optional<retarget::PosedCharacter> character_;
   QPointF last_;
 };
 

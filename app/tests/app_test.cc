@@ -12,6 +12,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTest>
 #include <QTemporaryDir>
 #include <csignal>
@@ -28,6 +29,7 @@
 #include "keysketch/io/inbetween.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/project_file.h"
+#include "keysketch/retarget/character.h"
 #include "keysketch/solve/sequence.h"
 #include "main_window.h"
 #include "onion_skin_menu.h"
@@ -1317,6 +1319,107 @@ class AppTest : public QObject {
     QVERIFY(QFileInfo(dir.filePath("jj.glb")).size() > 1000);
     QVERIFY(!w.ExportAnimation(dir.filePath("jj.fbx")));
     QVERIFY(!QFile::exists(dir.filePath("jj.fbx")));
+  }
+
+  // File › Character: the orbit view shows the character's skinned mesh in the pose of every frame, the export is
+  // the character with the animation (its own bones, a .glb as it came), the project keeps the character's path
+  // relative to its folder (so a folder moved whole still finds it), undo takes it back, and a character that does
+  // not load is refused in one line naming the file.
+  void theAnimationIsShownAndExportedOnTheUsersCharacter() {
+    QTemporaryDir dir;
+    const QString folder = dir.filePath("shot");
+    QVERIFY(QDir().mkpath(folder + "/characters"));
+    const QString rig = folder + "/characters/hero.glb";
+    QVERIFY(QFile::copy(KEYSKETCH_SOURCE_DIR "/fuzz/corpus/character/mixamo.glb", rig));
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(ShowExample(w));
+    QVERIFY(w.orbit_view()->character() == std::nullopt);
+    const QImage alone = w.orbit_view()->grab().toImage();
+    QVERIFY2(w.ChooseCharacter(rig), qPrintable(w.lastError()));
+    QVERIFY2(w.statusBar()->currentMessage().contains("hero.glb"), qPrintable(w.statusBar()->currentMessage()));
+    const Skeleton& human = w.document()->skeleton();
+    for (int f : {0, 5, 30, 84}) {
+      w.SetFrame(f);
+      const std::optional<retarget::PosedCharacter>& shown = w.orbit_view()->character();
+      QVERIFY2(shown && !shown->vertices.empty(), qPrintable(QString("frame %1 has no character").arg(f)));
+      // The character stands where the stick figure does: its root bone's origin on the template's root.
+      const int root = w.document()->character()->map().bone_of_joint[human.root_joint];
+      bool on_root = false;
+      for (const auto& bone : shown->bones) {
+        on_root |= bone.rig_bone == root && (bone.to - w.orbit_view()->joints()[human.root_joint]).norm() < 1e-6;
+      }
+      QVERIFY2(on_root, qPrintable(QString("frame %1").arg(f)));
+    }
+    w.SetFrame(0);
+    const QImage with = w.orbit_view()->grab().toImage();
+    QDir().mkpath(APP_TEST_ARTEFACT_DIR);
+    with.save(APP_TEST_ARTEFACT_DIR "/orbit-character.png");
+    // The mesh is drawn: skin-coloured pixels (light, warm, unsaturated; not the grid's cool grey nor the sides'
+    // red and blue) cover many times what the stick figure's centre bones alone do.
+    auto skin = [](const QImage& image) {
+      int n = 0;
+      for (int y = 30; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+          const QColor c = image.pixelColor(x, y);
+          n += c.valueF() > 0.4 && c.hsvSaturationF() < 0.35 && c.red() > c.blue() + 10;
+        }
+      }
+      return n;
+    };
+    QVERIFY2(skin(with) > 4 * skin(alone) + 500, qPrintable(QString("%1 vs %2").arg(skin(with)).arg(skin(alone))));
+
+    // The export is the character with the animation: the same bones, names and tree, and more in the file.
+    const QString out = dir.filePath("hero-jumping.glb");
+    QVERIFY2(w.ExportAnimation(out), qPrintable(w.lastError()));
+    Result<retarget::Character> in = retarget::ReadCharacter(rig.toStdString());
+    Result<retarget::Character> exported = retarget::ReadCharacter(out.toStdString());
+    QVERIFY2(exported.ok(), exported.error().c_str());
+    QCOMPARE(exported->rig.bone_count(), in->rig.bone_count());
+    for (int b = 0; b < in->rig.bone_count(); ++b) {
+      QCOMPARE(exported->rig.bones[b].name, in->rig.bones[b].name);
+      QCOMPARE(exported->rig.bones[b].parent, in->rig.bones[b].parent);
+    }
+    QCOMPARE(exported->mesh.triangles.size(), in->mesh.triangles.size());
+    QVERIFY(QFileInfo(out).size() > QFileInfo(rig).size());
+    QVERIFY(!w.ExportAnimation(dir.filePath("hero.bvh")));
+    QVERIFY2(w.lastError().contains("a glTF character is written as .glb or .gltf"), qPrintable(w.lastError()));
+
+    // Saved, the project names the character relative to its folder; the folder moved whole still finds it.
+    QVERIFY(w.SaveProject(folder + "/jumping.keysketch"));
+    Result<io::Project> saved = io::ReadProject((folder + "/jumping.keysketch").toStdString(), KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY2(saved.ok(), saved.error().c_str());
+    QCOMPARE(saved->character, std::string("characters/hero.glb"));
+    QVERIFY(QDir().rename(folder, dir.filePath("moved")));
+    MainWindow b(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(b.OpenProject(dir.filePath("moved/jumping.keysketch")));
+    QVERIFY(b.document()->character() != nullptr);
+    QCOMPARE(QString::fromStdString(b.document()->project().character), dir.filePath("moved/characters/hero.glb"));
+
+    // Undo goes back to the template's skeleton, redo to the character.
+    w.document()->undo_stack()->undo();
+    QVERIFY(w.document()->character() == nullptr);
+    QVERIFY(w.orbit_view()->character() == std::nullopt);
+    w.document()->undo_stack()->redo();
+    QCOMPARE(w.document()->project().character, rig.toStdString());
+
+    // A file that is no character is refused, naming it; the character before stays.
+    const QString junk = dir.filePath("junk.glb");
+    std::ofstream(junk.toStdString()) << "not a character";
+    QVERIFY(!b.ChooseCharacter(junk));
+    QVERIFY2(b.lastError().startsWith(junk + ": ") && !b.lastError().contains('\n'), qPrintable(b.lastError()));
+    QVERIFY(b.document()->character() != nullptr);
+    // A project whose character is gone opens, says so, and refuses to export on the template's skeleton instead.
+    QVERIFY(QFile::remove(dir.filePath("moved/characters/hero.glb")));
+    MainWindow c(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(c.OpenProject(dir.filePath("moved/jumping.keysketch")));
+    QVERIFY2(c.lastError().contains("its character does not load") && c.lastError().contains("hero.glb"),
+             qPrintable(c.lastError()));
+    QVERIFY(!c.ExportAnimation(dir.filePath("x.glb")));
+    QVERIFY2(c.lastError().contains("not exported") && c.lastError().contains("hero.glb"), qPrintable(c.lastError()));
+    QVERIFY(!QFile::exists(dir.filePath("x.glb")));
+    // File › No character puts it back on the template's skeleton.
+    QVERIFY(c.ChooseCharacter(QString()));
+    QVERIFY(c.ExportAnimation(dir.filePath("x.glb")));
   }
 
   // The export's frame rate and range: frames 5–30 of the example give a BVH of 26 frames at the asked rate whose

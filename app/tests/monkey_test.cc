@@ -109,6 +109,7 @@ class Monkey {
     const size_t shown = w_->front_view()->joints().size();
     if (shown != 0 && static_cast<int>(shown) != d_->skeleton().joint_count()) return "the drawn view shows a part pose";
     if (e.animation && shown == 0) return "frame " + std::to_string(w_->frame()) + " shows no pose, though keyframes are posed";
+    if (d_->character() && shown != 0 && !w_->orbit_view()->character()) return "the orbit view shows a pose but not the character";
     return "";
   }
 
@@ -243,6 +244,8 @@ class Monkey {
         const QString path = QDir(folder_).filePath(QString("monkey-%1.keysketch").arg(Pick(3)));
         if (!w_->SaveProject(path)) return "save refused: " + w_->lastError().toStdString();
         Result<io::Project> read = io::ReadProject(path.toStdString(), d_->template_dir().toStdString());
+        // On disk the character's path is relative to the project's folder; in the document, absolute.
+        if (read && !read->character.empty()) read->character = QDir::cleanPath(QDir(folder_).absoluteFilePath(QString::fromStdString(read->character))).toStdString();
         if (!read || io::ProjectToJson(*read, d_->skeleton()) != Text()) problem_ = "the saved project reads back otherwise";
         if (Pick(4) == 0) {  // and open it again
           if (!w_->OpenProject(path)) return "reopen refused: " + w_->lastError().toStdString();
@@ -252,6 +255,11 @@ class Monkey {
         return "save";
       }
       case 18: {
+        if (Pick(3) == 0) {  // File › Character… or File › No character
+          const bool on = Pick(2);
+          w_->ChooseCharacter(on ? QStringLiteral(KEYSKETCH_SOURCE_DIR "/fuzz/corpus/character/mixamo.glb") : QString());
+          return on ? "character" : "no character";
+        }
         const QString path = QDir(folder_).filePath(Pick(2) ? "monkey.bvh" : "monkey.glb");
         w_->ExportAnimation(path);
         return "export";

@@ -146,7 +146,7 @@ Result<Project> FromJson(const json& j, const std::string& name, const std::stri
   JsonReader r(name);
   auto fail = [&]() { return Error{r.error()}; };
   if (!r.Object(j, "") || !r.OnlyKnown(j, "", {"keysketch_project", "template", "template_choice", "fps",
-                                                "squashiness", "optimize", "lengths", "keyframes"})) {
+                                                "squashiness", "optimize", "lengths", "character", "keyframes"})) {
     return fail();
   }
   const json* version = r.Member(j, "", "keysketch_project", true);
@@ -199,6 +199,14 @@ Result<Project> FromJson(const json& j, const std::string& name, const std::stri
       return fail();
     }
     project.longest_lengths = l == "longest";
+  }
+  if (const json* character = r.Member(j, "", "character", false)) {
+    if (!r.String(*character, "/character", &project.character)) return fail();
+    if (project.character.empty() || project.character.size() > 4096 ||
+        project.character.find('\0') != std::string::npos) {
+      r.Fail("/character", "expected a character file's path");
+      return fail();
+    }
   }
   const json* keyframes = r.Member(j, "", "keyframes", true);
   if (!keyframes || !r.Array(*keyframes, "/keyframes")) return fail();
@@ -272,6 +280,7 @@ std::string ProjectToJson(const Project& project, const Skeleton& skeleton) {
   out["squashiness"] = project.squashiness;
   out["optimize"] = project.optimize;
   out["lengths"] = project.longest_lengths ? "longest" : "template";
+  if (!project.character.empty()) out["character"] = project.character;
   std::string text = json(out).dump(1);
   text.resize(text.size() - 2);  // drop "\n}" to append the keyframes by hand, one field a line
   text += ",\n \"keyframes\": [";

@@ -24,6 +24,7 @@ Project Sample() {
   p.squashiness = 0.55;
   p.optimize = false;
   p.longest_lengths = true;
+  p.character = "../characters/hero rig.glb";
   ProjectKeyframe full;
   full.frame = 3;
   for (int j = 0; j < Human().joint_count(); ++j) full.figure.joints_px.emplace_back(10.5 * j, 7.25 * j * j);
@@ -56,6 +57,7 @@ TEST(ProjectFile, RoundTripKeepsEverything) {
   EXPECT_EQ(back->squashiness, 0.55);
   EXPECT_FALSE(back->optimize);
   EXPECT_TRUE(back->longest_lengths);
+  EXPECT_EQ(back->character, "../characters/hero rig.glb");
   ASSERT_EQ(back->keyframes.size(), 2u);
   for (size_t k = 0; k < 2; ++k) {
     const ProjectKeyframe& a = p.keyframes[k];
@@ -95,6 +97,10 @@ TEST(ProjectFile, RefusesBadProjects) {
               StartsWith("p.keysketch: /squashiness: must be in [0, 1]"));
   EXPECT_THAT(ErrorOf(R"({"keysketch_project": 1, "template": "human", "keyframes": [], "fsp": 3})"),
               StartsWith("p.keysketch: "));
+  EXPECT_THAT(ErrorOf(R"({"keysketch_project": 1, "template": "human", "keyframes": [], "character": ""})"),
+              StartsWith("p.keysketch: /character: expected a character file's path"));
+  EXPECT_THAT(ErrorOf(R"({"keysketch_project": 1, "template": "human", "keyframes": [], "character": 3})"),
+              StartsWith("p.keysketch: /character: "));
   EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [[0, 0], [1]], "bones": []}])")),
               StartsWith("p.keysketch: /keyframes/0/joints/1: expected [x, y]"));
   EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [[0, 0], [1, 1]], "bones": [[0, 2]]}])")),

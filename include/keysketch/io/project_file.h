@@ -43,6 +43,9 @@ struct Project {
   bool optimize = true;                 // optimize the chosen poses together
   bool longest_lengths = false;  // bone lengths: longest drawn over the keyframes, else the template's (a lone keyframe
                                  // drawn at its longest would be flat)
+  // The user's character the animation is shown on and exported to (.glb, .gltf, .bvh; docs/retargeting.md),
+  // relative to the project file's folder; empty: the template's own skeleton.
+  std::string character;
   std::vector<ProjectKeyframe> keyframes;
 };
 
