@@ -38,6 +38,21 @@ target_link_libraries(keysketch_opencv INTERFACE ${OpenCV_LIBS})
 set(KEYSKETCH_TEMPLATE_DIR "${CMAKE_SOURCE_DIR}/templates")
 set(KEYSKETCH_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "The shared data folder (motion capture)")
 
+include(GNUInstallDirs)
+
+# Test labels: `quick` (the edit loop: ctest -L quick), `slow` (tests of seconds each: scan accuracy, the app, the
+# monkey, interrupted writes), `clients` (Blender and the glTF validator). Labels every test added so far in the
+# calling directory that has none yet.
+function(keysketch_label_tests label)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(test IN LISTS tests)
+    get_test_property(${test} LABELS labels)
+    if(NOT labels)
+      set_tests_properties(${test} PROPERTIES LABELS ${label})
+    endif()
+  endforeach()
+endfunction()
+
 add_subdirectory(src)
 if(KEYSKETCH_FUZZ)
   # A fuzzing build holds the libraries and the fuzz targets only: the program and its tests are built elsewhere.
@@ -46,6 +61,21 @@ if(KEYSKETCH_FUZZ)
 endif()
 add_subdirectory(cli)
 add_subdirectory(tools)
+
+# Installed: the programs in bin/, and in share/keysketch what they read (templates, bone maps, the example),
+# where io::DataFolder() finds it beside bin/. `cmake --build build --target package` makes a .deb
+# (scripts/package-test.sh installs it and runs it).
+install(DIRECTORY templates data examples DESTINATION ${CMAKE_INSTALL_DATADIR}/keysketch)
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME keysketch)
+set(CPACK_PACKAGE_CONTACT "KeySketch developers <keysketch@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Turn drawn stick figures into 3D keyframe animation")
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # Depends from the libraries the programs link (dpkg-shlibdeps),
+set(CPACK_DEBIAN_PACKAGE_DEPENDS qt6-qpa-plugins)  # and Qt's plugins for a desktop's display
+set(CPACK_STRIP_FILES ON)
+include(CPack)
 
 if(KEYSKETCH_BUILD_TESTS)
   enable_testing()

@@ -26,13 +26,12 @@ add_library(keysketch_app_lib STATIC
 target_include_directories(keysketch_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(keysketch_app_lib PUBLIC Qt6::Widgets Qt6::Concurrent keysketch_shot keysketch_io keysketch_solve keysketch_label
   keysketch_optimize keysketch_scan keysketch_retarget)
-# The bone maps that come with KeySketch (rig families, motion capture), for the user's character.
-target_compile_definitions(keysketch_app_lib PRIVATE KEYSKETCH_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 
 add_executable(keysketch-app main.cc)
 target_link_libraries(keysketch-app PRIVATE keysketch_app_lib)
-target_compile_definitions(keysketch-app PRIVATE KEYSKETCH_TEMPLATE_DIR="${KEYSKETCH_TEMPLATE_DIR}"
-  KEYSKETCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+install(TARGETS keysketch-app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${CMAKE_SOURCE_DIR}/packaging/keysketch.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES ${CMAKE_SOURCE_DIR}/packaging/keysketch.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 
 if(KEYSKETCH_BUILD_TESTS)
   add_subdirectory(tests)
@@ -46,5 +45,5 @@ if(KEYSKETCH_BUILD_BENCHMARKS AND KEYSKETCH_BUILD_TESTS)
     KEYSKETCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   # A smoke run in the test suite; the numbers come from running it by hand (docs/app.md).
   add_test(NAME app_benchmark_smoke COMMAND app_benchmark --benchmark_min_time=0.01)
-  set_tests_properties(app_benchmark_smoke PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  set_tests_properties(app_benchmark_smoke PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS slow)
 endif()

@@ -6,6 +6,7 @@
 #include <QUndoCommand>
 
 #include "keysketch/io/atomic_file.h"
+#include "keysketch/io/data_folder.h"
 #include "keysketch/io/template_file.h"
 #include "keysketch/label/template_choice.h"
 #include "keysketch/retarget/character.h"
@@ -51,7 +52,7 @@ Result<std::unique_ptr<retarget::CharacterPoser>> ReadPoser(const std::string& p
   Result<retarget::Character> character = retarget::ReadCharacter(path);
   if (!character) return Error{character.error()};
   Result<retarget::BoneMap> map =
-      retarget::CharacterBoneMap(*character, skeleton, "", retarget::BundledMapFolders(KEYSKETCH_DATA_DIR));
+      retarget::CharacterBoneMap(*character, skeleton, "", retarget::BundledMapFolders(io::DataFolder() + "/data"));
   if (!map) return Error{map.error()};
   Result<retarget::CharacterPoser> poser = retarget::CharacterPoser::Create(std::move(*character), std::move(*map), skeleton);
   if (!poser) return Error{path + ": " + poser.error()};

@@ -13,17 +13,19 @@
 #include <exception>
 #include <new>
 
+#include "keysketch/io/data_folder.h"
 #include "keysketch/scan/scan.h"
+#include "keysketch/version.h"
 #include "main_window.h"
 
 namespace {
 
 QString TemplateDir() {
   const QByteArray env = qgetenv("KEYSKETCH_TEMPLATES");
-  return env.isEmpty() ? QStringLiteral(KEYSKETCH_TEMPLATE_DIR) : QString::fromLocal8Bit(env);
+  return env.isEmpty() ? QString::fromStdString(keysketch::io::DataFolder() + "/templates") : QString::fromLocal8Bit(env);
 }
 
-QString ExampleProject() { return QStringLiteral(KEYSKETCH_SOURCE_DIR "/examples/jumping-jacks.keysketch"); }
+QString ExampleProject() { return QString::fromStdString(keysketch::io::DataFolder() + "/examples/jumping-jacks.keysketch"); }
 
 int Fail(const QString& message) {
   std::fprintf(stderr, "keysketch-app: %s\n", qPrintable(message));
@@ -63,7 +65,7 @@ int main(int argc, char** argv) {
   Application app(argc, argv);
   QApplication::setApplicationName("KeySketch");
   QApplication::setOrganizationName("KeySketch");
-  QApplication::setApplicationVersion("0.1.0");
+  QApplication::setApplicationVersion(KEYSKETCH_VERSION);
   QCommandLineParser parser;
   parser.setApplicationDescription(
       "KeySketch: draw stick-figure keyframes (or import scans), choose each 3D pose from the suggestions, "

@@ -37,6 +37,7 @@
 #include "keysketch/io/bvh_export.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/gltf_export.h"
+#include "keysketch/version.h"
 #include "keysketch/retarget/character.h"
 #include "keysketch/io/inbetween.h"
 #include "keysketch/io/project_file.h"
@@ -424,8 +425,9 @@ void MainWindow::BuildActions() {
   });
   add(help, tr("&About KeySketch"), QKeySequence(), [this] {
     QMessageBox::about(this, tr("About KeySketch"),
-                       tr("KeySketch turns drawn stick figures into 3D keyframe animation.\n"
-                          "Method: Davis et al., A Sketching Interface for Articulated Figure Animation (2003)."));
+                       tr("KeySketch %1\n\nKeySketch turns drawn stick figures into 3D keyframe animation.\n"
+                          "Method: Davis et al., A Sketching Interface for Articulated Figure Animation (2003).")
+                           .arg(KEYSKETCH_VERSION));
   });
 
   QToolBar* bar = addToolBar(tr("Tools"));

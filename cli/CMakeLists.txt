@@ -12,8 +12,7 @@ add_executable(keysketch
   report.cc
 )
 target_link_libraries(keysketch PRIVATE keysketch_scan keysketch_eval keysketch_io keysketch_solve keysketch_label keysketch_retarget CLI11::CLI11)
-target_compile_definitions(keysketch PRIVATE KEYSKETCH_TEMPLATE_DIR="${KEYSKETCH_TEMPLATE_DIR}"
-  KEYSKETCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Keyframe optimization (Ceres, through keysketch_optimize).
 target_sources(keysketch PRIVATE optimization_report.cc)
 target_link_libraries(keysketch PRIVATE keysketch_optimize)
+install(TARGETS keysketch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

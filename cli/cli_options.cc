@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "format.h"
+#include "keysketch/io/data_folder.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/limits.h"
 #include "keysketch/io/message_text.h"
@@ -46,7 +47,7 @@ void AddCommonOptions(CLI::App* command, CommonOptions* options) {
 
 std::string TemplateDir() {
   const char* env = std::getenv("KEYSKETCH_TEMPLATES");
-  return env && *env ? env : KEYSKETCH_TEMPLATE_DIR;
+  return env && *env ? std::string(env) : io::DataFolder() + "/templates";
 }
 
 Result<Skeleton> LoadTemplate(const std::string& name_or_path) {

@@ -3,6 +3,7 @@
 
 #include "cli_options.h"
 #include "commands.h"
+#include "keysketch/io/data_folder.h"
 #include "keysketch/eval/evaluation.h"
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/template_file.h"
@@ -70,7 +71,7 @@ int RunEval(EvalOptions o, const std::string& command_line) {
 
 Action RegisterEval(CLI::App* app) {
   auto o = std::make_shared<EvalOptions>();
-  o->eval.maps = std::string(KEYSKETCH_SOURCE_DIR) + "/data/mocap_maps";
+  o->eval.maps = io::DataFolder() + "/data/mocap_maps";
   CLI::App* command = app->add_subcommand(
       "eval", "Measure KeySketch on motion capture: draw each clip's keyframes from several views with drawing "
               "error, reconstruct them, and let a simulated user click thumbnails until no click helps; print a "

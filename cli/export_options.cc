@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "keysketch/io/data_folder.h"
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/bvh_export.h"
 #include "keysketch/io/gltf_export.h"
@@ -112,7 +113,7 @@ Result<io::Animation> WriteAnimationFile(const std::string& path, const Skeleton
     Result<retarget::Character> character = retarget::ReadCharacter(options.rig);
     if (!character) return Error{character.error()};
     Result<retarget::BoneMap> map = retarget::CharacterBoneMap(
-        *character, skeleton, options.map, retarget::BundledMapFolders(KEYSKETCH_SOURCE_DIR "/data"));
+        *character, skeleton, options.map, retarget::BundledMapFolders(io::DataFolder() + "/data"));
     if (!map) return Error{map.error()};
     if (options.print_map) std::cout << retarget::DescribeBoneMap(*map, character->rig, skeleton);
     Result<std::string> retargeted = retarget::RetargetedFile(*character, *map, *animation, path);

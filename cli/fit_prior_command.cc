@@ -4,6 +4,7 @@
 
 #include "cli_options.h"
 #include "commands.h"
+#include "keysketch/io/data_folder.h"
 #include "keysketch/core/direction_prior_fitter.h"
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/template_file.h"
@@ -66,7 +67,7 @@ int RunFitPrior(const FitPriorOptions& o) {
 
 Action RegisterFitPrior(CLI::App* app) {
   auto o = std::make_shared<FitPriorOptions>();
-  o->maps = std::string(KEYSKETCH_SOURCE_DIR) + "/data/mocap_maps";
+  o->maps = io::DataFolder() + "/data/mocap_maps";
   CLI::App* command = app->add_subcommand(
       "fit-prior", "Fit a template's learned bone-direction prior (docs/evaluation.md) to motion-capture clips.");
   command->add_option("clips", o->clips, "BVH clips or folders of them (read recursively)")->required();

@@ -13,6 +13,7 @@
 
 #include "commands.h"
 #include "keysketch/io/message_text.h"
+#include "keysketch/version.h"
 
 int keysketch::cli::Fail(const std::string& message) {
   // The readers quote what they show of a file short and escaped; this holds for every message whatever it says
@@ -105,7 +106,7 @@ int main(int argc, char** argv) {
                "Each drawn bone may point towards or away from the viewer; keysketch culls the impossible poses\n"
                "with joint limits, ranks the rest and suggests one single-bone flip per bone."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "keysketch 0.1.0");
+  app.set_version_flag("--version", "keysketch " KEYSKETCH_VERSION);
   std::map<const CLI::App*, keysketch::cli::Action> actions;
   auto add = [&](keysketch::cli::Action action) { actions[app.get_subcommands({}).back()] = std::move(action); };
   add(keysketch::cli::RegisterPoses(&app));

@@ -1,10 +1,17 @@
 include(GoogleTest)
 
-# keysketch_test(NAME SOURCE LIBS...): one test program per source file, registered with CTest.
+# keysketch_test(NAME SOURCE [LABEL slow] LIBS...): one test program per source file, registered with CTest under
+# a label: `quick` (the default: the edit loop, `ctest -L quick`), `slow` (programs with tests of seconds each),
+# or `clients` (Blender and the glTF validator, tests/clients).
 function(keysketch_test name source)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "LABEL" "")
+  if(NOT arg_LABEL)
+    set(arg_LABEL quick)
+  endif()
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${ARGN} keysketch_test_support GTest::gtest GTest::gmock GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} keysketch_test_support GTest::gtest GTest::gmock
+    GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${arg_LABEL})
 endfunction()
 
 add_library(keysketch_test_support STATIC support/synthetic.cc support/mocap_fixture.cc)

@@ -7,6 +7,7 @@ target_link_libraries(keysketch_read_file PUBLIC keysketch_core)
 add_library(keysketch_io
   bvh.cc
   choices_file.cc
+  data_folder.cc
   figure_file.cc
   json_file.cc
   message_text.cc
@@ -36,3 +37,6 @@ target_sources(keysketch_io PRIVATE
 )
 find_package(TinyGLTF REQUIRED)
 target_link_libraries(keysketch_io PRIVATE TinyGLTF::TinyGLTF)
+
+# The source tree, where a program run from its build tree finds templates/, data/ and examples/ (data_folder.cc).
+set_source_files_properties(data_folder.cc PROPERTIES COMPILE_DEFINITIONS KEYSKETCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -51,3 +51,4 @@ add_test(NAME blender_retarget
                  ${KEYSKETCH_RETARGETED}/rigs/anonymous-truth.json)
 set_tests_properties(blender_retarget PROPERTIES FIXTURES_REQUIRED export_files TIMEOUT 600
                      FAIL_REGULAR_EXPRESSION "Traceback|Error:|FAILED")
+keysketch_label_tests(clients)

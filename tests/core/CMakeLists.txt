@@ -1,4 +1,4 @@
 keysketch_test(joint_limits_test joint_limits_test.cc)
 keysketch_test(direction_prior_test direction_prior_test.cc)
 keysketch_test(check_test check_test.cc keysketch_core)
-keysketch_test(stick_template_test stick_template_test.cc)
+keysketch_test(stick_template_test stick_template_test.cc LABEL slow)
