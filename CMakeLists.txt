@@ -13,7 +13,11 @@ option(KEYSKETCH_BUILD_TESTS "Build the tests" ON)
 option(KEYSKETCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(KEYSKETCH_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
+option(KEYSKETCH_WERROR "Treat warnings as errors (scripts/build.sh, so CI, turns it on)" OFF)
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(KEYSKETCH_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
