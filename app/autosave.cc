@@ -1,10 +1,10 @@
 #include "autosave.h"
 
+#include <QCoreApplication>
 #include <QCryptographicHash>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QCoreApplication>
 #include <algorithm>
 
 #include "keysketch/io/atomic_file.h"
@@ -39,10 +39,8 @@ QString Autosave::PathFor(const QString& project_path) const {
   if (project_path.isEmpty()) {
     // Unsaved work: one file per window of this process.
     static int windows = 0;
-    return QDir(folder_).filePath(QStringLiteral("untitled-%1-%2%3")
-                                      .arg(QCoreApplication::applicationPid())
-                                      .arg(++windows)
-                                      .arg(kSuffix));
+    return QDir(folder_).filePath(
+        QStringLiteral("untitled-%1-%2%3").arg(QCoreApplication::applicationPid()).arg(++windows).arg(kSuffix));
   }
   const QByteArray key = QFileInfo(project_path).absoluteFilePath().toUtf8();
   const QString hash = QCryptographicHash::hash(key, QCryptographicHash::Sha1).toHex().left(16);

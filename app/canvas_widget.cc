@@ -23,7 +23,8 @@ QPointF Q(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
 
 // Where each joint's label goes: beside its joint, on the first of eight sides where it covers no label placed
 // before it and no joint, else where it covers least. Joints drawn close (shoulders, hips) get labels apart.
-std::vector<QRectF> PlaceLabels(const std::vector<QPointF>& joints, const QStringList& names, const QFontMetrics& metrics) {
+std::vector<QRectF> PlaceLabels(const std::vector<QPointF>& joints, const QStringList& names,
+                                const QFontMetrics& metrics) {
   std::vector<QRectF> placed;
   const double gap = 7, dot = 6;
   auto cover = [&](const QRectF& r) {
@@ -43,9 +44,10 @@ std::vector<QRectF> PlaceLabels(const std::vector<QPointF>& joints, const QStrin
     const QPointF& j = joints[i];
     const double w = size.width(), h = size.height();
     // Right-up first (where labels always went), then round the joint.
-    const QPointF corners[] = {{j.x() + gap, j.y() - gap - h}, {j.x() + gap, j.y() + gap}, {j.x() - gap - w, j.y() - gap - h},
-                               {j.x() - gap - w, j.y() + gap}, {j.x() + gap, j.y() - h / 2}, {j.x() - gap - w, j.y() - h / 2},
-                               {j.x() - w / 2, j.y() - gap - h}, {j.x() - w / 2, j.y() + gap}};
+    const QPointF corners[] = {{j.x() + gap, j.y() - gap - h},     {j.x() + gap, j.y() + gap},
+                               {j.x() - gap - w, j.y() - gap - h}, {j.x() - gap - w, j.y() + gap},
+                               {j.x() + gap, j.y() - h / 2},       {j.x() - gap - w, j.y() - h / 2},
+                               {j.x() - w / 2, j.y() - gap - h},   {j.x() - w / 2, j.y() + gap}};
     QRectF best;
     double least = -1;
     for (const QPointF& corner : corners) {
@@ -198,7 +200,8 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
     if (current->image_corners.size() == 4) {
       QPolygonF photo, flat;
       for (const Eigen::Vector2d& c : current->image_corners) photo << Q(c);
-      flat << QPointF(0, 0) << QPointF(size.width(), 0) << QPointF(size.width(), size.height()) << QPointF(0, size.height());
+      flat << QPointF(0, 0) << QPointF(size.width(), 0) << QPointF(size.width(), size.height())
+           << QPointF(0, size.height());
       if (!QTransform::quadToQuad(photo, flat, flatten)) flatten.reset();
     }
     painter.setRenderHint(QPainter::SmoothPixmapTransform);
@@ -222,17 +225,20 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
   if (!current) {
     draw_stroke();
     painter.setPen(QColor(90, 90, 90));
-    painter.drawText(rect(), Qt::AlignCenter, tr("Draw here to start the first keyframe.\nStrokes snap at their ends; corners become joints."));
+    painter.drawText(rect(), Qt::AlignCenter,
+                     tr("Draw here to start the first keyframe.\nStrokes snap at their ends; corners become joints."));
     return;
   }
   const double unit = 1.0;  // widget pixels
-  auto draw_figure = [&](const io::ProjectKeyframe& k, QColor bone, QColor joint, double width, int moved, Eigen::Vector2d to) {
+  auto draw_figure = [&](const io::ProjectKeyframe& k, QColor bone, QColor joint, double width, int moved,
+                         Eigen::Vector2d to) {
     auto at = [&](int j) { return to_widget(j == moved ? to : k.figure.joints_px[j]); };
     painter.setPen(QPen(bone, width, Qt::SolidLine, Qt::RoundCap));
     for (auto [a, b] : k.figure.bones) painter.drawLine(at(a), at(b));
     painter.setPen(Qt::NoPen);
     painter.setBrush(joint);
-    for (size_t j = 0; j < k.figure.joints_px.size(); ++j) painter.drawEllipse(at(static_cast<int>(j)), width * 1.6, width * 1.6);
+    for (size_t j = 0; j < k.figure.joints_px.size(); ++j)
+      painter.drawEllipse(at(static_cast<int>(j)), width * 1.6, width * 1.6);
   };
   // The onion skin: the farthest keyframes first, so the nearest lie on top; each step away fainter.
   const int index = document_->current();
@@ -268,9 +274,10 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
   draw_stroke();
   // What the tool does, in a corner.
   painter.setPen(QColor(110, 110, 110));
-  const QString hint = tool_ == Tool::kDraw  ? tr("Draw: drag a stroke per bone or limb; corners become joints")
-                       : tool_ == Tool::kMove ? tr("Move: drag a joint (onto another to merge them); click a bone to add a joint")
-                                              : tr("Erase: click a stroke");
+  const QString hint = tool_ == Tool::kDraw ? tr("Draw: drag a stroke per bone or limb; corners become joints")
+                       : tool_ == Tool::kMove
+                           ? tr("Move: drag a joint (onto another to merge them); click a bone to add a joint")
+                           : tr("Erase: click a stroke");
   painter.drawText(rect().adjusted(16, 14, -16, 0), Qt::AlignTop | Qt::AlignLeft,
                    hint + tr("  ·  right-click a joint: next labeling"));
   // What keeps this keyframe from a pose: each place where the drawing and the template differ is marked and
@@ -336,7 +343,9 @@ void CanvasWidget::mouseMoveEvent(QMouseEvent* event) {
 void CanvasWidget::mouseReleaseEvent(QMouseEvent* event) {
   if (panning_from_ && event->button() == Qt::MiddleButton) {
     panning_from_.reset();
-    setCursor(tool_ == Tool::kDraw ? Qt::CrossCursor : tool_ == Tool::kMove ? Qt::OpenHandCursor : Qt::PointingHandCursor);
+    setCursor(tool_ == Tool::kDraw   ? Qt::CrossCursor
+              : tool_ == Tool::kMove ? Qt::OpenHandCursor
+                                     : Qt::PointingHandCursor);
     return;
   }
   if (tablet_down_) return;
@@ -456,7 +465,8 @@ void CanvasWidget::Release(const QPointF& at) {
       int nearest = -1;
       for (size_t j = 0; j < figure.joints_px.size(); ++j) {
         const double d = (figure.joints_px[j] - to).norm();
-        if (static_cast<int>(j) != joint && d <= radius && (nearest < 0 || d < (figure.joints_px[nearest] - to).norm())) {
+        if (static_cast<int>(j) != joint && d <= radius &&
+            (nearest < 0 || d < (figure.joints_px[nearest] - to).norm())) {
           nearest = static_cast<int>(j);
         }
       }

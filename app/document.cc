@@ -1,9 +1,9 @@
 #include "document.h"
 
 #include <QDir>
-#include <algorithm>
 #include <QFileInfo>
 #include <QUndoCommand>
+#include <algorithm>
 
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/data_folder.h"
@@ -20,7 +20,10 @@ namespace {
 class SnapshotCommand : public QUndoCommand {
  public:
   SnapshotCommand(Document* document, io::Project before, io::Project after, const QString& text, int merge_id)
-      : QUndoCommand(text), document_(document), before_(std::move(before)), after_(std::move(after)),
+      : QUndoCommand(text),
+        document_(document),
+        before_(std::move(before)),
+        after_(std::move(after)),
         merge_id_(merge_id) {}
   void undo() override { document_->Apply(before_); }
   void redo() override { document_->Apply(after_); }
@@ -54,7 +57,8 @@ Result<std::unique_ptr<retarget::CharacterPoser>> ReadPoser(const std::string& p
   Result<retarget::BoneMap> map =
       retarget::CharacterBoneMap(*character, skeleton, "", retarget::BundledMapFolders(io::DataFolder() + "/data"));
   if (!map) return Error{map.error()};
-  Result<retarget::CharacterPoser> poser = retarget::CharacterPoser::Create(std::move(*character), std::move(*map), skeleton);
+  Result<retarget::CharacterPoser> poser =
+      retarget::CharacterPoser::Create(std::move(*character), std::move(*map), skeleton);
   if (!poser) return Error{path + ": " + poser.error()};
   return std::make_unique<retarget::CharacterPoser>(std::move(*poser));
 }
@@ -91,7 +95,8 @@ Status Document::Reset(io::Project project, QString path) {
   if (Status valid = io::ValidateProject(project, shot->skeleton(), path.toStdString()); !valid) return valid;
   shot_ = shot;
   project_ = std::move(project);
-  project_.character = Absolute(project_.character, path.isEmpty() ? QDir::currentPath() : QFileInfo(path).absolutePath());
+  project_.character =
+      Absolute(project_.character, path.isEmpty() ? QDir::currentPath() : QFileInfo(path).absolutePath());
   shot_->Update(project_);
   character_key_.clear();  // read afresh: the character may have been exported again since
   LoadCharacter();
@@ -167,7 +172,8 @@ void Document::Apply(const io::Project& project) {
   LoadCharacter();
   // The current keyframe is brought into range before anyone hears of the change: a view refreshed with the last
   // keyframe deleted would index past the end.
-  const int clamped = project_.keyframes.empty() ? -1 : std::clamp(current_, 0, static_cast<int>(project_.keyframes.size()) - 1);
+  const int clamped =
+      project_.keyframes.empty() ? -1 : std::clamp(current_, 0, static_cast<int>(project_.keyframes.size()) - 1);
   const bool moved = clamped != current_;
   current_ = clamped;
   emit changed();
@@ -208,8 +214,6 @@ Status Document::SetCharacter(const QString& path) {
   return Status::Ok();
 }
 
-QString Document::BaseDir() const {
-  return path_.isEmpty() ? QDir::currentPath() : QFileInfo(path_).absolutePath();
-}
+QString Document::BaseDir() const { return path_.isEmpty() ? QDir::currentPath() : QFileInfo(path_).absolutePath(); }
 
 }  // namespace keysketch::app

@@ -71,7 +71,7 @@ class Document : public QObject {
   void Apply(const io::Project& project);
 
  signals:
-  void changed();          // the project or its evaluation changed
+  void changed();  // the project or its evaluation changed
   void currentChanged(int keyframe);
   void pathChanged(const QString& path);
 

@@ -188,7 +188,7 @@ int AddStroke(io::ProjectKeyframe* keyframe, const std::vector<Eigen::Vector2d>&
       continue;
     }
     // A new corner too close to the previous one is the same point: drop it.
-    const Eigen::Vector2d previous = chain.empty() ? c
+    const Eigen::Vector2d previous = chain.empty()       ? c
                                      : chain.back() >= 0 ? figure.joints_px[chain.back()]
                                                          : fresh[-chain.back() - 1];
     if (!chain.empty() && (previous - c).norm() < options.min_bone_px) continue;

@@ -13,9 +13,9 @@
 namespace keysketch::app {
 
 struct StrokeOptions {
-  double snap_radius_px = 14;    // a stroke's point this close to a joint lands on it
+  double snap_radius_px = 14;      // a stroke's point this close to a joint lands on it
   double corner_tolerance_px = 9;  // Douglas–Peucker: a bend larger than this (pixels off the chord) is a joint
-  double min_bone_px = 6;        // shorter bones (a tap, a jitter) are not made
+  double min_bone_px = 6;          // shorter bones (a tap, a jitter) are not made
 };
 
 // The polyline's corners: its first and last points and every point Douglas–Peucker keeps at the tolerance.

@@ -22,10 +22,13 @@ namespace {
 
 QString TemplateDir() {
   const QByteArray env = qgetenv("KEYSKETCH_TEMPLATES");
-  return env.isEmpty() ? QString::fromStdString(keysketch::io::DataFolder() + "/templates") : QString::fromLocal8Bit(env);
+  return env.isEmpty() ? QString::fromStdString(keysketch::io::DataFolder() + "/templates")
+                       : QString::fromLocal8Bit(env);
 }
 
-QString ExampleProject() { return QString::fromStdString(keysketch::io::DataFolder() + "/examples/jumping-jacks.keysketch"); }
+QString ExampleProject() {
+  return QString::fromStdString(keysketch::io::DataFolder() + "/examples/jumping-jacks.keysketch");
+}
 
 int Fail(const QString& message) {
   std::fprintf(stderr, "keysketch-app: %s\n", qPrintable(message));
@@ -72,12 +75,16 @@ int main(int argc, char** argv) {
       "preview the animation and export it (BVH, glTF).");
   parser.addHelpOption();
   parser.addVersionOption();
-  parser.addPositionalArgument("files", "A project (.keysketch), page images (.png .jpg .tif .bmp) or figure files (.json)",
-                               "[files...]");
+  parser.addPositionalArgument(
+      "files", "A project (.keysketch), page images (.png .jpg .tif .bmp) or figure files (.json)", "[files...]");
   QCommandLineOption screenshot("screenshot", "Write a picture of the window to <png> and quit (batch).", "png");
-  QCommandLineOption export_to("export", "Export the animation to <file> (.bvh, .glb, .gltf) and quit (batch).", "file");
+  QCommandLineOption export_to("export", "Export the animation to <file> (.bvh, .glb, .gltf) and quit (batch).",
+                               "file");
   QCommandLineOption no_example("no-example", "Start with an empty project, even on the first run.");
-  QCommandLineOption character("character", "Show and export the animation on the character in <file> (.glb, .gltf, .bvh), as File > Character does.", "file");
+  QCommandLineOption character(
+      "character",
+      "Show and export the animation on the character in <file> (.glb, .gltf, .bvh), as File > Character does.",
+      "file");
   parser.addOptions({screenshot, export_to, no_example, character});
   parser.process(app);
   const bool batch = parser.isSet(screenshot) || parser.isSet(export_to);
@@ -105,11 +112,13 @@ int main(int argc, char** argv) {
     if (!images.isEmpty() && !window.ImportImages(images) && batch) return Fail(window.lastError());
   } else if (!batch && window.RecoverAutosave()) {
     // Work lost in a crash came back; a project opened by name offers its own (MainWindow::OpenProject).
-  } else if (!parser.isSet(no_example) && !settings.value("first_run_done").toBool() && QFile::exists(ExampleProject())) {
+  } else if (!parser.isSet(no_example) && !settings.value("first_run_done").toBool() &&
+             QFile::exists(ExampleProject())) {
     window.OpenProject(ExampleProject());
   }
   if (!batch) settings.setValue("first_run_done", true);
-  if (parser.isSet(character) && !window.ChooseCharacter(parser.value(character)) && batch) return Fail(window.lastError());
+  if (parser.isSet(character) && !window.ChooseCharacter(parser.value(character)) && batch)
+    return Fail(window.lastError());
 
   if (parser.isSet(export_to)) {
     if (!window.ExportAnimation(parser.value(export_to))) return Fail(window.lastError());

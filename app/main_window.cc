@@ -8,11 +8,9 @@
 #include <QDir>
 #include <QDragEnterEvent>
 #include <QEventLoop>
-#include <QFutureWatcher>
-#include <QProgressDialog>
-#include <QtConcurrent/QtConcurrentRun>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFutureWatcher>
 #include <QHBoxLayout>
 #include <QInputDialog>
 #include <QLabel>
@@ -21,6 +19,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProgressDialog>
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
@@ -32,17 +31,18 @@
 #include <QToolBar>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/bvh_export.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/gltf_export.h"
-#include "keysketch/version.h"
-#include "keysketch/retarget/character.h"
 #include "keysketch/io/inbetween.h"
 #include "keysketch/io/project_file.h"
 #include "keysketch/label/labeling.h"
+#include "keysketch/retarget/character.h"
 #include "keysketch/scan/scan.h"
+#include "keysketch/version.h"
 #include "onion_skin_menu.h"
 #include "page_reader.h"
 #include "template_menu.h"
@@ -50,8 +50,8 @@
 namespace keysketch::app {
 namespace {
 
-constexpr int kFrameStep = 12;        // a new keyframe comes this many frames after the last
-constexpr int kSquashMerge = 1;       // slider ticks merge into one undo step
+constexpr int kFrameStep = 12;   // a new keyframe comes this many frames after the last
+constexpr int kSquashMerge = 1;  // slider ticks merge into one undo step
 constexpr int kMaxRecent = 8;
 
 std::string Std(const QString& s) { return s.toStdString(); }
@@ -188,11 +188,14 @@ void MainWindow::BuildLayout() {
   connect(squash_, &QSlider::valueChanged, this, [this](int v) {
     squash_label_->setText(tr("Squashiness %1").arg(v / 100.0, 0, 'f', 2));
     if (refreshing_) return;
-    document_.Edit(tr("Squashiness"), [v](io::Project& p) {
-      if (p.squashiness == v / 100.0) return false;
-      p.squashiness = v / 100.0;
-      return true;
-    }, kSquashMerge);
+    document_.Edit(
+        tr("Squashiness"),
+        [v](io::Project& p) {
+          if (p.squashiness == v / 100.0) return false;
+          p.squashiness = v / 100.0;
+          return true;
+        },
+        kSquashMerge);
   });
   connect(compare_, &QCheckBox::toggled, this, &MainWindow::RefreshPoses);
 
@@ -294,17 +297,22 @@ void MainWindow::BuildActions() {
   });
   add(file, tr("&Open…"), QKeySequence::Open, [this] {
     if (!ConfirmDiscard()) return;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), DialogFolder(), tr("KeySketch projects (*.keysketch)"));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open project"), DialogFolder(), tr("KeySketch projects (*.keysketch)"));
     if (!path.isEmpty()) OpenProject(path);
   });
   recent_menu_ = file->addMenu(tr("Open &recent"));
   add(file, tr("&Save"), QKeySequence::Save, [this] {
     QString path = document_.path();
-    if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, tr("Save project"), DialogFolder(), tr("KeySketch projects (*.keysketch)"));
+    if (path.isEmpty())
+      path = QFileDialog::getSaveFileName(this, tr("Save project"), DialogFolder(),
+                                          tr("KeySketch projects (*.keysketch)"));
     if (!path.isEmpty()) SaveProject(path);
   });
   add(file, tr("Save &as…"), QKeySequence::SaveAs, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save project"), document_.path().isEmpty() ? DialogFolder() : document_.path(), tr("KeySketch projects (*.keysketch)"));
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save project"),
+                                                      document_.path().isEmpty() ? DialogFolder() : document_.path(),
+                                                      tr("KeySketch projects (*.keysketch)"));
     if (!path.isEmpty()) SaveProject(path);
   });
   file->addSeparator();
@@ -314,7 +322,8 @@ void MainWindow::BuildActions() {
     if (!paths.isEmpty()) ImportImages(paths);
   });
   add(file, tr("Import &figure files…"), QKeySequence(), [this] {
-    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Import figure files"), DialogFolder(), tr("Figures (*.json)"));
+    const QStringList paths =
+        QFileDialog::getOpenFileNames(this, tr("Import figure files"), DialogFolder(), tr("Figures (*.json)"));
     if (!paths.isEmpty()) ImportFigures(paths);
   });
   add(file, tr("&Export animation…"), QKeySequence(tr("Ctrl+E")), [this] {
@@ -371,13 +380,12 @@ void MainWindow::BuildActions() {
 
   QMenu* keyframe = menuBar()->addMenu(tr("&Keyframe"));
   QAction* add_key = add(keyframe, tr("&New keyframe"), QKeySequence(tr("Ctrl+K")), [this] { NewKeyframe(); });
-  QAction* delete_key = add(keyframe, tr("&Delete keyframe"), QKeySequence(tr("Ctrl+Shift+Del")), [this] { DeleteKeyframe(); });
-  QAction* earlier = add(keyframe, tr("Move &earlier"), QKeySequence(tr("Ctrl+[")), [this] {
-    MoveKeyframe(document_.current(), document_.current() - 1);
-  });
-  QAction* later = add(keyframe, tr("Move &later"), QKeySequence(tr("Ctrl+]")), [this] {
-    MoveKeyframe(document_.current(), document_.current() + 1);
-  });
+  QAction* delete_key =
+      add(keyframe, tr("&Delete keyframe"), QKeySequence(tr("Ctrl+Shift+Del")), [this] { DeleteKeyframe(); });
+  QAction* earlier = add(keyframe, tr("Move &earlier"), QKeySequence(tr("Ctrl+[")),
+                         [this] { MoveKeyframe(document_.current(), document_.current() - 1); });
+  QAction* later = add(keyframe, tr("Move &later"), QKeySequence(tr("Ctrl+]")),
+                       [this] { MoveKeyframe(document_.current(), document_.current() + 1); });
   add(keyframe, tr("&Turn around (left and right swapped)"), QKeySequence(tr("T")), [this] { TurnAround(); });
   add(keyframe, tr("&Clear pinned bones"), QKeySequence(), [this] {
     const int k = document_.current();
@@ -471,7 +479,7 @@ void MainWindow::Refresh() {
   front_->SetSkeleton(&document_.skeleton());
   orbit_->SetSkeleton(&document_.skeleton());
   const QString character = QFileInfo(Q(p.character)).fileName();
-  orbit_->SetTitle(character.isEmpty() ? tr("Orbit (drag to turn)")
+  orbit_->SetTitle(character.isEmpty()     ? tr("Orbit (drag to turn)")
                    : document_.character() ? tr("Orbit · %1").arg(character)
                                            : tr("Orbit · %1 does not load").arg(character));
   squash_->setValue(static_cast<int>(std::lround(p.squashiness * 100)));
@@ -481,8 +489,9 @@ void MainWindow::Refresh() {
   const int k = document_.current();
   key_frame_->setEnabled(k >= 0);
   if (k >= 0) {
-    key_frame_->setRange(k > 0 ? p.keyframes[k - 1].frame + 1 : 0,
-                         k + 1 < static_cast<int>(p.keyframes.size()) ? p.keyframes[k + 1].frame - 1 : io::kMaxAnimationFrames - 1);
+    key_frame_->setRange(k > 0 ? p.keyframes[k - 1].frame + 1 : 0, k + 1 < static_cast<int>(p.keyframes.size())
+                                                                       ? p.keyframes[k + 1].frame - 1
+                                                                       : io::kMaxAnimationFrames - 1);
     key_frame_->setValue(p.keyframes[k].frame);
   }
   RefreshStrip();
@@ -505,8 +514,9 @@ void MainWindow::RefreshStrip() {
     QListWidgetItem* item = strip_->item(k);
     item->setIcon(QIcon(FigureIcon(p.keyframes[k].figure, e.keyframes[k].posed)));
     item->setText(tr("%1 · f%2").arg(k + 1).arg(p.keyframes[k].frame));
-    item->setToolTip(e.keyframes[k].posed ? tr("%1 poses within the limits").arg(e.keyframes[k].keyframe.search.valid_count)
-                                          : Q(e.keyframes[k].problem));
+    item->setToolTip(e.keyframes[k].posed
+                         ? tr("%1 poses within the limits").arg(e.keyframes[k].keyframe.search.valid_count)
+                         : Q(e.keyframes[k].problem));
   }
   strip_->setCurrentRow(document_.current());
 }
@@ -555,13 +565,14 @@ void MainWindow::RefreshPoses() {
   orbit_->SetCharacter(std::move(posed));
   const int k = document_.current();
   const KeyframeResult* result = k >= 0 ? &e.keyframes[k] : nullptr;
-  suggestions_->SetSuggestions(&document_.skeleton(), result, k >= 0 ? document_.project().keyframes[k].pins : BonePins{},
-                               orbit_->style());
+  suggestions_->SetSuggestions(&document_.skeleton(), result,
+                               k >= 0 ? document_.project().keyframes[k].pins : BonePins{}, orbit_->style());
   // When every pose of the labeling breaks a joint limit, all is grey: say why and what to try.
   if (result && result->posed && result->keyframe.search.valid_count == 0) {
-    suggestions_label_->setText(tr("<span style='color:#b03020'>No pose of this labeling keeps within the joint limits, "
-                                   "so every suggestion is grey. Right-click a joint for another labeling, or check "
-                                   "the drawing for a joint in the wrong place.</span>"));
+    suggestions_label_->setText(
+        tr("<span style='color:#b03020'>No pose of this labeling keeps within the joint limits, "
+           "so every suggestion is grey. Right-click a joint for another labeling, or check "
+           "the drawing for a joint in the wrong place.</span>"));
   } else {
     suggestions_label_->setText(tr("Suggestions: click one to flip that bone"));
   }
@@ -599,7 +610,8 @@ void MainWindow::SetFrame(int frame) {
 void MainWindow::SetPlaying(bool play) {
   if (play == playing()) return;
   if (play) {
-    if (frame_ >= FrameRangeEnd() && !document_.project().keyframes.empty()) SetFrame(document_.project().keyframes.front().frame);
+    if (frame_ >= FrameRangeEnd() && !document_.project().keyframes.empty())
+      SetFrame(document_.project().keyframes.front().frame);
     play_timer_.start(static_cast<int>(std::lround(1000 / document_.project().fps)));
   } else {
     play_timer_.stop();
@@ -627,7 +639,8 @@ void MainWindow::StepKeyframe(int delta) {
 
 void MainWindow::NewKeyframe() {
   const int count = static_cast<int>(document_.project().keyframes.size());
-  if (count >= io::kMaxProjectKeyframes) return ShowError(tr("A project holds at most %1 keyframes").arg(io::kMaxProjectKeyframes));
+  if (count >= io::kMaxProjectKeyframes)
+    return ShowError(tr("A project holds at most %1 keyframes").arg(io::kMaxProjectKeyframes));
   const int at = document_.current() + 1;  // after the current one
   document_.Edit(tr("New keyframe"), [at](io::Project& p) {
     io::ProjectKeyframe k;
@@ -656,7 +669,7 @@ void MainWindow::MoveKeyframe(int from, int to) {
   if (from < 0 || from >= count || to < 0 || to >= count || to == from) return;
   // The drawing (with its labeling and pins) goes to its new place; the frames stay in order where they are, so
   // the timing is kept and only what is drawn at each key changes.
-  const QString text = to == from - 1 ? tr("Move keyframe earlier")
+  const QString text = to == from - 1   ? tr("Move keyframe earlier")
                        : to == from + 1 ? tr("Move keyframe later")
                                         : tr("Move keyframe %1 to %2").arg(from + 1).arg(to + 1);
   document_.Edit(text, [from, to](io::Project& p) {
@@ -711,10 +724,10 @@ bool MainWindow::OpenProject(const QString& path) {
   }
   autosave_.Discard();  // the window's earlier work was saved or knowingly discarded (ConfirmDiscard)
   const bool recovered =
-      lost && OfferRecovery(*lost, tr("%1 has changes autosaved on %2 that were never saved (KeySketch did not "
-                                      "close normally). Recover them?")
-                                       .arg(QFileInfo(path).fileName(),
-                                            QLocale().toString(lost->written, QLocale::ShortFormat)));
+      lost && OfferRecovery(
+                  *lost, tr("%1 has changes autosaved on %2 that were never saved (KeySketch did not "
+                            "close normally). Recover them?")
+                             .arg(QFileInfo(path).fileName(), QLocale().toString(lost->written, QLocale::ShortFormat)));
   // Recovered, the window writes where the lost work was (adopted). Lost work that stays (nobody was asked, or
   // it cannot be read) is never written over: the window autosaves to a file of its own.
   if (!recovered) autosave_.Own(lost && QFile::exists(lost->autosave) ? QString() : path);
@@ -766,7 +779,8 @@ bool MainWindow::ImportImages(const QStringList& paths) {
   QApplication::setOverrideCursor(Qt::WaitCursor);
   for (int i = 0; i < paths.size() && !progress.wasCanceled(); ++i) {
     const QString& path = paths[i];
-    progress.setLabelText(tr("Reading %1 (page %2 of %3)…").arg(QFileInfo(path).fileName()).arg(i + 1).arg(paths.size()));
+    progress.setLabelText(
+        tr("Reading %1 (page %2 of %3)…").arg(QFileInfo(path).fileName()).arg(i + 1).arg(paths.size()));
     progress.setValue(i);
     scan::ScanOptions options;
     options.max_pixels = MaxPagePixels();
@@ -895,7 +909,11 @@ bool MainWindow::ExportAnimation(const QString& path, const ExportOptions& asked
   const int last = asked.last_frame.value_or(options.key_frames.back());
   if (first > last || first < options.key_frames.front() || last > options.key_frames.back()) {
     ShowError(tr("%1: frames %2–%3 are not within the animation, frames %4–%5")
-                  .arg(path).arg(first).arg(last).arg(options.key_frames.front()).arg(options.key_frames.back()));
+                  .arg(path)
+                  .arg(first)
+                  .arg(last)
+                  .arg(options.key_frames.front())
+                  .arg(options.key_frames.back()));
     return false;
   }
   Result<io::Animation> animation = io::MakeAnimation(document_.skeleton(), joints, options);
@@ -915,7 +933,8 @@ bool MainWindow::ExportAnimation(const QString& path, const ExportOptions& asked
       ShowError(tr("%1: not exported: %2").arg(path, document_.character_problem()));
       return false;
     }
-    Result<std::string> file = retarget::RetargetedFile(character->character(), character->map(), *animation, Std(path));
+    Result<std::string> file =
+        retarget::RetargetedFile(character->character(), character->map(), *animation, Std(path));
     if (!file) {
       ShowError(Q(file.error()));
       return false;
@@ -924,7 +943,8 @@ bool MainWindow::ExportAnimation(const QString& path, const ExportOptions& asked
   } else if (suffix == "bvh") {
     bytes = io::AnimationToBvh(*animation);
   } else {
-    Result<std::string> gltf = io::AnimationToGltf(*animation, suffix == "glb" ? io::GltfContainer::kBinary : io::GltfContainer::kText);
+    Result<std::string> gltf =
+        io::AnimationToGltf(*animation, suffix == "glb" ? io::GltfContainer::kBinary : io::GltfContainer::kText);
     if (!gltf) {
       ShowError(path + ": " + Q(gltf.error()));
       return false;
@@ -935,8 +955,7 @@ bool MainWindow::ExportAnimation(const QString& path, const ExportOptions& asked
     ShowError(Q(written.error()));
     return false;
   }
-  const QString exported =
-      tr("Exported frames %1–%2 at %3 fps to %4").arg(first).arg(last).arg(options.fps).arg(path);
+  const QString exported = tr("Exported frames %1–%2 at %3 fps to %4").arg(first).arg(last).arg(options.fps).arg(path);
   ShowStatus(left_out.isEmpty()
                  ? exported
                  : tr("%1; keyframes %2 have no pose yet and were left out").arg(exported, left_out.join(", ")));
@@ -1018,7 +1037,8 @@ bool MainWindow::RecoverAutosave() {
   const std::vector<Autosave::Orphan> orphans = autosave_.Orphans();
   if (orphans.empty()) return false;
   const Autosave::Orphan& newest = orphans.front();
-  const QString name = newest.project_path.isEmpty() ? tr("an unsaved project") : QFileInfo(newest.project_path).fileName();
+  const QString name =
+      newest.project_path.isEmpty() ? tr("an unsaved project") : QFileInfo(newest.project_path).fileName();
   return OfferRecovery(newest, tr("KeySketch did not close normally. Recover the work on %1 autosaved on %2?")
                                    .arg(name, QLocale().toString(newest.written, QLocale::ShortFormat)));
 }
@@ -1045,9 +1065,10 @@ void MainWindow::RebuildRecentMenu() {
   recent_menu_->clear();
   const QStringList recent = QSettings().value("recent").toStringList();
   for (const QString& path : recent) {
-    recent_menu_->addAction(QFileInfo(path).fileName() + "  (" + QFileInfo(path).absolutePath() + ")", this, [this, path] {
-      if (ConfirmDiscard()) OpenProject(path);
-    });
+    recent_menu_->addAction(QFileInfo(path).fileName() + "  (" + QFileInfo(path).absolutePath() + ")", this,
+                            [this, path] {
+                              if (ConfirmDiscard()) OpenProject(path);
+                            });
   }
   recent_menu_->setEnabled(!recent.isEmpty());
 }
@@ -1059,7 +1080,9 @@ bool MainWindow::ConfirmDiscard() {
   if (answer == QMessageBox::Cancel) return false;
   if (answer == QMessageBox::Save) {
     QString path = document_.path();
-    if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, tr("Save project"), DialogFolder(), tr("KeySketch projects (*.keysketch)"));
+    if (path.isEmpty())
+      path = QFileDialog::getSaveFileName(this, tr("Save project"), DialogFolder(),
+                                          tr("KeySketch projects (*.keysketch)"));
     return !path.isEmpty() && SaveProject(path);
   }
   return true;

@@ -102,8 +102,8 @@ class MainWindow : public QMainWindow {
   void BuildActions();
   void BuildLayout();
   void FitToScreen();
-  void Refresh();        // everything from the document
-  void RefreshPoses();   // the pose views and suggestions for the current frame
+  void Refresh();       // everything from the document
+  void RefreshPoses();  // the pose views and suggestions for the current frame
   void RefreshStrip();
   void RefreshTitle();
   void ShowStatus(const QString& message);

@@ -77,7 +77,8 @@ void PaintCharacter(QPainter& painter, const Projection& project, const retarget
     for (const auto& [depth, t] : order) {
       const auto& [a, b, c] = triangles[t];
       // Facing from the screen-space normal: |n.z| of the projected triangle over its 3D area.
-      const Eigen::Vector3d n = (character.vertices[b] - character.vertices[a]).cross(character.vertices[c] - character.vertices[a]);
+      const Eigen::Vector3d n =
+          (character.vertices[b] - character.vertices[a]).cross(character.vertices[c] - character.vertices[a]);
       const Eigen::Vector3d m = project.view * n;
       const double facing = n.norm() > 0 ? std::abs(m.z()) / n.norm() : 0;
       painter.setBrush(QColor::fromHsvF(0.08, 0.18, 0.3 + 0.6 * facing));
@@ -93,7 +94,8 @@ void PaintCharacter(QPainter& painter, const Projection& project, const retarget
   std::sort(order.begin(), order.end(), [&](auto* a, auto* b) { return depth(a) < depth(b); });
   for (const retarget::PosedCharacter::Bone* bone : order) {
     const double near = 0.5 + depth(bone);
-    painter.setPen(QPen(SideColour(bone->side, near), 6 * (0.7 + 0.6 * std::clamp(near, 0.0, 1.0)), Qt::SolidLine, Qt::RoundCap));
+    painter.setPen(
+        QPen(SideColour(bone->side, near), 6 * (0.7 + 0.6 * std::clamp(near, 0.0, 1.0)), Qt::SolidLine, Qt::RoundCap));
     painter.drawLine(Point(project(bone->from)), Point(project(bone->to)));
     painter.setBrush(QColor(230, 230, 230));
     painter.setPen(Qt::NoPen);

@@ -14,12 +14,12 @@
 namespace keysketch::app {
 
 struct PoseStyle {
-  double yaw_deg = 0;    // turn about the vertical axis (0: the drawn viewpoint)
-  double pitch_deg = 0;  // tilt, positive looks down on the figure
-  bool grid = false;     // a ground grid under the lowest joint
-  int highlight_bone = -1;  // drawn bright green
+  double yaw_deg = 0;             // turn about the vertical axis (0: the drawn viewpoint)
+  double pitch_deg = 0;           // tilt, positive looks down on the figure
+  bool grid = false;              // a ground grid under the lowest joint
+  int highlight_bone = -1;        // drawn bright green
   std::vector<int> also_changed;  // drawn pale green: bones that turn with the highlighted one
-  bool greyed = false;      // a pose outside the joint limits: dark grey
+  bool greyed = false;            // a pose outside the joint limits: dark grey
   double line_width = 4;
 };
 

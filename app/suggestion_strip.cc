@@ -61,7 +61,9 @@ int SuggestionStrip::heightForWidth(int width) const {
   return std::max(1, rows) * (kThumbH + kGap) + kGap;
 }
 
-QSize SuggestionStrip::sizeHint() const { return {7 * (kThumbW + kGap) + kGap, heightForWidth(7 * (kThumbW + kGap) + kGap)}; }
+QSize SuggestionStrip::sizeHint() const {
+  return {7 * (kThumbW + kGap) + kGap, heightForWidth(7 * (kThumbW + kGap) + kGap)};
+}
 
 void SuggestionStrip::paintEvent(QPaintEvent*) {
   QPainter painter(this);
@@ -85,8 +87,9 @@ void SuggestionStrip::paintEvent(QPaintEvent*) {
     QFont font = painter.font();
     font.setPointSizeF(8);
     painter.setFont(font);
-    painter.drawText(QRectF(r).adjusted(2, 0, -2, -3), Qt::AlignBottom | Qt::AlignHCenter,
-                     QString::fromStdString(skeleton_->bones[t.bone].name) + (t.pinned ? QStringLiteral(" •") : QString()));
+    painter.drawText(
+        QRectF(r).adjusted(2, 0, -2, -3), Qt::AlignBottom | Qt::AlignHCenter,
+        QString::fromStdString(skeleton_->bones[t.bone].name) + (t.pinned ? QStringLiteral(" •") : QString()));
   }
 }
 

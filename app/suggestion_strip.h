@@ -9,8 +9,8 @@
 #include <QWidget>
 #include <vector>
 
-#include "pose_painter.h"
 #include "keysketch/shot/shot.h"
+#include "pose_painter.h"
 
 namespace keysketch::app {
 

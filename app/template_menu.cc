@@ -40,7 +40,8 @@ void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document) {
       if (a != automatic && a->isCheckable()) a->setChecked(!p.template_auto && a->objectName() == "template-" + name);
     }
     // The menu's automatic entry names the template it follows, so the choice shows where the artist looks for it.
-    automatic->setText(p.template_auto ? QObject::tr("&From the drawing: %1").arg(name) : QObject::tr("&From the drawing"));
+    automatic->setText(p.template_auto ? QObject::tr("&From the drawing: %1").arg(name)
+                                       : QObject::tr("&From the drawing"));
     label->setText(p.template_auto ? QObject::tr("Template: %1 (from the drawing)").arg(name)
                                    : QObject::tr("Template: %1").arg(name));
   };

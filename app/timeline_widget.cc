@@ -13,7 +13,7 @@
 namespace keysketch::app {
 namespace {
 
-constexpr double kMargin = 10;   // room at either end for a whole diamond
+constexpr double kMargin = 10;    // room at either end for a whole diamond
 constexpr int kRulerHeight = 22;  // numbers and ticks; the keyframes' row is below
 constexpr double kDiamond = 6;    // half the diamond's height
 constexpr double kPick = 8;       // how near a press must be to a diamond to take it
@@ -36,7 +36,7 @@ QPainterPath Diamond(QPointF c, double r) {
 }  // namespace
 
 TimelineWidget::TimelineWidget(Document* document, QWidget* parent) : QWidget(parent), document_(document) {
-  setMouseTracking(true);  // the cursor says where a diamond can be dragged
+  setMouseTracking(true);       // the cursor says where a diamond can be dragged
   setFocusPolicy(Qt::NoFocus);  // , . and the other keys stay the window's shortcuts
   setMinimumHeight(sizeHint().height());
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);

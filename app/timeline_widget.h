@@ -52,17 +52,17 @@ class TimelineWidget : public QWidget {
   bool event(QEvent* event) override;  // tooltips
 
  private:
-  void UpdateView();                     // the frames shown, from the keyframes (kept still while a diamond moves)
+  void UpdateView();                      // the frames shown, from the keyframes (kept still while a diamond moves)
   int MarkerAt(const QPointF& at) const;  // the keyframe whose diamond is under `at`, or -1
-  int MarkerFrame(int keyframe) const;   // its frame, or where it is being dragged to
+  int MarkerFrame(int keyframe) const;    // its frame, or where it is being dragged to
   QRect PlayheadBox() const;
 
   Document* document_;
   int frame_ = 0;
   double view_first_ = 0, view_last_ = 24;  // the frames at the left and right ends
   bool scrubbing_ = false;
-  int dragged_ = -1;     // the keyframe whose diamond is being dragged
-  int drag_frame_ = 0;   // where it would go
+  int dragged_ = -1;    // the keyframe whose diamond is being dragged
+  int drag_frame_ = 0;  // where it would go
 };
 
 }  // namespace keysketch::app

@@ -100,7 +100,9 @@ BENCHMARK(BM_SliderTick)->Arg(10)->Arg(1000)->Unit(benchmark::kMillisecond);
 class WholeObjectiveDifferences : public ceres::FirstOrderFunction {
  public:
   WholeObjectiveDifferences(KeyframeOptimizer* optimizer, int keyframes, int joints)
-      : optimizer_(optimizer), keyframes_(keyframes), joints_(joints),
+      : optimizer_(optimizer),
+        keyframes_(keyframes),
+        joints_(joints),
         poses_(keyframes, std::vector<Eigen::Vector3d>(joints)) {}
   int NumParameters() const override { return 3 * keyframes_ * joints_; }
   bool Evaluate(const double* p, double* cost, double* gradient) const override {
@@ -184,7 +186,11 @@ void BM_WholeObjectiveFiniteDifferences(benchmark::State& state) {
   state.counters["objective_evals"] = evaluations;
   if (reached <= 1.001) state.SetLabel("whole-objective finite differences + BFGS (the paper's setup)");
 }
-BENCHMARK(BM_WholeObjectiveFiniteDifferences)->ArgName("keyframes")->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_WholeObjectiveFiniteDifferences)
+    ->ArgName("keyframes")
+    ->Arg(10)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 // Collects wall time per run, to print autodiff against numeric differentiation after the table.
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -207,16 +213,18 @@ class RatioReporter : public benchmark::ConsoleReporter {
       auto a = seconds_.find(base + "/numeric:0"), n = seconds_.find(base + "/numeric:1");
       if (a == seconds_.end() || n == seconds_.end()) continue;
       const double ja = jacobian_ms_.at(a->first), jn = jacobian_ms_.at(n->first);
-      const auto whole = seconds_.find("BM_WholeObjectiveFiniteDifferences/keyframes:" + std::to_string(count) +
-                                       "/iterations:1");
+      const auto whole =
+          seconds_.find("BM_WholeObjectiveFiniteDifferences/keyframes:" + std::to_string(count) + "/iterations:1");
       if (whole != seconds_.end()) {
-        std::printf("%4d keyframes: autodiff %.2f ms, whole-objective finite differences + BFGS (the paper's setup) "
-                    "%.0f ms to a cost %.4f× autodiff's: autodiff is %.0f× faster\n",
-                    count, 1e3 * a->second, 1e3 * whole->second, reached_.at(whole->first), whole->second / a->second);
+        std::printf(
+            "%4d keyframes: autodiff %.2f ms, whole-objective finite differences + BFGS (the paper's setup) "
+            "%.0f ms to a cost %.4f× autodiff's: autodiff is %.0f× faster\n",
+            count, 1e3 * a->second, 1e3 * whole->second, reached_.at(whole->first), whole->second / a->second);
       }
-      std::printf("%4d keyframes: autodiff %.2f ms, per-block numeric (Ceres NumericDiffCostFunction, central) "
-                  "%.2f ms: autodiff is %.2f× faster; of which Jacobians %.2f ms and %.2f ms: %.2f×\n",
-                  count, 1e3 * a->second, 1e3 * n->second, n->second / a->second, ja, jn, jn / ja);
+      std::printf(
+          "%4d keyframes: autodiff %.2f ms, per-block numeric (Ceres NumericDiffCostFunction, central) "
+          "%.2f ms: autodiff is %.2f× faster; of which Jacobians %.2f ms and %.2f ms: %.2f×\n",
+          count, 1e3 * a->second, 1e3 * n->second, n->second / a->second, ja, jn, jn / ja);
     }
   }
 

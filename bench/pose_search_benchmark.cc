@@ -52,7 +52,8 @@ void BM_DynamicProgrammeHumanWithPrior(benchmark::State& state) {
     return;
   }
   std::vector<Eigen::Vector3d> previous;
-  for (const Eigen::Vector3d& v : BoneVectors(k.reconstruction, k.skeleton, BoneSigns(14, true))) previous.push_back(v.normalized());
+  for (const Eigen::Vector3d& v : BoneVectors(k.reconstruction, k.skeleton, BoneSigns(14, true)))
+    previous.push_back(v.normalized());
   for (auto _ : state) {
     const PoseModel model(k.skeleton, k.reconstruction, {}, previous, &*prior);
     Result<PoseSearch> search = PoseSearch::Create(model);

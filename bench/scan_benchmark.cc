@@ -53,8 +53,8 @@ void BM_ScanPageJpeg(benchmark::State& state) {
 void BM_Decode(benchmark::State& state) {
   Fixture& f = Get();
   for (auto _ : state) {
-    benchmark::DoNotOptimize(cv::imdecode(cv::Mat(1, static_cast<int>(f.encoded.size()), CV_8U, f.encoded.data()),
-                                          cv::IMREAD_COLOR));
+    benchmark::DoNotOptimize(
+        cv::imdecode(cv::Mat(1, static_cast<int>(f.encoded.size()), CV_8U, f.encoded.data()), cv::IMREAD_COLOR));
   }
 }
 void BM_FindPage(benchmark::State& state) {  // looking for a photographed page's outline (none on a scan)

@@ -21,27 +21,32 @@
 namespace keysketch::cli {
 
 void AddCommonOptions(CLI::App* command, CommonOptions* options) {
-  command->add_option("-t,--template", options->template_name,
-                      "Template skeleton: auto (the bundled template whose tree the drawings have: human, stick or "
-                      "quadruped), a bundled name, or a template file")
+  command
+      ->add_option("-t,--template", options->template_name,
+                   "Template skeleton: auto (the bundled template whose tree the drawings have: human, stick or "
+                   "quadruped), a bundled name, or a template file")
       ->capture_default_str();
-  command->add_option("--scale", options->scale,
-                      "Pixels per template unit: auto (robust for template lengths, 1 for drawn lengths), taylor "
-                      "(max drawn/template ratio), robust (85th percentile ratio), or a number")
+  command
+      ->add_option("--scale", options->scale,
+                   "Pixels per template unit: auto (robust for template lengths, 1 for drawn lengths), taylor "
+                   "(max drawn/template ratio), robust (85th percentile ratio), or a number")
       ->capture_default_str();
-  command->add_option("--lengths", options->lengths,
-                      "Bone lengths: template, longest (longest drawn length over the keyframes), or a rest-pose "
-                      "figure file drawn parallel to the image plane")
+  command
+      ->add_option("--lengths", options->lengths,
+                   "Bone lengths: template, longest (longest drawn length over the keyframes), or a rest-pose "
+                   "figure file drawn parallel to the image plane")
       ->capture_default_str();
-  command->add_option("--drawing-error", options->drawing_error,
-                      "How far a drawn joint may be off, as a fraction of the figure's size; widens joint limits")
+  command
+      ->add_option("--drawing-error", options->drawing_error,
+                   "How far a drawn joint may be off, as a fraction of the figure's size; widens joint limits")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.5));
   command->add_option("--margin", options->margin_deg, "Degrees of slack added to every joint limit")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 90.0));
-  command->add_option("--prior", options->prior,
-                      "Learned bone-direction prior: auto (the template's .prior.json when bundled), none, or a file")
+  command
+      ->add_option("--prior", options->prior,
+                   "Learned bone-direction prior: auto (the template's .prior.json when bundled), none, or a file")
       ->capture_default_str();
 }
 
@@ -50,9 +55,7 @@ std::string TemplateDir() {
   return env && *env ? std::string(env) : io::DataFolder() + "/templates";
 }
 
-Result<Skeleton> LoadTemplate(const std::string& name_or_path) {
-  return io::LoadSkeleton(name_or_path, TemplateDir());
-}
+Result<Skeleton> LoadTemplate(const std::string& name_or_path) { return io::LoadSkeleton(name_or_path, TemplateDir()); }
 
 Result<Skeleton> ReadWithTemplate(CommonOptions* options, const std::function<Result<Drawings>(const Skeleton&)>& read,
                                   Drawings* drawings) {
@@ -198,7 +201,7 @@ Status CheckOutput(const std::string& output, const std::vector<std::string>& in
   if (output.empty() || output == "-") return Status::Ok();
   struct stat s {};
   if (::stat(output.c_str(), &s) != 0) return Status::Ok();  // nothing there yet (or unreachable: the write says)
-  if (!S_ISREG(s.st_mode)) return Status::Ok();               // a folder fails at the write; a device is written to
+  if (!S_ISREG(s.st_mode)) return Status::Ok();              // a folder fails at the write; a device is written to
   for (const std::string& input : inputs) {
     std::error_code ec;
     if (std::filesystem::equivalent(output, input, ec) && !ec) {
@@ -207,8 +210,8 @@ Status CheckOutput(const std::string& output, const std::vector<std::string>& in
     }
   }
   // Mode bits, not access(2): as root access(W_OK) always succeeds, yet a 0444 file says "do not replace me".
-  const bool read_only = (s.st_mode & 0222) == 0 || (::geteuid() != 0 && ::access(output.c_str(), W_OK) != 0 &&
-                                                     errno == EACCES);
+  const bool read_only =
+      (s.st_mode & 0222) == 0 || (::geteuid() != 0 && ::access(output.c_str(), W_OK) != 0 && errno == EACCES);
   if (read_only && !force) return Error{output + ": is read-only; pass --force to replace it"};
   return Status::Ok();
 }

@@ -18,7 +18,7 @@ inline constexpr const char* kAutoTemplate = "auto";
 
 struct CommonOptions {
   std::string template_name = kAutoTemplate;
-  std::string scale = "auto";      // auto | taylor | robust | a number (pixels per template unit)
+  std::string scale = "auto";        // auto | taylor | robust | a number (pixels per template unit)
   std::string lengths = "template";  // template | longest | a rest-pose figure file
   double drawing_error = ScoringOptions{}.drawing_error;
   double margin_deg = ScoringOptions{}.limit_margin_deg;

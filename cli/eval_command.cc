@@ -3,9 +3,9 @@
 
 #include "cli_options.h"
 #include "commands.h"
-#include "keysketch/io/data_folder.h"
 #include "keysketch/eval/evaluation.h"
 #include "keysketch/io/atomic_file.h"
+#include "keysketch/io/data_folder.h"
 #include "keysketch/io/template_file.h"
 
 namespace keysketch::cli {
@@ -73,9 +73,10 @@ Action RegisterEval(CLI::App* app) {
   auto o = std::make_shared<EvalOptions>();
   o->eval.maps = io::DataFolder() + "/data/mocap_maps";
   CLI::App* command = app->add_subcommand(
-      "eval", "Measure KeySketch on motion capture: draw each clip's keyframes from several views with drawing "
-              "error, reconstruct them, and let a simulated user click thumbnails until no click helps; print a "
-              "report like the paper's table 2 (docs/evaluation.md).");
+      "eval",
+      "Measure KeySketch on motion capture: draw each clip's keyframes from several views with drawing "
+      "error, reconstruct them, and let a simulated user click thumbnails until no click helps; print a "
+      "report like the paper's table 2 (docs/evaluation.md).");
   command->add_option("clips", o->eval.clips, "A folder of BVH clips (read recursively) or one clip")->required();
   command->add_option("-t,--template", o->template_name, "Template skeleton")->capture_default_str();
   command->add_option("--maps", o->eval.maps, "Folder of joint maps (docs/mocap-maps.md)")->capture_default_str();
@@ -85,7 +86,8 @@ Action RegisterEval(CLI::App* app) {
   command->add_option("--azimuths", o->eval.azimuths_deg, "View azimuths about the vertical, degrees")
       ->capture_default_str();
   command->add_option("--elevations", o->eval.elevations_deg, "View elevations, degrees")->capture_default_str();
-  command->add_option("--noise", o->eval.noise_preset, "Drawing noise: exact, careful or sloppy")->capture_default_str();
+  command->add_option("--noise", o->eval.noise_preset, "Drawing noise: exact, careful or sloppy")
+      ->capture_default_str();
   command->add_option("--lengths", o->lengths, "Template lengths: skeleton (the clip's own) or longest (drawn)")
       ->capture_default_str();
   command->add_option("--seed", o->eval.seed, "Random seed for the drawing noise")->capture_default_str();
@@ -93,9 +95,10 @@ Action RegisterEval(CLI::App* app) {
       ->capture_default_str();
   command->add_option("--drawing-error", o->eval.scoring.drawing_error, "As for poses")->capture_default_str();
   command->add_option("--margin", o->eval.scoring.limit_margin_deg, "As for poses")->capture_default_str();
-  command->add_option("--preferences", o->preferences,
-                      "Ranking: both (the paper's preferences and a learned prior), paper (preferred angle, balance, "
-                      "coherence), prior (learned prior and coherence) or none (coherence only)")
+  command
+      ->add_option("--preferences", o->preferences,
+                   "Ranking: both (the paper's preferences and a learned prior), paper (preferred angle, balance, "
+                   "coherence), prior (learned prior and coherence) or none (coherence only)")
       ->capture_default_str();
   command->add_option("--coherence", o->eval.scoring.coherence_weight, "Weight of coherence with the previous keyframe")
       ->capture_default_str();

@@ -45,9 +45,10 @@ int RunExport(const ExportCommandOptions& o) {
 Action RegisterExport(CLI::App* app) {
   auto options = std::make_shared<ExportCommandOptions>();
   CLI::App* command = app->add_subcommand(
-      "export", "A poses file as an animation for Blender, Maya and game engines: BVH, or glTF 2.0 (.glb, .gltf), "
-                "with rotations over the template's rest pose, key timing and in-betweens (docs/export.md); "
-                "with --rig, on your own character (docs/retargeting.md).");
+      "export",
+      "A poses file as an animation for Blender, Maya and game engines: BVH, or glTF 2.0 (.glb, .gltf), "
+      "with rotations over the template's rest pose, key timing and in-betweens (docs/export.md); "
+      "with --rig, on your own character (docs/retargeting.md).");
   command->add_option("poses", options->poses, "Poses file written by `keysketch reconstruct -o poses.json`")
       ->required();
   command->add_option("-o,--output", options->output, "The animation file: .bvh, .glb or .gltf")->required();

@@ -6,9 +6,9 @@
 #include <iostream>
 #include <sstream>
 
-#include "keysketch/io/data_folder.h"
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/bvh_export.h"
+#include "keysketch/io/data_folder.h"
 #include "keysketch/io/gltf_export.h"
 #include "keysketch/retarget/bone_map.h"
 #include "keysketch/retarget/character.h"
@@ -27,30 +27,35 @@ void AddExportOptions(CLI::App* command, ExportOptions* options) {
   command->add_option("--fps", options->fps, "Frames per second of the animation (.bvh, .glb, .gltf)")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 1000.0));
-  command->add_option("--timing", options->timing,
-                      "Each keyframe's frame number: N for every N frames from frame 0, or one number per keyframe, "
-                      "comma-separated and increasing (0,12,30,...)")
+  command
+      ->add_option("--timing", options->timing,
+                   "Each keyframe's frame number: N for every N frames from frame 0, or one number per keyframe, "
+                   "comma-separated and increasing (0,12,30,...)")
       ->capture_default_str();
-  command->add_option("--interpolation", options->interpolation,
-                      "The root's path between keys: linear, or spline (Catmull-Rom through the keys); joint "
-                      "rotations are always slerped")
+  command
+      ->add_option("--interpolation", options->interpolation,
+                   "The root's path between keys: linear, or spline (Catmull-Rom through the keys); joint "
+                   "rotations are always slerped")
       ->capture_default_str()
       ->check(CLI::IsMember({"linear", "spline"}));
-  command->add_option("--gltf-samples", options->gltf_samples,
-                      "glTF sample times: keys (the keyframes only), adaptive (also whole frames wherever a joint "
-                      "would turn over 10 degrees between samples, so Blender's importer shows our in-betweens), or "
-                      "frames (every frame)")
+  command
+      ->add_option("--gltf-samples", options->gltf_samples,
+                   "glTF sample times: keys (the keyframes only), adaptive (also whole frames wherever a joint "
+                   "would turn over 10 degrees between samples, so Blender's importer shows our in-betweens), or "
+                   "frames (every frame)")
       ->capture_default_str()
       ->check(CLI::IsMember({"adaptive", "keys", "frames"}));
-  command->add_option("--rig", options->rig,
-                      "Your own character to animate instead of the template's skeleton: a .glb or .gltf (e.g. a "
-                      "Mixamo, Character Creator, Rigify or Unreal rig exported from Blender), written back as .glb "
-                      "or .gltf with its meshes and materials, or a .bvh skeleton, written back as .bvh "
-                      "(docs/retargeting.md)")
+  command
+      ->add_option("--rig", options->rig,
+                   "Your own character to animate instead of the template's skeleton: a .glb or .gltf (e.g. a "
+                   "Mixamo, Character Creator, Rigify or Unreal rig exported from Blender), written back as .glb "
+                   "or .gltf with its meshes and materials, or a .bvh skeleton, written back as .bvh "
+                   "(docs/retargeting.md)")
       ->check(CLI::ExistingFile);
-  command->add_option("--map", options->map,
-                      "The character's bone map (template joint: bone name, as in data/rig_maps); default: the map "
-                      "that fits its bone names")
+  command
+      ->add_option("--map", options->map,
+                   "The character's bone map (template joint: bone name, as in data/rig_maps); default: the map "
+                   "that fits its bone names")
       ->check(CLI::ExistingFile);
   command->add_flag("--print-map", options->print_map, "Print which of the character's bones stands at each joint");
 }
@@ -112,8 +117,8 @@ Result<io::Animation> WriteAnimationFile(const std::string& path, const Skeleton
   if (!options.rig.empty()) {
     Result<retarget::Character> character = retarget::ReadCharacter(options.rig);
     if (!character) return Error{character.error()};
-    Result<retarget::BoneMap> map = retarget::CharacterBoneMap(
-        *character, skeleton, options.map, retarget::BundledMapFolders(io::DataFolder() + "/data"));
+    Result<retarget::BoneMap> map = retarget::CharacterBoneMap(*character, skeleton, options.map,
+                                                               retarget::BundledMapFolders(io::DataFolder() + "/data"));
     if (!map) return Error{map.error()};
     if (options.print_map) std::cout << retarget::DescribeBoneMap(*map, character->rig, skeleton);
     Result<std::string> retargeted = retarget::RetargetedFile(*character, *map, *animation, path);
@@ -131,8 +136,7 @@ Result<io::Animation> WriteAnimationFile(const std::string& path, const Skeleton
     if (options.gltf_samples == "keys") gltf_options.samples = io::GltfSamples::kKeys;
     if (options.gltf_samples == "frames") gltf_options.samples = io::GltfSamples::kEveryFrame;
     Result<std::string> gltf = io::AnimationToGltf(
-        *animation, format == OutputFormat::kGlb ? io::GltfContainer::kBinary : io::GltfContainer::kText,
-        gltf_options);
+        *animation, format == OutputFormat::kGlb ? io::GltfContainer::kBinary : io::GltfContainer::kText, gltf_options);
     if (!gltf) return Error{path + ": " + gltf.error()};
     bytes = std::move(*gltf);
   }

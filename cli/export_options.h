@@ -14,8 +14,8 @@ namespace keysketch::cli {
 
 struct ExportOptions {
   double fps = 24;
-  std::string timing = "12";            // N: every N frames from 0; or frame numbers "0,12,30,..."
-  std::string interpolation = "linear";  // the root's path: linear | spline
+  std::string timing = "12";              // N: every N frames from 0; or frame numbers "0,12,30,..."
+  std::string interpolation = "linear";   // the root's path: linear | spline
   std::string gltf_samples = "adaptive";  // adaptive | keys | frames (io/gltf_export.h GltfSamples)
   std::string rig;         // a character to drive instead of the template's skeleton (docs/retargeting.md)
   std::string map;         // the character's bone map; empty: chosen by its bone names

@@ -4,13 +4,13 @@
 
 #include "cli_options.h"
 #include "commands.h"
-#include "keysketch/io/data_folder.h"
 #include "keysketch/core/direction_prior_fitter.h"
 #include "keysketch/io/atomic_file.h"
-#include "keysketch/io/template_file.h"
 #include "keysketch/io/bvh.h"
+#include "keysketch/io/data_folder.h"
 #include "keysketch/io/mocap_map.h"
 #include "keysketch/io/prior_file.h"
+#include "keysketch/io/template_file.h"
 
 namespace keysketch::cli {
 namespace {
@@ -74,7 +74,9 @@ Action RegisterFitPrior(CLI::App* app) {
   command->add_option("-o,--output", o->output, "The prior file to write, e.g. templates/human.prior.json")->required();
   command->add_option("-t,--template", o->template_name, "Template skeleton")->capture_default_str();
   command->add_option("--maps", o->maps, "Folder of joint maps (docs/mocap-maps.md)")->capture_default_str();
-  command->add_option("--kernel", o->kernel_deg, "Kernel spread, degrees")->capture_default_str()->check(CLI::Range(1.0, 90.0));
+  command->add_option("--kernel", o->kernel_deg, "Kernel spread, degrees")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 90.0));
   command->add_option("--stride", o->stride, "Use every Nth frame")->capture_default_str()->check(CLI::Range(1, 1000));
   AddForceOption(command, &o->force);
   return [o] { return RunFitPrior(*o); };

@@ -102,9 +102,10 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) {
     keysketch::cli::CommandLine() += (i ? " " : "") + std::string(i ? argv[i] : "keysketch");
   }
-  CLI::App app{"keysketch: turn 2D stick-figure drawings into 3D poses.\n"
-               "Each drawn bone may point towards or away from the viewer; keysketch culls the impossible poses\n"
-               "with joint limits, ranks the rest and suggests one single-bone flip per bone."};
+  CLI::App app{
+      "keysketch: turn 2D stick-figure drawings into 3D poses.\n"
+      "Each drawn bone may point towards or away from the viewer; keysketch culls the impossible poses\n"
+      "with joint limits, ranks the rest and suggests one single-bone flip per bone."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "keysketch " KEYSKETCH_VERSION);
   std::map<const CLI::App*, keysketch::cli::Action> actions;

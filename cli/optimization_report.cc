@@ -3,12 +3,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "format.h"
 #include <string>
+#include "format.h"
 
 namespace keysketch::cli {
 namespace {
-
 
 double Round(double v) { return std::round(v / 1e-6) * 1e-6; }
 
@@ -28,10 +27,11 @@ void PrintOptimization(std::ostream& out, const OptimizationResult& r, const Pro
     out << Format("  %-26s %12.5g %12.5g\n", TermName(static_cast<Term>(t)), r.cost_before[t], r.cost_after[t]);
   }
   out << Format("  %-26s %12.5g %12.5g\n", "total", r.Total(r.cost_before), r.Total(r.cost_after));
-  out << Format("  %d parameters, %d residual blocks, %s; coincident: %d joint pairs within a keyframe, %d joints "
-                "between keyframes (epsilon from a figure height of %.0f px)\n",
-                size.parameters, size.residual_blocks, size.linear_solver.c_str(), size.coincident_in_frame,
-                size.coincident_across, size.figure_height);
+  out << Format(
+      "  %d parameters, %d residual blocks, %s; coincident: %d joint pairs within a keyframe, %d joints "
+      "between keyframes (epsilon from a figure height of %.0f px)\n",
+      size.parameters, size.residual_blocks, size.linear_solver.c_str(), size.coincident_in_frame,
+      size.coincident_across, size.figure_height);
   out << "  " << r.summary << "\n";
 }
 

@@ -63,9 +63,10 @@ int RunPoses(const PosesOptions& o) {
 
 Action RegisterPoses(CLI::App* app) {
   auto options = std::make_shared<PosesOptions>();
-  CLI::App* command = app->add_subcommand(
-      "poses", "One drawn keyframe: print the best 3D pose, how many poses pass the joint limits, and the "
-               "best pose with each single bone flipped.");
+  CLI::App* command =
+      app->add_subcommand("poses",
+                          "One drawn keyframe: print the best 3D pose, how many poses pass the joint limits, and the "
+                          "best pose with each single bone flipped.");
   command->add_option("figure", options->figure, "Figure file (docs/figures.md)")->required();
   AddCommonOptions(command, &options->common);
   command->add_option("--pin", options->pins, "Pin a bone's direction, e.g. --pin l_forearm=toward (repeatable)");

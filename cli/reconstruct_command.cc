@@ -9,16 +9,16 @@
 #include "commands.h"
 #include "export_options.h"
 #include "keysketch/io/atomic_file.h"
-#include "keysketch/io/poses_reader.h"  // export reads the poses back
 #include "keysketch/io/choices_file.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/json_file.h"
 #include "keysketch/io/limits.h"
 #include "keysketch/io/poses_file.h"
+#include "keysketch/io/poses_reader.h"  // export reads the poses back
+#include "keysketch/scan/scan.h"
 #include "keysketch/solve/keyframe_optimizer.h"
 #include "optimization_report.h"
 #include "report.h"
-#include "keysketch/scan/scan.h"
 #include "scan_input.h"
 
 namespace keysketch::cli {
@@ -53,7 +53,8 @@ int RunReconstruct(const ReconstructOptions& o) {
     return Error{path + ": keyframe " + std::to_string(io::kMaxKeyframes + 1) + " is over the limit of " +
                  std::to_string(io::kMaxKeyframes) + " keyframes per sequence"};
   };
-  if (o.figures.size() > static_cast<size_t>(io::kMaxKeyframes)) return Fail(over_limit(o.figures[io::kMaxKeyframes]).message);
+  if (o.figures.size() > static_cast<size_t>(io::kMaxKeyframes))
+    return Fail(over_limit(o.figures[io::kMaxKeyframes]).message);
   auto read = [&](const Skeleton& skeleton) -> Result<Drawings> {
     Drawings drawn;  // one figure per keyframe: a page image with several figures gives several
     for (const std::string& path : o.figures) {
@@ -150,13 +151,15 @@ int RunReconstruct(const ReconstructOptions& o) {
 
 Action RegisterReconstruct(CLI::App* app) {
   auto options = std::make_shared<ReconstructOptions>();
-  CLI::App* command = app->add_subcommand(
-      "reconstruct", "A sequence of drawn keyframes: label each one, reconstruct it and rank its poses with "
-                     "coherence to the keyframe before, optimize the chosen poses together (eqs. 4-9); print the "
-                     "chosen poses and write them as a poses file.");
-  command->add_option("figures", options->figures,
-                      "Figure files (docs/figures.md) or page images (.png .jpg .tif .bmp: each figure on the page "
-                      "in reading order, docs/scanning.md), in keyframe order")
+  CLI::App* command =
+      app->add_subcommand("reconstruct",
+                          "A sequence of drawn keyframes: label each one, reconstruct it and rank its poses with "
+                          "coherence to the keyframe before, optimize the chosen poses together (eqs. 4-9); print the "
+                          "chosen poses and write them as a poses file.");
+  command
+      ->add_option("figures", options->figures,
+                   "Figure files (docs/figures.md) or page images (.png .jpg .tif .bmp: each figure on the page "
+                   "in reading order, docs/scanning.md), in keyframe order")
       ->required();
   AddCommonOptions(command, &options->common);
   command->add_option("--choices", options->choices, "Choices file: labelings and pinned bones (docs/choices.md)");
@@ -169,18 +172,21 @@ Action RegisterReconstruct(CLI::App* app) {
   command->add_flag("--flips", options->flips, "Also print each keyframe's single-bone flips");
   command->add_flag("-q,--quiet", options->quiet, "Print nothing but errors and warnings");
   AddForceOption(command, &options->force);
-  command->add_option("--squash", options->optimizer.squashiness,
-                      "Squashiness of the bones in the optimization: 0 rigid (template lengths), 1 follow the drawing")
+  command
+      ->add_option("--squash", options->optimizer.squashiness,
+                   "Squashiness of the bones in the optimization: 0 rigid (template lengths), 1 follow the drawing")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
-  command->add_option("--coincidence", options->optimizer.coincidence_epsilon,
-                      "A joint drawn within this fraction of the figure's height of its place in the next keyframe keeps "
-                      "its depth (eq. 6, planted feet)")
+  command
+      ->add_option("--coincidence", options->optimizer.coincidence_epsilon,
+                   "A joint drawn within this fraction of the figure's height of its place in the next keyframe keeps "
+                   "its depth (eq. 6, planted feet)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.99));
-  command->add_option("--touch", options->optimizer.touch_epsilon,
-                      "Two joints drawn within this fraction of the figure's height in one keyframe share a depth "
-                      "(eq. 6, hands together)")
+  command
+      ->add_option("--touch", options->optimizer.touch_epsilon,
+                   "Two joints drawn within this fraction of the figure's height in one keyframe share a depth "
+                   "(eq. 6, hands together)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.99));
   command->add_flag("--no-optimize", options->no_optimize,

@@ -11,8 +11,8 @@ void PrintKeyframe(std::ostream& out, const Skeleton& skeleton, const Keyframe& 
                    bool flips, const std::vector<Eigen::Vector3d>* optimized) {
   const SearchResult& s = key.search;
   const double total = std::ldexp(1.0, skeleton.bone_count());
-  out << source << ": template " << skeleton.name << ", labeling " << key.labeling + 1 << " of "
-      << key.labelings.size() << ", scale " << Format("%.4g", key.reconstruction.scale) << " px/unit\n";
+  out << source << ": template " << skeleton.name << ", labeling " << key.labeling + 1 << " of " << key.labelings.size()
+      << ", scale " << Format("%.4g", key.reconstruction.scale) << " px/unit\n";
   out << Format("  valid poses: %.0f of %.0f (%.1f%% culled)\n", s.valid_count, total,
                 100.0 * (1.0 - s.valid_count / total));
   const std::vector<int> stretched = key.reconstruction.StretchedBones();
@@ -43,7 +43,8 @@ void PrintKeyframe(std::ostream& out, const Skeleton& skeleton, const Keyframe& 
   for (const FlipSuggestion& f : s.flips) {
     std::string also;
     for (int b = 0; b < skeleton.bone_count(); ++b) {
-      if (b != f.bone && f.pose.signs[b] != s.best.signs[b]) also += (also.empty() ? "" : ", ") + skeleton.bones[b].name;
+      if (b != f.bone && f.pose.signs[b] != s.best.signs[b])
+        also += (also.empty() ? "" : ", ") + skeleton.bones[b].name;
     }
     const bool no_op = key.reconstruction.depth_offset[f.bone] == 0;
     out << Format("    %-14s %-9s %10.3g   %s\n", skeleton.bones[f.bone].name.c_str(),

@@ -1,7 +1,7 @@
 // keysketch scan IMAGE: read the stick figures on a scanned or photographed page and write them as figure files.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <cmath>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -9,8 +9,8 @@
 #include "cli_options.h"
 #include "commands.h"
 #include "keysketch/io/atomic_file.h"
-#include "keysketch/io/template_file.h"
 #include "keysketch/io/figure_file.h"
+#include "keysketch/io/template_file.h"
 #include "keysketch/scan/scan.h"
 #include "scan_input.h"
 
@@ -140,12 +140,14 @@ int RunScan(const ScanCommandOptions& o) {
 Action RegisterScan(CLI::App* app) {
   auto options = std::make_shared<ScanCommandOptions>();
   CLI::App* command = app->add_subcommand(
-      "scan", "Read the stick figures on a scanned or photographed page (thick dots at the joints, thin lines "
-              "between them; docs/scanning.md) and write each as a figure file, in reading order.");
+      "scan",
+      "Read the stick figures on a scanned or photographed page (thick dots at the joints, thin lines "
+      "between them; docs/scanning.md) and write each as a figure file, in reading order.");
   command->add_option("image", options->image, "Page image: PNG, JPEG, TIFF or BMP")->required();
-  command->add_option("-t,--template", options->common.template_name,
-                      "Template: auto (the bundled one the figures fit: human, stick or quadruped), a bundled name or a "
-                      "file: how many joints each figure has, and its labels")
+  command
+      ->add_option("-t,--template", options->common.template_name,
+                   "Template: auto (the bundled one the figures fit: human, stick or quadruped), a bundled name or a "
+                   "file: how many joints each figure has, and its labels")
       ->capture_default_str();
   command->add_option("-o,--output", options->output,
                       "Figure file to write (docs/figures.md); several figures: NAME-1.json, NAME-2.json...; - for "

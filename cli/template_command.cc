@@ -60,17 +60,19 @@ int RunFromDrawing(const FromDrawingOptions& o) {
   Result<RestDrawingMatch> match = MatchRestDrawing(candidates, *rest, o.drawing);
   if (!match) return Fail(match.error());
   const Skeleton& base = bundled[match->base];
-  const std::string description = "The character drawn in " + fs::path(o.drawing).filename().string() +
-                                  ": template `" + base.name + "`'s joints, limits and rest pose with the drawing's "
-                                  "bone lengths (as long in all as `" + base.name + "`'s)";
+  const std::string description = "The character drawn in " + fs::path(o.drawing).filename().string() + ": template `" +
+                                  base.name +
+                                  "`'s joints, limits and rest pose with the drawing's "
+                                  "bone lengths (as long in all as `" +
+                                  base.name + "`'s)";
   std::map<std::string, double> lengths;
   for (size_t b = 0; b < base.bones.size(); ++b) lengths[base.bones[b].name] = match->lengths[b];
   Result<std::string> text =
       io::TemplateWithLengths(io::TemplateFilePath(base.name, TemplateDir()), name, description, lengths);
   if (!text) return Fail(text.error());
   if (Status written = io::WriteFileAtomically(o.output, *text); !written) return Fail(written.error());
-  std::cout << "wrote template `" << name << "` (" << base.joint_count() << " joints, from `" << base.name
-            << "`) to " << o.output << "\n";
+  std::cout << "wrote template `" << name << "` (" << base.joint_count() << " joints, from `" << base.name << "`) to "
+            << o.output << "\n";
   // The base's learned prior, for the same bones: directions do not depend on lengths.
   const std::string base_prior = TemplateDir() + "/" + base.name + ".prior.json";
   if (fs::exists(base_prior)) {
@@ -78,8 +80,7 @@ int RunFromDrawing(const FromDrawingOptions& o) {
     if (!prior) return Fail(prior.error());
     Result<Skeleton> made = LoadTemplate(o.output);
     if (!made) return Fail(made.error());
-    if (Status written = io::WriteFileAtomically(prior_out, io::PriorToJson(*prior, *made, {base_prior}));
-        !written) {
+    if (Status written = io::WriteFileAtomically(prior_out, io::PriorToJson(*prior, *made, {base_prior})); !written) {
       return Fail(written.error());
     }
     std::cout << "wrote its learned prior, `" << base.name << "`'s, to " << prior_out << "\n";
@@ -98,9 +99,10 @@ Action RegisterTemplate(CLI::App* app) {
   CLI::App* command = app->add_subcommand("template", "Make templates (docs/templates.md)");
   command->require_subcommand(1);
   CLI::App* from = command->add_subcommand(
-      "from-drawing", "A character's own template from one drawing of it in its rest pose, limbs apart: its joints "
-                      "named as the bundled template whose tree it has, its bone lengths as drawn, that template's "
-                      "limits, rest pose and learned prior");
+      "from-drawing",
+      "A character's own template from one drawing of it in its rest pose, limbs apart: its joints "
+      "named as the bundled template whose tree it has, its bone lengths as drawn, that template's "
+      "limits, rest pose and learned prior");
   from->add_option("drawing", o->drawing, "The rest drawing: a figure file (docs/figures.md)")->required();
   from->add_option("-o,--output", o->output, "The template file to write, e.g. mychar.json (and mychar.prior.json)")
       ->required();

@@ -6,7 +6,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace keysketch;
   constexpr int kKeyframes = 8;
   const Skeleton& human = fuzz::Human();
-  Result<std::vector<KeyframeChoice>> choices = io::ParseChoices(fuzz::Text(data, size), "fuzz.json", human, kKeyframes);
+  Result<std::vector<KeyframeChoice>> choices =
+      io::ParseChoices(fuzz::Text(data, size), "fuzz.json", human, kKeyframes);
   if (!choices) {
     KEYSKETCH_FUZZ_CHECK(!choices.error().empty() && choices.error().find('\n') == std::string::npos);
     return 0;

@@ -12,7 +12,9 @@
 
 namespace keysketch::fuzz {
 
-inline std::string Text(const uint8_t* data, size_t size) { return std::string(reinterpret_cast<const char*>(data), size); }
+inline std::string Text(const uint8_t* data, size_t size) {
+  return std::string(reinterpret_cast<const char*>(data), size);
+}
 
 // The bundled human template, loaded once; a fuzz run without it would test nothing, so it stops.
 inline const Skeleton& Human() {
@@ -28,12 +30,12 @@ inline const Skeleton& Human() {
 }
 
 // A property that must hold for every input; failing it is a finding like a crash.
-#define KEYSKETCH_FUZZ_CHECK(condition)                                              \
-  do {                                                                               \
-    if (!(condition)) {                                                              \
+#define KEYSKETCH_FUZZ_CHECK(condition)                                                        \
+  do {                                                                                         \
+    if (!(condition)) {                                                                        \
       std::fprintf(stderr, "fuzz: %s:%d: check failed: %s\n", __FILE__, __LINE__, #condition); \
-      std::abort();                                                                  \
-    }                                                                                \
+      std::abort();                                                                            \
+    }                                                                                          \
   } while (0)
 
 }  // namespace keysketch::fuzz

@@ -9,7 +9,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace keysketch;
   const Skeleton& human = fuzz::Human();
-  Result<std::vector<std::vector<Eigen::Vector3d>>> joints = io::ParsePosesJoints(fuzz::Text(data, size), "fuzz.json", human);
+  Result<std::vector<std::vector<Eigen::Vector3d>>> joints =
+      io::ParsePosesJoints(fuzz::Text(data, size), "fuzz.json", human);
   if (!joints) {
     KEYSKETCH_FUZZ_CHECK(!joints.error().empty() && joints.error().find('\n') == std::string::npos);
     return 0;

@@ -60,8 +60,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.joint_count = 2 + data[large ? 4 : 0] % 14;  // 2..15 joints
   options.template_name = "fuzz";
   if (!large && (data[1] & 1)) options.ink_hue_deg = (data[1] >> 1) * 360.0 / 128;
-  Result<std::vector<Figure>> figures =
-      scan::ScanImageBytes(std::string(png.begin(), png.end()), "fuzz.png", options);
+  Result<std::vector<Figure>> figures = scan::ScanImageBytes(std::string(png.begin(), png.end()), "fuzz.png", options);
   fuzz::CheckScanResult(figures, options);
   return 0;
 }

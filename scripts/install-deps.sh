@@ -14,6 +14,7 @@ packages=(
   qt6-base-dev fonts-dejavu-core  # the desktop app (app/); its tests run offscreen
   zlib1g-dev             # the scan CLI test checks the debug PNG with zlib
   clang-14 libclang-rt-14-dev  # the fuzz targets (scripts/fuzz.sh): libFuzzer and clang's sanitizer runtimes
+  clang-format-14 clang-tidy-14  # the style and lint checks (scripts/format.sh, scripts/tidy.sh)
 )
 # The glTF validator is an npm package that the tests install with `npm ci` (tests/clients); Node.js and npm are
 # the machine's own, not Debian's (whose npm would not fit that Node.js).

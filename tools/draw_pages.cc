@@ -15,8 +15,9 @@
 
 int main(int argc, char** argv) {
   using namespace keysketch;
-  CLI::App app{"Draw stick figures of motion-capture poses (random standing poses without the shared data) as a "
-               "pen on paper does, with their true joint positions."};
+  CLI::App app{
+      "Draw stick figures of motion-capture poses (random standing poses without the shared data) as a "
+      "pen on paper does, with their true joint positions."};
   std::string out_dir, kind = "a4";
   int count = 3;
   unsigned seed = 1;
@@ -24,16 +25,19 @@ int main(int argc, char** argv) {
   app.add_option("out", out_dir, "Folder to write the pages in")->required();
   app.add_option("--count", count, "Pages")->capture_default_str();
   app.add_option("--seed", seed, "Random seed")->capture_default_str();
-  app.add_option("--kind", kind, "a4 (one figure, 300 dpi), phone (3024x4032), sheet (six thumbnails), red (red ink "
+  app.add_option("--kind", kind,
+                 "a4 (one figure, 300 dpi), phone (3024x4032), sheet (six thumbnails), red (red ink "
                  "over a pencil sketch), tilted (an A4 page photographed at an angle on a table)")
-      ->check(CLI::IsMember({"a4", "phone", "sheet", "red", "tilted"}))->capture_default_str();
+      ->check(CLI::IsMember({"a4", "phone", "sheet", "red", "tilted"}))
+      ->capture_default_str();
   app.add_flag("--png", png, "PNG instead of JPEG");
   CLI11_PARSE(app, argc, argv);
 
   const Skeleton human = testing::LoadBundled("human");
   std::string why;
   std::vector<std::vector<Eigen::Vector3d>> poses;
-  for (const auto& clip : testing::LoadSharedMocap(human, 12, &why)) poses.insert(poses.end(), clip.frames.begin(), clip.frames.end());
+  for (const auto& clip : testing::LoadSharedMocap(human, 12, &why))
+    poses.insert(poses.end(), clip.frames.begin(), clip.frames.end());
   std::mt19937 random(seed);
   testing::PageStyle style;
   style.jpeg = !png;
@@ -53,10 +57,12 @@ int main(int argc, char** argv) {
     std::vector<Figure> on_page;
     while (static_cast<int>(on_page.size()) < figures) {
       const int k = static_cast<int>(on_page.size());
-      const auto pose = poses.empty() ? testing::RandomStandingHuman(human, &random, 0.9) : poses[random() % poses.size()];
+      const auto pose =
+          poses.empty() ? testing::RandomStandingHuman(human, &random, 0.9) : poses[random() % poses.size()];
       const Eigen::Vector2d centre = kind == "sheet" ? Eigen::Vector2d(450 + 790 * (k % 3), 800 + 1500 * (k / 3))
                                                      : Eigen::Vector2d(0.5 * style.width_px, 0.5 * style.height_px);
-      Figure f = testing::PlaceFigure(human, pose, std::uniform_real_distribution<double>(0, 6.283)(random), height, centre);
+      Figure f =
+          testing::PlaceFigure(human, pose, std::uniform_real_distribution<double>(0, 6.283)(random), height, centre);
       if (testing::Drawable(f, 1.25 * style.dot_radius_px)) on_page.push_back(std::move(f));
     }
     const testing::DrawnPage page = testing::DrawPage(on_page, style, seed * 1000 + p);

@@ -1,4 +1,7 @@
 // The app as a user drives it: synthetic mouse and key events on the real widgets, offscreen.
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <QClipboard>
 #include <QDir>
 #include <QElapsedTimer>
@@ -13,29 +16,26 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QStatusBar>
-#include <QTest>
 #include <QTemporaryDir>
+#include <QTest>
 #include <csignal>
 #include <fstream>
 #include <random>
 #include <set>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/bvh.h"
 #include "keysketch/io/bvh_export.h"
-#include "keysketch/io/inbetween.h"
 #include "keysketch/io/figure_file.h"
+#include "keysketch/io/inbetween.h"
 #include "keysketch/io/project_file.h"
 #include "keysketch/retarget/character.h"
 #include "keysketch/solve/sequence.h"
 #include "main_window.h"
 #include "onion_skin_menu.h"
-#include "timeline_widget.h"
 #include "scan_pages.h"
 #include "synthetic.h"
+#include "timeline_widget.h"
 
 using namespace keysketch;
 using namespace keysketch::app;
@@ -145,8 +145,8 @@ class AppTest : public QObject {
     const P head(500, 170), neck(500, 260), pelvis(500, 480);
     DrawStroke(w.canvas(), {neck, pelvis});
     DrawStroke(w.canvas(), {neck, head});
-    DrawStroke(w.canvas(), {neck, P(590, 370), P(620, 480)});   // its left arm, on the image's right
-    DrawStroke(w.canvas(), {neck, P(400, 350), P(350, 270)});   // its right arm, raised
+    DrawStroke(w.canvas(), {neck, P(590, 370), P(620, 480)});  // its left arm, on the image's right
+    DrawStroke(w.canvas(), {neck, P(400, 350), P(350, 270)});  // its right arm, raised
     DrawStroke(w.canvas(), {pelvis, P(560, 640), P(570, 800)});
     QCOMPARE(d->project().template_name, std::string("human"));  // still drawing: nothing to decide by yet
     DrawStroke(w.canvas(), {pelvis, P(440, 640), P(420, 800)});
@@ -207,9 +207,10 @@ class AppTest : public QObject {
       QVERIFY(k.figure.bones.back() == std::make_pair(0, 2));
       // A stroke out and back meets itself too, but is no circle.
       io::ProjectKeyframe back;
-      QVERIFY(AddStroke(&back, {{100, 100}, {200, 100}, {300, 100}, {200, 101}, {110, 101}, {101, 100}, {100, 101},
-                                {100, 100}},
-                        options) >= 1);
+      QVERIFY(
+          AddStroke(&back,
+                    {{100, 100}, {200, 100}, {300, 100}, {200, 101}, {110, 101}, {101, 100}, {100, 101}, {100, 100}},
+                    options) >= 1);
       QVERIFY(back.figure.joints_px.size() >= 2);
     }
     {  // The head first, then the body from below it: the body line joins the head's centre.
@@ -297,9 +298,17 @@ class AppTest : public QObject {
   void aStickFigurePageImportsOntoTheStickTemplate() {
     const Skeleton stick = testing::LoadBundled("stick");
     Figure figure;  // stick's joint order; its left on the image's right
-    for (auto [x, y] : std::vector<std::pair<double, double>>{{300, 230}, {300, 110}, {300, 50},  {352, 168},
-                                                             {380, 232}, {248, 160}, {214, 112}, {332, 322},
-                                                             {338, 414}, {266, 320}, {248, 410}}) {
+    for (auto [x, y] : std::vector<std::pair<double, double>>{{300, 230},
+                                                              {300, 110},
+                                                              {300, 50},
+                                                              {352, 168},
+                                                              {380, 232},
+                                                              {248, 160},
+                                                              {214, 112},
+                                                              {332, 322},
+                                                              {338, 414},
+                                                              {266, 320},
+                                                              {248, 410}}) {
       figure.joints_px.emplace_back(1240 + 5 * (x - 300), 1754 + 5 * (y - 230));
     }
     for (const Bone& bone : stick.bones) figure.bones.emplace_back(bone.parent_joint, bone.child_joint);
@@ -382,7 +391,7 @@ class AppTest : public QObject {
     StrokeOptions options;
     // An arm bent at the elbow, drawn as one stroke of many points.
     std::vector<Eigen::Vector2d> arm;
-    for (int i = 0; i <= 20; ++i) arm.emplace_back(100 + 5 * i, 100);        // shoulder → elbow, right
+    for (int i = 0; i <= 20; ++i) arm.emplace_back(100 + 5 * i, 100);            // shoulder → elbow, right
     for (int i = 1; i <= 20; ++i) arm.emplace_back(200 + 0.3 * i, 100 + 4 * i);  // elbow → wrist, down
     QCOMPARE(AddStroke(&k, arm, options), 2);
     QCOMPARE(static_cast<int>(k.figure.joints_px.size()), 3);
@@ -405,7 +414,7 @@ class AppTest : public QObject {
       const std::string text = io::ProjectToJson(project, testing::LoadBundled("human"));
       QVERIFY(io::ParseProject(text, "p", KEYSKETCH_TEMPLATE_DIR).ok());  // the file reader takes it
     }
-    QCOMPARE(AddStroke(&k, {{101, 99}, {199, 101}}, options), 0);   // a bone already drawn
+    QCOMPARE(AddStroke(&k, {{101, 99}, {199, 101}}, options), 0);  // a bone already drawn
     QVERIFY(DeleteStroke(&k, 0));
     QCOMPARE(static_cast<int>(k.figure.joints_px.size()), 2);
     QCOMPARE(static_cast<int>(k.figure.bones.size()), 1);
@@ -421,8 +430,8 @@ class AppTest : public QObject {
     CanvasWidget* canvas = w.canvas();
     const QPointF a = canvas->ToWidget({300, 300}), b = canvas->ToWidget({300, 600});
     auto pen = [&](QEvent::Type type, QPointF at, double pressure) {
-      QTabletEvent event(type, QPointingDevice::primaryPointingDevice(), at, canvas->mapToGlobal(at), pressure, 0, 0,
-                         0, 0, 0, Qt::NoModifier, type == QEvent::TabletRelease ? Qt::NoButton : Qt::LeftButton,
+      QTabletEvent event(type, QPointingDevice::primaryPointingDevice(), at, canvas->mapToGlobal(at), pressure, 0, 0, 0,
+                         0, 0, Qt::NoModifier, type == QEvent::TabletRelease ? Qt::NoButton : Qt::LeftButton,
                          type == QEvent::TabletRelease ? Qt::NoButton : Qt::LeftButton);
       QApplication::sendEvent(canvas, &event);
     };
@@ -539,8 +548,8 @@ class AppTest : public QObject {
     Document* d = w.document();
     const KeyframeResult& before = d->evaluation().keyframes[0];
     const Labeling old_labeling = before.labeling();
-    const int wrist = static_cast<int>(std::find(old_labeling.begin(), old_labeling.end(),
-                                                 d->skeleton().FindJoint("l_wrist")) - old_labeling.begin());
+    const int wrist = static_cast<int>(
+        std::find(old_labeling.begin(), old_labeling.end(), d->skeleton().FindJoint("l_wrist")) - old_labeling.begin());
     w.canvas()->repaint();
     const QPoint at = w.canvas()->ToWidget(d->project().keyframes[0].figure.joints_px[wrist]).toPoint();
     QTest::mouseClick(w.canvas(), Qt::RightButton, Qt::NoModifier, at);
@@ -567,7 +576,9 @@ class AppTest : public QObject {
     w.canvas()->SetTool(CanvasWidget::Tool::kErase);
     w.canvas()->repaint();
     const Figure& f = d->project().keyframes[0].figure;
-    const QPointF mid = (w.canvas()->ToWidget(f.joints_px[f.bones[2].first]) + w.canvas()->ToWidget(f.joints_px[f.bones[2].second])) / 2;
+    const QPointF mid =
+        (w.canvas()->ToWidget(f.joints_px[f.bones[2].first]) + w.canvas()->ToWidget(f.joints_px[f.bones[2].second])) /
+        2;
     QTest::mouseClick(w.canvas(), Qt::LeftButton, Qt::NoModifier, mid.toPoint());
     QCOMPARE(d->project().keyframes[0].figure.bones.size(), f.bones.size());  // f is the new figure now
     states.push_back(ProjectText(d));
@@ -655,7 +666,8 @@ class AppTest : public QObject {
       } else {
         QElapsedTimer waited;  // inside the write: as soon as the temporary file appears
         waited.start();
-        while (temporaries().isEmpty() && waited.elapsed() < 5000) {}
+        while (temporaries().isEmpty() && waited.elapsed() < 5000) {
+        }
         usleep(std::uniform_int_distribution<int>(0, 800)(random));
       }
       kill(child, SIGKILL);
@@ -722,7 +734,7 @@ class AppTest : public QObject {
     QFile kept(lost);
     QVERIFY(kept.open(QIODevice::ReadOnly));
     QCOMPARE(kept.readAll().toStdString(), expected);  // the lost work, byte for byte
-    {  // Opening the project again offers it.
+    {                                                  // Opening the project again offers it.
       MainWindow w(KEYSKETCH_TEMPLATE_DIR);
       QString asked;
       w.SetRecoveryPrompt([&](const QString& question) {
@@ -792,7 +804,7 @@ class AppTest : public QObject {
         QTest::keyClick(&w, Qt::Key_Delete, Qt::ControlModifier | Qt::ShiftModifier);
         QCOMPARE(static_cast<int>(d->project().keyframes.size()), left - 1);
         QCOMPARE(d->current(), left == 1 ? -1 : std::min(at, left - 2));  // the next one, or the new last
-        w.grab();  // every view paints the state left
+        w.grab();                                                         // every view paints the state left
       }
       QCOMPARE(d->current(), -1);
       for (int k = 0; k < count; ++k) d->undo_stack()->undo();
@@ -855,15 +867,24 @@ class AppTest : public QObject {
       QApplication::processEvents();
       QCOMPARE(w.size(), size);
       const QRect window = w.rect();
-      const std::vector<std::pair<const char*, QWidget*>> panels = {
-          {"canvas", w.canvas()}, {"drawn view", w.front_view()}, {"orbit view", w.orbit_view()},
-          {"suggestions", w.suggestions()->parentWidget()}, {"squashiness", w.squash_slider()},
-          {"timeline", w.timeline()}, {"keyframes", w.keyframe_strip()}};
+      const std::vector<std::pair<const char*, QWidget*>> panels = {{"canvas", w.canvas()},
+                                                                    {"drawn view", w.front_view()},
+                                                                    {"orbit view", w.orbit_view()},
+                                                                    {"suggestions", w.suggestions()->parentWidget()},
+                                                                    {"squashiness", w.squash_slider()},
+                                                                    {"timeline", w.timeline()},
+                                                                    {"keyframes", w.keyframe_strip()}};
       for (const auto& [name, panel] : panels) {
         const QRect at(panel->mapTo(&w, QPoint(0, 0)), panel->size());
         QVERIFY2(panel->isVisible() && window.contains(at) && at.width() >= 100 && at.height() >= 12,
-                 qPrintable(QString("%1 at %2x%3: %4,%5 %6x%7").arg(name).arg(size.width()).arg(size.height())
-                                .arg(at.x()).arg(at.y()).arg(at.width()).arg(at.height())));
+                 qPrintable(QString("%1 at %2x%3: %4,%5 %6x%7")
+                                .arg(name)
+                                .arg(size.width())
+                                .arg(size.height())
+                                .arg(at.x())
+                                .arg(at.y())
+                                .arg(at.width())
+                                .arg(at.height())));
       }
       QVERIFY(w.grab().save(QString(APP_TEST_ARTEFACT_DIR "/window-%1x%2.png").arg(size.width()).arg(size.height())));
     }
@@ -874,7 +895,8 @@ class AppTest : public QObject {
       QList<int> sides;
       {
         MainWindow w(KEYSKETCH_TEMPLATE_DIR);
-        size = larger ? screen.size() + QSize(400, 300) : (screen.size() - QSize(120, 120)).expandedTo(w.minimumSizeHint());
+        size = larger ? screen.size() + QSize(400, 300)
+                      : (screen.size() - QSize(120, 120)).expandedTo(w.minimumSizeHint());
         w.resize(size);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -884,8 +906,11 @@ class AppTest : public QObject {
       again.RestoreLayout();
       if (larger) {
         QVERIFY2(again.width() <= screen.width() && again.height() <= screen.height(),
-                 qPrintable(QString("%1x%2 on a %3x%4 screen").arg(again.width()).arg(again.height())
-                                .arg(screen.width()).arg(screen.height())));
+                 qPrintable(QString("%1x%2 on a %3x%4 screen")
+                                .arg(again.width())
+                                .arg(again.height())
+                                .arg(screen.width())
+                                .arg(screen.height())));
       } else {
         QCOMPARE(again.size(), size);
       }
@@ -903,15 +928,16 @@ class AppTest : public QObject {
     // artist chose `human` (left to follow the drawing, it would move to `stick`).
     w.findChild<QAction*>("template-human")->trigger();
     Figure f;
-    f.joints_px = {{500, 100}, {500, 180}, {500, 400}, {430, 260}, {570, 260}, {400, 340}, {600, 340},
-                   {460, 520}, {540, 520}, {450, 650}, {550, 650}};
+    f.joints_px = {{500, 100}, {500, 180}, {500, 400}, {430, 260}, {570, 260}, {400, 340},
+                   {600, 340}, {460, 520}, {540, 520}, {450, 650}, {550, 650}};
     f.bones = {{1, 0}, {1, 2}, {1, 3}, {3, 5}, {1, 4}, {4, 6}, {2, 7}, {7, 9}, {2, 8}, {8, 10}};
     QApplication::clipboard()->setText(QString::fromStdString(io::FigureToJson(f)));
     QTest::keyClick(&w, Qt::Key_V, Qt::ControlModifier);
     const KeyframeResult& r = w.document()->evaluation().keyframes.at(0);
     QVERIFY(!r.posed);
     QCOMPARE(r.differences.size(), size_t{2});
-    QVERIFY2(QString::fromStdString(r.problem).contains("have 2 joints each; template `human`'s have 3"), r.problem.c_str());
+    QVERIFY2(QString::fromStdString(r.problem).contains("have 2 joints each; template `human`'s have 3"),
+             r.problem.c_str());
     QVERIFY(r.problem.find('/') == std::string::npos);
     const QImage canvas = w.canvas()->grab().toImage();
     int orange = 0;
@@ -953,7 +979,8 @@ class AppTest : public QObject {
     QSettings().setValue("scan/max_megapixels", 1);
     QVERIFY(!w.ImportImages({KEYSKETCH_SOURCE_DIR "/examples/scans/a4-ballpoint.jpg"}));
     QCOMPARE(w.document()->project().keyframes.size(), size_t{0});
-    QVERIFY2(w.lastError().contains("a4-ballpoint.jpg") && w.lastError().contains("1000000"), qPrintable(w.lastError()));
+    QVERIFY2(w.lastError().contains("a4-ballpoint.jpg") && w.lastError().contains("1000000"),
+             qPrintable(w.lastError()));
     QSettings().remove("scan/max_megapixels");
     w.ImportImages({KEYSKETCH_SOURCE_DIR "/examples/scans/a4-ballpoint.jpg"});
     QCOMPARE(w.document()->project().keyframes.size(), size_t{1});

@@ -8,9 +8,9 @@
 //
 //   KEYSKETCH_MONKEY_SEED=N     the run to make (default 1)
 //   KEYSKETCH_MONKEY_ACTIONS=N  how many actions (default 10000)
+#include <QAction>
 #include <QApplication>
 #include <QClipboard>
-#include <QAction>
 #include <QDir>
 #include <QDragEnterEvent>
 #include <QMimeData>
@@ -72,8 +72,10 @@ class Monkey {
   }
 
   bool Fail(long at, const std::string& why) {
-    std::fprintf(stderr, "monkey: seed %u, action %ld: %s\nmonkey: replay with KEYSKETCH_MONKEY_SEED=%u "
-                 "KEYSKETCH_MONKEY_ACTIONS=%ld; the actions were:\n", seed_, at + 1, why.c_str(), seed_, at + 1);
+    std::fprintf(stderr,
+                 "monkey: seed %u, action %ld: %s\nmonkey: replay with KEYSKETCH_MONKEY_SEED=%u "
+                 "KEYSKETCH_MONKEY_ACTIONS=%ld; the actions were:\n",
+                 seed_, at + 1, why.c_str(), seed_, at + 1);
     const size_t from = log_.size() > 60 ? log_.size() - 60 : 0;
     for (size_t i = from; i < log_.size(); ++i) std::fprintf(stderr, "  %zu %s\n", i + 1, log_[i].c_str());
     return false;
@@ -90,7 +92,8 @@ class Monkey {
     if (p.keyframes.empty() ? k != -1 : (k < 0 || k >= KeyframeCount())) return "the current keyframe is out of range";
     for (const KeyframeResult& r : e.keyframes) {
       if (!r.posed) continue;
-      if (static_cast<int>(r.optimized.size()) != d_->skeleton().joint_count()) return "a posed keyframe without joints";
+      if (static_cast<int>(r.optimized.size()) != d_->skeleton().joint_count())
+        return "a posed keyframe without joints";
       for (const Eigen::Vector3d& q : r.optimized) {
         if (!q.allFinite()) return "a posed keyframe with a joint that is not finite";
       }
@@ -107,9 +110,12 @@ class Monkey {
       return "onion skin options out of range";
     }
     const size_t shown = w_->front_view()->joints().size();
-    if (shown != 0 && static_cast<int>(shown) != d_->skeleton().joint_count()) return "the drawn view shows a part pose";
-    if (e.animation && shown == 0) return "frame " + std::to_string(w_->frame()) + " shows no pose, though keyframes are posed";
-    if (d_->character() && shown != 0 && !w_->orbit_view()->character()) return "the orbit view shows a pose but not the character";
+    if (shown != 0 && static_cast<int>(shown) != d_->skeleton().joint_count())
+      return "the drawn view shows a part pose";
+    if (e.animation && shown == 0)
+      return "frame " + std::to_string(w_->frame()) + " shows no pose, though keyframes are posed";
+    if (d_->character() && shown != 0 && !w_->orbit_view()->character())
+      return "the orbit view shows a pose but not the character";
     return "";
   }
 
@@ -230,9 +236,15 @@ class Monkey {
       }
       case 16: {  // scrub, step, play a few frames
         switch (Pick(4)) {
-          case 0: w_->SetFrame(Pick(120) - 10); return "scrub";
-          case 1: Key(Pick(2) ? Qt::Key_Period : Qt::Key_Comma); return "step a frame";
-          case 2: Key(Pick(2) ? Qt::Key_Period : Qt::Key_Comma, Qt::AltModifier); return "step a keyframe";
+          case 0:
+            w_->SetFrame(Pick(120) - 10);
+            return "scrub";
+          case 1:
+            Key(Pick(2) ? Qt::Key_Period : Qt::Key_Comma);
+            return "step a frame";
+          case 2:
+            Key(Pick(2) ? Qt::Key_Period : Qt::Key_Comma, Qt::AltModifier);
+            return "step a keyframe";
           default:
             w_->SetPlaying(true);
             QTest::qWait(60);
@@ -245,8 +257,11 @@ class Monkey {
         if (!w_->SaveProject(path)) return "save refused: " + w_->lastError().toStdString();
         Result<io::Project> read = io::ReadProject(path.toStdString(), d_->template_dir().toStdString());
         // On disk the character's path is relative to the project's folder; in the document, absolute.
-        if (read && !read->character.empty()) read->character = QDir::cleanPath(QDir(folder_).absoluteFilePath(QString::fromStdString(read->character))).toStdString();
-        if (!read || io::ProjectToJson(*read, d_->skeleton()) != Text()) problem_ = "the saved project reads back otherwise";
+        if (read && !read->character.empty())
+          read->character =
+              QDir::cleanPath(QDir(folder_).absoluteFilePath(QString::fromStdString(read->character))).toStdString();
+        if (!read || io::ProjectToJson(*read, d_->skeleton()) != Text())
+          problem_ = "the saved project reads back otherwise";
         if (Pick(4) == 0) {  // and open it again
           if (!w_->OpenProject(path)) return "reopen refused: " + w_->lastError().toStdString();
           base_ = Text();
@@ -257,7 +272,8 @@ class Monkey {
       case 18: {
         if (Pick(3) == 0) {  // File › Character… or File › No character
           const bool on = Pick(2);
-          w_->ChooseCharacter(on ? QStringLiteral(KEYSKETCH_SOURCE_DIR "/fuzz/corpus/character/mixamo.glb") : QString());
+          w_->ChooseCharacter(on ? QStringLiteral(KEYSKETCH_SOURCE_DIR "/fuzz/corpus/character/mixamo.glb")
+                                 : QString());
           return on ? "character" : "no character";
         }
         const QString path = QDir(folder_).filePath(Pick(2) ? "monkey.bvh" : "monkey.glb");
@@ -297,9 +313,9 @@ class Monkey {
         return "drag thumbnail " + std::to_string(from) + " in the strip";
       }
       case 23: {  // an onion-skin option, or the onion skin on or off
-        static const char* const kOptions[] = {"onion-previous", "onion-next", "onion-count-1", "onion-count-2",
-                                               "onion-count-3", "onion-opacity-25", "onion-opacity-50",
-                                               "onion-opacity-75"};
+        static const char* const kOptions[] = {"onion-previous",   "onion-next",      "onion-count-1",
+                                               "onion-count-2",    "onion-count-3",   "onion-opacity-25",
+                                               "onion-opacity-50", "onion-opacity-75"};
         if (Pick(4) == 0) {
           Key(Qt::Key_O);
           return "onion skin on or off";

@@ -14,8 +14,8 @@ DirectionPriorFitter::DirectionPriorFitter(const Skeleton& skeleton, double kern
 
 void DirectionPriorFitter::AddDirection(int density, const Eigen::Vector3d& d, int group) {
   if (group >= static_cast<int>(sums_.size())) {
-    sums_.resize(group + 1, std::vector<std::vector<double>>(layout_.densities.size(),
-                                                             std::vector<double>(centres_.size(), 0.0)));
+    sums_.resize(group + 1,
+                 std::vector<std::vector<double>>(layout_.densities.size(), std::vector<double>(centres_.size(), 0.0)));
     counts_.resize(group + 1, std::vector<double>(layout_.densities.size(), 0.0));
   }
   std::vector<double>& sum = sums_[group][density];

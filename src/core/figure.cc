@@ -15,11 +15,14 @@ std::string Point(const Eigen::Vector2d& p) {
 }  // namespace
 
 Status ValidateFigure(const Figure& figure, const std::string& source) {
-  auto fail = [&](const std::string& place, const std::string& reason) { return Error{source + ": " + place + ": " + reason}; };
+  auto fail = [&](const std::string& place, const std::string& reason) {
+    return Error{source + ": " + place + ": " + reason};
+  };
   const int n = static_cast<int>(figure.joints_px.size());
   if (n < 2) return fail("/joints", "a figure needs at least 2 joints, found " + std::to_string(n));
   for (int j = 0; j < n; ++j) {
-    if (!figure.joints_px[j].allFinite()) return fail("/joints/" + std::to_string(j), "coordinates are not finite numbers");
+    if (!figure.joints_px[j].allFinite())
+      return fail("/joints/" + std::to_string(j), "coordinates are not finite numbers");
   }
   for (int j = 0; j < n; ++j) {
     for (int k = j + 1; k < n; ++k) {
@@ -56,7 +59,8 @@ Status ValidateFigure(const Figure& figure, const std::string& source) {
   if (static_cast<int>(figure.bones.size()) != n - 1) {
     int pieces = 0;
     for (int j = 0; j < n; ++j) pieces += find(j) == j;
-    return fail("/bones", "the figure is in " + std::to_string(pieces) + " separate pieces; every joint must be joined");
+    return fail("/bones",
+                "the figure is in " + std::to_string(pieces) + " separate pieces; every joint must be joined");
   }
   return Status::Ok();
 }

@@ -112,8 +112,8 @@ LimitResult Hinge(const Skeleton& s, const HingeLimit& h, const std::vector<Eige
       const Eigen::Vector3d bend = axis.normalized().cross(p);
       flexion = std::atan2(c.dot(bend), c.dot(p));
       const BodyFrame& frame = s.frames[h.frame];
-      margin = Margin(tol, {bone_u, parent_u, VectorUncertainty(frame.up, bv, tol),
-                            VectorUncertainty(frame.lateral, bv, tol)});
+      margin = Margin(
+          tol, {bone_u, parent_u, VectorUncertainty(frame.up, bv, tol), VectorUncertainty(frame.lateral, bv, tol)});
     } else {
       lo = 0;
       hi = std::max(std::abs(h.min), std::abs(h.max));
@@ -149,8 +149,8 @@ LimitResult Angle(const AngleLimit& al, const std::vector<Eigen::Vector3d>& bv, 
 
 }  // namespace
 
-VectorUncertaintyCache::VectorUncertaintyCache(const Skeleton& skeleton,
-                                               const std::vector<Eigen::Vector3d>& toward, double drawing_error) {
+VectorUncertaintyCache::VectorUncertaintyCache(const Skeleton& skeleton, const std::vector<Eigen::Vector3d>& toward,
+                                               double drawing_error) {
   std::vector<const JointVector*> vectors;
   for (const BodyFrame& f : skeleton.frames) vectors.insert(vectors.end(), {&f.up, &f.lateral});
   for (const JointLimit& l : skeleton.limits) {
@@ -223,10 +223,14 @@ double DirectionUncertainty(const Eigen::Vector3d& v, double drawing_error) {
 LimitResult EvaluateLimit(const Skeleton& skeleton, const JointLimit& limit,
                           const std::vector<Eigen::Vector3d>& bone_vectors, const LimitTolerance& tolerance) {
   switch (limit.type) {
-    case LimitType::kSwing: return Swing(skeleton, limit.swing, bone_vectors, tolerance);
-    case LimitType::kHinge: return Hinge(skeleton, limit.hinge, bone_vectors, tolerance);
-    case LimitType::kTwist: return Twist(skeleton, limit.twist, bone_vectors, tolerance);
-    case LimitType::kAngle: return Angle(limit.angle, bone_vectors, tolerance);
+    case LimitType::kSwing:
+      return Swing(skeleton, limit.swing, bone_vectors, tolerance);
+    case LimitType::kHinge:
+      return Hinge(skeleton, limit.hinge, bone_vectors, tolerance);
+    case LimitType::kTwist:
+      return Twist(skeleton, limit.twist, bone_vectors, tolerance);
+    case LimitType::kAngle:
+      return Angle(limit.angle, bone_vectors, tolerance);
   }
   return {};
 }

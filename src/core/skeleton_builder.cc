@@ -19,8 +19,7 @@ class Builder {
   Builder(const RawTemplate& raw, const std::string& source) : raw_(raw), source_(source) {}
 
   Result<Skeleton> Run() {
-    if (!Names() || !Tree() || !Pairs() || !Frames() || !Limits() || !Balance() ||
-        !RestPoseOf()) return Error{error_};
+    if (!Names() || !Tree() || !Pairs() || !Frames() || !Limits() || !Balance() || !RestPoseOf()) return Error{error_};
     return std::move(s_);
   }
 
@@ -74,7 +73,8 @@ class Builder {
       if (!JointOf(rb.parent, place + "/parent", &bone.parent_joint)) return false;
       if (!JointOf(rb.child, place + "/child", &bone.child_joint)) return false;
       if (bone.parent_joint == bone.child_joint) return Fail(place, "bone '" + rb.name + "' joins a joint to itself");
-      if (bone.child_joint == s_.root_joint) return Fail(place + "/child", "the root '" + raw_.root + "' cannot be a child");
+      if (bone.child_joint == s_.root_joint)
+        return Fail(place + "/child", "the root '" + raw_.root + "' cannot be a child");
       if (into[bone.child_joint] >= 0) {
         return Fail(place + "/child", "joint '" + rb.child + "' is already the child of bone '" +
                                           unordered[into[bone.child_joint]].name + "'");
@@ -86,8 +86,9 @@ class Builder {
         // Far beyond any template, near enough that the reconstruction's squares and products stay finite.
         if (*rb.length < io::kMinBoneLength || *rb.length > io::kMaxBoneLength) {
           std::ostringstream why;
-          why << "length " << std::setprecision(10) << *rb.length << std::setprecision(6) << " is out of range: bone lengths are " << io::kMinBoneLength << " to "
-              << io::kMaxBoneLength << " template units";
+          why << "length " << std::setprecision(10) << *rb.length << std::setprecision(6)
+              << " is out of range: bone lengths are " << io::kMinBoneLength << " to " << io::kMaxBoneLength
+              << " template units";
           return Fail(place + "/length", why.str());
         }
         bone.rest_length = *rb.length;
@@ -400,8 +401,6 @@ class Builder {
 
 }  // namespace
 
-Result<Skeleton> BuildSkeleton(const RawTemplate& raw, const std::string& source) {
-  return Builder(raw, source).Run();
-}
+Result<Skeleton> BuildSkeleton(const RawTemplate& raw, const std::string& source) { return Builder(raw, source).Run(); }
 
 }  // namespace keysketch

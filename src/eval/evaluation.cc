@@ -3,8 +3,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <random>
 
@@ -32,7 +32,8 @@ std::vector<int> SelectKeyframes(const std::vector<Joints>& frames, int root, in
   if (n == 0) return chosen;
   count = std::min(count, n);
   if (selection == KeyframeSelection::kEven || count == 1) {
-    for (int k = 0; k < count; ++k) chosen.push_back(count == 1 ? 0 : static_cast<int>(static_cast<long>(k) * (n - 1) / (count - 1)));
+    for (int k = 0; k < count; ++k)
+      chosen.push_back(count == 1 ? 0 : static_cast<int>(static_cast<long>(k) * (n - 1) / (count - 1)));
     return chosen;
   }
   auto distance = [&](int a, int b) {
@@ -96,8 +97,8 @@ double DepthJitter(const std::vector<Joints>& estimate, const std::vector<Joints
 
 struct Clip {
   std::string name, map;
-  std::vector<Joints> frames;  // sampled frames, template joints, metres, Y up
-  std::vector<double> lengths; // median bone lengths
+  std::vector<Joints> frames;   // sampled frames, template joints, metres, Y up
+  std::vector<double> lengths;  // median bone lengths
 };
 
 Result<std::vector<Clip>> LoadClips(const Skeleton& skeleton, const EvaluationOptions& o) {
@@ -205,9 +206,9 @@ Result<EvaluationReport> RunEvaluation(const Skeleton& skeleton, EvaluationOptio
     const double height = skeleton.Diameter(clip.lengths);  // head to ankle: the figure's size
     for (double elevation : o.elevations_deg) {
       for (double azimuth : o.azimuths_deg) {
-        const Eigen::Matrix3d view =
-            (Eigen::AngleAxisd(elevation * M_PI / 180, Eigen::Vector3d::UnitX()) *
-             Eigen::AngleAxisd(azimuth * M_PI / 180, Eigen::Vector3d::UnitY())).toRotationMatrix();
+        const Eigen::Matrix3d view = (Eigen::AngleAxisd(elevation * M_PI / 180, Eigen::Vector3d::UnitX()) *
+                                      Eigen::AngleAxisd(azimuth * M_PI / 180, Eigen::Vector3d::UnitY()))
+                                         .toRotationMatrix();
         std::vector<Joints> truth;
         std::vector<std::vector<Eigen::Vector2d>> drawn;
         for (int f : keys) {
@@ -240,8 +241,8 @@ Result<EvaluationReport> RunEvaluation(const Skeleton& skeleton, EvaluationOptio
           for (const Bone& b : skeleton.bones) figure.bones.emplace_back(b.parent_joint, b.child_joint);
           Result<std::vector<Labeling>> labelings = EnumerateLabelings(skeleton, figure, clip.name);
           if (!labelings) return Error{labelings.error()};
-          int labeling = ChoosePlausibleLabeling(skeleton, figure, *labelings, k > 0 ? &previous_px : nullptr,
-                                                 lengths, scale, o.scoring);
+          int labeling = ChoosePlausibleLabeling(skeleton, figure, *labelings, k > 0 ? &previous_px : nullptr, lengths,
+                                                 scale, o.scoring);
           Result<Reconstruction> r = Reconstruct(skeleton, drawn[k], lengths, scale);
           if (!r) return Error{clip.name + ": " + r.error()};
           PoseModel model(skeleton, *r, o.scoring, previous_directions, &prior);
@@ -285,7 +286,8 @@ Result<EvaluationReport> RunEvaluation(const Skeleton& skeleton, EvaluationOptio
           // The truth in the view, and which bones are out of the image plane enough to have a direction.
           BonePins truth_pins(n, Pin::kFree);
           for (int b = 0; b < n; ++b) {
-            const Eigen::Vector3d v = truth[k][skeleton.bones[b].child_joint] - truth[k][skeleton.bones[b].parent_joint];
+            const Eigen::Vector3d v =
+                truth[k][skeleton.bones[b].child_joint] - truth[k][skeleton.bones[b].parent_joint];
             if (std::asin(std::min(1.0, std::abs(v.z()) / v.norm())) > 10 * M_PI / 180) {
               truth_pins[b] = v.z() > 0 ? Pin::kToward : Pin::kAway;
             }
@@ -293,7 +295,8 @@ Result<EvaluationReport> RunEvaluation(const Skeleton& skeleton, EvaluationOptio
           t.truth_survived = search->Run(truth_pins).best.within_limits;
           auto right = [&](const BoneSigns& signs) {
             for (int b = 0; b < n; ++b) {
-              if (truth_pins[b] != Pin::kFree && static_cast<int>(truth_pins[b]) != static_cast<int>(signs[b])) return false;
+              if (truth_pins[b] != Pin::kFree && static_cast<int>(truth_pins[b]) != static_cast<int>(signs[b]))
+                return false;
             }
             return true;
           };
@@ -354,7 +357,8 @@ Result<EvaluationReport> RunEvaluation(const Skeleton& skeleton, EvaluationOptio
           }
         }
         view_tally.error_optimized = 0;
-        for (size_t k = 0; k < optimized.size(); ++k) view_tally.error_optimized += MeanJointError(optimized[k], truth[k]) / height;
+        for (size_t k = 0; k < optimized.size(); ++k)
+          view_tally.error_optimized += MeanJointError(optimized[k], truth[k]) / height;
         view_tally.steps = static_cast<int>(optimized.size()) - 1;
         view_tally.jitter_chosen = DepthJitter(chosen_joints, truth) / height;
         view_tally.jitter_optimized = DepthJitter(optimized, truth) / height;

@@ -15,8 +15,8 @@ std::string Row(const std::string& name, const Tally& t) {
                 "| %s | %d | %d | %.2f | %d | %d | %.2f | %.0f%% | %.1f%% | %.1f%% | %.2f%% | %.2f%% | %.2f%% | "
                 "%.2f%% → %.2f%% | %.2f |\n",
                 name.c_str(), t.keyframes, t.clicks, t.clicks / k, t.labeling_cycles, t.turn_arounds,
-                (t.clicks + t.labeling_cycles + t.turn_arounds) / k, 100 * t.default_right / k,
-                100 * t.culled / k, 100 * t.truth_survived / k, 100 * t.error_default / k, 100 * t.error_chosen / k,
+                (t.clicks + t.labeling_cycles + t.turn_arounds) / k, 100 * t.default_right / k, 100 * t.culled / k,
+                100 * t.truth_survived / k, 100 * t.error_default / k, 100 * t.error_chosen / k,
                 100 * t.error_optimized / k, 100 * t.jitter_chosen / steps, 100 * t.jitter_optimized / steps,
                 1000 * t.seconds / k);
   return line;
@@ -57,7 +57,8 @@ std::string EvaluationReport::ToMarkdown() const {
   text += Row("**all**", total);
   text +=
       "\nJoint error: mean distance between reconstructed and true joints after centring both, as a share of the "
-      "figure's height. Depth jitter: the mean error of each joint's depth change between consecutive keyframes (depths "
+      "figure's height. Depth jitter: the mean error of each joint's depth change between consecutive keyframes "
+      "(depths "
       "centred per keyframe), same units. Optimization: docs/optimization.md, squashiness 0.3. A user choice is one "
       "thumbnail click; a labeling cycle is one right-click; a turn around (left and right swapped) is one action; "
       "actions are the three together.\n";

@@ -45,8 +45,8 @@ bool AnimationOptions::Validate(int key_count, std::string* error) const {
   // Every frame is sampled, so the last frame number bounds the file's size; 64 bits, as steps × keys may not fit.
   auto too_long = [&](long long last) {
     if (last <= kMaxAnimationFrames) return false;
-    *error = "a key at frame " + std::to_string(last) + " is over the limit of " +
-             std::to_string(kMaxAnimationFrames) + " frames per animation";
+    *error = "a key at frame " + std::to_string(last) + " is over the limit of " + std::to_string(kMaxAnimationFrames) +
+             " frames per animation";
     return true;
   };
   if (key_frames.empty()) {

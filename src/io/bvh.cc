@@ -145,12 +145,18 @@ std::optional<BvhChannel> ChannelFromName(std::string_view name) {
 
 std::string_view ChannelName(BvhChannel channel) {
   switch (channel) {
-    case BvhChannel::kXposition: return "Xposition";
-    case BvhChannel::kYposition: return "Yposition";
-    case BvhChannel::kZposition: return "Zposition";
-    case BvhChannel::kXrotation: return "Xrotation";
-    case BvhChannel::kYrotation: return "Yrotation";
-    case BvhChannel::kZrotation: return "Zrotation";
+    case BvhChannel::kXposition:
+      return "Xposition";
+    case BvhChannel::kYposition:
+      return "Yposition";
+    case BvhChannel::kZposition:
+      return "Zposition";
+    case BvhChannel::kXrotation:
+      return "Xrotation";
+    case BvhChannel::kYrotation:
+      return "Yrotation";
+    case BvhChannel::kZrotation:
+      return "Zrotation";
   }
   return "?";
 }
@@ -289,8 +295,8 @@ class Parser {
       const std::optional<BvhChannel> channel = ChannelFromName(token.text);
       if (!channel) {
         if (IsStructureWord(token.text)) {
-          return Fail(line, "CHANNELS of " + what + " says " + std::to_string(count) + " but lists " +
-                                std::to_string(k));
+          return Fail(line,
+                      "CHANNELS of " + what + " says " + std::to_string(count) + " but lists " + std::to_string(k));
         }
         return Fail(token.line, "unknown channel " + Quoted(token) + " in " + what);
       }
@@ -352,7 +358,7 @@ class Parser {
     for (long long frame = 0; frame < frames; ++frame) {
       if (!lexer_.SkipToToken()) {
         return Fail(lexer_.last_line(), "truncated file: 'Frames: " + std::to_string(frames) + "' but only " +
-                                       std::to_string(frame) + " frame lines");
+                                            std::to_string(frame) + " frame lines");
       }
       const int line = lexer_.line();
       int count = 0;
@@ -452,9 +458,15 @@ std::vector<Eigen::Vector3d> BvhWorldPositions(const BvhClip& clip, int frame, N
       const double value = clip.motion(frame, joint.first_channel + static_cast<Eigen::Index>(k));
       const double radians = value * (std::numbers::pi / 180.0);
       switch (joint.channels[k]) {
-        case BvhChannel::kXposition: if (use_positions) parent_from_joint_translation.x() = value; break;
-        case BvhChannel::kYposition: if (use_positions) parent_from_joint_translation.y() = value; break;
-        case BvhChannel::kZposition: if (use_positions) parent_from_joint_translation.z() = value; break;
+        case BvhChannel::kXposition:
+          if (use_positions) parent_from_joint_translation.x() = value;
+          break;
+        case BvhChannel::kYposition:
+          if (use_positions) parent_from_joint_translation.y() = value;
+          break;
+        case BvhChannel::kZposition:
+          if (use_positions) parent_from_joint_translation.z() = value;
+          break;
         // Channels listed first are applied outermost: "Z X Y" gives Rz·Rx·Ry.
         case BvhChannel::kXrotation:
           parent_from_joint_rotation *= Eigen::AngleAxisd(radians, Eigen::Vector3d::UnitX()).toRotationMatrix();

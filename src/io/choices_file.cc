@@ -3,8 +3,8 @@
 #include <set>
 
 #include "keysketch/io/json_file.h"
-#include "pins_json.h"
 #include "keysketch/io/limits.h"
+#include "pins_json.h"
 
 namespace keysketch::io {
 namespace {
@@ -47,8 +47,8 @@ Result<std::vector<KeyframeChoice>> FromJson(const json& j, const std::string& n
     long long key = 0;
     if (!index || !r.Integer(*index, place + "/keyframe", &key)) return fail();
     if (key < 0 || key >= keyframe_count) {
-      r.Fail(place + "/keyframe", "keyframe " + std::to_string(key) + " does not exist (there are " +
-                                      std::to_string(keyframe_count) + ")");
+      r.Fail(place + "/keyframe",
+             "keyframe " + std::to_string(key) + " does not exist (there are " + std::to_string(keyframe_count) + ")");
       return fail();
     }
     if (!seen.insert(key).second) {

@@ -12,7 +12,8 @@ Result<Figure> FromJson(const json& j, const std::string& name) {
   JsonReader r(name);
   Figure figure;
   auto fail = [&]() { return Error{r.error()}; };
-  if (!r.Object(j, "") || !r.OnlyKnown(j, "", {"keysketch_figure", "joints", "bones", "image", "source"})) return fail();
+  if (!r.Object(j, "") || !r.OnlyKnown(j, "", {"keysketch_figure", "joints", "bones", "image", "source"}))
+    return fail();
   const json* version = r.Member(j, "", "keysketch_figure", true);
   long long v = 0;
   if (!version || !r.Integer(*version, "/keysketch_figure", &v)) return fail();

@@ -17,8 +17,8 @@ namespace {
 Result<std::vector<GltfSkeletonNode>> SkeletonOf(const tinygltf::Model& model, const std::string& path);
 
 // Images are carried, never decoded: the loader keeps each one's bytes (a PNG stays the same PNG).
-bool KeepImageBytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
-                    const unsigned char* bytes, int size, void*) {
+bool KeepImageBytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,
+                    int size, void*) {
   image->image.assign(bytes, bytes + size);
   image->as_is = true;
   return true;
@@ -31,25 +31,23 @@ Result<tinygltf::Model> Parse(const std::string& bytes, const std::string& name,
   loader.SetImageLoader(KeepImageBytes, nullptr);
   if (folder == nullptr) {
     tinygltf::FsCallbacks no_files = {
-        [](const std::string&, void*) { return false; },
-        [](const std::string& path, void*) { return path; },
+        [](const std::string&, void*) { return false; }, [](const std::string& path, void*) { return path; },
         [](std::vector<unsigned char>*, std::string* error, const std::string&, void*) {
           *error = "names another file";
           return false;
         },
-        [](std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; },
-        nullptr};
+        [](std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }, nullptr};
     loader.SetFsCallbacks(no_files);
   }
   tinygltf::Model model;
   std::string error, warning;
   const bool binary = bytes.rfind("glTF", 0) == 0;
   const std::string base = folder == nullptr ? "" : *folder;
-  const bool ok =
-      binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                           static_cast<unsigned int>(bytes.size()), base)
-             : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
-                                          static_cast<unsigned int>(bytes.size()), base);
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning,
+                                                       reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                       static_cast<unsigned int>(bytes.size()), base)
+                         : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
+                                                      static_cast<unsigned int>(bytes.size()), base);
   if (!ok) {
     const std::string first_line = error.substr(0, error.find('\n'));
     return Error{name + ": not a glTF file that can be read (" + ForMessage(first_line, 120) + ")"};
@@ -115,7 +113,10 @@ void EmbedEverything(tinygltf::Model* model) {
       } else if (mime.empty()) {
         std::string ext = std::filesystem::path(image.uri).extension().string();
         for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        mime = ext == ".png" ? "image/png" : ext == ".ktx2" ? "image/ktx2" : ext == ".webp" ? "image/webp" : "image/jpeg";
+        mime = ext == ".png"    ? "image/png"
+               : ext == ".ktx2" ? "image/ktx2"
+               : ext == ".webp" ? "image/webp"
+                                : "image/jpeg";
       }
       std::vector<unsigned char>& data = model->buffers[0].data;
       data.resize((data.size() + 3) / 4 * 4);
@@ -167,11 +168,29 @@ bool ReadAccessor(const tinygltf::Model& model, int index, int width, std::vecto
       const unsigned char* v = at + c * size;
       double x;
       switch (a.componentType) {
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, v, 4); x = f; break; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: x = *v / (a.normalized ? 255.0 : 1.0); break;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t u; std::memcpy(&u, v, 2); x = u / (a.normalized ? 65535.0 : 1.0); break; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t u; std::memcpy(&u, v, 4); x = u; break; }
-        default: return false;
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+          float f;
+          std::memcpy(&f, v, 4);
+          x = f;
+          break;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+          x = *v / (a.normalized ? 255.0 : 1.0);
+          break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+          std::uint16_t u;
+          std::memcpy(&u, v, 2);
+          x = u / (a.normalized ? 65535.0 : 1.0);
+          break;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+          std::uint32_t u;
+          std::memcpy(&u, v, 4);
+          x = u;
+          break;
+        }
+        default:
+          return false;
       }
       if (!std::isfinite(x)) return false;
       (*out)[i * components + c] = x;
@@ -181,15 +200,16 @@ bool ReadAccessor(const tinygltf::Model& model, int index, int width, std::vecto
 }
 
 // Appends one primitive of a skinned mesh when every part of it reads and is in range; else leaves `mesh` alone.
-void AddPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive, const std::vector<int>& node_of_joint,
-                  GltfSkinnedMesh* mesh) {
+void AddPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
+                  const std::vector<int>& node_of_joint, GltfSkinnedMesh* mesh) {
   if (primitive.mode != -1 && primitive.mode != TINYGLTF_MODE_TRIANGLES) return;
   auto attribute = [&](const char* name) {
     auto it = primitive.attributes.find(name);
     return it == primitive.attributes.end() ? -1 : it->second;
   };
   std::vector<double> positions, joints, weights, indices;
-  if (!ReadAccessor(model, attribute("POSITION"), 3, &positions) || !ReadAccessor(model, attribute("JOINTS_0"), 4, &joints) ||
+  if (!ReadAccessor(model, attribute("POSITION"), 3, &positions) ||
+      !ReadAccessor(model, attribute("JOINTS_0"), 4, &joints) ||
       !ReadAccessor(model, attribute("WEIGHTS_0"), 4, &weights)) {
     return;
   }
@@ -207,7 +227,9 @@ void AddPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primi
     Eigen::Vector4f w;
     for (int c = 0; c < 4; ++c) {
       const double joint = joints[4 * v + c];
-      if (joint < 0 || joint >= static_cast<double>(node_of_joint.size()) || node_of_joint[static_cast<size_t>(joint)] < 0) return;
+      if (joint < 0 || joint >= static_cast<double>(node_of_joint.size()) ||
+          node_of_joint[static_cast<size_t>(joint)] < 0)
+        return;
       j[c] = node_of_joint[static_cast<size_t>(joint)];
       w[c] = static_cast<float>(std::max(0.0, weights[4 * v + c]));
     }
@@ -341,7 +363,8 @@ Result<std::vector<GltfSkeletonNode>> SkeletonOf(const tinygltf::Model& model, c
     }
   }
   for (int joint : skin->joints) {
-    if (index_of[joint] < 0) return Error{path + ": the skeleton's nodes form a loop (node " + std::to_string(joint) + ")"};
+    if (index_of[joint] < 0)
+      return Error{path + ": the skeleton's nodes form a loop (node " + std::to_string(joint) + ")"};
   }
   return out;
 }

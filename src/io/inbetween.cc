@@ -22,8 +22,8 @@ Eigen::Vector3d RootVelocity(const Animation& a, double frame) {
     if (n >= 2 && frame == a.key_frames.back() && a.root_path == RootPath::kSpline) return RootTangents(a).back();
     return Eigen::Vector3d::Zero();
   }
-  const int k = static_cast<int>(std::upper_bound(a.key_frames.begin(), a.key_frames.end(), frame) -
-                                 a.key_frames.begin()) - 1;
+  const int k =
+      static_cast<int>(std::upper_bound(a.key_frames.begin(), a.key_frames.end(), frame) - a.key_frames.begin()) - 1;
   const double span = a.key_frames[k + 1] - a.key_frames[k];
   const Eigen::Vector3d& p0 = a.keys[k].root_position;
   const Eigen::Vector3d& p1 = a.keys[k + 1].root_position;
@@ -41,8 +41,8 @@ AnimationPose SampleAnimation(const Animation& a, double frame) {
   const int n = a.key_count();
   if (n == 1 || frame <= a.key_frames.front()) return a.keys.front();
   if (frame >= a.key_frames.back()) return a.keys.back();
-  const int k = static_cast<int>(std::upper_bound(a.key_frames.begin(), a.key_frames.end(), frame) -
-                                 a.key_frames.begin()) - 1;
+  const int k =
+      static_cast<int>(std::upper_bound(a.key_frames.begin(), a.key_frames.end(), frame) - a.key_frames.begin()) - 1;
   const double span = a.key_frames[k + 1] - a.key_frames[k];
   const double t = (frame - a.key_frames[k]) / span;
   if (t == 0) return a.keys[k];

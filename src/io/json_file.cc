@@ -65,8 +65,8 @@ class ErrorLocator : public nlohmann::json::json_sax_t {
     const std::string last_read = "; last read: '";
     if (const size_t at = reason.find(last_read); at != std::string::npos && reason.back() == '\'') {
       const size_t from = at + last_read.size();
-      return ForMessage(reason.substr(0, at), 4 * kMaxQuotedChars) + "; last read: " +
-             QuoteForMessage(std::string_view(reason).substr(from, reason.size() - 1 - from));
+      return ForMessage(reason.substr(0, at), 4 * kMaxQuotedChars) +
+             "; last read: " + QuoteForMessage(std::string_view(reason).substr(from, reason.size() - 1 - from));
     }
     return ForMessage(reason, 4 * kMaxQuotedChars);
   }
@@ -222,8 +222,8 @@ bool JsonReader::Number(const nlohmann::json& j, const std::string& place, doubl
   return std::isfinite(*out) || Fail(place, "not a finite number");
 }
 
-bool JsonReader::NumberWithin(const nlohmann::json& j, const std::string& place, double bound,
-                              const std::string& what, double* out) {
+bool JsonReader::NumberWithin(const nlohmann::json& j, const std::string& place, double bound, const std::string& what,
+                              double* out) {
   if (!Number(j, place, out)) return false;
   if (std::abs(*out) <= bound) return true;
   std::ostringstream message;

@@ -25,8 +25,6 @@ std::string ForMessage(std::string_view text, size_t max_chars) {
   return out;
 }
 
-std::string QuoteForMessage(std::string_view text, size_t max_chars) {
-  return "'" + ForMessage(text, max_chars) + "'";
-}
+std::string QuoteForMessage(std::string_view text, size_t max_chars) { return "'" + ForMessage(text, max_chars) + "'"; }
 
 }  // namespace keysketch::io

@@ -37,8 +37,8 @@ Result<MocapMap> JointsFromJson(const Json& json, const std::string& path, Mocap
 // pose gives its size and axes (retarget/bone_map.h).
 Result<MocapMap> MapFromJson(const Json& json, const std::string& path, bool units_required) {
   if (!json.is_object()) return MapError(path, "", "must be a JSON object");
-  static const std::set<std::string> kKeys = {"name",   "template", "metres_per_unit", "up_axis",
-                                              "non_root_translation", "joints", "notes"};
+  static const std::set<std::string> kKeys = {
+      "name", "template", "metres_per_unit", "up_axis", "non_root_translation", "joints", "notes"};
   for (const auto& [key, value] : json.items()) {
     // Unknown keys are usually typos ("metre_per_unit"); silently ignoring one would change the figure.
     if (!kKeys.contains(key)) return MapError(path, "/" + key, "unknown key");
@@ -256,7 +256,8 @@ Result<std::vector<std::string>> ListBvhClips(const std::string& path) {
   if (fs::is_regular_file(path, ec)) {
     clips.push_back(path);
   } else if (fs::is_directory(path, ec)) {
-    for (auto it = fs::recursive_directory_iterator(path, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    for (auto it = fs::recursive_directory_iterator(path, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec)) {
       if (it->is_regular_file() && it->path().extension() == ".bvh") clips.push_back(it->path().string());
     }
     if (ec) return Error{path + ": cannot read the folder (" + ec.message() + ")"};

@@ -32,7 +32,8 @@ json KeyframeToJson(const Skeleton& skeleton, const Keyframe& key, const std::st
   j["log_preference"] = key.search.best.score.log_preference;
   j["pinned"] = json::object();
   for (int b = 0; b < skeleton.bone_count(); ++b) {
-    if (key.pins[b] != Pin::kFree) j["pinned"][skeleton.bones[b].name] = key.pins[b] == Pin::kToward ? "toward" : "away";
+    if (key.pins[b] != Pin::kFree)
+      j["pinned"][skeleton.bones[b].name] = key.pins[b] == Pin::kToward ? "toward" : "away";
   }
   j["bones"] = Signs(skeleton, key.search.best.signs);
   const std::vector<Eigen::Vector3d> positions = key.JointPositions(skeleton);
@@ -49,7 +50,8 @@ json KeyframeToJson(const Skeleton& skeleton, const Keyframe& key, const std::st
     f["log_preference"] = flip.pose.score.log_preference;
     f["also_changes"] = json::array();
     for (int b = 0; b < skeleton.bone_count(); ++b) {
-      if (b != flip.bone && flip.pose.signs[b] != key.search.best.signs[b]) f["also_changes"].push_back(skeleton.bones[b].name);
+      if (b != flip.bone && flip.pose.signs[b] != key.search.best.signs[b])
+        f["also_changes"].push_back(skeleton.bones[b].name);
     }
     j["flips"].push_back(f);
   }
@@ -63,7 +65,8 @@ json PosesToJson(const Skeleton& skeleton, const std::vector<Keyframe>& keyframe
   j["template"] = skeleton.name;
   j["axes"] = "X right, Y up, Z towards the viewer; template units";
   j["keyframes"] = json::array();
-  for (size_t k = 0; k < keyframes.size(); ++k) j["keyframes"].push_back(KeyframeToJson(skeleton, keyframes[k], sources[k]));
+  for (size_t k = 0; k < keyframes.size(); ++k)
+    j["keyframes"].push_back(KeyframeToJson(skeleton, keyframes[k], sources[k]));
   return j;
 }
 

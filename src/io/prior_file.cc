@@ -79,8 +79,8 @@ Result<DirectionPrior> ReadPrior(const std::string& path, const Skeleton& skelet
 std::string PriorToJson(const DirectionPrior& prior, const Skeleton& skeleton,
                         const std::vector<std::string>& fitted_on) {
   const SphericalDensity grid;
-  std::string text = "{\n \"keysketch_prior\": 1,\n \"template\": " + json(skeleton.name).dump() +
-                     ",\n \"grid\": [" + std::to_string(grid.polar_bins) + ", " + std::to_string(grid.azimuth_bins) +
+  std::string text = "{\n \"keysketch_prior\": 1,\n \"template\": " + json(skeleton.name).dump() + ",\n \"grid\": [" +
+                     std::to_string(grid.polar_bins) + ", " + std::to_string(grid.azimuth_bins) +
                      "],\n \"fitted_on\": " + json(fitted_on).dump() + ",\n \"densities\": {";
   for (size_t d = 0; d < prior.densities.size(); ++d) {
     text += (d ? ",\n  " : "\n  ") + json(prior.density_names[d]).dump() + ": [";

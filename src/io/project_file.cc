@@ -6,9 +6,9 @@
 #include <set>
 
 #include "keysketch/io/json_file.h"
-#include "pins_json.h"
 #include "keysketch/io/message_text.h"
 #include "keysketch/io/template_file.h"
+#include "pins_json.h"
 
 namespace keysketch::io {
 namespace {
@@ -39,7 +39,8 @@ bool ReadImagePage(JsonReader& r, const json& page, const std::string& place, Pr
   if (!ReadPoint(r, *size, place + "/size", &out->image_page_size)) return false;
   const double side = 1e6;  // far above any page's pixels
   if (!(out->image_page_size.array() >= 1).all() || !(out->image_page_size.array() <= side).all()) {
-    return r.Fail(place + "/size", "a page's width and height are from 1 to " + Str(static_cast<long long>(side)) + " pixels");
+    return r.Fail(place + "/size",
+                  "a page's width and height are from 1 to " + Str(static_cast<long long>(side)) + " pixels");
   }
   return true;
 }
@@ -104,7 +105,8 @@ bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const 
     for (size_t b = 0; b < strokes->size(); ++b) {
       long long s = 0;
       if (!r.Integer((*strokes)[b], place + "/strokes/" + Str(b), &s)) return false;
-      if (s < 0 || s > 1'000'000) return r.Fail(place + "/strokes/" + Str(b), "stroke " + Str(s) + " is not in [0, 1000000]");
+      if (s < 0 || s > 1'000'000)
+        return r.Fail(place + "/strokes/" + Str(b), "stroke " + Str(s) + " is not in [0, 1000000]");
       out->bone_strokes.push_back(static_cast<int>(s));
     }
   } else {
@@ -145,8 +147,9 @@ bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const 
 Result<Project> FromJson(const json& j, const std::string& name, const std::string& template_dir) {
   JsonReader r(name);
   auto fail = [&]() { return Error{r.error()}; };
-  if (!r.Object(j, "") || !r.OnlyKnown(j, "", {"keysketch_project", "template", "template_choice", "fps",
-                                                "squashiness", "optimize", "lengths", "character", "keyframes"})) {
+  if (!r.Object(j, "") || !r.OnlyKnown(j, "",
+                                       {"keysketch_project", "template", "template_choice", "fps", "squashiness",
+                                        "optimize", "lengths", "character", "keyframes"})) {
     return fail();
   }
   const json* version = r.Member(j, "", "keysketch_project", true);

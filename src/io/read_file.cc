@@ -23,8 +23,7 @@ std::string NotAFile(const struct stat& s) {
 }
 
 std::string TooBig(const std::string& path, std::int64_t size, std::int64_t max_bytes) {
-  return path + ": the file is " + std::to_string(size) + " bytes; at most " + std::to_string(max_bytes) +
-         " are read";
+  return path + ": the file is " + std::to_string(size) + " bytes; at most " + std::to_string(max_bytes) + " are read";
 }
 
 // Closes the descriptor on every way out.

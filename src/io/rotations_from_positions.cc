@@ -17,8 +17,8 @@ enum class Rule { kNoTwist, kFrameLateral, kFrameUp, kBendPlane };
 
 struct TwistRule {
   Rule rule = Rule::kNoTwist;
-  int frame = -1;         // kFrameLateral, kFrameUp
-  int hinge_bone = -1;    // kBendPlane: the child bone whose parent joint is the hinge
+  int frame = -1;             // kFrameLateral, kFrameUp
+  int hinge_bone = -1;        // kBendPlane: the child bone whose parent joint is the hinge
   bool signed_hinge = false;  // the template limits the hinge's bend with a sign (hyperextension possible)
 };
 
@@ -54,9 +54,8 @@ TwistRule RuleOf(const Skeleton& s, int b) {
     }
   }
   for (int f = 0; f < static_cast<int>(s.frames.size()); ++f) {
-    if (PathHas(s.frames[f].up, b) &&
-        (r.frame < 0 || LateralDistance(s, f, s.bones[b].child_joint) <
-                            LateralDistance(s, r.frame, s.bones[b].child_joint))) {
+    if (PathHas(s.frames[f].up, b) && (r.frame < 0 || LateralDistance(s, f, s.bones[b].child_joint) <
+                                                          LateralDistance(s, r.frame, s.bones[b].child_joint))) {
       r.rule = Rule::kFrameLateral;
       r.frame = f;
     }

@@ -61,8 +61,9 @@ class TemplateParser {
 
   bool Top(const json& j) {
     if (!r_.Object(j, "")) return false;
-    if (!r_.OnlyKnown(j, "", {"keysketch_template", "name", "description", "joints", "root", "bones", "pairs",
-                              "frames", "limits", "balance", "units", "notes", "rest_pose"})) {
+    if (!r_.OnlyKnown(j, "",
+                      {"keysketch_template", "name", "description", "joints", "root", "bones", "pairs", "frames",
+                       "limits", "balance", "units", "notes", "rest_pose"})) {
       return false;
     }
     const json* version = r_.Member(j, "", "keysketch_template", true);
@@ -114,7 +115,8 @@ class TemplateParser {
     }
     if (const json* balance = r_.Member(j, "", "balance", false)) {
       RawBalance b;
-      if (!r_.Object(*balance, "/balance") || !r_.OnlyKnown(*balance, "/balance", {"from", "to", "lateral"})) return false;
+      if (!r_.Object(*balance, "/balance") || !r_.OnlyKnown(*balance, "/balance", {"from", "to", "lateral"}))
+        return false;
       const json* from = r_.Member(*balance, "/balance", "from", true);
       const json* to = r_.Member(*balance, "/balance", "to", true);
       const json* lateral = r_.Member(*balance, "/balance", "lateral", true);
@@ -179,8 +181,8 @@ class TemplateParser {
     if (!type || !r_.String(*type, place + "/type", &l.type)) return false;
     bool known = true;
     if (l.type == "swing") {
-      known = r_.OnlyKnown(j, place, {"type", "joint", "bones", "frame", "pole", "zero", "toward", "ranges",
-                                      "preferred", "source"});
+      known = r_.OnlyKnown(
+          j, place, {"type", "joint", "bones", "frame", "pole", "zero", "toward", "ranges", "preferred", "source"});
     } else if (l.type == "hinge") {
       known = r_.OnlyKnown(j, place, {"type", "joint", "bones", "frame", "axis", "flexion", "preferred", "source"});
     } else if (l.type == "twist") {
@@ -211,8 +213,7 @@ class TemplateParser {
       return Numbers(*m, place + "/" + key, out);
     };
     if (!numbers3("pole", &l.pole, nullptr) || !numbers3("zero", &l.zero, nullptr) ||
-        !numbers3("toward", &l.toward, nullptr) ||
-        !numbers3("axis", &l.axis, &l.has_axis)) {
+        !numbers3("toward", &l.toward, nullptr) || !numbers3("axis", &l.axis, &l.has_axis)) {
       return false;
     }
     if (l.type == "swing") {
@@ -281,8 +282,7 @@ bool IsTemplateName(const std::string& name) {
 }
 
 Result<std::string> TemplateWithLengths(const std::string& base_path, const std::string& name,
-                                        const std::string& description,
-                                        const std::map<std::string, double>& lengths) {
+                                        const std::string& description, const std::map<std::string, double>& lengths) {
   Result<std::string> base_text = ReadJsonText(base_path);
   if (!base_text) return Error{base_text.error()};
   // Ordered, so that the file reads as its base does.
@@ -294,8 +294,8 @@ Result<std::string> TemplateWithLengths(const std::string& base_path, const std:
   base["description"] = description;
   size_t set = 0;
   for (auto& bone : base["bones"]) {
-    const auto it = bone.is_object() && bone["name"].is_string() ? lengths.find(bone["name"].get<std::string>())
-                                                                 : lengths.end();
+    const auto it =
+        bone.is_object() && bone["name"].is_string() ? lengths.find(bone["name"].get<std::string>()) : lengths.end();
     if (it == lengths.end()) continue;
     bone["length"] = it->second;
     ++set;

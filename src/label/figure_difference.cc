@@ -47,7 +47,8 @@ std::vector<Piece> Pieces(const Adjacency& adjacency) {
     }
     pieces.push_back(std::move(piece));
   }
-  std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) { return a.joints.size() > b.joints.size(); });
+  std::stable_sort(pieces.begin(), pieces.end(),
+                   [](const Piece& a, const Piece& b) { return a.joints.size() > b.joints.size(); });
   return pieces;
 }
 
@@ -88,11 +89,13 @@ std::vector<Limb> Limbs(const Adjacency& adjacency, const std::vector<int>& join
 // "l_wrist" → "wrist": the name without its side.
 std::string Plain(std::string name) {
   for (const char* prefix : {"left_", "right_", "l_", "r_", "L_", "R_"}) {
-    if (name.rfind(prefix, 0) == 0 && name.size() > std::string(prefix).size()) return name.substr(std::string(prefix).size());
+    if (name.rfind(prefix, 0) == 0 && name.size() > std::string(prefix).size())
+      return name.substr(std::string(prefix).size());
   }
   for (const char* suffix : {"_l", "_r", ".L", ".R", "_L", "_R"}) {
     const std::string s = suffix;
-    if (name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0) return name.substr(0, name.size() - s.size());
+    if (name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0)
+      return name.substr(0, name.size() - s.size());
   }
   return name;
 }
@@ -108,7 +111,8 @@ std::string Words(const std::vector<std::string>& items) {
 std::string Joints(size_t n) { return std::to_string(n) + (n == 1 ? " joint" : " joints"); }
 
 // The branch joints of a piece, heaviest first (most limbs), then from the top of the figure down.
-std::vector<int> Branches(const Adjacency& adjacency, const std::vector<int>& joints, const std::vector<double>& height) {
+std::vector<int> Branches(const Adjacency& adjacency, const std::vector<int>& joints,
+                          const std::vector<double>& height) {
   std::vector<int> branches;
   for (int j : joints) {
     if (adjacency[j].size() >= 3) branches.push_back(j);
@@ -133,13 +137,16 @@ std::vector<FigureDifference> CompareWithTemplate(const Skeleton& skeleton, cons
   const std::vector<Piece> pieces = Pieces(drawn);
   if (pieces.empty()) return {{"nothing is drawn yet", {}, {}}};
   for (size_t p = 1; p < pieces.size(); ++p) {
-    differences.push_back({pieces[p].joints.size() == 1 ? "this joint is not joined to the figure"
-                                                        : "this stroke is not joined to the figure: start or end it on one of the figure's joints",
-                           pieces[p].joints, pieces[p].bones});
+    differences.push_back(
+        {pieces[p].joints.size() == 1
+             ? "this joint is not joined to the figure"
+             : "this stroke is not joined to the figure: start or end it on one of the figure's joints",
+         pieces[p].joints, pieces[p].bones});
   }
   const Piece& body = pieces.front();
   if (body.bones.size() >= body.joints.size()) {
-    differences.push_back({"these bones close a loop; a stick figure's bones branch but never meet again", body.joints, body.bones});
+    differences.push_back(
+        {"these bones close a loop; a stick figure's bones branch but never meet again", body.joints, body.bones});
     return differences;
   }
 
@@ -149,8 +156,8 @@ std::vector<FigureDifference> CompareWithTemplate(const Skeleton& skeleton, cons
   if (skeleton.has_rest_pose) {  // bones come parents first: heights down the tree
     for (size_t b = 0; b < skeleton.bones.size(); ++b) {
       const Bone& bone = skeleton.bones[b];
-      model_height[bone.child_joint] = model_height[bone.parent_joint] +
-                                       std::max(bone.rest_length, 1.0) * skeleton.rest_pose.direction[b].y();
+      model_height[bone.child_joint] =
+          model_height[bone.parent_joint] + std::max(bone.rest_length, 1.0) * skeleton.rest_pose.direction[b].y();
     }
   }
   std::vector<int> all_model(skeleton.joint_count());
@@ -169,15 +176,16 @@ std::vector<FigureDifference> CompareWithTemplate(const Skeleton& skeleton, cons
                     : "limbs meet at " + std::to_string(drawn_branches.size()) + " joints of the figure; " + name +
                           "'s meet at " + std::to_string(model_branches.size()) + ": " + Words(where);
     if (drawn_branches.empty()) {
-      d.message += " (the figure has " + Joints(body.joints.size()) + ", " + name + " " + Joints(skeleton.joint_count()) + ")";
+      d.message +=
+          " (the figure has " + Joints(body.joints.size()) + ", " + name + " " + Joints(skeleton.joint_count()) + ")";
     }
     differences.push_back(std::move(d));
     return differences;
   }
   if (drawn_branches.empty()) {  // both are chains
     if (body.joints.size() != static_cast<size_t>(skeleton.joint_count())) {
-      differences.push_back({"the figure is a chain of " + Joints(body.joints.size()) + "; " + name + " is a chain of " +
-                                 Joints(skeleton.joint_count()),
+      differences.push_back({"the figure is a chain of " + Joints(body.joints.size()) + "; " + name +
+                                 " is a chain of " + Joints(skeleton.joint_count()),
                              body.joints, body.bones});
     }
     return differences;
@@ -197,7 +205,8 @@ std::vector<FigureDifference> CompareWithTemplate(const Skeleton& skeleton, cons
       differences.push_back({std::to_string(dl.size()) + (dl.size() == 1 ? " limb starts" : " limbs start") +
                                  " at this joint; at " + name + "'s " + skeleton.joint_names[m] + " " +
                                  std::to_string(ml.size()) + (ml.size() == 1 ? " does" : " do"),
-                             {d}, {}});
+                             {d},
+                             {}});
       continue;
     }
     auto shorter = [](const Limb* a, const Limb* b) { return a->joints.size() < b->joints.size(); };
@@ -227,7 +236,8 @@ std::vector<FigureDifference> CompareWithTemplate(const Skeleton& skeleton, cons
       g.difference.message = (one ? "the limb ending in the " + g.end + " has " + Joints(key.second) + "; "
                                   : "the " + std::to_string(g.count) + " limbs ending in the " + g.end + "s have " +
                                         Joints(key.second) + " each; ") +
-                             name + "'s " + (one ? "has " : "have ") + std::to_string(g.model_joints) + ": " + key.first;
+                             name + "'s " + (one ? "has " : "have ") + std::to_string(g.model_joints) + ": " +
+                             key.first;
       differences.push_back(std::move(g.difference));
     }
   }

@@ -66,7 +66,8 @@ Result<std::vector<Labeling>> EnumerateLabelings(const Skeleton& skeleton, const
     std::sort(a.begin(), a.end());
     std::sort(b.begin(), b.end());
     if (a != b) {
-      why += " (bones per joint: drawn " + DegreeSummary(drawn_degree) + "; template " + DegreeSummary(template_degree) + ")";
+      why += " (bones per joint: drawn " + DegreeSummary(drawn_degree) + "; template " +
+             DegreeSummary(template_degree) + ")";
     } else {
       why += " (same bones per joint, joined differently)";
     }

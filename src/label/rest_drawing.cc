@@ -22,7 +22,8 @@ Result<RestDrawingMatch> MatchRestDrawing(const std::vector<const Skeleton*>& te
   for (const Bone& bone : base.bones) {
     const double length = (rest.joints_px[drawn[bone.child_joint]] - rest.joints_px[drawn[bone.parent_joint]]).norm();
     if (length < 1) {
-      return Error{source + ": bone " + bone.name + " is drawn " + (length == 0 ? "with no length" : "under a pixel long") +
+      return Error{source + ": bone " + bone.name + " is drawn " +
+                   (length == 0 ? "with no length" : "under a pixel long") +
                    "; a rest drawing shows every bone at its length"};
     }
     match.lengths.push_back(length);

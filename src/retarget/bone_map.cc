@@ -57,8 +57,8 @@ Status CheckBoneMap(const CharacterRig& rig, const Skeleton& skeleton, const Bon
   for (int j = 0; j < skeleton.joint_count(); ++j) {
     for (int k = 0; k < j; ++k) {
       if (map.bone_of_joint[j] == map.bone_of_joint[k]) {
-        return Error{rig_name + ": bone map " + map.name + " puts the template's " + skeleton.joint_names[k] +
-                     " and " + skeleton.joint_names[j] + " on one bone, " + rig.bones[map.bone_of_joint[j]].name};
+        return Error{rig_name + ": bone map " + map.name + " puts the template's " + skeleton.joint_names[k] + " and " +
+                     skeleton.joint_names[j] + " on one bone, " + rig.bones[map.bone_of_joint[j]].name};
       }
     }
   }
@@ -81,8 +81,8 @@ Status CheckBoneMap(const CharacterRig& rig, const Skeleton& skeleton, const Bon
   return {};
 }
 
-Result<BoneMap> ChooseBoneMap(const CharacterRig& rig, const Skeleton& skeleton,
-                              const std::vector<io::MocapMap>& maps, const std::string& rig_name) {
+Result<BoneMap> ChooseBoneMap(const CharacterRig& rig, const Skeleton& skeleton, const std::vector<io::MocapMap>& maps,
+                              const std::string& rig_name) {
   const io::MocapMap* best = nullptr;
   const io::MocapMap* tied = nullptr;
   Result<BoneMap> chosen = Error{""};
@@ -126,8 +126,8 @@ std::string DescribeBoneMap(const BoneMap& map, const CharacterRig& rig, const S
   for (const std::string& joint : skeleton.joint_names) width = std::max(width, joint.size());
   for (int j = 0; j < skeleton.joint_count(); ++j) {
     const std::string& joint = skeleton.joint_names[j];
-    text += "  " + joint + std::string(width - joint.size(), ' ') + "  <- " + rig.bones[map.bone_of_joint[j]].name +
-            "\n";
+    text +=
+        "  " + joint + std::string(width - joint.size(), ' ') + "  <- " + rig.bones[map.bone_of_joint[j]].name + "\n";
   }
   return text;
 }

@@ -20,8 +20,7 @@ std::vector<Vector3d> TemplateRest(const io::Animation& animation) {
   std::vector<Vector3d> joints(skeleton.joint_count(), Vector3d::Zero());
   for (int b = 0; b < skeleton.bone_count(); ++b) {
     const Bone& bone = skeleton.bones[b];
-    joints[bone.child_joint] =
-        joints[bone.parent_joint] + animation.rest_lengths[b] * skeleton.rest_pose.direction[b];
+    joints[bone.child_joint] = joints[bone.parent_joint] + animation.rest_lengths[b] * skeleton.rest_pose.direction[b];
   }
   return joints;
 }

@@ -85,8 +85,9 @@ std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px) {
       // Only pixels within the longest gap of the piece's box can close a gap to it.
       const cv::Rect box(stats.at<int>(piece, cv::CC_STAT_LEFT), stats.at<int>(piece, cv::CC_STAT_TOP),
                          stats.at<int>(piece, cv::CC_STAT_WIDTH), stats.at<int>(piece, cv::CC_STAT_HEIGHT));
-      const cv::Rect roi = cv::Rect(box.x - reach_px, box.y - reach_px, box.width + 2 * reach_px,
-                                    box.height + 2 * reach_px) & cv::Rect(0, 0, labels.cols, labels.rows);
+      const cv::Rect roi =
+          cv::Rect(box.x - reach_px, box.y - reach_px, box.width + 2 * reach_px, box.height + 2 * reach_px) &
+          cv::Rect(0, 0, labels.cols, labels.rows);
       const cv::Mat local = labels(roi);
       // Every pixel's distance to this piece, and which of its pixels is nearest.
       const cv::Mat not_piece = local != piece;

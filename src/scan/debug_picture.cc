@@ -46,7 +46,8 @@ std::string DebugPicturePng(const cv::Mat& page, const cv::Mat& ink, const std::
   cv::resize(grey, grey, size, 0, 0, cv::INTER_AREA);
   cv::resize(ink, small_ink, size, 0, 0, cv::INTER_AREA);
   // Paper and pencil kept faint (175..255), in steps of 16: texture and JPEG noise flatten into few shades.
-  grey.forEach<unsigned char>([](unsigned char& g, const int*) { g = static_cast<unsigned char>(175 + (g * 80 / 255) / 16 * 16); });
+  grey.forEach<unsigned char>(
+      [](unsigned char& g, const int*) { g = static_cast<unsigned char>(175 + (g * 80 / 255) / 16 * 16); });
   cv::Mat picture;
   cv::cvtColor(grey, picture, cv::COLOR_GRAY2BGR);
   picture.setTo(cv::Scalar(120, 200, 120), small_ink > 96);  // the ink that was read, in pale green
@@ -61,7 +62,8 @@ std::string DebugPicturePng(const cv::Mat& page, const cv::Mat& ink, const std::
     cv::rectangle(picture, box, colour, thick);
     cv::putText(picture, std::to_string(f + 1), box.tl() + cv::Point(0, -static_cast<int>(4 * unit)),
                 cv::FONT_HERSHEY_SIMPLEX, 0.8 * unit, colour, thick, cv::LINE_AA);
-    for (const auto& [a, b] : fig.bones) cv::line(picture, at(fig.joints[a]), at(fig.joints[b]), colour, thick, cv::LINE_AA);
+    for (const auto& [a, b] : fig.bones)
+      cv::line(picture, at(fig.joints[a]), at(fig.joints[b]), colour, thick, cv::LINE_AA);
     for (const Bridge& gap : fig.bridges) {  // gaps closed in the ink, ringed in orange so they are easy to find
       cv::line(picture, at(gap.from), at(gap.to), cv::Scalar(0, 140, 255), 2 * thick, cv::LINE_AA);
       cv::circle(picture, (at(gap.from) + at(gap.to)) * 0.5, static_cast<int>(std::lround(8 * unit)),

@@ -25,7 +25,9 @@ struct Bytes {
   }
 };
 
-bool StartsWith(const std::string& s, const char* magic, size_t n) { return s.size() >= n && s.compare(0, n, magic, n) == 0; }
+bool StartsWith(const std::string& s, const char* magic, size_t n) {
+  return s.size() >= n && s.compare(0, n, magic, n) == 0;
+}
 
 ImageHeader Png(const std::string& s) {
   ImageHeader h;
@@ -108,7 +110,10 @@ ImageHeader Tiff(const std::string& s) {
       const std::uint64_t tag = b.U(at, 2), type = b.U(at + 2, 2);
       if (tags.test(tag)) {
         h.malformed = "the TIFF directory of page " + std::to_string(page) + " lists tag " + std::to_string(tag) +
-                      (tag == 256 ? " (ImageWidth)" : tag == 257 ? " (ImageLength)" : "") + " twice";
+                      (tag == 256   ? " (ImageWidth)"
+                       : tag == 257 ? " (ImageLength)"
+                                    : "") +
+                      " twice";
         return h;
       }
       tags.set(tag);

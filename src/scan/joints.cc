@@ -25,7 +25,8 @@ std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& ink, const cv::Mat& dist
   std::vector<cv::Point2d> out;
   for (int i = 1; i < n; ++i) {
     const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT) - r - 1, stats.at<int>(i, cv::CC_STAT_TOP) - r - 1,
-                       stats.at<int>(i, cv::CC_STAT_WIDTH) + 2 * r + 2, stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * r + 2);
+                       stats.at<int>(i, cv::CC_STAT_WIDTH) + 2 * r + 2,
+                       stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * r + 2);
     const cv::Rect inside = box & cv::Rect(0, 0, dist.cols, dist.rows);
     cv::Mat region = labels(inside) == i;
     double deepest = 0;
@@ -184,8 +185,8 @@ JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
     return result;
   }
   result.threshold_px = 0.5 * (chosen->low + chosen->high);
-  result.centres_px = OpenedCentroids(padded, dist, result.threshold_px, &result.count, &result.radii_px,
-                                      &result.elongation);
+  result.centres_px =
+      OpenedCentroids(padded, dist, result.threshold_px, &result.count, &result.radii_px, &result.elongation);
   for (cv::Point2d& c : result.centres_px) c -= cv::Point2d(1, 1);  // undo the border
   result.ok = result.count == joint_count;
   return result;
@@ -202,7 +203,8 @@ JointRegions FindJointsByErosion(const cv::Mat& ink, int joint_count) {
       result.ok = true;
       result.count = n;
       result.threshold_px = erosions;
-      for (int i = 1; i <= n; ++i) result.centres_px.emplace_back(centroids.at<double>(i, 0), centroids.at<double>(i, 1));
+      for (int i = 1; i <= n; ++i)
+        result.centres_px.emplace_back(centroids.at<double>(i, 0), centroids.at<double>(i, 1));
       return result;
     }
     result.count = n;

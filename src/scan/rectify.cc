@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <tuple>
 #include <utility>
 #include <vector>
-#include <opencv2/imgproc.hpp>
 
 #include "scan_internal.h"
 

@@ -60,8 +60,7 @@ std::vector<std::vector<std::string>> JointNames(const std::vector<Found>& found
 // Writes the debug picture; empty when written, else the one-line error.
 std::string WriteDebug(const cv::Mat& page, const cv::Mat& ink, const std::vector<Found>& found,
                        const ScanOptions& options, const std::string& message) {
-  const std::string png =
-      internal::DebugPicturePng(page, ink, found, JointNames(found, options.label_with), message);
+  const std::string png = internal::DebugPicturePng(page, ink, found, JointNames(found, options.label_with), message);
   std::ofstream out(options.debug_path, std::ios::binary | std::ios::trunc);
   if (!(out << png) || !out.flush()) return options.debug_path + ": cannot write the debug picture";
   return "";
@@ -112,17 +111,19 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
   for (const cv::Point2d& c : regions.centres_px) fig->joints.push_back(c + cv::Point2d(group.box.tl()));
   // Checked first: without dots, every other message would be a consequence of it.
   if (regions.count >= 2 && regions.elongation > kMaxDotElongation) {
-    return place + ": no joint dots found (the thickest ink is stretches of line, not round dots); draw a filled "
-                   "dot at each joint, three times as wide as the lines (docs/scanning.md)";
+    return place +
+           ": no joint dots found (the thickest ink is stretches of line, not round dots); draw a filled "
+           "dot at each joint, three times as wide as the lines (docs/scanning.md)";
   }
   if (group.pieces > 1) {
     return place + ": the figure is in " + std::to_string(group.pieces) +
            " pieces of ink; every bone must be one unbroken line" +
-           (fig->bridges.empty() ? std::string() : " (" + std::to_string(fig->bridges.size()) + " short gaps were closed)");
+           (fig->bridges.empty() ? std::string()
+                                 : " (" + std::to_string(fig->bridges.size()) + " short gaps were closed)");
   }
   if (!regions.ok) {
-    return place + ": found " + std::to_string(regions.count) + " joint regions, template `" +
-           options.template_name + "` has " + std::to_string(options.joint_count);
+    return place + ": found " + std::to_string(regions.count) + " joint regions, template `" + options.template_name +
+           "` has " + std::to_string(options.joint_count);
   }
   if (group.touches_edge) {
     if (const std::string where = RunsOffThePage(group, regions, page); !where.empty()) {
@@ -157,8 +158,7 @@ Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& 
   std::vector<Figure> figures;
   std::string error;
   if (groups.empty()) {
-    error = borders.empty() ? name + ": no ink found: the page is empty"
-                            : warnings.front() + "; no other ink found";
+    error = borders.empty() ? name + ": no ink found: the page is empty" : warnings.front() + "; no other ink found";
     if (!borders.empty()) warnings.erase(warnings.begin());
   }
   // Each figure is read or refused on its own: one bad figure on a sheet does not lose the good ones. The page
@@ -190,7 +190,8 @@ Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& 
     }
   }
   if (!options.debug_path.empty()) {
-    const std::string written = WriteDebug(page, ink, found, options, error.empty() ? "" : error.substr(name.size() + 2));
+    const std::string written =
+        WriteDebug(page, ink, found, options, error.empty() ? "" : error.substr(name.size() + 2));
     if (error.empty()) error = written;
   }
   if (options.warnings) options.warnings->insert(options.warnings->end(), warnings.begin(), warnings.end());
@@ -209,9 +210,9 @@ std::string ScanOptions::Validate() const {
 }
 
 Result<double> ParseInkHue(const std::string& text) {
-  static const std::map<std::string, double> kNames = {{"red", 0},    {"orange", 30}, {"yellow", 60},
-                                                      {"green", 120}, {"cyan", 180},  {"blue", 225},
-                                                      {"purple", 275}, {"magenta", 300}};
+  static const std::map<std::string, double> kNames = {{"red", 0},      {"orange", 30},  {"yellow", 60},
+                                                       {"green", 120},  {"cyan", 180},   {"blue", 225},
+                                                       {"purple", 275}, {"magenta", 300}};
   const auto named = kNames.find(Lower(text));
   if (named != kNames.end()) return named->second;
   try {
@@ -220,7 +221,8 @@ Result<double> ParseInkHue(const std::string& text) {
     if (used == text.size() && hue >= 0 && hue <= 360) return hue;
   } catch (const std::exception&) {
   }
-  return Error{"--ink '" + text + "': expected red, orange, yellow, green, cyan, blue, purple, magenta or a hue "
+  return Error{"--ink '" + text +
+               "': expected red, orange, yellow, green, cyan, blue, purple, magenta or a hue "
                "in degrees 0-360"};
 }
 
@@ -275,7 +277,8 @@ Result<std::vector<Figure>> ScanBytes(const std::string& bytes, const std::strin
     return Error{OpenCvFailure(name, "decode", e)};
   }
   if (page.empty()) return Error{name + ": not a readable PNG, JPEG, TIFF or BMP image (the decoder failed)"};
-  if (std::int64_t{page.cols} * page.rows > options.max_pixels) return over(page.cols, page.rows);  // never, by the header
+  if (std::int64_t{page.cols} * page.rows > options.max_pixels)
+    return over(page.cols, page.rows);  // never, by the header
   // A TIFF's first page, the one decoded, may be smaller than its largest.
   if (page.cols < kMinPageSide || page.rows < kMinPageSide) return small(page.cols, page.rows);
   try {

@@ -66,8 +66,8 @@ struct JointRegions {
   // Largest region area over that of a round dot as deep: 1.5–4 for drawn dots, tens for stretches of line
   // (a figure drawn without dots, whose thickest places are where lines cross or the pencil pressed).
   double elongation = 0;
-  double threshold_px = 0;              // distance-transform threshold that gave them
-  int count = 0;                        // regions found (== the wanted count on success)
+  double threshold_px = 0;  // distance-transform threshold that gave them
+  int count = 0;            // regions found (== the wanted count on success)
   bool ok = false;
 };
 
@@ -116,7 +116,7 @@ struct FoundFigure {
   std::vector<cv::Point2d> joints;  // page pixels
   std::vector<std::pair<int, int>> bones;
   std::vector<Bridge> bridges;  // page pixels: gaps closed in its ink (drawn in orange)
-  bool ok = false;  // read as a figure; else drawn in red
+  bool ok = false;              // read as a figure; else drawn in red
 };
 
 // The debug picture as PNG bytes: the page greyed, lightened and reduced to at most 1600 px a side, the ink that

@@ -55,7 +55,8 @@ std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* border
     for (size_t b = a + 1; b < kept.size(); ++b) {
       // Ink at the edge (a shadow's rim, a cut-off figure) joins a figure only when their boxes overlap as drawn.
       const cv::Rect ra = box_of(kept[a]), rb = box_of(kept[b]);
-      const bool near = touches_edge(ra) || touches_edge(rb) ? (ra & rb).area() > 0 : (grown(ra) & grown(rb)).area() > 0;
+      const bool near =
+          touches_edge(ra) || touches_edge(rb) ? (ra & rb).area() > 0 : (grown(ra) & grown(rb)).area() > 0;
       if (near) parent[find(a)] = find(b);
     }
   }

@@ -93,7 +93,8 @@ void Shot::Evaluate(const io::Project& project) {
     result.differences = CompareWithTemplate(skeleton_, drawn.figure);
     if (!result.differences.empty()) {
       result.problem = result.differences.front().message;
-      if (result.differences.size() > 1) result.problem += " (and " + std::to_string(result.differences.size() - 1) + " more)";
+      if (result.differences.size() > 1)
+        result.problem += " (and " + std::to_string(result.differences.size() - 1) + " more)";
       result.problem[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(result.problem[0])));
       continue;
     }
@@ -149,8 +150,8 @@ void Shot::Rerank(const io::Project& project, int first) {
     if (!result.posed) continue;
     Keyframe& key = result.keyframe;
     if (static_cast<int>(k) >= first) {
-      key.pins = project.keyframes[k].pins.empty() ? BonePins(skeleton_.bone_count(), Pin::kFree)
-                                                   : project.keyframes[k].pins;
+      key.pins =
+          project.keyframes[k].pins.empty() ? BonePins(skeleton_.bone_count(), Pin::kFree) : project.keyframes[k].pins;
       const PoseModel model(skeleton_, key.reconstruction, scoring_, previous, prior_.empty() ? nullptr : &prior_);
       Result<PoseSearch> search = PoseSearch::Create(model);
       if (!search) {  // cannot happen for a template that evaluated before; say so rather than keep a stale pose

@@ -20,7 +20,8 @@ std::string TemplateForDrawings(const io::Project& project, const std::vector<co
                           [&](const Skeleton* s) { return s->name == project.template_name; });
   if (own != candidates.end() && TemplateMisfit(**own, whole, names).empty()) return project.template_name;
   std::vector<const Skeleton*> tried = candidates;
-  std::stable_sort(tried.begin(), tried.end(), [](const Skeleton* a, const Skeleton* b) { return TriedBefore(*a, *b); });
+  std::stable_sort(tried.begin(), tried.end(),
+                   [](const Skeleton* a, const Skeleton* b) { return TriedBefore(*a, *b); });
   Result<int> chosen = ChooseTemplate(tried, whole, names);
   return chosen ? tried[*chosen]->name : project.template_name;
 }

@@ -1,7 +1,6 @@
 #include "keysketch/solve/brute_force.h"
 #include "keysketch/core/check.h"
 
-
 namespace keysketch {
 
 SearchResult BruteForceSearch(const PoseModel& model, const BonePins& pins) {
@@ -40,7 +39,8 @@ SearchResult BruteForceSearch(const PoseModel& model, const BonePins& pins) {
     for (uint32_t p = 0; p < count; ++p) {
       if ((p & (uint32_t{1} << b)) != flipped_bit) continue;
       PoseScore s = scores[p];
-      if (pins[b] != Pin::kFree && static_cast<uint32_t>(pins[b]) != (p >> b & 1)) s.penalty -= kPinPenalty;  // this bone's own pin is overridden by the flip
+      if (pins[b] != Pin::kFree && static_cast<uint32_t>(pins[b]) != (p >> b & 1))
+        s.penalty -= kPinPenalty;  // this bone's own pin is overridden by the flip
       if (!set || s.Beats(arg_score)) {
         set = true;
         arg = p;

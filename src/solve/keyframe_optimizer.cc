@@ -14,11 +14,16 @@ namespace keysketch {
 
 const char* TermName(Term term) {
   switch (term) {
-    case Term::kFidelity: return "fidelity (eq. 4)";
-    case Term::kCoherence: return "depth coherence (eq. 5)";
-    case Term::kCoincidence: return "coincidence (eq. 6)";
-    case Term::kDirection: return "bone direction (eq. 7)";
-    case Term::kLength: return "bone length (eq. 8)";
+    case Term::kFidelity:
+      return "fidelity (eq. 4)";
+    case Term::kCoherence:
+      return "depth coherence (eq. 5)";
+    case Term::kCoincidence:
+      return "coincidence (eq. 6)";
+    case Term::kDirection:
+      return "bone direction (eq. 7)";
+    case Term::kLength:
+      return "bone length (eq. 8)";
   }
   return "?";
 }
@@ -69,15 +74,15 @@ namespace opt = optimization;
 struct KeyframeOptimizer::Impl {
   OptimizerOptions options;
   int keyframes = 0, joints = 0, bones = 0, root = 0;
-  std::vector<std::pair<int, int>> bone_joints;        // (parent, child) per bone, parents first
-  std::vector<int> parent_of;                          // per joint: its parent joint, −1 for the root
+  std::vector<std::pair<int, int>> bone_joints;       // (parent, child) per bone, parents first
+  std::vector<int> parent_of;                         // per joint: its parent joint, −1 for the root
   std::vector<std::vector<Eigen::Vector3d>> initial;  // the chosen poses
   // The unknowns (optimization_terms.h), never resized once the problem is built (it points into them): per
   // keyframe 2 per joint (X, Y), then per keyframe 1 per joint (z, relative to the parent; the root's is unused),
   // then one placement c per keyframe.
   std::vector<double> parameters;
   std::vector<double> start;  // where the next solve starts: the last converged solution
-  double length_scale = 1;  // sqrt(w8): eq. 8's weight, read by every BoneTerms, changed per solve
+  double length_scale = 1;    // sqrt(w8): eq. 8's weight, read by every BoneTerms, changed per solve
   std::unique_ptr<ceres::Problem> problem;
   // Every residual block with what it holds: one term, or (kBone) a BoneTerms' eqs. 4, 7 and 8.
   static constexpr int kBone = -1;
@@ -122,8 +127,8 @@ struct KeyframeOptimizer::Impl {
         continue;
       }
       using B = opt::BoneTerms;
-      costs[static_cast<int>(Term::kFidelity)] += 0.5 * (r[B::kFidelity] * r[B::kFidelity] +
-                                                         r[B::kFidelity + 1] * r[B::kFidelity + 1]);
+      costs[static_cast<int>(Term::kFidelity)] +=
+          0.5 * (r[B::kFidelity] * r[B::kFidelity] + r[B::kFidelity + 1] * r[B::kFidelity + 1]);
       costs[static_cast<int>(Term::kDirection)] += 0.5 * r[B::kDirection] * r[B::kDirection];
       costs[static_cast<int>(Term::kLength)] +=
           0.5 * (r[B::kLength] * r[B::kLength] + r[B::kLength + 1] * r[B::kLength + 1] +
@@ -277,9 +282,9 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
   for (int f = 0; f < F; ++f) {
     const Keyframe& key = keyframes[f];
     const Eigen::Vector2d& q = key.joints_px[m.root];
-    m.blocks.emplace_back(problem.AddResidualBlock(MakeCost<opt::FidelityTerm, 2, 2>(
-                                                       numeric, {q.x(), q.y(), key.reconstruction.scale, k4}),
-                                                   nullptr, m.XY(f, m.root)),
+    m.blocks.emplace_back(problem.AddResidualBlock(
+                              MakeCost<opt::FidelityTerm, 2, 2>(numeric, {q.x(), q.y(), key.reconstruction.scale, k4}),
+                              nullptr, m.XY(f, m.root)),
                           static_cast<int>(Term::kFidelity));
   }
   // Eq. 5.
@@ -308,10 +313,9 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
           m.DepthPath(f, j, +1, &path);
           m.DepthPath(f, k, -1, &path);
           path = Cancel(path);
-          m.blocks.emplace_back(
-              problem.AddResidualBlock(MakeDepthCost<opt::CoincidenceTerm>(numeric, path, k6_touch), nullptr,
-                                       Blocks(path)),
-              static_cast<int>(Term::kCoincidence));
+          m.blocks.emplace_back(problem.AddResidualBlock(MakeDepthCost<opt::CoincidenceTerm>(numeric, path, k6_touch),
+                                                         nullptr, Blocks(path)),
+                                static_cast<int>(Term::kCoincidence));
           ++m.size.coincident_in_frame;
         }
         if (w.coincidence > 0 && epsilon_px > 0 && f + 1 < F &&
@@ -345,10 +349,10 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
                                  opt::LengthTerm(key.reconstruction.template_length[b]),
                                  &m.length_scale};
       double* z = m.Z(f, bone.child_joint);
-      m.blocks.emplace_back(problem.AddResidualBlock(MakeCost<opt::BoneTerms, opt::BoneTerms::kResiduals, 2, 2, 1>(
-                                                         numeric, terms),
-                                                     nullptr, m.XY(f, bone.parent_joint), m.XY(f, bone.child_joint), z),
-                            Impl::kBone);
+      m.blocks.emplace_back(
+          problem.AddResidualBlock(MakeCost<opt::BoneTerms, opt::BoneTerms::kResiduals, 2, 2, 1>(numeric, terms),
+                                   nullptr, m.XY(f, bone.parent_joint), m.XY(f, bone.child_joint), z),
+          Impl::kBone);
       if (!has_direction) continue;
       // And a hard stop at the image plane, which the relative depths make a bound on one variable: whatever the
       // other terms pull, no bone turns against its chosen direction.
@@ -411,8 +415,8 @@ OptimizationResult KeyframeOptimizer::Solve(double squashiness) {
   ceres::Solver::Options solver;
   solver.minimizer_type = ceres::TRUST_REGION;
   solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  solver.linear_solver_type = m.size.linear_solver == "DENSE_NORMAL_CHOLESKY" ? ceres::DENSE_NORMAL_CHOLESKY
-                                                                                : ceres::SPARSE_NORMAL_CHOLESKY;
+  solver.linear_solver_type =
+      m.size.linear_solver == "DENSE_NORMAL_CHOLESKY" ? ceres::DENSE_NORMAL_CHOLESKY : ceres::SPARSE_NORMAL_CHOLESKY;
   solver.max_num_iterations = m.options.max_iterations;
   solver.function_tolerance = m.options.function_tolerance;
   solver.num_threads = 1;

@@ -11,8 +11,8 @@ constexpr double kMicroDegreesPerRadian = 180.0 / M_PI * 1e6;
 }  // namespace
 
 bool ScoringOptions::Validate(std::string* error) const {
-  const double values[] = {drawing_error, limit_margin_deg, preferred_weight, balance_weight, coherence_weight,
-                           prior_weight};
+  const double values[] = {drawing_error,  limit_margin_deg, preferred_weight,
+                           balance_weight, coherence_weight, prior_weight};
   for (double v : values) {
     if (!std::isfinite(v) || v < 0) {
       *error = "scoring options must be finite and not negative";
@@ -37,8 +37,10 @@ PoseModel::PoseModel(const Skeleton& skeleton, const Reconstruction& reconstruct
                           options.drawing_error * skeleton.Diameter(reconstruction.length)) {
   tolerance_.drawing_error = options.drawing_error * skeleton.Diameter(reconstruction.length);
   tolerance_.margin = options.limit_margin_deg * M_PI / 180.0;
-  const std::vector<Eigen::Vector3d> vectors = BoneVectors(reconstruction, skeleton, BoneSigns(skeleton.bone_count(), true));
-  for (const Eigen::Vector3d& v : vectors) bone_uncertainty_.push_back(DirectionUncertainty(v, tolerance_.drawing_error));
+  const std::vector<Eigen::Vector3d> vectors =
+      BoneVectors(reconstruction, skeleton, BoneSigns(skeleton.bone_count(), true));
+  for (const Eigen::Vector3d& v : vectors)
+    bone_uncertainty_.push_back(DirectionUncertainty(v, tolerance_.drawing_error));
   tolerance_.bone_uncertainty = &bone_uncertainty_;
   tolerance_.vector_uncertainty = &vector_uncertainty_;
   for (size_t l = 0; l < skeleton.limits.size(); ++l) {

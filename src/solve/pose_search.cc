@@ -201,7 +201,8 @@ void PoseSearch::Outward(Pass* pass) const {
       }
       PoseScore best;
       for (int xp = 0; xp < 2; ++xp) {
-        const PoseScore s = pass->bone[b].psi[xp][x] + pass->bone[parent].outside[xp] + pass->bone[parent].inside[xp] - pass->bone[b].up[xp];
+        const PoseScore s = pass->bone[b].psi[xp][x] + pass->bone[parent].outside[xp] + pass->bone[parent].inside[xp] -
+                            pass->bone[b].up[xp];
         if (xp == 0 || s.Beats(best)) best = s;
       }
       pass->bone[b].outside[x] = best;
@@ -231,7 +232,8 @@ BoneSigns PoseSearch::Decode(const Pass& pass, int fixed_bone, int fixed_state) 
       PoseScore best;
       int best_xp = 0;
       for (int xp = 0; xp < 2; ++xp) {
-        const PoseScore s = pass.bone[child].psi[xp][state[child]] + pass.bone[p].outside[xp] + pass.bone[p].inside[xp] - pass.bone[child].up[xp];
+        const PoseScore s = pass.bone[child].psi[xp][state[child]] + pass.bone[p].outside[xp] +
+                            pass.bone[p].inside[xp] - pass.bone[child].up[xp];
         if (xp == 0 || s.Beats(best)) {
           best = s;
           best_xp = xp;

@@ -46,8 +46,12 @@ Result<Reconstruction> Reconstruct(const Skeleton& skeleton, const std::vector<E
   }
   Reconstruction r;
   switch (options.mode) {
-    case ScaleMode::kGiven: r.scale = options.scale; break;
-    case ScaleMode::kTaylor: r.scale = *std::max_element(ratio.begin(), ratio.end()); break;
+    case ScaleMode::kGiven:
+      r.scale = options.scale;
+      break;
+    case ScaleMode::kTaylor:
+      r.scale = *std::max_element(ratio.begin(), ratio.end());
+      break;
     case ScaleMode::kRobust: {
       std::vector<double> sorted = ratio;
       std::sort(sorted.begin(), sorted.end());
@@ -59,7 +63,8 @@ Result<Reconstruction> Reconstruct(const Skeleton& skeleton, const std::vector<E
   }
   if (!(r.scale > 0 && std::isfinite(r.scale))) return Error{"reconstruct: the drawing has no extent to scale"};
   r.joint_xy.resize(joints_px.size());
-  for (size_t j = 0; j < joints_px.size(); ++j) r.joint_xy[j] = {joints_px[j].x() / r.scale, -joints_px[j].y() / r.scale};
+  for (size_t j = 0; j < joints_px.size(); ++j)
+    r.joint_xy[j] = {joints_px[j].x() / r.scale, -joints_px[j].y() / r.scale};
   r.length.resize(n);
   r.template_length = lengths;
   r.depth_offset.resize(n);

@@ -44,7 +44,8 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
   switch (options.lengths) {
     case LengthSource::kTemplate:
       if (!skeleton.HasRestLengths()) {
-        return Error{"template `" + skeleton.name + "` has no bone lengths: measure them on the drawings "
+        return Error{"template `" + skeleton.name +
+                     "` has no bone lengths: measure them on the drawings "
                      "(longest drawn length, or a rest-pose drawing)"};
       }
       for (const Bone& bone : skeleton.bones) lengths.push_back(bone.rest_length);
@@ -62,8 +63,8 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
       Result<std::vector<Labeling>> rest = EnumerateLabelings(skeleton, *options.rest_drawing, "rest-pose drawing");
       if (!rest) return Error{rest.error()};
       const Figure& figure = *options.rest_drawing;
-      lengths = LengthsFromRestDrawing(skeleton,
-                                       LabeledJoints(figure, (*rest)[ChooseLabeling(skeleton, figure, *rest, nullptr)]));
+      lengths = LengthsFromRestDrawing(
+          skeleton, LabeledJoints(figure, (*rest)[ChooseLabeling(skeleton, figure, *rest, nullptr)]));
       scale = {ScaleMode::kGiven, 1.0};
       break;
     }
@@ -78,8 +79,9 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
   for (size_t k = 0; k < count; ++k) {
     if (k < choices.size() && choices[k].labeling) continue;
     Keyframe& key = keyframes[k];
-    key.labeling = ChoosePlausibleLabeling(skeleton, figures[k], key.labelings, k > 0 ? &keyframes[k - 1].joints_px : nullptr,
-                                           lengths, scale, options.scoring);
+    key.labeling =
+        ChoosePlausibleLabeling(skeleton, figures[k], key.labelings, k > 0 ? &keyframes[k - 1].joints_px : nullptr,
+                                lengths, scale, options.scoring);
     key.joints_px = LabeledJoints(figures[k], key.labelings[key.labeling]);
   }
 

@@ -49,12 +49,11 @@ const std::vector<std::pair<double, double>> kHumanJoints = {
     {478, 500},  // r_knee
     {476, 590},  // r_ankle
 };
-const std::vector<std::pair<int, int>> kHumanBones = {{0, 1}, {1, 2},  {1, 3},   {3, 4},   {4, 5},
-                                                      {1, 6}, {6, 7},  {7, 8},   {0, 9},   {9, 10},
-                                                      {10, 11}, {0, 12}, {12, 13}, {13, 14}};
-const std::vector<std::string> kHumanBoneNames = {"spine",    "neck",    "l_clavicle", "l_upper_arm", "l_forearm",
-                                                  "r_clavicle", "r_upper_arm", "r_forearm", "l_pelvis", "l_thigh",
-                                                  "l_shin",   "r_pelvis", "r_thigh",    "r_shin"};
+const std::vector<std::pair<int, int>> kHumanBones = {{0, 1}, {1, 2}, {1, 3},  {3, 4},   {4, 5},  {1, 6},   {6, 7},
+                                                      {7, 8}, {0, 9}, {9, 10}, {10, 11}, {0, 12}, {12, 13}, {13, 14}};
+const std::vector<std::string> kHumanBoneNames = {"spine",      "neck",        "l_clavicle", "l_upper_arm", "l_forearm",
+                                                  "r_clavicle", "r_upper_arm", "r_forearm",  "l_pelvis",    "l_thigh",
+                                                  "l_shin",     "r_pelvis",    "r_thigh",    "r_shin"};
 
 std::string FigureText(const std::vector<std::pair<double, double>>& joints,
                        const std::vector<std::pair<int, int>>& bones) {
@@ -120,17 +119,17 @@ TEST(CliTest, GoodFigureAsJson) {
 // A stick figure as people draw one by habit (issue 16): arms from the neck, both legs from one hip point, no
 // collar bones; the joints in an order of the drawer's, not a template's.
 std::string StickText(double lean_px = 0) {
-  return FigureText({{300 + lean_px, 60},    // head
-                     {300 + lean_px, 110},   // neck
-                     {300, 230},             // pelvis
-                     {350 + lean_px, 170},   // left elbow (image right)
-                     {372 + lean_px, 232},   // left wrist
-                     {250 + lean_px, 160},   // right elbow
-                     {222 + lean_px, 118},   // right wrist
-                     {330, 320},             // left knee
-                     {334, 410},             // left ankle
-                     {268, 318},             // right knee
-                     {252, 405}},            // right ankle
+  return FigureText({{300 + lean_px, 60},   // head
+                     {300 + lean_px, 110},  // neck
+                     {300, 230},            // pelvis
+                     {350 + lean_px, 170},  // left elbow (image right)
+                     {372 + lean_px, 232},  // left wrist
+                     {250 + lean_px, 160},  // right elbow
+                     {222 + lean_px, 118},  // right wrist
+                     {330, 320},            // left knee
+                     {334, 410},            // left ankle
+                     {268, 318},            // right knee
+                     {252, 405}},           // right ankle
                     {{1, 0}, {2, 1}, {1, 3}, {3, 4}, {1, 5}, {5, 6}, {2, 7}, {7, 8}, {2, 9}, {9, 10}});
 }
 
@@ -258,8 +257,8 @@ TEST(CliTest, Help) {
   EXPECT_THAT(poses.err, IsEmpty());
   EXPECT_THAT(poses.out, HasSubstr("One drawn keyframe"));
   EXPECT_THAT(poses.out, HasSubstr("how many poses pass the joint limits"));
-  for (const char* option : {"figure", "--template", "--scale", "--lengths", "--drawing-error", "--margin", "--pin",
-                             "--json"}) {
+  for (const char* option :
+       {"figure", "--template", "--scale", "--lengths", "--drawing-error", "--margin", "--pin", "--json"}) {
     EXPECT_THAT(poses.out, HasSubstr(option)) << option;
   }
 
@@ -268,8 +267,8 @@ TEST(CliTest, Help) {
   EXPECT_THAT(reconstruct.err, IsEmpty());
   EXPECT_THAT(reconstruct.out, HasSubstr("A sequence of drawn keyframes"));
   EXPECT_THAT(reconstruct.out, HasSubstr("poses file"));
-  for (const char* option : {"figures", "--template", "--scale", "--lengths", "--choices", "--output", "--flips",
-                             "--quiet"}) {
+  for (const char* option :
+       {"figures", "--template", "--scale", "--lengths", "--choices", "--output", "--flips", "--quiet"}) {
     EXPECT_THAT(reconstruct.out, HasSubstr(option)) << option;
   }
 }
@@ -288,16 +287,28 @@ std::vector<BadInput> BadInputs() {
   auto joints = kHumanJoints;
   auto bones = kHumanBones;
   std::vector<BadInput> cases;
-  cases.push_back({"malformed JSON", "malformed.json", "{\"keysketch_figure\": 1,\n \"joints\": [[0, 0],, ]}",
-                   "poses malformed.json", {"malformed.json:2:20: not valid JSON: syntax error"}});
-  cases.push_back({"missing field", "nobones.json", R"({"keysketch_figure": 1, "joints": [[0, 0], [1, 1]]})",
-                   "poses nobones.json", {"nobones.json: /bones: missing"}});
-  cases.push_back({"unknown field", "typo.json", R"({"keysketch_figure": 1, "joints": [], "bone": []})",
-                   "poses typo.json", {"typo.json: /bone: unknown field"}});
+  cases.push_back({"malformed JSON",
+                   "malformed.json",
+                   "{\"keysketch_figure\": 1,\n \"joints\": [[0, 0],, ]}",
+                   "poses malformed.json",
+                   {"malformed.json:2:20: not valid JSON: syntax error"}});
+  cases.push_back({"missing field",
+                   "nobones.json",
+                   R"({"keysketch_figure": 1, "joints": [[0, 0], [1, 1]]})",
+                   "poses nobones.json",
+                   {"nobones.json: /bones: missing"}});
+  cases.push_back({"unknown field",
+                   "typo.json",
+                   R"({"keysketch_figure": 1, "joints": [], "bone": []})",
+                   "poses typo.json",
+                   {"typo.json: /bone: unknown field"}});
   {
     std::string text = HumanText();
     text.replace(text.find("555"), 3, "1e999");
-    cases.push_back({"non-finite number", "infinite.json", text, "poses infinite.json",
+    cases.push_back({"non-finite number",
+                     "infinite.json",
+                     text,
+                     "poses infinite.json",
                      {"infinite.json:", ": number 1e999 is out of range (not a finite number)"}});
   }
   {
@@ -308,25 +319,37 @@ std::vector<BadInput> BadInputs() {
   {
     auto j = joints;
     j[8] = j[5];
-    cases.push_back({"duplicate joint", "duplicate.json", FigureText(j, bones), "poses duplicate.json",
+    cases.push_back({"duplicate joint",
+                     "duplicate.json",
+                     FigureText(j, bones),
+                     "poses duplicate.json",
                      {"duplicate.json: /joints/8: duplicate of joint 5 at (555.0, 400.0)"}});
   }
   {
     auto b = bones;
     b[4] = {5, 5};
-    cases.push_back({"zero-length bone", "zero.json", FigureText(joints, b), "poses zero.json",
+    cases.push_back({"zero-length bone",
+                     "zero.json",
+                     FigureText(joints, b),
+                     "poses zero.json",
                      {"zero.json: /bones/4: zero-length bone: it joins joint 5 to itself"}});
   }
   {
     auto b = bones;
     b[4] = {4, 1};  // l_elbow to the neck instead of to l_wrist: a loop neck, l_shoulder, l_elbow
-    cases.push_back({"cycle", "cycle.json", FigureText(joints, b), "poses cycle.json",
+    cases.push_back({"cycle",
+                     "cycle.json",
+                     FigureText(joints, b),
+                     "poses cycle.json",
                      {"cycle.json: /bones/4: bone 4-1 closes a cycle; a stick figure is a tree"}});
   }
   {
     auto b = bones;
     b.erase(b.begin() + 8);  // no l_pelvis: the left leg apart
-    cases.push_back({"two pieces", "pieces.json", FigureText(joints, b), "poses pieces.json",
+    cases.push_back({"two pieces",
+                     "pieces.json",
+                     FigureText(joints, b),
+                     "poses pieces.json",
                      {"pieces.json: /bones: the figure is in 2 separate pieces; every joint must be joined"}});
   }
   {
@@ -335,10 +358,16 @@ std::vector<BadInput> BadInputs() {
     j.resize(13);
     auto b = bones;
     b.resize(12);
-    cases.push_back({"13 joints", "thirteen.json", FigureText(j, b), "poses -t human thirteen.json",
+    cases.push_back({"13 joints",
+                     "thirteen.json",
+                     FigureText(j, b),
+                     "poses -t human thirteen.json",
                      {"thirteen.json: found 13 joints, template `human` has 15"}});
     // With the template chosen from the drawing: none fits, and the closest says where the drawing differs.
-    cases.push_back({"13 joints, template auto", "thirteen.json", FigureText(j, b), "poses thirteen.json",
+    cases.push_back({"13 joints, template auto",
+                     "thirteen.json",
+                     FigureText(j, b),
+                     "poses thirteen.json",
                      {"the drawings fit none of the templates (human, quadruped, stick); the closest, `human`: "
                       "thirteen.json: the limb ending in the ankle has 1 joint; template `human`'s has 3: hip, knee "
                       "and ankle"}});
@@ -347,53 +376,85 @@ std::vector<BadInput> BadInputs() {
     // 15 joints in one chain: a tree, but not the human's.
     std::vector<std::pair<int, int>> chain;
     for (int i = 0; i < 14; ++i) chain.emplace_back(i, i + 1);
-    cases.push_back({"no template match", "chain.json", FigureText(joints, chain), "poses -t human chain.json",
+    cases.push_back({"no template match",
+                     "chain.json",
+                     FigureText(joints, chain),
+                     "poses -t human chain.json",
                      {"chain.json: its bones do not match template `human`"}});
-    cases.push_back({"no template match, template auto", "chain.json", FigureText(joints, chain), "poses chain.json",
+    cases.push_back({"no template match, template auto",
+                     "chain.json",
+                     FigureText(joints, chain),
+                     "poses chain.json",
                      {"the closest, `human`: chain.json: the figure does not branch yet"}});
   }
   cases.push_back({"file that does not exist", "", "", "poses absent.json", {"absent.json: cannot open the file"}});
   cases.push_back({"folder", "", "", "poses .", {".: is a folder, not a file"}});
-  cases.push_back({"unknown template name", "", "", "poses -t robot stand.json",
+  cases.push_back({"unknown template name",
+                   "",
+                   "",
+                   "poses -t robot stand.json",
                    {std::string("unknown template 'robot' (no ") + KEYSKETCH_TEMPLATE_DIR + "/robot.json)"}});
   {
     json human = json::parse(ReadText(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.json"));
     human["colour"] = "red";
-    cases.push_back({"template file with an unknown field", "colour.json", human.dump(1),
-                     "poses -t colour.json stand.json", {"colour.json: /colour: unknown field"}});
+    cases.push_back({"template file with an unknown field",
+                     "colour.json",
+                     human.dump(1),
+                     "poses -t colour.json stand.json",
+                     {"colour.json: /colour: unknown field"}});
   }
-  cases.push_back({"bad --scale", "", "", "poses stand.json --scale big",
+  cases.push_back({"bad --scale",
+                   "",
+                   "",
+                   "poses stand.json --scale big",
                    {"--scale: 'big' is not auto, taylor, robust or a positive number"}});
   cases.push_back({"zero --scale", "", "", "poses stand.json --scale 0", {"--scale: '0'"}});
-  cases.push_back({"bad --pin direction", "", "", "poses stand.json --pin l_forearm=up",
+  cases.push_back({"bad --pin direction",
+                   "",
+                   "",
+                   "poses stand.json --pin l_forearm=up",
                    {"--pin 'l_forearm=up': expected BONE=toward or BONE=away with a bone of template `human`"}});
-  cases.push_back({"bad --pin bone", "", "", "poses stand.json --pin l_arm=toward",
-                   {"--pin 'l_arm=toward'"}});
-  cases.push_back({"bad --lengths file", "", "", "poses stand.json --lengths rest.json",
+  cases.push_back({"bad --pin bone", "", "", "poses stand.json --pin l_arm=toward", {"--pin 'l_arm=toward'"}});
+  cases.push_back({"bad --lengths file",
+                   "",
+                   "",
+                   "poses stand.json --lengths rest.json",
                    {"--lengths: rest.json: cannot open the file"}});
-  cases.push_back({"--margin out of range", "", "", "poses stand.json --margin 100",
-                   {"--margin", "(see keysketch poses --help)"}});
+  cases.push_back(
+      {"--margin out of range", "", "", "poses stand.json --margin 100", {"--margin", "(see keysketch poses --help)"}});
   cases.push_back({"no figure", "", "", "poses", {"figure is required"}});
   cases.push_back({"no subcommand", "", "", "", {"A subcommand is required"}});
   // Issue 13, items 5-7: numbers out of range, keys given twice, and what a message may quote.
   {
     std::string text = HumanText();
     text.replace(text.find("555.0"), 5, "1e308");
-    cases.push_back({"drawn coordinate out of range", "far.json", text, "poses far.json",
+    cases.push_back({"drawn coordinate out of range",
+                     "far.json",
+                     text,
+                     "poses far.json",
                      {"far.json: /joints/5/0: 1e+308 is out of range: a drawn coordinate (pixels) is at most 1e+08"}});
   }
   {
     json human = json::parse(ReadText(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.json"));
     human["bones"][3]["length"] = 1e308;
-    cases.push_back({"template bone length out of range", "long.json", human.dump(1), "poses -t long.json stand.json",
+    cases.push_back({"template bone length out of range",
+                     "long.json",
+                     human.dump(1),
+                     "poses -t long.json stand.json",
                      {"long.json: /bones/3/length: length 1e+308 is out of range: bone lengths are 1e-06 to 1e+06"}});
   }
-  cases.push_back({"--scale out of range", "", "", "poses stand.json --scale 1e-300",
+  cases.push_back({"--scale out of range",
+                   "",
+                   "",
+                   "poses stand.json --scale 1e-300",
                    {"--scale: 1e-300 pixels per template unit is out of range (1e-06 to 1e+12)"}});
-  cases.push_back({"key given twice", "twice.json",
+  cases.push_back({"key given twice",
+                   "twice.json",
                    "{\"keysketch_figure\": 1,\n \"joints\": [],\n  \"joints\": [[0, 0]], \"bones\": []}",
-                   "poses twice.json", {"twice.json:3:3: key \"joints\" appears twice in one object"}});
-  cases.push_back({"pin given twice", "pins.json",
+                   "poses twice.json",
+                   {"twice.json:3:3: key \"joints\" appears twice in one object"}});
+  cases.push_back({"pin given twice",
+                   "pins.json",
                    R"({"keysketch_choices": 1, "keyframes": [{"keyframe": 0, "pins": {"neck": "away", )"
                    R"("neck": "toward"}}]})",
                    "reconstruct stand.json --choices pins.json",
@@ -402,12 +463,19 @@ std::vector<BadInput> BadInputs() {
     // A number of a million digits: the message quotes 60 characters of it.
     std::string text = HumanText();
     text.replace(text.find("555"), 3, "1" + std::string(1'000'000, '0'));
-    cases.push_back({"a million digits", "digits.json", text, "poses digits.json",
+    cases.push_back({"a million digits",
+                     "digits.json",
+                     text,
+                     "poses digits.json",
                      {": number 1" + std::string(59, '0') + "… is out of range (not a finite number)"}});
   }
-  cases.push_back({"bad figure in a sequence", "nobones.json", R"({"keysketch_figure": 1, "joints": []})",
-                   "reconstruct nobones.json", {"nobones.json: /bones: missing"}});
-  cases.push_back({"bad choices file", "choices.json",
+  cases.push_back({"bad figure in a sequence",
+                   "nobones.json",
+                   R"({"keysketch_figure": 1, "joints": []})",
+                   "reconstruct nobones.json",
+                   {"nobones.json: /bones: missing"}});
+  cases.push_back({"bad choices file",
+                   "choices.json",
                    R"({"keysketch_choices": 1, "keyframes": [{"keyframe": 0, "pins": {"neck": "up"}}]})",
                    "reconstruct stand.json --choices choices.json",
                    {"choices.json: /keyframes/0/pins/neck: expected \"toward\" or \"away\", not \"up\""}});
@@ -458,8 +526,9 @@ TEST(CliTest, ReconstructWritesOneKeyframePerFigure) {
   dir.Write("a.json", HumanText());
   dir.Write("b.json", RaisedArmText());
   dir.Write("c.json", HumanText());
-  dir.Write("choices.json",
-            R"({"keysketch_choices": 1, "template": "human", "keyframes": [{"keyframe": 1, "pins": {"neck": "away"}}]})");
+  dir.Write(
+      "choices.json",
+      R"({"keysketch_choices": 1, "template": "human", "keyframes": [{"keyframe": 1, "pins": {"neck": "away"}}]})");
   const Output o = Keysketch(dir, "reconstruct a.json b.json c.json --choices choices.json -o out.json");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_THAT(o.err, IsEmpty());
@@ -569,9 +638,9 @@ TEST(CliTest, FailedWriteKeepsTheOldFile) {
   testing::TempDir dir;
   dir.Write("a.json", HumanText());
   dir.Write("out.json", "old");
-  ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o out.json",
-                               "bash -c 'trap \"\" XFSZ; ulimit -f 1; exec \"$0\" \"$@\"'"),
-                     {"out.json: cannot write the file (File too large)"});
+  ExpectOneLineError(
+      Keysketch(dir, "reconstruct -q a.json -o out.json", "bash -c 'trap \"\" XFSZ; ulimit -f 1; exec \"$0\" \"$@\"'"),
+      {"out.json: cannot write the file (File too large)"});
   EXPECT_EQ(ReadText(dir / "out.json"), "old");
   EXPECT_EQ(Listing(dir), (std::vector<std::string>{"a.json", "out.json"}));
 }
@@ -589,8 +658,8 @@ TEST(CliTest, LinkPlantedAtTheOldTemporaryNameIsNotFollowed) {
   EXPECT_EQ(ReadText(dir / "victim.txt"), "precious");
   EXPECT_EQ(json::parse(ReadText(dir / "out.json"))["keyframes"].size(), 1u);
   EXPECT_TRUE(fs::is_symlink(dir / "out.json.tmp"));
-  EXPECT_EQ(Listing(dir), (std::vector<std::string>{".out.json.tmp", "a.json", "out.json", "out.json.tmp",
-                                                    "victim.txt"}));
+  EXPECT_EQ(Listing(dir),
+            (std::vector<std::string>{".out.json.tmp", "a.json", "out.json", "out.json.tmp", "victim.txt"}));
 }
 
 // The temporary is made 0600; the file written gets the old file's permissions, or a new file's under the umask.
@@ -658,8 +727,8 @@ TEST(CliTest, DevicesAndPipesAreRefusedUnread) {
 TEST(CliTest, WriteErrorsOnStandardOutputAreReported) {
   testing::TempDir dir;
   dir.Write("a.json", HumanText());
-  for (const std::string command : {"reconstruct a.json -o -", "reconstruct a.json -o out.json", "poses a.json",
-                                     "poses --json a.json"}) {
+  for (const std::string command :
+       {"reconstruct a.json -o -", "reconstruct a.json -o out.json", "poses a.json", "poses --json a.json"}) {
     SCOPED_TRACE(command);
     const Output full = Keysketch(dir, command + " >/dev/full");
     EXPECT_EQ(full.exit_code, 2);

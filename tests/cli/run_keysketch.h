@@ -42,9 +42,9 @@ inline std::string ReadText(const std::string& path) {
 // `wrapper` goes before the program, e.g. "timeout 20" for a run that must not block.
 inline Output Keysketch(const testing::TempDir& dir, const std::string& args, const std::string& wrapper = "") {
   const std::string err_file = dir / ".stderr";
-  const std::string command = "cd " + Quoted(dir.path().string()) + " && KEYSKETCH_TEMPLATES=" +
-                              Quoted(KEYSKETCH_TEMPLATE_DIR) + " " + wrapper + (wrapper.empty() ? "" : " ") +
-                              Quoted(KEYSKETCH_CLI) + " " + args + " 2>" + Quoted(err_file);
+  const std::string command =
+      "cd " + Quoted(dir.path().string()) + " && KEYSKETCH_TEMPLATES=" + Quoted(KEYSKETCH_TEMPLATE_DIR) + " " +
+      wrapper + (wrapper.empty() ? "" : " ") + Quoted(KEYSKETCH_CLI) + " " + args + " 2>" + Quoted(err_file);
   Output result;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) {

@@ -15,8 +15,8 @@
 
 #include "keysketch/io/figure_file.h"
 #include "run_keysketch.h"
-#include "scan_pages.h"
 #include "scan/scan_accuracy_common.h"
+#include "scan_pages.h"
 #include "synthetic.h"
 #include "temp_dir.h"
 
@@ -86,7 +86,8 @@ PngCheck CheckPng(const std::string& png) {
                  static_cast<uLong>(idat.size())) != Z_OK) {
     return r.why = "IDAT does not inflate", r;
   }
-  if (got != expected) return r.why = "IDAT inflates to " + std::to_string(got) + " bytes, not " + std::to_string(expected), r;
+  if (got != expected)
+    return r.why = "IDAT inflates to " + std::to_string(got) + " bytes, not " + std::to_string(expected), r;
   r.whole = true;
   return r;
 }
@@ -112,8 +113,8 @@ std::string GreyPng(std::uint32_t width, std::uint32_t height, Ink ink) {
   auto chunk = [&](const std::string& type, const std::string& data) {
     const std::string body = type + data;
     return be32(static_cast<std::uint32_t>(data.size())) + body +
-           be32(static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()),
-                                                 static_cast<uInt>(body.size()))));
+           be32(static_cast<std::uint32_t>(
+               crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
   };
   std::string rows;
   for (std::uint32_t y = 0; y < height; ++y) {
@@ -143,9 +144,17 @@ std::string WideInkPng() {
 TEST(ScanCli, AStickFigurePageIsReadWithTheStickTemplate) {
   const Skeleton stick = testing::LoadBundled("stick");
   Figure figure;  // stick's joint order; its left on the image's right, 5 px to the drawing's 1
-  for (auto [x, y] : std::vector<std::pair<double, double>>{{300, 230}, {300, 110}, {300, 50},  {352, 168},
-                                                           {380, 232}, {248, 160}, {214, 112}, {332, 322},
-                                                           {338, 414}, {266, 320}, {248, 410}}) {
+  for (auto [x, y] : std::vector<std::pair<double, double>>{{300, 230},
+                                                            {300, 110},
+                                                            {300, 50},
+                                                            {352, 168},
+                                                            {380, 232},
+                                                            {248, 160},
+                                                            {214, 112},
+                                                            {332, 322},
+                                                            {338, 414},
+                                                            {266, 320},
+                                                            {248, 410}}) {
     figure.joints_px.emplace_back(1240 + 5 * (x - 300), 1754 + 5 * (y - 230));
   }
   for (const Bone& bone : stick.bones) figure.bones.emplace_back(bone.parent_joint, bone.child_joint);
@@ -322,7 +331,8 @@ TEST(ScanCli, EachBadInputHasItsOneLineError) {
   EXPECT_FALSE(std::filesystem::exists(dir / "found.png"));  // nothing decoded, nothing drawn, none claimed
   // A JPEG header claiming 60000 × 60000 pixels, then the end marker.
   dir.Write("huge.jpg", std::string("\xFF\xD8\xFF\xC0\x00\x11\x08\xEA\x60\xEA\x60\x03\x01\x22\x00\x02\x11\x01\x03"
-                                    "\x11\x01\xFF\xD9", 23));
+                                    "\x11\x01\xFF\xD9",
+                                    23));
   ExpectOneLineError(Keysketch(dir, "scan huge.jpg"),
                      {"huge.jpg: the image is 60000 × 60000 = 3600000000 pixels, over the limit of 100000000; "
                       "--max-pixels raises it"});
@@ -338,8 +348,9 @@ TEST(ScanCli, InkWiderThan4096PixelsGivesItsOneLineError) {
   const std::string png = WideInkPng();
   ASSERT_LT(png.size(), 20'000u);
   dir.Write("wide.png", png);
-  const std::vector<std::string> says = {"wide.png: (x 386–5615, y 386–415 px): found 14 joint regions, template "
-                                         "`human` has 15"};
+  const std::vector<std::string> says = {
+      "wide.png: (x 386–5615, y 386–415 px): found 14 joint regions, template "
+      "`human` has 15"};
   ExpectOneLineError(Keysketch(dir, "scan wide.png -o fig.json"), says);
   EXPECT_FALSE(std::filesystem::exists(dir / "fig.json"));
   ExpectOneLineError(Keysketch(dir, "reconstruct wide.png -q -o poses.json"), says);
@@ -372,7 +383,8 @@ TEST(ScanCli, MaxPixelsAtAndOverTheLimit) {
 TEST(ScanCli, ReconstructReadsImagesAsKeyframes) {
   testing::TempDir dir;
   const std::string options = " --scale 300 --no-optimize -q";
-  const Output scanned = Keysketch(dir, "reconstruct " + Quoted(kScans + "sheet-of-six.jpg") + options + " -o scanned.json");
+  const Output scanned =
+      Keysketch(dir, "reconstruct " + Quoted(kScans + "sheet-of-six.jpg") + options + " -o scanned.json");
   ASSERT_EQ(scanned.exit_code, 0) << scanned.err;
   std::string truths;
   for (int k = 1; k <= 6; ++k) truths += " " + Quoted(kScans + "sheet-of-six.truth-" + std::to_string(k) + ".json");

@@ -43,7 +43,8 @@ std::vector<std::vector<Eigen::Vector3d>> JumpingJack(const Skeleton& human, Len
   std::vector<Figure> figures;
   std::vector<std::string> sources;
   for (int k = 1; k <= 8; ++k) {
-    const std::string path = std::string(KEYSKETCH_SOURCE_DIR) + "/examples/jumping-jacks/0" + std::to_string(k) + ".json";
+    const std::string path =
+        std::string(KEYSKETCH_SOURCE_DIR) + "/examples/jumping-jacks/0" + std::to_string(k) + ".json";
     Result<Figure> f = io::ReadFigure(path);
     if (!f) Die(f.error());
     figures.push_back(*f);

@@ -15,8 +15,8 @@ namespace {
 double Integral(const SphericalDensity& d) {
   double total = 0;
   for (int p = 0; p < d.polar_bins; ++p) {
-    const double area = (std::cos(p * M_PI / d.polar_bins) - std::cos((p + 1) * M_PI / d.polar_bins)) *
-                        (2 * M_PI / d.azimuth_bins);
+    const double area =
+        (std::cos(p * M_PI / d.polar_bins) - std::cos((p + 1) * M_PI / d.polar_bins)) * (2 * M_PI / d.azimuth_bins);
     for (int a = 0; a < d.azimuth_bins; ++a) total += std::exp(d.log_density[p * d.azimuth_bins + a]) * area;
   }
   return total;

@@ -53,16 +53,20 @@ std::vector<Eigen::Vector3d> SamplePose(const Skeleton& skeleton, std::mt19937* 
     }
     if (stuck) continue;
     std::vector<Eigen::Vector3d> joints(skeleton.joint_count(), Eigen::Vector3d::Zero());
-    for (const Bone& bone : skeleton.bones) joints[bone.child_joint] = joints[bone.parent_joint] + bones[&bone - skeleton.bones.data()];
+    for (const Bone& bone : skeleton.bones)
+      joints[bone.child_joint] = joints[bone.parent_joint] + bones[&bone - skeleton.bones.data()];
     return joints;
   }
 }
 
-double AngleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+double AngleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
 
 // What a limit of `stick` measures (radians): an angle limit's angle, a hinge's unsigned flexion.
 double Measure(const Skeleton& stick, const JointLimit& limit, const std::vector<Eigen::Vector3d>& bones) {
-  if (limit.type == LimitType::kAngle) return AngleBetween(VectorOf(limit.angle.a, bones), VectorOf(limit.angle.b, bones));
+  if (limit.type == LimitType::kAngle)
+    return AngleBetween(VectorOf(limit.angle.a, bones), VectorOf(limit.angle.b, bones));
   EXPECT_EQ(limit.type, LimitType::kHinge) << limit.name;
   EXPECT_LT(limit.hinge.frame, 0) << limit.name << ": the stick figure's frames do not fix a bend axis";
   return AngleBetween(bones[stick.bones[limit.hinge.bone].parent_bone], bones[limit.hinge.bone]);

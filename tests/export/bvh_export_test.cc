@@ -87,7 +87,8 @@ TEST(BvhExportTest, VaryingBoneLengthsRoundTripExactly) {
     auto joints = testing::RandomStandingHuman(s, &random, 2.0);
     std::vector<Eigen::Vector3d> stretched = joints;
     for (const Bone& b : s.bones) {
-      stretched[b.child_joint] = stretched[b.parent_joint] + stretch(random) * (joints[b.child_joint] - joints[b.parent_joint]);
+      stretched[b.child_joint] =
+          stretched[b.parent_joint] + stretch(random) * (joints[b.child_joint] - joints[b.parent_joint]);
     }
     keys.push_back(stretched);
   }

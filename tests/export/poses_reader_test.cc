@@ -14,8 +14,9 @@ namespace {
 class PosesReaderTest : public ::testing::Test {
  protected:
   std::string Write(const nlohmann::json& j) {
-    const std::string path = (std::filesystem::temp_directory_path() /
-                              ("poses_reader_test_" + std::to_string(::getpid()) + ".json")).string();
+    const std::string path =
+        (std::filesystem::temp_directory_path() / ("poses_reader_test_" + std::to_string(::getpid()) + ".json"))
+            .string();
     std::ofstream(path) << j.dump();
     paths_.push_back(path);
     return path;

@@ -56,17 +56,32 @@ TEST(RestPoseTest, BadBlocksAreRefusedWithTheirPlace) {
     const char* message;
   };
   const std::vector<Case> cases = {
-      {"unknown bone", [](auto& j) { j["rest_pose"]["directions"]["tail"] = {0, 1, 0}; },
+      {"unknown bone",
+       [](auto& j) {
+         j["rest_pose"]["directions"]["tail"] = {0, 1, 0};
+       },
        "t.json: /rest_pose/directions/tail: unknown bone 'tail'"},
       {"missing bone", [](auto& j) { j["rest_pose"]["directions"].erase("neck"); },
        "t.json: /rest_pose/directions: missing bone 'neck'"},
-      {"zero direction", [](auto& j) { j["rest_pose"]["directions"]["neck"] = {0, 0, 0}; },
+      {"zero direction",
+       [](auto& j) {
+         j["rest_pose"]["directions"]["neck"] = {0, 0, 0};
+       },
        "t.json: /rest_pose/directions/neck: must be a non-zero finite direction"},
-      {"two numbers", [](auto& j) { j["rest_pose"]["directions"]["neck"] = {0, 1}; },
+      {"two numbers",
+       [](auto& j) {
+         j["rest_pose"]["directions"]["neck"] = {0, 1};
+       },
        "t.json: /rest_pose/directions/neck: expected 3 numbers"},
-      {"axis along the bone", [](auto& j) { j["rest_pose"]["bend_axes"]["l_forearm"] = {1, 0.1, 0}; },
+      {"axis along the bone",
+       [](auto& j) {
+         j["rest_pose"]["bend_axes"]["l_forearm"] = {1, 0.1, 0};
+       },
        "t.json: /rest_pose/bend_axes/l_forearm: within 10 degrees of the rest direction of 'l_forearm'"},
-      {"axis on a root bone", [](auto& j) { j["rest_pose"]["bend_axes"]["spine"] = {1, 0, 0}; },
+      {"axis on a root bone",
+       [](auto& j) {
+         j["rest_pose"]["bend_axes"]["spine"] = {1, 0, 0};
+       },
        "t.json: /rest_pose/bend_axes/spine: a bend axis needs a bone with a parent bone"},
       {"typo", [](auto& j) { j["rest_pose"]["direction"] = nlohmann::json::object(); }, "direction"},
       {"no directions", [](auto& j) { j["rest_pose"].erase("directions"); }, "directions"},

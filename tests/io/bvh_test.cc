@@ -19,37 +19,37 @@ const char* const kMocapDir = KEYSKETCH_SHARED_DATA_DIR "/mocap";
 // Two children of one root with the same joint angles but different rotation orders. Line numbers matter to the
 // malformed-input tests below; they are noted on the right.
 const std::string kTiny =
-    "HIERARCHY\n"                                                                        // 1
-    "ROOT hips\n"                                                                        // 2
-    "{\n"                                                                                // 3
-    "\tOFFSET 0 0 0\n"                                                                   // 4
-    "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"          // 5
-    "\tJOINT zxy\n"                                                                      // 6
-    "\t{\n"                                                                              // 7
-    "\t\tOFFSET 1 0 0\n"                                                                 // 8
-    "\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n"                                     // 9
-    "\t\tEnd Site\n"                                                                     // 10
-    "\t\t{\n"                                                                            // 11
-    "\t\t\tOFFSET 0 1 0\n"                                                               // 12
-    "\t\t}\n"                                                                            // 13
-    "\t}\n"                                                                              // 14
-    "\tJOINT xyz\n"                                                                      // 15
-    "\t{\n"                                                                              // 16
-    "\t\tOFFSET -1 0 0\n"                                                                // 17
-    "\t\tCHANNELS 3 Xrotation Yrotation Zrotation\n"                                     // 18
-    "\t\tEnd Site\n"                                                                     // 19
-    "\t\t{\n"                                                                            // 20
-    "\t\t\tOFFSET 0 1 0\n"                                                               // 21
-    "\t\t}\n"                                                                            // 22
-    "\t}\n"                                                                              // 23
-    "}\n"                                                                                // 24
-    "MOTION\n"                                                                           // 25
-    "Frames: 4\n"                                                                        // 26
-    "Frame Time: 0.5\n"                                                                  // 27
-    "10 20 30 0 0 0 0 0 0 0 0 0\n"                                                       // 28: root moved only
-    "0 0 0 0 0 0 90 90 0 90 0 90\n"                                                      // 29: X=90, Z=90 on both
-    "0 0 0 0 0 30 0 0 0 0 0 0\n"                                                         // 30: root Y=30
-    "0 0 0 90 0 0 0 90 0 0 0 0\n";                                                       // 31: root Z=90, zxy X=90
+    "HIERARCHY\n"                                                                 // 1
+    "ROOT hips\n"                                                                 // 2
+    "{\n"                                                                         // 3
+    "\tOFFSET 0 0 0\n"                                                            // 4
+    "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"  // 5
+    "\tJOINT zxy\n"                                                               // 6
+    "\t{\n"                                                                       // 7
+    "\t\tOFFSET 1 0 0\n"                                                          // 8
+    "\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n"                              // 9
+    "\t\tEnd Site\n"                                                              // 10
+    "\t\t{\n"                                                                     // 11
+    "\t\t\tOFFSET 0 1 0\n"                                                        // 12
+    "\t\t}\n"                                                                     // 13
+    "\t}\n"                                                                       // 14
+    "\tJOINT xyz\n"                                                               // 15
+    "\t{\n"                                                                       // 16
+    "\t\tOFFSET -1 0 0\n"                                                         // 17
+    "\t\tCHANNELS 3 Xrotation Yrotation Zrotation\n"                              // 18
+    "\t\tEnd Site\n"                                                              // 19
+    "\t\t{\n"                                                                     // 20
+    "\t\t\tOFFSET 0 1 0\n"                                                        // 21
+    "\t\t}\n"                                                                     // 22
+    "\t}\n"                                                                       // 23
+    "}\n"                                                                         // 24
+    "MOTION\n"                                                                    // 25
+    "Frames: 4\n"                                                                 // 26
+    "Frame Time: 0.5\n"                                                           // 27
+    "10 20 30 0 0 0 0 0 0 0 0 0\n"                                                // 28: root moved only
+    "0 0 0 0 0 0 90 90 0 90 0 90\n"                                               // 29: X=90, Z=90 on both
+    "0 0 0 0 0 30 0 0 0 0 0 0\n"                                                  // 30: root Y=30
+    "0 0 0 90 0 0 0 90 0 0 0 0\n";                                                // 31: root Z=90, zxy X=90
 
 enum TinyJoint { kHips, kZxy, kZxyEnd, kXyz, kXyzEnd };
 
@@ -71,8 +71,8 @@ std::string WithCrlf(const std::string& text) {
 }
 
 void ExpectNear(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, const std::string& what) {
-  EXPECT_LT((actual - expected).norm(), 1e-12) << what << ": got " << actual.transpose() << ", expected "
-                                               << expected.transpose();
+  EXPECT_LT((actual - expected).norm(), 1e-12)
+      << what << ": got " << actual.transpose() << ", expected " << expected.transpose();
 }
 
 void ExpectSameClip(const BvhClip& a, const BvhClip& b) {
@@ -216,10 +216,10 @@ TEST(WriteBvh, WritesChannelsOfAClipWhoseColumnsAreNotInFileOrder) {
   // Built by hand: the child's channels sit in columns 0–2, the root's in 3–5.
   BvhClip clip;
   clip.frame_time_s = 0.25;
-  clip.joints.push_back({"root", -1, {0, 0, 0},
-                         {BvhChannel::kXposition, BvhChannel::kYposition, BvhChannel::kZposition}, 3, false});
-  clip.joints.push_back({"child", 0, {0, 1, 0},
-                         {BvhChannel::kXrotation, BvhChannel::kYrotation, BvhChannel::kZrotation}, 0, false});
+  clip.joints.push_back(
+      {"root", -1, {0, 0, 0}, {BvhChannel::kXposition, BvhChannel::kYposition, BvhChannel::kZposition}, 3, false});
+  clip.joints.push_back(
+      {"child", 0, {0, 1, 0}, {BvhChannel::kXrotation, BvhChannel::kYrotation, BvhChannel::kZrotation}, 0, false});
   clip.joints.push_back({"child_end", 1, {0, 1, 0}, {}, 0, true});
   clip.motion.resize(1, 6);
   clip.motion << 90, 0, 0, 4, 5, 6;
@@ -264,8 +264,7 @@ std::vector<Malformed> MalformedCases() {
       {"only whitespace", " \n\t\r\n\n", "bad.bvh:1: empty file"},
       {"no HIERARCHY", Replace(kTiny, "HIERARCHY", "HIERARCH"),
        "bad.bvh:1: expected HIERARCHY at the start, found 'HIERARCH'"},
-      {"no ROOT", Replace(kTiny, "ROOT hips", "JOINT hips"),
-       "bad.bvh:2: expected ROOT after HIERARCHY, found 'JOINT'"},
+      {"no ROOT", Replace(kTiny, "ROOT hips", "JOINT hips"), "bad.bvh:2: expected ROOT after HIERARCHY, found 'JOINT'"},
       {"missing '{'", without_line(7), "bad.bvh:7: expected '{' after JOINT zxy, found 'OFFSET'"},
       {"missing '}'", without_line(23),
        "bad.bvh:24: expected JOINT, End Site or '}' in ROOT hips, found 'MOTION' (missing '}'?)"},
@@ -394,9 +393,15 @@ TEST(ParseBvh, SurvivesTruncationAndCorruption) {
     for (int e = 0; e < edits; ++e) {
       const size_t at = random() % text.size();
       switch (random() % 3) {
-        case 0: text[at] = alphabet[random() % alphabet.size()]; break;
-        case 1: text.erase(at, 1 + random() % 8); break;
-        default: text.insert(at, 1, alphabet[random() % alphabet.size()]); break;
+        case 0:
+          text[at] = alphabet[random() % alphabet.size()];
+          break;
+        case 1:
+          text.erase(at, 1 + random() % 8);
+          break;
+        default:
+          text.insert(at, 1, alphabet[random() % alphabet.size()]);
+          break;
       }
       if (text.empty()) text = "x";
     }
@@ -412,8 +417,8 @@ TEST(ParseBvh, SurvivesTruncationAndCorruption) {
 // ---- The shared motion capture (README in the shared data folder).
 
 struct ClipFacts {
-  int joints;      // ROOT and JOINT entries.
-  int end_sites;   // End Site entries (BvhClip::joints holds both).
+  int joints;     // ROOT and JOINT entries.
+  int end_sites;  // End Site entries (BvhClip::joints holds both).
   int frames;
   double fps;
 };
@@ -466,7 +471,7 @@ std::vector<std::string> SharedClips() {  // Relative to kMocapDir, sorted.
 }
 
 #define SKIP_WITHOUT_SHARED_MOCAP()                                                                           \
-  if (!std::filesystem::is_directory(kMocapDir)) {                                                           \
+  if (!std::filesystem::is_directory(kMocapDir)) {                                                            \
     GTEST_SKIP() << "shared motion capture not found at " << kMocapDir << " (set KEYSKETCH_SHARED_DATA_DIR)"; \
   }
 

@@ -41,7 +41,8 @@ std::string ErrorOf(const std::string& text, int keyframes = 2) {
 TEST(ChoicesFileTest, ValidFileGivesTheRightPins) {
   const std::string text = ChoicesText(R"([
       {"keyframe": 1, "pins": {"l_forearm": "toward", "r_shin": "away"}},
-      {"keyframe": 0, "labels": )" + HumanLabels() + "}]");
+      {"keyframe": 0, "labels": )" + HumanLabels() +
+                                       "}]");
   Result<std::vector<KeyframeChoice>> choices = ParseChoices(text, "c.json", Human(), 3);
   ASSERT_TRUE(choices.ok()) << choices.error();
   ASSERT_EQ(choices->size(), 3u);

@@ -109,9 +109,7 @@ TEST(FigureFileTest, BadImageValues) {
   EXPECT_EQ(ErrorOf(with_image("[]")), "fig.json: /image: expected an object");
 }
 
-TEST(FigureFileTest, JointsNotAnArray) {
-  EXPECT_EQ(ErrorOf(FigureText("{}")), "fig.json: /joints: expected an array");
-}
+TEST(FigureFileTest, JointsNotAnArray) { EXPECT_EQ(ErrorOf(FigureText("{}")), "fig.json: /joints: expected an array"); }
 
 TEST(FigureFileTest, JointThatIsNotXY) {
   EXPECT_EQ(ErrorOf(FigureText("[[0, 0], [10, 0, 5], [20, 0], [10, 10]]")), "fig.json: /joints/1: expected [x, y]");
@@ -171,11 +169,9 @@ TEST(FigureFileTest, CoincidentJoints) {
 }
 
 TEST(FigureFileTest, BoneNotAPair) {
-  EXPECT_EQ(ErrorOf(FigureText(kJoints, "[[0, 1], [1, 2, 3], [1, 3]]")),
-            "fig.json: /bones/1: expected [joint, joint]");
+  EXPECT_EQ(ErrorOf(FigureText(kJoints, "[[0, 1], [1, 2, 3], [1, 3]]")), "fig.json: /bones/1: expected [joint, joint]");
   EXPECT_EQ(ErrorOf(FigureText(kJoints, "[[0, 1], [1, 2.5], [1, 3]]")), "fig.json: /bones/1/1: expected an integer");
-  EXPECT_EQ(ErrorOf(FigureText(kJoints, "[[0, 1], [\"1\", 2], [1, 3]]")),
-            "fig.json: /bones/1/0: expected an integer");
+  EXPECT_EQ(ErrorOf(FigureText(kJoints, "[[0, 1], [\"1\", 2], [1, 3]]")), "fig.json: /bones/1/0: expected an integer");
 }
 
 TEST(FigureFileTest, ZeroLengthBone) {
@@ -193,10 +189,8 @@ TEST(FigureFileTest, BoneIndexOutOfRange) {
 }
 
 TEST(FigureFileTest, BoneListedTwice) {
-  EXPECT_EQ(ErrorOf(FigureText(kJoints, "[[0, 1], [1, 2], [1, 0]]")),
-            "fig.json: /bones/2: bone 1-0 is listed twice");
-  EXPECT_EQ(ErrorOf(FigureText(kJoints, "[[0, 1], [0, 1], [1, 3]]")),
-            "fig.json: /bones/1: bone 0-1 is listed twice");
+  EXPECT_EQ(ErrorOf(FigureText(kJoints, "[[0, 1], [1, 2], [1, 0]]")), "fig.json: /bones/2: bone 1-0 is listed twice");
+  EXPECT_EQ(ErrorOf(FigureText(kJoints, "[[0, 1], [0, 1], [1, 3]]")), "fig.json: /bones/1: bone 0-1 is listed twice");
 }
 
 TEST(FigureFileTest, Cycle) {

@@ -51,7 +51,8 @@ TEST(GltfCharacter, TheSkinnedMeshComesWithItsSkeleton) {
   for (size_t v = 0; v < mesh.positions.size(); ++v) {
     const Eigen::Vector4d p(mesh.positions[v].x(), mesh.positions[v].y(), mesh.positions[v].z(), 1);
     Eigen::Vector4d posed = Eigen::Vector4d::Zero();
-    for (int c = 0; c < 4; ++c) posed += mesh.weights[v][c] * (world[mesh.joints[v][c]] * mesh.inverse_bind[mesh.joints[v][c]] * p);
+    for (int c = 0; c < 4; ++c)
+      posed += mesh.weights[v][c] * (world[mesh.joints[v][c]] * mesh.inverse_bind[mesh.joints[v][c]] * p);
     EXPECT_LT((posed - p).norm(), 1e-6) << "vertex " << v;
   }
 }

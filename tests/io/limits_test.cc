@@ -46,8 +46,7 @@ std::string SparseFile(const testing::TempDir& dir, const std::string& name, std
 }
 
 std::string TooBig(const std::string& path, std::int64_t limit) {
-  return path + ": the file is " + std::to_string(limit + 1) + " bytes; at most " + std::to_string(limit) +
-         " are read";
+  return path + ": the file is " + std::to_string(limit + 1) + " bytes; at most " + std::to_string(limit) + " are read";
 }
 
 TEST(LimitsTest, FileSizeOfEveryReader) {
@@ -126,8 +125,9 @@ Result<Skeleton> LoadSkeletonText(const std::string& text) {
 // column, for every JSON reader.
 TEST(LimitsTest, KeysGivenTwiceInEveryJsonFile) {
   const Skeleton human = *LoadSkeleton("human", KEYSKETCH_TEMPLATE_DIR);
-  EXPECT_EQ(ParseFigure("{\"keysketch_figure\": 1,\n \"joints\": [],\n \"joints\": [], \"bones\": []}", "f.json").error(),
-            "f.json:3:2: key \"joints\" appears twice in one object; give it once");
+  EXPECT_EQ(
+      ParseFigure("{\"keysketch_figure\": 1,\n \"joints\": [],\n \"joints\": [], \"bones\": []}", "f.json").error(),
+      "f.json:3:2: key \"joints\" appears twice in one object; give it once");
   std::string human_text = ReadFileBounded(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.json", 1 << 20).value();
   human_text.replace(human_text.find("\"name\""), 6, "\"name\": \"x\", \"name\"");
   EXPECT_THAT(ParseTemplate(human_text, "t.json").error(), HasSubstr(": key \"name\" appears twice in one object"));
@@ -159,13 +159,15 @@ TEST(LimitsTest, MessagesQuoteShortAndEscaped) {
   const std::string long_string = "{\"joints\": [[\"" + std::string(100'000, 's') + "\x01\"]]}";
   EXPECT_EQ(ParseFigure(long_string, "m.json").error(),
             "m.json:1:100015: not valid JSON: syntax error while parsing value - invalid string: control character "
-            "U+0001 (SOH) must be escaped to \\u0001; last read: '\"" + std::string(59, 's') + "…'");
+            "U+0001 (SOH) must be escaped to \\u0001; last read: '\"" +
+                std::string(59, 's') + "…'");
   EXPECT_EQ(ParseBvh("HIERARCHY\nROOT Hips\x1b[31m\nOFFSET 0 0 0", "b.bvh").error(),
             "b.bvh:3: expected '{' after ROOT Hips\\x1b[31m, found 'OFFSET'");
   EXPECT_EQ(ParseBvh(std::string(100, 'A'), "b.bvh").error(),
             "b.bvh:1: expected HIERARCHY at the start, found '" + std::string(60, 'A') + "…'");
   const std::string key(1000, 'k');
-  EXPECT_EQ(ParseFigure("{\"" + key + "\": 1}", "k.json").error(), "k.json: /" + std::string(60, 'k') + "…: unknown field");
+  EXPECT_EQ(ParseFigure("{\"" + key + "\": 1}", "k.json").error(),
+            "k.json: /" + std::string(60, 'k') + "…: unknown field");
 }
 
 // Issue 13: magnitudes that overflow on the way (a bone of 1e308, a joint at 1e308) are refused where they stand,
@@ -173,9 +175,9 @@ TEST(LimitsTest, MessagesQuoteShortAndEscaped) {
 // key whose rotation or length overflowed.
 TEST(LimitsTest, MagnitudesAndNumbersWritten) {
   const Skeleton human = *LoadSkeleton("human", KEYSKETCH_TEMPLATE_DIR);
-  EXPECT_THAT(ParseFigure(R"({"keysketch_figure": 1, "joints": [[1e8, -1e8], [100000001, 0]], "bones": []})", "f.json")
-                  .error(),
-              HasSubstr("f.json: /joints/1/0: 100000001 is out of range: a drawn coordinate (pixels) is at most 1e+08"));
+  EXPECT_THAT(
+      ParseFigure(R"({"keysketch_figure": 1, "joints": [[1e8, -1e8], [100000001, 0]], "bones": []})", "f.json").error(),
+      HasSubstr("f.json: /joints/1/0: 100000001 is out of range: a drawn coordinate (pixels) is at most 1e+08"));
   json t = json::parse(*ReadFileBounded(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.json", 1 << 20));
   t["bones"][0]["length"] = kMaxBoneLength;
   t["bones"][1]["length"] = kMinBoneLength;
@@ -209,16 +211,16 @@ TEST(LimitsTest, MagnitudesAndNumbersWritten) {
 // product once overflowed a signed 64-bit count (undefined behaviour, reported by UBSan in the image fuzz target
 // on a hand-made input; fuzz/regressions/scan_image/).
 TEST(LimitsTest, ImagePixelsFromAPngHeaderOfTheLargestSides) {
-  const std::string png = "\x89PNG\r\n\x1A\n" + std::string("\0\0\0\x0DIHDR", 8) + std::string(8, '\xFF') + std::string(5, '\0') +
-        std::string(4, '\0') + std::string("\0\0\0\0IEND\xAE\x42\x60\x82", 12);
+  const std::string png = "\x89PNG\r\n\x1A\n" + std::string("\0\0\0\x0DIHDR", 8) + std::string(8, '\xFF') +
+                          std::string(5, '\0') + std::string(4, '\0') + std::string("\0\0\0\0IEND\xAE\x42\x60\x82", 12);
   scan::ScanOptions options;
   options.joint_count = 15;
   // The wording is the scan reader's; what matters is that the header refuses it (an overflowed count would let
   // it through to the decoder, which says "not a readable ... image").
   EXPECT_THAT(scan::ScanImageBytes(png, "huge.png", options).error(),
-              ::testing::AllOf(::testing::StartsWith("huge.png: the image "),
-                               HasSubstr("18446744065119617025 pixels, over the limit of " +
-                                         std::to_string(options.max_pixels))));
+              ::testing::AllOf(
+                  ::testing::StartsWith("huge.png: the image "),
+                  HasSubstr("18446744065119617025 pixels, over the limit of " + std::to_string(options.max_pixels))));
 }
 
 // A chain template of `joints` joints: j0 - j1 - ... with unit bones.
@@ -274,7 +276,8 @@ std::string PosesFile(const Skeleton& human, int keyframes) {
 
 TEST(LimitsTest, KeyframesPerPosesFile) {
   const Skeleton human = *LoadSkeleton("human", KEYSKETCH_TEMPLATE_DIR);
-  Result<std::vector<std::vector<Eigen::Vector3d>>> at = ParsePosesJoints(PosesFile(human, kMaxKeyframes), "p.json", human);
+  Result<std::vector<std::vector<Eigen::Vector3d>>> at =
+      ParsePosesJoints(PosesFile(human, kMaxKeyframes), "p.json", human);
   ASSERT_TRUE(at.ok()) << at.error();
   EXPECT_EQ(at->size(), static_cast<size_t>(kMaxKeyframes));
   EXPECT_EQ(ParsePosesJoints(PosesFile(human, kMaxKeyframes + 1), "p.json", human).error(),
@@ -332,9 +335,9 @@ TEST(LimitsTest, NonFiniteNumbersInEveryJsonFile) {
   poses.insert(poses.rfind('[') + 1, "1e999, ");
   EXPECT_THAT(ParsePosesJoints(poses, "p.json", human).error(),
               ::testing::AllOf(::testing::StartsWith("p.json:1:"), HasSubstr(out_of_range)));
-  EXPECT_THAT(ParseChoices(R"({"keysketch_choices": 1, "keyframes": [{"keyframe": 1e999}]})", "c.json", human, 8)
-                  .error(),
-              ::testing::AllOf(::testing::StartsWith("c.json:1:"), HasSubstr(out_of_range)));
+  EXPECT_THAT(
+      ParseChoices(R"({"keysketch_choices": 1, "keyframes": [{"keyframe": 1e999}]})", "c.json", human, 8).error(),
+      ::testing::AllOf(::testing::StartsWith("c.json:1:"), HasSubstr(out_of_range)));
   EXPECT_THAT(ParseMocapMap(R"({"metres_per_unit": 1e999})", "m.json").error(),
               ::testing::AllOf(::testing::StartsWith("m.json:1:"), HasSubstr(out_of_range)));
 }
@@ -351,7 +354,8 @@ TEST(LimitsTest, NonFiniteNumbersInBvh) {
               "c.bvh:8: OFFSET of End Site of a: '" + std::string(bad) + "' is not a finite number");
     std::string motion = clip;
     motion.replace(motion.rfind("2"), 1, bad);
-    EXPECT_EQ(ParseBvh(motion, "c.bvh").error(), "c.bvh:14: frame 1: '" + std::string(bad) + "' is not a finite number");
+    EXPECT_EQ(ParseBvh(motion, "c.bvh").error(),
+              "c.bvh:14: frame 1: '" + std::string(bad) + "' is not a finite number");
   }
 }
 

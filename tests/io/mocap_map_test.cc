@@ -25,16 +25,31 @@ const char* const kMocapDir = KEYSKETCH_SHARED_DATA_DIR "/mocap";
 const std::vector<std::string> kHumanJoints = {"head",    "neck",       "pelvis",  "l_shoulder", "l_elbow",
                                                "l_wrist", "r_shoulder", "r_elbow", "r_wrist",    "l_hip",
                                                "l_knee",  "l_ankle",    "r_hip",   "r_knee",     "r_ankle"};
-enum Human { kHead, kNeck, kPelvis, kLShoulder, kLElbow, kLWrist, kRShoulder, kRElbow, kRWrist,
-             kLHip, kLKnee, kLAnkle, kRHip, kRKnee, kRAnkle };
+enum Human {
+  kHead,
+  kNeck,
+  kPelvis,
+  kLShoulder,
+  kLElbow,
+  kLWrist,
+  kRShoulder,
+  kRElbow,
+  kRWrist,
+  kLHip,
+  kLKnee,
+  kLAnkle,
+  kRHip,
+  kRKnee,
+  kRAnkle
+};
 struct Bone {
   Human parent;
   Human child;
 };
 const std::vector<Bone> kHumanBones = {
-    {kPelvis, kNeck},      {kNeck, kHead},        {kNeck, kLShoulder}, {kLShoulder, kLElbow}, {kLElbow, kLWrist},
-    {kNeck, kRShoulder},   {kRShoulder, kRElbow}, {kRElbow, kRWrist},  {kPelvis, kLHip},      {kLHip, kLKnee},
-    {kLKnee, kLAnkle},     {kPelvis, kRHip},      {kRHip, kRKnee},     {kRKnee, kRAnkle}};
+    {kPelvis, kNeck},    {kNeck, kHead},        {kNeck, kLShoulder}, {kLShoulder, kLElbow}, {kLElbow, kLWrist},
+    {kNeck, kRShoulder}, {kRShoulder, kRElbow}, {kRElbow, kRWrist},  {kPelvis, kLHip},      {kLHip, kLKnee},
+    {kLKnee, kLAnkle},   {kPelvis, kRHip},      {kRHip, kRKnee},     {kRKnee, kRAnkle}};
 
 Result<std::vector<MocapMap>> ShippedMaps() { return ReadMocapMaps(kMapsDir); }
 
@@ -293,7 +308,7 @@ TEST(MapFrame, ErrorsNameTheMapAndTheJoint) {
 // ---- Every shared clip, mapped onto the human template.
 
 #define SKIP_WITHOUT_SHARED_MOCAP()                                                                           \
-  if (!std::filesystem::is_directory(kMocapDir)) {                                                           \
+  if (!std::filesystem::is_directory(kMocapDir)) {                                                            \
     GTEST_SKIP() << "shared motion capture not found at " << kMocapDir << " (set KEYSKETCH_SHARED_DATA_DIR)"; \
   }
 
@@ -327,7 +342,7 @@ const std::map<std::string, std::pair<std::string, std::string>> kToes = {
 struct MappedClip {
   std::string name;
   MocapMap map;
-  std::vector<std::vector<Eigen::Vector3d>> frames;  // [frame][Human]
+  std::vector<std::vector<Eigen::Vector3d>> frames;               // [frame][Human]
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> toes;  // [frame] left, right; metres, Y up.
 };
 

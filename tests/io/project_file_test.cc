@@ -109,8 +109,9 @@ TEST(ProjectFile, RefusesBadProjects) {
               StartsWith("p.keysketch: /keyframes/0/bones/0: bone joins joint 1 to itself"));
   EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [[0, 0], [1, 1]], "bones": [[0, 1], [1, 0]]}])")),
               StartsWith("p.keysketch: /keyframes/0/bones/1: bone 1–0 appears twice"));
-  EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [], "bones": []}, {"frame": 0, "joints": [], "bones": []}])")),
-              StartsWith("p.keysketch: /keyframes/1/frame: frame 0 is not after"));
+  EXPECT_THAT(
+      ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [], "bones": []}, {"frame": 0, "joints": [], "bones": []}])")),
+      StartsWith("p.keysketch: /keyframes/1/frame: frame 0 is not after"));
   EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [[0, 0]], "bones": [], "labels": ["head"]}])")),
               HasSubstr("/keyframes/0/labels: 1 labels for 1 drawn joints; template `human` has 15"));
   EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [], "bones": [], "pins": {"tail": "away"}}])")),

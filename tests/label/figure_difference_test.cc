@@ -17,8 +17,8 @@ using ::testing::UnorderedElementsAre;
 // 0 head, 1 neck, 2 pelvis, 3/4 elbows, 5/6 wrists, 7/8 knees, 9/10 ankles.
 Figure HabitStickFigure() {
   Figure f;
-  f.joints_px = {{500, 100}, {500, 180}, {500, 400}, {430, 260}, {570, 260}, {400, 340}, {600, 340},
-                 {460, 520}, {540, 520}, {450, 650}, {550, 650}};
+  f.joints_px = {{500, 100}, {500, 180}, {500, 400}, {430, 260}, {570, 260}, {400, 340},
+                 {600, 340}, {460, 520}, {540, 520}, {450, 650}, {550, 650}};
   f.bones = {{1, 0}, {1, 2}, {1, 3}, {3, 5}, {1, 4}, {4, 6}, {2, 7}, {7, 9}, {2, 8}, {8, 10}};
   return f;
 }
@@ -36,9 +36,11 @@ TEST(CompareWithTemplate, AHabitStickFigureSaysWhichLimbsAreShort) {
   const std::vector<FigureDifference> d = CompareWithTemplate(human, HabitStickFigure());
   ASSERT_EQ(d.size(), 2u);
   std::vector<std::string> messages = {d[0].message, d[1].message};
-  EXPECT_THAT(messages, UnorderedElementsAre(
-                            "the 2 limbs ending in the wrists have 2 joints each; template `human`'s have 3: shoulder, elbow and wrist",
-                            "the 2 limbs ending in the ankles have 2 joints each; template `human`'s have 3: hip, knee and ankle"));
+  EXPECT_THAT(
+      messages,
+      UnorderedElementsAre(
+          "the 2 limbs ending in the wrists have 2 joints each; template `human`'s have 3: shoulder, elbow and wrist",
+          "the 2 limbs ending in the ankles have 2 joints each; template `human`'s have 3: hip, knee and ankle"));
   for (const FigureDifference& one : d) {
     if (one.message.find("wrist") != std::string::npos) {
       EXPECT_THAT(one.joints, UnorderedElementsAre(3, 4, 5, 6));  // the drawn elbows and wrists

@@ -49,7 +49,8 @@ TEST(LabelingTest, HumanHasFourLabelings) {
   for (const Labeling& l : *labelings) {
     for (auto [a, b] : f.bones) {
       const bool is_bone = std::any_of(human.bones.begin(), human.bones.end(), [&](const Bone& bone) {
-        return (bone.parent_joint == l[a] && bone.child_joint == l[b]) || (bone.parent_joint == l[b] && bone.child_joint == l[a]);
+        return (bone.parent_joint == l[a] && bone.child_joint == l[b]) ||
+               (bone.parent_joint == l[b] && bone.child_joint == l[a]);
       });
       EXPECT_TRUE(is_bone);
     }

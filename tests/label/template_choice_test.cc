@@ -35,8 +35,7 @@ TEST_F(TemplateChoice, PicksTheTemplateEachFigureWasDrawnFrom) {
 
 TEST_F(TemplateChoice, EveryFigureMustFit) {
   // A stick figure beside a human: neither template fits both, and the message says which figure fails each.
-  Result<int> chosen = ChooseTemplate({&human_, &stick_}, {DrawRandom(stick_), DrawRandom(human_)},
-                                      {"key 1", "key 2"});
+  Result<int> chosen = ChooseTemplate({&human_, &stick_}, {DrawRandom(stick_), DrawRandom(human_)}, {"key 1", "key 2"});
   ASSERT_FALSE(chosen.ok());
   EXPECT_THAT(chosen.error(), HasSubstr("fit no template"));
   EXPECT_THAT(chosen.error(), HasSubstr("human: key 1: "));

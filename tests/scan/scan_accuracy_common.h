@@ -12,8 +12,8 @@
 namespace keysketch::testing {
 
 struct Comparison {
-  bool topology = false;   // every joint matched one true joint, and the bones are the template's
-  bool labeling = false;   // labeling as usual gives each joint the label it gives the true figure
+  bool topology = false;    // every joint matched one true joint, and the bones are the template's
+  bool labeling = false;    // labeling as usual gives each joint the label it gives the true figure
   double sum_error_px = 0;  // over the matched joints
   int joints = 0;
 };

@@ -31,8 +31,8 @@ std::vector<Figure> VariedFigures(const Skeleton& human, int count, double heigh
   int tries = 0;
   while (static_cast<int>(out.size()) < count && tries < 100 * count) {
     ++tries;
-    std::vector<Eigen::Vector3d> pose = poses.empty() ? RandomStandingHuman(human, &random, 0.9)
-                                                      : poses[random() % poses.size()];
+    std::vector<Eigen::Vector3d> pose =
+        poses.empty() ? RandomStandingHuman(human, &random, 0.9) : poses[random() % poses.size()];
     const double azimuth = std::uniform_real_distribution<double>(0, 2 * kPi)(random);
     Figure f = PlaceFigure(human, pose, azimuth, height_px, {0, 0});
     if (Drawable(f, dot_radius_px)) out.push_back(std::move(f));
@@ -85,8 +85,9 @@ Tally RunPages(const Skeleton& human, const std::vector<Figure>& figures, const 
       t.labeling += c.labeling;
       t.sum_error_px += c.sum_error_px;
       t.joints += c.joints;
-      if (!c.labeling) t.failures.push_back("page " + std::to_string(p) + " figure " + std::to_string(k) + ": wrong " +
-                                            (c.topology ? "labeling" : "topology"));
+      if (!c.labeling)
+        t.failures.push_back("page " + std::to_string(p) + " figure " + std::to_string(k) + ": wrong " +
+                             (c.topology ? "labeling" : "topology"));
     }
   }
   return t;

@@ -62,7 +62,6 @@ TEST(Scan, CleanDrawingGivesTheFigureExactly) {
   EXPECT_LT(c.sum_error_px / c.joints, 0.5);
 }
 
-
 // Six thumbnails, two rows of three, as in the paper's figure 6: one figure each, in reading order.
 TEST(Scan, SheetOfThumbnailsInReadingOrder) {
   const Skeleton human = LoadBundled("human");
@@ -522,12 +521,12 @@ TEST(Scan, RefusesHugeAndTruncatedHeadersBeforeDecoding) {
   const scan::ScanOptions options = HumanOptions(human);
   auto be16 = [](int v) { return std::string{static_cast<char>(v >> 8), static_cast<char>(v & 255)}; };
   auto le32 = [](std::uint32_t v) {
-    return std::string{static_cast<char>(v & 255), static_cast<char>((v >> 8) & 255), static_cast<char>((v >> 16) & 255),
-                       static_cast<char>(v >> 24)};
+    return std::string{static_cast<char>(v & 255), static_cast<char>((v >> 8) & 255),
+                       static_cast<char>((v >> 16) & 255), static_cast<char>(v >> 24)};
   };
   auto be32 = [](std::uint32_t v) {
-    return std::string{static_cast<char>(v >> 24), static_cast<char>((v >> 16) & 255), static_cast<char>((v >> 8) & 255),
-                       static_cast<char>(v & 255)};
+    return std::string{static_cast<char>(v >> 24), static_cast<char>((v >> 16) & 255),
+                       static_cast<char>((v >> 8) & 255), static_cast<char>(v & 255)};
   };
   // JPEG: SOI, an APP0 segment, SOF0 (8 bits, height, width, 3 components), then EOI.
   auto jpeg = [&](int w, int h) {
@@ -551,9 +550,10 @@ TEST(Scan, RefusesHugeAndTruncatedHeadersBeforeDecoding) {
     return std::string("BM", 2) + le32(54) + le32(0) + le32(54) + le32(40) + le32(w) + le32(h) +
            std::string("\x01\x00\x18\x00", 4) + std::string(24, '\0');
   };
-  const std::vector<std::pair<std::string, std::string>> huge = {
-      {"huge.jpg", jpeg(60000, 60000)}, {"huge.png", png(60000, 60000)},
-      {"huge.tif", tiff(60000, 60000)}, {"huge.bmp", bmp(60000, 60000)}};
+  const std::vector<std::pair<std::string, std::string>> huge = {{"huge.jpg", jpeg(60000, 60000)},
+                                                                 {"huge.png", png(60000, 60000)},
+                                                                 {"huge.tif", tiff(60000, 60000)},
+                                                                 {"huge.bmp", bmp(60000, 60000)}};
   for (const auto& [name, bytes] : huge) {
     ASSERT_LT(bytes.size(), 100u);
     EXPECT_THAT(scan::ScanImageBytes(bytes, name, options).error(),
@@ -628,18 +628,21 @@ TEST(Scan, TiltedPhotoIsRectified) {
     options.page_info = &info;
     auto found = scan::ScanImageBytes(page.encoded, "tilted.jpg", options);
     if (!found || !info.rectified) {  // counted and said, so the others' numbers still print
-      std::cout << "photo " << k << ": " << (info.rectified ? "" : "page not found; ") << (found ? "" : found.error()) << "\n";
+      std::cout << "photo " << k << ": " << (info.rectified ? "" : "page not found; ") << (found ? "" : found.error())
+                << "\n";
       continue;
     }
     ASSERT_EQ(found->size(), 1u);
     ++read;
     EXPECT_NEAR(static_cast<double>(info.height_px) / info.width_px, std::sqrt(2.0), 1e-2) << k;  // A4's shape
     Figure scaled = (*found)[0];  // the rectified page scaled to the flat one
-    for (auto& q : scaled.joints_px) q = q.cwiseProduct(Eigen::Vector2d(2480.0 / info.width_px, 3508.0 / info.height_px));
+    for (auto& q : scaled.joints_px)
+      q = q.cwiseProduct(Eigen::Vector2d(2480.0 / info.width_px, 3508.0 / info.height_px));
     EXPECT_TRUE(Compare(human, scaled, page.truth_flat[0]).labeling) << k;
     // Matched on the page scaled back, measured as rectified: a wrong aspect ratio counts.
     Figure as_read = InTruthOrder(scaled, page.truth_flat[0]);
-    for (auto& q : as_read.joints_px) q = q.cwiseQuotient(Eigen::Vector2d(2480.0 / info.width_px, 3508.0 / info.height_px));
+    for (auto& q : as_read.joints_px)
+      q = q.cwiseQuotient(Eigen::Vector2d(2480.0 / info.width_px, 3508.0 / info.height_px));
     const double rectified = ShapeError(as_read, page.truth_flat[0]);
     // Without rectifying, even a perfect reader would give the dots as photographed: the camera's foreshortening.
     const double unrectified = ShapeError(page.truth[0], page.truth_flat[0]);
@@ -665,8 +668,14 @@ TEST(Scan, HonoursExifOrientation) {
   style.effects = false;
   const DrawnPage page = DrawPage({Standing(human, 1300, {1000, 750})}, style, 3);
   // APP1 "Exif", big-endian TIFF, one IFD entry: tag 0x0112 Orientation, SHORT, 1, value 6.
-  const std::string exif("\xFF\xE1\x00\x22" "Exif\0\0" "MM\x00\x2A\x00\x00\x00\x08" "\x00\x01"
-                         "\x01\x12\x00\x03\x00\x00\x00\x01\x00\x06\x00\x00" "\x00\x00\x00\x00", 36);
+  const std::string exif(
+      "\xFF\xE1\x00\x22"
+      "Exif\0\0"
+      "MM\x00\x2A\x00\x00\x00\x08"
+      "\x00\x01"
+      "\x01\x12\x00\x03\x00\x00\x00\x01\x00\x06\x00\x00"
+      "\x00\x00\x00\x00",
+      36);
   const std::string rotated = page.encoded.substr(0, 2) + exif + page.encoded.substr(2);
   auto found = scan::ScanImageBytes(rotated, "phone.jpg", HumanOptions(human));
   ASSERT_TRUE(found) << found.error();

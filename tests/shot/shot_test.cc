@@ -11,7 +11,8 @@ namespace keysketch {
 namespace {
 
 io::Project Example() {
-  Result<io::Project> p = io::ReadProject(KEYSKETCH_SOURCE_DIR "/examples/jumping-jacks.keysketch", KEYSKETCH_TEMPLATE_DIR);
+  Result<io::Project> p =
+      io::ReadProject(KEYSKETCH_SOURCE_DIR "/examples/jumping-jacks.keysketch", KEYSKETCH_TEMPLATE_DIR);
   EXPECT_TRUE(p.ok()) << p.error();
   return *p;
 }

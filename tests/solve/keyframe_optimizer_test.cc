@@ -17,9 +17,9 @@ namespace {
 using testing::DrawOptions;
 using testing::Poses;
 
-Result<std::vector<Keyframe>> Reconstruct(const Skeleton& human, const Poses& poses, const DrawOptions& draw,
-                                          uint32_t seed = 1,
-                                          const std::function<void(int, std::vector<Eigen::Vector2d>*)>& edit = nullptr) {
+Result<std::vector<Keyframe>> Reconstruct(
+    const Skeleton& human, const Poses& poses, const DrawOptions& draw, uint32_t seed = 1,
+    const std::function<void(int, std::vector<Eigen::Vector2d>*)>& edit = nullptr) {
   std::mt19937 random(seed);
   return testing::ReconstructWithTrueSigns(human, poses, draw, &random, edit);
 }
@@ -92,9 +92,9 @@ Poses Grip(const Skeleton& human, int count) {
       const int shoulder = human.FindJoint(s + "_shoulder"), elbow = human.FindJoint(s + "_elbow"),
                 wrist = human.FindJoint(s + "_wrist");
       pose[wrist] = grip;
-      pose[elbow] = testing::MiddleJoint(pose[shoulder], grip, human.bones[human.FindBone(s + "_upper_arm")].rest_length,
-                                         human.bones[human.FindBone(s + "_forearm")].rest_length,
-                                         {s == "l" ? 1.0 : -1.0, -1, 0});
+      pose[elbow] =
+          testing::MiddleJoint(pose[shoulder], grip, human.bones[human.FindBone(s + "_upper_arm")].rest_length,
+                               human.bones[human.FindBone(s + "_forearm")].rest_length, {s == "l" ? 1.0 : -1.0, -1, 0});
     }
     poses.push_back(pose);
   }
@@ -193,8 +193,8 @@ TEST(KeyframeOptimizerTest, SquashinessZeroHoldsEveryBoneToItsTemplateLength) {
       }
     }
   }
-  std::printf("squashiness 0: %d bones started stretched; every bone within %.3f%% of its template length\n",
-              stretched, 100 * worst);
+  std::printf("squashiness 0: %d bones started stretched; every bone within %.3f%% of its template length\n", stretched,
+              100 * worst);
   EXPECT_GT(stretched, 10);
   EXPECT_LT(worst, 0.01);
 }
@@ -243,8 +243,8 @@ TEST(KeyframeOptimizerTest, SquashinessOneFollowsTheDrawnLengths) {
     // and its depth follows its neighbours (eq. 5), which have it in the image plane: it ends nearer its drawn
     // length than its template one.
     const double drawn_length = BoneLength(human, poses[1], b), l = human.bones[b].rest_length;
-    std::printf("squashed %s: drawn %.3f, template %.3f; squashiness 0 → %.3f, 1 → %.3f\n",
-                human.bones[b].name.c_str(), drawn_length, l, length(at0, 1, b), length(at1, 1, b));
+    std::printf("squashed %s: drawn %.3f, template %.3f; squashiness 0 → %.3f, 1 → %.3f\n", human.bones[b].name.c_str(),
+                drawn_length, l, length(at0, 1, b), length(at1, 1, b));
     EXPECT_LT(std::abs(length(at1, 1, b) - drawn_length), std::abs(length(at1, 1, b) - l));
   }
 }
@@ -347,8 +347,10 @@ TEST(KeyframeOptimizerTest, TheSliderReSolvesWarmAsWellAsAColdSolveAndMovesLittl
     }
     previous = warm;
   }
-  std::printf("slider: %d iterations warm, %d cold over 10 ticks; no joint moved more than %.2f%% of the figure's "
-              "height in a tick\n", warm_iterations, cold_iterations, 100 * largest_step);
+  std::printf(
+      "slider: %d iterations warm, %d cold over 10 ticks; no joint moved more than %.2f%% of the figure's "
+      "height in a tick\n",
+      warm_iterations, cold_iterations, 100 * largest_step);
   EXPECT_LT(warm_iterations, cold_iterations);
   // A tick moves the poses by a fraction of what the slider's whole travel does; a bone settling into the image plane
   // at some tick can jump by a few percent of the figure's height (measured: under 4%).
@@ -382,8 +384,10 @@ TEST(KeyframeOptimizerTest, TheDefaultToleranceEndsNearTheTightSolution) {
     }
     worst_cost = std::max(worst_cost, a.Total(a.cost_after) / b.Total(b.cost_after) - 1);
   }
-  std::printf("default tolerance: %d iterations against %d; joints within %.3f%% of the figure's height of the tight "
-              "solve's, cost within %.3f%%\n", iterations, tight_iterations, 100 * worst_step, 100 * worst_cost);
+  std::printf(
+      "default tolerance: %d iterations against %d; joints within %.3f%% of the figure's height of the tight "
+      "solve's, cost within %.3f%%\n",
+      iterations, tight_iterations, 100 * worst_step, 100 * worst_cost);
   EXPECT_LT(worst_step, 0.005);
   EXPECT_LT(worst_cost, 0.005);
 }
@@ -400,7 +404,8 @@ TEST(KeyframeOptimizerTest, TheObjectiveOfTheJointsIsTheCostASolveReports) {
   ASSERT_TRUE(optimizer.ok()) << optimizer.error();
   const OptimizationResult r = optimizer->Solve(0.3);
   ASSERT_TRUE(r.converged) << r.message;
-  EXPECT_NEAR(optimizer->Objective(Unoptimized(human, *keys), 0.3), r.Total(r.cost_before), 1e-9 * r.Total(r.cost_before));
+  EXPECT_NEAR(optimizer->Objective(Unoptimized(human, *keys), 0.3), r.Total(r.cost_before),
+              1e-9 * r.Total(r.cost_before));
   Poses shifted = r.joints;
   for (auto& pose : shifted) {
     for (auto& p : pose) p.z() += 0.7;

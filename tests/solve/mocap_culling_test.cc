@@ -28,8 +28,8 @@ struct Drawing {
   bool noisy;
 };
 
-void DrawAndCull(const Skeleton& human, const testing::MocapClipPoses& clip, const Drawing& drawing,
-                 double azimuth_deg, std::mt19937* random, Tally* tally, Tally* clip_tally) {
+void DrawAndCull(const Skeleton& human, const testing::MocapClipPoses& clip, const Drawing& drawing, double azimuth_deg,
+                 std::mt19937* random, Tally* tally, Tally* clip_tally) {
   const double px_per_m = 400;
   std::normal_distribution<double> normal;
   for (const auto& frame : clip.frames) {
@@ -53,8 +53,8 @@ void DrawAndCull(const Skeleton& human, const testing::MocapClipPoses& clip, con
       if (elevation > 10) truth[b] = v.z() > 0 ? Pin::kToward : Pin::kAway;
     }
     const bool survived = search->Run(truth).best.within_limits;
-    const double culled = 1 - search->Run(BonePins(human.bone_count(), Pin::kFree)).valid_count /
-                                  std::ldexp(1.0, human.bone_count());
+    const double culled =
+        1 - search->Run(BonePins(human.bone_count(), Pin::kFree)).valid_count / std::ldexp(1.0, human.bone_count());
     for (Tally* t : {tally, clip_tally}) {
       ++t->keyframes;
       t->survived += survived;

@@ -107,11 +107,11 @@ TEST(MocapOptimizationTest, OptimizationLowersErrorAndDepthJitterOnRealMotion) {
       jitter_improved += after.jitter < before.jitter;
       ++count;
     }
-    std::printf("%s, %d clips: mean error %.2f%% → %.2f%% of figure height (lower on %d), depth jitter %.2f%% → "
-                "%.2f%% (lower on %d); %.1f ms per 8-keyframe solve\n",
-                drawing.label, count, 100 * before_all.error / count, 100 * after_all.error / count, error_improved,
-                100 * before_all.jitter / count, 100 * after_all.jitter / count, jitter_improved,
-                1e3 * seconds / count);
+    std::printf(
+        "%s, %d clips: mean error %.2f%% → %.2f%% of figure height (lower on %d), depth jitter %.2f%% → "
+        "%.2f%% (lower on %d); %.1f ms per 8-keyframe solve\n",
+        drawing.label, count, 100 * before_all.error / count, 100 * after_all.error / count, error_improved,
+        100 * before_all.jitter / count, 100 * after_all.jitter / count, jitter_improved, 1e3 * seconds / count);
     EXPECT_LT(after_all.error, before_all.error) << drawing.label;
     EXPECT_LT(after_all.jitter, before_all.jitter) << drawing.label;
     EXPECT_GT(2 * error_improved, count) << drawing.label;

@@ -56,7 +56,8 @@ void Compare(const Skeleton& skeleton, std::mt19937* random, double max_angle, b
   std::vector<Eigen::Vector3d> previous;
   if (coherence) {
     const auto before = RandomPose(skeleton, lengths, random, max_angle);
-    for (const Bone& b : skeleton.bones) previous.push_back((before[b.child_joint] - before[b.parent_joint]).normalized());
+    for (const Bone& b : skeleton.bones)
+      previous.push_back((before[b.child_joint] - before[b.parent_joint]).normalized());
   }
   const PoseModel model(skeleton, *r, ScoringOptions{}, previous, prior);
   Result<PoseSearch> search = PoseSearch::Create(model);

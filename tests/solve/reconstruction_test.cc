@@ -54,7 +54,8 @@ TEST(ReconstructionTest, BonesDrawnTooLongAreStretchedInThePlane) {
   const Figure f = testing::Draw(human, testing::RandomPose(human, RestLengths(human), &random, 0.3), 200);
   std::vector<double> lengths = RestLengths(human);
   const int thigh = human.FindBone("l_thigh");
-  const double drawn = (f.joints_px[human.bones[thigh].child_joint] - f.joints_px[human.bones[thigh].parent_joint]).norm();
+  const double drawn =
+      (f.joints_px[human.bones[thigh].child_joint] - f.joints_px[human.bones[thigh].parent_joint]).norm();
   lengths[thigh] = 0.8 * drawn / 200;
   Result<Reconstruction> r = Reconstruct(human, f.joints_px, lengths, {ScaleMode::kGiven, 200});
   ASSERT_TRUE(r.ok());
@@ -120,7 +121,8 @@ TEST(ReconstructionTest, LengthsFromDrawings) {
   const std::vector<double> longest = LengthsFromLongestDrawn(human, keys);
   for (int b = 0; b < human.bone_count(); ++b) {
     double expected = 0;
-    for (const auto& k : keys) expected = std::max(expected, (k[human.bones[b].child_joint] - k[human.bones[b].parent_joint]).norm());
+    for (const auto& k : keys)
+      expected = std::max(expected, (k[human.bones[b].child_joint] - k[human.bones[b].parent_joint]).norm());
     EXPECT_DOUBLE_EQ(longest[b], expected);
     EXPECT_LE(longest[b], 100 * human.bones[b].rest_length + 1e-9);  // foreshortening only shortens
   }

@@ -71,10 +71,10 @@ TEST(SequenceTest, LengthsFromARestDrawingOrTheLongestDrawnBone) {
   // A rest pose drawn flat (all bones in the image plane) at 300 px/m: its lengths are the template's × 300.
   std::vector<Eigen::Vector3d> rest(human.joint_count(), Eigen::Vector3d::Zero());
   for (const Bone& b : human.bones) {
-    const Eigen::Vector3d d = b.name.find("clavicle") != std::string::npos || b.name.find("pelvis") != std::string::npos
-                                  ? Eigen::Vector3d(human.joint_side[b.child_joint] == Side::kLeft ? 1 : -1, 0, 0)
-                                  : (b.name == "spine" || b.name == "neck" ? Eigen::Vector3d(0, 1, 0)
-                                                                            : Eigen::Vector3d(0, -1, 0));
+    const Eigen::Vector3d d =
+        b.name.find("clavicle") != std::string::npos || b.name.find("pelvis") != std::string::npos
+            ? Eigen::Vector3d(human.joint_side[b.child_joint] == Side::kLeft ? 1 : -1, 0, 0)
+            : (b.name == "spine" || b.name == "neck" ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(0, -1, 0));
     rest[b.child_joint] = rest[b.parent_joint] + b.rest_length * d;
   }
   SequenceOptions options;
@@ -85,13 +85,14 @@ TEST(SequenceTest, LengthsFromARestDrawingOrTheLongestDrawnBone) {
   for (const Keyframe& key : *keys) {
     EXPECT_EQ(key.reconstruction.scale, 1.0);
     // The drawn poses used the template's lengths at 300 px/m, so the rest drawing gives them back exactly.
-    EXPECT_TRUE(testing::PreservesBoneLengths(human, key.JointPositions(human),
-                                              [&] {
-                                                std::vector<double> l = RestLengths(human);
-                                                for (double& x : l) x *= 300;
-                                                return l;
-                                              }(),
-                                              1e-6));
+    EXPECT_TRUE(testing::PreservesBoneLengths(
+        human, key.JointPositions(human),
+        [&] {
+          std::vector<double> l = RestLengths(human);
+          for (double& x : l) x *= 300;
+          return l;
+        }(),
+        1e-6));
   }
   options = {};
   options.lengths = LengthSource::kLongestDrawn;
@@ -100,7 +101,8 @@ TEST(SequenceTest, LengthsFromARestDrawingOrTheLongestDrawnBone) {
   for (int b = 0; b < human.bone_count(); ++b) {
     double longest = 0;
     for (const Keyframe& key : *keys) {
-      longest = std::max(longest, (key.joints_px[human.bones[b].child_joint] - key.joints_px[human.bones[b].parent_joint]).norm());
+      longest = std::max(
+          longest, (key.joints_px[human.bones[b].child_joint] - key.joints_px[human.bones[b].parent_joint]).norm());
     }
     EXPECT_NEAR((*keys)[0].reconstruction.length[b], longest, 1e-9);
   }

@@ -30,7 +30,8 @@ Result<std::vector<Keyframe>> ReconstructWithTrueSigns(
     choices.push_back(std::move(choice));
   }
   SequenceOptions sequence;
-  sequence.scale = options.robust_scale ? ScaleOptions{ScaleMode::kRobust} : ScaleOptions{ScaleMode::kGiven, options.scale_px};
+  sequence.scale =
+      options.robust_scale ? ScaleOptions{ScaleMode::kRobust} : ScaleOptions{ScaleMode::kGiven, options.scale_px};
   return ReconstructSequence(skeleton, figures, sources, choices, sequence);
 }
 
@@ -50,14 +51,22 @@ std::vector<Eigen::Vector3d> StandingDirections(const Skeleton& human) {
     const Bone& bone = human.bones[b];
     const double side = human.joint_side[bone.child_joint] == Side::kLeft ? 1 : -1;
     const std::string& name = bone.name;
-    if (name == "spine") d[b] = {0, 1, -0.05};
-    else if (name == "neck") d[b] = {0, 1, 0.15};
-    else if (name.find("clavicle") != std::string::npos) d[b] = {side, 0.1, -0.1};
-    else if (name.find("upper_arm") != std::string::npos) d[b] = {0.2 * side, -1, 0.2};
-    else if (name.find("forearm") != std::string::npos) d[b] = {0.05 * side, -1, 0.4};
-    else if (name.find("pelvis") != std::string::npos) d[b] = {side, -0.3, 0.05};
-    else if (name.find("thigh") != std::string::npos) d[b] = {0.05 * side, -1, 0.2};
-    else d[b] = {0, -1, -0.2};  // shins
+    if (name == "spine")
+      d[b] = {0, 1, -0.05};
+    else if (name == "neck")
+      d[b] = {0, 1, 0.15};
+    else if (name.find("clavicle") != std::string::npos)
+      d[b] = {side, 0.1, -0.1};
+    else if (name.find("upper_arm") != std::string::npos)
+      d[b] = {0.2 * side, -1, 0.2};
+    else if (name.find("forearm") != std::string::npos)
+      d[b] = {0.05 * side, -1, 0.4};
+    else if (name.find("pelvis") != std::string::npos)
+      d[b] = {side, -0.3, 0.05};
+    else if (name.find("thigh") != std::string::npos)
+      d[b] = {0.05 * side, -1, 0.2};
+    else
+      d[b] = {0, -1, -0.2};  // shins
   }
   return d;
 }
@@ -80,7 +89,8 @@ Poses SmoothMotion(const Skeleton& human, int count, uint32_t seed) {
   for (int a = 0; a <= count / kSpan + 1; ++a) {
     const auto pose = RandomStandingHuman(human, &random, 0.6);
     std::vector<Eigen::Vector3d> dirs;
-    for (const Bone& bone : human.bones) dirs.push_back((pose[bone.child_joint] - pose[bone.parent_joint]).normalized());
+    for (const Bone& bone : human.bones)
+      dirs.push_back((pose[bone.child_joint] - pose[bone.parent_joint]).normalized());
     anchors.push_back(dirs);
   }
   Poses poses;

@@ -16,9 +16,9 @@ namespace keysketch::testing {
 using Poses = std::vector<std::vector<Eigen::Vector3d>>;  // per keyframe, J joints (template units, Y up)
 
 struct DrawOptions {
-  double scale_px = 300;        // pixels per template unit
-  double jitter = 0;            // σ of each drawn joint's error, as a fraction of the figure's drawn height
-  bool robust_scale = false;    // reconstruct with the robust scale (default pipeline) instead of the true one
+  double scale_px = 300;      // pixels per template unit
+  double jitter = 0;          // σ of each drawn joint's error, as a fraction of the figure's drawn height
+  bool robust_scale = false;  // reconstruct with the robust scale (default pipeline) instead of the true one
 };
 
 // Draws every pose (orthographic, along −Z), jitters the drawn joints, and reconstructs the sequence with each

@@ -18,8 +18,8 @@ inline ::testing::AssertionResult ProjectsOnto(const std::vector<Eigen::Vector3d
   for (size_t j = 0; j < joints.size(); ++j) {
     const Eigen::Vector2d q(scale * joints[j].x(), -scale * joints[j].y());
     if ((q - drawn_px[j]).norm() > tolerance_px) {
-      return ::testing::AssertionFailure() << "joint " << j << " projects to (" << q.transpose() << "), drawn at ("
-                                           << drawn_px[j].transpose() << ")";
+      return ::testing::AssertionFailure()
+             << "joint " << j << " projects to (" << q.transpose() << "), drawn at (" << drawn_px[j].transpose() << ")";
     }
   }
   return ::testing::AssertionSuccess();
@@ -32,8 +32,8 @@ inline ::testing::AssertionResult PreservesBoneLengths(const Skeleton& skeleton,
   for (int b = 0; b < skeleton.bone_count(); ++b) {
     const double l = (joints[skeleton.bones[b].child_joint] - joints[skeleton.bones[b].parent_joint]).norm();
     if (std::abs(l - lengths[b]) > tolerance) {
-      return ::testing::AssertionFailure() << "bone " << skeleton.bones[b].name << " is " << l << " long, not "
-                                           << lengths[b];
+      return ::testing::AssertionFailure()
+             << "bone " << skeleton.bones[b].name << " is " << l << " long, not " << lengths[b];
     }
   }
   return ::testing::AssertionSuccess();

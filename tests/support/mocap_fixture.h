@@ -10,9 +10,9 @@
 namespace keysketch::testing {
 
 struct MocapClipPoses {
-  std::string name;                                // path relative to the mocap folder
+  std::string name;                                  // path relative to the mocap folder
   std::vector<std::vector<Eigen::Vector3d>> frames;  // sampled frames: template joints, metres, Y up
-  std::vector<double> bone_lengths;                // per template bone: median length over the sampled frames
+  std::vector<double> bone_lengths;                  // per template bone: median length over the sampled frames
 };
 
 // Every clip under the shared mocap folder, `samples` frames each (evenly spaced). Empty, with *why set, when the

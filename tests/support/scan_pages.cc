@@ -1,7 +1,7 @@
 #include "scan_pages.h"
 
-#include <algorithm>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -47,8 +47,7 @@ void Dot(cv::Mat* coverage, const Eigen::Vector2d& c, double r, bool effects, st
 }
 
 // A pen stroke from a to b: bowed and wobbling sideways, overshooting its ends a little, its width varying.
-void Stroke(cv::Mat* coverage, Eigen::Vector2d a, Eigen::Vector2d b, double width, bool effects,
-            std::mt19937* random) {
+void Stroke(cv::Mat* coverage, Eigen::Vector2d a, Eigen::Vector2d b, double width, bool effects, std::mt19937* random) {
   std::uniform_real_distribution<double> u(0, 1);
   const Eigen::Vector2d d = (b - a).normalized(), n(-d.y(), d.x());
   if (effects) {  // start a little late or early, overshoot a little
@@ -66,7 +65,8 @@ void Stroke(cv::Mat* coverage, Eigen::Vector2d a, Eigen::Vector2d b, double widt
   for (int i = 0; i <= steps; ++i) {
     const double s = static_cast<double>(i) / steps;
     const double side = bow * std::sin(kPi * s) + amp * std::sin(2 * kPi * f1 * s + p1);
-    const double w = width * (1 + wamp * std::sin(2 * kPi * wf * s + wp)) * (effects ? 0.75 + 0.25 * std::sin(kPi * s) : 1);
+    const double w =
+        width * (1 + wamp * std::sin(2 * kPi * wf * s + wp)) * (effects ? 0.75 + 0.25 * std::sin(kPi * s) : 1);
     const Eigen::Vector2d c = a + s * (b - a) + side * n;
     left.push_back(Fixed(c + 0.5 * w * n));
     right.push_back(Fixed(c - 0.5 * w * n));
@@ -119,8 +119,8 @@ DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, s
   for (Figure f : figures) {
     for (auto& q : f.joints_px) q = centre + turn * (q - centre);
     for (const auto& [a, b] : f.bones) {
-      Stroke(&coverage, f.joints_px[a], f.joints_px[b], style.line_width_px * (style.effects ? 0.8 + 0.4 * u(random) : 1),
-             style.effects, &random);
+      Stroke(&coverage, f.joints_px[a], f.joints_px[b],
+             style.line_width_px * (style.effects ? 0.8 + 0.4 * u(random) : 1), style.effects, &random);
     }
     for (const auto& q : f.joints_px) {
       Dot(&coverage, q, style.dot_radius_px * (style.effects ? 0.8 + 0.45 * u(random) : 1), style.effects, &random);
@@ -179,7 +179,8 @@ DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, s
         const Eigen::Vector2d off(12 * (u(random) - 0.5), 12 * (u(random) - 0.5));
         Stroke(&sketch, f.joints_px[a] + off, f.joints_px[b] - off, 2.5 * style.line_width_px, true, &random);
       }
-      for (const auto& q : f.joints_px) Dot(&sketch, q + Eigen::Vector2d(8, -6), 1.3 * style.dot_radius_px, true, &random);
+      for (const auto& q : f.joints_px)
+        Dot(&sketch, q + Eigen::Vector2d(8, -6), 1.3 * style.dot_radius_px, true, &random);
     }
     lay(sketch, {90, 90, 95}, 0.75);
   }
@@ -231,7 +232,8 @@ DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, s
   if (style.jpeg) {
     cv::imencode(".jpg", bytes8, encoded, {cv::IMWRITE_JPEG_QUALITY, 70 + static_cast<int>(22 * u(random))});
   } else {
-    cv::imencode(style.lossless, bytes8, encoded, style.lossless == ".png" ? std::vector<int>{cv::IMWRITE_PNG_COMPRESSION, 1} : std::vector<int>{});
+    cv::imencode(style.lossless, bytes8, encoded,
+                 style.lossless == ".png" ? std::vector<int>{cv::IMWRITE_PNG_COMPRESSION, 1} : std::vector<int>{});
   }
   page.encoded.assign(encoded.begin(), encoded.end());
   return page;

@@ -18,23 +18,23 @@ namespace keysketch::testing {
 enum class PageInk { kPencil, kBallpoint, kRed };
 
 struct PageStyle {
-  int width_px = 2480;   // A4 at 300 dpi; a phone photo is 3024 × 4032
+  int width_px = 2480;  // A4 at 300 dpi; a phone photo is 3024 × 4032
   int height_px = 3508;
-  double dot_radius_px = 17;   // mean joint dot radius; each dot varies ±25%
-  double line_width_px = 5;    // mean line width; varies ±30% along a line
+  double dot_radius_px = 17;  // mean joint dot radius; each dot varies ±25%
+  double line_width_px = 5;   // mean line width; varies ±30% along a line
   PageInk ink = PageInk::kBallpoint;
-  bool effects = true;          // paper texture, light, shadow, rotation, blur, wobble; false: clean drawing
+  bool effects = true;             // paper texture, light, shadow, rotation, blur, wobble; false: clean drawing
   bool sketch_underneath = false;  // a pencil sketch under the figure (for coloured ink)
-  bool jpeg = true;             // encode as JPEG (quality 70–92), else PNG
-  std::string lossless = ".png";  // when not JPEG: ".png", ".tif" or ".bmp"
+  bool jpeg = true;                // encode as JPEG (quality 70–92), else PNG
+  std::string lossless = ".png";   // when not JPEG: ".png", ".tif" or ".bmp"
   // A phone photo taken at an angle: > 0 shows the page in perspective on a dark table, filling about 80% of the
   // frame, each corner moved by up to this fraction of the page's size.
   double tilt = 0;
 };
 
 struct DrawnPage {
-  std::string encoded;           // the image file's bytes
-  std::vector<Figure> truth;     // per figure, reading order: joints in template order, page pixels; template bones
+  std::string encoded;             // the image file's bytes
+  std::vector<Figure> truth;       // per figure, reading order: joints in template order, page pixels; template bones
   std::vector<Figure> truth_flat;  // with tilt: the same joints on the page before the perspective, else empty
 };
 

@@ -44,7 +44,8 @@ RawTemplate Centipede(int bones) {
     }
     for (const char* side : {"l", "r"}) {
       if (static_cast<int>(t.bones.size()) >= bones) break;
-      const std::string s = side, a = s + "_" + std::to_string(segment) + "a", b = s + "_" + std::to_string(segment) + "b";
+      const std::string s = side, a = s + "_" + std::to_string(segment) + "a",
+                        b = s + "_" + std::to_string(segment) + "b";
       add_bone(s + "_thigh" + std::to_string(segment), cur, a, 0.25);
       if (segment == 1) {
         RawLimit swing;

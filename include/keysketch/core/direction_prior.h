@@ -20,8 +20,8 @@ namespace keysketch {
 // A density on the unit sphere on a latitude–longitude grid: polar angle from +y, azimuth about y from +z
 // towards +x. Stores log densities (per steradian).
 struct SphericalDensity {
-  int polar_bins = 36;    // 5° each
-  int azimuth_bins = 72;  // 5° each
+  int polar_bins = 36;             // 5° each
+  int azimuth_bins = 72;           // 5° each
   std::vector<float> log_density;  // polar_bins × azimuth_bins, row-major by polar bin
   // log p(d) for a unit vector d (nearest cell).
   double LogDensity(const Eigen::Vector3d& d) const;

@@ -12,8 +12,8 @@
 namespace keysketch {
 
 struct Figure {
-  std::vector<Eigen::Vector2d> joints_px;     // J image points, pixels, x right, y down
-  std::vector<std::pair<int, int>> bones;     // joint index pairs, unordered
+  std::vector<Eigen::Vector2d> joints_px;  // J image points, pixels, x right, y down
+  std::vector<std::pair<int, int>> bones;  // joint index pairs, unordered
 };
 
 // Joints closer than this are one joint drawn twice: reject the figure instead of guessing.

@@ -12,9 +12,9 @@ namespace keysketch {
 
 struct RawBone {
   std::string name;
-  std::string parent;             // joint name
-  std::string child;              // joint name
-  std::optional<double> length;   // rest length, template units; absent when lengths come from drawings
+  std::string parent;            // joint name
+  std::string child;             // joint name
+  std::optional<double> length;  // rest length, template units; absent when lengths come from drawings
 };
 
 // A body frame: y along `up` (from → to), x along `lateral` (right joint → left joint) made orthogonal to y,
@@ -35,8 +35,8 @@ struct RawFrame {
 //   twist: the angle of `frame`'s lateral axis against `reference` frame's, about `frame`'s y axis.
 //   angle: the unsigned angle between vectors `a` and `b` (each: from joint, to joint).
 struct RawLimit {
-  std::string type;    // "swing" | "hinge" | "twist" | "angle"
-  std::string joint;   // a readable name for messages and docs ("shoulder")
+  std::string type;   // "swing" | "hinge" | "twist" | "angle"
+  std::string joint;  // a readable name for messages and docs ("shoulder")
   std::vector<std::string> bones;
   std::string frame;
   std::string reference;
@@ -45,10 +45,10 @@ struct RawLimit {
   std::array<double, 3> toward{0, 0, 1};
   std::array<double, 3> axis{1, 0, 0};
   bool has_axis = false;
-  std::vector<std::array<double, 3>> ranges;  // degrees: swing rows {polar, azimuth min, azimuth max}
-  std::array<double, 2> range{0, 0};      // degrees: hinge flexion, twist, angle
+  std::vector<std::array<double, 3>> ranges;             // degrees: swing rows {polar, azimuth min, azimuth max}
+  std::array<double, 2> range{0, 0};                     // degrees: hinge flexion, twist, angle
   std::optional<std::array<double, 2>> preferred_swing;  // degrees {polar, azimuth}; default: mid-range
-  std::optional<double> preferred;                        // degrees; default: mid-range
+  std::optional<double> preferred;                       // degrees; default: mid-range
   std::array<std::string, 2> a;
   std::array<std::string, 2> b;
   std::string source;  // where the numbers come from
@@ -66,9 +66,9 @@ struct RawBalance {
 // (X the figure's left, Y up, Z the way the figure faces), and for hinge joints the axis the child bone turns about
 // when the joint flexes, right-handed, in the rest pose. Optional: only export needs it.
 struct RawRestPose {
-  std::string description;                                   // e.g. "T-pose facing +Z"
-  std::map<std::string, std::array<double, 3>> directions;   // bone name → direction (any length but 0)
-  std::map<std::string, std::array<double, 3>> bend_axes;    // hinge child bone name → flexion axis
+  std::string description;                                  // e.g. "T-pose facing +Z"
+  std::map<std::string, std::array<double, 3>> directions;  // bone name → direction (any length but 0)
+  std::map<std::string, std::array<double, 3>> bend_axes;   // hinge child bone name → flexion axis
 };
 
 struct RawTemplate {

@@ -20,16 +20,25 @@ struct Error {
 template <class T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design, `return value;` reads well.
+  Result(T value) : value_(std::move(value)) {}              // NOLINT: implicit by design, `return value;` reads well.
   Result(Error error) : error_(std::move(error.message)) {}  // NOLINT
 
   bool ok() const { return value_.has_value(); }
   explicit operator bool() const { return ok(); }
 
   // The value; asking for it when there is none is a programmer's error, caught in every build.
-  const T& value() const& { KS_CHECK(ok(), "Result::value() on an error"); return *value_; }
-  T& value() & { KS_CHECK(ok(), "Result::value() on an error"); return *value_; }
-  T&& value() && { KS_CHECK(ok(), "Result::value() on an error"); return std::move(*value_); }
+  const T& value() const& {
+    KS_CHECK(ok(), "Result::value() on an error");
+    return *value_;
+  }
+  T& value() & {
+    KS_CHECK(ok(), "Result::value() on an error");
+    return *value_;
+  }
+  T&& value() && {
+    KS_CHECK(ok(), "Result::value() on an error");
+    return std::move(*value_);
+  }
   const T& operator*() const& { return value(); }
   T& operator*() & { return value(); }
   const T* operator->() const { return &value(); }

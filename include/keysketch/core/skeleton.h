@@ -14,9 +14,9 @@ struct Bone {
   std::string name;
   int parent_joint = -1;
   int child_joint = -1;
-  int parent_bone = -1;      // the bone ending at parent_joint; -1 when parent_joint is the root
-  double rest_length = 0;    // template units; 0 when the template gives none
-  int depth = 0;             // bones between this one and the root, this one included
+  int parent_bone = -1;    // the bone ending at parent_joint; -1 when parent_joint is the root
+  double rest_length = 0;  // template units; 0 when the template gives none
+  int depth = 0;           // bones between this one and the root, this one included
 };
 
 // A vector between two joints, with the bones on the tree path between them: vector = Σ sign·(bone vector).
@@ -43,10 +43,10 @@ struct SwingLimit {
   };
   int bone = -1;
   int frame = -1;
-  bool mirrored = false;          // right-side bone: its frame x component is negated before the test
+  bool mirrored = false;            // right-side bone: its frame x component is negated before the test
   Eigen::Matrix3d cone_from_frame;  // rows: zero, toward, pole (frame coords, left side)
-  std::vector<Row> rows;          // sorted by polar angle
-  Eigen::Vector3d preferred;      // unit, frame coords (left side)
+  std::vector<Row> rows;            // sorted by polar angle
+  Eigen::Vector3d preferred;        // unit, frame coords (left side)
 };
 
 struct HingeLimit {
@@ -72,7 +72,7 @@ enum class LimitType { kSwing, kHinge, kTwist, kAngle };
 
 struct JointLimit {
   LimitType type;
-  std::string name;    // e.g. "l_upper_arm shoulder swing"
+  std::string name;  // e.g. "l_upper_arm shoulder swing"
   SwingLimit swing;
   HingeLimit hinge;
   TwistLimit twist;
@@ -96,10 +96,10 @@ struct Skeleton {
   std::string name;
   std::vector<std::string> joint_names;
   int root_joint = 0;
-  std::vector<Bone> bones;            // parents before children
-  std::vector<int> bone_into_joint;   // joint → the bone ending there, -1 for the root
+  std::vector<Bone> bones;           // parents before children
+  std::vector<int> bone_into_joint;  // joint → the bone ending there, -1 for the root
   std::vector<Side> joint_side;
-  std::vector<int> mirror_joint;      // joint → its left/right partner, or itself
+  std::vector<int> mirror_joint;  // joint → its left/right partner, or itself
   std::vector<BodyFrame> frames;
   std::vector<JointLimit> limits;
   bool has_balance = false;

@@ -12,10 +12,10 @@
 namespace keysketch::eval {
 
 struct DrawingNoise {
-  double joint_jitter = 0;   // σ of each joint's 2D offset, fraction of the figure's drawn height
-  double length_error = 0;   // σ of each drawn bone's relative length error
-  double scale_drift = 0;    // σ of each keyframe's relative scale
-  double squash = 0;         // amplitude of squash and stretch: limbs scaled together by 1 ± squash per keyframe
+  double joint_jitter = 0;  // σ of each joint's 2D offset, fraction of the figure's drawn height
+  double length_error = 0;  // σ of each drawn bone's relative length error
+  double scale_drift = 0;   // σ of each keyframe's relative scale
+  double squash = 0;        // amplitude of squash and stretch: limbs scaled together by 1 ± squash per keyframe
   // The presets: exact, careful (σ 1% jitter, 5% lengths, 2% scale), sloppy (twice that, plus 15% squash).
   static bool FromPreset(const std::string& name, DrawingNoise* out);
 };

@@ -21,7 +21,7 @@ enum class RootPath {
 
 // The figure at one instant. Export units: the template's (metres for the bundled templates).
 struct AnimationPose {
-  Eigen::Vector3d root_position = Eigen::Vector3d::Zero();  // the root joint, world
+  Eigen::Vector3d root_position = Eigen::Vector3d::Zero();            // the root joint, world
   Eigen::Quaterniond root_rotation = Eigen::Quaterniond::Identity();  // world_from_root: the root frame's turn
   std::vector<Eigen::Quaterniond> bone_rotation;  // per bone: parent_from_bone, relative to the parent bone's
                                                   // rotation (the root's for bones leaving the root)
@@ -29,12 +29,12 @@ struct AnimationPose {
 };
 
 struct Animation {
-  Skeleton skeleton;                  // has_rest_pose
-  double fps = 24;                    // frames per second
+  Skeleton skeleton;  // has_rest_pose
+  double fps = 24;    // frames per second
   RootPath root_path = RootPath::kLinear;
-  std::vector<int> key_frames;        // one per key, strictly increasing frame numbers (time = frame / fps)
-  std::vector<AnimationPose> keys;    // one per key; each quaternion on the same side as the previous key's
-  std::vector<double> rest_lengths;   // per bone: the length the files' fixed offsets use (median over the keys)
+  std::vector<int> key_frames;       // one per key, strictly increasing frame numbers (time = frame / fps)
+  std::vector<AnimationPose> keys;   // one per key; each quaternion on the same side as the previous key's
+  std::vector<double> rest_lengths;  // per bone: the length the files' fixed offsets use (median over the keys)
 
   int key_count() const { return static_cast<int>(keys.size()); }
   // Height of the rest pose (Y extent of its joints with rest_lengths): the scale tolerances are given in.
@@ -43,8 +43,8 @@ struct Animation {
 
 struct AnimationOptions {
   double fps = 24;
-  int frame_step = 12;            // keys every frame_step frames from frame 0 when key_frames is empty
-  std::vector<int> key_frames;    // explicit frame numbers, one per key, ≥ 0, strictly increasing
+  int frame_step = 12;          // keys every frame_step frames from frame 0 when key_frames is empty
+  std::vector<int> key_frames;  // explicit frame numbers, one per key, ≥ 0, strictly increasing
   RootPath root_path = RootPath::kLinear;
   // Export units per input unit; 0: the median over bones of template length / keyframe length when the template
   // has lengths (so poses measured in pixels come out at the template's size), else 1.

@@ -17,11 +17,11 @@ namespace keysketch::io {
 enum class BvhChannel { kXposition, kYposition, kZposition, kXrotation, kYrotation, kZrotation };
 
 struct BvhJoint {
-  std::string name;       // "End Site" joints are named "<parent>_end".
-  int parent = -1;        // Index into BvhClip::joints; -1 for the root.
+  std::string name;                                  // "End Site" joints are named "<parent>_end".
+  int parent = -1;                                   // Index into BvhClip::joints; -1 for the root.
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // From the parent joint, file units.
   std::vector<BvhChannel> channels;                  // In file order; empty for an End Site.
-  int first_channel = 0;  // Column of channels[0] in BvhClip::motion.
+  int first_channel = 0;                             // Column of channels[0] in BvhClip::motion.
   bool end_site = false;
 };
 

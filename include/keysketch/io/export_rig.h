@@ -15,17 +15,17 @@
 namespace keysketch::io {
 
 struct RigNode {
-  std::string name;       // root: the root joint's name; bone nodes: the bone's; end nodes: the leaf joint's
-                          // (with "_end" appended if a bone has that name)
-  int parent = -1;        // node index; -1 for the root node
-  int bone = -1;          // the bone this node turns; -1 for the root and end nodes
-  int joint = -1;         // the template joint at the node's origin
-  int offset_bone = -1;   // offset = length(offset_bone) · rest direction(offset_bone); -1: no offset
-  bool end = false;       // an end node (a leaf joint)
+  std::string name;      // root: the root joint's name; bone nodes: the bone's; end nodes: the leaf joint's
+                         // (with "_end" appended if a bone has that name)
+  int parent = -1;       // node index; -1 for the root node
+  int bone = -1;         // the bone this node turns; -1 for the root and end nodes
+  int joint = -1;        // the template joint at the node's origin
+  int offset_bone = -1;  // offset = length(offset_bone) · rest direction(offset_bone); -1: no offset
+  bool end = false;      // an end node (a leaf joint)
 };
 
 struct ExportRig {
-  std::vector<RigNode> nodes;  // parents before children
+  std::vector<RigNode> nodes;   // parents before children
   std::vector<int> joint_node;  // template joint → the first node at it
 };
 

@@ -12,8 +12,10 @@ namespace keysketch::io {
 inline constexpr std::int64_t kMaxJsonFileBytes = 64LL << 20;    // templates, figures, choices, poses, priors, maps
 inline constexpr std::int64_t kMaxBvhFileBytes = 256LL << 20;    // ~10 million motion values with room to spare
 inline constexpr std::int64_t kMaxImageFileBytes = 256LL << 20;  // a page image, before it is decoded
-inline constexpr std::int64_t kMaxGltfFileBytes = 512LL << 20;   // a character (.glb, .gltf) with its meshes and textures
-inline constexpr int kMaxGltfPreviewTriangles = 100000;  // of a character's skinned mesh, drawn in the app; the rest are left out
+inline constexpr std::int64_t kMaxGltfFileBytes = 512LL
+                                                  << 20;  // a character (.glb, .gltf) with its meshes and textures
+inline constexpr int kMaxGltfPreviewTriangles =
+    100000;  // of a character's skinned mesh, drawn in the app; the rest are left out
 
 // Skeletons. A template's joint count bounds every figure that can match it.
 inline constexpr int kMaxTemplateJoints = 256;
@@ -35,12 +37,12 @@ inline constexpr int kMaxBvhNameLength = 256;                 // characters in a
 // Magnitudes. Each range is wide beyond any drawing or template and narrow enough that every product and square the
 // reconstruction, the optimizer and the export form stays a finite double (1e308 once gave null joints, NaN depths
 // and "-nan" in a BVH, all with exit status 0).
-inline constexpr double kMinBoneLength = 1e-6;       // template units (the bundled templates: 0.1 to 0.6)
+inline constexpr double kMinBoneLength = 1e-6;  // template units (the bundled templates: 0.1 to 0.6)
 inline constexpr double kMaxBoneLength = 1e6;
-inline constexpr double kMaxDrawnCoordinate = 1e8;   // pixels, |x| and |y| of a drawn joint (a page's side is < 1e8)
-inline constexpr double kMinScale = 1e-6;            // --scale, pixels per template unit
+inline constexpr double kMaxDrawnCoordinate = 1e8;  // pixels, |x| and |y| of a drawn joint (a page's side is < 1e8)
+inline constexpr double kMinScale = 1e-6;           // --scale, pixels per template unit
 inline constexpr double kMaxScale = 1e12;
-inline constexpr double kMaxPoseCoordinate = 1e15;   // |x|, |y|, |z| of a poses file's joint, and of an export's
+inline constexpr double kMaxPoseCoordinate = 1e15;  // |x|, |y|, |z| of a poses file's joint, and of an export's
 
 // Messages: text from a file (a number, a key, a name, a token) is quoted up to this many characters, then "…".
 inline constexpr size_t kMaxQuotedChars = 60;

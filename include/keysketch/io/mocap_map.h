@@ -13,10 +13,10 @@
 namespace keysketch::io {
 
 struct MocapMap {
-  std::string name;                      // e.g. "cmu-hahne"
-  std::string template_name;             // e.g. "human"
-  double metres_per_unit = 1.0;          // e.g. 0.0254 for inches
-  char up_axis = 'Y';                    // 'Y' or 'Z' (right-handed)
+  std::string name;              // e.g. "cmu-hahne"
+  std::string template_name;     // e.g. "human"
+  double metres_per_unit = 1.0;  // e.g. 0.0254 for inches
+  char up_axis = 'Y';            // 'Y' or 'Z' (right-handed)
   NonRootTranslation non_root = NonRootTranslation::kReplaceOffset;
   // template joint name → source joint name.
   std::vector<std::pair<std::string, std::string>> joints;

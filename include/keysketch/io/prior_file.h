@@ -16,6 +16,7 @@ namespace keysketch::io {
 Result<DirectionPrior> ReadPrior(const std::string& path, const Skeleton& skeleton);
 Result<DirectionPrior> ParsePrior(const std::string& json_text, const std::string& name, const Skeleton& skeleton);
 // The prior as JSON text; `fitted_on` lists the clips it came from.
-std::string PriorToJson(const DirectionPrior& prior, const Skeleton& skeleton, const std::vector<std::string>& fitted_on);
+std::string PriorToJson(const DirectionPrior& prior, const Skeleton& skeleton,
+                        const std::vector<std::string>& fitted_on);
 
 }  // namespace keysketch::io

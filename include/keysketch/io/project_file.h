@@ -32,15 +32,15 @@ struct ProjectKeyframe {
   std::vector<Eigen::Vector2d> image_corners;
   Eigen::Vector2d image_page_size = Eigen::Vector2d::Zero();
   std::optional<Labeling> labeling;  // the user's labeling (figure joint → template joint), or automatic
-  BonePins pins;                  // empty, or one per template bone
+  BonePins pins;                     // empty, or one per template bone
 };
 
 struct Project {
   std::string template_name = "human";  // a bundled template's name
   bool template_auto = true;  // the template follows the drawings (the one they fit), else the artist chose it
   double fps = 24;
-  double squashiness = 0.3;             // [0, 1], eq. 8 (docs/optimization.md)
-  bool optimize = true;                 // optimize the chosen poses together
+  double squashiness = 0.3;      // [0, 1], eq. 8 (docs/optimization.md)
+  bool optimize = true;          // optimize the chosen poses together
   bool longest_lengths = false;  // bone lengths: longest drawn over the keyframes, else the template's (a lone keyframe
                                  // drawn at its longest would be flat)
   // The user's character the animation is shown on and exported to (.glb, .gltf, .bvh; docs/retargeting.md),

@@ -25,8 +25,7 @@ bool IsTemplateName(const std::string& name);
 // `lengths` (by bone name, every bone); joints, frames, limits and rest pose are kept as they are, in the base's
 // order. The text is checked by parsing it back.
 Result<std::string> TemplateWithLengths(const std::string& base_path, const std::string& name,
-                                        const std::string& description,
-                                        const std::map<std::string, double>& lengths);
+                                        const std::string& description, const std::map<std::string, double>& lengths);
 
 // The names of the templates in `template_dir` (NAME.json beside its optional NAME.prior.json), sorted.
 std::vector<std::string> BundledTemplateNames(const std::string& template_dir);

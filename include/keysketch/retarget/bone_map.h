@@ -29,13 +29,12 @@ Result<BoneMap> ApplyBoneMap(const CharacterRig& rig, const Skeleton& skeleton, 
 
 // The checks ApplyBoneMap makes of the bones a map picks: the bone at the template's root above every other
 // mapped bone, no child joint's bone above its parent joint's.
-Status CheckBoneMap(const CharacterRig& rig, const Skeleton& skeleton, const BoneMap& map,
-                    const std::string& rig_name);
+Status CheckBoneMap(const CharacterRig& rig, const Skeleton& skeleton, const BoneMap& map, const std::string& rig_name);
 
 // The map among `maps` that fits the rig (ApplyBoneMap succeeds); if several fit, the one naming the most bones; a
 // tie is an error naming both. When none fits, the message names the nearest map and the bones the rig lacks.
-Result<BoneMap> ChooseBoneMap(const CharacterRig& rig, const Skeleton& skeleton,
-                              const std::vector<io::MocapMap>& maps, const std::string& rig_name);
+Result<BoneMap> ChooseBoneMap(const CharacterRig& rig, const Skeleton& skeleton, const std::vector<io::MocapMap>& maps,
+                              const std::string& rig_name);
 
 // One line per template joint: "l_elbow  ← mixamorig:LeftForeArm", after a first line naming the map.
 std::string DescribeBoneMap(const BoneMap& map, const CharacterRig& rig, const Skeleton& skeleton);

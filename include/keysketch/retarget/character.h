@@ -15,9 +15,9 @@ namespace keysketch::retarget {
 
 struct Character {
   std::string path;
-  bool gltf = false;   // else BVH
+  bool gltf = false;  // else BVH
   CharacterRig rig;
-  io::BvhClip bvh;     // a BVH character's file, whose hierarchy and channels the output keeps
+  io::BvhClip bvh;           // a BVH character's file, whose hierarchy and channels the output keeps
   io::GltfSkinnedMesh mesh;  // a glTF character's skinned mesh (joints are rig bones), to draw; may be empty
 };
 

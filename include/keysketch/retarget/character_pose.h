@@ -25,7 +25,7 @@ struct PosedCharacter {
     int side = 0;
   };
   std::vector<Bone> bones;
-  std::vector<Eigen::Vector3d> vertices;      // the skinned mesh, posed; empty when the character has none
+  std::vector<Eigen::Vector3d> vertices;  // the skinned mesh, posed; empty when the character has none
   const std::vector<std::array<int, 3>>* triangles = nullptr;  // into vertices: the character's own
 };
 

@@ -24,10 +24,10 @@ struct RigBone {
 struct CharacterRig {
   std::vector<RigBone> bones;
   int bone_count() const { return static_cast<int>(bones.size()); }
-  int FindBone(const std::string& name) const;  // -1 when absent
-  std::vector<int> PathFromRoot(int bone) const;   // the bone's ancestors from its root, then the bone
-  bool IsAbove(int ancestor, int bone) const;      // strictly above
-  int CommonAncestor(int a, int b) const;          // the lowest bone at or above both; -1 in different trees
+  int FindBone(const std::string& name) const;    // -1 when absent
+  std::vector<int> PathFromRoot(int bone) const;  // the bone's ancestors from its root, then the bone
+  bool IsAbove(int ancestor, int bone) const;     // strictly above
+  int CommonAncestor(int a, int b) const;         // the lowest bone at or above both; -1 in different trees
 };
 
 // A pose: every bone's translation and rotation relative to its parent (scales stay the rest pose's).

@@ -22,11 +22,11 @@
 namespace keysketch {
 
 struct KeyframeResult {
-  bool posed = false;      // labeled and reconstructed; the fields below are set
-  std::string problem;     // why not, in a person's words, when !posed
+  bool posed = false;   // labeled and reconstructed; the fields below are set
+  std::string problem;  // why not, in a person's words, when !posed
   // Where the drawing and the template differ, for the canvas to mark (empty when the tree matches).
   std::vector<FigureDifference> differences;
-  Keyframe keyframe;       // labelings, reconstruction, search (best pose and flips)
+  Keyframe keyframe;                       // labelings, reconstruction, search (best pose and flips)
   std::vector<Eigen::Vector3d> chosen;     // the chosen pose's joints, template units (x right, y up, z to viewer)
   std::vector<Eigen::Vector3d> optimized;  // after optimization; equal to `chosen` when not optimized
   // The template joint of each drawn joint, or empty when not posed.

@@ -30,17 +30,17 @@ const char* TermName(Term term);
 
 // The weights w_i of eq. 9 (paper, table 1). Every term is measured in template units (see docs/optimization.md).
 struct OptimizerWeights {
-  double fidelity = 200;     // eq. 4
-  double coherence = 1;      // eq. 5
+  double fidelity = 200;  // eq. 4
+  double coherence = 1;   // eq. 5
   // Eq. 6, two joints drawn touching within one keyframe (hands together). Table 1 gives 25 for both halves of
   // eq. 6; with 25 the touch is a weak pull against the six bones between two hands (drawn touching with 1% noise,
   // they ended up to 1.5% of the figure's height apart in depth), 250 holds them within 0.2%
   // (docs/optimization.md). Paired with a tighter touch_epsilon, which keeps it off joints merely drawn near.
   double touch = 250;
-  double coincidence = 25;   // eq. 6, a joint drawn in one place in neighbouring keyframes (planted feet)
-  double direction = 200;    // eq. 7
-  double length_rigid = 1e4; // eq. 8 at squashiness 0: bones hold their length 50× harder than joints their place
-  double length_free = 1e-2; // eq. 8 at squashiness 1: bones follow the drawing and the coherence of depth
+  double coincidence = 25;    // eq. 6, a joint drawn in one place in neighbouring keyframes (planted feet)
+  double direction = 200;     // eq. 7
+  double length_rigid = 1e4;  // eq. 8 at squashiness 0: bones hold their length 50× harder than joints their place
+  double length_free = 1e-2;  // eq. 8 at squashiness 1: bones follow the drawing and the coherence of depth
 };
 
 // Eq. 8's weight for a squashiness in [0, 1]: log-linear from length_rigid (0) to length_free (1),
@@ -57,7 +57,7 @@ enum class LinearSolverChoice {
 
 struct OptimizerOptions {
   OptimizerWeights weights;
-  double squashiness = 0.3;          // [0, 1]: 0 rigid bones, 1 follow the drawn lengths
+  double squashiness = 0.3;  // [0, 1]: 0 rigid bones, 1 follow the drawn lengths
   // Eq. 6's ε as a fraction of the figure's height (the median over keyframes of the drawn bounding-box height):
   // a joint drawn closer than this to its place in the next keyframe stays put in depth (planted feet).
   double coincidence_epsilon = 0.02;
@@ -68,7 +68,7 @@ struct OptimizerOptions {
   // Eq. 7's margin τ as a fraction of the figure's height: a bone's depth offset is held at least
   // min(τ, half its chosen offset) on its chosen side. 0 is the paper's hinge at zero.
   double direction_margin = 0.005;
-  int max_iterations = 200;          // Levenberg–Marquardt iterations per solve
+  int max_iterations = 200;  // Levenberg–Marquardt iterations per solve
   // A solve has converged when an iteration lowers the cost by less than this fraction of it (Ceres'
   // function_tolerance). Measured (docs/optimization.md): 1e-4 ends within 0.3% of the figure's height of a 1e-10
   // solve in a third of its iterations; the rest creeps along flat valleys.
@@ -93,10 +93,10 @@ struct OptimizationResult {
   // Per keyframe, J joints (template units): the optimized poses when `converged`, else the unoptimized ones.
   std::vector<std::vector<Eigen::Vector3d>> joints;
   bool converged = false;
-  std::string message;          // why the solve failed or did not converge; empty when it converged
-  std::string summary;          // Ceres' one-line report
-  TermCosts cost_before{};      // at the start of this solve
-  TermCosts cost_after{};       // at its end (equal to cost_before when it did not converge)
+  std::string message;      // why the solve failed or did not converge; empty when it converged
+  std::string summary;      // Ceres' one-line report
+  TermCosts cost_before{};  // at the start of this solve
+  TermCosts cost_after{};   // at its end (equal to cost_before when it did not converge)
   int iterations = 0;
   double seconds = 0;           // wall time of the solve
   double jacobian_seconds = 0;  // of which evaluating Jacobians (where automatic and numeric derivatives differ)
@@ -108,10 +108,10 @@ struct OptimizationResult {
 // Sizes of the built problem, for reports.
 struct ProblemSize {
   int keyframes = 0, joints = 0, parameters = 0, residual_blocks = 0;
-  int coincident_in_frame = 0;   // eq. 6 pairs of joints within one keyframe
-  int coincident_across = 0;     // eq. 6 joints that stay put between neighbouring keyframes
-  double figure_height = 0;      // pixels
-  std::string linear_solver;     // "DENSE_NORMAL_CHOLESKY" or "SPARSE_NORMAL_CHOLESKY"
+  int coincident_in_frame = 0;  // eq. 6 pairs of joints within one keyframe
+  int coincident_across = 0;    // eq. 6 joints that stay put between neighbouring keyframes
+  double figure_height = 0;     // pixels
+  std::string linear_solver;    // "DENSE_NORMAL_CHOLESKY" or "SPARSE_NORMAL_CHOLESKY"
 };
 
 class KeyframeOptimizer {

@@ -21,10 +21,10 @@ struct ScoringOptions {
   // survives in 100% of exact and 99.2% of careful-hand drawings while culling removes 54% and 71% of 2^14.
   double drawing_error = 0.0025;
   double limit_margin_deg = 3;
-  double preferred_weight = 1;    // exponent on each preferred-angle preference
-  double balance_weight = 1;      // exponent on the balance preference
-  double coherence_weight = 1;    // exponent on each bone's coherence with the previous keyframe
-  double prior_weight = 1;        // exponent on each bone's learned direction density (when a prior is given)
+  double preferred_weight = 1;  // exponent on each preferred-angle preference
+  double balance_weight = 1;    // exponent on the balance preference
+  double coherence_weight = 1;  // exponent on each bone's coherence with the previous keyframe
+  double prior_weight = 1;      // exponent on each bone's learned direction density (when a prior is given)
   bool Validate(std::string* error) const;
 };
 

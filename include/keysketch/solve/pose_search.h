@@ -39,9 +39,9 @@ struct FlipSuggestion {
 };
 
 struct SearchResult {
-  RankedPose best;                       // the best pose under the pins
-  double valid_count = 0;                // poses within all limits and pins (exact up to 2^53)
-  std::vector<FlipSuggestion> flips;     // one per bone, in bone order
+  RankedPose best;                    // the best pose under the pins
+  double valid_count = 0;             // poses within all limits and pins (exact up to 2^53)
+  std::vector<FlipSuggestion> flips;  // one per bone, in bone order
 };
 
 class PoseSearch {
@@ -56,10 +56,10 @@ class PoseSearch {
 
  private:
   struct Table {
-    std::vector<PoseScore> values;  // 2^|scope|, bit i = state of scope[i]
+    std::vector<PoseScore> values;                // 2^|scope|, bit i = state of scope[i]
     std::vector<std::pair<int, int>> torso_bits;  // (slot in the torso state, bit of the index) per torso bone
-    uint32_t anchor_bit = 0;        // index bit of the anchor bone, 0 for a torso table
-    uint32_t parent_bit = 0;        // index bit of the anchor's forest parent, 0 when not read
+    uint32_t anchor_bit = 0;                      // index bit of the anchor bone, 0 for a torso table
+    uint32_t parent_bit = 0;                      // index bit of the anchor's forest parent, 0 when not read
     uint32_t TorsoIndex(uint32_t torso_state) const {
       uint32_t a = 0;
       for (auto [slot, bit] : torso_bits) a |= (torso_state >> slot & 1u) << bit;

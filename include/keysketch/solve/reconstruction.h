@@ -28,12 +28,12 @@ struct ScaleOptions {
 
 // The pose-independent part of a keyframe's reconstruction.
 struct Reconstruction {
-  double scale = 1;                      // s, pixels per template unit
-  std::vector<Eigen::Vector2d> joint_xy; // J world (X, Y) = (u/s, −v/s), template units
-  std::vector<double> length;            // per bone: the length used (template length, or d/s when stretched)
-  std::vector<double> template_length;   // per bone: the length it was given, l (equal to `length` unless stretched)
-  std::vector<double> depth_offset;      // per bone: |dZ| ≥ 0
-  std::vector<bool> stretched;           // per bone: drawn longer than s·l; its length became d/s in this frame
+  double scale = 1;                       // s, pixels per template unit
+  std::vector<Eigen::Vector2d> joint_xy;  // J world (X, Y) = (u/s, −v/s), template units
+  std::vector<double> length;             // per bone: the length used (template length, or d/s when stretched)
+  std::vector<double> template_length;    // per bone: the length it was given, l (equal to `length` unless stretched)
+  std::vector<double> depth_offset;       // per bone: |dZ| ≥ 0
+  std::vector<bool> stretched;            // per bone: drawn longer than s·l; its length became d/s in this frame
   std::vector<int> StretchedBones() const;
 };
 

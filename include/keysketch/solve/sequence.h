@@ -40,12 +40,12 @@ struct KeyframeChoice {
 };
 
 struct Keyframe {
-  std::vector<Labeling> labelings;       // every labeling of the figure
-  int labeling = 0;                      // the one in use
+  std::vector<Labeling> labelings;         // every labeling of the figure
+  int labeling = 0;                        // the one in use
   std::vector<Eigen::Vector2d> joints_px;  // the figure's joints in template order, pixels
   Reconstruction reconstruction;
   BonePins pins;
-  SearchResult search;                   // search.best is the keyframe's pose
+  SearchResult search;  // search.best is the keyframe's pose
   std::vector<Eigen::Vector3d> JointPositions(const Skeleton& skeleton) const;
 };
 
