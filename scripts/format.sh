@@ -3,6 +3,7 @@
 # fails naming the files that are not formatted (a CI stage).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
 mapfile -t files < <(git ls-files '*.cc' '*.h')
 if [[ ${1:-} == --check ]]; then
   unformatted=()

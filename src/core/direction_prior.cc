@@ -19,8 +19,9 @@ int SphericalDensity::Cell(const Eigen::Vector3d& d) const {
 }
 
 Eigen::Vector3d SphericalDensity::CellCentre(int cell) const {
-  const double polar = (cell / azimuth_bins + 0.5) * M_PI / polar_bins;
-  const double azimuth = (cell % azimuth_bins + 0.5) * 2 * M_PI / azimuth_bins;
+  const int polar_row = cell / azimuth_bins, azimuth_column = cell % azimuth_bins;  // cells are row-major
+  const double polar = (polar_row + 0.5) * M_PI / polar_bins;
+  const double azimuth = (azimuth_column + 0.5) * 2 * M_PI / azimuth_bins;
   return {std::sin(polar) * std::sin(azimuth), std::cos(polar), std::sin(polar) * std::cos(azimuth)};
 }
 

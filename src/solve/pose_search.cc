@@ -41,7 +41,7 @@ BonePins TurnedAroundPins(const Skeleton& skeleton, const BonePins& pins) {
 
 Result<PoseSearch> PoseSearch::Create(const PoseModel& model) {
   const Skeleton& skeleton = model.skeleton();
-  PoseSearch search(model);
+  PoseSearch search;
   const int n = skeleton.bone_count();
   search.n_ = n;
   const std::vector<Factor>& factors = model.factors();

@@ -68,12 +68,11 @@ class PoseSearch {
   };
   struct Pass;
 
-  explicit PoseSearch(const PoseModel& model) : model_(&model) {}
+  PoseSearch() = default;
   void Forward(uint32_t torso_state, const BonePins& pins, Pass* pass) const;
   void Outward(Pass* pass) const;
   BoneSigns Decode(const Pass& pass, int fixed_bone, int fixed_state) const;
 
-  const PoseModel* model_;
   int n_ = 0;
   std::vector<int> torso_;          // torso bones
   std::vector<int> torso_slot_;     // per bone: slot in torso_, or −1
