@@ -17,6 +17,7 @@ Result<CharacterPoser> CharacterPoser::Create(Character character, BoneMap map, 
 
 CharacterPoser::CharacterPoser(Character character, BoneMap map, Skeleton skeleton)
     : character_(std::move(character)), map_(std::move(map)), skeleton_(std::move(skeleton)) {
+  triangles_ = std::make_shared<const std::vector<std::array<int, 3>>>(character_.mesh.triangles);
   axes_ = character_.gltf ? Eigen::Quaterniond::Identity() : BvhRigAxes(character_.bvh, skeleton_, map_);
   const CharacterRig& rig = character_.rig;
   const int root = map_.bone_of_joint[skeleton_.root_joint];
@@ -82,7 +83,7 @@ Result<PosedCharacter> CharacterPoser::Pose(const std::vector<Eigen::Vector3d>& 
         return out;
       }
     }
-    out.triangles = &mesh.triangles;
+    out.triangles = triangles_;
   }
   return out;
 }

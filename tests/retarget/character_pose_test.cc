@@ -97,7 +97,7 @@ TEST(CharacterPose, AMixamoCharactersBonesAndSkinFollowTheDrawnPose) {
     ASSERT_TRUE(posed) << posed.error();
     ExpectBonesFollow(poser, joints, *posed);
     ASSERT_EQ(posed->vertices.size(), mesh.positions.size());
-    ASSERT_EQ(posed->triangles, &mesh.triangles);
+    ASSERT_TRUE(posed->triangles && *posed->triangles == mesh.triangles);
     // A vertex one bone carries alone keeps its distance from that bone's origin (the bind pose's, in the rig's
     // units, over the rig's size against the drawing's: one ratio for every such vertex).
     const std::vector<Vector3d> origins = Origins(*posed, rig.bone_count());

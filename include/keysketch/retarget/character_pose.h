@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -26,7 +27,8 @@ struct PosedCharacter {
   };
   std::vector<Bone> bones;
   std::vector<Eigen::Vector3d> vertices;  // the skinned mesh, posed; empty when the character has none
-  const std::vector<std::array<int, 3>>* triangles = nullptr;  // into vertices: the character's own
+  // Into vertices: the character's own, shared, so a view may keep a posed character after its poser is gone.
+  std::shared_ptr<const std::vector<std::array<int, 3>>> triangles;
 };
 
 class CharacterPoser {
@@ -50,6 +52,7 @@ class CharacterPoser {
   Eigen::Quaterniond axes_;  // the animation's world into the rig's
   std::vector<int> shown_;   // the rig bones drawn: at or below the mapped root
   std::vector<int> side_;    // per rig bone
+  std::shared_ptr<const std::vector<std::array<int, 3>>> triangles_;  // the mesh's, given to every pose
 };
 
 }  // namespace keysketch::retarget
