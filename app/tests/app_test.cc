@@ -297,21 +297,7 @@ class AppTest : public QObject {
   // its 15 dots) and posed on it, the project moved to it.
   void aStickFigurePageImportsOntoTheStickTemplate() {
     const Skeleton stick = testing::LoadBundled("stick");
-    Figure figure;  // stick's joint order; its left on the image's right
-    for (auto [x, y] : std::vector<std::pair<double, double>>{{300, 230},
-                                                              {300, 110},
-                                                              {300, 50},
-                                                              {352, 168},
-                                                              {380, 232},
-                                                              {248, 160},
-                                                              {214, 112},
-                                                              {332, 322},
-                                                              {338, 414},
-                                                              {266, 320},
-                                                              {248, 410}}) {
-      figure.joints_px.emplace_back(1240 + 5 * (x - 300), 1754 + 5 * (y - 230));
-    }
-    for (const Bone& bone : stick.bones) figure.bones.emplace_back(bone.parent_joint, bone.child_joint);
+    const Figure figure = testing::HabitualStickFigureOnA4(stick);
     QTemporaryDir dir;
     const QString page = dir.filePath("stick.jpg");
     std::ofstream(Std(page), std::ios::binary) << testing::DrawPage({figure}, testing::PageStyle{}, 5).encoded;

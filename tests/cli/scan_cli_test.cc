@@ -143,21 +143,7 @@ std::string WideInkPng() {
 // page: `scan` and `reconstruct` choose the `stick` template from it without being told.
 TEST(ScanCli, AStickFigurePageIsReadWithTheStickTemplate) {
   const Skeleton stick = testing::LoadBundled("stick");
-  Figure figure;  // stick's joint order; its left on the image's right, 5 px to the drawing's 1
-  for (auto [x, y] : std::vector<std::pair<double, double>>{{300, 230},
-                                                            {300, 110},
-                                                            {300, 50},
-                                                            {352, 168},
-                                                            {380, 232},
-                                                            {248, 160},
-                                                            {214, 112},
-                                                            {332, 322},
-                                                            {338, 414},
-                                                            {266, 320},
-                                                            {248, 410}}) {
-    figure.joints_px.emplace_back(1240 + 5 * (x - 300), 1754 + 5 * (y - 230));
-  }
-  for (const Bone& bone : stick.bones) figure.bones.emplace_back(bone.parent_joint, bone.child_joint);
+  const Figure figure = testing::HabitualStickFigureOnA4(stick);
   ASSERT_TRUE(testing::Drawable(figure, 17));
   testing::TempDir dir;
   dir.Write("stick.jpg", testing::DrawPage({figure}, testing::PageStyle{}, 5).encoded);

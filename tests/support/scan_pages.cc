@@ -239,4 +239,15 @@ DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, s
   return page;
 }
 
+Figure HabitualStickFigureOnA4(const Skeleton& stick) {
+  // Pelvis, neck, head, then the arms and legs, left before right, as templates/stick.json lists its joints.
+  const std::vector<Eigen::Vector2d> drawn = {{300, 230}, {300, 110}, {300, 50},  {352, 168}, {380, 232}, {248, 160},
+                                              {214, 112}, {332, 322}, {338, 414}, {266, 320}, {248, 410}};
+  Figure figure;
+  for (const Eigen::Vector2d& p : drawn)
+    figure.joints_px.emplace_back(1240 + 5 * (p.x() - 300), 1754 + 5 * (p.y() - 230));
+  for (const Bone& bone : stick.bones) figure.bones.emplace_back(bone.parent_joint, bone.child_joint);
+  return figure;
+}
+
 }  // namespace keysketch::testing

@@ -42,6 +42,11 @@ struct DrawnPage {
 // the truth too, so the truth is where the dots' centres end up.
 DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, std::uint32_t seed);
 
+// A stick figure as people draw one by habit (arms from the neck, both legs from one pelvis point), standing, in
+// `stick`'s joint order and bones: its left on the image's right, centred on an A4 page at 300 dpi, 5 px to the
+// drawing's 1.
+Figure HabitualStickFigureOnA4(const Skeleton& stick);
+
 // True when a figure can be drawn readably with dots of `dot_radius_px`: joints at least 3 radii apart, each joint
 // at least 1.6 radii from every bone not its own.
 bool Drawable(const Figure& figure, double dot_radius_px);
