@@ -367,8 +367,7 @@ void CanvasWidget::tabletEvent(QTabletEvent* event) {
       if (tablet_down_) Release(event->position());
       tablet_down_ = false;
       break;
-    default:
-      break;
+    default: break;
   }
 }
 

@@ -206,15 +206,9 @@ class Monkey {
         QTest::mouseClick(strip, Qt::LeftButton, Qt::NoModifier, strip->ThumbnailRect(i).center());
         return "click suggestion " + std::to_string(i);
       }
-      case 9:
-        Key(Qt::Key_K, Qt::ControlModifier);
-        return "new keyframe";
-      case 10:
-        Key(Qt::Key_Delete, Qt::ControlModifier | Qt::ShiftModifier);
-        return "delete keyframe";
-      case 11:
-        Key(Pick(2) ? Qt::Key_BracketLeft : Qt::Key_BracketRight, Qt::ControlModifier);
-        return "move keyframe";
+      case 9: Key(Qt::Key_K, Qt::ControlModifier); return "new keyframe";
+      case 10: Key(Qt::Key_Delete, Qt::ControlModifier | Qt::ShiftModifier); return "delete keyframe";
+      case 11: Key(Pick(2) ? Qt::Key_BracketLeft : Qt::Key_BracketRight, Qt::ControlModifier); return "move keyframe";
       case 12:
         Key(Qt::Key_C, Qt::ControlModifier);
         Key(Qt::Key_V, Qt::ControlModifier);
@@ -236,15 +230,9 @@ class Monkey {
       }
       case 16: {  // scrub, step, play a few frames
         switch (Pick(4)) {
-          case 0:
-            w_->SetFrame(Pick(120) - 10);
-            return "scrub";
-          case 1:
-            Key(Pick(2) ? Qt::Key_Period : Qt::Key_Comma);
-            return "step a frame";
-          case 2:
-            Key(Pick(2) ? Qt::Key_Period : Qt::Key_Comma, Qt::AltModifier);
-            return "step a keyframe";
+          case 0: w_->SetFrame(Pick(120) - 10); return "scrub";
+          case 1: Key(Pick(2) ? Qt::Key_Period : Qt::Key_Comma); return "step a frame";
+          case 2: Key(Pick(2) ? Qt::Key_Period : Qt::Key_Comma, Qt::AltModifier); return "step a keyframe";
           default:
             w_->SetPlaying(true);
             QTest::qWait(60);

@@ -134,12 +134,9 @@ Eigen::Vector3d PriorDirection(const Skeleton& s, const DirectionPriorTerm& term
   const BodyFrame& frame = s.frames[term.frame];
   const Eigen::Vector3d lateral = VectorOf(frame.lateral, bv);
   switch (term.kind) {
-    case PriorFrame::kBody:
-      return InFrame(VectorOf(frame.up, bv), lateral, bv[term.bone], term.mirrored);
-    case PriorFrame::kParent:
-      return InFrame(bv[s.bones[term.bone].parent_bone], lateral, bv[term.bone], term.mirrored);
-    case PriorFrame::kWorldUp:
-      return InFrame(Eigen::Vector3d::UnitY(), lateral, bv[term.bone], term.mirrored);
+    case PriorFrame::kBody: return InFrame(VectorOf(frame.up, bv), lateral, bv[term.bone], term.mirrored);
+    case PriorFrame::kParent: return InFrame(bv[s.bones[term.bone].parent_bone], lateral, bv[term.bone], term.mirrored);
+    case PriorFrame::kWorldUp: return InFrame(Eigen::Vector3d::UnitY(), lateral, bv[term.bone], term.mirrored);
   }
   return Eigen::Vector3d::Zero();
 }

@@ -223,14 +223,10 @@ double DirectionUncertainty(const Eigen::Vector3d& v, double drawing_error) {
 LimitResult EvaluateLimit(const Skeleton& skeleton, const JointLimit& limit,
                           const std::vector<Eigen::Vector3d>& bone_vectors, const LimitTolerance& tolerance) {
   switch (limit.type) {
-    case LimitType::kSwing:
-      return Swing(skeleton, limit.swing, bone_vectors, tolerance);
-    case LimitType::kHinge:
-      return Hinge(skeleton, limit.hinge, bone_vectors, tolerance);
-    case LimitType::kTwist:
-      return Twist(skeleton, limit.twist, bone_vectors, tolerance);
-    case LimitType::kAngle:
-      return Angle(limit.angle, bone_vectors, tolerance);
+    case LimitType::kSwing: return Swing(skeleton, limit.swing, bone_vectors, tolerance);
+    case LimitType::kHinge: return Hinge(skeleton, limit.hinge, bone_vectors, tolerance);
+    case LimitType::kTwist: return Twist(skeleton, limit.twist, bone_vectors, tolerance);
+    case LimitType::kAngle: return Angle(limit.angle, bone_vectors, tolerance);
   }
   return {};
 }

@@ -145,18 +145,12 @@ std::optional<BvhChannel> ChannelFromName(std::string_view name) {
 
 std::string_view ChannelName(BvhChannel channel) {
   switch (channel) {
-    case BvhChannel::kXposition:
-      return "Xposition";
-    case BvhChannel::kYposition:
-      return "Yposition";
-    case BvhChannel::kZposition:
-      return "Zposition";
-    case BvhChannel::kXrotation:
-      return "Xrotation";
-    case BvhChannel::kYrotation:
-      return "Yrotation";
-    case BvhChannel::kZrotation:
-      return "Zrotation";
+    case BvhChannel::kXposition: return "Xposition";
+    case BvhChannel::kYposition: return "Yposition";
+    case BvhChannel::kZposition: return "Zposition";
+    case BvhChannel::kXrotation: return "Xrotation";
+    case BvhChannel::kYrotation: return "Yrotation";
+    case BvhChannel::kZrotation: return "Zrotation";
   }
   return "?";
 }

@@ -174,9 +174,7 @@ bool ReadAccessor(const tinygltf::Model& model, int index, int width, std::vecto
           x = f;
           break;
         }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-          x = *v / (a.normalized ? 255.0 : 1.0);
-          break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: x = *v / (a.normalized ? 255.0 : 1.0); break;
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
           std::uint16_t u;
           std::memcpy(&u, v, 2);
@@ -189,8 +187,7 @@ bool ReadAccessor(const tinygltf::Model& model, int index, int width, std::vecto
           x = u;
           break;
         }
-        default:
-          return false;
+        default: return false;
       }
       if (!std::isfinite(x)) return false;
       (*out)[i * components + c] = x;

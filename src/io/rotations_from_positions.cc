@@ -161,8 +161,7 @@ AnimationPose RotationsFromPositions(const Skeleton& s, const std::vector<Eigen:
     Eigen::Vector3d u_rest, u;
     bool ok = false;
     switch (rule.rule) {
-      case Rule::kNoTwist:
-        break;
+      case Rule::kNoTwist: break;
       case Rule::kFrameLateral:
       case Rule::kFrameUp: {
         const BodyFrame& f = s.frames[rule.frame];

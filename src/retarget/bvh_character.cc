@@ -17,13 +17,10 @@ bool IsRotation(BvhChannel c) {
 int AxisOf(BvhChannel c) {
   switch (c) {
     case BvhChannel::kXposition:
-    case BvhChannel::kXrotation:
-      return 0;
+    case BvhChannel::kXrotation: return 0;
     case BvhChannel::kYposition:
-    case BvhChannel::kYrotation:
-      return 1;
-    default:
-      return 2;
+    case BvhChannel::kYrotation: return 1;
+    default: return 2;
   }
 }
 

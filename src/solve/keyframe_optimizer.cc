@@ -14,16 +14,11 @@ namespace keysketch {
 
 const char* TermName(Term term) {
   switch (term) {
-    case Term::kFidelity:
-      return "fidelity (eq. 4)";
-    case Term::kCoherence:
-      return "depth coherence (eq. 5)";
-    case Term::kCoincidence:
-      return "coincidence (eq. 6)";
-    case Term::kDirection:
-      return "bone direction (eq. 7)";
-    case Term::kLength:
-      return "bone length (eq. 8)";
+    case Term::kFidelity: return "fidelity (eq. 4)";
+    case Term::kCoherence: return "depth coherence (eq. 5)";
+    case Term::kCoincidence: return "coincidence (eq. 6)";
+    case Term::kDirection: return "bone direction (eq. 7)";
+    case Term::kLength: return "bone length (eq. 8)";
   }
   return "?";
 }

@@ -46,12 +46,8 @@ Result<Reconstruction> Reconstruct(const Skeleton& skeleton, const std::vector<E
   }
   Reconstruction r;
   switch (options.mode) {
-    case ScaleMode::kGiven:
-      r.scale = options.scale;
-      break;
-    case ScaleMode::kTaylor:
-      r.scale = *std::max_element(ratio.begin(), ratio.end());
-      break;
+    case ScaleMode::kGiven: r.scale = options.scale; break;
+    case ScaleMode::kTaylor: r.scale = *std::max_element(ratio.begin(), ratio.end()); break;
     case ScaleMode::kRobust: {
       std::vector<double> sorted = ratio;
       std::sort(sorted.begin(), sorted.end());
