@@ -51,11 +51,12 @@ std::string Relative(const std::string& path, const QString& folder) {
   return QDir(folder).relativeFilePath(QString::fromStdString(path)).toStdString();
 }
 
-Result<std::unique_ptr<retarget::CharacterPoser>> ReadPoser(const std::string& path, const Skeleton& skeleton) {
+Result<std::unique_ptr<retarget::CharacterPoser>> ReadPoser(const std::string& path, const std::string& map_path,
+                                                            const Skeleton& skeleton) {
   Result<retarget::Character> character = retarget::ReadCharacter(path);
   if (!character) return Error{character.error()};
-  Result<retarget::BoneMap> map =
-      retarget::CharacterBoneMap(*character, skeleton, "", retarget::BundledMapFolders(io::DataFolder() + "/data"));
+  Result<retarget::BoneMap> map = retarget::CharacterBoneMap(*character, skeleton, map_path,
+                                                             retarget::BundledMapFolders(io::DataFolder() + "/data"));
   if (!map) return Error{map.error()};
   Result<retarget::CharacterPoser> poser =
       retarget::CharacterPoser::Create(std::move(*character), std::move(*map), skeleton);
@@ -95,8 +96,9 @@ Status Document::Reset(io::Project project, QString path) {
   if (Status valid = io::ValidateProject(project, shot->skeleton(), path.toStdString()); !valid) return valid;
   shot_ = shot;
   project_ = std::move(project);
-  project_.character =
-      Absolute(project_.character, path.isEmpty() ? QDir::currentPath() : QFileInfo(path).absolutePath());
+  const QString folder = path.isEmpty() ? QDir::currentPath() : QFileInfo(path).absolutePath();
+  project_.character = Absolute(project_.character, folder);
+  project_.character_map = Absolute(project_.character_map, folder);
   shot_->Update(project_);
   character_key_.clear();  // read afresh: the character may have been exported again since
   LoadCharacter();
@@ -118,6 +120,7 @@ Status Document::Open(const QString& path) {
 Status Document::WriteCopy(const QString& path) const {
   io::Project on_disk = project_;
   on_disk.character = Relative(on_disk.character, QFileInfo(path).absolutePath());
+  on_disk.character_map = Relative(on_disk.character_map, QFileInfo(path).absolutePath());
   return io::WriteFileAtomically(path.toStdString(), io::ProjectToJson(on_disk, skeleton()));
 }
 
@@ -164,7 +167,11 @@ bool Document::ChooseTemplate(const std::string& name) {
 }
 
 void Document::Apply(const io::Project& project) {
+  // The orbit view is a view setting, not an edit: undo does not turn it back.
+  const double yaw = project_.orbit_yaw_deg, pitch = project_.orbit_pitch_deg;
   project_ = project;
+  project_.orbit_yaw_deg = yaw;
+  project_.orbit_pitch_deg = pitch;
   // Undo and redo cross template changes too: the edit made that template's shot, which is kept.
   shot_ = ShotFor(project_.template_name);
   KS_CHECK(shot_ != nullptr, "a project's template has no shot");
@@ -181,13 +188,14 @@ void Document::Apply(const io::Project& project) {
 }
 
 void Document::LoadCharacter() {
-  const std::string key = project_.character + "\n" + project_.template_name;
+  const std::string key = project_.character + "\n" + project_.character_map + "\n" + project_.template_name;
   if (key == character_key_) return;
   character_key_ = key;
   character_.reset();
   character_problem_.clear();
   if (project_.character.empty()) return;
-  Result<std::unique_ptr<retarget::CharacterPoser>> poser = ReadPoser(project_.character, skeleton());
+  Result<std::unique_ptr<retarget::CharacterPoser>> poser =
+      ReadPoser(project_.character, project_.character_map, skeleton());
   if (poser) {
     character_ = std::move(*poser);
   } else {
@@ -195,23 +203,35 @@ void Document::LoadCharacter() {
   }
 }
 
-Status Document::SetCharacter(const QString& path) {
-  const std::string absolute = path.isEmpty() ? std::string() : Absolute(path.toStdString(), QDir::currentPath());
-  if (absolute == project_.character) return Status::Ok();
+Status Document::SetCharacter(const QString& path, const QString& map_path) {
+  const auto absolute_of = [](const QString& p) {
+    return p.isEmpty() ? std::string() : Absolute(p.toStdString(), QDir::currentPath());
+  };
+  const std::string absolute = absolute_of(path), map = absolute.empty() ? std::string() : absolute_of(map_path);
+  if (absolute == project_.character && map == project_.character_map) return Status::Ok();
   if (!absolute.empty()) {
     // Read before the edit, so a character that does not load leaves the project as it was; the edit then finds
     // it read.
-    Result<std::unique_ptr<retarget::CharacterPoser>> poser = ReadPoser(absolute, skeleton());
+    Result<std::unique_ptr<retarget::CharacterPoser>> poser = ReadPoser(absolute, map, skeleton());
     if (!poser) return Error{poser.error()};
     character_ = std::move(*poser);
-    character_key_ = absolute + "\n" + project_.template_name;
+    character_key_ = absolute + "\n" + map + "\n" + project_.template_name;
     character_problem_.clear();
   }
-  Edit(absolute.empty() ? tr("No character") : tr("Character %1").arg(QFileInfo(path).fileName()), [&](io::Project& p) {
+  const QString text = absolute.empty()                 ? tr("No character")
+                       : absolute == project_.character ? tr("Bone map %1").arg(QFileInfo(map_path).fileName())
+                                                        : tr("Character %1").arg(QFileInfo(path).fileName());
+  Edit(text, [&](io::Project& p) {
     p.character = absolute;
+    p.character_map = map;
     return true;
   });
   return Status::Ok();
+}
+
+void Document::SetOrbit(double yaw_deg, double pitch_deg) {
+  project_.orbit_yaw_deg = yaw_deg;
+  project_.orbit_pitch_deg = pitch_deg;
 }
 
 QString Document::BaseDir() const { return path_.isEmpty() ? QDir::currentPath() : QFileInfo(path_).absolutePath(); }

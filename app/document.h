@@ -63,9 +63,13 @@ class Document : public QObject {
   // and the path relative to the project's folder on disk.
   const retarget::CharacterPoser* character() const { return character_.get(); }
   const QString& character_problem() const { return character_problem_; }
-  // Puts the project on the character at `path` (one undoable step), after reading and mapping it; an empty path
-  // goes back to the template's skeleton. Fails, saying why, when the character does not load; nothing changes then.
-  Status SetCharacter(const QString& path);
+  // Puts the project on the character at `path` (one undoable step), after reading and mapping it with the bone
+  // map file `map_path`, or with the map chosen from its bone names or shape when that is empty; an empty path
+  // goes back to the template's skeleton. Fails, saying why, when the character does not load or the map does not
+  // fit it; nothing changes then.
+  Status SetCharacter(const QString& path, const QString& map_path = QString());
+  // The orbit view's angles, saved with the project; no undo step and no change to modified().
+  void SetOrbit(double yaw_deg, double pitch_deg);
 
   // Called by the undo commands: sets the project and updates the shot (which recomputes only what changed).
   void Apply(const io::Project& project);

@@ -85,7 +85,11 @@ int main(int argc, char** argv) {
       "character",
       "Show and export the animation on the character in <file> (.glb, .gltf, .bvh), as File > Character does.",
       "file");
-  parser.addOptions({screenshot, export_to, no_example, character});
+  QCommandLineOption map("map",
+                         "Map the character's bones with the bone map in <file> (docs/retargeting.md), as File > "
+                         "Character's bone map does; without it, by the bones' names or the tree's shape.",
+                         "file");
+  parser.addOptions({screenshot, export_to, no_example, character, map});
   parser.process(app);
   const bool batch = parser.isSet(screenshot) || parser.isSet(export_to);
 
@@ -117,7 +121,9 @@ int main(int argc, char** argv) {
     window.OpenProject(ExampleProject());
   }
   if (!batch) settings.setValue("first_run_done", true);
-  if (parser.isSet(character) && !window.ChooseCharacter(parser.value(character)) && batch)
+  if (parser.isSet(map) && !parser.isSet(character))
+    return Fail("--map maps a character's bones: give --character too");
+  if (parser.isSet(character) && !window.ChooseCharacter(parser.value(character), parser.value(map)) && batch)
     return Fail(window.lastError());
 
   if (parser.isSet(export_to)) {

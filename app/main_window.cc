@@ -174,6 +174,7 @@ void MainWindow::BuildLayout() {
   suggestions_ = new SuggestionStrip;
   connect(suggestions_, &SuggestionStrip::flipChosen, this, &MainWindow::AdoptFlip);
   connect(orbit_, &PoseView::turned, suggestions_, &SuggestionStrip::SetViewAngles);
+  connect(orbit_, &PoseView::turned, &document_, &Document::SetOrbit);
   auto* scroll = new QScrollArea;
   scroll->setWidget(suggestions_);
   scroll->setWidgetResizable(true);
@@ -340,6 +341,11 @@ void MainWindow::BuildActions() {
                                                       tr("Characters (*.glb *.gltf *.bvh)"));
     if (!path.isEmpty()) ChooseCharacter(path);
   });
+  character_map_ = add(file, tr("Character's &bone map…"), QKeySequence(), [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Map the character's bones with"), DialogFolder(),
+                                                      tr("Bone maps (*.json)"));
+    if (!path.isEmpty()) ChooseCharacter(Q(document_.project().character), path);
+  });
   add(file, tr("&No character"), QKeySequence(), [this] { ChooseCharacter(QString()); });
   add(file, tr("Largest &page to read…"), QKeySequence(), [this] {
     // The scan reader refuses bigger pages before decoding them (docs/limits.md); an A3 page at 600 dpi is 70 MP.
@@ -482,6 +488,9 @@ void MainWindow::Refresh() {
   orbit_->SetTitle(character.isEmpty()     ? tr("Orbit (drag to turn)")
                    : document_.character() ? tr("Orbit · %1").arg(character)
                                            : tr("Orbit · %1 does not load").arg(character));
+  character_map_->setEnabled(!p.character.empty());
+  orbit_->SetAngles(p.orbit_yaw_deg, p.orbit_pitch_deg);
+  suggestions_->SetViewAngles(p.orbit_yaw_deg, p.orbit_pitch_deg);
   squash_->setValue(static_cast<int>(std::lround(p.squashiness * 100)));
   squash_label_->setText(tr("Squashiness %1").arg(p.squashiness, 0, 'f', 2));
   squash_->setEnabled(p.optimize);
@@ -867,9 +876,9 @@ bool MainWindow::ImportFigures(const QStringList& paths) {
   return true;
 }
 
-bool MainWindow::ChooseCharacter(const QString& path) {
+bool MainWindow::ChooseCharacter(const QString& path, const QString& map_path) {
   QGuiApplication::setOverrideCursor(Qt::WaitCursor);  // a character of many megabytes takes a moment to read
-  const Status chosen = document_.SetCharacter(path);
+  const Status chosen = document_.SetCharacter(path, map_path);
   QGuiApplication::restoreOverrideCursor();
   if (!chosen) {
     ShowError(Q(chosen.error()));

@@ -54,9 +54,10 @@ class MainWindow : public QMainWindow {
   // Writes the animation through the posed keyframes: .bvh, .glb or .gltf by the name's extension; by default at
   // the project's fps from the first posed keyframe to the last, else as `options` say (File › Export asks).
   bool ExportAnimation(const QString& path, const ExportOptions& options = {});
-  // Shows and exports the animation on the character at `path` (.glb, .gltf, .bvh); an empty path goes back to
-  // the template's skeleton. False, with the reason shown, when it does not load.
-  bool ChooseCharacter(const QString& path);
+  // Shows and exports the animation on the character at `path` (.glb, .gltf, .bvh), its bones mapped by the map
+  // file `map_path` (docs/retargeting.md) or, when that is empty, by their names or the tree's shape; an empty
+  // path goes back to the template's skeleton. False, with the reason shown, when it does not load.
+  bool ChooseCharacter(const QString& path, const QString& map_path = QString());
   void NewKeyframe();
   // Adopts the suggestion flipping `bone` in the current keyframe: pins the bone to its flipped direction.
   void AdoptFlip(int bone);
@@ -145,6 +146,7 @@ class MainWindow : public QMainWindow {
   QMenu* recent_menu_ = nullptr;
   QList<QAction*> shortcut_actions_;
   QAction* lightbox_action_ = nullptr;
+  QAction* character_map_ = nullptr;  // File › Character's bone map…, for a project with a character
   QTimer play_timer_;
   QTimer autosave_timer_;
   Autosave autosave_;

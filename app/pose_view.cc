@@ -2,6 +2,9 @@
 
 #include <QMouseEvent>
 #include <algorithm>
+#include <cmath>
+
+#include "keysketch/io/project_file.h"
 
 namespace keysketch::app {
 
@@ -9,8 +12,9 @@ PoseView::PoseView(const Skeleton* skeleton, bool orbit, QWidget* parent)
     : QWidget(parent), skeleton_(skeleton), orbit_(orbit) {
   setMinimumSize(180, 180);
   if (orbit_) {
-    style_.yaw_deg = 55;
-    style_.pitch_deg = 15;
+    const io::Project defaults;
+    style_.yaw_deg = defaults.orbit_yaw_deg;
+    style_.pitch_deg = defaults.orbit_pitch_deg;
     style_.grid = true;
     setCursor(Qt::OpenHandCursor);
     setToolTip(tr("Drag to turn the view"));
@@ -30,6 +34,13 @@ void PoseView::SetPose(std::vector<Eigen::Vector3d> joints, std::vector<Eigen::V
 
 void PoseView::SetCharacter(std::optional<retarget::PosedCharacter> character) {
   character_ = std::move(character);
+  update();
+}
+
+void PoseView::SetAngles(double yaw_deg, double pitch_deg) {
+  if (style_.yaw_deg == yaw_deg && style_.pitch_deg == pitch_deg) return;
+  style_.yaw_deg = yaw_deg;
+  style_.pitch_deg = pitch_deg;
   update();
 }
 
@@ -59,7 +70,7 @@ void PoseView::mouseMoveEvent(QMouseEvent* event) {
   if (!orbit_ || !(event->buttons() & Qt::LeftButton)) return;
   const QPointF d = event->position() - last_;
   last_ = event->position();
-  style_.yaw_deg += 0.5 * d.x();
+  style_.yaw_deg = std::remainder(style_.yaw_deg + 0.5 * d.x(), 360.0);  // in [-180, 180], as saved
   style_.pitch_deg = std::clamp(style_.pitch_deg + 0.5 * d.y(), -89.0, 89.0);
   emit turned(style_.yaw_deg, style_.pitch_deg);
   update();

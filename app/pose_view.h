@@ -25,12 +25,14 @@ class PoseView : public QWidget {
   const std::vector<Eigen::Vector3d>& joints() const { return joints_; }
   const std::vector<Eigen::Vector3d>& frame_joints() const { return frame_joints_; }
   const PoseStyle& style() const { return style_; }
+  // The orbit view's angles (a project's saved view); no turned() signal.
+  void SetAngles(double yaw_deg, double pitch_deg);
   void SetTitle(const QString& title);
 
   QSize sizeHint() const override { return {300, 300}; }
 
  signals:
-  void turned(double yaw_deg, double pitch_deg);
+  void turned(double yaw_deg, double pitch_deg);  // by the user, while dragging
 
  protected:
   void paintEvent(QPaintEvent* event) override;

@@ -123,6 +123,14 @@ void BM_RepaintViews(benchmark::State& state) {
 }
 BENCHMARK(BM_RepaintViews)->Unit(benchmark::kMillisecond)->MinTime(1);
 
+void BM_RepaintEach(benchmark::State& state) {
+  keysketch::app::MainWindow* w = Window();
+  QWidget* widgets[] = {w->canvas(), w->front_view(), w->orbit_view(), w->suggestions()};
+  QWidget* one = widgets[state.range(0)];
+  for (auto _ : state) one->repaint();
+}
+BENCHMARK(BM_RepaintEach)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond)->MinTime(1);
+
 }  // namespace
 
 int main(int argc, char** argv) {

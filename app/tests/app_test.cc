@@ -1435,6 +1435,106 @@ class AppTest : public QObject {
     QVERIFY(c.ExportAnimation(dir.filePath("x.glb")));
   }
 
+  // A character whose bones the artist maps with a file (File › Character's bone map…): the map is the file's,
+  // the project keeps it beside the character (relative to its folder), and a map that does not fit is refused
+  // with the character and its map before kept.
+  void aCharactersBonesFollowTheArtistsMapFile() {
+    QTemporaryDir dir;
+    const QString rig = dir.filePath("hero.glb");
+    QVERIFY(QFile::copy(KEYSKETCH_SOURCE_DIR "/fuzz/corpus/character/mixamo.glb", rig));
+    // Mixamo's names, but the arms start at the clavicles' roots: not the map the names would choose.
+    std::string map_text;
+    {
+      std::ifstream in(KEYSKETCH_SOURCE_DIR "/data/rig_maps/mixamo.json");
+      map_text.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    for (const char* side : {"Left", "Right"}) {
+      const std::string arm = std::string("\"") + side + "Arm\"";
+      const size_t at = map_text.find(arm);
+      QVERIFY(at != std::string::npos);
+      map_text.replace(at, arm.size(), std::string("\"") + side + "Shoulder\"");
+    }
+    map_text.replace(map_text.find("\"mixamo\""), 8, "\"hero from the clavicles\"");
+    const QString map = dir.filePath("hero-map.json");
+    std::ofstream(map.toStdString()) << map_text;
+
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(ShowExample(w));
+    QVERIFY2(w.ChooseCharacter(rig), qPrintable(w.lastError()));
+    const Skeleton& human = w.document()->skeleton();
+    const int l_shoulder = human.FindJoint("l_shoulder");
+    auto bone_name = [&](int joint) {
+      const retarget::CharacterPoser* c = w.document()->character();
+      return c->character().rig.bones[c->map().bone_of_joint[joint]].name;
+    };
+    QCOMPARE(bone_name(l_shoulder), std::string("mixamorig:LeftArm"));
+    QVERIFY2(w.ChooseCharacter(rig, map), qPrintable(w.lastError()));
+    QCOMPARE(bone_name(l_shoulder), std::string("mixamorig:LeftShoulder"));
+    QVERIFY2(w.statusBar()->currentMessage().contains("hero from the clavicles"),
+             qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY(w.ExportAnimation(dir.filePath("out.glb")));
+
+    QVERIFY(w.SaveProject(dir.filePath("shot.keysketch")));
+    Result<io::Project> saved = io::ReadProject(dir.filePath("shot.keysketch").toStdString(), KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY2(saved.ok(), saved.error().c_str());
+    QCOMPARE(saved->character_map, std::string("hero-map.json"));
+    MainWindow b(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(b.OpenProject(dir.filePath("shot.keysketch")));
+    QVERIFY(b.document()->character() != nullptr);
+    QCOMPARE(b.document()->character()->map().bone_of_joint[l_shoulder],
+             w.document()->character()->map().bone_of_joint[l_shoulder]);
+
+    // A map naming a bone the rig does not have: refused in one line naming the map; the map before stays.
+    const QString wrong = dir.filePath("wrong-map.json");
+    std::string wrong_text = map_text;
+    wrong_text.replace(wrong_text.find("\"Head\""), 6, "\"Skull\"");
+    std::ofstream(wrong.toStdString()) << wrong_text;
+    QVERIFY(!w.ChooseCharacter(rig, wrong));
+    QVERIFY2(w.lastError().contains("Skull") && !w.lastError().contains('\n'), qPrintable(w.lastError()));
+    QCOMPARE(bone_name(l_shoulder), std::string("mixamorig:LeftShoulder"));
+    QCOMPARE(w.document()->project().character_map, map.toStdString());
+    // Undo goes back to the map from the names.
+    w.document()->undo_stack()->undo();
+    QCOMPARE(bone_name(l_shoulder), std::string("mixamorig:LeftArm"));
+  }
+
+  // The orbit view's angle is saved with the project and comes back when it opens; turning the view is no
+  // undoable edit, and undoing an edit does not turn it back.
+  void theOrbitAngleIsSavedWithTheProject() {
+    QTemporaryDir dir;
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(ShowExample(w));
+    PoseView* orbit = w.orbit_view();
+    const double yaw = orbit->style().yaw_deg, pitch = orbit->style().pitch_deg;
+    QVERIFY(w.document()->Edit("squash", [](io::Project& p) {
+      p.squashiness = 0.5;
+      return true;
+    }));
+    const int steps = w.document()->undo_stack()->count();
+    const QPoint middle = orbit->rect().center();
+    QTest::mousePress(orbit, Qt::LeftButton, Qt::NoModifier, middle);
+    QMouseEvent move(QEvent::MouseMove, QPointF(middle + QPoint(60, 20)),
+                     orbit->mapToGlobal(QPointF(middle + QPoint(60, 20))), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(orbit, &move);
+    QTest::mouseRelease(orbit, Qt::LeftButton, Qt::NoModifier, middle + QPoint(60, 20));
+    QCOMPARE(orbit->style().yaw_deg, yaw + 30);
+    QCOMPARE(orbit->style().pitch_deg, pitch + 10);
+    QCOMPARE(w.document()->undo_stack()->count(), steps);
+    w.document()->undo_stack()->undo();
+    QCOMPARE(orbit->style().yaw_deg, yaw + 30);
+    QCOMPARE(w.document()->project().orbit_yaw_deg, yaw + 30);
+
+    QVERIFY(w.SaveProject(dir.filePath("turned.keysketch")));
+    MainWindow b(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(b.OpenProject(dir.filePath("turned.keysketch")));
+    QCOMPARE(b.orbit_view()->style().yaw_deg, yaw + 30);
+    QCOMPARE(b.orbit_view()->style().pitch_deg, pitch + 10);
+    // A new project starts at the default view again.
+    QVERIFY(b.document()->Reset(io::Project{}, QString()).ok());
+    QCOMPARE(b.orbit_view()->style().yaw_deg, yaw);
+  }
+
   // The export's frame rate and range: frames 5–30 of the example give a BVH of 26 frames at the asked rate whose
   // first frame is the in-between the whole animation has at frame 5, a key inside where it was, and its last
   // frame the whole animation's frame 30; a range outside the keys is refused.

@@ -45,7 +45,7 @@ class Monkey {
   Monkey(MainWindow* window, unsigned seed, const QString& folder)
       : w_(window), d_(window->document()), random_(seed), seed_(seed), folder_(folder) {
     human_ = testing::LoadBundled("human");
-    base_ = Text();
+    base_ = TextWithoutView();
   }
 
   // Runs `count` actions; false, having said why, at the first broken invariant.
@@ -58,12 +58,20 @@ class Monkey {
     }
     // Undoing everything gives the document as it was last opened (or new).
     while (d_->undo_stack()->canUndo()) d_->undo_stack()->undo();
-    if (Text() != base_) return Fail(count, "undoing every step does not give back the document last opened");
+    if (TextWithoutView() != base_) {
+      return Fail(count, "undoing every step does not give back the document last opened");
+    }
     return true;
   }
 
  private:
   std::string Text() const { return io::ProjectToJson(d_->project(), d_->skeleton()); }
+  // Without the orbit view's angle, which is saved but not undone (a view setting).
+  std::string TextWithoutView() const {
+    io::Project p = d_->project();
+    p.orbit_yaw_deg = p.orbit_pitch_deg = 0;
+    return io::ProjectToJson(p, d_->skeleton());
+  }
   int Pick(int n) { return n <= 0 ? 0 : static_cast<int>(random_() % static_cast<unsigned>(n)); }
   double Uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random_); }
   int KeyframeCount() const { return static_cast<int>(d_->project().keyframes.size()); }
@@ -160,7 +168,7 @@ class Monkey {
     w_->canvas()->repaint();  // the canvas's page transform as the user would see it
     // Past 8 keyframes deleting wins over adding, so the project stays the size an animator works at.
     const bool crowded = KeyframeCount() > 8;
-    switch (Pick(crowded ? 34 : 24)) {
+    switch (Pick(crowded ? 35 : 25)) {
       case 0:
       case 1: {  // a stroke of 2–4 points, often from a joint
         w_->canvas()->SetTool(CanvasWidget::Tool::kDraw);
@@ -252,7 +260,7 @@ class Monkey {
           problem_ = "the saved project reads back otherwise";
         if (Pick(4) == 0) {  // and open it again
           if (!w_->OpenProject(path)) return "reopen refused: " + w_->lastError().toStdString();
-          base_ = Text();
+          base_ = TextWithoutView();
           return "save and reopen";
         }
         return "save";
@@ -316,6 +324,12 @@ class Monkey {
         }
         action->trigger();
         return std::string("onion option ") + name;
+      }
+      case 24: {  // the orbit view turned
+        QWidget* orbit = w_->orbit_view();
+        const QPoint from(Pick(orbit->width()), Pick(orbit->height()));
+        DragOn(orbit, from, from + QPoint(Pick(400) - 200, Pick(400) - 200));
+        return "turn the orbit view";
       }
       default:  // a crowded project thins out
         Key(Qt::Key_Delete, Qt::ControlModifier | Qt::ShiftModifier);

@@ -147,9 +147,10 @@ bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const 
 Result<Project> FromJson(const json& j, const std::string& name, const std::string& template_dir) {
   JsonReader r(name);
   auto fail = [&]() { return Error{r.error()}; };
-  if (!r.Object(j, "") || !r.OnlyKnown(j, "",
-                                       {"keysketch_project", "template", "template_choice", "fps", "squashiness",
-                                        "optimize", "lengths", "character", "keyframes"})) {
+  if (!r.Object(j, "") ||
+      !r.OnlyKnown(j, "",
+                   {"keysketch_project", "template", "template_choice", "fps", "squashiness", "optimize", "lengths",
+                    "character", "character_map", "orbit_view", "keyframes"})) {
     return fail();
   }
   const json* version = r.Member(j, "", "keysketch_project", true);
@@ -208,6 +209,33 @@ Result<Project> FromJson(const json& j, const std::string& name, const std::stri
     if (project.character.empty() || project.character.size() > 4096 ||
         project.character.find('\0') != std::string::npos) {
       r.Fail("/character", "expected a character file's path");
+      return fail();
+    }
+  }
+  if (const json* map = r.Member(j, "", "character_map", false)) {
+    if (!r.String(*map, "/character_map", &project.character_map)) return fail();
+    if (project.character.empty()) {
+      r.Fail("/character_map", "a bone map without a character");
+      return fail();
+    }
+    if (project.character_map.empty() || project.character_map.size() > 4096 ||
+        project.character_map.find('\0') != std::string::npos) {
+      r.Fail("/character_map", "expected a bone map file's path");
+      return fail();
+    }
+  }
+  if (const json* view = r.Member(j, "", "orbit_view", false)) {
+    if (!r.Object(*view, "/orbit_view") || !r.OnlyKnown(*view, "/orbit_view", {"yaw_deg", "pitch_deg"})) return fail();
+    const json* yaw = r.Member(*view, "/orbit_view", "yaw_deg", true);
+    const json* pitch = r.Member(*view, "/orbit_view", "pitch_deg", true);
+    if (!yaw || !r.Number(*yaw, "/orbit_view/yaw_deg", &project.orbit_yaw_deg)) return fail();
+    if (!pitch || !r.Number(*pitch, "/orbit_view/pitch_deg", &project.orbit_pitch_deg)) return fail();
+    if (!(std::abs(project.orbit_yaw_deg) <= 360)) {
+      r.Fail("/orbit_view/yaw_deg", "must be in [-360, 360]");
+      return fail();
+    }
+    if (!(std::abs(project.orbit_pitch_deg) <= 89)) {
+      r.Fail("/orbit_view/pitch_deg", "must be in [-89, 89]");
       return fail();
     }
   }
@@ -284,6 +312,8 @@ std::string ProjectToJson(const Project& project, const Skeleton& skeleton) {
   out["optimize"] = project.optimize;
   out["lengths"] = project.longest_lengths ? "longest" : "template";
   if (!project.character.empty()) out["character"] = project.character;
+  if (!project.character_map.empty()) out["character_map"] = project.character_map;
+  out["orbit_view"] = {{"yaw_deg", project.orbit_yaw_deg}, {"pitch_deg", project.orbit_pitch_deg}};
   std::string text = json(out).dump(1);
   text.resize(text.size() - 2);  // drop "\n}" to append the keyframes by hand, one field a line
   text += ",\n \"keyframes\": [";

@@ -25,6 +25,9 @@ Project Sample() {
   p.optimize = false;
   p.longest_lengths = true;
   p.character = "../characters/hero rig.glb";
+  p.character_map = "hero map.json";
+  p.orbit_yaw_deg = -120.5;
+  p.orbit_pitch_deg = 33;
   ProjectKeyframe full;
   full.frame = 3;
   for (int j = 0; j < Human().joint_count(); ++j) full.figure.joints_px.emplace_back(10.5 * j, 7.25 * j * j);
@@ -58,6 +61,9 @@ TEST(ProjectFile, RoundTripKeepsEverything) {
   EXPECT_FALSE(back->optimize);
   EXPECT_TRUE(back->longest_lengths);
   EXPECT_EQ(back->character, "../characters/hero rig.glb");
+  EXPECT_EQ(back->character_map, "hero map.json");
+  EXPECT_EQ(back->orbit_yaw_deg, -120.5);
+  EXPECT_EQ(back->orbit_pitch_deg, 33);
   ASSERT_EQ(back->keyframes.size(), 2u);
   for (size_t k = 0; k < 2; ++k) {
     const ProjectKeyframe& a = p.keyframes[k];
@@ -101,6 +107,17 @@ TEST(ProjectFile, RefusesBadProjects) {
               StartsWith("p.keysketch: /character: expected a character file's path"));
   EXPECT_THAT(ErrorOf(R"({"keysketch_project": 1, "template": "human", "keyframes": [], "character": 3})"),
               StartsWith("p.keysketch: /character: "));
+  EXPECT_THAT(ErrorOf(R"({"keysketch_project": 1, "template": "human", "keyframes": [], "character_map": "m.json"})"),
+              StartsWith("p.keysketch: /character_map: a bone map without a character"));
+  EXPECT_THAT(ErrorOf(R"({"keysketch_project": 1, "template": "human", "keyframes": [],
+                          "orbit_view": {"yaw_deg": 10}})"),
+              StartsWith("p.keysketch: /orbit_view/pitch_deg: missing"));
+  EXPECT_THAT(ErrorOf(R"({"keysketch_project": 1, "template": "human", "keyframes": [],
+                          "orbit_view": {"yaw_deg": 10, "pitch_deg": 95}})"),
+              StartsWith("p.keysketch: /orbit_view/pitch_deg: must be in [-89, 89]"));
+  EXPECT_THAT(ErrorOf(R"({"keysketch_project": 1, "template": "human", "keyframes": [],
+                          "orbit_view": {"yaw_deg": 1e400, "pitch_deg": 0}})"),
+              HasSubstr("not a finite number"));
   EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [[0, 0], [1]], "bones": []}])")),
               StartsWith("p.keysketch: /keyframes/0/joints/1: expected [x, y]"));
   EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [[0, 0], [1, 1]], "bones": [[0, 2]]}])")),

@@ -46,6 +46,13 @@ struct Project {
   // The user's character the animation is shown on and exported to (.glb, .gltf, .bvh; docs/retargeting.md),
   // relative to the project file's folder; empty: the template's own skeleton.
   std::string character;
+  // The bone map for the character (the joint-map format), relative like `character`; empty: chosen from the
+  // bone names or the tree's shape.
+  std::string character_map;
+  // The app's orbit view, degrees: turned about the vertical (0: the drawn viewpoint) and tilted to look down.
+  // A view setting, saved with the project as Blender saves its views; not an undoable edit.
+  double orbit_yaw_deg = 55;
+  double orbit_pitch_deg = 15;
   std::vector<ProjectKeyframe> keyframes;
 };
 
