@@ -22,11 +22,13 @@ constexpr double kBasePage = 1000;  // an empty canvas shows a 1000 × 1000 pixe
 QPointF Q(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
 
 // Where each joint's label goes: beside its joint, on the first of eight sides where it covers no label placed
-// before it and no joint, else where it covers least. Joints drawn close (shoulders, hips) get labels apart.
+// before it and no joint; where all eight are taken, the same eight sides a line farther out, and so on, so that
+// joints drawn close (a stick figure's shoulders at its neck) get labels apart. Past the rings, where it covers
+// least.
 std::vector<QRectF> PlaceLabels(const std::vector<QPointF>& joints, const QStringList& names,
                                 const QFontMetrics& metrics) {
   std::vector<QRectF> placed;
-  const double gap = 7, dot = 6;
+  const double dot = 6;
   auto cover = [&](const QRectF& r) {
     double area = 0;
     for (const QRectF& other : placed) {
@@ -43,18 +45,21 @@ std::vector<QRectF> PlaceLabels(const std::vector<QPointF>& joints, const QStrin
     const QSizeF size(metrics.horizontalAdvance(names[i]) + 2, metrics.height());
     const QPointF& j = joints[i];
     const double w = size.width(), h = size.height();
-    // Right-up first (where labels always went), then round the joint.
-    const QPointF corners[] = {{j.x() + gap, j.y() - gap - h},     {j.x() + gap, j.y() + gap},
-                               {j.x() - gap - w, j.y() - gap - h}, {j.x() - gap - w, j.y() + gap},
-                               {j.x() + gap, j.y() - h / 2},       {j.x() - gap - w, j.y() - h / 2},
-                               {j.x() - w / 2, j.y() - gap - h},   {j.x() - w / 2, j.y() + gap}};
     QRectF best;
     double least = -1;
-    for (const QPointF& corner : corners) {
-      const QRectF r(corner, size);
-      const double c = cover(r);
-      if (least < 0 || c < least) best = r, least = c;
-      if (c == 0) break;
+    for (int ring = 0; ring < 6 && least != 0; ++ring) {
+      const double gap = 7 + ring * h;
+      // Right-up first (where labels always went), then round the joint.
+      const QPointF corners[] = {{j.x() + gap, j.y() - gap - h},     {j.x() + gap, j.y() + gap},
+                                 {j.x() - gap - w, j.y() - gap - h}, {j.x() - gap - w, j.y() + gap},
+                                 {j.x() + gap, j.y() - h / 2},       {j.x() - gap - w, j.y() - h / 2},
+                                 {j.x() - w / 2, j.y() - gap - h},   {j.x() - w / 2, j.y() + gap}};
+      for (const QPointF& corner : corners) {
+        const QRectF r(corner, size);
+        const double c = cover(r);
+        if (least < 0 || c < least) best = r, least = c;
+        if (c == 0) break;
+      }
     }
     placed.push_back(best);
   }
@@ -141,6 +146,7 @@ QTransform CanvasWidget::PageToWidget() const {
 void CanvasWidget::ZoomAbout(const QPointF& widget, double factor) {
   // Between a tenth of the fitted page and 40 times it: far enough to read a sheet's figure, never lost.
   factor = std::clamp(view_.m11() * factor, 0.1, 40.0) / view_.m11();
+  fitted_ = false;
   view_ *= QTransform::fromTranslate(-widget.x(), -widget.y()) * QTransform::fromScale(factor, factor) *
            QTransform::fromTranslate(widget.x(), widget.y());
   update();
@@ -158,13 +164,20 @@ void CanvasWidget::FitFigure() {
                                  (height() - 2 * margin) / std::max(on_widget.height(), 1.0));
   view_ = QTransform::fromTranslate(-on_widget.center().x(), -on_widget.center().y()) *
           QTransform::fromScale(factor, factor) * QTransform::fromTranslate(width() / 2.0, height() / 2.0);
-  if (view_.m11() > 40 || view_.m11() < 0.1) view_.reset();
+  fitted_ = view_.m11() <= 40 && view_.m11() >= 0.1;
+  if (!fitted_) view_.reset();
   update();
 }
 
 void CanvasWidget::ResetView() {
   view_.reset();
+  fitted_ = false;
   update();
+}
+
+void CanvasWidget::resizeEvent(QResizeEvent*) {
+  // A figure fitted before the window took its size (an import on the command line) is fitted to the new size.
+  if (fitted_) FitFigure();
 }
 
 void CanvasWidget::wheelEvent(QWheelEvent* event) {
@@ -190,6 +203,7 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
   QPainter painter(this);
   painter.setRenderHint(QPainter::Antialiasing);
   painter.fillRect(rect(), QColor(0xe8, 0xe6, 0xe1));
+  label_boxes_.clear();
   const io::ProjectKeyframe* current = Current();
   painter.save();
   painter.setTransform(page_to_widget);
@@ -268,8 +282,19 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
       at.push_back(to_widget(current->figure.joints_px[j]));
       names << QString::fromStdString(document_->skeleton().joint_names[labeling[j]]);
     }
-    const std::vector<QRectF> boxes = PlaceLabels(at, names, painter.fontMetrics());
-    for (size_t j = 0; j < boxes.size(); ++j) painter.drawText(boxes[j], Qt::AlignCenter, names[j]);
+    label_boxes_ = PlaceLabels(at, names, painter.fontMetrics());
+    for (size_t j = 0; j < label_boxes_.size(); ++j) {
+      const QRectF& box = label_boxes_[j];
+      // A label pushed out past its neighbours' keeps a thin line to its joint.
+      const QPointF nearest(std::clamp(at[j].x(), box.left(), box.right()),
+                            std::clamp(at[j].y(), box.top(), box.bottom()));
+      if (QLineF(at[j], nearest).length() > 12 + box.height() / 2) {
+        painter.setPen(QPen(QColor(20, 70, 160, 110), 1));
+        painter.drawLine(at[j], nearest);
+        painter.setPen(QColor(20, 70, 160));
+      }
+      painter.drawText(box, Qt::AlignCenter, names[j]);
+    }
   }
   draw_stroke();
   // What the tool does, in a corner.
@@ -334,6 +359,7 @@ void CanvasWidget::mouseMoveEvent(QMouseEvent* event) {
     const QPointF d = event->position() - *panning_from_;
     panning_from_ = event->position();
     view_ *= QTransform::fromTranslate(d.x(), d.y());
+    fitted_ = false;
     update();
     return;
   }

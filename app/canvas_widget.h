@@ -43,11 +43,14 @@ class CanvasWidget : public QWidget {
   Eigen::Vector2d ToPage(const QPointF& widget) const;
 
   // Zoom by `factor` about a widget point (the wheel does this about the pointer), fit the current figure to the
-  // view (F), or show the whole page again (Home).
+  // view (F; it stays fitted as the window resizes, until the user zooms or pans), or show the whole page again
+  // (Home).
   void ZoomAbout(const QPointF& widget, double factor);
   void FitFigure();
   void ResetView();
   double zoom() const { return view_.m11(); }
+  // Where the last paint put the joints' labels (widget pixels, one per drawn joint; empty when unlabeled).
+  const std::vector<QRectF>& label_boxes() const { return label_boxes_; }
 
   QSize sizeHint() const override { return {640, 640}; }
 
@@ -58,6 +61,7 @@ class CanvasWidget : public QWidget {
   void paintEvent(QPaintEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void tabletEvent(QTabletEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
@@ -85,6 +89,8 @@ class CanvasWidget : public QWidget {
   bool tablet_down_ = false;
   // The user's zoom and pan, applied after fitting the page to the widget; and a middle-button pan under way.
   QTransform view_;
+  bool fitted_ = false;
+  std::vector<QRectF> label_boxes_;  // view_ fits the figure (FitFigure), so a resize fits it again
   std::optional<QPointF> panning_from_;
   mutable QString image_path_;  // the cached image's path
   mutable QImage image_;

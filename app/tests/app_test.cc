@@ -994,6 +994,68 @@ class AppTest : public QObject {
     QVERIFY(w.canvas()->grab().save(APP_TEST_ARTEFACT_DIR "/tilted-photo-canvas.png"));
   }
 
+  // A figure framed before the window took its size (a page imported from the command line, before show) is
+  // framed in the window as shown: centred, filling it within the margin; after a zoom the user's view stays.
+  void theFigureIsFramedInTheWindowAsShown() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.SetBatch(true);
+    w.ImportImages({KEYSKETCH_SOURCE_DIR "/examples/scans/a4-ballpoint.jpg"});  // framed while hidden
+    QCOMPARE(w.document()->project().keyframes.size(), size_t{1});
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QApplication::processEvents();
+    CanvasWidget* canvas = w.canvas();
+    auto figure_box = [&] {
+      QRectF box;
+      for (const Eigen::Vector2d& j : w.document()->project().keyframes[0].figure.joints_px) {
+        box = box.united(QRectF(canvas->ToWidget(j), QSizeF(1e-6, 1e-6)));
+      }
+      return box;
+    };
+    const QRectF shown = figure_box();
+    const QPointF middle = QRectF(canvas->rect()).center();
+    QVERIFY2((shown.center() - middle).manhattanLength() < 2,
+             qPrintable(QString("figure centred at %1,%2, canvas centre %3,%4")
+                            .arg(shown.center().x())
+                            .arg(shown.center().y())
+                            .arg(middle.x())
+                            .arg(middle.y())));
+    const double fill = std::max(shown.width() / (canvas->width() - 80), shown.height() / (canvas->height() - 80));
+    QVERIFY2(std::abs(fill - 1) < 0.01, qPrintable(QString("the figure fills %1 of the view").arg(fill)));
+    // Zoomed by the user, a resize keeps the zoom.
+    canvas->ZoomAbout(middle, 0.5);
+    const double zoom = canvas->zoom();
+    w.resize(1400, 900);
+    QApplication::processEvents();
+    QCOMPARE(canvas->zoom(), zoom);
+  }
+
+  // Labels where joints are drawn close (a stick figure's shoulders and hips at the neck and pelvis) do not cover
+  // one another: every pair of the boxes drawn is apart, on a figure drawn small.
+  void labelsOfCloseJointsDoNotOverlap() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(ShowExample(w));
+    for (int k = 0; k < static_cast<int>(w.document()->project().keyframes.size()); ++k) {
+      w.document()->SetCurrent(k);
+      w.canvas()->ResetView();
+      w.canvas()->ZoomAbout(QRectF(w.canvas()->rect()).center(), 0.4);
+      w.canvas()->repaint();
+      const std::vector<QRectF>& boxes = w.canvas()->label_boxes();
+      QCOMPARE(boxes.size(), w.document()->project().keyframes[k].figure.joints_px.size());
+      for (size_t i = 0; i < boxes.size(); ++i) {
+        for (size_t j = 0; j < i; ++j) {
+          QVERIFY2(!boxes[i].intersects(boxes[j]),
+                   qPrintable(QString("keyframe %1: labels %2 and %3 overlap").arg(k + 1).arg(i).arg(j)));
+        }
+      }
+      if (k == 1) {
+        QDir().mkpath(APP_TEST_ARTEFACT_DIR);
+        QVERIFY(w.canvas()->grab().save(APP_TEST_ARTEFACT_DIR "/labels-small.png"));
+      }
+    }
+  }
+
   // Dragging a keyframe's diamond on the timeline retimes it, one undo step, never past its neighbours; a press on
   // the ruler goes to that frame and a drag scrubs; posed keys are filled, unposed ones hollow.
   void timelineRetimesAndScrubs() {
