@@ -106,13 +106,26 @@ MainWindow::MainWindow(QString template_dir, QWidget* parent)
   });
   connect(&document_, &Document::pathChanged, this, &MainWindow::RefreshTitle);
   connect(document_.undo_stack(), &QUndoStack::cleanChanged, this, &MainWindow::RefreshTitle);
+  // The timer ticks several times a frame and each tick shows the frame whose time it is, so a late tick shows
+  // its frame late by a few milliseconds, not by a whole frame.
+  play_timer_.setTimerType(Qt::PreciseTimer);
   connect(&play_timer_, &QTimer::timeout, this, [this] {
-    int next = frame_ + 1;
+    const double fps = document_.project().fps;
+    int next = play_from_ + static_cast<int>(std::floor(play_clock_.nsecsElapsed() * 1e-9 * fps));
+    if (next == frame_) return;
     if (next > FrameRangeEnd()) {
-      if (!loop_->isChecked()) return SetPlaying(false);
-      next = document_.project().keyframes.empty() ? 0 : document_.project().keyframes.front().frame;
+      if (frame_ < FrameRangeEnd()) {
+        next = FrameRangeEnd();  // the last frame is always shown
+      } else if (!loop_->isChecked()) {
+        return SetPlaying(false);
+      } else {
+        play_from_ = next = document_.project().keyframes.empty() ? 0 : document_.project().keyframes.front().frame;
+        play_clock_.start();
+      }
+    } else if (next > frame_ + 1) {
+      frames_dropped_ += next - frame_ - 1;
     }
-    SetFrame(next);
+    ShowFrame(next);
   });
   autosave_timer_.setInterval(30'000);
   connect(&autosave_timer_, &QTimer::timeout, this, &MainWindow::WriteAutosave);
@@ -607,6 +620,13 @@ int MainWindow::KeyframeAtFrame(int frame) const {
 }
 
 void MainWindow::SetFrame(int frame) {
+  ShowFrame(frame);
+  // Scrubbed while playing: playback goes on from there.
+  play_from_ = frame_;
+  play_clock_.start();
+}
+
+void MainWindow::ShowFrame(int frame) {
   const io::Project& p = document_.project();
   if (!p.keyframes.empty()) frame = std::clamp(frame, p.keyframes.front().frame, FrameRangeEnd());
   frame_ = frame;
@@ -621,7 +641,10 @@ void MainWindow::SetPlaying(bool play) {
   if (play) {
     if (frame_ >= FrameRangeEnd() && !document_.project().keyframes.empty())
       SetFrame(document_.project().keyframes.front().frame);
-    play_timer_.start(static_cast<int>(std::lround(1000 / document_.project().fps)));
+    play_from_ = frame_;
+    frames_dropped_ = 0;
+    play_clock_.start();
+    play_timer_.start(std::max(1, static_cast<int>(250 / document_.project().fps)));
   } else {
     play_timer_.stop();
   }

@@ -2,6 +2,7 @@
 // and the timeline, with menus for projects, import and export. Autosaves, and offers recovery after a crash.
 #pragma once
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QPointer>
 #include <QTimer>
@@ -68,7 +69,10 @@ class MainWindow : public QMainWindow {
   int frame() const { return frame_; }
   void SetFrame(int frame);
   bool playing() const { return play_timer_.isActive(); }
+  // Plays in real time from the current frame at the project's fps: a frame whose time came while the last one was
+  // still being drawn is skipped, so the timing is the animation's (counted in frames_dropped()).
   void SetPlaying(bool play);
+  int frames_dropped() const { return frames_dropped_; }
   // Says what went wrong: the status bar, and a dialog with the whole report when someone can see it.
   void ShowError(const QString& message);
   // The last error shown, for tests; empty when none since the last success.
@@ -100,6 +104,8 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* event) override;
 
  private:
+  // SetFrame without restarting the playback clock.
+  void ShowFrame(int frame);
   void BuildActions();
   void BuildLayout();
   void FitToScreen();
@@ -148,6 +154,9 @@ class MainWindow : public QMainWindow {
   QAction* lightbox_action_ = nullptr;
   QAction* character_map_ = nullptr;  // File › Character's bone map…, for a project with a character
   QTimer play_timer_;
+  QElapsedTimer play_clock_;  // since play_from_ was shown
+  int play_from_ = 0;
+  int frames_dropped_ = 0;  // by the last playback
   QTimer autosave_timer_;
   Autosave autosave_;
   std::function<Recovery(const QString&)> prompt_;

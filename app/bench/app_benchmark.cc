@@ -5,9 +5,11 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QTest>
 #include <QTimer>
 #include <algorithm>
+#include <ctime>
 
 #include "main_window.h"
 
@@ -115,6 +117,56 @@ void BM_ImportA4KeepsTheWindowAnswering(benchmark::State& state) {
   state.counters["longest_stall_ms"] = longest_ms;
 }
 BENCHMARK(BM_ImportA4KeepsTheWindowAnswering)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+
+// Playback of the example at 60 fps in real time, painted as the event loop paints (issue: no dropped frame): the
+// frames skipped because one came late, the frames painted in the orbit view, and the CPU time the window spent
+// a frame (the benchmark's CPU time over the frames).
+void BM_PlaybackAt60fps(benchmark::State& state) {
+  keysketch::app::MainWindow* w = Window();
+  w->document()->Edit("60 fps", [](keysketch::io::Project& p) {
+    p.fps = 60;
+    return true;
+  });
+  struct PaintCounter : QObject {
+    int paints = 0;
+    bool eventFilter(QObject*, QEvent* e) override {
+      paints += e->type() == QEvent::Paint;
+      return false;
+    }
+  } counter;
+  w->orbit_view()->installEventFilter(&counter);
+  const auto& keys = w->document()->project().keyframes;
+  const int frames = keys.back().frame - keys.front().frame + 1;
+  int dropped = 0, runs = 0;
+  double cpu_s = 0;
+  for (auto _ : state) {
+    w->SetFrame(keys.front().frame);
+    QApplication::processEvents();
+    // The event loop runs as in the app (sleeping between frames); a 2 ms check ends it on the last frame.
+    QEventLoop loop;
+    QTimer check;
+    check.setTimerType(Qt::PreciseTimer);
+    QObject::connect(&check, &QTimer::timeout, [&] {
+      if (w->frame() >= keys.back().frame) loop.quit();
+    });
+    const std::clock_t cpu0 = std::clock();
+    w->SetPlaying(true);
+    check.start(2);
+    loop.exec();
+    QApplication::processEvents();  // the last frame's paint
+    cpu_s += static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+    w->SetPlaying(false);
+    dropped += w->frames_dropped();
+    ++runs;
+  }
+  w->orbit_view()->removeEventFilter(&counter);
+  w->document()->undo_stack()->undo();
+  state.counters["frames"] = frames;
+  state.counters["dropped_frames"] = dropped;
+  state.counters["painted_per_frame"] = static_cast<double>(counter.paints) / (runs * frames);
+  state.counters["cpu_ms_per_frame"] = cpu_s * 1e3 / (runs * frames);
+}
+BENCHMARK(BM_PlaybackAt60fps)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
 // The repaint alone.
 void BM_RepaintViews(benchmark::State& state) {
