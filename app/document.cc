@@ -46,6 +46,15 @@ std::string Absolute(const std::string& path, const QString& folder) {
   return QDir::cleanPath(QDir(folder).absoluteFilePath(QString::fromStdString(path))).toStdString();
 }
 
+bool SameDrawings(const io::Project& a, const io::Project& b) {
+  if (a.keyframes.size() != b.keyframes.size()) return false;
+  for (size_t k = 0; k < a.keyframes.size(); ++k) {
+    const Figure &x = a.keyframes[k].figure, &y = b.keyframes[k].figure;
+    if (x.joints_px != y.joints_px || x.bones != y.bones) return false;
+  }
+  return true;
+}
+
 std::string Relative(const std::string& path, const QString& folder) {
   if (path.empty()) return path;
   return QDir(folder).relativeFilePath(QString::fromStdString(path)).toStdString();
@@ -96,6 +105,7 @@ Status Document::Reset(io::Project project, QString path) {
   if (Status valid = io::ValidateProject(project, shot->skeleton(), path.toStdString()); !valid) return valid;
   shot_ = shot;
   project_ = std::move(project);
+  template_checked_ = false;
   const QString folder = path.isEmpty() ? QDir::currentPath() : QFileInfo(path).absolutePath();
   project_.character = Absolute(project_.character, folder);
   project_.character_map = Absolute(project_.character_map, folder);
@@ -144,7 +154,8 @@ void Document::SetCurrent(int keyframe) {
 bool Document::Edit(const QString& text, const std::function<bool(io::Project&)>& change, int merge_id) {
   io::Project next = project_;
   if (!change(next)) return false;
-  if (next.template_auto) {
+  // The template the drawings fit: only drawings can change it, so an edit of pins or settings skips the search.
+  if (next.template_auto && !(template_checked_ && SameDrawings(next, project_))) {
     std::vector<const Skeleton*> candidates;
     for (const Skeleton& s : templates_) candidates.push_back(&s);
     MoveToTemplate(&next, TemplateForDrawings(next, candidates));
@@ -152,6 +163,7 @@ bool Document::Edit(const QString& text, const std::function<bool(io::Project&)>
   const Shot* shot = ShotFor(next.template_name);
   if (!shot || !io::ValidateProject(next, shot->skeleton(), "edit").ok()) return false;
   undo_.push(new SnapshotCommand(this, project_, std::move(next), text, merge_id));  // redo() applies it
+  template_checked_ = project_.template_auto;
   return true;
 }
 
@@ -167,6 +179,7 @@ bool Document::ChooseTemplate(const std::string& name) {
 }
 
 void Document::Apply(const io::Project& project) {
+  template_checked_ = false;  // an undo may go back to a project as opened
   // The orbit view is a view setting, not an edit: undo does not turn it back.
   const double yaw = project_.orbit_yaw_deg, pitch = project_.orbit_pitch_deg;
   project_ = project;

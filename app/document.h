@@ -97,6 +97,8 @@ class Document : public QObject {
   std::unique_ptr<retarget::CharacterPoser> character_;
   std::string character_key_;  // the path and template character_ was made for
   QString character_problem_;
+  // project_ came from an Edit that chose its template from its drawings (project_.template_auto).
+  bool template_checked_ = false;
 };
 
 }  // namespace keysketch::app

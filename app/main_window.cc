@@ -532,9 +532,17 @@ void MainWindow::RefreshStrip() {
   const int count = static_cast<int>(p.keyframes.size());
   while (strip_->count() > count) delete strip_->takeItem(strip_->count() - 1);
   while (strip_->count() < count) strip_->addItem(new QListWidgetItem);
+  strip_icons_.resize(count);
   for (int k = 0; k < count; ++k) {
     QListWidgetItem* item = strip_->item(k);
-    item->setIcon(QIcon(FigureIcon(p.keyframes[k].figure, e.keyframes[k].posed)));
+    // Drawn again only when its figure or posed state changed (a click on a suggestion changes neither).
+    StripIcon drawn{p.keyframes[k].figure, e.keyframes[k].posed};
+    if (!(strip_icons_[k] && strip_icons_[k]->posed == drawn.posed &&
+          strip_icons_[k]->figure.joints_px == drawn.figure.joints_px &&
+          strip_icons_[k]->figure.bones == drawn.figure.bones)) {
+      item->setIcon(QIcon(FigureIcon(drawn.figure, drawn.posed)));
+      strip_icons_[k] = std::move(drawn);
+    }
     item->setText(tr("%1 · f%2").arg(k + 1).arg(p.keyframes[k].frame));
     item->setToolTip(e.keyframes[k].posed
                          ? tr("%1 poses within the limits").arg(e.keyframes[k].keyframe.search.valid_count)

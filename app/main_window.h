@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include "autosave.h"
 #include "canvas_widget.h"
@@ -153,6 +154,12 @@ class MainWindow : public QMainWindow {
   QList<QAction*> shortcut_actions_;
   QAction* lightbox_action_ = nullptr;
   QAction* character_map_ = nullptr;  // File › Character's bone map…, for a project with a character
+  // What each keyframe strip item's icon shows.
+  struct StripIcon {
+    Figure figure;
+    bool posed = false;
+  };
+  std::vector<std::optional<StripIcon>> strip_icons_;
   QTimer play_timer_;
   QElapsedTimer play_clock_;  // since play_from_ was shown
   int play_from_ = 0;

@@ -145,22 +145,33 @@ void Shot::Evaluate(const io::Project& project) {
 
 void Shot::Rerank(const io::Project& project, int first) {
   std::vector<Eigen::Vector3d> previous;  // the chosen unit bone directions of the posed keyframe before
+  // A keyframe's search depends on its pins and the keyframe before's choice alone: once both are as they were,
+  // its result is too, and the re-ranking moves on without searching again.
+  bool previous_changed = false;
   for (size_t k = 0; k < result_.keyframes.size(); ++k) {
     KeyframeResult& result = result_.keyframes[k];
     if (!result.posed) continue;
     Keyframe& key = result.keyframe;
     if (static_cast<int>(k) >= first) {
-      key.pins =
+      BonePins pins =
           project.keyframes[k].pins.empty() ? BonePins(skeleton_.bone_count(), Pin::kFree) : project.keyframes[k].pins;
-      const PoseModel model(skeleton_, key.reconstruction, scoring_, previous, prior_.empty() ? nullptr : &prior_);
-      Result<PoseSearch> search = PoseSearch::Create(model);
-      if (!search) {  // cannot happen for a template that evaluated before; say so rather than keep a stale pose
-        result.posed = false;
-        result.problem = search.error();
-        continue;
+      if (static_cast<int>(k) == first || previous_changed || pins != key.pins) {
+        key.pins = std::move(pins);
+        const PoseModel model(skeleton_, key.reconstruction, scoring_, previous, prior_.empty() ? nullptr : &prior_);
+        Result<PoseSearch> search = PoseSearch::Create(model);
+        if (!search) {  // cannot happen for a template that evaluated before; say so rather than keep a stale pose
+          result.posed = false;
+          result.problem = search.error();
+          previous_changed = true;
+          continue;
+        }
+        const BoneSigns before = key.search.best.signs;
+        key.search = search->Run(key.pins);
+        result.chosen = key.JointPositions(skeleton_);
+        previous_changed = key.search.best.signs != before;
+      } else {
+        previous_changed = false;
       }
-      key.search = search->Run(key.pins);
-      result.chosen = key.JointPositions(skeleton_);
     }
     previous = BoneVectors(key.reconstruction, skeleton_, key.search.best.signs);
     for (auto& v : previous) {

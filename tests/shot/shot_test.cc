@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "keysketch/io/inbetween.h"
 #include "keysketch/io/project_file.h"
 
@@ -82,6 +84,28 @@ TEST(Shot, EachEditRecomputesOnlyWhatItInvalidates) {
   p.keyframes[0].image = "elsewhere.jpg";
   shot->Update(p);
   EXPECT_EQ(shot->last_work(), Shot::Work::kNothing);
+}
+
+// Pins set and cleared on any keyframe, in a random order: each time, after re-ranking only the keyframes whose
+// pins or whose neighbour's choice changed, the same as a fresh shot for that project.
+TEST(Shot, ReRankingAfterAnyPinsIsAFreshShots) {
+  std::unique_ptr<Shot> shot = NewShot();
+  io::Project p = Example();
+  shot->Update(p);
+  const int bones = shot->skeleton().bone_count();
+  std::mt19937 random(7);
+  for (int edit = 0; edit < 24; ++edit) {
+    io::ProjectKeyframe& k = p.keyframes[random() % p.keyframes.size()];
+    if (random() % 5 == 0) {
+      k.pins.clear();
+    } else {
+      if (k.pins.empty()) k.pins.assign(bones, Pin::kFree);
+      k.pins[random() % bones] = static_cast<Pin>(static_cast<int>(random() % 3) - 1);
+    }
+    shot->Update(p);
+    SCOPED_TRACE("edit " + std::to_string(edit));
+    ExpectSame(shot->result(), NewShot()->Update(p), 0);
+  }
 }
 
 TEST(Shot, AnInBetweenLiesAmongItsKeys) {
