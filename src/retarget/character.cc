@@ -59,9 +59,33 @@ Result<BoneMap> CharacterBoneMap(const Character& character, const Skeleton& ske
     maps.insert(maps.end(), more->begin(), more->end());
   }
   Result<BoneMap> by_name = ChooseBoneMap(character.rig, skeleton, maps, character.path);
-  if (by_name || !character.gltf) return by_name;
-  // Names no map knows: a glTF character (Y up, facing +Z) can still be read by the tree's shape.
-  Result<BoneMap> by_shape = MapBonesByShape(character.rig, skeleton, character.path);
+  if (by_name) return by_name;
+  // Names no map knows: the tree's shape may still tell the limbs.
+  const Facing facing = character.gltf ? Facing::kPlusZ : Facing::kFromFeet;
+  Result<BoneMap> by_shape = MapBonesByShape(character.rig, skeleton, character.path, facing);
+  // A BVH skeleton's zero pose need not be a body's shape (Bandai Namco's has its legs folded up along the
+  // spine); a capture's frames show the body. Nine frames across the clip are read, and the map most of those
+  // that read agree on is taken, so that one frame caught mid-stride or mid-kick does not decide.
+  if (!by_shape && !character.gltf && character.bvh.frame_count() > 0) {
+    std::vector<std::pair<BoneMap, int>> votes;
+    const int frames = character.bvh.frame_count(), samples = std::min(frames, 9);
+    for (int i = 0; i < samples; ++i) {
+      Result<BoneMap> read =
+          MapBonesByShape(character.rig, skeleton, character.path, facing,
+                          io::BvhWorldPositions(character.bvh, i * (frames - 1) / std::max(samples - 1, 1)));
+      if (!read) continue;
+      const auto same = std::find_if(votes.begin(), votes.end(),
+                                     [&](const auto& v) { return v.first.bone_of_joint == read->bone_of_joint; });
+      if (same == votes.end()) {
+        votes.emplace_back(std::move(*read), 1);
+      } else {
+        ++same->second;
+      }
+    }
+    const auto most =
+        std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    if (most != votes.end()) by_shape = most->first;
+  }
   if (by_shape) return by_shape;
   // "<file>: no bone map knows ...; <why not by shape>; give the bones with --map ..."
   std::string message = by_name.error();

@@ -8,11 +8,13 @@
 #include <filesystem>
 #include <numbers>
 #include <random>
+#include <set>
 
 #include "keysketch/io/bvh.h"
 #include "keysketch/io/inbetween.h"
 #include "keysketch/io/mocap_map.h"
 #include "keysketch/retarget/bvh_character.h"
+#include "keysketch/retarget/character.h"
 #include "keysketch/retarget/shape_map.h"
 #include "synthetic.h"
 
@@ -229,30 +231,82 @@ TEST(Retarget, TheTreesShapeFindsTheBonesTheNamesDo) {
       EXPECT_EQ(test.rig.bones[shape->bone_of_joint[j]].name, test.rig.bones[truth].name) << skeleton.joint_names[j];
     }
   }
-  const fs::path clip_path = fs::path(KEYSKETCH_SHARED_DATA_DIR) / "mocap" / kClips[0];
-  if (!fs::exists(clip_path)) GTEST_SKIP() << "SKIPPED LOUDLY: the shared motion capture is absent";
+  // Every clip of the shared motion capture (CMU's BVH and ASF skeletons; Bandai Namco, whose zero pose is no
+  // body's shape; Meta, Z up) as a BVH character: no convention says which way they stand or face.
+  const fs::path mocap = fs::path(KEYSKETCH_SHARED_DATA_DIR) / "mocap";
+  if (!fs::exists(mocap)) GTEST_SKIP() << "SKIPPED LOUDLY: the shared motion capture is absent (" << mocap << ")";
   const Skeleton human = testing::LoadBundled("human");
-  Result<io::BvhClip> clip = io::ReadBvh(clip_path.string());
-  ASSERT_TRUE(clip) << clip.error();
   Result<std::vector<io::MocapMap>> maps = io::ReadMocapMaps(KEYSKETCH_SOURCE_DIR "/data/mocap_maps");
   ASSERT_TRUE(maps) << maps.error();
-  Result<io::MocapMap> map = io::SelectMocapMap(*maps, *clip, "cmu");
-  ASSERT_TRUE(map) << map.error();
-  const CharacterRig rig = RigFromBvh(*clip);
-  Result<BoneMap> named = ApplyBoneMap(rig, human, *map, "cmu.bvh");
-  ASSERT_TRUE(named) << named.error();
-  Result<BoneMap> shape = MapBonesByShape(rig, human, "cmu.bvh");
-  ASSERT_TRUE(shape) << shape.error();
-  for (int j = 0; j < human.joint_count(); ++j) {
-    const std::string& found = rig.bones[shape->bone_of_joint[j]].name;
-    if (human.joint_names[j] == "neck") {
-      // CMU's neck starts with a joint of no length at the chest (lowerneck, the map's choice) and goes on from
-      // level with the shoulders (Neck, where Mixamo's map puts it): either is the neck's base.
-      EXPECT_TRUE(found == "lowerneck" || found == "Neck") << found;
-      continue;
-    }
-    EXPECT_EQ(found, rig.bones[named->bone_of_joint[j]].name) << human.joint_names[j];
+  std::set<std::vector<std::string>> seen;  // the skeletons: their joint names
+  std::vector<fs::path> clips;
+  for (const auto& entry : fs::recursive_directory_iterator(mocap)) {
+    if (entry.path().extension() == ".bvh") clips.push_back(entry.path());
   }
+  std::sort(clips.begin(), clips.end());
+  for (const fs::path& clip_path : clips) {
+    Result<io::BvhClip> clip = io::ReadBvh(clip_path.string());
+    ASSERT_TRUE(clip) << clip.error();
+    const CharacterRig rig = RigFromBvh(*clip);
+    std::vector<std::string> names;
+    for (const RigBone& b : rig.bones) names.push_back(b.name);
+    seen.insert(names);
+    SCOPED_TRACE(clip_path.string());
+    Result<io::MocapMap> map = io::SelectMocapMap(*maps, *clip, clip_path.string());
+    ASSERT_TRUE(map) << map.error();
+    Result<BoneMap> named = ApplyBoneMap(rig, human, *map, "capture.bvh");
+    ASSERT_TRUE(named) << named.error();
+    // As a character with no bone maps to go by: the product's own path to the shape map.
+    Result<Character> character = ReadCharacter(clip_path.string());
+    ASSERT_TRUE(character) << character.error();
+    Result<BoneMap> shape = CharacterBoneMap(*character, human, "", {});
+    ASSERT_TRUE(shape) << shape.error();
+    EXPECT_EQ(shape->name, "by the tree's shape");
+    for (int j = 0; j < human.joint_count(); ++j) {
+      const std::string& found = rig.bones[shape->bone_of_joint[j]].name;
+      const std::string& truth = rig.bones[named->bone_of_joint[j]].name;
+      if (human.joint_names[j] == "neck" && found != truth) {
+        // CMU's BVH neck starts with a joint of no length at the chest (lowerneck, the map's choice) and goes on
+        // from level with the shoulders (Neck, where Mixamo's map puts it): either is the neck's base. CMU's ASF
+        // skeleton has no neck bone: its map takes the clavicles' origin, hung from the thorax beside the head and
+        // in line with it; the shape takes the thorax.
+        const int n = named->bone_of_joint[j], s = shape->bone_of_joint[j];
+        const int head = named->bone_of_joint[human.FindJoint("head")];
+        EXPECT_TRUE((rig.IsAbove(n, s) && rig.IsAbove(s, head)) || (s == rig.bones[n].parent && rig.IsAbove(s, head)))
+            << found << " for " << truth;
+        continue;
+      }
+      EXPECT_EQ(found, truth) << human.joint_names[j];
+    }
+  }
+  EXPECT_GE(seen.size(), 3u);
+}
+
+// A BVH skeleton whose feet have no toes cannot say which way it faces: refused, not read mirrored.
+TEST(Retarget, AToelessBvhSkeletonIsRefusedNotReadMirrored) {
+  std::mt19937 random(5);
+  const Skeleton human = testing::LoadBundled("human");
+  TestRig test = MakeTestRig(human, &random);
+  // The same rig with everything below the ankles cut off.
+  CharacterRig toeless;
+  std::vector<int> index(test.rig.bone_count(), -1);
+  const int ankles[] = {test.map.bone_of_joint[human.FindJoint("l_ankle")],
+                        test.map.bone_of_joint[human.FindJoint("r_ankle")]};
+  for (int b = 0; b < test.rig.bone_count(); ++b) {
+    RigBone bone = test.rig.bones[b];
+    if (bone.parent >= 0 && index[bone.parent] < 0) continue;
+    if (std::any_of(std::begin(ankles), std::end(ankles), [&](int a) { return test.rig.IsAbove(a, b); })) continue;
+    bone.parent = bone.parent >= 0 ? index[bone.parent] : -1;
+    index[b] = toeless.bone_count();
+    toeless.bones.push_back(bone);
+  }
+  Result<BoneMap> as_gltf = MapBonesByShape(toeless, human, "toeless.glb", Facing::kPlusZ);
+  EXPECT_TRUE(as_gltf) << as_gltf.error();
+  Result<BoneMap> as_bvh = MapBonesByShape(toeless, human, "toeless.bvh", Facing::kFromFeet);
+  ASSERT_FALSE(as_bvh);
+  EXPECT_EQ(as_bvh.error(),
+            "toeless.bvh: its limbs cannot be told by the tree's shape (its feet have no toes to tell its front from "
+            "its back)");
 }
 
 TEST(Retarget, ATreeThatIsNoBodySaysSo) {
