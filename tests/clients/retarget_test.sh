@@ -18,6 +18,20 @@ done
 message=$("$keysketch" export "$out/poses.json" --rig "$out/rigs/anonymous.glb" -o "$out/anonymous.glb" --print-map)
 grep -q "bone map: by the tree's shape" <<<"$message" || { echo "anonymous: not mapped by shape: $message"; exit 1; }
 python3 "$source/tests/clients/same_map.py" "$out/rigs/anonymous-truth.json" <<<"$message"
+# A BVH capture skeleton with its joints renamed bone_01…: mapped by its shape, it moves exactly as the named one.
+capture="$source/../shared/data/mocap/bandai/dataset-1_punch_normal_001.bvh"
+if [[ -f $capture ]]; then
+  awk '/^MOTION/ { body = 1 } !body && ($1 == "ROOT" || $1 == "JOINT") { $2 = sprintf("bone_%02d", ++n) } { print }' \
+    "$capture" >"$out/rigs/anonymous-capture.bvh"
+  message=$("$keysketch" export "$out/poses.json" --rig "$out/rigs/anonymous-capture.bvh" -o "$out/capture-by-shape.bvh" \
+    --print-map)
+  grep -q "bone map: by the tree's shape" <<<"$message" || { echo "BVH: not mapped by shape: $message"; exit 1; }
+  "$keysketch" export "$out/poses.json" --rig "$capture" -q -o "$out/capture-by-name.bvh"
+  cmp <(sed -n '/^MOTION/,$p' "$out/capture-by-shape.bvh") <(sed -n '/^MOTION/,$p' "$out/capture-by-name.bvh") ||
+    { echo "BVH: the shape's map moves the skeleton otherwise than its names' map"; exit 1; }
+else
+  echo "SKIPPED LOUDLY: the shared motion capture is absent; the BVH shape map is not checked end to end"
+fi
 # reconstruct takes --rig too: straight from the drawings onto the character.
 "$keysketch" reconstruct "$source"/examples/jumping-jacks/0*.json --lengths longest -q --rig "$out/rigs/unreal.glb" \
   -o "$out/unreal-reconstructed.glb"
@@ -48,4 +62,4 @@ fails "--rig writes an animation" reconstruct "$source"/examples/jumping-jacks/0
 fails "is also an input" export "$out/poses.json" --rig "$out/rigs/mixamo.glb" -o "$out/rigs/mixamo.glb"
 # The rigs themselves are inputs, not outputs: keep only what KeySketch wrote in the validator's way.
 rm "$out/rigs/text.glb"
-echo "retarget_test: 7 characters written (one mapped by its shape), 7 bad inputs refused"
+echo "retarget_test: 7 glTF characters written (one mapped by its shape), a renamed BVH capture skeleton mapped by its shape as by its names, 7 bad inputs refused"
