@@ -88,6 +88,7 @@ Result<BoneMap> ChooseBoneMap(const CharacterRig& rig, const Skeleton& skeleton,
   Result<BoneMap> chosen = Error{""};
   const io::MocapMap* nearest = nullptr;
   std::vector<std::string> nearest_missing;
+  std::string misfit;  // why a map whose bones the rig all has does not fit it
   for (const io::MocapMap& map : maps) {
     Result<BoneMap> applied = ApplyBoneMap(rig, skeleton, map, rig_name);
     if (applied) {
@@ -101,6 +102,7 @@ Result<BoneMap> ChooseBoneMap(const CharacterRig& rig, const Skeleton& skeleton,
       continue;
     }
     std::vector<std::string> missing = Missing(rig, skeleton, map);
+    if (missing.empty() && misfit.empty()) misfit = applied.error();
     if (nearest == nullptr || missing.size() < nearest_missing.size()) {
       nearest = &map;
       nearest_missing = std::move(missing);
@@ -111,6 +113,7 @@ Result<BoneMap> ChooseBoneMap(const CharacterRig& rig, const Skeleton& skeleton,
                  " both fit this rig; choose one with --map"};
   }
   if (best != nullptr) return chosen;
+  if (!misfit.empty()) return Error{misfit};  // the names are known: the reason is the tree's, not a guess
   std::string message = rig_name + ": no bone map knows this rig's bone names";
   if (nearest != nullptr && !nearest_missing.empty()) {
     message += "; the nearest, " + nearest->name + ", lacks ";

@@ -7,6 +7,7 @@
 # - character-creator.glb: Character Creator's names, an A-pose, twist bones in the arms, odd rolls;
 # - unreal.glb: the Unreal mannequin's names, arms reaching forward, a root bone on the floor, rolls on every bone.
 # - rigify-metarig.glb: Blender's Rigify human metarig, face and finger bones included, automatic weights.
+# - rigify-generated.glb: the rig Rigify generates from it, deform bones only (refused, see rigify_generated).
 # - anonymous.glb: the Character Creator rig with bones named bone.000, ...; anonymous-truth.json its map.
 # The mesh is not parented to the armature (only deformed by it), so the files validate without warnings.
 import json
@@ -152,6 +153,31 @@ def rigify_metarig():
     print("made", path)
 
 
+def rigify_generated():
+    """A rig Rigify generates from its human metarig, its deform bones exported as a Rigify user exports them.
+    Its DEF- bones hang from ORG- and MCH- bones and the root, not from one another: KeySketch must refuse it,
+    saying why, rather than drive a spine that its limbs do not hang from."""
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    bpy.ops.preferences.addon_enable(module="rigify")
+    bpy.ops.object.armature_human_metarig_add()
+    metarig = bpy.context.object
+    bpy.ops.object.mode_set(mode="OBJECT")
+    bpy.ops.pose.rigify_generate()
+    rig = bpy.context.view_layer.objects.active
+    bpy.data.objects.remove(metarig)
+    bpy.ops.mesh.primitive_cylinder_add(radius=0.15, depth=1.6, location=(0, 0, 0.9), vertices=12)
+    body = bpy.context.object
+    body.select_set(True)
+    rig.select_set(True)
+    bpy.context.view_layer.objects.active = rig
+    bpy.ops.object.parent_set(type="ARMATURE_AUTO")
+    body.parent = None
+    path = os.path.join(out, "rigify-generated.glb")
+    bpy.ops.export_scene.gltf(filepath=path, export_format="GLB", export_animations=False, export_yup=True,
+                              export_def_bones=True)
+    print("made", path)
+
+
 # The Character Creator rig again with names no map knows, and the map its construction gives, as the truth for
 # the bone map read from the tree's shape.
 ANONYMOUS = {k: f"bone.{i:03d}" for i, k in enumerate(CC)}
@@ -167,3 +193,4 @@ build("character-creator", CC, "A", 0.7, True)
 build("unreal", UNREAL, "forward", 1.3, False)
 build("anonymous", ANONYMOUS, "A", 0.7, True)
 rigify_metarig()
+rigify_generated()

@@ -59,7 +59,10 @@ fails "bone map half names no bone for the template's joint neck" \
   export "$out/poses.json" --rig "$out/rigs/mixamo.glb" --map "$out/rigs/half.json" -o "$out/bad.glb"
 fails "--rig writes an animation" reconstruct "$source"/examples/jumping-jacks/0*.json --rig "$out/rigs/mixamo.glb" \
   -o "$out/bad.json"
+# A rig Rigify generated: its map's names are all there, but its DEF- bones do not hang from one another.
+fails "bone map rigify does not fit this rig" export "$out/poses.json" --rig "$out/rigs/rigify-generated.glb" \
+  -o "$out/bad.glb"
 fails "is also an input" export "$out/poses.json" --rig "$out/rigs/mixamo.glb" -o "$out/rigs/mixamo.glb"
 # The rigs themselves are inputs, not outputs: keep only what KeySketch wrote in the validator's way.
-rm "$out/rigs/text.glb"
-echo "retarget_test: 7 glTF characters written (one mapped by its shape), a renamed BVH capture skeleton mapped by its shape as by its names, 7 bad inputs refused"
+rm "$out/rigs/text.glb" "$out/rigs/rigify-generated.glb"
+echo "retarget_test: 7 glTF characters written (one mapped by its shape), a renamed BVH capture skeleton mapped by its shape as by its names, 8 bad inputs refused"
