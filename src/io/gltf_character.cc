@@ -29,7 +29,31 @@ bool KeepImageBytes(tinygltf::Image* image, const int, std::string*, std::string
 Result<tinygltf::Model> Parse(const std::string& bytes, const std::string& name, const std::string* folder) {
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(KeepImageBytes, nullptr);
-  if (folder == nullptr) {
+  // The files a .gltf names (buffers, images) are read within what is left of the file's own bound, and never a
+  // FIFO or device that would block: the whole character stays within kMaxGltfFileBytes (docs/limits.md).
+  std::int64_t left = kMaxGltfFileBytes - static_cast<std::int64_t>(bytes.size());
+  if (folder != nullptr) {
+    tinygltf::FsCallbacks bounded = {
+        // By stat: tinygltf's own opens the file, which blocks on a FIFO.
+        [](const std::string& path, void*) {
+          std::error_code error;
+          return std::filesystem::exists(path, error);
+        },
+        &tinygltf::ExpandFilePath,
+        [](std::vector<unsigned char>* out, std::string* error, const std::string& path, void* user) {
+          auto* left = static_cast<std::int64_t*>(user);
+          Result<std::string> read = ReadFileBounded(path, std::max<std::int64_t>(*left, 0));
+          if (!read) {
+            *error = read.error();
+            return false;
+          }
+          *left -= static_cast<std::int64_t>(read->size());
+          out->assign(read->begin(), read->end());
+          return true;
+        },
+        [](std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }, &left};
+    loader.SetFsCallbacks(bounded);
+  } else {
     tinygltf::FsCallbacks no_files = {
         [](const std::string&, void*) { return false; }, [](const std::string& path, void*) { return path; },
         [](std::vector<unsigned char>*, std::string* error, const std::string&, void*) {
@@ -49,7 +73,12 @@ Result<tinygltf::Model> Parse(const std::string& bytes, const std::string& name,
                          : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
                                                       static_cast<unsigned int>(bytes.size()), base);
   if (!ok) {
-    const std::string first_line = error.substr(0, error.find('\n'));
+    std::string first_line = error.substr(0, error.find('\n'));
+    // "File read error : <path> : <our reason, which names the path>": the reason alone.
+    if (const std::string prefix = "File read error : "; first_line.rfind(prefix, 0) == 0) {
+      const size_t reason = first_line.find(" : ", prefix.size());
+      if (reason != std::string::npos) return Error{name + ": " + first_line.substr(reason + 3)};
+    }
     return Error{name + ": not a glTF file that can be read (" + ForMessage(first_line, 120) + ")"};
   }
   return model;

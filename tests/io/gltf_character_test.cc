@@ -6,8 +6,10 @@
 #include "keysketch/io/gltf_character.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <Eigen/Geometry>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -74,6 +76,60 @@ TEST(GltfCharacter, ANodeOfTwoParentsIsRefused) {
     ASSERT_FALSE(nodes) << node;
     EXPECT_EQ(nodes.error(), "quad.gltf: node 1 has two parents (a glTF file's nodes form a tree)");
   }
+}
+
+// A .gltf whose buffer is another file: read when it is the size it says, refused in one line naming it when it is
+// beyond what a character may be (a sparse file: no disk taken) or a FIFO (which would block the read for ever).
+TEST(GltfCharacter, ABufferInAnotherFileIsReadWithinTheBound) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "keysketch-gltf-external";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::string text = QuadText();
+  const size_t uri = text.find("data:application/octet-stream;base64,");
+  ASSERT_NE(uri, std::string::npos);
+  const size_t end = text.find('"', uri);
+  Result<std::vector<GltfSkeletonNode>> inline_nodes = ReadGltfSkeleton(kQuad, nullptr);
+  ASSERT_TRUE(inline_nodes) << inline_nodes.error();
+  // The buffer's bytes written beside, and the file named in its place.
+  GltfSkinnedMesh inline_mesh;
+  ASSERT_TRUE(ReadGltfSkeleton(kQuad, &inline_mesh));
+  {
+    const std::string base64 = text.substr(uri + 37, end - uri - 37);
+    static const std::string kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string bytes;
+    int bits = 0, value = 0;
+    for (char c : base64) {
+      const size_t at = kAlphabet.find(c);
+      if (at == std::string::npos) continue;  // '=' padding
+      value = (value << 6) | static_cast<int>(at);
+      bits += 6;
+      if (bits >= 8) bytes.push_back(static_cast<char>((value >> (bits -= 8)) & 0xff));
+    }
+    std::ofstream(dir / "quad.bin", std::ios::binary) << bytes;
+  }
+  const std::string external = text.substr(0, uri) + "quad.bin" + text.substr(end);
+  std::ofstream(dir / "quad.gltf") << external;
+  GltfSkinnedMesh mesh;
+  Result<std::vector<GltfSkeletonNode>> nodes = ReadGltfSkeleton((dir / "quad.gltf").string(), &mesh);
+  ASSERT_TRUE(nodes) << nodes.error();
+  EXPECT_EQ(mesh.positions.size(), inline_mesh.positions.size());
+  EXPECT_EQ(mesh.triangles.size(), inline_mesh.triangles.size());
+
+  // Beyond the bound: 600 MB, sparse.
+  std::filesystem::resize_file(dir / "quad.bin", 600ll << 20);
+  Result<std::vector<GltfSkeletonNode>> big = ReadGltfSkeleton((dir / "quad.gltf").string(), nullptr);
+  ASSERT_FALSE(big);
+  EXPECT_NE(big.error().find("quad.gltf"), std::string::npos) << big.error();
+  EXPECT_NE(big.error().find("quad.bin"), std::string::npos) << big.error();
+  EXPECT_EQ(big.error().find('\n'), std::string::npos) << big.error();
+
+  // A FIFO: refused at once.
+  std::filesystem::remove(dir / "quad.bin");
+  ASSERT_EQ(::mkfifo((dir / "quad.bin").c_str(), 0600), 0);
+  Result<std::vector<GltfSkeletonNode>> fifo = ReadGltfSkeleton((dir / "quad.gltf").string(), nullptr);
+  ASSERT_FALSE(fifo);
+  EXPECT_NE(fifo.error().find("quad.bin"), std::string::npos) << fifo.error();
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
