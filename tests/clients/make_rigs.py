@@ -134,13 +134,20 @@ UNREAL = dict(
     r_hand="hand_r", r_finger="index_01_r", l_thigh="thigh_l", l_shin="calf_l", l_foot="foot_l", l_toe="ball_l",
     r_thigh="thigh_r", r_shin="calf_r", r_foot="foot_r", r_toe="ball_r")
 
-def rigify_metarig():
-    """Blender's own Rigify human metarig (Add > Armature > Human), with a body bound by automatic weights."""
+def rigify(generated):
+    """Blender's own Rigify human metarig (Add > Armature > Human), or the rig Rigify generates from it with its
+    deform bones exported as a Rigify user exports them, each with a body bound by automatic weights. The
+    generated rig's DEF- bones hang from ORG- and MCH- bones and the root, not from one another: KeySketch must
+    refuse it, saying why, rather than drive a spine that its limbs do not hang from."""
     bpy.ops.wm.read_factory_settings(use_empty=True)
     bpy.ops.preferences.addon_enable(module="rigify")
     bpy.ops.object.armature_human_metarig_add()
     rig = bpy.context.object
     bpy.ops.object.mode_set(mode="OBJECT")
+    if generated:
+        bpy.ops.pose.rigify_generate()
+        metarig, rig = rig, bpy.context.view_layer.objects.active
+        bpy.data.objects.remove(metarig)
     bpy.ops.mesh.primitive_cylinder_add(radius=0.15, depth=1.6, location=(0, 0, 0.9), vertices=12)
     body = bpy.context.object
     body.select_set(True)
@@ -148,33 +155,9 @@ def rigify_metarig():
     bpy.context.view_layer.objects.active = rig
     bpy.ops.object.parent_set(type="ARMATURE_AUTO")
     body.parent = None  # deformed by the armature, not its child (no validator warning)
-    path = os.path.join(out, "rigify-metarig.glb")
-    bpy.ops.export_scene.gltf(filepath=path, export_format="GLB", export_animations=False, export_yup=True)
-    print("made", path)
-
-
-def rigify_generated():
-    """A rig Rigify generates from its human metarig, its deform bones exported as a Rigify user exports them.
-    Its DEF- bones hang from ORG- and MCH- bones and the root, not from one another: KeySketch must refuse it,
-    saying why, rather than drive a spine that its limbs do not hang from."""
-    bpy.ops.wm.read_factory_settings(use_empty=True)
-    bpy.ops.preferences.addon_enable(module="rigify")
-    bpy.ops.object.armature_human_metarig_add()
-    metarig = bpy.context.object
-    bpy.ops.object.mode_set(mode="OBJECT")
-    bpy.ops.pose.rigify_generate()
-    rig = bpy.context.view_layer.objects.active
-    bpy.data.objects.remove(metarig)
-    bpy.ops.mesh.primitive_cylinder_add(radius=0.15, depth=1.6, location=(0, 0, 0.9), vertices=12)
-    body = bpy.context.object
-    body.select_set(True)
-    rig.select_set(True)
-    bpy.context.view_layer.objects.active = rig
-    bpy.ops.object.parent_set(type="ARMATURE_AUTO")
-    body.parent = None
-    path = os.path.join(out, "rigify-generated.glb")
+    path = os.path.join(out, "rigify-generated.glb" if generated else "rigify-metarig.glb")
     bpy.ops.export_scene.gltf(filepath=path, export_format="GLB", export_animations=False, export_yup=True,
-                              export_def_bones=True)
+                              export_def_bones=generated)
     print("made", path)
 
 
@@ -192,5 +175,5 @@ build("mixamo", MIXAMO, "T", 0.0, False)
 build("character-creator", CC, "A", 0.7, True)
 build("unreal", UNREAL, "forward", 1.3, False)
 build("anonymous", ANONYMOUS, "A", 0.7, True)
-rigify_metarig()
-rigify_generated()
+rigify(generated=False)
+rigify(generated=True)
