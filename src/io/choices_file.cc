@@ -16,13 +16,7 @@ Result<std::vector<KeyframeChoice>> FromJson(const json& j, const std::string& n
   JsonReader r(name);
   auto fail = [&]() { return Error{r.error()}; };
   if (!r.Object(j, "") || !r.OnlyKnown(j, "", {"keysketch_choices", "template", "keyframes"})) return fail();
-  const json* version = r.Member(j, "", "keysketch_choices", true);
-  long long v = 0;
-  if (!version || !r.Integer(*version, "/keysketch_choices", &v)) return fail();
-  if (v != 1) {
-    r.Fail("/keysketch_choices", "version " + std::to_string(v) + " is not supported (1 is)");
-    return fail();
-  }
+  if (!r.Version(j, "keysketch_choices", 1)) return fail();
   if (const json* t = r.Member(j, "", "template", false)) {
     std::string name_in_file;
     if (!r.String(*t, "/template", &name_in_file)) return fail();

@@ -14,13 +14,7 @@ Result<Figure> FromJson(const json& j, const std::string& name) {
   auto fail = [&]() { return Error{r.error()}; };
   if (!r.Object(j, "") || !r.OnlyKnown(j, "", {"keysketch_figure", "joints", "bones", "image", "source"}))
     return fail();
-  const json* version = r.Member(j, "", "keysketch_figure", true);
-  long long v = 0;
-  if (!version || !r.Integer(*version, "/keysketch_figure", &v)) return fail();
-  if (v != 1) {
-    r.Fail("/keysketch_figure", "version " + std::to_string(v) + " is not supported (1 is)");
-    return fail();
-  }
+  if (!r.Version(j, "keysketch_figure", 1)) return fail();
   const json* joints = r.Member(j, "", "joints", true);
   if (!joints || !r.Array(*joints, "/joints")) return fail();
   if (joints->size() > static_cast<size_t>(kMaxFigureJoints)) {

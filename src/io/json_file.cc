@@ -241,6 +241,16 @@ bool JsonReader::Integer(const nlohmann::json& j, const std::string& place, long
   return true;
 }
 
+bool JsonReader::Version(const nlohmann::json& j, const std::string& key, long long supported) {
+  const nlohmann::json* version = Member(j, "", key, true);
+  long long v = 0;
+  if (!version || !Integer(*version, "/" + key, &v)) return false;
+  if (v != supported) {
+    return Fail("/" + key, "version " + std::to_string(v) + " is not supported (" + std::to_string(supported) + " is)");
+  }
+  return true;
+}
+
 bool JsonReader::String(const nlohmann::json& j, const std::string& place, std::string* out) {
   if (!j.is_string()) return Fail(place, "expected a string");
   *out = j.get<std::string>();

@@ -10,11 +10,7 @@ using nlohmann::json;
 
 bool Header(const json& j, JsonReader* r) {
   if (!r->Object(j, "")) return false;
-  const json* version = r->Member(j, "", "keysketch_poses", true);
-  long long v = 0;
-  if (!version || !r->Integer(*version, "/keysketch_poses", &v)) return false;
-  if (v != 1) return r->Fail("/keysketch_poses", "version " + std::to_string(v) + " is not supported (1 is)");
-  return true;
+  return r->Version(j, "keysketch_poses", 1);
 }
 
 }  // namespace

@@ -15,13 +15,7 @@ Result<DirectionPrior> FromJson(const json& j, const std::string& name, const Sk
   if (!r.Object(j, "") || !r.OnlyKnown(j, "", {"keysketch_prior", "template", "grid", "fitted_on", "densities"})) {
     return fail();
   }
-  const json* version = r.Member(j, "", "keysketch_prior", true);
-  long long v = 0;
-  if (!version || !r.Integer(*version, "/keysketch_prior", &v)) return fail();
-  if (v != 1) {
-    r.Fail("/keysketch_prior", "version " + std::to_string(v) + " is not supported (1 is)");
-    return fail();
-  }
+  if (!r.Version(j, "keysketch_prior", 1)) return fail();
   const json* t = r.Member(j, "", "template", true);
   std::string template_name;
   if (!t || !r.String(*t, "/template", &template_name)) return fail();

@@ -153,13 +153,7 @@ Result<Project> FromJson(const json& j, const std::string& name, const std::stri
                     "character", "character_map", "orbit_view", "keyframes"})) {
     return fail();
   }
-  const json* version = r.Member(j, "", "keysketch_project", true);
-  long long v = 0;
-  if (!version || !r.Integer(*version, "/keysketch_project", &v)) return fail();
-  if (v != 1) {
-    r.Fail("/keysketch_project", "version " + Str(v) + " is not supported (1 is)");
-    return fail();
-  }
+  if (!r.Version(j, "keysketch_project", 1)) return fail();
   Project project;
   const json* t = r.Member(j, "", "template", true);
   if (!t || !r.String(*t, "/template", &project.template_name)) return fail();

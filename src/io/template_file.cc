@@ -66,10 +66,7 @@ class TemplateParser {
                        "limits", "balance", "units", "notes", "rest_pose"})) {
       return false;
     }
-    const json* version = r_.Member(j, "", "keysketch_template", true);
-    long long v = 0;
-    if (!version || !r_.Integer(*version, "/keysketch_template", &v)) return false;
-    if (v != 1) return r_.Fail("/keysketch_template", "version " + std::to_string(v) + " is not supported (1 is)");
+    if (!r_.Version(j, "keysketch_template", 1)) return false;
     const json* name = r_.Member(j, "", "name", true);
     if (!name || !r_.String(*name, "/name", &t_.name)) return false;
     if (!OptionalString(j, "", "description", &t_.description)) return false;

@@ -44,6 +44,8 @@ class JsonReader {
   // The member `key` of object `j` (at `place`), or nullptr; when required, its absence is a failure.
   const nlohmann::json* Member(const nlohmann::json& j, const std::string& place, const std::string& key,
                                bool required);
+  // The format's version, the required member `key` of the top-level object `j`: true when it is `supported`.
+  bool Version(const nlohmann::json& j, const std::string& key, long long supported);
   // Fails on members not in `known` (catches typos such as "lenght").
   bool OnlyKnown(const nlohmann::json& j, const std::string& place, std::initializer_list<const char*> known);
 
