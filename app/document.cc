@@ -77,9 +77,7 @@ Result<std::unique_ptr<retarget::CharacterPoser>> ReadPoser(const std::string& p
 
 Document::Document(QString template_dir, QObject* parent) : QObject(parent), template_dir_(std::move(template_dir)) {
   // A template that does not load is left out of the choice; Reset below says so if it is `human`.
-  for (const std::string& name : io::BundledTemplateNames(template_dir_.toStdString())) {
-    if (Result<Skeleton> s = io::LoadSkeleton(name, template_dir_.toStdString())) templates_.push_back(std::move(*s));
-  }
+  templates_ = io::LoadBundledTemplates(template_dir_.toStdString()).templates;
   std::stable_sort(templates_.begin(), templates_.end(), TriedBefore);
   Status ok = Reset(io::Project{}, QString());
   KS_CHECK(ok.ok(), "an empty project did not load");

@@ -67,12 +67,9 @@ Result<Skeleton> ReadWithTemplate(CommonOptions* options, const std::function<Re
     *drawings = std::move(*drawn);
     return skeleton;
   }
-  std::vector<Skeleton> candidates;
-  for (const std::string& name : io::BundledTemplateNames(TemplateDir())) {
-    Result<Skeleton> skeleton = LoadTemplate(name);
-    if (!skeleton) return skeleton;
-    candidates.push_back(std::move(*skeleton));
-  }
+  io::BundledTemplates bundled = io::LoadBundledTemplates(TemplateDir());
+  if (!bundled.problems.empty()) return Error{bundled.problems.front()};
+  std::vector<Skeleton> candidates = std::move(bundled.templates);
   if (candidates.empty()) return Error{"--template auto: no templates in " + TemplateDir()};
   std::stable_sort(candidates.begin(), candidates.end(), TriedBefore);
   // Failing all, the nearest is said: the one whose joint count is closest to the drawings' (a drawing that does

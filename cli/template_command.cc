@@ -37,12 +37,9 @@ int RunFromDrawing(const FromDrawingOptions& o) {
   if (!io::IsTemplateName(name)) {
     return Fail("--name: '" + name + "' is not a template name (letters, digits, '_' and '-')");
   }
-  std::vector<Skeleton> bundled;
-  for (const std::string& n : io::BundledTemplateNames(TemplateDir())) {
-    Result<Skeleton> s = LoadTemplate(n);
-    if (!s) return Fail(s.error());
-    bundled.push_back(std::move(*s));
-  }
+  io::BundledTemplates loaded = io::LoadBundledTemplates(TemplateDir());
+  if (!loaded.problems.empty()) return Fail(loaded.problems.front());
+  std::vector<Skeleton> bundled = std::move(loaded.templates);
   std::stable_sort(bundled.begin(), bundled.end(), TriedBefore);
   std::vector<std::string> inputs = {o.drawing};
   for (const Skeleton& s : bundled) {

@@ -318,6 +318,19 @@ std::vector<std::string> BundledTemplateNames(const std::string& template_dir) {
   return names;
 }
 
+BundledTemplates LoadBundledTemplates(const std::string& template_dir) {
+  BundledTemplates out;
+  for (const std::string& name : BundledTemplateNames(template_dir)) {
+    Result<Skeleton> skeleton = LoadSkeleton(name, template_dir);
+    if (skeleton) {
+      out.templates.push_back(std::move(*skeleton));
+    } else {
+      out.problems.push_back(skeleton.error());
+    }
+  }
+  return out;
+}
+
 Result<Skeleton> LoadSkeleton(const std::string& name_or_path, const std::string& template_dir) {
   const std::string path = TemplateFilePath(name_or_path, template_dir);
   Result<RawTemplate> raw = ReadTemplate(path);

@@ -29,6 +29,13 @@ Result<std::string> TemplateWithLengths(const std::string& base_path, const std:
 
 // The names of the templates in `template_dir` (NAME.json beside its optional NAME.prior.json), sorted.
 std::vector<std::string> BundledTemplateNames(const std::string& template_dir);
+// Every template in `template_dir`, by name; those that do not load are left out, each with its reason in
+// `problems` (a program that needs them all fails on the first).
+struct BundledTemplates {
+  std::vector<Skeleton> templates;
+  std::vector<std::string> problems;
+};
+BundledTemplates LoadBundledTemplates(const std::string& template_dir);
 // The file LoadSkeleton reads for `name_or_path`: the value itself when it is a path, else the bundled template.
 std::string TemplateFilePath(const std::string& name_or_path, const std::string& template_dir);
 
