@@ -15,6 +15,9 @@ add_library(keysketch_app_lib STATIC
   keyframe_strip.cc
   autosave.cc
   main_window.cc
+  main_window_actions.cc
+  main_window_files.cc
+  main_window_layout.cc
   onion_skin_menu.cc
   page_reader.cc
   pose_painter.cc

@@ -1,0 +1,360 @@
+// MainWindow: projects, imports, exports, the character, autosave and recent files.
+#include "main_window.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QEventLoop>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFutureWatcher>
+#include <QLocale>
+#include <QMenu>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include "keysketch/io/atomic_file.h"
+#include "keysketch/io/bvh_export.h"
+#include "keysketch/io/figure_file.h"
+#include "keysketch/io/gltf_export.h"
+#include "keysketch/io/inbetween.h"
+#include "keysketch/io/project_file.h"
+#include "keysketch/retarget/character.h"
+#include "keysketch/scan/scan.h"
+#include "page_reader.h"
+#include "main_window_helpers.h"
+
+namespace keysketch::app {
+
+bool MainWindow::OpenProject(const QString& path) {
+  const std::optional<Autosave::Orphan> lost = autosave_.NewerThan(path);
+  if (Status opened = document_.Open(path); !opened) {
+    ShowError(Q(opened.error()));
+    return false;
+  }
+  autosave_.Discard();  // the window's earlier work was saved or knowingly discarded (ConfirmDiscard)
+  const bool recovered =
+      lost && OfferRecovery(
+                  *lost, tr("%1 has changes autosaved on %2 that were never saved (KeySketch did not "
+                            "close normally). Recover them?")
+                             .arg(QFileInfo(path).fileName(), QLocale().toString(lost->written, QLocale::ShortFormat)));
+  // Recovered, the window writes where the lost work was (adopted). Lost work that stays (nobody was asked, or
+  // it cannot be read) is never written over: the window autosaves to a file of its own.
+  if (!recovered) autosave_.Own(lost && QFile::exists(lost->autosave) ? QString() : path);
+  AddRecent(path);
+  SetFrame(document_.project().keyframes.empty() ? 0 : document_.project().keyframes.front().frame);
+  if (!document_.character_problem().isEmpty()) {
+    ShowError(tr("Opened %1, but its character does not load: %2").arg(path, document_.character_problem()));
+  } else {
+    ShowStatus(tr("Opened %1: %2 keyframes").arg(path).arg(document_.project().keyframes.size()));
+  }
+  return true;
+}
+
+std::int64_t MainWindow::MaxPagePixels() const {
+  const int megapixels = QSettings().value("scan/max_megapixels", 0).toInt();
+  return megapixels > 0 ? std::int64_t{megapixels} * 1'000'000 : scan::ScanOptions{}.max_pixels;
+}
+
+QString MainWindow::DialogFolder() const {
+  // The project's folder, as Blender and Pencil2D open theirs; a new project's is the working folder.
+  return document_.BaseDir();
+}
+
+bool MainWindow::SaveProject(const QString& given) {
+  // A name typed without the extension still makes a file that opens again, in the app and the CLI.
+  const QString path = given.endsWith(".keysketch", Qt::CaseInsensitive) ? given : given + ".keysketch";
+  if (Status saved = document_.Save(path); !saved) {
+    ShowError(Q(saved.error()));
+    return false;
+  }
+  autosave_.Discard();  // the work is safe in the project now
+  autosave_.Own(path);
+  AddRecent(path);
+  ShowStatus(tr("Saved %1").arg(path));
+  last_error_.clear();
+  return true;
+}
+
+bool MainWindow::ImportImages(const QStringList& paths) {
+  std::vector<io::ProjectKeyframe> added;
+  QStringList problems;
+  const QDir base(document_.BaseDir());
+  int frame = document_.project().keyframes.empty() ? -kFrameStep : document_.project().keyframes.back().frame;
+  // Pages are read on another thread (a sheet takes seconds) while the window keeps drawing, with a progress
+  // dialog that can cancel between pages and a busy cursor.
+  QProgressDialog progress(tr("Reading pages…"), tr("Cancel"), 0, static_cast<int>(paths.size()), this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(400);
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  for (int i = 0; i < paths.size() && !progress.wasCanceled(); ++i) {
+    const QString& path = paths[i];
+    progress.setLabelText(
+        tr("Reading %1 (page %2 of %3)…").arg(QFileInfo(path).fileName()).arg(i + 1).arg(paths.size()));
+    progress.setValue(i);
+    scan::ScanOptions options;
+    options.max_pixels = MaxPagePixels();
+    options.max_pixels_setting = Std(tr("File › Largest page to read"));
+    // The project's template first; following the drawings, the others after it (the edit below then moves the
+    // project to the template the page's figures fit).
+    std::vector<Skeleton> templates = {document_.skeleton()};
+    for (const Skeleton& s : document_.templates()) {
+      if (document_.project().template_auto && s.name != templates[0].name) templates.push_back(s);
+    }
+    // The job owns everything it touches: a cancelled page finishes on its own and is dropped.
+    QFuture<PageRead> job = QtConcurrent::run(
+        [options, templates = std::move(templates), file = Std(path)] { return ReadPage(file, options, templates); });
+    QFutureWatcher<PageRead> watcher;
+    QEventLoop wait;
+    connect(&watcher, &QFutureWatcher<PageRead>::finished, &wait, &QEventLoop::quit);
+    connect(&progress, &QProgressDialog::canceled, &wait, &QEventLoop::quit);
+    watcher.setFuture(job);
+    if (!job.isFinished()) wait.exec(QEventLoop::ExcludeUserInputEvents);
+    if (!job.isFinished()) {
+      problems << tr("Import cancelled at %1; the pages before it were imported").arg(QFileInfo(path).fileName());
+      break;
+    }
+    PageRead page = job.result();
+    for (const std::string& w : page.warnings) problems << Q(w);
+    if (!page.figures) {
+      problems << Q(page.figures.error());
+      continue;
+    }
+    for (Figure& figure : *page.figures) {
+      io::ProjectKeyframe k = KeyframeOf(std::move(figure), frame += kFrameStep);
+      k.image = Std(base.relativeFilePath(QFileInfo(path).absoluteFilePath()));
+      if (page.info.rectified) {  // the canvas shows the page flattened, as the figure was read from it
+        for (const auto& corner : page.info.corners_px) k.image_corners.emplace_back(corner[0], corner[1]);
+        k.image_page_size = {page.info.width_px, page.info.height_px};
+      }
+      added.push_back(std::move(k));
+    }
+  }
+  QApplication::restoreOverrideCursor();
+  const bool shown = progress.isVisible();
+  progress.setValue(static_cast<int>(paths.size()));
+  progress.close();
+  if (shown) activateWindow();  // the keys go to the window again, not to the closed dialog
+  if (!added.empty()) {
+    const int first = static_cast<int>(document_.project().keyframes.size());
+    const bool ok = document_.Edit(tr("Import %1 keyframes").arg(added.size()), [&](io::Project& p) {
+      if (p.keyframes.size() + added.size() > static_cast<size_t>(io::kMaxProjectKeyframes)) return false;
+      p.keyframes.insert(p.keyframes.end(), added.begin(), added.end());
+      return true;
+    });
+    if (!ok) {
+      problems << tr("A project holds at most %1 keyframes").arg(io::kMaxProjectKeyframes);
+    } else {
+      document_.SetCurrent(first);
+      canvas_->FitFigure();  // a figure on a sheet of several, or on a big page, fills the view
+    }
+  }
+  if (!problems.isEmpty()) {
+    ShowError(problems.join("\n"));
+    return false;
+  }
+  ShowStatus(tr("Imported %1 keyframes").arg(added.size()));
+  return true;
+}
+
+bool MainWindow::ImportFigures(const QStringList& paths) {
+  std::vector<io::ProjectKeyframe> added;
+  int frame = document_.project().keyframes.empty() ? -kFrameStep : document_.project().keyframes.back().frame;
+  for (const QString& path : paths) {
+    Result<Figure> figure = io::ReadFigure(Std(path));
+    if (!figure) {
+      ShowError(Q(figure.error()));
+      return false;  // nothing added: a half-done import would be a surprise
+    }
+    added.push_back(KeyframeOf(std::move(*figure), frame += kFrameStep));
+  }
+  const int first = static_cast<int>(document_.project().keyframes.size());
+  document_.Edit(tr("Import figures"), [&](io::Project& p) {
+    p.keyframes.insert(p.keyframes.end(), added.begin(), added.end());
+    return !added.empty();
+  });
+  document_.SetCurrent(first);
+  return true;
+}
+
+bool MainWindow::ChooseCharacter(const QString& path, const QString& map_path) {
+  QGuiApplication::setOverrideCursor(Qt::WaitCursor);  // a character of many megabytes takes a moment to read
+  const Status chosen = document_.SetCharacter(path, map_path);
+  QGuiApplication::restoreOverrideCursor();
+  if (!chosen) {
+    ShowError(Q(chosen.error()));
+    return false;
+  }
+  const retarget::CharacterPoser* character = document_.character();
+  ShowStatus(character ? tr("Showing and exporting on %1 (its bones mapped by %2)")
+                             .arg(QFileInfo(path).fileName(), Q(character->map().name))
+                       : tr("Showing and exporting on the template's skeleton"));
+  return true;
+}
+
+bool MainWindow::ExportAnimation(const QString& path, const ExportOptions& asked) {
+  const ShotResult& e = document_.evaluation();
+  std::vector<std::vector<Eigen::Vector3d>> joints;
+  io::AnimationOptions options;
+  options.fps = asked.fps > 0 ? asked.fps : document_.project().fps;
+  QStringList left_out;
+  for (size_t k = 0; k < e.keyframes.size(); ++k) {
+    if (!e.keyframes[k].posed) {
+      left_out << QString::number(k + 1);
+      continue;
+    }
+    joints.push_back(e.keyframes[k].optimized);
+    options.key_frames.push_back(document_.project().keyframes[k].frame);
+  }
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  if (suffix != "bvh" && suffix != "glb" && suffix != "gltf") {
+    ShowError(tr("%1: not an animation file name (.bvh, .glb or .gltf)").arg(path));
+    return false;
+  }
+  if (joints.empty()) {
+    ShowError(tr("%1: no keyframe has a pose yet; nothing to export").arg(path));
+    return false;
+  }
+  const int first = asked.first_frame.value_or(options.key_frames.front());
+  const int last = asked.last_frame.value_or(options.key_frames.back());
+  if (first > last || first < options.key_frames.front() || last > options.key_frames.back()) {
+    ShowError(tr("%1: frames %2–%3 are not within the animation, frames %4–%5")
+                  .arg(path)
+                  .arg(first)
+                  .arg(last)
+                  .arg(options.key_frames.front())
+                  .arg(options.key_frames.back()));
+    return false;
+  }
+  Result<io::Animation> animation = io::MakeAnimation(document_.skeleton(), joints, options);
+  if (!animation) {
+    ShowError(path + ": " + Q(animation.error()));
+    return false;
+  }
+  // A range inside the keys: cut after the whole animation is made, so its frames are the whole one's.
+  if (first != options.key_frames.front() || last != options.key_frames.back()) {
+    *animation = CutAnimation(*animation, first, last);
+  }
+  std::string bytes;
+  if (!document_.project().character.empty()) {
+    // The project's character, or a refusal: an export on the template's skeleton would not be what was asked for.
+    const retarget::CharacterPoser* character = document_.character();
+    if (!character) {
+      ShowError(tr("%1: not exported: %2").arg(path, document_.character_problem()));
+      return false;
+    }
+    Result<std::string> file =
+        retarget::RetargetedFile(character->character(), character->map(), *animation, Std(path));
+    if (!file) {
+      ShowError(Q(file.error()));
+      return false;
+    }
+    bytes = std::move(*file);
+  } else if (suffix == "bvh") {
+    bytes = io::AnimationToBvh(*animation);
+  } else {
+    Result<std::string> gltf =
+        io::AnimationToGltf(*animation, suffix == "glb" ? io::GltfContainer::kBinary : io::GltfContainer::kText);
+    if (!gltf) {
+      ShowError(path + ": " + Q(gltf.error()));
+      return false;
+    }
+    bytes = std::move(*gltf);
+  }
+  if (Status written = io::WriteFileAtomically(Std(path), bytes); !written) {
+    ShowError(Q(written.error()));
+    return false;
+  }
+  const QString exported = tr("Exported frames %1–%2 at %3 fps to %4").arg(first).arg(last).arg(options.fps).arg(path);
+  ShowStatus(left_out.isEmpty()
+                 ? exported
+                 : tr("%1; keyframes %2 have no pose yet and were left out").arg(exported, left_out.join(", ")));
+  return true;
+}
+
+QString MainWindow::AutosaveFolder() {
+  return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath("autosave");
+}
+
+void MainWindow::WriteAutosave() {
+  if (!document_.modified() || batch_) return;
+  const std::string bytes = io::ProjectToJson(document_.project(), document_.skeleton());
+  QString error;
+  if (!autosave_.Write(QByteArray::fromStdString(bytes), document_.path(), &error)) ShowStatus(error);
+}
+
+bool MainWindow::OfferRecovery(const Autosave::Orphan& orphan, const QString& question) {
+  const Recovery answer = prompt_(question);
+  if (answer == Recovery::kNotAsked) return false;  // kept for when someone can answer
+  if (answer == Recovery::kDiscard) {
+    Autosave::Remove(orphan.autosave);
+    return false;
+  }
+  Result<io::Project> project = io::ReadProject(Std(orphan.autosave), Std(document_.template_dir()));
+  if (!project) {
+    ShowError(tr("The autosaved work cannot be read: %1").arg(Q(project.error())));
+    return false;
+  }
+  if (Status reset = document_.Reset(std::move(*project), orphan.project_path); !reset) {
+    ShowError(Q(reset.error()));
+    return false;
+  }
+  autosave_.Adopt(orphan.autosave);
+  document_.undo_stack()->resetClean();  // recovered work is unsaved work
+  RefreshTitle();
+  SetFrame(document_.project().keyframes.empty() ? 0 : document_.project().keyframes.front().frame);
+  ShowStatus(tr("Recovered the work autosaved on %1").arg(QLocale().toString(orphan.written, QLocale::ShortFormat)));
+  return true;
+}
+
+bool MainWindow::RecoverAutosave() {
+  const std::vector<Autosave::Orphan> orphans = autosave_.Orphans();
+  if (orphans.empty()) return false;
+  const Autosave::Orphan& newest = orphans.front();
+  const QString name =
+      newest.project_path.isEmpty() ? tr("an unsaved project") : QFileInfo(newest.project_path).fileName();
+  return OfferRecovery(newest, tr("KeySketch did not close normally. Recover the work on %1 autosaved on %2?")
+                                   .arg(name, QLocale().toString(newest.written, QLocale::ShortFormat)));
+}
+
+void MainWindow::AddRecent(const QString& path) {
+  if (batch_) return;
+  QSettings settings;
+  QStringList recent = settings.value("recent").toStringList();
+  recent.removeAll(QFileInfo(path).absoluteFilePath());
+  recent.prepend(QFileInfo(path).absoluteFilePath());
+  while (recent.size() > kMaxRecent) recent.removeLast();
+  settings.setValue("recent", recent);
+  RebuildRecentMenu();
+}
+
+void MainWindow::RebuildRecentMenu() {
+  recent_menu_->clear();
+  const QStringList recent = QSettings().value("recent").toStringList();
+  for (const QString& path : recent) {
+    recent_menu_->addAction(QFileInfo(path).fileName() + "  (" + QFileInfo(path).absolutePath() + ")", this,
+                            [this, path] {
+                              if (ConfirmDiscard()) OpenProject(path);
+                            });
+  }
+  recent_menu_->setEnabled(!recent.isEmpty());
+}
+
+bool MainWindow::ConfirmDiscard() {
+  if (!document_.modified() || QGuiApplication::platformName() == "offscreen") return true;
+  const auto answer = QMessageBox::question(this, tr("KeySketch"), tr("Save the changes to this project first?"),
+                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) {
+    QString path = document_.path();
+    if (path.isEmpty())
+      path = QFileDialog::getSaveFileName(this, tr("Save project"), DialogFolder(),
+                                          tr("KeySketch projects (*.keysketch)"));
+    return !path.isEmpty() && SaveProject(path);
+  }
+  return true;
+}
+
+}  // namespace keysketch::app
