@@ -107,7 +107,17 @@ class MainWindow : public QMainWindow {
  private:
   // SetFrame without restarting the playback clock.
   void ShowFrame(int frame);
-  void BuildActions();
+  void BuildActions();  // the menus below, the Template menu and the toolbar
+  // A menu item with its shortcut (listed in Help › Shortcuts), also working with the menu bar hidden.
+  template <typename Slot>
+  QAction* AddAction(QMenu* menu, const QString& text, const QKeySequence& key, Slot slot);
+  void BuildFileMenu();
+  std::vector<QAction*> BuildEditMenu();  // returns the canvas's tools
+  QAction* BuildKeyframeMenu();           // returns New keyframe
+  void BuildViewMenu();
+  void BuildPlaybackMenu();
+  void BuildHelpMenu();
+  void BuildToolBar(QAction* add_key, const std::vector<QAction*>& tools);
   void BuildLayout();
   void FitToScreen();
   void Refresh();       // everything from the document

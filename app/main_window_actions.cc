@@ -13,23 +13,38 @@
 #include <QToolBar>
 
 #include "keysketch/version.h"
+#include "main_window_helpers.h"
 #include "onion_skin_menu.h"
 #include "template_menu.h"
-#include "main_window_helpers.h"
 
 namespace keysketch::app {
 
+template <typename Slot>
+QAction* MainWindow::AddAction(QMenu* menu, const QString& text, const QKeySequence& key, Slot slot) {
+  QAction* action = menu->addAction(text);
+  if (!key.isEmpty()) {
+    action->setShortcut(key);
+    shortcut_actions_.append(action);
+  }
+  connect(action, &QAction::triggered, this, slot);
+  addAction(action);  // shortcuts work with the menu bar hidden too
+  return action;
+}
+
 void MainWindow::BuildActions() {
-  auto add = [this](QMenu* menu, const QString& text, const QKeySequence& key, auto slot) {
-    QAction* action = menu->addAction(text);
-    if (!key.isEmpty()) {
-      action->setShortcut(key);
-      shortcut_actions_.append(action);
-    }
-    connect(action, &QAction::triggered, this, slot);
-    addAction(action);  // shortcuts work with the menu bar hidden too
-    return action;
-  };
+  BuildFileMenu();
+  const std::vector<QAction*> tools = BuildEditMenu();
+  QAction* add_key = BuildKeyframeMenu();
+  AddTemplateMenu(menuBar(), statusBar(), &document_);
+  BuildViewMenu();
+  BuildPlaybackMenu();
+  BuildHelpMenu();
+  BuildToolBar(add_key, tools);
+  RebuildRecentMenu();
+}
+
+void MainWindow::BuildFileMenu() {
+  const auto add = [this](auto&&... args) { return AddAction(std::forward<decltype(args)>(args)...); };
   QMenu* file = menuBar()->addMenu(tr("&File"));
   add(file, tr("&New project"), QKeySequence::New, [this] {
     if (!ConfirmDiscard()) return;
@@ -99,7 +114,10 @@ void MainWindow::BuildActions() {
   });
   file->addSeparator();
   add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
+}
 
+std::vector<QAction*> MainWindow::BuildEditMenu() {
+  const auto add = [this](auto&&... args) { return AddAction(std::forward<decltype(args)>(args)...); };
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   QAction* undo = document_.undo_stack()->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
@@ -124,7 +142,11 @@ void MainWindow::BuildActions() {
   QAction* draw = tool(tr("&Draw strokes"), QKeySequence(tr("P")), CanvasWidget::Tool::kDraw);
   QAction* move = tool(tr("&Move joints"), QKeySequence(tr("Q")), CanvasWidget::Tool::kMove);
   QAction* erase = tool(tr("&Erase strokes"), QKeySequence(tr("E")), CanvasWidget::Tool::kErase);
+  return {draw, move, erase};
+}
 
+QAction* MainWindow::BuildKeyframeMenu() {
+  const auto add = [this](auto&&... args) { return AddAction(std::forward<decltype(args)>(args)...); };
   QMenu* keyframe = menuBar()->addMenu(tr("&Keyframe"));
   QAction* add_key = add(keyframe, tr("&New keyframe"), QKeySequence(tr("Ctrl+K")), [this] { NewKeyframe(); });
   QAction* delete_key =
@@ -144,9 +166,11 @@ void MainWindow::BuildActions() {
     });
   });
   strip_->addActions({add_key, delete_key, earlier, later});
+  return add_key;
+}
 
-  AddTemplateMenu(menuBar(), statusBar(), &document_);
-
+void MainWindow::BuildViewMenu() {
+  const auto add = [this](auto&&... args) { return AddAction(std::forward<decltype(args)>(args)...); };
   QMenu* view = menuBar()->addMenu(tr("&View"));
   lightbox_action_ = add(view, tr("&Onion skin"), QKeySequence(tr("O")), [this](bool on) { canvas_->SetLightbox(on); });
   lightbox_action_->setCheckable(true);
@@ -163,7 +187,10 @@ void MainWindow::BuildActions() {
   add(view, tr("Zoom &out (wheel)"), QKeySequence(tr("-")), [this, centre] { canvas_->ZoomAbout(centre(), 0.8); });
   add(view, tr("&Frame the figure"), QKeySequence(tr("F")), [this] { canvas_->FitFigure(); });
   add(view, tr("&Whole page (middle drag pans)"), QKeySequence(tr("Home")), [this] { canvas_->ResetView(); });
+}
 
+void MainWindow::BuildPlaybackMenu() {
+  const auto add = [this](auto&&... args) { return AddAction(std::forward<decltype(args)>(args)...); };
   QMenu* play = menuBar()->addMenu(tr("&Playback"));
   add(play, tr("&Play / pause"), QKeySequence(tr("Ctrl+Return")), [this] { SetPlaying(!playing()); });
   add(play, tr("Previous frame"), QKeySequence(tr(",")), [this] { StepFrame(-1); });
@@ -171,7 +198,10 @@ void MainWindow::BuildActions() {
   add(play, tr("Previous keyframe"), QKeySequence(tr("Alt+,")), [this] { StepKeyframe(-1); });
   add(play, tr("Next keyframe"), QKeySequence(tr("Alt+.")), [this] { StepKeyframe(+1); });
   add(play, tr("&Loop"), QKeySequence(tr("L")), [this] { loop_->toggle(); });
+}
 
+void MainWindow::BuildHelpMenu() {
+  const auto add = [this](auto&&... args) { return AddAction(std::forward<decltype(args)>(args)...); };
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   add(help, tr("&Shortcuts"), QKeySequence::HelpContents, [this] {
     QMessageBox box(QMessageBox::NoIcon, tr("KeySketch shortcuts"), ShortcutTable(), QMessageBox::Close, this);
@@ -184,14 +214,14 @@ void MainWindow::BuildActions() {
                           "Method: Davis et al., A Sketching Interface for Articulated Figure Animation (2003).")
                            .arg(KEYSKETCH_VERSION));
   });
+}
 
+void MainWindow::BuildToolBar(QAction* add_key, const std::vector<QAction*>& tools) {
   QToolBar* bar = addToolBar(tr("Tools"));
   bar->setMovable(false);
   bar->addAction(add_key);
   bar->addSeparator();
-  bar->addAction(draw);
-  bar->addAction(move);
-  bar->addAction(erase);
+  for (QAction* tool : tools) bar->addAction(tool);
   bar->addSeparator();
   bar->addAction(lightbox_action_);
   // The toolbar's own undo and redo: fixed names, so the bar does not change width with each command's name.
@@ -203,7 +233,6 @@ void MainWindow::BuildActions() {
   connect(document_.undo_stack(), &QUndoStack::canRedoChanged, bar_redo, &QAction::setEnabled);
   connect(document_.undo_stack(), &QUndoStack::undoTextChanged, bar_undo,
           [bar_undo](const QString& text) { bar_undo->setToolTip(tr("Undo %1").arg(text)); });
-  RebuildRecentMenu();
 }
 
 QString MainWindow::ShortcutTable() const {

@@ -23,8 +23,8 @@
 #include "keysketch/io/project_file.h"
 #include "keysketch/retarget/character.h"
 #include "keysketch/scan/scan.h"
-#include "page_reader.h"
 #include "main_window_helpers.h"
+#include "page_reader.h"
 
 namespace keysketch::app {
 
