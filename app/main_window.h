@@ -24,6 +24,7 @@ class QAction;
 class QCheckBox;
 class QLabel;
 class QListWidget;
+class QHBoxLayout;
 class QMenu;
 class QSlider;
 class QSpinBox;
@@ -118,7 +119,10 @@ class MainWindow : public QMainWindow {
   void BuildPlaybackMenu();
   void BuildHelpMenu();
   void BuildToolBar(QAction* add_key, const std::vector<QAction*>& tools);
-  void BuildLayout();
+  void BuildLayout();  // the strip above the canvas and the pose panel, the timeline row below
+  void BuildKeyframeStrip();
+  QWidget* BuildPosePanel();  // the pose views and squashiness over the suggestions
+  QHBoxLayout* BuildTimelineRow();
   void FitToScreen();
   void Refresh();       // everything from the document
   void RefreshPoses();  // the pose views and suggestions for the current frame

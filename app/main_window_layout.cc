@@ -54,6 +54,25 @@ void MainWindow::SaveLayout() const {
 }
 
 void MainWindow::BuildLayout() {
+  BuildKeyframeStrip();
+  canvas_ = new CanvasWidget(&document_);
+  main_splitter_ = new QSplitter;
+  main_splitter_->addWidget(canvas_);
+  main_splitter_->addWidget(BuildPosePanel());
+  main_splitter_->setStretchFactor(0, 1);
+  main_splitter_->setStretchFactor(1, 1);
+  main_splitter_->setChildrenCollapsible(false);
+  auto* main = new QVBoxLayout;
+  main->addWidget(strip_);
+  main->addWidget(main_splitter_, 1);
+  main->addLayout(BuildTimelineRow());
+  auto* central = new QWidget;
+  central->setLayout(main);
+  setCentralWidget(central);
+  statusBar();
+}
+
+void MainWindow::BuildKeyframeStrip() {
   strip_ = new KeyframeStrip;
   strip_->setIconSize(QSize(72, 72));
   strip_->setFixedHeight(112);
@@ -63,8 +82,9 @@ void MainWindow::BuildLayout() {
     if (!refreshing_ && row >= 0) document_.SetCurrent(row);
   });
   connect(strip_, &KeyframeStrip::keyframeMoved, this, &MainWindow::MoveKeyframe);
+}
 
-  canvas_ = new CanvasWidget(&document_);
+QWidget* MainWindow::BuildPosePanel() {
   front_ = new PoseView(&document_.skeleton(), /*orbit=*/false);
   front_->SetTitle(tr("Drawn view"));
   orbit_ = new PoseView(&document_.skeleton(), /*orbit=*/true);
@@ -128,15 +148,10 @@ void MainWindow::BuildLayout() {
   side_splitter_->setStretchFactor(0, 3);
   side_splitter_->setStretchFactor(1, 2);
   side_splitter_->setChildrenCollapsible(false);
+  return side_splitter_;
+}
 
-  main_splitter_ = new QSplitter;
-  QSplitter* splitter = main_splitter_;
-  splitter->addWidget(canvas_);
-  splitter->addWidget(side_splitter_);
-  splitter->setStretchFactor(0, 1);
-  splitter->setStretchFactor(1, 1);
-  splitter->setChildrenCollapsible(false);
-
+QHBoxLayout* MainWindow::BuildTimelineRow() {
   play_button_ = new QToolButton;
   play_button_->setText(tr("Play"));
   connect(play_button_, &QToolButton::clicked, this, [this] { SetPlaying(!playing()); });
@@ -165,15 +180,7 @@ void MainWindow::BuildLayout() {
   timeline_row->addWidget(frame_label_);
   timeline_row->addWidget(loop_);
   timeline_row->addWidget(key_frame_);
-
-  auto* main = new QVBoxLayout;
-  main->addWidget(strip_);
-  main->addWidget(splitter, 1);
-  main->addLayout(timeline_row);
-  auto* central = new QWidget;
-  central->setLayout(main);
-  setCentralWidget(central);
-  statusBar();
+  return timeline_row;
 }
 
 }  // namespace keysketch::app
