@@ -45,7 +45,7 @@ void BM_ClickThumbnailToRepaint(benchmark::State& state) {
   }
   state.counters["optimizer_ms"] = w->document()->evaluation().optimizer_seconds * 1e3;
 }
-BENCHMARK(BM_ClickThumbnailToRepaint)->Unit(benchmark::kMillisecond)->MinTime(2);
+BENCHMARK(BM_ClickThumbnailToRepaint)->Unit(benchmark::kMillisecond);
 
 // The same without the optimizer (the project's "optimize" off), to show where the time goes.
 void BM_ClickThumbnailToRepaintUnoptimized(benchmark::State& state) {
@@ -61,7 +61,7 @@ void BM_ClickThumbnailToRepaintUnoptimized(benchmark::State& state) {
   }
   w->document()->undo_stack()->undo();
 }
-BENCHMARK(BM_ClickThumbnailToRepaintUnoptimized)->Unit(benchmark::kMillisecond)->MinTime(2);
+BENCHMARK(BM_ClickThumbnailToRepaintUnoptimized)->Unit(benchmark::kMillisecond);
 
 // Re-evaluating the project from its drawings (labeling, reconstruction, ranking of every keyframe), without the
 // optimizer, and the optimizer's warm re-solve alone (a squashiness slider tick).
@@ -77,7 +77,7 @@ void BM_EvaluateUnoptimized(benchmark::State& state) {
     benchmark::DoNotOptimize((*shot)->Update(project));
   }
 }
-BENCHMARK(BM_EvaluateUnoptimized)->Unit(benchmark::kMillisecond)->MinTime(1);
+BENCHMARK(BM_EvaluateUnoptimized)->Unit(benchmark::kMillisecond);
 
 void BM_SquashinessTick(benchmark::State& state) {
   keysketch::app::MainWindow* w = Window();
@@ -91,7 +91,7 @@ void BM_SquashinessTick(benchmark::State& state) {
     (*shot)->Update(project);
   }
 }
-BENCHMARK(BM_SquashinessTick)->Unit(benchmark::kMillisecond)->MinTime(1);
+BENCHMARK(BM_SquashinessTick)->Unit(benchmark::kMillisecond);
 
 // An A4 page imported while the window keeps answering: the longest gap between two ticks of a 2 ms timer on the
 // event loop during the import (the issue asks for no stall over 50 ms), beside the import's own time.
@@ -116,7 +116,7 @@ void BM_ImportA4KeepsTheWindowAnswering(benchmark::State& state) {
   }
   state.counters["longest_stall_ms"] = longest_ms;
 }
-BENCHMARK(BM_ImportA4KeepsTheWindowAnswering)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_ImportA4KeepsTheWindowAnswering)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Playback of the example at 60 fps in real time, painted as the event loop paints (issue: no dropped frame): the
 // frames skipped because one came late, the frames painted in the orbit view, and the CPU time the window spent
@@ -166,14 +166,14 @@ void BM_PlaybackAt60fps(benchmark::State& state) {
   state.counters["painted_per_frame"] = static_cast<double>(counter.paints) / (runs * frames);
   state.counters["cpu_ms_per_frame"] = cpu_s * 1e3 / (runs * frames);
 }
-BENCHMARK(BM_PlaybackAt60fps)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_PlaybackAt60fps)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The repaint alone.
 void BM_RepaintViews(benchmark::State& state) {
   keysketch::app::MainWindow* w = Window();
   for (auto _ : state) RepaintViews(w);
 }
-BENCHMARK(BM_RepaintViews)->Unit(benchmark::kMillisecond)->MinTime(1);
+BENCHMARK(BM_RepaintViews)->Unit(benchmark::kMillisecond);
 
 void BM_RepaintEach(benchmark::State& state) {
   keysketch::app::MainWindow* w = Window();
@@ -181,7 +181,7 @@ void BM_RepaintEach(benchmark::State& state) {
   QWidget* one = widgets[state.range(0)];
   for (auto _ : state) one->repaint();
 }
-BENCHMARK(BM_RepaintEach)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond)->MinTime(1);
+BENCHMARK(BM_RepaintEach)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
