@@ -197,14 +197,54 @@ Eigen::Vector2d CanvasWidget::ToPage(const QPointF& widget) const {
 double CanvasWidget::WidgetToPageScale() const { return 1.0 / PageToWidget().m11(); }
 
 void CanvasWidget::paintEvent(QPaintEvent*) {
-  const QTransform page_to_widget = PageToWidget();
   // Computed once a paint: PageToWidget reads every keyframe's joints when there is no scan.
-  const auto to_widget = [&](const Eigen::Vector2d& page) { return page_to_widget.map(Q(page)); };
+  const QTransform page_to_widget = PageToWidget();
   QPainter painter(this);
   painter.setRenderHint(QPainter::Antialiasing);
   painter.fillRect(rect(), QColor(0xe8, 0xe6, 0xe1));
   label_boxes_.clear();
   const io::ProjectKeyframe* current = Current();
+  PaintPage(painter, page_to_widget, current);
+  if (!current) {
+    PaintStroke(painter, page_to_widget);
+    painter.setPen(QColor(90, 90, 90));
+    painter.drawText(rect(), Qt::AlignCenter,
+                     tr("Draw here to start the first keyframe.\nStrokes snap at their ends; corners become joints."));
+    return;
+  }
+  // The onion skin: the farthest keyframes first, so the nearest lie on top; each step away fainter.
+  const int index = document_->current();
+  const std::vector<io::ProjectKeyframe>& keyframes = document_->project().keyframes;
+  if (lightbox_) {
+    for (int away = onion_.count; away >= 1; --away) {
+      const int alpha = static_cast<int>(std::lround(255 * onion_.opacity * (onion_.count + 1 - away) / onion_.count));
+      const QColor before(60, 110, 230, alpha), after(40, 170, 70, alpha);
+      if (onion_.previous && index - away >= 0) {
+        PaintFigure(painter, page_to_widget, keyframes[index - away], before, before, 3, -1, {});
+      }
+      if (onion_.next && index + away < static_cast<int>(keyframes.size())) {
+        PaintFigure(painter, page_to_widget, keyframes[index + away], after, after, 3, -1, {});
+      }
+    }
+  }
+  PaintFigure(painter, page_to_widget, *current, QColor(30, 30, 30), QColor(200, 60, 40), 3.5, dragged_joint_,
+              dragged_to_);
+  const KeyframeResult& result = document_->evaluation().keyframes[index];
+  if (result.posed && dragged_joint_ < 0) PaintLabels(painter, page_to_widget, *current, result.labeling());
+  PaintStroke(painter, page_to_widget);
+  // What the tool does, in a corner.
+  painter.setPen(QColor(110, 110, 110));
+  const QString hint = tool_ == Tool::kDraw ? tr("Draw: drag a stroke per bone or limb; corners become joints")
+                       : tool_ == Tool::kMove
+                           ? tr("Move: drag a joint (onto another to merge them); click a bone to add a joint")
+                           : tr("Erase: click a stroke");
+  painter.drawText(rect().adjusted(16, 14, -16, 0), Qt::AlignTop | Qt::AlignLeft,
+                   hint + tr("  ·  right-click a joint: next labeling"));
+  if (!result.posed && !result.problem.empty()) PaintDifferences(painter, page_to_widget, *current, result);
+}
+
+void CanvasWidget::PaintPage(QPainter& painter, const QTransform& page_to_widget,
+                             const io::ProjectKeyframe* current) const {
   painter.save();
   painter.setTransform(page_to_widget);
   const QImage* image = current ? ImageOf(*current) : nullptr;
@@ -229,120 +269,94 @@ void CanvasWidget::paintEvent(QPaintEvent*) {
     painter.fillRect(page, Qt::white);
   }
   painter.restore();
+}
+
+void CanvasWidget::PaintStroke(QPainter& painter, const QTransform& page_to_widget) const {
   // The stroke being drawn, its width following the pen's pressure.
-  auto draw_stroke = [&] {
-    for (size_t i = 1; i < stroke_.size(); ++i) {
-      painter.setPen(QPen(QColor(30, 30, 30), 1.5 + 3 * pressure_[i], Qt::SolidLine, Qt::RoundCap));
-      painter.drawLine(to_widget(stroke_[i - 1]), to_widget(stroke_[i]));
-    }
-  };
-  if (!current) {
-    draw_stroke();
-    painter.setPen(QColor(90, 90, 90));
-    painter.drawText(rect(), Qt::AlignCenter,
-                     tr("Draw here to start the first keyframe.\nStrokes snap at their ends; corners become joints."));
-    return;
+  for (size_t i = 1; i < stroke_.size(); ++i) {
+    painter.setPen(QPen(QColor(30, 30, 30), 1.5 + 3 * pressure_[i], Qt::SolidLine, Qt::RoundCap));
+    painter.drawLine(page_to_widget.map(Q(stroke_[i - 1])), page_to_widget.map(Q(stroke_[i])));
   }
-  const double unit = 1.0;  // widget pixels
-  auto draw_figure = [&](const io::ProjectKeyframe& k, QColor bone, QColor joint, double width, int moved,
-                         Eigen::Vector2d to) {
-    auto at = [&](int j) { return to_widget(j == moved ? to : k.figure.joints_px[j]); };
-    painter.setPen(QPen(bone, width, Qt::SolidLine, Qt::RoundCap));
-    for (auto [a, b] : k.figure.bones) painter.drawLine(at(a), at(b));
-    painter.setPen(Qt::NoPen);
-    painter.setBrush(joint);
-    for (size_t j = 0; j < k.figure.joints_px.size(); ++j)
-      painter.drawEllipse(at(static_cast<int>(j)), width * 1.6, width * 1.6);
-  };
-  // The onion skin: the farthest keyframes first, so the nearest lie on top; each step away fainter.
-  const int index = document_->current();
-  const std::vector<io::ProjectKeyframe>& keyframes = document_->project().keyframes;
-  if (lightbox_) {
-    for (int away = onion_.count; away >= 1; --away) {
-      const int alpha = static_cast<int>(std::lround(255 * onion_.opacity * (onion_.count + 1 - away) / onion_.count));
-      const QColor before(60, 110, 230, alpha), after(40, 170, 70, alpha);
-      if (onion_.previous && index - away >= 0) draw_figure(keyframes[index - away], before, before, 3 * unit, -1, {});
-      if (onion_.next && index + away < static_cast<int>(keyframes.size())) {
-        draw_figure(keyframes[index + away], after, after, 3 * unit, -1, {});
-      }
-    }
+}
+
+void CanvasWidget::PaintFigure(QPainter& painter, const QTransform& page_to_widget, const io::ProjectKeyframe& k,
+                               QColor bone, QColor joint, double width, int moved, Eigen::Vector2d to) const {
+  auto at = [&](int j) { return page_to_widget.map(Q(j == moved ? to : k.figure.joints_px[j])); };
+  painter.setPen(QPen(bone, width, Qt::SolidLine, Qt::RoundCap));
+  for (auto [a, b] : k.figure.bones) painter.drawLine(at(a), at(b));
+  painter.setPen(Qt::NoPen);
+  painter.setBrush(joint);
+  for (size_t j = 0; j < k.figure.joints_px.size(); ++j) {
+    painter.drawEllipse(at(static_cast<int>(j)), width * 1.6, width * 1.6);
   }
-  draw_figure(*current, QColor(30, 30, 30), QColor(200, 60, 40), 3.5 * unit, dragged_joint_, dragged_to_);
-  // Labels, when the figure is labeled.
-  const KeyframeResult& result = document_->evaluation().keyframes[index];
-  if (result.posed && dragged_joint_ < 0) {
-    QFont font = painter.font();
-    font.setPointSizeF(8.5);
-    painter.setFont(font);
-    painter.setPen(QColor(20, 70, 160));
-    const Labeling& labeling = result.labeling();
-    std::vector<QPointF> at;
-    QStringList names;
-    for (size_t j = 0; j < current->figure.joints_px.size(); ++j) {
-      at.push_back(to_widget(current->figure.joints_px[j]));
-      names << QString::fromStdString(document_->skeleton().joint_names[labeling[j]]);
-    }
-    label_boxes_ = PlaceLabels(at, names, painter.fontMetrics());
-    for (size_t j = 0; j < label_boxes_.size(); ++j) {
-      const QRectF& box = label_boxes_[j];
-      // A label pushed out past its neighbours' keeps a thin line to its joint.
-      const QPointF nearest(std::clamp(at[j].x(), box.left(), box.right()),
-                            std::clamp(at[j].y(), box.top(), box.bottom()));
-      if (QLineF(at[j], nearest).length() > 12 + box.height() / 2) {
-        painter.setPen(QPen(QColor(20, 70, 160, 110), 1));
-        painter.drawLine(at[j], nearest);
-        painter.setPen(QColor(20, 70, 160));
-      }
-      painter.drawText(box, Qt::AlignCenter, names[j]);
-    }
+}
+
+void CanvasWidget::PaintLabels(QPainter& painter, const QTransform& page_to_widget, const io::ProjectKeyframe& k,
+                               const Labeling& labeling) {
+  QFont font = painter.font();
+  font.setPointSizeF(8.5);
+  painter.setFont(font);
+  const QColor blue(20, 70, 160);
+  std::vector<QPointF> at;
+  QStringList names;
+  for (size_t j = 0; j < k.figure.joints_px.size(); ++j) {
+    at.push_back(page_to_widget.map(Q(k.figure.joints_px[j])));
+    names << QString::fromStdString(document_->skeleton().joint_names[labeling[j]]);
   }
-  draw_stroke();
-  // What the tool does, in a corner.
-  painter.setPen(QColor(110, 110, 110));
-  const QString hint = tool_ == Tool::kDraw ? tr("Draw: drag a stroke per bone or limb; corners become joints")
-                       : tool_ == Tool::kMove
-                           ? tr("Move: drag a joint (onto another to merge them); click a bone to add a joint")
-                           : tr("Erase: click a stroke");
-  painter.drawText(rect().adjusted(16, 14, -16, 0), Qt::AlignTop | Qt::AlignLeft,
-                   hint + tr("  ·  right-click a joint: next labeling"));
+  label_boxes_ = PlaceLabels(at, names, painter.fontMetrics());
+  for (size_t j = 0; j < label_boxes_.size(); ++j) {
+    const QRectF& box = label_boxes_[j];
+    // A label pushed out past its neighbours' keeps a thin line to its joint.
+    const QPointF nearest(std::clamp(at[j].x(), box.left(), box.right()),
+                          std::clamp(at[j].y(), box.top(), box.bottom()));
+    if (QLineF(at[j], nearest).length() > 12 + box.height() / 2) {
+      painter.setPen(QPen(QColor(blue.red(), blue.green(), blue.blue(), 110), 1));
+      painter.drawLine(at[j], nearest);
+    }
+    painter.setPen(blue);
+    painter.drawText(box, Qt::AlignCenter, names[j]);
+  }
+}
+
+void CanvasWidget::PaintDifferences(QPainter& painter, const QTransform& page_to_widget, const io::ProjectKeyframe& k,
+                                    const KeyframeResult& result) const {
   // What keeps this keyframe from a pose: each place where the drawing and the template differ is marked and
   // numbered on the figure, and said in words beneath.
-  if (!result.posed && !result.problem.empty()) {
-    QStringList lines;
-    const QColor mark(230, 120, 20);
-    for (size_t i = 0; i < result.differences.size(); ++i) {
-      const FigureDifference& d = result.differences[i];
-      painter.setPen(QPen(QColor(230, 120, 20, 140), 10, Qt::SolidLine, Qt::RoundCap));
-      for (int b : d.bones) {
-        if (b < 0 || b >= static_cast<int>(current->figure.bones.size())) continue;
-        const auto [p, q] = current->figure.bones[b];
-        painter.drawLine(to_widget(current->figure.joints_px[p]), to_widget(current->figure.joints_px[q]));
-      }
-      painter.setPen(QPen(mark, 2.5));
-      painter.setBrush(Qt::NoBrush);
-      QPointF badge;
-      for (int j : d.joints) {
-        if (j < 0 || j >= static_cast<int>(current->figure.joints_px.size())) continue;
-        const QPointF at = to_widget(current->figure.joints_px[j]);
-        painter.drawEllipse(at, 10, 10);
-        if (badge.isNull() || at.y() < badge.y()) badge = at;
-      }
-      const QString number = QString::number(i + 1);
-      if (!badge.isNull()) {
-        const QRectF circle(badge + QPointF(-26, -26), QSizeF(18, 18));
-        painter.setPen(Qt::NoPen);
-        painter.setBrush(mark);
-        painter.drawEllipse(circle);
-        painter.setPen(Qt::white);
-        painter.drawText(circle, Qt::AlignCenter, number);
-      }
-      lines << (result.differences.size() > 1 ? number + ". " : QString()) + QString::fromStdString(d.message);
+  const auto to_widget = [&](int joint) { return page_to_widget.map(Q(k.figure.joints_px[joint])); };
+  const int joints = static_cast<int>(k.figure.joints_px.size()), bones = static_cast<int>(k.figure.bones.size());
+  QStringList lines;
+  const QColor mark(230, 120, 20);
+  for (size_t i = 0; i < result.differences.size(); ++i) {
+    const FigureDifference& d = result.differences[i];
+    painter.setPen(QPen(QColor(230, 120, 20, 140), 10, Qt::SolidLine, Qt::RoundCap));
+    for (int b : d.bones) {
+      if (b >= 0 && b < bones)
+        painter.drawLine(to_widget(k.figure.bones[b].first), to_widget(k.figure.bones[b].second));
     }
-    if (lines.isEmpty()) lines << QString::fromStdString(result.problem);
-    painter.setPen(QColor(150, 40, 30));
-    painter.drawText(rect().adjusted(16, 0, -16, -16), Qt::AlignBottom | Qt::AlignLeft | Qt::TextWordWrap,
-                     lines.join('\n'));
+    painter.setPen(QPen(mark, 2.5));
+    painter.setBrush(Qt::NoBrush);
+    QPointF badge;
+    for (int j : d.joints) {
+      if (j < 0 || j >= joints) continue;
+      const QPointF at = to_widget(j);
+      painter.drawEllipse(at, 10, 10);
+      if (badge.isNull() || at.y() < badge.y()) badge = at;
+    }
+    const QString number = QString::number(i + 1);
+    if (!badge.isNull()) {
+      const QRectF circle(badge + QPointF(-26, -26), QSizeF(18, 18));
+      painter.setPen(Qt::NoPen);
+      painter.setBrush(mark);
+      painter.drawEllipse(circle);
+      painter.setPen(Qt::white);
+      painter.drawText(circle, Qt::AlignCenter, number);
+    }
+    lines << (result.differences.size() > 1 ? number + ". " : QString()) + QString::fromStdString(d.message);
   }
+  if (lines.isEmpty()) lines << QString::fromStdString(result.problem);
+  painter.setPen(QColor(150, 40, 30));
+  painter.drawText(rect().adjusted(16, 0, -16, -16), Qt::AlignBottom | Qt::AlignLeft | Qt::TextWordWrap,
+                   lines.join('\n'));
 }
 
 void CanvasWidget::mousePressEvent(QMouseEvent* event) {

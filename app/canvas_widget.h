@@ -3,6 +3,7 @@
 // page under its figure. A right-click near a joint cycles the labeling there.
 #pragma once
 
+#include <QColor>
 #include <QImage>
 #include <QPointF>
 #include <QTransform>
@@ -12,6 +13,8 @@
 
 #include "document.h"
 #include "figure_editing.h"
+
+class QPainter;
 
 namespace keysketch::app {
 
@@ -67,6 +70,15 @@ class CanvasWidget : public QWidget {
   void wheelEvent(QWheelEvent* event) override;
 
  private:
+  // The paint's parts, in the order they are drawn; `page_to_widget` is PageToWidget() for the paint.
+  void PaintPage(QPainter& painter, const QTransform& page_to_widget, const io::ProjectKeyframe* current) const;
+  void PaintFigure(QPainter& painter, const QTransform& page_to_widget, const io::ProjectKeyframe& k, QColor bone,
+                   QColor joint, double width, int moved, Eigen::Vector2d to) const;
+  void PaintLabels(QPainter& painter, const QTransform& page_to_widget, const io::ProjectKeyframe& k,
+                   const Labeling& labeling);  // sets label_boxes_
+  void PaintStroke(QPainter& painter, const QTransform& page_to_widget) const;
+  void PaintDifferences(QPainter& painter, const QTransform& page_to_widget, const io::ProjectKeyframe& k,
+                        const KeyframeResult& result) const;
   void Press(const QPointF& at, Qt::MouseButton button, double pressure);
   void Move(const QPointF& at, double pressure);
   void Release(const QPointF& at);
