@@ -229,9 +229,11 @@ Status Document::SetCharacter(const QString& path, const QString& map_path) {
     character_key_ = absolute + "\n" + map + "\n" + project_.template_name;
     character_problem_.clear();
   }
-  const QString text = absolute.empty()                 ? tr("No character")
-                       : absolute == project_.character ? tr("Bone map %1").arg(QFileInfo(map_path).fileName())
-                                                        : tr("Character %1").arg(QFileInfo(path).fileName());
+  const QString text =
+      absolute.empty() ? tr("No character")
+      : absolute == project_.character
+          ? (map.empty() ? tr("Bone map by names") : tr("Bone map %1").arg(QFileInfo(map_path).fileName()))
+          : tr("Character %1").arg(QFileInfo(path).fileName());
   Edit(text, [&](io::Project& p) {
     p.character = absolute;
     p.character_map = map;

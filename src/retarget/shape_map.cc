@@ -20,7 +20,7 @@ struct Extremity {
 // The joints of `human` found so far: joint name → rig bone. A failure is the reason, in words.
 using Found = std::map<std::string, int>;
 
-// Reads one rig's rest pose; each method finds one part of the body or says why it cannot.
+// Reads one rig standing in a pose; each method finds one part of the body or says why it cannot.
 class ShapeReader {
  public:
   // `origins`: the rig's bone origins in a pose where it stands, turned to stand Y up, facing +Z.
