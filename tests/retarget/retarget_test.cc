@@ -309,6 +309,39 @@ TEST(Retarget, AToelessBvhSkeletonIsRefusedNotReadMirrored) {
             "its back)");
 }
 
+// A rig with toes is read by its shape whichever way it faces in its rest pose: turned about the vertical by any
+// angle (a glTF character exported facing -Z or sideways), its left is still its left.
+TEST(Retarget, ARigWithToesIsReadWhicheverWayItFaces) {
+  std::mt19937 random(11);
+  const Skeleton human = testing::LoadBundled("human");
+  TestRig test = MakeTestRig(human, &random);
+  const RigWorld rest = WorldOf(test.rig, RestPose(test.rig));
+  for (const char* ankle : {"l_ankle", "r_ankle"}) {  // a toe 14 units forward of each ankle, as a foot has
+    const int a = test.map.bone_of_joint[human.FindJoint(ankle)];
+    RigBone toe{std::string("toe_") + ankle, a, -1, rest.rotation[a].conjugate() * Vector3d(0, -3, 14),
+                Quaterniond::Identity(),     1};
+    test.rig.bones.push_back(toe);
+  }
+  for (double turn_deg : {0.0, 180.0, 90.0, -90.0, 33.0}) {
+    SCOPED_TRACE(turn_deg);
+    CharacterRig turned = test.rig;
+    const Quaterniond turn(Eigen::AngleAxisd(turn_deg * std::numbers::pi / 180, Vector3d::UnitY()));
+    for (RigBone& bone : turned.bones) {
+      if (bone.parent >= 0) continue;
+      bone.translation = turn * bone.translation;
+      bone.rotation = turn * bone.rotation;
+    }
+    for (Facing facing : {Facing::kPlusZ, Facing::kFromFeet}) {
+      Result<BoneMap> shape = MapBonesByShape(turned, human, "turned.glb", facing);
+      ASSERT_TRUE(shape) << shape.error();
+      for (int j = 0; j < human.joint_count(); ++j) {
+        EXPECT_EQ(turned.bones[shape->bone_of_joint[j]].name, turned.bones[test.map.bone_of_joint[j]].name)
+            << human.joint_names[j];
+      }
+    }
+  }
+}
+
 TEST(Retarget, ATreeThatIsNoBodySaysSo) {
   CharacterRig rig;
   rig.bones = {{"a", -1, -1, Vector3d::Zero(), Quaterniond::Identity(), 1},
