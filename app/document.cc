@@ -47,12 +47,8 @@ std::string Absolute(const std::string& path, const QString& folder) {
 }
 
 bool SameDrawings(const io::Project& a, const io::Project& b) {
-  if (a.keyframes.size() != b.keyframes.size()) return false;
-  for (size_t k = 0; k < a.keyframes.size(); ++k) {
-    const Figure &x = a.keyframes[k].figure, &y = b.keyframes[k].figure;
-    if (x.joints_px != y.joints_px || x.bones != y.bones) return false;
-  }
-  return true;
+  return std::equal(a.keyframes.begin(), a.keyframes.end(), b.keyframes.begin(), b.keyframes.end(),
+                    [](const io::ProjectKeyframe& x, const io::ProjectKeyframe& y) { return x.figure == y.figure; });
 }
 
 std::string Relative(const std::string& path, const QString& folder) {

@@ -148,9 +148,7 @@ void MainWindow::RefreshStrip() {
     QListWidgetItem* item = strip_->item(k);
     // Drawn again only when its figure or posed state changed (a click on a suggestion changes neither).
     StripIcon drawn{p.keyframes[k].figure, e.keyframes[k].posed};
-    if (!(strip_icons_[k] && strip_icons_[k]->posed == drawn.posed &&
-          strip_icons_[k]->figure.joints_px == drawn.figure.joints_px &&
-          strip_icons_[k]->figure.bones == drawn.figure.bones)) {
+    if (strip_icons_[k] != drawn) {
       item->setIcon(QIcon(FigureIcon(drawn.figure, drawn.posed)));
       strip_icons_[k] = std::move(drawn);
     }

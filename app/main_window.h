@@ -172,6 +172,7 @@ class MainWindow : public QMainWindow {
   struct StripIcon {
     Figure figure;
     bool posed = false;
+    bool operator==(const StripIcon&) const = default;
   };
   std::vector<std::optional<StripIcon>> strip_icons_;
   QTimer play_timer_;

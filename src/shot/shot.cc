@@ -27,8 +27,7 @@ Change Compare(const io::Project& a, const io::Project& b) {
   }
   for (size_t k = 0; k < a.keyframes.size(); ++k) {
     const io::ProjectKeyframe &x = a.keyframes[k], &y = b.keyframes[k];
-    if (x.frame != y.frame || x.figure.joints_px != y.figure.joints_px || x.figure.bones != y.figure.bones ||
-        x.labeling != y.labeling) {
+    if (x.frame != y.frame || x.figure != y.figure || x.labeling != y.labeling) {
       return change;
     }
     if (x.pins != y.pins && change.first_pins < 0) change.first_pins = static_cast<int>(k);

@@ -14,6 +14,9 @@ namespace keysketch {
 struct Figure {
   std::vector<Eigen::Vector2d> joints_px;  // J image points, pixels, x right, y down
   std::vector<std::pair<int, int>> bones;  // joint index pairs, unordered
+
+  // The same drawing: the same joints, exactly, and the same bones in the same order.
+  bool operator==(const Figure& other) const { return joints_px == other.joints_px && bones == other.bones; }
 };
 
 // Joints closer than this are one joint drawn twice: reject the figure instead of guessing.
