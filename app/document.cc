@@ -6,10 +6,9 @@
 #include <algorithm>
 
 #include "keysketch/io/atomic_file.h"
-#include "keysketch/io/data_folder.h"
 #include "keysketch/io/template_file.h"
 #include "keysketch/label/template_choice.h"
-#include "keysketch/retarget/character.h"
+#include "keysketch/shot/shot_export.h"
 #include "keysketch/shot/template_for_drawings.h"
 
 namespace keysketch::app {
@@ -54,19 +53,6 @@ bool SameDrawings(const io::Project& a, const io::Project& b) {
 std::string Relative(const std::string& path, const QString& folder) {
   if (path.empty()) return path;
   return QDir(folder).relativeFilePath(QString::fromStdString(path)).toStdString();
-}
-
-Result<std::unique_ptr<retarget::CharacterPoser>> ReadPoser(const std::string& path, const std::string& map_path,
-                                                            const Skeleton& skeleton) {
-  Result<retarget::Character> character = retarget::ReadCharacter(path);
-  if (!character) return Error{character.error()};
-  Result<retarget::BoneMap> map = retarget::CharacterBoneMap(*character, skeleton, map_path,
-                                                             retarget::BundledMapFolders(io::DataFolder() + "/data"));
-  if (!map) return Error{map.error()};
-  Result<retarget::CharacterPoser> poser =
-      retarget::CharacterPoser::Create(std::move(*character), std::move(*map), skeleton);
-  if (!poser) return Error{path + ": " + poser.error()};
-  return std::make_unique<retarget::CharacterPoser>(std::move(*poser));
 }
 
 }  // namespace
@@ -202,7 +188,7 @@ void Document::LoadCharacter() {
   character_problem_.clear();
   if (project_.character.empty()) return;
   Result<std::unique_ptr<retarget::CharacterPoser>> poser =
-      ReadPoser(project_.character, project_.character_map, skeleton());
+      ReadCharacterPoser(project_.character, project_.character_map, skeleton());
   if (poser) {
     character_ = std::move(*poser);
   } else {
@@ -219,7 +205,7 @@ Status Document::SetCharacter(const QString& path, const QString& map_path) {
   if (!absolute.empty()) {
     // Read before the edit, so a character that does not load leaves the project as it was; the edit then finds
     // it read.
-    Result<std::unique_ptr<retarget::CharacterPoser>> poser = ReadPoser(absolute, map, skeleton());
+    Result<std::unique_ptr<retarget::CharacterPoser>> poser = ReadCharacterPoser(absolute, map, skeleton());
     if (!poser) return Error{poser.error()};
     character_ = std::move(*poser);
     character_key_ = absolute + "\n" + map + "\n" + project_.template_name;

@@ -7,40 +7,7 @@
 #include <QSpinBox>
 #include <algorithm>
 
-#include "keysketch/io/inbetween.h"
-
 namespace keysketch::app {
-namespace {
-
-// Each quaternion on the same side as the previous key's, as io::Animation keeps them.
-void SameSide(const Eigen::Quaterniond& before, Eigen::Quaterniond* q) {
-  if (before.dot(*q) < 0) q->coeffs() = -q->coeffs();
-}
-
-}  // namespace
-
-io::Animation CutAnimation(const io::Animation& animation, int first, int last) {
-  io::Animation cut = animation;  // the skeleton, fps, root path and rest lengths stay
-  cut.key_frames.clear();
-  cut.keys.clear();
-  auto add = [&](int frame, io::AnimationPose pose) {
-    if (!cut.keys.empty()) {
-      const io::AnimationPose& before = cut.keys.back();
-      SameSide(before.root_rotation, &pose.root_rotation);
-      for (size_t b = 0; b < pose.bone_rotation.size(); ++b) SameSide(before.bone_rotation[b], &pose.bone_rotation[b]);
-    }
-    cut.key_frames.push_back(frame);
-    cut.keys.push_back(std::move(pose));
-  };
-  add(first, io::SampleAnimation(animation, first));
-  for (int k = 0; k < animation.key_count(); ++k) {
-    const int frame = animation.key_frames[k];
-    if (frame > first && frame < last) add(frame, animation.keys[k]);
-  }
-  if (last > first) add(last, io::SampleAnimation(animation, last));
-  return cut;
-}
-
 ExportDialog::ExportDialog(double fps, int first, int last, QWidget* parent) : QDialog(parent) {
   setWindowTitle(tr("Export animation"));
   fps_ = new QDoubleSpinBox;

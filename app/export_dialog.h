@@ -1,5 +1,5 @@
 // File › Export animation…'s questions after the file name, a small dialog: frames per second and the frames to
-// export. And the cut of an animation to a range of frames, which the export writes when a range is asked for.
+// export.
 #pragma once
 
 #include <QDialog>
@@ -19,12 +19,6 @@ struct ExportOptions {
   std::optional<int> first_frame;  // unset: the first posed keyframe's
   std::optional<int> last_frame;   // unset: the last posed keyframe's
 };
-
-// The animation from frame `first` to `last` (within its keys' frames, first ≤ last): the in-betweens at the two
-// ends become keys there and the keys inside stay, so each frame of the range has the pose the whole animation has
-// there. Exact for the rotations (slerp along the same arc), the bone lengths and a linear root path, which is
-// what the app exports; a spline root path would get new tangents at the cut.
-io::Animation CutAnimation(const io::Animation& animation, int first, int last);
 
 class ExportDialog : public QDialog {
   Q_OBJECT

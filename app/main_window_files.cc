@@ -16,13 +16,10 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "keysketch/io/atomic_file.h"
-#include "keysketch/io/bvh_export.h"
 #include "keysketch/io/figure_file.h"
-#include "keysketch/io/gltf_export.h"
-#include "keysketch/io/inbetween.h"
 #include "keysketch/io/project_file.h"
-#include "keysketch/retarget/character.h"
 #include "keysketch/scan/scan.h"
+#include "keysketch/shot/shot_export.h"
 #include "main_window_helpers.h"
 #include "page_reader.h"
 
@@ -195,79 +192,43 @@ bool MainWindow::ChooseCharacter(const QString& path, const QString& map_path) {
 }
 
 bool MainWindow::ExportAnimation(const QString& path, const ExportOptions& asked) {
-  const ShotResult& e = document_.evaluation();
-  std::vector<std::vector<Eigen::Vector3d>> joints;
-  io::AnimationOptions options;
-  options.fps = asked.fps > 0 ? asked.fps : document_.project().fps;
-  QStringList left_out;
-  for (size_t k = 0; k < e.keyframes.size(); ++k) {
-    if (!e.keyframes[k].posed) {
-      left_out << QString::number(k + 1);
-      continue;
-    }
-    joints.push_back(e.keyframes[k].optimized);
-    options.key_frames.push_back(document_.project().keyframes[k].frame);
-  }
-  const QString suffix = QFileInfo(path).suffix().toLower();
-  if (suffix != "bvh" && suffix != "glb" && suffix != "gltf") {
+  if (!IsAnimationFile(Std(path))) {
     ShowError(tr("%1: not an animation file name (.bvh, .glb or .gltf)").arg(path));
     return false;
   }
-  if (joints.empty()) {
-    ShowError(tr("%1: no keyframe has a pose yet; nothing to export").arg(path));
+  // The project's character, or a refusal: an export on the template's skeleton would not be what was asked for.
+  const retarget::CharacterPoser* character = document_.character();
+  if (!document_.project().character.empty() && !character) {
+    ShowError(tr("%1: not exported: %2").arg(path, document_.character_problem()));
     return false;
   }
-  const int first = asked.first_frame.value_or(options.key_frames.front());
-  const int last = asked.last_frame.value_or(options.key_frames.back());
-  if (first > last || first < options.key_frames.front() || last > options.key_frames.back()) {
-    ShowError(tr("%1: frames %2–%3 are not within the animation, frames %4–%5")
-                  .arg(path)
-                  .arg(first)
-                  .arg(last)
-                  .arg(options.key_frames.front())
-                  .arg(options.key_frames.back()));
+  ShotExportOptions options;
+  options.fps = asked.fps;
+  options.first_frame = asked.first_frame;
+  options.last_frame = asked.last_frame;
+  Result<ShotAnimation> shot =
+      AnimateShot(document_.skeleton(), document_.project(), document_.evaluation(), options, Std(path));
+  if (!shot) {
+    ShowError(Q(shot.error()));
     return false;
   }
-  Result<io::Animation> animation = io::MakeAnimation(document_.skeleton(), joints, options);
-  if (!animation) {
-    ShowError(path + ": " + Q(animation.error()));
+  Result<std::string> bytes = AnimationFileBytes(shot->animation, Std(path), character);
+  if (!bytes) {
+    ShowError(Q(bytes.error()));
     return false;
   }
-  // A range inside the keys: cut after the whole animation is made, so its frames are the whole one's.
-  if (first != options.key_frames.front() || last != options.key_frames.back()) {
-    *animation = CutAnimation(*animation, first, last);
-  }
-  std::string bytes;
-  if (!document_.project().character.empty()) {
-    // The project's character, or a refusal: an export on the template's skeleton would not be what was asked for.
-    const retarget::CharacterPoser* character = document_.character();
-    if (!character) {
-      ShowError(tr("%1: not exported: %2").arg(path, document_.character_problem()));
-      return false;
-    }
-    Result<std::string> file =
-        retarget::RetargetedFile(character->character(), character->map(), *animation, Std(path));
-    if (!file) {
-      ShowError(Q(file.error()));
-      return false;
-    }
-    bytes = std::move(*file);
-  } else if (suffix == "bvh") {
-    bytes = io::AnimationToBvh(*animation);
-  } else {
-    Result<std::string> gltf =
-        io::AnimationToGltf(*animation, suffix == "glb" ? io::GltfContainer::kBinary : io::GltfContainer::kText);
-    if (!gltf) {
-      ShowError(path + ": " + Q(gltf.error()));
-      return false;
-    }
-    bytes = std::move(*gltf);
-  }
-  if (Status written = io::WriteFileAtomically(Std(path), bytes); !written) {
+  if (Status written = io::WriteFileAtomically(Std(path), *bytes); !written) {
     ShowError(Q(written.error()));
     return false;
   }
-  const QString exported = tr("Exported frames %1–%2 at %3 fps to %4").arg(first).arg(last).arg(options.fps).arg(path);
+  const io::Animation& a = shot->animation;
+  const QString exported = tr("Exported frames %1–%2 at %3 fps to %4")
+                               .arg(a.key_frames.front())
+                               .arg(a.key_frames.back())
+                               .arg(a.fps)
+                               .arg(path);
+  QStringList left_out;
+  for (int k : shot->left_out) left_out << QString::number(k + 1);
   ShowStatus(left_out.isEmpty()
                  ? exported
                  : tr("%1; keyframes %2 have no pose yet and were left out").arg(exported, left_out.join(", ")));

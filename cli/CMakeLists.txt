@@ -11,7 +11,7 @@ add_executable(keysketch
   template_command.cc
   report.cc
 )
-target_link_libraries(keysketch PRIVATE keysketch_scan keysketch_eval keysketch_io keysketch_solve keysketch_label keysketch_retarget CLI11::CLI11)
+target_link_libraries(keysketch PRIVATE keysketch_scan keysketch_eval keysketch_io keysketch_solve keysketch_label keysketch_retarget keysketch_shot CLI11::CLI11)
 # Keyframe optimization (Ceres, through keysketch_optimize).
 target_sources(keysketch PRIVATE optimization_report.cc)
 target_link_libraries(keysketch PRIVATE keysketch_optimize)

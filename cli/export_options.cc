@@ -1,17 +1,14 @@
 #include "export_options.h"
 
-#include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <iostream>
 #include <sstream>
 
 #include "keysketch/io/atomic_file.h"
-#include "keysketch/io/bvh_export.h"
-#include "keysketch/io/data_folder.h"
+#include "keysketch/io/file_name.h"
 #include "keysketch/io/gltf_export.h"
 #include "keysketch/retarget/bone_map.h"
-#include "keysketch/retarget/character.h"
+#include "keysketch/shot/shot_export.h"
 
 namespace keysketch::cli {
 namespace {
@@ -69,14 +66,11 @@ std::vector<std::string> ExportInputs(const ExportOptions& options) {
 
 OutputFormat FormatOf(const std::string& path) {
   if (path == "-") return OutputFormat::kPoses;
-  const size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return OutputFormat::kUnknown;
-  std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext == "json") return OutputFormat::kPoses;
-  if (ext == "bvh") return OutputFormat::kBvh;
-  if (ext == "glb") return OutputFormat::kGlb;
-  if (ext == "gltf") return OutputFormat::kGltf;
+  const std::string ext = io::LowerExtension(path);
+  if (ext == ".json") return OutputFormat::kPoses;
+  if (ext == ".bvh") return OutputFormat::kBvh;
+  if (ext == ".glb") return OutputFormat::kGlb;
+  if (ext == ".gltf") return OutputFormat::kGltf;
   return OutputFormat::kUnknown;
 }
 
@@ -104,6 +98,13 @@ Result<io::AnimationOptions> ToAnimationOptions(const ExportOptions& options) {
   return out;
 }
 
+io::GltfOptions GltfOptionsOf(const ExportOptions& options) {
+  io::GltfOptions gltf;
+  if (options.gltf_samples == "keys") gltf.samples = io::GltfSamples::kKeys;
+  if (options.gltf_samples == "frames") gltf.samples = io::GltfSamples::kEveryFrame;
+  return gltf;
+}
+
 Result<io::Animation> WriteAnimationFile(const std::string& path, const Skeleton& skeleton,
                                          const std::vector<std::vector<Eigen::Vector3d>>& keyframes,
                                          const ExportOptions& options) {
@@ -113,34 +114,17 @@ Result<io::Animation> WriteAnimationFile(const std::string& path, const Skeleton
   if (!animation_options) return Error{animation_options.error()};
   Result<io::Animation> animation = io::MakeAnimation(skeleton, keyframes, *animation_options);
   if (!animation) return Error{(options.timing.find(',') != std::string::npos ? "--timing: " : "") + animation.error()};
-  std::string bytes;
+  std::unique_ptr<retarget::CharacterPoser> character;
   if (!options.rig.empty()) {
-    Result<retarget::Character> character = retarget::ReadCharacter(options.rig);
-    if (!character) return Error{character.error()};
-    Result<retarget::BoneMap> map = retarget::CharacterBoneMap(*character, skeleton, options.map,
-                                                               retarget::BundledMapFolders(io::DataFolder() + "/data"));
-    if (!map) return Error{map.error()};
-    if (options.print_map) std::cout << retarget::DescribeBoneMap(*map, character->rig, skeleton);
-    Result<std::string> retargeted = retarget::RetargetedFile(*character, *map, *animation, path);
-    if (!retargeted) return Error{retargeted.error()};
-    bytes = std::move(*retargeted);
-  } else if (format == OutputFormat::kBvh) {
-    // Every number the file holds, checked before it is written: a "-nan" in a BVH is a file no reader takes.
-    const io::BvhClip clip = io::AnimationToBvhClip(*animation);
-    bool finite = clip.motion.allFinite();
-    for (const io::BvhJoint& joint : clip.joints) finite = finite && joint.offset.allFinite();
-    if (!finite) return Error{path + ": the animation's motion comes out as no finite number; nothing was written"};
-    bytes = io::WriteBvh(clip);
-  } else {
-    io::GltfOptions gltf_options;
-    if (options.gltf_samples == "keys") gltf_options.samples = io::GltfSamples::kKeys;
-    if (options.gltf_samples == "frames") gltf_options.samples = io::GltfSamples::kEveryFrame;
-    Result<std::string> gltf = io::AnimationToGltf(
-        *animation, format == OutputFormat::kGlb ? io::GltfContainer::kBinary : io::GltfContainer::kText, gltf_options);
-    if (!gltf) return Error{path + ": " + gltf.error()};
-    bytes = std::move(*gltf);
+    Result<std::unique_ptr<retarget::CharacterPoser>> read = ReadCharacterPoser(options.rig, options.map, skeleton);
+    if (!read) return Error{read.error()};
+    character = std::move(*read);
+    if (options.print_map)
+      std::cout << retarget::DescribeBoneMap(character->map(), character->character().rig, skeleton);
   }
-  if (Status written = io::WriteFileAtomically(path, bytes); !written) return Error{written.error()};
+  Result<std::string> bytes = AnimationFileBytes(*animation, path, character.get(), GltfOptionsOf(options));
+  if (!bytes) return Error{bytes.error()};
+  if (Status written = io::WriteFileAtomically(path, *bytes); !written) return Error{written.error()};
   return animation;
 }
 

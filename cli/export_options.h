@@ -9,6 +9,7 @@
 #include "keysketch/core/result.h"
 #include "keysketch/core/skeleton.h"
 #include "keysketch/io/animation.h"
+#include "keysketch/io/gltf_export.h"
 
 namespace keysketch::cli {
 
@@ -31,6 +32,9 @@ OutputFormat FormatOf(const std::string& path);
 bool IsAnimation(OutputFormat format);
 
 Result<io::AnimationOptions> ToAnimationOptions(const ExportOptions& options);
+
+// --gltf-samples as the glTF writer's options.
+io::GltfOptions GltfOptionsOf(const ExportOptions& options);
 
 // The files the options read (the character and its map), for CheckOutput.
 std::vector<std::string> ExportInputs(const ExportOptions& options);

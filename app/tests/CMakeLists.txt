@@ -11,3 +11,8 @@ add_executable(monkey_test monkey_test.cc)
 target_link_libraries(monkey_test PRIVATE keysketch_app_lib Qt6::Test keysketch_test_support)
 add_test(NAME app_monkey COMMAND monkey_test)
 set_tests_properties(app_monkey PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 900 LABELS slow)
+
+# The command line's export of a project against the app's own (--export), byte for byte.
+add_test(NAME project_export
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/project_export_test.sh $<TARGET_FILE:keysketch>
+                 $<TARGET_FILE:keysketch-app> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-artefacts/project-export)

@@ -68,4 +68,35 @@ AnimationPose SampleAnimation(const Animation& a, double frame) {
   return out;
 }
 
+namespace {
+
+// Each quaternion on the same side as the previous key's, as Animation keeps them.
+void SameSide(const Eigen::Quaterniond& before, Eigen::Quaterniond* q) {
+  if (before.dot(*q) < 0) q->coeffs() = -q->coeffs();
+}
+
+}  // namespace
+
+Animation CutAnimation(const Animation& animation, int first, int last) {
+  Animation cut = animation;  // the skeleton, fps, root path and rest lengths stay
+  cut.key_frames.clear();
+  cut.keys.clear();
+  auto add = [&](int frame, AnimationPose pose) {
+    if (!cut.keys.empty()) {
+      const AnimationPose& before = cut.keys.back();
+      SameSide(before.root_rotation, &pose.root_rotation);
+      for (size_t b = 0; b < pose.bone_rotation.size(); ++b) SameSide(before.bone_rotation[b], &pose.bone_rotation[b]);
+    }
+    cut.key_frames.push_back(frame);
+    cut.keys.push_back(std::move(pose));
+  };
+  add(first, SampleAnimation(animation, first));
+  for (int k = 0; k < animation.key_count(); ++k) {
+    const int frame = animation.key_frames[k];
+    if (frame > first && frame < last) add(frame, animation.keys[k]);
+  }
+  if (last > first) add(last, SampleAnimation(animation, last));
+  return cut;
+}
+
 }  // namespace keysketch::io

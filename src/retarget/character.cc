@@ -4,26 +4,19 @@
 #include <cctype>
 #include <filesystem>
 
+#include "keysketch/io/file_name.h"
 #include "keysketch/io/gltf_character.h"
 #include "keysketch/io/mocap_map.h"
 #include "keysketch/retarget/bvh_character.h"
 #include "keysketch/retarget/shape_map.h"
 
 namespace keysketch::retarget {
-namespace {
-
-std::string Extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
-}  // namespace
+using io::LowerExtension;
 
 Result<Character> ReadCharacter(const std::string& path) {
   Character character;
   character.path = path;
-  const std::string ext = Extension(path);
+  const std::string ext = LowerExtension(path);
   if (ext == ".bvh") {
     Result<io::BvhClip> clip = io::ReadBvh(path);
     if (!clip) return Error{clip.error()};
@@ -98,7 +91,7 @@ Result<BoneMap> CharacterBoneMap(const Character& character, const Skeleton& ske
 
 Result<std::string> RetargetedFile(const Character& character, const BoneMap& map, const io::Animation& animation,
                                    const std::string& output) {
-  const std::string ext = Extension(output);
+  const std::string ext = LowerExtension(output);
   if (character.gltf && ext != ".glb" && ext != ".gltf") {
     return Error{output + ": a glTF character is written as .glb or .gltf"};
   }

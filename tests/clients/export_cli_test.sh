@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The command line end to end: `keysketch reconstruct` straight to .bvh/.glb/.gltf and to a poses file,
-# `keysketch export` of that poses file, and bad input refused with no file left behind. Then the manifest of what
+# `keysketch export` of that poses file and of the example project, and bad input refused with no file left behind. Then the manifest of what
 # the files must show (export_fixtures --expect), for the Blender and validator tests.
 #   export_cli_test.sh KEYSKETCH EXPORT_FIXTURES SOURCE_DIR OUT_DIR
 set -euo pipefail
@@ -13,6 +13,10 @@ fail() { echo "FAILED: $*" >&2; exit 1; }
 "$keysketch" reconstruct "${figures[@]}" --lengths longest -q -o "$out/poses.json"
 "$keysketch" reconstruct "${figures[@]}" --lengths longest -q -o "$out/reconstruct.glb"
 "$keysketch" reconstruct "${figures[@]}" --lengths longest -q -o "$out/reconstruct.bvh"
+# The example project holds the same figures, frames 0-84 every 12 at 24 fps, longest drawn lengths: exported as the
+# app exports it, it must show what the poses file says.
+"$keysketch" export "$src/examples/jumping-jacks.keysketch" -q -o "$out/project.glb"
+"$keysketch" export "$src/examples/jumping-jacks.keysketch" -q -o "$out/project.bvh"
 message=$("$keysketch" export "$out/poses.json" -o "$out/export.gltf")
 [[ $message == "wrote 8 keyframes, frames 0-84 at 24 fps (linear root), to $out/export.gltf" ]] || fail "export said: $message"
 "$keysketch" export "$out/poses.json" -q -o "$out/timed.glb" --fps 30 --timing 0,10,20,35,40,50,65,70 --interpolation spline
@@ -43,7 +47,8 @@ expect_refusal "$out/bad.fbx" "not an animation file" "$keysketch" export "$out/
 expect_refusal "$out/bad.glb" "missing.json" "$keysketch" export "$out/missing.json" -o "$out/bad.glb"
 expect_refusal "$out/none/bad.glb" "cannot write" "$keysketch" export "$out/poses.json" -o "$out/none/bad.glb"
 
-"$fixtures" --expect "$out/poses.json" 24 12 linear "$out" reconstruct.glb reconstruct.bvh export.gltf
+"$fixtures" --expect "$out/poses.json" 24 12 linear "$out" reconstruct.glb reconstruct.bvh export.gltf \
+  project.glb project.bvh
 mv "$out/manifest.json" "$out/manifest-default.json"
 "$fixtures" --expect "$out/poses.json" 30 0,10,20,35,40,50,65,70 spline "$out" timed.glb timed.bvh
 python3 - "$out" <<'PY'

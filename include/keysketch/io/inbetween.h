@@ -13,6 +13,12 @@ namespace keysketch::io {
 // holds still; at a key frame it is that key exactly.
 AnimationPose SampleAnimation(const Animation& animation, double frame);
 
+// The animation from frame `first` to `last` (within its keys' frames, first ≤ last): the in-betweens at the two
+// ends become keys there and the keys inside stay, so each frame of the range has the pose the whole animation has
+// there. Exact for the rotations (slerp along the same arc), the bone lengths and a linear root path; a spline root
+// path gets new tangents at the cut.
+Animation CutAnimation(const Animation& animation, int first, int last);
+
 // The root's velocity (units per frame) at `frame`: the spline's derivative, or the line's slope (at a key, the
 // slope of the segment that starts there); zero outside the keys.
 Eigen::Vector3d RootVelocity(const Animation& animation, double frame);
