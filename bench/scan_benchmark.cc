@@ -16,7 +16,7 @@ namespace {
 
 struct Fixture {
   std::string encoded;
-  cv::Mat page, ink;
+  cv::Mat page, ink, darkness;
   scan::internal::InkGroup group;
   int joints = 15;
   Fixture() {
@@ -29,7 +29,7 @@ struct Fixture {
     testing::PageStyle style;
     encoded = testing::DrawPage({figure}, style, 9).encoded;
     page = cv::imdecode(cv::Mat(1, static_cast<int>(encoded.size()), CV_8U, encoded.data()), cv::IMREAD_COLOR);
-    ink = scan::internal::BinarizeInk(page, std::nullopt);
+    ink = scan::internal::BinarizeInk(page, std::nullopt, &darkness);
     group = scan::internal::SplitInk(ink).front();
     joints = human.joint_count();
   }
@@ -65,6 +65,13 @@ void BM_Binarize(benchmark::State& state) {
   Fixture& f = Get();
   for (auto _ : state) benchmark::DoNotOptimize(scan::internal::BinarizeInk(f.page, std::nullopt));
 }
+void BM_RemovePrintedLines(benchmark::State& state) {  // plain paper: the search finds no line to take out
+  Fixture& f = Get();
+  for (auto _ : state) {
+    cv::Mat ink = f.ink.clone();
+    benchmark::DoNotOptimize(scan::internal::RemovePrintedLines(&ink, f.darkness));
+  }
+}
 void BM_SplitInk(benchmark::State& state) {
   Fixture& f = Get();
   for (auto _ : state) benchmark::DoNotOptimize(scan::internal::SplitInk(f.ink));
@@ -98,6 +105,7 @@ BENCHMARK(BM_ScanPageJpeg)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Decode)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FindPage)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Binarize)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RemovePrintedLines)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SplitInk)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_JointsByDistanceTransform)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_JointsByRepeatedErosion)->Unit(benchmark::kMillisecond);

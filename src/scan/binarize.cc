@@ -39,7 +39,7 @@ cv::Mat Darkness(const cv::Mat& bgr, std::optional<double> ink_hue_deg) {
 
 }  // namespace
 
-cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg) {
+cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg, cv::Mat* flattened) {
   const cv::Mat darkness = Darkness(bgr, ink_hue_deg);
   // Background: a grey-level opening (erase anything darker and smaller than the kernel) on a copy about 600 px
   // across, then smoothed; the kernel (about 1/15 of the page) is wider than any dot.
@@ -98,6 +98,7 @@ cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg) {
   const double level = std::min(200.0, std::max(otsu, noise_floor));
   cv::Mat ink;
   cv::threshold(flat, ink, level, 255, cv::THRESH_BINARY);
+  if (flattened) *flattened = std::move(flat);
   return ink;
 }
 

@@ -146,7 +146,9 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
 }
 
 Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& name, const ScanOptions& options) {
-  const cv::Mat ink = internal::BinarizeInk(page, options.ink_hue_deg);
+  cv::Mat darkness;
+  cv::Mat ink = internal::BinarizeInk(page, options.ink_hue_deg, &darkness);
+  internal::RemovePrintedLines(&ink, darkness);
   std::vector<cv::Rect> borders;
   std::vector<internal::InkGroup> groups = internal::SplitInk(ink, &borders);
   std::vector<std::string> warnings;

@@ -30,7 +30,15 @@ ImageHeader ReadImageHeader(const std::string& bytes);
 // large grey-level opening of the ink darkness on a reduced copy and divided out, then the flattened darkness is
 // thresholded (Otsu, never below six robust noise deviations of the paper). With a hue, the darkness is the
 // saturation of pixels near that hue, so a pencil sketch under coloured ink is ignored.
-cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg);
+// `flattened`, when given, receives the flattened darkness (0 paper .. 255) the mask was thresholded from.
+cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg, cv::Mat* flattened = nullptr);
+
+// Takes the printed lines of ruled, squared or margined paper out of `ink` (255 ink): straight lines within 6° of
+// the page's axes, thin (at most 0.5% of the page's shorter side), with ink along at least 60% of the page and
+// running into one of its edges (within 3% of it). Only
+// their own runs are removed — as thin as the line and no darker than it (in `darkness`, BinarizeInk's flattened
+// darkness, same size) — so a stroke crossing one, or drawn along it, is kept. Returns the number of lines removed.
+int RemovePrintedLines(cv::Mat* ink, const cv::Mat& darkness);
 
 // One group of ink: the pixel box on the page and its mask (255 ink), cropped to the box.
 struct InkGroup {

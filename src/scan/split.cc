@@ -7,96 +7,208 @@
 #include "scan_internal.h"
 
 namespace keysketch::scan::internal {
+namespace {
 
-std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(ink, labels, stats, centroids, 8, CV_32S);
-  auto box_of = [&](int i) {
-    return cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                    stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-  };
-  auto touches_edge = [&](const cv::Rect& r) {
-    return r.x == 0 || r.y == 0 || r.x + r.width == ink.cols || r.y + r.height == ink.rows;
-  };
+// Union-find over piece indices.
+struct Unions {
+  explicit Unions(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int Find(int a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  }
+  void Join(int a, int b) { parent[Find(a)] = Find(b); }
+  std::vector<int> parent;
+};
+
+// The page's pieces of ink: 8-connected components, without specks and border ink.
+struct Pieces {
+  cv::Mat labels;             // CV_32S, 0 paper
+  std::vector<int> kept;      // labels of the pieces that may be figures
+  std::vector<cv::Rect> box;  // by label
+  std::vector<int> area;      // by label
+};
+
+Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
+  Pieces p;
+  cv::Mat stats, centroids;
+  const int n = cv::connectedComponentsWithStats(ink, p.labels, stats, centroids, 8, CV_32S);
+  for (int i = 0; i < n; ++i) {
+    p.box.emplace_back(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+                       stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    p.area.push_back(stats.at<int>(i, cv::CC_STAT_AREA));
+  }
   // Ink covering half of one of the image's edges is the page's or the scanner's border, a table's edge or a
   // shadow's rim: never a figure (one touches the edge at a few places), and it would swallow the figures near it.
   std::vector<std::array<int, 4>> on_edge(n, {0, 0, 0, 0});  // pixels on the top, bottom, left, right edge
-  for (int x = 0; x < ink.cols; ++x) ++on_edge[labels.at<int>(0, x)][0], ++on_edge[labels.at<int>(ink.rows - 1, x)][1];
-  for (int y = 0; y < ink.rows; ++y) ++on_edge[labels.at<int>(y, 0)][2], ++on_edge[labels.at<int>(y, ink.cols - 1)][3];
+  const cv::Mat& l = p.labels;
+  for (int x = 0; x < ink.cols; ++x) ++on_edge[l.at<int>(0, x)][0], ++on_edge[l.at<int>(ink.rows - 1, x)][1];
+  for (int y = 0; y < ink.rows; ++y) ++on_edge[l.at<int>(y, 0)][2], ++on_edge[l.at<int>(y, ink.cols - 1)][3];
   auto along_edge = [&](int i) {
     const auto& e = on_edge[i];
     return 2 * std::max(e[0], e[1]) >= ink.cols || 2 * std::max(e[2], e[3]) >= ink.rows;
   };
   int largest = 0;
   for (int i = 1; i < n; ++i) {
-    if (!along_edge(i)) largest = std::max(largest, stats.at<int>(i, cv::CC_STAT_AREA));
+    if (!along_edge(i)) largest = std::max(largest, p.area[i]);
   }
-  std::vector<int> kept;
   for (int i = 1; i < n; ++i) {
-    if (stats.at<int>(i, cv::CC_STAT_AREA) < std::max(12.0, 0.02 * largest)) continue;  // a speck
+    if (p.area[i] < std::max(12.0, 0.02 * largest)) continue;  // a speck
     if (along_edge(i)) {
-      if (borders) borders->push_back(box_of(i));
+      if (borders) borders->push_back(p.box[i]);
     } else {
-      kept.push_back(i);
+      p.kept.push_back(i);
     }
   }
+  return p;
+}
+
+bool TouchesEdge(const cv::Rect& r, cv::Size page) {
+  return r.x == 0 || r.y == 0 || r.x + r.width == page.width || r.y + r.height == page.height;
+}
+
+// The groups of pieces whose boxes, grown by 10%, touch (ink at the edge joins only boxes it overlaps as drawn, so a
+// shadow's rim or a cut-off figure does not swallow a figure): for each group, its pieces' labels.
+std::vector<std::vector<int>> GroupByBoxes(const Pieces& p, cv::Size page) {
   auto grown = [](cv::Rect r) {
     const int g = std::max(2, std::max(r.width, r.height) / 10);
     return cv::Rect(r.x - g, r.y - g, r.width + 2 * g, r.height + 2 * g);
   };
-  // Union pieces whose grown boxes touch.
-  std::vector<int> parent(kept.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  };
-  for (size_t a = 0; a < kept.size(); ++a) {
-    for (size_t b = a + 1; b < kept.size(); ++b) {
-      // Ink at the edge (a shadow's rim, a cut-off figure) joins a figure only when their boxes overlap as drawn.
-      const cv::Rect ra = box_of(kept[a]), rb = box_of(kept[b]);
+  Unions unions(p.kept.size());
+  for (size_t a = 0; a < p.kept.size(); ++a) {
+    for (size_t b = a + 1; b < p.kept.size(); ++b) {
+      const cv::Rect ra = p.box[p.kept[a]], rb = p.box[p.kept[b]];
       const bool near =
-          touches_edge(ra) || touches_edge(rb) ? (ra & rb).area() > 0 : (grown(ra) & grown(rb)).area() > 0;
-      if (near) parent[find(a)] = find(b);
+          TouchesEdge(ra, page) || TouchesEdge(rb, page) ? (ra & rb).area() > 0 : (grown(ra) & grown(rb)).area() > 0;
+      if (near) unions.Join(static_cast<int>(a), static_cast<int>(b));
     }
   }
-  std::vector<InkGroup> groups;
-  std::vector<int> group_of_root(kept.size(), -1);
-  std::vector<std::vector<int>> members;
-  for (size_t a = 0; a < kept.size(); ++a) {
-    const int root = find(static_cast<int>(a));
+  std::vector<std::vector<int>> groups;
+  std::vector<int> group_of_root(p.kept.size(), -1);
+  for (size_t a = 0; a < p.kept.size(); ++a) {
+    const int root = unions.Find(static_cast<int>(a));
     if (group_of_root[root] < 0) {
       group_of_root[root] = static_cast<int>(groups.size());
-      groups.push_back({box_of(kept[a]), {}, 0, false});
-      members.emplace_back();
+      groups.emplace_back();
     }
-    InkGroup& g = groups[group_of_root[root]];
-    g.box |= box_of(kept[a]);
-    ++g.pieces;
-    members[group_of_root[root]].push_back(kept[a]);
+    groups[group_of_root[root]].push_back(p.kept[a]);
   }
-  // Groups under 2% of the page's longer side (70 px at A4 300 dpi) are specks too: no figure that small has
-  // dots a reader can tell apart.
-  const int smallest = std::max(ink.cols, ink.rows) / 50;
-  for (size_t g = groups.size(); g-- > 0;) {
-    if (std::max(groups[g].box.width, groups[g].box.height) < smallest) {
-      groups.erase(groups.begin() + static_cast<std::ptrdiff_t>(g));
-      members.erase(members.begin() + static_cast<std::ptrdiff_t>(g));
+  return groups;
+}
+
+struct Cluster {
+  std::vector<int> members;  // piece labels
+  cv::Rect box;
+  int area = 0;
+};
+
+// The group's pieces in clusters: pieces whose inks come within `reach` of each other are one cluster. Each piece's
+// ink grown by half the reach (a distance transform, on a copy about 600 px tall: the reach is tens of pixels),
+// then the connected pieces of the grown ink.
+std::vector<Cluster> ClustersByInk(const Pieces& p, const std::vector<int>& members, const cv::Rect& box,
+                                   double reach) {
+  std::vector<int> index_of(p.area.size(), -1);  // label → index in members
+  for (size_t m = 0; m < members.size(); ++m) index_of[members[m]] = static_cast<int>(m);
+  const int f = std::max(1, box.height / 600);
+  cv::Mat paper(box.height / f + 1, box.width / f + 1, CV_8U, cv::Scalar(255));
+  for (int y = 0; y < box.height; ++y) {
+    const int* l = p.labels.ptr<int>(box.y + y) + box.x;
+    for (int x = 0; x < box.width; ++x) {
+      if (index_of[l[x]] >= 0) paper.at<unsigned char>(y / f, x / f) = 0;
     }
   }
-  for (size_t g = 0; g < groups.size(); ++g) {
-    const cv::Rect box = groups[g].box;
-    groups[g].touches_edge = touches_edge(box);
-    groups[g].ink = cv::Mat::zeros(box.size(), CV_8U);
-    for (int y = 0; y < box.height; ++y) {
-      const int* l = labels.ptr<int>(box.y + y) + box.x;
-      unsigned char* out = groups[g].ink.ptr<unsigned char>(y);
-      for (int x = 0; x < box.width; ++x) {
-        if (l[x] != 0 && std::find(members[g].begin(), members[g].end(), l[x]) != members[g].end()) out[x] = 255;
-      }
+  cv::Mat distance, grown, clusters_of;
+  cv::distanceTransform(paper, distance, cv::DIST_L2, cv::DIST_MASK_5);
+  cv::compare(distance, reach / (2.0 * f), grown, cv::CMP_LE);
+  const int count = cv::connectedComponents(grown, clusters_of, 8, CV_32S);
+  std::vector<Cluster> by_label(count);
+  std::vector<char> placed(members.size(), 0);
+  for (int y = 0; y < box.height; ++y) {
+    const int* l = p.labels.ptr<int>(box.y + y) + box.x;
+    for (int x = 0; x < box.width; ++x) {
+      const int m = index_of[l[x]];
+      if (m < 0 || placed[m]) continue;
+      placed[m] = 1;
+      Cluster& c = by_label[clusters_of.at<int>(y / f, x / f)];
+      c.box = c.members.empty() ? p.box[l[x]] : c.box | p.box[l[x]];
+      c.members.push_back(l[x]);
+      c.area += p.area[l[x]];
     }
   }
-  // Reading order: a figure starts a new row unless it overlaps the current row's vertical span by half its height.
+  std::vector<Cluster> clusters;
+  for (Cluster& c : by_label) {
+    if (!c.members.empty()) clusters.push_back(std::move(c));
+  }
+  return clusters;
+}
+
+// A group of pieces whose boxes touch may still be a row of figures drawn close together on a sheet: their boxes
+// overlap, their ink does not come near. Clusters of pieces whose ink comes within 4% of the group's height (more
+// than the 3% a faded stroke is bridged over) are whole figures when each is at least 60% as tall as the group with
+// a quarter of the largest one's ink, and no two overlap across by a tenth of the narrower; each other cluster
+// joins the figure whose box is nearest. Otherwise the group is one: the pieces of a figure whose strokes broke
+// are never two figures side by side, each nearly as tall as the whole.
+std::vector<std::vector<int>> SeparateFigures(const Pieces& p, const std::vector<int>& members) {
+  if (members.size() < 2) return {members};
+  cv::Rect box = p.box[members[0]];
+  for (int m : members) box |= p.box[m];
+  const std::vector<Cluster> clusters = ClustersByInk(p, members, box, 0.04 * box.height);
+  int largest = 0;
+  for (const Cluster& c : clusters) largest = std::max(largest, c.area);
+  std::vector<int> figures;
+  for (size_t c = 0; c < clusters.size(); ++c) {
+    if (4 * clusters[c].area >= largest && clusters[c].box.height >= 0.6 * box.height) {
+      figures.push_back(static_cast<int>(c));
+    }
+  }
+  if (figures.size() < 2) return {members};
+  for (size_t a = 0; a < figures.size(); ++a) {
+    for (size_t b = a + 1; b < figures.size(); ++b) {
+      const cv::Rect ra = clusters[figures[a]].box, rb = clusters[figures[b]].box;
+      const int across = std::min(ra.x + ra.width, rb.x + rb.width) - std::max(ra.x, rb.x);
+      if (10 * across > std::min(ra.width, rb.width)) return {members};
+    }
+  }
+  auto gap = [](const cv::Rect& a, const cv::Rect& b) {
+    const int dx = std::max({0, a.x - (b.x + b.width), b.x - (a.x + a.width)});
+    const int dy = std::max({0, a.y - (b.y + b.height), b.y - (a.y + a.height)});
+    return std::hypot(dx, dy);
+  };
+  std::vector<std::vector<int>> out;
+  for (int f : figures) out.push_back(clusters[f].members);
+  for (size_t c = 0; c < clusters.size(); ++c) {
+    if (std::find(figures.begin(), figures.end(), static_cast<int>(c)) != figures.end()) continue;
+    size_t best = 0;
+    for (size_t f = 1; f < figures.size(); ++f) {
+      if (gap(clusters[c].box, clusters[figures[f]].box) < gap(clusters[c].box, clusters[figures[best]].box)) best = f;
+    }
+    out[best].insert(out[best].end(), clusters[c].members.begin(), clusters[c].members.end());
+  }
+  return out;
+}
+
+// The group of `members`: its box, and its ink cropped to the box.
+InkGroup MakeGroup(const Pieces& p, const std::vector<int>& members, cv::Size page) {
+  InkGroup g;
+  g.box = p.box[members[0]];
+  for (int m : members) g.box |= p.box[m];
+  g.pieces = static_cast<int>(members.size());
+  g.touches_edge = TouchesEdge(g.box, page);
+  std::vector<char> member(p.area.size(), 0);
+  for (int m : members) member[m] = 1;
+  g.ink = cv::Mat::zeros(g.box.size(), CV_8U);
+  for (int y = 0; y < g.box.height; ++y) {
+    const int* l = p.labels.ptr<int>(g.box.y + y) + g.box.x;
+    unsigned char* out = g.ink.ptr<unsigned char>(y);
+    for (int x = 0; x < g.box.width; ++x) {
+      if (member[l[x]]) out[x] = 255;
+    }
+  }
+  return g;
+}
+
+// Reading order: a figure starts a new row unless it overlaps the current row's vertical span by half its height;
+// left to right within a row.
+std::vector<InkGroup> InReadingOrder(std::vector<InkGroup> groups) {
   std::sort(groups.begin(), groups.end(), [](const InkGroup& a, const InkGroup& b) { return a.box.y < b.box.y; });
   std::vector<std::vector<InkGroup>> rows;
   int row_top = 0, row_bottom = -1;
@@ -117,6 +229,23 @@ std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* border
     for (InkGroup& g : row) ordered.push_back(std::move(g));
   }
   return ordered;
+}
+
+}  // namespace
+
+std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
+  const Pieces pieces = FindPieces(ink, borders);
+  // Groups under 2% of the page's longer side (70 px at A4 300 dpi) are specks too: no figure that small has
+  // dots a reader can tell apart.
+  const int smallest = std::max(ink.cols, ink.rows) / 50;
+  std::vector<InkGroup> groups;
+  for (const std::vector<int>& group : GroupByBoxes(pieces, ink.size())) {
+    for (const std::vector<int>& figure : SeparateFigures(pieces, group)) {
+      InkGroup g = MakeGroup(pieces, figure, ink.size());
+      if (std::max(g.box.width, g.box.height) >= smallest) groups.push_back(std::move(g));
+    }
+  }
+  return InReadingOrder(std::move(groups));
 }
 
 }  // namespace keysketch::scan::internal

@@ -208,6 +208,15 @@ void ExpectSharedPageReadsToTruth(const SharedPage& page) {
 TEST(ScanCli, SoftPencilWithBrokenStrokesReadsToItsTruth) { ExpectSharedPageReadsToTruth({"pencil.png", ""}); }
 TEST(ScanCli, FeltTipPhonePhotoReadsToItsTruth) { ExpectSharedPageReadsToTruth({"marker-photo.jpg", ""}); }
 TEST(ScanCli, RedInkOverPencilReadsToItsTruth) { ExpectSharedPageReadsToTruth({"ink-over-pencil.png", "--ink red"}); }
+// Four felt-tip figures photographed on one sheet, drawn close enough that their boxes touch: told apart by
+// their ink, which does not come near.
+TEST(ScanCli, FeltTipSheetPhotoReadsEachFigureToItsTruth) {
+  ExpectSharedPageReadsToTruth({"marker-photo-sheet.jpg", ""});
+}
+// The ruling runs through the figure and into the page's edges, with a red margin line: taken out first.
+TEST(ScanCli, BallpointOnARuledNotebookPageReadsToItsTruth) {
+  ExpectSharedPageReadsToTruth({"ballpoint-ruled.png", ""});
+}
 
 TEST(ScanCli, TwoDotsDrawnOverEachOtherAreRefused) {
   const std::string image = std::string(KEYSKETCH_SHARED_DATA_DIR) + "/pages/ballpoint-ruled-refuse.png";
@@ -219,7 +228,8 @@ TEST(ScanCli, TwoDotsDrawnOverEachOtherAreRefused) {
 }
 
 // A sheet where one figure cannot be read keeps the others: each is read or refused on its own, with a warning
-// naming the one refused (the pencil sheet's last two figures are drawn too close to be told apart).
+// naming the one refused (the pencil sheet's last two figures are told apart, but each has a pencil lift of about
+// 8% of its height, wider than the 3% a faded stroke is bridged over).
 TEST(ScanCli, ASheetWithAnUnreadableFigureKeepsTheOthers) {
   const std::string image = std::string(KEYSKETCH_SHARED_DATA_DIR) + "/pages/pencil-sheet.png";
   if (!fs::exists(image)) GTEST_SKIP() << image << " is absent: the shared pages are not here (../shared/data)";
@@ -230,6 +240,8 @@ TEST(ScanCli, ASheetWithAnUnreadableFigureKeepsTheOthers) {
   EXPECT_THAT(o.err, HasSubstr("; it is not read"));
   EXPECT_THAT(o.out, HasSubstr("pencil-sheet.png#1: 15 joints, 14 bones -> fig-1.json"));
   EXPECT_THAT(o.out, HasSubstr("pencil-sheet.png#2: 15 joints, 14 bones -> fig-2.json"));
+  EXPECT_THAT(o.err, HasSubstr("figure 3 of 4 (x "));
+  EXPECT_THAT(o.err, HasSubstr("figure 4 of 4 (x "));
 }
 
 TEST(ScanCli, ReadsAnExamplePageToItsTruth) {

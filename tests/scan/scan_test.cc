@@ -313,17 +313,25 @@ TEST(Scan, FigureInTwoPieces) {
 
 // `page` (PNG) with paper painted over the middle of bones `bones` of `truth` by a disc `gap_px` across: strokes
 // that fade or skip there.
+cv::Mat Decoded(const std::string& encoded) {
+  return cv::imdecode(std::vector<unsigned char>(encoded.begin(), encoded.end()), cv::IMREAD_COLOR);
+}
+
+std::string AsPng(const cv::Mat& image) {
+  std::vector<unsigned char> png;
+  cv::imencode(".png", image, png);
+  return std::string(png.begin(), png.end());
+}
+
 std::string WithGaps(const std::string& page, const Figure& truth, const std::vector<int>& bones, double gap_px) {
-  cv::Mat image = cv::imdecode(std::vector<unsigned char>(page.begin(), page.end()), cv::IMREAD_COLOR);
+  cv::Mat image = Decoded(page);
   for (int b : bones) {
     const auto [i, j] = truth.bones[b];
     const Eigen::Vector2d mid = 0.5 * (truth.joints_px[i] + truth.joints_px[j]);
     cv::circle(image, cv::Point(static_cast<int>(mid.x()), static_cast<int>(mid.y())), static_cast<int>(gap_px / 2),
                cv::Scalar(250, 250, 250), cv::FILLED);
   }
-  std::vector<unsigned char> png;
-  cv::imencode(".png", image, png);
-  return std::string(png.begin(), png.end());
+  return AsPng(image);
 }
 
 // Issue 15, item 1: gaps where a stroke fades (here 1.5% of the figure's height, in three bones) are bridged and
@@ -349,6 +357,89 @@ TEST(Scan, ShortGapsInStrokesAreBridgedLongOnesAreNot) {
   EXPECT_THAT(apart.error(), HasSubstr("pieces of ink"));
 }
 
+// Printed paper under the ink, tilted by `tilt_deg`: light-blue lines every `spacing_px` across the page (and down
+// it too when `squared`), and a red margin line, multiplied into the page as print under ink is.
+std::string OnPrintedPaper(const std::string& page, double spacing_px, bool squared, double tilt_deg) {
+  cv::Mat image = Decoded(page);
+  cv::Mat blue(image.size(), CV_8U, cv::Scalar(0)), red(image.size(), CV_8U, cv::Scalar(0));
+  const double t = std::tan(tilt_deg * M_PI / 180);
+  const int w = image.cols, h = image.rows;
+  for (double y = spacing_px; y < h; y += spacing_px) {
+    cv::line(blue, cv::Point2d(0, y), cv::Point2d(w, y + w * t), 255, 3);
+  }
+  for (double x = spacing_px; squared && x < w; x += spacing_px) {
+    cv::line(blue, cv::Point2d(x, 0), cv::Point2d(x - h * t, h), 255, 3);
+  }
+  cv::line(red, cv::Point2d(290, 0), cv::Point2d(290 - h * t, h), 255, 3);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      cv::Vec3b& p = image.at<cv::Vec3b>(y, x);
+      const cv::Vec3d tint = blue.at<unsigned char>(y, x)  ? cv::Vec3d(0.93, 0.80, 0.66)
+                             : red.at<unsigned char>(y, x) ? cv::Vec3d(0.62, 0.62, 0.95)
+                                                           : cv::Vec3d(1, 1, 1);
+      for (int c = 0; c < 3; ++c) p[c] = cv::saturate_cast<unsigned char>(p[c] * tint[c]);
+    }
+  }
+  return AsPng(image);
+}
+
+// Issue 15, item 2: ruled and squared notebook paper, the lines running through the figure and into the page's
+// edges, are taken out before figures are found, and the figure reads as it does on plain paper. Plain paper has
+// no line to take out.
+TEST(Scan, RuledAndSquaredPaperIsTakenOut) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;
+  style.jpeg = false;
+  const DrawnPage page = DrawPage({Standing(human, 1500, {1240, 1754}, 7)}, style, 21);
+  scan::ScanOptions options = HumanOptions(human);
+  auto plain = scan::ScanImageBytes(page.encoded, "plain.png", options);
+  ASSERT_TRUE(plain) << plain.error();
+  const double plain_error = Compare(human, (*plain)[0], page.truth[0]).sum_error_px / human.joint_count();
+  const cv::Mat plain_page =
+      cv::imdecode(std::vector<unsigned char>(page.encoded.begin(), page.encoded.end()), cv::IMREAD_COLOR);
+  cv::Mat plain_darkness;
+  cv::Mat plain_ink = scan::internal::BinarizeInk(plain_page, std::nullopt, &plain_darkness);
+  EXPECT_EQ(scan::internal::RemovePrintedLines(&plain_ink, plain_darkness), 0);
+  for (const bool squared : {false, true}) {
+    SCOPED_TRACE(squared ? "squared" : "ruled");
+    const std::string printed = OnPrintedPaper(page.encoded, squared ? 60 : 90, squared, 1.2);
+    const cv::Mat decoded = Decoded(printed);
+    cv::Mat darkness;
+    cv::Mat ink = scan::internal::BinarizeInk(decoded, std::nullopt, &darkness);
+    // Every line: 38 across an A4 page at 90 px, or 58 across and 41 down at 60 px; and the margin.
+    EXPECT_GE(scan::internal::RemovePrintedLines(&ink, darkness), squared ? 58 + 41 + 1 - 2 : 38 + 1 - 1);
+    auto found = scan::ScanImageBytes(printed, "notebook.png", options);
+    ASSERT_TRUE(found) << found.error();
+    ASSERT_EQ(found->size(), 1u);
+    const Comparison c = Compare(human, (*found)[0], page.truth[0]);
+    EXPECT_TRUE(c.topology);
+    EXPECT_TRUE(c.labeling);
+    EXPECT_LT(c.sum_error_px / c.joints, plain_error + 0.3);
+  }
+}
+
+// Only a printed line's own runs are removed: a stroke crossing it, a stroke as thin as it drawn along it in darker
+// ink, and a dot on it stay.
+TEST(Scan, TakingOutPrintedLinesKeepsTheStrokesOnThem) {
+  cv::Mat ink(1200, 900, CV_8U, cv::Scalar(0));
+  for (int y = 100; y < 1200; y += 100) cv::line(ink, {0, y}, {899, y + 10}, 255, 2);
+  const int printed = cv::countNonZero(ink);
+  cv::Mat darkness = ink / 4;  // print light (64), ink dark (255)
+  cv::Mat strokes(ink.size(), CV_8U, cv::Scalar(0));
+  cv::line(strokes, {300, 150}, {380, 660}, 255, 6);     // across four lines
+  cv::line(strokes, {500, 505}, {700, 507}, 255, 3);     // along one, as thin as it
+  cv::circle(strokes, {600, 805}, 18, 255, cv::FILLED);  // a dot on one
+  ink |= strokes;
+  darkness |= strokes;
+  EXPECT_EQ(scan::internal::RemovePrintedLines(&ink, darkness), 11);
+  cv::Mat lost, left;
+  cv::subtract(strokes, ink, lost);
+  EXPECT_EQ(cv::countNonZero(lost), 0) << "stroke pixels were taken with the lines";
+  cv::subtract(ink, strokes, left);
+  // What is left of the lines is the stubs beside the strokes: 2% of them.
+  EXPECT_LT(cv::countNonZero(left), 0.02 * printed) << "pixels of the lines were left";
+}
+
 // Issue 15, item 4: on a sheet each figure is read or refused on its own. One figure drawn in two pieces is a
 // warning naming it; the other two are read.
 TEST(Scan, ASheetKeepsItsGoodFiguresWhenOneIsRefused) {
@@ -372,6 +463,40 @@ TEST(Scan, ASheetKeepsItsGoodFiguresWhenOneIsRefused) {
   EXPECT_THAT(warnings[0], ::testing::StartsWith("sheet.jpg: figure 2 of 3 (x "));
   EXPECT_THAT(warnings[0], HasSubstr("in 2 pieces of ink"));
   EXPECT_THAT(warnings[0], ::testing::EndsWith("; it is not read"));
+}
+
+// Issue 15, item 4: figures drawn close together on a sheet, their boxes (grown by a tenth, as pieces of one figure
+// are grouped) touching, are still told apart by their ink, and each reads to its truth.
+TEST(Scan, FiguresDrawnCloseTogetherAreToldApart) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;  // A4 landscape
+  style.width_px = 3508;
+  style.height_px = 2480;
+  std::vector<Figure> figures;
+  std::vector<cv::Rect> grown;  // each figure's joints' box, grown by a tenth of its height
+  double right_before = 0;
+  for (int k = 0; k < 3; ++k) {
+    figures.push_back(Standing(human, 1300, {0, 1240}, 30 + k));
+    double left = 1e9, right = -1e9;
+    for (const auto& q : figures.back().joints_px) left = std::min(left, q.x()), right = std::max(right, q.x());
+    // 160 px between the joints of one and the next: about 115 px (9% of a figure's height) between their inks,
+    // the dots being 13-21 px in radius.
+    const double shift = (k == 0 ? 500 : right_before + 160) - left;
+    for (auto& q : figures.back().joints_px) q.x() += shift;
+    right_before = right + shift;
+    grown.emplace_back(static_cast<int>(left + shift) - 130, 0, static_cast<int>(right - left) + 260, 2480);
+  }
+  ASSERT_GT((grown[0] & grown[1]).area(), 0) << "the figures' grown boxes do not touch: nothing to tell apart";
+  ASSERT_GT((grown[1] & grown[2]).area(), 0) << "the figures' grown boxes do not touch: nothing to tell apart";
+  const DrawnPage page = DrawPage(figures, style, 17);
+  auto found = scan::ScanImageBytes(page.encoded, "close.jpg", HumanOptions(human));
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    const Comparison c = Compare(human, (*found)[k], page.truth[k]);
+    EXPECT_TRUE(c.labeling) << "figure " << k + 1;
+    EXPECT_LT(c.sum_error_px / c.joints, 1.5) << "figure " << k + 1;
+  }
 }
 
 // `figure` moved right so that its rightmost joint is at x = `right_px`.

@@ -26,8 +26,8 @@ struct ShotExportOptions {
 };
 
 struct ShotAnimation {
-  io::Animation animation;     // on the template's skeleton, scaled and stood on the ground, cut to the range
-  std::vector<int> left_out;   // the keyframes (from 0) that have no pose and are not in it
+  io::Animation animation;    // on the template's skeleton, scaled and stood on the ground, cut to the range
+  std::vector<int> left_out;  // the keyframes (from 0) that have no pose and are not in it
 };
 
 // The shot's optimized poses at their keyframes' frames. `name` (the file to be written) begins the messages:
