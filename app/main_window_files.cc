@@ -119,8 +119,23 @@ bool MainWindow::ImportImages(const QStringList& paths) {
       problems << Q(page.figures.error());
       continue;
     }
-    for (Figure& figure : *page.figures) {
-      io::ProjectKeyframe k = KeyframeOf(std::move(figure), frame += kFrameStep);
+    // Each figure read is a keyframe; each refused keeps its place as a keyframe with no drawing, the page to draw
+    // it over and the reason, so the keys after it keep their timing.
+    std::vector<Figure>& read = *page.figures;
+    const size_t total = read.size() + page.info.refused.size();
+    size_t next_read = 0, next_refused = 0;
+    for (size_t position = 0; position < total; ++position) {
+      io::ProjectKeyframe k;
+      const bool refused = next_refused < page.info.refused.size() &&
+                           page.info.refused[next_refused].position == static_cast<int>(position);
+      if (refused) {
+        k = KeyframeOf(Figure{}, frame += kFrameStep);
+        k.note = Std(tr("Not read from %1: %2; draw it over the page")
+                         .arg(QFileInfo(path).fileName(), Q(page.info.refused[next_refused++].reason))
+                         .left(900));  // within a note's 1000 characters, and whole characters
+      } else {
+        k = KeyframeOf(std::move(read[next_read++]), frame += kFrameStep);
+      }
       k.image = Std(base.relativeFilePath(QFileInfo(path).absoluteFilePath()));
       if (page.info.rectified) {  // the canvas shows the page flattened, as the figure was read from it
         for (const auto& corner : page.info.corners_px) k.image_corners.emplace_back(corner[0], corner[1]);

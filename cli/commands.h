@@ -13,6 +13,10 @@ using Action = std::function<int()>;
 // Prints "keysketch: <message>" as one line on stderr and returns 2, the exit status for bad input.
 int Fail(const std::string& message);
 
+// `keysketch scan`'s exit status when it read and wrote some of a page's figures and refused others (each a
+// warning): the work done is kept, and a script can tell that the page was not read whole.
+inline constexpr int kSomeFiguresRefused = 3;
+
 // The command line as typed (set by main), for reports that say how they were made.
 std::string& CommandLine();
 

@@ -88,7 +88,7 @@ class StdoutBuffer : public std::streambuf {
 // own line is the one to read).
 int CheckStandardOutput(int code, const StdoutBuffer& out) {
   std::cout.flush();
-  if (out.error() == 0 || code != 0) return code;
+  if (out.error() == 0 || (code != 0 && code != keysketch::cli::kSomeFiguresRefused)) return code;
   return keysketch::cli::Fail(std::string("cannot write to standard output (") + std::strerror(out.error()) + ")");
 }
 

@@ -61,6 +61,12 @@ int RunReconstruct(const ReconstructOptions& o) {
       if (scan::IsImagePath(path)) {
         Result<ScannedPage> page = ScanPage(path, skeleton, o.page);
         if (!page) return Error{page.error()};
+        // A figure left out would be a keyframe missing from the sequence, and every later key a step early.
+        if (page->refused > 0) {
+          return Error{path + ": " + std::to_string(page->refused) + " of " +
+                       std::to_string(page->figures.size() + page->refused) +
+                       " figures could not be read (the warnings above say why); each is a keyframe"};
+        }
         drawn.figures.insert(drawn.figures.end(), page->figures.begin(), page->figures.end());
         drawn.names.insert(drawn.names.end(), page->names.begin(), page->names.end());
         if (drawn.figures.size() > static_cast<size_t>(io::kMaxKeyframes)) return over_limit(path);

@@ -49,6 +49,7 @@ Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, 
   for (const std::string& w : warnings) std::cerr << "keysketch: warning: " << w << "\n";
   ScannedPage page;
   page.figures = std::move(*figures);
+  page.refused = static_cast<int>(info.refused.size());
   if (info.rectified) {
     std::ostringstream note;
     note << path << ": a photo at an angle: the page's corners";
@@ -70,6 +71,7 @@ struct ScanCommandOptions {
   std::string output;
   PageOptions page;
   bool force = false;
+  bool strict = false;
 };
 
 // out.json for one figure; out-1.json, out-2.json... for several.
@@ -108,6 +110,10 @@ int RunScan(const ScanCommandOptions& o) {
     return Fail(skeleton.error() + (drawn_picture ? " (what was found is drawn in " + debug + ")" : ""));
   }
   const size_t count = page->figures.size();
+  if (o.strict && page->refused > 0) {
+    return Fail(o.image + ": " + std::to_string(page->refused) + " of " + std::to_string(count + page->refused) +
+                " figures could not be read (the warnings above say why); --strict writes none");
+  }
   if (o.output == "-") {
     if (count != 1) return Fail(o.image + ": the page holds " + std::to_string(count) + " figures; give -o FILE.json");
     std::cout << io::FigureToJson(page->figures[0]);
@@ -132,7 +138,7 @@ int RunScan(const ScanCommandOptions& o) {
     std::cout << "\n";
   }
   if (!debug.empty()) std::cout << "what was found is drawn in " << debug << "\n";
-  return 0;
+  return page->refused > 0 ? kSomeFiguresRefused : 0;
 }
 
 }  // namespace
@@ -142,7 +148,8 @@ Action RegisterScan(CLI::App* app) {
   CLI::App* command = app->add_subcommand(
       "scan",
       "Read the stick figures on a scanned or photographed page (thick dots at the joints, thin lines "
-      "between them; docs/scanning.md) and write each as a figure file, in reading order.");
+      "between them; docs/scanning.md) and write each as a figure file, in reading order. Exit status: 0 every "
+      "figure read; 3 some read and written, others refused (a warning each); 2 none read, or bad input.");
   command->add_option("image", options->image, "Page image: PNG, JPEG, TIFF or BMP")->required();
   command
       ->add_option("-t,--template", options->common.template_name,
@@ -158,6 +165,9 @@ Action RegisterScan(CLI::App* app) {
                       "Read only ink of this colour: red, orange, yellow, green, cyan, blue, purple, magenta or a "
                       "hue in degrees (default: dark ink)");
   AddMaxPixelsOption(command, &options->page.max_pixels);
+  command->add_flag("--strict", options->strict,
+                    "Refuse the page, writing nothing, when any figure on it cannot be read (default: write the "
+                    "figures read, warn for the others and exit 3)");
   AddForceOption(command, &options->force);
   return [options] { return RunScan(*options); };
 }

@@ -23,6 +23,7 @@ struct ScannedPage {
   std::vector<Figure> figures;
   std::vector<std::string> names;
   std::string rectified;  // when the page was a photo at an angle: one line saying from where it was rectified
+  int refused = 0;        // figures on the page that could not be read (each a warning on stderr)
 };
 
 // How page images are read, as the commands that read them are told.

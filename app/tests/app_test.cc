@@ -309,6 +309,57 @@ class AppTest : public QObject {
     QVERIFY(w.document()->evaluation().keyframes[0].posed);
   }
 
+  // A sheet of three figures whose middle one cannot be read (a forearm not drawn): it keeps its place as a
+  // keyframe with no drawing, the page under it and the reason, so the third keeps its frame; saved and reopened,
+  // the reason is still there.
+  void aRefusedFigureOnASheetKeepsItsPlaceAndItsReason() {
+    const Skeleton human = testing::LoadBundled("human");
+    std::mt19937 random(3);
+    std::vector<Figure> figures;
+    for (double x : {600.0, 1754.0, 2900.0}) {
+      Figure f;
+      do {
+        f = testing::PlaceFigure(human, testing::RandomStandingHuman(human, &random, 0.6), 0.2, 1300, {x, 1240});
+      } while (!testing::Drawable(f, 20));
+      figures.push_back(f);
+    }
+    figures[1].bones.erase(figures[1].bones.begin() + 4);
+    testing::PageStyle style;
+    style.width_px = 3508;
+    style.height_px = 2480;
+    QTemporaryDir dir;
+    const QString page = dir.filePath("sheet.jpg");
+    std::ofstream(Std(page), std::ios::binary) << testing::DrawPage(figures, style, 9).encoded;
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.SetBatch(true);
+    w.ImportImages({page});
+    QVERIFY2(w.lastError().contains("figure 2 of 3"), qPrintable(w.lastError()));
+    const io::Project& p = w.document()->project();
+    QCOMPARE(static_cast<int>(p.keyframes.size()), 3);
+    QCOMPARE(p.keyframes[2].frame - p.keyframes[1].frame, p.keyframes[1].frame - p.keyframes[0].frame);
+    QVERIFY(p.keyframes[1].figure.joints_px.empty());
+    QCOMPARE(p.keyframes[1].image, p.keyframes[0].image);
+    const QString note = QString::fromStdString(p.keyframes[1].note);
+    QVERIFY2(note.startsWith("Not read from sheet.jpg: figure 2 of 3 (x "), qPrintable(note));
+    QVERIFY2(note.contains("2 pieces of ink"), qPrintable(note));
+    const ShotResult& e = w.document()->evaluation();
+    QVERIFY(e.keyframes[0].posed && e.keyframes[2].posed);
+    QCOMPARE(e.keyframes[1].problem, p.keyframes[1].note);
+    QVERIFY(p.keyframes[0].note.empty() && p.keyframes[2].note.empty());
+    w.resize(1280, 800);
+    w.show();
+    w.document()->SetCurrent(1);
+    QDir().mkpath(APP_TEST_ARTEFACT_DIR);
+    QVERIFY(w.grab().save(APP_TEST_ARTEFACT_DIR "/refused_figure.png"));
+    const QString saved = dir.filePath("sheet.keysketch");
+    QVERIFY(w.document()->Save(saved).ok());
+    MainWindow reopened(KEYSKETCH_TEMPLATE_DIR);
+    reopened.SetBatch(true);
+    QVERIFY(reopened.OpenProject(saved));
+    QCOMPARE(reopened.document()->project().keyframes[1].note, p.keyframes[1].note);
+    QCOMPARE(reopened.document()->evaluation().keyframes[1].problem, p.keyframes[1].note);
+  }
+
   // Strokes drawn with the mouse make a figure that is labeled as the 3D pose it was projected from, and posed
   // as the core library poses that drawing.
   void drawingAFigureGivesALabeledPose() {

@@ -48,7 +48,8 @@ bool ReadImagePage(JsonReader& r, const json& page, const std::string& place, Pr
 bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const Skeleton& skeleton,
                   ProjectKeyframe* out) {
   if (!r.Object(k, place) ||
-      !r.OnlyKnown(k, place, {"frame", "joints", "bones", "strokes", "image", "image_page", "labels", "pins"})) {
+      !r.OnlyKnown(k, place,
+                   {"frame", "joints", "bones", "strokes", "image", "image_page", "note", "labels", "pins"})) {
     return false;
   }
   long long frame = 0;
@@ -117,6 +118,13 @@ bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const 
   }
   if (const json* page = r.Member(k, place, "image_page", false)) {
     if (!ReadImagePage(r, *page, place + "/image_page", out)) return false;
+  }
+  if (const json* note = r.Member(k, place, "note", false)) {
+    if (!r.String(*note, place + "/note", &out->note)) return false;
+    if (out->note.size() > kMaxMessageChars) {
+      return r.Fail(place + "/note",
+                    "a note is at most " + Str(static_cast<long long>(kMaxMessageChars)) + " characters");
+    }
   }
   if (const json* labels = r.Member(k, place, "labels", false)) {
     if (!r.Array(*labels, place + "/labels")) return false;
@@ -274,6 +282,7 @@ Status ValidateProject(const Project& project, const Skeleton& skeleton, const s
       if (a < 0 || a >= n || b < 0 || b >= n || a == b) return Error{place + "/bones: a bone's joints are wrong"};
     }
     if (k.bone_strokes.size() != k.figure.bones.size()) return Error{place + "/strokes: not one per bone"};
+    if (k.note.size() > kMaxMessageChars) return Error{place + "/note: longer than a message may be"};
     if (k.labeling && static_cast<int>(k.labeling->size()) != skeleton.joint_count()) {
       return Error{place + "/labels: not one per template joint"};
     }
@@ -327,6 +336,7 @@ std::string ProjectToJson(const Project& project, const Skeleton& skeleton) {
       text += ",\n   \"image_page\": " +
               json{{"corners", corners}, {"size", {k.image_page_size.x(), k.image_page_size.y()}}}.dump();
     }
+    if (!k.note.empty()) text += ",\n   \"note\": " + json(k.note).dump();
     if (k.labeling) {
       json labels = json::array();
       for (int joint : *k.labeling) labels.push_back(skeleton.joint_names[joint]);

@@ -109,6 +109,7 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
   }
   const internal::JointRegions regions = internal::FindJointsByDistance(group.ink, options.joint_count);
   for (const cv::Point2d& c : regions.centres_px) fig->joints.push_back(c + cv::Point2d(group.box.tl()));
+  fig->dotted = 2 * regions.count >= options.joint_count && regions.elongation <= kMaxDotElongation;
   // Checked first: without dots, every other message would be a consequence of it.
   if (regions.count >= 2 && regions.elongation > kMaxDotElongation) {
     return place +
@@ -166,11 +167,13 @@ Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& 
   // Each figure is read or refused on its own: one bad figure on a sheet does not lose the good ones. The page
   // fails only when none reads, with the first figure's reason (a figure inside the page before edge ink).
   std::string first_failure;
+  std::vector<std::string> reasons;  // per group read: why it is not a figure, or empty
   for (size_t g = 0; g < groups.size() && error.empty(); ++g) {
     const std::string place = name + ": " + Place(groups[g].box, static_cast<int>(g), static_cast<int>(groups.size()));
     Found fig;
     Figure figure;
     const std::string why = ReadGroup(groups[g], page.size(), place, options, &fig, &figure);
+    reasons.push_back(why);
     if (why.empty()) {
       figures.push_back(std::move(figure));
     } else if (groups[g].touches_edge) {
@@ -198,6 +201,18 @@ Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& 
   }
   if (options.warnings) options.warnings->insert(options.warnings->end(), warnings.begin(), warnings.end());
   if (!error.empty()) return Error{error};
+  // Figures lost: each one refused inside the page, and each at its edge drawn with dots or as wide and tall as a
+  // figure (cut off by it). Other ink at the edge (a sliver of the table round a photographed page) is no figure.
+  if (options.page_info) {
+    const int figure_side = std::max(page.cols, page.rows) / 20;  // 175 px at A4 300 dpi
+    for (size_t g = 0; g < found.size(); ++g) {
+      const cv::Rect& box = groups[g].box;
+      const bool figure_sized = std::min(box.width, box.height) >= figure_side;
+      if (found[g].ok || !(!groups[g].touches_edge || found[g].dotted || figure_sized)) continue;
+      options.page_info->refused.push_back(
+          {static_cast<int>(g), box.x, box.y, box.width, box.height, reasons[g].substr(name.size() + 2)});
+    }
+  }
   return figures;
 }
 
@@ -288,7 +303,7 @@ Result<std::vector<Figure>> ScanBytes(const std::string& bytes, const std::strin
     if (options.rectify) quad = internal::FindPage(page);
     if (quad) page = internal::RectifyPage(page, *quad);
     if (options.page_info) {
-      *options.page_info = {page.cols, page.rows, quad.has_value(), {}};
+      *options.page_info = {page.cols, page.rows, quad.has_value(), {}, {}};
       for (int k = 0; quad && k < 4; ++k) {
         options.page_info->corners_px[k][0] = quad->corners[k].x;
         options.page_info->corners_px[k][1] = quad->corners[k].y;

@@ -125,6 +125,7 @@ struct FoundFigure {
   std::vector<std::pair<int, int>> bones;
   std::vector<Bridge> bridges;  // page pixels: gaps closed in its ink (drawn in orange)
   bool ok = false;              // read as a figure; else drawn in red
+  bool dotted = false;          // ink with round dots at least half of the template's joints: a figure as drawn
 };
 
 // The debug picture as PNG bytes: the page greyed, lightened and reduced to at most 1600 px a side, the ink that

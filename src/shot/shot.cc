@@ -27,7 +27,7 @@ Change Compare(const io::Project& a, const io::Project& b) {
   }
   for (size_t k = 0; k < a.keyframes.size(); ++k) {
     const io::ProjectKeyframe &x = a.keyframes[k], &y = b.keyframes[k];
-    if (x.frame != y.frame || x.figure != y.figure || x.labeling != y.labeling) {
+    if (x.frame != y.frame || x.figure != y.figure || x.labeling != y.labeling || x.note != y.note) {
       return change;
     }
     if (x.pins != y.pins && change.first_pins < 0) change.first_pins = static_cast<int>(k);
@@ -88,6 +88,11 @@ void Shot::Evaluate(const io::Project& project) {
     const io::ProjectKeyframe& drawn = project.keyframes[k];
     KeyframeResult& result = result_.keyframes[k];
     const std::string name = "keyframe " + std::to_string(k + 1);
+    // A figure the scan could not read keeps its place, and the reason, until it is drawn.
+    if (drawn.figure.joints_px.empty() && !drawn.note.empty()) {
+      result.problem = drawn.note;
+      continue;
+    }
     // A drawing whose tree is not the template's says where they differ (the canvas marks the places).
     result.differences = CompareWithTemplate(skeleton_, drawn.figure);
     if (!result.differences.empty()) {

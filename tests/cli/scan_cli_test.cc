@@ -235,13 +235,24 @@ TEST(ScanCli, ASheetWithAnUnreadableFigureKeepsTheOthers) {
   if (!fs::exists(image)) GTEST_SKIP() << image << " is absent: the shared pages are not here (../shared/data)";
   testing::TempDir dir;
   const Output o = Keysketch(dir, "scan -t human " + Quoted(image) + " -o fig.json");
-  ASSERT_EQ(o.exit_code, 0) << o.err;
+  ASSERT_EQ(o.exit_code, 3) << "some figures read, some refused: " << o.err;
   EXPECT_THAT(o.err, HasSubstr("keysketch: warning: "));
   EXPECT_THAT(o.err, HasSubstr("; it is not read"));
   EXPECT_THAT(o.out, HasSubstr("pencil-sheet.png#1: 15 joints, 14 bones -> fig-1.json"));
   EXPECT_THAT(o.out, HasSubstr("pencil-sheet.png#2: 15 joints, 14 bones -> fig-2.json"));
   EXPECT_THAT(o.err, HasSubstr("figure 3 of 4 (x "));
   EXPECT_THAT(o.err, HasSubstr("figure 4 of 4 (x "));
+  // --strict refuses the page whole, and writes nothing.
+  testing::TempDir strict_dir;
+  const Output strict = Keysketch(strict_dir, "scan -t human --strict " + Quoted(image) + " -o fig.json");
+  EXPECT_EQ(strict.exit_code, 2);
+  EXPECT_THAT(strict.err, HasSubstr("pencil-sheet.png: 2 of 4 figures could not be read"));
+  EXPECT_FALSE(fs::exists(strict_dir.path() / "fig-1.json"));
+  // reconstruct takes each figure for a keyframe: one missing would shift every key after it.
+  const Output keys = Keysketch(strict_dir, "reconstruct -t human " + Quoted(image) + " -o poses.json");
+  EXPECT_EQ(keys.exit_code, 2);
+  EXPECT_THAT(keys.err, HasSubstr("2 of 4 figures could not be read"));
+  EXPECT_FALSE(fs::exists(strict_dir.path() / "poses.json"));
 }
 
 TEST(ScanCli, ReadsAnExamplePageToItsTruth) {

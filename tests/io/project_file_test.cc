@@ -40,6 +40,7 @@ Project Sample() {
   full.pins[2] = Pin::kToward;
   full.pins[7] = Pin::kAway;
   full.image = "scans/page 1.jpg";
+  full.note = "Not read from page 1.jpg: figure 2 of 3 (x 1521–1982, y 573–1906 px): the figure is in 2 pieces";
   full.image_corners = {{12.5, 30}, {2400.25, 41}, {2390, 3300.5}, {20, 3310}};  // a photo taken at an angle
   full.image_page_size = {2480, 3508};
   ProjectKeyframe half;  // being drawn: three joints, one bone
@@ -75,6 +76,7 @@ TEST(ProjectFile, RoundTripKeepsEverything) {
     EXPECT_EQ(a.image, b.image);
     EXPECT_EQ(a.image_corners, b.image_corners);
     EXPECT_EQ(a.image_page_size, b.image_page_size);
+    EXPECT_EQ(a.note, b.note);
     EXPECT_EQ(a.labeling, b.labeling);
     EXPECT_EQ(a.pins, b.pins);
   }
@@ -141,6 +143,11 @@ TEST(ProjectFile, RefusesBadProjects) {
   EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [], "bones": [], "image": "a.jpg",
                                         "image_page": {"corners": [[0, 0], [1, 0], [1, 1], [0, 1]], "size": [0, 10]}}])")),
               StartsWith("p.keysketch: /keyframes/0/image_page/size: a page's width and height are from 1 to"));
+  EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [], "bones": [], "note": 3}])")),
+              StartsWith("p.keysketch: /keyframes/0/note: "));
+  EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [], "bones": [], "note": ")" + std::string(1001, 'x') +
+                                    R"("}])")),
+              StartsWith("p.keysketch: /keyframes/0/note: a note is at most 1000 characters"));
 }
 
 TEST(ProjectFile, RefusesTooManyKeyframes) {

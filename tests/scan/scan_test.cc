@@ -454,6 +454,8 @@ TEST(Scan, ASheetKeepsItsGoodFiguresWhenOneIsRefused) {
   std::vector<std::string> warnings;
   scan::ScanOptions options = HumanOptions(human);
   options.warnings = &warnings;
+  scan::ScanPageInfo info;
+  options.page_info = &info;
   auto found = scan::ScanImageBytes(page.encoded, "sheet.jpg", options);
   ASSERT_TRUE(found) << found.error();
   ASSERT_EQ(found->size(), 2u);
@@ -462,6 +464,9 @@ TEST(Scan, ASheetKeepsItsGoodFiguresWhenOneIsRefused) {
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_THAT(warnings[0], ::testing::StartsWith("sheet.jpg: figure 2 of 3 (x "));
   EXPECT_THAT(warnings[0], HasSubstr("in 2 pieces of ink"));
+  ASSERT_EQ(info.refused.size(), 1u);
+  EXPECT_EQ(info.refused[0].position, 1);
+  EXPECT_EQ("sheet.jpg: " + info.refused[0].reason + "; it is not read", warnings[0]);
   EXPECT_THAT(warnings[0], ::testing::EndsWith("; it is not read"));
 }
 
@@ -537,9 +542,15 @@ TEST(Scan, FigureCutOffByThePageEdgeIsReported) {
   std::vector<std::string> warnings;
   scan::ScanOptions options = HumanOptions(human);
   options.warnings = &warnings;
+  scan::ScanPageInfo info;
+  options.page_info = &info;
   auto found = scan::ScanImageBytes(page.encoded, "cut.jpg", options);
   ASSERT_TRUE(found) << found.error();
   ASSERT_EQ(found->size(), 1u);
+  ASSERT_EQ(info.refused.size(), 1u) << "a figure cut off by the edge is a figure lost";
+  EXPECT_EQ(info.refused[0].position, 1);
+  EXPECT_EQ(info.refused[0].x + info.refused[0].width, 2480);
+  EXPECT_EQ("cut.jpg: " + info.refused[0].reason + "; it touches the page's edge and is not read", warnings[0]);
   EXPECT_TRUE(Compare(human, (*found)[0], page.truth[0]).labeling);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_THAT(warnings[0], ::testing::StartsWith("cut.jpg: figure 2 of 2 (x "));

@@ -31,6 +31,9 @@ struct ProjectKeyframe {
   // bottom-left, photo pixels) and the size of the flattened page the joints are in; else empty.
   std::vector<Eigen::Vector2d> image_corners;
   Eigen::Vector2d image_page_size = Eigen::Vector2d::Zero();
+  // Why the scan could not read this keyframe's figure from its image, in a person's words (the keyframe keeps its
+  // place, the image to trace over); empty otherwise. Shown while the keyframe has no drawing.
+  std::string note;
   std::optional<Labeling> labeling;  // the user's labeling (figure joint → template joint), or automatic
   BonePins pins;                     // empty, or one per template bone
 };

@@ -16,11 +16,23 @@
 
 namespace keysketch::scan {
 
+// A figure on a page that could not be read, while others on it were.
+struct RefusedFigure {
+  int position = 0;                         // its place among all the page's figures in reading order, from 0
+  int x = 0, y = 0, width = 0, height = 0;  // its box, page pixels (the rectified page's when rectified)
+  std::string reason;  // in a person's words, without the page's name: "figure 3 of 4 (x ...): ..."
+};
+
 // The page as read: its size, and when it was a photo taken at an angle, the page's corners in the photo.
 struct ScanPageInfo {
   int width_px = 0, height_px = 0;  // the page the joints are in: the rectified page when rectified
   bool rectified = false;
   double corners_px[4][2] = {};  // when rectified: top-left, top-right, bottom-right, bottom-left, photo pixels
+  // The figures not read (each also a warning) when the page's other figures were: each refused inside the page,
+  // and each at its edge (cut off by it) drawn with dots for at least half the joints or at least 5% of the page's
+  // longer side across both ways. Other ink at the edge (a border, a sliver of the table round a photographed
+  // page) is only a warning.
+  std::vector<RefusedFigure> refused;
 };
 
 // Pages with a side shorter than this are refused: none can hold a figure, and OpenCV's reductions fail on them.
