@@ -1,5 +1,6 @@
 // keysketch reconstruct FIGURE.json...: a sequence of keyframes, each labeled and ranked with coherence to the one
-// before, honouring the user's choices.
+// before, honouring the user's choices. keysketch reconstruct PROJECT.keysketch: a project, posed as the app poses
+// it.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -11,11 +12,15 @@
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/choices_file.h"
 #include "keysketch/io/figure_file.h"
+#include "keysketch/io/file_name.h"
 #include "keysketch/io/json_file.h"
 #include "keysketch/io/limits.h"
 #include "keysketch/io/poses_file.h"
 #include "keysketch/io/poses_reader.h"  // export reads the poses back
+#include "keysketch/io/project_file.h"
+#include "keysketch/io/template_file.h"
 #include "keysketch/scan/scan.h"
+#include "keysketch/shot/shot.h"
 #include "keysketch/solve/keyframe_optimizer.h"
 #include "optimization_report.h"
 #include "report.h"
@@ -37,7 +42,53 @@ struct ReconstructOptions {
   bool force = false;
   OptimizerOptions optimizer;
   PageOptions page;  // for page images among the inputs
+  // The options a project fixes itself, each with whether it was given (set when the command runs).
+  std::vector<std::pair<bool, std::string>> given;
 };
+
+// Prints the keyframes and the optimization's summary, and writes the poses (or, for -o anim.glb, the animation
+// of the poses as the poses file holds them).
+int WriteReconstruction(const ReconstructOptions& o, const Skeleton& skeleton, const std::vector<Keyframe>& keys,
+                        const std::vector<std::string>& names, nlohmann::json poses,
+                        const OptimizationResult* optimized, const ProblemSize* size) {
+  // A number that overflowed on the way is refused here, not written as null for `export` to refuse later.
+  if (Status finite = io::CheckFiniteNumbers(poses, o.output.empty() || o.output == "-" ? "the poses" : o.output);
+      !finite) {
+    return Fail(finite.error());
+  }
+  const std::string json = poses.dump(1) + "\n";
+  if (o.output == "-") {
+    if (optimized && (!optimized->converged || o.verbose)) PrintOptimization(std::cerr, *optimized, *size, o.verbose);
+    std::cout << json;
+    return 0;
+  }
+  if (!o.quiet) {
+    // The joints written: the optimized ones when the solve converged, else the chosen poses'.
+    const bool show_optimized = optimized && optimized->converged;
+    for (size_t k = 0; k < keys.size(); ++k) {
+      PrintKeyframe(std::cout, skeleton, keys[k], names[k], o.flips, show_optimized ? &optimized->joints[k] : nullptr);
+    }
+  }
+  if (optimized && !optimized->converged) {
+    PrintOptimization(std::cerr, *optimized, *size, o.verbose);
+  } else if (optimized && !o.quiet) {
+    PrintOptimization(std::cout, *optimized, *size, o.verbose);
+  }
+  if (o.output.empty()) return 0;
+  if (IsAnimation(FormatOf(o.output))) {
+    // The joints as the poses file has them, so -o anim.glb exports what -o poses.json and then
+    // `keysketch export poses.json` would. Any other name gets the poses file, as it always did.
+    Result<std::vector<std::vector<Eigen::Vector3d>>> joints = io::ParsePosesJoints(json, o.output, skeleton);
+    if (!joints) return Fail(joints.error());
+    Result<io::Animation> written = WriteAnimationFile(o.output, skeleton, *joints, o.animation);
+    if (!written) return Fail(written.error());
+    if (!o.quiet) std::cout << DescribeAnimation(*written, o.output, o.animation) << "\n";
+    return 0;
+  }
+  if (Status written = io::WriteFileAtomically(o.output, json); !written) return Fail(written.error());
+  if (!o.quiet) std::cout << "wrote " << keys.size() << " keyframes to " << o.output << "\n";
+  return 0;
+}
 
 int RunReconstruct(const ReconstructOptions& o) {
   if (!o.animation.rig.empty() && !IsAnimation(FormatOf(o.output))) {
@@ -112,45 +163,49 @@ int RunReconstruct(const ReconstructOptions& o) {
     size = optimizer->size();
     AddOptimization(&poses, *skeleton, *optimized, o.optimizer);
   }
-  // A number that overflowed on the way is refused here, not written as null for `export` to refuse later.
-  if (Status finite = io::CheckFiniteNumbers(poses, o.output.empty() || o.output == "-" ? "the poses" : o.output);
-      !finite) {
-    return Fail(finite.error());
+  return WriteReconstruction(o, *skeleton, *keys, names, std::move(poses), optimized ? &*optimized : nullptr,
+                             size ? &*size : nullptr);
+}
+
+// keysketch reconstruct PROJECT.keysketch: the project as the app poses it (the same shot), printed and written as
+// a poses file. The project holds its own template, choices and settings.
+int RunReconstructProject(const ReconstructOptions& o) {
+  const std::string& path = o.figures.front();
+  for (const auto& [given, option] : o.given) {
+    if (given) return Fail(option + ": " + path + " holds its own; open it in the app to change it");
   }
-  const std::string json = poses.dump(1) + "\n";
-  if (o.output == "-") {
-    if (optimized && (!optimized->converged || o.verbose)) PrintOptimization(std::cerr, *optimized, *size, o.verbose);
-    std::cout << json;
-    return 0;
+  if (IsAnimation(FormatOf(o.output))) {
+    return Fail(o.output + ": reconstruct writes a project's poses file; `keysketch export " + path + " -o " +
+                o.output + "` writes its animation, at its own frames");
   }
-  if (!o.quiet) {
-    // The joints written: the optimized ones when the solve converged, else the chosen poses'.
-    const bool show_optimized = optimized && optimized->converged;
-    for (size_t k = 0; k < keys->size(); ++k) {
-      PrintKeyframe(std::cout, *skeleton, (*keys)[k], names[k], o.flips,
-                    show_optimized ? &optimized->joints[k] : nullptr);
-    }
+  Result<io::Project> project = io::ReadProject(path, TemplateDir());
+  if (!project) return Fail(project.error());
+  const std::vector<std::string> inputs = {path, io::TemplateFilePath(project->template_name, TemplateDir())};
+  if (Status output = CheckOutput(o.output, inputs, o.force); !output) return Fail(output.error());
+  Result<std::unique_ptr<Shot>> shot = Shot::Create(project->template_name, TemplateDir());
+  if (!shot) return Fail(shot.error());
+  const Skeleton& skeleton = (*shot)->skeleton();
+  const ShotResult& result = (*shot)->Update(*project);
+  std::vector<Keyframe> keys;
+  std::vector<std::string> names;
+  for (size_t k = 0; k < result.keyframes.size(); ++k) {
+    const std::string name = path + "#" + std::to_string(k + 1);
+    if (!result.keyframes[k].posed) return Fail(name + ": " + result.keyframes[k].problem);
+    keys.push_back(result.keyframes[k].keyframe);
+    names.push_back(name);
   }
-  if (optimized && !optimized->converged) {
-    PrintOptimization(std::cerr, *optimized, *size, o.verbose);
-  } else if (optimized && !o.quiet) {
-    PrintOptimization(std::cout, *optimized, *size, o.verbose);
-  }
-  if (!o.output.empty()) {
-    if (IsAnimation(FormatOf(o.output))) {
-      // The joints as the poses file has them, so -o anim.glb exports what -o poses.json and then
-      // `keysketch export poses.json` would. Any other name gets the poses file, as it always did.
-      Result<std::vector<std::vector<Eigen::Vector3d>>> joints = io::ParsePosesJoints(json, o.output, *skeleton);
-      if (!joints) return Fail(joints.error());
-      Result<io::Animation> written = WriteAnimationFile(o.output, *skeleton, *joints, o.animation);
-      if (!written) return Fail(written.error());
-      if (!o.quiet) std::cout << DescribeAnimation(*written, o.output, o.animation) << "\n";
-      return 0;
-    }
-    if (Status written = io::WriteFileAtomically(o.output, json); !written) return Fail(written.error());
-    if (!o.quiet) std::cout << "wrote " << keys->size() << " keyframes to " << o.output << "\n";
-  }
-  return 0;
+  if (keys.empty()) return Fail(path + ": the project has no keyframes");
+  nlohmann::json poses = io::PosesToJson(skeleton, keys, names);
+  OptimizerOptions options;
+  options.squashiness = project->squashiness;
+  if (result.optimization) AddOptimization(&poses, skeleton, *result.optimization, options);
+  return WriteReconstruction(o, skeleton, keys, names, std::move(poses),
+                             result.optimization ? &*result.optimization : nullptr, &result.optimization_size);
+}
+
+int Run(const ReconstructOptions& o) {
+  if (o.figures.size() == 1 && io::LowerExtension(o.figures[0]) == ".keysketch") return RunReconstructProject(o);
+  return RunReconstruct(o);
 }
 
 }  // namespace
@@ -165,7 +220,8 @@ Action RegisterReconstruct(CLI::App* app) {
   command
       ->add_option("figures", options->figures,
                    "Figure files (docs/figures.md) or page images (.png .jpg .tif .bmp: each figure on the page "
-                   "in reading order, docs/scanning.md), in keyframe order")
+                   "in reading order, docs/scanning.md), in keyframe order; or one project (.keysketch), posed as "
+                   "the app poses it, with its own template, choices and settings")
       ->required();
   AddCommonOptions(command, &options->common);
   command->add_option("--choices", options->choices, "Choices file: labelings and pinned bones (docs/choices.md)");
@@ -200,7 +256,13 @@ Action RegisterReconstruct(CLI::App* app) {
   command->add_flag("-v,--verbose", options->verbose,
                     "Print each optimization term's cost before and after, the solver's summary line and its own log "
                     "lines");
-  return [options] { return RunReconstruct(*options); };
+  return [options, command] {
+    options->given.clear();
+    for (const char* name : {"--template", "--choices", "--lengths", "--scale", "--squash", "--no-optimize"}) {
+      options->given.emplace_back(command->count(name) > 0, name);
+    }
+    return Run(*options);
+  };
 }
 
 }  // namespace keysketch::cli

@@ -189,6 +189,7 @@ void Shot::Rerank(const io::Project& project, int first) {
 void Shot::Optimize(const io::Project& project) {
   result_.optimizer_message.clear();
   result_.optimizer_seconds = 0;
+  result_.optimization.reset();
   for (KeyframeResult& k : result_.keyframes) k.optimized = k.chosen;
   if (!project.optimize) return;
   std::vector<Keyframe> posed;
@@ -208,6 +209,8 @@ void Shot::Optimize(const io::Project& project) {
   }
   OptimizationResult solved = optimizer->Solve(project.squashiness);
   result_.optimizer_seconds = solved.seconds;
+  result_.optimization = solved;
+  result_.optimization_size = optimizer->size();
   if (!solved.converged) {
     result_.optimizer_message = "optimization: " + solved.message + "; showing the unoptimized poses";
     return;

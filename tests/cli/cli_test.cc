@@ -133,6 +133,40 @@ std::string StickText(double lean_px = 0) {
                     {{1, 0}, {2, 1}, {1, 3}, {3, 4}, {1, 5}, {5, 6}, {2, 7}, {7, 8}, {2, 9}, {9, 10}});
 }
 
+// A project saved by the app, given to reconstruct, is posed by the shot the app uses; the example project holds
+// the example figures with longest drawn lengths, so its poses file is the figures' own, but for the names: two
+// pipelines, one answer. What the project fixes itself is refused as an option.
+TEST(CliTest, AProjectReconstructsAsItsFiguresDo) {
+  testing::TempDir dir;
+  const std::string examples = std::string(KEYSKETCH_SOURCE_DIR) + "/examples/";
+  std::string figures;
+  for (int k = 1; k <= 8; ++k) figures += " " + Quoted(examples + "jumping-jacks/0" + std::to_string(k) + ".json");
+  const Output from_figures = Keysketch(dir, "reconstruct" + figures + " --lengths longest -q -o figures.json");
+  ASSERT_EQ(from_figures.exit_code, 0) << from_figures.err;
+  const Output from_project =
+      Keysketch(dir, "reconstruct " + Quoted(examples + "jumping-jacks.keysketch") + " -o project.json");
+  ASSERT_EQ(from_project.exit_code, 0) << from_project.err;
+  EXPECT_THAT(from_project.out, HasSubstr("jumping-jacks.keysketch#8"));
+  json a = json::parse(ReadText((dir.path() / "figures.json").string()));
+  json b = json::parse(ReadText((dir.path() / "project.json").string()));
+  ASSERT_EQ(a["keyframes"].size(), 8u);
+  ASSERT_EQ(b["keyframes"].size(), 8u);
+  for (size_t k = 0; k < 8; ++k) {
+    EXPECT_THAT(b["keyframes"][k]["figure"].get<std::string>(), ::testing::EndsWith("#" + std::to_string(k + 1)));
+    a["keyframes"][k].erase("figure");
+    b["keyframes"][k].erase("figure");
+  }
+  EXPECT_EQ(a, b);
+  const Output squash = Keysketch(dir, "reconstruct " + Quoted(examples + "jumping-jacks.keysketch") + " --squash 1");
+  EXPECT_EQ(squash.exit_code, 2);
+  EXPECT_THAT(squash.err, HasSubstr("--squash: "));
+  EXPECT_THAT(squash.err, HasSubstr("holds its own"));
+  const Output glb = Keysketch(dir, "reconstruct " + Quoted(examples + "jumping-jacks.keysketch") + " -o a.glb");
+  EXPECT_EQ(glb.exit_code, 2);
+  EXPECT_THAT(glb.err, HasSubstr("`keysketch export "));
+  EXPECT_FALSE(fs::exists(dir.path() / "a.glb"));
+}
+
 TEST(CliTest, AStickFigureIsPosedOnTheStickTemplateItFits) {
   testing::TempDir dir;
   dir.Write("stick.json", StickText());

@@ -37,6 +37,10 @@ struct ShotResult {
   std::vector<KeyframeResult> keyframes;  // one per project keyframe
   std::string optimizer_message;          // why the optimization failed or did not converge; empty when fine
   double optimizer_seconds = 0;
+  // The solve, when the project optimizes and a keyframe is posed: its costs, its joints (posed keyframes only,
+  // in order) and the problem's size, for reports.
+  std::optional<OptimizationResult> optimization;
+  ProblemSize optimization_size;
   // Through the posed keyframes, in their units and place (none when no keyframe is posed): a sample at a key's
   // frame is that key's optimized pose.
   std::optional<io::Animation> animation;
