@@ -2,11 +2,12 @@
 // out before figures are found (docs/scanning.md, step 2).
 //
 // A printed line is straight, thin, runs across most of the page and into its edge; a drawn figure has no such line
-// (its longest bone is a fraction of the page, a hand never draws it dead straight, and it ends inside the page). Each family of lines is found by
-// projection: for angles within ±6° of the page's axes, the ink's histogram across the lines, the angle whose
-// histogram is sharpest (sum of squares) being the ruling's, found coarse to fine. Each peak long enough is then followed along the
-// page, column by column, and only the runs of ink as thin and as light as the line itself are removed, so a
-// stroke crossing it (whose run across the line is longer) or drawn along it (darker than print) is kept.
+// (its longest bone is a fraction of the page, a hand never draws it dead straight, and it ends inside the page).
+// Each family of lines is found by projection: for angles within ±6° of the page's axes, the ink's histogram
+// across the lines, the angle whose histogram is sharpest (sum of squares) being the ruling's, found coarse to
+// fine. Each peak long enough is then followed along the page, column by column, and only the runs of ink as thin
+// and as light as the line itself are removed, so a stroke crossing it (whose run across the line is longer) or
+// drawn along it (darker than print) is kept.
 #include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
@@ -47,8 +48,8 @@ double Sharpness(const std::vector<cv::Point>& points, double tan, int offset, s
 }
 
 // The tilt (its tangent, y = y0 + x·tan) whose across-line histogram is sharpest, and that histogram (bin
-// y0 + offset): every whole degree first, then tenths around the best (a family of lines stands out within
-// half a degree of its tilt, so the coarse pass does not miss it).
+// y0 + offset): every half degree first, then tenths around the best (a family of lines stands out within a
+// quarter of a degree of its tilt, so the coarse pass does not miss it).
 double SharpestTilt(const std::vector<cv::Point>& points, int width, int height, std::vector<int>* histogram,
                     int* offset) {
   *offset = static_cast<int>(std::ceil(width * std::tan(kMaxTiltDeg * M_PI / 180))) + 2;
@@ -88,12 +89,12 @@ struct Page {
   }
 };
 
+// The line's ink is looked for within 3 px of the straight line: print is straight, and that takes a scan's slight
+// bow.
 std::vector<Run> FollowLine(const Page& page, double y_start, double tilt) {
   std::vector<Run> runs;
-  double drift = 0;  // the line as found, against the straight prediction (a scan's slight bow)
   for (int x = 0; x < page.cols(); ++x) {
-    const double predicted = y_start + x * tilt + drift;
-    const int centre = static_cast<int>(std::lround(predicted));
+    const int centre = static_cast<int>(std::lround(y_start + x * tilt));
     int found = -1;
     for (int d = 0; d <= 3 && found < 0; ++d) {
       for (int y : {centre - d, centre + d}) {

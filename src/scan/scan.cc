@@ -208,7 +208,8 @@ Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& 
     for (size_t g = 0; g < found.size(); ++g) {
       const cv::Rect& box = groups[g].box;
       const bool figure_sized = std::min(box.width, box.height) >= figure_side;
-      if (found[g].ok || !(!groups[g].touches_edge || found[g].dotted || figure_sized)) continue;
+      const bool lost = !found[g].ok && (!groups[g].touches_edge || found[g].dotted || figure_sized);
+      if (!lost) continue;
       options.page_info->refused.push_back(
           {static_cast<int>(g), box.x, box.y, box.width, box.height, reasons[g].substr(name.size() + 2)});
     }
