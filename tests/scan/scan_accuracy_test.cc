@@ -119,6 +119,26 @@ TEST(ScanAccuracy, TwoHundredPenDrawingsAtA4_300dpi) {
   EXPECT_LE(t.sum_error_px / t.joints, 1.5);
 }
 
+// Issue 15, item 2: the same kind of pages on ruled and squared notebook paper, the lines under the figures and
+// into every edge, turned with the sheet.
+TEST(ScanAccuracy, NotebookPaper) {
+  const Skeleton human = LoadBundled("human");
+  std::string source;
+  const std::vector<Figure> figures = VariedFigures(human, 40, 1300, 1.25 * 17, 13, &source);
+  ASSERT_EQ(figures.size(), 40u);
+  Tally t;
+  for (const PagePaper paper : {PagePaper::kRuled, PagePaper::kSquared}) {
+    PageStyle style;
+    style.paper = paper;
+    const std::vector<Figure> half(figures.begin() + (paper == PagePaper::kRuled ? 0 : 20),
+                                   figures.begin() + (paper == PagePaper::kRuled ? 20 : 40));
+    t.Add(RunParallel(human, half, style, 10));
+  }
+  Report("A4 300 dpi on ruled and squared paper, " + source, t);
+  EXPECT_GE(t.labeling, 38);  // ≥ 95%
+  EXPECT_LE(t.sum_error_px / std::max(1, t.joints), 1.5);
+}
+
 TEST(ScanAccuracy, PhonePhotoSize) {
   const Skeleton human = LoadBundled("human");
   PageStyle style;

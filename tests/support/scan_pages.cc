@@ -172,6 +172,24 @@ DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, s
       }
     }
   };
+  if (style.paper != PagePaper::kPlain) {  // printed under everything drawn, turned with the sheet
+    const double mm = size.width / 210.0;  // the sheet is A4 wide
+    const double spacing = style.paper == PagePaper::kRuled ? (7 + u(random)) * mm : 5 * mm;
+    const int thick = 2 + static_cast<int>(2 * u(random));
+    cv::Mat lines = cv::Mat::zeros(size, CV_8U), margin = cv::Mat::zeros(size, CV_8U);
+    const double reach = std::hypot(size.width, size.height);
+    auto line = [&](cv::Mat* on, Eigen::Vector2d a, Eigen::Vector2d b) {
+      a = centre + turn * (a - centre), b = centre + turn * (b - centre);
+      cv::line(*on, Fixed(a), Fixed(b), 255, thick, cv::LINE_AA, 4);
+    };
+    for (double y = -reach; y < reach; y += spacing) line(&lines, {-reach, y}, {reach, y});
+    for (double x = -reach; style.paper == PagePaper::kSquared && x < reach; x += spacing) {
+      line(&lines, {x, -reach}, {x, reach});
+    }
+    if (style.paper == PagePaper::kRuled) line(&margin, {25 * mm, -reach}, {25 * mm, reach});
+    lay(lines, {225, 190, 150}, 0.55 + 0.25 * u(random));
+    lay(margin, {120, 120, 235}, 0.7);
+  }
   if (style.sketch_underneath) {  // loose pencil strokes near the figure, as the drawing the artist inked over
     cv::Mat sketch = cv::Mat::zeros(size, CV_8U);
     for (const Figure& f : page.truth) {

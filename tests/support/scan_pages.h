@@ -16,6 +16,9 @@
 namespace keysketch::testing {
 
 enum class PageInk { kPencil, kBallpoint, kRed };
+// Printed notebook paper under the drawing: light-blue lines 7-8 mm apart (ruled, with a red margin line) or a 5 mm
+// grid (squared), across the whole sheet and turned with it.
+enum class PagePaper { kPlain, kRuled, kSquared };
 
 struct PageStyle {
   int width_px = 2480;  // A4 at 300 dpi; a phone photo is 3024 × 4032
@@ -23,6 +26,7 @@ struct PageStyle {
   double dot_radius_px = 17;  // mean joint dot radius; each dot varies ±25%
   double line_width_px = 5;   // mean line width; varies ±30% along a line
   PageInk ink = PageInk::kBallpoint;
+  PagePaper paper = PagePaper::kPlain;
   bool effects = true;             // paper texture, light, shadow, rotation, blur, wobble; false: clean drawing
   bool sketch_underneath = false;  // a pencil sketch under the figure (for coloured ink)
   bool jpeg = true;                // encode as JPEG (quality 70–92), else PNG
