@@ -42,8 +42,11 @@ int RunExportProject(const ExportCommandOptions& o) {
   if (!o.template_name.empty()) return Fail("--template: " + o.input + " names its own template");
   Result<io::Project> project = io::ReadProject(o.input, TemplateDir());
   if (!project) return Fail(project.error());
+  // --rig puts it on another character; --map maps this one (the project's, or --rig's) by that file.
   const std::string character = o.animation.rig.empty() ? BesideProject(project->character, o.input) : o.animation.rig;
-  const std::string map = o.animation.rig.empty() ? BesideProject(project->character_map, o.input) : o.animation.map;
+  std::string map = o.animation.map;
+  if (map.empty() && o.animation.rig.empty()) map = BesideProject(project->character_map, o.input);
+  if (!map.empty() && character.empty()) return Fail("--map: " + o.input + " has no character; give --rig too");
   std::vector<std::string> inputs = {o.input, io::TemplateFilePath(project->template_name, TemplateDir())};
   for (const std::string& path : {character, map}) {
     if (!path.empty()) inputs.push_back(path);

@@ -1,6 +1,7 @@
 // keysketch reconstruct FIGURE.json...: a sequence of keyframes, each labeled and ranked with coherence to the one
 // before, honouring the user's choices. keysketch reconstruct PROJECT.keysketch: a project, posed as the app poses
 // it.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -204,8 +205,11 @@ int RunReconstructProject(const ReconstructOptions& o) {
 }
 
 int Run(const ReconstructOptions& o) {
-  if (o.figures.size() == 1 && io::LowerExtension(o.figures[0]) == ".keysketch") return RunReconstructProject(o);
-  return RunReconstruct(o);
+  const auto project = std::find_if(o.figures.begin(), o.figures.end(),
+                                    [](const std::string& f) { return io::LowerExtension(f) == ".keysketch"; });
+  if (project == o.figures.end()) return RunReconstruct(o);
+  if (o.figures.size() > 1) return Fail(*project + ": a project is reconstructed on its own, without other drawings");
+  return RunReconstructProject(o);
 }
 
 }  // namespace

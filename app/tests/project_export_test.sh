@@ -32,6 +32,9 @@ message=$(cd / && "$keysketch" export "$out/hero/hero.keysketch" -o "$out/hero-c
 app_export "$out/hero/hero.keysketch" "$out/hero-app.glb"
 cmp "$out/hero-cli.glb" "$out/hero-app.glb" || fail "the character's exports differ"
 cmp -s "$out/hero-cli.glb" "$out/cli.glb" && fail "the character's export is the template's"
+# --map maps the project's character by that file: Mixamo's own map is the one its bone names chose.
+"$keysketch" export "$out/hero/hero.keysketch" -q -o "$out/hero-map.glb" --map "$src/data/rig_maps/mixamo.json"
+cmp "$out/hero-cli.glb" "$out/hero-map.glb" || fail "--map mixamo.json is not the map the names chose"
 
 # Keyframe 3 loses a bone: it has no pose, and both leave it out.
 python3 - "$project" "$out/broken.keysketch" <<'PY'
@@ -55,6 +58,7 @@ refused() {
 refused "gives each keyframe its own frame" "$keysketch" export "$project" -o "$out/x.glb" --timing 6
 refused "names its own template" "$keysketch" export "$project" -o "$out/x.glb" -t stick
 refused "a glTF character is written as .glb or .gltf" "$keysketch" export "$out/hero/hero.keysketch" -o "$out/x.bvh"
+refused "has no character; give --rig too" "$keysketch" export "$project" -o "$out/x.glb" --map "$src/data/rig_maps/mixamo.json"
 [[ ! -e $out/x.glb && ! -e $out/x.bvh ]] || fail "a refused export left a file"
 # --fps is the one setting an export may change, as the app's export dialog does.
 "$keysketch" export "$project" -q -o "$out/30.bvh" --fps 30
