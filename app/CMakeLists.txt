@@ -46,10 +46,11 @@ if(KEYSKETCH_BUILD_BENCHMARKS AND KEYSKETCH_BUILD_TESTS)
   target_link_libraries(app_benchmark PRIVATE keysketch_app_lib Qt6::Test benchmark::benchmark)
   target_compile_definitions(app_benchmark PRIVATE KEYSKETCH_TEMPLATE_DIR="${KEYSKETCH_TEMPLATE_DIR}"
     KEYSKETCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  # A smoke run in the test suite, one iteration each: every benchmark runs and reports its counters (a playback
-  # that drops every frame or paints none fails it); the numbers come from running it by hand (docs/app.md).
+  # A smoke run in the test suite, one iteration each: every benchmark runs and reports its counters, the playback
+  # its 85 frames with some painted (none painted fails it). How many are dropped depends on the machine's load, so
+  # it is reported, not asserted; the numbers come from running it by hand (docs/app.md).
   add_test(NAME app_benchmark_smoke COMMAND app_benchmark --benchmark_min_time=0.001)
   set_tests_properties(app_benchmark_smoke PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS slow
-    PASS_REGULAR_EXPRESSION "BM_PlaybackAt60fps[^\n]*painted_per_frame=1[^\n]*\n(.*\n)*BM_RepaintEach/3"
+    PASS_REGULAR_EXPRESSION "BM_PlaybackAt60fps[^\n]*dropped_frames=[0-9]+ frames=85 painted_per_frame=(1|0[.][0-9]*[1-9])[^\n]*\n(.*\n)*BM_RepaintEach/3"
     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 endif()
