@@ -37,6 +37,38 @@ cv::Mat Darkness(const cv::Mat& bgr, std::optional<double> ink_hue_deg) {
   return darkness;
 }
 
+// A soft pencil's stroke lightens where the pencil lifts, and its grain leaves paper between the specks: above the
+// threshold such a stroke is a dotted line of pieces. Fainter ink (a quarter as dark) within a stroke's width of
+// ink above the threshold is kept as faint ink, closing those gaps (hysteresis, as in Canny's edge detector, but
+// held to the stroke: a smudge or a shadow around a line does not grow it). Only full ink makes joint dots, so a
+// smudge or an eraser's ghost on a stroke is never a joint; faint marks away from ink are paper.
+constexpr double kFaint = 0.25;
+
+cv::Mat WithFaintInk(const cv::Mat& flat, double level, double faint) {
+  cv::Mat ink, weak;
+  cv::threshold(flat, ink, level, kInk, cv::THRESH_BINARY);
+  cv::threshold(flat, weak, faint, 255, cv::THRESH_BINARY);
+  // The lines' width, roughly: four times the 3 × 3 erosions that take away half the ink (its median depth). On a
+  // whole page erosions cost a few milliseconds where a distance transform costs a hundred and fifty.
+  const int total = cv::countNonZero(ink);
+  if (total == 0) return ink;
+  cv::Mat eroded = ink.clone();
+  int erosions = 0;
+  for (; erosions < 64 && 2 * cv::countNonZero(eroded) > total; ++erosions) cv::erode(eroded, eroded, cv::Mat());
+  const int width = std::max(1, 4 * erosions);
+  cv::Mat near;
+  cv::dilate(ink, near, cv::getStructuringElement(cv::MORPH_RECT, {2 * width + 1, 2 * width + 1}));
+  for (int y = 0; y < ink.rows; ++y) {
+    const unsigned char* w = weak.ptr<unsigned char>(y);
+    const unsigned char* n = near.ptr<unsigned char>(y);
+    unsigned char* out = ink.ptr<unsigned char>(y);
+    for (int x = 0; x < ink.cols; ++x) {
+      if (!out[x] && w[x] && n[x]) out[x] = kFaintInk;
+    }
+  }
+  return ink;
+}
+
 }  // namespace
 
 cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg, cv::Mat* flattened) {
@@ -96,8 +128,7 @@ cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg, cv::M
   cv::Mat unused;
   const double otsu = cv::threshold(flat, unused, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
   const double level = std::min(200.0, std::max(otsu, noise_floor));
-  cv::Mat ink;
-  cv::threshold(flat, ink, level, 255, cv::THRESH_BINARY);
+  cv::Mat ink = WithFaintInk(flat, level, std::max(noise_floor, kFaint * level));
   if (flattened) *flattened = std::move(flat);
   return ink;
 }

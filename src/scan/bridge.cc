@@ -9,25 +9,6 @@
 namespace keysketch::scan::internal {
 namespace {
 
-// The stroke's width: four times the median depth of ink pixels (along a line of width w the depths run evenly
-// from 0 to w/2; the dots are a small share of a figure's ink).
-double StrokeWidth(const cv::Mat& ink) {
-  cv::Mat padded;
-  cv::copyMakeBorder(ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
-  const cv::Mat depth = DistanceToPaper(padded);
-  std::vector<float> depths;
-  for (int y = 1; y + 1 < padded.rows; ++y) {
-    const unsigned char* m = padded.ptr<unsigned char>(y);
-    const float* d = depth.ptr<float>(y);
-    for (int x = 1; x + 1 < padded.cols; ++x) {
-      if (m[x]) depths.push_back(d[x]);
-    }
-  }
-  if (depths.empty()) return 1;
-  std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
-  return std::max(1.0, 4.0 * depths[depths.size() / 2]);
-}
-
 enum class End { kAlong, kRound, kNot };
 
 // Does the piece's ink near `end` run along `direction` (unit, pointing away from the piece) and lie behind it?
@@ -64,12 +45,32 @@ End EndKind(const cv::Mat& labels, int piece, const cv::Point& end, const cv::Po
   return along ? End::kAlong : End::kNot;
 }
 
+// Is the gap from `a` to `b` drawn over in faint ink (`faint`: nonzero at ink and faint ink) nearly all the way: a
+// stroke that lightened where the pencil lifted, not paper?
+bool FaintAlong(const cv::Mat& faint, cv::Point a, cv::Point b) {
+  const int steps = std::max(1, static_cast<int>(std::ceil(cv::norm(b - a))));
+  int covered = 0;
+  for (int k = 0; k <= steps; ++k) {
+    const cv::Point p = a + (b - a) * (static_cast<double>(k) / steps);
+    bool near = false;
+    for (int dy = -1; dy <= 1 && !near; ++dy) {
+      for (int dx = -1; dx <= 1 && !near; ++dx) {
+        const int x = p.x + dx, y = p.y + dy;
+        near = x >= 0 && y >= 0 && x < faint.cols && y < faint.rows && faint.at<unsigned char>(y, x) != 0;
+      }
+    }
+    covered += near;
+  }
+  return 10 * covered >= 9 * (steps + 1);
+}
+
 }  // namespace
 
-std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px) {
+std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px, const cv::Mat& faint, double max_faded_px) {
   std::vector<Bridge> bridges;
   const double width = StrokeWidth(*ink);
-  const double longest = std::min(max_gap_px, 8 * width);
+  const double plain = std::min(max_gap_px, 8 * width);
+  const double longest = faint.empty() ? plain : std::max(plain, max_faded_px);
   for (int round = 0; round < 32; ++round) {
     cv::Mat labels, stats, centroids;
     const int count = cv::connectedComponentsWithStats(*ink, labels, stats, centroids, 8, CV_32S);
@@ -100,7 +101,8 @@ std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px) {
           if (l[x] == piece) piece_pixels.emplace_back(roi.x + x, roi.y + y);
         }
       }
-      // Later pieces' pixels near this one, nearest first; the nearest that is a gap's end wins.
+      // Other pieces' pixels near this one, nearest first; the nearest that is a gap's end wins. Each pair of pieces
+      // is looked at from both sides: a pixel's nearest partner may be a dot beside the stroke that it continues.
       struct Near {
         float gap;
         cv::Point at;
@@ -111,19 +113,25 @@ std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px) {
         const int* l = local.ptr<int>(y);
         const float* d = distance.ptr<float>(y);
         for (int x = 0; x < local.cols; ++x) {
-          if (l[x] > piece && d[x] <= longest && d[x] < best.gap) near.push_back({d[x], {roi.x + x, roi.y + y}, l[x]});
+          if (l[x] > 0 && l[x] != piece && d[x] <= longest && d[x] < best.gap)
+            near.push_back({d[x], {roi.x + x, roi.y + y}, l[x]});
         }
       }
       std::sort(near.begin(), near.end(), [](const Near& p, const Near& q) { return p.gap < q.gap; });
       // At most 512 tries a piece, nearest first: a figure's pieces meet at a handful of gaps, and each try looks
       // at the ink around both ends, so the tries bound the work on any page (4000 once took 15 s on a fuzzed
       // 6000 × 800 page under the sanitizers).
-      int tries = 0;
+      int tries = 0, faint_looks = 0;
       for (const Near& n : near) {
-        if (n.gap >= best.gap || ++tries > 512) break;
+        if (n.gap >= best.gap) break;
         const int k = nearest.at<int>(n.at - roi.tl()) - 1;
         if (k < 0 || k >= static_cast<int>(piece_pixels.size())) continue;
         const cv::Point a = n.at, b = piece_pixels[k];
+        // A gap longer than a plain one is looked at only where faint ink runs along it; the test is cheaper
+        // than the ends', and keeps the tries for the gaps that may be strokes. At most 4096 such looks a piece.
+        if (n.gap > plain && ++faint_looks > 4096) break;
+        if (n.gap > plain && !FaintAlong(faint, a, b)) continue;
+        if (++tries > 512) break;
         const cv::Point2d along = cv::Point2d(b - a) * (1.0 / std::max(1e-9, cv::norm(b - a)));
         const double reach = std::max(3 * width, static_cast<double>(n.gap));
         // A line's end meets a line or a dot; two dots apart are two joints, not a faded stroke.

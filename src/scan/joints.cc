@@ -104,6 +104,25 @@ cv::Mat DistanceToPaper(const cv::Mat& ink) {
   return dist;
 }
 
+// Four times the median depth of ink pixels (along a line of width w the depths run evenly from 0 to w/2; the dots
+// are a small share of a figure's ink).
+double StrokeWidth(const cv::Mat& ink) {
+  cv::Mat padded;
+  cv::copyMakeBorder(ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  const cv::Mat depth = DistanceToPaper(padded);
+  std::vector<float> depths;
+  for (int y = 1; y + 1 < padded.rows; ++y) {
+    const unsigned char* m = padded.ptr<unsigned char>(y);
+    const float* d = depth.ptr<float>(y);
+    for (int x = 1; x + 1 < padded.cols; ++x) {
+      if (m[x]) depths.push_back(d[x]);
+    }
+  }
+  if (depths.empty()) return 1;
+  std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
+  return std::max(1.0, 4.0 * depths[depths.size() / 2]);
+}
+
 JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
   JointRegions result;
   cv::Mat padded;
@@ -179,7 +198,11 @@ JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
       longest_other = &run;
     }
   }
-  const Run* chosen = best ? best : longest_other;
+  // The wanted count must be a stable reading of the ink, not a level where one dot happens to split in two (two
+  // dots drawn over each other, and lines meeting beside a third, once gave 15 regions for 0.45 px of depth against
+  // 14 for 4 px): its run at least a quarter as long as the longest.
+  auto length = [](const Run* r) { return r->high - r->low; };
+  const Run* chosen = best && 4 * length(best) >= length(longest_other) ? best : longest_other;
   if (!chosen) {
     result.count = runs.empty() ? 0 : 1;
     return result;

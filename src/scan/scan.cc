@@ -66,9 +66,10 @@ std::string WriteDebug(const cv::Mat& page, const cv::Mat& ink, const std::vecto
   return "";
 }
 
-// Drawn dots measure at most about 4 (generated pages: 4.1 on the smallest, 8 px dots); lines without dots, 34
-// (the pencil figure of a real phone photo).
-constexpr double kMaxDotElongation = 10;
+// Drawn dots measure at most about 4 (generated pages: 4.1 on the smallest, 8 px dots; the shared scans and photos
+// 1.8–3.0); lines without dots 8.4 and more (a child's pencil figure photographed, whose thickest ink is where
+// lines cross or the pencil pressed). The limit lies between, nearer the dots.
+constexpr double kMaxDotElongation = 6;
 
 // A figure at the page's edge is whole when all its ink on the edge belongs to joint dots (a dot drawn over the
 // edge); a line running into the edge means the figure goes on beyond it. Empty when whole, else where it runs off.
@@ -95,19 +96,25 @@ std::string RunsOffThePage(const internal::InkGroup& group, const internal::Join
 std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std::string& place,
                       const ScanOptions& options, Found* fig, Figure* figure) {
   fig->box = drawn.box;
-  // A stroke that fades or skips for a few pixels is closed where its pieces line up: gaps up to 3% of the
-  // figure's size (docs/scanning.md).
+  // The figure is read from its full ink; faint ink (docs/scanning.md) is the evidence that a longer gap is a
+  // stroke that lightened. A stroke that fades or skips for a few pixels is closed where its pieces line up: gaps up
+  // to 3% of the figure's size, 12% where faint ink runs along the gap.
   internal::InkGroup group = drawn;
-  const double max_gap = 0.03 * std::max(group.box.width, group.box.height);
+  const cv::Mat faint = drawn.ink != 0;
+  group.ink = internal::WithoutSpecks(drawn.ink == internal::kInk);
+  cv::Mat labels;
+  group.pieces = cv::connectedComponents(group.ink, labels, 8, CV_32S) - 1;
+  const int pieces_as_drawn = group.pieces;
+  const double size = std::max(group.box.width, group.box.height);
+  const double max_gap = 0.03 * size;
   if (group.pieces > 1) {
-    group.ink = drawn.ink.clone();
-    for (const internal::Bridge& b : internal::BridgeGaps(&group.ink, max_gap)) {
+    for (const internal::Bridge& b : internal::BridgeGaps(&group.ink, max_gap, faint, 0.12 * size)) {
       fig->bridges.push_back({b.from + cv::Point2d(group.box.tl()), b.to + cv::Point2d(group.box.tl())});
     }
-    cv::Mat labels;
     group.pieces = cv::connectedComponents(group.ink, labels, 8, CV_32S) - 1;
   }
-  const internal::JointRegions regions = internal::FindJointsByDistance(group.ink, options.joint_count);
+  const internal::JointRegions regions =
+      internal::FindJointsByDistance(group.ink == internal::kInk, options.joint_count);
   for (const cv::Point2d& c : regions.centres_px) fig->joints.push_back(c + cv::Point2d(group.box.tl()));
   fig->dotted = 2 * regions.count >= options.joint_count && regions.elongation <= kMaxDotElongation;
   // Checked first: without dots, every other message would be a consequence of it.
@@ -134,7 +141,7 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
   // Gaps along a bone are closed only in a figure whose strokes were seen to break: an unbroken drawing keeps the
   // strict test, where joints drawn close together (a hand by the hip) are never joined across paper.
   fig->bones = internal::FindBones(group.ink, regions.centres_px, std::max(3.0, regions.threshold_px),
-                                   drawn.pieces > 1 ? max_gap : 0);
+                                   pieces_as_drawn > 1 ? max_gap : 0);
   for (const cv::Point2d& p : fig->joints) figure->joints_px.emplace_back(p.x, p.y);
   figure->bones = fig->bones;
   if (figure->bones.size() + 1 != figure->joints_px.size()) {

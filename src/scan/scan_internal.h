@@ -26,9 +26,13 @@ struct ImageHeader {
 // directories (classic or BigTIFF) or BMP's info header. Never reads past `bytes`.
 ImageHeader ReadImageHeader(const std::string& bytes);
 
-// Ink mask of a BGR page: 255 ink, 0 paper. The background (paper shade, uneven light, shadows) is estimated by a
+// Ink mask values: full ink, fainter ink joined to it (a pencil stroke where it lightens), paper.
+constexpr unsigned char kInk = 255, kFaintInk = 128;
+
+// Ink mask of a BGR page: kInk, kFaintInk or 0 paper. The background (paper shade, uneven light, shadows) is estimated by a
 // large grey-level opening of the ink darkness on a reduced copy and divided out, then the flattened darkness is
-// thresholded (Otsu, never below six robust noise deviations of the paper). With a hue, the darkness is the
+// thresholded (Otsu, never below six robust noise deviations of the paper); pixels a quarter as dark within a
+// stroke's width of ink above the threshold are faint ink. With a hue, the darkness is the
 // saturation of pixels near that hue, so a pencil sketch under coloured ink is ignored.
 // `flattened`, when given, receives the flattened darkness (0 paper .. 255) the mask was thresholded from.
 cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg, cv::Mat* flattened = nullptr);
@@ -40,7 +44,7 @@ cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg, cv::M
 // darkness, same size) — so a stroke crossing one, or drawn along it, is kept. Returns the number of lines removed.
 int RemovePrintedLines(cv::Mat* ink, const cv::Mat& darkness);
 
-// One group of ink: the pixel box on the page and its mask (255 ink), cropped to the box.
+// One group of ink: the pixel box on the page and its mask (kInk, kFaintInk, 0), cropped to the box.
 struct InkGroup {
   cv::Rect box;
   cv::Mat ink;
@@ -54,6 +58,9 @@ struct InkGroup {
 // in reading order: rows top to bottom, by x within a row.
 std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* borders = nullptr);
 
+// `ink` (nonzero ink) as kInk without its specks: pieces under 2% of the largest, as SplitInk drops them.
+cv::Mat WithoutSpecks(const cv::Mat& ink);
+
 // A gap closed between two pieces of one figure's ink: page pixels (or crop pixels, as the caller's ink is).
 struct Bridge {
   cv::Point2d from, to;
@@ -65,7 +72,9 @@ struct Bridge {
 // end, not beside it; a round dot may be met from any side, by a line's end: two dots are never joined). The gap is drawn in at the stroke's width. Returns the
 // bridges made, in crop pixels; `ink` keeps its other pieces apart. Ink in more than 24 pieces is scattered ink, not
 // a broken stroke, and is left as it is.
-std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px);
+// Longer gaps, up to `max_faded_px`, are closed the same way when `faint` (nonzero at ink and at faint ink, same
+// size) covers nine tenths of the gap: the pencil lightened there, it did not lift.
+std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px, const cv::Mat& faint = {}, double max_faded_px = 0);
 
 // Joint dots of one figure's ink.
 struct JointRegions {
@@ -83,6 +92,9 @@ struct JointRegions {
 // paper: callers pad the mask. cv::distanceTransform (DIST_MASK_PRECISE) up to 4096 columns; wider, our own, since
 // OpenCV 4.6's is wrong there.
 cv::Mat DistanceToPaper(const cv::Mat& ink);
+
+// The width of the ink's lines, at least 1 px: the dots are a small share of a figure's or a page's ink.
+double StrokeWidth(const cv::Mat& ink);
 
 // Thresholds the ink's distance transform (computed once) at the level where the number of regions equals
 // `joint_count`: all levels are evaluated in one union-find pass over the ink pixels sorted by distance, and the

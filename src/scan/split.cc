@@ -20,6 +20,9 @@ struct Unions {
   std::vector<int> parent;
 };
 
+// A piece of ink under 2% of the largest (and under 12 px) is a speck: grain, dust, a pencil's crumb.
+bool IsSpeck(int area, int largest) { return area < std::max(12.0, 0.02 * largest); }
+
 // The page's pieces of ink: 8-connected components, without specks and border ink.
 struct Pieces {
   cv::Mat labels;             // CV_32S, 0 paper
@@ -52,7 +55,7 @@ Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
     if (!along_edge(i)) largest = std::max(largest, p.area[i]);
   }
   for (int i = 1; i < n; ++i) {
-    if (p.area[i] < std::max(12.0, 0.02 * largest)) continue;  // a speck
+    if (IsSpeck(p.area[i], largest)) continue;
     if (along_edge(i)) {
       if (borders) borders->push_back(p.box[i]);
     } else {
@@ -187,20 +190,21 @@ std::vector<std::vector<int>> SeparateFigures(const Pieces& p, const std::vector
 }
 
 // The group of `members`: its box, and its ink cropped to the box.
-InkGroup MakeGroup(const Pieces& p, const std::vector<int>& members, cv::Size page) {
+InkGroup MakeGroup(const Pieces& p, const cv::Mat& ink, const std::vector<int>& members) {
   InkGroup g;
   g.box = p.box[members[0]];
   for (int m : members) g.box |= p.box[m];
   g.pieces = static_cast<int>(members.size());
-  g.touches_edge = TouchesEdge(g.box, page);
+  g.touches_edge = TouchesEdge(g.box, ink.size());
   std::vector<char> member(p.area.size(), 0);
   for (int m : members) member[m] = 1;
   g.ink = cv::Mat::zeros(g.box.size(), CV_8U);
   for (int y = 0; y < g.box.height; ++y) {
     const int* l = p.labels.ptr<int>(g.box.y + y) + g.box.x;
+    const unsigned char* in = ink.ptr<unsigned char>(g.box.y + y) + g.box.x;
     unsigned char* out = g.ink.ptr<unsigned char>(y);
     for (int x = 0; x < g.box.width; ++x) {
-      if (member[l[x]]) out[x] = 255;
+      if (member[l[x]]) out[x] = in[x];
     }
   }
   return g;
@@ -233,6 +237,22 @@ std::vector<InkGroup> InReadingOrder(std::vector<InkGroup> groups) {
 
 }  // namespace
 
+cv::Mat WithoutSpecks(const cv::Mat& ink) {
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(ink, labels, stats, centroids, 8, CV_32S);
+  int largest = 0;
+  for (int i = 1; i < n; ++i) largest = std::max(largest, stats.at<int>(i, cv::CC_STAT_AREA));
+  std::vector<unsigned char> keep(n, 0);
+  for (int i = 1; i < n; ++i) keep[i] = IsSpeck(stats.at<int>(i, cv::CC_STAT_AREA), largest) ? 0 : kInk;
+  cv::Mat out(ink.size(), CV_8U);
+  for (int y = 0; y < ink.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    unsigned char* o = out.ptr<unsigned char>(y);
+    for (int x = 0; x < ink.cols; ++x) o[x] = keep[l[x]];
+  }
+  return out;
+}
+
 std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
   const Pieces pieces = FindPieces(ink, borders);
   // Groups under 2% of the page's longer side (70 px at A4 300 dpi) are specks too: no figure that small has
@@ -241,7 +261,7 @@ std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* border
   std::vector<InkGroup> groups;
   for (const std::vector<int>& group : GroupByBoxes(pieces, ink.size())) {
     for (const std::vector<int>& figure : SeparateFigures(pieces, group)) {
-      InkGroup g = MakeGroup(pieces, figure, ink.size());
+      InkGroup g = MakeGroup(pieces, ink, figure);
       if (std::max(g.box.width, g.box.height) >= smallest) groups.push_back(std::move(g));
     }
   }

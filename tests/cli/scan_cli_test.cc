@@ -167,6 +167,7 @@ TEST(ScanCli, AStickFigurePageIsReadWithTheStickTemplate) {
 struct SharedPage {
   std::string image;
   std::string extra_args;
+  std::set<size_t> refused = {};  // figures (from 1, in reading order) the reader refuses: the others are written
 };
 
 void ExpectSharedPageReadsToTruth(const SharedPage& page) {
@@ -177,10 +178,15 @@ void ExpectSharedPageReadsToTruth(const SharedPage& page) {
   const json truth = json::parse(ReadText(folder + stem + ".json"));
   testing::TempDir dir;
   const Output o = Keysketch(dir, "scan -t human " + page.extra_args + " " + Quoted(image) + " -o fig.json");
-  ASSERT_EQ(o.exit_code, 0) << o.err;
+  ASSERT_EQ(o.exit_code, page.refused.empty() ? 0 : 3) << o.err;
   const size_t count = truth["figures"].size();
-  for (size_t k = 0; k < count; ++k) {
-    const std::string file = count == 1 ? "fig.json" : "fig-" + std::to_string(k + 1) + ".json";
+  for (size_t k = 0, written = 0; k < count; ++k) {
+    if (page.refused.count(k + 1)) {
+      EXPECT_THAT(o.err, HasSubstr("figure " + std::to_string(k + 1) + " of " + std::to_string(count) + " (x "));
+      continue;
+    }
+    ++written;
+    const std::string file = count == 1 ? "fig.json" : "fig-" + std::to_string(written) + ".json";
     Result<Figure> found = io::ReadFigure((dir.path() / file).string());
     ASSERT_TRUE(found) << found.error();
     const json& figure = truth["figures"][k];
@@ -227,31 +233,29 @@ TEST(ScanCli, TwoDotsDrawnOverEachOtherAreRefused) {
   EXPECT_FALSE(fs::exists(dir.path() / "fig.json"));
 }
 
-// A sheet where one figure cannot be read keeps the others: each is read or refused on its own, with a warning
-// naming the one refused (the pencil sheet's last two figures are told apart, but each has a pencil lift of about
-// 8% of its height, wider than the 3% a faded stroke is bridged over).
+// A soft-pencil sheet of four, whose strokes lighten and break into grainy pieces where the pencil lifted (gaps of
+// up to 9% of a figure's height, drawn over in faint graphite): closed along the faint ink. Figure 3 has a dot
+// drawn barely thicker than its lines and is refused; the sheet keeps the other three, each read to its truth.
 TEST(ScanCli, ASheetWithAnUnreadableFigureKeepsTheOthers) {
+  ExpectSharedPageReadsToTruth({"pencil-sheet.png", "", {3}});
   const std::string image = std::string(KEYSKETCH_SHARED_DATA_DIR) + "/pages/pencil-sheet.png";
   if (!fs::exists(image)) GTEST_SKIP() << image << " is absent: the shared pages are not here (../shared/data)";
   testing::TempDir dir;
   const Output o = Keysketch(dir, "scan -t human " + Quoted(image) + " -o fig.json");
-  ASSERT_EQ(o.exit_code, 3) << "some figures read, some refused: " << o.err;
   EXPECT_THAT(o.err, HasSubstr("keysketch: warning: "));
-  EXPECT_THAT(o.err, HasSubstr("; it is not read"));
-  EXPECT_THAT(o.out, HasSubstr("pencil-sheet.png#1: 15 joints, 14 bones -> fig-1.json"));
-  EXPECT_THAT(o.out, HasSubstr("pencil-sheet.png#2: 15 joints, 14 bones -> fig-2.json"));
   EXPECT_THAT(o.err, HasSubstr("figure 3 of 4 (x "));
-  EXPECT_THAT(o.err, HasSubstr("figure 4 of 4 (x "));
+  EXPECT_THAT(o.err, HasSubstr("found 14 joint regions, template `human` has 15; it is not read"));
+  EXPECT_THAT(o.out, HasSubstr("pencil-sheet.png#3: 15 joints, 14 bones -> fig-3.json"));
   // --strict refuses the page whole, and writes nothing.
   testing::TempDir strict_dir;
   const Output strict = Keysketch(strict_dir, "scan -t human --strict " + Quoted(image) + " -o fig.json");
   EXPECT_EQ(strict.exit_code, 2);
-  EXPECT_THAT(strict.err, HasSubstr("pencil-sheet.png: 2 of 4 figures could not be read"));
+  EXPECT_THAT(strict.err, HasSubstr("pencil-sheet.png: 1 of 4 figures could not be read"));
   EXPECT_FALSE(fs::exists(strict_dir.path() / "fig-1.json"));
   // reconstruct takes each figure for a keyframe: one missing would shift every key after it.
   const Output keys = Keysketch(strict_dir, "reconstruct -t human " + Quoted(image) + " -o poses.json");
   EXPECT_EQ(keys.exit_code, 2);
-  EXPECT_THAT(keys.err, HasSubstr("2 of 4 figures could not be read"));
+  EXPECT_THAT(keys.err, HasSubstr("1 of 4 figures could not be read"));
   EXPECT_FALSE(fs::exists(strict_dir.path() / "poses.json"));
 }
 

@@ -334,8 +334,28 @@ std::string WithGaps(const std::string& page, const Figure& truth, const std::ve
   return AsPng(image);
 }
 
+// `page` with the middle of bones `bones` of `truth`, `gap_px` long, redrawn as a soft pencil lifting: a third as
+// dark as the ink, with a grain of dark specks every 7 px, each far too small to count as a piece.
+std::string WithLightenedStrokes(const std::string& page, const Figure& truth, const std::vector<int>& bones,
+                                 double gap_px) {
+  cv::Mat image = Decoded(WithGaps(page, truth, bones, gap_px));
+  for (int b : bones) {
+    const auto [i, j] = truth.bones[b];
+    const Eigen::Vector2d mid = 0.5 * (truth.joints_px[i] + truth.joints_px[j]);
+    const Eigen::Vector2d along = (truth.joints_px[j] - truth.joints_px[i]).normalized();
+    const Eigen::Vector2d a = mid - 0.5 * gap_px * along, z = mid + 0.5 * gap_px * along;
+    cv::line(image, cv::Point2d(a.x(), a.y()), cv::Point2d(z.x(), z.y()), cv::Scalar(175, 175, 175), 5);
+    for (double t = 0; t <= gap_px; t += 7) {
+      const Eigen::Vector2d p = a + t * along;
+      cv::rectangle(image, cv::Rect(static_cast<int>(p.x()), static_cast<int>(p.y()), 2, 2), cv::Scalar(40, 40, 40),
+                    cv::FILLED);
+    }
+  }
+  return AsPng(image);
+}
+
 // Issue 15, item 1: gaps where a stroke fades (here 1.5% of the figure's height, in three bones) are bridged and
-// the figure reads as drawn; a gap of 6% is a figure in pieces, not a faded stroke, and is refused.
+// the figure reads as drawn; a gap of 6% of paper is a figure in pieces, not a faded stroke, and is refused.
 TEST(Scan, ShortGapsInStrokesAreBridgedLongOnesAreNot) {
   const Skeleton human = LoadBundled("human");
   PageStyle style;
@@ -355,6 +375,14 @@ TEST(Scan, ShortGapsInStrokesAreBridgedLongOnesAreNot) {
   auto apart = scan::ScanImageBytes(WithGaps(page.encoded, page.truth[0], bones, 90), "apart.png", options);
   ASSERT_FALSE(apart);
   EXPECT_THAT(apart.error(), HasSubstr("pieces of ink"));
+  // The same 6% drawn over in faint, grainy graphite is a stroke that lightened: closed along the faint ink.
+  auto lightened =
+      scan::ScanImageBytes(WithLightenedStrokes(page.encoded, page.truth[0], bones, 90), "lifted.png", options);
+  ASSERT_TRUE(lightened) << lightened.error();
+  const Comparison l = Compare(human, (*lightened)[0], page.truth[0]);
+  EXPECT_TRUE(l.topology);
+  EXPECT_TRUE(l.labeling);
+  EXPECT_LT(l.sum_error_px / l.joints, 1.0);
 }
 
 // Printed paper under the ink, tilted by `tilt_deg`: light-blue lines every `spacing_px` across the page (and down
