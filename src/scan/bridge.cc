@@ -70,7 +70,9 @@ std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px, const cv::Mat& f
   std::vector<Bridge> bridges;
   const double width = StrokeWidth(*ink);
   const double plain = std::min(max_gap_px, 8 * width);
-  const double longest = faint.empty() ? plain : std::max(plain, max_faded_px);
+  // Faded gaps are bounded by stroke widths too: the work grows with the reach, and a stroke does not lighten for
+  // more than a few dozen of its widths.
+  const double longest = faint.empty() ? plain : std::max(plain, std::min(max_faded_px, 32 * width));
   for (int round = 0; round < 32; ++round) {
     cv::Mat labels, stats, centroids;
     const int count = cv::connectedComponentsWithStats(*ink, labels, stats, centroids, 8, CV_32S);

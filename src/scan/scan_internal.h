@@ -72,7 +72,7 @@ struct Bridge {
 // end, not beside it; a round dot may be met from any side, by a line's end: two dots are never joined). The gap is drawn in at the stroke's width. Returns the
 // bridges made, in crop pixels; `ink` keeps its other pieces apart. Ink in more than 24 pieces is scattered ink, not
 // a broken stroke, and is left as it is.
-// Longer gaps, up to `max_faded_px`, are closed the same way when `faint` (nonzero at ink and at faint ink, same
+// Longer gaps, up to `max_faded_px` and 32 stroke widths, are closed the same way when `faint` (nonzero at ink and at faint ink, same
 // size) covers nine tenths of the gap: the pencil lightened there, it did not lift.
 std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px, const cv::Mat& faint = {}, double max_faded_px = 0);
 
