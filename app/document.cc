@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "keysketch/io/atomic_file.h"
+#include "keysketch/io/file_name.h"
 #include "keysketch/io/template_file.h"
 #include "keysketch/label/template_choice.h"
 #include "keysketch/shot/shot_export.h"
@@ -41,8 +42,7 @@ class SnapshotCommand : public QUndoCommand {
 
 // The character's path in memory is absolute; on disk it is relative to the project file's folder.
 std::string Absolute(const std::string& path, const QString& folder) {
-  if (path.empty()) return path;
-  return QDir::cleanPath(QDir(folder).absoluteFilePath(QString::fromStdString(path))).toStdString();
+  return io::InFolder(path, QDir(folder).absolutePath().toStdString());
 }
 
 bool SameDrawings(const io::Project& a, const io::Project& b) {

@@ -33,8 +33,7 @@ bool IsProject(const std::string& path) { return io::LowerExtension(path) == ".k
 
 // A path the project holds, relative to the project file's folder, as the app reads it.
 std::string BesideProject(const std::string& path, const std::string& project) {
-  if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
-  return (std::filesystem::path(project).parent_path() / path).lexically_normal().string();
+  return io::InFolder(path, std::filesystem::path(project).parent_path());
 }
 
 int RunExportProject(const ExportCommandOptions& o) {

@@ -15,4 +15,11 @@ inline std::string LowerExtension(const std::string& path) {
   return ext;
 }
 
+// A path a file holds relative to its own folder (a project's character, beside the project), as it is opened
+// from `folder`: `folder / path`, lexically normal; an absolute path as it is, "" as it is.
+inline std::string InFolder(const std::string& path, const std::filesystem::path& folder) {
+  if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
+  return (folder / path).lexically_normal().string();
+}
+
 }  // namespace keysketch::io
