@@ -385,6 +385,56 @@ TEST(Scan, ShortGapsInStrokesAreBridgedLongOnesAreNot) {
   EXPECT_LT(l.sum_error_px / l.joints, 1.0);
 }
 
+// `image` multiplied by 1 − `darkness` × `mark` (`mark` 0..1, float, the image's size): a light mark laid on the page
+// under and over the ink, as graphite smeared by a hand or left by an eraser is.
+void LayOn(cv::Mat* image, const cv::Mat& mark, double darkness) {
+  cv::Mat page, shade;
+  image->convertTo(page, CV_32FC3);
+  cv::Mat keep = 1.0 - darkness * mark;
+  cv::merge(std::vector<cv::Mat>{keep, keep, keep}, shade);
+  cv::multiply(page, shade, page);
+  page.convertTo(*image, CV_8UC3);
+}
+
+// Issue 15, item 3: a hand's smudge over a bone (a soft blob three dots across, a quarter as dark as paper is
+// light) and an eraser's ghost crossing a limb (a faint line with a dot-sized blob at its end, touching the
+// stroke) are marks a quarter as dark as the ink or less: faint ink at most, which joins strokes but never makes a
+// joint. The figure reads to its truth as if they were not there.
+TEST(Scan, SmudgesAndEraserGhostsOnStrokesAreNotJoints) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;
+  style.jpeg = false;
+  const Figure figure = Standing(human, 1500, {1240, 1754});
+  const DrawnPage page = DrawPage({figure}, style, 4);
+  const Figure& truth = page.truth[0];
+  cv::Mat image = Decoded(page.encoded);
+  cv::Mat smudges(image.size(), CV_32F, cv::Scalar(0)), ghosts(image.size(), CV_32F, cv::Scalar(0));
+  for (int b : {0, 9, 12}) {  // the spine, a thigh, a shin
+    const auto [i, j] = truth.bones[b];
+    const Eigen::Vector2d mid = 0.5 * (truth.joints_px[i] + truth.joints_px[j]);
+    cv::circle(smudges, cv::Point2d(mid.x(), mid.y()), 30, 1.0, cv::FILLED);
+  }
+  cv::GaussianBlur(smudges, smudges, {0, 0}, 12);
+  for (int b : {3, 6}) {  // across the upper arms, from a blob beside the bone
+    const auto [i, j] = truth.bones[b];
+    const Eigen::Vector2d mid = 0.5 * (truth.joints_px[i] + truth.joints_px[j]);
+    const Eigen::Vector2d along = (truth.joints_px[j] - truth.joints_px[i]).normalized();
+    const Eigen::Vector2d across(-along.y(), along.x());
+    const Eigen::Vector2d blob = mid + 14 * across, end = mid - 120 * across;
+    cv::line(ghosts, cv::Point2d(blob.x(), blob.y()), cv::Point2d(end.x(), end.y()), 1.0, 5, cv::LINE_AA);
+    cv::circle(ghosts, cv::Point2d(blob.x(), blob.y()), 13, 1.0, cv::FILLED, cv::LINE_AA);
+  }
+  LayOn(&image, smudges, 0.25);
+  LayOn(&image, ghosts, 0.2);
+  auto found = scan::ScanImageBytes(AsPng(image), "smudged.png", HumanOptions(human));
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 1u);
+  const Comparison c = Compare(human, (*found)[0], truth);
+  EXPECT_TRUE(c.topology);
+  EXPECT_TRUE(c.labeling);
+  EXPECT_LT(c.sum_error_px / c.joints, 1.0);
+}
+
 // Printed paper under the ink, tilted by `tilt_deg`: light-blue lines every `spacing_px` across the page (and down
 // it too when `squared`), and a red margin line, multiplied into the page as print under ink is.
 std::string OnPrintedPaper(const std::string& page, double spacing_px, bool squared, double tilt_deg) {
