@@ -78,16 +78,18 @@ void BM_SplitInk(benchmark::State& state) {
 }
 void BM_JointsByDistanceTransform(benchmark::State& state) {
   Fixture& f = Get();
+  const cv::Mat full = f.group.ink == scan::internal::kInk;  // as ReadGroup reads joints: full ink only
   for (auto _ : state) {
-    auto r = scan::internal::FindJointsByDistance(f.group.ink, f.joints);
+    auto r = scan::internal::FindJointsByDistance(full, f.joints);
     if (!r.ok) state.SkipWithError("no threshold gives 15 regions");
     benchmark::DoNotOptimize(r);
   }
 }
 void BM_JointsByRepeatedErosion(benchmark::State& state) {  // the paper's method, on the same figure
   Fixture& f = Get();
+  const cv::Mat full = f.group.ink == scan::internal::kInk;
   for (auto _ : state) {
-    auto r = scan::internal::FindJointsByErosion(f.group.ink, f.joints);
+    auto r = scan::internal::FindJointsByErosion(full, f.joints);
     if (!r.ok) state.SkipWithError("no erosion step gives 15 regions");
     state.counters["erosions"] = r.threshold_px;
     benchmark::DoNotOptimize(r);
@@ -95,9 +97,10 @@ void BM_JointsByRepeatedErosion(benchmark::State& state) {  // the paper's metho
 }
 void BM_Bones(benchmark::State& state) {
   Fixture& f = Get();
-  const auto joints = scan::internal::FindJointsByDistance(f.group.ink, f.joints);
+  const cv::Mat full = f.group.ink == scan::internal::kInk;
+  const auto joints = scan::internal::FindJointsByDistance(full, f.joints);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(scan::internal::FindBones(f.group.ink, joints.centres_px, joints.threshold_px));
+    benchmark::DoNotOptimize(scan::internal::FindBones(full, joints.centres_px, joints.threshold_px));
   }
 }
 

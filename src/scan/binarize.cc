@@ -1,6 +1,7 @@
 // Page → ink mask: background flattening, then a threshold.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <opencv2/imgproc.hpp>
 
 #include "scan_internal.h"
@@ -50,11 +51,14 @@ cv::Mat WithFaintInk(const cv::Mat& flat, double level, double faint) {
   cv::threshold(flat, weak, faint, 255, cv::THRESH_BINARY);
   // The lines' width, roughly: four times the 3 × 3 erosions that take away half the ink (its median depth). On a
   // whole page erosions cost a few milliseconds where a distance transform costs a hundred and fifty.
-  const int total = cv::countNonZero(ink);
+  // At most 8 erosions (lines 32 px wide): a page of solid ink must not cost 64 erosions and a huge dilation.
+  const std::int64_t total = cv::countNonZero(ink);
   if (total == 0) return ink;
   cv::Mat eroded = ink.clone();
   int erosions = 0;
-  for (; erosions < 64 && 2 * cv::countNonZero(eroded) > total; ++erosions) cv::erode(eroded, eroded, cv::Mat());
+  for (; erosions < 8 && 2 * static_cast<std::int64_t>(cv::countNonZero(eroded)) > total; ++erosions) {
+    cv::erode(eroded, eroded, cv::Mat());
+  }
   const int width = std::max(1, 4 * erosions);
   cv::Mat near;
   cv::dilate(ink, near, cv::getStructuringElement(cv::MORPH_RECT, {2 * width + 1, 2 * width + 1}));

@@ -49,8 +49,9 @@ End EndKind(const cv::Mat& labels, int piece, const cv::Point& end, const cv::Po
 // stroke that lightened where the pencil lifted, not paper?
 bool FaintAlong(const cv::Mat& faint, cv::Point a, cv::Point b) {
   const int steps = std::max(1, static_cast<int>(std::ceil(cv::norm(b - a))));
-  int covered = 0;
-  for (int k = 0; k <= steps; ++k) {
+  const int misses_allowed = (steps + 1) / 10;
+  int misses = 0;
+  for (int k = 0; k <= steps && misses <= misses_allowed; ++k) {
     const cv::Point p = a + (b - a) * (static_cast<double>(k) / steps);
     bool near = false;
     for (int dy = -1; dy <= 1 && !near; ++dy) {
@@ -59,9 +60,9 @@ bool FaintAlong(const cv::Mat& faint, cv::Point a, cv::Point b) {
         near = x >= 0 && y >= 0 && x < faint.cols && y < faint.rows && faint.at<unsigned char>(y, x) != 0;
       }
     }
-    covered += near;
+    misses += !near;
   }
-  return 10 * covered >= 9 * (steps + 1);
+  return misses <= misses_allowed;
 }
 
 }  // namespace
@@ -135,7 +136,8 @@ std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px, const cv::Mat& f
         if (n.gap > plain && !FaintAlong(faint, a, b)) continue;
         if (++tries > 512) break;
         const cv::Point2d along = cv::Point2d(b - a) * (1.0 / std::max(1e-9, cv::norm(b - a)));
-        const double reach = std::max(3 * width, static_cast<double>(n.gap));
+        // The ink near each end tells its direction; past eight widths it would take in the next bone too.
+        const double reach = std::max(3 * width, std::min(8 * width, static_cast<double>(n.gap)));
         // A line's end meets a line or a dot; two dots apart are two joints, not a faded stroke.
         const End at_a = EndKind(labels, n.piece, a, along, reach), at_b = EndKind(labels, piece, b, -along, reach);
         if (at_a == End::kNot || at_b == End::kNot || (at_a == End::kRound && at_b == End::kRound)) continue;

@@ -50,7 +50,8 @@ std::string DebugPicturePng(const cv::Mat& page, const cv::Mat& ink, const std::
       [](unsigned char& g, const int*) { g = static_cast<unsigned char>(175 + (g * 80 / 255) / 16 * 16); });
   cv::Mat picture;
   cv::cvtColor(grey, picture, cv::COLOR_GRAY2BGR);
-  picture.setTo(cv::Scalar(120, 200, 120), small_ink > 96);  // the ink that was read, in pale green
+  picture.setTo(cv::Scalar(190, 225, 190), small_ink > 64);   // faint ink (kFaintInk), paler
+  picture.setTo(cv::Scalar(120, 200, 120), small_ink > 192);  // the ink that was read, in pale green
 
   const double unit = std::max(1.0, std::max(size.width, size.height) / 1000.0);
   const int thick = std::max(1, static_cast<int>(std::lround(unit * 1.5)));

@@ -98,7 +98,7 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
   fig->box = drawn.box;
   // The figure is read from its full ink; faint ink (docs/scanning.md) is the evidence that a longer gap is a
   // stroke that lightened. A stroke that fades or skips for a few pixels is closed where its pieces line up: gaps up
-  // to 3% of the figure's size, 12% where faint ink runs along the gap.
+  // to 3% of the figure's size, 12% (and 32 stroke widths) where faint ink runs along the gap.
   internal::InkGroup group = drawn;
   const cv::Mat faint = drawn.ink != 0;
   group.ink = internal::WithoutSpecks(drawn.ink == internal::kInk);

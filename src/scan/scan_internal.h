@@ -37,7 +37,7 @@ constexpr unsigned char kInk = 255, kFaintInk = 128;
 // `flattened`, when given, receives the flattened darkness (0 paper .. 255) the mask was thresholded from.
 cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg, cv::Mat* flattened = nullptr);
 
-// Takes the printed lines of ruled, squared or margined paper out of `ink` (255 ink): straight lines within 6° of
+// Takes the printed lines of ruled, squared or margined paper out of `ink` (nonzero ink): straight lines within 6° of
 // the page's axes, thin (at most 0.5% of the page's shorter side), with ink along at least 60% of the page and
 // running into one of its edges (within 3% of it). Only
 // their own runs are removed — as thin as the line and no darker than it (in `darkness`, BinarizeInk's flattened
@@ -52,13 +52,15 @@ struct InkGroup {
   bool touches_edge = false;  // the box reaches the image's edge: the figure may be cut off, or not be a figure
 };
 
-// Splits the page's ink into figures: 8-connected pieces smaller than 2% of the largest are specks and dropped;
+// Splits the page's ink (nonzero) into figures: 8-connected pieces smaller than 2% of the largest are specks and
+// dropped, and so are pieces of faint ink alone;
 // pieces covering half of one of the image's edges are the page's or scanner's border
 // and set aside (their boxes go to `borders`); pieces whose boxes (grown by 10%) touch form one group. Groups come
 // in reading order: rows top to bottom, by x within a row.
 std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* borders = nullptr);
 
-// `ink` (nonzero ink) as kInk without its specks: pieces under 2% of the largest, as SplitInk drops them.
+// `ink` (nonzero ink) as kInk without its specks: pieces under 2% of its largest. Within a figure's full ink, the
+// grain of a stroke that lightened, which the faint ink around it joined to the figure.
 cv::Mat WithoutSpecks(const cv::Mat& ink);
 
 // A gap closed between two pieces of one figure's ink: page pixels (or crop pixels, as the caller's ink is).
@@ -98,8 +100,9 @@ double StrokeWidth(const cv::Mat& ink);
 
 // Thresholds the ink's distance transform (computed once) at the level where the number of regions equals
 // `joint_count`: all levels are evaluated in one union-find pass over the ink pixels sorted by distance, and the
-// middle of the longest run of levels with the right count is used. Without such a level, ok is false and count
-// is the count nearest to joint_count, with its regions. Each centroid is that of the dot as an opening of the ink
+// middle of the longest run of levels with the right count is used, when that run is at least a quarter as long as
+// the longest run of any count (a stable reading, not a level where one dot splits). Otherwise ok is false and
+// count is that of the longest run of two or more regions, with its regions. Each centroid is that of the dot as an opening of the ink
 // by the threshold restores it, so the lines' stubs do not pull it.
 JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count);
 

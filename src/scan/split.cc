@@ -1,6 +1,7 @@
 // Page ink → one group per figure, in reading order.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
@@ -20,8 +21,8 @@ struct Unions {
   std::vector<int> parent;
 };
 
-// A piece of ink under 2% of the largest (and under 12 px) is a speck: grain, dust, a pencil's crumb.
-bool IsSpeck(int area, int largest) { return area < std::max(12.0, 0.02 * largest); }
+// Pieces of ink under 2% of the largest (and under 12 px) are specks: grain, dust, a pencil's crumb.
+int SpeckArea(int largest) { return static_cast<int>(std::ceil(std::max(12.0, 0.02 * largest))); }
 
 // The page's pieces of ink: 8-connected components, without specks and border ink.
 struct Pieces {
@@ -29,6 +30,7 @@ struct Pieces {
   std::vector<int> kept;      // labels of the pieces that may be figures
   std::vector<cv::Rect> box;  // by label
   std::vector<int> area;      // by label
+  int speck_area = 12;        // pieces smaller are specks
 };
 
 Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
@@ -54,8 +56,17 @@ Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
   for (int i = 1; i < n; ++i) {
     if (!along_edge(i)) largest = std::max(largest, p.area[i]);
   }
+  p.speck_area = SpeckArea(largest);
+  std::vector<char> full(n, 0);  // the piece has full ink, not faint ink only
+  for (int y = 0; y < ink.rows; ++y) {
+    const unsigned char* in = ink.ptr<unsigned char>(y);
+    const int* label = p.labels.ptr<int>(y);
+    for (int x = 0; x < ink.cols; ++x) {
+      if (in[x] == kInk) full[label[x]] = 1;
+    }
+  }
   for (int i = 1; i < n; ++i) {
-    if (IsSpeck(p.area[i], largest)) continue;
+    if (p.area[i] < p.speck_area || !full[i]) continue;  // a speck, or faint ink alone (not a stroke)
     if (along_edge(i)) {
       if (borders) borders->push_back(p.box[i]);
     } else {
@@ -242,8 +253,9 @@ cv::Mat WithoutSpecks(const cv::Mat& ink) {
   const int n = cv::connectedComponentsWithStats(ink, labels, stats, centroids, 8, CV_32S);
   int largest = 0;
   for (int i = 1; i < n; ++i) largest = std::max(largest, stats.at<int>(i, cv::CC_STAT_AREA));
+  const int speck = SpeckArea(largest);
   std::vector<unsigned char> keep(n, 0);
-  for (int i = 1; i < n; ++i) keep[i] = IsSpeck(stats.at<int>(i, cv::CC_STAT_AREA), largest) ? 0 : kInk;
+  for (int i = 1; i < n; ++i) keep[i] = stats.at<int>(i, cv::CC_STAT_AREA) < speck ? 0 : kInk;
   cv::Mat out(ink.size(), CV_8U);
   for (int y = 0; y < ink.rows; ++y) {
     const int* l = labels.ptr<int>(y);
