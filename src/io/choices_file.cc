@@ -36,7 +36,7 @@ Result<std::vector<KeyframeChoice>> FromJson(const json& j, const std::string& n
   for (size_t i = 0; i < keyframes->size(); ++i) {
     const std::string place = "/keyframes/" + std::to_string(i);
     const json& k = (*keyframes)[i];
-    if (!r.Object(k, place) || !r.OnlyKnown(k, place, {"keyframe", "labels", "pins"})) return fail();
+    if (!r.Object(k, place) || !r.OnlyKnown(k, place, {"keyframe", "labels", "pins", "turn_around"})) return fail();
     const json* index = r.Member(k, place, "keyframe", true);
     long long key = 0;
     if (!index || !r.Integer(*index, place + "/keyframe", &key)) return fail();
@@ -76,6 +76,13 @@ Result<std::vector<KeyframeChoice>> FromJson(const json& j, const std::string& n
         labeling.push_back(index_of);
       }
       choice.labeling = labeling;
+    }
+    if (const json* turn = r.Member(k, place, "turn_around", false)) {
+      if (!r.Bool(*turn, place + "/turn_around", &choice.turn_around)) return fail();
+      if (choice.turn_around && choice.labeling) {
+        r.Fail(place + "/turn_around", "given with labels, which already say which side is left");
+        return fail();
+      }
     }
     if (const json* pins = r.Member(k, place, "pins", false)) {
       if (!ReadPins(r, *pins, place + "/pins", skeleton, &choice.pins)) return fail();

@@ -10,6 +10,21 @@ std::vector<Eigen::Vector3d> Keyframe::JointPositions(const Skeleton& skeleton) 
   return keysketch::JointPositions(reconstruction, skeleton, search.best.signs);
 }
 
+namespace {
+
+// Keyframe k's labeling turned around when its choice asks for it; empty when done, else why not.
+std::string TurnIfChosen(const Skeleton& skeleton, const std::vector<KeyframeChoice>& choices, size_t k,
+                         const std::string& source, Keyframe* key) {
+  if (k >= choices.size() || !choices[k].turn_around) return "";
+  const int turned = TurnedAroundIndex(skeleton, key->labelings, key->labeling);
+  if (turned < 0)
+    return source + ": cannot turn the figure around: template `" + skeleton.name + "` has no left and right to swap";
+  key->labeling = turned;
+  return "";
+}
+
+}  // namespace
+
 Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, const std::vector<Figure>& figures,
                                                   const std::vector<std::string>& sources,
                                                   const std::vector<KeyframeChoice>& choices,
@@ -35,6 +50,7 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
       key.labeling = static_cast<int>(it - key.labelings.begin());
     } else {
       key.labeling = ChooseLabeling(skeleton, figures[k], key.labelings, k > 0 ? &keyframes[k - 1].joints_px : nullptr);
+      if (std::string why = TurnIfChosen(skeleton, choices, k, sources[k], &key); !why.empty()) return Error{why};
     }
     key.joints_px = LabeledJoints(figures[k], key.labelings[key.labeling]);
   }
@@ -82,6 +98,7 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
     key.labeling =
         ChoosePlausibleLabeling(skeleton, figures[k], key.labelings, k > 0 ? &keyframes[k - 1].joints_px : nullptr,
                                 lengths, scale, options.scoring);
+    if (std::string why = TurnIfChosen(skeleton, choices, k, sources[k], &key); !why.empty()) return Error{why};
     key.joints_px = LabeledJoints(figures[k], key.labelings[key.labeling]);
   }
 

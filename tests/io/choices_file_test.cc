@@ -79,6 +79,19 @@ TEST(ChoicesFileTest, LabelsAreReadInFigureOrder) {
   EXPECT_EQ((*(*choices)[0].labeling)[2], Human().FindJoint("pelvis"));
 }
 
+TEST(ChoicesFileTest, TurnAroundIsReadAndNotGivenWithLabels) {
+  Result<std::vector<KeyframeChoice>> choices =
+      ParseChoices(ChoicesText(R"([{"keyframe": 1, "turn_around": true}])"), "c.json", Human(), 3);
+  ASSERT_TRUE(choices.ok()) << choices.error();
+  EXPECT_FALSE((*choices)[0].turn_around);
+  EXPECT_TRUE((*choices)[1].turn_around);
+  EXPECT_FALSE((*choices)[1].labeling);
+  EXPECT_THAT(ErrorOf(ChoicesText(R"([{"keyframe": 0, "turn_around": "yes"}])")),
+              ::testing::HasSubstr("c.json: /keyframes/0/turn_around: "));
+  EXPECT_EQ(ErrorOf(ChoicesText(R"([{"keyframe": 0, "turn_around": true, "labels": )" + HumanLabels() + "}]")),
+            "c.json: /keyframes/0/turn_around: given with labels, which already say which side is left");
+}
+
 TEST(ChoicesFileTest, MalformedJson) {
   EXPECT_THAT(ErrorOf("{\"keysketch_choices\": 1,\n \"keyframes\": [}"),
               StartsWith("c.json:2:16: not valid JSON: syntax error while parsing value - unexpected '}'"));

@@ -65,6 +65,35 @@ TEST(SequenceTest, ChoicesArePinnedAndLabelsHonoured) {
   EXPECT_EQ(bad.error(), "a.json: the chosen labels do not match the figure's bones against template `human`");
 }
 
+// Issue 17: turning one keyframe around is one action; the keyframes after it, labeled closest to it, turn too.
+// The truth is the labeling the artist would otherwise give by hand: every joint's left/right partner.
+TEST(SequenceTest, TurningAKeyframeAroundCarriesOnToTheKeyframesAfterIt) {
+  const Skeleton human = LoadBundled("human");
+  const std::vector<Figure> figures = Walk(human, 4);
+  Result<std::vector<Keyframe>> free = ReconstructSequence(human, figures, {"a", "b", "c", "d"}, {}, {});
+  ASSERT_TRUE(free.ok()) << free.error();
+  std::vector<KeyframeChoice> choices(4);
+  choices[1].turn_around = true;
+  Result<std::vector<Keyframe>> turned = ReconstructSequence(human, figures, {"a", "b", "c", "d"}, choices, {});
+  ASSERT_TRUE(turned.ok()) << turned.error();
+  auto labels = [](const Keyframe& key) { return key.labelings[key.labeling]; };
+  EXPECT_EQ(labels((*turned)[0]), labels((*free)[0]));  // before the turn: as it was
+  for (size_t k = 1; k < 4; ++k) {
+    Labeling mirrored(human.joint_count());
+    for (int j = 0; j < human.joint_count(); ++j) mirrored[j] = human.mirror_joint[labels((*free)[k])[j]];
+    EXPECT_EQ(labels((*turned)[k]), mirrored) << "keyframe " << k;
+  }
+  // The same as giving keyframe 1 the mirrored labels by hand.
+  std::vector<KeyframeChoice> by_hand(4);
+  by_hand[1].labeling = labels((*turned)[1]);
+  Result<std::vector<Keyframe>> hand = ReconstructSequence(human, figures, {"a", "b", "c", "d"}, by_hand, {});
+  ASSERT_TRUE(hand.ok());
+  for (size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(labels((*hand)[k]), labels((*turned)[k]));
+    EXPECT_EQ((*hand)[k].search.best.signs, (*turned)[k].search.best.signs);
+  }
+}
+
 TEST(SequenceTest, LengthsFromARestDrawingOrTheLongestDrawnBone) {
   const Skeleton human = LoadBundled("human");
   const std::vector<Figure> figures = Walk(human, 3);

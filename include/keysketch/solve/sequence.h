@@ -37,6 +37,9 @@ struct SequenceOptions {
 struct KeyframeChoice {
   std::optional<Labeling> labeling;  // figure joint → template joint; must be one of the figure's labelings
   BonePins pins;                     // empty, or one per bone
+  // Without `labeling`: the automatic labeling turned around (left and right swapped). The keyframes after it are
+  // labeled closest to it, so the turn carries on to them: one action for a figure seen from behind.
+  bool turn_around = false;
 };
 
 struct Keyframe {
