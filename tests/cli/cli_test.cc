@@ -133,6 +133,37 @@ std::string StickText(double lean_px = 0) {
                     {{1, 0}, {2, 1}, {1, 3}, {3, 4}, {1, 5}, {5, 6}, {2, 7}, {7, 8}, {2, 9}, {9, 10}});
 }
 
+// Issue 17: one turn_around entry turns the example's whole jumping jack around from its first keyframe: every
+// keyframe's labels are the untouched run's with left and right swapped (the template's mirror of each joint).
+TEST(CliTest, TurnAroundInAChoicesFileTurnsTheKeyframesFromThere) {
+  testing::TempDir dir;
+  const std::string examples = std::string(KEYSKETCH_SOURCE_DIR) + "/examples/";
+  std::string figures;
+  for (int k = 1; k <= 8; ++k) figures += " " + Quoted(examples + "jumping-jacks/0" + std::to_string(k) + ".json");
+  ASSERT_EQ(Keysketch(dir, "reconstruct" + figures + " --lengths longest -q -o as-drawn.json").exit_code, 0);
+  dir.Write("turn.json", R"({"keysketch_choices": 1, "keyframes": [{"keyframe": 0, "turn_around": true}]})");
+  const Output turned =
+      Keysketch(dir, "reconstruct" + figures + " --lengths longest -q --choices turn.json -o turned.json");
+  ASSERT_EQ(turned.exit_code, 0) << turned.err;
+  const json a = json::parse(ReadText((dir.path() / "as-drawn.json").string()));
+  const json b = json::parse(ReadText((dir.path() / "turned.json").string()));
+  auto mirror = [](std::string joint) {
+    if (joint.rfind("l_", 0) == 0) return "r_" + joint.substr(2);
+    if (joint.rfind("r_", 0) == 0) return "l_" + joint.substr(2);
+    return joint;
+  };
+  ASSERT_EQ(b["keyframes"].size(), 8u);
+  for (size_t k = 0; k < 8; ++k) {
+    const json& before = a["keyframes"][k]["labels"];
+    const json& after = b["keyframes"][k]["labels"];
+    ASSERT_EQ(after.size(), before.size());
+    for (size_t j = 0; j < before.size(); ++j) {
+      EXPECT_EQ(after[j].get<std::string>(), mirror(before[j].get<std::string>()))
+          << "keyframe " << k << " joint " << j;
+    }
+  }
+}
+
 // A project saved by the app, given to reconstruct, is posed by the shot the app uses; the example project holds
 // the example figures with longest drawn lengths, so its poses file is the figures' own, but for the names: two
 // pipelines, one answer. What the project fixes itself is refused as an option.
