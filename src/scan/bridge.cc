@@ -132,8 +132,10 @@ std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px, const cv::Mat& f
         const cv::Point a = n.at, b = piece_pixels[k];
         // A gap longer than a plain one is looked at only where faint ink runs along it; the test is cheaper
         // than the ends', and keeps the tries for the gaps that may be strokes. At most 4096 such looks a piece.
-        if (n.gap > plain && ++faint_looks > 4096) break;
-        if (n.gap > plain && !FaintAlong(faint, a, b)) continue;
+        if (n.gap > plain) {
+          if (++faint_looks > 4096) break;
+          if (!FaintAlong(faint, a, b)) continue;
+        }
         if (++tries > 512) break;
         const cv::Point2d along = cv::Point2d(b - a) * (1.0 / std::max(1e-9, cv::norm(b - a)));
         // The ink near each end tells its direction; past eight widths it would take in the next bone too.

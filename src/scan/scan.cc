@@ -100,21 +100,19 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
   // stroke that lightened. A stroke that fades or skips for a few pixels is closed where its pieces line up: gaps up
   // to 3% of the figure's size, 12% (and 32 stroke widths) where faint ink runs along the gap.
   internal::InkGroup group = drawn;
-  const cv::Mat faint = drawn.ink != 0;
   group.ink = internal::WithoutSpecks(drawn.ink == internal::kInk);
   cv::Mat labels;
-  group.pieces = cv::connectedComponents(group.ink, labels, 8, CV_32S) - 1;
-  const int pieces_as_drawn = group.pieces;
+  int pieces = cv::connectedComponents(group.ink, labels, 8, CV_32S) - 1;
+  const int pieces_as_drawn = pieces;
   const double size = std::max(group.box.width, group.box.height);
   const double max_gap = 0.03 * size;
-  if (group.pieces > 1) {
-    for (const internal::Bridge& b : internal::BridgeGaps(&group.ink, max_gap, faint, 0.12 * size)) {
+  if (pieces > 1) {
+    for (const internal::Bridge& b : internal::BridgeGaps(&group.ink, max_gap, drawn.ink != 0, 0.12 * size)) {
       fig->bridges.push_back({b.from + cv::Point2d(group.box.tl()), b.to + cv::Point2d(group.box.tl())});
     }
-    group.pieces = cv::connectedComponents(group.ink, labels, 8, CV_32S) - 1;
+    pieces = cv::connectedComponents(group.ink, labels, 8, CV_32S) - 1;
   }
-  const internal::JointRegions regions =
-      internal::FindJointsByDistance(group.ink == internal::kInk, options.joint_count);
+  const internal::JointRegions regions = internal::FindJointsByDistance(group.ink, options.joint_count);
   for (const cv::Point2d& c : regions.centres_px) fig->joints.push_back(c + cv::Point2d(group.box.tl()));
   fig->dotted = 2 * regions.count >= options.joint_count && regions.elongation <= kMaxDotElongation;
   // Checked first: without dots, every other message would be a consequence of it.
@@ -123,8 +121,8 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
            ": no joint dots found (the thickest ink is stretches of line, not round dots); draw a filled "
            "dot at each joint, three times as wide as the lines (docs/scanning.md)";
   }
-  if (group.pieces > 1) {
-    return place + ": the figure is in " + std::to_string(group.pieces) +
+  if (pieces > 1) {
+    return place + ": the figure is in " + std::to_string(pieces) +
            " pieces of ink; every bone must be one unbroken line" +
            (fig->bridges.empty() ? std::string()
                                  : " (" + std::to_string(fig->bridges.size()) + " short gaps were closed)");

@@ -48,7 +48,6 @@ int RemovePrintedLines(cv::Mat* ink, const cv::Mat& darkness);
 struct InkGroup {
   cv::Rect box;
   cv::Mat ink;
-  int pieces = 1;             // connected pieces of ink in the group (> 1: a figure drawn in several pieces)
   bool touches_edge = false;  // the box reaches the image's edge: the figure may be cut off, or not be a figure
 };
 

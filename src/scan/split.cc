@@ -30,7 +30,6 @@ struct Pieces {
   std::vector<int> kept;      // labels of the pieces that may be figures
   std::vector<cv::Rect> box;  // by label
   std::vector<int> area;      // by label
-  int speck_area = 12;        // pieces smaller are specks
 };
 
 Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
@@ -56,7 +55,7 @@ Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
   for (int i = 1; i < n; ++i) {
     if (!along_edge(i)) largest = std::max(largest, p.area[i]);
   }
-  p.speck_area = SpeckArea(largest);
+  const int speck = SpeckArea(largest);
   std::vector<char> full(n, 0);  // the piece has full ink, not faint ink only
   for (int y = 0; y < ink.rows; ++y) {
     const unsigned char* in = ink.ptr<unsigned char>(y);
@@ -66,7 +65,7 @@ Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
     }
   }
   for (int i = 1; i < n; ++i) {
-    if (p.area[i] < p.speck_area || !full[i]) continue;  // a speck, or faint ink alone (not a stroke)
+    if (p.area[i] < speck || !full[i]) continue;  // a speck, or faint ink alone (not a stroke)
     if (along_edge(i)) {
       if (borders) borders->push_back(p.box[i]);
     } else {
@@ -205,7 +204,6 @@ InkGroup MakeGroup(const Pieces& p, const cv::Mat& ink, const std::vector<int>& 
   InkGroup g;
   g.box = p.box[members[0]];
   for (int m : members) g.box |= p.box[m];
-  g.pieces = static_cast<int>(members.size());
   g.touches_edge = TouchesEdge(g.box, ink.size());
   std::vector<char> member(p.area.size(), 0);
   for (int m : members) member[m] = 1;
