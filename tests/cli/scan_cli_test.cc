@@ -234,8 +234,9 @@ TEST(ScanCli, TwoDotsDrawnOverEachOtherAreRefused) {
 }
 
 // A soft-pencil sheet of four, whose strokes lighten and break into grainy pieces where the pencil lifted (gaps of
-// up to 9% of a figure's height, drawn over in faint graphite): closed along the faint ink. Figure 3 has a dot
-// drawn barely thicker than its lines and is refused; the sheet keeps the other three, each read to its truth.
+// up to 9% of a figure's height, drawn over in faint graphite): closed along the faint ink. Figure 3 is refused:
+// its left ankle's dot, apart from its stroke, is dropped as a speck (docs/scanning.md); the sheet keeps the other
+// three, each read to its truth.
 TEST(ScanCli, ASheetWithAnUnreadableFigureKeepsTheOthers) {
   ExpectSharedPageReadsToTruth({"pencil-sheet.png", "", {3}});
   const std::string image = std::string(KEYSKETCH_SHARED_DATA_DIR) + "/pages/pencil-sheet.png";
