@@ -317,11 +317,7 @@ class AppTest : public QObject {
     std::mt19937 random(3);
     std::vector<Figure> figures;
     for (double x : {600.0, 1754.0, 2900.0}) {
-      Figure f;
-      do {
-        f = testing::PlaceFigure(human, testing::RandomStandingHuman(human, &random, 0.6), 0.2, 1300, {x, 1240});
-      } while (!testing::Drawable(f, 20));
-      figures.push_back(f);
+      figures.push_back(testing::DrawableStanding(human, 1300, {x, 1240}, &random));
     }
     figures[1].bones.erase(figures[1].bones.begin() + 4);
     testing::PageStyle style;

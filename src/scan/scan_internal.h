@@ -51,14 +51,15 @@ struct InkGroup {
   bool touches_edge = false;  // the box reaches the image's edge: the figure may be cut off, or not be a figure
 };
 
-// Splits the page's ink (nonzero) into figures: 8-connected pieces smaller than 2% of the largest are specks and
-// dropped, and so are pieces of faint ink alone;
+// Splits the page's ink (nonzero) into figures: 8-connected pieces smaller than 2% of the largest and thinner than a
+// dot (their deepest point under three quarters of the strokes' width) are specks and dropped, and so are pieces
+// of faint ink alone;
 // pieces covering half of one of the image's edges are the page's or scanner's border
 // and set aside (their boxes go to `borders`); pieces whose boxes (grown by 10%) touch form one group. Groups come
 // in reading order: rows top to bottom, by x within a row.
 std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* borders = nullptr);
 
-// `ink` (nonzero ink) as kInk without its specks: pieces under 2% of its largest. Within a figure's full ink, the
+// `ink` (nonzero ink) as kInk without its specks: pieces under 2% of its largest and thinner than a dot. Within a figure's full ink, the
 // grain of a stroke that lightened, which the faint ink around it joined to the figure.
 cv::Mat WithoutSpecks(const cv::Mat& ink);
 

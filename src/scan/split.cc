@@ -21,8 +21,55 @@ struct Unions {
   std::vector<int> parent;
 };
 
-// Pieces of ink under 2% of the largest (and under 12 px) are specks: grain, dust, a pencil's crumb.
-int SpeckArea(int largest) { return static_cast<int>(std::ceil(std::max(12.0, 0.02 * largest))); }
+// Which of a mask's 8-connected pieces are specks: grain, dust, a pencil's crumb. A piece under 2% of the largest
+// (and any under 12 px) is one, unless it is thick: a joint dot set apart from its figure is small beside a whole
+// figure that faint ink joined into one piece, but deeper than any stroke. On the shared pages the pieces dropped
+// as specks are at most 3.6 px deep (a construction sketch's strokes, ballpoint blots) and a lone ankle dot 8.9,
+// for strokes 8 px wide: three quarters of a stroke's width lies between.
+class Specks {
+ public:
+  // `labels` the pieces of `ink` (kInk full ink, kFaintInk faint); `largest` the label of the largest piece
+  // (0 when there is none), whose full ink gives the strokes' width.
+  Specks(const cv::Mat& ink, const cv::Mat& labels, int largest, const cv::Rect& largest_box, int largest_area)
+      : ink_(ink),
+        labels_(labels),
+        largest_(largest),
+        largest_box_(largest_box),
+        area_(static_cast<int>(std::ceil(std::max(12.0, 0.02 * largest_area)))) {}
+
+  bool IsSpeck(int label, const cv::Rect& box, int area) {
+    if (area >= area_) return false;
+    if (area < 12 || largest_ == 0) return true;
+    const double dot_depth = 0.75 * StrokeWidthOfLargest();
+    if (std::min(box.width, box.height) < 2 * dot_depth) return true;
+    return Depth(label, box) < dot_depth;
+  }
+
+ private:
+  // Measured when first needed: a page without small pieces (a clean drawing) never pays for it.
+  double StrokeWidthOfLargest() {
+    if (stroke_width_ == 0) {
+      stroke_width_ = StrokeWidth((labels_(largest_box_) == largest_) & (ink_(largest_box_) == kInk));
+    }
+    return stroke_width_;
+  }
+
+  // The deepest point of piece `label`: its ink's distance to paper.
+  double Depth(int label, const cv::Rect& box) const {
+    cv::Mat padded;
+    cv::copyMakeBorder(labels_(box) == label, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+    double deepest = 0;
+    cv::minMaxLoc(DistanceToPaper(padded), nullptr, &deepest);
+    return deepest;
+  }
+
+  const cv::Mat& ink_;
+  const cv::Mat& labels_;
+  int largest_;
+  cv::Rect largest_box_;
+  int area_;
+  double stroke_width_ = 0;
+};
 
 // The page's pieces of ink: 8-connected components, without specks and border ink.
 struct Pieces {
@@ -51,11 +98,11 @@ Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
     const auto& e = on_edge[i];
     return 2 * std::max(e[0], e[1]) >= ink.cols || 2 * std::max(e[2], e[3]) >= ink.rows;
   };
-  int largest = 0;
+  int largest = 0;  // 0 (paper) when there is no ink
   for (int i = 1; i < n; ++i) {
-    if (!along_edge(i)) largest = std::max(largest, p.area[i]);
+    if (!along_edge(i) && (largest == 0 || p.area[i] > p.area[largest])) largest = i;
   }
-  const int speck = SpeckArea(largest);
+  Specks specks(ink, p.labels, largest, p.box[largest], largest > 0 ? p.area[largest] : 0);
   std::vector<char> full(n, 0);  // the piece has full ink, not faint ink only
   for (int y = 0; y < ink.rows; ++y) {
     const unsigned char* in = ink.ptr<unsigned char>(y);
@@ -65,7 +112,7 @@ Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
     }
   }
   for (int i = 1; i < n; ++i) {
-    if (p.area[i] < speck || !full[i]) continue;  // a speck, or faint ink alone (not a stroke)
+    if (!full[i] || specks.IsSpeck(i, p.box[i], p.area[i])) continue;  // faint ink alone
     if (along_edge(i)) {
       if (borders) borders->push_back(p.box[i]);
     } else {
@@ -249,11 +296,18 @@ std::vector<InkGroup> InReadingOrder(std::vector<InkGroup> groups) {
 cv::Mat WithoutSpecks(const cv::Mat& ink) {
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(ink, labels, stats, centroids, 8, CV_32S);
-  int largest = 0;
-  for (int i = 1; i < n; ++i) largest = std::max(largest, stats.at<int>(i, cv::CC_STAT_AREA));
-  const int speck = SpeckArea(largest);
+  auto area = [&](int i) { return stats.at<int>(i, cv::CC_STAT_AREA); };
+  auto box = [&](int i) {
+    return cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+                    stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+  };
+  int largest = 0;  // 0 (paper) when there is no ink
+  for (int i = 1; i < n; ++i) {
+    if (largest == 0 || area(i) > area(largest)) largest = i;
+  }
+  Specks specks(ink, labels, largest, box(largest), largest > 0 ? area(largest) : 0);
   std::vector<unsigned char> keep(n, 0);
-  for (int i = 1; i < n; ++i) keep[i] = stats.at<int>(i, cv::CC_STAT_AREA) < speck ? 0 : kInk;
+  for (int i = 1; i < n; ++i) keep[i] = specks.IsSpeck(i, box(i), area(i)) ? 0 : kInk;
   cv::Mat out(ink.size(), CV_8U);
   for (int y = 0; y < ink.rows; ++y) {
     const int* l = labels.ptr<int>(y);

@@ -229,34 +229,50 @@ TEST(ScanCli, TwoDotsDrawnOverEachOtherAreRefused) {
   if (!fs::exists(image)) GTEST_SKIP() << image << " is absent: the shared pages are not here (../shared/data)";
   testing::TempDir dir;
   const Output o = Keysketch(dir, "scan -t human " + Quoted(image) + " -o fig.json");
-  ExpectOneLineError(o, {"ballpoint-ruled-refuse.png: ", "found 13 joint regions, template `human` has 15"});
+  // Two of the fifteen dots are one blot: fourteen regions.
+  ExpectOneLineError(o, {"ballpoint-ruled-refuse.png: ", "found 14 joint regions, template `human` has 15"});
   EXPECT_FALSE(fs::exists(dir.path() / "fig.json"));
 }
 
 // A soft-pencil sheet of four, whose strokes lighten and break into grainy pieces where the pencil lifted (gaps of
-// up to 9% of a figure's height, drawn over in faint graphite): closed along the faint ink. Figure 3 is refused:
-// its left ankle's dot, apart from its stroke, is dropped as a speck (docs/scanning.md); the sheet keeps the other
-// three, each read to its truth.
+// up to 9% of a figure's height, drawn over in faint graphite): closed along the faint ink. Figure 3's left ankle
+// dot stands apart from its stroke and is small beside a whole figure: kept for its depth (docs/scanning.md).
+TEST(ScanCli, SoftPencilSheetReadsEachFigureToItsTruth) { ExpectSharedPageReadsToTruth({"pencil-sheet.png", ""}); }
+
+// Issue 15, item 4: a sheet of three whose middle figure has no left forearm is read but for that figure: a warning
+// names it with its box and reason, the others are written, and the exit status says some were refused.
 TEST(ScanCli, ASheetWithAnUnreadableFigureKeepsTheOthers) {
-  ExpectSharedPageReadsToTruth({"pencil-sheet.png", "", {3}});
-  const std::string image = std::string(KEYSKETCH_SHARED_DATA_DIR) + "/pages/pencil-sheet.png";
-  if (!fs::exists(image)) GTEST_SKIP() << image << " is absent: the shared pages are not here (../shared/data)";
+  const Skeleton human = testing::LoadBundled("human");
+  testing::PageStyle style;  // A4 landscape, three figures across
+  style.width_px = 3508;
+  style.height_px = 2480;
+  std::vector<Figure> figures;
+  std::mt19937 random(3);
+  for (const double x : {600.0, 1754.0, 2900.0}) {
+    figures.push_back(testing::DrawableStanding(human, 1300, {x, 1240}, &random));
+  }
+  figures[1].bones.erase(figures[1].bones.begin() + 4);
   testing::TempDir dir;
-  const Output o = Keysketch(dir, "scan -t human " + Quoted(image) + " -o fig.json");
-  EXPECT_THAT(o.err, HasSubstr("keysketch: warning: "));
-  EXPECT_THAT(o.err, HasSubstr("figure 3 of 4 (x "));
-  EXPECT_THAT(o.err, HasSubstr("found 14 joint regions, template `human` has 15; it is not read"));
-  EXPECT_THAT(o.out, HasSubstr("pencil-sheet.png#3: 15 joints, 14 bones -> fig-3.json"));
+  dir.Write("sheet.jpg", testing::DrawPage(figures, style, 9).encoded);
+  const Output o = Keysketch(dir, "scan -t human sheet.jpg -o fig.json");
+  EXPECT_EQ(o.exit_code, 3) << o.err;
+  EXPECT_THAT(o.err, HasSubstr("keysketch: warning: sheet.jpg: figure 2 of 3 (x "));
+  EXPECT_THAT(o.err, HasSubstr("in 2 pieces of ink"));
+  EXPECT_THAT(o.err, HasSubstr("; it is not read"));
+  EXPECT_THAT(o.out, HasSubstr("sheet.jpg#1: 15 joints, 14 bones -> fig-1.json"));
+  EXPECT_THAT(o.out, HasSubstr("sheet.jpg#2: 15 joints, 14 bones -> fig-2.json"));
+  EXPECT_FALSE(fs::exists(dir.path() / "fig-3.json"));
   // --strict refuses the page whole, and writes nothing.
   testing::TempDir strict_dir;
-  const Output strict = Keysketch(strict_dir, "scan -t human --strict " + Quoted(image) + " -o fig.json");
+  strict_dir.Write("sheet.jpg", testing::DrawPage(figures, style, 9).encoded);
+  const Output strict = Keysketch(strict_dir, "scan -t human --strict sheet.jpg -o fig.json");
   EXPECT_EQ(strict.exit_code, 2);
-  EXPECT_THAT(strict.err, HasSubstr("pencil-sheet.png: 1 of 4 figures could not be read"));
+  EXPECT_THAT(strict.err, HasSubstr("sheet.jpg: 1 of 3 figures could not be read"));
   EXPECT_FALSE(fs::exists(strict_dir.path() / "fig-1.json"));
   // reconstruct takes each figure for a keyframe: one missing would shift every key after it.
-  const Output keys = Keysketch(strict_dir, "reconstruct -t human " + Quoted(image) + " -o poses.json");
+  const Output keys = Keysketch(strict_dir, "reconstruct -t human sheet.jpg -o poses.json");
   EXPECT_EQ(keys.exit_code, 2);
-  EXPECT_THAT(keys.err, HasSubstr("1 of 4 figures could not be read"));
+  EXPECT_THAT(keys.err, HasSubstr("1 of 3 figures could not be read"));
   EXPECT_FALSE(fs::exists(strict_dir.path() / "poses.json"));
 }
 

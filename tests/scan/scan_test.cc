@@ -36,10 +36,7 @@ scan::ScanOptions HumanOptions(const Skeleton& human) {
 // A standing figure facing the viewer, `height_px` tall, centred at `centre`.
 Figure Standing(const Skeleton& human, double height_px, Eigen::Vector2d centre, std::uint32_t seed = 3) {
   std::mt19937 random(seed);
-  for (;;) {
-    Figure f = PlaceFigure(human, RandomStandingHuman(human, &random, 0.6), 0.2, height_px, centre);
-    if (Drawable(f, 20)) return f;
-  }
+  return DrawableStanding(human, height_px, centre, &random);
 }
 
 TEST(Scan, CleanDrawingGivesTheFigureExactly) {

@@ -106,6 +106,14 @@ Figure PlaceFigure(const Skeleton& human, const std::vector<Eigen::Vector3d>& po
   return unit;
 }
 
+Figure DrawableStanding(const Skeleton& human, double height_px, const Eigen::Vector2d& centre_px,
+                        std::mt19937* random) {
+  for (;;) {
+    Figure f = PlaceFigure(human, RandomStandingHuman(human, random, 0.6), 0.2, height_px, centre_px);
+    if (Drawable(f, 20)) return f;
+  }
+}
+
 DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, std::uint32_t seed) {
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> u(0, 1);

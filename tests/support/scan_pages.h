@@ -60,4 +60,9 @@ bool Drawable(const Figure& figure, double dot_radius_px);
 Figure PlaceFigure(const Skeleton& human, const std::vector<Eigen::Vector3d>& pose, double azimuth_rad,
                    double height_px, const Eigen::Vector2d& centre_px);
 
+// A random standing figure of `human` (RandomStandingHuman, seen at 0.2 rad) `height_px` tall, centred at
+// `centre_px`, drawable with 20 px dots: poses that are not are drawn again from `random`.
+Figure DrawableStanding(const Skeleton& human, double height_px, const Eigen::Vector2d& centre_px,
+                        std::mt19937* random);
+
 }  // namespace keysketch::testing
