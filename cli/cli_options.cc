@@ -41,6 +41,12 @@ void AddCommonOptions(CLI::App* command, CommonOptions* options) {
                    "How far a drawn joint may be off, as a fraction of the figure's size; widens joint limits")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.5));
+  command
+      ->add_option("--measured-error", options->measured_error_share,
+                   "The drawing error is at least this share of the figure's own: the mean length by which its "
+                   "stretched bones exceed the template's (0: the fixed error alone)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
   command->add_option("--margin", options->margin_deg, "Degrees of slack added to every joint limit")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 90.0));
@@ -136,6 +142,7 @@ Result<DirectionPrior> LoadPrior(const CommonOptions& options, const Skeleton& s
 Result<SequenceOptions> ToSequenceOptions(const CommonOptions& options) {
   SequenceOptions out;
   out.scoring.drawing_error = options.drawing_error;
+  out.scoring.measured_error_share = options.measured_error_share;
   out.scoring.limit_margin_deg = options.margin_deg;
   if (options.lengths == "template") {
     out.lengths = LengthSource::kTemplate;

@@ -21,11 +21,12 @@ struct CommonOptions {
   std::string scale = "auto";        // auto | taylor | robust | a number (pixels per template unit)
   std::string lengths = "template";  // template | longest | a rest-pose figure file
   double drawing_error = ScoringOptions{}.drawing_error;
+  double measured_error_share = ScoringOptions{}.measured_error_share;
   double margin_deg = ScoringOptions{}.limit_margin_deg;
   std::string prior = "auto";  // auto | none | a prior file
 };
 
-// Adds --template, --scale, --lengths, --drawing-error and --margin to a subcommand.
+// Adds --template, --scale, --lengths, --drawing-error, --measured-error and --margin to a subcommand.
 void AddCommonOptions(CLI::App* command, CommonOptions* options);
 
 // The folder of bundled templates: $KEYSKETCH_TEMPLATES, else the source tree's templates/.

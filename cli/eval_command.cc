@@ -94,6 +94,9 @@ Action RegisterEval(CLI::App* app) {
   command->add_option("--max-clips", o->eval.max_clips, "Evaluate only the first N clips (0: all)")
       ->capture_default_str();
   command->add_option("--drawing-error", o->eval.scoring.drawing_error, "As for poses")->capture_default_str();
+  command->add_option("--measured-error", o->eval.scoring.measured_error_share, "As for poses")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
   command->add_option("--margin", o->eval.scoring.limit_margin_deg, "As for poses")->capture_default_str();
   command
       ->add_option("--preferences", o->preferences,

@@ -1,6 +1,7 @@
 #include "keysketch/solve/pose_model.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 namespace keysketch {
@@ -8,19 +9,31 @@ namespace {
 
 constexpr double kMicroDegreesPerRadian = 180.0 / M_PI * 1e6;
 
+// How far a drawn joint may be off, template units: the fixed share of the figure's size, or the share of its
+// measured error when that is more.
+double DrawingError(const Skeleton& skeleton, const Reconstruction& r, const ScoringOptions& options) {
+  double excess = 0;
+  int stretched = 0;
+  for (size_t b = 0; b < r.stretched.size(); ++b) {
+    if (r.stretched[b]) excess += r.length[b] - r.template_length[b], ++stretched;
+  }
+  const double measured = stretched ? excess / stretched : 0;
+  return std::max(options.drawing_error * skeleton.Diameter(r.length), options.measured_error_share * measured);
+}
+
 }  // namespace
 
 bool ScoringOptions::Validate(std::string* error) const {
-  const double values[] = {drawing_error,  limit_margin_deg, preferred_weight,
-                           balance_weight, coherence_weight, prior_weight};
+  const double values[] = {drawing_error,  measured_error_share, limit_margin_deg, preferred_weight,
+                           balance_weight, coherence_weight,     prior_weight};
   for (double v : values) {
     if (!std::isfinite(v) || v < 0) {
       *error = "scoring options must be finite and not negative";
       return false;
     }
   }
-  if (drawing_error > 0.5 || limit_margin_deg > 90) {
-    *error = "drawing error must be at most 0.5 and the limit margin at most 90 degrees";
+  if (drawing_error > 0.5 || measured_error_share > 10 || limit_margin_deg > 90) {
+    *error = "drawing error must be at most 0.5, its measured share at most 10 and the limit margin at most 90 degrees";
     return false;
   }
   return true;
@@ -34,8 +47,8 @@ PoseModel::PoseModel(const Skeleton& skeleton, const Reconstruction& reconstruct
       previous_(std::move(previous_directions)),
       prior_(prior && !prior->empty() && options.prior_weight > 0 ? prior : nullptr),
       vector_uncertainty_(skeleton, BoneVectors(reconstruction, skeleton, BoneSigns(skeleton.bone_count(), true)),
-                          options.drawing_error * skeleton.Diameter(reconstruction.length)) {
-  tolerance_.drawing_error = options.drawing_error * skeleton.Diameter(reconstruction.length);
+                          DrawingError(skeleton, reconstruction, options)) {
+  tolerance_.drawing_error = DrawingError(skeleton, reconstruction, options);
   tolerance_.margin = options.limit_margin_deg * M_PI / 180.0;
   const std::vector<Eigen::Vector3d> vectors =
       BoneVectors(reconstruction, skeleton, BoneSigns(skeleton.bone_count(), true));

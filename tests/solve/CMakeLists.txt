@@ -6,3 +6,4 @@ keysketch_test(keyframe_optimizer_test keyframe_optimizer_test.cc keysketch_opti
 keysketch_test(optimization_terms_test optimization_terms_test.cc keysketch_optimize Ceres::ceres)
 target_include_directories(optimization_terms_test PRIVATE ${CMAKE_SOURCE_DIR}/src/solve)
 keysketch_test(mocap_optimization_test mocap_optimization_test.cc keysketch_optimize)
+keysketch_test(pose_model_test pose_model_test.cc)

@@ -17,9 +17,14 @@ namespace keysketch {
 
 struct ScoringOptions {
   // How far a drawn joint may be off, as a fraction of the figure's size, and the slack added to every joint
-  // limit. Chosen on the shared motion capture (tests/solve/mocap_culling_test.cc, keysketch eval): the truth
-  // survives in 100% of exact and 99.2% of careful-hand drawings while culling removes 54% and 71% of 2^14.
+  // limit. Chosen on the shared motion capture (tests/solve/mocap_culling_test.cc, keysketch eval,
+  // docs/joint-limits.md): with the measured share below, the truth survives in 99.7% of exact, 99.5% of careful
+  // and 97.0% of sloppy drawings in the evaluation while culling removes 60%, 58% and 56% of 2^14.
   double drawing_error = 0.0025;
+  // The drawing error is at least this share of the figure's own measured error: the mean length by which its
+  // stretched bones (drawn longer than the template's, Reconstruction::stretched) exceed the template. A careless
+  // drawing then culls less; an exact one stretches nothing and culls as hard as the fixed error alone.
+  double measured_error_share = 0.75;
   double limit_margin_deg = 3;
   double preferred_weight = 1;  // exponent on each preferred-angle preference
   double balance_weight = 1;    // exponent on the balance preference
