@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libboost-graph-dev nlohmann-json3-dev libcli11-dev
   libtinygltf-dev        # glTF export
   blender python3-numpy  # the export tests import every file in Blender (tests/clients)
+  python3-opencv         # tools/sketchbook, the second page generator and its check (test sketchbook_pages)
   libgtest-dev libgmock-dev libbenchmark-dev
   libceres-dev
   libopencv-imgproc-dev libopencv-imgcodecs-dev
