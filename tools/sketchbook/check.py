@@ -132,8 +132,11 @@ def judge_page(truth, code, written, refused):
     return outcomes
 
 
-def figure_ratio(truth, what):
-    return truth["figures"][int(what.split()[1]) - 1].get("dot_to_line", 3.0)
+def bands(truth, what):
+    """The page's resolution and the figure's dot size, for telling which pages the reader finds hard."""
+    ratio = truth["figures"][int(what.split()[1]) - 1].get("dot_to_line", 3.0)
+    dpi = "phone photo (~150-300 dpi)" if truth.get("dpi_is_approximate") else f"{truth['dpi']:.0f} dpi scan"
+    return dpi, "dots under 3x the lines" if ratio < 3 else "dots 3x the lines or more"
 
 
 def kind_of(truth):
@@ -155,9 +158,9 @@ def summarize(rows):
             for k, v in table.items()}
 
 
-def print_table(title, summary, unit):
+def print_table(title, summary, unit, column="style"):
     print(f"\n{title}")
-    print(f"| style | {unit} | right | refused | wrong | mean error (px) |")
+    print(f"| {column} | {unit} | right | refused | wrong | mean error (px) |")
     print("|---|---|---|---|---|---|")
     for style in sorted(summary, key=lambda s: (s == "all", s)):
         t = summary[style]
@@ -168,55 +171,64 @@ def print_table(title, summary, unit):
               f"{t['refused']} ({100 * t['refused'] / n:.1f}%) | {t['wrong']} | {err} |")
 
 
+def check_folder(keysketch, folder, verbose):
+    """Scan every page with a truth in folder. Returns the outcomes, one dict each, printing the WRONG ones (all
+    with verbose) as they come."""
+    outcomes = []
+    with tempfile.TemporaryDirectory() as work:
+        for path in sorted(glob.glob(os.path.join(folder, "*.json"))):
+            with open(path) as f:
+                truth = json.load(f)
+            if "figures" not in truth or "image" not in truth:
+                continue
+            image = os.path.join(os.path.dirname(path), truth["image"])
+            code, written, refused = scan(keysketch, image, truth.get("scan_args", ""), work)
+            for what, outcome, detail, error in judge_page(truth, code, written, refused):
+                dotted = kind_of(truth) == "figures" and not truth.get("dotless") and what.startswith("figure")
+                dpi_band, ratio_band = bands(truth, what) if dotted else (None, None)
+                outcomes.append({"page": truth["image"], "style": truth["style"], "kind": kind_of(truth),
+                                 "what": what, "outcome": outcome, "detail": detail, "mean_error_px": error,
+                                 "dotted": dotted, "dpi": dpi_band, "dots": ratio_band})
+                if outcome == "WRONG" or verbose:
+                    print(f"{truth['image']} {what}: {outcome}{': ' + detail if detail else ''}", flush=True)
+    return outcomes
+
+
+def rows_by(outcomes, key, keep):
+    return [(o[key], o["outcome"], o["mean_error_px"]) for o in outcomes if keep(o)]
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("keysketch", help="the keysketch program")
     parser.add_argument("pages", help="folder of page images, each with its truth JSON beside it")
     parser.add_argument("--json", metavar="FILE", help="write a machine-readable summary and every outcome")
     parser.add_argument("--min-right", type=float, metavar="FRACTION",
-                        help="fail when fewer than this fraction of the figures that should read are right")
+                        help="fail when fewer than this fraction of the dotted figures that should read are right")
     parser.add_argument("--max-wrong", type=int, metavar="N",
                         help="fail when more than N figures or refusal pages are WRONG")
     parser.add_argument("--verbose", action="store_true", help="print every figure's outcome, not only the bad")
     args = parser.parse_args(argv)
 
-    truths = sorted(glob.glob(os.path.join(args.pages, "*.json")))
-    figure_rows, refuse_rows, ratio_rows, details = [], [], [], []
-    with tempfile.TemporaryDirectory() as work:
-        for path in truths:
-            with open(path) as f:
-                truth = json.load(f)
-            if "figures" not in truth or "image" not in truth:
-                continue
-            image = os.path.join(os.path.dirname(path), truth["image"])
-            code, written, refused = scan(args.keysketch, image, truth.get("scan_args", ""), work)
-            for what, outcome, detail, error in judge_page(truth, code, written, refused):
-                rows = refuse_rows if kind_of(truth) == "refuse" else figure_rows
-                rows.append((truth["style"], outcome, error))
-                if kind_of(truth) == "figures" and not truth.get("dotless") and what.startswith("figure"):
-                    ratio = figure_ratio(truth, what)
-                    ratio_rows.append(("dots under 3x the lines" if ratio < 3 else "dots 3x the lines or more",
-                                       outcome, error))
-                details.append({"page": truth["image"], "what": what, "outcome": outcome, "detail": detail,
-                                "mean_error_px": error})
-                if outcome == "WRONG" or args.verbose:
-                    print(f"{truth['image']} {what}: {outcome}{': ' + detail if detail else ''}", flush=True)
-
-    figures, refusal_pages = summarize(figure_rows), summarize(refuse_rows)
+    outcomes = check_folder(args.keysketch, args.pages, args.verbose)
+    figures = summarize(rows_by(outcomes, "style", lambda o: o["kind"] == "figures"))
+    refusal_pages = summarize(rows_by(outcomes, "style", lambda o: o["kind"] == "refuse"))
+    dotted = summarize(rows_by(outcomes, "style", lambda o: o["dotted"])).get("all", {"count": 0, "right": 0})
     print_table("Figures that should read (dotless ones should be refused until the reader reads them):",
                 figures, "figures")
-    print_table("The same figures by dot size (docs/scanning.md asks for dots 3x the lines; sketchbook draws "
-                "2.5-4x):", summarize(ratio_rows), "figures")
+    print_table("The dotted figures by dot size (docs/scanning.md asks for dots 3x the lines; sketchbook draws "
+                "2.5-4x):", summarize(rows_by(outcomes, "dots", lambda o: o["dotted"])), "figures", "dots")
+    print_table("The dotted figures by resolution:", summarize(rows_by(outcomes, "dpi", lambda o: o["dotted"])),
+                "figures", "page")
     print_table("Pages that must be refused (right: a dotless figure read right):", refusal_pages, "pages")
-    dotted = summarize([r for r in figure_rows if r[0] != "dotless"]).get("all", {"count": 0, "right": 0})
     right_fraction = dotted["right"] / max(dotted["count"], 1)
-    wrong = sum(1 for d in details if d["outcome"] == "WRONG")
+    wrong = sum(1 for o in outcomes if o["outcome"] == "WRONG")
     print(f"\ndotted figures right: {dotted['right']} of {dotted['count']} ({100 * right_fraction:.1f}%); "
           f"WRONG outcomes: {wrong}")
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"figures": figures, "refusal_pages": refusal_pages, "dotted_right_fraction": right_fraction,
-                       "wrong": wrong, "outcomes": details}, f, indent=1)
+                       "wrong": wrong, "outcomes": outcomes}, f, indent=1)
     failed = []
     if args.min_right is not None and right_fraction < args.min_right:
         failed.append(f"right {right_fraction:.3f} < --min-right {args.min_right}")

@@ -84,7 +84,7 @@ def rule(rng, page, squared):
     blue = page.layer((0.50, 0.68, 0.92))
     spacing = 5.0 if squared else float(rng.uniform(7.0, 8.0))
     width_px = max(1.0, (0.12 if squared else 0.2) * page.px_per_mm())
-    darkness = float(rng.uniform(0.45, 0.7) if squared else rng.uniform(0.6, 0.85))
+    darkness = float(rng.uniform(0.45, 0.7) if squared else rng.uniform(0.4, 0.8))
     y = float(rng.uniform(8, 25)) if not squared else float(rng.uniform(0, spacing))
     while y < h:
         drawing.draw_thin_polyline(page, blue, np.array([[-5, y], [w + 5, y]]), width_px, darkness)
@@ -97,7 +97,8 @@ def rule(rng, page, squared):
     margin = float(rng.uniform(18, 32))
     red = page.layer((0.90, 0.32, 0.38))
     drawing.draw_thin_polyline(page, red, np.array([[margin, -5], [margin, h + 5]]), width_px * 1.3, 0.8)
-    return {"spacing_mm": round(spacing, 2), "squared": squared, "margin_mm": round(margin, 1)}
+    return {"spacing_mm": round(spacing, 2), "squared": squared, "margin_mm": round(margin, 1),
+            "darkness": round(darkness, 2)}
 
 
 def soft_blob(page, coverage, centre_mm, sigma_mm, elongation, angle, amount):

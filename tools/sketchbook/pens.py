@@ -18,6 +18,7 @@ PENS = {
     "gel": {"rgb": None, "width": (0.50, 0.75), "darkness": (0.9, 1.0), "grainy": False, "breaks": None},
 }
 DOT_TO_LINE = (2.5, 4.0)  # dot diameter over line width
+MAX_DOT_RADIUS_OF_HEIGHT = 0.015
 
 
 class Hand:
@@ -29,6 +30,10 @@ class Hand:
         self.breaks = spec["breaks"]
         self.line_width = float(rng.uniform(*spec["width"]))
         self.dot_radius = self.line_width * float(rng.uniform(*DOT_TO_LINE)) / 2
+        # a small figure is drawn with a finer hand: its hips (5% of its height from the pelvis) stay 3 radii away
+        finer = min(1.0, MAX_DOT_RADIUS_OF_HEIGHT * figure_height_mm / self.dot_radius)
+        self.line_width *= finer
+        self.dot_radius *= finer
         self.darkness = float(rng.uniform(*spec["darkness"]))
         self.figure_height = figure_height_mm
 
@@ -126,7 +131,7 @@ def draw_dotless_figure(rng, page, coverage, hand, joints_mm, bones):
     head, neck = joints_mm["head"], joints_mm["neck"]
     radius = max(0.45 * float(np.linalg.norm(head - neck)), 4 * hand.line_width)
     for a, b in bones:
-        small = hand.line_width * rng.uniform(-0.5, 1.0), hand.line_width * rng.uniform(-0.5, 1.0)
+        small = hand.line_width * rng.uniform(0.2, 1.5), hand.line_width * rng.uniform(0.2, 1.5)
         if "head" in (a, b):  # the neck line stops at the loop
             toward = (head - neck) / np.linalg.norm(head - neck)
             draw_bone(rng, page, coverage, hand, neck, head - toward * radius, (small[0], 0.0))

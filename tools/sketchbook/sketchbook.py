@@ -29,6 +29,8 @@ class Sheet:
     def __init__(self, rng, style, capture="scan", paper="copy", landscape=None, sizes=("A4", "A5", "letter"),
                  max_rotation_deg=1.0):
         self.rng, self.style = rng, style
+        if capture == "photo":  # an A5 page filling a phone's frame would be over 300 dpi
+            sizes = tuple(s for s in sizes if s != "A5")
         paper_mm = papers.paper_size(rng, sizes, landscape)
         if capture == "scan":
             dpi = int(rng.choice([150, 200, 250, 300]))
@@ -108,7 +110,8 @@ def pen_layer(sheet, pen, rgb=None):
 
 
 def draw_figures(sheet, pen, boxes, height_fraction, rgb=None, dotless=False, family=None):
-    """One readable figure in each box (in reading order), all drawn by one hand. Returns their joints (mm)."""
+    """One readable figure in each box (in reading order), all drawn by one hand. Returns their joints (mm) and
+    the ink layer."""
     rng, page = sheet.rng, sheet.page
     layer = pen_layer(sheet, pen, rgb)
     hand_seed = rng.integers(1 << 30)
@@ -122,7 +125,7 @@ def draw_figures(sheet, pen, boxes, height_fraction, rgb=None, dotless=False, fa
         sheet.truth["figures"].append(figure_truth(centres, poses.BONES, hand, page, pose, **extra))
         all_joints.append(joints)
     sheet.truth["pen"] = pen
-    return all_joints, layer, hand
+    return all_joints, layer
 
 
 def single_box(sheet):
@@ -247,7 +250,7 @@ def handwriting(sheet, pen):
 
 def style_pencil(rng):
     sheet = Sheet(rng, "pencil", paper="sketch")
-    joints, layer, _ = draw_figures(sheet, "pencil", single_box(sheet), rng.uniform(0.45, 0.75))
+    joints, layer = draw_figures(sheet, "pencil", single_box(sheet), rng.uniform(0.45, 0.75))
     pencil_marks(sheet, joints, layer)
     return sheet
 
@@ -287,7 +290,7 @@ def style_sheet(rng):
                   sizes=("A4", "letter"))
     pen = "felt" if medium == "felt_photo" else medium
     family = str(rng.choice(list(poses.FAMILIES)))
-    joints, layer, _ = draw_figures(sheet, pen, grid_boxes(sheet, count), 0.95, family=family)
+    joints, layer = draw_figures(sheet, pen, grid_boxes(sheet, count), 0.95, family=family)
     if pen == "pencil":
         pencil_marks(sheet, joints, layer)
     sheet.truth["sheet"] = {"count": count, "order": "reading order: rows top to bottom, left to right"}
@@ -381,21 +384,22 @@ def style_refuse_text(rng):
     return sheet
 
 
-STYLES = {  # name: (maker, share of the default mix)
-    "pencil": (style_pencil, 26),
-    "ballpoint_ruled": (lambda rng: style_ballpoint(rng, squared=False), 24),
-    "ballpoint_squared": (lambda rng: style_ballpoint(rng, squared=True), 18),
-    "felt_photo": (style_felt_photo, 24),
-    "ink_over_pencil": (style_ink_over_pencil, 18),
-    "sheet": (style_sheet, 30),
-    "dotless": (style_dotless, 10),
+STYLES = {  # name: (maker, share of the default mix, what it draws)
+    "pencil": (style_pencil, 26, "soft pencil on cream sketch paper: grain, lift-offs, smudges, eraser ghosts"),
+    "ballpoint_ruled": (lambda rng: style_ballpoint(rng, squared=False), 24,
+                        "ballpoint on ruled notebook paper (7-8 mm, red margin), turned, skipping"),
+    "ballpoint_squared": (lambda rng: style_ballpoint(rng, squared=True), 18, "the same on 5 mm squared paper"),
+    "felt_photo": (style_felt_photo, 24, "felt-tip, phone photo: tilt, roll, light, shadow, defocus, JPEG"),
+    "ink_over_pencil": (style_ink_over_pencil, 18, "coloured ink over a grey pencil construction sketch (--ink)"),
+    "sheet": (style_sheet, 30, "4-6 figures of one kind of pose: pencil, ballpoint or photographed felt-tip"),
+    "dotless": (style_dotless, 10, "a pencil stick figure without dots: to be refused until dotless reading lands"),
 }
-REFUSALS = {
-    "refuse_stacked_dots": style_refuse_stacked_dots,
-    "refuse_missing_limb": style_refuse_missing_limb,
-    "refuse_overlapping_figures": style_refuse_overlapping_figures,
-    "refuse_blank": style_refuse_blank,
-    "refuse_text": style_refuse_text,
+REFUSALS = {  # name: (maker, what it draws); every one must be refused
+    "refuse_stacked_dots": (style_refuse_stacked_dots, "two dots drawn on top of each other"),
+    "refuse_missing_limb": (style_refuse_missing_limb, "a forearm or shin, or a whole arm or leg, not drawn"),
+    "refuse_overlapping_figures": (style_refuse_overlapping_figures, "two figures drawn over each other"),
+    "refuse_blank": (style_refuse_blank, "a blank page (paper, ruling, specks, smudges)"),
+    "refuse_text": (style_refuse_text, "a page of handwriting-like scribble with i-dots"),
 }
 
 
@@ -444,7 +448,7 @@ def finish(sheet):
 
 def make_page(style, seed, index, out_dir):
     rng = np.random.default_rng([seed, index])
-    maker = STYLES[style][0] if style in STYLES else REFUSALS[style]
+    maker = STYLES[style][0] if style in STYLES else REFUSALS[style][0]
     sheet = maker(rng)
     add_specks(sheet)
     pixels, ext, params = finish(sheet)
@@ -459,10 +463,12 @@ def make_page(style, seed, index, out_dir):
 
 def parse_args(argv):
     all_styles = list(STYLES) + list(REFUSALS)
+    styles = "\n".join(f"  {name:<28}{entry[-1]}" for name, entry in {**STYLES, **REFUSALS}.items())
     parser = argparse.ArgumentParser(
         description=__doc__,
-        epilog="Styles: " + ", ".join(all_styles) + ". Default: all, drawing pages in a fixed mix (sheets hold 4-6 "
-               "figures), and per 20 drawing pages one page of each refusal kind. The same seed gives the same pages.",
+        epilog="styles:\n" + styles + "\n\nBy default all of them: --count drawing pages shared among the drawing "
+               "styles in a fixed mix,\nthen per 20 drawing pages one page of each refusal kind. The same seed "
+               "gives the same pages.\nExample: sketchbook.py --out /tmp/pages --count 200 --seed 1",
         formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--out", required=True, help="folder to write NNNN-STYLE.png|jpg and NNNN-STYLE.json into")
     parser.add_argument("--count", type=int, default=200, help="drawing pages (default 200); refusal pages come on top")
