@@ -32,6 +32,7 @@ add_subdirectory(io)
 add_subdirectory(shot)
 add_subdirectory(retarget)
 add_subdirectory(cli)
+add_subdirectory(sketchbook)
 
 # Page generator for the scan reader's tests, tool and benchmark (links OpenCV; test support only).
 add_library(keysketch_scan_pages STATIC support/scan_pages.cc)
