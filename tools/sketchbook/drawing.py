@@ -127,15 +127,12 @@ def draw_thin_polyline(page, coverage, path_mm, width_px, darkness):
     add_coverage(coverage, x0, y0, mask.astype(np.float32) * (darkness / 255.0))
 
 
-def noise_field(rng, height, width, cell_px, octaves=1):
-    """Smooth noise of zero mean and unit-ish spread, of features about cell_px wide (made small and enlarged,
-    so it costs little on a big page)."""
-    total = np.zeros((height, width), np.float32)
-    for k in range(octaves):
-        cell = max(cell_px / (2 ** k), 1.0)
-        small = rng.standard_normal((max(2, int(height / cell) + 2), max(2, int(width / cell) + 2))).astype(np.float32)
-        total += cv2.resize(small, (width, height), interpolation=cv2.INTER_CUBIC) / (1.5 ** k)
-    return total / max(float(total.std()), 1e-6)
+def noise_field(rng, height, width, cell_px):
+    """Smooth noise of zero mean and unit spread, of features about cell_px wide (made small and enlarged, so it
+    costs little on a big page)."""
+    small = rng.standard_normal((max(2, int(height / cell_px) + 2), max(2, int(width / cell_px) + 2)))
+    field = cv2.resize(small.astype(np.float32), (width, height), interpolation=cv2.INTER_CUBIC)
+    return field / max(float(field.std()), 1e-6)
 
 
 def compose(page, paper_rgb, paper_texture):

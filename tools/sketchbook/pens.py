@@ -15,7 +15,8 @@ PENS = {
                   "breaks": "skips"},
     "felt": {"rgb": (0.06, 0.06, 0.07), "width": (0.70, 1.05), "darkness": (0.95, 1.0), "grainy": False,
              "breaks": None},
-    "gel": {"rgb": None, "width": (0.50, 0.75), "darkness": (0.9, 1.0), "grainy": False, "breaks": None},
+    "gel": {"rgb": None, "width": (0.50, 0.75), "darkness": (0.9, 1.0), "grainy": False,  # rgb: the ink chosen
+            "breaks": None},
 }
 DOT_TO_LINE = (2.5, 4.0)  # dot diameter over line width
 MAX_DOT_RADIUS_OF_HEIGHT = 0.015
