@@ -84,4 +84,31 @@ std::vector<std::pair<int, int>> FindBones(const cv::Mat& ink, const std::vector
   return bones;
 }
 
+std::optional<cv::Point> UnexplainedInk(const cv::Mat& ink, const std::vector<cv::Point2d>& centres_px,
+                                        const std::vector<double>& radii_px,
+                                        const std::vector<std::pair<int, int>>& bones, double reach_px,
+                                        double min_area_px) {
+  cv::Mat explained(ink.size(), CV_8U, cv::Scalar(0));
+  const int reach = std::max(1, static_cast<int>(std::lround(reach_px)));
+  for (const auto& [a, b] : bones) {
+    cv::line(explained, centres_px[a], centres_px[b], 255, 2 * reach + 1, cv::LINE_8);
+  }
+  for (size_t j = 0; j < centres_px.size(); ++j) {
+    cv::circle(explained, centres_px[j], static_cast<int>(std::lround(radii_px[j])) + reach, 255, cv::FILLED);
+  }
+  cv::Mat left = (ink != 0) & (explained == 0);
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(left, labels, stats, centroids, 8, CV_32S);
+  int largest = 0;
+  for (int i = 1; i < n; ++i) {
+    if (stats.at<int>(i, cv::CC_STAT_AREA) > min_area_px &&
+        (largest == 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA))) {
+      largest = i;
+    }
+  }
+  if (largest == 0) return std::nullopt;
+  return cv::Point(static_cast<int>(std::lround(centroids.at<double>(largest, 0))),
+                   static_cast<int>(std::lround(centroids.at<double>(largest, 1))));
+}
+
 }  // namespace keysketch::scan::internal

@@ -146,6 +146,16 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
     return place + ": the bones found (" + std::to_string(figure->bones.size()) + ") do not join all " +
            std::to_string(figure->joints_px.size()) + " joints into one figure";
   }
+  // Every stroke drawn must be a bone found: ink that no bone explains means a bone was missed and another taken
+  // in its place (a hand drawn by the hip joined to it), a wrong figure. Lines bow and dots are lopsided, so ink
+  // within two stroke widths of a bone's segment or a dot is explained; what is left must be a stretch of line
+  // six widths long to count.
+  const double width = internal::StrokeWidth(group.ink);
+  if (const auto at = internal::UnexplainedInk(group.ink, regions.centres_px, regions.radii_px, fig->bones,
+                                               std::max(regions.threshold_px, 2 * width), 6 * width * width)) {
+    return place + ": a line at (x " + std::to_string(group.box.x + at->x) + ", y " +
+           std::to_string(group.box.y + at->y) + " px) joins no two joints found; every bone must run from dot to dot";
+  }
   if (Status valid = ValidateFigure(*figure, place); !valid) return valid.error();
   fig->ok = true;
   return "";

@@ -117,6 +117,15 @@ JointRegions FindJointsByErosion(const cv::Mat& ink, int joint_count);
 std::vector<std::pair<int, int>> FindBones(const cv::Mat& ink, const std::vector<cv::Point2d>& centres_px,
                                            double band_half_px, double max_gap_px = 0);
 
+// Ink that no bone and no joint explains: the largest 8-connected stretch of `ink` lying farther than
+// `reach_px` from every bone's segment and from every joint's dot (radius `radii_px`, plus `reach_px`), when it is
+// over `min_area_px` pixels; its centre (crop pixels), or nothing. A line drawn where no bone was found means the
+// bones are not the ones drawn.
+std::optional<cv::Point> UnexplainedInk(const cv::Mat& ink, const std::vector<cv::Point2d>& centres_px,
+                                        const std::vector<double>& radii_px,
+                                        const std::vector<std::pair<int, int>>& bones, double reach_px,
+                                        double min_area_px);
+
 // A page seen in perspective: its corners in the photo (top-left, top-right, bottom-right, bottom-left) and the
 // size of the rectangle it is mapped to (the mean lengths of opposite sides; taken as √2, A4's, when within 12% of it).
 struct PageQuad {

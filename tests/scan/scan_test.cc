@@ -545,6 +545,25 @@ TEST(Scan, ASheetKeepsItsGoodFiguresWhenOneIsRefused) {
   EXPECT_THAT(warnings[0], ::testing::EndsWith("; it is not read"));
 }
 
+// A line drawn where the reader finds no bone means the bones it found are not the ones drawn: a figure whose left
+// wrist is also joined to its left knee has a loop, and dropping one of its bones would give a wrong figure. It
+// is refused at the line left over; the same figure without that line reads.
+TEST(Scan, ALineThatJoinsNoTwoJointsIsRefused) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;
+  style.effects = false;
+  Figure figure = Standing(human, 1500, {1240, 1754});
+  ASSERT_TRUE(scan::ScanImageBytes(DrawPage({figure}, style, 4).encoded, "page.jpg", HumanOptions(human)));
+  auto index = [&](const std::string& name) {
+    return static_cast<int>(std::find(human.joint_names.begin(), human.joint_names.end(), name) -
+                            human.joint_names.begin());
+  };
+  figure.bones.emplace_back(index("l_wrist"), index("l_knee"));
+  auto found = scan::ScanImageBytes(DrawPage({figure}, style, 4).encoded, "page.jpg", HumanOptions(human));
+  ASSERT_FALSE(found);
+  EXPECT_THAT(found.error(), HasSubstr("joins no two joints found; every bone must run from dot to dot"));
+}
+
 // Issue 15, item 4: figures drawn close together on a sheet, their boxes (grown by a tenth, as pieces of one figure
 // are grouped) touching, are still told apart by their ink, and each reads to its truth.
 TEST(Scan, FiguresDrawnCloseTogetherAreToldApart) {
