@@ -46,10 +46,9 @@ PoseModel::PoseModel(const Skeleton& skeleton, const Reconstruction& reconstruct
       options_(options),
       previous_(std::move(previous_directions)),
       prior_(prior && !prior->empty() && options.prior_weight > 0 ? prior : nullptr),
+      tolerance_{DrawingError(skeleton, reconstruction, options), options.limit_margin_deg * M_PI / 180.0},
       vector_uncertainty_(skeleton, BoneVectors(reconstruction, skeleton, BoneSigns(skeleton.bone_count(), true)),
-                          DrawingError(skeleton, reconstruction, options)) {
-  tolerance_.drawing_error = DrawingError(skeleton, reconstruction, options);
-  tolerance_.margin = options.limit_margin_deg * M_PI / 180.0;
+                          tolerance_.drawing_error) {
   const std::vector<Eigen::Vector3d> vectors =
       BoneVectors(reconstruction, skeleton, BoneSigns(skeleton.bone_count(), true));
   for (const Eigen::Vector3d& v : vectors)

@@ -252,8 +252,9 @@ TEST(ScanCli, ASheetWithAnUnreadableFigureKeepsTheOthers) {
     figures.push_back(testing::DrawableStanding(human, 1300, {x, 1240}, &random));
   }
   figures[1].bones.erase(figures[1].bones.begin() + 4);
+  const std::string sheet = testing::DrawPage(figures, style, 9).encoded;
   testing::TempDir dir;
-  dir.Write("sheet.jpg", testing::DrawPage(figures, style, 9).encoded);
+  dir.Write("sheet.jpg", sheet);
   const Output o = Keysketch(dir, "scan -t human sheet.jpg -o fig.json");
   EXPECT_EQ(o.exit_code, 3) << o.err;
   EXPECT_THAT(o.err, HasSubstr("keysketch: warning: sheet.jpg: figure 2 of 3 (x "));
@@ -264,7 +265,7 @@ TEST(ScanCli, ASheetWithAnUnreadableFigureKeepsTheOthers) {
   EXPECT_FALSE(fs::exists(dir.path() / "fig-3.json"));
   // --strict refuses the page whole, and writes nothing.
   testing::TempDir strict_dir;
-  strict_dir.Write("sheet.jpg", testing::DrawPage(figures, style, 9).encoded);
+  strict_dir.Write("sheet.jpg", sheet);
   const Output strict = Keysketch(strict_dir, "scan -t human --strict sheet.jpg -o fig.json");
   EXPECT_EQ(strict.exit_code, 2);
   EXPECT_THAT(strict.err, HasSubstr("sheet.jpg: 1 of 3 figures could not be read"));

@@ -554,11 +554,7 @@ TEST(Scan, ALineThatJoinsNoTwoJointsIsRefused) {
   style.effects = false;
   Figure figure = Standing(human, 1500, {1240, 1754});
   ASSERT_TRUE(scan::ScanImageBytes(DrawPage({figure}, style, 4).encoded, "page.jpg", HumanOptions(human)));
-  auto index = [&](const std::string& name) {
-    return static_cast<int>(std::find(human.joint_names.begin(), human.joint_names.end(), name) -
-                            human.joint_names.begin());
-  };
-  figure.bones.emplace_back(index("l_wrist"), index("l_knee"));
+  figure.bones.emplace_back(human.FindJoint("l_wrist"), human.FindJoint("l_knee"));
   auto found = scan::ScanImageBytes(DrawPage({figure}, style, 4).encoded, "page.jpg", HumanOptions(human));
   ASSERT_FALSE(found);
   EXPECT_THAT(found.error(), HasSubstr("joins no two joints found; every bone must run from dot to dot"));
