@@ -28,8 +28,15 @@ bool BandConnected(const cv::Mat& ink, cv::Point2d a, cv::Point2d b, double h, d
     bool any = false;
     for (int j = -half; j <= half; ++j) {
       const cv::Point2d p = c + n * static_cast<double>(j);
-      const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
-      const bool on = x >= 0 && y >= 0 && x < ink.cols && y < ink.rows && ink.at<unsigned char>(y, x) != 0;
+      // Ink at any of the four pixels around the sample: the nearest one alone breaks a thin line that crosses the
+      // band at a slant (a pencil stroke one or two pixels wide where it lightened) into pieces the strip does not
+      // join.
+      const int x0 = static_cast<int>(std::floor(p.x)), y0 = static_cast<int>(std::floor(p.y));
+      bool on = false;
+      for (int k = 0; k < 4 && !on; ++k) {
+        const int x = x0 + (k & 1), y = y0 + (k >> 1);
+        on = x >= 0 && y >= 0 && x < ink.cols && y < ink.rows && ink.at<unsigned char>(y, x) != 0;
+      }
       strip.at<unsigned char>(j + half, i) = on ? 255 : 0;
       any |= on;
     }

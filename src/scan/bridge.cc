@@ -148,10 +148,18 @@ std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px, const cv::Mat& f
       }
     }
     if (best.gap == std::numeric_limits<double>::max()) break;
-    cv::line(*ink, best.a, best.b, 255, std::max(1, static_cast<int>(std::lround(width))), cv::LINE_8);
+    cv::line(*ink, best.a, best.b, 255, std::max(1, static_cast<int>(std::lround(width / 2))), cv::LINE_8);
     bridges.push_back({cv::Point2d(best.a), cv::Point2d(best.b)});
   }
   return bridges;
+}
+
+cv::Mat WithBridges(const cv::Mat& ink, const std::vector<Bridge>& bridges, double width_px) {
+  if (bridges.empty()) return ink;
+  cv::Mat out = ink.clone();
+  const int thickness = std::max(1, static_cast<int>(std::lround(width_px)));
+  for (const Bridge& b : bridges) cv::line(out, b.from, b.to, 255, thickness, cv::LINE_8);
+  return out;
 }
 
 }  // namespace keysketch::scan::internal

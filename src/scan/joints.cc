@@ -11,11 +11,12 @@ namespace {
 
 // Centroid of each region of {dist > t}, after dilating the region by a disc of radius t (the ink's opening by
 // that disc, restricted to the region): the dot as drawn, without the lines' stubs.
-// Also each region's depth (radius as drawn) and the largest elongation: the region's area over that of the disc
-// {dist > t} of a round dot as deep, π (R − t)².
+// Also each region's depth (radius as drawn) and the largest spread: the dot's area as drawn over that of a round
+// dot as deep, π R². Measured on the opened dot, not on {dist > t}, whose area is π (R − t)² for a round dot: a
+// dot only a little deeper than t made that ratio large on dots 1.1 wide for their depth.
 // Only ink pixels are seeds: the distance of paper is not trusted (OpenCV 4.6 gives some of it 1, see below).
 std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& ink, const cv::Mat& dist, double t, int* count,
-                                         std::vector<double>* radii, double* elongation) {
+                                         std::vector<double>* radii, double* spread) {
   const cv::Mat seeds = (dist > t) & ink;
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(seeds, labels, stats, centroids, 8, CV_32S);
@@ -32,11 +33,10 @@ std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& ink, const cv::Mat& dist
     double deepest = 0;
     cv::minMaxLoc(dist(inside), nullptr, &deepest, nullptr, nullptr, region);
     radii->push_back(deepest);
-    const double inner = std::max(0.5, deepest - t);
-    *elongation = std::max(*elongation, stats.at<int>(i, cv::CC_STAT_AREA) / (CV_PI * inner * inner));
     cv::Mat dot;
     cv::dilate(region, dot, disc);
     const cv::Moments m = cv::moments(dot, true);
+    *spread = std::max(*spread, m.m00 / (CV_PI * std::max(1.0, deepest * deepest)));
     if (m.m00 <= 0) {
       out.emplace_back(centroids.at<double>(i, 0), centroids.at<double>(i, 1));
     } else {
@@ -209,7 +209,7 @@ JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
   }
   result.threshold_px = 0.5 * (chosen->low + chosen->high);
   result.centres_px =
-      OpenedCentroids(padded, dist, result.threshold_px, &result.count, &result.radii_px, &result.elongation);
+      OpenedCentroids(padded, dist, result.threshold_px, &result.count, &result.radii_px, &result.spread);
   for (cv::Point2d& c : result.centres_px) c -= cv::Point2d(1, 1);  // undo the border
   result.ok = result.count == joint_count;
   return result;

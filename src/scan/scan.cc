@@ -14,6 +14,7 @@
 
 #include "keysketch/io/limits.h"     // constants only
 #include "keysketch/io/read_file.h"  // the bounded reader alone (keysketch_read_file)
+#include "keysketch/label/figure_difference.h"
 #include "keysketch/label/labeling.h"
 #include "scan_internal.h"
 
@@ -66,10 +67,10 @@ std::string WriteDebug(const cv::Mat& page, const cv::Mat& ink, const std::vecto
   return "";
 }
 
-// Drawn dots measure at most about 4 (generated pages: 4.1 on the smallest, 8 px dots; the shared scans and photos
-// 1.8–3.0); lines without dots 8.4 and more (a child's pencil figure photographed, whose thickest ink is where
-// lines cross or the pencil pressed). The limit lies between, nearer the dots.
-constexpr double kMaxDotElongation = 6;
+// Drawn dots spread 1.1–1.4 on the shared pages and under 1.5 on 95% of the second generator's figures (its dots
+// lumpy and oval); 1.8 and more where the deepest ink is lines: handwriting, and the real pencil figure drawn
+// without dots (char4, 44), whose thickest ink is where lines cross or the pencil pressed. The limit lies between.
+constexpr double kMaxDotSpread = 1.6;
 
 // A figure at the page's edge is whole when all its ink on the edge belongs to joint dots (a dot drawn over the
 // edge); a line running into the edge means the figure goes on beyond it. Empty when whole, else where it runs off.
@@ -106,17 +107,19 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
   const int pieces_as_drawn = pieces;
   const double size = std::max(group.box.width, group.box.height);
   const double max_gap = 0.03 * size;
+  std::vector<internal::Bridge> bridges;
   if (pieces > 1) {
-    for (const internal::Bridge& b : internal::BridgeGaps(&group.ink, max_gap, drawn.ink != 0, 0.12 * size)) {
+    bridges = internal::BridgeGaps(&group.ink, max_gap, drawn.ink != 0, 0.12 * size);
+    for (const internal::Bridge& b : bridges) {
       fig->bridges.push_back({b.from + cv::Point2d(group.box.tl()), b.to + cv::Point2d(group.box.tl())});
     }
     pieces = cv::connectedComponents(group.ink, labels, 8, CV_32S) - 1;
   }
   const internal::JointRegions regions = internal::FindJointsByDistance(group.ink, options.joint_count);
   for (const cv::Point2d& c : regions.centres_px) fig->joints.push_back(c + cv::Point2d(group.box.tl()));
-  fig->dotted = 2 * regions.count >= options.joint_count && regions.elongation <= kMaxDotElongation;
+  fig->dotted = 2 * regions.count >= options.joint_count && regions.spread <= kMaxDotSpread;
   // Checked first: without dots, every other message would be a consequence of it.
-  if (regions.count >= 2 && regions.elongation > kMaxDotElongation) {
+  if (regions.count >= 2 && regions.spread > kMaxDotSpread) {
     return place +
            ": no joint dots found (the thickest ink is stretches of line, not round dots); draw a filled "
            "dot at each joint, three times as wide as the lines (docs/scanning.md)";
@@ -138,7 +141,9 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
   }
   // Gaps along a bone are closed only in a figure whose strokes were seen to break: an unbroken drawing keeps the
   // strict test, where joints drawn close together (a hand by the hip) are never joined across paper.
-  fig->bones = internal::FindBones(group.ink, regions.centres_px, std::max(3.0, regions.threshold_px),
+  const double width = internal::StrokeWidth(group.ink);
+  const cv::Mat bone_ink = internal::WithBridges(group.ink, bridges, width);
+  fig->bones = internal::FindBones(bone_ink, regions.centres_px, std::max(3.0, regions.threshold_px),
                                    pieces_as_drawn > 1 ? max_gap : 0);
   for (const cv::Point2d& p : fig->joints) figure->joints_px.emplace_back(p.x, p.y);
   figure->bones = fig->bones;
@@ -150,13 +155,19 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
   // in its place (a hand drawn by the hip joined to it), a wrong figure. Lines bow and dots are lopsided, so ink
   // within two stroke widths of a bone's segment or a dot is explained; what is left must be a stretch of line
   // six widths long to count.
-  const double width = internal::StrokeWidth(group.ink);
-  if (const auto at = internal::UnexplainedInk(group.ink, regions.centres_px, regions.radii_px, fig->bones,
+  if (const auto at = internal::UnexplainedInk(bone_ink, regions.centres_px, regions.radii_px, fig->bones,
                                                std::max(regions.threshold_px, 2 * width), 6 * width * width)) {
     return place + ": a line at (x " + std::to_string(group.box.x + at->x) + ", y " +
            std::to_string(group.box.y + at->y) + " px) joins no two joints found; every bone must run from dot to dot";
   }
   if (Status valid = ValidateFigure(*figure, place); !valid) return valid.error();
+  // A figure whose tree is not the template's cannot be posed: a dot too many or too few that the count hid.
+  if (options.label_with) {
+    if (const std::vector<FigureDifference> differ = CompareWithTemplate(*options.label_with, *figure);
+        !differ.empty()) {
+      return place + ": " + differ.front().message;
+    }
+  }
   fig->ok = true;
   return "";
 }

@@ -71,20 +71,26 @@ struct Bridge {
 // Closes the gaps where a pencil or ballpoint stroke fades or skips: repeatedly joins the two pieces of `ink`
 // (255 ink) with the shortest gap that is at most `max_gap_px` and at most eight stroke widths long, when both ends
 // point along the gap (each piece's ink near its end runs within 35° of the gap's direction and lies behind the
-// end, not beside it; a round dot may be met from any side, by a line's end: two dots are never joined). The gap is drawn in at the stroke's width. Returns the
+// end, not beside it; a round dot may be met from any side, by a line's end: two dots are never joined). The gap is
+// drawn in at half the stroke's width: where a bridge as wide as the stroke overlaps the stroke's ends sideways, it
+// made ink as deep as a dot, read as a joint (WithBridges draws them full width for the bones). Returns the
 // bridges made, in crop pixels; `ink` keeps its other pieces apart. Ink in more than 24 pieces is scattered ink, not
 // a broken stroke, and is left as it is.
 // Longer gaps, up to `max_faded_px` and 32 stroke widths, are closed the same way when `faint` (nonzero at ink and at faint ink, same
 // size) covers nine tenths of the gap: the pencil lightened there, it did not lift.
 std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px, const cv::Mat& faint = {}, double max_faded_px = 0);
 
+// `ink` with the bridges drawn in at `width_px`, as wide as the strokes they join: what the bones are traced in.
+cv::Mat WithBridges(const cv::Mat& ink, const std::vector<Bridge>& bridges, double width_px);
+
 // Joint dots of one figure's ink.
 struct JointRegions {
   std::vector<cv::Point2d> centres_px;  // region centroids, crop pixels
   std::vector<double> radii_px;         // each region's deepest distance to paper: the dot's radius as drawn
-  // Largest region area over that of a round dot as deep: 1.5–4 for drawn dots, tens for stretches of line
-  // (a figure drawn without dots, whose thickest places are where lines cross or the pencil pressed).
-  double elongation = 0;
+  // Largest area of a dot as drawn over that of a round dot as deep, π R²: about 1 for drawn dots, more for
+  // stretches of line (a figure drawn without dots, whose thickest places are where lines cross or the pencil
+  // pressed; lines of handwriting).
+  double spread = 0;
   double threshold_px = 0;  // distance-transform threshold that gave them
   int count = 0;            // regions found (== the wanted count on success)
   bool ok = false;

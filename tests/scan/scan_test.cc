@@ -382,6 +382,26 @@ TEST(Scan, ShortGapsInStrokesAreBridgedLongOnesAreNot) {
   EXPECT_LT(l.sum_error_px / l.joints, 1.0);
 }
 
+// A bridge joins the pieces without making ink deeper than the stroke: two pieces of an 8 px line whose ends sit
+// 3 px apart sideways (a hand that lifted and came down beside the line). A bridge as wide as the stroke made ink
+// 5 px deep there, as deep as a small dot, and the reader took it for a joint.
+TEST(Scan, ABridgeIsNoDeeperThanTheStrokeItCloses) {
+  cv::Mat ink(120, 240, CV_8U, cv::Scalar(0));
+  ink(cv::Rect(10, 50, 100, 8)).setTo(255);
+  ink(cv::Rect(122, 53, 100, 8)).setTo(255);
+  const auto deepest = [](const cv::Mat& mask) {
+    double most = 0;
+    cv::minMaxLoc(scan::internal::DistanceToPaper(mask), nullptr, &most);
+    return most;
+  };
+  const double stroke = deepest(ink);
+  const std::vector<scan::internal::Bridge> bridges = scan::internal::BridgeGaps(&ink, 20);
+  ASSERT_EQ(bridges.size(), 1u);
+  cv::Mat labels;
+  EXPECT_EQ(cv::connectedComponents(ink, labels, 8, CV_32S), 2);  // paper and one piece
+  EXPECT_LE(deepest(ink), stroke);
+}
+
 // `image` multiplied by 1 − `darkness` × `mark` (`mark` 0..1, float, the image's size): a light mark laid on the page
 // under and over the ink, as graphite smeared by a hand or left by an eraser is.
 void LayOn(cv::Mat* image, const cv::Mat& mark, double darkness) {
@@ -558,6 +578,32 @@ TEST(Scan, ALineThatJoinsNoTwoJointsIsRefused) {
   auto found = scan::ScanImageBytes(DrawPage({figure}, style, 4).encoded, "page.jpg", HumanOptions(human));
   ASSERT_FALSE(found);
   EXPECT_THAT(found.error(), HasSubstr("joins no two joints found; every bone must run from dot to dot"));
+}
+
+// A figure with the template's number of dots but not its tree (here the left shin drawn from the right ankle, so
+// the legs have 2 and 4 joints) cannot be posed: with a template to label against, it is refused, saying where it
+// differs, as reconstruct would. Without one the reader cannot tell and writes it.
+TEST(Scan, AFigureWhoseTreeIsNotTheTemplatesIsRefused) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;
+  style.effects = false;
+  Figure figure = Standing(human, 1500, {1240, 1754});
+  const int l_ankle = human.FindJoint("l_ankle"), l_knee = human.FindJoint("l_knee");
+  auto shin = std::find(figure.bones.begin(), figure.bones.end(), std::pair{l_knee, l_ankle});
+  if (shin == figure.bones.end())
+    shin = std::find(figure.bones.begin(), figure.bones.end(), std::pair{l_ankle, l_knee});
+  ASSERT_NE(shin, figure.bones.end());
+  *shin = {human.FindJoint("r_ankle"), l_ankle};
+  const std::string page = DrawPage({figure}, style, 4).encoded;
+  ASSERT_TRUE(scan::ScanImageBytes(page, "page.jpg", HumanOptions(human)));
+  scan::ScanOptions labeled = HumanOptions(human);
+  labeled.label_with = &human;
+  auto found = scan::ScanImageBytes(page, "page.jpg", labeled);
+  ASSERT_FALSE(found);
+  EXPECT_THAT(found.error(), HasSubstr("page.jpg: (x "));
+  EXPECT_THAT(found.error(), HasSubstr("template `human`'s"));
+  EXPECT_TRUE(
+      scan::ScanImageBytes(DrawPage({Standing(human, 1500, {1240, 1754})}, style, 4).encoded, "page.jpg", labeled));
 }
 
 // Issue 15, item 4: figures drawn close together on a sheet, their boxes (grown by a tenth, as pieces of one figure
