@@ -13,6 +13,7 @@ PageRead ReadPage(const std::string& file, scan::ScanOptions options, const std:
     PageRead page;
     options.joint_count = templates[t].joint_count();
     options.template_name = templates[t].name;
+    options.label_with = &templates[t];  // a figure that cannot be labeled is refused on its own, with where it differs
     options.warnings = &page.warnings;
     options.page_info = &page.info;
     try {

@@ -356,6 +356,40 @@ class AppTest : public QObject {
     QCOMPARE(reopened.document()->evaluation().keyframes[1].problem, p.keyframes[1].note);
   }
 
+  // A figure with the template's number of dots but not its tree (the left shin drawn from the right ankle) is
+  // refused on its own, saying where it differs from the template; the sheet's other figures are read.
+  void aFigureThatIsNotTheTemplatesTreeIsRefusedOnItsOwn() {
+    const Skeleton human = testing::LoadBundled("human");
+    std::mt19937 random(3);
+    std::vector<Figure> figures;
+    for (double x : {600.0, 1754.0, 2900.0}) {
+      figures.push_back(testing::DrawableStanding(human, 1300, {x, 1240}, &random));
+    }
+    const int l_knee = human.FindJoint("l_knee"), l_ankle = human.FindJoint("l_ankle");
+    for (auto& bone : figures[1].bones) {
+      if (bone == std::pair{l_knee, l_ankle} || bone == std::pair{l_ankle, l_knee}) {
+        bone = {human.FindJoint("r_ankle"), l_ankle};
+      }
+    }
+    testing::PageStyle style;
+    style.width_px = 3508;
+    style.height_px = 2480;
+    QTemporaryDir dir;
+    const QString page = dir.filePath("sheet.jpg");
+    std::ofstream(Std(page), std::ios::binary) << testing::DrawPage(figures, style, 9).encoded;
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.SetBatch(true);
+    w.ImportImages({page});
+    const io::Project& p = w.document()->project();
+    QCOMPARE(static_cast<int>(p.keyframes.size()), 3);
+    QVERIFY(p.keyframes[1].figure.joints_px.empty());
+    const QString note = QString::fromStdString(p.keyframes[1].note);
+    QVERIFY2(note.startsWith("Not read from sheet.jpg: figure 2 of 3 (x "), qPrintable(note));
+    QVERIFY2(note.contains("template `human`'s"), qPrintable(note));
+    const ShotResult& e = w.document()->evaluation();
+    QVERIFY(e.keyframes[0].posed && e.keyframes[2].posed);
+  }
+
   // Strokes drawn with the mouse make a figure that is labeled as the 3D pose it was projected from, and posed
   // as the core library poses that drawing.
   void drawingAFigureGivesALabeledPose() {
