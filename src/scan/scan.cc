@@ -74,10 +74,10 @@ constexpr double kMaxDotSpread = 1.6;
 
 // A figure at the page's edge is whole when all its ink on the edge belongs to joint dots (a dot drawn over the
 // edge); a line running into the edge means the figure goes on beyond it. Empty when whole, else where it runs off.
-std::string RunsOffThePage(const internal::InkGroup& group, const internal::JointRegions& regions, cv::Size page) {
-  const cv::Rect& box = group.box;
+std::string RunsOffThePage(const cv::Mat& ink, const cv::Rect& box, const internal::JointRegions& regions,
+                           cv::Size page) {
   for (int y = 0; y < box.height; ++y) {
-    const unsigned char* row = group.ink.ptr<unsigned char>(y);
+    const unsigned char* row = ink.ptr<unsigned char>(y);
     const bool edge_row = box.y + y == 0 || box.y + y == page.height - 1;
     for (int x = 0; x < box.width; ++x) {
       if (!row[x] || !(edge_row || box.x + x == 0 || box.x + x == page.width - 1)) continue;
@@ -93,58 +93,41 @@ std::string RunsOffThePage(const internal::InkGroup& group, const internal::Join
   return "";
 }
 
-// Reads one group of ink as a figure into `fig`; empty when it worked, else why not (naming `place`).
-std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std::string& place,
-                      const ScanOptions& options, Found* fig, Figure* figure) {
-  fig->box = drawn.box;
-  // The figure is read from its full ink; faint ink (docs/scanning.md) is the evidence that a longer gap is a
-  // stroke that lightened. A stroke that fades or skips for a few pixels is closed where its pieces line up: gaps up
-  // to 3% of the figure's size, 12% (and 32 stroke widths) where faint ink runs along the gap.
-  internal::InkGroup group = drawn;
-  group.ink = internal::WithoutSpecks(drawn.ink == internal::kInk);
+// A figure's ink as it is read: specks dropped and short gaps closed.
+struct ClosedInk {
+  cv::Mat ink;                            // crop pixels; bridges drawn in half a stroke wide
+  std::vector<internal::Bridge> bridges;  // crop pixels
+  int pieces_as_drawn = 0, pieces = 0;
+  double max_gap_px = 0;
+};
+
+// The figure is read from its full ink; faint ink (docs/scanning.md) is the evidence that a longer gap is a stroke
+// that lightened. A stroke that fades or skips for a few pixels is closed where its pieces line up: gaps up to 3% of
+// the figure's size, 12% (and 32 stroke widths) where faint ink runs along the gap.
+ClosedInk CloseGaps(const internal::InkGroup& drawn) {
+  ClosedInk out;
+  out.ink = internal::WithoutSpecks(drawn.ink == internal::kInk);
   cv::Mat labels;
-  int pieces = cv::connectedComponents(group.ink, labels, 8, CV_32S) - 1;
-  const int pieces_as_drawn = pieces;
-  const double size = std::max(group.box.width, group.box.height);
-  const double max_gap = 0.03 * size;
-  std::vector<internal::Bridge> bridges;
-  if (pieces > 1) {
-    bridges = internal::BridgeGaps(&group.ink, max_gap, drawn.ink != 0, 0.12 * size);
-    for (const internal::Bridge& b : bridges) {
-      fig->bridges.push_back({b.from + cv::Point2d(group.box.tl()), b.to + cv::Point2d(group.box.tl())});
-    }
-    pieces = cv::connectedComponents(group.ink, labels, 8, CV_32S) - 1;
+  out.pieces = out.pieces_as_drawn = cv::connectedComponents(out.ink, labels, 8, CV_32S) - 1;
+  const double size = std::max(drawn.box.width, drawn.box.height);
+  out.max_gap_px = 0.03 * size;
+  if (out.pieces > 1) {
+    out.bridges = internal::BridgeGaps(&out.ink, out.max_gap_px, drawn.ink != 0, 0.12 * size);
+    out.pieces = cv::connectedComponents(out.ink, labels, 8, CV_32S) - 1;
   }
-  const internal::JointRegions regions = internal::FindJointsByDistance(group.ink, options.joint_count);
-  for (const cv::Point2d& c : regions.centres_px) fig->joints.push_back(c + cv::Point2d(group.box.tl()));
-  fig->dotted = 2 * regions.count >= options.joint_count && regions.spread <= kMaxDotSpread;
-  // Checked first: without dots, every other message would be a consequence of it.
-  if (regions.count >= 2 && regions.spread > kMaxDotSpread) {
-    return place +
-           ": no joint dots found (the thickest ink is stretches of line, not round dots); draw a filled "
-           "dot at each joint, three times as wide as the lines (docs/scanning.md)";
-  }
-  if (pieces > 1) {
-    return place + ": the figure is in " + std::to_string(pieces) +
-           " pieces of ink; every bone must be one unbroken line" +
-           (fig->bridges.empty() ? std::string()
-                                 : " (" + std::to_string(fig->bridges.size()) + " short gaps were closed)");
-  }
-  if (!regions.ok) {
-    return place + ": found " + std::to_string(regions.count) + " joint regions, template `" + options.template_name +
-           "` has " + std::to_string(options.joint_count);
-  }
-  if (group.touches_edge) {
-    if (const std::string where = RunsOffThePage(group, regions, page); !where.empty()) {
-      return place + ": a line runs into the page's edge at " + where + ": the figure is cut off";
-    }
-  }
+  return out;
+}
+
+// The bones between the joints found, into `fig` and `figure`; empty when they are the drawing's and make the
+// template's tree, else why not (naming `place`).
+std::string ReadBones(const ClosedInk& closed, const internal::JointRegions& regions, const cv::Rect& box,
+                      const std::string& place, const ScanOptions& options, Found* fig, Figure* figure) {
   // Gaps along a bone are closed only in a figure whose strokes were seen to break: an unbroken drawing keeps the
   // strict test, where joints drawn close together (a hand by the hip) are never joined across paper.
-  const double width = internal::StrokeWidth(group.ink);
-  const cv::Mat bone_ink = internal::WithBridges(group.ink, bridges, width);
+  const double width = internal::StrokeWidth(closed.ink);
+  const cv::Mat bone_ink = internal::WithBridges(closed.ink, closed.bridges, width);
   fig->bones = internal::FindBones(bone_ink, regions.centres_px, std::max(3.0, regions.threshold_px),
-                                   pieces_as_drawn > 1 ? max_gap : 0);
+                                   closed.pieces_as_drawn > 1 ? closed.max_gap_px : 0);
   for (const cv::Point2d& p : fig->joints) figure->joints_px.emplace_back(p.x, p.y);
   figure->bones = fig->bones;
   if (figure->bones.size() + 1 != figure->joints_px.size()) {
@@ -157,8 +140,8 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
   // six widths long to count.
   if (const auto at = internal::UnexplainedInk(bone_ink, regions.centres_px, regions.radii_px, fig->bones,
                                                std::max(regions.threshold_px, 2 * width), 6 * width * width)) {
-    return place + ": a line at (x " + std::to_string(group.box.x + at->x) + ", y " +
-           std::to_string(group.box.y + at->y) + " px) joins no two joints found; every bone must run from dot to dot";
+    return place + ": a line at (x " + std::to_string(box.x + at->x) + ", y " + std::to_string(box.y + at->y) +
+           " px) joins no two joints found; every bone must run from dot to dot";
   }
   if (Status valid = ValidateFigure(*figure, place); !valid) return valid.error();
   // A figure whose tree is not the template's cannot be posed: a dot too many or too few that the count hid.
@@ -168,6 +151,42 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
       return place + ": " + differ.front().message;
     }
   }
+  return "";
+}
+
+// Reads one group of ink as a figure into `fig`; empty when it worked, else why not (naming `place`).
+std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std::string& place,
+                      const ScanOptions& options, Found* fig, Figure* figure) {
+  fig->box = drawn.box;
+  const ClosedInk closed = CloseGaps(drawn);
+  for (const internal::Bridge& b : closed.bridges) {
+    fig->bridges.push_back({b.from + cv::Point2d(drawn.box.tl()), b.to + cv::Point2d(drawn.box.tl())});
+  }
+  const internal::JointRegions regions = internal::FindJointsByDistance(closed.ink, options.joint_count);
+  for (const cv::Point2d& c : regions.centres_px) fig->joints.push_back(c + cv::Point2d(drawn.box.tl()));
+  fig->dotted = 2 * regions.count >= options.joint_count && regions.spread <= kMaxDotSpread;
+  // Checked first: without dots, every other message would be a consequence of it.
+  if (regions.count >= 2 && regions.spread > kMaxDotSpread) {
+    return place +
+           ": no joint dots found (the thickest ink is stretches of line, not round dots); draw a filled "
+           "dot at each joint, three times as wide as the lines (docs/scanning.md)";
+  }
+  if (closed.pieces > 1) {
+    return place + ": the figure is in " + std::to_string(closed.pieces) +
+           " pieces of ink; every bone must be one unbroken line" +
+           (fig->bridges.empty() ? std::string()
+                                 : " (" + std::to_string(fig->bridges.size()) + " short gaps were closed)");
+  }
+  if (!regions.ok) {
+    return place + ": found " + std::to_string(regions.count) + " joint regions, template `" + options.template_name +
+           "` has " + std::to_string(options.joint_count);
+  }
+  if (drawn.touches_edge) {
+    if (const std::string where = RunsOffThePage(closed.ink, drawn.box, regions, page); !where.empty()) {
+      return place + ": a line runs into the page's edge at " + where + ": the figure is cut off";
+    }
+  }
+  if (std::string why = ReadBones(closed, regions, drawn.box, place, options, fig, figure); !why.empty()) return why;
   fig->ok = true;
   return "";
 }
