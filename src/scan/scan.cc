@@ -191,6 +191,23 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
   return "";
 }
 
+// The figures lost into `info`: each one refused inside the page, and each at its edge drawn with dots or as wide
+// and tall as a figure (cut off by it). Other ink at the edge (a sliver of the table round a photographed page) is
+// no figure. `reasons` are per group, each beginning with the page's `name`.
+void RecordLostFigures(const std::vector<internal::InkGroup>& groups, const std::vector<Found>& found,
+                       const std::vector<std::string>& reasons, cv::Size page, const std::string& name,
+                       ScanPageInfo* info) {
+  const int figure_side = std::max(page.width, page.height) / 20;  // 175 px at A4 300 dpi
+  for (size_t g = 0; g < found.size(); ++g) {
+    const cv::Rect& box = groups[g].box;
+    const bool figure_sized = std::min(box.width, box.height) >= figure_side;
+    const bool lost = !found[g].ok && (!groups[g].touches_edge || found[g].dotted || figure_sized);
+    if (!lost) continue;
+    info->refused.push_back(
+        {static_cast<int>(g), box.x, box.y, box.width, box.height, reasons[g].substr(name.size() + 2)});
+  }
+}
+
 Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& name, const ScanOptions& options) {
   cv::Mat darkness;
   cv::Mat ink = internal::BinarizeInk(page, options.ink_hue_deg, &darkness);
@@ -246,19 +263,7 @@ Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& 
   }
   if (options.warnings) options.warnings->insert(options.warnings->end(), warnings.begin(), warnings.end());
   if (!error.empty()) return Error{error};
-  // Figures lost: each one refused inside the page, and each at its edge drawn with dots or as wide and tall as a
-  // figure (cut off by it). Other ink at the edge (a sliver of the table round a photographed page) is no figure.
-  if (options.page_info) {
-    const int figure_side = std::max(page.cols, page.rows) / 20;  // 175 px at A4 300 dpi
-    for (size_t g = 0; g < found.size(); ++g) {
-      const cv::Rect& box = groups[g].box;
-      const bool figure_sized = std::min(box.width, box.height) >= figure_side;
-      const bool lost = !found[g].ok && (!groups[g].touches_edge || found[g].dotted || figure_sized);
-      if (!lost) continue;
-      options.page_info->refused.push_back(
-          {static_cast<int>(g), box.x, box.y, box.width, box.height, reasons[g].substr(name.size() + 2)});
-    }
-  }
+  if (options.page_info) RecordLostFigures(groups, found, reasons, page.size(), name, options.page_info);
   return figures;
 }
 
