@@ -123,12 +123,16 @@ double StrokeWidth(const cv::Mat& ink) {
   return std::max(1.0, 4.0 * depths[depths.size() / 2]);
 }
 
-JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
-  JointRegions result;
-  cv::Mat padded;
-  cv::copyMakeBorder(ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
-  const cv::Mat dist = DistanceToPaper(padded);
+namespace {
 
+struct Level {
+  float value;  // {dist ≥ value} has `count` regions, for thresholds down to the next level
+  int count;
+};
+
+// The number of regions of {dist ≥ level} at every level of `dist` (of `padded`, the ink with a border of paper),
+// deepest first.
+std::vector<Level> RegionCounts(const cv::Mat& padded, const cv::Mat& dist) {
   // Union-find over the ink pixels from the deepest down: count(t) = regions of {dist ≥ level} for every level.
   // The ink is the mask's, not {dist > 0}: a distance transform that errs on paper must not make it ink.
   const int w = dist.cols, h = dist.rows;
@@ -145,10 +149,6 @@ JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
   auto find = [&](int a) {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
-  };
-  struct Level {
-    float value;  // {dist ≥ value} has `count` regions, for thresholds down to the next level
-    int count;
   };
   std::vector<Level> levels;
   int count = 0;
@@ -175,11 +175,17 @@ JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
     }
     levels.push_back({value, count});
   }
+  return levels;
+}
+
+struct Run {
+  int count = 0;
+  double low = 0, high = 0;
+};
+
+// The levels merged into runs of thresholds with one count.
+std::vector<Run> RunsOfCounts(const std::vector<Level>& levels) {
   // Thresholds t in [levels[k+1].value, levels[k].value) see levels[k].count regions (t below the shallowest: 0).
-  struct Run {
-    int count = 0;
-    double low = 0, high = 0;
-  };
   std::vector<Run> runs;
   for (size_t k = 0; k < levels.size(); ++k) {
     const double high = levels[k].value;
@@ -190,6 +196,17 @@ JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
       runs.push_back({levels[k].count, low, high});
     }
   }
+  return runs;
+}
+
+}  // namespace
+
+JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
+  JointRegions result;
+  cv::Mat padded;
+  cv::copyMakeBorder(ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  const cv::Mat dist = DistanceToPaper(padded);
+  const std::vector<Run> runs = RunsOfCounts(RegionCounts(padded, dist));
   const Run* best = nullptr;
   const Run* longest_other = nullptr;
   for (const Run& run : runs) {
