@@ -20,6 +20,7 @@
 #include <QTest>
 #include <csignal>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <set>
 
@@ -117,6 +118,23 @@ int CountGreen(const QImage& image) {
     }
   }
   return n;
+}
+
+// Three standing figures across an A4 landscape sheet, the middle one changed by `change`, written to `dir` as
+// sheet.jpg; its path.
+QString WriteSheetOfThree(const Skeleton& human, const QTemporaryDir& dir, const std::function<void(Figure*)>& change) {
+  std::mt19937 random(3);
+  std::vector<Figure> figures;
+  for (double x : {600.0, 1754.0, 2900.0}) {
+    figures.push_back(testing::DrawableStanding(human, 1300, {x, 1240}, &random));
+  }
+  change(&figures[1]);
+  testing::PageStyle style;
+  style.width_px = 3508;
+  style.height_px = 2480;
+  const QString page = dir.filePath("sheet.jpg");
+  std::ofstream(Std(page), std::ios::binary) << testing::DrawPage(figures, style, 9).encoded;
+  return page;
 }
 
 }  // namespace
@@ -314,18 +332,9 @@ class AppTest : public QObject {
   // the reason is still there.
   void aRefusedFigureOnASheetKeepsItsPlaceAndItsReason() {
     const Skeleton human = testing::LoadBundled("human");
-    std::mt19937 random(3);
-    std::vector<Figure> figures;
-    for (double x : {600.0, 1754.0, 2900.0}) {
-      figures.push_back(testing::DrawableStanding(human, 1300, {x, 1240}, &random));
-    }
-    figures[1].bones.erase(figures[1].bones.begin() + 4);
-    testing::PageStyle style;
-    style.width_px = 3508;
-    style.height_px = 2480;
     QTemporaryDir dir;
-    const QString page = dir.filePath("sheet.jpg");
-    std::ofstream(Std(page), std::ios::binary) << testing::DrawPage(figures, style, 9).encoded;
+    const QString page =
+        WriteSheetOfThree(human, dir, [](Figure* middle) { middle->bones.erase(middle->bones.begin() + 4); });
     MainWindow w(KEYSKETCH_TEMPLATE_DIR);
     w.SetBatch(true);
     w.ImportImages({page});
@@ -360,23 +369,14 @@ class AppTest : public QObject {
   // refused on its own, saying where it differs from the template; the sheet's other figures are read.
   void aFigureThatIsNotTheTemplatesTreeIsRefusedOnItsOwn() {
     const Skeleton human = testing::LoadBundled("human");
-    std::mt19937 random(3);
-    std::vector<Figure> figures;
-    for (double x : {600.0, 1754.0, 2900.0}) {
-      figures.push_back(testing::DrawableStanding(human, 1300, {x, 1240}, &random));
-    }
-    const int l_knee = human.FindJoint("l_knee"), l_ankle = human.FindJoint("l_ankle");
-    for (auto& bone : figures[1].bones) {
-      if (bone == std::pair{l_knee, l_ankle} || bone == std::pair{l_ankle, l_knee}) {
-        bone = {human.FindJoint("r_ankle"), l_ankle};
-      }
-    }
-    testing::PageStyle style;
-    style.width_px = 3508;
-    style.height_px = 2480;
+    const int l_knee = human.FindJoint("l_knee"), l_ankle = human.FindJoint("l_ankle"),
+              r_ankle = human.FindJoint("r_ankle");
     QTemporaryDir dir;
-    const QString page = dir.filePath("sheet.jpg");
-    std::ofstream(Std(page), std::ios::binary) << testing::DrawPage(figures, style, 9).encoded;
+    const QString page = WriteSheetOfThree(human, dir, [&](Figure* middle) {
+      for (auto& bone : middle->bones) {
+        if (bone == std::pair{l_knee, l_ankle} || bone == std::pair{l_ankle, l_knee}) bone = {r_ankle, l_ankle};
+      }
+    });
     MainWindow w(KEYSKETCH_TEMPLATE_DIR);
     w.SetBatch(true);
     w.ImportImages({page});
