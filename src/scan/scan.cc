@@ -154,6 +154,36 @@ std::string ReadBones(const ClosedInk& closed, const internal::JointRegions& reg
   return "";
 }
 
+constexpr const char* kNotTried = "not tried";
+
+// A figure drawn without dots, read from its lines against the template (the dotted reading is the first choice:
+// a dot says where the joint is, a bend only roughly). Empty when read into `fig` and `figure`; kNotTried when
+// there is no template to read against, the ink is in pieces or at the page's edge, or it is a dotted figure after
+// all; else why not.
+std::string ReadWithoutDots(const internal::InkGroup& drawn, const ClosedInk& closed, const ScanOptions& options,
+                            Found* fig, Figure* figure) {
+  if (!options.label_with || closed.pieces != 1 || drawn.touches_edge) return kNotTried;
+  const double width = internal::StrokeWidth(closed.ink);
+  const cv::Mat ink = internal::WithBridges(closed.ink, closed.bridges, width);
+  const internal::DotlessFigure read =
+      internal::ReadDotless(ink, closed.ink, *options.label_with, width, drawn.box.tl());
+  if (!read.why.empty()) return read.why;
+  // Its joints are found as bends and line ends, a dot's centre only roughly: the dotted reading's reason stands.
+  if (read.dotted) return kNotTried;
+  fig->joints.clear();
+  for (const cv::Point2d& p : read.joints) {
+    fig->joints.push_back(p + cv::Point2d(drawn.box.tl()));
+    figure->joints_px.emplace_back(fig->joints.back().x, fig->joints.back().y);
+  }
+  fig->bones = figure->bones = read.bones;
+  if (!ValidateFigure(*figure, "")) return "two of its joints fall on one place";
+  if (const std::vector<FigureDifference> differ = CompareWithTemplate(*options.label_with, *figure); !differ.empty()) {
+    return differ.front().message;
+  }
+  fig->ok = true;
+  return "";
+}
+
 // Reads one group of ink as a figure into `fig`; empty when it worked, else why not (naming `place`).
 std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std::string& place,
                       const ScanOptions& options, Found* fig, Figure* figure) {
@@ -166,10 +196,22 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
   for (const cv::Point2d& c : regions.centres_px) fig->joints.push_back(c + cv::Point2d(drawn.box.tl()));
   fig->dotted = 2 * regions.count >= options.joint_count && regions.spread <= kMaxDotSpread;
   // Checked first: without dots, every other message would be a consequence of it.
-  if (regions.count >= 2 && regions.spread > kMaxDotSpread) {
-    return place +
-           ": no joint dots found (the thickest ink is stretches of line, not round dots); draw a filled "
-           "dot at each joint, three times as wide as the lines (docs/scanning.md)";
+  // Without dots: the thickest ink is line, or too few dots stand out to be a dotted figure.
+  const bool lines_only = regions.count >= 2 && regions.spread > kMaxDotSpread;
+  if (lines_only || !fig->dotted) {
+    const std::string why = ReadWithoutDots(drawn, closed, options, fig, figure);
+    if (why.empty()) return "";
+    const std::string without = why == kNotTried ? "" : "; read as a figure without dots, " + why;
+    if (lines_only) {
+      return place +
+             ": no joint dots found (the thickest ink is stretches of line, not round dots; docs/scanning.md asks "
+             "for a filled dot at each joint, three times as wide as the lines)" +
+             without;
+    }
+    if (!without.empty()) {
+      return place + ": found " + std::to_string(regions.count) + " joint regions, template `" + options.template_name +
+             "` has " + std::to_string(options.joint_count) + without;
+    }
   }
   if (closed.pieces > 1) {
     return place + ": the figure is in " + std::to_string(closed.pieces) +

@@ -6,9 +6,12 @@
 #include <cstdint>
 #include <opencv2/core.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "keysketch/core/skeleton.h"
 
 namespace keysketch::scan::internal {
 
@@ -122,6 +125,72 @@ JointRegions FindJointsByErosion(const cv::Mat& ink, int joint_count);
 // forest), which drops the spans over collinear joints.
 std::vector<std::pair<int, int>> FindBones(const cv::Mat& ink, const std::vector<cv::Point2d>& centres_px,
                                            double band_half_px, double max_gap_px = 0);
+
+// The centre lines of a figure's ink as a graph: nodes where lines end or branch, edges the lines between them.
+struct CentreLines {
+  struct Edge {
+    int a = -1, b = -1;           // the nodes it joins (a == b round a loop)
+    std::vector<cv::Point> path;  // pixels from a's side to b's
+  };
+  std::vector<cv::Point2d> nodes;  // crop pixels
+  std::vector<Edge> edges;
+
+  static double Length(const Edge& edge);
+  int Degree(int node) const;      // a loop counts twice
+  void Merge(int keep, int drop);  // `drop`'s edges go to `keep`, which moves halfway to it; `drop` is left unused
+  std::vector<int> DropUnused();   // nodes on no edge are removed, the others renumbered: old → new index (-1)
+};
+
+// Thins `ink` (nonzero) to lines one pixel wide (Zhang and Suen) and traces them. What thinning makes of a stroke's
+// width (`width_px`) is taken out: spurs under 3 widths from a branch to an end (a stroke's end or corner), lines
+// under 1.5 widths between two branches (one branch point thinned apart), and nodes on two lines only.
+CentreLines TraceCentreLines(const cv::Mat& ink, double width_px);
+
+// A template's tree as chains: its joints with other than two bones (ends and branch points), and between two of
+// them, the joints along the limb joining them.
+struct TemplateChains {
+  struct Link {
+    int a = -1, b = -1;  // chain nodes
+    int between = 0;     // joints between them
+  };
+  std::vector<int> joints;  // the template joints the chain nodes stand for
+  std::vector<Link> links;
+};
+TemplateChains ChainsOf(const Skeleton& skeleton);
+
+// Every way of mapping the drawing's nodes onto the template's chain nodes that keeps ends, branch points and the
+// lines between them, and a loop drawn for the head (`head_node`, or -1) on the template's head (`head_link_node`,
+// or -1); for each, the number of joints along each of the drawing's lines. Distinct answers only; none when the
+// drawing's tree is not the template's.
+std::set<std::vector<int>> JointsAlongLines(const CentreLines& lines, const TemplateChains& chains, int head_node,
+                                            int head_link_node);
+// The chain node of the template's joint named "head", or -1.
+int HeadLinkNode(const Skeleton& skeleton, const TemplateChains& chains);
+// Where the drawing's tree differs from the template's, counted in line ends and branch points, in a person's words.
+std::string TreeMismatch(const CentreLines& lines, const TemplateChains& chains, const std::string& template_name);
+
+// The `count` bends of the line `points` that best fit it as count + 1 straight pieces (its ends fixed): an exact
+// dynamic programme over the points, then each bend moved to where the lines fitted to its two pieces meet (when
+// within 2 stroke widths of `width`). Empty when the line has too few points.
+std::vector<cv::Point2d> Bends(const std::vector<cv::Point2d>& points, int count, double width);
+// Does the line turn by 25° or more at each bend, with pieces 3 stroke widths long or longer?
+bool ClearBends(const std::vector<cv::Point2d>& line, const std::vector<cv::Point2d>& bends, double width);
+
+// A figure drawn without dots, read against the template `skeleton`'s tree: its joints are where the centre
+// lines end and branch, the centre of a round loop (the head), and along each line the dots drawn on it and its
+// clear bends (each turning by 25° or more), as many as the template has joints along that limb: a line straight
+// where the template has a joint is refused, since where it would bend is not drawn. `why` is empty when read,
+// else the reason in a person's words, places in page pixels (crop pixels + `origin`).
+struct DotlessFigure {
+  std::vector<cv::Point2d> joints;  // crop pixels
+  std::vector<std::pair<int, int>> bones;
+  std::string why;
+  bool dotted = false;  // half its limbs or more end in dots: a dotted figure, better read as one
+};
+// `ink` is what the lines are traced in (bridges as wide as the strokes), `dot_ink` what dots are measured in (the
+// same ink with bridges half as wide: one as wide, overlapping a stroke's end sideways, is as deep as a dot).
+DotlessFigure ReadDotless(const cv::Mat& ink, const cv::Mat& dot_ink, const Skeleton& skeleton, double width_px,
+                          cv::Point origin);
 
 // Ink that no bone and no joint explains: the largest 8-connected stretch of `ink` lying farther than
 // `reach_px` from every bone's segment and from every joint's dot (radius `radii_px`, plus `reach_px`), when it is

@@ -160,6 +160,34 @@ TEST(ScanCli, AStickFigurePageIsReadWithTheStickTemplate) {
   EXPECT_THAT(human.err, HasSubstr("human"));
 }
 
+// The same kind of figure drawn without dots, its elbows and knees bent (docs/scanning.md, step 6): `scan`, told
+// no template, reads it for `stick` from its lines, each joint within two line widths of where it was drawn.
+TEST(ScanCli, AStickFigureDrawnWithoutDotsIsReadFromItsLines) {
+  const Skeleton stick = testing::LoadBundled("stick");
+  Figure figure;
+  // Pelvis, neck, head, then the arms and legs, left before right, as templates/stick.json lists its joints.
+  figure.joints_px = {{1240, 1900}, {1240, 1300}, {1240, 1080}, {1490, 1500}, {1440, 1750}, {990, 1500},
+                      {1060, 1730}, {1390, 2300}, {1290, 2680}, {1090, 2300}, {1190, 2680}};
+  for (const Bone& bone : stick.bones) figure.bones.emplace_back(bone.parent_joint, bone.child_joint);
+  testing::PageStyle style;
+  style.dot_radius_px = style.line_width_px / 2;  // no dots: lines only
+  const testing::DrawnPage page = testing::DrawPage({figure}, style, 7);
+  testing::TempDir dir;
+  dir.Write("lines.jpg", page.encoded);
+  const Output scanned = Keysketch(dir, "scan lines.jpg -o lines.json");
+  ASSERT_EQ(scanned.exit_code, 0) << scanned.err;
+  EXPECT_THAT(scanned.out, HasSubstr("template `stick`: the one the drawings fit"));
+  const json read = json::parse(ReadText(dir / "lines.json"));
+  ASSERT_EQ(read["joints"].size(), figure.joints_px.size());
+  for (const auto& joint : read["joints"]) {
+    double nearest = 1e9;
+    for (const Eigen::Vector2d& p : page.truth[0].joints_px) {
+      nearest = std::min(nearest, std::hypot(joint[0].get<double>() - p.x(), joint[1].get<double>() - p.y()));
+    }
+    EXPECT_LT(nearest, 2 * style.line_width_px) << joint;
+  }
+}
+
 // Issue 15: pages as users bring them, in styles the reader was not built around (../shared/data/pages, with
 // their truth). Each must read to its truth: every joint within 5 px of its dot's centre (0.4 mm at 300 dpi; a
 // smudged pencil dot's ink centroid moves) and 1.5 px on average, the bones the truth's.

@@ -1,12 +1,14 @@
 #!/usr/bin/python3
-"""Run `keysketch scan -t human` on every page of a folder (sketchbook's, or any with truth JSON in its format)
-and compare what it writes with the truth, as ExpectSharedPageReadsToTruth in tests/cli/scan_cli_test.cc does:
-every joint found within 5 px of a true dot and 1.5 px on average (both at 300 dpi, scaled with the page's dpi),
-and the bones the same, joints named by their nearest dot.
+"""Run `keysketch scan` on every page of a folder (sketchbook's, or any with truth JSON in its format), with the
+template its figures were drawn on (`-t human`, `-t stick` for the dotless; `--template` for one of your own), and
+compare what it writes with the truth, as ExpectSharedPageReadsToTruth in tests/cli/scan_cli_test.cc does: every
+joint found within 5 px of a true dot and 1.5 px on average (both at 300 dpi, scaled with the page's dpi; a
+dotless figure's within two line widths and one on average), and the bones the same, joints named by their
+nearest dot.
 
 Each figure that should read is `right`, `refused` (with the reader's reason) or `WRONG` (written but not its
 truth: the worst outcome). A page that must be refused is `refused` when nothing is written for it, `WRONG`
-otherwise (a figure drawn without dots may be written if it is right). Figures are matched to the truth by where
+otherwise. Figures are matched to the truth by where
 they are (box overlap), not by their order, since the reader skips the figures it refuses."""
 
 import argparse
@@ -52,13 +54,19 @@ def compare(found, truth, dpi):
         names.append(true_names[k])
         distances.append(float(d[k]))
     scale = dpi / 300.0
+    max_px, max_mean_px = MAX_JOINT_PX_300DPI * scale, MAX_MEAN_PX_300DPI * scale
+    if truth.get("dotless"):
+        # Without dots a line's end says where the joint is only to within how far the pen ran past it (sketchbook
+        # draws 0.2-1.5 line widths), and a bend to within the line's width.
+        width = 2 * truth["line_half_width_px"]
+        max_px, max_mean_px = max(max_px, 2 * width), max(max_mean_px, width)
     problems = []
     if len(found["joints"]) != len(true_names):
         problems.append(f"{len(found['joints'])} joints, truth has {len(true_names)}")
-    if distances and max(distances) >= MAX_JOINT_PX_300DPI * scale:
+    if distances and max(distances) >= max_px:
         worst = int(np.argmax(distances))
         problems.append(f"a joint {distances[worst]:.1f} px from any dot (nearest {names[worst]})")
-    if distances and np.mean(distances) >= MAX_MEAN_PX_300DPI * scale:
+    if distances and np.mean(distances) >= max_mean_px:
         problems.append(f"joints {np.mean(distances):.2f} px from the dots on average")
     bones = {frozenset((names[a], names[b])) for a, b in found["bones"]}
     true_bones = {frozenset(b) for b in truth["bones"]}
@@ -81,10 +89,10 @@ def refusals(stderr):
     return out
 
 
-def scan(keysketch, image, scan_args, work):
+def scan(keysketch, image, scan_args, work, template):
     for f in glob.glob(os.path.join(work, "fig*.json")):
         os.remove(f)
-    cmd = [keysketch, "scan", "-t", "human", *scan_args.split(), image, "-o", os.path.join(work, "fig.json")]
+    cmd = [keysketch, "scan", "-t", template, *scan_args.split(), image, "-o", os.path.join(work, "fig.json")]
     run = subprocess.run(cmd, capture_output=True, text=True)
     written = []
     single = os.path.join(work, "fig.json")
@@ -171,7 +179,7 @@ def print_table(title, summary, unit, column="style"):
               f"{t['refused']} ({100 * t['refused'] / n:.1f}%) | {t['wrong']} | {err} |")
 
 
-def check_folder(keysketch, folder, verbose):
+def check_folder(keysketch, folder, verbose, template=None):
     """Scan every page with a truth in folder. Returns the outcomes, one dict each, printing the WRONG ones (all
     with verbose) as they come."""
     outcomes = []
@@ -182,7 +190,8 @@ def check_folder(keysketch, folder, verbose):
             if "figures" not in truth or "image" not in truth:
                 continue
             image = os.path.join(os.path.dirname(path), truth["image"])
-            code, written, refused = scan(keysketch, image, truth.get("scan_args", ""), work)
+            drawn_on = truth["figures"][0].get("template", "human") if truth["figures"] else "human"
+            code, written, refused = scan(keysketch, image, truth.get("scan_args", ""), work, template or drawn_on)
             for what, outcome, detail, error in judge_page(truth, code, written, refused):
                 dotted = kind_of(truth) == "figures" and not truth.get("dotless") and what.startswith("figure")
                 dpi_band, ratio_band = bands(truth, what) if dotted else (None, None)
@@ -207,20 +216,23 @@ def main(argv=None):
                         help="fail when fewer than this fraction of the dotted figures that should read are right")
     parser.add_argument("--max-wrong", type=int, metavar="N",
                         help="fail when more than N figures or refusal pages are WRONG")
+    parser.add_argument("--template", metavar="NAME",
+                        help="scan every page with this template (auto: the one the figures fit) instead of the "
+                             "one each page's figures were drawn on (human, stick for the dotless)")
     parser.add_argument("--verbose", action="store_true", help="print every figure's outcome, not only the bad")
     args = parser.parse_args(argv)
 
-    outcomes = check_folder(args.keysketch, args.pages, args.verbose)
+    outcomes = check_folder(args.keysketch, args.pages, args.verbose, args.template)
     figures = summarize(rows_by(outcomes, "style", lambda o: o["kind"] == "figures"))
     refusal_pages = summarize(rows_by(outcomes, "style", lambda o: o["kind"] == "refuse"))
     dotted = summarize(rows_by(outcomes, "style", lambda o: o["dotted"])).get("all", {"count": 0, "right": 0})
-    print_table("Figures that should read (dotless ones should be refused until the reader reads them):",
+    print_table("Figures that should read:",
                 figures, "figures")
     print_table("The dotted figures by dot size (docs/scanning.md asks for dots 3x the lines; sketchbook draws "
                 "2.5-4x):", summarize(rows_by(outcomes, "dots", lambda o: o["dotted"])), "figures", "dots")
     print_table("The dotted figures by resolution:", summarize(rows_by(outcomes, "dpi", lambda o: o["dotted"])),
                 "figures", "page")
-    print_table("Pages that must be refused (right: a dotless figure read right):", refusal_pages, "pages")
+    print_table("Pages that must be refused:", refusal_pages, "pages")
     right_fraction = dotted["right"] / max(dotted["count"], 1)
     wrong = sum(1 for o in outcomes if o["outcome"] == "WRONG")
     print(f"\ndotted figures right: {dotted['right']} of {dotted['count']} ({100 * right_fraction:.1f}%); "

@@ -22,6 +22,9 @@ def load_template(path=TEMPLATE_PATH):
 
 
 JOINTS, BONES, LENGTHS = load_template()
+# The stick figure people draw without dots: arms from the neck, legs from the pelvis (templates/stick.json); its
+# joints are the human's but the shoulders and hips.
+STICK_JOINTS, STICK_BONES, _ = load_template(os.path.join(os.path.dirname(TEMPLATE_PATH), "stick.json"))
 
 
 def rot_x(deg):

@@ -84,13 +84,16 @@ def place(rng, figure_mm, size_mm, box_mm):
     return {k: v + origin for k, v in figure_mm.items()}
 
 
-def readable_figure(rng, hand_for, box_mm, height_fraction, family=None, tries=300):
-    """A random pose that can be drawn readably at its size in box_mm: (joints in mm, hand, pose, height)."""
+def readable_figure(rng, hand_for, box_mm, height_fraction, family=None, tries=300, bones=poses.BONES):
+    """A random pose that can be drawn readably at its size in box_mm: (joints in mm, hand, pose, height). With
+    `bones` of another template (the stick figure's), only the joints on them."""
+    kept = {j for bone in bones for j in bone}
     for _ in range(tries):
         points, pose = poses.posed_figure(rng, family)
+        points = {k: v for k, v in points.items() if k in kept}
         fitted, size, height = fit_figure(points, box_mm, height_fraction)
         hand = hand_for(height)
-        if poses.readable(fitted, hand.dot_radius):
+        if poses.readable(fitted, hand.dot_radius, bones):
             return place(rng, fitted, size, box_mm), hand, pose, height
     raise RuntimeError("no readable pose found")
 
@@ -117,12 +120,14 @@ def draw_figures(sheet, pen, boxes, height_fraction, rgb=None, dotless=False, fa
     hand_seed = rng.integers(1 << 30)
     all_joints = []
     for box in boxes:
+        bones = poses.STICK_BONES if dotless else poses.BONES
         joints, hand, pose, _ = readable_figure(
-            rng, lambda height: pens.Hand(np.random.default_rng(hand_seed), pen, height), box, height_fraction, family)
+            rng, lambda height: pens.Hand(np.random.default_rng(hand_seed), pen, height), box, height_fraction, family,
+            bones=bones)
         draw = pens.draw_dotless_figure if dotless else pens.draw_figure
-        centres = draw(rng, page, layer, hand, joints, poses.BONES)
-        extra = {"dotless": True} if dotless else {}
-        sheet.truth["figures"].append(figure_truth(centres, poses.BONES, hand, page, pose, **extra))
+        centres = draw(rng, page, layer, hand, joints, bones)
+        extra = {"dotless": True, "template": "stick"} if dotless else {}
+        sheet.truth["figures"].append(figure_truth(centres, bones, hand, page, pose, **extra))
         all_joints.append(joints)
     sheet.truth["pen"] = pen
     return all_joints, layer
@@ -301,7 +306,6 @@ def style_dotless(rng):
     sheet = Sheet(rng, "dotless", paper="sketch")
     draw_figures(sheet, "pencil", single_box(sheet), rng.uniform(0.45, 0.75), dotless=True)
     sheet.truth["dotless"] = True
-    sheet.refuse("the figure is drawn without dots, which the reader cannot read yet (issue #15 item 5)")
     return sheet
 
 
@@ -392,7 +396,7 @@ STYLES = {  # name: (maker, share of the default mix, what it draws)
     "felt_photo": (style_felt_photo, 24, "felt-tip, phone photo: tilt, roll, light, shadow, defocus, JPEG"),
     "ink_over_pencil": (style_ink_over_pencil, 18, "coloured ink over a grey pencil construction sketch (--ink)"),
     "sheet": (style_sheet, 30, "4-6 figures of one kind of pose: pencil, ballpoint or photographed felt-tip"),
-    "dotless": (style_dotless, 10, "a pencil stick figure without dots: to be refused until dotless reading lands"),
+    "dotless": (style_dotless, 10, "a pencil stick figure without dots (the stick template: arms from the neck, legs from the pelvis)"),
 }
 REFUSALS = {  # name: (maker, what it draws); every one must be refused
     "refuse_stacked_dots": (style_refuse_stacked_dots, "two dots drawn on top of each other"),
