@@ -16,16 +16,21 @@ inline std::string Text(const uint8_t* data, size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
 }
 
-// The bundled human template, loaded once; a fuzz run without it would test nothing, so it stops.
+// A bundled template, loaded once; a fuzz run without it would test nothing, so it stops.
+inline Skeleton Bundled(const char* name) {
+  Result<Skeleton> s = io::LoadSkeleton(name, KEYSKETCH_TEMPLATE_DIR);
+  if (!s) {
+    std::fprintf(stderr, "fuzz: %s\n", s.error().c_str());
+    std::abort();
+  }
+  return std::move(*s);
+}
 inline const Skeleton& Human() {
-  static const Skeleton skeleton = [] {
-    Result<Skeleton> s = io::LoadSkeleton("human", KEYSKETCH_TEMPLATE_DIR);
-    if (!s) {
-      std::fprintf(stderr, "fuzz: %s\n", s.error().c_str());
-      std::abort();
-    }
-    return std::move(*s);
-  }();
+  static const Skeleton skeleton = Bundled("human");
+  return skeleton;
+}
+inline const Skeleton& Stick() {
+  static const Skeleton skeleton = Bundled("stick");
   return skeleton;
 }
 

@@ -6,6 +6,7 @@
 //   joint count, the rest strokes of six bytes drawn black on white — from (x, y) to (x, y) as fractions of the page, a width, and a
 //   dot at each end when the last byte is odd. Ink thousands of pixels wide is what small pages never have, and
 //   where OpenCV 4.6's distance transform errs (past column 4096).
+// With 15 or 11 joints the page is read against `human` or `stick`, so figures without dots are read too.
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -59,6 +60,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   scan::ScanOptions options;
   options.joint_count = 2 + data[large ? 4 : 0] % 14;  // 2..15 joints
   options.template_name = "fuzz";
+  // A template to label with (also what a figure without dots is read against): 15 and 11 joints.
+  if (const int joints = options.joint_count; joints == 15 || joints == 11) {
+    options.label_with = joints == 15 ? &fuzz::Human() : &fuzz::Stick();
+    options.template_name = options.label_with->name;
+  }
   if (!large && (data[1] & 1)) options.ink_hue_deg = (data[1] >> 1) * 360.0 / 128;
   Result<std::vector<Figure>> figures = scan::ScanImageBytes(std::string(png.begin(), png.end()), "fuzz.png", options);
   fuzz::CheckScanResult(figures, options);

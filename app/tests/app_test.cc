@@ -327,6 +327,23 @@ class AppTest : public QObject {
     QVERIFY(w.document()->evaluation().keyframes[0].posed);
   }
 
+  // The same drawn without dots: imported from its lines (docs/scanning.md, step 6) onto `stick`, and posed.
+  void aStickFigureDrawnWithoutDotsImportsFromItsLines() {
+    const Figure figure = testing::BentStickFigureOnA4(testing::LoadBundled("stick"));
+    testing::PageStyle style;
+    style.dot_radius_px = style.line_width_px / 2;
+    QTemporaryDir dir;
+    const QString page = dir.filePath("lines.jpg");
+    std::ofstream(Std(page), std::ios::binary) << testing::DrawPage({figure}, style, 7).encoded;
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.SetBatch(true);
+    QVERIFY(w.ImportImages({page}));
+    QCOMPARE(w.document()->project().template_name, std::string("stick"));
+    QCOMPARE(static_cast<int>(w.document()->project().keyframes.size()), 1);
+    QCOMPARE(static_cast<int>(w.document()->project().keyframes[0].figure.joints_px.size()), 11);
+    QVERIFY(w.document()->evaluation().keyframes[0].posed);
+  }
+
   // A sheet of three figures whose middle one cannot be read (a forearm not drawn): it keeps its place as a
   // keyframe with no drawing, the page under it and the reason, so the third keeps its frame; saved and reopened,
   // the reason is still there.

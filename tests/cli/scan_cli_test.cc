@@ -163,12 +163,7 @@ TEST(ScanCli, AStickFigurePageIsReadWithTheStickTemplate) {
 // The same kind of figure drawn without dots, its elbows and knees bent (docs/scanning.md, step 6): `scan`, told
 // no template, reads it for `stick` from its lines, each joint within two line widths of where it was drawn.
 TEST(ScanCli, AStickFigureDrawnWithoutDotsIsReadFromItsLines) {
-  const Skeleton stick = testing::LoadBundled("stick");
-  Figure figure;
-  // Pelvis, neck, head, then the arms and legs, left before right, as templates/stick.json lists its joints.
-  figure.joints_px = {{1240, 1900}, {1240, 1300}, {1240, 1080}, {1490, 1500}, {1440, 1750}, {990, 1500},
-                      {1060, 1730}, {1390, 2300}, {1290, 2680}, {1090, 2300}, {1190, 2680}};
-  for (const Bone& bone : stick.bones) figure.bones.emplace_back(bone.parent_joint, bone.child_joint);
+  const Figure figure = testing::BentStickFigureOnA4(testing::LoadBundled("stick"));
   testing::PageStyle style;
   style.dot_radius_px = style.line_width_px / 2;  // no dots: lines only
   const testing::DrawnPage page = testing::DrawPage({figure}, style, 7);

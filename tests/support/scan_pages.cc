@@ -276,4 +276,13 @@ Figure HabitualStickFigureOnA4(const Skeleton& stick) {
   return figure;
 }
 
+Figure BentStickFigureOnA4(const Skeleton& stick) {
+  Figure figure;
+  // Pelvis, neck, head, then the arms and legs, left before right, as templates/stick.json lists its joints.
+  figure.joints_px = {{1240, 1900}, {1240, 1300}, {1240, 1080}, {1490, 1500}, {1440, 1750}, {990, 1500},
+                      {1060, 1730}, {1390, 2300}, {1290, 2680}, {1090, 2300}, {1190, 2680}};
+  for (const Bone& bone : stick.bones) figure.bones.emplace_back(bone.parent_joint, bone.child_joint);
+  return figure;
+}
+
 }  // namespace keysketch::testing

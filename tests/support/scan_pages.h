@@ -51,6 +51,10 @@ DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, s
 // drawing's 1.
 Figure HabitualStickFigureOnA4(const Skeleton& stick);
 
+// The same kind of figure with its elbows and knees bent by 30° or more, so that drawn without dots (PageStyle's
+// dot radius half the line width) its joints show: centred on an A4 page at 300 dpi, `stick`'s joint order.
+Figure BentStickFigureOnA4(const Skeleton& stick);
+
 // True when a figure can be drawn readably with dots of `dot_radius_px`: joints at least 3 radii apart, each joint
 // at least 1.6 radii from every bone not its own.
 bool Drawable(const Figure& figure, double dot_radius_px);
