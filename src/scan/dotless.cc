@@ -94,7 +94,6 @@ std::string CollapseHead(CentreLines* lines, const cv::Mat& hole, double width, 
   for (const int r : ring_nodes) {
     const int degree = lines->Degree(r);
     if (degree == 1) {
-      lines->nodes[head] = centre;
       lines->Merge(head, r);
       lines->nodes[head] = centre;
     } else if (degree >= 2) {
@@ -139,6 +138,25 @@ void PlaceBranchPoints(CentreLines* lines, double width) {
     const cv::Vec2d x = a.inv() * b;
     if (cv::norm(cv::Point2d(x[0], x[1]) - lines->nodes[n]) <= 4 * width) lines->nodes[n] = {x[0], x[1]};
   }
+}
+
+// Branch points that PlaceBranchPoints brought within 2 stroke widths of each other, on one short line, are one:
+// an arm drawn from just below the neck's end. Returns the old → new node indices.
+std::vector<int> MergeCloseBranchPoints(CentreLines* lines, double width) {
+  auto& edges = lines->edges;
+  for (size_t k = 0; k < edges.size();) {
+    const int a = edges[k].a, b = edges[k].b;
+    const bool close = a != b && cv::norm(lines->nodes[a] - lines->nodes[b]) < 2 * width && lines->Degree(a) >= 3 &&
+                       lines->Degree(b) >= 3;
+    if (!close) {
+      ++k;
+      continue;
+    }
+    edges.erase(edges.begin() + static_cast<long>(k));
+    lines->Merge(a, b);
+    k = 0;
+  }
+  return lines->DropUnused();
 }
 
 // The joints found along one line of the drawing, or why there are none.
@@ -213,9 +231,10 @@ std::vector<cv::Point2d> DotsAlong(const CentreLines::Edge& edge, const cv::Mat&
     if (d < kDotDepth * line_depth || arc[k] < 3 * width || arc[k] > arc.back() - 3 * width) continue;
     // The deepest within its own depth along the line (the first of equals), so one dot gives one point.
     bool deepest = true;
-    for (size_t j = 0; j < edge.path.size() && deepest; ++j) {
-      const float other = depth.at<float>(edge.path[j]);
-      deepest = std::abs(arc[j] - arc[k]) > d || other < d || (other == d && j >= k);
+    for (size_t j = k; j > 0 && arc[k] - arc[j - 1] <= d && deepest; --j)
+      deepest = depth.at<float>(edge.path[j - 1]) < d;
+    for (size_t j = k + 1; j < edge.path.size() && arc[j] - arc[k] <= d && deepest; ++j) {
+      deepest = depth.at<float>(edge.path[j]) <= d;
     }
     const double reach = 2 * d + width;
     const double before = MedianDepth(edge.path, arc, depth, arc[k] - reach - width, arc[k] - reach);
@@ -340,6 +359,8 @@ DotlessFigure ReadDotless(const cv::Mat& ink, const cv::Mat& dot_ink, const Skel
     }
   }
   PlaceBranchPoints(&lines, width_px);
+  const std::vector<int> renumbered = MergeCloseBranchPoints(&lines, width_px);
+  if (head_node >= 0) head_node = renumbered[head_node];
   const TemplateChains chains = ChainsOf(skeleton);
   const std::set<std::vector<int>> answers = JointsAlongLines(lines, chains, head_node, HeadLinkNode(skeleton, chains));
   if (answers.empty()) return Refused(TreeMismatch(lines, chains, skeleton.name));
