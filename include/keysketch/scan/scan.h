@@ -2,7 +2,9 @@
 // figure is drawn with thick dots at the joints and thin lines between them. The page is flattened and
 // thresholded, the dots are found by thresholding the ink's distance transform until the number of regions equals
 // the template's joint count (the same answer as eroding step by step), and two joints are joined when the band
-// between them is one connected piece of ink. No OpenCV type appears here; the library links it privately.
+// between them is one connected piece of ink. A figure drawn without dots is read from its thinned lines (joints
+// where they end, branch and bend clearly; a round loop is the head) when a template is given. No OpenCV type
+// appears here; the library links it privately.
 #pragma once
 
 #include <cstdint>
@@ -57,7 +59,9 @@ struct ScanOptions {
   std::string max_pixels_setting;
   // When set, a picture of what was found (ink, joints, bones, labels) is written here as PNG, also on failure.
   std::string debug_path;
-  // When set with debug_path, the picture names each joint by its label against this template.
+  // The template the figures are read for (its joint count is joint_count's). When set, a figure whose tree is
+  // not the template's is refused, saying where it differs; a figure drawn without dots is read from its lines
+  // against it (docs/scanning.md, step 6); and the debug picture names each joint by its label.
   const Skeleton* label_with = nullptr;
   // Find the page in a photo taken at an angle (a bright quadrilateral on a darker surround, wholly inside the
   // photo) and map it to its rectangle before reading; the joints are then in the rectified page's pixels.
