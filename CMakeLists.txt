@@ -44,9 +44,15 @@ set(KEYSKETCH_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "T
 
 include(GNUInstallDirs)
 
+# Every test runs with glibc's malloc asking for transparent huge pages (glibc 2.35 and later; the sanitizers'
+# allocators ignore it). The page generators and the scan reader allocate images of 10-150 MB, which glibc maps
+# afresh each time; faulting them in 4 KiB at a time was most of a scan test's time (ScanAccuracy.PhonePhotoSize:
+# 26 s wall and 16 s system time without it, 9 s and 3 s with it).
+set(KEYSKETCH_TEST_ENVIRONMENT GLIBC_TUNABLES=glibc.malloc.hugetlb=1)
+
 # Test labels: `quick` (the edit loop: ctest -L quick), `slow` (tests of seconds each: scan accuracy, the app, the
-# monkey, interrupted writes), `clients` (Blender and the glTF validator). Labels every test added so far in the
-# calling directory that has none yet.
+# monkey, interrupted writes), `clients` (Blender and the glTF validator). Gives every test added so far in the
+# calling directory the test environment, and the label to those that have none yet.
 function(keysketch_label_tests label)
   get_property(tests DIRECTORY PROPERTY TESTS)
   foreach(test IN LISTS tests)
@@ -54,6 +60,7 @@ function(keysketch_label_tests label)
     if(NOT labels)
       set_tests_properties(${test} PROPERTIES LABELS ${label})
     endif()
+    set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT ${KEYSKETCH_TEST_ENVIRONMENT})
   endforeach()
 endfunction()
 

@@ -11,7 +11,8 @@ function(keysketch_test name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} keysketch_test_support GTest::gtest GTest::gmock
     GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${arg_LABEL})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${arg_LABEL}
+                       ENVIRONMENT ${KEYSKETCH_TEST_ENVIRONMENT})
 endfunction()
 
 add_library(keysketch_test_support STATIC support/synthetic.cc support/mocap_fixture.cc)

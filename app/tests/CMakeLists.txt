@@ -16,3 +16,4 @@ set_tests_properties(app_monkey PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscree
 add_test(NAME project_export
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/project_export_test.sh $<TARGET_FILE:keysketch>
                  $<TARGET_FILE:keysketch-app> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-artefacts/project-export)
+keysketch_label_tests(slow)  # labelled above; this gives them the test environment

@@ -10,4 +10,5 @@ target_include_directories(scan_test PRIVATE ${CMAKE_SOURCE_DIR}/src/scan)
 add_executable(scan_accuracy_test scan_accuracy_test.cc)
 target_link_libraries(scan_accuracy_test PRIVATE keysketch_scan keysketch_scan_pages keysketch_label
                       keysketch_test_support GTest::gtest GTest::gtest_main)
-gtest_discover_tests(scan_accuracy_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800 LABELS slow)
+gtest_discover_tests(scan_accuracy_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800 LABELS slow
+                     ENVIRONMENT ${KEYSKETCH_TEST_ENVIRONMENT})

@@ -2,7 +2,9 @@
 // motion-capture poses (random standing poses when the shared data is absent) from varied views.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <future>
 #include <iostream>
 
@@ -16,6 +18,15 @@ namespace keysketch::testing {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+// How many of a test's `pages` to draw: all of them, or the share KEYSKETCH_SCAN_ACCURACY_PERCENT asks for. The
+// sanitizer build (scripts/test-sanitizers.sh) reads a fifth: it looks for memory errors, which the same reader on
+// the same kinds of page shows as well on 20 pages as on 100; the accuracy itself is held in the plain build.
+int Pages(int pages) {
+  const char* percent = std::getenv("KEYSKETCH_SCAN_ACCURACY_PERCENT");
+  if (percent == nullptr) return pages;
+  return std::clamp(pages * std::atoi(percent) / 100, 1, pages);
+}
 
 // Drawable figures of varied poses and views, `height_px` tall, centred at the origin.
 std::vector<Figure> VariedFigures(const Skeleton& human, int count, double height_px, double dot_radius_px,
@@ -111,11 +122,12 @@ TEST(ScanAccuracy, TwoHundredPenDrawingsAtA4_300dpi) {
   const Skeleton human = LoadBundled("human");
   PageStyle style;  // A4, 300 dpi, all effects
   std::string source;
-  const std::vector<Figure> figures = VariedFigures(human, 200, 1300, 1.25 * style.dot_radius_px, 7, &source);
-  ASSERT_EQ(figures.size(), 200u);
-  const Tally t = RunParallel(human, figures, style, 100);
+  const int pages = Pages(100);
+  const std::vector<Figure> figures = VariedFigures(human, 2 * pages, 1300, 1.25 * style.dot_radius_px, 7, &source);
+  ASSERT_EQ(figures.size(), 2u * pages);
+  const Tally t = RunParallel(human, figures, style, pages);
   Report("A4 300 dpi, " + source, t);
-  EXPECT_GE(t.labeling, 198);  // ≥ 99%
+  EXPECT_GE(t.labeling, 0.99 * t.drawings);  // 198 of 200
   EXPECT_LE(t.sum_error_px / t.joints, 1.5);
 }
 
@@ -124,18 +136,18 @@ TEST(ScanAccuracy, TwoHundredPenDrawingsAtA4_300dpi) {
 TEST(ScanAccuracy, NotebookPaper) {
   const Skeleton human = LoadBundled("human");
   std::string source;
-  const std::vector<Figure> figures = VariedFigures(human, 40, 1300, 1.25 * 17, 13, &source);
-  ASSERT_EQ(figures.size(), 40u);
+  const int pages = Pages(10);  // of each paper
+  const std::vector<Figure> figures = VariedFigures(human, 4 * pages, 1300, 1.25 * 17, 13, &source);
+  ASSERT_EQ(figures.size(), 4u * pages);
   Tally t;
   for (const PagePaper paper : {PagePaper::kRuled, PagePaper::kSquared}) {
     PageStyle style;
     style.paper = paper;
-    const std::vector<Figure> half(figures.begin() + (paper == PagePaper::kRuled ? 0 : 20),
-                                   figures.begin() + (paper == PagePaper::kRuled ? 20 : 40));
-    t.Add(RunParallel(human, half, style, 10));
+    const auto first = figures.begin() + (paper == PagePaper::kRuled ? 0 : 2 * pages);
+    t.Add(RunParallel(human, std::vector<Figure>(first, first + 2 * pages), style, pages));
   }
   Report("A4 300 dpi on ruled and squared paper, " + source, t);
-  EXPECT_GE(t.labeling, 38);  // ≥ 95%
+  EXPECT_GE(t.labeling, 0.95 * t.drawings);  // 38 of 40
   EXPECT_LE(t.sum_error_px / std::max(1, t.joints), 1.5);
 }
 
@@ -147,11 +159,12 @@ TEST(ScanAccuracy, PhonePhotoSize) {
   style.dot_radius_px = 20;
   style.line_width_px = 6;
   std::string source;
-  const std::vector<Figure> figures = VariedFigures(human, 40, 1500, 1.25 * style.dot_radius_px, 11, &source);
-  ASSERT_EQ(figures.size(), 40u);
-  const Tally t = RunParallel(human, figures, style, 20);
+  const int pages = Pages(20);
+  const std::vector<Figure> figures = VariedFigures(human, 2 * pages, 1500, 1.25 * style.dot_radius_px, 11, &source);
+  ASSERT_EQ(figures.size(), 2u * pages);
+  const Tally t = RunParallel(human, figures, style, pages);
   Report("phone 3024x4032, " + source, t);
-  EXPECT_GE(t.labeling, 39);
+  EXPECT_GE(t.labeling, 0.975 * t.drawings);  // 39 of 40
 }
 
 }  // namespace

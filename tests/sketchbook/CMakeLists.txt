@@ -15,3 +15,4 @@ add_test(NAME sketchbook_pages
 --count 24 --seed 15 --quiet && ${KEYSKETCH_SKETCHBOOK_PYTHON} ${sketchbook}/check.py $<TARGET_FILE:keysketch> \
 pages --min-right 0.72 --max-wrong 0")
 set_tests_properties(sketchbook_pages PROPERTIES TIMEOUT 300 LABELS slow)  # under 60 s; the sanitizer build is slower
+keysketch_label_tests(slow)  # labelled above; this gives them the test environment
