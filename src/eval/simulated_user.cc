@@ -230,7 +230,8 @@ void OptimizeView(const Scene& s, const std::vector<Keyframe>& chosen, const std
 Result<Tally> SimulateView(const View& view, std::mt19937* random) {
   const EvaluationOptions& o = view.options;
   std::vector<std::vector<Eigen::Vector2d>> drawn;
-  for (const Joints& pose : view.truth) drawn.push_back(DrawWithNoise(view.skeleton, pose, o.px_per_m, o.noise, random));
+  for (const Joints& pose : view.truth)
+    drawn.push_back(DrawWithNoise(view.skeleton, pose, o.px_per_m, o.noise, random));
   Scene s{view, view.lengths};
   if (o.lengths == LengthChoice::kLongest) {
     s.lengths = LengthsFromLongestDrawn(view.skeleton, drawn);
@@ -243,8 +244,8 @@ Result<Tally> SimulateView(const View& view, std::mt19937* random) {
   std::vector<Joints> chosen_joints;
   Tally tally;
   for (size_t k = 0; k < drawn.size(); ++k) {
-    Result<Posed> posed = PoseKeyframe(s, drawn[k], view.truth[k], k > 0 ? &drawn[k - 1] : nullptr,
-                                       previous_directions);
+    Result<Posed> posed =
+        PoseKeyframe(s, drawn[k], view.truth[k], k > 0 ? &drawn[k - 1] : nullptr, previous_directions);
     if (!posed) return Error{posed.error()};
     previous_directions = BoneVectors(posed->key.reconstruction, view.skeleton, posed->key.search.best.signs);
     for (auto& v : previous_directions) {

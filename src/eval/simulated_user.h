@@ -21,8 +21,8 @@ using Joints = std::vector<Eigen::Vector3d>;
 struct View {
   const Skeleton& skeleton;
   const EvaluationOptions& options;
-  const DirectionPrior& prior;      // learned without the clip's own frames; empty when not learned
-  const std::string& clip_name;     // for messages
+  const DirectionPrior& prior;         // learned without the clip's own frames; empty when not learned
+  const std::string& clip_name;        // for messages
   const std::vector<double>& lengths;  // the clip's median bone lengths, metres
   double height = 1;                   // the figure's size (head to ankle), metres: errors are fractions of it
   std::vector<Joints> truth;           // the keyframes' true poses turned to the view, metres, in time order
