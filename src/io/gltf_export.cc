@@ -11,6 +11,7 @@
 #include "gltf_buffer.h"
 #include "keysketch/io/export_rig.h"
 #include "keysketch/io/inbetween.h"
+#include "keysketch/version.h"
 
 namespace keysketch::io {
 namespace {
@@ -94,15 +95,12 @@ std::vector<double> GltfSampleFrames(const Animation& a, const GltfOptions& opti
   return frames;
 }
 
-Result<std::string> AnimationToGltf(const Animation& a, GltfContainer container, const GltfOptions& options) {
-  const ExportRig rig = MakeExportRig(a.skeleton);
-  const int nodes = static_cast<int>(rig.nodes.size());
-  tinygltf::Model model;
-  model.asset.version = "2.0";
-  model.asset.generator = "KeySketch 0.1.0 (tinygltf)";
-  BufferWriter buffer(&model);
+namespace {
 
-  // Nodes in the rest pose: rotations are the identity, offsets the rest lengths along the rest directions.
+// Nodes in the rest pose: rotations are the identity, offsets the rest lengths along the rest directions. Returns
+// each node's place in the rest pose.
+std::vector<Eigen::Vector3d> AddRestNodes(const Animation& a, const ExportRig& rig, tinygltf::Model* model) {
+  const int nodes = static_cast<int>(rig.nodes.size());
   std::vector<Eigen::Vector3d> rest_world(nodes, Eigen::Vector3d::Zero());
   for (int n = 0; n < nodes; ++n) {
     const RigNode& r = rig.nodes[n];
@@ -113,79 +111,58 @@ Result<std::string> AnimationToGltf(const Animation& a, GltfContainer container,
     if (!offset.isZero()) node.translation = Values(offset);
     if (r.parent >= 0) {
       rest_world[n] = rest_world[r.parent] + offset;
-      model.nodes[r.parent].children.push_back(n);
+      model->nodes[r.parent].children.push_back(n);
     }
-    model.nodes.push_back(node);
+    model->nodes.push_back(node);
   }
+  return rest_world;
+}
 
-  // A skin over every node, bound in the rest pose, so importers build an armature from the nodes.
+// A skin over every node, bound in the rest pose, so importers build an armature from the nodes.
+void AddSkin(const Animation& a, const std::vector<Eigen::Vector3d>& rest_world, BufferWriter* buffer,
+             tinygltf::Model* model) {
   std::vector<float> inverse_bind;
-  for (int n = 0; n < nodes; ++n) {
+  for (const Eigen::Vector3d& place : rest_world) {
     Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
-    m.block<3, 1>(0, 3) = (-rest_world[n]).cast<float>();
+    m.block<3, 1>(0, 3) = (-place).cast<float>();
     inverse_bind.insert(inverse_bind.end(), m.data(), m.data() + 16);  // column-major, as glTF wants
   }
   tinygltf::Skin skin;
   skin.name = a.skeleton.name;
   skin.skeleton = 0;
-  for (int n = 0; n < nodes; ++n) skin.joints.push_back(n);
-  skin.inverseBindMatrices = buffer.Add(inverse_bind, TINYGLTF_TYPE_MAT4, 16, false);
-  model.skins.push_back(skin);
+  for (size_t n = 0; n < rest_world.size(); ++n) skin.joints.push_back(static_cast<int>(n));
+  skin.inverseBindMatrices = buffer->Add(inverse_bind, TINYGLTF_TYPE_MAT4, 16, false);
+  model->skins.push_back(skin);
+}
 
-  tinygltf::Scene scene;
-  scene.name = a.skeleton.name;
-  scene.nodes.push_back(0);
-  model.scenes.push_back(scene);
-  model.defaultScene = 0;
-  AddStickMesh(a, rig, rest_world, &buffer, &model);
-
-  // The animation: one sampler per animated property, all on the keys' times.
-  const std::vector<double> frames = GltfSampleFrames(a, options);
-  std::vector<float> times;
-  for (double f : frames) times.push_back(static_cast<float>(f / a.fps));
-  const int input = buffer.Add(times, TINYGLTF_TYPE_SCALAR, 1, true);
-  std::vector<RigPose> poses;
-  for (double f : frames) poses.push_back(PoseRig(rig, a.skeleton, SampleAnimation(a, f)));
-  tinygltf::Animation animation;
-  animation.name = a.skeleton.name + " keyframes";
-  for (int n = 0; n < nodes; ++n) {
-    if (rig.nodes[n].end) continue;  // end nodes never turn
-    std::vector<float> rotations;
-    for (const RigPose& pose : poses) Push(&rotations, pose.rotation[n]);
-    AddChannel(&animation, &buffer, input, n, "rotation", rotations, TINYGLTF_TYPE_VEC4, 4);
-  }
-  if (a.root_path == RootPath::kSpline && a.key_count() > 1) {
-    // CUBICSPLINE output per sample: in-tangent, value, out-tangent, tangents in units per second: our own cubic
-    // split exactly at the samples. Importers that fit their own curve through the values and drop the tangents
-    // (Blender 3.4) follow it only when the values are dense, so unless only keys are asked for the root has a
-    // sample at every whole frame.
-    std::vector<double> root_frames = frames;
-    if (options.samples != GltfSamples::kKeys) root_frames = GltfSampleFrames(a, {GltfSamples::kEveryFrame});
-    std::vector<float> root_times, root;
-    for (double f : root_frames) {
-      root_times.push_back(static_cast<float>(f / a.fps));
-      const Eigen::Vector3d tangent = RootVelocity(a, f) * a.fps;
-      Push(&root, tangent);
-      Push(&root, SampleAnimation(a, f).root_position);
-      Push(&root, tangent);
-    }
-    const int root_input = root_frames == frames ? input : buffer.Add(root_times, TINYGLTF_TYPE_SCALAR, 1, true);
-    AddChannel(&animation, &buffer, root_input, 0, "translation", root, TINYGLTF_TYPE_VEC3, 3, "CUBICSPLINE");
-  } else {
+// The root's translation. As a spline, CUBICSPLINE output per sample: in-tangent, value, out-tangent, tangents in
+// units per second: our own cubic split exactly at the samples. Importers that fit their own curve through the
+// values and drop the tangents (Blender 3.4) follow it only when the values are dense, so unless only keys are
+// asked for the root has a sample at every whole frame.
+void AddRootChannel(const Animation& a, const GltfOptions& options, const std::vector<double>& frames, int input,
+                    const std::vector<RigPose>& poses, BufferWriter* buffer, tinygltf::Animation* animation) {
+  if (a.root_path != RootPath::kSpline || a.key_count() <= 1) {
     std::vector<float> root;
     for (const RigPose& pose : poses) Push(&root, pose.translation[0]);
-    AddChannel(&animation, &buffer, input, 0, "translation", root, TINYGLTF_TYPE_VEC3, 3);
+    AddChannel(animation, buffer, input, 0, "translation", root, TINYGLTF_TYPE_VEC3, 3);
+    return;
   }
-  for (int n = 1; n < nodes; ++n) {
-    if (!OffsetVaries(rig, a, n)) continue;
-    std::vector<float> translations;
-    for (const RigPose& pose : poses) Push(&translations, pose.translation[n]);
-    AddChannel(&animation, &buffer, input, n, "translation", translations, TINYGLTF_TYPE_VEC3, 3);
+  std::vector<double> root_frames = frames;
+  if (options.samples != GltfSamples::kKeys) root_frames = GltfSampleFrames(a, {GltfSamples::kEveryFrame});
+  std::vector<float> root_times, root;
+  for (double f : root_frames) {
+    root_times.push_back(static_cast<float>(f / a.fps));
+    const Eigen::Vector3d tangent = RootVelocity(a, f) * a.fps;
+    Push(&root, tangent);
+    Push(&root, SampleAnimation(a, f).root_position);
+    Push(&root, tangent);
   }
-  model.animations.push_back(animation);
-  model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4);
+  const int root_input = root_frames == frames ? input : buffer->Add(root_times, TINYGLTF_TYPE_SCALAR, 1, true);
+  AddChannel(animation, buffer, root_input, 0, "translation", root, TINYGLTF_TYPE_VEC3, 3, "CUBICSPLINE");
+}
 
-  // Timing that glTF itself has no field for, for tools that want the frame numbers back.
+// Timing that glTF itself has no field for, for tools that want the frame numbers back.
+tinygltf::Value TimingExtras(const Animation& a) {
   tinygltf::Value::Object timing;
   timing["fps"] = tinygltf::Value(a.fps);
   tinygltf::Value::Array key_frames;
@@ -193,7 +170,56 @@ Result<std::string> AnimationToGltf(const Animation& a, GltfContainer container,
   timing["key_frames"] = tinygltf::Value(key_frames);
   tinygltf::Value::Object extras;
   extras["keysketch"] = tinygltf::Value(timing);
-  model.animations[0].extras = tinygltf::Value(extras);
+  return tinygltf::Value(extras);
+}
+
+// The animation: one sampler per animated property, all on the samples' times.
+tinygltf::Animation MakeAnimation(const Animation& a, const ExportRig& rig, const GltfOptions& options,
+                                  BufferWriter* buffer) {
+  const std::vector<double> frames = GltfSampleFrames(a, options);
+  std::vector<float> times;
+  for (double f : frames) times.push_back(static_cast<float>(f / a.fps));
+  const int input = buffer->Add(times, TINYGLTF_TYPE_SCALAR, 1, true);
+  std::vector<RigPose> poses;
+  for (double f : frames) poses.push_back(PoseRig(rig, a.skeleton, SampleAnimation(a, f)));
+  tinygltf::Animation animation;
+  animation.name = a.skeleton.name + " keyframes";
+  const int nodes = static_cast<int>(rig.nodes.size());
+  for (int n = 0; n < nodes; ++n) {
+    if (rig.nodes[n].end) continue;  // end nodes never turn
+    std::vector<float> rotations;
+    for (const RigPose& pose : poses) Push(&rotations, pose.rotation[n]);
+    AddChannel(&animation, buffer, input, n, "rotation", rotations, TINYGLTF_TYPE_VEC4, 4);
+  }
+  AddRootChannel(a, options, frames, input, poses, buffer, &animation);
+  for (int n = 1; n < nodes; ++n) {
+    if (!OffsetVaries(rig, a, n)) continue;
+    std::vector<float> translations;
+    for (const RigPose& pose : poses) Push(&translations, pose.translation[n]);
+    AddChannel(&animation, buffer, input, n, "translation", translations, TINYGLTF_TYPE_VEC3, 3);
+  }
+  animation.extras = TimingExtras(a);
+  return animation;
+}
+
+}  // namespace
+
+Result<std::string> AnimationToGltf(const Animation& a, GltfContainer container, const GltfOptions& options) {
+  const ExportRig rig = MakeExportRig(a.skeleton);
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "KeySketch " KEYSKETCH_VERSION " (tinygltf)";
+  BufferWriter buffer(&model);
+  const std::vector<Eigen::Vector3d> rest_world = AddRestNodes(a, rig, &model);
+  AddSkin(a, rest_world, &buffer, &model);
+  tinygltf::Scene scene;
+  scene.name = a.skeleton.name;
+  scene.nodes.push_back(0);
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+  AddStickMesh(a, rig, rest_world, &buffer, &model);
+  model.animations.push_back(MakeAnimation(a, rig, options, &buffer));
+  model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4);
 
   tinygltf::TinyGLTF writer;
   std::ostringstream out;
