@@ -152,105 +152,107 @@ bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const 
   return true;
 }
 
-Result<Project> FromJson(const json& j, const std::string& name, const std::string& template_dir) {
-  JsonReader r(name);
-  auto fail = [&]() { return Error{r.error()}; };
-  if (!r.Object(j, "") ||
-      !r.OnlyKnown(j, "",
-                   {"keysketch_project", "template", "template_choice", "fps", "squashiness", "optimize", "lengths",
-                    "character", "character_map", "orbit_view", "keyframes"})) {
-    return fail();
+// The optional member `key` of the top-level object: a number in [low, high] (`range` says so in the message).
+bool ReadNumberIn(JsonReader& r, const json& j, const std::string& key, double low, double high,
+                  const std::string& range, double* out) {
+  const json* value = r.Member(j, "", key, false);
+  if (!value) return true;
+  if (!r.Number(*value, "/" + key, out)) return false;
+  if (!(*out >= low && *out <= high)) return r.Fail("/" + key, "must be in " + range);
+  return true;
+}
+
+// The optional member `key` of the top-level object: the word `first` (*is_first true) or `second`.
+bool ReadEitherWord(JsonReader& r, const json& j, const std::string& key, const std::string& first,
+                    const std::string& second, bool* is_first) {
+  const json* value = r.Member(j, "", key, false);
+  if (!value) return true;
+  std::string word;
+  if (!r.String(*value, "/" + key, &word)) return false;
+  if (word != first && word != second) {
+    return r.Fail("/" + key, "expected \"" + first + "\" or \"" + second + "\", not " + QuoteForMessage(word));
   }
-  if (!r.Version(j, "keysketch_project", 1)) return fail();
-  Project project;
-  const json* t = r.Member(j, "", "template", true);
-  if (!t || !r.String(*t, "/template", &project.template_name)) return fail();
-  if (!IsTemplateName(project.template_name)) {
-    r.Fail("/template", "'" + project.template_name + "' is not a bundled template's name");
-    return fail();
+  *is_first = word == first;
+  return true;
+}
+
+// The optional member `key` of the top-level object: a file's path (`what` names the file for the message).
+bool ReadPath(JsonReader& r, const json& j, const std::string& key, const std::string& what, std::string* out) {
+  const json* value = r.Member(j, "", key, false);
+  if (!value) return true;
+  if (!r.String(*value, "/" + key, out)) return false;
+  if (out->empty() || out->size() > 4096 || out->find('\0') != std::string::npos) {
+    return r.Fail("/" + key, "expected " + what + "'s path");
   }
-  Result<Skeleton> skeleton = LoadSkeleton(project.template_name, template_dir);
-  if (!skeleton) return Error{name + ": /template: " + skeleton.error()};
-  if (const json* choice = r.Member(j, "", "template_choice", false)) {
-    std::string c;
-    if (!r.String(*choice, "/template_choice", &c)) return fail();
-    if (c != "auto" && c != "chosen") {
-      r.Fail("/template_choice", "expected \"auto\" or \"chosen\", not " + QuoteForMessage(c));
-      return fail();
-    }
-    project.template_auto = c == "auto";
-  }
-  if (const json* fps = r.Member(j, "", "fps", false)) {
-    if (!r.Number(*fps, "/fps", &project.fps)) return fail();
-    if (!(project.fps >= 1 && project.fps <= 1000)) {
-      r.Fail("/fps", "must be in [1, 1000]");
-      return fail();
-    }
-  }
-  if (const json* squash = r.Member(j, "", "squashiness", false)) {
-    if (!r.Number(*squash, "/squashiness", &project.squashiness)) return fail();
-    if (!(project.squashiness >= 0 && project.squashiness <= 1)) {
-      r.Fail("/squashiness", "must be in [0, 1]");
-      return fail();
-    }
+  return true;
+}
+
+bool ReadSettings(JsonReader& r, const json& j, Project* project) {
+  bool longest = project->longest_lengths;
+  if (!ReadEitherWord(r, j, "template_choice", "auto", "chosen", &project->template_auto) ||
+      !ReadNumberIn(r, j, "fps", 1, 1000, "[1, 1000]", &project->fps) ||
+      !ReadNumberIn(r, j, "squashiness", 0, 1, "[0, 1]", &project->squashiness)) {
+    return false;
   }
   if (const json* optimize = r.Member(j, "", "optimize", false)) {
-    if (!r.Bool(*optimize, "/optimize", &project.optimize)) return fail();
+    if (!r.Bool(*optimize, "/optimize", &project->optimize)) return false;
   }
-  if (const json* lengths = r.Member(j, "", "lengths", false)) {
-    std::string l;
-    if (!r.String(*lengths, "/lengths", &l)) return fail();
-    if (l != "longest" && l != "template") {
-      r.Fail("/lengths", "expected \"longest\" or \"template\", not \"" + l + "\"");
-      return fail();
-    }
-    project.longest_lengths = l == "longest";
+  if (!ReadEitherWord(r, j, "lengths", "longest", "template", &longest)) return false;
+  project->longest_lengths = longest;
+  if (!ReadPath(r, j, "character", "a character file", &project->character)) return false;
+  if (r.Member(j, "", "character_map", false) && project->character.empty()) {
+    return r.Fail("/character_map", "a bone map without a character");
   }
-  if (const json* character = r.Member(j, "", "character", false)) {
-    if (!r.String(*character, "/character", &project.character)) return fail();
-    if (project.character.empty() || project.character.size() > 4096 ||
-        project.character.find('\0') != std::string::npos) {
-      r.Fail("/character", "expected a character file's path");
-      return fail();
-    }
-  }
-  if (const json* map = r.Member(j, "", "character_map", false)) {
-    if (!r.String(*map, "/character_map", &project.character_map)) return fail();
-    if (project.character.empty()) {
-      r.Fail("/character_map", "a bone map without a character");
-      return fail();
-    }
-    if (project.character_map.empty() || project.character_map.size() > 4096 ||
-        project.character_map.find('\0') != std::string::npos) {
-      r.Fail("/character_map", "expected a bone map file's path");
-      return fail();
-    }
-  }
-  if (const json* view = r.Member(j, "", "orbit_view", false)) {
-    if (!r.Object(*view, "/orbit_view") || !r.OnlyKnown(*view, "/orbit_view", {"yaw_deg", "pitch_deg"})) return fail();
-    const json* yaw = r.Member(*view, "/orbit_view", "yaw_deg", true);
-    const json* pitch = r.Member(*view, "/orbit_view", "pitch_deg", true);
-    if (!yaw || !r.Number(*yaw, "/orbit_view/yaw_deg", &project.orbit_yaw_deg)) return fail();
-    if (!pitch || !r.Number(*pitch, "/orbit_view/pitch_deg", &project.orbit_pitch_deg)) return fail();
-    if (!(std::abs(project.orbit_yaw_deg) <= 360)) {
-      r.Fail("/orbit_view/yaw_deg", "must be in [-360, 360]");
-      return fail();
-    }
-    if (!(std::abs(project.orbit_pitch_deg) <= 89)) {
-      r.Fail("/orbit_view/pitch_deg", "must be in [-89, 89]");
-      return fail();
-    }
-  }
+  return ReadPath(r, j, "character_map", "a bone map file", &project->character_map);
+}
+
+bool ReadOrbitView(JsonReader& r, const json& j, Project* project) {
+  const json* view = r.Member(j, "", "orbit_view", false);
+  if (!view) return true;
+  if (!r.Object(*view, "/orbit_view") || !r.OnlyKnown(*view, "/orbit_view", {"yaw_deg", "pitch_deg"})) return false;
+  const json* yaw = r.Member(*view, "/orbit_view", "yaw_deg", true);
+  const json* pitch = r.Member(*view, "/orbit_view", "pitch_deg", true);
+  if (!yaw || !r.Number(*yaw, "/orbit_view/yaw_deg", &project->orbit_yaw_deg)) return false;
+  if (!pitch || !r.Number(*pitch, "/orbit_view/pitch_deg", &project->orbit_pitch_deg)) return false;
+  if (!(std::abs(project->orbit_yaw_deg) <= 360)) return r.Fail("/orbit_view/yaw_deg", "must be in [-360, 360]");
+  if (!(std::abs(project->orbit_pitch_deg) <= 89)) return r.Fail("/orbit_view/pitch_deg", "must be in [-89, 89]");
+  return true;
+}
+
+bool ReadKeyframes(JsonReader& r, const json& j, const Skeleton& skeleton, Project* project) {
   const json* keyframes = r.Member(j, "", "keyframes", true);
-  if (!keyframes || !r.Array(*keyframes, "/keyframes")) return fail();
+  if (!keyframes || !r.Array(*keyframes, "/keyframes")) return false;
   if (keyframes->size() > static_cast<size_t>(kMaxProjectKeyframes)) {
-    r.Fail("/keyframes", Str(keyframes->size()) + " keyframes; at most " + Str(kMaxProjectKeyframes));
-    return fail();
+    return r.Fail("/keyframes", Str(keyframes->size()) + " keyframes; at most " + Str(kMaxProjectKeyframes));
   }
   for (size_t i = 0; i < keyframes->size(); ++i) {
     ProjectKeyframe keyframe;
-    if (!ReadKeyframe(r, (*keyframes)[i], "/keyframes/" + Str(i), *skeleton, &keyframe)) return fail();
-    project.keyframes.push_back(std::move(keyframe));
+    if (!ReadKeyframe(r, (*keyframes)[i], "/keyframes/" + Str(i), skeleton, &keyframe)) return false;
+    project->keyframes.push_back(std::move(keyframe));
+  }
+  return true;
+}
+
+Result<Project> FromJson(const json& j, const std::string& name, const std::string& template_dir) {
+  JsonReader r(name);
+  if (!r.Object(j, "") ||
+      !r.OnlyKnown(j, "",
+                   {"keysketch_project", "template", "template_choice", "fps", "squashiness", "optimize", "lengths",
+                    "character", "character_map", "orbit_view", "keyframes"}) ||
+      !r.Version(j, "keysketch_project", 1)) {
+    return Error{r.error()};
+  }
+  Project project;
+  const json* t = r.Member(j, "", "template", true);
+  if (!t || !r.String(*t, "/template", &project.template_name)) return Error{r.error()};
+  if (!IsTemplateName(project.template_name)) {
+    r.Fail("/template", QuoteForMessage(project.template_name) + " is not a bundled template's name");
+    return Error{r.error()};
+  }
+  Result<Skeleton> skeleton = LoadSkeleton(project.template_name, template_dir);
+  if (!skeleton) return Error{name + ": /template: " + skeleton.error()};
+  if (!ReadSettings(r, j, &project) || !ReadOrbitView(r, j, &project) || !ReadKeyframes(r, j, *skeleton, &project)) {
+    return Error{r.error()};
   }
   Status valid = ValidateProject(project, *skeleton, name);
   if (!valid) return Error{valid.error()};
