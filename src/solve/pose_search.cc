@@ -39,15 +39,20 @@ BonePins TurnedAroundPins(const Skeleton& skeleton, const BonePins& pins) {
   return turned;
 }
 
-Result<PoseSearch> PoseSearch::Create(const PoseModel& model) {
-  const Skeleton& skeleton = model.skeleton();
-  PoseSearch search;
-  const int n = skeleton.bone_count();
-  search.n_ = n;
-  const std::vector<Factor>& factors = model.factors();
+namespace {
 
-  // Torso: the bones spanning the body frames, plus whatever else a factor reads beyond one bone and its parent.
-  std::vector<bool> torso(n, false);
+// The deepest bone of `scope` outside the torso (the first of equal depth), or -1: the bone a factor is anchored to.
+int DeepestOutsideTorso(const Skeleton& skeleton, const std::vector<bool>& torso, const std::vector<int>& scope) {
+  int anchor = -1;
+  for (int b : scope) {
+    if (!torso[b] && (anchor < 0 || skeleton.bones[b].depth > skeleton.bones[anchor].depth)) anchor = b;
+  }
+  return anchor;
+}
+
+// The torso: the bones spanning the body frames, plus whatever else a factor reads beyond one bone and its parent.
+std::vector<bool> TorsoBones(const Skeleton& skeleton, const std::vector<Factor>& factors) {
+  std::vector<bool> torso(skeleton.bone_count(), false);
   for (const BodyFrame& frame : skeleton.frames) {
     for (const auto* v : {&frame.up, &frame.lateral}) {
       for (const auto& step : v->path) torso[step.bone] = true;
@@ -56,53 +61,56 @@ Result<PoseSearch> PoseSearch::Create(const PoseModel& model) {
   for (bool grew = true; grew;) {
     grew = false;
     for (const Factor& f : factors) {
-      std::vector<int> rest;
+      const int anchor = DeepestOutsideTorso(skeleton, torso, f.scope);
+      if (anchor < 0) continue;
       for (int b : f.scope) {
-        if (!torso[b]) rest.push_back(b);
-      }
-      if (rest.empty()) continue;
-      int anchor = rest[0];
-      for (int b : rest) {
-        if (skeleton.bones[b].depth > skeleton.bones[anchor].depth) anchor = b;
-      }
-      for (int b : rest) {
-        if (b != anchor && b != skeleton.bones[anchor].parent_bone) {
+        if (!torso[b] && b != anchor && b != skeleton.bones[anchor].parent_bone) {
           torso[b] = true;
           grew = true;
         }
       }
     }
   }
-  search.torso_slot_.assign(n, -1);
-  for (int b = 0; b < n; ++b) {
+  return torso;
+}
+
+}  // namespace
+
+Status PoseSearch::PlaceBones(const Skeleton& skeleton, const std::vector<bool>& torso) {
+  torso_slot_.assign(n_, -1);
+  for (int b = 0; b < n_; ++b) {
     if (torso[b]) {
-      search.torso_slot_[b] = static_cast<int>(search.torso_.size());
-      search.torso_.push_back(b);
+      torso_slot_[b] = static_cast<int>(torso_.size());
+      torso_.push_back(b);
     }
   }
-  if (static_cast<int>(search.torso_.size()) > kMaxTorsoBones) {
-    return Error{"template `" + skeleton.name + "`: its limits read " + std::to_string(search.torso_.size()) +
+  if (static_cast<int>(torso_.size()) > kMaxTorsoBones) {
+    return Error{"template `" + skeleton.name + "`: its limits read " + std::to_string(torso_.size()) +
                  " torso bones together; at most " + std::to_string(kMaxTorsoBones) +
                  " (state limits on a bone relative to its parent bone or to the body frames)"};
   }
-  search.forest_parent_.assign(n, -1);
-  search.forest_children_.assign(n, {});
-  for (int b = 0; b < n; ++b) {
+  forest_parent_.assign(n_, -1);
+  forest_children_.assign(n_, {});
+  for (int b = 0; b < n_; ++b) {
     if (torso[b]) continue;
-    search.forest_.push_back(b);
+    forest_.push_back(b);
     const int parent = skeleton.bones[b].parent_bone;
     if (parent >= 0 && !torso[parent]) {
-      search.forest_parent_[b] = parent;
-      search.forest_children_[parent].push_back(b);
+      forest_parent_[b] = parent;
+      forest_children_[parent].push_back(b);
     }
   }
+  return {};
+}
 
-  // Factor tables over each factor's scope.
+Status PoseSearch::AddFactorTables(const PoseModel& model, const std::vector<bool>& torso) {
+  const Skeleton& skeleton = model.skeleton();
+  const std::vector<Factor>& factors = model.factors();
   const Reconstruction& r = model.reconstruction();
-  const std::vector<Eigen::Vector3d> toward = BoneVectors(r, skeleton, BoneSigns(n, true));
-  const std::vector<Eigen::Vector3d> away = BoneVectors(r, skeleton, BoneSigns(n, false));
+  const std::vector<Eigen::Vector3d> toward = BoneVectors(r, skeleton, BoneSigns(n_, true));
+  const std::vector<Eigen::Vector3d> away = BoneVectors(r, skeleton, BoneSigns(n_, false));
   std::vector<Eigen::Vector3d> vectors = toward;
-  search.bone_tables_.assign(n, {});
+  bone_tables_.assign(n_, {});
   for (size_t fi = 0; fi < factors.size(); ++fi) {
     const Factor& f = factors[fi];
     const int m = static_cast<int>(f.scope.size());
@@ -113,14 +121,11 @@ Result<PoseSearch> PoseSearch::Create(const PoseModel& model) {
       for (int i = 0; i < m; ++i) vectors[f.scope[i]] = (a >> i & 1) ? toward[f.scope[i]] : away[f.scope[i]];
       table.values[a] = model.Evaluate(static_cast<int>(fi), vectors);
     }
-    int anchor = -1;
-    for (int b : f.scope) {
-      if (!torso[b] && (anchor < 0 || skeleton.bones[b].depth > skeleton.bones[anchor].depth)) anchor = b;
-    }
+    const int anchor = DeepestOutsideTorso(skeleton, torso, f.scope);
     for (int i = 0; i < m; ++i) {
       const int b = f.scope[i];
       if (torso[b]) {
-        table.torso_bits.emplace_back(search.torso_slot_[b], i);
+        table.torso_bits.emplace_back(torso_slot_[b], i);
       } else if (b == anchor) {
         table.anchor_bit = 1u << i;
       } else {
@@ -128,11 +133,20 @@ Result<PoseSearch> PoseSearch::Create(const PoseModel& model) {
       }
     }
     if (anchor < 0) {
-      search.torso_tables_.push_back(std::move(table));
+      torso_tables_.push_back(std::move(table));
     } else {
-      search.bone_tables_[anchor].push_back(std::move(table));
+      bone_tables_[anchor].push_back(std::move(table));
     }
   }
+  return {};
+}
+
+Result<PoseSearch> PoseSearch::Create(const PoseModel& model) {
+  PoseSearch search;
+  search.n_ = model.skeleton().bone_count();
+  const std::vector<bool> torso = TorsoBones(model.skeleton(), model.factors());
+  if (Status placed = search.PlaceBones(model.skeleton(), torso); !placed) return Error{placed.error()};
+  if (Status tabled = search.AddFactorTables(model, torso); !tabled) return Error{tabled.error()};
   return search;
 }
 

@@ -69,6 +69,10 @@ class PoseSearch {
   struct Pass;
 
   PoseSearch() = default;
+  // Create's steps: the torso's slots and the forest's tree from `torso` (per bone), then each factor's table on
+  // the bone it is anchored to (the torso's tables apart).
+  Status PlaceBones(const Skeleton& skeleton, const std::vector<bool>& torso);
+  Status AddFactorTables(const PoseModel& model, const std::vector<bool>& torso);
   void Forward(uint32_t torso_state, const BonePins& pins, Pass* pass) const;
   void Outward(Pass* pass) const;
   BoneSigns Decode(const Pass& pass, int fixed_bone, int fixed_state) const;
