@@ -16,6 +16,7 @@
 #include "document.h"
 #include "export_dialog.h"
 #include "keyframe_strip.h"
+#include "page_reader.h"
 #include "pose_view.h"
 #include "suggestion_strip.h"
 #include "timeline_widget.h"
@@ -26,6 +27,7 @@ class QLabel;
 class QListWidget;
 class QHBoxLayout;
 class QMenu;
+class QProgressDialog;
 class QSlider;
 class QSpinBox;
 class QSplitter;
@@ -136,6 +138,12 @@ class MainWindow : public QMainWindow {
   void DeleteKeyframe();
   void CopyFigure();
   void PasteFigure();
+  // ImportImages's steps: one page read on another thread while the window keeps drawing (nothing when the user
+  // cancelled), the keyframes of a page read, and the keyframes added as one undo step (false, with the problem
+  // said, when the project would hold too many).
+  std::optional<PageRead> ReadPageWaiting(const QString& path, QProgressDialog* progress) const;
+  std::vector<io::ProjectKeyframe> PageKeyframes(PageRead* page, const QString& path, int* frame) const;
+  bool AddKeyframes(const QString& undo_text, const std::vector<io::ProjectKeyframe>& added, QStringList* problems);
   void AddRecent(const QString& path);
   void RebuildRecentMenu();
   bool ConfirmDiscard();

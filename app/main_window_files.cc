@@ -75,10 +75,77 @@ bool MainWindow::SaveProject(const QString& given) {
   return true;
 }
 
+std::optional<PageRead> MainWindow::ReadPageWaiting(const QString& path, QProgressDialog* progress) const {
+  scan::ScanOptions options;
+  options.max_pixels = MaxPagePixels();
+  options.max_pixels_setting = Std(tr("File › Largest page to read"));
+  // The project's template first; following the drawings, the others after it (the edit that adds the keyframes
+  // then moves the project to the template the page's figures fit).
+  std::vector<Skeleton> templates = {document_.skeleton()};
+  for (const Skeleton& s : document_.templates()) {
+    if (document_.project().template_auto && s.name != templates[0].name) templates.push_back(s);
+  }
+  // The job owns everything it touches: a cancelled page finishes on its own and is dropped.
+  QFuture<PageRead> job = QtConcurrent::run(
+      [options, templates = std::move(templates), file = Std(path)] { return ReadPage(file, options, templates); });
+  QFutureWatcher<PageRead> watcher;
+  QEventLoop wait;
+  connect(&watcher, &QFutureWatcher<PageRead>::finished, &wait, &QEventLoop::quit);
+  connect(progress, &QProgressDialog::canceled, &wait, &QEventLoop::quit);
+  watcher.setFuture(job);
+  if (!job.isFinished()) wait.exec(QEventLoop::ExcludeUserInputEvents);
+  if (!job.isFinished()) return std::nullopt;
+  return job.result();
+}
+
+std::vector<io::ProjectKeyframe> MainWindow::PageKeyframes(PageRead* page, const QString& path, int* frame) const {
+  // Each figure read is a keyframe; each refused keeps its place as a keyframe with no drawing, the page to draw
+  // it over and the reason, so the keys after it keep their timing.
+  std::vector<io::ProjectKeyframe> keyframes;
+  std::vector<Figure>& read = *page->figures;
+  const std::vector<scan::RefusedFigure>& refused = page->info.refused;
+  const size_t total = read.size() + refused.size();
+  size_t next_read = 0, next_refused = 0;
+  for (size_t position = 0; position < total; ++position) {
+    io::ProjectKeyframe k;
+    if (next_refused < refused.size() && refused[next_refused].position == static_cast<int>(position)) {
+      k = KeyframeOf(Figure{}, *frame += kFrameStep);
+      k.note = Std(tr("Not read from %1: %2; draw it over the page")
+                       .arg(QFileInfo(path).fileName(), Q(refused[next_refused++].reason))
+                       .left(900));  // within a note's 1000 characters, and whole characters
+    } else {
+      k = KeyframeOf(std::move(read[next_read++]), *frame += kFrameStep);
+    }
+    k.image = Std(QDir(document_.BaseDir()).relativeFilePath(QFileInfo(path).absoluteFilePath()));
+    if (page->info.rectified) {  // the canvas shows the page flattened, as the figure was read from it
+      for (const auto& corner : page->info.corners_px) k.image_corners.emplace_back(corner[0], corner[1]);
+      k.image_page_size = {page->info.width_px, page->info.height_px};
+    }
+    keyframes.push_back(std::move(k));
+  }
+  return keyframes;
+}
+
+bool MainWindow::AddKeyframes(const QString& undo_text, const std::vector<io::ProjectKeyframe>& added,
+                              QStringList* problems) {
+  if (added.empty()) return true;
+  const int first = static_cast<int>(document_.project().keyframes.size());
+  const bool ok = document_.Edit(undo_text, [&](io::Project& p) {
+    if (p.keyframes.size() + added.size() > static_cast<size_t>(io::kMaxProjectKeyframes)) return false;
+    p.keyframes.insert(p.keyframes.end(), added.begin(), added.end());
+    return true;
+  });
+  if (!ok) {
+    *problems << tr("A project holds at most %1 keyframes").arg(io::kMaxProjectKeyframes);
+    return false;
+  }
+  document_.SetCurrent(first);
+  return true;
+}
+
 bool MainWindow::ImportImages(const QStringList& paths) {
   std::vector<io::ProjectKeyframe> added;
   QStringList problems;
-  const QDir base(document_.BaseDir());
   int frame = document_.project().keyframes.empty() ? -kFrameStep : document_.project().keyframes.back().frame;
   // Pages are read on another thread (a sheet takes seconds) while the window keeps drawing, with a progress
   // dialog that can cancel between pages and a busy cursor.
@@ -91,77 +158,25 @@ bool MainWindow::ImportImages(const QStringList& paths) {
     progress.setLabelText(
         tr("Reading %1 (page %2 of %3)…").arg(QFileInfo(path).fileName()).arg(i + 1).arg(paths.size()));
     progress.setValue(i);
-    scan::ScanOptions options;
-    options.max_pixels = MaxPagePixels();
-    options.max_pixels_setting = Std(tr("File › Largest page to read"));
-    // The project's template first; following the drawings, the others after it (the edit below then moves the
-    // project to the template the page's figures fit).
-    std::vector<Skeleton> templates = {document_.skeleton()};
-    for (const Skeleton& s : document_.templates()) {
-      if (document_.project().template_auto && s.name != templates[0].name) templates.push_back(s);
-    }
-    // The job owns everything it touches: a cancelled page finishes on its own and is dropped.
-    QFuture<PageRead> job = QtConcurrent::run(
-        [options, templates = std::move(templates), file = Std(path)] { return ReadPage(file, options, templates); });
-    QFutureWatcher<PageRead> watcher;
-    QEventLoop wait;
-    connect(&watcher, &QFutureWatcher<PageRead>::finished, &wait, &QEventLoop::quit);
-    connect(&progress, &QProgressDialog::canceled, &wait, &QEventLoop::quit);
-    watcher.setFuture(job);
-    if (!job.isFinished()) wait.exec(QEventLoop::ExcludeUserInputEvents);
-    if (!job.isFinished()) {
+    std::optional<PageRead> page = ReadPageWaiting(path, &progress);
+    if (!page) {
       problems << tr("Import cancelled at %1; the pages before it were imported").arg(QFileInfo(path).fileName());
       break;
     }
-    PageRead page = job.result();
-    for (const std::string& w : page.warnings) problems << Q(w);
-    if (!page.figures) {
-      problems << Q(page.figures.error());
+    for (const std::string& w : page->warnings) problems << Q(w);
+    if (!page->figures) {
+      problems << Q(page->figures.error());
       continue;
     }
-    // Each figure read is a keyframe; each refused keeps its place as a keyframe with no drawing, the page to draw
-    // it over and the reason, so the keys after it keep their timing.
-    std::vector<Figure>& read = *page.figures;
-    const size_t total = read.size() + page.info.refused.size();
-    size_t next_read = 0, next_refused = 0;
-    for (size_t position = 0; position < total; ++position) {
-      io::ProjectKeyframe k;
-      const bool refused = next_refused < page.info.refused.size() &&
-                           page.info.refused[next_refused].position == static_cast<int>(position);
-      if (refused) {
-        k = KeyframeOf(Figure{}, frame += kFrameStep);
-        k.note = Std(tr("Not read from %1: %2; draw it over the page")
-                         .arg(QFileInfo(path).fileName(), Q(page.info.refused[next_refused++].reason))
-                         .left(900));  // within a note's 1000 characters, and whole characters
-      } else {
-        k = KeyframeOf(std::move(read[next_read++]), frame += kFrameStep);
-      }
-      k.image = Std(base.relativeFilePath(QFileInfo(path).absoluteFilePath()));
-      if (page.info.rectified) {  // the canvas shows the page flattened, as the figure was read from it
-        for (const auto& corner : page.info.corners_px) k.image_corners.emplace_back(corner[0], corner[1]);
-        k.image_page_size = {page.info.width_px, page.info.height_px};
-      }
-      added.push_back(std::move(k));
-    }
+    for (io::ProjectKeyframe& k : PageKeyframes(&*page, path, &frame)) added.push_back(std::move(k));
   }
   QApplication::restoreOverrideCursor();
   const bool shown = progress.isVisible();
   progress.setValue(static_cast<int>(paths.size()));
   progress.close();
   if (shown) activateWindow();  // the keys go to the window again, not to the closed dialog
-  if (!added.empty()) {
-    const int first = static_cast<int>(document_.project().keyframes.size());
-    const bool ok = document_.Edit(tr("Import %1 keyframes").arg(added.size()), [&](io::Project& p) {
-      if (p.keyframes.size() + added.size() > static_cast<size_t>(io::kMaxProjectKeyframes)) return false;
-      p.keyframes.insert(p.keyframes.end(), added.begin(), added.end());
-      return true;
-    });
-    if (!ok) {
-      problems << tr("A project holds at most %1 keyframes").arg(io::kMaxProjectKeyframes);
-    } else {
-      document_.SetCurrent(first);
-      canvas_->FitFigure();  // a figure on a sheet of several, or on a big page, fills the view
-    }
+  if (!added.empty() && AddKeyframes(tr("Import %1 keyframes").arg(added.size()), added, &problems)) {
+    canvas_->FitFigure();  // a figure on a sheet of several, or on a big page, fills the view
   }
   if (!problems.isEmpty()) {
     ShowError(problems.join("\n"));
@@ -182,12 +197,11 @@ bool MainWindow::ImportFigures(const QStringList& paths) {
     }
     added.push_back(KeyframeOf(std::move(*figure), frame += kFrameStep));
   }
-  const int first = static_cast<int>(document_.project().keyframes.size());
-  document_.Edit(tr("Import figures"), [&](io::Project& p) {
-    p.keyframes.insert(p.keyframes.end(), added.begin(), added.end());
-    return !added.empty();
-  });
-  document_.SetCurrent(first);
+  QStringList problems;
+  if (!AddKeyframes(tr("Import figures"), added, &problems)) {
+    ShowError(problems.join("\n"));
+    return false;
+  }
   return true;
 }
 

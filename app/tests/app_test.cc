@@ -1036,6 +1036,21 @@ class AppTest : public QObject {
     canvas.save(APP_TEST_ARTEFACT_DIR "/figure-differences.png");
   }
 
+  // Figure files imported beyond what a project holds are refused whole, with the limit said, and the project is
+  // as it was (it could not be saved otherwise).
+  void importingMoreFiguresThanAProjectHoldsIsRefused() {
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.SetBatch(true);
+    const QString figure = QStringLiteral(KEYSKETCH_SOURCE_DIR "/examples/jumping-jacks/01.json");
+    QVERIFY(w.ImportFigures({figure, figure}));
+    QCOMPARE(static_cast<int>(w.document()->project().keyframes.size()), 2);
+    QStringList many;
+    for (int i = 0; i < io::kMaxProjectKeyframes - 1; ++i) many << figure;
+    QVERIFY(!w.ImportFigures(many));
+    QVERIFY2(w.lastError().contains("at most 10000 keyframes"), qPrintable(w.lastError()));
+    QCOMPARE(static_cast<int>(w.document()->project().keyframes.size()), 2);
+  }
+
   // A project whose keyframe names a pipe as its image opens and paints without waiting on the pipe.
   void aPipeAsAKeyframeImageDoesNotHang() {
     QTemporaryDir dir;
