@@ -65,90 +65,111 @@ bool FaintAlong(const cv::Mat& faint, cv::Point a, cv::Point b) {
   return misses <= misses_allowed;
 }
 
+// How far bridges reach: the stroke's width, the longest plain gap, the longest gap drawn over in faint ink.
+struct Reach {
+  double width, plain, longest;
+};
+
+struct Candidate {
+  double gap = std::numeric_limits<double>::max();
+  cv::Point a, b;
+};
+
+// The pixels of `piece` within `roi` in raster order (as DIST_LABEL_PIXEL numbers them, from 1), page coordinates.
+std::vector<cv::Point> PiecePixels(const cv::Mat& local, const cv::Rect& roi, int piece) {
+  std::vector<cv::Point> pixels;
+  for (int y = 0; y < local.rows; ++y) {
+    const int* l = local.ptr<int>(y);
+    for (int x = 0; x < local.cols; ++x) {
+      if (l[x] == piece) pixels.emplace_back(roi.x + x, roi.y + y);
+    }
+  }
+  return pixels;
+}
+
+// The shortest gap from `piece` to another piece, shorter than `shorter_than`, whose two ends line up (a line's
+// end meets a line or a dot); none (gap at its maximum) when there is no such gap.
+Candidate GapFrom(const cv::Mat& labels, const cv::Mat& stats, int piece, const Reach& reach, const cv::Mat& faint,
+                  double shorter_than) {
+  // Only pixels within the longest gap of the piece's box can close a gap to it.
+  const int reach_px = static_cast<int>(std::ceil(reach.longest)) + 2;
+  const cv::Rect box(stats.at<int>(piece, cv::CC_STAT_LEFT), stats.at<int>(piece, cv::CC_STAT_TOP),
+                     stats.at<int>(piece, cv::CC_STAT_WIDTH), stats.at<int>(piece, cv::CC_STAT_HEIGHT));
+  const cv::Rect roi =
+      cv::Rect(box.x - reach_px, box.y - reach_px, box.width + 2 * reach_px, box.height + 2 * reach_px) &
+      cv::Rect(0, 0, labels.cols, labels.rows);
+  const cv::Mat local = labels(roi);
+  // Every pixel's distance to this piece, and which of its pixels is nearest.
+  const cv::Mat not_piece = local != piece;
+  cv::Mat distance, nearest;
+  cv::distanceTransform(not_piece, distance, nearest, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
+  const std::vector<cv::Point> piece_pixels = PiecePixels(local, roi, piece);
+  // Other pieces' pixels near this one, nearest first; the nearest that is a gap's end wins. Each pair of pieces
+  // is looked at from both sides: a pixel's nearest partner may be a dot beside the stroke that it continues.
+  struct Near {
+    float gap;
+    cv::Point at;
+    int piece;
+  };
+  std::vector<Near> near;
+  for (int y = 0; y < local.rows; ++y) {
+    const int* l = local.ptr<int>(y);
+    const float* d = distance.ptr<float>(y);
+    for (int x = 0; x < local.cols; ++x) {
+      if (l[x] > 0 && l[x] != piece && d[x] <= reach.longest && d[x] < shorter_than)
+        near.push_back({d[x], {roi.x + x, roi.y + y}, l[x]});
+    }
+  }
+  std::sort(near.begin(), near.end(), [](const Near& p, const Near& q) { return p.gap < q.gap; });
+  // At most 512 tries a piece, nearest first: a figure's pieces meet at a handful of gaps, and each try looks at
+  // the ink around both ends, so the tries bound the work on any page (4000 once took 15 s on a fuzzed 6000 × 800
+  // page under the sanitizers).
+  int tries = 0, faint_looks = 0;
+  for (const Near& n : near) {
+    const int k = nearest.at<int>(n.at - roi.tl()) - 1;
+    if (k < 0 || k >= static_cast<int>(piece_pixels.size())) continue;
+    const cv::Point a = n.at, b = piece_pixels[k];
+    // A gap longer than a plain one is looked at only where faint ink runs along it; the test is cheaper than
+    // the ends', and keeps the tries for the gaps that may be strokes. At most 4096 such looks a piece.
+    if (n.gap > reach.plain) {
+      if (++faint_looks > 4096) break;
+      if (!FaintAlong(faint, a, b)) continue;
+    }
+    if (++tries > 512) break;
+    const cv::Point2d along = cv::Point2d(b - a) * (1.0 / std::max(1e-9, cv::norm(b - a)));
+    // The ink near each end tells its direction; past eight widths it would take in the next bone too.
+    const double ends = std::max(3 * reach.width, std::min(8 * reach.width, static_cast<double>(n.gap)));
+    // Two dots apart are two joints, not a faded stroke.
+    const End at_a = EndKind(labels, n.piece, a, along, ends), at_b = EndKind(labels, piece, b, -along, ends);
+    if (at_a == End::kNot || at_b == End::kNot || (at_a == End::kRound && at_b == End::kRound)) continue;
+    return {n.gap, a, b};
+  }
+  return {};
+}
+
 }  // namespace
 
 std::vector<Bridge> BridgeGaps(cv::Mat* ink, double max_gap_px, const cv::Mat& faint, double max_faded_px) {
   std::vector<Bridge> bridges;
-  const double width = StrokeWidth(*ink);
-  const double plain = std::min(max_gap_px, 8 * width);
+  Reach reach;
+  reach.width = StrokeWidth(*ink);
+  reach.plain = std::min(max_gap_px, 8 * reach.width);
   // Faded gaps are bounded by stroke widths too: the work grows with the reach, and a stroke does not lighten for
   // more than a few dozen of its widths.
-  const double longest = faint.empty() ? plain : std::max(plain, std::min(max_faded_px, 32 * width));
+  reach.longest = faint.empty() ? reach.plain : std::max(reach.plain, std::min(max_faded_px, 32 * reach.width));
   for (int round = 0; round < 32; ++round) {
     cv::Mat labels, stats, centroids;
     const int count = cv::connectedComponentsWithStats(*ink, labels, stats, centroids, 8, CV_32S);
     // Background and one piece: done. Dozens of pieces are not a stroke that skipped but scattered ink (noise,
     // hatching): left as they are, and bounded work for any page.
     if (count <= 2 || count > 25) break;
-    struct Candidate {
-      double gap = std::numeric_limits<double>::max();
-      cv::Point a, b;
-    } best;
-    const int reach_px = static_cast<int>(std::ceil(longest)) + 2;
+    Candidate best;  // the shortest gap over all pieces
     for (int piece = 1; piece < count; ++piece) {
-      // Only pixels within the longest gap of the piece's box can close a gap to it.
-      const cv::Rect box(stats.at<int>(piece, cv::CC_STAT_LEFT), stats.at<int>(piece, cv::CC_STAT_TOP),
-                         stats.at<int>(piece, cv::CC_STAT_WIDTH), stats.at<int>(piece, cv::CC_STAT_HEIGHT));
-      const cv::Rect roi =
-          cv::Rect(box.x - reach_px, box.y - reach_px, box.width + 2 * reach_px, box.height + 2 * reach_px) &
-          cv::Rect(0, 0, labels.cols, labels.rows);
-      const cv::Mat local = labels(roi);
-      // Every pixel's distance to this piece, and which of its pixels is nearest.
-      const cv::Mat not_piece = local != piece;
-      cv::Mat distance, nearest;
-      cv::distanceTransform(not_piece, distance, nearest, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
-      std::vector<cv::Point> piece_pixels;  // DIST_LABEL_PIXEL numbers the zero pixels in raster order from 1
-      for (int y = 0; y < local.rows; ++y) {
-        const int* l = local.ptr<int>(y);
-        for (int x = 0; x < local.cols; ++x) {
-          if (l[x] == piece) piece_pixels.emplace_back(roi.x + x, roi.y + y);
-        }
-      }
-      // Other pieces' pixels near this one, nearest first; the nearest that is a gap's end wins. Each pair of pieces
-      // is looked at from both sides: a pixel's nearest partner may be a dot beside the stroke that it continues.
-      struct Near {
-        float gap;
-        cv::Point at;
-        int piece;
-      };
-      std::vector<Near> near;
-      for (int y = 0; y < local.rows; ++y) {
-        const int* l = local.ptr<int>(y);
-        const float* d = distance.ptr<float>(y);
-        for (int x = 0; x < local.cols; ++x) {
-          if (l[x] > 0 && l[x] != piece && d[x] <= longest && d[x] < best.gap)
-            near.push_back({d[x], {roi.x + x, roi.y + y}, l[x]});
-        }
-      }
-      std::sort(near.begin(), near.end(), [](const Near& p, const Near& q) { return p.gap < q.gap; });
-      // At most 512 tries a piece, nearest first: a figure's pieces meet at a handful of gaps, and each try looks
-      // at the ink around both ends, so the tries bound the work on any page (4000 once took 15 s on a fuzzed
-      // 6000 × 800 page under the sanitizers).
-      int tries = 0, faint_looks = 0;
-      for (const Near& n : near) {
-        if (n.gap >= best.gap) break;
-        const int k = nearest.at<int>(n.at - roi.tl()) - 1;
-        if (k < 0 || k >= static_cast<int>(piece_pixels.size())) continue;
-        const cv::Point a = n.at, b = piece_pixels[k];
-        // A gap longer than a plain one is looked at only where faint ink runs along it; the test is cheaper
-        // than the ends', and keeps the tries for the gaps that may be strokes. At most 4096 such looks a piece.
-        if (n.gap > plain) {
-          if (++faint_looks > 4096) break;
-          if (!FaintAlong(faint, a, b)) continue;
-        }
-        if (++tries > 512) break;
-        const cv::Point2d along = cv::Point2d(b - a) * (1.0 / std::max(1e-9, cv::norm(b - a)));
-        // The ink near each end tells its direction; past eight widths it would take in the next bone too.
-        const double reach = std::max(3 * width, std::min(8 * width, static_cast<double>(n.gap)));
-        // A line's end meets a line or a dot; two dots apart are two joints, not a faded stroke.
-        const End at_a = EndKind(labels, n.piece, a, along, reach), at_b = EndKind(labels, piece, b, -along, reach);
-        if (at_a == End::kNot || at_b == End::kNot || (at_a == End::kRound && at_b == End::kRound)) continue;
-        best = {n.gap, a, b};
-        break;
-      }
+      const Candidate c = GapFrom(labels, stats, piece, reach, faint, best.gap);
+      if (c.gap < best.gap) best = c;
     }
     if (best.gap == std::numeric_limits<double>::max()) break;
-    cv::line(*ink, best.a, best.b, 255, std::max(1, static_cast<int>(std::lround(width / 2))), cv::LINE_8);
+    cv::line(*ink, best.a, best.b, 255, std::max(1, static_cast<int>(std::lround(reach.width / 2))), cv::LINE_8);
     bridges.push_back({cv::Point2d(best.a), cv::Point2d(best.b)});
   }
   return bridges;
