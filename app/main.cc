@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <exception>
 #include <new>
+#include <optional>
 
 #include "keysketch/io/data_folder.h"
 #include "keysketch/scan/scan.h"
@@ -64,11 +65,17 @@ class Application : public QApplication {
   }
 };
 
-int main(int argc, char** argv) {
-  Application app(argc, argv);
-  QApplication::setApplicationName("KeySketch");
-  QApplication::setOrganizationName("KeySketch");
-  QApplication::setApplicationVersion(KEYSKETCH_VERSION);
+namespace {
+
+// What the command line asks for; a batch run (a screenshot or an export) quits when done.
+struct CommandLine {
+  QStringList files;
+  std::optional<QString> screenshot, export_to, character, map;
+  bool no_example = false;
+  bool batch() const { return screenshot || export_to; }
+};
+
+CommandLine ParseCommandLine(const QApplication& app) {
   QCommandLineParser parser;
   parser.setApplicationDescription(
       "KeySketch: draw stick-figure keyframes (or import scans), choose each 3D pose from the suggestions, "
@@ -91,18 +98,28 @@ int main(int argc, char** argv) {
                          "file");
   parser.addOptions({screenshot, export_to, no_example, character, map});
   parser.process(app);
-  const bool batch = parser.isSet(screenshot) || parser.isSet(export_to);
+  CommandLine c;
+  c.files = parser.positionalArguments();
+  auto value = [&](const QCommandLineOption& o) {
+    return parser.isSet(o) ? std::optional<QString>(parser.value(o)) : std::nullopt;
+  };
+  c.screenshot = value(screenshot);
+  c.export_to = value(export_to);
+  c.character = value(character);
+  c.map = value(map);
+  c.no_example = parser.isSet(no_example);
+  return c;
+}
 
-  keysketch::app::MainWindow window(TemplateDir());
-  app.window = &window;
-  window.SetBatch(batch);
-  const QStringList files = parser.positionalArguments();
+// Opens the project, or imports the images and figure files, the command line names; without any, recovers lost
+// work or opens the example on the first run. 0, or the exit code of a failure said on stderr.
+int OpenFiles(keysketch::app::MainWindow& window, const CommandLine& c) {
   QSettings settings;
-  if (!files.isEmpty()) {
+  if (!c.files.isEmpty()) {
     QStringList images, figures;
-    for (const QString& f : files) {
+    for (const QString& f : c.files) {
       if (f.endsWith(".keysketch", Qt::CaseInsensitive)) {
-        if (files.size() > 1) return Fail("give one project, or images and figure files, not both");
+        if (c.files.size() > 1) return Fail("give one project, or images and figure files, not both");
         if (!window.OpenProject(f)) return Fail(window.lastError());
       } else if (keysketch::scan::IsImagePath(f.toStdString())) {
         images << f;
@@ -113,31 +130,48 @@ int main(int argc, char** argv) {
       }
     }
     if (!figures.isEmpty() && !window.ImportFigures(figures)) return Fail(window.lastError());
-    if (!images.isEmpty() && !window.ImportImages(images) && batch) return Fail(window.lastError());
-  } else if (!batch && window.RecoverAutosave()) {
+    if (!images.isEmpty() && !window.ImportImages(images) && c.batch()) return Fail(window.lastError());
+  } else if (!c.batch() && window.RecoverAutosave()) {
     // Work lost in a crash came back; a project opened by name offers its own (MainWindow::OpenProject).
-  } else if (!parser.isSet(no_example) && !settings.value("first_run_done").toBool() &&
-             QFile::exists(ExampleProject())) {
+  } else if (!c.no_example && !settings.value("first_run_done").toBool() && QFile::exists(ExampleProject())) {
     window.OpenProject(ExampleProject());
   }
-  if (!batch) settings.setValue("first_run_done", true);
-  if (parser.isSet(map) && !parser.isSet(character))
-    return Fail("--map maps a character's bones: give --character too");
-  if (parser.isSet(character) && !window.ChooseCharacter(parser.value(character), parser.value(map)) && batch)
-    return Fail(window.lastError());
+  if (!c.batch()) settings.setValue("first_run_done", true);
+  return 0;
+}
 
-  if (parser.isSet(export_to)) {
-    if (!window.ExportAnimation(parser.value(export_to))) return Fail(window.lastError());
+// The batch work: the export, then the picture of the window. 0, or the exit code of a failure.
+int RunBatch(keysketch::app::MainWindow& window, const CommandLine& c) {
+  if (c.export_to) {
+    if (!window.ExportAnimation(*c.export_to)) return Fail(window.lastError());
     std::printf("%s\n", qPrintable(window.statusBar()->currentMessage()));
   }
-  if (parser.isSet(screenshot)) {
+  if (c.screenshot) {
     window.show();
     QApplication::processEvents();
-    const QString path = parser.value(screenshot);
-    if (!window.grab().save(path)) return Fail(path + ": cannot write the picture");
-    std::printf("wrote a %dx%d picture of the window to %s\n", window.width(), window.height(), qPrintable(path));
+    if (!window.grab().save(*c.screenshot)) return Fail(*c.screenshot + ": cannot write the picture");
+    std::printf("wrote a %dx%d picture of the window to %s\n", window.width(), window.height(),
+                qPrintable(*c.screenshot));
   }
-  if (batch) return 0;
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Application app(argc, argv);
+  QApplication::setApplicationName("KeySketch");
+  QApplication::setOrganizationName("KeySketch");
+  QApplication::setApplicationVersion(KEYSKETCH_VERSION);
+  const CommandLine c = ParseCommandLine(app);
+  keysketch::app::MainWindow window(TemplateDir());
+  app.window = &window;
+  window.SetBatch(c.batch());
+  if (const int failed = OpenFiles(window, c)) return failed;
+  if (c.map && !c.character) return Fail("--map maps a character's bones: give --character too");
+  if (c.character && !window.ChooseCharacter(*c.character, c.map.value_or(QString())) && c.batch())
+    return Fail(window.lastError());
+  if (c.batch()) return RunBatch(window, c);
   window.RestoreLayout();
   window.show();
   return app.exec();
