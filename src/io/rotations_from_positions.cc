@@ -118,6 +118,58 @@ std::vector<Eigen::Vector3d> RestJoints(const Skeleton& s, const std::vector<dou
   return p;
 }
 
+// The root's turn: the root body frame's posed axes against its rest axes (none when the skeleton has no root
+// frame or either frame is degenerate).
+Eigen::Quaterniond RootRotation(const Skeleton& s, const std::vector<Eigen::Vector3d>& joints,
+                                const std::vector<Eigen::Vector3d>& rest) {
+  const int root_frame = RootFrame(s);
+  Eigen::Matrix3d posed_frame, rest_frame;
+  if (root_frame >= 0 && BodyFrameMatrix(s.frames[root_frame], joints, &posed_frame) &&
+      BodyFrameMatrix(s.frames[root_frame], rest, &rest_frame)) {
+    return FromFrames(posed_frame, rest_frame);
+  }
+  return Eigen::Quaterniond::Identity();
+}
+
+// The direction across bone `b` that fixes its twist, at rest (`u_rest`) and posed (`u`), by the bone's twist rule;
+// false when it has none (the bone keeps the turn without twist, `no_twist`). `d`: the bone's posed direction.
+bool TwistReference(const Skeleton& s, int b, const Eigen::Quaterniond& no_twist, const Eigen::Vector3d& d,
+                    const std::vector<Eigen::Vector3d>& joints, const std::vector<Eigen::Vector3d>& rest,
+                    Eigen::Vector3d* u_rest, Eigen::Vector3d* u) {
+  const Eigen::Vector3d r = s.rest_pose.direction[b];
+  const TwistRule rule = RuleOf(s, b);
+  switch (rule.rule) {
+    case Rule::kNoTwist: return false;
+    case Rule::kFrameLateral:
+    case Rule::kFrameUp: {
+      const BodyFrame& f = s.frames[rule.frame];
+      const JointVector& v = rule.rule == Rule::kFrameLateral ? f.lateral : f.up;
+      return Perpendicular(VectorOf(v, rest), r, u_rest) && Perpendicular(VectorOf(v, joints), d, u);
+    }
+    case Rule::kBendPlane: {
+      const int c = rule.hinge_bone;
+      if (!Perpendicular(s.rest_pose.bend_axis[c], r, u_rest)) return false;
+      const Eigen::Vector3d fallback = no_twist * *u_rest;  // the no-twist reference
+      const Bone& child = s.bones[c];
+      const Eigen::Vector3d dc = joints[child.child_joint] - joints[child.parent_joint];
+      Eigen::Vector3d n = d.cross(dc);
+      const double bend = std::atan2(n.norm(), d.dot(dc));
+      double weight = 0;
+      if (dc.norm() > kTiny && n.norm() > kTiny * dc.norm()) {
+        n.normalize();
+        // A hinge limited with a sign may hyperextend: then the bend runs the other way about the same axis.
+        if (rule.signed_hinge && n.dot(fallback) < 0) n = -n;
+        weight = Smoothstep(kBendPlaneNone, kBendPlaneFull, bend);
+      }
+      // Turn the no-twist reference about the bone towards the bend-plane normal, all the way once bent.
+      const double angle = weight > 0 ? std::atan2(fallback.cross(n).dot(d), fallback.dot(n)) : 0.0;
+      *u = Eigen::AngleAxisd(weight * angle, d) * fallback;
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 AnimationPose RotationsFromPositions(const Skeleton& s, const std::vector<Eigen::Vector3d>& joints) {
@@ -134,14 +186,7 @@ AnimationPose RotationsFromPositions(const Skeleton& s, const std::vector<Eigen:
   std::vector<double> rest_lengths = pose.bone_length;
   for (double& l : rest_lengths) l = l > kTiny ? l : 1.0;
   const std::vector<Eigen::Vector3d> rest = RestJoints(s, rest_lengths);
-
-  Eigen::Quaterniond root = Eigen::Quaterniond::Identity();
-  const int root_frame = RootFrame(s);
-  Eigen::Matrix3d posed_frame, rest_frame;
-  if (root_frame >= 0 && BodyFrameMatrix(s.frames[root_frame], joints, &posed_frame) &&
-      BodyFrameMatrix(s.frames[root_frame], rest, &rest_frame)) {
-    root = FromFrames(posed_frame, rest_frame);
-  }
+  const Eigen::Quaterniond root = RootRotation(s, joints, rest);
   pose.root_rotation = root;
 
   std::vector<Eigen::Quaterniond> world(bones);
@@ -155,43 +200,9 @@ AnimationPose RotationsFromPositions(const Skeleton& s, const std::vector<Eigen:
                                   ? Eigen::Vector3d((joints[bone.child_joint] - joints[bone.parent_joint]).normalized())
                                   : carried;
     const Eigen::Quaterniond no_twist = (Eigen::Quaterniond::FromTwoVectors(carried, d) * parent).normalized();
-    world[b] = no_twist;
-
-    const TwistRule rule = RuleOf(s, b);
     Eigen::Vector3d u_rest, u;
-    bool ok = false;
-    switch (rule.rule) {
-      case Rule::kNoTwist: break;
-      case Rule::kFrameLateral:
-      case Rule::kFrameUp: {
-        const BodyFrame& f = s.frames[rule.frame];
-        const JointVector& v = rule.rule == Rule::kFrameLateral ? f.lateral : f.up;
-        ok = Perpendicular(VectorOf(v, rest), r, &u_rest) && Perpendicular(VectorOf(v, joints), d, &u);
-        break;
-      }
-      case Rule::kBendPlane: {
-        const int c = rule.hinge_bone;
-        if (!Perpendicular(s.rest_pose.bend_axis[c], r, &u_rest)) break;
-        const Eigen::Vector3d fallback = no_twist * u_rest;  // the no-twist reference
-        const Bone& child = s.bones[c];
-        const Eigen::Vector3d dc = joints[child.child_joint] - joints[child.parent_joint];
-        Eigen::Vector3d n = d.cross(dc);
-        const double bend = std::atan2(n.norm(), d.dot(dc));
-        double weight = 0;
-        if (dc.norm() > kTiny && n.norm() > kTiny * dc.norm()) {
-          n.normalize();
-          // A hinge limited with a sign may hyperextend: then the bend runs the other way about the same axis.
-          if (rule.signed_hinge && n.dot(fallback) < 0) n = -n;
-          weight = Smoothstep(kBendPlaneNone, kBendPlaneFull, bend);
-        }
-        // Turn the no-twist reference about the bone towards the bend-plane normal, all the way once bent.
-        const double angle = weight > 0 ? std::atan2(fallback.cross(n).dot(d), fallback.dot(n)) : 0.0;
-        u = Eigen::AngleAxisd(weight * angle, d) * fallback;
-        ok = true;
-        break;
-      }
-    }
-    if (ok) world[b] = FromFrames(Frame(d, u), Frame(r, u_rest));
+    world[b] = TwistReference(s, b, no_twist, d, joints, rest, &u_rest, &u) ? FromFrames(Frame(d, u), Frame(r, u_rest))
+                                                                            : no_twist;
     pose.bone_rotation[b] = (parent.conjugate() * world[b]).normalized();
   }
   return pose;
