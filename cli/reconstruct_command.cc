@@ -91,66 +91,74 @@ int WriteReconstruction(const ReconstructOptions& o, const Skeleton& skeleton, c
   return 0;
 }
 
-int RunReconstruct(const ReconstructOptions& o) {
-  if (!o.animation.rig.empty() && !IsAnimation(FormatOf(o.output))) {
-    return Fail(o.output + ": --rig writes an animation; give -o a .glb, .gltf or .bvh file");
+Error OverKeyframeLimit(const std::string& path) {
+  return Error{path + ": keyframe " + std::to_string(io::kMaxKeyframes + 1) + " is over the limit of " +
+               std::to_string(io::kMaxKeyframes) + " keyframes per sequence"};
+}
+
+// One figure per keyframe: a figure file gives one, a page image with several figures several.
+Result<Drawings> ReadDrawings(const ReconstructOptions& o, const Skeleton& skeleton) {
+  Drawings drawn;
+  for (const std::string& path : o.figures) {
+    if (scan::IsImagePath(path)) {
+      Result<ScannedPage> page = ScanPage(path, skeleton, o.page);
+      if (!page) return Error{page.error()};
+      // A figure left out would be a keyframe missing from the sequence, and every later key a step early.
+      if (page->refused > 0) {
+        return Error{path + ": " + std::to_string(page->refused) + " of " +
+                     std::to_string(page->figures.size() + page->refused) +
+                     " figures could not be read (the warnings above say why); each is a keyframe"};
+      }
+      drawn.figures.insert(drawn.figures.end(), page->figures.begin(), page->figures.end());
+      drawn.names.insert(drawn.names.end(), page->names.begin(), page->names.end());
+      if (drawn.figures.size() > static_cast<size_t>(io::kMaxKeyframes)) return OverKeyframeLimit(path);
+      continue;
+    }
+    Result<Figure> figure = io::ReadFigure(path);
+    if (!figure) return Error{figure.error()};
+    drawn.figures.push_back(std::move(*figure));
+    drawn.names.push_back(path);
   }
+  return drawn;
+}
+
+// Every file the command reads, for the check that the output is none of them.
+std::vector<std::string> Inputs(const ReconstructOptions& o) {
   std::vector<std::string> inputs = CommonInputs(o.common);
   inputs.insert(inputs.end(), o.figures.begin(), o.figures.end());
   if (!o.choices.empty()) inputs.push_back(o.choices);
   for (const std::string& input : ExportInputs(o.animation)) inputs.push_back(input);
-  if (Status output = CheckOutput(o.output, inputs, o.force); !output) return Fail(output.error());
+  return inputs;
+}
+
+int RunReconstruct(const ReconstructOptions& o) {
+  if (!o.animation.rig.empty() && !IsAnimation(FormatOf(o.output))) {
+    return Fail(o.output + ": --rig writes an animation; give -o a .glb, .gltf or .bvh file");
+  }
+  if (Status output = CheckOutput(o.output, Inputs(o), o.force); !output) return Fail(output.error());
   // Checked before any file is read, and again as pages add figures.
-  auto over_limit = [](const std::string& path) {
-    return Error{path + ": keyframe " + std::to_string(io::kMaxKeyframes + 1) + " is over the limit of " +
-                 std::to_string(io::kMaxKeyframes) + " keyframes per sequence"};
-  };
   if (o.figures.size() > static_cast<size_t>(io::kMaxKeyframes))
-    return Fail(over_limit(o.figures[io::kMaxKeyframes]).message);
-  auto read = [&](const Skeleton& skeleton) -> Result<Drawings> {
-    Drawings drawn;  // one figure per keyframe: a page image with several figures gives several
-    for (const std::string& path : o.figures) {
-      if (scan::IsImagePath(path)) {
-        Result<ScannedPage> page = ScanPage(path, skeleton, o.page);
-        if (!page) return Error{page.error()};
-        // A figure left out would be a keyframe missing from the sequence, and every later key a step early.
-        if (page->refused > 0) {
-          return Error{path + ": " + std::to_string(page->refused) + " of " +
-                       std::to_string(page->figures.size() + page->refused) +
-                       " figures could not be read (the warnings above say why); each is a keyframe"};
-        }
-        drawn.figures.insert(drawn.figures.end(), page->figures.begin(), page->figures.end());
-        drawn.names.insert(drawn.names.end(), page->names.begin(), page->names.end());
-        if (drawn.figures.size() > static_cast<size_t>(io::kMaxKeyframes)) return over_limit(path);
-        continue;
-      }
-      Result<Figure> figure = io::ReadFigure(path);
-      if (!figure) return Error{figure.error()};
-      drawn.figures.push_back(std::move(*figure));
-      drawn.names.push_back(path);
-    }
-    return drawn;
-  };
+    return Fail(OverKeyframeLimit(o.figures[io::kMaxKeyframes]).message);
   CommonOptions common = o.common;
   Drawings drawn;
-  Result<Skeleton> skeleton = ReadWithTemplate(&common, read, &drawn);
+  Result<Skeleton> skeleton = ReadWithTemplate(
+      &common, [&](const Skeleton& s) { return ReadDrawings(o, s); }, &drawn);
   if (!skeleton) return Fail(skeleton.error());
   Result<SequenceOptions> options = ToSequenceOptions(common);
   if (!options) return Fail(options.error());
   Result<DirectionPrior> prior = LoadPrior(common, *skeleton);
   if (!prior) return Fail(prior.error());
   options->prior = &*prior;
-  const std::vector<Figure>& figures = drawn.figures;
-  const std::vector<std::string>& names = drawn.names;
   std::vector<KeyframeChoice> choices;
   if (!o.choices.empty()) {
-    Result<std::vector<KeyframeChoice>> read = io::ReadChoices(o.choices, *skeleton, static_cast<int>(figures.size()));
+    Result<std::vector<KeyframeChoice>> read =
+        io::ReadChoices(o.choices, *skeleton, static_cast<int>(drawn.figures.size()));
     if (!read) return Fail(read.error());
     choices = std::move(*read);
   }
-  Result<std::vector<Keyframe>> keys = ReconstructSequence(*skeleton, figures, names, choices, *options);
+  Result<std::vector<Keyframe>> keys = ReconstructSequence(*skeleton, drawn.figures, drawn.names, choices, *options);
   if (!keys) return Fail(keys.error());
-  nlohmann::json poses = io::PosesToJson(*skeleton, *keys, names);
+  nlohmann::json poses = io::PosesToJson(*skeleton, *keys, drawn.names);
   // Optimize the chosen poses together (docs/optimization.md). A solve that fails or does not converge warns and
   // keeps the unoptimized poses: the command still succeeds and writes them.
   std::optional<OptimizationResult> optimized;
@@ -164,7 +172,7 @@ int RunReconstruct(const ReconstructOptions& o) {
     size = optimizer->size();
     AddOptimization(&poses, *skeleton, *optimized, o.optimizer);
   }
-  return WriteReconstruction(o, *skeleton, *keys, names, std::move(poses), optimized ? &*optimized : nullptr,
+  return WriteReconstruction(o, *skeleton, *keys, drawn.names, std::move(poses), optimized ? &*optimized : nullptr,
                              size ? &*size : nullptr);
 }
 
