@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 #include <numbers>
 
 #include "keysketch/io/euler_angles.h"
@@ -23,65 +22,76 @@ struct Column {
   bool position;  // else rotation
 };
 
-}  // namespace
+// The clip's joints and channels from the rig, depth first, so the joints are in file order; `columns` says what
+// each motion column holds.
+class Hierarchy {
+ public:
+  Hierarchy(const Animation& a, const ExportRig& rig, BvhClip* clip, std::vector<Column>* columns)
+      : a_(a), rig_(rig), clip_(clip), columns_(columns), children_(rig.nodes.size()) {
+    for (size_t n = 1; n < rig.nodes.size(); ++n) children_[rig.nodes[n].parent].push_back(static_cast<int>(n));
+  }
 
-BvhClip AnimationToBvhClip(const Animation& a) {
-  const ExportRig rig = MakeExportRig(a.skeleton);
-  const int nodes = static_cast<int>(rig.nodes.size());
-  std::vector<std::vector<int>> children(nodes);
-  for (int n = 1; n < nodes; ++n) children[rig.nodes[n].parent].push_back(n);
-  auto rest_offset = [&](int n) -> Eigen::Vector3d {
-    const int b = rig.nodes[n].offset_bone;
-    return b < 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(a.rest_lengths[b] * a.skeleton.rest_pose.direction[b]);
-  };
-
-  BvhClip clip;
-  clip.frame_time_s = 1.0 / a.fps;
-  std::vector<Column> columns;
-  const std::vector<BvhChannel> positions{BvhChannel::kXposition, BvhChannel::kYposition, BvhChannel::kZposition};
-  const std::vector<BvhChannel> rotations{BvhChannel::kZrotation, BvhChannel::kXrotation, BvhChannel::kYrotation};
-  // Depth first, so the joints are in file order.
-  std::function<void(int, int)> add = [&](int n, int parent) {
-    const RigNode& node = rig.nodes[n];
-    const bool varies = node.parent < 0 || OffsetVaries(rig, a, n);
+  // Node `n` as a joint under the clip's joint `parent` (-1: the root), and its subtree after it.
+  void Add(int n, int parent) {
+    static const std::vector<BvhChannel> positions{BvhChannel::kXposition, BvhChannel::kYposition,
+                                                   BvhChannel::kZposition};
+    static const std::vector<BvhChannel> rotations{BvhChannel::kZrotation, BvhChannel::kXrotation,
+                                                   BvhChannel::kYrotation};
+    const RigNode& node = rig_.nodes[n];
+    const bool varies = node.parent < 0 || OffsetVaries(rig_, a_, n);
     BvhJoint joint;
     joint.parent = parent;
-    joint.offset = node.parent < 0 ? Eigen::Vector3d::Zero() : rest_offset(n);
+    joint.offset = node.parent < 0 ? Eigen::Vector3d::Zero() : RestOffset(n);
+    joint.first_channel = static_cast<int>(columns_->size());
     if (node.end && !varies) {
-      joint.name = rig.nodes[node.parent].name + "_end";
+      joint.name = rig_.nodes[node.parent].name + "_end";
       joint.end_site = true;
-      joint.first_channel = static_cast<int>(columns.size());
-      clip.joints.push_back(joint);
+      clip_->joints.push_back(joint);
       return;
     }
     joint.name = node.name;
-    joint.first_channel = static_cast<int>(columns.size());
     if (varies) {
       joint.channels = positions;
-      for (int i = 0; i < 3; ++i) columns.push_back({n, true});
+      for (int i = 0; i < 3; ++i) columns_->push_back({n, true});
     }
     if (!node.end) {
       joint.channels.insert(joint.channels.end(), rotations.begin(), rotations.end());
-      for (int i = 0; i < 3; ++i) columns.push_back({n, false});
+      for (int i = 0; i < 3; ++i) columns_->push_back({n, false});
     }
-    const int index = static_cast<int>(clip.joints.size());
-    clip.joints.push_back(joint);
+    const int index = static_cast<int>(clip_->joints.size());
+    clip_->joints.push_back(joint);
     if (node.end) {
       // A leaf that moves needs channels, which an End Site cannot have: a short End Site follows it.
       BvhJoint site;
       site.name = node.name + "_end";
       site.parent = index;
       site.end_site = true;
-      site.offset = 0.1 * rest_offset(n);
-      site.first_channel = static_cast<int>(columns.size());
-      clip.joints.push_back(site);
+      site.offset = 0.1 * RestOffset(n);
+      site.first_channel = static_cast<int>(columns_->size());
+      clip_->joints.push_back(site);
     }
-    for (int child : children[n]) add(child, index);
-  };
-  add(0, -1);
+    for (int child : children_[n]) Add(child, index);
+  }
 
+ private:
+  Eigen::Vector3d RestOffset(int n) const {
+    const int b = rig_.nodes[n].offset_bone;
+    return b < 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(a_.rest_lengths[b] * a_.skeleton.rest_pose.direction[b]);
+  }
+
+  const Animation& a_;
+  const ExportRig& rig_;
+  BvhClip* clip_;
+  std::vector<Column>* columns_;
+  std::vector<std::vector<int>> children_;
+};
+
+// Every whole frame from the first key to the last: positions in units, rotations as ZXY Euler angles in degrees,
+// each continuous with the frame before (no 360° jumps).
+Eigen::MatrixXd Motion(const Animation& a, const ExportRig& rig, const std::vector<Column>& columns) {
+  const int nodes = static_cast<int>(rig.nodes.size());
   const int first = a.key_frames.front(), last = a.key_frames.back();
-  clip.motion.resize(last - first + 1, static_cast<Eigen::Index>(columns.size()));
+  Eigen::MatrixXd motion(last - first + 1, static_cast<Eigen::Index>(columns.size()));
   std::vector<Euler> previous(nodes, Euler{0, 0, 0});
   for (int f = first; f <= last; ++f) {
     const RigPose pose = PoseRig(rig, a.skeleton, SampleAnimation(a, f));
@@ -93,11 +103,23 @@ BvhClip AnimationToBvhClip(const Animation& a) {
     for (size_t c = 0; c < columns.size();) {
       const Column col = columns[c];
       for (int i = 0; i < 3; ++i, ++c) {
-        clip.motion(f - first, static_cast<Eigen::Index>(c)) =
+        motion(f - first, static_cast<Eigen::Index>(c)) =
             col.position ? pose.translation[col.node][i] : angles[col.node][i] * (180 / kPi);
       }
     }
   }
+  return motion;
+}
+
+}  // namespace
+
+BvhClip AnimationToBvhClip(const Animation& a) {
+  const ExportRig rig = MakeExportRig(a.skeleton);
+  BvhClip clip;
+  clip.frame_time_s = 1.0 / a.fps;
+  std::vector<Column> columns;
+  Hierarchy(a, rig, &clip, &columns).Add(0, -1);
+  clip.motion = Motion(a, rig, columns);
   return clip;
 }
 
