@@ -143,20 +143,16 @@ std::vector<TimelineWidget::Label> TimelineWidget::Labels() const {
   return labels;
 }
 
-void TimelineWidget::paintEvent(QPaintEvent*) {
-  QPainter painter(this);
-  painter.setRenderHint(QPainter::Antialiasing);
-  painter.setFont(RulerFont(font()));
+// The play range lighter than the frames outside it, as Blender shows them; the ticks and frame numbers.
+void TimelineWidget::PaintRuler(QPainter* painter) const {
   const io::Project& p = document_->project();
-  const ShotResult& e = document_->evaluation();
-  // The frames outside the play range darker, as Blender shows them.
-  painter.fillRect(rect(), QColor(0xc9, 0xc7, 0xc2));
+  painter->fillRect(rect(), QColor(0xc9, 0xc7, 0xc2));
   if (!p.keyframes.empty()) {
     const double a = XOf(first_frame()), b = XOf(last_frame());
-    painter.fillRect(QRectF(a, 0, std::max(b - a, 1.0), height()), QColor(0xf4, 0xf3, 0xf0));
+    painter->fillRect(QRectF(a, 0, std::max(b - a, 1.0), height()), QColor(0xf4, 0xf3, 0xf0));
   }
-  painter.setPen(QColor(0xa0, 0x9e, 0x98));
-  painter.drawLine(QPointF(0, kRulerHeight - 0.5), QPointF(width(), kRulerHeight - 0.5));
+  painter->setPen(QColor(0xa0, 0x9e, 0x98));
+  painter->drawLine(QPointF(0, kRulerHeight - 0.5), QPointF(width(), kRulerHeight - 0.5));
   // Ticks: a long one at every number, short ones between where there is room for them.
   const int step = label_step();
   const double per_frame = (width() - 2 * kMargin) / (view_last_ - view_first_);
@@ -167,55 +163,70 @@ void TimelineWidget::paintEvent(QPaintEvent*) {
       break;
     }
   }
-  painter.setPen(QColor(0x80, 0x7e, 0x78));
-  const int label_bottom = QFontMetrics(painter.font()).height() + 1;
+  painter->setPen(QColor(0x80, 0x7e, 0x78));
+  const int label_bottom = QFontMetrics(painter->font()).height() + 1;
   for (long f = static_cast<long>(std::ceil(view_first_ / minor)) * minor; f <= view_last_; f += minor) {
     const double x = std::round(XOf(f)) + 0.5;
-    painter.drawLine(QPointF(x, f % step == 0 ? label_bottom : kRulerHeight - 5), QPointF(x, kRulerHeight - 1));
+    painter->drawLine(QPointF(x, f % step == 0 ? label_bottom : kRulerHeight - 5), QPointF(x, kRulerHeight - 1));
   }
-  painter.setPen(QColor(0x30, 0x30, 0x30));
-  for (const Label& label : Labels()) painter.drawText(label.rect, Qt::AlignCenter, label.text);
-  // The keyframes: the current one last, on top, over a highlight.
+  painter->setPen(QColor(0x30, 0x30, 0x30));
+  for (const Label& label : Labels()) painter->drawText(label.rect, Qt::AlignCenter, label.text);
+}
+
+// A keyframe's diamond: filled when posed, hollow and red when not; the current one larger, over a highlight.
+void TimelineWidget::PaintMarker(QPainter* painter, int k) const {
+  const ShotResult& e = document_->evaluation();
   const int current = document_->current();
-  auto marker = [&](int k) {
-    const QPointF c = MarkerCentre(k);
-    const bool posed = k < static_cast<int>(e.keyframes.size()) && e.keyframes[k].posed;
-    if (k == current) {
-      painter.setPen(Qt::NoPen);
-      painter.setBrush(QColor(240, 150, 30, 90));
-      const QRectF under(c.x() - kDiamond - 4, kRulerHeight + 2, 2 * kDiamond + 8, height() - kRulerHeight - 4);
-      painter.drawRoundedRect(under, 3, 3);
-    }
-    const double r = k == current ? kDiamond + 1 : kDiamond;
-    if (posed) {
-      painter.setPen(QPen(QColor(30, 30, 30), 1));
-      painter.setBrush(k == current ? QColor(240, 150, 30) : QColor(90, 90, 90));
-    } else {  // hollow and red: no pose yet
-      painter.setPen(QPen(QColor(190, 50, 40), 2));
-      painter.setBrush(QColor(255, 255, 255));
-    }
-    painter.drawPath(Diamond(c, r));
-    if (k == dragged_) {  // where it would land
-      painter.setPen(QColor(30, 30, 30));
-      painter.drawText(QPointF(c.x() + r + 4, c.y() + 4), tr("frame %1").arg(drag_frame_));
-    }
-  };
-  for (int k = 0; k < static_cast<int>(p.keyframes.size()); ++k) {
-    if (k != current && k != dragged_) marker(k);
+  const QPointF c = MarkerCentre(k);
+  const bool posed = k < static_cast<int>(e.keyframes.size()) && e.keyframes[k].posed;
+  if (k == current) {
+    painter->setPen(Qt::NoPen);
+    painter->setBrush(QColor(240, 150, 30, 90));
+    const QRectF under(c.x() - kDiamond - 4, kRulerHeight + 2, 2 * kDiamond + 8, height() - kRulerHeight - 4);
+    painter->drawRoundedRect(under, 3, 3);
   }
-  if (current >= 0) marker(current);
-  if (dragged_ >= 0 && dragged_ != current) marker(dragged_);
-  // The playhead: a line through both rows and its frame number on top.
+  const double r = k == current ? kDiamond + 1 : kDiamond;
+  if (posed) {
+    painter->setPen(QPen(QColor(30, 30, 30), 1));
+    painter->setBrush(k == current ? QColor(240, 150, 30) : QColor(90, 90, 90));
+  } else {
+    painter->setPen(QPen(QColor(190, 50, 40), 2));
+    painter->setBrush(QColor(255, 255, 255));
+  }
+  painter->drawPath(Diamond(c, r));
+  if (k == dragged_) {  // where it would land
+    painter->setPen(QColor(30, 30, 30));
+    painter->drawText(QPointF(c.x() + r + 4, c.y() + 4), tr("frame %1").arg(drag_frame_));
+  }
+}
+
+// The playhead: a line through both rows and its frame number on top.
+void TimelineWidget::PaintPlayhead(QPainter* painter) const {
   const QColor blue(40, 100, 210);
   const double x = std::round(XOf(frame_)) + 0.5;
-  painter.setPen(QPen(blue, 1.5));
-  painter.drawLine(QPointF(x, 0), QPointF(x, height()));
+  painter->setPen(QPen(blue, 1.5));
+  painter->drawLine(QPointF(x, 0), QPointF(x, height()));
   const QRect box = PlayheadBox();
-  painter.setPen(Qt::NoPen);
-  painter.setBrush(blue);
-  painter.drawRoundedRect(box, 3, 3);
-  painter.setPen(Qt::white);
-  painter.drawText(box, Qt::AlignCenter, QString::number(frame_));
+  painter->setPen(Qt::NoPen);
+  painter->setBrush(blue);
+  painter->drawRoundedRect(box, 3, 3);
+  painter->setPen(Qt::white);
+  painter->drawText(box, Qt::AlignCenter, QString::number(frame_));
+}
+
+void TimelineWidget::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.setFont(RulerFont(font()));
+  PaintRuler(&painter);
+  // The keyframes: the current one and the one dragged last, on top.
+  const int current = document_->current();
+  for (int k = 0; k < static_cast<int>(document_->project().keyframes.size()); ++k) {
+    if (k != current && k != dragged_) PaintMarker(&painter, k);
+  }
+  if (current >= 0) PaintMarker(&painter, current);
+  if (dragged_ >= 0 && dragged_ != current) PaintMarker(&painter, dragged_);
+  PaintPlayhead(&painter);
 }
 
 void TimelineWidget::mousePressEvent(QMouseEvent* event) {

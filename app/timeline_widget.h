@@ -11,6 +11,8 @@
 
 #include "document.h"
 
+class QPainter;
+
 namespace keysketch::app {
 
 class TimelineWidget : public QWidget {
@@ -56,6 +58,10 @@ class TimelineWidget : public QWidget {
   int MarkerAt(const QPointF& at) const;  // the keyframe whose diamond is under `at`, or -1
   int MarkerFrame(int keyframe) const;    // its frame, or where it is being dragged to
   QRect PlayheadBox() const;
+  // paintEvent's layers, back to front.
+  void PaintRuler(QPainter* painter) const;
+  void PaintMarker(QPainter* painter, int keyframe) const;
+  void PaintPlayhead(QPainter* painter) const;
 
   Document* document_;
   int frame_ = 0;
