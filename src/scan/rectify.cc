@@ -64,6 +64,70 @@ std::pair<double, double> RimAndPaper(const cv::Mat& grey) {
   return {percentile(rim, 0.5), percentile(middle, 0.9)};
 }
 
+struct Outline {
+  std::vector<cv::Point> points;  // the outline's pixels
+  std::vector<cv::Point> quad;    // its hull reduced to four vertices
+};
+
+// The page's outline on the reduced copy `grey`: the largest bright region, its hull reduced to four corners,
+// wholly inside the photo and between a fifth and nearly all of it; none when there is no such page.
+std::optional<Outline> PageOutline(const cv::Mat& grey, double surround, double paper) {
+  // The cut sits 15% of the way up from the surround to the paper: below paper under a deep shadow.
+  cv::Mat bright = grey > surround + 0.15 * (paper - surround);
+  // The ink and its dots are holes in the page: closed over, so the page's outline is its edge alone.
+  cv::morphologyEx(bright, bright, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {15, 15}));
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(bright, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  if (contours.empty()) return std::nullopt;
+  Outline outline;
+  outline.points = *std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
+    return cv::contourArea(a) < cv::contourArea(b);
+  });
+  std::vector<cv::Point> hull;
+  cv::convexHull(outline.points, hull);
+  cv::approxPolyDP(hull, outline.quad, 0.02 * cv::arcLength(hull, true), true);
+  const double image_area = static_cast<double>(grey.cols) * grey.rows;
+  const double area = cv::contourArea(outline.quad);
+  if (outline.quad.size() != 4 || area < 0.2 * image_area || area > 0.97 * image_area) return std::nullopt;
+  // Wholly inside the photo: a page cut by the frame, or a shadow's edge across a scan, is no page outline.
+  const int margin = std::max(2, std::max(grey.cols, grey.rows) / 100);
+  for (const cv::Point& p : outline.quad) {
+    if (p.x < margin || p.y < margin || p.x >= grey.cols - margin || p.y >= grey.rows - margin) return std::nullopt;
+  }
+  return outline;
+}
+
+// The four vertices in order: top-left, top-right, bottom-right, bottom-left (by x + y and y − x).
+std::array<cv::Point2f, 4> InCornerOrder(const std::vector<cv::Point>& quad) {
+  auto by = [&](auto key, bool largest) {
+    return cv::Point2f(*std::max_element(quad.begin(), quad.end(), [&](const cv::Point& a, const cv::Point& b) {
+      return largest ? key(a) < key(b) : key(a) > key(b);
+    }));
+  };
+  std::array<cv::Point2f, 4> c;
+  c[0] = by([](const cv::Point& p) { return p.x + p.y; }, false);
+  c[2] = by([](const cv::Point& p) { return p.x + p.y; }, true);
+  c[1] = by([](const cv::Point& p) { return p.x - p.y; }, true);
+  c[3] = by([](const cv::Point& p) { return p.x - p.y; }, false);
+  return c;
+}
+
+// The flattened page's size from its corners. Opposite sides' mean lengths give the page's shape only roughly
+// under perspective (−7% to +11% on generated photos of A4): within 12% of ISO 216's √2 (A4, A5...), the shape is
+// taken as √2, keeping the area. A US Letter page (1.29) is taken for A4 too.
+cv::Size PageSize(const std::array<cv::Point2d, 4>& corners) {
+  auto length = [&](int a, int b) { return cv::norm(corners[a] - corners[b]); };
+  double width = 0.5 * (length(0, 1) + length(3, 2)), height = 0.5 * (length(0, 3) + length(1, 2));
+  const bool wide = width > height;
+  const double ratio = wide ? width / height : height / width;
+  if (std::abs(ratio / std::sqrt(2.0) - 1) < 0.12) {
+    const double short_side = std::sqrt(width * height / std::sqrt(2.0)), long_side = short_side * std::sqrt(2.0);
+    width = wide ? long_side : short_side;
+    height = wide ? short_side : long_side;
+  }
+  return {static_cast<int>(std::lround(width)), static_cast<int>(std::lround(height))};
+}
+
 }  // namespace
 
 std::optional<PageQuad> FindPage(const cv::Mat& bgr) {
@@ -82,60 +146,18 @@ std::optional<PageQuad> FindPage(const cv::Mat& bgr) {
   cv::GaussianBlur(grey, grey, {5, 5}, 0);
   std::tie(surround, paper) = RimAndPaper(grey);
   if (paper - surround < 60) return std::nullopt;
-  // The cut sits 15% of the way up from the surround to the paper: below paper under a deep shadow.
-  cv::Mat bright = grey > surround + 0.15 * (paper - surround);
-  // The ink and its dots are holes in the page: closed over, so the page's outline is its edge alone.
-  cv::morphologyEx(bright, bright, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {15, 15}));
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(bright, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  if (contours.empty()) return std::nullopt;
-  const auto& outline = *std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
-    return cv::contourArea(a) < cv::contourArea(b);
-  });
-  std::vector<cv::Point> hull, quad;
-  cv::convexHull(outline, hull);
-  cv::approxPolyDP(hull, quad, 0.02 * cv::arcLength(hull, true), true);
-  const double image_area = static_cast<double>(grey.cols) * grey.rows;
-  const double area = cv::contourArea(quad);
-  if (quad.size() != 4 || area < 0.2 * image_area || area > 0.97 * image_area) return std::nullopt;
-  // Wholly inside the photo: a page cut by the frame, or a shadow's edge across a scan, is no page outline.
-  const int margin = std::max(2, std::max(grey.cols, grey.rows) / 100);
-  for (const cv::Point& p : quad) {
-    if (p.x < margin || p.y < margin || p.x >= grey.cols - margin || p.y >= grey.rows - margin) return std::nullopt;
-  }
-
-  // Corners in order: top-left, top-right, bottom-right, bottom-left (by x + y and y − x).
-  std::array<cv::Point2f, 4> c;
-  auto by = [&](auto key, bool largest) {
-    return cv::Point2f(*std::max_element(quad.begin(), quad.end(), [&](const cv::Point& a, const cv::Point& b) {
-      return largest ? key(a) < key(b) : key(a) > key(b);
-    }));
-  };
-  c[0] = by([](const cv::Point& p) { return p.x + p.y; }, false);
-  c[2] = by([](const cv::Point& p) { return p.x + p.y; }, true);
-  c[1] = by([](const cv::Point& p) { return p.x - p.y; }, true);
-  c[3] = by([](const cv::Point& p) { return p.x - p.y; }, false);
+  const std::optional<Outline> outline = PageOutline(grey, surround, paper);
+  if (!outline) return std::nullopt;
+  const std::array<cv::Point2f, 4> c = InCornerOrder(outline->quad);
   // Each side refitted to the outline's points along it, the corners where the sides meet: finer than the
   // polygon's vertices, which sit on outline pixels.
   std::array<cv::Vec4f, 4> sides;
-  for (int k = 0; k < 4; ++k) sides[k] = SideLine(outline, c[k], c[(k + 1) % 4], 4.0f);
+  for (int k = 0; k < 4; ++k) sides[k] = SideLine(outline->points, c[k], c[(k + 1) % 4], 4.0f);
   PageQuad page;
   for (int k = 0; k < 4; ++k) {  // pixel centres: x on the copy is (x + ½) / f − ½ on the photo
     page.corners[k] = (Meet(sides[(k + 3) % 4], sides[k]) + cv::Point2d(0.5, 0.5)) / f - cv::Point2d(0.5, 0.5);
   }
-  auto length = [&](int a, int b) { return cv::norm(page.corners[a] - page.corners[b]); };
-  double width = 0.5 * (length(0, 1) + length(3, 2)), height = 0.5 * (length(0, 3) + length(1, 2));
-  // Opposite sides' mean lengths give the page's shape only roughly under perspective (−7% to +11% on generated
-  // photos of A4): within 12% of ISO 216's √2 (A4, A5...), the shape is taken as √2, keeping the area. A US Letter
-  // page (1.29) is taken for A4 too.
-  const bool wide = width > height;
-  const double ratio = wide ? width / height : height / width;
-  if (std::abs(ratio / std::sqrt(2.0) - 1) < 0.12) {
-    const double short_side = std::sqrt(width * height / std::sqrt(2.0)), long_side = short_side * std::sqrt(2.0);
-    width = wide ? long_side : short_side;
-    height = wide ? short_side : long_side;
-  }
-  page.size = cv::Size(static_cast<int>(std::lround(width)), static_cast<int>(std::lround(height)));
+  page.size = PageSize(page.corners);
   return page;
 }
 
