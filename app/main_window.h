@@ -114,7 +114,10 @@ class MainWindow : public QMainWindow {
   // A menu item with its shortcut (listed in Help › Shortcuts), also working with the menu bar hidden.
   template <typename Slot>
   QAction* AddAction(QMenu* menu, const QString& text, const QKeySequence& key, Slot slot);
-  void BuildFileMenu();
+  void BuildFileMenu();  // its parts:
+  void AddProjectItems(QMenu* file);
+  void AddImportExportItems(QMenu* file);
+  void AddCharacterItems(QMenu* file);
   std::vector<QAction*> BuildEditMenu();  // returns the canvas's tools
   QAction* BuildKeyframeMenu();           // returns New keyframe
   void BuildViewMenu();

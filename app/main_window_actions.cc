@@ -44,8 +44,17 @@ void MainWindow::BuildActions() {
 }
 
 void MainWindow::BuildFileMenu() {
-  const auto add = [this](auto&&... args) { return AddAction(std::forward<decltype(args)>(args)...); };
   QMenu* file = menuBar()->addMenu(tr("&File"));
+  AddProjectItems(file);
+  file->addSeparator();
+  AddImportExportItems(file);
+  AddCharacterItems(file);
+  file->addSeparator();
+  AddAction(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
+}
+
+void MainWindow::AddProjectItems(QMenu* file) {
+  const auto add = [this](auto&&... args) { return AddAction(std::forward<decltype(args)>(args)...); };
   add(file, tr("&New project"), QKeySequence::New, [this] {
     if (!ConfirmDiscard()) return;
     autosave_.Discard();
@@ -72,7 +81,10 @@ void MainWindow::BuildFileMenu() {
                                                       tr("KeySketch projects (*.keysketch)"));
     if (!path.isEmpty()) SaveProject(path);
   });
-  file->addSeparator();
+}
+
+void MainWindow::AddImportExportItems(QMenu* file) {
+  const auto add = [this](auto&&... args) { return AddAction(std::forward<decltype(args)>(args)...); };
   add(file, tr("&Import scans or photos…"), QKeySequence(tr("Ctrl+I")), [this] {
     const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Import drawn pages"), DialogFolder(),
                                                             tr("Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp)"));
@@ -92,6 +104,11 @@ void MainWindow::BuildFileMenu() {
     if (QGuiApplication::platformName() != "offscreen") options = ExportDialog::Ask(document_, this);
     if (options) ExportAnimation(path, *options);
   });
+}
+
+// The character shown and exported on, and the largest page the scan reader takes.
+void MainWindow::AddCharacterItems(QMenu* file) {
+  const auto add = [this](auto&&... args) { return AddAction(std::forward<decltype(args)>(args)...); };
   add(file, tr("&Character…"), QKeySequence(), [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Show and export on a character"), DialogFolder(),
                                                       tr("Characters (*.glb *.gltf *.bvh)"));
@@ -112,8 +129,6 @@ void MainWindow::BuildFileMenu() {
                                                 static_cast<int>(MaxPagePixels() / 1'000'000), 1, 1000, 10, &ok);
     if (ok && !batch_) QSettings().setValue("scan/max_megapixels", megapixels);
   });
-  file->addSeparator();
-  add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
 }
 
 std::vector<QAction*> MainWindow::BuildEditMenu() {

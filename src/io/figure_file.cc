@@ -8,71 +8,74 @@ namespace {
 
 using nlohmann::json;
 
-Result<Figure> FromJson(const json& j, const std::string& name) {
-  JsonReader r(name);
-  Figure figure;
-  auto fail = [&]() { return Error{r.error()}; };
-  if (!r.Object(j, "") || !r.OnlyKnown(j, "", {"keysketch_figure", "joints", "bones", "image", "source"}))
-    return fail();
-  if (!r.Version(j, "keysketch_figure", 1)) return fail();
+bool ReadJoints(JsonReader& r, const json& j, Figure* figure) {
   const json* joints = r.Member(j, "", "joints", true);
-  if (!joints || !r.Array(*joints, "/joints")) return fail();
+  if (!joints || !r.Array(*joints, "/joints")) return false;
   if (joints->size() > static_cast<size_t>(kMaxFigureJoints)) {
-    r.Fail("/joints", std::to_string(joints->size()) + " joints; at most " + std::to_string(kMaxFigureJoints));
-    return fail();
+    return r.Fail("/joints", std::to_string(joints->size()) + " joints; at most " + std::to_string(kMaxFigureJoints));
   }
   for (size_t i = 0; i < joints->size(); ++i) {
     const std::string place = "/joints/" + std::to_string(i);
     const json& p = (*joints)[i];
-    if (!r.Array(p, place)) return fail();
-    if (p.size() != 2) {
-      r.Fail(place, "expected [x, y]");
-      return fail();
-    }
+    if (!r.Array(p, place)) return false;
+    if (p.size() != 2) return r.Fail(place, "expected [x, y]");
     double x, y;
     if (!r.NumberWithin(p[0], place + "/0", kMaxDrawnCoordinate, "a drawn coordinate (pixels)", &x) ||
         !r.NumberWithin(p[1], place + "/1", kMaxDrawnCoordinate, "a drawn coordinate (pixels)", &y)) {
-      return fail();
+      return false;
     }
-    figure.joints_px.emplace_back(x, y);
+    figure->joints_px.emplace_back(x, y);
   }
+  return true;
+}
+
+bool ReadBones(JsonReader& r, const json& j, Figure* figure) {
   const json* bones = r.Member(j, "", "bones", true);
-  if (!bones || !r.Array(*bones, "/bones")) return fail();
+  if (!bones || !r.Array(*bones, "/bones")) return false;
   for (size_t b = 0; b < bones->size(); ++b) {
     const std::string place = "/bones/" + std::to_string(b);
     const json& e = (*bones)[b];
-    if (!r.Array(e, place)) return fail();
-    if (e.size() != 2) {
-      r.Fail(place, "expected [joint, joint]");
-      return fail();
-    }
+    if (!r.Array(e, place)) return false;
+    if (e.size() != 2) return r.Fail(place, "expected [joint, joint]");
     long long a, c;
-    if (!r.Integer(e[0], place + "/0", &a) || !r.Integer(e[1], place + "/1", &c)) return fail();
-    const long long n = static_cast<long long>(figure.joints_px.size());
+    if (!r.Integer(e[0], place + "/0", &a) || !r.Integer(e[1], place + "/1", &c)) return false;
+    const long long n = static_cast<long long>(figure->joints_px.size());
     if (a < 0 || a >= n || c < 0 || c >= n) {
-      r.Fail(place, "joint index out of range (the figure has " + std::to_string(n) + " joints)");
-      return fail();
+      return r.Fail(place, "joint index out of range (the figure has " + std::to_string(n) + " joints)");
     }
-    figure.bones.emplace_back(static_cast<int>(a), static_cast<int>(c));
+    figure->bones.emplace_back(static_cast<int>(a), static_cast<int>(c));
   }
+  return true;
+}
+
+// The optional image the figure was drawn over and its source: checked, not kept (the figure is its joints).
+bool CheckImageAndSource(JsonReader& r, const json& j) {
   if (const json* image = r.Member(j, "", "image", false)) {
-    if (!r.Object(*image, "/image") || !r.OnlyKnown(*image, "/image", {"width", "height", "path"})) return fail();
+    if (!r.Object(*image, "/image") || !r.OnlyKnown(*image, "/image", {"width", "height", "path"})) return false;
     for (const char* key : {"width", "height"}) {
       double size = 0;
       const json* m = r.Member(*image, "/image", key, false);
-      if (m && !r.Number(*m, std::string("/image/") + key, &size)) return fail();
-      if (m && !(size > 0)) {
-        r.Fail(std::string("/image/") + key, "must be a positive number of pixels");
-        return fail();
-      }
+      if (m && !r.Number(*m, std::string("/image/") + key, &size)) return false;
+      if (m && !(size > 0)) return r.Fail(std::string("/image/") + key, "must be a positive number of pixels");
     }
     std::string path;
     const json* m = r.Member(*image, "/image", "path", false);
-    if (m && !r.String(*m, "/image/path", &path)) return fail();
+    if (m && !r.String(*m, "/image/path", &path)) return false;
   }
   if (const json* source = r.Member(j, "", "source", false)) {
     std::string s;
-    if (!r.String(*source, "/source", &s)) return fail();
+    if (!r.String(*source, "/source", &s)) return false;
+  }
+  return true;
+}
+
+Result<Figure> FromJson(const json& j, const std::string& name) {
+  JsonReader r(name);
+  Figure figure;
+  if (!r.Object(j, "") || !r.OnlyKnown(j, "", {"keysketch_figure", "joints", "bones", "image", "source"}) ||
+      !r.Version(j, "keysketch_figure", 1) || !ReadJoints(r, j, &figure) || !ReadBones(r, j, &figure) ||
+      !CheckImageAndSource(r, j)) {
+    return Error{r.error()};
   }
   Status valid = ValidateFigure(figure, name);
   if (!valid) return Error{valid.error()};
