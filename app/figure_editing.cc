@@ -156,65 +156,92 @@ int NearestBone(const Figure& figure, const Eigen::Vector2d& point, double radiu
   return best;
 }
 
-int AddStroke(io::ProjectKeyframe* keyframe, const std::vector<Eigen::Vector2d>& points, const StrokeOptions& options) {
-  if (std::optional<Loop> loop = AsLoop(points, options)) return AddHead(keyframe, *loop, options);
-  Figure& figure = keyframe->figure;
-  const std::vector<int> bones_at = BonesAt(figure);
-  std::vector<Eigen::Vector2d> corners = StrokeCorners(points, options.corner_tolerance_px);
-  // Joint per corner: an existing joint nearby, else a new one (made only when a bone needs it).
-  std::vector<int> chain;
-  std::vector<Eigen::Vector2d> fresh;  // positions of corners not snapped, parallel to chain entries < 0
+namespace {
+
+// A stroke's corners as joints: an existing joint's index (>= 0), or -(i + 1) for the i-th corner in `fresh`, a
+// joint made only when a bone needs it.
+struct Chain {
+  std::vector<int> joints;
+  std::vector<Eigen::Vector2d> fresh;
+  Eigen::Vector2d Position(const Figure& figure, int c) const { return c >= 0 ? figure.joints_px[c] : fresh[-c - 1]; }
+};
+
+// The joint a stroke's corner `i` snaps to, or -1: a joint nearby, a lone joint (a head) farther for the ends, or a
+// bone's middle, split there, for the start.
+int SnapCorner(io::ProjectKeyframe* keyframe, const std::vector<Eigen::Vector2d>& corners, size_t i,
+               const std::vector<int>& bones_at, const StrokeOptions& options) {
+  const Figure& figure = keyframe->figure;
+  const Eigen::Vector2d& c = corners[i];
+  // Snap within the radius, but never across more than 40% of the bone being drawn, so that a short bone (a
+  // pelvis, a clavicle) can start at a joint and end just beside it.
+  const Eigen::Vector2d& neighbour = corners[i == 0 ? std::min<size_t>(1, corners.size() - 1) : i - 1];
+  const double radius = std::min(options.snap_radius_px, 0.4 * (c - neighbour).norm());
+  int snapped = NearestJoint(figure, c, radius);
+  const bool end = i == 0 || i + 1 == corners.size();
+  if (snapped < 0 && end) {
+    // A head drawn before the body is joined from as far as its outline would be.
+    const int lone = NearestJoint(figure, c, 3 * options.snap_radius_px);
+    if (lone >= 0 && lone < static_cast<int>(bones_at.size()) && bones_at[lone] == 0) snapped = lone;
+  }
+  if (snapped < 0 && i == 0) {
+    // A start on a bone's middle: the limb starts there (arms drawn from the body line). Only the start: a limb
+    // drawn out from the body may end beside another bone (a hand by the hip) without joining it.
+    const int bone = NearestBone(figure, c, radius);
+    if (bone >= 0) snapped = SplitBone(keyframe, bone, c);
+  }
+  return snapped;
+}
+
+Chain ChainOfStroke(io::ProjectKeyframe* keyframe, const std::vector<Eigen::Vector2d>& points,
+                    const StrokeOptions& options) {
+  const std::vector<int> bones_at = BonesAt(keyframe->figure);
+  const std::vector<Eigen::Vector2d> corners = StrokeCorners(points, options.corner_tolerance_px);
+  Chain chain;
   for (size_t i = 0; i < corners.size(); ++i) {
-    const Eigen::Vector2d& c = corners[i];
-    // Snap within the radius, but never across more than 40% of the bone being drawn, so that a short bone
-    // (a pelvis, a clavicle) can start at a joint and end just beside it.
-    const Eigen::Vector2d& neighbour = corners[i == 0 ? std::min<size_t>(1, corners.size() - 1) : i - 1];
-    const double radius = std::min(options.snap_radius_px, 0.4 * (c - neighbour).norm());
-    int snapped = NearestJoint(figure, c, radius);
-    const bool end = i == 0 || i + 1 == corners.size();
-    if (snapped < 0 && end) {
-      // A head drawn before the body is joined from as far as its outline would be.
-      const int lone = NearestJoint(figure, c, 3 * options.snap_radius_px);
-      if (lone >= 0 && lone < static_cast<int>(bones_at.size()) && bones_at[lone] == 0) snapped = lone;
-    }
-    if (snapped < 0 && i == 0) {
-      // A start on a bone's middle: the limb starts there (arms drawn from the body line). Only the start: a limb
-      // drawn out from the body may end beside another bone (a hand by the hip) without joining it.
-      const int bone = NearestBone(figure, c, radius);
-      if (bone >= 0) snapped = SplitBone(keyframe, bone, c);
-    }
+    const int snapped = SnapCorner(keyframe, corners, i, bones_at, options);
     if (snapped >= 0) {
-      if (chain.empty() || chain.back() != snapped) chain.push_back(snapped);
+      if (chain.joints.empty() || chain.joints.back() != snapped) chain.joints.push_back(snapped);
       continue;
     }
     // A new corner too close to the previous one is the same point: drop it.
-    const Eigen::Vector2d previous = chain.empty()       ? c
-                                     : chain.back() >= 0 ? figure.joints_px[chain.back()]
-                                                         : fresh[-chain.back() - 1];
-    if (!chain.empty() && (previous - c).norm() < options.min_bone_px) continue;
-    fresh.push_back(c);
-    chain.push_back(-static_cast<int>(fresh.size()));
+    const Eigen::Vector2d& c = corners[i];
+    if (!chain.joints.empty() &&
+        (chain.Position(keyframe->figure, chain.joints.back()) - c).norm() < options.min_bone_px) {
+      continue;
+    }
+    chain.fresh.push_back(c);
+    chain.joints.push_back(-static_cast<int>(chain.fresh.size()));
   }
+  return chain;
+}
+
+}  // namespace
+
+int AddStroke(io::ProjectKeyframe* keyframe, const std::vector<Eigen::Vector2d>& points, const StrokeOptions& options) {
+  if (std::optional<Loop> loop = AsLoop(points, options)) return AddHead(keyframe, *loop, options);
+  const Chain chain = ChainOfStroke(keyframe, points, options);
+  Figure& figure = keyframe->figure;
   int stroke = 0;
   for (int s : keyframe->bone_strokes) stroke = std::max(stroke, s + 1);
   std::set<std::pair<int, int>> existing;
   for (auto [a, b] : figure.bones) existing.insert(std::minmax(a, b));
-  std::vector<int> made(fresh.size(), -1);
+  std::vector<int> made(chain.fresh.size(), -1);
   auto joint_of = [&](int c) {
     if (c >= 0) return c;
     int& j = made[-c - 1];
     if (j < 0) {
       j = static_cast<int>(figure.joints_px.size());
-      figure.joints_px.push_back(fresh[-c - 1]);
+      figure.joints_px.push_back(chain.fresh[-c - 1]);
     }
     return j;
   };
-  auto position = [&](int c) { return c >= 0 ? figure.joints_px[c] : fresh[-c - 1]; };
   int added = 0;
-  for (size_t i = 1; i < chain.size(); ++i) {
-    if ((position(chain[i]) - position(chain[i - 1])).norm() < options.min_bone_px) continue;
-    if (chain[i] >= 0 && chain[i - 1] >= 0 && existing.count(std::minmax(chain[i], chain[i - 1]))) continue;
-    const int a = joint_of(chain[i - 1]), b = joint_of(chain[i]);
+  const std::vector<int>& joints = chain.joints;
+  for (size_t i = 1; i < joints.size(); ++i) {
+    if ((chain.Position(figure, joints[i]) - chain.Position(figure, joints[i - 1])).norm() < options.min_bone_px)
+      continue;
+    if (joints[i] >= 0 && joints[i - 1] >= 0 && existing.count(std::minmax(joints[i], joints[i - 1]))) continue;
+    const int a = joint_of(joints[i - 1]), b = joint_of(joints[i]);
     // A stroke out to a new point and back to where it began would draw that bone twice (a file then refused).
     if (existing.count(std::minmax(a, b))) continue;
     figure.bones.emplace_back(a, b);
