@@ -77,6 +77,48 @@ const ShotResult& Shot::Update(const io::Project& project) {
   return result_;
 }
 
+namespace {
+
+// The choice a drawn keyframe is posed with, or none, with the reason in `result`: a figure the scan could not read
+// keeps its place and reason until it is drawn; a drawing whose tree is not the template's says where they differ
+// (the canvas marks the places); a saved labeling must be one of the figure's.
+std::optional<KeyframeChoice> ChoiceToPose(const Skeleton& skeleton, const io::ProjectKeyframe& drawn,
+                                           const std::string& name, KeyframeResult* result) {
+  if (drawn.figure.joints_px.empty() && !drawn.note.empty()) {
+    result->problem = drawn.note;
+    return std::nullopt;
+  }
+  result->differences = CompareWithTemplate(skeleton, drawn.figure);
+  if (!result->differences.empty()) {
+    result->problem = result->differences.front().message;
+    if (result->differences.size() > 1)
+      result->problem += " (and " + std::to_string(result->differences.size() - 1) + " more)";
+    result->problem[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(result->problem[0])));
+    return std::nullopt;
+  }
+  if (Status valid = ValidateFigure(drawn.figure, name); !valid) {
+    result->problem = valid.error();
+    return std::nullopt;
+  }
+  Result<std::vector<Labeling>> labelings = EnumerateLabelings(skeleton, drawn.figure, name);
+  if (!labelings) {
+    result->problem = labelings.error();
+    return std::nullopt;
+  }
+  KeyframeChoice choice;
+  if (drawn.labeling) {
+    if (std::find(labelings->begin(), labelings->end(), *drawn.labeling) == labelings->end()) {
+      result->problem = name + ": the saved labels are not a labeling of the figure as drawn";
+      return std::nullopt;
+    }
+    choice.labeling = drawn.labeling;
+  }
+  choice.pins = drawn.pins;
+  return choice;
+}
+
+}  // namespace
+
 void Shot::Evaluate(const io::Project& project) {
   result_ = ShotResult{};
   result_.keyframes.resize(project.keyframes.size());
@@ -85,44 +127,12 @@ void Shot::Evaluate(const io::Project& project) {
   std::vector<KeyframeChoice> choices;
   std::vector<int> index;  // project keyframe of each figure handed on
   for (size_t k = 0; k < project.keyframes.size(); ++k) {
-    const io::ProjectKeyframe& drawn = project.keyframes[k];
-    KeyframeResult& result = result_.keyframes[k];
     const std::string name = "keyframe " + std::to_string(k + 1);
-    // A figure the scan could not read keeps its place, and the reason, until it is drawn.
-    if (drawn.figure.joints_px.empty() && !drawn.note.empty()) {
-      result.problem = drawn.note;
-      continue;
-    }
-    // A drawing whose tree is not the template's says where they differ (the canvas marks the places).
-    result.differences = CompareWithTemplate(skeleton_, drawn.figure);
-    if (!result.differences.empty()) {
-      result.problem = result.differences.front().message;
-      if (result.differences.size() > 1)
-        result.problem += " (and " + std::to_string(result.differences.size() - 1) + " more)";
-      result.problem[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(result.problem[0])));
-      continue;
-    }
-    if (Status valid = ValidateFigure(drawn.figure, name); !valid) {
-      result.problem = valid.error();
-      continue;
-    }
-    Result<std::vector<Labeling>> labelings = EnumerateLabelings(skeleton_, drawn.figure, name);
-    if (!labelings) {
-      result.problem = labelings.error();
-      continue;
-    }
-    KeyframeChoice choice;
-    if (drawn.labeling) {
-      if (std::find(labelings->begin(), labelings->end(), *drawn.labeling) == labelings->end()) {
-        result.problem = name + ": the saved labels are not a labeling of the figure as drawn";
-        continue;
-      }
-      choice.labeling = drawn.labeling;
-    }
-    choice.pins = drawn.pins;
-    figures.push_back(drawn.figure);
+    std::optional<KeyframeChoice> choice = ChoiceToPose(skeleton_, project.keyframes[k], name, &result_.keyframes[k]);
+    if (!choice) continue;
+    figures.push_back(project.keyframes[k].figure);
     names.push_back(name);
-    choices.push_back(std::move(choice));
+    choices.push_back(std::move(*choice));
     index.push_back(static_cast<int>(k));
   }
   if (!figures.empty()) {
