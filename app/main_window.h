@@ -127,6 +127,8 @@ class MainWindow : public QMainWindow {
   void BuildLayout();  // the strip above the canvas and the pose panel, the timeline row below
   void BuildKeyframeStrip();
   QWidget* BuildPosePanel();  // the pose views and squashiness over the suggestions
+  QHBoxLayout* BuildSquashRow();
+  QWidget* BuildSuggestions();
   QHBoxLayout* BuildTimelineRow();
   void FitToScreen();
   void Refresh();       // everything from the document

@@ -84,20 +84,8 @@ void MainWindow::BuildKeyframeStrip() {
   connect(strip_, &KeyframeStrip::keyframeMoved, this, &MainWindow::MoveKeyframe);
 }
 
-QWidget* MainWindow::BuildPosePanel() {
-  front_ = new PoseView(&document_.skeleton(), /*orbit=*/false);
-  front_->SetTitle(tr("Drawn view"));
-  orbit_ = new PoseView(&document_.skeleton(), /*orbit=*/true);
-  orbit_->SetTitle(tr("Orbit (drag to turn)"));
-  suggestions_ = new SuggestionStrip;
-  connect(suggestions_, &SuggestionStrip::flipChosen, this, &MainWindow::AdoptFlip);
-  connect(orbit_, &PoseView::turned, suggestions_, &SuggestionStrip::SetViewAngles);
-  connect(orbit_, &PoseView::turned, &document_, &Document::SetOrbit);
-  auto* scroll = new QScrollArea;
-  scroll->setWidget(suggestions_);
-  scroll->setWidgetResizable(true);
-  scroll->setMinimumHeight(110);
-
+// The squashiness slider and its label, and the box to compare with the unoptimized poses.
+QHBoxLayout* MainWindow::BuildSquashRow() {
   squash_ = new QSlider(Qt::Horizontal);
   squash_->setRange(0, 100);
   squash_->setToolTip(tr("Squashiness: 0 keeps every bone its length, 1 follows the drawn lengths"));
@@ -117,34 +105,55 @@ QWidget* MainWindow::BuildPosePanel() {
         kSquashMerge);
   });
   connect(compare_, &QCheckBox::toggled, this, &MainWindow::RefreshPoses);
+  auto* row = new QHBoxLayout;
+  row->addWidget(squash_label_);
+  row->addWidget(squash_, 1);
+  row->addWidget(compare_);
+  return row;
+}
 
+// The suggestions under their label, scrolling.
+QWidget* MainWindow::BuildSuggestions() {
+  suggestions_ = new SuggestionStrip;
+  connect(suggestions_, &SuggestionStrip::flipChosen, this, &MainWindow::AdoptFlip);
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(suggestions_);
+  scroll->setWidgetResizable(true);
+  scroll->setMinimumHeight(110);
+  auto* layout = new QVBoxLayout;
+  layout->setContentsMargins(0, 0, 0, 0);
+  suggestions_label_ = new QLabel;
+  suggestions_label_->setWordWrap(true);
+  layout->addWidget(suggestions_label_);
+  layout->addWidget(scroll, 1);
+  auto* widget = new QWidget;
+  widget->setLayout(layout);
+  return widget;
+}
+
+QWidget* MainWindow::BuildPosePanel() {
+  front_ = new PoseView(&document_.skeleton(), /*orbit=*/false);
+  front_->SetTitle(tr("Drawn view"));
+  orbit_ = new PoseView(&document_.skeleton(), /*orbit=*/true);
+  orbit_->SetTitle(tr("Orbit (drag to turn)"));
+  QWidget* suggestions = BuildSuggestions();
+  connect(orbit_, &PoseView::turned, suggestions_, &SuggestionStrip::SetViewAngles);
+  connect(orbit_, &PoseView::turned, &document_, &Document::SetOrbit);
   // The pose views over the suggestions, the line between them dragged to give either more room; every part
   // keeps a size it can be used at, and the suggestions scroll.
   auto* views = new QHBoxLayout;
   views->setContentsMargins(0, 0, 0, 0);
   views->addWidget(front_);
   views->addWidget(orbit_);
-  auto* squash_row = new QHBoxLayout;
-  squash_row->addWidget(squash_label_);
-  squash_row->addWidget(squash_, 1);
-  squash_row->addWidget(compare_);
   auto* poses = new QVBoxLayout;
   poses->setContentsMargins(0, 0, 0, 0);
   poses->addLayout(views, 1);
-  poses->addLayout(squash_row);
+  poses->addLayout(BuildSquashRow());
   auto* poses_widget = new QWidget;
   poses_widget->setLayout(poses);
-  auto* suggestions = new QVBoxLayout;
-  suggestions->setContentsMargins(0, 0, 0, 0);
-  suggestions_label_ = new QLabel;
-  suggestions_label_->setWordWrap(true);
-  suggestions->addWidget(suggestions_label_);
-  suggestions->addWidget(scroll, 1);
-  auto* suggestions_widget = new QWidget;
-  suggestions_widget->setLayout(suggestions);
   side_splitter_ = new QSplitter(Qt::Vertical);
   side_splitter_->addWidget(poses_widget);
-  side_splitter_->addWidget(suggestions_widget);
+  side_splitter_->addWidget(suggestions);
   side_splitter_->setStretchFactor(0, 3);
   side_splitter_->setStretchFactor(1, 2);
   side_splitter_->setChildrenCollapsible(false);
