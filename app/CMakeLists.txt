@@ -8,6 +8,7 @@ set(CMAKE_AUTOMOC ON)
 
 # The app's Qt-free logic (stroke editing, evaluation) and its widgets, as one library the tests link too.
 add_library(keysketch_app_lib STATIC
+  canvas_paint.cc
   canvas_widget.cc
   document.cc
   export_dialog.cc
