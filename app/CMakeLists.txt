@@ -18,6 +18,7 @@ add_library(keysketch_app_lib STATIC
   main_window.cc
   main_window_actions.cc
   main_window_files.cc
+  main_window_keyframes.cc
   main_window_layout.cc
   onion_skin_menu.cc
   page_reader.cc

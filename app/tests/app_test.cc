@@ -1036,8 +1036,8 @@ class AppTest : public QObject {
     canvas.save(APP_TEST_ARTEFACT_DIR "/figure-differences.png");
   }
 
-  // Figure files imported beyond what a project holds are refused whole, with the limit said, and the project is
-  // as it was (it could not be saved otherwise).
+  // Figure files imported or a figure pasted beyond what a project holds are refused, with the limit said, and
+  // the project is as it was (it could not be saved otherwise).
   void importingMoreFiguresThanAProjectHoldsIsRefused() {
     MainWindow w(KEYSKETCH_TEMPLATE_DIR);
     w.SetBatch(true);
@@ -1049,6 +1049,28 @@ class AppTest : public QObject {
     QVERIFY(!w.ImportFigures(many));
     QVERIFY2(w.lastError().contains("at most 10000 keyframes"), qPrintable(w.lastError()));
     QCOMPARE(static_cast<int>(w.document()->project().keyframes.size()), 2);
+    // A project at the limit (keyframes a scan refused, which cost nothing to evaluate) takes no pasted figure.
+    io::Project full;
+    for (int k = 0; k < io::kMaxProjectKeyframes; ++k) {
+      io::ProjectKeyframe& key = full.keyframes.emplace_back();
+      key.frame = k;
+      key.note = "not read";
+    }
+    QTemporaryDir dir;
+    const QString path = dir.filePath("full.keysketch");
+    std::ofstream(Std(path)) << io::ProjectToJson(full, testing::LoadBundled("human"));
+    MainWindow v(KEYSKETCH_TEMPLATE_DIR);
+    v.SetBatch(true);
+    QVERIFY(v.OpenProject(path));
+    QVERIFY(v.lastError().isEmpty());
+    v.show();  // the shortcut goes to a window on screen
+    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    QFile drawn(figure);
+    QVERIFY(drawn.open(QIODevice::ReadOnly));
+    QApplication::clipboard()->setText(QString::fromUtf8(drawn.readAll()));
+    QTest::keyClick(&v, Qt::Key_V, Qt::ControlModifier);
+    QVERIFY2(v.lastError().contains("at most 10000 keyframes"), qPrintable(v.lastError()));
+    QCOMPARE(static_cast<int>(v.document()->project().keyframes.size()), io::kMaxProjectKeyframes);
   }
 
   // A project whose keyframe names a pipe as its image opens and paints without waiting on the pipe.
