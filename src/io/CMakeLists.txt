@@ -6,6 +6,7 @@ target_link_libraries(keysketch_read_file PUBLIC keysketch_core)
 
 add_library(keysketch_io
   bvh.cc
+  bvh_write.cc
   choices_file.cc
   data_folder.cc
   figure_file.cc

@@ -1,5 +1,5 @@
-// BVH reading and writing: a tokenizer that tracks line numbers, a recursive-descent parser for the hierarchy, a
-// line-by-line reader for the motion (one frame per line), forward kinematics, and a writer.
+// BVH reading: a tokenizer that tracks line numbers, a recursive-descent parser for the hierarchy, a line-by-line
+// reader for the motion (one frame per line), and forward kinematics. The writer is bvh_write.cc.
 //
 // Translation rule (as Blender's importer and exporter do): a position channel *replaces* the matching OFFSET
 // component, it is not added to it. Root OFFSETs are zero in almost every file, so this only matters for files
@@ -21,6 +21,7 @@
 #include <string_view>
 #include <system_error>
 
+#include "bvh_lexer.h"
 #include "keysketch/io/limits.h"
 #include "keysketch/io/message_text.h"
 #include "keysketch/io/read_file.h"
@@ -28,87 +29,14 @@
 namespace keysketch::io {
 namespace {
 
+using bvh::Lexer;
+using bvh::Token;
+
 // Limits that keep hostile or corrupt input from exhausting memory or the stack (keysketch/io/limits.h).
 constexpr int kMaxJoints = kMaxBvhJoints;
 constexpr long long kMaxMotionValues = kMaxBvhMotionValues;
 constexpr std::int64_t kMaxFileBytes = kMaxBvhFileBytes;
 constexpr size_t kMaxNameLength = kMaxBvhNameLength;
-
-struct Token {
-  std::string_view text;  // Empty at the end of the input.
-  int line = 0;
-  bool end() const { return text.empty(); }
-};
-
-// Splits text into whitespace-separated tokens; '{' and '}' are tokens of their own even when glued to a word.
-// Counts lines for LF, CRLF and lone CR endings alike.
-class Lexer {
- public:
-  explicit Lexer(std::string_view text) : text_(text) {}
-
-  // At the end of the input the token is empty and its line is that of the last real token, so "truncated"
-  // messages point at the last line with content rather than past it.
-  Token Next() {
-    SkipSpace(/*stop_at_newline=*/false);
-    if (pos_ >= text_.size()) return Token{{}, last_line_};
-    Token token{{}, line_};
-    const size_t start = pos_;
-    if (text_[pos_] == '{' || text_[pos_] == '}') {
-      ++pos_;
-    } else {
-      while (pos_ < text_.size() && !IsSpace(text_[pos_]) && text_[pos_] != '{' && text_[pos_] != '}') ++pos_;
-    }
-    token.text = text_.substr(start, pos_ - start);
-    last_line_ = line_;
-    return token;
-  }
-
-  Token Peek() {
-    const size_t pos = pos_;
-    const int line = line_;
-    const int last_line = last_line_;
-    Token token = Next();
-    pos_ = pos;
-    line_ = line;
-    last_line_ = last_line;
-    return token;
-  }
-
-  // True when only blanks are left before the next line break (or the end of the input); consumes those blanks.
-  bool AtLineEnd() {
-    SkipSpace(/*stop_at_newline=*/true);
-    return pos_ >= text_.size() || text_[pos_] == '\n' || text_[pos_] == '\r';
-  }
-
-  // Skips blanks and line breaks; true if anything but whitespace is left.
-  bool SkipToToken() {
-    SkipSpace(/*stop_at_newline=*/false);
-    return pos_ < text_.size();
-  }
-
-  int line() const { return line_; }
-  int last_line() const { return last_line_; }
-
- private:
-  static bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
-
-  void SkipSpace(bool stop_at_newline) {
-    while (pos_ < text_.size() && IsSpace(text_[pos_])) {
-      const char c = text_[pos_];
-      if (c == '\n' || c == '\r') {
-        if (stop_at_newline) return;
-        // CRLF counts once: the LF does the counting.
-        if (!(c == '\r' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '\n')) ++line_;
-      }
-      ++pos_;
-    }
-  }
-
-  std::string_view text_;
-  size_t pos_ = 0;
-  int line_ = 1;
-  int last_line_ = 1;
-};
 
 enum class NumberStatus { kOk, kNotANumber, kNotFinite };
 
@@ -141,18 +69,6 @@ std::optional<BvhChannel> ChannelFromName(std::string_view name) {
     if (lower == n) return channel;
   }
   return std::nullopt;
-}
-
-std::string_view ChannelName(BvhChannel channel) {
-  switch (channel) {
-    case BvhChannel::kXposition: return "Xposition";
-    case BvhChannel::kYposition: return "Yposition";
-    case BvhChannel::kZposition: return "Zposition";
-    case BvhChannel::kXrotation: return "Xrotation";
-    case BvhChannel::kYrotation: return "Yrotation";
-    case BvhChannel::kZrotation: return "Zrotation";
-  }
-  return "?";
 }
 
 // Words that end a CHANNELS list early; seeing one means the count was larger than the list.
@@ -391,40 +307,6 @@ class Parser {
   int channel_count_ = 0;
 };
 
-std::string FormatNumber(double value) {
-  // Shortest text that reads back to the same double, so WriteBvh → ParseBvh is exact.
-  std::array<char, 32> buffer{};
-  const auto [ptr, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  KS_CHECK(ec == std::errc(), "a number too long to format");
-  return std::string(buffer.data(), ptr);
-}
-
-void WriteJoint(const BvhClip& clip, const std::vector<std::vector<int>>& children, int index, int depth,
-                std::vector<int>* channel_columns, std::string* out) {
-  const BvhJoint& joint = clip.joints[index];
-  const std::string indent(depth, '\t');
-  if (joint.end_site) {
-    KS_CHECK(children[index].empty() && joint.channels.empty(), "an End Site with children or channels");
-    *out += indent + "End Site\n";
-  } else {
-    *out += indent + (joint.parent < 0 ? "ROOT " : "JOINT ") + joint.name + "\n";
-  }
-  *out += indent + "{\n";
-  *out += indent + "\tOFFSET " + FormatNumber(joint.offset.x()) + " " + FormatNumber(joint.offset.y()) + " " +
-          FormatNumber(joint.offset.z()) + "\n";
-  if (!joint.end_site) {
-    *out += indent + "\tCHANNELS " + std::to_string(joint.channels.size());
-    for (size_t k = 0; k < joint.channels.size(); ++k) {
-      *out += " ";
-      *out += ChannelName(joint.channels[k]);
-      channel_columns->push_back(joint.first_channel + static_cast<int>(k));
-    }
-    *out += "\n";
-  }
-  for (int child : children[index]) WriteJoint(clip, children, child, depth + 1, channel_columns, out);
-  *out += indent + "}\n";
-}
-
 }  // namespace
 
 Result<BvhClip> ReadBvh(const std::string& path) {
@@ -480,32 +362,6 @@ std::vector<Eigen::Vector3d> BvhWorldPositions(const BvhClip& clip, int frame, N
     positions[j] = world_from_joint[j].translation();
   }
   return positions;
-}
-
-std::string WriteBvh(const BvhClip& clip) {
-  std::vector<std::vector<int>> children(clip.joints.size());
-  std::vector<int> roots;
-  for (size_t j = 0; j < clip.joints.size(); ++j) {
-    const int parent = clip.joints[j].parent;
-    (parent < 0 ? roots : children[parent]).push_back(static_cast<int>(j));
-  }
-  KS_CHECK(roots.size() == 1, "a hierarchy with other than one root");
-  std::string out = "HIERARCHY\n";
-  // The motion columns in the order the channels are written, so a clip whose columns are not in file order still
-  // reads back with the same values per channel.
-  std::vector<int> channel_columns;
-  for (int root : roots) WriteJoint(clip, children, root, 0, &channel_columns, &out);
-  out += "MOTION\n";
-  out += "Frames: " + std::to_string(clip.frame_count()) + "\n";
-  out += "Frame Time: " + FormatNumber(clip.frame_time_s) + "\n";
-  for (int frame = 0; frame < clip.frame_count(); ++frame) {
-    for (size_t k = 0; k < channel_columns.size(); ++k) {
-      if (k > 0) out += ' ';
-      out += FormatNumber(clip.motion(frame, channel_columns[k]));
-    }
-    out += '\n';
-  }
-  return out;
 }
 
 }  // namespace keysketch::io
