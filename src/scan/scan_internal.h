@@ -11,7 +11,9 @@
 #include <utility>
 #include <vector>
 
+#include "keysketch/core/figure.h"
 #include "keysketch/core/skeleton.h"
+#include "keysketch/scan/scan.h"
 
 namespace keysketch::scan::internal {
 
@@ -226,6 +228,12 @@ struct FoundFigure {
   bool ok = false;              // read as a figure; else drawn in red
   bool dotted = false;          // ink with round dots at least half of the template's joints: a figure as drawn
 };
+
+// Reads one group of ink as a figure into `fig` (for the debug picture) and `figure`: its gaps closed, its joints
+// by their dots or, without dots, from its lines against the template, and the bones between them. Empty when it
+// worked, else why not (naming `place`).
+std::string ReadGroup(const InkGroup& drawn, cv::Size page, const std::string& place, const ScanOptions& options,
+                      FoundFigure* fig, Figure* figure);
 
 // The debug picture as PNG bytes: the page greyed, lightened and reduced to at most 1600 px a side, the ink that
 // was read in pale green, each figure's box and number, bones, joints and `labels` (per figure, per joint), and

@@ -1,0 +1,183 @@
+// Reading one group of ink as a figure (scan_internal.h, ReadGroup): gaps closed, joints by their dots or, without
+// dots, from the lines against the template, then the bones between them.
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "keysketch/label/figure_difference.h"
+#include "scan_internal.h"
+
+namespace keysketch::scan::internal {
+namespace {
+
+using Found = FoundFigure;
+
+// Drawn dots spread 1.1–1.4 on the shared pages and under 1.5 on 95% of the second generator's figures (its dots
+// lumpy and oval); 1.8 and more where the deepest ink is lines: handwriting, and the real pencil figure drawn
+// without dots (char4, 44), whose thickest ink is where lines cross or the pencil pressed. The limit lies between.
+constexpr double kMaxDotSpread = 1.6;
+
+// A figure at the page's edge is whole when all its ink on the edge belongs to joint dots (a dot drawn over the
+// edge); a line running into the edge means the figure goes on beyond it. Empty when whole, else where it runs off.
+std::string RunsOffThePage(const cv::Mat& ink, const cv::Rect& box, const internal::JointRegions& regions,
+                           cv::Size page) {
+  for (int y = 0; y < box.height; ++y) {
+    const unsigned char* row = ink.ptr<unsigned char>(y);
+    const bool edge_row = box.y + y == 0 || box.y + y == page.height - 1;
+    for (int x = 0; x < box.width; ++x) {
+      if (!row[x] || !(edge_row || box.x + x == 0 || box.x + x == page.width - 1)) continue;
+      bool in_dot = false;
+      for (size_t j = 0; j < regions.centres_px.size() && !in_dot; ++j) {
+        // The dot's radius as drawn, with room for a lopsided dot and for its part past the edge.
+        const double reach = 1.5 * regions.radii_px[j] + 3;
+        in_dot = cv::norm(cv::Point2d(x, y) - regions.centres_px[j]) <= reach;
+      }
+      if (!in_dot) return "(x " + std::to_string(box.x + x) + ", y " + std::to_string(box.y + y) + " px)";
+    }
+  }
+  return "";
+}
+
+// A figure's ink as it is read: specks dropped and short gaps closed.
+struct ClosedInk {
+  cv::Mat ink;                            // crop pixels; bridges drawn in half a stroke wide
+  std::vector<internal::Bridge> bridges;  // crop pixels
+  int pieces_as_drawn = 0, pieces = 0;
+  double max_gap_px = 0;
+};
+
+// The figure is read from its full ink; faint ink (docs/scanning.md) is the evidence that a longer gap is a stroke
+// that lightened. A stroke that fades or skips for a few pixels is closed where its pieces line up: gaps up to 3% of
+// the figure's size, 12% (and 32 stroke widths) where faint ink runs along the gap.
+ClosedInk CloseGaps(const internal::InkGroup& drawn) {
+  ClosedInk out;
+  out.ink = internal::WithoutSpecks(drawn.ink == internal::kInk);
+  cv::Mat labels;
+  out.pieces = out.pieces_as_drawn = cv::connectedComponents(out.ink, labels, 8, CV_32S) - 1;
+  const double size = std::max(drawn.box.width, drawn.box.height);
+  out.max_gap_px = 0.03 * size;
+  if (out.pieces > 1) {
+    out.bridges = internal::BridgeGaps(&out.ink, out.max_gap_px, drawn.ink != 0, 0.12 * size);
+    out.pieces = cv::connectedComponents(out.ink, labels, 8, CV_32S) - 1;
+  }
+  return out;
+}
+
+// The bones between the joints found, into `fig` and `figure`; empty when they are the drawing's and make the
+// template's tree, else why not (naming `place`).
+std::string ReadBones(const ClosedInk& closed, const internal::JointRegions& regions, const cv::Rect& box,
+                      const std::string& place, const ScanOptions& options, Found* fig, Figure* figure) {
+  // Gaps along a bone are closed only in a figure whose strokes were seen to break: an unbroken drawing keeps the
+  // strict test, where joints drawn close together (a hand by the hip) are never joined across paper.
+  const double width = internal::StrokeWidth(closed.ink);
+  const cv::Mat bone_ink = internal::WithBridges(closed.ink, closed.bridges, width);
+  fig->bones = internal::FindBones(bone_ink, regions.centres_px, std::max(3.0, regions.threshold_px),
+                                   closed.pieces_as_drawn > 1 ? closed.max_gap_px : 0);
+  for (const cv::Point2d& p : fig->joints) figure->joints_px.emplace_back(p.x, p.y);
+  figure->bones = fig->bones;
+  if (figure->bones.size() + 1 != figure->joints_px.size()) {
+    return place + ": the bones found (" + std::to_string(figure->bones.size()) + ") do not join all " +
+           std::to_string(figure->joints_px.size()) + " joints into one figure";
+  }
+  // Every stroke drawn must be a bone found: ink that no bone explains means a bone was missed and another taken
+  // in its place (a hand drawn by the hip joined to it), a wrong figure. Lines bow and dots are lopsided, so ink
+  // within two stroke widths of a bone's segment or a dot is explained; what is left must be a stretch of line
+  // six widths long to count.
+  if (const auto at = internal::UnexplainedInk(bone_ink, regions.centres_px, regions.radii_px, fig->bones,
+                                               std::max(regions.threshold_px, 2 * width), 6 * width * width)) {
+    return place + ": a line at (x " + std::to_string(box.x + at->x) + ", y " + std::to_string(box.y + at->y) +
+           " px) joins no two joints found; every bone must run from dot to dot";
+  }
+  if (Status valid = ValidateFigure(*figure, place); !valid) return valid.error();
+  // A figure whose tree is not the template's cannot be posed: a dot too many or too few that the count hid.
+  if (options.label_with) {
+    if (const std::vector<FigureDifference> differ = CompareWithTemplate(*options.label_with, *figure);
+        !differ.empty()) {
+      return place + ": " + differ.front().message;
+    }
+  }
+  return "";
+}
+
+constexpr const char* kNotTried = "not tried";
+
+// A figure drawn without dots, read from its lines against the template (the dotted reading is the first choice:
+// a dot says where the joint is, a bend only roughly). Empty when read into `fig` and `figure`; kNotTried when
+// there is no template to read against, the ink is in pieces or at the page's edge, or it is a dotted figure after
+// all; else why not.
+std::string ReadWithoutDots(const internal::InkGroup& drawn, const ClosedInk& closed, const ScanOptions& options,
+                            Found* fig, Figure* figure) {
+  if (!options.label_with || closed.pieces != 1 || drawn.touches_edge) return kNotTried;
+  const double width = internal::StrokeWidth(closed.ink);
+  const cv::Mat ink = internal::WithBridges(closed.ink, closed.bridges, width);
+  const internal::DotlessFigure read =
+      internal::ReadDotless(ink, closed.ink, *options.label_with, width, drawn.box.tl());
+  if (!read.why.empty()) return read.why;
+  // Its joints are found as bends and line ends, a dot's centre only roughly: the dotted reading's reason stands.
+  if (read.dotted) return kNotTried;
+  fig->joints.clear();
+  for (const cv::Point2d& p : read.joints) {
+    fig->joints.push_back(p + cv::Point2d(drawn.box.tl()));
+    figure->joints_px.emplace_back(fig->joints.back().x, fig->joints.back().y);
+  }
+  fig->bones = figure->bones = read.bones;
+  if (!ValidateFigure(*figure, "")) return "two of its joints fall on one place";
+  if (const std::vector<FigureDifference> differ = CompareWithTemplate(*options.label_with, *figure); !differ.empty()) {
+    return differ.front().message;
+  }
+  fig->ok = true;
+  return "";
+}
+
+// Reads one group of ink as a figure into `fig`; empty when it worked, else why not (naming `place`).
+}  // namespace
+
+std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std::string& place,
+                      const ScanOptions& options, Found* fig, Figure* figure) {
+  fig->box = drawn.box;
+  const ClosedInk closed = CloseGaps(drawn);
+  for (const internal::Bridge& b : closed.bridges) {
+    fig->bridges.push_back({b.from + cv::Point2d(drawn.box.tl()), b.to + cv::Point2d(drawn.box.tl())});
+  }
+  const internal::JointRegions regions = internal::FindJointsByDistance(closed.ink, options.joint_count);
+  for (const cv::Point2d& c : regions.centres_px) fig->joints.push_back(c + cv::Point2d(drawn.box.tl()));
+  fig->dotted = 2 * regions.count >= options.joint_count && regions.spread <= kMaxDotSpread;
+  // Checked first: without dots, every other message would be a consequence of it.
+  // Without dots: the thickest ink is line, or too few dots stand out to be a dotted figure.
+  const bool lines_only = regions.count >= 2 && regions.spread > kMaxDotSpread;
+  if (lines_only || !fig->dotted) {
+    const std::string why = ReadWithoutDots(drawn, closed, options, fig, figure);
+    if (why.empty()) return "";
+    const std::string without = why == kNotTried ? "" : "; read as a figure without dots, " + why;
+    if (lines_only) {
+      return place +
+             ": no joint dots found (the thickest ink is stretches of line, not round dots; docs/scanning.md asks "
+             "for a filled dot at each joint, three times as wide as the lines)" +
+             without;
+    }
+    if (!without.empty()) {
+      return place + ": found " + std::to_string(regions.count) + " joint regions, template `" + options.template_name +
+             "` has " + std::to_string(options.joint_count) + without;
+    }
+  }
+  if (closed.pieces > 1) {
+    return place + ": the figure is in " + std::to_string(closed.pieces) +
+           " pieces of ink; every bone must be one unbroken line" +
+           (fig->bridges.empty() ? std::string()
+                                 : " (" + std::to_string(fig->bridges.size()) + " short gaps were closed)");
+  }
+  if (!regions.ok) {
+    return place + ": found " + std::to_string(regions.count) + " joint regions, template `" + options.template_name +
+           "` has " + std::to_string(options.joint_count);
+  }
+  if (drawn.touches_edge) {
+    if (const std::string where = RunsOffThePage(closed.ink, drawn.box, regions, page); !where.empty()) {
+      return place + ": a line runs into the page's edge at " + where + ": the figure is cut off";
+    }
+  }
+  if (std::string why = ReadBones(closed, regions, drawn.box, place, options, fig, figure); !why.empty()) return why;
+  fig->ok = true;
+  return "";
+}
+
+}  // namespace keysketch::scan::internal
