@@ -7,8 +7,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "depth_cost.h"
-#include "optimization_terms.h"
+#include "keyframe_problem.h"
 
 namespace keysketch {
 
@@ -64,126 +63,7 @@ double OptimizationResult::Total(const TermCosts& costs) const {
   return total;
 }
 
-namespace opt = optimization;
-
-struct KeyframeOptimizer::Impl {
-  OptimizerOptions options;
-  int keyframes = 0, joints = 0, bones = 0, root = 0;
-  std::vector<std::pair<int, int>> bone_joints;       // (parent, child) per bone, parents first
-  std::vector<int> parent_of;                         // per joint: its parent joint, −1 for the root
-  std::vector<std::vector<Eigen::Vector3d>> initial;  // the chosen poses
-  // The unknowns (optimization_terms.h), never resized once the problem is built (it points into them): per
-  // keyframe 2 per joint (X, Y), then per keyframe 1 per joint (z, relative to the parent; the root's is unused),
-  // then one placement c per keyframe.
-  std::vector<double> parameters;
-  std::vector<double> start;  // where the next solve starts: the last converged solution
-  double length_scale = 1;    // sqrt(w8): eq. 8's weight, read by every BoneTerms, changed per solve
-  std::unique_ptr<ceres::Problem> problem;
-  // Every residual block with what it holds: one term, or (kBone) a BoneTerms' eqs. 4, 7 and 8.
-  static constexpr int kBone = -1;
-  std::vector<std::pair<ceres::ResidualBlockId, int>> blocks;
-  ProblemSize size;
-
-  size_t At(int f, int j) const { return static_cast<size_t>(f) * joints + j; }
-  double* XY(int f, int j) { return &parameters[2 * At(f, j)]; }
-  double* Z(int f, int j) { return &parameters[2 * At(keyframes, 0) + At(f, j)]; }
-  double* Offset(int f) { return &parameters[3 * At(keyframes, 0) + f]; }
-
-  // The 1-parameter blocks whose sum is joint j's scene depth in keyframe f: c_f and the z on its path.
-  void DepthPath(int f, int j, double sign, std::vector<std::pair<double*, double>>* out) {
-    out->emplace_back(Offset(f), sign);
-    for (int i = j; i != root; i = parent_of[i]) out->emplace_back(Z(f, i), sign);
-  }
-
-  // The chosen poses as a start: relative depths as chosen, placements 0.
-  std::vector<double> InitialParameters() const {
-    std::vector<double> p(2 * At(keyframes, 0), 0.0), z(At(keyframes, 0), 0.0);
-    for (int f = 0; f < keyframes; ++f) {
-      for (int j = 0; j < joints; ++j) {
-        p[2 * At(f, j)] = initial[f][j].x();
-        p[2 * At(f, j) + 1] = initial[f][j].y();
-        if (j != root) z[At(f, j)] = initial[f][j].z() - initial[f][parent_of[j]].z();
-      }
-    }
-    p.insert(p.end(), z.begin(), z.end());
-    p.insert(p.end(), keyframes, 0.0);
-    return p;
-  }
-
-  // w_i·E_i per term at the current parameters: ½Σr² over each term's residuals.
-  TermCosts Evaluate() {
-    TermCosts costs{};
-    double r[opt::BoneTerms::kResiduals];
-    for (auto [id, term] : blocks) {
-      double cost = 0;
-      problem->EvaluateResidualBlock(id, false, &cost, r, nullptr);
-      if (term != kBone) {
-        costs[term] += cost;
-        continue;
-      }
-      using B = opt::BoneTerms;
-      costs[static_cast<int>(Term::kFidelity)] +=
-          0.5 * (r[B::kFidelity] * r[B::kFidelity] + r[B::kFidelity + 1] * r[B::kFidelity + 1]);
-      costs[static_cast<int>(Term::kDirection)] += 0.5 * r[B::kDirection] * r[B::kDirection];
-      costs[static_cast<int>(Term::kLength)] +=
-          0.5 * (r[B::kLength] * r[B::kLength] + r[B::kLength + 1] * r[B::kLength + 1] +
-                 r[B::kLength + 2] * r[B::kLength + 2]);
-    }
-    return costs;
-  }
-
-  // The joints in the scene: (X, Y, c_f + Σ_path z).
-  std::vector<std::vector<Eigen::Vector3d>> Poses() {
-    std::vector<std::vector<Eigen::Vector3d>> poses(keyframes, std::vector<Eigen::Vector3d>(joints));
-    for (int f = 0; f < keyframes; ++f) {
-      poses[f][root] = {XY(f, root)[0], XY(f, root)[1], *Offset(f)};
-      for (auto [parent, child] : bone_joints) {
-        poses[f][child] = {XY(f, child)[0], XY(f, child)[1], poses[f][parent].z() + *Z(f, child)};
-      }
-    }
-    return poses;
-  }
-};
-
 namespace {
-
-// A cost function for a fixed-size functor: automatic or central numeric derivatives.
-template <class Functor, int kResiduals, int... kBlocks>
-ceres::CostFunction* MakeCost(bool numeric, const Functor& functor) {
-  if (numeric) {
-    return new ceres::NumericDiffCostFunction<Functor, ceres::CENTRAL, kResiduals, kBlocks...>(new Functor(functor));
-  }
-  return new ceres::AutoDiffCostFunction<Functor, kResiduals, kBlocks...>(new Functor(functor));
-}
-
-// A cost function for a depth difference over `path` (1-parameter blocks with signs, as DepthDifference).
-template <class Functor>
-ceres::CostFunction* MakeDepthCost(bool numeric, const std::vector<std::pair<double*, double>>& path, double k) {
-  std::vector<double> signs;
-  for (const auto& step : path) signs.push_back(step.second);
-  return opt::MakeDepthCost<Functor>(numeric, signs, k);
-}
-
-// Z_a − Z_b as signed blocks, blocks on both paths cancelled.
-std::vector<std::pair<double*, double>> Cancel(std::vector<std::pair<double*, double>> path) {
-  std::vector<std::pair<double*, double>> out;
-  for (const auto& step : path) {
-    auto it = std::find_if(out.begin(), out.end(), [&](const auto& s) { return s.first == step.first; });
-    if (it == out.end()) {
-      out.push_back(step);
-    } else {
-      it->second += step.second;
-    }
-  }
-  out.erase(std::remove_if(out.begin(), out.end(), [](const auto& s) { return s.second == 0; }), out.end());
-  return out;
-}
-
-std::vector<double*> Blocks(const std::vector<std::pair<double*, double>>& path) {
-  std::vector<double*> blocks;
-  for (const auto& step : path) blocks.push_back(step.first);
-  return blocks;
-}
 
 double Median(std::vector<double> values) {
   std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
@@ -216,13 +96,12 @@ void KeyframeOptimizer::Reset() {
   std::copy(m.start.begin(), m.start.end(), m.parameters.begin());
 }
 
-Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, const std::vector<Keyframe>& keyframes,
-                                                    const OptimizerOptions& options) {
-  std::string why;
-  if (!options.Validate(&why)) return Error{"optimizer options: " + why};
+namespace {
+
+Status CheckKeyframes(const Skeleton& skeleton, const std::vector<Keyframe>& keyframes) {
   if (keyframes.empty()) return Error{"optimize: no keyframes"};
-  const int J = skeleton.joint_count(), n = skeleton.bone_count(), F = static_cast<int>(keyframes.size());
-  for (int f = 0; f < F; ++f) {
+  const int J = skeleton.joint_count(), n = skeleton.bone_count();
+  for (size_t f = 0; f < keyframes.size(); ++f) {
     const Keyframe& key = keyframes[f];
     const Reconstruction& r = key.reconstruction;
     if (static_cast<int>(key.joints_px.size()) != J || static_cast<int>(r.depth_offset.size()) != n ||
@@ -232,15 +111,25 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
                    skeleton.name + "`"};
     }
   }
+  return {};
+}
 
+}  // namespace
+
+Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, const std::vector<Keyframe>& keyframes,
+                                                    const OptimizerOptions& options) {
+  std::string why;
+  if (!options.Validate(&why)) return Error{"optimizer options: " + why};
+  if (Status usable = CheckKeyframes(skeleton, keyframes); !usable) return Error{usable.error()};
+  const int F = static_cast<int>(keyframes.size());
   auto impl = std::make_unique<Impl>();
   Impl& m = *impl;
   m.options = options;
   m.keyframes = F;
-  m.joints = J;
-  m.bones = n;
+  m.joints = skeleton.joint_count();
+  m.bones = skeleton.bone_count();
   m.root = skeleton.root_joint;
-  m.parent_of.assign(J, -1);
+  m.parent_of.assign(m.joints, -1);
   for (const Bone& bone : skeleton.bones) {
     m.bone_joints.emplace_back(bone.parent_joint, bone.child_joint);
     m.parent_of[bone.child_joint] = bone.parent_joint;
@@ -251,118 +140,19 @@ Result<KeyframeOptimizer> KeyframeOptimizer::Create(const Skeleton& skeleton, co
 
   ceres::Problem::Options problem_options;
   m.problem = std::make_unique<ceres::Problem>(problem_options);
-  ceres::Problem& problem = *m.problem;
-
-  // The unknowns, and the depth gauge: every term reads only differences of depth, so the whole sequence could
-  // slide along Z. The first keyframe's placement c_0 is held at 0, where the chosen pose put its root.
-  for (int f = 0; f < F; ++f) {
-    for (int j = 0; j < J; ++j) problem.AddParameterBlock(m.XY(f, j), 2);
-    for (int j = 0; j < J; ++j) {
-      if (j != m.root) problem.AddParameterBlock(m.Z(f, j), 1);
-    }
-    problem.AddParameterBlock(m.Offset(f), 1);
-  }
-  problem.SetParameterBlockConstant(m.Offset(0));
-
-  const OptimizerWeights& w = options.weights;
-  const bool numeric = options.numeric_derivatives;
   std::vector<double> heights;
   for (const Keyframe& key : keyframes) heights.push_back(BoxHeight(key.joints_px));
   const double height_px = Median(heights);
-  const double epsilon_px = options.coincidence_epsilon * height_px, touch_px = options.touch_epsilon * height_px;
-  std::vector<std::pair<double*, double>> path;
-
-  // Eq. 4 for the root; every other joint's is in its bone's BoneTerms (below).
-  const double k4 = opt::ResidualScale(w.fidelity);
-  for (int f = 0; f < F; ++f) {
-    const Keyframe& key = keyframes[f];
-    const Eigen::Vector2d& q = key.joints_px[m.root];
-    m.blocks.emplace_back(problem.AddResidualBlock(
-                              MakeCost<opt::FidelityTerm, 2, 2>(numeric, {q.x(), q.y(), key.reconstruction.scale, k4}),
-                              nullptr, m.XY(f, m.root)),
-                          static_cast<int>(Term::kFidelity));
-  }
-  // Eq. 5.
-  if (w.coherence > 0) {
-    const double k5 = opt::ResidualScale(w.coherence);
-    for (int f = 0; f + 1 < F; ++f) {
-      for (int j = 0; j < J; ++j) {
-        path.clear();
-        m.DepthPath(f, j, +1, &path);
-        m.DepthPath(f + 1, j, -1, &path);
-        m.blocks.emplace_back(
-            problem.AddResidualBlock(MakeDepthCost<opt::DepthCoherenceTerm>(numeric, path, k5), nullptr, Blocks(path)),
-            static_cast<int>(Term::kCoherence));
-      }
-    }
-  }
-  // Eq. 6. Joints joined by a bone are left to eqs. 7–8: a bone pointing at the viewer is drawn short, not touching.
-  {
-    const double k6_touch = opt::ResidualScale(w.touch), k6 = opt::ResidualScale(w.coincidence);
-    for (int f = 0; f < F; ++f) {
-      const auto& q = keyframes[f].joints_px;
-      for (int j = 0; j < J; ++j) {
-        for (int k = j + 1; k < J && w.touch > 0 && touch_px > 0; ++k) {
-          if (m.parent_of[j] == k || m.parent_of[k] == j || (q[j] - q[k]).norm() >= touch_px) continue;
-          path.clear();
-          m.DepthPath(f, j, +1, &path);
-          m.DepthPath(f, k, -1, &path);
-          path = Cancel(path);
-          m.blocks.emplace_back(problem.AddResidualBlock(MakeDepthCost<opt::CoincidenceTerm>(numeric, path, k6_touch),
-                                                         nullptr, Blocks(path)),
-                                static_cast<int>(Term::kCoincidence));
-          ++m.size.coincident_in_frame;
-        }
-        if (w.coincidence > 0 && epsilon_px > 0 && f + 1 < F &&
-            (q[j] - keyframes[f + 1].joints_px[j]).norm() < epsilon_px) {
-          path.clear();
-          m.DepthPath(f, j, +1, &path);
-          m.DepthPath(f + 1, j, -1, &path);
-          m.blocks.emplace_back(
-              problem.AddResidualBlock(MakeDepthCost<opt::StationaryTerm>(numeric, path, k6), nullptr, Blocks(path)),
-              static_cast<int>(Term::kCoincidence));
-          ++m.size.coincident_across;
-        }
-      }
-    }
-  }
-  // Eqs. 4 (the child joint), 7 and 8 of every bone, one block each (BoneTerms).
-  // Eq. 7: bones drawn in the image plane (depth offset 0, e.g. stretched ones) have no direction to keep.
-  // Eq. 8: the template length l_b, also for a bone drawn stretched (see docs/optimization.md).
-  const double k7 = opt::ResidualScale(w.direction);
-  for (int f = 0; f < F; ++f) {
-    const Keyframe& key = keyframes[f];
-    const double margin = options.direction_margin * height_px / key.reconstruction.scale;
-    for (int b = 0; b < n; ++b) {
-      const Bone& bone = skeleton.bones[b];
-      const Eigen::Vector2d& q = key.joints_px[bone.child_joint];
-      const double offset = key.reconstruction.depth_offset[b];
-      const bool toward = key.search.best.signs[b], has_direction = w.direction > 0 && offset > 0;
-      const opt::BoneTerms terms{{q.x(), q.y(), key.reconstruction.scale, k4},
-                                 opt::DirectionTerm(toward, std::min(margin, offset / 2), k7),
-                                 has_direction,
-                                 opt::LengthTerm(key.reconstruction.template_length[b]),
-                                 &m.length_scale};
-      double* z = m.Z(f, bone.child_joint);
-      m.blocks.emplace_back(
-          problem.AddResidualBlock(MakeCost<opt::BoneTerms, opt::BoneTerms::kResiduals, 2, 2, 1>(numeric, terms),
-                                   nullptr, m.XY(f, bone.parent_joint), m.XY(f, bone.child_joint), z),
-          Impl::kBone);
-      if (!has_direction) continue;
-      // And a hard stop at the image plane, which the relative depths make a bound on one variable: whatever the
-      // other terms pull, no bone turns against its chosen direction.
-      if (toward) {
-        problem.SetParameterLowerBound(z, 0, 0.0);
-      } else {
-        problem.SetParameterUpperBound(z, 0, 0.0);
-      }
-    }
-  }
+  m.AddUnknowns();
+  m.AddRootFidelity(keyframes);
+  m.AddCoherence();
+  m.AddCoincidence(keyframes, options.touch_epsilon * height_px, options.coincidence_epsilon * height_px);
+  m.AddBones(skeleton, keyframes, height_px);
 
   m.size.keyframes = F;
-  m.size.joints = J;
-  m.size.parameters = problem.NumParameters();
-  m.size.residual_blocks = problem.NumResidualBlocks();
+  m.size.joints = m.joints;
+  m.size.parameters = m.problem->NumParameters();
+  m.size.residual_blocks = m.problem->NumResidualBlocks();
   m.size.figure_height = height_px;
   const bool dense = options.linear_solver == LinearSolverChoice::kDense ||
                      (options.linear_solver == LinearSolverChoice::kAuto && F <= options.dense_max_keyframes);
