@@ -9,6 +9,7 @@ add_library(keysketch_io
   bvh_write.cc
   choices_file.cc
   data_folder.cc
+  drawn_joints_json.cc
   figure_file.cc
   json_file.cc
   message_text.cc

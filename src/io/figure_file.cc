@@ -1,5 +1,6 @@
 #include "keysketch/io/figure_file.h"
 
+#include "drawn_joints_json.h"
 #include "keysketch/io/json_file.h"
 #include "keysketch/io/limits.h"
 
@@ -7,27 +8,6 @@ namespace keysketch::io {
 namespace {
 
 using nlohmann::json;
-
-bool ReadJoints(JsonReader& r, const json& j, Figure* figure) {
-  const json* joints = r.Member(j, "", "joints", true);
-  if (!joints || !r.Array(*joints, "/joints")) return false;
-  if (joints->size() > static_cast<size_t>(kMaxFigureJoints)) {
-    return r.Fail("/joints", std::to_string(joints->size()) + " joints; at most " + std::to_string(kMaxFigureJoints));
-  }
-  for (size_t i = 0; i < joints->size(); ++i) {
-    const std::string place = "/joints/" + std::to_string(i);
-    const json& p = (*joints)[i];
-    if (!r.Array(p, place)) return false;
-    if (p.size() != 2) return r.Fail(place, "expected [x, y]");
-    double x, y;
-    if (!r.NumberWithin(p[0], place + "/0", kMaxDrawnCoordinate, "a drawn coordinate (pixels)", &x) ||
-        !r.NumberWithin(p[1], place + "/1", kMaxDrawnCoordinate, "a drawn coordinate (pixels)", &y)) {
-      return false;
-    }
-    figure->joints_px.emplace_back(x, y);
-  }
-  return true;
-}
 
 bool ReadBones(JsonReader& r, const json& j, Figure* figure) {
   const json* bones = r.Member(j, "", "bones", true);
@@ -73,8 +53,8 @@ Result<Figure> FromJson(const json& j, const std::string& name) {
   JsonReader r(name);
   Figure figure;
   if (!r.Object(j, "") || !r.OnlyKnown(j, "", {"keysketch_figure", "joints", "bones", "image", "source"}) ||
-      !r.Version(j, "keysketch_figure", 1) || !ReadJoints(r, j, &figure) || !ReadBones(r, j, &figure) ||
-      !CheckImageAndSource(r, j)) {
+      !r.Version(j, "keysketch_figure", 1) || !ReadDrawnJoints(r, j, "", kMaxFigureJoints, &figure.joints_px) ||
+      !ReadBones(r, j, &figure) || !CheckImageAndSource(r, j)) {
     return Error{r.error()};
   }
   Status valid = ValidateFigure(figure, name);

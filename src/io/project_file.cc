@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "drawn_joints_json.h"
 #include "keysketch/io/json_file.h"
 #include "keysketch/io/message_text.h"
 #include "keysketch/io/template_file.h"
@@ -45,39 +46,8 @@ bool ReadImagePage(JsonReader& r, const json& page, const std::string& place, Pr
   return true;
 }
 
-bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const Skeleton& skeleton,
-                  ProjectKeyframe* out) {
-  if (!r.Object(k, place) ||
-      !r.OnlyKnown(k, place,
-                   {"frame", "joints", "bones", "strokes", "image", "image_page", "note", "labels", "pins"})) {
-    return false;
-  }
-  long long frame = 0;
-  const json* f = r.Member(k, place, "frame", true);
-  if (!f || !r.Integer(*f, place + "/frame", &frame)) return false;
-  // Frames as far as an export can go (keysketch/io/limits.h), so every project that opens also exports.
-  if (frame < 0 || frame >= kMaxAnimationFrames) {
-    return r.Fail(place + "/frame", "frame " + Str(frame) + " is not in [0, " + Str(kMaxAnimationFrames - 1) + "]");
-  }
-  out->frame = static_cast<int>(frame);
-
-  const json* joints = r.Member(k, place, "joints", true);
-  if (!joints || !r.Array(*joints, place + "/joints")) return false;
-  if (joints->size() > static_cast<size_t>(kMaxProjectJoints)) {
-    return r.Fail(place + "/joints", Str(joints->size()) + " joints; at most " + Str(kMaxProjectJoints));
-  }
-  for (size_t i = 0; i < joints->size(); ++i) {
-    const std::string p = place + "/joints/" + Str(i);
-    const json& xy = (*joints)[i];
-    if (!r.Array(xy, p)) return false;
-    if (xy.size() != 2) return r.Fail(p, "expected [x, y]");
-    double x, y;
-    if (!r.NumberWithin(xy[0], p + "/0", kMaxDrawnCoordinate, "a drawn coordinate (pixels)", &x) ||
-        !r.NumberWithin(xy[1], p + "/1", kMaxDrawnCoordinate, "a drawn coordinate (pixels)", &y)) {
-      return false;
-    }
-    out->figure.joints_px.emplace_back(x, y);
-  }
+// The keyframe's bones (pairs of joint indices, none twice) and which stroke drew each.
+bool ReadBones(JsonReader& r, const json& k, const std::string& place, ProjectKeyframe* out) {
   const long long joint_count = static_cast<long long>(out->figure.joints_px.size());
   const json* bones = r.Member(k, place, "bones", true);
   if (!bones || !r.Array(*bones, place + "/bones")) return false;
@@ -98,21 +68,27 @@ bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const 
     }
     out->figure.bones.emplace_back(static_cast<int>(a), static_cast<int>(c));
   }
-  if (const json* strokes = r.Member(k, place, "strokes", false)) {
-    if (!r.Array(*strokes, place + "/strokes")) return false;
-    if (strokes->size() != bones->size()) {
-      return r.Fail(place + "/strokes", Str(strokes->size()) + " strokes for " + Str(bones->size()) + " bones");
-    }
-    for (size_t b = 0; b < strokes->size(); ++b) {
-      long long s = 0;
-      if (!r.Integer((*strokes)[b], place + "/strokes/" + Str(b), &s)) return false;
-      if (s < 0 || s > 1'000'000)
-        return r.Fail(place + "/strokes/" + Str(b), "stroke " + Str(s) + " is not in [0, 1000000]");
-      out->bone_strokes.push_back(static_cast<int>(s));
-    }
-  } else {
+  const json* strokes = r.Member(k, place, "strokes", false);
+  if (!strokes) {
     for (size_t b = 0; b < bones->size(); ++b) out->bone_strokes.push_back(static_cast<int>(b));
+    return true;
   }
+  if (!r.Array(*strokes, place + "/strokes")) return false;
+  if (strokes->size() != bones->size()) {
+    return r.Fail(place + "/strokes", Str(strokes->size()) + " strokes for " + Str(bones->size()) + " bones");
+  }
+  for (size_t b = 0; b < strokes->size(); ++b) {
+    long long s = 0;
+    if (!r.Integer((*strokes)[b], place + "/strokes/" + Str(b), &s)) return false;
+    if (s < 0 || s > 1'000'000)
+      return r.Fail(place + "/strokes/" + Str(b), "stroke " + Str(s) + " is not in [0, 1000000]");
+    out->bone_strokes.push_back(static_cast<int>(s));
+  }
+  return true;
+}
+
+// The image drawn over, the page in it, and the note (a refused scan's reason).
+bool ReadImageAndNote(JsonReader& r, const json& k, const std::string& place, ProjectKeyframe* out) {
   if (const json* image = r.Member(k, place, "image", false)) {
     if (!r.String(*image, place + "/image", &out->image)) return false;
   }
@@ -126,6 +102,13 @@ bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const 
                     "a note is at most " + Str(static_cast<long long>(kMaxMessageChars)) + " characters");
     }
   }
+  return true;
+}
+
+// The artist's labels (a template joint's name per drawn joint, each once) and pinned bones.
+bool ReadChoices(JsonReader& r, const json& k, const std::string& place, const Skeleton& skeleton,
+                 ProjectKeyframe* out) {
+  const long long joint_count = static_cast<long long>(out->figure.joints_px.size());
   if (const json* labels = r.Member(k, place, "labels", false)) {
     if (!r.Array(*labels, place + "/labels")) return false;
     if (static_cast<long long>(labels->size()) != joint_count || joint_count != skeleton.joint_count()) {
@@ -140,8 +123,8 @@ bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const 
       std::string joint;
       if (!r.String((*labels)[l], p, &joint)) return false;
       const int index = skeleton.FindJoint(joint);
-      if (index < 0) return r.Fail(p, "unknown joint '" + joint + "'");
-      if (!used.insert(index).second) return r.Fail(p, "joint '" + joint + "' labels two drawn joints");
+      if (index < 0) return r.Fail(p, "unknown joint " + QuoteForMessage(joint));
+      if (!used.insert(index).second) return r.Fail(p, "joint " + QuoteForMessage(joint) + " labels two drawn joints");
       labeling.push_back(index);
     }
     out->labeling = std::move(labeling);
@@ -150,6 +133,25 @@ bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const 
     if (!ReadPins(r, *pins, place + "/pins", skeleton, &out->pins)) return false;
   }
   return true;
+}
+
+bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const Skeleton& skeleton,
+                  ProjectKeyframe* out) {
+  if (!r.Object(k, place) ||
+      !r.OnlyKnown(k, place,
+                   {"frame", "joints", "bones", "strokes", "image", "image_page", "note", "labels", "pins"})) {
+    return false;
+  }
+  long long frame = 0;
+  const json* f = r.Member(k, place, "frame", true);
+  if (!f || !r.Integer(*f, place + "/frame", &frame)) return false;
+  // Frames as far as an export can go (keysketch/io/limits.h), so every project that opens also exports.
+  if (frame < 0 || frame >= kMaxAnimationFrames) {
+    return r.Fail(place + "/frame", "frame " + Str(frame) + " is not in [0, " + Str(kMaxAnimationFrames - 1) + "]");
+  }
+  out->frame = static_cast<int>(frame);
+  return ReadDrawnJoints(r, k, place, kMaxProjectJoints, &out->figure.joints_px) && ReadBones(r, k, place, out) &&
+         ReadImageAndNote(r, k, place, out) && ReadChoices(r, k, place, skeleton, out);
 }
 
 // The optional member `key` of the top-level object: a number in [low, high] (`range` says so in the message).
