@@ -93,115 +93,164 @@ std::vector<DrivenBone> DrivenBones(const CharacterRig& rig, const Skeleton& ske
   return driven;
 }
 
-Result<RigAnimation> Retarget(const io::Animation& animation, const CharacterRig& rig, const BoneMap& map,
-                              const Quaterniond& rig_axes) {
-  const Skeleton& skeleton = animation.skeleton;
-  if (skeleton.frames.empty()) return Error{"template " + skeleton.name + " has no body frame to face the rig by"};
-  if (animation.keys.empty()) return Error{"the animation has no keys"};
-  const int root = map.bone_of_joint[skeleton.root_joint];
-  const RigPose rest = RestPose(rig);
-  const RigWorld rest_world = WorldOf(rig, rest);
+namespace {
 
-  std::vector<Vector3d> rig_joints(skeleton.joint_count());
-  for (int j = 0; j < skeleton.joint_count(); ++j) rig_joints[j] = rest_world.origin[map.bone_of_joint[j]];
-  const std::vector<Vector3d> template_joints = TemplateRest(animation);
-  const std::vector<DrivenBone> driven = DrivenBones(rig, skeleton, map);
+// The root's rigid bones: template bones leaving the root that no rig bone of their own turns (the pelvis bones of
+// `human`, rigid in the rig's hips), and their rest directions in the rig. Two or more that are not parallel
+// (`spans`) set the root's turn; else the body frame does.
+struct RootBones {
+  std::vector<int> bones;
+  std::vector<Vector3d> rest;
+  bool spans = false;
+};
 
-  RigAnimation out;
-  out.fps = animation.fps;
-  out.rotation = rig_axes;
-  Eigen::Matrix3d rig_frame;
-  const BodyFrame& body = skeleton.frames.front();
-  if (!FrameOf(body, rig_joints, &rig_frame)) {
-    return Error{"the rig's rest pose does not show which way is up and which is left (template frame " + body.name +
-                 "): its mapped bones lie on one line"};
-  }
-  // The root's rigid bones: template bones leaving the root that no rig bone of their own turns (the pelvis
-  // bones of `human`, rigid in the rig's hips). Two or more that are not parallel set the root's turn; else the
-  // body frame does.
-  std::vector<int> rigid;
-  std::vector<Vector3d> rigid_rest;
+RootBones RigidRootBones(const Skeleton& skeleton, const std::vector<DrivenBone>& driven, const RigWorld& rest_world,
+                         int root) {
+  RootBones r;
   for (const DrivenBone& d : driven) {
     const Bone& bone = skeleton.bones[d.template_bone];
     if (bone.parent_joint != skeleton.root_joint || !d.chain.empty()) continue;
     const Vector3d v = rest_world.origin[d.end] - rest_world.origin[root];
     if (v.norm() == 0) continue;
-    rigid.push_back(d.template_bone);
-    rigid_rest.push_back(v.normalized());
+    r.bones.push_back(d.template_bone);
+    r.rest.push_back(v.normalized());
   }
-  bool rigid_spans = false;
-  for (size_t i = 1; i < rigid_rest.size(); ++i) rigid_spans |= rigid_rest[i].cross(rigid_rest[0]).norm() > 1e-3;
+  for (size_t i = 1; i < r.rest.size(); ++i) r.spans |= r.rest[i].cross(r.rest[0]).norm() > 1e-3;
+  return r;
+}
+
+// What the retargeting of every frame shares: the rig at rest, its frame, its size against the template's.
+struct Setup {
+  const io::Animation& animation;
+  const CharacterRig& rig;
+  const Quaterniond& rig_axes;
+  std::vector<DrivenBone> driven;
+  int root = 0;  // the rig bone of the template's root
+  RigPose rest;
+  RigWorld rest_world;
+  Eigen::Matrix3d rig_frame;
+  RootBones rigid;
+  double scale = 1;
+  Vector3d template_root_rest;  // the template's root above its lowest rest joint
+};
+
+// The root's turn in frame `sample` (template joints `joints`): from its rigid bones, else its body frame.
+Quaterniond RootTurn(const Setup& s, const io::AnimationPose& sample, const std::vector<Vector3d>& joints) {
+  const Skeleton& skeleton = s.animation.skeleton;
+  if (s.rigid.spans) {
+    std::vector<Vector3d> targets;
+    for (int t : s.rigid.bones) {
+      const Bone& bone = skeleton.bones[t];
+      targets.push_back((s.rig_axes * (joints[bone.child_joint] - joints[bone.parent_joint])).normalized());
+    }
+    return BestTurn(s.rigid.rest, targets);
+  }
+  std::vector<Vector3d> turned(joints.size());
+  for (size_t j = 0; j < joints.size(); ++j) turned[j] = s.rig_axes * joints[j];
+  Eigen::Matrix3d frame;
+  return FrameOf(skeleton.frames.front(), turned, &frame)
+             ? Quaterniond(Eigen::Matrix3d(frame * s.rig_frame.transpose())).normalized()
+             : s.rig_axes * sample.root_rotation * s.rig_axes.conjugate();
+}
+
+// Each driven chain turned to point along its template bone, the turn shared along the chain.
+void PointChains(const Setup& s, const std::vector<Vector3d>& joints, RigPose* pose) {
+  const Skeleton& skeleton = s.animation.skeleton;
+  RigWorld world = WorldOf(s.rig, *pose);
+  for (const DrivenBone& d : s.driven) {
+    if (d.chain.empty()) continue;
+    const Bone& bone = skeleton.bones[d.template_bone];
+    const Vector3d target = s.rig_axes * (joints[bone.child_joint] - joints[bone.parent_joint]);
+    const Vector3d now = world.origin[d.end] - world.origin[d.chain.front()];
+    if (target.norm() < 1e-12 || now.norm() < 1e-12) continue;  // a bone of no length points nowhere
+    const Eigen::AngleAxisd swing(Quaterniond::FromTwoVectors(now, target));
+    const double share = swing.angle() / static_cast<double>(d.chain.size());
+    for (size_t i = 1; i < d.chain.size(); ++i) {
+      TurnInWorld(s.rig, world, d.chain[i], Quaterniond(Eigen::AngleAxisd(share, swing.axis())), pose);
+      world = WorldOf(s.rig, *pose);
+    }
+    // The first bone takes what is left, so the chain points exactly along the template bone.
+    const Vector3d after = world.origin[d.end] - world.origin[d.chain.front()];
+    TurnInWorld(s.rig, world, d.chain.front(), Quaterniond::FromTwoVectors(after, target), pose);
+    world = WorldOf(s.rig, *pose);
+  }
+}
+
+// The rig's pose at frame `f`: the root placed and turned, then every chain pointed.
+RigPose PoseAt(const Setup& s, int f) {
+  const io::AnimationPose sample = io::SampleAnimation(s.animation, f);
+  const std::vector<Vector3d> joints = io::JointPositions(s.animation.skeleton, sample);
+  RigPose pose = s.rest;
+  const Vector3d origin =
+      s.rest_world.origin[s.root] + s.scale * (s.rig_axes * (sample.root_position - s.template_root_rest));
+  const int root_parent = s.rig.bones[s.root].parent;
+  if (root_parent < 0) {
+    pose.translation[s.root] = origin;
+  } else {
+    pose.translation[s.root] = s.rest_world.rotation[root_parent].conjugate() *
+                               (origin - s.rest_world.origin[root_parent]) / s.rest_world.scale[root_parent];
+  }
+  TurnInWorld(s.rig, s.rest_world, s.root, RootTurn(s, sample, joints), &pose);
+  PointChains(s, joints, &pose);
+  return pose;
+}
+
+}  // namespace
+
+Result<RigAnimation> Retarget(const io::Animation& animation, const CharacterRig& rig, const BoneMap& map,
+                              const Quaterniond& rig_axes) {
+  const Skeleton& skeleton = animation.skeleton;
+  if (skeleton.frames.empty()) return Error{"template " + skeleton.name + " has no body frame to face the rig by"};
+  if (animation.keys.empty()) return Error{"the animation has no keys"};
+  Setup s{animation,
+          rig,
+          rig_axes,
+          DrivenBones(rig, skeleton, map),
+          map.bone_of_joint[skeleton.root_joint],
+          RestPose(rig),
+          {},
+          {},
+          {},
+          1,
+          {}};
+  s.rest_world = WorldOf(rig, s.rest);
+  std::vector<Vector3d> rig_joints(skeleton.joint_count());
+  for (int j = 0; j < skeleton.joint_count(); ++j) rig_joints[j] = s.rest_world.origin[map.bone_of_joint[j]];
+  const BodyFrame& body = skeleton.frames.front();
+  if (!FrameOf(body, rig_joints, &s.rig_frame)) {
+    return Error{"the rig's rest pose does not show which way is up and which is left (template frame " + body.name +
+                 "): its mapped bones lie on one line"};
+  }
+  s.rigid = RigidRootBones(skeleton, s.driven, s.rest_world, s.root);
   double rig_size = 0, template_size = 0;
   for (int b = 0; b < skeleton.bone_count(); ++b) {
     const Bone& bone = skeleton.bones[b];
     rig_size += (rig_joints[bone.child_joint] - rig_joints[bone.parent_joint]).norm();
     template_size += animation.rest_lengths[b];
   }
-  out.scale = rig_size / template_size;
-  if (!std::isfinite(out.scale) || out.scale <= 0) return Error{"the rig's mapped bones all stand at one point"};
-  // The template's root above its lowest rest joint: the animation stands its lowest joint on the ground.
+  s.scale = rig_size / template_size;
+  if (!std::isfinite(s.scale) || s.scale <= 0) return Error{"the rig's mapped bones all stand at one point"};
+  // The animation stands its lowest joint on the ground.
   double lowest = 0;
-  for (const Vector3d& p : template_joints) lowest = std::min(lowest, p.y());
-  const Vector3d template_root_rest(0, -lowest, 0);
+  for (const Vector3d& p : TemplateRest(animation)) lowest = std::min(lowest, p.y());
+  s.template_root_rest = Vector3d(0, -lowest, 0);
 
   const int last_frame = animation.key_frames.back();
   if (last_frame + 1 > io::kMaxAnimationFrames) {
     return Error{"the animation has " + std::to_string(last_frame + 1) + " frames; at most " +
                  std::to_string(io::kMaxAnimationFrames) + " are retargeted"};
   }
+  RigAnimation out;
+  out.fps = animation.fps;
+  out.rotation = rig_axes;
+  out.scale = s.scale;
   out.moves.assign(rig.bone_count(), false);
   out.frames.reserve(last_frame + 1);
-  const int root_parent = rig.bones[root].parent;
   for (int f = 0; f <= last_frame; ++f) {
-    const io::AnimationPose sample = io::SampleAnimation(animation, f);
-    const std::vector<Vector3d> joints = io::JointPositions(skeleton, sample);
-    RigPose pose = rest;
-    // The root: the template root's turn and place, laid onto the rig.
-    const Vector3d origin =
-        rest_world.origin[root] + out.scale * (rig_axes * (sample.root_position - template_root_rest));
-    Quaterniond turn;
-    if (rigid_spans) {
-      std::vector<Vector3d> targets;
-      for (int t : rigid) {
-        const Bone& bone = skeleton.bones[t];
-        targets.push_back((rig_axes * (joints[bone.child_joint] - joints[bone.parent_joint])).normalized());
-      }
-      turn = BestTurn(rigid_rest, targets);
-    } else {
-      std::vector<Vector3d> turned(joints.size());
-      for (size_t j = 0; j < joints.size(); ++j) turned[j] = rig_axes * joints[j];
-      Eigen::Matrix3d frame;
-      turn = FrameOf(body, turned, &frame) ? Quaterniond(Eigen::Matrix3d(frame * rig_frame.transpose())).normalized()
-                                           : rig_axes * sample.root_rotation * rig_axes.conjugate();
-    }
-    if (root_parent < 0) {
-      pose.translation[root] = origin;
-    } else {
-      pose.translation[root] = rest_world.rotation[root_parent].conjugate() *
-                               (origin - rest_world.origin[root_parent]) / rest_world.scale[root_parent];
-    }
-    TurnInWorld(rig, rest_world, root, turn, &pose);
-    RigWorld world = WorldOf(rig, pose);
-    for (const DrivenBone& d : driven) {
-      if (d.chain.empty()) continue;
-      const Bone& bone = skeleton.bones[d.template_bone];
-      const Vector3d target = rig_axes * (joints[bone.child_joint] - joints[bone.parent_joint]);
-      const Vector3d now = world.origin[d.end] - world.origin[d.chain.front()];
-      if (target.norm() < 1e-12 || now.norm() < 1e-12) continue;  // a bone of no length points nowhere
-      const Eigen::AngleAxisd swing(Quaterniond::FromTwoVectors(now, target));
-      const double share = swing.angle() / static_cast<double>(d.chain.size());
-      for (size_t i = 1; i < d.chain.size(); ++i) {
-        TurnInWorld(rig, world, d.chain[i], Quaterniond(Eigen::AngleAxisd(share, swing.axis())), &pose);
-        world = WorldOf(rig, pose);
-      }
-      // The first bone takes what is left, so the chain points exactly along the template bone.
-      const Vector3d after = world.origin[d.end] - world.origin[d.chain.front()];
-      TurnInWorld(rig, world, d.chain.front(), Quaterniond::FromTwoVectors(after, target), &pose);
-      world = WorldOf(rig, pose);
-    }
+    RigPose pose = PoseAt(s, f);
     for (int b = 0; b < rig.bone_count(); ++b) {
-      if ((pose.translation[b] - rest.translation[b]).norm() > 1e-12 * (1 + rest.translation[b].norm()) ||
-          std::abs(pose.rotation[b].dot(rest.rotation[b])) < 1 - 1e-12) {
+      if ((pose.translation[b] - s.rest.translation[b]).norm() > 1e-12 * (1 + s.rest.translation[b].norm()) ||
+          std::abs(pose.rotation[b].dot(s.rest.rotation[b])) < 1 - 1e-12) {
         out.moves[b] = true;
       }
     }
