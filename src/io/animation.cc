@@ -76,16 +76,12 @@ bool AnimationOptions::Validate(int key_count, std::string* error) const {
   return true;
 }
 
-Result<Animation> MakeAnimation(const Skeleton& skeleton, const std::vector<std::vector<Eigen::Vector3d>>& keyframes,
-                                const AnimationOptions& options) {
-  if (!skeleton.has_rest_pose) {
-    return Error{"template `" + skeleton.name + "` has no rest pose (\"rest_pose\", docs/templates.md) to export from"};
-  }
-  if (keyframes.empty()) return Error{"no keyframes to export"};
-  std::string why;
-  if (!options.Validate(static_cast<int>(keyframes.size()), &why)) return Error{why};
-  const int count = static_cast<int>(keyframes.size());
-  for (int k = 0; k < count; ++k) {
+namespace {
+
+using Joints = std::vector<Eigen::Vector3d>;
+
+Status CheckKeyframes(const Skeleton& skeleton, const std::vector<Joints>& keyframes) {
+  for (size_t k = 0; k < keyframes.size(); ++k) {
     if (static_cast<int>(keyframes[k].size()) != skeleton.joint_count()) {
       return Error{"keyframe " + std::to_string(k + 1) + " has " + std::to_string(keyframes[k].size()) +
                    " joints, template `" + skeleton.name + "` has " + std::to_string(skeleton.joint_count())};
@@ -97,16 +93,11 @@ Result<Animation> MakeAnimation(const Skeleton& skeleton, const std::vector<std:
       }
     }
   }
+  return {};
+}
 
-  Animation a;
-  a.skeleton = skeleton;
-  a.fps = options.fps;
-  a.root_path = options.root_path;
-  for (int k = 0; k < count; ++k) {
-    a.key_frames.push_back(options.key_frames.empty() ? k * options.frame_step : options.key_frames[k]);
-  }
-
-  // Per-bone median length over the keys, and the scale to export units.
+// Each bone's median length over the keys.
+std::vector<double> MedianLengths(const Skeleton& skeleton, const std::vector<Joints>& keyframes) {
   std::vector<double> median(skeleton.bone_count());
   for (int b = 0; b < skeleton.bone_count(); ++b) {
     std::vector<double> lengths;
@@ -115,16 +106,71 @@ Result<Animation> MakeAnimation(const Skeleton& skeleton, const std::vector<std:
     }
     median[b] = Median(lengths);
   }
-  double scale = options.scale;
-  if (scale == 0) {
-    std::vector<double> ratios;
-    if (skeleton.HasRestLengths()) {
-      for (int b = 0; b < skeleton.bone_count(); ++b) {
-        if (median[b] > 0) ratios.push_back(skeleton.bones[b].rest_length / median[b]);
-      }
+  return median;
+}
+
+// The scale to export units: given, or (0) the median ratio of the template's rest lengths to the drawn ones.
+double ExportScale(const Skeleton& skeleton, const std::vector<double>& median, double given) {
+  if (given != 0) return given;
+  std::vector<double> ratios;
+  if (skeleton.HasRestLengths()) {
+    for (int b = 0; b < skeleton.bone_count(); ++b) {
+      if (median[b] > 0) ratios.push_back(skeleton.bones[b].rest_length / median[b]);
     }
-    scale = ratios.empty() ? 1.0 : Median(ratios);
   }
+  return ratios.empty() ? 1.0 : Median(ratios);
+}
+
+// Joints that are finite can still give a scale or a rotation that is not (joints a hair apart, or ones at 1e308,
+// whose differences overflow): refused here rather than written as "nan" into a BVH or a glTF. Within the
+// coordinate limit, in-betweens of the keys are finite too.
+Status CheckFinite(const Animation& a) {
+  auto bad = [](double v) { return !std::isfinite(v) || std::abs(v) > kMaxPoseCoordinate; };
+  const Skeleton& skeleton = a.skeleton;
+  for (size_t k = 0; k < a.keys.size(); ++k) {
+    const AnimationPose& pose = a.keys[k];
+    std::string what;
+    for (int i = 0; i < 3 && what.empty(); ++i) {
+      if (bad(pose.root_position[i])) what = "the root's position";
+    }
+    for (int i = 0; i < 4 && what.empty(); ++i) {
+      if (!std::isfinite(pose.root_rotation.coeffs()[i])) what = "the root's rotation";
+    }
+    for (int b = 0; b < skeleton.bone_count() && what.empty(); ++b) {
+      const std::string bone = "bone '" + skeleton.bones[b].name + "'";
+      if (!pose.bone_rotation[b].coeffs().allFinite()) what = "the rotation of " + bone;
+      if (bad(pose.bone_length[b]) || bad(a.rest_lengths[b])) what = "the length of " + bone;
+    }
+    if (!what.empty()) {
+      return Error{"keyframe " + std::to_string(k + 1) + ": " + what +
+                   " is not a finite number within ±1e15 in export units (the joints are too far apart, or too close "
+                   "together, to export)"};
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+Result<Animation> MakeAnimation(const Skeleton& skeleton, const std::vector<std::vector<Eigen::Vector3d>>& keyframes,
+                                const AnimationOptions& options) {
+  if (!skeleton.has_rest_pose) {
+    return Error{"template `" + skeleton.name + "` has no rest pose (\"rest_pose\", docs/templates.md) to export from"};
+  }
+  if (keyframes.empty()) return Error{"no keyframes to export"};
+  std::string why;
+  if (!options.Validate(static_cast<int>(keyframes.size()), &why)) return Error{why};
+  if (Status usable = CheckKeyframes(skeleton, keyframes); !usable) return Error{usable.error()};
+  const int count = static_cast<int>(keyframes.size());
+  Animation a;
+  a.skeleton = skeleton;
+  a.fps = options.fps;
+  a.root_path = options.root_path;
+  for (int k = 0; k < count; ++k) {
+    a.key_frames.push_back(options.key_frames.empty() ? k * options.frame_step : options.key_frames[k]);
+  }
+  const std::vector<double> median = MedianLengths(skeleton, keyframes);
+  const double scale = ExportScale(skeleton, median, options.scale);
   for (int b = 0; b < skeleton.bone_count(); ++b) a.rest_lengths.push_back(scale * median[b]);
 
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();
@@ -150,30 +196,7 @@ Result<Animation> MakeAnimation(const Skeleton& skeleton, const std::vector<std:
     }
     a.keys.push_back(std::move(pose));
   }
-  // Joints that are finite can still give a scale or a rotation that is not (joints a hair apart, or ones at
-  // 1e308, whose differences overflow): refused here rather than written as "nan" into a BVH or a glTF. Within the
-  // coordinate limit, in-betweens of the keys are finite too.
-  auto bad = [](double v) { return !std::isfinite(v) || std::abs(v) > kMaxPoseCoordinate; };
-  for (int k = 0; k < count; ++k) {
-    const AnimationPose& pose = a.keys[k];
-    std::string what;
-    for (int i = 0; i < 3 && what.empty(); ++i) {
-      if (bad(pose.root_position[i])) what = "the root's position";
-    }
-    for (int i = 0; i < 4 && what.empty(); ++i) {
-      if (!std::isfinite(pose.root_rotation.coeffs()[i])) what = "the root's rotation";
-    }
-    for (int b = 0; b < skeleton.bone_count() && what.empty(); ++b) {
-      const std::string bone = "bone '" + skeleton.bones[b].name + "'";
-      if (!pose.bone_rotation[b].coeffs().allFinite()) what = "the rotation of " + bone;
-      if (bad(pose.bone_length[b]) || bad(a.rest_lengths[b])) what = "the length of " + bone;
-    }
-    if (!what.empty()) {
-      return Error{"keyframe " + std::to_string(k + 1) + ": " + what +
-                   " is not a finite number within ±1e15 in export units (the joints are too far apart, or too close "
-                   "together, to export)"};
-    }
-  }
+  if (Status finite = CheckFinite(a); !finite) return Error{finite.error()};
   return a;
 }
 
