@@ -23,20 +23,12 @@ std::string TurnIfChosen(const Skeleton& skeleton, const std::vector<KeyframeCho
   return "";
 }
 
-}  // namespace
-
-Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, const std::vector<Figure>& figures,
-                                                  const std::vector<std::string>& sources,
-                                                  const std::vector<KeyframeChoice>& choices,
-                                                  const SequenceOptions& options) {
-  std::string why;
-  if (!options.scoring.Validate(&why)) return Error{"scoring options: " + why};
-  const size_t count = figures.size();
-  std::vector<Keyframe> keyframes(count);
-
-  // Labels first: lengths measured on the drawings need every keyframe labeled.
-  for (size_t k = 0; k < count; ++k) {
-    Keyframe& key = keyframes[k];
+// Labels first, closest to the keyframe before (or as chosen): lengths measured on the drawings need every
+// keyframe labeled.
+Status LabelEach(const Skeleton& skeleton, const std::vector<Figure>& figures, const std::vector<std::string>& sources,
+                 const std::vector<KeyframeChoice>& choices, std::vector<Keyframe>* keyframes) {
+  for (size_t k = 0; k < figures.size(); ++k) {
+    Keyframe& key = (*keyframes)[k];
     Result<std::vector<Labeling>> labelings = EnumerateLabelings(skeleton, figures[k], sources[k]);
     if (!labelings) return Error{labelings.error()};
     key.labelings = std::move(*labelings);
@@ -49,14 +41,18 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
       }
       key.labeling = static_cast<int>(it - key.labelings.begin());
     } else {
-      key.labeling = ChooseLabeling(skeleton, figures[k], key.labelings, k > 0 ? &keyframes[k - 1].joints_px : nullptr);
+      const std::vector<Eigen::Vector2d>* previous = k > 0 ? &(*keyframes)[k - 1].joints_px : nullptr;
+      key.labeling = ChooseLabeling(skeleton, figures[k], key.labelings, previous);
       if (std::string why = TurnIfChosen(skeleton, choices, k, sources[k], &key); !why.empty()) return Error{why};
     }
     key.joints_px = LabeledJoints(figures[k], key.labelings[key.labeling]);
   }
+  return {};
+}
 
-  std::vector<double> lengths;
-  ScaleOptions scale;
+// The bone lengths the reconstruction uses, and their scale, from the source the options name.
+Status SequenceLengths(const Skeleton& skeleton, const std::vector<Keyframe>& keyframes, const SequenceOptions& options,
+                       std::vector<double>* lengths, ScaleOptions* scale) {
   switch (options.lengths) {
     case LengthSource::kTemplate:
       if (!skeleton.HasRestLengths()) {
@@ -64,14 +60,14 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
                      "` has no bone lengths: measure them on the drawings "
                      "(longest drawn length, or a rest-pose drawing)"};
       }
-      for (const Bone& bone : skeleton.bones) lengths.push_back(bone.rest_length);
-      scale.mode = ScaleMode::kRobust;
+      for (const Bone& bone : skeleton.bones) lengths->push_back(bone.rest_length);
+      scale->mode = ScaleMode::kRobust;
       break;
     case LengthSource::kLongestDrawn: {
       std::vector<std::vector<Eigen::Vector2d>> drawn;
       for (const Keyframe& key : keyframes) drawn.push_back(key.joints_px);
-      lengths = LengthsFromLongestDrawn(skeleton, drawn);
-      scale = {ScaleMode::kGiven, 1.0};
+      *lengths = LengthsFromLongestDrawn(skeleton, drawn);
+      *scale = {ScaleMode::kGiven, 1.0};
       break;
     }
     case LengthSource::kRestDrawing: {
@@ -79,17 +75,37 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
       Result<std::vector<Labeling>> rest = EnumerateLabelings(skeleton, *options.rest_drawing, "rest-pose drawing");
       if (!rest) return Error{rest.error()};
       const Figure& figure = *options.rest_drawing;
-      lengths = LengthsFromRestDrawing(
+      *lengths = LengthsFromRestDrawing(
           skeleton, LabeledJoints(figure, (*rest)[ChooseLabeling(skeleton, figure, *rest, nullptr)]));
-      scale = {ScaleMode::kGiven, 1.0};
+      *scale = {ScaleMode::kGiven, 1.0};
       break;
     }
   }
-  if (options.scale) scale = *options.scale;
-  for (size_t b = 0; b < lengths.size(); ++b) {
-    if (!(lengths[b] > 0)) return Error{"bone '" + skeleton.bones[b].name + "' has zero length in every drawing"};
+  if (options.scale) *scale = *options.scale;
+  for (size_t b = 0; b < lengths->size(); ++b) {
+    if (!((*lengths)[b] > 0)) return Error{"bone '" + skeleton.bones[b].name + "' has zero length in every drawing"};
   }
+  return {};
+}
 
+}  // namespace
+
+Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, const std::vector<Figure>& figures,
+                                                  const std::vector<std::string>& sources,
+                                                  const std::vector<KeyframeChoice>& choices,
+                                                  const SequenceOptions& options) {
+  std::string why;
+  if (!options.scoring.Validate(&why)) return Error{"scoring options: " + why};
+  const size_t count = figures.size();
+  std::vector<Keyframe> keyframes(count);
+  if (Status labeled = LabelEach(skeleton, figures, sources, choices, &keyframes); !labeled) {
+    return Error{labeled.error()};
+  }
+  std::vector<double> lengths;
+  ScaleOptions scale;
+  if (Status measured = SequenceLengths(skeleton, keyframes, options, &lengths, &scale); !measured) {
+    return Error{measured.error()};
+  }
   // With lengths known, prefer labelings under which some pose keeps the joint limits (a side view cannot tell
   // left from right in 2D; the knees can).
   for (size_t k = 0; k < count; ++k) {
@@ -101,7 +117,7 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
     if (std::string why = TurnIfChosen(skeleton, choices, k, sources[k], &key); !why.empty()) return Error{why};
     key.joints_px = LabeledJoints(figures[k], key.labelings[key.labeling]);
   }
-
+  // Ranked in order, each with coherence to the one before's chosen pose.
   std::vector<Eigen::Vector3d> previous;
   for (size_t k = 0; k < count; ++k) {
     Keyframe& key = keyframes[k];
