@@ -32,6 +32,7 @@ target_sources(keysketch_io PRIVATE
   euler_angles.cc
   export_rig.cc
   gltf_character.cc
+  gltf_skinned_mesh.cc
   gltf_export.cc
   inbetween.cc
   poses_reader.cc
