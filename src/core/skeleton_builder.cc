@@ -53,51 +53,44 @@ class Builder {
     return true;
   }
 
-  bool Tree() {
+  // Bone `b` as given: its name (not in `names`), joints and length checked; `into` says which of the `earlier`
+  // bones already ends at each joint.
+  bool BoneOf(size_t b, const std::vector<int>& into, const std::vector<Bone>& earlier, std::set<std::string>* names,
+              Bone* bone) {
+    const RawBone& rb = raw_.bones[b];
+    const std::string place = "/bones/" + std::to_string(b);
+    bone->name = rb.name;
+    if (rb.name.empty()) return Fail(place + "/name", "empty bone name");
+    if (!names->insert(rb.name).second) return Fail(place + "/name", "duplicate bone '" + rb.name + "'");
+    if (!JointOf(rb.parent, place + "/parent", &bone->parent_joint)) return false;
+    if (!JointOf(rb.child, place + "/child", &bone->child_joint)) return false;
+    if (bone->parent_joint == bone->child_joint) return Fail(place, "bone '" + rb.name + "' joins a joint to itself");
+    if (bone->child_joint == s_.root_joint)
+      return Fail(place + "/child", "the root '" + raw_.root + "' cannot be a child");
+    if (into[bone->child_joint] >= 0) {
+      return Fail(place + "/child", "joint '" + rb.child + "' is already the child of bone '" +
+                                        earlier[into[bone->child_joint]].name + "'");
+    }
+    if (!rb.length) return true;
+    if (!std::isfinite(*rb.length) || *rb.length <= 0) {
+      return Fail(place + "/length", "length must be a positive finite number");
+    }
+    // Far beyond any template, near enough that the reconstruction's squares and products stay finite.
+    if (*rb.length < io::kMinBoneLength || *rb.length > io::kMaxBoneLength) {
+      std::ostringstream why;
+      why << "length " << std::setprecision(10) << *rb.length << std::setprecision(6)
+          << " is out of range: bone lengths are " << io::kMinBoneLength << " to " << io::kMaxBoneLength
+          << " template units";
+      return Fail(place + "/length", why.str());
+    }
+    bone->rest_length = *rb.length;
+    return true;
+  }
+
+  // Bones ordered parents-first by walking down from the root; a joint never reached means a cycle or a piece
+  // hanging apart from the root.
+  bool OrderFromRoot(const std::vector<Bone>& unordered) {
     const int n = static_cast<int>(raw_.joints.size());
-    if (!JointOf(raw_.root, "/root", &s_.root_joint)) return false;
-    if (static_cast<int>(raw_.bones.size()) != n - 1) {
-      return Fail("/bones", std::to_string(raw_.bones.size()) + " bones for " + std::to_string(n) +
-                                " joints; a tree of " + std::to_string(n) + " joints has " + std::to_string(n - 1));
-    }
-    std::vector<int> into(n, -1);
-    std::vector<Bone> unordered;
-    std::set<std::string> names;
-    for (size_t b = 0; b < raw_.bones.size(); ++b) {
-      const RawBone& rb = raw_.bones[b];
-      const std::string place = "/bones/" + std::to_string(b);
-      Bone bone;
-      bone.name = rb.name;
-      if (rb.name.empty()) return Fail(place + "/name", "empty bone name");
-      if (!names.insert(rb.name).second) return Fail(place + "/name", "duplicate bone '" + rb.name + "'");
-      if (!JointOf(rb.parent, place + "/parent", &bone.parent_joint)) return false;
-      if (!JointOf(rb.child, place + "/child", &bone.child_joint)) return false;
-      if (bone.parent_joint == bone.child_joint) return Fail(place, "bone '" + rb.name + "' joins a joint to itself");
-      if (bone.child_joint == s_.root_joint)
-        return Fail(place + "/child", "the root '" + raw_.root + "' cannot be a child");
-      if (into[bone.child_joint] >= 0) {
-        return Fail(place + "/child", "joint '" + rb.child + "' is already the child of bone '" +
-                                          unordered[into[bone.child_joint]].name + "'");
-      }
-      if (rb.length) {
-        if (!std::isfinite(*rb.length) || *rb.length <= 0) {
-          return Fail(place + "/length", "length must be a positive finite number");
-        }
-        // Far beyond any template, near enough that the reconstruction's squares and products stay finite.
-        if (*rb.length < io::kMinBoneLength || *rb.length > io::kMaxBoneLength) {
-          std::ostringstream why;
-          why << "length " << std::setprecision(10) << *rb.length << std::setprecision(6)
-              << " is out of range: bone lengths are " << io::kMinBoneLength << " to " << io::kMaxBoneLength
-              << " template units";
-          return Fail(place + "/length", why.str());
-        }
-        bone.rest_length = *rb.length;
-      }
-      into[bone.child_joint] = static_cast<int>(b);
-      unordered.push_back(bone);
-    }
-    // Order bones parents-first by walking down from the root; a joint never reached means a cycle or a piece
-    // hanging apart from the root.
     std::vector<std::vector<int>> out(n);
     for (size_t b = 0; b < unordered.size(); ++b) out[unordered[b].parent_joint].push_back(static_cast<int>(b));
     s_.bone_into_joint.assign(n, -1);
@@ -112,14 +105,33 @@ class Builder {
         queue.push_back(bone.child_joint);
       }
     }
-    if (static_cast<int>(queue.size()) != n) {
-      for (int j = 0; j < n; ++j) {
-        if (j != s_.root_joint && s_.bone_into_joint[j] < 0) {
-          return Fail("/bones", "joint '" + raw_.joints[j] + "' is not connected to the root '" + raw_.root +
-                                    "' (the bones form a cycle or a separate piece)");
-        }
+    if (static_cast<int>(queue.size()) == n) return true;
+    for (int j = 0; j < n; ++j) {
+      if (j != s_.root_joint && s_.bone_into_joint[j] < 0) {
+        return Fail("/bones", "joint '" + raw_.joints[j] + "' is not connected to the root '" + raw_.root +
+                                  "' (the bones form a cycle or a separate piece)");
       }
     }
+    return true;
+  }
+
+  bool Tree() {
+    const int n = static_cast<int>(raw_.joints.size());
+    if (!JointOf(raw_.root, "/root", &s_.root_joint)) return false;
+    if (static_cast<int>(raw_.bones.size()) != n - 1) {
+      return Fail("/bones", std::to_string(raw_.bones.size()) + " bones for " + std::to_string(n) +
+                                " joints; a tree of " + std::to_string(n) + " joints has " + std::to_string(n - 1));
+    }
+    std::vector<int> into(n, -1);
+    std::vector<Bone> unordered;
+    std::set<std::string> names;
+    for (size_t b = 0; b < raw_.bones.size(); ++b) {
+      Bone bone;
+      if (!BoneOf(b, into, unordered, &names, &bone)) return false;
+      into[bone.child_joint] = static_cast<int>(b);
+      unordered.push_back(bone);
+    }
+    if (!OrderFromRoot(unordered)) return false;
     // Either every bone has a length or none has: half a set of lengths is almost always a typo.
     int with_length = 0;
     for (const RawBone& rb : raw_.bones) with_length += rb.length.has_value();
