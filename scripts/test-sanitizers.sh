@@ -29,9 +29,11 @@ cmake --build $dir --parallel "$(nproc)" -- -k 0 >$dir.log 2>&1 ||
 # halt_on_error and abort: the first report ends the test with a failure; leaks are reported at exit.
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_init_order=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-# The monkey: 5,000 actions under ASan and UBSan, half of scripts/test.sh's (a sanitized action costs about five
-# plain ones: some two minutes, beside the other tests on the second core).
+# The monkey: 5,000 actions under ASan and UBSan from another seed than scripts/test.sh's 10,000, so the two runs
+# try different actions (a sanitized action costs about five plain ones: some two minutes, beside the other tests
+# on the second core).
 export KEYSKETCH_MONKEY_ACTIONS=${KEYSKETCH_MONKEY_ACTIONS:-5000}
+export KEYSKETCH_MONKEY_SEED=${KEYSKETCH_MONKEY_SEED:-2}
 # The scan accuracy tests on a fifth of their pages (tests/scan/scan_accuracy_test.cc): every kind of page still,
 # four minutes less. The plain build holds the accuracy on all of them.
 export KEYSKETCH_SCAN_ACCURACY_PERCENT=${KEYSKETCH_SCAN_ACCURACY_PERCENT:-20}
