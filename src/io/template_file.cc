@@ -8,6 +8,7 @@
 
 #include "keysketch/core/skeleton_builder.h"
 #include "keysketch/io/json_file.h"
+#include "keysketch/io/message_text.h"
 
 namespace keysketch::io {
 namespace {
@@ -171,32 +172,65 @@ class TemplateParser {
     return true;
   }
 
-  bool Limit(const json& j, const std::string& place) {
-    RawLimit l;
+  // A limit's type, and the members that type may have.
+  bool LimitType(const json& j, const std::string& place, RawLimit* l) {
     if (!r_.Object(j, place)) return false;
     const json* type = r_.Member(j, place, "type", true);
-    if (!type || !r_.String(*type, place + "/type", &l.type)) return false;
-    bool known = true;
-    if (l.type == "swing") {
-      known = r_.OnlyKnown(
+    if (!type || !r_.String(*type, place + "/type", &l->type)) return false;
+    if (l->type == "swing") {
+      return r_.OnlyKnown(
           j, place, {"type", "joint", "bones", "frame", "pole", "zero", "toward", "ranges", "preferred", "source"});
-    } else if (l.type == "hinge") {
-      known = r_.OnlyKnown(j, place, {"type", "joint", "bones", "frame", "axis", "flexion", "preferred", "source"});
-    } else if (l.type == "twist") {
-      known = r_.OnlyKnown(j, place, {"type", "joint", "frame", "reference", "range", "preferred", "source"});
-    } else if (l.type == "angle") {
-      known = r_.OnlyKnown(j, place, {"type", "joint", "a", "b", "range", "preferred", "source"});
-    } else {
-      return r_.Fail(place + "/type", "unknown limit type '" + l.type + "' (swing, hinge, twist or angle)");
     }
-    if (!known) return false;
+    if (l->type == "hinge") {
+      return r_.OnlyKnown(j, place, {"type", "joint", "bones", "frame", "axis", "flexion", "preferred", "source"});
+    }
+    if (l->type == "twist") {
+      return r_.OnlyKnown(j, place, {"type", "joint", "frame", "reference", "range", "preferred", "source"});
+    }
+    if (l->type == "angle") return r_.OnlyKnown(j, place, {"type", "joint", "a", "b", "range", "preferred", "source"});
+    return r_.Fail(place + "/type",
+                   "unknown limit type " + QuoteForMessage(l->type) + " (swing, hinge, twist or angle)");
+  }
+
+  // The limit's range (a swing's ranges) and preferred angle.
+  bool LimitRange(const json& j, const std::string& place, RawLimit* l) {
+    if (l->type != "swing") {
+      const char* key = l->type == "hinge" ? "flexion" : "range";
+      const json* m = r_.Member(j, place, key, true);
+      if (!m || !Numbers(*m, place + "/" + key, &l->range)) return false;
+      if (const json* p = r_.Member(j, place, "preferred", false)) {
+        double pref;
+        if (!r_.Number(*p, place + "/preferred", &pref)) return false;
+        l->preferred = pref;
+      }
+      return true;
+    }
+    const json* ranges = r_.Member(j, place, "ranges", true);
+    if (!ranges || !r_.Array(*ranges, place + "/ranges")) return false;
+    for (size_t i = 0; i < ranges->size(); ++i) {
+      std::array<double, 3> row;
+      if (!Numbers((*ranges)[i], place + "/ranges/" + std::to_string(i), &row)) return false;
+      l->ranges.push_back(row);
+    }
+    if (const json* p = r_.Member(j, place, "preferred", false)) {
+      std::array<double, 2> pref;
+      if (!Numbers(*p, place + "/preferred", &pref)) return false;
+      l->preferred_swing = pref;
+    }
+    return true;
+  }
+
+  bool Limit(const json& j, const std::string& place) {
+    RawLimit l;
+    if (!LimitType(j, place, &l)) return false;
     if (!OptionalString(j, place, "joint", &l.joint) || !OptionalString(j, place, "frame", &l.frame) ||
         !OptionalString(j, place, "reference", &l.reference) || !OptionalString(j, place, "source", &l.source)) {
       return false;
     }
-    if (const json* bones = r_.Member(j, place, "bones", l.type == "swing" || l.type == "hinge")) {
+    const bool has_bones = l.type == "swing" || l.type == "hinge";
+    if (const json* bones = r_.Member(j, place, "bones", has_bones)) {
       if (!Strings(*bones, place + "/bones", &l.bones)) return false;
-    } else if (l.type == "swing" || l.type == "hinge") {
+    } else if (has_bones) {
       return false;
     }
     auto numbers3 = [&](const char* key, std::array<double, 3>* out, bool* present) {
@@ -204,35 +238,10 @@ class TemplateParser {
       if (present) *present = m != nullptr;
       return !m || Numbers(*m, place + "/" + key, out);
     };
-    auto numbers2 = [&](const char* key, std::array<double, 2>* out, bool required) {
-      const json* m = r_.Member(j, place, key, required);
-      if (!m) return !required;
-      return Numbers(*m, place + "/" + key, out);
-    };
     if (!numbers3("pole", &l.pole, nullptr) || !numbers3("zero", &l.zero, nullptr) ||
-        !numbers3("toward", &l.toward, nullptr) || !numbers3("axis", &l.axis, &l.has_axis)) {
+        !numbers3("toward", &l.toward, nullptr) || !numbers3("axis", &l.axis, &l.has_axis) ||
+        !LimitRange(j, place, &l)) {
       return false;
-    }
-    if (l.type == "swing") {
-      const json* ranges = r_.Member(j, place, "ranges", true);
-      if (!ranges || !r_.Array(*ranges, place + "/ranges")) return false;
-      for (size_t i = 0; i < ranges->size(); ++i) {
-        std::array<double, 3> row;
-        if (!Numbers((*ranges)[i], place + "/ranges/" + std::to_string(i), &row)) return false;
-        l.ranges.push_back(row);
-      }
-      if (const json* p = r_.Member(j, place, "preferred", false)) {
-        std::array<double, 2> pref;
-        if (!Numbers(*p, place + "/preferred", &pref)) return false;
-        l.preferred_swing = pref;
-      }
-    } else {
-      if (!numbers2(l.type == "hinge" ? "flexion" : "range", &l.range, true)) return false;
-      if (const json* p = r_.Member(j, place, "preferred", false)) {
-        double pref;
-        if (!r_.Number(*p, place + "/preferred", &pref)) return false;
-        l.preferred = pref;
-      }
     }
     if (l.type == "hinge" && l.has_axis && l.frame.empty()) return r_.Fail(place + "/axis", "an axis needs a frame");
     if (l.type == "angle") {
