@@ -12,8 +12,6 @@
 namespace keysketch::app {
 namespace {
 
-QPointF Q(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
-
 // Where each joint's label goes: beside its joint, on the first of eight sides where it covers no label placed
 // before it and no joint; where all eight are taken, the same eight sides a line farther out, and so on, so that
 // joints drawn close (a stick figure's shoulders at its neck) get labels apart. Past the rings, where it covers

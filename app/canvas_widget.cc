@@ -16,8 +16,6 @@ namespace {
 
 constexpr double kBasePage = 1000;  // an empty canvas shows a 1000 × 1000 pixel page
 
-QPointF Q(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
-
 }  // namespace
 
 CanvasWidget::CanvasWidget(Document* document, QWidget* parent) : QWidget(parent), document_(document) {

@@ -18,6 +18,9 @@ class QPainter;
 
 namespace keysketch::app {
 
+// A page point as a Qt point, for the canvas's view, input and painting.
+inline QPointF Q(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
+
 class CanvasWidget : public QWidget {
   Q_OBJECT
 
