@@ -149,6 +149,7 @@ class MainWindow : public QMainWindow {
   std::optional<PageRead> ReadPageWaiting(const QString& path, QProgressDialog* progress) const;
   std::vector<io::ProjectKeyframe> PageKeyframes(PageRead* page, const QString& path, int* frame) const;
   bool AddKeyframes(const QString& undo_text, const std::vector<io::ProjectKeyframe>& added, QStringList* problems);
+  static QString KeyframeLimit();  // "A project holds at most 10000 keyframes"
   void AddRecent(const QString& path);
   void RebuildRecentMenu();
   bool ConfirmDiscard();

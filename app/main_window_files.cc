@@ -102,6 +102,7 @@ std::vector<io::ProjectKeyframe> MainWindow::PageKeyframes(PageRead* page, const
   // Each figure read is a keyframe; each refused keeps its place as a keyframe with no drawing, the page to draw
   // it over and the reason, so the keys after it keep their timing.
   std::vector<io::ProjectKeyframe> keyframes;
+  const QString image = QDir(document_.BaseDir()).relativeFilePath(QFileInfo(path).absoluteFilePath());
   std::vector<Figure>& read = *page->figures;
   const std::vector<scan::RefusedFigure>& refused = page->info.refused;
   const size_t total = read.size() + refused.size();
@@ -116,7 +117,7 @@ std::vector<io::ProjectKeyframe> MainWindow::PageKeyframes(PageRead* page, const
     } else {
       k = KeyframeOf(std::move(read[next_read++]), *frame += kFrameStep);
     }
-    k.image = Std(QDir(document_.BaseDir()).relativeFilePath(QFileInfo(path).absoluteFilePath()));
+    k.image = Std(image);
     if (page->info.rectified) {  // the canvas shows the page flattened, as the figure was read from it
       for (const auto& corner : page->info.corners_px) k.image_corners.emplace_back(corner[0], corner[1]);
       k.image_page_size = {page->info.width_px, page->info.height_px};
@@ -136,7 +137,7 @@ bool MainWindow::AddKeyframes(const QString& undo_text, const std::vector<io::Pr
     return true;
   });
   if (!ok) {
-    *problems << tr("A project holds at most %1 keyframes").arg(io::kMaxProjectKeyframes);
+    *problems << KeyframeLimit();
     return false;
   }
   document_.SetCurrent(first);

@@ -11,10 +11,11 @@
 
 namespace keysketch::app {
 
+QString MainWindow::KeyframeLimit() { return tr("A project holds at most %1 keyframes").arg(io::kMaxProjectKeyframes); }
+
 void MainWindow::NewKeyframe() {
   const int count = static_cast<int>(document_.project().keyframes.size());
-  if (count >= io::kMaxProjectKeyframes)
-    return ShowError(tr("A project holds at most %1 keyframes").arg(io::kMaxProjectKeyframes));
+  if (count >= io::kMaxProjectKeyframes) return ShowError(KeyframeLimit());
   const int at = document_.current() + 1;  // after the current one
   document_.Edit(tr("New keyframe"), [at](io::Project& p) {
     io::ProjectKeyframe k;
@@ -101,8 +102,7 @@ void MainWindow::PasteFigure() {
   Result<Figure> figure = io::ParseFigure(Std(QApplication::clipboard()->text()), "the clipboard");
   if (!figure) return ShowError(Q(figure.error()));
   const int at = static_cast<int>(document_.project().keyframes.size());
-  if (at >= io::kMaxProjectKeyframes)
-    return ShowError(tr("A project holds at most %1 keyframes").arg(io::kMaxProjectKeyframes));
+  if (at >= io::kMaxProjectKeyframes) return ShowError(KeyframeLimit());
   document_.Edit(tr("Paste figure"), [&](io::Project& p) {
     p.keyframes.push_back(KeyframeOf(*figure, p.keyframes.empty() ? 0 : p.keyframes.back().frame + kFrameStep));
     return true;
