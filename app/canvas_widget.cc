@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "keysketch/io/limits.h"
+#include "keysketch/core/limits.h"
 #include "keysketch/io/read_file.h"
 #include "keysketch/label/labeling.h"
 
@@ -63,7 +63,7 @@ const QImage* CanvasWidget::ImageOf(const io::ProjectKeyframe& keyframe) const {
     image_path_ = path;
     // Through the bounded reader: a project naming a pipe or a device as its image must not hang or fill memory.
     // A missing or unreadable image shows as no image; the figure stays.
-    Result<std::string> bytes = io::ReadFileBounded(path.toStdString(), io::kMaxImageFileBytes);
+    Result<std::string> bytes = io::ReadFileBounded(path.toStdString(), kMaxImageFileBytes);
     image_ = bytes ? QImage::fromData(QByteArray::fromStdString(*bytes)) : QImage();
   }
   return image_.isNull() ? nullptr : &image_;

@@ -121,7 +121,7 @@ void MainWindow::Refresh() {
   if (k >= 0) {
     key_frame_->setRange(k > 0 ? p.keyframes[k - 1].frame + 1 : 0, k + 1 < static_cast<int>(p.keyframes.size())
                                                                        ? p.keyframes[k + 1].frame - 1
-                                                                       : io::kMaxAnimationFrames - 1);
+                                                                       : kMaxAnimationFrames - 1);
     key_frame_->setValue(p.keyframes[k].frame);
   }
   RefreshStrip();

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "keysketch/io/limits.h"
+#include "keysketch/core/limits.h"
 
 namespace keysketch::app {
 namespace {
@@ -115,7 +115,7 @@ int TimelineWidget::label_step() const {
   const double per_frame = (width() - 2 * kMargin) / (view_last_ - view_first_);
   for (int step = 1;; step *= 10) {
     for (int m : {1, 2, 5}) {
-      if (step * m * per_frame >= room || step * m >= io::kMaxAnimationFrames) return step * m;
+      if (step * m * per_frame >= room || step * m >= kMaxAnimationFrames) return step * m;
     }
   }
 }
@@ -250,7 +250,7 @@ void TimelineWidget::mouseMoveEvent(QMouseEvent* event) {
     // Frames stay strictly increasing: between the neighbours' frames, as the spin box keeps them.
     const int n = static_cast<int>(p.keyframes.size());
     const int lo = dragged_ > 0 ? p.keyframes[dragged_ - 1].frame + 1 : 0;
-    const int hi = dragged_ + 1 < n ? p.keyframes[dragged_ + 1].frame - 1 : io::kMaxAnimationFrames - 1;
+    const int hi = dragged_ + 1 < n ? p.keyframes[dragged_ + 1].frame - 1 : kMaxAnimationFrames - 1;
     const int f = std::clamp(FrameAt(event->position().x()), lo, hi);
     if (f != drag_frame_) {
       drag_frame_ = f;

@@ -10,9 +10,9 @@
 #include <filesystem>
 
 #include "format.h"
+#include "keysketch/core/limits.h"
 #include "keysketch/io/data_folder.h"
 #include "keysketch/io/figure_file.h"
-#include "keysketch/io/limits.h"
 #include "keysketch/io/message_text.h"
 #include "keysketch/io/prior_file.h"
 #include "keysketch/io/template_file.h"
@@ -165,9 +165,9 @@ Result<SequenceOptions> ToSequenceOptions(const CommonOptions& options) {
       return Error{"--scale: " + io::QuoteForMessage(options.scale) +
                    " is not auto, taylor, robust or a positive number"};
     }
-    if (s < io::kMinScale || s > io::kMaxScale) {
+    if (s < kMinScale || s > kMaxScale) {
       return Error{"--scale: " + io::ForMessage(options.scale) + " pixels per template unit is out of range (" +
-                   Format("%g", io::kMinScale) + " to " + Format("%g", io::kMaxScale) + ")"};
+                   Format("%g", kMinScale) + " to " + Format("%g", kMaxScale) + ")"};
     }
     out.scale = ScaleOptions{ScaleMode::kGiven, s};
   }

@@ -18,7 +18,7 @@
 int keysketch::cli::Fail(const std::string& message) {
   // The readers quote what they show of a file short and escaped; this holds for every message whatever it says
   // (a path or an option value as typed, too): one line, of bounded length.
-  std::cerr << "keysketch: " << keysketch::io::ForMessage(message, keysketch::io::kMaxMessageChars) << "\n";
+  std::cerr << "keysketch: " << keysketch::io::ForMessage(message, keysketch::kMaxMessageChars) << "\n";
   return 2;
 }
 

@@ -1,17 +1,10 @@
 #include "optimization_report.h"
 
-#include <cmath>
-#include <cstdio>
-
 #include <string>
+
 #include "format.h"
 
 namespace keysketch::cli {
-namespace {
-
-double Round(double v) { return std::round(v / 1e-6) * 1e-6; }
-
-}  // namespace
 
 void PrintOptimization(std::ostream& out, const OptimizationResult& r, const ProblemSize& size, bool verbose) {
   if (!r.converged) {
@@ -33,32 +26,6 @@ void PrintOptimization(std::ostream& out, const OptimizationResult& r, const Pro
       size.parameters, size.residual_blocks, size.linear_solver.c_str(), size.coincident_in_frame,
       size.coincident_across, size.figure_height);
   out << "  " << r.summary << "\n";
-}
-
-void AddOptimization(nlohmann::json* poses, const Skeleton& skeleton, const OptimizationResult& r,
-                     const OptimizerOptions& options) {
-  nlohmann::json& j = *poses;
-  nlohmann::json info;
-  info["squashiness"] = r.squashiness;
-  info["coincidence_epsilon"] = options.coincidence_epsilon;
-  info["touch_epsilon"] = options.touch_epsilon;
-  info["converged"] = r.converged;
-  if (!r.converged) info["message"] = r.message;
-  info["cost_before"] = r.Total(r.cost_before);
-  info["cost_after"] = r.Total(r.cost_after);
-  info["iterations"] = r.iterations;
-  j["optimization"] = info;
-  if (!r.converged) return;
-  for (size_t k = 0; k < r.joints.size() && k < j["keyframes"].size(); ++k) {
-    nlohmann::json& key = j["keyframes"][k];
-    key["joints_unoptimized"] = key["joints"];
-    nlohmann::json joints = nlohmann::json::object();
-    for (int t = 0; t < skeleton.joint_count(); ++t) {
-      const Eigen::Vector3d& p = r.joints[k][t];
-      joints[skeleton.joint_names[t]] = {Round(p.x()), Round(p.y()), Round(p.z())};
-    }
-    key["joints"] = joints;
-  }
 }
 
 }  // namespace keysketch::cli

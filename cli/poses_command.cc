@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/poses_file.h"
+#include "keysketch/shot/shot_poses.h"
 #include "report.h"
 
 namespace keysketch::cli {
@@ -52,7 +53,10 @@ int RunPoses(const PosesOptions& o) {
   Result<std::vector<Keyframe>> keys = ReconstructSequence(*skeleton, {figure}, {o.figure}, choices, *options);
   if (!keys) return Fail(keys.error());
   if (o.json) {
-    std::cout << io::KeyframeToJson(*skeleton, (*keys)[0], o.figure).dump(1) << "\n";
+    Result<std::string> json =
+        io::PosedKeyframeToJson(*skeleton, ToPosedKeyframe(*skeleton, (*keys)[0], o.figure), "the pose");
+    if (!json) return Fail(json.error());
+    std::cout << *json << "\n";
   } else {
     PrintKeyframe(std::cout, *skeleton, (*keys)[0], o.figure, true);
   }

@@ -10,18 +10,17 @@
 #include "cli_options.h"
 #include "commands.h"
 #include "export_options.h"
+#include "keysketch/core/limits.h"
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/choices_file.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/file_name.h"
-#include "keysketch/io/json_file.h"
-#include "keysketch/io/limits.h"
 #include "keysketch/io/poses_file.h"
-#include "keysketch/io/poses_reader.h"  // export reads the poses back
 #include "keysketch/io/project_file.h"
 #include "keysketch/io/template_file.h"
 #include "keysketch/scan/scan.h"
 #include "keysketch/shot/shot.h"
+#include "keysketch/shot/shot_poses.h"
 #include "keysketch/solve/keyframe_optimizer.h"
 #include "optimization_report.h"
 #include "report.h"
@@ -50,14 +49,13 @@ struct ReconstructOptions {
 // Prints the keyframes and the optimization's summary, and writes the poses (or, for -o anim.glb, the animation
 // of the poses as the poses file holds them).
 int WriteReconstruction(const ReconstructOptions& o, const Skeleton& skeleton, const std::vector<Keyframe>& keys,
-                        const std::vector<std::string>& names, nlohmann::json poses,
-                        const OptimizationResult* optimized, const ProblemSize* size) {
+                        const std::vector<std::string>& names, const Poses& poses, const OptimizationResult* optimized,
+                        const ProblemSize* size) {
   // A number that overflowed on the way is refused here, not written as null for `export` to refuse later.
-  if (Status finite = io::CheckFiniteNumbers(poses, o.output.empty() || o.output == "-" ? "the poses" : o.output);
-      !finite) {
-    return Fail(finite.error());
-  }
-  const std::string json = poses.dump(1) + "\n";
+  Result<std::string> text =
+      io::PosesToJson(skeleton, poses, o.output.empty() || o.output == "-" ? "the poses" : o.output);
+  if (!text) return Fail(text.error());
+  const std::string json = *text + "\n";
   if (o.output == "-") {
     if (optimized && (!optimized->converged || o.verbose)) PrintOptimization(std::cerr, *optimized, *size, o.verbose);
     std::cout << json;
@@ -79,9 +77,7 @@ int WriteReconstruction(const ReconstructOptions& o, const Skeleton& skeleton, c
   if (IsAnimation(FormatOf(o.output))) {
     // The joints as the poses file has them, so -o anim.glb exports what -o poses.json and then
     // `keysketch export poses.json` would. Any other name gets the poses file, as it always did.
-    Result<std::vector<std::vector<Eigen::Vector3d>>> joints = io::ParsePosesJoints(json, o.output, skeleton);
-    if (!joints) return Fail(joints.error());
-    Result<io::Animation> written = WriteAnimationFile(o.output, skeleton, *joints, o.animation);
+    Result<io::Animation> written = WriteAnimationFile(o.output, skeleton, io::PosesFileJoints(poses), o.animation);
     if (!written) return Fail(written.error());
     if (!o.quiet) std::cout << DescribeAnimation(*written, o.output, o.animation) << "\n";
     return 0;
@@ -92,8 +88,8 @@ int WriteReconstruction(const ReconstructOptions& o, const Skeleton& skeleton, c
 }
 
 Error OverKeyframeLimit(const std::string& path) {
-  return Error{path + ": keyframe " + std::to_string(io::kMaxKeyframes + 1) + " is over the limit of " +
-               std::to_string(io::kMaxKeyframes) + " keyframes per sequence"};
+  return Error{path + ": keyframe " + std::to_string(kMaxKeyframes + 1) + " is over the limit of " +
+               std::to_string(kMaxKeyframes) + " keyframes per sequence"};
 }
 
 // One figure per keyframe: a figure file gives one, a page image with several figures several.
@@ -111,7 +107,7 @@ Result<Drawings> ReadDrawings(const ReconstructOptions& o, const Skeleton& skele
       }
       drawn.figures.insert(drawn.figures.end(), page->figures.begin(), page->figures.end());
       drawn.names.insert(drawn.names.end(), page->names.begin(), page->names.end());
-      if (drawn.figures.size() > static_cast<size_t>(io::kMaxKeyframes)) return OverKeyframeLimit(path);
+      if (drawn.figures.size() > static_cast<size_t>(kMaxKeyframes)) return OverKeyframeLimit(path);
       continue;
     }
     Result<Figure> figure = io::ReadFigure(path);
@@ -137,8 +133,8 @@ int RunReconstruct(const ReconstructOptions& o) {
   }
   if (Status output = CheckOutput(o.output, Inputs(o), o.force); !output) return Fail(output.error());
   // Checked before any file is read, and again as pages add figures.
-  if (o.figures.size() > static_cast<size_t>(io::kMaxKeyframes))
-    return Fail(OverKeyframeLimit(o.figures[io::kMaxKeyframes]).message);
+  if (o.figures.size() > static_cast<size_t>(kMaxKeyframes))
+    return Fail(OverKeyframeLimit(o.figures[kMaxKeyframes]).message);
   CommonOptions common = o.common;
   Drawings drawn;
   Result<Skeleton> skeleton = ReadWithTemplate(
@@ -158,7 +154,6 @@ int RunReconstruct(const ReconstructOptions& o) {
   }
   Result<std::vector<Keyframe>> keys = ReconstructSequence(*skeleton, drawn.figures, drawn.names, choices, *options);
   if (!keys) return Fail(keys.error());
-  nlohmann::json poses = io::PosesToJson(*skeleton, *keys, drawn.names);
   // Optimize the chosen poses together (docs/optimization.md). A solve that fails or does not converge warns and
   // keeps the unoptimized poses: the command still succeeds and writes them.
   std::optional<OptimizationResult> optimized;
@@ -170,9 +165,9 @@ int RunReconstruct(const ReconstructOptions& o) {
     if (!optimizer) return Fail(optimizer.error());
     optimized = optimizer->Solve();
     size = optimizer->size();
-    AddOptimization(&poses, *skeleton, *optimized, o.optimizer);
   }
-  return WriteReconstruction(o, *skeleton, *keys, drawn.names, std::move(poses), optimized ? &*optimized : nullptr,
+  const Poses poses = ToPoses(*skeleton, *keys, drawn.names, optimized ? &*optimized : nullptr, o.optimizer);
+  return WriteReconstruction(o, *skeleton, *keys, drawn.names, poses, optimized ? &*optimized : nullptr,
                              size ? &*size : nullptr);
 }
 
@@ -204,12 +199,11 @@ int RunReconstructProject(const ReconstructOptions& o) {
     names.push_back(name);
   }
   if (keys.empty()) return Fail(path + ": the project has no keyframes");
-  nlohmann::json poses = io::PosesToJson(skeleton, keys, names);
   OptimizerOptions options;
   options.squashiness = project->squashiness;
-  if (result.optimization) AddOptimization(&poses, skeleton, *result.optimization, options);
-  return WriteReconstruction(o, skeleton, keys, names, std::move(poses),
-                             result.optimization ? &*result.optimization : nullptr, &result.optimization_size);
+  const Poses poses = ToPoses(skeleton, keys, names, result.optimization ? &*result.optimization : nullptr, options);
+  return WriteReconstruction(o, skeleton, keys, names, poses, result.optimization ? &*result.optimization : nullptr,
+                             &result.optimization_size);
 }
 
 int Run(const ReconstructOptions& o) {

@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     KEYSKETCH_FUZZ_CHECK(!clip.error().empty() && clip.error().find('\n') == std::string::npos);
     return 0;
   }
-  KEYSKETCH_FUZZ_CHECK(static_cast<int>(clip->joints.size()) <= io::kMaxBvhJoints);
+  KEYSKETCH_FUZZ_CHECK(static_cast<int>(clip->joints.size()) <= kMaxBvhJoints);
   for (int frame = 0; frame < std::min(clip->frame_count(), 2); ++frame) {
     KEYSKETCH_FUZZ_CHECK(io::BvhWorldPositions(*clip, frame).size() == clip->joints.size());
   }

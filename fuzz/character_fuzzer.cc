@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "fuzz_support.h"
+#include "keysketch/core/limits.h"
 #include "keysketch/io/gltf_character.h"
-#include "keysketch/io/limits.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace keysketch;
@@ -24,7 +24,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   const int count = static_cast<int>(mesh.positions.size());
   KEYSKETCH_FUZZ_CHECK(mesh.joints.size() == mesh.positions.size() && mesh.weights.size() == mesh.positions.size());
-  KEYSKETCH_FUZZ_CHECK(mesh.triangles.size() <= static_cast<size_t>(io::kMaxGltfPreviewTriangles));
+  KEYSKETCH_FUZZ_CHECK(mesh.triangles.size() <= static_cast<size_t>(kMaxGltfPreviewTriangles));
   KEYSKETCH_FUZZ_CHECK(mesh.triangles.empty() || mesh.inverse_bind.size() == nodes->size());
   for (const auto& triangle : mesh.triangles) {
     for (int v : triangle) KEYSKETCH_FUZZ_CHECK(v >= 0 && v < count);

@@ -10,7 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     KEYSKETCH_FUZZ_CHECK(!figure.error().empty() && figure.error().find('\n') == std::string::npos);
     return 0;
   }
-  KEYSKETCH_FUZZ_CHECK(figure->joints_px.size() <= static_cast<size_t>(io::kMaxFigureJoints));
+  KEYSKETCH_FUZZ_CHECK(figure->joints_px.size() <= static_cast<size_t>(kMaxFigureJoints));
   Result<Figure> again = io::ParseFigure(io::FigureToJson(*figure), "again.json");
   KEYSKETCH_FUZZ_CHECK(again.ok());
   KEYSKETCH_FUZZ_CHECK(again->joints_px == figure->joints_px && again->bones == figure->bones);

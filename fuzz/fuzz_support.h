@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "keysketch/core/limits.h"
 #include "keysketch/core/skeleton.h"
-#include "keysketch/io/limits.h"
 #include "keysketch/io/template_file.h"
 
 namespace keysketch::fuzz {

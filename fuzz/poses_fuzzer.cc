@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     KEYSKETCH_FUZZ_CHECK(!joints.error().empty() && joints.error().find('\n') == std::string::npos);
     return 0;
   }
-  KEYSKETCH_FUZZ_CHECK(!joints->empty() && joints->size() <= static_cast<size_t>(io::kMaxKeyframes));
+  KEYSKETCH_FUZZ_CHECK(!joints->empty() && joints->size() <= static_cast<size_t>(kMaxKeyframes));
   Result<io::Animation> animation = io::MakeAnimation(human, *joints, io::AnimationOptions{});
   if (!animation) return 0;
   (void)io::AnimationToBvh(*animation);

@@ -34,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     KEYSKETCH_FUZZ_CHECK(!project.error().empty() && project.error().find('\n') == std::string::npos);
     return 0;
   }
-  KEYSKETCH_FUZZ_CHECK(project->keyframes.size() <= static_cast<size_t>(io::kMaxKeyframes));
+  KEYSKETCH_FUZZ_CHECK(project->keyframes.size() <= static_cast<size_t>(kMaxKeyframes));
   Result<Skeleton> skeleton = io::LoadSkeleton(project->template_name, KEYSKETCH_TEMPLATE_DIR);
   KEYSKETCH_FUZZ_CHECK(skeleton.ok());
   Result<io::Project> again =

@@ -14,6 +14,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     KEYSKETCH_FUZZ_CHECK(!skeleton.error().empty() && skeleton.error().find('\n') == std::string::npos);
     return 0;
   }
-  KEYSKETCH_FUZZ_CHECK(skeleton->joint_count() >= 2 && skeleton->joint_count() <= io::kMaxTemplateJoints);
+  KEYSKETCH_FUZZ_CHECK(skeleton->joint_count() >= 2 && skeleton->joint_count() <= kMaxTemplateJoints);
   return 0;
 }

@@ -18,7 +18,8 @@ endfunction()
 add_library(keysketch_test_support STATIC support/synthetic.cc support/mocap_fixture.cc)
 target_sources(keysketch_test_support PRIVATE support/keyframes_fixture.cc)  # keyframes for the optimizer tests
 target_include_directories(keysketch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(keysketch_test_support PUBLIC keysketch_io keysketch_solve keysketch_label keysketch_core)
+target_link_libraries(keysketch_test_support PUBLIC keysketch_io keysketch_solve keysketch_label keysketch_core
+  nlohmann_json::nlohmann_json)  # tests write JSON inputs of their own
 target_compile_definitions(keysketch_test_support PUBLIC
   KEYSKETCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   KEYSKETCH_TEMPLATE_DIR="${KEYSKETCH_TEMPLATE_DIR}"

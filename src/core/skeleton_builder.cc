@@ -1,6 +1,6 @@
 #include "keysketch/core/skeleton_builder.h"
 
-#include "keysketch/io/limits.h"  // constants only
+#include "keysketch/core/limits.h"  // constants only
 
 #include <cmath>
 #include <iomanip>
@@ -12,7 +12,7 @@ namespace keysketch {
 namespace {
 
 constexpr double kDegree = M_PI / 180.0;
-constexpr int kMaxJoints = io::kMaxTemplateJoints;
+constexpr int kMaxJoints = kMaxTemplateJoints;
 
 class Builder {
  public:
@@ -76,11 +76,10 @@ class Builder {
       return Fail(place + "/length", "length must be a positive finite number");
     }
     // Far beyond any template, near enough that the reconstruction's squares and products stay finite.
-    if (*rb.length < io::kMinBoneLength || *rb.length > io::kMaxBoneLength) {
+    if (*rb.length < kMinBoneLength || *rb.length > kMaxBoneLength) {
       std::ostringstream why;
       why << "length " << std::setprecision(10) << *rb.length << std::setprecision(6)
-          << " is out of range: bone lengths are " << io::kMinBoneLength << " to " << io::kMaxBoneLength
-          << " template units";
+          << " is out of range: bone lengths are " << kMinBoneLength << " to " << kMaxBoneLength << " template units";
       return Fail(place + "/length", why.str());
     }
     bone->rest_length = *rb.length;

@@ -1,5 +1,5 @@
 # The bounded file reader alone, so the scan reader can read page images through it without linking the rest of
-# keysketch_io (it includes keysketch/io/limits.h the same way: io's foundations, nothing above them).
+# keysketch_io (it needs core alone: the limits are in keysketch/core/limits.h).
 add_library(keysketch_read_file read_file.cc)
 target_include_directories(keysketch_read_file PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(keysketch_read_file PUBLIC keysketch_core)
@@ -20,8 +20,8 @@ add_library(keysketch_io
   template_file.cc
 )
 target_include_directories(keysketch_io PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(keysketch_io PUBLIC keysketch_core keysketch_read_file keysketch_solve Eigen3::Eigen
-  nlohmann_json::nlohmann_json)
+target_link_libraries(keysketch_io PUBLIC keysketch_core keysketch_read_file Eigen3::Eigen
+  PRIVATE nlohmann_json::nlohmann_json)  # JSON stays inside io's .cc files
 
 # Animation export (docs/export.md). glTF is written with tinygltf (Debian's shared build), private to
 # gltf_export.cc.

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "keysketch/io/limits.h"
+#include "keysketch/core/limits.h"
 #include "keysketch/io/rotations_from_positions.h"
 
 namespace keysketch::io {

@@ -22,7 +22,7 @@
 #include <system_error>
 
 #include "bvh_lexer.h"
-#include "keysketch/io/limits.h"
+#include "keysketch/core/limits.h"
 #include "keysketch/io/message_text.h"
 #include "keysketch/io/read_file.h"
 
@@ -32,7 +32,7 @@ namespace {
 using bvh::Lexer;
 using bvh::Token;
 
-// Limits that keep hostile or corrupt input from exhausting memory or the stack (keysketch/io/limits.h).
+// Limits that keep hostile or corrupt input from exhausting memory or the stack (keysketch/core/limits.h).
 constexpr int kMaxJoints = kMaxBvhJoints;
 constexpr long long kMaxMotionValues = kMaxBvhMotionValues;
 constexpr std::int64_t kMaxFileBytes = kMaxBvhFileBytes;

@@ -2,8 +2,8 @@
 
 #include <set>
 
-#include "keysketch/io/json_file.h"
-#include "keysketch/io/limits.h"
+#include "json_file.h"
+#include "keysketch/core/limits.h"
 #include "keysketch/io/message_text.h"
 #include "pins_json.h"
 

@@ -1,6 +1,6 @@
 #include "drawn_joints_json.h"
 
-#include "keysketch/io/limits.h"
+#include "keysketch/core/limits.h"
 
 namespace keysketch::io {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "keysketch/io/json_file.h"
+#include "json_file.h"
 
 namespace keysketch::io {
 

@@ -1,8 +1,8 @@
 #include "keysketch/io/figure_file.h"
 
 #include "drawn_joints_json.h"
-#include "keysketch/io/json_file.h"
-#include "keysketch/io/limits.h"
+#include "json_file.h"
+#include "keysketch/core/limits.h"
 
 namespace keysketch::io {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "gltf_buffer.h"
 #include "gltf_skinned_mesh.h"
-#include "keysketch/io/limits.h"
+#include "keysketch/core/limits.h"
 #include "keysketch/io/message_text.h"
 #include "keysketch/io/read_file.h"
 

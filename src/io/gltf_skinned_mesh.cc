@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "keysketch/io/limits.h"
+#include "keysketch/core/limits.h"
 
 namespace keysketch::io {
 namespace {

@@ -1,4 +1,4 @@
-#include "keysketch/io/json_file.h"
+#include "json_file.h"
 
 #include "keysketch/io/message_text.h"
 #include "keysketch/io/read_file.h"

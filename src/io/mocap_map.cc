@@ -11,7 +11,7 @@
 #include <sstream>
 #include <unordered_set>
 
-#include "keysketch/io/json_file.h"
+#include "json_file.h"
 
 namespace keysketch::io {
 namespace {

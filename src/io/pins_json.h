@@ -4,9 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "json_file.h"
+#include "keysketch/core/keyframe_choice.h"
 #include "keysketch/core/skeleton.h"
-#include "keysketch/io/json_file.h"
-#include "keysketch/solve/pose_search.h"
 
 namespace keysketch::io {
 

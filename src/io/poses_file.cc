@@ -1,11 +1,19 @@
 #include "keysketch/io/poses_file.h"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "json_file.h"
 
 namespace keysketch::io {
 namespace {
 
 using nlohmann::json;
+
+// The file keeps a millionth of a template unit: readable diffs, and far finer than any drawing.
+double Round(double v) { return std::round(v / 1e-6) * 1e-6; }
+
+Eigen::Vector3d Rounded(const Eigen::Vector3d& p) { return {Round(p.x()), Round(p.y()), Round(p.z())}; }
 
 json Signs(const Skeleton& skeleton, const BoneSigns& signs) {
   json j = json::object();
@@ -13,61 +21,99 @@ json Signs(const Skeleton& skeleton, const BoneSigns& signs) {
   return j;
 }
 
-double Round(double v, double unit) { return std::round(v / unit) * unit; }
+json Joints(const Skeleton& skeleton, const std::vector<Eigen::Vector3d>& positions) {
+  json j = json::object();
+  for (int t = 0; t < skeleton.joint_count(); ++t) {
+    const Eigen::Vector3d p = Rounded(positions[t]);
+    j[skeleton.joint_names[t]] = {p.x(), p.y(), p.z()};
+  }
+  return j;
+}
 
-}  // namespace
+json Flip(const Skeleton& skeleton, const PosedFlip& flip, const BoneSigns& best) {
+  json f;
+  f["bone"] = skeleton.bones[flip.bone].name;
+  f["within_limits"] = flip.within_limits;
+  f["log_preference"] = flip.log_preference;
+  f["also_changes"] = json::array();
+  for (int b = 0; b < skeleton.bone_count(); ++b) {
+    if (b != flip.bone && flip.signs[b] != best[b]) f["also_changes"].push_back(skeleton.bones[b].name);
+  }
+  return f;
+}
 
-json KeyframeToJson(const Skeleton& skeleton, const Keyframe& key, const std::string& source) {
+json KeyframeJson(const Skeleton& skeleton, const PosedKeyframe& key) {
   json j;
-  j["figure"] = source;
+  j["figure"] = key.figure;
   j["labels"] = json::array();
-  for (int t : key.labelings[key.labeling]) j["labels"].push_back(skeleton.joint_names[t]);
-  j["labelings"] = key.labelings.size();
-  j["scale_px_per_unit"] = key.reconstruction.scale;
+  for (int t : key.labels) j["labels"].push_back(skeleton.joint_names[t]);
+  j["labelings"] = key.labelings;
+  j["scale_px_per_unit"] = key.scale;
   j["stretched"] = json::array();
-  for (int b : key.reconstruction.StretchedBones()) j["stretched"].push_back(skeleton.bones[b].name);
-  j["valid_poses"] = key.search.valid_count;
+  for (int b : key.stretched) j["stretched"].push_back(skeleton.bones[b].name);
+  j["valid_poses"] = key.valid_poses;
   j["total_poses"] = std::ldexp(1.0, skeleton.bone_count());
-  j["within_limits"] = key.search.best.within_limits;
-  j["log_preference"] = key.search.best.score.log_preference;
+  j["within_limits"] = key.within_limits;
+  j["log_preference"] = key.log_preference;
   j["pinned"] = json::object();
   for (int b = 0; b < skeleton.bone_count(); ++b) {
     if (key.pins[b] != Pin::kFree)
       j["pinned"][skeleton.bones[b].name] = key.pins[b] == Pin::kToward ? "toward" : "away";
   }
-  j["bones"] = Signs(skeleton, key.search.best.signs);
-  const std::vector<Eigen::Vector3d> positions = key.JointPositions(skeleton);
-  j["joints"] = json::object();
-  for (int t = 0; t < skeleton.joint_count(); ++t) {
-    j["joints"][skeleton.joint_names[t]] = {Round(positions[t].x(), 1e-6), Round(positions[t].y(), 1e-6),
-                                            Round(positions[t].z(), 1e-6)};
+  j["bones"] = Signs(skeleton, key.signs);
+  j["joints"] = Joints(skeleton, key.joints);
+  if (!key.optimized.empty()) {
+    j["joints_unoptimized"] = j["joints"];
+    j["joints"] = Joints(skeleton, key.optimized);
   }
   j["flips"] = json::array();
-  for (const FlipSuggestion& flip : key.search.flips) {
-    json f;
-    f["bone"] = skeleton.bones[flip.bone].name;
-    f["within_limits"] = flip.pose.within_limits;
-    f["log_preference"] = flip.pose.score.log_preference;
-    f["also_changes"] = json::array();
-    for (int b = 0; b < skeleton.bone_count(); ++b) {
-      if (b != flip.bone && flip.pose.signs[b] != key.search.best.signs[b])
-        f["also_changes"].push_back(skeleton.bones[b].name);
-    }
-    j["flips"].push_back(f);
-  }
+  for (const PosedFlip& flip : key.flips) j["flips"].push_back(Flip(skeleton, flip, key.signs));
   return j;
 }
 
-json PosesToJson(const Skeleton& skeleton, const std::vector<Keyframe>& keyframes,
-                 const std::vector<std::string>& sources) {
+json OptimizationJson(const PosesOptimization& o) {
+  json j;
+  j["squashiness"] = o.squashiness;
+  j["coincidence_epsilon"] = o.coincidence_epsilon;
+  j["touch_epsilon"] = o.touch_epsilon;
+  j["converged"] = o.converged;
+  if (!o.converged) j["message"] = o.message;
+  j["cost_before"] = o.cost_before;
+  j["cost_after"] = o.cost_after;
+  j["iterations"] = o.iterations;
+  return j;
+}
+
+Result<std::string> Text(const json& j, const std::string& name) {
+  if (Status finite = CheckFiniteNumbers(j, name); !finite) return Error{finite.error()};
+  return j.dump(1);
+}
+
+}  // namespace
+
+Result<std::string> PosesToJson(const Skeleton& skeleton, const Poses& poses, const std::string& name) {
   json j;
   j["keysketch_poses"] = 1;
   j["template"] = skeleton.name;
   j["axes"] = "X right, Y up, Z towards the viewer; template units";
   j["keyframes"] = json::array();
-  for (size_t k = 0; k < keyframes.size(); ++k)
-    j["keyframes"].push_back(KeyframeToJson(skeleton, keyframes[k], sources[k]));
-  return j;
+  for (const PosedKeyframe& key : poses.keyframes) j["keyframes"].push_back(KeyframeJson(skeleton, key));
+  if (poses.optimization) j["optimization"] = OptimizationJson(*poses.optimization);
+  return Text(j, name);
+}
+
+Result<std::string> PosedKeyframeToJson(const Skeleton& skeleton, const PosedKeyframe& keyframe,
+                                        const std::string& name) {
+  return Text(KeyframeJson(skeleton, keyframe), name);
+}
+
+std::vector<std::vector<Eigen::Vector3d>> PosesFileJoints(const Poses& poses) {
+  std::vector<std::vector<Eigen::Vector3d>> joints;
+  for (const PosedKeyframe& key : poses.keyframes) {
+    std::vector<Eigen::Vector3d>& out = joints.emplace_back();
+    for (const Eigen::Vector3d& p : key.optimized.empty() ? key.joints : key.optimized) out.push_back(Rounded(p));
+  }
+  return joints;
 }
 
 }  // namespace keysketch::io

@@ -1,7 +1,7 @@
 #include "keysketch/io/poses_reader.h"
 
-#include "keysketch/io/json_file.h"
-#include "keysketch/io/limits.h"
+#include "json_file.h"
+#include "keysketch/core/limits.h"
 
 namespace keysketch::io {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "keysketch/io/json_file.h"
+#include "json_file.h"
 
 namespace keysketch::io {
 namespace {

@@ -6,7 +6,7 @@
 #include <set>
 
 #include "drawn_joints_json.h"
-#include "keysketch/io/json_file.h"
+#include "json_file.h"
 #include "keysketch/io/message_text.h"
 #include "keysketch/io/template_file.h"
 #include "pins_json.h"
@@ -145,7 +145,7 @@ bool ReadKeyframe(JsonReader& r, const json& k, const std::string& place, const 
   long long frame = 0;
   const json* f = r.Member(k, place, "frame", true);
   if (!f || !r.Integer(*f, place + "/frame", &frame)) return false;
-  // Frames as far as an export can go (keysketch/io/limits.h), so every project that opens also exports.
+  // Frames as far as an export can go (keysketch/core/limits.h), so every project that opens also exports.
   if (frame < 0 || frame >= kMaxAnimationFrames) {
     return r.Fail(place + "/frame", "frame " + Str(frame) + " is not in [0, " + Str(kMaxAnimationFrames - 1) + "]");
   }

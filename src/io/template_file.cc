@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <map>
 
+#include "json_file.h"
 #include "keysketch/core/skeleton_builder.h"
-#include "keysketch/io/json_file.h"
 #include "keysketch/io/message_text.h"
 
 namespace keysketch::io {

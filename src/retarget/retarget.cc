@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "keysketch/core/limits.h"
 #include "keysketch/io/inbetween.h"
-#include "keysketch/io/limits.h"
 
 namespace keysketch::retarget {
 namespace {
@@ -236,9 +236,9 @@ Result<RigAnimation> Retarget(const io::Animation& animation, const CharacterRig
   s.template_root_rest = Vector3d(0, -lowest, 0);
 
   const int last_frame = animation.key_frames.back();
-  if (last_frame + 1 > io::kMaxAnimationFrames) {
+  if (last_frame + 1 > kMaxAnimationFrames) {
     return Error{"the animation has " + std::to_string(last_frame + 1) + " frames; at most " +
-                 std::to_string(io::kMaxAnimationFrames) + " are retargeted"};
+                 std::to_string(kMaxAnimationFrames) + " are retargeted"};
   }
   RigAnimation out;
   out.fps = animation.fps;

@@ -12,7 +12,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "keysketch/io/limits.h"     // constants only
+#include "keysketch/core/limits.h"   // constants only
 #include "keysketch/io/read_file.h"  // the bounded reader alone (keysketch_read_file)
 #include "keysketch/label/labeling.h"
 #include "scan_internal.h"
@@ -258,7 +258,7 @@ Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::
 Result<std::vector<Figure>> ScanImageFile(const std::string& path, const ScanOptions& options) {
   // The stated limit (docs/limits.md), or less when the pixel limit says no page can need that many bytes. Devices
   // and pipes are refused unread (keysketch/io/read_file.h).
-  const std::int64_t limit = std::min<std::int64_t>(io::kMaxImageFileBytes, MaxFileBytes(options));
+  const std::int64_t limit = std::min<std::int64_t>(kMaxImageFileBytes, MaxFileBytes(options));
   Result<std::string> bytes = io::ReadFileBounded(path, limit);
   if (!bytes) return Error{bytes.error()};
   return ScanImageBytes(*bytes, path, options);

@@ -686,7 +686,7 @@ TEST(CliTest, UnwritableOutputLeavesNoFile) {
 }
 
 TEST(CliTest, KeyframesOverTheLimitAreRefusedBeforeAnyIsRead) {
-  // keysketch/io/limits.h: kMaxKeyframes = 10000. The 10001st figure is named; none is read (they do not exist).
+  // keysketch/core/limits.h: kMaxKeyframes = 10000. The 10001st figure is named; none is read (they do not exist).
   testing::TempDir dir;
   std::string args = "reconstruct -q -o out.json";
   for (int k = 0; k < 10'000; ++k) args += " f" + std::to_string(k) + ".json";

@@ -6,3 +6,5 @@ keysketch_test(choices_file_test choices_file_test.cc keysketch_io)
 keysketch_test(project_file_test project_file_test.cc keysketch_io)
 keysketch_test(limits_test limits_test.cc keysketch_io keysketch_scan)
 keysketch_test(gltf_character_test gltf_character_test.cc keysketch_io)
+# ParseJson (src/io/json_file.h), the parse every JSON reader shares: its duplicate-key check is tested directly.
+target_include_directories(limits_test PRIVATE ${CMAKE_SOURCE_DIR}/src/io)

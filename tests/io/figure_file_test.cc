@@ -1,6 +1,7 @@
 // Figure files: every kind of bad input is refused with one message naming the file, the place (line:column for
 // malformed text, a JSON pointer for a wrong value) and the reason; a valid figure round-trips through FigureToJson.
 #include "keysketch/io/figure_file.h"
+#include "keysketch/core/limits.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,7 +11,6 @@
 #include <limits>
 #include <string>
 
-#include "keysketch/io/json_file.h"
 #include "temp_dir.h"
 
 namespace keysketch::io {

@@ -1,7 +1,7 @@
-// Every limit of keysketch/io/limits.h (docs/limits.md), checked at the reader that enforces it: input at the limit
+// Every limit of keysketch/core/limits.h (docs/limits.md), checked at the reader that enforces it: input at the limit
 // is read, input one over it is refused with one line naming the file, the place and the limit; a number that is
 // not finite is refused where it stands in every kind of file.
-#include "keysketch/io/limits.h"
+#include "keysketch/core/limits.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -17,14 +17,15 @@
 #include <string>
 #include <vector>
 
+#include "json_file.h"  // src/io: ParseJson, the one parse every JSON reader shares
 #include "keysketch/core/skeleton_builder.h"
 #include "keysketch/io/animation.h"
 #include "keysketch/io/bvh.h"
 #include "keysketch/io/choices_file.h"
 #include "keysketch/io/figure_file.h"
-#include "keysketch/io/json_file.h"
 #include "keysketch/io/message_text.h"
 #include "keysketch/io/mocap_map.h"
+#include "keysketch/io/poses_file.h"
 #include "keysketch/io/poses_reader.h"
 #include "keysketch/io/project_file.h"
 #include "keysketch/io/read_file.h"
@@ -187,10 +188,16 @@ TEST(LimitsTest, MagnitudesAndNumbersWritten) {
   t["bones"][0]["length"] = 9.9e-7;
   EXPECT_THAT(LoadSkeletonText(t.dump()).error(), HasSubstr("/bones/0/length: length 9.9e-07 is out of range"));
 
-  json poses = {{"keysketch_poses", 1}, {"keyframes", json::array({{{"joints", {{"head", {0.0, 1e308, 0.0}}}}}})}};
-  EXPECT_TRUE(CheckFiniteNumbers(poses, "p.json").ok());
-  poses["keyframes"][0]["joints"]["head"][1] = std::nan("");
-  EXPECT_EQ(CheckFiniteNumbers(poses, "p.json").error(),
+  Poses poses;
+  PosedKeyframe& key = poses.keyframes.emplace_back();
+  key.pins.assign(human.bone_count(), Pin::kFree);
+  key.signs.assign(human.bone_count(), false);
+  key.joints.assign(human.joint_count(), Eigen::Vector3d::Zero());
+  const int head = human.FindJoint("head");
+  key.joints[head].y() = kMaxPoseCoordinate;
+  EXPECT_TRUE(PosesToJson(human, poses, "p.json").ok());
+  key.joints[head].y() = std::nan("");
+  EXPECT_EQ(PosesToJson(human, poses, "p.json").error(),
             "p.json: /keyframes/0/joints/head/1: nan is not a finite number; refused rather than written as null");
 
   // Joints within the limits, scaled by 1e300 to export units: the key's root lands at 1e300 and its bones are

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "keysketch/core/keyframe_choice.h"
 #include "keysketch/core/result.h"
 #include "keysketch/core/skeleton.h"
-#include "keysketch/solve/sequence.h"
 
 namespace keysketch::io {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "keysketch/io/limits.h"
+#include "keysketch/core/limits.h"
 
 namespace keysketch::io {
 

@@ -1,20 +1,28 @@
 // Poses files (docs/poses.md): the reconstructed keyframes — per keyframe the labels, the scale, the chosen
-// pose's 3D joints and bone directions, how many poses were valid, and the single-bone flips.
+// pose's 3D joints and bone directions, how many poses were valid, and the single-bone flips; and what the
+// optimization of the chosen poses did.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
+#include "keysketch/core/poses.h"
+#include "keysketch/core/result.h"
 #include "keysketch/core/skeleton.h"
-#include "keysketch/solve/sequence.h"
 
 namespace keysketch::io {
 
-// One keyframe as JSON (`source` is the figure it came from).
-nlohmann::json KeyframeToJson(const Skeleton& skeleton, const Keyframe& keyframe, const std::string& source);
-// A whole sequence as a poses file.
-nlohmann::json PosesToJson(const Skeleton& skeleton, const std::vector<Keyframe>& keyframes,
-                           const std::vector<std::string>& sources);
+// The poses file's text. Each keyframe's "joints" are the optimized ones when the solve converged (the chosen
+// pose's then under "joints_unoptimized"). A number that overflowed on the way is refused, naming `name` and the
+// place, rather than written as null.
+Result<std::string> PosesToJson(const Skeleton& skeleton, const Poses& poses, const std::string& name);
+// One keyframe as the poses file has it, for printing alone.
+Result<std::string> PosedKeyframeToJson(const Skeleton& skeleton, const PosedKeyframe& keyframe,
+                                        const std::string& name);
+
+// Every keyframe's joints as a poses file stores them (rounded to a millionth, the optimized ones when the solve
+// converged): the joints `keysketch export` reads back from the file.
+std::vector<std::vector<Eigen::Vector3d>> PosesFileJoints(const Poses& poses);
 
 }  // namespace keysketch::io

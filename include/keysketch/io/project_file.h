@@ -9,17 +9,16 @@
 #include <vector>
 
 #include "keysketch/core/figure.h"
+#include "keysketch/core/keyframe_choice.h"
+#include "keysketch/core/limits.h"
 #include "keysketch/core/result.h"
 #include "keysketch/core/skeleton.h"
-#include "keysketch/io/limits.h"
-#include "keysketch/label/labeling.h"
-#include "keysketch/solve/pose_search.h"
 
 namespace keysketch::io {
 
 // More keyframes than this are refused when reading (and the app refuses to add them); docs/limits.md.
 inline constexpr int kMaxProjectKeyframes = kMaxKeyframes;
-// Joints per drawn keyframe (keysketch/io/limits.h).
+// Joints per drawn keyframe (keysketch/core/limits.h).
 inline constexpr int kMaxProjectJoints = kMaxDrawnJoints;
 
 struct ProjectKeyframe {

@@ -8,13 +8,11 @@
 #include <vector>
 
 #include "keysketch/core/figure.h"
+#include "keysketch/core/keyframe_choice.h"
 #include "keysketch/core/result.h"
 #include "keysketch/core/skeleton.h"
 
 namespace keysketch {
-
-// labeling[i] = the template joint of figure joint i (a permutation of 0..J−1).
-using Labeling = std::vector<int>;
 
 // More labelings than this are not enumerated (a figure with eight identical legs has 40320).
 inline constexpr int kMaxLabelings = 4096;

@@ -11,14 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "keysketch/core/keyframe_choice.h"
 #include "keysketch/core/result.h"
 #include "keysketch/solve/pose_model.h"
 
 namespace keysketch {
-
-// Per bone: kFree, or the direction the user pinned.
-enum class Pin : int8_t { kFree = -1, kAway = 0, kToward = 1 };
-using BonePins = std::vector<Pin>;
 
 // The pins of a figure turned around (labeling.h's TurnedAround): each pinned bone's pin moves to its left/right
 // partner, pointing the other way (the same stroke, seen from behind).

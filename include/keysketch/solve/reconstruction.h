@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "keysketch/core/poses.h"
 #include "keysketch/core/result.h"
 #include "keysketch/core/skeleton.h"
 
@@ -36,10 +37,6 @@ struct Reconstruction {
   std::vector<bool> stretched;            // per bone: drawn longer than s·l; its length became d/s in this frame
   std::vector<int> StretchedBones() const;
 };
-
-// The depth direction of each bone: toward[b] is true when bone b's child joint is nearer the viewer (+Z) than
-// its parent joint.
-using BoneSigns = std::vector<bool>;
 
 // Reconstructs a labeled keyframe. joints_px: J points in template order, pixels. lengths: one per bone, template
 // units, all positive.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "keysketch/core/figure.h"
+#include "keysketch/core/keyframe_choice.h"
 #include "keysketch/core/result.h"
 #include "keysketch/core/skeleton.h"
 #include "keysketch/label/labeling.h"
@@ -31,15 +32,6 @@ struct SequenceOptions {
   std::optional<ScaleOptions> scale;
   ScoringOptions scoring;
   const DirectionPrior* prior = nullptr;  // learned bone-direction densities (must outlive the call), or none
-};
-
-// The user's decisions for one keyframe.
-struct KeyframeChoice {
-  std::optional<Labeling> labeling;  // figure joint → template joint; must be one of the figure's labelings
-  BonePins pins;                     // empty, or one per bone
-  // Without `labeling`: the automatic labeling turned around (left and right swapped). The keyframes after it are
-  // labeled closest to it, so the turn carries on to them: one action for a figure seen from behind.
-  bool turn_around = false;
 };
 
 struct Keyframe {

@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "keysketch/core/limits.h"
 #include "keysketch/core/result.h"
-#include "keysketch/io/limits.h"
 
 namespace keysketch::io {
 

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace keysketch::io {
+namespace keysketch {
 
 // File sizes, checked before a file is read into memory.
 inline constexpr std::int64_t kMaxJsonFileBytes = 64LL << 20;    // templates, figures, choices, poses, priors, maps
@@ -52,4 +52,4 @@ inline constexpr size_t kMaxMessageChars = 1000;
 // Page images: at most scan::ScanOptions::max_pixels pixels (width × height, 60 million by default), checked by
 // the scan reader before processing.
 
-}  // namespace keysketch::io
+}  // namespace keysketch
