@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "document.h"
-#include "keysketch/io/animation.h"
+#include "keysketch/animate/animation.h"
 
 class QDoubleSpinBox;
 class QLabel;

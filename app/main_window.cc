@@ -14,7 +14,7 @@
 #include <QStatusBar>
 #include <QToolButton>
 
-#include "keysketch/io/inbetween.h"
+#include "keysketch/animate/inbetween.h"
 #include "keysketch/io/project_file.h"
 #include "keysketch/retarget/character.h"
 #include "keysketch/scan/scan.h"
@@ -166,7 +166,7 @@ void MainWindow::RefreshPoses() {
   if (at_key >= 0 && e.keyframes[at_key].posed) {
     joints = unoptimized ? e.keyframes[at_key].chosen : e.keyframes[at_key].optimized;
   } else if (e.animation) {
-    joints = io::JointPositions(e.animation->skeleton, io::SampleAnimation(*e.animation, frame_));
+    joints = animate::JointPositions(e.animation->skeleton, animate::SampleAnimation(*e.animation, frame_));
   }
   // Framed on the pose at hand: a keyframe being edited alone, so it fills the view; while playing or between
   // keys, the posed keys on either side as well, so the figure neither leaves the view nor zooms every frame.

@@ -251,7 +251,7 @@ bool MainWindow::ExportAnimation(const QString& path, const ExportOptions& asked
     ShowError(Q(written.error()));
     return false;
   }
-  const io::Animation& a = shot->animation;
+  const animate::Animation& a = shot->animation;
   const QString exported = tr("Exported frames %1–%2 at %3 fps to %4")
                                .arg(a.key_frames.front())
                                .arg(a.key_frames.back())

@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "keysketch/io/animation.h"
+#include "keysketch/animate/animation.h"
 #include "keysketch/retarget/character.h"
 #include "keysketch/retarget/character_pose.h"
 #include "keysketch/retarget/retarget.h"
@@ -15,7 +15,7 @@ namespace keysketch::retarget {
 namespace {
 
 struct Setup {
-  io::Animation animation;
+  animate::Animation animation;
   CharacterRig rig;
   BoneMap map;
 };
@@ -27,8 +27,9 @@ Setup Make() {
   for (const Bone& bone : skeleton.bones) lengths.push_back(bone.rest_length);
   std::vector<std::vector<Eigen::Vector3d>> keys;
   for (int k = 0; k < 84; ++k) keys.push_back(testing::RandomPose(skeleton, lengths, &random, 2.0));
-  io::AnimationOptions options;  // keys 12 frames apart: frames 0-996
-  Setup s{*io::MakeAnimation(skeleton, keys, options), {}, {"bench", std::vector<int>(skeleton.joint_count(), -1)}};
+  animate::AnimationOptions options;  // keys 12 frames apart: frames 0-996
+  Setup s{
+      *animate::MakeAnimation(skeleton, keys, options), {}, {"bench", std::vector<int>(skeleton.joint_count(), -1)}};
   const std::vector<Eigen::Vector3d> rest = testing::RandomPose(skeleton, lengths, &random, 0.3);
   auto add = [&](const std::string& name, int parent, const Eigen::Vector3d& offset) {
     s.rig.bones.push_back({name, parent, -1, offset, Eigen::Quaterniond::Identity(), 1});

@@ -73,7 +73,7 @@ int RunExportProject(const ExportCommandOptions& o) {
   }
   ShotExportOptions options;
   if (o.fps_given) options.fps = o.animation.fps;
-  options.root_path = o.animation.interpolation == "spline" ? io::RootPath::kSpline : io::RootPath::kLinear;
+  options.root_path = o.animation.interpolation == "spline" ? animate::RootPath::kSpline : animate::RootPath::kLinear;
   Result<ShotAnimation> animated = AnimateShot((*shot)->skeleton(), *project, result, options, o.output);
   if (!animated) return Fail(animated.error());
   Result<std::string> bytes =
@@ -104,7 +104,7 @@ int RunExport(const ExportCommandOptions& o) {
   if (!skeleton) return Fail(skeleton.error());
   Result<std::vector<std::vector<Eigen::Vector3d>>> keyframes = io::ReadPosesJoints(o.input, *skeleton);
   if (!keyframes) return Fail(keyframes.error());
-  Result<io::Animation> written = WriteAnimationFile(o.output, *skeleton, *keyframes, o.animation);
+  Result<animate::Animation> written = WriteAnimationFile(o.output, *skeleton, *keyframes, o.animation);
   if (!written) return Fail(written.error());
   if (!o.quiet) std::cout << DescribeAnimation(*written, o.output, o.animation) << "\n";
   return 0;

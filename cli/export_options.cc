@@ -78,10 +78,10 @@ bool IsAnimation(OutputFormat format) {
   return format == OutputFormat::kBvh || format == OutputFormat::kGlb || format == OutputFormat::kGltf;
 }
 
-Result<io::AnimationOptions> ToAnimationOptions(const ExportOptions& options) {
-  io::AnimationOptions out;
+Result<animate::AnimationOptions> ToAnimationOptions(const ExportOptions& options) {
+  animate::AnimationOptions out;
   out.fps = options.fps;
-  out.root_path = options.interpolation == "spline" ? io::RootPath::kSpline : io::RootPath::kLinear;
+  out.root_path = options.interpolation == "spline" ? animate::RootPath::kSpline : animate::RootPath::kLinear;
   if (options.timing.find(',') == std::string::npos) {
     if (!ParseInt(options.timing, &out.frame_step) || out.frame_step < 1) {
       return Error{"--timing: '" + options.timing + "' is neither a whole number of frames ≥ 1 nor a list of frames"};
@@ -105,14 +105,14 @@ io::GltfOptions GltfOptionsOf(const ExportOptions& options) {
   return gltf;
 }
 
-Result<io::Animation> WriteAnimationFile(const std::string& path, const Skeleton& skeleton,
-                                         const std::vector<std::vector<Eigen::Vector3d>>& keyframes,
-                                         const ExportOptions& options) {
+Result<animate::Animation> WriteAnimationFile(const std::string& path, const Skeleton& skeleton,
+                                              const std::vector<std::vector<Eigen::Vector3d>>& keyframes,
+                                              const ExportOptions& options) {
   const OutputFormat format = FormatOf(path);
   if (!IsAnimation(format)) return Error{path + ": not an animation file (.bvh, .glb or .gltf)"};
-  Result<io::AnimationOptions> animation_options = ToAnimationOptions(options);
+  Result<animate::AnimationOptions> animation_options = ToAnimationOptions(options);
   if (!animation_options) return Error{animation_options.error()};
-  Result<io::Animation> animation = io::MakeAnimation(skeleton, keyframes, *animation_options);
+  Result<animate::Animation> animation = animate::MakeAnimation(skeleton, keyframes, *animation_options);
   if (!animation) return Error{(options.timing.find(',') != std::string::npos ? "--timing: " : "") + animation.error()};
   std::unique_ptr<retarget::CharacterPoser> character;
   if (!options.rig.empty()) {
@@ -128,10 +128,10 @@ Result<io::Animation> WriteAnimationFile(const std::string& path, const Skeleton
   return animation;
 }
 
-std::string DescribeAnimation(const io::Animation& a, const std::string& path, const ExportOptions& options) {
+std::string DescribeAnimation(const animate::Animation& a, const std::string& path, const ExportOptions& options) {
   std::ostringstream s;
   s << "wrote " << a.key_count() << " keyframes, frames " << a.key_frames.front() << "-" << a.key_frames.back()
-    << " at " << a.fps << " fps (" << (a.root_path == io::RootPath::kSpline ? "spline" : "linear") << " root), "
+    << " at " << a.fps << " fps (" << (a.root_path == animate::RootPath::kSpline ? "spline" : "linear") << " root), "
     << (options.rig.empty() ? "" : "on " + options.rig + ", ") << "to " << path;
   return s.str();
 }

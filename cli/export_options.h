@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "keysketch/animate/animation.h"
 #include "keysketch/core/result.h"
 #include "keysketch/core/skeleton.h"
-#include "keysketch/io/animation.h"
 #include "keysketch/io/gltf_export.h"
 
 namespace keysketch::cli {
@@ -31,7 +31,7 @@ enum class OutputFormat { kPoses, kBvh, kGlb, kGltf, kUnknown };
 OutputFormat FormatOf(const std::string& path);
 bool IsAnimation(OutputFormat format);
 
-Result<io::AnimationOptions> ToAnimationOptions(const ExportOptions& options);
+Result<animate::AnimationOptions> ToAnimationOptions(const ExportOptions& options);
 
 // --gltf-samples as the glTF writer's options.
 io::GltfOptions GltfOptionsOf(const ExportOptions& options);
@@ -42,11 +42,12 @@ std::vector<std::string> ExportInputs(const ExportOptions& options);
 // Turns keyframe joint positions (K × J, template units) into an animation and writes it atomically in the format
 // `path` names (.bvh, .glb or .gltf) — on the template's skeleton, or retargeted onto options.rig — so that a
 // failure leaves no file. Returns the animation (on the template) that was written.
-Result<io::Animation> WriteAnimationFile(const std::string& path, const Skeleton& skeleton,
-                                         const std::vector<std::vector<Eigen::Vector3d>>& keyframes,
-                                         const ExportOptions& options);
+Result<animate::Animation> WriteAnimationFile(const std::string& path, const Skeleton& skeleton,
+                                              const std::vector<std::vector<Eigen::Vector3d>>& keyframes,
+                                              const ExportOptions& options);
 
 // "wrote 8 keyframes, frames 0-84 at 24 fps (linear root), to anim.glb", with " on hero.glb" for a character.
-std::string DescribeAnimation(const io::Animation& animation, const std::string& path, const ExportOptions& options);
+std::string DescribeAnimation(const animate::Animation& animation, const std::string& path,
+                              const ExportOptions& options);
 
 }  // namespace keysketch::cli

@@ -77,7 +77,8 @@ int WriteReconstruction(const ReconstructOptions& o, const Skeleton& skeleton, c
   if (IsAnimation(FormatOf(o.output))) {
     // The joints as the poses file has them, so -o anim.glb exports what -o poses.json and then
     // `keysketch export poses.json` would. Any other name gets the poses file, as it always did.
-    Result<io::Animation> written = WriteAnimationFile(o.output, skeleton, io::PosesFileJoints(poses), o.animation);
+    Result<animate::Animation> written =
+        WriteAnimationFile(o.output, skeleton, io::PosesFileJoints(poses), o.animation);
     if (!written) return Fail(written.error());
     if (!o.quiet) std::cout << DescribeAnimation(*written, o.output, o.animation) << "\n";
     return 0;

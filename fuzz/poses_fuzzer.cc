@@ -1,7 +1,7 @@
 // Poses files (docs/poses.md) as `keysketch export` reads them for `human`, and the export of what was read: an
 // animation, BVH and glTF, or one error line — never a crash on joints that are coincident, huge or degenerate.
 #include "fuzz_support.h"
-#include "keysketch/io/animation.h"
+#include "keysketch/animate/animation.h"
 #include "keysketch/io/bvh_export.h"
 #include "keysketch/io/gltf_export.h"
 #include "keysketch/io/poses_reader.h"
@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   KEYSKETCH_FUZZ_CHECK(!joints->empty() && joints->size() <= static_cast<size_t>(kMaxKeyframes));
-  Result<io::Animation> animation = io::MakeAnimation(human, *joints, io::AnimationOptions{});
+  Result<animate::Animation> animation = animate::MakeAnimation(human, *joints, animate::AnimationOptions{});
   if (!animation) return 0;
   (void)io::AnimationToBvh(*animation);
   (void)io::AnimationToGltf(*animation, io::GltfContainer::kBinary, io::GltfOptions{});

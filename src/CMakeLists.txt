@@ -2,6 +2,7 @@
 add_subdirectory(core)
 add_subdirectory(label)
 add_subdirectory(solve)
+add_subdirectory(animate)
 add_subdirectory(io)
 add_subdirectory(eval)
 add_subdirectory(scan)

@@ -24,11 +24,11 @@
 #include <random>
 #include <set>
 
+#include "keysketch/animate/inbetween.h"
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/bvh.h"
 #include "keysketch/io/bvh_export.h"
 #include "keysketch/io/figure_file.h"
-#include "keysketch/io/inbetween.h"
 #include "keysketch/io/project_file.h"
 #include "keysketch/retarget/character.h"
 #include "keysketch/solve/sequence.h"
@@ -1767,14 +1767,15 @@ class AppTest : public QObject {
     // The first frame is the sampled in-between at frame 5, joint by joint.
     const Document* d = w.document();
     std::vector<std::vector<Eigen::Vector3d>> keys;
-    io::AnimationOptions made;
+    animate::AnimationOptions made;
     for (size_t k = 0; k < d->project().keyframes.size(); ++k) {
       keys.push_back(d->evaluation().keyframes[k].optimized);
       made.key_frames.push_back(d->project().keyframes[k].frame);
     }
-    Result<io::Animation> animation = io::MakeAnimation(d->skeleton(), keys, made);
+    Result<animate::Animation> animation = animate::MakeAnimation(d->skeleton(), keys, made);
     QVERIFY(animation.ok());
-    const std::vector<Eigen::Vector3d> sampled = io::JointPositions(d->skeleton(), io::SampleAnimation(*animation, 5));
+    const std::vector<Eigen::Vector3d> sampled =
+        animate::JointPositions(d->skeleton(), animate::SampleAnimation(*animation, 5));
     const std::vector<std::string> names = io::BvhJointNames(*animation);
     const std::vector<Eigen::Vector3d> first = io::BvhWorldPositions(*range, 0);
     for (size_t j = 0; j < names.size(); ++j) {

@@ -20,13 +20,12 @@ add_library(keysketch_io
   template_file.cc
 )
 target_include_directories(keysketch_io PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(keysketch_io PUBLIC keysketch_core keysketch_read_file Eigen3::Eigen
+target_link_libraries(keysketch_io PUBLIC keysketch_core keysketch_animate keysketch_read_file Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json)  # JSON stays inside io's .cc files
 
 # Animation export (docs/export.md). glTF is written with tinygltf (Debian's shared build), private to
 # gltf_export.cc.
 target_sources(keysketch_io PRIVATE
-  animation.cc
   atomic_file.cc
   bvh_export.cc
   euler_angles.cc
@@ -34,9 +33,7 @@ target_sources(keysketch_io PRIVATE
   gltf_character.cc
   gltf_skinned_mesh.cc
   gltf_export.cc
-  inbetween.cc
   poses_reader.cc
-  rotations_from_positions.cc
 )
 find_package(TinyGLTF REQUIRED)
 target_link_libraries(keysketch_io PRIVATE TinyGLTF::TinyGLTF)

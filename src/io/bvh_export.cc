@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "keysketch/animate/inbetween.h"
 #include "keysketch/io/euler_angles.h"
 #include "keysketch/io/export_rig.h"
-#include "keysketch/io/inbetween.h"
 
 namespace keysketch::io {
 namespace {
@@ -26,7 +26,7 @@ struct Column {
 // each motion column holds.
 class Hierarchy {
  public:
-  Hierarchy(const Animation& a, const ExportRig& rig, BvhClip* clip, std::vector<Column>* columns)
+  Hierarchy(const animate::Animation& a, const ExportRig& rig, BvhClip* clip, std::vector<Column>* columns)
       : a_(a), rig_(rig), clip_(clip), columns_(columns), children_(rig.nodes.size()) {
     for (size_t n = 1; n < rig.nodes.size(); ++n) children_[rig.nodes[n].parent].push_back(static_cast<int>(n));
   }
@@ -79,7 +79,7 @@ class Hierarchy {
     return b < 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(a_.rest_lengths[b] * a_.skeleton.rest_pose.direction[b]);
   }
 
-  const Animation& a_;
+  const animate::Animation& a_;
   const ExportRig& rig_;
   BvhClip* clip_;
   std::vector<Column>* columns_;
@@ -88,13 +88,13 @@ class Hierarchy {
 
 // Every whole frame from the first key to the last: positions in units, rotations as ZXY Euler angles in degrees,
 // each continuous with the frame before (no 360° jumps).
-Eigen::MatrixXd Motion(const Animation& a, const ExportRig& rig, const std::vector<Column>& columns) {
+Eigen::MatrixXd Motion(const animate::Animation& a, const ExportRig& rig, const std::vector<Column>& columns) {
   const int nodes = static_cast<int>(rig.nodes.size());
   const int first = a.key_frames.front(), last = a.key_frames.back();
   Eigen::MatrixXd motion(last - first + 1, static_cast<Eigen::Index>(columns.size()));
   std::vector<Euler> previous(nodes, Euler{0, 0, 0});
   for (int f = first; f <= last; ++f) {
-    const RigPose pose = PoseRig(rig, a.skeleton, SampleAnimation(a, f));
+    const RigPose pose = PoseRig(rig, a.skeleton, animate::SampleAnimation(a, f));
     std::vector<Euler> angles(nodes);
     for (int n = 0; n < nodes; ++n) {
       angles[n] = ContinuousEulerAngles(pose.rotation[n].toRotationMatrix(), kZxy, previous[n]);
@@ -113,7 +113,7 @@ Eigen::MatrixXd Motion(const Animation& a, const ExportRig& rig, const std::vect
 
 }  // namespace
 
-BvhClip AnimationToBvhClip(const Animation& a) {
+BvhClip AnimationToBvhClip(const animate::Animation& a) {
   const ExportRig rig = MakeExportRig(a.skeleton);
   BvhClip clip;
   clip.frame_time_s = 1.0 / a.fps;
@@ -123,9 +123,9 @@ BvhClip AnimationToBvhClip(const Animation& a) {
   return clip;
 }
 
-std::string AnimationToBvh(const Animation& a) { return WriteBvh(AnimationToBvhClip(a)); }
+std::string AnimationToBvh(const animate::Animation& a) { return WriteBvh(AnimationToBvhClip(a)); }
 
-std::vector<std::string> BvhJointNames(const Animation& a) {
+std::vector<std::string> BvhJointNames(const animate::Animation& a) {
   const ExportRig rig = MakeExportRig(a.skeleton);
   std::vector<std::string> names;
   for (int j = 0; j < a.skeleton.joint_count(); ++j) {

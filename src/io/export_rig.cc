@@ -43,7 +43,7 @@ ExportRig MakeExportRig(const Skeleton& s) {
   return rig;
 }
 
-RigPose PoseRig(const ExportRig& rig, const Skeleton& s, const AnimationPose& pose) {
+RigPose PoseRig(const ExportRig& rig, const Skeleton& s, const animate::AnimationPose& pose) {
   RigPose out;
   for (const RigNode& node : rig.nodes) {
     if (node.parent < 0) {
@@ -59,11 +59,11 @@ RigPose PoseRig(const ExportRig& rig, const Skeleton& s, const AnimationPose& po
   return out;
 }
 
-bool OffsetVaries(const ExportRig& rig, const Animation& a, int n) {
+bool OffsetVaries(const ExportRig& rig, const animate::Animation& a, int n) {
   const int b = rig.nodes[n].offset_bone;
   if (b < 0) return false;
   const double tolerance = 1e-9 * std::max(1.0, a.FigureHeight());
-  return std::any_of(a.keys.begin(), a.keys.end(), [&](const AnimationPose& key) {
+  return std::any_of(a.keys.begin(), a.keys.end(), [&](const animate::AnimationPose& key) {
     return std::abs(key.bone_length[b] - a.rest_lengths[b]) > tolerance;
   });
 }

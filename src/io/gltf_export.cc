@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "gltf_buffer.h"
+#include "keysketch/animate/inbetween.h"
 #include "keysketch/io/export_rig.h"
-#include "keysketch/io/inbetween.h"
 #include "keysketch/version.h"
 
 namespace keysketch::io {
@@ -18,7 +18,7 @@ namespace {
 
 // A stick figure to see and skin: each bone a square prism a tenth of its length wide, bound wholly to the bone's
 // node, in the rest pose. Its sides face the rest frame's axes, so a twist of the bone shows as a turn of the prism.
-void AddStickMesh(const Animation& a, const ExportRig& rig, const std::vector<Eigen::Vector3d>& rest_world,
+void AddStickMesh(const animate::Animation& a, const ExportRig& rig, const std::vector<Eigen::Vector3d>& rest_world,
                   BufferWriter* buffer, tinygltf::Model* model) {
   std::vector<float> positions;
   std::vector<uint16_t> joints, indices;
@@ -73,7 +73,7 @@ double Turn(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
 
 }  // namespace
 
-std::vector<double> GltfSampleFrames(const Animation& a, const GltfOptions& options) {
+std::vector<double> GltfSampleFrames(const animate::Animation& a, const GltfOptions& options) {
   std::vector<double> frames;
   for (int k = 0; k < a.key_count(); ++k) {
     frames.push_back(a.key_frames[k]);
@@ -99,7 +99,7 @@ namespace {
 
 // Nodes in the rest pose: rotations are the identity, offsets the rest lengths along the rest directions. Returns
 // each node's place in the rest pose.
-std::vector<Eigen::Vector3d> AddRestNodes(const Animation& a, const ExportRig& rig, tinygltf::Model* model) {
+std::vector<Eigen::Vector3d> AddRestNodes(const animate::Animation& a, const ExportRig& rig, tinygltf::Model* model) {
   const int nodes = static_cast<int>(rig.nodes.size());
   std::vector<Eigen::Vector3d> rest_world(nodes, Eigen::Vector3d::Zero());
   for (int n = 0; n < nodes; ++n) {
@@ -119,7 +119,7 @@ std::vector<Eigen::Vector3d> AddRestNodes(const Animation& a, const ExportRig& r
 }
 
 // A skin over every node, bound in the rest pose, so importers build an armature from the nodes.
-void AddSkin(const Animation& a, const std::vector<Eigen::Vector3d>& rest_world, BufferWriter* buffer,
+void AddSkin(const animate::Animation& a, const std::vector<Eigen::Vector3d>& rest_world, BufferWriter* buffer,
              tinygltf::Model* model) {
   std::vector<float> inverse_bind;
   for (const Eigen::Vector3d& place : rest_world) {
@@ -139,9 +139,10 @@ void AddSkin(const Animation& a, const std::vector<Eigen::Vector3d>& rest_world,
 // units per second: our own cubic split exactly at the samples. Importers that fit their own curve through the
 // values and drop the tangents (Blender 3.4) follow it only when the values are dense, so unless only keys are
 // asked for the root has a sample at every whole frame.
-void AddRootChannel(const Animation& a, const GltfOptions& options, const std::vector<double>& frames, int input,
-                    const std::vector<RigPose>& poses, BufferWriter* buffer, tinygltf::Animation* animation) {
-  if (a.root_path != RootPath::kSpline || a.key_count() <= 1) {
+void AddRootChannel(const animate::Animation& a, const GltfOptions& options, const std::vector<double>& frames,
+                    int input, const std::vector<RigPose>& poses, BufferWriter* buffer,
+                    tinygltf::Animation* animation) {
+  if (a.root_path != animate::RootPath::kSpline || a.key_count() <= 1) {
     std::vector<float> root;
     for (const RigPose& pose : poses) Push(&root, pose.translation[0]);
     AddChannel(animation, buffer, input, 0, "translation", root, TINYGLTF_TYPE_VEC3, 3);
@@ -152,9 +153,9 @@ void AddRootChannel(const Animation& a, const GltfOptions& options, const std::v
   std::vector<float> root_times, root;
   for (double f : root_frames) {
     root_times.push_back(static_cast<float>(f / a.fps));
-    const Eigen::Vector3d tangent = RootVelocity(a, f) * a.fps;
+    const Eigen::Vector3d tangent = animate::RootVelocity(a, f) * a.fps;
     Push(&root, tangent);
-    Push(&root, SampleAnimation(a, f).root_position);
+    Push(&root, animate::SampleAnimation(a, f).root_position);
     Push(&root, tangent);
   }
   const int root_input = root_frames == frames ? input : buffer->Add(root_times, TINYGLTF_TYPE_SCALAR, 1, true);
@@ -162,7 +163,7 @@ void AddRootChannel(const Animation& a, const GltfOptions& options, const std::v
 }
 
 // Timing that glTF itself has no field for, for tools that want the frame numbers back.
-tinygltf::Value TimingExtras(const Animation& a) {
+tinygltf::Value TimingExtras(const animate::Animation& a) {
   tinygltf::Value::Object timing;
   timing["fps"] = tinygltf::Value(a.fps);
   tinygltf::Value::Array key_frames;
@@ -174,14 +175,14 @@ tinygltf::Value TimingExtras(const Animation& a) {
 }
 
 // The animation: one sampler per animated property, all on the samples' times.
-tinygltf::Animation MakeAnimation(const Animation& a, const ExportRig& rig, const GltfOptions& options,
+tinygltf::Animation GltfAnimation(const animate::Animation& a, const ExportRig& rig, const GltfOptions& options,
                                   BufferWriter* buffer) {
   const std::vector<double> frames = GltfSampleFrames(a, options);
   std::vector<float> times;
   for (double f : frames) times.push_back(static_cast<float>(f / a.fps));
   const int input = buffer->Add(times, TINYGLTF_TYPE_SCALAR, 1, true);
   std::vector<RigPose> poses;
-  for (double f : frames) poses.push_back(PoseRig(rig, a.skeleton, SampleAnimation(a, f)));
+  for (double f : frames) poses.push_back(PoseRig(rig, a.skeleton, animate::SampleAnimation(a, f)));
   tinygltf::Animation animation;
   animation.name = a.skeleton.name + " keyframes";
   const int nodes = static_cast<int>(rig.nodes.size());
@@ -204,7 +205,7 @@ tinygltf::Animation MakeAnimation(const Animation& a, const ExportRig& rig, cons
 
 }  // namespace
 
-Result<std::string> AnimationToGltf(const Animation& a, GltfContainer container, const GltfOptions& options) {
+Result<std::string> AnimationToGltf(const animate::Animation& a, GltfContainer container, const GltfOptions& options) {
   const ExportRig rig = MakeExportRig(a.skeleton);
   tinygltf::Model model;
   model.asset.version = "2.0";
@@ -218,7 +219,7 @@ Result<std::string> AnimationToGltf(const Animation& a, GltfContainer container,
   model.scenes.push_back(scene);
   model.defaultScene = 0;
   AddStickMesh(a, rig, rest_world, &buffer, &model);
-  model.animations.push_back(MakeAnimation(a, rig, options, &buffer));
+  model.animations.push_back(GltfAnimation(a, rig, options, &buffer));
   model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4);
 
   tinygltf::TinyGLTF writer;

@@ -89,7 +89,7 @@ Result<BoneMap> CharacterBoneMap(const Character& character, const Skeleton& ske
   return Error{message + "; " + by_shape.error().substr(character.path.size() + 2) + advice};
 }
 
-Result<std::string> RetargetedFile(const Character& character, const BoneMap& map, const io::Animation& animation,
+Result<std::string> RetargetedFile(const Character& character, const BoneMap& map, const animate::Animation& animation,
                                    const std::string& output) {
   const std::string ext = LowerExtension(output);
   if (character.gltf && ext != ".glb" && ext != ".gltf") {

@@ -2,7 +2,7 @@
 
 #include <Eigen/Geometry>
 
-#include "keysketch/io/animation.h"
+#include "keysketch/animate/animation.h"
 #include "keysketch/retarget/bvh_character.h"
 #include "keysketch/retarget/retarget.h"
 
@@ -42,11 +42,11 @@ Result<PosedCharacter> CharacterPoser::Pose(const std::vector<Eigen::Vector3d>& 
     return Error{"the pose has " + std::to_string(joints.size()) + " joints; template " + skeleton_.name + " has " +
                  std::to_string(skeleton_.joint_count())};
   }
-  io::AnimationOptions options;
+  animate::AnimationOptions options;
   options.key_frames = {0};
   options.scale = 1;  // the drawing's units: the character comes back in them
   options.place_on_ground = false;
-  Result<io::Animation> animation = io::MakeAnimation(skeleton_, {joints}, options);
+  Result<animate::Animation> animation = animate::MakeAnimation(skeleton_, {joints}, options);
   if (!animation) return Error{animation.error()};
   Result<RigAnimation> retargeted = Retarget(*animation, character_.rig, map_, axes_);
   if (!retargeted) return Error{retargeted.error()};

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "keysketch/animate/inbetween.h"
 #include "keysketch/core/limits.h"
-#include "keysketch/io/inbetween.h"
 
 namespace keysketch::retarget {
 namespace {
@@ -15,7 +15,7 @@ using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
 // The template's rest pose, root at the origin, in its rest lengths.
-std::vector<Vector3d> TemplateRest(const io::Animation& animation) {
+std::vector<Vector3d> TemplateRest(const animate::Animation& animation) {
   const Skeleton& skeleton = animation.skeleton;
   std::vector<Vector3d> joints(skeleton.joint_count(), Vector3d::Zero());
   for (int b = 0; b < skeleton.bone_count(); ++b) {
@@ -121,7 +121,7 @@ RootBones RigidRootBones(const Skeleton& skeleton, const std::vector<DrivenBone>
 
 // What the retargeting of every frame shares: the rig at rest, its frame, its size against the template's.
 struct Setup {
-  const io::Animation& animation;
+  const animate::Animation& animation;
   const CharacterRig& rig;
   const Quaterniond& rig_axes;
   std::vector<DrivenBone> driven;
@@ -135,7 +135,7 @@ struct Setup {
 };
 
 // The root's turn in frame `sample` (template joints `joints`): from its rigid bones, else its body frame.
-Quaterniond RootTurn(const Setup& s, const io::AnimationPose& sample, const std::vector<Vector3d>& joints) {
+Quaterniond RootTurn(const Setup& s, const animate::AnimationPose& sample, const std::vector<Vector3d>& joints) {
   const Skeleton& skeleton = s.animation.skeleton;
   if (s.rigid.spans) {
     std::vector<Vector3d> targets;
@@ -178,8 +178,8 @@ void PointChains(const Setup& s, const std::vector<Vector3d>& joints, RigPose* p
 
 // The rig's pose at frame `f`: the root placed and turned, then every chain pointed.
 RigPose PoseAt(const Setup& s, int f) {
-  const io::AnimationPose sample = io::SampleAnimation(s.animation, f);
-  const std::vector<Vector3d> joints = io::JointPositions(s.animation.skeleton, sample);
+  const animate::AnimationPose sample = animate::SampleAnimation(s.animation, f);
+  const std::vector<Vector3d> joints = animate::JointPositions(s.animation.skeleton, sample);
   RigPose pose = s.rest;
   const Vector3d origin =
       s.rest_world.origin[s.root] + s.scale * (s.rig_axes * (sample.root_position - s.template_root_rest));
@@ -197,7 +197,7 @@ RigPose PoseAt(const Setup& s, int f) {
 
 }  // namespace
 
-Result<RigAnimation> Retarget(const io::Animation& animation, const CharacterRig& rig, const BoneMap& map,
+Result<RigAnimation> Retarget(const animate::Animation& animation, const CharacterRig& rig, const BoneMap& map,
                               const Quaterniond& rig_axes) {
   const Skeleton& skeleton = animation.skeleton;
   if (skeleton.frames.empty()) return Error{"template " + skeleton.name + " has no body frame to face the rig by"};

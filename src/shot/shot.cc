@@ -231,7 +231,7 @@ void Shot::Optimize(const io::Project& project) {
 void Shot::Animate(const io::Project& project) {
   result_.animation.reset();
   std::vector<std::vector<Eigen::Vector3d>> joints;
-  io::AnimationOptions options;
+  animate::AnimationOptions options;
   options.fps = project.fps;
   // The animation is shown beside the keyframes' own poses: it stays in their units and where they stand, so an
   // in-between falls between its keys on screen (an export scales and places it on the ground instead).
@@ -243,7 +243,7 @@ void Shot::Animate(const io::Project& project) {
     options.key_frames.push_back(project.keyframes[k].frame);
   }
   if (joints.empty() || !skeleton_.has_rest_pose) return;
-  Result<io::Animation> animation = io::MakeAnimation(skeleton_, joints, options);
+  Result<animate::Animation> animation = animate::MakeAnimation(skeleton_, joints, options);
   if (animation) result_.animation = std::move(*animation);
 }
 

@@ -1,9 +1,9 @@
 #include "keysketch/shot/shot_export.h"
 
+#include "keysketch/animate/inbetween.h"
 #include "keysketch/io/bvh_export.h"
 #include "keysketch/io/data_folder.h"
 #include "keysketch/io/file_name.h"
-#include "keysketch/io/inbetween.h"
 #include "keysketch/retarget/character.h"
 
 namespace keysketch {
@@ -11,7 +11,7 @@ Result<ShotAnimation> AnimateShot(const Skeleton& skeleton, const io::Project& p
                                   const ShotExportOptions& options, const std::string& name) {
   ShotAnimation out;
   std::vector<std::vector<Eigen::Vector3d>> joints;
-  io::AnimationOptions animation;
+  animate::AnimationOptions animation;
   animation.fps = options.fps > 0 ? options.fps : project.fps;
   animation.root_path = options.root_path;
   for (size_t k = 0; k < result.keyframes.size(); ++k) {
@@ -30,12 +30,12 @@ Result<ShotAnimation> AnimateShot(const Skeleton& skeleton, const io::Project& p
                  " are not within the animation, frames " + std::to_string(animation.key_frames.front()) + "–" +
                  std::to_string(animation.key_frames.back())};
   }
-  Result<io::Animation> made = io::MakeAnimation(skeleton, joints, animation);
+  Result<animate::Animation> made = animate::MakeAnimation(skeleton, joints, animation);
   if (!made) return Error{name + ": " + made.error()};
   out.animation = std::move(*made);
   // A range inside the keys: cut after the whole animation is made, so its frames are the whole one's.
   if (first != animation.key_frames.front() || last != animation.key_frames.back()) {
-    out.animation = io::CutAnimation(out.animation, first, last);
+    out.animation = animate::CutAnimation(out.animation, first, last);
   }
   return out;
 }
@@ -45,7 +45,7 @@ bool IsAnimationFile(const std::string& path) {
   return ext == ".bvh" || ext == ".glb" || ext == ".gltf";
 }
 
-Result<std::string> AnimationFileBytes(const io::Animation& animation, const std::string& path,
+Result<std::string> AnimationFileBytes(const animate::Animation& animation, const std::string& path,
                                        const retarget::CharacterPoser* character, const io::GltfOptions& gltf) {
   const std::string ext = io::LowerExtension(path);
   if (!IsAnimationFile(path)) {

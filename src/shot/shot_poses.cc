@@ -25,15 +25,21 @@ PosedKeyframe ToPosedKeyframe(const Skeleton& skeleton, const Keyframe& keyframe
 Poses ToPoses(const Skeleton& skeleton, const std::vector<Keyframe>& keyframes, const std::vector<std::string>& figures,
               const OptimizationResult* optimized, const OptimizerOptions& options) {
   Poses poses;
-  for (size_t k = 0; k < keyframes.size(); ++k) poses.keyframes.push_back(ToPosedKeyframe(skeleton, keyframes[k], figures[k]));
+  for (size_t k = 0; k < keyframes.size(); ++k)
+    poses.keyframes.push_back(ToPosedKeyframe(skeleton, keyframes[k], figures[k]));
   if (!optimized) return poses;
   const OptimizationResult& r = *optimized;
-  poses.optimization = PosesOptimization{r.squashiness,         options.coincidence_epsilon,
-                                         options.touch_epsilon, r.converged,
-                                         r.converged ? "" : r.message, r.Total(r.cost_before),
-                                         r.Total(r.cost_after), r.iterations};
+  poses.optimization = PosesOptimization{r.squashiness,
+                                         options.coincidence_epsilon,
+                                         options.touch_epsilon,
+                                         r.converged,
+                                         r.converged ? "" : r.message,
+                                         r.Total(r.cost_before),
+                                         r.Total(r.cost_after),
+                                         r.iterations};
   if (r.converged) {
-    for (size_t k = 0; k < r.joints.size() && k < poses.keyframes.size(); ++k) poses.keyframes[k].optimized = r.joints[k];
+    for (size_t k = 0; k < r.joints.size() && k < poses.keyframes.size(); ++k)
+      poses.keyframes[k].optimized = r.joints[k];
   }
   return poses;
 }

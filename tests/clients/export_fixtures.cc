@@ -17,12 +17,12 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "keysketch/animate/inbetween.h"
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/bvh_export.h"
 #include "keysketch/io/export_rig.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/gltf_export.h"
-#include "keysketch/io/inbetween.h"
 #include "keysketch/io/poses_reader.h"
 #include "keysketch/io/template_file.h"
 #include "keysketch/solve/sequence.h"
@@ -78,7 +78,7 @@ class Writer {
  public:
   explicit Writer(std::filesystem::path dir) : dir_(std::move(dir)) {}
 
-  void Add(const std::string& name, const io::Animation& a) {
+  void Add(const std::string& name, const animate::Animation& a) {
     Write(name + ".bvh", a, "bvh", io::AnimationToBvh(a));
     for (auto [ext, container] : {std::pair{".glb", io::GltfContainer::kBinary}, {".gltf", io::GltfContainer::kText}}) {
       Result<std::string> bytes = io::AnimationToGltf(a, container);
@@ -88,7 +88,7 @@ class Writer {
   }
 
   // A glTF file with the keys alone: Blender's in-betweens are measured and reported, not held to the tolerance.
-  void AddKeysOnly(const std::string& name, const io::Animation& a) {
+  void AddKeysOnly(const std::string& name, const animate::Animation& a) {
     Result<std::string> bytes =
         io::AnimationToGltf(a, io::GltfContainer::kBinary, io::GltfOptions{io::GltfSamples::kKeys});
     if (!bytes) Die(bytes.error());
@@ -97,7 +97,7 @@ class Writer {
   }
 
   // Only the manifest entry, for a file written elsewhere.
-  void Expect(const std::string& file, const io::Animation& a) {
+  void Expect(const std::string& file, const animate::Animation& a) {
     const std::string ext = std::filesystem::path(file).extension().string();
     Entry(file, a, ext == ".bvh" ? "bvh" : "gltf");
   }
@@ -110,19 +110,20 @@ class Writer {
   }
 
  private:
-  void Write(const std::string& file, const io::Animation& a, const std::string& format, const std::string& bytes) {
+  void Write(const std::string& file, const animate::Animation& a, const std::string& format,
+             const std::string& bytes) {
     if (Status s = io::WriteFileAtomically((dir_ / file).string(), bytes); !s) Die(s.error());
     Entry(file, a, format);
   }
 
-  void Entry(const std::string& file, const io::Animation& a, const std::string& format) {
+  void Entry(const std::string& file, const animate::Animation& a, const std::string& format) {
     const io::ExportRig rig = io::MakeExportRig(a.skeleton);
     json entry;
     entry["file"] = file;
     entry["format"] = format;
     entry["fps"] = a.fps;
     entry["height"] = a.FigureHeight();
-    entry["root_path"] = a.root_path == io::RootPath::kSpline ? "spline" : "linear";
+    entry["root_path"] = a.root_path == animate::RootPath::kSpline ? "spline" : "linear";
     entry["joints"] = json::array();
     for (int j = 0; j < a.skeleton.joint_count(); ++j) {
       const int n = rig.joint_node[j];
@@ -144,7 +145,7 @@ class Writer {
       frame["blender_frame"] = format == "bvh" ? f - first + 1 : f;
       frame["key"] = std::find(a.key_frames.begin(), a.key_frames.end(), f) != a.key_frames.end();
       frame["joints"] = json::array();
-      for (const Eigen::Vector3d& p : io::JointPositions(a.skeleton, io::SampleAnimation(a, f))) {
+      for (const Eigen::Vector3d& p : animate::JointPositions(a.skeleton, animate::SampleAnimation(a, f))) {
         frame["joints"].push_back(Point(p));
       }
       entry["frames"].push_back(frame);
@@ -156,11 +157,11 @@ class Writer {
   json files_ = json::array();
 };
 
-io::Animation Make(const Skeleton& s, const std::vector<std::vector<Eigen::Vector3d>>& keys, io::RootPath path,
-                   const io::AnimationOptions& base = {}) {
-  io::AnimationOptions options = base;
+animate::Animation Make(const Skeleton& s, const std::vector<std::vector<Eigen::Vector3d>>& keys,
+                        animate::RootPath path, const animate::AnimationOptions& base = {}) {
+  animate::AnimationOptions options = base;
   options.root_path = path;
-  Result<io::Animation> a = io::MakeAnimation(s, keys, options);
+  Result<animate::Animation> a = animate::MakeAnimation(s, keys, options);
   if (!a) Die(a.error());
   return *a;
 }
@@ -178,7 +179,7 @@ int ExpectFromPoses(int argc, char** argv) {
   if (!skeleton) Die(skeleton.error());
   Result<std::vector<std::vector<Eigen::Vector3d>>> keys = io::ReadPosesJoints(poses, *skeleton);
   if (!keys) Die(keys.error());
-  io::AnimationOptions options;
+  animate::AnimationOptions options;
   options.fps = std::stod(argv[3]);
   const std::string timing = argv[4];
   if (timing.find(',') == std::string::npos) {
@@ -190,8 +191,8 @@ int ExpectFromPoses(int argc, char** argv) {
       at = comma + 1;
     }
   }
-  options.root_path = std::string(argv[5]) == "spline" ? io::RootPath::kSpline : io::RootPath::kLinear;
-  Result<io::Animation> a = io::MakeAnimation(*skeleton, *keys, options);
+  options.root_path = std::string(argv[5]) == "spline" ? animate::RootPath::kSpline : animate::RootPath::kLinear;
+  Result<animate::Animation> a = animate::MakeAnimation(*skeleton, *keys, options);
   if (!a) Die(a.error());
   Writer out(argv[6]);
   for (int i = 7; i < argc; ++i) out.Expect(argv[i], *a);
@@ -208,16 +209,17 @@ int main(int argc, char** argv) {
   const Skeleton human = testing::LoadBundled("human");
 
   const auto drawn = JumpingJack(human, LengthSource::kLongestDrawn);
-  out.Add("jumping-jacks-linear", Make(human, drawn, io::RootPath::kLinear));
-  out.Add("jumping-jacks-spline", Make(human, drawn, io::RootPath::kSpline));
-  out.AddKeysOnly("jumping-jacks-keys-only", Make(human, drawn, io::RootPath::kLinear));
-  out.AddKeysOnly("jumping-jacks-spline-keys-only", Make(human, drawn, io::RootPath::kSpline));
-  io::AnimationOptions timed;
+  out.Add("jumping-jacks-linear", Make(human, drawn, animate::RootPath::kLinear));
+  out.Add("jumping-jacks-spline", Make(human, drawn, animate::RootPath::kSpline));
+  out.AddKeysOnly("jumping-jacks-keys-only", Make(human, drawn, animate::RootPath::kLinear));
+  out.AddKeysOnly("jumping-jacks-spline-keys-only", Make(human, drawn, animate::RootPath::kSpline));
+  animate::AnimationOptions timed;
   timed.fps = 30;
   timed.key_frames = {0, 8, 20, 26, 40, 48, 60, 75};
-  out.Add("jumping-jacks-timed", Make(human, drawn, io::RootPath::kSpline, timed));
+  out.Add("jumping-jacks-timed", Make(human, drawn, animate::RootPath::kSpline, timed));
   // Template lengths at the robust scale leave some bones stretched in some keyframes: lengths vary.
-  out.Add("jumping-jacks-stretched", Make(human, JumpingJack(human, LengthSource::kTemplate), io::RootPath::kLinear));
+  out.Add("jumping-jacks-stretched",
+          Make(human, JumpingJack(human, LengthSource::kTemplate), animate::RootPath::kLinear));
 
   std::string why;
   const auto clips = testing::LoadSharedMocap(human, 24, &why);
@@ -226,7 +228,7 @@ int main(int argc, char** argv) {
     for (const char* wanted : {"cmu135_frontkick", "dataset-1_run_normal_001", "dab"}) {
       if (clip.name.find(wanted) == std::string::npos) continue;
       std::vector<std::vector<Eigen::Vector3d>> keys(clip.frames.begin(), clip.frames.begin() + 8);
-      out.Add(std::string("mocap-") + wanted, Make(human, keys, io::RootPath::kSpline));
+      out.Add(std::string("mocap-") + wanted, Make(human, keys, animate::RootPath::kSpline));
     }
   }
 
@@ -234,7 +236,7 @@ int main(int argc, char** argv) {
   std::mt19937 random(7);
   std::vector<std::vector<Eigen::Vector3d>> dog;
   for (int k = 0; k < 5; ++k) dog.push_back(NearRest(quadruped, &random, 0.5));
-  out.Add("quadruped", Make(quadruped, dog, io::RootPath::kSpline));
+  out.Add("quadruped", Make(quadruped, dog, animate::RootPath::kSpline));
   out.Finish();
   return 0;
 }

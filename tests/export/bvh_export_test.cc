@@ -5,8 +5,8 @@
 #include <random>
 
 #include "export_matchers.h"
+#include "keysketch/animate/inbetween.h"
 #include "keysketch/io/bvh.h"
-#include "keysketch/io/inbetween.h"
 #include "mocap_fixture.h"
 #include "synthetic.h"
 
@@ -29,7 +29,7 @@ std::vector<Eigen::Vector3d> ReadBack(const BvhClip& clip, const std::vector<std
 
 // Exports, reads the text back with the project's BVH reader, and returns the largest joint position error over
 // every frame, as a fraction of the figure's height.
-double RoundTripError(const Animation& a) {
+double RoundTripError(const animate::Animation& a) {
   const std::string text = AnimationToBvh(a);
   Result<BvhClip> clip = ParseBvh(text, "export.bvh");
   EXPECT_TRUE(clip) << clip.error();
@@ -39,7 +39,7 @@ double RoundTripError(const Animation& a) {
   const std::vector<std::string> names = BvhJointNames(a);
   double worst = 0;
   for (int i = 0; i < clip->frame_count(); ++i) {
-    const auto expected = JointPositions(a.skeleton, SampleAnimation(a, a.key_frames.front() + i));
+    const auto expected = JointPositions(a.skeleton, animate::SampleAnimation(a, a.key_frames.front() + i));
     worst = std::max(worst, MaxDistance(ReadBack(*clip, names, i), expected));
   }
   return worst / a.FigureHeight();
@@ -50,12 +50,12 @@ TEST(BvhExportTest, RoundTripThroughTheProjectsReader) {
   std::mt19937 random(11);
   std::vector<std::vector<Eigen::Vector3d>> keys;
   for (int k = 0; k < 5; ++k) keys.push_back(testing::RandomStandingHuman(s, &random, 2.5));
-  for (RootPath path : {RootPath::kLinear, RootPath::kSpline}) {
-    AnimationOptions options;
+  for (animate::RootPath path : {animate::RootPath::kLinear, animate::RootPath::kSpline}) {
+    animate::AnimationOptions options;
     options.root_path = path;
     options.fps = 30;
     options.key_frames = {3, 10, 22, 23, 40};
-    Result<Animation> a = MakeAnimation(s, keys, options);
+    Result<animate::Animation> a = animate::MakeAnimation(s, keys, options);
     ASSERT_TRUE(a) << a.error();
     EXPECT_LT(RoundTripError(*a), 1e-9);
   }
@@ -66,7 +66,7 @@ TEST(BvhExportTest, StatesTheRotationOrderAndHasNoOffsetChannelsForFixedLengths)
   std::mt19937 random(12);
   std::vector<std::vector<Eigen::Vector3d>> keys;
   for (int k = 0; k < 3; ++k) keys.push_back(testing::RandomStandingHuman(s, &random, 1.0));
-  Result<Animation> a = MakeAnimation(s, keys, AnimationOptions{});
+  Result<animate::Animation> a = animate::MakeAnimation(s, keys, animate::AnimationOptions{});
   ASSERT_TRUE(a);
   const std::string text = AnimationToBvh(*a);
   EXPECT_NE(text.find("ROOT pelvis"), std::string::npos);
@@ -92,7 +92,7 @@ TEST(BvhExportTest, VaryingBoneLengthsRoundTripExactly) {
     }
     keys.push_back(stretched);
   }
-  Result<Animation> a = MakeAnimation(s, keys, AnimationOptions{});
+  Result<animate::Animation> a = animate::MakeAnimation(s, keys, animate::AnimationOptions{});
   ASSERT_TRUE(a);
   const std::string text = AnimationToBvh(*a);
   EXPECT_NE(text.find("JOINT l_wrist"), std::string::npos);
@@ -106,7 +106,7 @@ TEST(BvhExportTest, RealMotionRoundTrips) {
   if (clips.empty()) GTEST_SKIP() << why;
   double worst = 0;
   for (const auto& clip : clips) {
-    Result<Animation> a = MakeAnimation(s, clip.frames, AnimationOptions{});
+    Result<animate::Animation> a = animate::MakeAnimation(s, clip.frames, animate::AnimationOptions{});
     ASSERT_TRUE(a) << a.error();
     worst = std::max(worst, RoundTripError(*a));
   }
@@ -118,7 +118,7 @@ TEST(BvhExportTest, QuadrupedRoundTrips) {
   std::mt19937 random(14);
   std::vector<std::vector<Eigen::Vector3d>> keys;
   for (int k = 0; k < 3; ++k) keys.push_back(testing::RandomPose(s, testing::RestLengths(s), &random, 1.0));
-  Result<Animation> a = MakeAnimation(s, keys, AnimationOptions{});
+  Result<animate::Animation> a = animate::MakeAnimation(s, keys, animate::AnimationOptions{});
   ASSERT_TRUE(a);
   EXPECT_LT(RoundTripError(*a), 1e-9);
 }

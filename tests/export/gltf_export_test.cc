@@ -7,28 +7,28 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "keysketch/io/inbetween.h"
+#include "keysketch/animate/inbetween.h"
 
 #include "synthetic.h"
 
 namespace keysketch::io {
 namespace {
 
-Animation Make(RootPath path) {
+animate::Animation Make(animate::RootPath path) {
   const Skeleton s = testing::LoadBundled("human");
   std::mt19937 random(21);
   std::vector<std::vector<Eigen::Vector3d>> keys;
   for (int k = 0; k < 4; ++k) keys.push_back(testing::RandomStandingHuman(s, &random, 1.5));
-  AnimationOptions options;
+  animate::AnimationOptions options;
   options.root_path = path;
-  Result<Animation> a = MakeAnimation(s, keys, options);
+  Result<animate::Animation> a = animate::MakeAnimation(s, keys, options);
   EXPECT_TRUE(a) << a.error();
   return *a;
 }
 
 TEST(GltfExportTest, TextFileHasTheRigTheSkinAndKeyTimes) {
   Result<std::string> bytes =
-      AnimationToGltf(Make(RootPath::kSpline), GltfContainer::kText, GltfOptions{GltfSamples::kKeys});
+      AnimationToGltf(Make(animate::RootPath::kSpline), GltfContainer::kText, GltfOptions{GltfSamples::kKeys});
   ASSERT_TRUE(bytes) << bytes.error();
   const nlohmann::json j = nlohmann::json::parse(*bytes);
   EXPECT_EQ(j["asset"]["version"], "2.0");
@@ -52,7 +52,7 @@ TEST(GltfExportTest, TextFileHasTheRigTheSkinAndKeyTimes) {
 }
 
 TEST(GltfExportTest, AdaptiveSamplesKeepTheKeysAndBoundTheTurns) {
-  const Animation a = Make(RootPath::kSpline);
+  const animate::Animation a = Make(animate::RootPath::kSpline);
   const std::vector<double> frames = GltfSampleFrames(a, GltfOptions{});
   for (int f : a.key_frames) EXPECT_NE(std::find(frames.begin(), frames.end(), f), frames.end());
   EXPECT_GT(frames.size(), a.key_frames.size());
@@ -60,7 +60,8 @@ TEST(GltfExportTest, AdaptiveSamplesKeepTheKeysAndBoundTheTurns) {
     ASSERT_GT(frames[i], frames[i - 1]);
     EXPECT_EQ(frames[i], std::round(frames[i])) << "whole frames only";
     if (frames[i] - frames[i - 1] == 1) continue;  // a joint turning faster than 10° a frame: every frame
-    const AnimationPose p0 = SampleAnimation(a, frames[i - 1]), p1 = SampleAnimation(a, frames[i]);
+    const animate::AnimationPose p0 = animate::SampleAnimation(a, frames[i - 1]),
+                                 p1 = animate::SampleAnimation(a, frames[i]);
     for (size_t b = 0; b < p0.bone_rotation.size(); ++b) {
       const double turn = 2 * std::acos(std::min(1.0, std::abs(p0.bone_rotation[b].dot(p1.bone_rotation[b]))));
       // Whole frames round the even split, so allow what one frame's rounding adds.
@@ -72,7 +73,7 @@ TEST(GltfExportTest, AdaptiveSamplesKeepTheKeysAndBoundTheTurns) {
 }
 
 TEST(GltfExportTest, BinaryFileIsGlb) {
-  Result<std::string> bytes = AnimationToGltf(Make(RootPath::kLinear), GltfContainer::kBinary);
+  Result<std::string> bytes = AnimationToGltf(Make(animate::RootPath::kLinear), GltfContainer::kBinary);
   ASSERT_TRUE(bytes) << bytes.error();
   ASSERT_GT(bytes->size(), 20u);
   EXPECT_EQ(bytes->substr(0, 4), "glTF");

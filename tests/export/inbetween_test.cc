@@ -1,4 +1,4 @@
-#include "keysketch/io/inbetween.h"
+#include "keysketch/animate/inbetween.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include "export_matchers.h"
 #include "synthetic.h"
 
-namespace keysketch::io {
+namespace keysketch::animate {
 namespace {
 
 using testing::AngleBetween;
@@ -139,4 +139,4 @@ TEST(AnimationTest, PixelPosesComeOutAtTheTemplatesSize) {
 }
 
 }  // namespace
-}  // namespace keysketch::io
+}  // namespace keysketch::animate

@@ -1,15 +1,15 @@
-#include "keysketch/io/rotations_from_positions.h"
+#include "keysketch/animate/rotations_from_positions.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "export_matchers.h"
-#include "keysketch/io/animation.h"
+#include "keysketch/animate/animation.h"
 #include "mocap_fixture.h"
 #include "synthetic.h"
 
-namespace keysketch::io {
+namespace keysketch::animate {
 namespace {
 
 using testing::AngleBetween;
@@ -153,4 +153,4 @@ TEST(RotationsFromPositionsTest, NoFlipsOnRealMotion) {
 }
 
 }  // namespace
-}  // namespace keysketch::io
+}  // namespace keysketch::animate

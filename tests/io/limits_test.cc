@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "json_file.h"  // src/io: ParseJson, the one parse every JSON reader shares
+#include "keysketch/animate/animation.h"
 #include "keysketch/core/skeleton_builder.h"
-#include "keysketch/io/animation.h"
 #include "keysketch/io/bvh.h"
 #include "keysketch/io/choices_file.h"
 #include "keysketch/io/figure_file.h"
@@ -204,14 +204,14 @@ TEST(LimitsTest, MagnitudesAndNumbersWritten) {
   // 1e299 long, past what the in-betweens can be formed from.
   std::vector<Eigen::Vector3d> joints(human.joint_count(), Eigen::Vector3d::Zero());
   for (int j = 0; j < human.joint_count(); ++j) joints[j] = Eigen::Vector3d(0.1 * j, 0.01 * j * j + 1, 0);
-  AnimationOptions scaled;
+  animate::AnimationOptions scaled;
   scaled.scale = 1e300;
   scaled.place_on_ground = false;
-  EXPECT_EQ(MakeAnimation(human, {joints, joints}, scaled).error(),
+  EXPECT_EQ(animate::MakeAnimation(human, {joints, joints}, scaled).error(),
             "keyframe 1: the root's position is not a finite number within ±1e15 in export units (the joints are "
             "too far apart, or too close together, to export)");
   scaled.scale = 1;
-  EXPECT_TRUE(MakeAnimation(human, {joints, joints}, scaled).ok());
+  EXPECT_TRUE(animate::MakeAnimation(human, {joints, joints}, scaled).ok());
 }
 
 // A PNG whose header claims 4294967295 × 4294967295 pixels: refused from the header with the exact count. The
@@ -304,7 +304,7 @@ TEST(LimitsTest, KeyframesPerChoicesFile) {
 }
 
 TEST(LimitsTest, KeyframesAndFramesPerAnimation) {
-  AnimationOptions options;
+  animate::AnimationOptions options;
   std::string error;
   EXPECT_TRUE(options.Validate(kMaxKeyframes, &error)) << error;
   EXPECT_FALSE(options.Validate(kMaxKeyframes + 1, &error));

@@ -10,8 +10,8 @@
 #include <random>
 #include <set>
 
+#include "keysketch/animate/inbetween.h"
 #include "keysketch/io/bvh.h"
-#include "keysketch/io/inbetween.h"
 #include "keysketch/io/mocap_map.h"
 #include "keysketch/retarget/bvh_character.h"
 #include "keysketch/retarget/character.h"
@@ -61,9 +61,9 @@ TEST(Retarget, MotionCaptureDrivenBackOntoItsOwnSkeletonPointsEveryLimbAsCapture
       ASSERT_TRUE(joints) << joints.error();
       keys.push_back(*joints);
     }
-    io::AnimationOptions options;
+    animate::AnimationOptions options;
     options.scale = 1;
-    Result<io::Animation> animation = io::MakeAnimation(skeleton, keys, options);
+    Result<animate::Animation> animation = animate::MakeAnimation(skeleton, keys, options);
     ASSERT_TRUE(animation) << animation.error();
 
     const CharacterRig rig = RigFromBvh(*clip);
@@ -185,9 +185,9 @@ TEST(Retarget, RigsWithRollsAnAPoseAndExtraBonesPointEveryTemplateBone) {
     std::vector<double> lengths;
     for (const Bone& bone : skeleton.bones) lengths.push_back(bone.rest_length);
     for (int k = 0; k < 6; ++k) keys.push_back(testing::RandomPose(skeleton, lengths, &random, 2.0));
-    io::AnimationOptions options;
+    animate::AnimationOptions options;
     options.frame_step = 5;
-    Result<io::Animation> animation = io::MakeAnimation(skeleton, keys, options);
+    Result<animate::Animation> animation = animate::MakeAnimation(skeleton, keys, options);
     ASSERT_TRUE(animation) << animation.error();
     Result<RigAnimation> retargeted = Retarget(*animation, test.rig, test.map);
     ASSERT_TRUE(retargeted) << retargeted.error();
@@ -198,7 +198,7 @@ TEST(Retarget, RigsWithRollsAnAPoseAndExtraBonesPointEveryTemplateBone) {
     for (int f = 0; f < static_cast<int>(retargeted->frames.size()); ++f) {
       const RigPose& pose = retargeted->frames[f];
       const std::vector<Vector3d> origins = Origins(test.rig, pose);
-      const std::vector<Vector3d> joints = io::JointPositions(skeleton, io::SampleAnimation(*animation, f));
+      const std::vector<Vector3d> joints = animate::JointPositions(skeleton, animate::SampleAnimation(*animation, f));
       for (const DrivenBone& d : driven) {
         if (d.chain.empty()) continue;
         const Bone& bone = skeleton.bones[d.template_bone];

@@ -6,7 +6,7 @@
 
 #include <random>
 
-#include "keysketch/io/inbetween.h"
+#include "keysketch/animate/inbetween.h"
 #include "keysketch/io/project_file.h"
 
 namespace keysketch {
@@ -113,8 +113,8 @@ TEST(Shot, AnInBetweenLiesAmongItsKeys) {
   const ShotResult& r = shot->Update(Example());
   ASSERT_TRUE(r.animation);
   // At a key the animation is that key's optimized pose, in the same units and place.
-  const std::vector<Eigen::Vector3d> at_key =
-      io::JointPositions(r.animation->skeleton, io::SampleAnimation(*r.animation, r.animation->key_frames[2]));
+  const std::vector<Eigen::Vector3d> at_key = animate::JointPositions(
+      r.animation->skeleton, animate::SampleAnimation(*r.animation, r.animation->key_frames[2]));
   for (size_t j = 0; j < at_key.size(); ++j) EXPECT_LE((at_key[j] - r.keyframes[2].optimized[j]).norm(), 1e-6);
 }
 

@@ -25,19 +25,19 @@ struct PosedFlip {
 };
 
 struct PosedKeyframe {
-  std::string figure;      // the drawing it was read from, as named on the command line or in the project
-  Labeling labels;         // the template joint of each figure joint
-  int labelings = 0;       // how many labelings the figure has
-  double scale = 0;        // pixels per template unit
+  std::string figure;          // the drawing it was read from, as named on the command line or in the project
+  Labeling labels;             // the template joint of each figure joint
+  int labelings = 0;           // how many labelings the figure has
+  double scale = 0;            // pixels per template unit
   std::vector<int> stretched;  // bones drawn longer than the template's, in bone order
-  double valid_poses = 0;  // poses within the limits and pins
+  double valid_poses = 0;      // poses within the limits and pins
   bool within_limits = false;
   double log_preference = 0;
-  BonePins pins;                         // one per bone
-  BoneSigns signs;                       // the chosen pose
-  std::vector<Eigen::Vector3d> joints;   // the chosen pose's, template units (X right, Y up, Z to the viewer)
+  BonePins pins;                           // one per bone
+  BoneSigns signs;                         // the chosen pose
+  std::vector<Eigen::Vector3d> joints;     // the chosen pose's, template units (X right, Y up, Z to the viewer)
   std::vector<Eigen::Vector3d> optimized;  // after the optimization converged; else empty
-  std::vector<PosedFlip> flips;          // one per bone, in bone order
+  std::vector<PosedFlip> flips;            // one per bone, in bone order
 };
 
 // What the optimization of the chosen poses did (docs/optimization.md).

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "keysketch/io/animation.h"
+#include "keysketch/animate/animation.h"
 #include "keysketch/io/bvh.h"
 
 namespace keysketch::io {
@@ -15,12 +15,12 @@ namespace keysketch::io {
 // channels; a joint whose offset varies (io/export_rig.h OffsetVaries) also gets Xposition Yposition Zposition;
 // a leaf whose bone's length varies becomes a JOINT with position channels and a short End Site (a tenth of the
 // bone along its rest direction) instead of an End Site.
-BvhClip AnimationToBvhClip(const Animation& animation);
+BvhClip AnimationToBvhClip(const animate::Animation& animation);
 // WriteBvh(AnimationToBvhClip(animation)).
-std::string AnimationToBvh(const Animation& animation);
+std::string AnimationToBvh(const animate::Animation& animation);
 
 // Per template joint, the name the project's BVH reader (io/bvh.h) gives the BVH joint at that joint: a node's
 // name, or "<bone>_end" for an End Site.
-std::vector<std::string> BvhJointNames(const Animation& animation);
+std::vector<std::string> BvhJointNames(const animate::Animation& animation);
 
 }  // namespace keysketch::io

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "keysketch/animate/animation.h"
 #include "keysketch/core/skeleton.h"
-#include "keysketch/io/animation.h"
 
 namespace keysketch::io {
 
@@ -36,10 +36,10 @@ struct RigPose {
   std::vector<Eigen::Vector3d> translation;
   std::vector<Eigen::Quaterniond> rotation;
 };
-RigPose PoseRig(const ExportRig& rig, const Skeleton& skeleton, const AnimationPose& pose);
+RigPose PoseRig(const ExportRig& rig, const Skeleton& skeleton, const animate::AnimationPose& pose);
 
 // True when node `n`'s offset changes over the animation (its offset bone's length differs from rest_lengths in
 // some key by more than 1e-9 of the figure's height): the files then animate its translation.
-bool OffsetVaries(const ExportRig& rig, const Animation& animation, int n);
+bool OffsetVaries(const ExportRig& rig, const animate::Animation& animation, int n);
 
 }  // namespace keysketch::io

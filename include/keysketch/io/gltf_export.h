@@ -2,15 +2,15 @@
 // rest pose as the nodes' own TRS), a skin over them with the rest pose as bind pose (so importers build an
 // armature), and one animation sampled at the keys' times (frame / fps) and, by GltfOptions, more frames:
 // rotations LINEAR (slerp, as the glTF spec interpolates rotations), the root translation LINEAR or CUBICSPLINE
-// (Animation::root_path, tangents from io/inbetween.h RootVelocity), and translations of nodes whose offsets vary
+// (Animation::root_path, tangents from animate/inbetween.h RootVelocity), and translations of nodes whose offsets vary
 // LINEAR (bone lengths in between). The animation's extras keep the fps and the key frame numbers.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "keysketch/animate/animation.h"
 #include "keysketch/core/result.h"
-#include "keysketch/io/animation.h"
 
 namespace keysketch::io {
 
@@ -35,10 +35,10 @@ struct GltfOptions {
 };
 
 // The samples' frame numbers: every key frame, and per GltfOptions more in between (strictly increasing).
-std::vector<double> GltfSampleFrames(const Animation& animation, const GltfOptions& options);
+std::vector<double> GltfSampleFrames(const animate::Animation& animation, const GltfOptions& options);
 
 // The file's bytes. Fails only when tinygltf cannot serialize the model.
-Result<std::string> AnimationToGltf(const Animation& animation, GltfContainer container,
+Result<std::string> AnimationToGltf(const animate::Animation& animation, GltfContainer container,
                                     const GltfOptions& options = {});
 
 }  // namespace keysketch::io

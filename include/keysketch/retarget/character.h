@@ -35,7 +35,7 @@ Result<BoneMap> CharacterBoneMap(const Character& character, const Skeleton& ske
 // Retargets `animation` onto the character and returns the file's bytes: a BVH character as .bvh, a glTF one as
 // .glb (`binary`) or .gltf. `output` names the file written, for messages; a format the character cannot give (a
 // BVH skeleton has no mesh to put in a .glb) is refused.
-Result<std::string> RetargetedFile(const Character& character, const BoneMap& map, const io::Animation& animation,
+Result<std::string> RetargetedFile(const Character& character, const BoneMap& map, const animate::Animation& animation,
                                    const std::string& output);
 
 }  // namespace keysketch::retarget

@@ -8,8 +8,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "keysketch/animate/animation.h"
 #include "keysketch/core/result.h"
-#include "keysketch/io/animation.h"
 #include "keysketch/retarget/bone_map.h"
 #include "keysketch/retarget/character_rig.h"
 
@@ -44,7 +44,7 @@ struct RigAnimation {
 // points the chain's first bone → `end` along the template bone (shared evenly over the chain's bones, the first
 // taking the rest), so twist about a bone stays as in the rest pose and the rig's rest pose (T, A, any facing or
 // rolls) does not matter. Fails, saying why, on a rig whose mapped bones coincide or cannot show the body's frame.
-Result<RigAnimation> Retarget(const io::Animation& animation, const CharacterRig& rig, const BoneMap& map,
+Result<RigAnimation> Retarget(const animate::Animation& animation, const CharacterRig& rig, const BoneMap& map,
                               const Eigen::Quaterniond& rig_axes = Eigen::Quaterniond::Identity());
 
 // The turn from Y up to the coordinate axis nearest `up` (a rig's up, seen in a standing pose).

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "keysketch/animate/animation.h"
 #include "keysketch/core/direction_prior.h"
 #include "keysketch/core/skeleton.h"
-#include "keysketch/io/animation.h"
 #include "keysketch/io/project_file.h"
 #include "keysketch/label/figure_difference.h"
 #include "keysketch/solve/keyframe_optimizer.h"
@@ -43,7 +43,7 @@ struct ShotResult {
   ProblemSize optimization_size;
   // Through the posed keyframes, in their units and place (none when no keyframe is posed): a sample at a key's
   // frame is that key's optimized pose.
-  std::optional<io::Animation> animation;
+  std::optional<animate::Animation> animation;
   int posed_count() const;
 };
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "keysketch/animate/animation.h"
 #include "keysketch/core/result.h"
 #include "keysketch/core/skeleton.h"
-#include "keysketch/io/animation.h"
 #include "keysketch/io/gltf_export.h"
 #include "keysketch/io/project_file.h"
 #include "keysketch/retarget/character_pose.h"
@@ -22,12 +22,12 @@ struct ShotExportOptions {
   double fps = 0;                  // 0: the project's
   std::optional<int> first_frame;  // unset: the first posed keyframe's
   std::optional<int> last_frame;   // unset: the last posed keyframe's
-  io::RootPath root_path = io::RootPath::kLinear;
+  animate::RootPath root_path = animate::RootPath::kLinear;
 };
 
 struct ShotAnimation {
-  io::Animation animation;    // on the template's skeleton, scaled and stood on the ground, cut to the range
-  std::vector<int> left_out;  // the keyframes (from 0) that have no pose and are not in it
+  animate::Animation animation;  // on the template's skeleton, scaled and stood on the ground, cut to the range
+  std::vector<int> left_out;     // the keyframes (from 0) that have no pose and are not in it
 };
 
 // The shot's optimized poses at their keyframes' frames. `name` (the file to be written) begins the messages:
@@ -41,7 +41,7 @@ bool IsAnimationFile(const std::string& path);
 // `animation` as the bytes of the file `path` names (.bvh, .glb or .gltf, any case): on the template's skeleton, or,
 // given a character, retargeted onto it (in the formats it can give). A number that is not finite is refused, as is
 // any other file name; messages name `path`.
-Result<std::string> AnimationFileBytes(const io::Animation& animation, const std::string& path,
+Result<std::string> AnimationFileBytes(const animate::Animation& animation, const std::string& path,
                                        const retarget::CharacterPoser* character, const io::GltfOptions& gltf = {});
 
 // The character at `path` mapped onto `skeleton`: by the bone map at `map_path`, or, when that is empty, by the

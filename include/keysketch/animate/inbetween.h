@@ -5,9 +5,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "keysketch/io/animation.h"
+#include "keysketch/animate/animation.h"
 
-namespace keysketch::io {
+namespace keysketch::animate {
 
 // The pose at `frame` (a frame number, fractional allowed). Before the first key and after the last the pose
 // holds still; at a key frame it is that key exactly.
@@ -27,4 +27,4 @@ Eigen::Vector3d RootVelocity(const Animation& animation, double frame);
 // (f[k+1] − f[k−1]) inside, one-sided at the ends, zero for a single key. glTF CUBICSPLINE uses these × fps.
 std::vector<Eigen::Vector3d> RootTangents(const Animation& animation);
 
-}  // namespace keysketch::io
+}  // namespace keysketch::animate

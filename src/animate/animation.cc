@@ -1,12 +1,12 @@
-#include "keysketch/io/animation.h"
+#include "keysketch/animate/animation.h"
 
 #include <algorithm>
 #include <cmath>
 
+#include "keysketch/animate/rotations_from_positions.h"
 #include "keysketch/core/limits.h"
-#include "keysketch/io/rotations_from_positions.h"
 
-namespace keysketch::io {
+namespace keysketch::animate {
 namespace {
 
 double Median(std::vector<double> v) {
@@ -219,4 +219,4 @@ std::vector<Eigen::Vector3d> JointPositions(const Skeleton& skeleton, const Anim
   return p;
 }
 
-}  // namespace keysketch::io
+}  // namespace keysketch::animate

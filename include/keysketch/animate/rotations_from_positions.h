@@ -12,10 +12,10 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "keysketch/animate/animation.h"
 #include "keysketch/core/skeleton.h"
-#include "keysketch/io/animation.h"
 
-namespace keysketch::io {
+namespace keysketch::animate {
 
 // Hinges bent less than this (radians) take the no-twist reference; from here to kBendPlaneFull they blend.
 inline constexpr double kBendPlaneNone = 3 * 0.017453292519943295;
@@ -25,4 +25,4 @@ inline constexpr double kBendPlaneFull = 20 * 0.017453292519943295;
 // order). The skeleton must have a rest pose. A bone of zero length keeps the direction its parent carries it in.
 AnimationPose RotationsFromPositions(const Skeleton& skeleton, const std::vector<Eigen::Vector3d>& joints);
 
-}  // namespace keysketch::io
+}  // namespace keysketch::animate

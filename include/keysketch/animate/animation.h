@@ -1,6 +1,6 @@
 // Animation: keyframes as an animation package wants them — the template's rest pose, and per key a frame number,
 // the root's position and every joint's rotation (docs/export.md). Built from keyframe joint positions by
-// MakeAnimation; in-betweens come from io/inbetween.h, files from io/bvh_export.h and io/gltf_export.h.
+// MakeAnimation; in-betweens come from animate/inbetween.h, files from io/bvh_export.h and io/gltf_export.h.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,7 +11,7 @@
 #include "keysketch/core/result.h"
 #include "keysketch/core/skeleton.h"
 
-namespace keysketch::io {
+namespace keysketch::animate {
 
 // How the root moves between keys (rotations are always slerped).
 enum class RootPath {
@@ -70,4 +70,4 @@ std::vector<Eigen::Quaterniond> WorldRotations(const Skeleton& skeleton, const A
 // world_from_bone · (length · rest direction).
 std::vector<Eigen::Vector3d> JointPositions(const Skeleton& skeleton, const AnimationPose& pose);
 
-}  // namespace keysketch::io
+}  // namespace keysketch::animate

@@ -1,9 +1,9 @@
-#include "keysketch/io/inbetween.h"
+#include "keysketch/animate/inbetween.h"
 #include "keysketch/core/check.h"
 
 #include <algorithm>
 
-namespace keysketch::io {
+namespace keysketch::animate {
 
 std::vector<Eigen::Vector3d> RootTangents(const Animation& a) {
   const int n = a.key_count();
@@ -99,4 +99,4 @@ Animation CutAnimation(const Animation& animation, int first, int last) {
   return cut;
 }
 
-}  // namespace keysketch::io
+}  // namespace keysketch::animate

@@ -2,13 +2,13 @@
 // F(y, u) the orthonormal frame whose y axis is the bone's direction and whose x axis is the reference u made
 // perpendicular to it; only the reference differs from rule to rule. The same rule evaluated on the rest pose
 // gives the rest reference, so the rest pose itself gets identity rotations everywhere.
-#include "keysketch/io/rotations_from_positions.h"
+#include "keysketch/animate/rotations_from_positions.h"
 #include "keysketch/core/check.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace keysketch::io {
+namespace keysketch::animate {
 namespace {
 
 constexpr double kTiny = 1e-9;
@@ -208,4 +208,4 @@ AnimationPose RotationsFromPositions(const Skeleton& s, const std::vector<Eigen:
   return pose;
 }
 
-}  // namespace keysketch::io
+}  // namespace keysketch::animate
