@@ -204,63 +204,75 @@ void CanvasWidget::Press(const QPointF& at, Qt::MouseButton button, double press
   if (!current) {
     // An empty project invites drawing: the first stroke starts the first keyframe (Release adds it).
     if (button == Qt::LeftButton && tool_ == Tool::kDraw && document_->project().keyframes.empty()) {
-      stroke_ = {p};
-      pressure_ = {pressure};
-      update();
+      StartStroke(p, pressure);
     }
     return;
   }
   const double radius = 10 * WidgetToPageScale();
   if (button == Qt::RightButton) {
-    // Cycle the labeling near the joint under the pointer.
-    const int joint = NearestJoint(current->figure, p, 2 * radius);
-    const KeyframeResult& result = document_->evaluation().keyframes[document_->current()];
-    if (joint < 0 || !result.posed) return;
-    const int next = NextLabelingNear(result.keyframe.labelings, result.keyframe.labeling, joint);
-    if (next == result.keyframe.labeling) return;
-    const Labeling labeling = result.keyframe.labelings[next];
-    const int k = document_->current();
-    document_->Edit(tr("Change labeling"), [&](io::Project& project) {
-      project.keyframes[k].labeling = labeling;
-      return true;
-    });
+    CycleLabeling(*current, p, 2 * radius);
+  } else if (button != Qt::LeftButton) {
     return;
+  } else if (tool_ == Tool::kErase) {
+    EraseStroke(*current, p, radius);
+  } else if (tool_ == Tool::kMove) {
+    GrabJoint(*current, p, radius);
+  } else {
+    StartStroke(p, pressure);
   }
-  if (button != Qt::LeftButton) return;
-  if (tool_ == Tool::kErase) {
-    const int bone = NearestBone(current->figure, p, radius);
+}
+
+void CanvasWidget::StartStroke(const Eigen::Vector2d& p, double pressure) {
+  stroke_ = {p};
+  pressure_ = {pressure};
+  update();
+}
+
+// The next labeling that differs near the joint under the pointer (the paper's right-click).
+void CanvasWidget::CycleLabeling(const io::ProjectKeyframe& current, const Eigen::Vector2d& p, double radius) {
+  const int joint = NearestJoint(current.figure, p, radius);
+  const KeyframeResult& result = document_->evaluation().keyframes[document_->current()];
+  if (joint < 0 || !result.posed) return;
+  const int next = NextLabelingNear(result.keyframe.labelings, result.keyframe.labeling, joint);
+  if (next == result.keyframe.labeling) return;
+  const Labeling labeling = result.keyframe.labelings[next];
+  const int k = document_->current();
+  document_->Edit(tr("Change labeling"), [&](io::Project& project) {
+    project.keyframes[k].labeling = labeling;
+    return true;
+  });
+}
+
+void CanvasWidget::EraseStroke(const io::ProjectKeyframe& current, const Eigen::Vector2d& p, double radius) {
+  const int bone = NearestBone(current.figure, p, radius);
+  if (bone < 0) return;
+  const int stroke = current.bone_strokes[bone];
+  const int k = document_->current();
+  document_->Edit(tr("Erase stroke"), [&](io::Project& project) {
+    if (!DeleteStroke(&project.keyframes[k], stroke)) return false;
+    project.keyframes[k].labeling.reset();  // the joints changed: the old labeling means nothing
+    return true;
+  });
+}
+
+// The move tool: a joint under the pointer is picked up to drag; a click on a bone adds a joint there (a limb drawn
+// as one line gets its elbow).
+void CanvasWidget::GrabJoint(const io::ProjectKeyframe& current, const Eigen::Vector2d& p, double radius) {
+  dragged_joint_ = NearestJoint(current.figure, p, 1.5 * radius);
+  if (dragged_joint_ < 0) {
+    const int bone = NearestBone(current.figure, p, radius);
     if (bone < 0) return;
-    const int stroke = current->bone_strokes[bone];
     const int k = document_->current();
-    document_->Edit(tr("Erase stroke"), [&](io::Project& project) {
-      if (!DeleteStroke(&project.keyframes[k], stroke)) return false;
-      project.keyframes[k].labeling.reset();  // the joints changed: the old labeling means nothing
+    document_->Edit(tr("Add joint"), [&](io::Project& project) {
+      SplitBone(&project.keyframes[k], bone, p);
+      project.keyframes[k].labeling.reset();
       return true;
     });
-    return;
-  }
-  if (tool_ == Tool::kMove) {
-    dragged_joint_ = NearestJoint(current->figure, p, 1.5 * radius);
-    if (dragged_joint_ < 0) {
-      // A click on a bone adds a joint there (a limb drawn as one line gets its elbow).
-      const int bone = NearestBone(current->figure, p, radius);
-      if (bone < 0) return;
-      const int k = document_->current();
-      document_->Edit(tr("Add joint"), [&](io::Project& project) {
-        SplitBone(&project.keyframes[k], bone, p);
-        project.keyframes[k].labeling.reset();
-        return true;
-      });
-      update();
-      return;
-    }
-    dragged_to_ = p;
-    if (dragged_joint_ >= 0) setCursor(Qt::ClosedHandCursor);
     update();
     return;
   }
-  stroke_ = {p};
-  pressure_ = {pressure};
+  dragged_to_ = p;
+  setCursor(Qt::ClosedHandCursor);
   update();
 }
 
@@ -278,42 +290,46 @@ void CanvasWidget::Move(const QPointF& at, double pressure) {
 }
 
 void CanvasWidget::Release(const QPointF& at) {
-  const int k = document_->current();
   if (dragged_joint_ >= 0) {
-    const int joint = dragged_joint_;
-    const Eigen::Vector2d to = ToPage(at);
-    dragged_joint_ = -1;
-    setCursor(Qt::OpenHandCursor);
-    // Dropped on another joint, the two are merged (a limb drawn from beside the joint it belongs to).
-    const int onto = [&] {
-      const Figure& figure = document_->project().keyframes[k].figure;
-      const double radius = 10 * WidgetToPageScale();
-      int nearest = -1;
-      for (size_t j = 0; j < figure.joints_px.size(); ++j) {
-        const double d = (figure.joints_px[j] - to).norm();
-        if (static_cast<int>(j) != joint && d <= radius &&
-            (nearest < 0 || d < (figure.joints_px[nearest] - to).norm())) {
-          nearest = static_cast<int>(j);
-        }
-      }
-      return nearest;
-    }();
-    if (onto >= 0) {
-      document_->Edit(tr("Merge joints"), [&](io::Project& project) {
-        if (!MergeJoints(&project.keyframes[k], onto, joint)) return false;
-        project.keyframes[k].labeling.reset();
-        return true;
-      });
-    } else {
-      document_->Edit(tr("Move joint"), [&](io::Project& project) {
-        project.keyframes[k].figure.joints_px[joint] = to;
-        return true;
-      });
-    }
-    update();
-    return;
+    DropJoint(ToPage(at));
+  } else if (!stroke_.empty()) {
+    FinishStroke();
   }
-  if (stroke_.empty()) return;
+}
+
+// Dropped on another joint, the two are merged (a limb drawn from beside the joint it belongs to); else the joint
+// moves there.
+void CanvasWidget::DropJoint(const Eigen::Vector2d& to) {
+  const int k = document_->current();
+  const int joint = dragged_joint_;
+  dragged_joint_ = -1;
+  setCursor(Qt::OpenHandCursor);
+  const Figure& figure = document_->project().keyframes[k].figure;
+  const double radius = 10 * WidgetToPageScale();
+  int onto = -1;
+  for (size_t j = 0; j < figure.joints_px.size(); ++j) {
+    const double d = (figure.joints_px[j] - to).norm();
+    if (static_cast<int>(j) != joint && d <= radius && (onto < 0 || d < (figure.joints_px[onto] - to).norm())) {
+      onto = static_cast<int>(j);
+    }
+  }
+  if (onto >= 0) {
+    document_->Edit(tr("Merge joints"), [&](io::Project& project) {
+      if (!MergeJoints(&project.keyframes[k], onto, joint)) return false;
+      project.keyframes[k].labeling.reset();
+      return true;
+    });
+  } else {
+    document_->Edit(tr("Move joint"), [&](io::Project& project) {
+      project.keyframes[k].figure.joints_px[joint] = to;
+      return true;
+    });
+  }
+  update();
+}
+
+void CanvasWidget::FinishStroke() {
+  const int k = document_->current();
   std::vector<Eigen::Vector2d> points = std::move(stroke_);
   stroke_.clear();
   pressure_.clear();

@@ -85,6 +85,13 @@ class CanvasWidget : public QWidget {
   void Press(const QPointF& at, Qt::MouseButton button, double pressure);
   void Move(const QPointF& at, double pressure);
   void Release(const QPointF& at);
+  // The steps of a press and a release, by tool.
+  void StartStroke(const Eigen::Vector2d& p, double pressure);
+  void CycleLabeling(const io::ProjectKeyframe& current, const Eigen::Vector2d& p, double radius);
+  void EraseStroke(const io::ProjectKeyframe& current, const Eigen::Vector2d& p, double radius);
+  void GrabJoint(const io::ProjectKeyframe& current, const Eigen::Vector2d& p, double radius);
+  void DropJoint(const Eigen::Vector2d& to);
+  void FinishStroke();
   QTransform PageToWidget() const;  // from the current keyframes and widget size, never stale
   const io::ProjectKeyframe* Current() const;
   double WidgetToPageScale() const;

@@ -126,26 +126,42 @@ class Parser {
     joint.end_site = end_site;
     if (end_site) {
       joint.name = clip_.joints[parent].name + "_end";
-    } else {
-      // The name is the rest of the line (some exporters put spaces in names), up to a '{' on the same line.
-      while (!lexer_.AtLineEnd() && lexer_.Peek().text != "{") {
-        if (!joint.name.empty()) joint.name += ' ';
-        joint.name += lexer_.Next().text;
-      }
-      if (joint.name.empty()) return Fail(keyword.line, "expected a name after " + ForMessage(keyword.text));
-      // Names appear in every later message about the joint; a binary blob must not.
-      if (joint.name.size() > kMaxNameLength) {
-        return Fail(keyword.line, "joint name longer than " + std::to_string(kMaxNameLength) + " characters");
-      }
+    } else if (Status name = ParseName(keyword, &joint.name); !name) {
+      return name;
     }
     const int index = static_cast<int>(clip_.joints.size());
     clip_.joints.push_back(std::move(joint));
     const std::string what = Describe(index);
 
-    Token token = lexer_.Next();
-    if (token.text != "{") return Fail(token.line, "expected '{' after " + what + ", found " + Quoted(token));
+    const Token brace = lexer_.Next();
+    if (brace.text != "{") return Fail(brace.line, "expected '{' after " + what + ", found " + Quoted(brace));
+    if (Status offset = ParseOffset(index); !offset) return offset;
+    if (end_site) {
+      const Token token = lexer_.Next();
+      if (token.text != "}") return Fail(token.line, "expected '}' to close " + what + ", found " + Quoted(token));
+      return Status::Ok();
+    }
+    if (Status status = ParseChannels(index); !status) return status;
+    return ParseChildren(index);
+  }
 
-    token = lexer_.Next();
+  // A joint's name: the rest of the line (some exporters put spaces in names), up to a '{' on the same line.
+  Status ParseName(const Token& keyword, std::string* name) {
+    while (!lexer_.AtLineEnd() && lexer_.Peek().text != "{") {
+      if (!name->empty()) *name += ' ';
+      *name += lexer_.Next().text;
+    }
+    if (name->empty()) return Fail(keyword.line, "expected a name after " + ForMessage(keyword.text));
+    // Names appear in every later message about the joint; a binary blob must not.
+    if (name->size() > kMaxNameLength) {
+      return Fail(keyword.line, "joint name longer than " + std::to_string(kMaxNameLength) + " characters");
+    }
+    return Status::Ok();
+  }
+
+  Status ParseOffset(int index) {
+    const std::string what = Describe(index);
+    Token token = lexer_.Next();
     if (token.text != "OFFSET") return Fail(token.line, "expected OFFSET in " + what + ", found " + Quoted(token));
     const int offset_line = token.line;
     for (int axis = 0; axis < 3; ++axis) {
@@ -160,17 +176,14 @@ class Parser {
       }
       clip_.joints[index].offset[axis] = value;
     }
+    return Status::Ok();
+  }
 
-    if (end_site) {
-      token = lexer_.Next();
-      if (token.text != "}") return Fail(token.line, "expected '}' to close " + what + ", found " + Quoted(token));
-      return Status::Ok();
-    }
-
-    if (Status status = ParseChannels(index); !status) return status;
-
+  // A joint's children, up to its closing brace.
+  Status ParseChildren(int index) {
+    const std::string what = Describe(index);
     for (;;) {
-      token = lexer_.Next();
+      const Token token = lexer_.Next();
       if (token.text == "}") return Status::Ok();
       if (token.text == "JOINT") {
         if (Status status = ParseJoint(token, index, /*end_site=*/false); !status) return status;
@@ -230,6 +243,13 @@ class Parser {
   }
 
   Status ParseMotion() {
+    long long frames = -1;
+    if (Status count = ParseFrameCount(&frames); !count) return count;
+    if (Status time = ParseFrameTime(); !time) return time;
+    return ParseFrames(frames);
+  }
+
+  Status ParseFrameCount(long long* frames_out) {
     Token token = lexer_.Next();
     if (!token.text.starts_with("Frames:")) {
       return Fail(token.line, "expected 'Frames:' after MOTION, found " + Quoted(token));
@@ -246,8 +266,12 @@ class Parser {
                                   " channels is more than the limit of " + std::to_string(kMaxMotionValues) +
                                   " motion values");
     }
+    *frames_out = frames;
+    return Status::Ok();
+  }
 
-    token = lexer_.Next();
+  Status ParseFrameTime() {
+    Token token = lexer_.Next();
     const Token time = lexer_.Next();
     if (token.text != "Frame" || !time.text.starts_with("Time:")) {
       return Fail(token.line, "expected 'Frame Time:' after the Frames line, found " + Quoted(token));
@@ -262,7 +286,10 @@ class Parser {
       const Token extra = lexer_.Next();
       return Fail(extra.line, "unexpected " + Quoted(extra) + " after Frame Time (frames start on the next line)");
     }
+    return Status::Ok();
+  }
 
+  Status ParseFrames(long long frames) {
     // One frame per line; values are collected first so a file that lies about its length allocates nothing big.
     std::vector<double> values;
     for (long long frame = 0; frame < frames; ++frame) {
@@ -273,7 +300,7 @@ class Parser {
       const int line = lexer_.line();
       int count = 0;
       while (!lexer_.AtLineEnd()) {
-        token = lexer_.Next();
+        const Token token = lexer_.Next();
         double value = 0;
         const NumberStatus status = ParseNumber(token.text, &value);
         if (status == NumberStatus::kNotFinite) {

@@ -75,58 +75,65 @@ class TemplateParser {
     if (!joints || !Strings(*joints, "/joints", &t_.joints)) return false;
     const json* root = r_.Member(j, "", "root", true);
     if (!root || !r_.String(*root, "/root", &t_.root)) return false;
-    const json* bones = r_.Member(j, "", "bones", true);
-    if (!bones || !r_.Array(*bones, "/bones")) return false;
-    for (size_t b = 0; b < bones->size(); ++b) {
-      if (!Bone((*bones)[b], "/bones/" + std::to_string(b))) return false;
-    }
-    if (const json* pairs = r_.Member(j, "", "pairs", false)) {
-      if (!r_.Array(*pairs, "/pairs")) return false;
-      for (size_t p = 0; p < pairs->size(); ++p) {
-        std::array<std::string, 2> pair;
-        if (!Fixed((*pairs)[p], "/pairs/" + std::to_string(p), &pair)) return false;
-        t_.pairs.push_back(pair);
-      }
-    }
-    if (const json* frames = r_.Member(j, "", "frames", false)) {
-      if (!r_.Array(*frames, "/frames")) return false;
-      for (size_t f = 0; f < frames->size(); ++f) {
-        const std::string place = "/frames/" + std::to_string(f);
-        const json& jf = (*frames)[f];
-        RawFrame frame;
-        if (!r_.Object(jf, place) || !r_.OnlyKnown(jf, place, {"name", "up", "lateral"})) return false;
-        const json* n = r_.Member(jf, place, "name", true);
-        const json* up = r_.Member(jf, place, "up", true);
-        const json* lateral = r_.Member(jf, place, "lateral", true);
-        if (!n || !up || !lateral || !r_.String(*n, place + "/name", &frame.name) ||
-            !Fixed(*up, place + "/up", &frame.up) || !Fixed(*lateral, place + "/lateral", &frame.lateral)) {
-          return false;
-        }
-        t_.frames.push_back(frame);
-      }
-    }
-    if (const json* limits = r_.Member(j, "", "limits", false)) {
-      if (!r_.Array(*limits, "/limits")) return false;
-      for (size_t l = 0; l < limits->size(); ++l) {
-        if (!Limit((*limits)[l], "/limits/" + std::to_string(l))) return false;
-      }
+    const auto bone = [&](const json& e, const std::string& place) { return Bone(e, place); };
+    const auto pair = [&](const json& e, const std::string& place) {
+      return Fixed(e, place, &t_.pairs.emplace_back());
+    };
+    const auto frame = [&](const json& e, const std::string& place) { return Frame(e, place); };
+    const auto limit = [&](const json& e, const std::string& place) { return Limit(e, place); };
+    if (!EachOf(j, "bones", true, bone) || !EachOf(j, "pairs", false, pair) || !EachOf(j, "frames", false, frame) ||
+        !EachOf(j, "limits", false, limit)) {
+      return false;
     }
     if (const json* balance = r_.Member(j, "", "balance", false)) {
-      RawBalance b;
-      if (!r_.Object(*balance, "/balance") || !r_.OnlyKnown(*balance, "/balance", {"from", "to", "lateral"}))
-        return false;
-      const json* from = r_.Member(*balance, "/balance", "from", true);
-      const json* to = r_.Member(*balance, "/balance", "to", true);
-      const json* lateral = r_.Member(*balance, "/balance", "lateral", true);
-      if (!from || !to || !lateral || !r_.String(*from, "/balance/from", &b.from) ||
-          !r_.String(*to, "/balance/to", &b.to) || !Fixed(*lateral, "/balance/lateral", &b.lateral)) {
-        return false;
-      }
-      t_.balance = b;
+      if (!Balance(*balance)) return false;
     }
     if (const json* rest = r_.Member(j, "", "rest_pose", false)) {
       if (!RestPose(*rest)) return false;
     }
+    return true;
+  }
+
+  // Calls read(element, place) on each element of the top-level array `key`; an absent optional one has none.
+  template <typename Read>
+  bool EachOf(const json& j, const char* key, bool required, const Read& read) {
+    const json* array = r_.Member(j, "", key, required);
+    if (!array) return !required;
+    const std::string place = std::string("/") + key;
+    if (!r_.Array(*array, place)) return false;
+    for (size_t i = 0; i < array->size(); ++i) {
+      if (!read((*array)[i], place + "/" + std::to_string(i))) return false;
+    }
+    return true;
+  }
+
+  // {"name": "...", "up": [joint, joint], "lateral": [joint, joint]}
+  bool Frame(const json& j, const std::string& place) {
+    RawFrame frame;
+    if (!r_.Object(j, place) || !r_.OnlyKnown(j, place, {"name", "up", "lateral"})) return false;
+    const json* n = r_.Member(j, place, "name", true);
+    const json* up = r_.Member(j, place, "up", true);
+    const json* lateral = r_.Member(j, place, "lateral", true);
+    if (!n || !up || !lateral || !r_.String(*n, place + "/name", &frame.name) ||
+        !Fixed(*up, place + "/up", &frame.up) || !Fixed(*lateral, place + "/lateral", &frame.lateral)) {
+      return false;
+    }
+    t_.frames.push_back(frame);
+    return true;
+  }
+
+  // "balance": {"from": joint, "to": joint, "lateral": [joint, joint]}
+  bool Balance(const json& j) {
+    RawBalance b;
+    if (!r_.Object(j, "/balance") || !r_.OnlyKnown(j, "/balance", {"from", "to", "lateral"})) return false;
+    const json* from = r_.Member(j, "/balance", "from", true);
+    const json* to = r_.Member(j, "/balance", "to", true);
+    const json* lateral = r_.Member(j, "/balance", "lateral", true);
+    if (!from || !to || !lateral || !r_.String(*from, "/balance/from", &b.from) ||
+        !r_.String(*to, "/balance/to", &b.to) || !Fixed(*lateral, "/balance/lateral", &b.lateral)) {
+      return false;
+    }
+    t_.balance = b;
     return true;
   }
 
