@@ -8,6 +8,7 @@ add_library(keysketch_io
   bvh.cc
   bvh_write.cc
   choices_file.cc
+  choices_json.cc
   data_folder.cc
   drawn_joints_json.cc
   figure_file.cc

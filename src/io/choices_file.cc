@@ -2,39 +2,25 @@
 
 #include <set>
 
+#include "choices_json.h"
 #include "json_file.h"
 #include "keysketch/core/limits.h"
 #include "keysketch/io/message_text.h"
-#include "pins_json.h"
 
 namespace keysketch::io {
 namespace {
 
 using nlohmann::json;
 
-// A template joint's name per drawn joint, each once.
-bool ReadLabels(JsonReader& r, const json& labels, const std::string& place, const Skeleton& skeleton,
-                Labeling* labeling) {
+// A template joint's name per drawn joint, one per joint of the template.
+bool ReadTemplateLabels(JsonReader& r, const json& labels, const std::string& place, const Skeleton& skeleton,
+                        Labeling* labeling) {
   if (!r.Array(labels, place)) return false;
   if (static_cast<int>(labels.size()) != skeleton.joint_count()) {
     return r.Fail(place, std::to_string(labels.size()) + " labels; template `" + skeleton.name + "` has " +
                              std::to_string(skeleton.joint_count()) + " joints");
   }
-  for (size_t l = 0; l < labels.size(); ++l) {
-    const std::string at = place + "/" + std::to_string(l);
-    std::string joint;
-    if (!r.String(labels[l], at, &joint)) return false;
-    const int index_of = skeleton.FindJoint(joint);
-    if (index_of < 0) return r.Fail(at, "unknown joint " + QuoteForMessage(joint));
-    for (size_t earlier = 0; earlier < labeling->size(); ++earlier) {
-      if ((*labeling)[earlier] == index_of) {
-        return r.Fail(
-            at, "joint " + QuoteForMessage(joint) + " is already the label of figure joint " + std::to_string(earlier));
-      }
-    }
-    labeling->push_back(index_of);
-  }
-  return true;
+  return ReadLabels(r, labels, place, skeleton, labeling);
 }
 
 // One keyframe's entry: which keyframe (each once), its labels or turn around, its pins.
@@ -54,7 +40,7 @@ bool ReadChoice(JsonReader& r, const json& k, const std::string& place, const Sk
   KeyframeChoice& choice = (*choices)[key];
   if (const json* labels = r.Member(k, place, "labels", false)) {
     Labeling labeling;
-    if (!ReadLabels(r, *labels, place + "/labels", skeleton, &labeling)) return false;
+    if (!ReadTemplateLabels(r, *labels, place + "/labels", skeleton, &labeling)) return false;
     choice.labeling = std::move(labeling);
   }
   if (const json* turn = r.Member(k, place, "turn_around", false)) {

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <set>
 
+#include "choices_json.h"
 #include "drawn_joints_json.h"
 #include "json_file.h"
 #include "keysketch/io/message_text.h"
 #include "keysketch/io/template_file.h"
-#include "pins_json.h"
 
 namespace keysketch::io {
 namespace {
@@ -117,16 +117,7 @@ bool ReadChoices(JsonReader& r, const json& k, const std::string& place, const S
                                            Str(skeleton.joint_count()));
     }
     Labeling labeling;
-    std::set<int> used;
-    for (size_t l = 0; l < labels->size(); ++l) {
-      const std::string p = place + "/labels/" + Str(l);
-      std::string joint;
-      if (!r.String((*labels)[l], p, &joint)) return false;
-      const int index = skeleton.FindJoint(joint);
-      if (index < 0) return r.Fail(p, "unknown joint " + QuoteForMessage(joint));
-      if (!used.insert(index).second) return r.Fail(p, "joint " + QuoteForMessage(joint) + " labels two drawn joints");
-      labeling.push_back(index);
-    }
+    if (!ReadLabels(r, *labels, place + "/labels", skeleton, &labeling)) return false;
     out->labeling = std::move(labeling);
   }
   if (const json* pins = r.Member(k, place, "pins", false)) {

@@ -133,6 +133,18 @@ TEST(ProjectFile, RefusesBadProjects) {
       StartsWith("p.keysketch: /keyframes/1/frame: frame 0 is not after"));
   EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [[0, 0]], "bones": [], "labels": ["head"]}])")),
               HasSubstr("/keyframes/0/labels: 1 labels for 1 drawn joints; template `human` has 15"));
+  {  // the labels of every keyframe are read as a choices file's are: each template joint once
+    const Skeleton& human = Human();
+    std::string joints, labels;
+    for (int j = 0; j < human.joint_count(); ++j) {
+      joints += (j ? ", [" : "[") + std::to_string(j) + ", 0]";
+      labels += std::string(j ? ", \"" : "\"") + human.joint_names[j == 1 ? 0 : j] + "\"";
+    }
+    EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [)" + joints + R"(], "bones": [], "labels": [)" +
+                                      labels + "]}]")),
+                HasSubstr("/keyframes/0/labels/1: joint '" + human.joint_names[0] +
+                          "' is already the label of figure joint 0"));
+  }
   EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [], "bones": [], "pins": {"tail": "away"}}])")),
               StartsWith("p.keysketch: /keyframes/0/pins/tail: unknown bone 'tail'"));
   EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [[0, 0], [1, 1]], "bones": [[0, 1]], "strokes": []}])")),
