@@ -56,3 +56,4 @@ if(KEYSKETCH_BUILD_BENCHMARKS AND KEYSKETCH_BUILD_TESTS)
     PASS_REGULAR_EXPRESSION "BM_PlaybackAt60fps[^\n]*dropped_frames=[0-9]+ frames=85 painted_per_frame=(1|0[.][0-9]*[1-9])[^\n]*\n(.*\n)*BM_RepaintEach/3"
     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 endif()
+keysketch_label_tests(slow)  # gives app_benchmark_smoke the test environment

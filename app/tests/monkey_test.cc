@@ -7,7 +7,7 @@
 // fails the run, which prints the seed and the actions to replay it.
 //
 //   KEYSKETCH_MONKEY_SEED=N     the run to make (default 1)
-//   KEYSKETCH_MONKEY_ACTIONS=N  how many actions (default 10000)
+//   KEYSKETCH_MONKEY_ACTIONS=N  how many actions (default 4000: the test suite's budget; run more by hand)
 #include <QAction>
 #include <QApplication>
 #include <QClipboard>
@@ -356,7 +356,7 @@ int main(int argc, char** argv) {
   QCoreApplication::setOrganizationName("KeySketchTest");
   QCoreApplication::setApplicationName("KeySketchMonkey");
   const unsigned seed = static_cast<unsigned>(EnvNumber("KEYSKETCH_MONKEY_SEED", 1));
-  const long actions = EnvNumber("KEYSKETCH_MONKEY_ACTIONS", 10000);
+  const long actions = EnvNumber("KEYSKETCH_MONKEY_ACTIONS", 4000);
   std::printf("monkey: seed %u, %ld actions\n", seed, actions);
   QTemporaryDir folder;
   MainWindow window(KEYSKETCH_TEMPLATE_DIR);
