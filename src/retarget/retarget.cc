@@ -195,6 +195,27 @@ RigPose PoseAt(const Setup& s, int f) {
   return pose;
 }
 
+// The rig posed at every frame from 0 to `last_frame`, and which of its bones move.
+RigAnimation Sample(const Setup& s, int last_frame) {
+  RigAnimation out;
+  out.fps = s.animation.fps;
+  out.rotation = s.rig_axes;
+  out.scale = s.scale;
+  out.moves.assign(s.rig.bone_count(), false);
+  out.frames.reserve(last_frame + 1);
+  for (int f = 0; f <= last_frame; ++f) {
+    RigPose pose = PoseAt(s, f);
+    for (int b = 0; b < s.rig.bone_count(); ++b) {
+      if ((pose.translation[b] - s.rest.translation[b]).norm() > 1e-12 * (1 + s.rest.translation[b].norm()) ||
+          std::abs(pose.rotation[b].dot(s.rest.rotation[b])) < 1 - 1e-12) {
+        out.moves[b] = true;
+      }
+    }
+    out.frames.push_back(std::move(pose));
+  }
+  return out;
+}
+
 }  // namespace
 
 Result<RigAnimation> Retarget(const animate::Animation& animation, const CharacterRig& rig, const BoneMap& map,
@@ -240,23 +261,7 @@ Result<RigAnimation> Retarget(const animate::Animation& animation, const Charact
     return Error{"the animation has " + std::to_string(last_frame + 1) + " frames; at most " +
                  std::to_string(kMaxAnimationFrames) + " are retargeted"};
   }
-  RigAnimation out;
-  out.fps = animation.fps;
-  out.rotation = rig_axes;
-  out.scale = s.scale;
-  out.moves.assign(rig.bone_count(), false);
-  out.frames.reserve(last_frame + 1);
-  for (int f = 0; f <= last_frame; ++f) {
-    RigPose pose = PoseAt(s, f);
-    for (int b = 0; b < rig.bone_count(); ++b) {
-      if ((pose.translation[b] - s.rest.translation[b]).norm() > 1e-12 * (1 + s.rest.translation[b].norm()) ||
-          std::abs(pose.rotation[b].dot(s.rest.rotation[b])) < 1 - 1e-12) {
-        out.moves[b] = true;
-      }
-    }
-    out.frames.push_back(std::move(pose));
-  }
-  return out;
+  return Sample(s, last_frame);
 }
 
 Quaterniond TurnToUpAxis(const Vector3d& up) {

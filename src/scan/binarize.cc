@@ -73,17 +73,14 @@ cv::Mat WithFaintInk(const cv::Mat& flat, double level, double faint) {
   return ink;
 }
 
-}  // namespace
-
-cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg, cv::Mat* flattened) {
-  const cv::Mat darkness = Darkness(bgr, ink_hue_deg);
-  // Background: a grey-level opening (erase anything darker and smaller than the kernel) on a copy about 600 px
-  // across, then smoothed; the kernel (about 1/15 of the page) is wider than any dot.
-  const double reduce = std::max(1.0, std::max(bgr.cols, bgr.rows) / 600.0);
+// The paper's own darkness under the ink: a grey-level opening (erase anything darker and smaller than the
+// kernel) on a copy about 600 px across, then smoothed; the kernel (about 1/15 of the page) is wider than any dot.
+cv::Mat Background(const cv::Mat& darkness) {
+  const double reduce = std::max(1.0, std::max(darkness.cols, darkness.rows) / 600.0);
   cv::Mat small;
   // The size given, at least 1 × 1: from the factor alone a very thin page reduces to no pixels, which resize refuses.
-  const cv::Size reduced(std::max(1, static_cast<int>(std::lround(bgr.cols / reduce))),
-                         std::max(1, static_cast<int>(std::lround(bgr.rows / reduce))));
+  const cv::Size reduced(std::max(1, static_cast<int>(std::lround(darkness.cols / reduce))),
+                         std::max(1, static_cast<int>(std::lround(darkness.rows / reduce))));
   cv::resize(darkness, small, reduced, 0, 0, cv::INTER_AREA);
   const int k = std::max(15, static_cast<int>(std::max(small.cols, small.rows) / 15) | 1);
   cv::Mat background;
@@ -91,8 +88,11 @@ cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg, cv::M
   const int smooth = std::max(3, k / 4) | 1;  // light: a wide blur would lag behind a shadow's edge
   cv::blur(background, background, {smooth, smooth});
   cv::resize(background, background, darkness.size(), 0, 0, cv::INTER_LINEAR);
+  return background;
+}
 
-  // Flattened darkness: ink's contrast over the local paper, as a fraction of what the paper leaves (division).
+// Flattened darkness: ink's contrast over the local paper, as a fraction of what the paper leaves (division).
+cv::Mat Flatten(const cv::Mat& darkness, const cv::Mat& background) {
   cv::Mat flat(darkness.size(), CV_8U);
   for (int y = 0; y < flat.rows; ++y) {
     const unsigned char* d = darkness.ptr<unsigned char>(y);
@@ -103,32 +103,41 @@ cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg, cv::M
       f[x] = cv::saturate_cast<unsigned char>(255.0 * std::max(0, d[x] - b[x]) / room);
     }
   }
+  return flat;
+}
 
-  // Threshold: Otsu, but never inside the paper's own noise (median + 6 robust deviations).
+// The paper's own noise in the flattened darkness: its median + 6 robust deviations.
+double NoiseFloor(const cv::Mat& flat) {
   int histogram[256] = {};
   for (int y = 0; y < flat.rows; ++y) {
     const unsigned char* f = flat.ptr<unsigned char>(y);
     for (int x = 0; x < flat.cols; ++x) ++histogram[f[x]];
   }
   const double total = static_cast<double>(flat.total());
-  auto percentile = [&](double p) {
-    double seen = 0;
-    for (int v = 0; v < 256; ++v) {
-      seen += histogram[v];
-      if (seen >= p * total) return v;
-    }
-    return 255;
-  };
-  const int median = percentile(0.5);
+  double seen = 0;
+  int median = 0;
+  for (; median < 255; ++median) {
+    seen += histogram[median];
+    if (seen >= 0.5 * total) break;
+  }
   int deviation_count[256] = {};
   for (int v = 0; v < 256; ++v) deviation_count[std::abs(v - median)] += histogram[v];
-  double seen = 0;
+  seen = 0;
   int mad = 0;
   for (; mad < 255; ++mad) {
     seen += deviation_count[mad];
     if (seen >= 0.5 * total) break;
   }
-  const double noise_floor = median + 6.0 * 1.4826 * std::max(1, mad);
+  return median + 6.0 * 1.4826 * std::max(1, mad);
+}
+
+}  // namespace
+
+cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg, cv::Mat* flattened) {
+  const cv::Mat darkness = Darkness(bgr, ink_hue_deg);
+  cv::Mat flat = Flatten(darkness, Background(darkness));
+  // Threshold: Otsu, but never inside the paper's own noise.
+  const double noise_floor = NoiseFloor(flat);
   cv::Mat unused;
   const double otsu = cv::threshold(flat, unused, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
   const double level = std::min(200.0, std::max(otsu, noise_floor));

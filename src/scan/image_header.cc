@@ -71,6 +71,34 @@ ImageHeader Jpeg(const std::string& s) {
 // which entry counts (libtiff decodes with the first ImageWidth while a check of the last would pass).
 constexpr int kMaxTiffPages = 1000;
 
+// Where a directory's parts are: classic TIFF and BigTIFF differ in the sizes of counts, entries and offsets.
+struct TiffLayout {
+  size_t count_size, entry_size, value_at, next_size;
+};
+
+// Page `page`'s ImageWidth and ImageLength (0 when not given) from its directory's `entries` entries at `ifd`;
+// why the directory is malformed, or empty.
+std::string TiffPageSize(const Bytes& b, const TiffLayout& l, std::uint64_t ifd, std::uint64_t entries, int page,
+                         std::uint64_t* width, std::uint64_t* height) {
+  std::bitset<65536> tags;
+  for (std::uint64_t e = 0; e < entries; ++e) {
+    const size_t at = ifd + l.count_size + e * l.entry_size;
+    const std::uint64_t tag = b.U(at, 2), type = b.U(at + 2, 2);
+    if (tags.test(tag)) {
+      return "the TIFF directory of page " + std::to_string(page) + " lists tag " + std::to_string(tag) +
+             (tag == 256   ? " (ImageWidth)"
+              : tag == 257 ? " (ImageLength)"
+                           : "") +
+             " twice";
+    }
+    tags.set(tag);
+    const int n = type == 3 ? 2 : type == 4 ? 4 : type == 16 ? 8 : 0;  // SHORT, LONG, LONG8
+    if (n == 0 || (tag != 256 && tag != 257)) continue;
+    (tag == 256 ? *width : *height) = b.U(at + l.value_at, n);
+  }
+  return "";
+}
+
 ImageHeader Tiff(const std::string& s) {
   ImageHeader h;
   h.format = ImageFormat::kTiff;
@@ -79,10 +107,10 @@ ImageHeader Tiff(const std::string& s) {
   const bool big = b.U(2, 2) == 43;
   if (big && !b.Has(8, 8)) return h;
   std::uint64_t ifd = big ? b.U(8, 8) : b.U(4, 4);
-  const size_t count_size = big ? 8 : 2, entry_size = big ? 20 : 12, value_at = big ? 12 : 8, next_size = big ? 8 : 4;
+  const TiffLayout layout = big ? TiffLayout{8, 20, 12, 8} : TiffLayout{2, 12, 8, 4};
+  const size_t count_size = layout.count_size, entry_size = layout.entry_size, next_size = layout.next_size;
   std::set<std::uint64_t> seen_ifds;
   std::uint64_t entries_read = 0;  // directories that do not overlap hold at most the file's size in entries
-  std::bitset<65536> tags;
   for (int page = 1; ifd != 0; ++page) {
     if (page > kMaxTiffPages) {
       h.malformed = "the TIFF file has more than " + std::to_string(kMaxTiffPages) + " pages";
@@ -104,23 +132,8 @@ ImageHeader Tiff(const std::string& s) {
       return h;
     }
     std::uint64_t width = 0, height = 0;
-    tags.reset();
-    for (std::uint64_t e = 0; e < entries; ++e) {
-      const size_t at = ifd + count_size + e * entry_size;
-      const std::uint64_t tag = b.U(at, 2), type = b.U(at + 2, 2);
-      if (tags.test(tag)) {
-        h.malformed = "the TIFF directory of page " + std::to_string(page) + " lists tag " + std::to_string(tag) +
-                      (tag == 256   ? " (ImageWidth)"
-                       : tag == 257 ? " (ImageLength)"
-                                    : "") +
-                      " twice";
-        return h;
-      }
-      tags.set(tag);
-      const int n = type == 3 ? 2 : type == 4 ? 4 : type == 16 ? 8 : 0;  // SHORT, LONG, LONG8
-      if (n == 0 || (tag != 256 && tag != 257)) continue;
-      (tag == 256 ? width : height) = b.U(at + value_at, n);
-    }
+    h.malformed = TiffPageSize(b, layout, ifd, entries, page, &width, &height);
+    if (!h.malformed.empty()) return h;
     // The largest page, compared without multiplying exactly (BigTIFF sides may overflow a 64-bit product). A
     // first page without a size leaves the file sizeless, which is refused; a later one holds nothing to decode.
     if (page == 1 && (width == 0 || height == 0)) return h;
