@@ -259,6 +259,24 @@ struct Reading {
   double toes = 0;     // the feet's reach forward, over the body's size
 };
 
+// The body read from the rig stood up as `standing`, its height and its toes' reach (over `size`, the body's).
+Result<Reading> ReadOne(const CharacterRig& rig, const std::vector<Vector3d>& standing, double size, bool as_is) {
+  Result<Found> found = ShapeReader(rig, standing).Read();
+  if (!found) return Error{found.error()};
+  Reading r;
+  r.as_is = as_is;
+  r.found = std::move(*found);
+  const double ankles = (standing[r.found.at("l_ankle")].y() + standing[r.found.at("r_ankle")].y()) / 2;
+  r.height = (standing[r.found.at("head")].y() - ankles) / size;
+  for (const char* ankle : {"l_ankle", "r_ankle"}) {
+    const int a = r.found.at(ankle);
+    for (int b = 0; b < rig.bone_count(); ++b) {
+      if (rig.IsAbove(a, b)) r.toes = std::max(r.toes, (standing[b] - standing[a]).z() / size);
+    }
+  }
+  return r;
+}
+
 Result<Found> ReadStanding(const CharacterRig& rig, std::vector<Vector3d> pose, Facing facing) {
   // Sides are told from the root: a capture's first frame stands wherever the actor stood.
   Vector3d root = Vector3d::Zero();
@@ -287,23 +305,13 @@ Result<Found> ReadStanding(const CharacterRig& rig, std::vector<Vector3d> pose, 
         to_standing.row(2) = forward;
         std::vector<Vector3d> standing;
         for (const Vector3d& p : pose) standing.push_back(to_standing * p);
-        Reading r;
-        r.as_is = up_axis == 1 && up_sign > 0 && turn == 0;
-        Result<Found> found = ShapeReader(rig, standing).Read();
-        if (!found) {
-          if (r.as_is) as_is_error = found.error();
-          continue;
+        const bool as_is = up_axis == 1 && up_sign > 0 && turn == 0;
+        Result<Reading> reading = ReadOne(rig, standing, size, as_is);
+        if (reading) {
+          readings.push_back(std::move(*reading));
+        } else if (as_is) {
+          as_is_error = reading.error();
         }
-        r.found = std::move(*found);
-        const double ankles = (standing[r.found.at("l_ankle")].y() + standing[r.found.at("r_ankle")].y()) / 2;
-        r.height = (standing[r.found.at("head")].y() - ankles) / size;
-        for (const char* ankle : {"l_ankle", "r_ankle"}) {
-          const int a = r.found.at(ankle);
-          for (int b = 0; b < rig.bone_count(); ++b) {
-            if (rig.IsAbove(a, b)) r.toes = std::max(r.toes, (standing[b] - standing[a]).z() / size);
-          }
-        }
-        readings.push_back(std::move(r));
       }
     }
   }
