@@ -6,7 +6,8 @@
 
 namespace keysketch::cli {
 
-void PrintOptimization(std::ostream& out, const OptimizationResult& r, const ProblemSize& size, bool verbose) {
+void PrintOptimization(std::ostream& out, const OptimizationResult& r, bool verbose) {
+  const ProblemSize& size = r.size;
   if (!r.converged) {
     out << "warning: " << r.message << "; keeping the unoptimized poses\n";
   } else {

@@ -12,6 +12,6 @@ namespace keysketch::cli {
 // One line: what was solved and how the cost fell, or, when the solve failed or did not converge, a warning that
 // the unoptimized poses are kept. `verbose` adds each term's cost before and after, the problem's size and Ceres'
 // summary line.
-void PrintOptimization(std::ostream& out, const OptimizationResult& result, const ProblemSize& size, bool verbose);
+void PrintOptimization(std::ostream& out, const OptimizationResult& result, bool verbose);
 
 }  // namespace keysketch::cli

@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/poses_file.h"
+#include "keysketch/shot/pose_drawings.h"
 #include "keysketch/shot/shot_poses.h"
 #include "report.h"
 
@@ -50,15 +51,16 @@ int RunPoses(const PosesOptions& o) {
       choices[0].pins[bone] = direction == "toward" ? Pin::kToward : Pin::kAway;
     }
   }
-  Result<std::vector<Keyframe>> keys = ReconstructSequence(*skeleton, {figure}, {o.figure}, choices, *options);
-  if (!keys) return Fail(keys.error());
+  Result<PosedDrawings> posed = PoseDrawings(*skeleton, {figure}, {o.figure}, choices, *options, std::nullopt);
+  if (!posed) return Fail(posed.error());
+  const std::vector<Keyframe>& keys = posed->keyframes;
   if (o.json) {
     Result<std::string> json =
-        io::PosedKeyframeToJson(*skeleton, ToPosedKeyframe(*skeleton, (*keys)[0], o.figure), "the pose");
+        io::PosedKeyframeToJson(*skeleton, ToPosedKeyframe(*skeleton, keys[0], o.figure), "the pose");
     if (!json) return Fail(json.error());
     std::cout << *json << "\n";
   } else {
-    PrintKeyframe(std::cout, *skeleton, (*keys)[0], o.figure, true);
+    PrintKeyframe(std::cout, *skeleton, keys[0], o.figure, true);
   }
   return 0;
 }

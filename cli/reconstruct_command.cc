@@ -19,6 +19,7 @@
 #include "keysketch/io/project_file.h"
 #include "keysketch/io/template_file.h"
 #include "keysketch/scan/scan.h"
+#include "keysketch/shot/pose_drawings.h"
 #include "keysketch/shot/shot.h"
 #include "keysketch/shot/shot_poses.h"
 #include "keysketch/solve/keyframe_optimizer.h"
@@ -49,15 +50,15 @@ struct ReconstructOptions {
 // Prints the keyframes and the optimization's summary, and writes the poses (or, for -o anim.glb, the animation
 // of the poses as the poses file holds them).
 int WriteReconstruction(const ReconstructOptions& o, const Skeleton& skeleton, const std::vector<Keyframe>& keys,
-                        const std::vector<std::string>& names, const Poses& poses, const OptimizationResult* optimized,
-                        const ProblemSize* size) {
+                        const std::vector<std::string>& names, const Poses& poses,
+                        const OptimizationResult* optimized) {
   // A number that overflowed on the way is refused here, not written as null for `export` to refuse later.
   Result<std::string> text =
       io::PosesToJson(skeleton, poses, o.output.empty() || o.output == "-" ? "the poses" : o.output);
   if (!text) return Fail(text.error());
   const std::string json = *text + "\n";
   if (o.output == "-") {
-    if (optimized && (!optimized->converged || o.verbose)) PrintOptimization(std::cerr, *optimized, *size, o.verbose);
+    if (optimized && (!optimized->converged || o.verbose)) PrintOptimization(std::cerr, *optimized, o.verbose);
     std::cout << json;
     return 0;
   }
@@ -69,9 +70,9 @@ int WriteReconstruction(const ReconstructOptions& o, const Skeleton& skeleton, c
     }
   }
   if (optimized && !optimized->converged) {
-    PrintOptimization(std::cerr, *optimized, *size, o.verbose);
+    PrintOptimization(std::cerr, *optimized, o.verbose);
   } else if (optimized && !o.quiet) {
-    PrintOptimization(std::cout, *optimized, *size, o.verbose);
+    PrintOptimization(std::cout, *optimized, o.verbose);
   }
   if (o.output.empty()) return 0;
   if (IsAnimation(FormatOf(o.output))) {
@@ -153,23 +154,18 @@ int RunReconstruct(const ReconstructOptions& o) {
     if (!read) return Fail(read.error());
     choices = std::move(*read);
   }
-  Result<std::vector<Keyframe>> keys = ReconstructSequence(*skeleton, drawn.figures, drawn.names, choices, *options);
-  if (!keys) return Fail(keys.error());
-  // Optimize the chosen poses together (docs/optimization.md). A solve that fails or does not converge warns and
-  // keeps the unoptimized poses: the command still succeeds and writes them.
-  std::optional<OptimizationResult> optimized;
-  std::optional<ProblemSize> size;
+  // The chosen poses are optimized together (docs/optimization.md). A solve that fails or does not converge warns
+  // and keeps the unoptimized poses: the command still succeeds and writes them.
+  std::optional<OptimizerOptions> optimizer;
   if (!o.no_optimize) {
-    OptimizerOptions optimizer_options = o.optimizer;
-    optimizer_options.library_logs = o.verbose;
-    Result<KeyframeOptimizer> optimizer = KeyframeOptimizer::Create(*skeleton, *keys, optimizer_options);
-    if (!optimizer) return Fail(optimizer.error());
-    optimized = optimizer->Solve();
-    size = optimizer->size();
+    optimizer = o.optimizer;
+    optimizer->library_logs = o.verbose;
   }
-  const Poses poses = ToPoses(*skeleton, *keys, drawn.names, optimized ? &*optimized : nullptr, o.optimizer);
-  return WriteReconstruction(o, *skeleton, *keys, drawn.names, poses, optimized ? &*optimized : nullptr,
-                             size ? &*size : nullptr);
+  Result<PosedDrawings> posed = PoseDrawings(*skeleton, drawn.figures, drawn.names, choices, *options, optimizer);
+  if (!posed) return Fail(posed.error());
+  const OptimizationResult* optimized = posed->optimization ? &*posed->optimization : nullptr;
+  const Poses poses = ToPoses(*skeleton, posed->keyframes, drawn.names, optimized, o.optimizer);
+  return WriteReconstruction(o, *skeleton, posed->keyframes, drawn.names, poses, optimized);
 }
 
 // keysketch reconstruct PROJECT.keysketch: the project as the app poses it (the same shot), printed and written as
@@ -203,8 +199,7 @@ int RunReconstructProject(const ReconstructOptions& o) {
   OptimizerOptions options;
   options.squashiness = project->squashiness;
   const Poses poses = ToPoses(skeleton, keys, names, result.optimization ? &*result.optimization : nullptr, options);
-  return WriteReconstruction(o, skeleton, keys, names, poses, result.optimization ? &*result.optimization : nullptr,
-                             &result.optimization_size);
+  return WriteReconstruction(o, skeleton, keys, names, poses, result.optimization ? &*result.optimization : nullptr);
 }
 
 int Run(const ReconstructOptions& o) {

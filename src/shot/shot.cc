@@ -212,20 +212,18 @@ void Shot::Optimize(const io::Project& project) {
   if (posed.empty()) return;
   OptimizerOptions options;
   options.squashiness = project.squashiness;
-  Result<KeyframeOptimizer> optimizer = KeyframeOptimizer::Create(skeleton_, posed, options);
-  if (!optimizer) {
-    result_.optimizer_message = optimizer.error();
+  Result<OptimizationResult> solved = OptimizeKeyframes(skeleton_, posed, options);
+  if (!solved) {
+    result_.optimizer_message = solved.error();
     return;
   }
-  OptimizationResult solved = optimizer->Solve(project.squashiness);
-  result_.optimizer_seconds = solved.seconds;
-  result_.optimization = solved;
-  result_.optimization_size = optimizer->size();
-  if (!solved.converged) {
-    result_.optimizer_message = "optimization: " + solved.message + "; showing the unoptimized poses";
+  result_.optimizer_seconds = solved->seconds;
+  result_.optimization = *solved;
+  if (!solved->converged) {
+    result_.optimizer_message = "optimization: " + solved->message + "; showing the unoptimized poses";
     return;
   }
-  for (size_t i = 0; i < index.size(); ++i) result_.keyframes[index[i]].optimized = solved.joints[i];
+  for (size_t i = 0; i < index.size(); ++i) result_.keyframes[index[i]].optimized = solved->joints[i];
 }
 
 void Shot::Animate(const io::Project& project) {

@@ -192,6 +192,7 @@ OptimizationResult KeyframeOptimizer::Solve(double squashiness) {
   // evaluated (a process with its own glog set-up keeps it; only the level is raised, or restored for --verbose).
   FLAGS_minloglevel = m.options.library_logs ? google::GLOG_INFO : google::GLOG_FATAL;
   OptimizationResult result;
+  result.size = m.size;
   result.squashiness = std::clamp(squashiness, 0.0, 1.0);
   m.length_scale = std::sqrt(LengthWeight(m.options.weights, result.squashiness));
   std::copy(m.start.begin(), m.start.end(), m.parameters.begin());

@@ -40,7 +40,6 @@ struct ShotResult {
   // The solve, when the project optimizes and a keyframe is posed: its costs, its joints (posed keyframes only,
   // in order) and the problem's size, for reports.
   std::optional<OptimizationResult> optimization;
-  ProblemSize optimization_size;
   // Through the posed keyframes, in their units and place (none when no keyframe is posed): a sample at a key's
   // frame is that key's optimized pose.
   std::optional<animate::Animation> animation;

@@ -89,6 +89,15 @@ struct OptimizerOptions {
 
 using TermCosts = std::array<double, kTermCount>;  // w_i·E_i per term, template units²
 
+// Sizes of the built problem, for reports.
+struct ProblemSize {
+  int keyframes = 0, joints = 0, parameters = 0, residual_blocks = 0;
+  int coincident_in_frame = 0;  // eq. 6 pairs of joints within one keyframe
+  int coincident_across = 0;    // eq. 6 joints that stay put between neighbouring keyframes
+  double figure_height = 0;     // pixels
+  std::string linear_solver;    // "DENSE_NORMAL_CHOLESKY" or "SPARSE_NORMAL_CHOLESKY"
+};
+
 struct OptimizationResult {
   // Per keyframe, J joints (template units): the optimized poses when `converged`, else the unoptimized ones.
   std::vector<std::vector<Eigen::Vector3d>> joints;
@@ -101,17 +110,9 @@ struct OptimizationResult {
   double seconds = 0;           // wall time of the solve
   double jacobian_seconds = 0;  // of which evaluating Jacobians (where automatic and numeric derivatives differ)
   double squashiness = 0;       // the squashiness solved for
+  ProblemSize size;             // of the problem solved
   // Σ over the terms of `costs`: the objective Σ w_i·E_i of eq. 9, template units².
   double Total(const TermCosts& costs) const;
-};
-
-// Sizes of the built problem, for reports.
-struct ProblemSize {
-  int keyframes = 0, joints = 0, parameters = 0, residual_blocks = 0;
-  int coincident_in_frame = 0;  // eq. 6 pairs of joints within one keyframe
-  int coincident_across = 0;    // eq. 6 joints that stay put between neighbouring keyframes
-  double figure_height = 0;     // pixels
-  std::string linear_solver;    // "DENSE_NORMAL_CHOLESKY" or "SPARSE_NORMAL_CHOLESKY"
 };
 
 class KeyframeOptimizer {
