@@ -447,7 +447,7 @@ TEST(KeyframeOptimizerTest, BadOptionsAndInputsAreRefused) {
 // Issue 13: a solve whose costs went non-finite printed ~900 lines of Ceres' glog warnings ("WARNING: Logging before
 // InitGoogleLogging() is written to STDERR", then one per failed evaluation) into the user's terminal. They are
 // kept out unless asked for (reconstruct --verbose). The drawn joints below are past what the readers accept
-// (io/limits.h), so that the solve does go non-finite.
+// (core/limits.h), so that the solve does go non-finite.
 TEST(KeyframeOptimizerTest, LibraryLogsStayOutOfTheTerminalUnlessAskedFor) {
   const Skeleton human = testing::LoadBundled("human");
   Result<std::vector<Keyframe>> keys = Reconstruct(human, Step(human), DrawOptions{});
