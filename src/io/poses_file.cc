@@ -1,9 +1,11 @@
 #include "keysketch/io/poses_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "json_file.h"
+#include "keysketch/core/check.h"
 
 namespace keysketch::io {
 namespace {
@@ -43,6 +45,19 @@ json Flip(const Skeleton& skeleton, const PosedFlip& flip, const BoneSigns& best
 }
 
 json KeyframeJson(const Skeleton& skeleton, const PosedKeyframe& key) {
+  const size_t bones = skeleton.bone_count(), joints = skeleton.joint_count();
+  KS_CHECK(key.signs.size() == bones && (key.pins.empty() || key.pins.size() == bones),
+           "a posed keyframe has a sign and a pin per bone");
+  KS_CHECK(key.joints.size() == joints && (key.optimized.empty() || key.optimized.size() == joints),
+           "a posed keyframe has its joints, and its optimized joints, one per joint");
+  KS_CHECK(
+      std::all_of(key.labels.begin(), key.labels.end(), [&](int t) { return t >= 0 && t < skeleton.joint_count(); }),
+      "a posed keyframe's labels are joints of its template");
+  KS_CHECK(std::all_of(key.flips.begin(), key.flips.end(),
+                       [&](const PosedFlip& f) {
+                         return f.bone >= 0 && f.bone < skeleton.bone_count() && f.signs.size() == bones;
+                       }),
+           "a posed keyframe's flips are of bones of its template");
   json j;
   j["figure"] = key.figure;
   j["labels"] = json::array();
@@ -57,7 +72,7 @@ json KeyframeJson(const Skeleton& skeleton, const PosedKeyframe& key) {
   j["log_preference"] = key.log_preference;
   j["pinned"] = json::object();
   for (int b = 0; b < skeleton.bone_count(); ++b) {
-    if (key.pins[b] != Pin::kFree)
+    if (!key.pins.empty() && key.pins[b] != Pin::kFree)
       j["pinned"][skeleton.bones[b].name] = key.pins[b] == Pin::kToward ? "toward" : "away";
   }
   j["bones"] = Signs(skeleton, key.signs);

@@ -199,6 +199,8 @@ TEST(LimitsTest, MagnitudesAndNumbersWritten) {
   key.joints[head].y() = std::nan("");
   EXPECT_EQ(PosesToJson(human, poses, "p.json").error(),
             "p.json: /keyframes/0/joints/head/1: nan is not a finite number; refused rather than written as null");
+  key.signs.pop_back();  // a programmer's error, not a file's: stopped with a message, not written out of bounds
+  EXPECT_DEATH((void)PosesToJson(human, poses, "p.json"), "a sign and a pin per bone");
 
   // Joints within the limits, scaled by 1e300 to export units: the key's root lands at 1e300 and its bones are
   // 1e299 long, past what the in-betweens can be formed from.

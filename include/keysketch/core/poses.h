@@ -33,7 +33,7 @@ struct PosedKeyframe {
   double valid_poses = 0;      // poses within the limits and pins
   bool within_limits = false;
   double log_preference = 0;
-  BonePins pins;                           // one per bone
+  BonePins pins;                           // empty (none pinned) or one per bone
   BoneSigns signs;                         // the chosen pose
   std::vector<Eigen::Vector3d> joints;     // the chosen pose's, template units (X right, Y up, Z to the viewer)
   std::vector<Eigen::Vector3d> optimized;  // after the optimization converged; else empty

@@ -17,7 +17,8 @@ namespace keysketch::io {
 // pose's then under "joints_unoptimized"). A number that overflowed on the way is refused, naming `name` and the
 // place, rather than written as null.
 Result<std::string> PosesToJson(const Skeleton& skeleton, const Poses& poses, const std::string& name);
-// One keyframe as the poses file has it, for printing alone.
+// One keyframe as the poses file has it, for printing alone. A keyframe whose parts are not sized to `skeleton`
+// (a sign per bone, a joint per joint) is a programmer error (KS_CHECK).
 Result<std::string> PosedKeyframeToJson(const Skeleton& skeleton, const PosedKeyframe& keyframe,
                                         const std::string& name);
 
