@@ -133,16 +133,34 @@ class Parser {
     clip_.joints.push_back(std::move(joint));
     const std::string what = Describe(index);
 
-    const Token brace = lexer_.Next();
-    if (brace.text != "{") return Fail(brace.line, "expected '{' after " + what + ", found " + Quoted(brace));
+    // One token and one status for the whole frame (see below).
+    Token token = lexer_.Next();
+    if (token.text != "{") return Fail(token.line, "expected '{' after " + what + ", found " + Quoted(token));
     if (Status offset = ParseOffset(index); !offset) return offset;
     if (end_site) {
-      const Token token = lexer_.Next();
+      token = lexer_.Next();
       if (token.text != "}") return Fail(token.line, "expected '}' to close " + what + ", found " + Quoted(token));
       return Status::Ok();
     }
     if (Status status = ParseChannels(index); !status) return status;
-    return ParseChildren(index);
+    // The children, up to the closing brace. In this frame, not a function of its own: a hierarchy may nest
+    // kMaxJoints deep, and every frame on the recursion counts (the sanitizer build's most of all).
+    for (;;) {
+      token = lexer_.Next();
+      if (token.text == "}") return Status::Ok();
+      if (token.text == "JOINT") {
+        if (Status status = ParseJoint(token, index, /*end_site=*/false); !status) return status;
+      } else if (token.text == "End") {
+        token = lexer_.Next();
+        if (token.text != "Site") return Fail(token.line, "expected 'Site' after 'End', found " + Quoted(token));
+        if (Status status = ParseJoint(token, index, /*end_site=*/true); !status) return status;
+      } else if (token.end()) {
+        return Fail(token.line, "unexpected end of file in " + what + " (missing '}'? truncated file?)");
+      } else {
+        return Fail(token.line, "expected JOINT, End Site or '}' in " + what + ", found " + Quoted(token) +
+                                    (token.text == "MOTION" ? " (missing '}'?)" : ""));
+      }
+    }
   }
 
   // A joint's name: the rest of the line (some exporters put spaces in names), up to a '{' on the same line.
@@ -177,27 +195,6 @@ class Parser {
       clip_.joints[index].offset[axis] = value;
     }
     return Status::Ok();
-  }
-
-  // A joint's children, up to its closing brace.
-  Status ParseChildren(int index) {
-    const std::string what = Describe(index);
-    for (;;) {
-      const Token token = lexer_.Next();
-      if (token.text == "}") return Status::Ok();
-      if (token.text == "JOINT") {
-        if (Status status = ParseJoint(token, index, /*end_site=*/false); !status) return status;
-      } else if (token.text == "End") {
-        const Token site = lexer_.Next();
-        if (site.text != "Site") return Fail(site.line, "expected 'Site' after 'End', found " + Quoted(site));
-        if (Status status = ParseJoint(site, index, /*end_site=*/true); !status) return status;
-      } else if (token.end()) {
-        return Fail(token.line, "unexpected end of file in " + what + " (missing '}'? truncated file?)");
-      } else {
-        return Fail(token.line, "expected JOINT, End Site or '}' in " + what + ", found " + Quoted(token) +
-                                    (token.text == "MOTION" ? " (missing '}'?)" : ""));
-      }
-    }
   }
 
   Status ParseChannels(int index) {
