@@ -129,8 +129,51 @@ std::string ReadWithoutDots(const internal::InkGroup& drawn, const ClosedInk& cl
   return "";
 }
 
-// Reads one group of ink as a figure into `fig`; empty when it worked, else why not (naming `place`).
+// The pieces of `closed` (its ink, gaps closed) as groups of their own, in page pixels.
+std::vector<internal::InkGroup> PiecesAsGroups(const internal::InkGroup& drawn, const ClosedInk& closed,
+                                               cv::Size page) {
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(closed.ink, labels, stats, centroids, 8, CV_32S);
+  std::vector<internal::InkGroup> parts;
+  for (int i = 1; i < n; ++i) {
+    const cv::Rect crop(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+                        stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    internal::InkGroup part;
+    part.box = crop + drawn.box.tl();
+    part.touches_edge =
+        part.box.x == 0 || part.box.y == 0 || part.box.br().x == page.width || part.box.br().y == page.height;
+    part.ink = cv::Mat::zeros(crop.size(), CV_8U);
+    part.ink.setTo(internal::kInk, labels(crop) == i);
+    parts.push_back(std::move(part));
+  }
+  return parts;
+}
+
 }  // namespace
+
+std::vector<InkGroup> SeparateWholeFigures(std::vector<InkGroup> groups, cv::Size page, const ScanOptions& options) {
+  std::vector<InkGroup> out;
+  for (InkGroup& group : groups) {
+    const ClosedInk closed = CloseGaps(group);
+    std::vector<InkGroup> parts;
+    if (closed.pieces > 1) {
+      Found fig;
+      Figure figure;
+      if (!ReadGroup(group, page, "", options, &fig, &figure).empty()) parts = PiecesAsGroups(group, closed, page);
+    }
+    const bool whole = !parts.empty() && std::all_of(parts.begin(), parts.end(), [&](const InkGroup& part) {
+      Found fig;
+      Figure figure;
+      return ReadGroup(part, page, "", options, &fig, &figure).empty();
+    });
+    if (whole) {
+      for (InkGroup& part : parts) out.push_back(std::move(part));
+    } else {
+      out.push_back(std::move(group));
+    }
+  }
+  return InReadingOrder(std::move(out));
+}
 
 std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std::string& place,
                       const ScanOptions& options, Found* fig, Figure* figure) {

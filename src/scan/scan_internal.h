@@ -64,6 +64,10 @@ struct InkGroup {
 // in reading order: rows top to bottom, by x within a row.
 std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* borders = nullptr);
 
+// Groups in reading order: a figure starts a new row unless it overlaps the current row's vertical span by half its
+// height; left to right within a row.
+std::vector<InkGroup> InReadingOrder(std::vector<InkGroup> groups);
+
 // `ink` (nonzero ink) as kInk without its specks: pieces under 2% of its largest and thinner than a dot. Within a figure's full ink, the
 // grain of a stroke that lightened, which the faint ink around it joined to the figure.
 cv::Mat WithoutSpecks(const cv::Mat& ink);
@@ -234,6 +238,11 @@ struct FoundFigure {
 // worked, else why not (naming `place`).
 std::string ReadGroup(const InkGroup& drawn, cv::Size page, const std::string& place, const ScanOptions& options,
                       FoundFigure* fig, Figure* figure);
+
+// Figures drawn so close that their boxes touch come from SplitInk as one group; when a group does not read as a
+// figure and its ink, gaps closed, is in pieces that each read as a whole figure, those pieces are the figures (the
+// pieces of one figure whose strokes broke are never each a whole figure). `groups` in reading order again.
+std::vector<InkGroup> SeparateWholeFigures(std::vector<InkGroup> groups, cv::Size page, const ScanOptions& options);
 
 // The debug picture as PNG bytes: the page greyed, lightened and reduced to at most 1600 px a side, the ink that
 // was read in pale green, each figure's box and number, bones, joints and `labels` (per figure, per joint), and

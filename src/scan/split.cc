@@ -266,31 +266,6 @@ InkGroup MakeGroup(const Pieces& p, const cv::Mat& ink, const std::vector<int>& 
   return g;
 }
 
-// Reading order: a figure starts a new row unless it overlaps the current row's vertical span by half its height;
-// left to right within a row.
-std::vector<InkGroup> InReadingOrder(std::vector<InkGroup> groups) {
-  std::sort(groups.begin(), groups.end(), [](const InkGroup& a, const InkGroup& b) { return a.box.y < b.box.y; });
-  std::vector<std::vector<InkGroup>> rows;
-  int row_top = 0, row_bottom = -1;
-  for (InkGroup& g : groups) {
-    const int overlap = std::min(row_bottom, g.box.y + g.box.height) - std::max(row_top, g.box.y);
-    if (rows.empty() || overlap < g.box.height / 2) {
-      rows.emplace_back();
-      row_top = g.box.y;
-      row_bottom = g.box.y + g.box.height;
-    } else {
-      row_bottom = std::max(row_bottom, g.box.y + g.box.height);
-    }
-    rows.back().push_back(std::move(g));
-  }
-  std::vector<InkGroup> ordered;
-  for (auto& row : rows) {
-    std::sort(row.begin(), row.end(), [](const InkGroup& a, const InkGroup& b) { return a.box.x < b.box.x; });
-    for (InkGroup& g : row) ordered.push_back(std::move(g));
-  }
-  return ordered;
-}
-
 }  // namespace
 
 cv::Mat WithoutSpecks(const cv::Mat& ink) {
@@ -315,6 +290,29 @@ cv::Mat WithoutSpecks(const cv::Mat& ink) {
     for (int x = 0; x < ink.cols; ++x) o[x] = keep[l[x]];
   }
   return out;
+}
+
+std::vector<InkGroup> InReadingOrder(std::vector<InkGroup> groups) {
+  std::sort(groups.begin(), groups.end(), [](const InkGroup& a, const InkGroup& b) { return a.box.y < b.box.y; });
+  std::vector<std::vector<InkGroup>> rows;
+  int row_top = 0, row_bottom = -1;
+  for (InkGroup& g : groups) {
+    const int overlap = std::min(row_bottom, g.box.y + g.box.height) - std::max(row_top, g.box.y);
+    if (rows.empty() || overlap < g.box.height / 2) {
+      rows.emplace_back();
+      row_top = g.box.y;
+      row_bottom = g.box.y + g.box.height;
+    } else {
+      row_bottom = std::max(row_bottom, g.box.y + g.box.height);
+    }
+    rows.back().push_back(std::move(g));
+  }
+  std::vector<InkGroup> ordered;
+  for (auto& row : rows) {
+    std::sort(row.begin(), row.end(), [](const InkGroup& a, const InkGroup& b) { return a.box.x < b.box.x; });
+    for (InkGroup& g : row) ordered.push_back(std::move(g));
+  }
+  return ordered;
 }
 
 std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* borders) {

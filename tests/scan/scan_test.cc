@@ -640,6 +640,41 @@ TEST(Scan, FiguresDrawnCloseTogetherAreToldApart) {
   }
 }
 
+// Figures stacked in a column, as on a sheet of thumbnails: their boxes overlap across and, grown by a tenth,
+// touch. No geometric rule tells them from the pieces of one figure broken across; that each piece reads as a
+// whole figure does.
+TEST(Scan, FiguresStackedInAColumnAreToldApart) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;  // a tall strip at 300 dpi
+  style.height_px = 4700;
+  std::vector<Figure> figures;
+  double bottom_before = 0;
+  for (int k = 0; k < 3; ++k) {
+    figures.push_back(Standing(human, 1300, {1240, 0}, 40 + k));
+    double top = 1e9, bottom = -1e9;
+    for (const auto& q : figures.back().joints_px) top = std::min(top, q.y()), bottom = std::max(bottom, q.y());
+    // 150 px between the joints of one and the next: about 110 px of paper between their inks, under the tenth of
+    // a figure's height (about 130 px) that each box grows by on either side.
+    const double shift = (k == 0 ? 200 : bottom_before + 150) - top;
+    for (auto& q : figures.back().joints_px) q.y() += shift;
+    bottom_before = bottom + shift;
+  }
+  ASSERT_LT(bottom_before, style.height_px - 100.0);
+  const DrawnPage page = DrawPage(figures, style, 19);
+  std::vector<std::string> warnings;
+  scan::ScanOptions options = HumanOptions(human);
+  options.warnings = &warnings;
+  auto found = scan::ScanImageBytes(page.encoded, "column.jpg", options);
+  ASSERT_TRUE(found) << found.error();
+  EXPECT_THAT(warnings, ::testing::IsEmpty());
+  ASSERT_EQ(found->size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    const Comparison c = Compare(human, (*found)[k], page.truth[k]);
+    EXPECT_TRUE(c.labeling) << "figure " << k + 1;
+    EXPECT_LT(c.sum_error_px / c.joints, 1.5) << "figure " << k + 1;
+  }
+}
+
 // `figure` moved right so that its rightmost joint is at x = `right_px`.
 Figure ShiftedRight(Figure figure, double right_px) {
   double right = -1e9;
