@@ -1,6 +1,7 @@
 // Reading one group of ink as a figure (scan_internal.h, ReadGroup): gaps closed, joints by their dots or, without
 // dots, from the lines against the template, then the bones between them.
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <string>
 
@@ -61,6 +62,63 @@ ClosedInk CloseGaps(const internal::InkGroup& drawn) {
     out.pieces = cv::connectedComponents(out.ink, labels, 8, CV_32S) - 1;
   }
   return out;
+}
+
+// The figure's ink where it is at least half as dark as its strokes' cores (the 90th percentile of its darkness):
+// a stroke's edge as a blurred stroke's is, half as dark as its core.
+cv::Mat StrokeCores(const internal::InkGroup& drawn, const cv::Mat& ink) {
+  std::vector<unsigned char> values;
+  for (int y = 0; y < ink.rows; ++y) {
+    const unsigned char* in = ink.ptr<unsigned char>(y);
+    const unsigned char* d = drawn.darkness.ptr<unsigned char>(y);
+    for (int x = 0; x < ink.cols; ++x) {
+      if (in[x] == internal::kInk) values.push_back(d[x]);
+    }
+  }
+  if (values.empty()) return ink;
+  const auto core = values.begin() + static_cast<std::ptrdiff_t>(0.9 * static_cast<double>(values.size()));
+  std::nth_element(values.begin(), core, values.end());
+  cv::Mat half;
+  cv::compare(drawn.darkness, 0.5 * *core, half, cv::CMP_GE);
+  return ink & half;
+}
+
+// Whether two of the dots found are one blob of ink: deep ink (three quarters of the shallower dot's depth) all the
+// way between their centres. A line between two dots is far shallower (a dot is at least 2.5 times as wide as
+// its lines, docs/scanning.md), but a lumpy dot's core can come apart in two.
+bool DotsRunTogether(const cv::Mat& ink, const std::vector<cv::Point2d>& centres) {
+  cv::Mat padded;
+  cv::copyMakeBorder(ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  const cv::Mat dist = internal::DistanceToPaper(padded);
+  auto depth = [&](cv::Point2d p) {
+    const int x = std::clamp(static_cast<int>(std::lround(p.x)) + 1, 0, dist.cols - 1);
+    const int y = std::clamp(static_cast<int>(std::lround(p.y)) + 1, 0, dist.rows - 1);
+    return static_cast<double>(dist.at<float>(y, x));
+  };
+  for (size_t i = 0; i < centres.size(); ++i) {
+    for (size_t j = i + 1; j < centres.size(); ++j) {
+      const double shallower = std::min(depth(centres[i]), depth(centres[j]));
+      const double apart = cv::norm(centres[i] - centres[j]);
+      if (shallower <= 0 || apart > 8 * shallower) continue;
+      bool deep = true;
+      for (double t = 0; t <= apart && deep; t += 0.5)
+        deep = depth(centres[i] + (centres[j] - centres[i]) * (t / apart)) >= 0.75 * shallower;
+      if (deep) return true;
+    }
+  }
+  return false;
+}
+
+// The joint dots, from the figure's ink (gaps closed). The page's threshold may lie far below the figure's
+// strokes (ruling or a light page drew it down to its own darkness), and then every stroke is read with its soft
+// edge, twice as wide, and a dot no wider than the lines beside it: when the dots are not found in the ink, they
+// are looked for again in the strokes' cores. The bones are still read from all the ink.
+internal::JointRegions FindJoints(const internal::InkGroup& drawn, const ClosedInk& closed, int joint_count) {
+  internal::JointRegions regions = internal::FindJointsByDistance(closed.ink, joint_count);
+  if ((regions.ok && regions.spread <= kMaxDotSpread) || drawn.darkness.empty()) return regions;
+  internal::JointRegions cored = internal::FindJointsByDistance(StrokeCores(drawn, closed.ink), joint_count);
+  const bool dotted = cored.ok && cored.spread <= kMaxDotSpread && !DotsRunTogether(closed.ink, cored.centres_px);
+  return dotted ? cored : regions;
 }
 
 // The bones between the joints found, into `fig` and `figure`; empty when they are the drawing's and make the
@@ -144,6 +202,7 @@ std::vector<internal::InkGroup> PiecesAsGroups(const internal::InkGroup& drawn, 
         part.box.x == 0 || part.box.y == 0 || part.box.br().x == page.width || part.box.br().y == page.height;
     part.ink = cv::Mat::zeros(crop.size(), CV_8U);
     part.ink.setTo(internal::kInk, labels(crop) == i);
+    if (!drawn.darkness.empty()) part.darkness = drawn.darkness(crop);
     parts.push_back(std::move(part));
   }
   return parts;
@@ -182,7 +241,7 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
   for (const internal::Bridge& b : closed.bridges) {
     fig->bridges.push_back({b.from + cv::Point2d(drawn.box.tl()), b.to + cv::Point2d(drawn.box.tl())});
   }
-  const internal::JointRegions regions = internal::FindJointsByDistance(closed.ink, options.joint_count);
+  const internal::JointRegions regions = FindJoints(drawn, closed, options.joint_count);
   for (const cv::Point2d& c : regions.centres_px) fig->joints.push_back(c + cv::Point2d(drawn.box.tl()));
   fig->dotted = 2 * regions.count >= options.joint_count && regions.spread <= kMaxDotSpread;
   // Checked first: without dots, every other message would be a consequence of it.

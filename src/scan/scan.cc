@@ -88,8 +88,9 @@ Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& 
   cv::Mat ink = internal::BinarizeInk(page, options.ink_hue_deg, &darkness);
   internal::RemovePrintedLines(&ink, darkness);
   std::vector<cv::Rect> borders;
-  std::vector<internal::InkGroup> groups =
-      internal::SeparateWholeFigures(internal::SplitInk(ink, &borders), page.size(), options);
+  std::vector<internal::InkGroup> groups = internal::SplitInk(ink, &borders);
+  for (internal::InkGroup& g : groups) g.darkness = darkness(g.box);
+  groups = internal::SeparateWholeFigures(std::move(groups), page.size(), options);
   std::vector<std::string> warnings;
   for (const cv::Rect& box : borders) {
     warnings.push_back(name + ": ink along the page's edge " + Place(box, 0, 1) +

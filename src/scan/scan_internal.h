@@ -54,6 +54,7 @@ struct InkGroup {
   cv::Rect box;
   cv::Mat ink;
   bool touches_edge = false;  // the box reaches the image's edge: the figure may be cut off, or not be a figure
+  cv::Mat darkness;           // BinarizeInk's flattened darkness under the box (a view of the page's), or empty
 };
 
 // Splits the page's ink (nonzero) into figures: 8-connected pieces smaller than 2% of the largest and thinner than a

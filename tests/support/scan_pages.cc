@@ -5,6 +5,7 @@
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 #include "synthetic.h"
 
@@ -108,10 +109,13 @@ Figure PlaceFigure(const Skeleton& human, const std::vector<Eigen::Vector3d>& po
 
 Figure DrawableStanding(const Skeleton& human, double height_px, const Eigen::Vector2d& centre_px,
                         std::mt19937* random) {
-  for (;;) {
+  // Bounded: at a small height the dots (20 px in radius) always touch, and the search would never end.
+  for (int tries = 0; tries < 1000; ++tries) {
     Figure f = PlaceFigure(human, RandomStandingHuman(human, random, 0.6), 0.2, height_px, centre_px);
     if (Drawable(f, 20)) return f;
   }
+  throw std::runtime_error("no standing figure " + std::to_string(height_px) +
+                           " px tall keeps its 20 px dots apart in 1000 tries");
 }
 
 DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, std::uint32_t seed) {
