@@ -99,6 +99,7 @@ bool DotsRunTogether(const cv::Mat& ink, const std::vector<cv::Point2d>& centres
     for (size_t j = i + 1; j < centres.size(); ++j) {
       const double shallower = std::min(depth(centres[i]), depth(centres[j]));
       const double apart = cv::norm(centres[i] - centres[j]);
+      if (apart < 1) return true;  // one place
       if (shallower <= 0 || apart > 8 * shallower) continue;
       bool deep = true;
       for (double t = 0; t <= apart && deep; t += 0.5)
