@@ -199,8 +199,7 @@ std::vector<internal::InkGroup> PiecesAsGroups(const internal::InkGroup& drawn, 
                         stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
     internal::InkGroup part;
     part.box = crop + drawn.box.tl();
-    part.touches_edge =
-        part.box.x == 0 || part.box.y == 0 || part.box.br().x == page.width || part.box.br().y == page.height;
+    part.touches_edge = internal::TouchesEdge(part.box, page);
     part.ink = cv::Mat::zeros(crop.size(), CV_8U);
     part.ink.setTo(internal::kInk, labels(crop) == i);
     if (!drawn.darkness.empty()) part.darkness = drawn.darkness(crop);

@@ -65,6 +65,9 @@ struct InkGroup {
 // in reading order: rows top to bottom, by x within a row.
 std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* borders = nullptr);
 
+// Whether box `r` reaches the edge of an image of size `page`.
+bool TouchesEdge(const cv::Rect& r, cv::Size page);
+
 // Groups in reading order: a figure starts a new row unless it overlaps the current row's vertical span by half its
 // height; left to right within a row.
 std::vector<InkGroup> InReadingOrder(std::vector<InkGroup> groups);

@@ -122,10 +122,6 @@ Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
   return p;
 }
 
-bool TouchesEdge(const cv::Rect& r, cv::Size page) {
-  return r.x == 0 || r.y == 0 || r.x + r.width == page.width || r.y + r.height == page.height;
-}
-
 // The groups of pieces whose boxes, grown by 10%, touch (ink at the edge joins only boxes it overlaps as drawn, so a
 // shadow's rim or a cut-off figure does not swallow a figure): for each group, its pieces' labels.
 std::vector<std::vector<int>> GroupByBoxes(const Pieces& p, cv::Size page) {
@@ -267,6 +263,10 @@ InkGroup MakeGroup(const Pieces& p, const cv::Mat& ink, const std::vector<int>& 
 }
 
 }  // namespace
+
+bool TouchesEdge(const cv::Rect& r, cv::Size page) {
+  return r.x == 0 || r.y == 0 || r.x + r.width == page.width || r.y + r.height == page.height;
+}
 
 cv::Mat WithoutSpecks(const cv::Mat& ink) {
   cv::Mat labels, stats, centroids;

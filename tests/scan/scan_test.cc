@@ -606,6 +606,16 @@ TEST(Scan, AFigureWhoseTreeIsNotTheTemplatesIsRefused) {
       scan::ScanImageBytes(DrawPage({Standing(human, 1500, {1240, 1754})}, style, 4).encoded, "page.jpg", labeled));
 }
 
+// Every figure of `page` found, in its order, labeled right and under 1.5 px from its dots on average.
+void ExpectEachReadsToItsTruth(const Skeleton& human, const std::vector<Figure>& found, const DrawnPage& page) {
+  ASSERT_EQ(found.size(), page.truth.size());
+  for (size_t k = 0; k < found.size(); ++k) {
+    const Comparison c = Compare(human, found[k], page.truth[k]);
+    EXPECT_TRUE(c.labeling) << "figure " << k + 1;
+    EXPECT_LT(c.sum_error_px / c.joints, 1.5) << "figure " << k + 1;
+  }
+}
+
 // Issue 15, item 4: figures drawn close together on a sheet, their boxes (grown by a tenth, as pieces of one figure
 // are grouped) touching, are still told apart by their ink, and each reads to its truth.
 TEST(Scan, FiguresDrawnCloseTogetherAreToldApart) {
@@ -632,12 +642,7 @@ TEST(Scan, FiguresDrawnCloseTogetherAreToldApart) {
   const DrawnPage page = DrawPage(figures, style, 17);
   auto found = scan::ScanImageBytes(page.encoded, "close.jpg", HumanOptions(human));
   ASSERT_TRUE(found) << found.error();
-  ASSERT_EQ(found->size(), 3u);
-  for (int k = 0; k < 3; ++k) {
-    const Comparison c = Compare(human, (*found)[k], page.truth[k]);
-    EXPECT_TRUE(c.labeling) << "figure " << k + 1;
-    EXPECT_LT(c.sum_error_px / c.joints, 1.5) << "figure " << k + 1;
-  }
+  ExpectEachReadsToItsTruth(human, *found, page);
 }
 
 // Figures stacked in a column, as on a sheet of thumbnails: their boxes overlap across and, grown by a tenth,
@@ -667,12 +672,7 @@ TEST(Scan, FiguresStackedInAColumnAreToldApart) {
   auto found = scan::ScanImageBytes(page.encoded, "column.jpg", options);
   ASSERT_TRUE(found) << found.error();
   EXPECT_THAT(warnings, ::testing::IsEmpty());
-  ASSERT_EQ(found->size(), 3u);
-  for (int k = 0; k < 3; ++k) {
-    const Comparison c = Compare(human, (*found)[k], page.truth[k]);
-    EXPECT_TRUE(c.labeling) << "figure " << k + 1;
-    EXPECT_LT(c.sum_error_px / c.joints, 1.5) << "figure " << k + 1;
-  }
+  ExpectEachReadsToItsTruth(human, *found, page);
 }
 
 // `figure` moved right so that its rightmost joint is at x = `right_px`.
