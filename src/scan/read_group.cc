@@ -117,15 +117,17 @@ bool DotsRunTogether(const cv::Mat& ink, const std::vector<cv::Point2d>& centres
 internal::JointRegions FindJoints(const internal::InkGroup& drawn, const ClosedInk& closed, int joint_count) {
   internal::JointRegions regions = internal::FindJointsByDistance(closed.ink, joint_count);
   if ((regions.ok && regions.spread <= kMaxDotSpread) || drawn.darkness.empty()) return regions;
-  internal::JointRegions cored = internal::FindJointsByDistance(StrokeCores(drawn, closed.ink), joint_count);
+  const cv::Mat cores = StrokeCores(drawn, closed.ink);
+  if (cv::countNonZero(cores) == cv::countNonZero(closed.ink)) return regions;  // every stroke dark to its edge
+  internal::JointRegions cored = internal::FindJointsByDistance(cores, joint_count);
   const bool dotted = cored.ok && cored.spread <= kMaxDotSpread && !DotsRunTogether(closed.ink, cored.centres_px);
   return dotted ? cored : regions;
 }
 
 // The bones between the joints found, into `fig` and `figure`; empty when they are the drawing's and make the
-// template's tree, else why not (naming `place`).
+// template's tree, else why not.
 std::string ReadBones(const ClosedInk& closed, const internal::JointRegions& regions, const cv::Rect& box,
-                      const std::string& place, const ScanOptions& options, Found* fig, Figure* figure) {
+                      const ScanOptions& options, Found* fig, Figure* figure) {
   // Gaps along a bone are closed only in a figure whose strokes were seen to break: an unbroken drawing keeps the
   // strict test, where joints drawn close together (a hand by the hip) are never joined across paper.
   const double width = internal::StrokeWidth(closed.ink);
@@ -135,7 +137,7 @@ std::string ReadBones(const ClosedInk& closed, const internal::JointRegions& reg
   for (const cv::Point2d& p : fig->joints) figure->joints_px.emplace_back(p.x, p.y);
   figure->bones = fig->bones;
   if (figure->bones.size() + 1 != figure->joints_px.size()) {
-    return place + ": the bones found (" + std::to_string(figure->bones.size()) + ") do not join all " +
+    return "the bones found (" + std::to_string(figure->bones.size()) + ") do not join all " +
            std::to_string(figure->joints_px.size()) + " joints into one figure";
   }
   // Every stroke drawn must be a bone found: ink that no bone explains means a bone was missed and another taken
@@ -144,15 +146,16 @@ std::string ReadBones(const ClosedInk& closed, const internal::JointRegions& reg
   // six widths long to count.
   if (const auto at = internal::UnexplainedInk(bone_ink, regions.centres_px, regions.radii_px, fig->bones,
                                                std::max(regions.threshold_px, 2 * width), 6 * width * width)) {
-    return place + ": a line at (x " + std::to_string(box.x + at->x) + ", y " + std::to_string(box.y + at->y) +
+    return "a line at (x " + std::to_string(box.x + at->x) + ", y " + std::to_string(box.y + at->y) +
            " px) joins no two joints found; every bone must run from dot to dot";
   }
-  if (Status valid = ValidateFigure(*figure, place); !valid) return valid.error();
+  // Without a source its message starts ": /joints/..."; the caller puts the figure's place before it.
+  if (Status valid = ValidateFigure(*figure, ""); !valid) return valid.error().substr(2);
   // A figure whose tree is not the template's cannot be posed: a dot too many or too few that the count hid.
   if (options.label_with) {
     if (const std::vector<FigureDifference> differ = CompareWithTemplate(*options.label_with, *figure);
         !differ.empty()) {
-      return place + ": " + differ.front().message;
+      return differ.front().message;
     }
   }
   return "";
@@ -208,36 +211,12 @@ std::vector<internal::InkGroup> PiecesAsGroups(const internal::InkGroup& drawn, 
   return parts;
 }
 
-}  // namespace
-
-std::vector<InkGroup> SeparateWholeFigures(std::vector<InkGroup> groups, cv::Size page, const ScanOptions& options) {
-  std::vector<InkGroup> out;
-  for (InkGroup& group : groups) {
-    const ClosedInk closed = CloseGaps(group);
-    std::vector<InkGroup> parts;
-    if (closed.pieces > 1) {
-      Found fig;
-      Figure figure;
-      if (!ReadGroup(group, page, "", options, &fig, &figure).empty()) parts = PiecesAsGroups(group, closed, page);
-    }
-    const bool whole = !parts.empty() && std::all_of(parts.begin(), parts.end(), [&](const InkGroup& part) {
-      Found fig;
-      Figure figure;
-      return ReadGroup(part, page, "", options, &fig, &figure).empty();
-    });
-    if (whole) {
-      for (InkGroup& part : parts) out.push_back(std::move(part));
-    } else {
-      out.push_back(std::move(group));
-    }
-  }
-  return InReadingOrder(std::move(out));
-}
-
-std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std::string& place,
+// Reads one group of ink, its gaps closed in `closed`, as a figure into `fig` (for the debug picture) and `figure`:
+// its joints by their dots or, without dots, from its lines against the template, and the bones between them. Empty
+// when it worked, else why not.
+std::string ReadGroup(const internal::InkGroup& drawn, const ClosedInk& closed, cv::Size page,
                       const ScanOptions& options, Found* fig, Figure* figure) {
   fig->box = drawn.box;
-  const ClosedInk closed = CloseGaps(drawn);
   for (const internal::Bridge& b : closed.bridges) {
     fig->bridges.push_back({b.from + cv::Point2d(drawn.box.tl()), b.to + cv::Point2d(drawn.box.tl())});
   }
@@ -252,34 +231,69 @@ std::string ReadGroup(const internal::InkGroup& drawn, cv::Size page, const std:
     if (why.empty()) return "";
     const std::string without = why == kNotTried ? "" : "; read as a figure without dots, " + why;
     if (lines_only) {
-      return place +
-             ": no joint dots found (the thickest ink is stretches of line, not round dots; docs/scanning.md asks "
+      return "no joint dots found (the thickest ink is stretches of line, not round dots; docs/scanning.md asks "
              "for a filled dot at each joint, three times as wide as the lines)" +
              without;
     }
     if (!without.empty()) {
-      return place + ": found " + std::to_string(regions.count) + " joint regions, template `" + options.template_name +
+      return "found " + std::to_string(regions.count) + " joint regions, template `" + options.template_name +
              "` has " + std::to_string(options.joint_count) + without;
     }
   }
   if (closed.pieces > 1) {
-    return place + ": the figure is in " + std::to_string(closed.pieces) +
+    return "the figure is in " + std::to_string(closed.pieces) +
            " pieces of ink; every bone must be one unbroken line" +
            (fig->bridges.empty() ? std::string()
                                  : " (" + std::to_string(fig->bridges.size()) + " short gaps were closed)");
   }
   if (!regions.ok) {
-    return place + ": found " + std::to_string(regions.count) + " joint regions, template `" + options.template_name +
-           "` has " + std::to_string(options.joint_count);
+    return "found " + std::to_string(regions.count) + " joint regions, template `" + options.template_name + "` has " +
+           std::to_string(options.joint_count);
   }
   if (drawn.touches_edge) {
     if (const std::string where = RunsOffThePage(closed.ink, drawn.box, regions, page); !where.empty()) {
-      return place + ": a line runs into the page's edge at " + where + ": the figure is cut off";
+      return "a line runs into the page's edge at " + where + ": the figure is cut off";
     }
   }
-  if (std::string why = ReadBones(closed, regions, drawn.box, place, options, fig, figure); !why.empty()) return why;
+  if (std::string why = ReadBones(closed, regions, drawn.box, options, fig, figure); !why.empty()) return why;
   fig->ok = true;
   return "";
+}
+
+internal::GroupReading Read(internal::InkGroup group, const ClosedInk& closed, cv::Size page,
+                            const ScanOptions& options) {
+  internal::GroupReading read;
+  read.why = ReadGroup(group, closed, page, options, &read.fig, &read.figure);
+  read.group = std::move(group);
+  return read;
+}
+
+}  // namespace
+
+std::vector<GroupReading> ReadGroups(std::vector<InkGroup> groups, cv::Size page, const ScanOptions& options) {
+  std::vector<GroupReading> out;
+  for (InkGroup& group : groups) {
+    const ClosedInk closed = CloseGaps(group);
+    GroupReading whole = Read(std::move(group), closed, page, options);
+    std::vector<GroupReading> parts;
+    if (!whole.why.empty() && closed.pieces > 1) {
+      for (InkGroup& part : PiecesAsGroups(whole.group, closed, page)) {
+        const ClosedInk part_closed = CloseGaps(part);
+        parts.push_back(Read(std::move(part), part_closed, page, options));
+        if (!parts.back().why.empty()) break;  // one piece is not a figure: the group is one broken figure
+      }
+    }
+    if (!parts.empty() && parts.back().why.empty()) {
+      for (GroupReading& part : parts) out.push_back(std::move(part));
+    } else {
+      out.push_back(std::move(whole));
+    }
+  }
+  std::vector<cv::Rect> boxes;
+  for (const GroupReading& r : out) boxes.push_back(r.group.box);
+  std::vector<GroupReading> ordered;
+  for (const size_t i : ReadingOrder(boxes)) ordered.push_back(std::move(out[i]));
+  return ordered;
 }
 
 }  // namespace keysketch::scan::internal

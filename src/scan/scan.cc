@@ -69,14 +69,14 @@ std::string WriteDebug(const cv::Mat& page, const cv::Mat& ink, const std::vecto
 // The figures lost into `info`: each one refused inside the page, and each at its edge drawn with dots or as wide
 // and tall as a figure (cut off by it). Other ink at the edge (a sliver of the table round a photographed page) is
 // no figure. `reasons` are per group, each beginning with the page's `name`.
-void RecordLostFigures(const std::vector<internal::InkGroup>& groups, const std::vector<Found>& found,
+void RecordLostFigures(const std::vector<internal::GroupReading>& groups, const std::vector<Found>& found,
                        const std::vector<std::string>& reasons, cv::Size page, const std::string& name,
                        ScanPageInfo* info) {
   const int figure_side = std::max(page.width, page.height) / 20;  // 175 px at A4 300 dpi
   for (size_t g = 0; g < found.size(); ++g) {
-    const cv::Rect& box = groups[g].box;
+    const cv::Rect& box = groups[g].group.box;
     const bool figure_sized = std::min(box.width, box.height) >= figure_side;
-    const bool lost = !found[g].ok && (!groups[g].touches_edge || found[g].dotted || figure_sized);
+    const bool lost = !found[g].ok && (!groups[g].group.touches_edge || found[g].dotted || figure_sized);
     if (!lost) continue;
     info->refused.push_back(
         {static_cast<int>(g), box.x, box.y, box.width, box.height, reasons[g].substr(name.size() + 2)});
@@ -88,9 +88,9 @@ Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& 
   cv::Mat ink = internal::BinarizeInk(page, options.ink_hue_deg, &darkness);
   internal::RemovePrintedLines(&ink, darkness);
   std::vector<cv::Rect> borders;
-  std::vector<internal::InkGroup> groups = internal::SplitInk(ink, &borders);
-  for (internal::InkGroup& g : groups) g.darkness = darkness(g.box);
-  groups = internal::SeparateWholeFigures(std::move(groups), page.size(), options);
+  std::vector<internal::InkGroup> split = internal::SplitInk(ink, &borders);
+  for (internal::InkGroup& g : split) g.darkness = darkness(g.box);
+  std::vector<internal::GroupReading> groups = internal::ReadGroups(std::move(split), page.size(), options);
   std::vector<std::string> warnings;
   for (const cv::Rect& box : borders) {
     warnings.push_back(name + ": ink along the page's edge " + Place(box, 0, 1) +
@@ -108,21 +108,20 @@ Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& 
   std::string first_failure;
   std::vector<std::string> reasons;  // per group read: why it is not a figure, or empty
   for (size_t g = 0; g < groups.size() && error.empty(); ++g) {
-    const std::string place = name + ": " + Place(groups[g].box, static_cast<int>(g), static_cast<int>(groups.size()));
-    Found fig;
-    Figure figure;
-    const std::string why = ReadGroup(groups[g], page.size(), place, options, &fig, &figure);
+    internal::GroupReading& read = groups[g];
+    const std::string place = name + ": " + Place(read.group.box, static_cast<int>(g), static_cast<int>(groups.size()));
+    const std::string why = read.why.empty() ? "" : place + ": " + read.why;
     reasons.push_back(why);
     if (why.empty()) {
-      figures.push_back(std::move(figure));
-    } else if (groups[g].touches_edge) {
+      figures.push_back(std::move(read.figure));
+    } else if (read.group.touches_edge) {
       // Edge ink may be a figure cut off by the page or something that is not a figure: reported, not lost.
       warnings.push_back(why + "; it touches the page's edge and is not read");
     } else {
       warnings.push_back(why + "; it is not read");
       if (first_failure.empty()) first_failure = why;
     }
-    found.push_back(std::move(fig));
+    found.push_back(std::move(read.fig));
   }
   if (error.empty() && figures.empty()) {
     if (!first_failure.empty()) {

@@ -68,9 +68,9 @@ std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* border
 // Whether box `r` reaches the edge of an image of size `page`.
 bool TouchesEdge(const cv::Rect& r, cv::Size page);
 
-// Groups in reading order: a figure starts a new row unless it overlaps the current row's vertical span by half its
-// height; left to right within a row.
-std::vector<InkGroup> InReadingOrder(std::vector<InkGroup> groups);
+// The order in which to read figures with these boxes (indices into `boxes`): a figure starts a new row unless it
+// overlaps the current row's vertical span by half its height; left to right within a row.
+std::vector<size_t> ReadingOrder(const std::vector<cv::Rect>& boxes);
 
 // `ink` (nonzero ink) as kInk without its specks: pieces under 2% of its largest and thinner than a dot. Within a figure's full ink, the
 // grain of a stroke that lightened, which the faint ink around it joined to the figure.
@@ -237,16 +237,20 @@ struct FoundFigure {
   bool dotted = false;          // ink with round dots at least half of the template's joints: a figure as drawn
 };
 
-// Reads one group of ink as a figure into `fig` (for the debug picture) and `figure`: its gaps closed, its joints
-// by their dots or, without dots, from its lines against the template, and the bones between them. Empty when it
-// worked, else why not (naming `place`).
-std::string ReadGroup(const InkGroup& drawn, cv::Size page, const std::string& place, const ScanOptions& options,
-                      FoundFigure* fig, Figure* figure);
+// One group of ink read: the figure, or why it is not one (a sentence for after the figure's place on the page).
+struct GroupReading {
+  InkGroup group;
+  FoundFigure fig;  // what was read, for the debug picture
+  Figure figure;    // when `why` is empty
+  std::string why;
+};
 
-// Figures drawn so close that their boxes touch come from SplitInk as one group; when a group does not read as a
-// figure and its ink, gaps closed, is in pieces that each read as a whole figure, those pieces are the figures (the
-// pieces of one figure whose strokes broke are never each a whole figure). `groups` in reading order again.
-std::vector<InkGroup> SeparateWholeFigures(std::vector<InkGroup> groups, cv::Size page, const ScanOptions& options);
+// Reads each group as a figure: its gaps closed, its joints by their dots or, without dots, from its lines against
+// the template, and the bones between them. Figures drawn so close that their boxes touch come from SplitInk as one
+// group; when a group does not read as a figure and its ink, gaps closed, is in pieces that each read as a whole
+// figure, those pieces are the figures (the pieces of one figure whose strokes broke are never each a whole figure).
+// In reading order.
+std::vector<GroupReading> ReadGroups(std::vector<InkGroup> groups, cv::Size page, const ScanOptions& options);
 
 // The debug picture as PNG bytes: the page greyed, lightened and reduced to at most 1600 px a side, the ink that
 // was read in pale green, each figure's box and number, bones, joints and `labels` (per figure, per joint), and

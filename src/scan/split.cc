@@ -292,25 +292,28 @@ cv::Mat WithoutSpecks(const cv::Mat& ink) {
   return out;
 }
 
-std::vector<InkGroup> InReadingOrder(std::vector<InkGroup> groups) {
-  std::sort(groups.begin(), groups.end(), [](const InkGroup& a, const InkGroup& b) { return a.box.y < b.box.y; });
-  std::vector<std::vector<InkGroup>> rows;
+std::vector<size_t> ReadingOrder(const std::vector<cv::Rect>& boxes) {
+  std::vector<size_t> by_top(boxes.size());
+  std::iota(by_top.begin(), by_top.end(), size_t{0});
+  std::stable_sort(by_top.begin(), by_top.end(), [&](size_t a, size_t b) { return boxes[a].y < boxes[b].y; });
+  std::vector<std::vector<size_t>> rows;
   int row_top = 0, row_bottom = -1;
-  for (InkGroup& g : groups) {
-    const int overlap = std::min(row_bottom, g.box.y + g.box.height) - std::max(row_top, g.box.y);
-    if (rows.empty() || overlap < g.box.height / 2) {
+  for (const size_t i : by_top) {
+    const cv::Rect& box = boxes[i];
+    const int overlap = std::min(row_bottom, box.y + box.height) - std::max(row_top, box.y);
+    if (rows.empty() || overlap < box.height / 2) {
       rows.emplace_back();
-      row_top = g.box.y;
-      row_bottom = g.box.y + g.box.height;
+      row_top = box.y;
+      row_bottom = box.y + box.height;
     } else {
-      row_bottom = std::max(row_bottom, g.box.y + g.box.height);
+      row_bottom = std::max(row_bottom, box.y + box.height);
     }
-    rows.back().push_back(std::move(g));
+    rows.back().push_back(i);
   }
-  std::vector<InkGroup> ordered;
-  for (auto& row : rows) {
-    std::sort(row.begin(), row.end(), [](const InkGroup& a, const InkGroup& b) { return a.box.x < b.box.x; });
-    for (InkGroup& g : row) ordered.push_back(std::move(g));
+  std::vector<size_t> ordered;
+  for (std::vector<size_t>& row : rows) {
+    std::stable_sort(row.begin(), row.end(), [&](size_t a, size_t b) { return boxes[a].x < boxes[b].x; });
+    ordered.insert(ordered.end(), row.begin(), row.end());
   }
   return ordered;
 }
@@ -327,7 +330,11 @@ std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* border
       if (std::max(g.box.width, g.box.height) >= smallest) groups.push_back(std::move(g));
     }
   }
-  return InReadingOrder(std::move(groups));
+  std::vector<cv::Rect> boxes;
+  for (const InkGroup& g : groups) boxes.push_back(g.box);
+  std::vector<InkGroup> ordered;
+  for (const size_t i : ReadingOrder(boxes)) ordered.push_back(std::move(groups[i]));
+  return ordered;
 }
 
 }  // namespace keysketch::scan::internal
