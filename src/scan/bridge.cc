@@ -1,6 +1,8 @@
 // Bridging broken strokes (scan_internal.h, BridgeGaps).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
@@ -15,11 +17,16 @@ enum class End { kAlong, kRound, kNot };
 // A round blob (a joint dot) may be met from any side.
 End EndKind(const cv::Mat& labels, int piece, const cv::Point& end, const cv::Point2d& direction, double radius) {
   const int r = static_cast<int>(std::ceil(radius));
+  // The ink's shape is the same seen on a grid: about 25 samples across the disc, every pixel in small ones. A
+  // thick stroke's end reaches 190 px, and hundreds of tries a piece would each look at a hundred thousand pixels.
+  const int step = std::max(1, r / 12);
+  const int from_y = end.y - std::min(r, end.y) / step * step;  // on the grid through `end`, inside the image
+  const int from_x = end.x - std::min(r, end.x) / step * step;
   cv::Point2d mean(0, 0);
   std::vector<cv::Point2d> near;
-  for (int y = std::max(0, end.y - r); y <= std::min(labels.rows - 1, end.y + r); ++y) {
+  for (int y = from_y; y <= std::min(labels.rows - 1, end.y + r); y += step) {
     const int* l = labels.ptr<int>(y);
-    for (int x = std::max(0, end.x - r); x <= std::min(labels.cols - 1, end.x + r); ++x) {
+    for (int x = from_x; x <= std::min(labels.cols - 1, end.x + r); x += step) {
       if (l[x] != piece) continue;
       const cv::Point2d p(x - end.x, y - end.y);
       if (p.dot(p) > radius * radius) continue;
@@ -106,43 +113,57 @@ Candidate GapFrom(const cv::Mat& labels, const cv::Mat& stats, int piece, const 
   const std::vector<cv::Point> piece_pixels = PiecePixels(local, roi, piece);
   // Other pieces' pixels near this one, nearest first; the nearest that is a gap's end wins. Each pair of pieces
   // is looked at from both sides: a pixel's nearest partner may be a dot beside the stroke that it continues.
-  struct Near {
-    float gap;
-    cv::Point at;
-    int piece;
-  };
-  std::vector<Near> near;
+  // Each is one number that orders them by gap and then by place: the gap's bits (a distance is not negative, so
+  // its bits order as an unsigned integer does) above the pixel's index in `labels`.
+  std::vector<uint64_t> near;
   for (int y = 0; y < local.rows; ++y) {
     const int* l = local.ptr<int>(y);
     const float* d = distance.ptr<float>(y);
     for (int x = 0; x < local.cols; ++x) {
-      if (l[x] > 0 && l[x] != piece && d[x] <= reach.longest && d[x] < shorter_than)
-        near.push_back({d[x], {roi.x + x, roi.y + y}, l[x]});
+      if (l[x] > 0 && l[x] != piece && d[x] <= reach.longest && d[x] < shorter_than) {
+        uint32_t bits;
+        std::memcpy(&bits, &d[x], sizeof bits);
+        near.push_back(static_cast<uint64_t>(bits) << 32 |
+                       static_cast<uint32_t>((roi.y + y) * labels.cols + roi.x + x));
+      }
     }
   }
-  std::sort(near.begin(), near.end(), [](const Near& p, const Near& q) { return p.gap < q.gap; });
   // At most 512 tries a piece, nearest first: a figure's pieces meet at a handful of gaps, and each try looks at
   // the ink around both ends, so the tries bound the work on any page (4000 once took 15 s on a fuzzed 6000 × 800
-  // page under the sanitizers).
+  // page under the sanitizers). So only the nearest few thousand are ever looked at, of what may be a quarter of a
+  // million pixels (a long line beside another): they are picked out in batches, each batch then sorted.
+  constexpr size_t kBatch = 8192;
   int tries = 0, faint_looks = 0;
-  for (const Near& n : near) {
-    const int k = nearest.at<int>(n.at - roi.tl()) - 1;
+  for (size_t i = 0, sorted = 0; i < near.size(); ++i) {
+    if (i == sorted) {
+      const auto first = near.begin() + static_cast<std::ptrdiff_t>(i);
+      const auto last = near.begin() + static_cast<std::ptrdiff_t>(std::min(near.size(), i + kBatch));
+      std::nth_element(first, last - 1, near.end());
+      std::sort(first, last);
+      sorted = static_cast<size_t>(last - near.begin());
+    }
+    float gap;
+    const auto bits = static_cast<uint32_t>(near[i] >> 32), index = static_cast<uint32_t>(near[i]);
+    std::memcpy(&gap, &bits, sizeof bits);
+    const cv::Point a(static_cast<int>(index % static_cast<uint32_t>(labels.cols)),
+                      static_cast<int>(index / static_cast<uint32_t>(labels.cols)));
+    const int k = nearest.at<int>(a - roi.tl()) - 1;
     if (k < 0 || k >= static_cast<int>(piece_pixels.size())) continue;
-    const cv::Point a = n.at, b = piece_pixels[k];
+    const cv::Point b = piece_pixels[k];
     // A gap longer than a plain one is looked at only where faint ink runs along it; the test is cheaper than
     // the ends', and keeps the tries for the gaps that may be strokes. At most 4096 such looks a piece.
-    if (n.gap > reach.plain) {
+    if (gap > reach.plain) {
       if (++faint_looks > 4096) break;
       if (!FaintAlong(faint, a, b)) continue;
     }
     if (++tries > 512) break;
     const cv::Point2d along = cv::Point2d(b - a) * (1.0 / std::max(1e-9, cv::norm(b - a)));
     // The ink near each end tells its direction; past eight widths it would take in the next bone too.
-    const double ends = std::max(3 * reach.width, std::min(8 * reach.width, static_cast<double>(n.gap)));
+    const double ends = std::max(3 * reach.width, std::min(8 * reach.width, static_cast<double>(gap)));
     // Two dots apart are two joints, not a faded stroke.
-    const End at_a = EndKind(labels, n.piece, a, along, ends), at_b = EndKind(labels, piece, b, -along, ends);
+    const End at_a = EndKind(labels, labels.at<int>(a), a, along, ends), at_b = EndKind(labels, piece, b, -along, ends);
     if (at_a == End::kNot || at_b == End::kNot || (at_a == End::kRound && at_b == End::kRound)) continue;
-    return {n.gap, a, b};
+    return {gap, a, b};
   }
   return {};
 }

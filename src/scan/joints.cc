@@ -1,6 +1,9 @@
 // Joint dots: distance-transform threshold chosen in one union-find pass, and the paper's repeated erosion.
 #include <algorithm>
+#include <boost/sort/spreadsort/integer_sort.hpp>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
@@ -137,14 +140,22 @@ std::vector<Level> RegionCounts(const cv::Mat& padded, const cv::Mat& dist) {
   // The ink is the mask's, not {dist > 0}: a distance transform that errs on paper must not make it ink.
   const int w = dist.cols, h = dist.rows;
   CV_Assert(padded.isContinuous() && dist.isContinuous());
-  std::vector<int> order;
-  order.reserve(cv::countNonZero(padded));
+  // Deepest first, by a radix sort: a page's figure has a million ink pixels, and the order within a level does
+  // not change its count. Distances are not negative, so their bits order as unsigned integers do; inverted, the
+  // deepest come first. Each key carries its pixel's index in the low half.
+  std::vector<uint64_t> keyed;
+  keyed.reserve(cv::countNonZero(padded));
   const float* d = dist.ptr<float>(0);
   const unsigned char* inked = padded.ptr<unsigned char>(0);
-  for (int i = 0; i < static_cast<int>(padded.total()); ++i) {
-    if (inked[i]) order.push_back(i);
+  for (uint32_t i = 0; i < static_cast<uint32_t>(padded.total()); ++i) {
+    if (!inked[i]) continue;
+    uint32_t bits;
+    std::memcpy(&bits, &d[i], sizeof bits);
+    keyed.push_back(static_cast<uint64_t>(~bits) << 32 | i);
   }
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return d[a] > d[b]; });
+  boost::sort::spreadsort::integer_sort(keyed.begin(), keyed.end());
+  std::vector<int> order(keyed.size());
+  for (size_t k = 0; k < keyed.size(); ++k) order[k] = static_cast<int>(keyed[k] & 0xffffffffu);
   std::vector<int> parent(dist.total(), -1);
   auto find = [&](int a) {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
