@@ -33,8 +33,7 @@ fuzz_one() {
   local inputs=($dir/corpus/$name fuzz/corpus/$name) log=$dir/$name.log
   [[ -d fuzz/regressions/$name ]] && inputs+=(fuzz/regressions/$name)
   # A run over 20 s is a hang. The slowest seed, a 6000 x 800 px page (fuzz/regressions/scan_pixels), takes 4.5 s
-  # a run with the sanitizers and coverage on a 2-core machine, with the other core busy; a limit of 10 s was hit
-  # in CI when it took 8.8 s here.
+  # with the sanitizers and coverage on a 2-core machine (it once took 17 s, and 10 s left too little room).
   if $dir/fuzz/${name}_fuzzer -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix=$dir/findings/$name/ "${inputs[@]}" >$log 2>&1; then
     echo "ok $(grep -o 'stat::number_of_executed_units: *[0-9]*' $log | grep -o '[0-9]*$')" >$dir/$name.result
