@@ -27,16 +27,29 @@ find_package(Ceres 2.1 REQUIRED)  # keysketch_optimize only, privately: no publi
 # OpenCV for the scan reader (src/scan) only. Debian ships OpenCVConfig.cmake in libopencv-dev (all modules); with
 # just libopencv-imgproc-dev and libopencv-imgcodecs-dev the headers and libraries are found directly.
 find_package(OpenCV 4 QUIET COMPONENTS core imgproc imgcodecs)
-if(NOT OpenCV_FOUND)
+if(OpenCV_FOUND)
+  set(KEYSKETCH_OPENCV_LIBS opencv_core opencv_imgproc)
+else()
   find_path(OpenCV_INCLUDE_DIRS opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-  foreach(module core imgproc imgcodecs)
+  foreach(module core imgproc)
     find_library(OpenCV_${module}_LIBRARY opencv_${module} REQUIRED)
-    list(APPEND OpenCV_LIBS ${OpenCV_${module}_LIBRARY})
+    list(APPEND KEYSKETCH_OPENCV_LIBS ${OpenCV_${module}_LIBRARY})
   endforeach()
 endif()
 add_library(keysketch_opencv INTERFACE)  # OpenCV's headers as system headers: their warnings are not ours
 target_include_directories(keysketch_opencv SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(keysketch_opencv INTERFACE ${OpenCV_LIBS})
+target_link_libraries(keysketch_opencv INTERFACE ${KEYSKETCH_OPENCV_LIBS})
+# The image codecs are not linked into the programs but opened by the scan reader when it first reads a page
+# (src/scan/image_codec.cc): by the name in their library's SONAME, which the Debian package depends on.
+find_library(KEYSKETCH_IMGCODECS_FILE opencv_imgcodecs REQUIRED)
+execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${KEYSKETCH_IMGCODECS_FILE} OUTPUT_VARIABLE imgcodecs_headers)
+if(NOT imgcodecs_headers MATCHES "SONAME +([^\n]+)")
+  message(FATAL_ERROR "cannot read the SONAME of ${KEYSKETCH_IMGCODECS_FILE} with ${CMAKE_OBJDUMP}")
+endif()
+set(KEYSKETCH_IMGCODECS_SONAME ${CMAKE_MATCH_1})
+# Tests, benchmarks and fuzz targets that write images themselves link the codecs.
+add_library(keysketch_opencv_codecs INTERFACE)
+target_link_libraries(keysketch_opencv_codecs INTERFACE keysketch_opencv ${KEYSKETCH_IMGCODECS_FILE})
 
 # Where the bundled templates and the shared motion-capture data live; the CLI and the tests look there.
 set(KEYSKETCH_TEMPLATE_DIR "${CMAKE_SOURCE_DIR}/templates")
@@ -85,6 +98,12 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # Depends from the libraries the programs link (dpkg-shlibdeps),
 set(CPACK_DEBIAN_PACKAGE_DEPENDS qt6-qpa-plugins)  # and Qt's plugins for a desktop's display
+# and the image codecs the scan reader opens (not linked, so not seen by dpkg-shlibdeps)
+file(REAL_PATH ${KEYSKETCH_IMGCODECS_FILE} imgcodecs_file)
+execute_process(COMMAND dpkg-query --search ${imgcodecs_file} OUTPUT_VARIABLE imgcodecs_package ERROR_QUIET)
+if(imgcodecs_package MATCHES "^([^:]+):")
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", ${CMAKE_MATCH_1}")
+endif()
 set(CPACK_STRIP_FILES ON)
 include(CPack)
 

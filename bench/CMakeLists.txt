@@ -17,7 +17,7 @@ endif()
 
 add_executable(scan_benchmark scan_benchmark.cc)
 target_include_directories(scan_benchmark PRIVATE ${CMAKE_SOURCE_DIR}/src/scan)
-target_link_libraries(scan_benchmark PRIVATE keysketch_scan keysketch_scan_pages keysketch_opencv benchmark::benchmark)
+target_link_libraries(scan_benchmark PRIVATE keysketch_scan keysketch_scan_pages keysketch_opencv_codecs benchmark::benchmark)
 if(KEYSKETCH_BUILD_TESTS)
   add_test(NAME scan_benchmark_smoke COMMAND scan_benchmark --benchmark_min_time=0.01)
 endif()

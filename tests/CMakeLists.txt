@@ -38,5 +38,5 @@ add_subdirectory(sketchbook)
 
 # Page generator for the scan reader's tests, tool and benchmark (links OpenCV; test support only).
 add_library(keysketch_scan_pages STATIC support/scan_pages.cc)
-target_link_libraries(keysketch_scan_pages PUBLIC keysketch_test_support PRIVATE keysketch_opencv)
+target_link_libraries(keysketch_scan_pages PUBLIC keysketch_test_support PRIVATE keysketch_opencv_codecs)
 add_subdirectory(scan)

@@ -3,7 +3,6 @@
 // drawn after reducing, stay sharp.
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
@@ -110,8 +109,8 @@ void WriteMessage(cv::Mat& picture, const Pen& pen, const std::string& message) 
 
 }  // namespace
 
-std::string DebugPicturePng(const cv::Mat& page, const cv::Mat& ink, const std::vector<FoundFigure>& found,
-                            const std::vector<std::vector<std::string>>& labels, const std::string& message) {
+Result<std::string> DebugPicturePng(const cv::Mat& page, const cv::Mat& ink, const std::vector<FoundFigure>& found,
+                                    const std::vector<std::vector<std::string>>& labels, const std::string& message) {
   Pen pen;
   pen.scale = std::min(1.0, static_cast<double>(kMaxSide) / std::max(page.cols, page.rows));
   const cv::Size size(std::max(1, static_cast<int>(std::lround(page.cols * pen.scale))),
@@ -121,9 +120,7 @@ std::string DebugPicturePng(const cv::Mat& page, const cv::Mat& ink, const std::
   cv::Mat picture = FaintPage(page, ink, size);
   for (size_t f = 0; f < found.size(); ++f) DrawFigure(picture, pen, found[f], f, labels);
   WriteMessage(picture, pen, message);
-  std::vector<unsigned char> png;
-  cv::imencode(".png", picture, png, {cv::IMWRITE_PNG_COMPRESSION, 6});
-  return std::string(png.begin(), png.end());
+  return EncodePng(picture, 6);
 }
 
 }  // namespace keysketch::scan::internal

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <limits>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
@@ -60,9 +59,11 @@ std::vector<std::vector<std::string>> JointNames(const std::vector<Found>& found
 // Writes the debug picture; empty when written, else the one-line error.
 std::string WriteDebug(const cv::Mat& page, const cv::Mat& ink, const std::vector<Found>& found,
                        const ScanOptions& options, const std::string& message) {
-  const std::string png = internal::DebugPicturePng(page, ink, found, JointNames(found, options.label_with), message);
+  const Result<std::string> png =
+      internal::DebugPicturePng(page, ink, found, JointNames(found, options.label_with), message);
+  if (!png) return options.debug_path + ": cannot draw the debug picture: " + png.error();
   std::ofstream out(options.debug_path, std::ios::binary | std::ios::trunc);
-  if (!(out << png) || !out.flush()) return options.debug_path + ": cannot write the debug picture";
+  if (!(out << *png) || !out.flush()) return options.debug_path + ": cannot write the debug picture";
   return "";
 }
 
@@ -216,7 +217,9 @@ Result<std::vector<Figure>> ScanBytes(const std::string& bytes, const std::strin
   cv::Mat page;
   try {
     const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
-    page = cv::imdecode(raw, cv::IMREAD_COLOR);  // applies the EXIF orientation
+    Result<cv::Mat> decoded = internal::DecodeImage(raw);
+    if (!decoded) return Error{name + ": " + decoded.error()};
+    page = std::move(*decoded);
   } catch (const cv::Exception& e) {
     return Error{OpenCvFailure(name, "decode", e)};
   }

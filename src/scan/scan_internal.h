@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "keysketch/core/figure.h"
+#include "keysketch/core/result.h"
 #include "keysketch/core/skeleton.h"
 #include "keysketch/scan/scan.h"
 
@@ -252,10 +253,17 @@ struct GroupReading {
 // In reading order.
 std::vector<GroupReading> ReadGroups(std::vector<InkGroup> groups, cv::Size page, const ScanOptions& options);
 
+// OpenCV's image codecs, loaded on the first call (image_codec.cc); an error when they cannot be loaded.
+// The image in `bytes` (one row of bytes) as BGR, its EXIF orientation applied, or empty when it is no image the
+// codecs read; throws cv::Exception as cv::imdecode does.
+Result<cv::Mat> DecodeImage(const cv::Mat& bytes);
+// `image` as PNG bytes at zlib's `compression` (0 fastest .. 9 smallest).
+Result<std::string> EncodePng(const cv::Mat& image, int compression);
+
 // The debug picture as PNG bytes: the page greyed, lightened and reduced to at most 1600 px a side, the ink that
 // was read in pale green, each figure's box and number, bones, joints and `labels` (per figure, per joint), and
 // `message` (an error) at the top.
-std::string DebugPicturePng(const cv::Mat& page, const cv::Mat& ink, const std::vector<FoundFigure>& found,
-                            const std::vector<std::vector<std::string>>& labels, const std::string& message);
+Result<std::string> DebugPicturePng(const cv::Mat& page, const cv::Mat& ink, const std::vector<FoundFigure>& found,
+                                    const std::vector<std::vector<std::string>>& labels, const std::string& message);
 
 }  // namespace keysketch::scan::internal

@@ -763,9 +763,11 @@ TEST(CliTest, OutOfMemoryIsOneLine) {
   json figure = json::parse(HumanText());
   figure["source"] = std::string(60'000'000, 'x');  // within the 64 MiB a JSON file may have
   dir.Write("big.json", figure.dump());
-  const Output o = Keysketch(dir, "poses big.json", AddressSpaceCap(350'000'000));
+  // keysketch starts in about 60 MB of address space and reads and parses this file in 300 MB; measured, 150 to
+  // 250 MB end in bad_alloc while it runs (under 150, reading the file is refused with its own message).
+  const Output o = Keysketch(dir, "poses big.json", AddressSpaceCap(200'000'000));
   if (o.exit_code == 127 && o.err.find("error while loading shared libraries") != std::string::npos) {
-    GTEST_SKIP() << "350 MB of address space are too few to start keysketch here: " << o.err;
+    GTEST_SKIP() << "200 MB of address space are too few to start keysketch here: " << o.err;
   }
   ExpectOneLineError(o, {"keysketch: out of memory while running `keysketch poses`"});
 }

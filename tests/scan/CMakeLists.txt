@@ -1,5 +1,5 @@
-keysketch_test(scan_test scan_test.cc LABEL slow keysketch_scan keysketch_scan_pages keysketch_label keysketch_opencv)
-keysketch_test(dotless_test dotless_test.cc keysketch_scan keysketch_opencv)
+keysketch_test(scan_test scan_test.cc LABEL slow keysketch_scan keysketch_scan_pages keysketch_label keysketch_opencv_codecs)
+keysketch_test(dotless_test dotless_test.cc keysketch_scan keysketch_opencv_codecs)
 # GCC 12 sees a 16-byte SSE store into 8 bytes inside Eigen::umeyama on 2D points (a false positive in Eigen's
 # own code, reported from its inlined intrinsics); the test's shape error uses umeyama.
 set_source_files_properties(scan_test.cc PROPERTIES COMPILE_OPTIONS -Wno-stringop-overread)
