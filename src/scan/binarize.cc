@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "scan_internal.h"
 
@@ -62,14 +63,11 @@ cv::Mat WithFaintInk(const cv::Mat& flat, double level, double faint) {
   const int width = std::max(1, 4 * erosions);
   cv::Mat near;
   cv::dilate(ink, near, cv::getStructuringElement(cv::MORPH_RECT, {2 * width + 1, 2 * width + 1}));
-  for (int y = 0; y < ink.rows; ++y) {
-    const unsigned char* w = weak.ptr<unsigned char>(y);
-    const unsigned char* n = near.ptr<unsigned char>(y);
-    unsigned char* out = ink.ptr<unsigned char>(y);
-    for (int x = 0; x < ink.cols; ++x) {
-      if (!out[x] && w[x] && n[x]) out[x] = kFaintInk;
-    }
-  }
+  // Faint where weak and near and not ink: ink is kInk, all bits set, so or-ing kFaintInk into it keeps it.
+  static_assert(kInk == 255);
+  cv::bitwise_and(weak, near, weak);
+  cv::bitwise_and(weak, cv::Scalar(kFaintInk), weak);
+  cv::bitwise_or(ink, weak, ink);
   return ink;
 }
 
@@ -93,26 +91,43 @@ cv::Mat Background(const cv::Mat& darkness) {
 
 // Flattened darkness: ink's contrast over the local paper, as a fraction of what the paper leaves (division).
 cv::Mat Flatten(const cv::Mat& darkness, const cv::Mat& background) {
+  // Every (paper, darkness) pair's value, looked up: a division per pixel was a third of binarizing a page.
+  static const std::vector<unsigned char> table = [] {
+    std::vector<unsigned char> t(256 * 256);
+    for (int b = 0; b < 256; ++b) {
+      const int room = std::max(32, 255 - b);
+      for (int d = 0; d < 256; ++d)
+        t[b * 256 + d] = cv::saturate_cast<unsigned char>(255.0 * std::max(0, d - b) / room);
+    }
+    return t;
+  }();
   cv::Mat flat(darkness.size(), CV_8U);
   for (int y = 0; y < flat.rows; ++y) {
     const unsigned char* d = darkness.ptr<unsigned char>(y);
     const unsigned char* b = background.ptr<unsigned char>(y);
     unsigned char* f = flat.ptr<unsigned char>(y);
-    for (int x = 0; x < flat.cols; ++x) {
-      const int room = std::max(32, 255 - b[x]);
-      f[x] = cv::saturate_cast<unsigned char>(255.0 * std::max(0, d[x] - b[x]) / room);
-    }
+    const unsigned char* lookup = table.data();
+    for (int x = 0, cols = flat.cols; x < cols; ++x) f[x] = lookup[b[x] * 256 + d[x]];
   }
   return flat;
 }
 
 // The paper's own noise in the flattened darkness: its median + 6 robust deviations.
 double NoiseFloor(const cv::Mat& flat) {
-  int histogram[256] = {};
+  // Counted in four histograms, summed after: a page is mostly one value, and incrementing one counter waits
+  // for its last increment.
+  std::int64_t counts[4][256] = {};
+  const int cols = flat.cols;
   for (int y = 0; y < flat.rows; ++y) {
     const unsigned char* f = flat.ptr<unsigned char>(y);
-    for (int x = 0; x < flat.cols; ++x) ++histogram[f[x]];
+    int x = 0;
+    for (; x + 4 <= cols; x += 4) {
+      ++counts[0][f[x]], ++counts[1][f[x + 1]], ++counts[2][f[x + 2]], ++counts[3][f[x + 3]];
+    }
+    for (; x < cols; ++x) ++counts[0][f[x]];
   }
+  std::int64_t histogram[256];
+  for (int v = 0; v < 256; ++v) histogram[v] = counts[0][v] + counts[1][v] + counts[2][v] + counts[3][v];
   const double total = static_cast<double>(flat.total());
   double seen = 0;
   int median = 0;
@@ -120,7 +135,7 @@ double NoiseFloor(const cv::Mat& flat) {
     seen += histogram[median];
     if (seen >= 0.5 * total) break;
   }
-  int deviation_count[256] = {};
+  std::int64_t deviation_count[256] = {};
   for (int v = 0; v < 256; ++v) deviation_count[std::abs(v - median)] += histogram[v];
   seen = 0;
   int mad = 0;
