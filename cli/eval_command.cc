@@ -1,4 +1,5 @@
 // keysketch eval CLIPS: the evaluation on motion capture (docs/evaluation.md).
+#include <filesystem>
 #include <iostream>
 
 #include "cli_options.h"
@@ -6,10 +7,13 @@
 #include "keysketch/eval/evaluation.h"
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/data_folder.h"
+#include "keysketch/io/prior_file.h"
 #include "keysketch/io/template_file.h"
 
 namespace keysketch::cli {
 namespace {
+
+constexpr const char* kLeaveOneOut = "leave-one-out";
 
 struct EvalOptions {
   std::string template_name = "human";
@@ -17,6 +21,7 @@ struct EvalOptions {
   std::string selection = "extremes";
   std::string lengths = "skeleton";
   std::string preferences = "both";
+  std::string prior = kLeaveOneOut;
   std::string json;
   std::string markdown;
   bool quiet = false;
@@ -54,6 +59,19 @@ int RunEval(EvalOptions o, const std::string& command_line) {
     o.eval.scoring.balance_weight = 0;
   } else if (o.preferences != "both") {
     return Fail("--preferences: '" + o.preferences + "' is not both, paper, prior or none");
+  }
+  if (o.prior != kLeaveOneOut) {
+    if (!o.eval.learned_prior) {
+      return Fail("--prior " + o.prior + ": --preferences " + o.preferences +
+                  " ranks without a prior; use both or prior");
+    }
+    const std::string path = o.prior == "shipped" ? AutoPriorPath(o.template_name) : o.prior;
+    if (o.prior == "shipped" && !std::filesystem::exists(path)) {
+      return Fail("--prior shipped: template `" + skeleton->name + "` ships no prior (no " + path + ")");
+    }
+    Result<DirectionPrior> prior = io::ReadPrior(path, *skeleton);
+    if (!prior) return Fail("--prior: " + prior.error());
+    o.eval.prior = std::move(*prior);
   }
   if (!o.quiet) o.eval.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   Result<eval::EvaluationReport> report = eval::RunEvaluation(*skeleton, o.eval);
@@ -106,6 +124,12 @@ Action RegisterEval(CLI::App* app) {
   command->add_option("--coherence", o->eval.scoring.coherence_weight, "Weight of coherence with the previous keyframe")
       ->capture_default_str();
   command->add_option("--prior-weight", o->eval.scoring.prior_weight, "Weight of the learned prior")
+      ->capture_default_str();
+  command
+      ->add_option("--prior", o->prior,
+                   "The learned prior: leave-one-out (fitted for each clip on the other clips, so that no clip is "
+                   "ranked by what was learned from it), shipped (the template's own .prior.json, as users get it: "
+                   "fitted on the shared clips, so for clips it never saw) or a prior file")
       ->capture_default_str();
   command->add_flag("!--no-turn-around", o->eval.turn_around,
                     "The simulated user fixes a labeling with right-clicks only, never turning the figure around");

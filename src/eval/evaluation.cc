@@ -167,7 +167,8 @@ Result<EvaluationReport> RunEvaluation(const Skeleton& skeleton, EvaluationOptio
   EvaluationReport report;
   std::mt19937 random(o.seed);
   DirectionPriorFitter fitter(skeleton);
-  if (o.learned_prior) {
+  const bool fit = o.learned_prior && !o.prior;
+  if (fit) {
     for (size_t c = 0; c < clips->size(); ++c) {
       for (const Joints& frame : (*clips)[c].frames) fitter.AddPose(frame, static_cast<int>(c));
     }
@@ -175,7 +176,8 @@ Result<EvaluationReport> RunEvaluation(const Skeleton& skeleton, EvaluationOptio
   for (size_t clip_index = 0; clip_index < clips->size(); ++clip_index) {
     const Clip& clip = (*clips)[clip_index];
     // Leave one clip out: the prior that poses a clip never saw it.
-    const DirectionPrior prior = o.learned_prior ? fitter.Fit(static_cast<int>(clip_index)) : DirectionPrior{};
+    const DirectionPrior prior =
+        o.prior ? *o.prior : (fit ? fitter.Fit(static_cast<int>(clip_index)) : DirectionPrior{});
     ClipResult clip_result{clip.name, clip.map, {}};
     const std::vector<int> keys = SelectKeyframes(clip.frames, skeleton.root_joint, o.keyframes, o.selection);
     for (double elevation : o.elevations_deg) {

@@ -905,5 +905,33 @@ TEST(CliTest, APosesJointOutOfRangeIsNotExported) {
   }
 }
 
+// The prior as shipped is scored with --prior shipped or a file, for clips it was not fitted on; the default
+// leave-one-out fits one per clip on the other clips, which for one clip alone leaves nothing to learn from.
+TEST(CliTest, EvalScoresTheShippedPriorOrAGivenOne) {
+  const std::string mocap = std::string(KEYSKETCH_SHARED_DATA_DIR) + "/mocap";
+  if (!fs::is_directory(mocap)) GTEST_SKIP() << "no shared motion capture in " << mocap;
+  testing::TempDir dir;
+  const std::string eval = "eval " + Quoted(mocap) + " --max-clips 1 --keyframes 4 -q ";
+  auto table = [&](const std::string& prior) {
+    const Output o = Keysketch(dir, eval + prior);
+    EXPECT_EQ(o.exit_code, 0) << o.err;
+    const size_t all = o.out.find("| **all** |");
+    if (all == std::string::npos) return std::string();
+    const std::string row = o.out.substr(all, o.out.find('\n', all) - all);
+    return row.substr(0, row.rfind('|', row.size() - 2));  // without the last cell, the time per keyframe
+  };
+  const std::string shipped = table("--prior shipped");
+  ASSERT_THAT(shipped, StartsWith("| **all** | 32 |"));
+  EXPECT_EQ(table("--prior " + Quoted(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.prior.json")), shipped);
+  EXPECT_EQ(table(""), table("--prior leave-one-out"));
+  EXPECT_NE(table(""), shipped);
+  EXPECT_EQ(table("--preferences paper"), table("--preferences both"));  // leave-one-out of one clip: no prior
+  ExpectOneLineError(Keysketch(dir, eval + "--prior shipped --preferences paper"),
+                     {"--prior shipped: --preferences paper ranks without a prior; use both or prior"});
+  ExpectOneLineError(Keysketch(dir, eval + "--prior missing.json"), {"--prior: missing.json: cannot open the file"});
+  ExpectOneLineError(Keysketch(dir, eval + "--prior shipped -t quadruped"),
+                     {"--prior shipped: template `quadruped` ships no prior"});
+}
+
 }  // namespace
 }  // namespace keysketch

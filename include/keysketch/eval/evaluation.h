@@ -4,9 +4,11 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "keysketch/core/direction_prior.h"
 #include "keysketch/core/result.h"
 #include "keysketch/core/skeleton.h"
 #include "keysketch/eval/drawing_noise.h"
@@ -37,6 +39,8 @@ struct EvaluationOptions {
   ScoringOptions scoring;
   // A bone-direction prior fitted, for each clip, to all the other clips (never to the clip it scores).
   bool learned_prior = true;
+  // Given: every clip is ranked with this prior instead (a prior as shipped, for clips it was not fitted on).
+  std::optional<DirectionPrior> prior;
   bool optimize = true;       // optimize each view's chosen keyframes (docs/optimization.md), squashiness 0.3
   bool turn_around = true;    // the simulated user may turn a figure around (one action) instead of right-clicks
   double click_gain = 0.005;  // a click must lower the error by this fraction of figure height
