@@ -19,7 +19,9 @@ add_executable(scan_benchmark scan_benchmark.cc)
 target_include_directories(scan_benchmark PRIVATE ${CMAKE_SOURCE_DIR}/src/scan)
 target_link_libraries(scan_benchmark PRIVATE keysketch_scan keysketch_scan_pages keysketch_opencv_codecs benchmark::benchmark)
 if(KEYSKETCH_BUILD_TESTS)
-  add_test(NAME scan_benchmark_smoke COMMAND scan_benchmark --benchmark_min_time=0.01)
+  # All but the 600 dpi page, which takes seconds to draw: a smoke test is kept under 5 s.
+  add_test(NAME scan_benchmark_smoke COMMAND scan_benchmark --benchmark_min_time=0.01 --benchmark_filter=-AtDpi/600)
+  set_tests_properties(scan_benchmark_smoke PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 endif()
 
 add_executable(retarget_benchmark retarget_benchmark.cc)

@@ -2,7 +2,10 @@
 // stage, and the joints found by the distance-transform threshold against the paper's repeated erosion.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <functional>
 #include <iostream>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 
@@ -104,7 +107,78 @@ void BM_Bones(benchmark::State& state) {
   }
 }
 
+// Pages at other resolutions and a sheet, drawn once each on first use.
+const std::string& Page(const std::string& key, const std::function<std::string()>& draw) {
+  static std::map<std::string, std::string> pages;
+  auto found = pages.find(key);
+  if (found == pages.end()) found = pages.emplace(key, draw()).first;
+  return found->second;
+}
+
+// A random standing human `height_px` tall at `centre`, drawable with dots of `dot_radius_px`.
+Figure Standing(const Skeleton& human, std::mt19937* random, double height_px, const Eigen::Vector2d& centre,
+                double dot_radius_px) {
+  Figure figure;
+  do {
+    figure = testing::PlaceFigure(human, testing::RandomStandingHuman(human, random, 0.7), 0.4, height_px, centre);
+  } while (!testing::Drawable(figure, dot_radius_px));
+  return figure;
+}
+
+void ScanAndCount(benchmark::State& state, const std::string& encoded, size_t figures_expected) {
+  scan::ScanOptions options;
+  options.joint_count = 15;
+  for (auto _ : state) {
+    auto figures = scan::ScanImageBytes(encoded, "page.jpg", options);
+    if (!figures || figures->size() != figures_expected) {
+      state.SkipWithError(figures ? "wrong number of figures read" : figures.error().c_str());
+      break;
+    }
+    benchmark::DoNotOptimize(figures);
+  }
+}
+
+// The fixture's page drawn at 150, 300 and 600 dpi (everything scaled): the cost should grow as the pixels do.
+void BM_ScanPageAtDpi(benchmark::State& state) {
+  const int dpi = static_cast<int>(state.range(0));
+  const std::string& page = Page("dpi " + std::to_string(dpi), [dpi] {
+    const double s = dpi / 300.0;
+    const Skeleton human = testing::LoadBundled("human");
+    std::mt19937 random(5);
+    const Figure figure = Standing(human, &random, 2400 * s, {1240 * s, 1754 * s}, 21 * s);
+    testing::PageStyle style;
+    style.width_px = static_cast<int>(std::lround(2480 * s));
+    style.height_px = static_cast<int>(std::lround(3508 * s));
+    style.dot_radius_px *= s;
+    style.line_width_px *= s;
+    return testing::DrawPage({figure}, style, 9).encoded;
+  });
+  ScanAndCount(state, page, 1);
+  state.counters["megapixels"] = 2480 * 3508 * (dpi / 300.0) * (dpi / 300.0) / 1e6;
+}
+
+// A sheet of six figures, two across and three down, on an A4 page at 300 dpi, each 900 px tall.
+void BM_ScanSheetJpeg(benchmark::State& state) {
+  const std::string& page = Page("sheet", [] {
+    const Skeleton human = testing::LoadBundled("human");
+    std::mt19937 random(7);
+    std::vector<Figure> figures;
+    for (int row = 0; row < 3; ++row) {
+      for (int column = 0; column < 2; ++column) {
+        figures.push_back(Standing(human, &random, 900, {620.0 + 1240 * column, 585.0 + 1169 * row}, 10));
+      }
+    }
+    testing::PageStyle style;
+    style.dot_radius_px = 9;
+    style.line_width_px = 3;
+    return testing::DrawPage(figures, style, 11).encoded;
+  });
+  ScanAndCount(state, page, 6);
+}
+
 BENCHMARK(BM_ScanPageJpeg)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScanPageAtDpi)->Arg(150)->Arg(300)->Arg(600)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScanSheetJpeg)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Decode)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FindPage)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Binarize)->Unit(benchmark::kMillisecond);
