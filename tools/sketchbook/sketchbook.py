@@ -447,7 +447,7 @@ def finish(sheet):
         quality = int(rng.integers(85, 95))
         sheet.truth["extras"]["jpeg_quality"] = quality
         return drawing.to_bgr8(image), ".jpg", [cv2.IMWRITE_JPEG_QUALITY, quality]
-    return drawing.to_bgr8(image), ".png", [cv2.IMWRITE_PNG_COMPRESSION, 3]
+    return drawing.to_bgr8(image), ".png", [cv2.IMWRITE_PNG_COMPRESSION, 1]  # lossless: the fastest level
 
 
 def make_page(style, seed, index, out_dir):
