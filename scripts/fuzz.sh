@@ -28,12 +28,13 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # One target: its result ("ok EXECS" or "finding") goes to $dir/NAME.result.
 fuzz_one() {
   local name=$1
-  # New inputs go to the build folder's corpus; the repository's seeds are only read.
+  # New inputs go to the build folder's corpus; the repository's seeds are only read. Past findings
+  # (fuzz/regressions/) are not seeds: the fuzz_replay tests run them in every build, the sanitizers' included, and
+  # as seeds the slow ones took most of scan_pixels' time (37 runs in 30 s).
   mkdir -p $dir/corpus/$name $dir/findings/$name
   local inputs=($dir/corpus/$name fuzz/corpus/$name) log=$dir/$name.log
-  [[ -d fuzz/regressions/$name ]] && inputs+=(fuzz/regressions/$name)
-  # A run over 20 s is a hang. The slowest seed, a 6000 x 800 px page (fuzz/regressions/scan_pixels), takes 4.5 s
-  # with the sanitizers and coverage on a 2-core machine (it once took 17 s, and 10 s left too little room).
+  # A run over 20 s is a hang. The slowest past finding, a 6000 x 800 px page (fuzz/regressions/scan_pixels), takes
+  # 4.5 s with the sanitizers and coverage on a 2-core machine (it once took 17 s, and 10 s left too little room).
   if $dir/fuzz/${name}_fuzzer -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix=$dir/findings/$name/ "${inputs[@]}" >$log 2>&1; then
     echo "ok $(grep -o 'stat::number_of_executed_units: *[0-9]*' $log | grep -o '[0-9]*$')" >$dir/$name.result
