@@ -9,13 +9,6 @@ keysketch_test(scan_cli_test scan_cli_test.cc LABEL slow ZLIB::ZLIB keysketch_sc
 target_compile_definitions(scan_cli_test PRIVATE KEYSKETCH_CLI="$<TARGET_FILE:keysketch>")
 add_dependencies(scan_cli_test keysketch)
 
-# The evaluation on a small subset of the shared motion capture: the report must be produced (docs/evaluation.md).
-add_test(NAME keysketch_eval_subset
-         COMMAND bash -c "if [ ! -d '${KEYSKETCH_SHARED_DATA_DIR}/mocap' ]; then echo 'no shared motion capture: skipped'; exit 77; fi; \
-$<TARGET_FILE:keysketch> eval '${KEYSKETCH_SHARED_DATA_DIR}/mocap' --max-clips 3 --keyframes 4 --json eval.json -q > eval.md \
-&& grep -q '^| \\*\\*all\\*\\* | 96 |' eval.md && grep -q '\"user_choices_per_keyframe\"' eval.json")
-set_tests_properties(keysketch_eval_subset PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
-
 # Nothing lost: keysketch killed in the middle of writing leaves the old file or none (docs/limits.md).
 add_test(NAME interrupted_write
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupted_write_test.sh $<TARGET_FILE:keysketch> ${CMAKE_SOURCE_DIR})

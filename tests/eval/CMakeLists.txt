@@ -1,0 +1,1 @@
+keysketch_test(evaluation_test evaluation_test.cc keysketch_eval)
