@@ -6,6 +6,7 @@ add_library(keysketch_core
   joint_limits.cc
   skeleton.cc
   skeleton_builder.cc
+  skeleton_limits.cc
 )
 target_include_directories(keysketch_core PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/include)
 configure_file(${CMAKE_SOURCE_DIR}/include/keysketch/version.h.in ${CMAKE_BINARY_DIR}/include/keysketch/version.h @ONLY)
