@@ -29,10 +29,12 @@ struct EvalOptions {
 };
 
 int RunEval(EvalOptions o, const std::string& command_line) {
-  // The clips (a clip, or a folder whose .bvh files are read), the maps and the template are what is read.
+  // The clips (a clip, or a folder whose .bvh files are read), the maps, the template and a given prior are read.
   std::vector<std::string> inputs = FilesIn(o.eval.maps, ".json");
   inputs.push_back(o.eval.clips);
   inputs.push_back(io::TemplateFilePath(o.template_name, TemplateDir()));
+  const std::string prior_path = o.prior == "shipped" ? AutoPriorPath(o.template_name) : o.prior;
+  if (o.prior != kLeaveOneOut) inputs.push_back(prior_path);
   for (const std::string& output : {o.json, o.markdown}) {
     if (Status ok = CheckOutput(output, inputs, o.force); !ok) return Fail(ok.error());
   }
@@ -65,11 +67,10 @@ int RunEval(EvalOptions o, const std::string& command_line) {
       return Fail("--prior " + o.prior + ": --preferences " + o.preferences +
                   " ranks without a prior; use both or prior");
     }
-    const std::string path = o.prior == "shipped" ? AutoPriorPath(o.template_name) : o.prior;
-    if (o.prior == "shipped" && !std::filesystem::exists(path)) {
-      return Fail("--prior shipped: template `" + skeleton->name + "` ships no prior (no " + path + ")");
+    if (o.prior == "shipped" && !std::filesystem::exists(prior_path)) {
+      return Fail("--prior shipped: template `" + skeleton->name + "` ships no prior (no " + prior_path + ")");
     }
-    Result<DirectionPrior> prior = io::ReadPrior(path, *skeleton);
+    Result<DirectionPrior> prior = io::ReadPrior(prior_path, *skeleton);
     if (!prior) return Fail("--prior: " + prior.error());
     o.eval.prior = std::move(*prior);
   }
@@ -128,8 +129,8 @@ Action RegisterEval(CLI::App* app) {
   command
       ->add_option("--prior", o->prior,
                    "The learned prior: leave-one-out (fitted for each clip on the other clips, so that no clip is "
-                   "ranked by what was learned from it), shipped (the template's own .prior.json, as users get it: "
-                   "fitted on the shared clips, so for clips it never saw) or a prior file")
+                   "ranked by what was learned from it), shipped (the template's own .prior.json, as users get it; "
+                   "docs/evaluation.md says which clips it was fitted on) or a prior file")
       ->capture_default_str();
   command->add_flag("!--no-turn-around", o->eval.turn_around,
                     "The simulated user fixes a labeling with right-clicks only, never turning the figure around");

@@ -931,6 +931,10 @@ TEST(CliTest, EvalScoresTheShippedPriorOrAGivenOne) {
   ExpectOneLineError(Keysketch(dir, eval + "--prior missing.json"), {"--prior: missing.json: cannot open the file"});
   ExpectOneLineError(Keysketch(dir, eval + "--prior shipped -t quadruped"),
                      {"--prior shipped: template `quadruped` ships no prior"});
+  // The prior given is an input: a report is never written over it.
+  dir.Write("mine.prior.json", ReadText(fs::path(KEYSKETCH_TEMPLATE_DIR) / "human.prior.json"));
+  ExpectOneLineError(Keysketch(dir, eval + "--prior mine.prior.json --json mine.prior.json"),
+                     {"mine.prior.json: is also an input"});
 }
 
 }  // namespace
