@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "keysketch/core/figure.h"
+
 namespace keysketch::eval {
 
 bool DrawingNoise::FromPreset(const std::string& name, DrawingNoise* out) {
@@ -38,6 +40,13 @@ std::vector<Eigen::Vector2d> DrawWithNoise(const Skeleton& skeleton, const std::
   const double jitter = noise.joint_jitter * (bottom - top);
   const Eigen::Vector2d page(600, 900);
   for (auto& p : px) p += page + jitter * Eigen::Vector2d(normal(*random), normal(*random));
+  // No one draws two joints on one spot: the later of two that would coincide is drawn a pixel to the right (as
+  // ValidateFigure asks of a drawing).
+  for (size_t j = 0; j < px.size(); ++j) {
+    for (size_t k = 0; k < j; ++k) {
+      if ((px[j] - px[k]).norm() < kCoincidentJointPx) px[j] = px[k] + Eigen::Vector2d(2 * kCoincidentJointPx, 0);
+    }
+  }
   return px;
 }
 

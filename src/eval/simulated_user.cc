@@ -4,13 +4,10 @@
 #include <chrono>
 #include <cmath>
 
+#include <memory>
 #include "keysketch/eval/drawing_noise.h"
 #include "keysketch/label/labeling.h"
-#include "keysketch/solve/keyframe_optimizer.h"
-#include "keysketch/solve/plausible_labeling.h"
-#include "keysketch/solve/pose_search.h"
-#include "keysketch/solve/reconstruction.h"
-#include "keysketch/solve/sequence.h"
+#include "keysketch/shot/shot.h"
 
 namespace keysketch::eval::internal {
 namespace {
@@ -52,19 +49,16 @@ double DepthJitter(const std::vector<Joints>& estimate, const std::vector<Joints
   return sum;
 }
 
-// What every keyframe of the view shares: the bone lengths the reconstruction uses and the scale they are in.
+// What every keyframe of the view shares: the shot the user works in, its project, and the scale of its units.
 struct Scene {
   const View& view;
-  std::vector<double> lengths;
-  ScaleOptions scale{ScaleMode::kRobust};
+  std::unique_ptr<Shot> shot;
+  io::Project project;
   double metres_per_unit = 1;
-};
-
-// The keyframe as the user left it, for the optimizer, and its joints in metres.
-struct Posed {
-  Tally tally;
-  Keyframe key;
-  Joints joints;
+  const KeyframeResult& Update(int k) {
+    shot->Update(project);
+    return shot->result().keyframes[k];
+  }
 };
 
 // The drawing's joints happen to be in template order: the true labeling is the identity.
@@ -127,135 +121,129 @@ double ErrorOf(const Scene& s, const Reconstruction& r, const BoneSigns& signs, 
   return MeanJointError(p, truth);
 }
 
-// Clicks the thumbnail that lowers the error most, while it lowers it by more than the click gain; returns the
-// error after the clicks.
-double ClickThumbnails(const Scene& s, const PoseSearch& search, const Reconstruction& r, const Joints& truth,
-                       BonePins* pins, SearchResult* result, Tally* t) {
-  const double height = s.view.height;
-  double error = ErrorOf(s, r, result->best.signs, truth);
-  for (int clicks = 0; clicks < s.view.skeleton.bone_count(); ++clicks) {
+// Clicks the thumbnail that lowers the error most, while it lowers it by more than the click gain, pinning its
+// bone as the app does; returns the error after the clicks.
+double ClickThumbnails(Scene* s, int k, const Joints& truth, Tally* t) {
+  const double height = s->view.height;
+  const KeyframeResult* result = &s->shot->result().keyframes[k];
+  double error = ErrorOf(*s, result->keyframe.reconstruction, result->keyframe.search.best.signs, truth);
+  for (int clicks = 0; clicks < s->view.skeleton.bone_count(); ++clicks) {
+    const Keyframe& key = result->keyframe;
     int best_bone = -1;
     double best_error = error;
-    for (const FlipSuggestion& flip : result->flips) {
-      if (r.depth_offset[flip.bone] == 0) continue;  // drawn in the plane: flipping changes nothing
-      const double e = ErrorOf(s, r, flip.pose.signs, truth);
+    for (const FlipSuggestion& flip : key.search.flips) {
+      if (key.reconstruction.depth_offset[flip.bone] == 0) continue;  // drawn in the plane: flipping changes nothing
+      const double e = ErrorOf(*s, key.reconstruction, flip.pose.signs, truth);
       if (e < best_error) {
         best_error = e;
         best_bone = flip.bone;
       }
     }
-    if (best_bone < 0 || error - best_error <= s.view.options.click_gain * height) break;
-    (*pins)[best_bone] = result->best.signs[best_bone] ? Pin::kAway : Pin::kToward;
-    *result = search.Run(*pins);
-    error = ErrorOf(s, r, result->best.signs, truth);
+    if (best_bone < 0 || error - best_error <= s->view.options.click_gain * height) break;
+    BonePins& pins = s->project.keyframes[k].pins;
+    if (pins.empty()) pins.assign(s->view.skeleton.bone_count(), Pin::kFree);
+    pins[best_bone] = key.search.best.signs[best_bone] ? Pin::kAway : Pin::kToward;
+    result = &s->Update(k);
+    error = ErrorOf(*s, result->keyframe.reconstruction, result->keyframe.search.best.signs, truth);
     ++t->clicks;
   }
   return error;
 }
 
-// One keyframe: labeled closest to the one before (`previous_px`, or facing the viewer for the first), posed with
-// coherence to the one before's chosen bone directions, then corrected.
-Result<Posed> PoseKeyframe(const Scene& s, const std::vector<Eigen::Vector2d>& drawn, const Joints& truth,
-                           const std::vector<Eigen::Vector2d>* previous_px,
-                           const std::vector<Eigen::Vector3d>& previous_directions) {
-  const Skeleton& skeleton = s.view.skeleton;
-  const EvaluationOptions& o = s.view.options;
-  const int n = skeleton.bone_count();
-  Posed posed;
-  Tally& t = posed.tally;
+// Keyframe k, labeled right and ranked with coherence to the keyframe before as the user left it: measured as the
+// shot offers it, then corrected.
+Result<Tally> PoseKeyframe(Scene* s, int k) {
+  const Skeleton& skeleton = s->view.skeleton;
+  const Joints& truth = s->view.truth[k];
+  const KeyframeResult& result = s->shot->result().keyframes[k];
+  Tally t;
   t.keyframes = 1;
-  const auto start = std::chrono::steady_clock::now();
-  Figure figure;
-  figure.joints_px = drawn;
-  for (const Bone& b : skeleton.bones) figure.bones.emplace_back(b.parent_joint, b.child_joint);
-  Result<std::vector<Labeling>> labelings = EnumerateLabelings(skeleton, figure, s.view.clip_name);
-  if (!labelings) return Error{labelings.error()};
-  const int labeling =
-      ChoosePlausibleLabeling(skeleton, figure, *labelings, previous_px, s.lengths, s.scale, o.scoring);
-  Result<Reconstruction> r = Reconstruct(skeleton, drawn, s.lengths, s.scale);
-  if (!r) return Error{s.view.clip_name + ": " + r.error()};
-  PoseModel model(skeleton, *r, o.scoring, previous_directions, &s.view.prior);
-  Result<PoseSearch> search = PoseSearch::Create(model);
-  if (!search) return Error{search.error()};
-  BonePins pins(n, Pin::kFree);
-  SearchResult result = search->Run(pins);
-  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  t.culled = 1 - result.valid_count / std::ldexp(1.0, n);
-
-  CountLabelingActions(s, *labelings, labeling, &t);
-  // (The pose search ran on the drawing's joints in template order, which is the true labeling.)
+  t.culled = 1 - result.keyframe.search.valid_count / std::ldexp(1.0, skeleton.bone_count());
   const BonePins truth_pins = TruthPins(skeleton, truth);
-  t.truth_survived = search->Run(truth_pins).best.within_limits;
-  t.default_right = AgreesWith(truth_pins, result.best.signs);
-  t.error_default = ErrorOf(s, *r, result.best.signs, truth) / s.view.height;
-  t.error_chosen = ClickThumbnails(s, *search, *r, truth, &pins, &result, &t) / s.view.height;
-
-  posed.joints = JointPositions(*r, skeleton, result.best.signs);
-  for (auto& q : posed.joints) q *= s.metres_per_unit;
-  posed.key.labelings = {TrueLabeling(skeleton)};
-  posed.key.joints_px = drawn;
-  posed.key.reconstruction = std::move(*r);
-  posed.key.pins = std::move(pins);
-  posed.key.search = std::move(result);
-  return posed;
+  Result<SearchResult> truth_ranked = s->shot->RankWith(k, truth_pins);
+  if (!truth_ranked) return Error{s->view.clip_name + ": " + truth_ranked.error()};
+  t.truth_survived = truth_ranked->best.within_limits;
+  t.default_right = AgreesWith(truth_pins, result.keyframe.search.best.signs);
+  t.error_default =
+      ErrorOf(*s, result.keyframe.reconstruction, result.keyframe.search.best.signs, truth) / s->view.height;
+  t.error_chosen = ClickThumbnails(s, k, truth, &t) / s->view.height;
+  return t;
 }
 
 // The view's chosen keyframes optimized together (a failed solve keeps the chosen poses), and the errors and
 // depth jitter before and after.
-void OptimizeView(const Scene& s, const std::vector<Keyframe>& chosen, const std::vector<Joints>& chosen_joints,
-                  Tally* t) {
-  const View& view = s.view;
-  std::vector<Joints> optimized = chosen_joints;
-  if (view.options.optimize) {
-    Result<OptimizationResult> solved = OptimizeKeyframes(view.skeleton, chosen, OptimizerOptions{});
-    if (solved && solved->converged) {
-      for (size_t k = 0; k < optimized.size(); ++k) {
-        optimized[k] = solved->joints[k];
-        for (auto& q : optimized[k]) q *= s.metres_per_unit;
-      }
-    } else {
-      ++t->optimizations_failed;
-    }
+void OptimizeView(Scene* s, Tally* t) {
+  const View& view = s->view;
+  s->project.optimize = view.options.optimize;
+  s->shot->Update(s->project);
+  const ShotResult& result = s->shot->result();
+  if (view.options.optimize && !result.optimizer_message.empty()) ++t->optimizations_failed;
+  std::vector<Joints> chosen, optimized;
+  for (const KeyframeResult& key : result.keyframes) {
+    chosen.push_back(key.chosen);
+    optimized.push_back(key.optimized);
+    for (auto& q : chosen.back()) q *= s->metres_per_unit;
+    for (auto& q : optimized.back()) q *= s->metres_per_unit;
   }
   t->error_optimized = 0;
   for (size_t k = 0; k < optimized.size(); ++k)
     t->error_optimized += MeanJointError(optimized[k], view.truth[k]) / view.height;
   t->steps = static_cast<int>(optimized.size()) - 1;
-  t->jitter_chosen = DepthJitter(chosen_joints, view.truth) / view.height;
+  t->jitter_chosen = DepthJitter(chosen, view.truth) / view.height;
   t->jitter_optimized = DepthJitter(optimized, view.truth) / view.height;
+}
+
+// The view as a shot: the template with the clip's lengths (or lengths measured on the drawings), every keyframe
+// drawn with noise and unlabeled, not optimized until the user has posed them all.
+Scene StartShot(const View& view, std::mt19937* random) {
+  const EvaluationOptions& o = view.options;
+  Skeleton skeleton = view.skeleton;
+  for (int b = 0; b < skeleton.bone_count(); ++b) skeleton.bones[b].rest_length = view.lengths[b];
+  Scene s{view, Shot::Create(std::move(skeleton), view.prior, o.scoring), {}};
+  s.project.template_name = view.skeleton.name;
+  s.project.optimize = false;
+  s.project.squashiness = OptimizerOptions{}.squashiness;
+  if (o.lengths == LengthChoice::kLongest) {
+    s.project.longest_lengths = true;
+    s.metres_per_unit = 1 / o.px_per_m;
+  }
+  for (size_t k = 0; k < view.truth.size(); ++k) {
+    io::ProjectKeyframe& key = s.project.keyframes.emplace_back();
+    key.frame = static_cast<int>(k) + 1;
+    key.figure.joints_px = DrawWithNoise(view.skeleton, view.truth[k], o.px_per_m, o.noise, random);
+    for (const Bone& b : view.skeleton.bones) key.figure.bones.emplace_back(b.parent_joint, b.child_joint);
+  }
+  return s;
 }
 
 }  // namespace
 
 Result<Tally> SimulateView(const View& view, std::mt19937* random) {
-  const EvaluationOptions& o = view.options;
-  std::vector<std::vector<Eigen::Vector2d>> drawn;
-  for (const Joints& pose : view.truth)
-    drawn.push_back(DrawWithNoise(view.skeleton, pose, o.px_per_m, o.noise, random));
-  Scene s{view, view.lengths};
-  if (o.lengths == LengthChoice::kLongest) {
-    s.lengths = LengthsFromLongestDrawn(view.skeleton, drawn);
-    for (double& l : s.lengths) l = std::max(l, 1e-3);
-    s.scale = {ScaleMode::kGiven, 1.0};
-    s.metres_per_unit = 1 / o.px_per_m;
-  }
-  std::vector<Eigen::Vector3d> previous_directions;
-  std::vector<Keyframe> chosen;
-  std::vector<Joints> chosen_joints;
+  Scene s = StartShot(view, random);
   Tally tally;
-  for (size_t k = 0; k < drawn.size(); ++k) {
-    Result<Posed> posed =
-        PoseKeyframe(s, drawn[k], view.truth[k], k > 0 ? &drawn[k - 1] : nullptr, previous_directions);
-    if (!posed) return Error{posed.error()};
-    previous_directions = BoneVectors(posed->key.reconstruction, view.skeleton, posed->key.search.best.signs);
-    for (auto& v : previous_directions) {
-      if (v.norm() > 0) v.normalize();
+  const auto start = std::chrono::steady_clock::now();
+  s.shot->Update(s.project);
+  tally.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The user labels each keyframe right in turn (each is labeled closest to the one before as the user left it),
+  // then poses each in turn (each is ranked coherent with the one before as the user left it).
+  const Labeling truth = TrueLabeling(view.skeleton);
+  for (size_t k = 0; k < view.truth.size(); ++k) {
+    const KeyframeResult& result = s.shot->result().keyframes[k];
+    if (!result.posed) return Error{view.clip_name + ": " + result.problem};
+    CountLabelingActions(s, result.keyframe.labelings, result.keyframe.labeling, &tally);
+    if (result.labeling() != truth) {
+      s.project.keyframes[k].labeling = truth;
+      s.shot->Update(s.project);
     }
-    tally.Add(posed->tally);
-    chosen.push_back(std::move(posed->key));
-    chosen_joints.push_back(std::move(posed->joints));
   }
-  OptimizeView(s, chosen, chosen_joints, &tally);
+  for (size_t k = 0; k < view.truth.size(); ++k) {
+    if (!s.shot->result().keyframes[k].posed)
+      return Error{view.clip_name + ": " + s.shot->result().keyframes[k].problem};
+    Result<Tally> posed = PoseKeyframe(&s, static_cast<int>(k));
+    if (!posed) return Error{posed.error()};
+    tally.Add(*posed);
+  }
+  OptimizeView(&s, &tally);
   return tally;
 }
 

@@ -14,26 +14,26 @@ namespace {
 
 // What an edit changed, for recomputing no more than it needs.
 struct Change {
-  bool drawings = true;  // anything the labelings and reconstructions read: redo everything
-  int first_pins = -1;   // else: the first keyframe whose pins changed, or -1 when none did
-  bool squashiness = false;
+  bool everything = true;  // a setting the labelings and reconstructions read, or the number of keyframes
+  int first_drawn = -1;    // else: the first keyframe whose drawing, frame, labeling or note changed, or -1
+  int first_pins = -1;     // the first keyframe whose pins changed, or -1
+  bool solve = false;      // whether the optimization's settings changed
 };
 
 Change Compare(const io::Project& a, const io::Project& b) {
   Change change;
   if (a.keyframes.size() != b.keyframes.size() || a.template_name != b.template_name || a.fps != b.fps ||
-      a.optimize != b.optimize || a.longest_lengths != b.longest_lengths) {
+      a.longest_lengths != b.longest_lengths) {
     return change;
   }
-  for (size_t k = 0; k < a.keyframes.size(); ++k) {
+  change.everything = false;
+  for (size_t k = a.keyframes.size(); k-- > 0;) {
     const io::ProjectKeyframe &x = a.keyframes[k], &y = b.keyframes[k];
-    if (x.frame != y.frame || x.figure != y.figure || x.labeling != y.labeling || x.note != y.note) {
-      return change;
-    }
-    if (x.pins != y.pins && change.first_pins < 0) change.first_pins = static_cast<int>(k);
+    if (x.frame != y.frame || x.figure != y.figure || x.labeling != y.labeling || x.note != y.note)
+      change.first_drawn = static_cast<int>(k);
+    if (x.pins != y.pins) change.first_pins = static_cast<int>(k);
   }
-  change.drawings = false;
-  change.squashiness = a.squashiness != b.squashiness;
+  change.solve = a.squashiness != b.squashiness || a.optimize != b.optimize;
   return change;
 }
 
@@ -53,18 +53,43 @@ Result<std::unique_ptr<Shot>> Shot::Create(const std::string& template_name, con
     if (!read) return Error{read.error()};
     prior = std::move(*read);
   }
-  return std::unique_ptr<Shot>(new Shot(std::move(*skeleton), std::move(prior)));
+  return Create(std::move(*skeleton), std::move(prior));
+}
+
+std::unique_ptr<Shot> Shot::Create(Skeleton skeleton, DirectionPrior prior, ScoringOptions scoring) {
+  return std::unique_ptr<Shot>(new Shot(std::move(skeleton), std::move(prior), scoring));
+}
+
+std::vector<Eigen::Vector3d> Shot::DirectionsBefore(int k) const {
+  for (int before = k - 1; before >= 0; --before) {
+    if (result_.keyframes[before].posed) return result_.keyframes[before].keyframe.ChosenDirections(skeleton_);
+  }
+  return {};
+}
+
+Result<SearchResult> Shot::RankWith(int k, const BonePins& pins) const {
+  if (k < 0 || k >= static_cast<int>(result_.keyframes.size()) || !result_.keyframes[k].posed)
+    return Error{"keyframe " + std::to_string(k + 1) + " is not posed"};
+  if (pins.size() != static_cast<size_t>(skeleton_.bone_count())) return Error{"pins for a different template"};
+  return RankKeyframe(skeleton_, result_.keyframes[k].keyframe, pins, DirectionsBefore(k), scoring_, prior());
 }
 
 const ShotResult& Shot::Update(const io::Project& project) {
   const Change change = project_ ? Compare(*project_, project) : Change{};
-  if (change.drawings) {
+  if (change.everything) {
     last_work_ = Work::kEverything;
-    Evaluate(project);
+    Evaluate(project, 0);
+  } else if (change.first_drawn >= 0) {
+    // Lengths measured over the keyframes change with any of them; else a keyframe depends on those before it.
+    const int first = project.longest_lengths  ? 0
+                      : change.first_pins >= 0 ? std::min(change.first_drawn, change.first_pins)
+                                               : change.first_drawn;
+    last_work_ = first == 0 ? Work::kEverything : Work::kRedraw;
+    Evaluate(project, first);
   } else if (change.first_pins >= 0) {
     last_work_ = Work::kRerank;
     Rerank(project, change.first_pins);
-  } else if (change.squashiness) {
+  } else if (change.solve) {
     // Solved afresh, not warm from the last solution: the solver stops within a tolerance, so a warm start would
     // make the poses depend on the path the slider took (undo would not give back the poses it showed).
     last_work_ = Work::kResolve;
@@ -119,14 +144,25 @@ std::optional<KeyframeChoice> ChoiceToPose(const Skeleton& skeleton, const io::P
 
 }  // namespace
 
-void Shot::Evaluate(const io::Project& project) {
-  result_ = ShotResult{};
-  result_.keyframes.resize(project.keyframes.size());
+void Shot::Evaluate(const io::Project& project, int first) {
+  // The keyframes before `first` are kept, unless the last sequence failed: its error is every keyframe's.
+  if (sequence_failed_) first = 0;
+  sequence_failed_ = false;
+  const Keyframe* before = nullptr;  // the last posed keyframe before `first`, which the sequence continues from
+  if (first == 0) {
+    result_ = ShotResult{};
+    result_.keyframes.resize(project.keyframes.size());
+  } else {
+    std::fill(result_.keyframes.begin() + first, result_.keyframes.end(), KeyframeResult{});
+    for (int k = first - 1; k >= 0 && !before; --k) {
+      if (result_.keyframes[k].posed) before = &result_.keyframes[k].keyframe;
+    }
+  }
   std::vector<Figure> figures;
   std::vector<std::string> names;
   std::vector<KeyframeChoice> choices;
   std::vector<int> index;  // project keyframe of each figure handed on
-  for (size_t k = 0; k < project.keyframes.size(); ++k) {
+  for (size_t k = first; k < project.keyframes.size(); ++k) {
     const std::string name = "keyframe " + std::to_string(k + 1);
     std::optional<KeyframeChoice> choice = ChoiceToPose(skeleton_, project.keyframes[k], name, &result_.keyframes[k]);
     if (!choice) continue;
@@ -138,9 +174,12 @@ void Shot::Evaluate(const io::Project& project) {
   if (!figures.empty()) {
     SequenceOptions options;
     options.lengths = project.longest_lengths ? LengthSource::kLongestDrawn : LengthSource::kTemplate;
-    options.prior = prior_.empty() ? nullptr : &prior_;
+    options.prior = prior();
     options.scoring = scoring_;
+    options.before = before;
     Result<std::vector<Keyframe>> keys = ReconstructSequence(skeleton_, figures, names, choices, options);
+    if (!keys && first > 0) return Evaluate(project, 0);  // as a fresh shot says it: on every keyframe
+    sequence_failed_ = !keys;
     for (size_t i = 0; i < index.size(); ++i) {
       KeyframeResult& result = result_.keyframes[index[i]];
       if (!keys) {
@@ -158,39 +197,28 @@ void Shot::Evaluate(const io::Project& project) {
 }
 
 void Shot::Rerank(const io::Project& project, int first) {
-  std::vector<Eigen::Vector3d> previous;  // the chosen unit bone directions of the posed keyframe before
   // A keyframe's search depends on its pins and the keyframe before's choice alone: once both are as they were,
   // its result is too, and the re-ranking moves on without searching again.
   bool previous_changed = false;
-  for (size_t k = 0; k < result_.keyframes.size(); ++k) {
+  for (size_t k = first; k < result_.keyframes.size(); ++k) {
     KeyframeResult& result = result_.keyframes[k];
     if (!result.posed) continue;
     Keyframe& key = result.keyframe;
-    if (static_cast<int>(k) >= first) {
-      BonePins pins =
-          project.keyframes[k].pins.empty() ? BonePins(skeleton_.bone_count(), Pin::kFree) : project.keyframes[k].pins;
-      if (static_cast<int>(k) == first || previous_changed || pins != key.pins) {
-        key.pins = std::move(pins);
-        const PoseModel model(skeleton_, key.reconstruction, scoring_, previous, prior_.empty() ? nullptr : &prior_);
-        Result<PoseSearch> search = PoseSearch::Create(model);
-        if (!search) {  // cannot happen for a template that evaluated before; say so rather than keep a stale pose
-          result.posed = false;
-          result.problem = search.error();
-          previous_changed = true;
-          continue;
-        }
-        const BoneSigns before = key.search.best.signs;
-        key.search = search->Run(key.pins);
-        result.chosen = key.JointPositions(skeleton_);
-        previous_changed = key.search.best.signs != before;
-      } else {
-        previous_changed = false;
-      }
+    BonePins pins =
+        project.keyframes[k].pins.empty() ? BonePins(skeleton_.bone_count(), Pin::kFree) : project.keyframes[k].pins;
+    if (static_cast<int>(k) != first && !previous_changed && pins == key.pins) continue;
+    Result<SearchResult> ranked =
+        RankKeyframe(skeleton_, key, pins, DirectionsBefore(static_cast<int>(k)), scoring_, prior());
+    if (!ranked) {  // cannot happen for a template that evaluated before; say so rather than keep a stale pose
+      result.posed = false;
+      result.problem = ranked.error();
+      previous_changed = true;
+      continue;
     }
-    previous = BoneVectors(key.reconstruction, skeleton_, key.search.best.signs);
-    for (auto& v : previous) {
-      if (v.norm() > 0) v.normalize();
-    }
+    key.pins = std::move(pins);
+    previous_changed = ranked->best.signs != key.search.best.signs;
+    key.search = std::move(*ranked);
+    result.chosen = key.JointPositions(skeleton_);
   }
   Optimize(project);
   Animate(project);

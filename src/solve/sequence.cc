@@ -10,6 +10,23 @@ std::vector<Eigen::Vector3d> Keyframe::JointPositions(const Skeleton& skeleton) 
   return keysketch::JointPositions(reconstruction, skeleton, search.best.signs);
 }
 
+std::vector<Eigen::Vector3d> Keyframe::ChosenDirections(const Skeleton& skeleton) const {
+  std::vector<Eigen::Vector3d> directions = BoneVectors(reconstruction, skeleton, search.best.signs);
+  for (auto& v : directions) {
+    if (v.norm() > 0) v.normalize();
+  }
+  return directions;
+}
+
+Result<SearchResult> RankKeyframe(const Skeleton& skeleton, const Keyframe& keyframe, const BonePins& pins,
+                                  const std::vector<Eigen::Vector3d>& previous, const ScoringOptions& scoring,
+                                  const DirectionPrior* prior) {
+  const PoseModel model(skeleton, keyframe.reconstruction, scoring, previous, prior);
+  Result<PoseSearch> search = PoseSearch::Create(model);
+  if (!search) return Error{search.error()};
+  return search->Run(pins);
+}
+
 namespace {
 
 // Keyframe k's labeling turned around when its choice asks for it; empty when done, else why not.
@@ -23,10 +40,17 @@ std::string TurnIfChosen(const Skeleton& skeleton, const std::vector<KeyframeCho
   return "";
 }
 
+// The labeled joints of the keyframe before keyframe k, or none for the first of a sequence not continued.
+const std::vector<Eigen::Vector2d>* JointsBefore(const std::vector<Keyframe>& keyframes, size_t k,
+                                                 const Keyframe* before) {
+  if (k > 0) return &keyframes[k - 1].joints_px;
+  return before ? &before->joints_px : nullptr;
+}
+
 // Labels first, closest to the keyframe before (or as chosen): lengths measured on the drawings need every
 // keyframe labeled.
 Status LabelEach(const Skeleton& skeleton, const std::vector<Figure>& figures, const std::vector<std::string>& sources,
-                 const std::vector<KeyframeChoice>& choices, std::vector<Keyframe>* keyframes) {
+                 const std::vector<KeyframeChoice>& choices, const Keyframe* before, std::vector<Keyframe>* keyframes) {
   for (size_t k = 0; k < figures.size(); ++k) {
     Keyframe& key = (*keyframes)[k];
     Result<std::vector<Labeling>> labelings = EnumerateLabelings(skeleton, figures[k], sources[k]);
@@ -41,8 +65,7 @@ Status LabelEach(const Skeleton& skeleton, const std::vector<Figure>& figures, c
       }
       key.labeling = static_cast<int>(it - key.labelings.begin());
     } else {
-      const std::vector<Eigen::Vector2d>* previous = k > 0 ? &(*keyframes)[k - 1].joints_px : nullptr;
-      key.labeling = ChooseLabeling(skeleton, figures[k], key.labelings, previous);
+      key.labeling = ChooseLabeling(skeleton, figures[k], key.labelings, JointsBefore(*keyframes, k, before));
       if (std::string why = TurnIfChosen(skeleton, choices, k, sources[k], &key); !why.empty()) return Error{why};
     }
     key.joints_px = LabeledJoints(figures[k], key.labelings[key.labeling]);
@@ -98,7 +121,9 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
   if (!options.scoring.Validate(&why)) return Error{"scoring options: " + why};
   const size_t count = figures.size();
   std::vector<Keyframe> keyframes(count);
-  if (Status labeled = LabelEach(skeleton, figures, sources, choices, &keyframes); !labeled) {
+  if (options.before && options.lengths == LengthSource::kLongestDrawn)
+    return Error{"a sequence continued cannot measure its lengths on the keyframes"};
+  if (Status labeled = LabelEach(skeleton, figures, sources, choices, options.before, &keyframes); !labeled) {
     return Error{labeled.error()};
   }
   std::vector<double> lengths;
@@ -111,14 +136,14 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
   for (size_t k = 0; k < count; ++k) {
     if (k < choices.size() && choices[k].labeling) continue;
     Keyframe& key = keyframes[k];
-    key.labeling =
-        ChoosePlausibleLabeling(skeleton, figures[k], key.labelings, k > 0 ? &keyframes[k - 1].joints_px : nullptr,
-                                lengths, scale, options.scoring);
+    key.labeling = ChoosePlausibleLabeling(skeleton, figures[k], key.labelings,
+                                           JointsBefore(keyframes, k, options.before), lengths, scale, options.scoring);
     if (std::string why = TurnIfChosen(skeleton, choices, k, sources[k], &key); !why.empty()) return Error{why};
     key.joints_px = LabeledJoints(figures[k], key.labelings[key.labeling]);
   }
   // Ranked in order, each with coherence to the one before's chosen pose.
   std::vector<Eigen::Vector3d> previous;
+  if (options.before) previous = options.before->ChosenDirections(skeleton);
   for (size_t k = 0; k < count; ++k) {
     Keyframe& key = keyframes[k];
     Result<Reconstruction> r = Reconstruct(skeleton, key.joints_px, lengths, scale);
@@ -129,14 +154,10 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
       if (choices[k].pins.size() != key.pins.size()) return Error{sources[k] + ": pins for a different template"};
       key.pins = choices[k].pins;
     }
-    const PoseModel model(skeleton, key.reconstruction, options.scoring, previous, options.prior);
-    Result<PoseSearch> search = PoseSearch::Create(model);
-    if (!search) return Error{search.error()};
-    key.search = search->Run(key.pins);
-    previous = BoneVectors(key.reconstruction, skeleton, key.search.best.signs);
-    for (auto& v : previous) {
-      if (v.norm() > 0) v.normalize();
-    }
+    Result<SearchResult> ranked = RankKeyframe(skeleton, key, key.pins, previous, options.scoring, options.prior);
+    if (!ranked) return Error{ranked.error()};
+    key.search = std::move(*ranked);
+    previous = key.ChosenDirections(skeleton);
   }
   return keyframes;
 }

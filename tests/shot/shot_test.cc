@@ -74,8 +74,43 @@ TEST(Shot, EachEditRecomputesOnlyWhatItInvalidates) {
   shot->Update(p);
   ExpectSame(shot->result(), NewShot()->Update(p), 0);
 
-  // A moved joint: everything.
+  // Lengths from the template (the example measures them on its drawings): everything again. Then a moved joint:
+  // that keyframe and those after it (each is labeled and ranked after the one before).
+  ASSERT_TRUE(p.longest_lengths);
+  p.longest_lengths = false;
+  shot->Update(p);
+  EXPECT_EQ(shot->last_work(), Shot::Work::kEverything);
+  ExpectSame(shot->result(), NewShot()->Update(p), 0);
   p.keyframes[5].figure.joints_px[2].x() += 12;
+  shot->Update(p);
+  EXPECT_EQ(shot->last_work(), Shot::Work::kRedraw);
+  ExpectSame(shot->result(), NewShot()->Update(p), 0);
+
+  // Another labeling (a right-click) on keyframe 3, with a pin on keyframe 2 in the same edit: from keyframe 2 on.
+  const std::vector<Labeling>& labelings = shot->result().keyframes[2].keyframe.labelings;
+  ASSERT_GT(labelings.size(), 1u);
+  p.keyframes[2].labeling = labelings[(shot->result().keyframes[2].keyframe.labeling + 1) % labelings.size()];
+  p.keyframes[1].pins.assign(shot->skeleton().bone_count(), Pin::kFree);
+  p.keyframes[1].pins[shot->skeleton().FindBone("r_shin")] = Pin::kToward;
+  shot->Update(p);
+  EXPECT_EQ(shot->last_work(), Shot::Work::kRedraw);
+  ExpectSame(shot->result(), NewShot()->Update(p), 0);
+
+  // Optimization turned off and on: the solve alone.
+  p.optimize = false;
+  shot->Update(p);
+  EXPECT_EQ(shot->last_work(), Shot::Work::kResolve);
+  ExpectSame(shot->result(), NewShot()->Update(p), 0);
+  p.optimize = true;
+  shot->Update(p);
+  EXPECT_EQ(shot->last_work(), Shot::Work::kResolve);
+  ExpectSame(shot->result(), NewShot()->Update(p), 0);
+
+  // With lengths measured over the drawings, a moved joint changes every keyframe.
+  p.longest_lengths = true;
+  shot->Update(p);
+  EXPECT_EQ(shot->last_work(), Shot::Work::kEverything);
+  p.keyframes[6].figure.joints_px[4].y() -= 9;
   shot->Update(p);
   EXPECT_EQ(shot->last_work(), Shot::Work::kEverything);
   ExpectSame(shot->result(), NewShot()->Update(p), 0);
@@ -106,6 +141,57 @@ TEST(Shot, ReRankingAfterAnyPinsIsAFreshShots) {
     SCOPED_TRACE("edit " + std::to_string(edit));
     ExpectSame(shot->result(), NewShot()->Update(p), 0);
   }
+}
+
+// Drawings edited and relabeled at random keyframes, lengths from the template or measured on the drawings: each
+// time the same as a fresh shot.
+class RedrawingAnyKeyframe : public testing::TestWithParam<bool> {};
+
+TEST_P(RedrawingAnyKeyframe, IsAFreshShots) {
+  std::unique_ptr<Shot> shot = NewShot();
+  io::Project p = Example();
+  p.longest_lengths = GetParam();
+  shot->Update(p);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> nudge(-15, 15);
+  for (int edit = 0; edit < 16; ++edit) {
+    const size_t k = random() % p.keyframes.size();
+    const KeyframeResult& now = shot->result().keyframes[k];
+    if (random() % 3 == 0 && now.posed && now.keyframe.labelings.size() > 1) {
+      p.keyframes[k].labeling = now.keyframe.labelings[random() % now.keyframe.labelings.size()];
+    } else {
+      Figure& figure = p.keyframes[k].figure;
+      figure.joints_px[random() % figure.joints_px.size()] += Eigen::Vector2d(nudge(random), nudge(random));
+    }
+    shot->Update(p);
+    SCOPED_TRACE("edit " + std::to_string(edit) + " on keyframe " + std::to_string(k));
+    ExpectSame(shot->result(), NewShot()->Update(p), 0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shot, RedrawingAnyKeyframe, testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "LongestDrawnLengths" : "TemplateLengths"; });
+
+// Asking what other pins would give changes nothing, and for the keyframe's own pins gives its own ranking.
+TEST(Shot, RankWithOtherPinsLeavesTheShot) {
+  std::unique_ptr<Shot> shot = NewShot();
+  io::Project p = Example();
+  shot->Update(p);
+  const int bones = shot->skeleton().bone_count();
+  for (int k = 0; k < 8; ++k) {
+    Result<SearchResult> own = shot->RankWith(k, BonePins(bones, Pin::kFree));
+    ASSERT_TRUE(own.ok()) << own.error();
+    EXPECT_EQ(own->best.signs, shot->result().keyframes[k].keyframe.search.best.signs);
+    BonePins pins(bones, Pin::kFree);
+    const int bone = k % bones;
+    pins[bone] = shot->result().keyframes[k].keyframe.search.best.signs[bone] ? Pin::kAway : Pin::kToward;
+    Result<SearchResult> other = shot->RankWith(k, pins);
+    ASSERT_TRUE(other.ok()) << other.error();
+    EXPECT_EQ(other->best.signs[bone], pins[bone] == Pin::kToward);
+  }
+  ExpectSame(shot->result(), NewShot()->Update(p), 0);
+  EXPECT_FALSE(shot->RankWith(8, BonePins(bones, Pin::kFree)).ok());
+  EXPECT_FALSE(shot->RankWith(0, BonePins(bones - 1, Pin::kFree)).ok());
 }
 
 TEST(Shot, AnInBetweenLiesAmongItsKeys) {

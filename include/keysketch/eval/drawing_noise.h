@@ -22,7 +22,8 @@ struct DrawingNoise {
 
 // Draws one keyframe: `view_joints` are the pose's joints already in the view (metres, X right, Y up, Z towards the
 // viewer); returns J pixel points (y down) at `px_per_m`, offset so the figure sits on a page. Bones are drawn
-// parent first, each with its own length error, so an error carries to the joints below it.
+// parent first, each with its own length error, so an error carries to the joints below it. Two joints
+// never coincide (one would be drawn on the other).
 std::vector<Eigen::Vector2d> DrawWithNoise(const Skeleton& skeleton, const std::vector<Eigen::Vector3d>& view_joints,
                                            double px_per_m, const DrawingNoise& noise, std::mt19937* random);
 

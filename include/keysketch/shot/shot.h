@@ -1,8 +1,10 @@
 // A shot: the animator's unit of work, a project's keyframes, choices and settings, and what they become — for
 // each keyframe its labelings, ranked poses and flips, the chosen poses optimized together, and the animation
 // through them. Qt-free: the app's document drives it after every edit. Update() recomputes only what an edit
-// invalidates: new pins re-rank from the first keyframe they touch, a new squashiness re-solves the optimization
-// alone, anything the drawings are read from redoes everything. The result never depends on the path taken.
+// invalidates: new pins re-rank from the first keyframe they touch; a new drawing or labeling redoes the keyframes
+// from it on; a new squashiness, or the optimization turned on or off, re-solves the optimization alone; a
+// keyframe added or removed, or a setting the drawings are read with, redoes everything. The result never depends
+// on the path taken.
 #pragma once
 
 #include <Eigen/Core>
@@ -50,6 +52,8 @@ class Shot {
  public:
   // Loads `template_name` and its prior (`<name>.prior.json` beside it, when there is one) from `template_dir`.
   static Result<std::unique_ptr<Shot>> Create(const std::string& template_name, const std::string& template_dir);
+  // A shot of a template already loaded, its prior (empty for none) and the ranking's options.
+  static std::unique_ptr<Shot> Create(Skeleton skeleton, DirectionPrior prior, ScoringOptions scoring = {});
 
   const Skeleton& skeleton() const { return skeleton_; }
   const ShotResult& result() const { return result_; }
@@ -57,8 +61,10 @@ class Shot {
   // What the last Update had to recompute.
   enum class Work {
     kNothing,     // the project was as before
-    kResolve,     // the optimization and the animation, solved afresh (the squashiness changed)
+    kResolve,     // the optimization and the animation, solved afresh (the squashiness or optimize changed)
     kRerank,      // the ranking from the first keyframe whose pins changed on, then the optimization
+    kRedraw,      // labelings, reconstructions and ranking from the first keyframe whose drawing or labeling
+                  // changed on (the template's lengths: a keyframe depends on those before it alone), then the rest
     kEverything,  // labelings, reconstructions, ranking, optimization (the drawings, frames or settings changed)
   };
   // Brings the result up to date with `project` (of this shot's template), recomputing only what changed since
@@ -66,9 +72,17 @@ class Shot {
   const ShotResult& Update(const io::Project& project);
   Work last_work() const { return last_work_; }
 
+  // What posed keyframe `k`'s ranking gives under `pins` instead of its own, the shot unchanged: the best pose
+  // that keeps them, whether it is within the limits, and its flips.
+  Result<SearchResult> RankWith(int k, const BonePins& pins) const;
+
  private:
-  Shot(Skeleton skeleton, DirectionPrior prior) : skeleton_(std::move(skeleton)), prior_(std::move(prior)) {}
-  void Evaluate(const io::Project& project);
+  Shot(Skeleton skeleton, DirectionPrior prior, ScoringOptions scoring)
+      : skeleton_(std::move(skeleton)), prior_(std::move(prior)), scoring_(scoring) {}
+  // The chosen directions of the last posed keyframe before `k` (empty when none): what k's ranking is coherent with.
+  std::vector<Eigen::Vector3d> DirectionsBefore(int k) const;
+  const DirectionPrior* prior() const { return prior_.empty() ? nullptr : &prior_; }
+  void Evaluate(const io::Project& project, int first);
   void Rerank(const io::Project& project, int first);
   void Optimize(const io::Project& project);
   void Animate(const io::Project& project);
@@ -79,6 +93,7 @@ class Shot {
   std::optional<io::Project> project_;  // as of the last Update
   ShotResult result_;
   Work last_work_ = Work::kNothing;
+  bool sequence_failed_ = false;  // the last sequence's error is every keyframe's problem
 };
 
 }  // namespace keysketch

@@ -25,15 +25,6 @@ enum class LengthSource {
   kRestDrawing,   // a rest-pose figure drawn parallel to the image plane (pixels; scale 1)
 };
 
-struct SequenceOptions {
-  LengthSource lengths = LengthSource::kTemplate;
-  std::optional<Figure> rest_drawing;  // for kRestDrawing
-  // Scale: when unset, kRobust for template lengths and 1 (kGiven) for lengths measured on drawings.
-  std::optional<ScaleOptions> scale;
-  ScoringOptions scoring;
-  const DirectionPrior* prior = nullptr;  // learned bone-direction densities (must outlive the call), or none
-};
-
 struct Keyframe {
   std::vector<Labeling> labelings;         // every labeling of the figure
   int labeling = 0;                        // the one in use
@@ -42,7 +33,28 @@ struct Keyframe {
   BonePins pins;
   SearchResult search;  // search.best is the keyframe's pose
   std::vector<Eigen::Vector3d> JointPositions(const Skeleton& skeleton) const;
+  // The chosen pose's unit bone directions: what the next keyframe's ranking is coherent with.
+  std::vector<Eigen::Vector3d> ChosenDirections(const Skeleton& skeleton) const;
 };
+
+struct SequenceOptions {
+  LengthSource lengths = LengthSource::kTemplate;
+  std::optional<Figure> rest_drawing;  // for kRestDrawing
+  // Scale: when unset, kRobust for template lengths and 1 (kGiven) for lengths measured on drawings.
+  std::optional<ScaleOptions> scale;
+  ScoringOptions scoring;
+  const DirectionPrior* prior = nullptr;  // learned bone-direction densities (must outlive the call), or none
+  // A sequence continued: the keyframe before the first figure, already posed (the first is labeled closest to its
+  // joints and ranked coherent with its pose), or none. Lengths measured over the keyframes (kLongestDrawn) would
+  // leave it out: not with those.
+  const Keyframe* before = nullptr;
+};
+
+// The keyframe's reconstruction ranked under `pins`, coherent with `previous` (the keyframe before's
+// ChosenDirections, or empty for the first) and scored with `prior` when given.
+Result<SearchResult> RankKeyframe(const Skeleton& skeleton, const Keyframe& keyframe, const BonePins& pins,
+                                  const std::vector<Eigen::Vector3d>& previous, const ScoringOptions& scoring,
+                                  const DirectionPrior* prior);
 
 // `sources` name the figures in messages (one per figure). Fails on the first keyframe that cannot be labeled
 // or reconstructed, naming it.
