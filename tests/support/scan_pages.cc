@@ -77,6 +77,11 @@ void Stroke(cv::Mat* coverage, Eigen::Vector2d a, Eigen::Vector2d b, double widt
   cv::fillPoly(*coverage, std::vector<std::vector<cv::Point>>{left}, cv::Scalar(255), cv::LINE_AA, kShift);
 }
 
+// A page's working images, kept from page to page.
+struct Canvases {
+  cv::Mat coverage, image, light, texture, table, bytes;
+};
+
 }  // namespace
 
 bool Drawable(const Figure& figure, double dot_radius_px) {
@@ -127,7 +132,12 @@ DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, s
   const double angle = style.effects ? (u(random) - 0.5) * 6.0 * kPi / 180 : 0;
   const Eigen::Vector2d centre(0.5 * size.width, 0.5 * size.height);
   const Eigen::Matrix2d turn = Eigen::Rotation2Dd(angle).toRotationMatrix();
-  cv::Mat coverage = cv::Mat::zeros(size, CV_8U);
+  // Every page of a run has the same size: drawn on the thread's own canvases, reused, the pages cost no fresh
+  // memory (a 300 dpi A4 page in floats is 100 MB, and the kernel zeroes each new page of it).
+  thread_local Canvases canvas;
+  cv::Mat& coverage = canvas.coverage;
+  coverage.create(size, CV_8U);
+  coverage.setTo(0);
   for (Figure f : figures) {
     for (auto& q : f.joints_px) q = centre + turn * (q - centre);
     for (const auto& [a, b] : f.bones) {
@@ -145,15 +155,20 @@ DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, s
     const int kind = static_cast<int>(u(random) * 3);
     paper = kind == 0 ? cv::Vec3d(240, 242, 244) : kind == 1 ? cv::Vec3d(205, 205, 205) : cv::Vec3d(200, 232, 245);
   }
-  cv::Mat image(size, CV_32FC3, cv::Scalar(paper[0], paper[1], paper[2]));
-  cv::Mat light(size, CV_32F, cv::Scalar(1.0));
+  cv::Mat& image = canvas.image;
+  image.create(size, CV_32FC3);
+  image.setTo(cv::Scalar(paper[0], paper[1], paper[2]));
+  cv::Mat& light = canvas.light;
   if (style.effects) {
-    cv::Mat texture(size, CV_32F);
+    cv::Mat& texture = canvas.texture;
+    texture.create(size, CV_32F);
     cv::randn(texture, 0, 6);
     cv::GaussianBlur(texture, texture, {0, 0}, 1.0);
-    cv::Mat texture3;
-    cv::cvtColor(texture, texture3, cv::COLOR_GRAY2BGR);
-    image += texture3;
+    for (int y = 0; y < size.height; ++y) {
+      const float* t = texture.ptr<float>(y);
+      cv::Vec3f* px = image.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < size.width; ++x) px[x] += cv::Vec3f(t[x], t[x], t[x]);
+    }
     // Uneven light: a gradient across the page and a soft shadow (a hand or the phone) over one side.
     const double gx = (u(random) - 0.5) * 0.4, gy = (u(random) - 0.5) * 0.4;
     const double sx = u(random), sy = u(random), sa = 2 * kPi * u(random);
@@ -225,10 +240,13 @@ DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, s
     ink = {40, 40, 200};
   }
   lay(coverage, ink, strength);
-  std::vector<cv::Mat> channels;
-  cv::split(image, channels);
-  for (cv::Mat& c : channels) c = c.mul(light);
-  cv::merge(channels, image);
+  if (style.effects) {  // else the light is even
+    for (int y = 0; y < size.height; ++y) {
+      const float* l = light.ptr<float>(y);
+      cv::Vec3f* px = image.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < size.width; ++x) px[x] *= l[x];
+    }
+  }
   if (style.tilt > 0) {
     const float w = static_cast<float>(size.width), h = static_cast<float>(size.height);
     const std::vector<cv::Point2f> flat = {{0, 0}, {w, 0}, {w, h}, {0, h}};
@@ -239,14 +257,19 @@ DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, s
       seen.push_back(cv::Point2f(0.5f * w, 0.5f * h) + 0.8f * (c - cv::Point2f(0.5f * w, 0.5f * h)) + jitter);
     }
     const cv::Mat homography = cv::getPerspectiveTransform(flat, seen);
-    cv::Mat table(size, CV_32FC3, cv::Scalar(70, 85, 100)), grain(size, CV_32F);
+    cv::Mat& table = canvas.table;
+    cv::Mat& grain = canvas.texture;
+    table.create(size, CV_32FC3);
+    grain.create(size, CV_32F);
     cv::randn(grain, 0, 10);
     cv::GaussianBlur(grain, grain, {0, 0}, 2.0);
-    cv::Mat grain3;
-    cv::cvtColor(grain, grain3, cv::COLOR_GRAY2BGR);
-    table += grain3;
+    for (int y = 0; y < size.height; ++y) {
+      const float* g = grain.ptr<float>(y);
+      cv::Vec3f* px = table.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < size.width; ++x) px[x] = cv::Vec3f(70 + g[x], 85 + g[x], 100 + g[x]);
+    }
     cv::warpPerspective(image, table, homography, size, cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
-    image = table;
+    std::swap(image, table);
     page.truth_flat = page.truth;
     for (Figure& f : page.truth) {
       std::vector<cv::Point2d> in, out;
@@ -256,7 +279,7 @@ DrawnPage DrawPage(const std::vector<Figure>& figures, const PageStyle& style, s
     }
   }
   if (style.effects) cv::GaussianBlur(image, image, {0, 0}, 0.6 + 0.6 * u(random));
-  cv::Mat bytes8;
+  cv::Mat& bytes8 = canvas.bytes;
   image.convertTo(bytes8, CV_8UC3);
   std::vector<unsigned char> encoded;
   if (style.jpeg) {

@@ -141,8 +141,15 @@ def compose(page, paper_rgb, paper_texture):
     image[:] = paper_rgb
     image *= paper_texture[:, :, None]
     for coverage, rgb, grain in page.layers:
-        c = np.clip(coverage * grain, 0, 1) if grain is not None else coverage
-        image *= 1 - c[:, :, None] * (1 - rgb)
+        # Only the rows and columns the layer inks: elsewhere it would multiply by exactly 1.
+        rows, cols = np.flatnonzero(coverage.any(axis=1)), np.flatnonzero(coverage.any(axis=0))
+        if rows.size == 0:
+            continue
+        box = (slice(rows[0], rows[-1] + 1), slice(cols[0], cols[-1] + 1))
+        c = coverage[box]
+        if grain is not None:
+            c = np.clip(c * grain[box], 0, 1)
+        image[box] *= 1 - c[:, :, None] * (1 - rgb)
     return image
 
 
