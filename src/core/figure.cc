@@ -14,10 +14,8 @@ std::string Point(const Eigen::Vector2d& p) {
 
 }  // namespace
 
-Status ValidateFigure(const Figure& figure, const std::string& source) {
-  auto fail = [&](const std::string& place, const std::string& reason) {
-    return Error{source + ": " + place + ": " + reason};
-  };
+std::optional<FigureProblem> FindFigureProblem(const Figure& figure) {
+  auto fail = [](const std::string& place, const std::string& reason) { return FigureProblem{place, reason}; };
   const int n = static_cast<int>(figure.joints_px.size());
   if (n < 2) return fail("/joints", "a figure needs at least 2 joints, found " + std::to_string(n));
   for (int j = 0; j < n; ++j) {
@@ -62,6 +60,12 @@ Status ValidateFigure(const Figure& figure, const std::string& source) {
     return fail("/bones",
                 "the figure is in " + std::to_string(pieces) + " separate pieces; every joint must be joined");
   }
+  return std::nullopt;
+}
+
+Status ValidateFigure(const Figure& figure, const std::string& source) {
+  if (const std::optional<FigureProblem> problem = FindFigureProblem(figure))
+    return Error{source + ": " + problem->place + ": " + problem->reason};
   return Status::Ok();
 }
 

@@ -149,8 +149,8 @@ std::string ReadBones(const ClosedInk& closed, const internal::JointRegions& reg
     return "a line at (x " + std::to_string(box.x + at->x) + ", y " + std::to_string(box.y + at->y) +
            " px) joins no two joints found; every bone must run from dot to dot";
   }
-  // Without a source its message starts ": /joints/..."; the caller puts the figure's place before it.
-  if (Status valid = ValidateFigure(*figure, ""); !valid) return valid.error().substr(2);
+  // The reason alone: the place in a figure file means nothing on a page; the caller puts the figure's box first.
+  if (const std::optional<FigureProblem> problem = FindFigureProblem(*figure)) return problem->reason;
   // A figure whose tree is not the template's cannot be posed: a dot too many or too few that the count hid.
   if (options.label_with) {
     if (const std::vector<FigureDifference> differ = CompareWithTemplate(*options.label_with, *figure);
@@ -289,11 +289,7 @@ std::vector<GroupReading> ReadGroups(std::vector<InkGroup> groups, cv::Size page
       out.push_back(std::move(whole));
     }
   }
-  std::vector<cv::Rect> boxes;
-  for (const GroupReading& r : out) boxes.push_back(r.group.box);
-  std::vector<GroupReading> ordered;
-  for (const size_t i : ReadingOrder(boxes)) ordered.push_back(std::move(out[i]));
-  return ordered;
+  return InReadingOrder(std::move(out), [](const GroupReading& r) { return r.group.box; });
 }
 
 }  // namespace keysketch::scan::internal

@@ -73,6 +73,16 @@ bool TouchesEdge(const cv::Rect& r, cv::Size page);
 // overlaps the current row's vertical span by half its height; left to right within a row.
 std::vector<size_t> ReadingOrder(const std::vector<cv::Rect>& boxes);
 
+// `items` in reading order, each placed by the box `box_of` gives it.
+template <typename T, typename BoxOf>
+std::vector<T> InReadingOrder(std::vector<T> items, BoxOf box_of) {
+  std::vector<cv::Rect> boxes;
+  for (const T& item : items) boxes.push_back(box_of(item));
+  std::vector<T> ordered;
+  for (const size_t i : ReadingOrder(boxes)) ordered.push_back(std::move(items[i]));
+  return ordered;
+}
+
 // `ink` (nonzero ink) as kInk without its specks: pieces under 2% of its largest and thinner than a dot. Within a figure's full ink, the
 // grain of a stroke that lightened, which the faint ink around it joined to the figure.
 cv::Mat WithoutSpecks(const cv::Mat& ink);

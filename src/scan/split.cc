@@ -330,11 +330,7 @@ std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* border
       if (std::max(g.box.width, g.box.height) >= smallest) groups.push_back(std::move(g));
     }
   }
-  std::vector<cv::Rect> boxes;
-  for (const InkGroup& g : groups) boxes.push_back(g.box);
-  std::vector<InkGroup> ordered;
-  for (const size_t i : ReadingOrder(boxes)) ordered.push_back(std::move(groups[i]));
-  return ordered;
+  return InReadingOrder(std::move(groups), [](const InkGroup& g) { return g.box; });
 }
 
 }  // namespace keysketch::scan::internal

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,9 +23,20 @@ struct Figure {
 // Joints closer than this are one joint drawn twice: reject the figure instead of guessing.
 inline constexpr double kCoincidentJointPx = 0.5;
 
-// Checks that a figure is a drawable stick figure: finite coordinates, no coincident joints, bones between two
-// different existing joints, no bone twice, and the bones forming one tree (connected, no cycle).
-// `source` names the figure in messages: "walk/03.json: /bones/4: bone joins joint 2 to itself".
+// Why a figure is not a drawable stick figure: where in its file (a JSON pointer, "/bones/4") and the reason in a
+// person's words.
+struct FigureProblem {
+  std::string place;
+  std::string reason;
+};
+
+// The first problem of a figure, or none when it is a drawable stick figure: finite coordinates, no coincident
+// joints, bones between two different existing joints, no bone twice, and the bones forming one tree (connected,
+// no cycle).
+std::optional<FigureProblem> FindFigureProblem(const Figure& figure);
+
+// FindFigureProblem as an error naming `source`, the figure's file: "walk/03.json: /bones/4: bone joins joint 2
+// to itself".
 Status ValidateFigure(const Figure& figure, const std::string& source);
 
 // Height of the drawing's bounding box, pixels.
