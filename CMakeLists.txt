@@ -19,6 +19,14 @@ if(KEYSKETCH_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# lld links when it is installed: some eighty programs with their debug info took ld 176 of a cold build's
+# 1139 CPU seconds.
+include(CheckLinkerFlag)
+check_linker_flag(CXX -fuse-ld=lld KEYSKETCH_HAVE_LLD)
+if(KEYSKETCH_HAVE_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config ccache
+  lld                    # links several times faster than ld (CMakeLists.txt uses it when installed)
   libeigen3-dev libboost-graph-dev nlohmann-json3-dev libcli11-dev
   libtinygltf-dev        # glTF export
   blender python3-numpy  # the export tests import every file in Blender (tests/clients)
