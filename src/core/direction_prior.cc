@@ -91,6 +91,21 @@ Eigen::Vector3d InFrame(const Eigen::Vector3d& y_axis, const Eigen::Vector3d& la
 
 }  // namespace
 
+DirectionPrior CarryPrior(const DirectionPrior& prior, const Skeleton& skeleton) {
+  DirectionPrior carried = PriorLayout(skeleton);
+  for (size_t d = 0; d < carried.densities.size(); ++d) {
+    const auto it = std::find(prior.density_names.begin(), prior.density_names.end(), carried.density_names[d]);
+    SphericalDensity& density = carried.densities[d];
+    if (it != prior.density_names.end()) {
+      density = prior.densities[it - prior.density_names.begin()];
+    } else {  // uniform over the sphere
+      density.log_density.assign(static_cast<size_t>(density.polar_bins) * density.azimuth_bins,
+                                 static_cast<float>(-std::log(4 * M_PI)));
+    }
+  }
+  return carried;
+}
+
 DirectionPrior PriorLayout(const Skeleton& s) {
   DirectionPrior prior;
   if (s.frames.empty()) return prior;

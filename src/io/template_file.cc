@@ -295,7 +295,8 @@ bool IsTemplateName(const std::string& name) {
 }
 
 Result<std::string> TemplateWithLengths(const std::string& base_path, const std::string& name,
-                                        const std::string& description, const std::map<std::string, double>& lengths) {
+                                        const std::string& description, const std::map<std::string, double>& lengths,
+                                        const std::vector<ExtraBone>& extra) {
   Result<std::string> base_text = ReadJsonText(base_path);
   if (!base_text) return Error{base_text.error()};
   // Ordered, so that the file reads as its base does.
@@ -315,6 +316,15 @@ Result<std::string> TemplateWithLengths(const std::string& base_path, const std:
   }
   if (set != lengths.size() || set != base["bones"].size()) {
     return Error{base_path + ": /bones: not the bones the lengths were measured for"};
+  }
+  for (const ExtraBone& bone : extra) {
+    base["joints"].push_back(bone.name);
+    base["bones"].push_back(
+        {{"name", bone.name}, {"parent", bone.parent}, {"child", bone.name}, {"length", bone.length}});
+    if (base.contains("rest_pose") && base["rest_pose"].is_object()) {
+      const Eigen::Vector3d& d = bone.rest_direction;
+      base["rest_pose"]["directions"][bone.name] = {d.x(), d.y(), d.z()};
+    }
   }
   std::string text = base.dump(1) + "\n";
   if (Result<RawTemplate> back = ParseTemplate(text, name); !back) return Error{back.error()};

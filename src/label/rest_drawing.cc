@@ -1,38 +1,161 @@
 #include "keysketch/label/rest_drawing.h"
 
+#include <algorithm>
+#include <optional>
+
 #include "keysketch/label/template_choice.h"
 
 namespace keysketch {
+namespace {
+
+using Adjacency = std::vector<std::vector<int>>;
+
+Adjacency Neighbours(const Figure& figure) {
+  Adjacency next(figure.joints_px.size());
+  for (const auto& [a, b] : figure.bones) {
+    next[a].push_back(b);
+    next[b].push_back(a);
+  }
+  return next;
+}
+
+// The figure's limbs that could be left out: from each leaf, the joints up to (not including) the first that
+// branches into three or more; none when the figure does not branch.
+std::vector<std::vector<int>> LeafLimbs(const Adjacency& next) {
+  std::vector<std::vector<int>> limbs;
+  for (int leaf = 0; leaf < static_cast<int>(next.size()); ++leaf) {
+    if (next[leaf].size() != 1) continue;
+    std::vector<int> limb;
+    int previous = -1, at = leaf;
+    while (next[at].size() <= 2) {
+      limb.push_back(at);
+      const auto it = std::find_if(next[at].begin(), next[at].end(), [&](int j) { return j != previous; });
+      if (it == next[at].end()) break;  // the whole figure is one line
+      previous = at;
+      at = *it;
+    }
+    if (next[at].size() > 2) limbs.push_back(std::move(limb));
+  }
+  return limbs;
+}
+
+// The figure without the joints marked in `leave_out`, and each kept joint's index in the figure.
+Figure Without(const Figure& figure, const std::vector<bool>& leave_out, std::vector<int>* kept) {
+  Figure part;
+  std::vector<int> index(figure.joints_px.size(), -1);
+  for (size_t j = 0; j < figure.joints_px.size(); ++j) {
+    if (leave_out[j]) continue;
+    index[j] = static_cast<int>(part.joints_px.size());
+    part.joints_px.push_back(figure.joints_px[j]);
+    kept->push_back(static_cast<int>(j));
+  }
+  for (const auto& [a, b] : figure.bones) {
+    if (index[a] >= 0 && index[b] >= 0) part.bones.emplace_back(index[a], index[b]);
+  }
+  return part;
+}
+
+struct Fit {
+  int base = -1;
+  std::vector<bool> extra;  // per drawn joint: beyond the base's tree
+};
+
+// The first template the drawing fits whole, else without the fewest of its leaf limbs (one, then two); none
+// when neither.
+std::optional<Fit> FitWithoutLimbs(const std::vector<const Skeleton*>& templates, const Figure& rest,
+                                   const std::string& source) {
+  const std::vector<std::vector<int>> limbs = LeafLimbs(Neighbours(rest));
+  auto try_leaving = [&](std::initializer_list<size_t> out) -> std::optional<Fit> {
+    Fit fit;
+    fit.extra.assign(rest.joints_px.size(), false);
+    for (size_t l : out) {
+      for (int j : limbs[l]) fit.extra[j] = true;
+    }
+    std::vector<int> kept;
+    Result<int> chosen = ChooseTemplate(templates, {Without(rest, fit.extra, &kept)}, {source});
+    if (!chosen) return std::nullopt;
+    fit.base = *chosen;
+    return fit;
+  };
+  for (size_t a = 0; a < limbs.size(); ++a) {
+    if (std::optional<Fit> fit = try_leaving({a})) return fit;
+  }
+  for (size_t a = 0; a < limbs.size(); ++a) {
+    for (size_t b = a + 1; b < limbs.size(); ++b) {
+      if (std::optional<Fit> fit = try_leaving({a, b})) return fit;
+    }
+  }
+  return std::nullopt;
+}
+
+// The drawn bones that touch an extra joint, each from the joint nearer the base's tree, parents first.
+std::vector<std::pair<int, int>> ExtraBones(const Figure& rest, const std::vector<bool>& extra) {
+  const Adjacency next = Neighbours(rest);
+  std::vector<std::pair<int, int>> bones;
+  std::vector<bool> seen(extra.size(), false);
+  std::vector<int> frontier;
+  for (size_t j = 0; j < extra.size(); ++j) {
+    if (!extra[j]) frontier.push_back(static_cast<int>(j)), seen[j] = true;
+  }
+  for (size_t i = 0; i < frontier.size(); ++i) {
+    for (int k : next[frontier[i]]) {
+      if (seen[k]) continue;
+      seen[k] = true;
+      bones.emplace_back(frontier[i], k);
+      frontier.push_back(k);
+    }
+  }
+  return bones;
+}
+
+}  // namespace
 
 Result<RestDrawingMatch> MatchRestDrawing(const std::vector<const Skeleton*>& templates, const Figure& rest,
                                           const std::string& source) {
   if (Status valid = ValidateFigure(rest, source); !valid) return Error{valid.error()};
-  Result<int> chosen = ChooseTemplate(templates, {rest}, {source});
-  if (!chosen) return Error{chosen.error()};
-  const Skeleton& base = *templates[*chosen];
-  Result<std::vector<Labeling>> labelings = EnumerateLabelings(base, rest, source);
+  Result<int> whole = ChooseTemplate(templates, {rest}, {source});
+  std::optional<Fit> fit =
+      whole ? Fit{*whole, std::vector<bool>(rest.joints_px.size(), false)} : FitWithoutLimbs(templates, rest, source);
+  if (!fit) return Error{whole.error()};  // where the whole drawing differs from the closest template
+  const Skeleton& base = *templates[fit->base];
+  std::vector<int> kept;  // drawn joint of each joint of the part that fits
+  const Figure part = Without(rest, fit->extra, &kept);
+  Result<std::vector<Labeling>> labelings = EnumerateLabelings(base, part, source);
   if (!labelings) return Error{labelings.error()};
+  const Labeling& labeling = (*labelings)[ChooseLabeling(base, part, *labelings, nullptr)];
   RestDrawingMatch match;
-  match.base = *chosen;
-  match.labeling = (*labelings)[ChooseLabeling(base, rest, *labelings, nullptr)];
+  match.base = fit->base;
+  match.labeling.assign(rest.joints_px.size(), -1);
+  for (size_t j = 0; j < labeling.size(); ++j) match.labeling[kept[j]] = labeling[j];
   // Template joint → drawn joint, to measure each template bone on the drawing.
   std::vector<int> drawn(base.joint_count(), -1);
-  for (size_t j = 0; j < match.labeling.size(); ++j) drawn[match.labeling[j]] = static_cast<int>(j);
+  for (size_t j = 0; j < match.labeling.size(); ++j) {
+    if (match.labeling[j] >= 0) drawn[match.labeling[j]] = static_cast<int>(j);
+  }
+  auto measure = [&](int a, int b, const std::string& name) -> Result<double> {
+    const double length = (rest.joints_px[b] - rest.joints_px[a]).norm();
+    if (length >= 1) return length;
+    return Error{source + ": bone " + name + " is drawn " + (length == 0 ? "with no length" : "under a pixel long") +
+                 "; a rest drawing shows every bone at its length"};
+  };
   double drawn_total = 0, base_total = 0;
   for (const Bone& bone : base.bones) {
-    const double length = (rest.joints_px[drawn[bone.child_joint]] - rest.joints_px[drawn[bone.parent_joint]]).norm();
-    if (length < 1) {
-      return Error{source + ": bone " + bone.name + " is drawn " +
-                   (length == 0 ? "with no length" : "under a pixel long") +
-                   "; a rest drawing shows every bone at its length"};
-    }
-    match.lengths.push_back(length);
-    drawn_total += length;
+    Result<double> length = measure(drawn[bone.parent_joint], drawn[bone.child_joint], bone.name);
+    if (!length) return Error{length.error()};
+    match.lengths.push_back(*length);
+    drawn_total += *length;
     base_total += bone.rest_length;
+  }
+  match.extra_bones = ExtraBones(rest, fit->extra);
+  for (const auto& [a, b] : match.extra_bones) {
+    Result<double> length = measure(a, b, "from joint " + std::to_string(a) + " to " + std::to_string(b));
+    if (!length) return Error{length.error()};
+    match.extra_lengths.push_back(*length);
   }
   // As big as the matched template (a drawing's pixels are not metres); without its lengths, in pixels.
   const double scale = base_total > 0 ? base_total / drawn_total : 1.0;
   for (double& l : match.lengths) l *= scale;
+  for (double& l : match.extra_lengths) l *= scale;
   return match;
 }
 

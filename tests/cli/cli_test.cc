@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "keysketch/core/joint_limits.h"
 #include "keysketch/io/template_file.h"
 #include "run_keysketch.h"
 #include "synthetic.h"
@@ -287,15 +288,61 @@ TEST(CliTest, TemplateFromARestDrawingThatFitsNoTemplateSaysWhere) {
   const Output made = Keysketch(dir, "template from-drawing stick.json -o mine.json --name my-stick");
   ASSERT_EQ(made.exit_code, 0) << made.err;
   EXPECT_THAT(made.out, HasSubstr("`my-stick` (11 joints, from `stick`)"));
-  // A tail: a joint more than any bundled template has on that limb.
+  // A joint in the middle of the body line: no template has it, with or without any of the figure's limbs.
   auto joints = kHumanJoints;
   auto bones = kHumanBones;
-  joints.emplace_back(500, 470);
+  joints.emplace_back(500, 330);
+  bones[0] = {0, 15};
+  bones.emplace_back(15, 1);
+  dir.Write("long-back.json", FigureText(joints, bones));
+  const Output misfit = Keysketch(dir, "template from-drawing long-back.json -o long-back-out.json");
+  ExpectOneLineError(misfit, {"the drawings fit no template", "long-back.json: "});
+  EXPECT_FALSE(fs::exists(dir.path() / "long-back-out.json"));
+}
+
+// Issue 16, item 5: a tree beyond every template's, `human` with a tail of two bones: `human`'s template with the
+// tail's bones added, drawn as long as in the drawing, with no limits, saying so; and it poses the drawing.
+TEST(CliTest, TemplateFromARestDrawingWithATailAddsItsBones) {
+  testing::TempDir dir;
+  auto joints = kHumanJoints;
+  auto bones = kHumanBones;
+  joints.emplace_back(500, 450);  // 50 px below the pelvis, then 40 px down and to the drawing's right
+  joints.emplace_back(532, 474);
   bones.emplace_back(0, 15);
+  bones.emplace_back(15, 16);
   dir.Write("tail.json", FigureText(joints, bones));
-  const Output tail = Keysketch(dir, "template from-drawing tail.json -o tail-out.json");
-  ExpectOneLineError(tail, {"the drawings fit no template", "tail.json: "});
-  EXPECT_FALSE(fs::exists(dir.path() / "tail-out.json"));
+  const Output o = Keysketch(dir, "template from-drawing tail.json -o tailed.json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("`tailed` (17 joints, from `human`)"));
+  EXPECT_THAT(o.out, HasSubstr("2 bones beyond `human`'s tree (extra_1 from pelvis, extra_2 from extra_1): no joint "
+                               "limits"));
+  Result<Skeleton> tailed = io::LoadSkeleton((dir.path() / "tailed.json").string(), KEYSKETCH_TEMPLATE_DIR);
+  ASSERT_TRUE(tailed) << tailed.error();
+  const Skeleton human = testing::LoadBundled("human");
+  ASSERT_EQ(tailed->bone_count(), human.bone_count() + 2);
+  const int tail = tailed->FindBone("extra_1"), tip = tailed->FindBone("extra_2");
+  ASSERT_GE(tail, 0);
+  ASSERT_GE(tip, 0);
+  EXPECT_EQ(tailed->bones[tail].parent_joint, tailed->FindJoint("pelvis"));
+  EXPECT_EQ(tailed->bones[tip].parent_joint, tailed->bones[tail].child_joint);
+  // Lengths in the drawing's proportions: the spine is drawn 150 px, the tail 50 and 40.
+  const double spine = tailed->bones[tailed->FindBone("spine")].rest_length;
+  EXPECT_NEAR(tailed->bones[tail].rest_length / spine, 50.0 / 150, 1e-9);
+  EXPECT_NEAR(tailed->bones[tip].rest_length / spine, 40.0 / 150, 1e-9);
+  // Its rest direction as drawn: down and to the character's left (the drawing's right).
+  EXPECT_NEAR(tailed->rest_pose.direction[tip].x(), 0.8, 1e-9);
+  EXPECT_NEAR(tailed->rest_pose.direction[tip].y(), -0.6, 1e-9);
+  EXPECT_NEAR(tailed->rest_pose.direction[tip].z(), 0, 1e-9);
+  // No limit reads a tail bone; `human`'s limits are all there.
+  EXPECT_EQ(tailed->limits.size(), human.limits.size());
+  for (const JointLimit& limit : tailed->limits) {
+    for (int b : LimitScope(*tailed, limit)) EXPECT_NE(tailed->bones[b].name.rfind("extra_", 0), 0u) << limit.name;
+  }
+  // Its prior reads back, and the drawing poses on it.
+  ASSERT_TRUE(fs::exists(dir.path() / "tailed.prior.json"));
+  const Output posed = Keysketch(dir, "poses --json -t tailed.json tail.json");
+  ASSERT_EQ(posed.exit_code, 0) << posed.err;
+  EXPECT_TRUE(json::parse(posed.out)["bones"].contains("extra_2")) << posed.out;
 }
 
 TEST(CliTest, PinnedBone) {

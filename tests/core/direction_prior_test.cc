@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -101,6 +102,37 @@ TEST(DirectionPriorTest, TheBundledHumanPriorLoads) {
   Result<DirectionPrior> prior = io::ReadPrior(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.prior.json", human);
   ASSERT_TRUE(prior.ok()) << prior.error();
   for (const SphericalDensity& d : prior->densities) EXPECT_NEAR(Integral(d), 1.0, 0.03);
+}
+
+// A prior carried to another template keeps each density it has by name and is flat (integrates to 1, prefers
+// nothing) for the others: `human`'s carried to `quadruped`, which shares the neck's name and no other.
+TEST(DirectionPriorTest, ACarriedPriorKeepsTheDensitiesItHasAndIsFlatForTheOthers) {
+  const Skeleton human = testing::LoadBundled("human"), quadruped = testing::LoadBundled("quadruped");
+  Result<DirectionPrior> prior = io::ReadPrior(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.prior.json", human);
+  ASSERT_TRUE(prior.ok()) << prior.error();
+  const DirectionPrior carried = CarryPrior(*prior, quadruped);
+  EXPECT_EQ(carried.terms.size(), PriorLayout(quadruped).terms.size());
+  int kept = 0, flat = 0;
+  for (size_t d = 0; d < carried.densities.size(); ++d) {
+    const SphericalDensity& density = carried.densities[d];
+    EXPECT_NEAR(Integral(density), 1.0, 0.03) << carried.density_names[d];
+    const auto it = std::find(prior->density_names.begin(), prior->density_names.end(), carried.density_names[d]);
+    if (it != prior->density_names.end()) {
+      EXPECT_EQ(density.log_density, prior->densities[it - prior->density_names.begin()].log_density);
+      ++kept;
+    } else {
+      EXPECT_EQ(density.MaxLogDensity(), density.LogDensity(Eigen::Vector3d::UnitY())) << carried.density_names[d];
+      EXPECT_EQ(density.MaxLogDensity(), density.LogDensity(-Eigen::Vector3d::UnitX())) << carried.density_names[d];
+      ++flat;
+    }
+  }
+  EXPECT_GT(kept, 0);
+  EXPECT_GT(flat, 0);
+  // Carried to its own template, the prior is itself.
+  const DirectionPrior same = CarryPrior(*prior, human);
+  ASSERT_EQ(same.densities.size(), prior->densities.size());
+  for (size_t d = 0; d < same.densities.size(); ++d)
+    EXPECT_EQ(same.densities[d].log_density, prior->densities[d].log_density);
 }
 
 }  // namespace

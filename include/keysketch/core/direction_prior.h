@@ -51,6 +51,10 @@ struct DirectionPrior {
 // The terms a skeleton gets, and the densities they share (not yet fitted).
 DirectionPrior PriorLayout(const Skeleton& skeleton);
 
+// `prior`, learned for another template, laid out for `skeleton`, which has that template's bones and maybe more
+// (a character's own template): each density taken by name; a flat one, which prefers nothing, for the others.
+DirectionPrior CarryPrior(const DirectionPrior& prior, const Skeleton& skeleton);
+
 // A term's bone direction in its frame (unit, mirrored for right bones), or zero when the frame is degenerate.
 // bone_vectors: one 3D vector per bone, world axes with Y up.
 Eigen::Vector3d PriorDirection(const Skeleton& skeleton, const DirectionPriorTerm& term,

@@ -1,6 +1,7 @@
 // Template files (docs/templates.md): JSON → RawTemplate → Skeleton.
 #pragma once
 
+#include <Eigen/Core>
 #include <map>
 #include <string>
 #include <vector>
@@ -21,11 +22,21 @@ Result<Skeleton> LoadSkeleton(const std::string& name_or_path, const std::string
 // A template's name: letters, digits, '_' and '-' only (at most 64), so that a name cannot point at another file.
 bool IsTemplateName(const std::string& name);
 
+// A bone the character has beyond its base template's tree (a tail), with the joint at its end: both are `name`.
+struct ExtraBone {
+  std::string name;
+  std::string parent;  // the joint it hangs from: the base's, or an earlier extra bone's
+  double length = 0;
+  Eigen::Vector3d rest_direction = Eigen::Vector3d::Zero();  // in the rest pose, template axes (unit)
+};
+
 // The template file at `base_path` made another character's: `name`, `description`, and each bone's length from
 // `lengths` (by bone name, every bone); joints, frames, limits and rest pose are kept as they are, in the base's
-// order. The text is checked by parsing it back.
+// order. `extra` bones and joints follow the base's, with their rest directions and no limits. The text is
+// checked by parsing it back.
 Result<std::string> TemplateWithLengths(const std::string& base_path, const std::string& name,
-                                        const std::string& description, const std::map<std::string, double>& lengths);
+                                        const std::string& description, const std::map<std::string, double>& lengths,
+                                        const std::vector<ExtraBone>& extra = {});
 
 // The names of the templates in `template_dir` (NAME.json beside its optional NAME.prior.json), sorted.
 std::vector<std::string> BundledTemplateNames(const std::string& template_dir);
