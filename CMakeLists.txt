@@ -1,4 +1,9 @@
 cmake_minimum_required(VERSION 3.25)
+# Line tables (-g1) are what backtraces, sanitizer reports and profilers need, and build in half the time of full
+# debug info (keyframe_problem.cc: 16 s against 32). For a debugger session configure with
+# -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g -DNDEBUG", or the Debug build type. Set before project() so that it is
+# the cache's default and a value given on the command line still wins.
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "Flags for RelWithDebInfo builds")
 project(KeySketch VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -11,6 +16,7 @@ endif()
 
 option(KEYSKETCH_BUILD_TESTS "Build the tests" ON)
 option(KEYSKETCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(KEYSKETCH_UNITY_CLI "Compile the command line's files four to a unity file (cli/CMakeLists.txt)" ON)
 option(KEYSKETCH_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
 option(KEYSKETCH_WERROR "Treat warnings as errors (scripts/build.sh, so CI, turns it on)" OFF)

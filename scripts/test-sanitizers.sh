@@ -16,12 +16,13 @@ sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all"
 # Debian's unsanitized libceres allocates would be freed the other way (a heap-buffer-overflow report in
 # ceres::GradientChecker). glibc's and ASan's malloc both align to 16 bytes: keep Eigen on plain malloc.
 eigen="-DEIGEN_MALLOC_ALREADY_ALIGNED=1"
-# Configured every time, so a change of flags here reaches an existing build folder.
-# -g1 (line tables: what a sanitizer report's stack needs) instead of -g halves the debug info to build.
+# Configured every time, so a change of flags here reaches an existing build folder. The command line's files are
+# compiled each alone here (not as unity files), so that one missing an include of its own fails.
 source scripts/compiler-cache.sh
-cmake -S . -B $dir -G Ninja "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+cmake -S . -B $dir -G Ninja "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS="$sanitize -fno-omit-frame-pointer $eigen" \
   -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" \
+  -DKEYSKETCH_UNITY_CLI=OFF \
   -DKEYSKETCH_BUILD_BENCHMARKS=OFF >/dev/null  # timings mean nothing here; their smoke runs are in scripts/test.sh
 cmake --build $dir --parallel "$(nproc)" -- -k 0 >$dir.log 2>&1 ||
   { tail -n 40 $dir.log >&2; echo "sanitizer build failed (see $dir.log)" >&2; exit 1; }

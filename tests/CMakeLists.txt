@@ -9,6 +9,8 @@ function(keysketch_test name source)
     set(arg_LABEL quick)
   endif()
   add_executable(${name} ${source})
+  # -O1 for the tests' own code: it drives the libraries (built -O2) and compiles about a fifth faster.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:RelWithDebInfo,Release>:-O1>)
   target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} keysketch_test_support GTest::gtest GTest::gmock
     GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${arg_LABEL}
