@@ -4,28 +4,21 @@
 #include <map>
 #include <tuple>
 
+#include "figure_tree.h"
+
 namespace keysketch {
 namespace {
 
-// A tree (or forest) as neighbour lists: for each joint, (neighbour, bone index).
-using Adjacency = std::vector<std::vector<std::pair<int, int>>>;
-
-Adjacency Neighbours(int joints, const std::vector<std::pair<int, int>>& bones) {
-  Adjacency adjacency(joints);
-  for (size_t b = 0; b < bones.size(); ++b) {
-    const auto [p, q] = bones[b];
-    if (p < 0 || q < 0 || p >= joints || q >= joints || p == q) continue;
-    adjacency[p].emplace_back(q, static_cast<int>(b));
-    adjacency[q].emplace_back(p, static_cast<int>(b));
-  }
-  return adjacency;
-}
+using label::internal::Limb;
+using label::internal::Limbs;
+using label::internal::Neighbours;
+using label::internal::NeighboursOf;
 
 struct Piece {
   std::vector<int> joints, bones;
 };
 
-std::vector<Piece> Pieces(const Adjacency& adjacency) {
+std::vector<Piece> Pieces(const Neighbours& adjacency) {
   std::vector<int> piece_of(adjacency.size(), -1);
   std::vector<Piece> pieces;
   for (size_t start = 0; start < adjacency.size(); ++start) {
@@ -50,40 +43,6 @@ std::vector<Piece> Pieces(const Adjacency& adjacency) {
   std::stable_sort(pieces.begin(), pieces.end(),
                    [](const Piece& a, const Piece& b) { return a.joints.size() > b.joints.size(); });
   return pieces;
-}
-
-// A limb: the joints from a branch joint (not included) out to a free end, and the bones along it.
-struct Limb {
-  int branch = -1;  // -1: the piece has no branch joint (a chain)
-  std::vector<int> joints, bones;
-};
-
-std::vector<Limb> Limbs(const Adjacency& adjacency, const std::vector<int>& joints) {
-  std::vector<Limb> limbs;
-  for (int leaf : joints) {
-    if (adjacency[leaf].size() != 1) continue;
-    Limb limb;
-    int at = leaf, from = -1;
-    while (true) {
-      limb.joints.push_back(at);
-      int next = -1, bone = -1;
-      for (auto [k, b] : adjacency[at]) {
-        if (k != from) next = k, bone = b;
-      }
-      if (next < 0) break;  // the other end of a chain
-      limb.bones.push_back(bone);
-      from = at;
-      at = next;
-      if (adjacency[at].size() >= 3) {
-        limb.branch = at;
-        break;
-      }
-    }
-    std::reverse(limb.joints.begin(), limb.joints.end());
-    std::reverse(limb.bones.begin(), limb.bones.end());
-    limbs.push_back(std::move(limb));
-  }
-  return limbs;
 }
 
 // "l_wrist" → "wrist": the name without its side.
@@ -111,7 +70,7 @@ std::string Words(const std::vector<std::string>& items) {
 std::string Joints(size_t n) { return std::to_string(n) + (n == 1 ? " joint" : " joints"); }
 
 // The branch joints of a piece, heaviest first (most limbs), then from the top of the figure down.
-std::vector<int> Branches(const Adjacency& adjacency, const std::vector<int>& joints,
+std::vector<int> Branches(const Neighbours& adjacency, const std::vector<int>& joints,
                           const std::vector<double>& height) {
   std::vector<int> branches;
   for (int j : joints) {
@@ -249,10 +208,10 @@ FigureDifference BodyDifference(const Trees& t, int drawn_count) {
 std::vector<FigureDifference> CompareWithTemplate(const Skeleton& skeleton, const Figure& figure) {
   std::vector<FigureDifference> differences;
   const int drawn_count = static_cast<int>(figure.joints_px.size());
-  const Adjacency drawn = Neighbours(drawn_count, figure.bones);
+  const Neighbours drawn = NeighboursOf(drawn_count, figure.bones);
   std::vector<std::pair<int, int>> template_bones;
   for (const Bone& b : skeleton.bones) template_bones.emplace_back(b.parent_joint, b.child_joint);
-  const Adjacency model = Neighbours(skeleton.joint_count(), template_bones);
+  const Neighbours model = NeighboursOf(skeleton.joint_count(), template_bones);
 
   const std::vector<Piece> pieces = Pieces(drawn);
   if (pieces.empty()) return {{"nothing is drawn yet", {}, {}}};

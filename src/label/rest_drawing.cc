@@ -3,38 +3,27 @@
 #include <algorithm>
 #include <optional>
 
+#include "figure_tree.h"
 #include "keysketch/label/template_choice.h"
 
 namespace keysketch {
 namespace {
 
-using Adjacency = std::vector<std::vector<int>>;
+using label::internal::Limb;
+using label::internal::Neighbours;
 
-Adjacency Neighbours(const Figure& figure) {
-  Adjacency next(figure.joints_px.size());
-  for (const auto& [a, b] : figure.bones) {
-    next[a].push_back(b);
-    next[b].push_back(a);
-  }
-  return next;
+Neighbours NeighboursOf(const Figure& figure) {
+  return label::internal::NeighboursOf(static_cast<int>(figure.joints_px.size()), figure.bones);
 }
 
-// The figure's limbs that could be left out: from each leaf, the joints up to (not including) the first that
+// The figure's limbs that could be left out: from each free end, the joints up to (not including) the first that
 // branches into three or more; none when the figure does not branch.
-std::vector<std::vector<int>> LeafLimbs(const Adjacency& next) {
+std::vector<std::vector<int>> LeafLimbs(const Figure& figure) {
+  std::vector<int> joints(figure.joints_px.size());
+  for (size_t j = 0; j < joints.size(); ++j) joints[j] = static_cast<int>(j);
   std::vector<std::vector<int>> limbs;
-  for (int leaf = 0; leaf < static_cast<int>(next.size()); ++leaf) {
-    if (next[leaf].size() != 1) continue;
-    std::vector<int> limb;
-    int previous = -1, at = leaf;
-    while (next[at].size() <= 2) {
-      limb.push_back(at);
-      const auto it = std::find_if(next[at].begin(), next[at].end(), [&](int j) { return j != previous; });
-      if (it == next[at].end()) break;  // the whole figure is one line
-      previous = at;
-      at = *it;
-    }
-    if (next[at].size() > 2) limbs.push_back(std::move(limb));
+  for (Limb& limb : label::internal::Limbs(NeighboursOf(figure), joints)) {
+    if (limb.branch >= 0) limbs.push_back(std::move(limb.joints));
   }
   return limbs;
 }
@@ -64,7 +53,7 @@ struct Fit {
 // when neither.
 std::optional<Fit> FitWithoutLimbs(const std::vector<const Skeleton*>& templates, const Figure& rest,
                                    const std::string& source) {
-  const std::vector<std::vector<int>> limbs = LeafLimbs(Neighbours(rest));
+  const std::vector<std::vector<int>> limbs = LeafLimbs(rest);
   auto try_leaving = [&](std::initializer_list<size_t> out) -> std::optional<Fit> {
     Fit fit;
     fit.extra.assign(rest.joints_px.size(), false);
@@ -90,7 +79,7 @@ std::optional<Fit> FitWithoutLimbs(const std::vector<const Skeleton*>& templates
 
 // The drawn bones that touch an extra joint, each from the joint nearer the base's tree, parents first.
 std::vector<std::pair<int, int>> ExtraBones(const Figure& rest, const std::vector<bool>& extra) {
-  const Adjacency next = Neighbours(rest);
+  const Neighbours next = NeighboursOf(rest);
   std::vector<std::pair<int, int>> bones;
   std::vector<bool> seen(extra.size(), false);
   std::vector<int> frontier;
@@ -98,7 +87,7 @@ std::vector<std::pair<int, int>> ExtraBones(const Figure& rest, const std::vecto
     if (!extra[j]) frontier.push_back(static_cast<int>(j)), seen[j] = true;
   }
   for (size_t i = 0; i < frontier.size(); ++i) {
-    for (int k : next[frontier[i]]) {
+    for (const auto& [k, bone] : next[frontier[i]]) {
       if (seen[k]) continue;
       seen[k] = true;
       bones.emplace_back(frontier[i], k);
