@@ -74,6 +74,9 @@ Tally RunPages(const Skeleton& human, const std::vector<Figure>& figures, const 
     PageStyle style = base;
     style.ink = p % 3 == 0 ? PageInk::kPencil : PageInk::kBallpoint;
     style.jpeg = p % 4 != 1;
+    // Lossless pages half PNG, half BMP: an A4 300 dpi PNG costs about half a second to encode and decode, which
+    // is a codec's time, not the reader's (Scan.ReadsEachFormatAndItsSizeFromTheHeader reads every format).
+    style.lossless = p % 8 == 1 ? ".png" : ".bmp";
     std::vector<Figure> on_page;
     for (int k = 0; k < 2; ++k) {
       Figure f = figures[2 * p + k];
