@@ -65,30 +65,32 @@ Document::Document(QString template_dir, QObject* parent) : QObject(parent), tem
   KS_CHECK(ok.ok(), "an empty project did not load");
 }
 
-Shot* Document::ShotFor(const std::string& name, std::string* error) {
-  for (const auto& shot : shots_) {
-    if (shot->skeleton().name == name) return shot.get();
+Shot* Document::ShotFor(const io::Project& project, std::string* error) {
+  const std::string key = io::ProjectTemplate(project, "");  // template_file is absolute in memory
+  for (const auto& [made_for, shot] : shots_) {
+    if (made_for == key) return shot.get();
   }
-  Result<std::unique_ptr<Shot>> created = Shot::Create(name, template_dir_.toStdString());
+  Result<std::unique_ptr<Shot>> created = Shot::Create(key, template_dir_.toStdString());
   if (!created) {
     if (error) *error = created.error();
     return nullptr;
   }
-  shots_.push_back(std::move(*created));
-  return shots_.back().get();
+  shots_.emplace_back(key, std::move(*created));
+  return shots_.back().second.get();
 }
 
 Status Document::Reset(io::Project project, QString path) {
+  const QString folder = path.isEmpty() ? QDir::currentPath() : QFileInfo(path).absolutePath();
+  project.template_file = Absolute(project.template_file, folder);
+  project.character = Absolute(project.character, folder);
+  project.character_map = Absolute(project.character_map, folder);
   std::string error;
-  Shot* shot = ShotFor(project.template_name, &error);
+  Shot* shot = ShotFor(project, &error);
   if (!shot) return Error{error};
   if (Status valid = io::ValidateProject(project, shot->skeleton(), path.toStdString()); !valid) return valid;
   shot_ = shot;
   project_ = std::move(project);
   template_checked_ = false;
-  const QString folder = path.isEmpty() ? QDir::currentPath() : QFileInfo(path).absolutePath();
-  project_.character = Absolute(project_.character, folder);
-  project_.character_map = Absolute(project_.character_map, folder);
   shot_->Update(project_);
   character_key_.clear();  // read afresh: the character may have been exported again since
   LoadCharacter();
@@ -109,8 +111,10 @@ Status Document::Open(const QString& path) {
 
 Status Document::WriteCopy(const QString& path) const {
   io::Project on_disk = project_;
-  on_disk.character = Relative(on_disk.character, QFileInfo(path).absolutePath());
-  on_disk.character_map = Relative(on_disk.character_map, QFileInfo(path).absolutePath());
+  const QString folder = QFileInfo(path).absolutePath();
+  on_disk.template_file = Relative(on_disk.template_file, folder);
+  on_disk.character = Relative(on_disk.character, folder);
+  on_disk.character_map = Relative(on_disk.character_map, folder);
   return io::WriteFileAtomically(path.toStdString(), io::ProjectToJson(on_disk, skeleton()));
 }
 
@@ -140,7 +144,7 @@ bool Document::Edit(const QString& text, const std::function<bool(io::Project&)>
     for (const Skeleton& s : templates_) candidates.push_back(&s);
     MoveToTemplate(&next, TemplateForDrawings(next, candidates));
   }
-  const Shot* shot = ShotFor(next.template_name);
+  const Shot* shot = ShotFor(next);
   if (!shot || !io::ValidateProject(next, shot->skeleton(), "edit").ok()) return false;
   undo_.push(new SnapshotCommand(this, project_, std::move(next), text, merge_id));  // redo() applies it
   template_checked_ = project_.template_auto;
@@ -151,11 +155,28 @@ bool Document::ChooseTemplate(const std::string& name) {
   return Edit(name.empty() ? tr("Template from the drawing") : tr("Template %1").arg(QString::fromStdString(name)),
               [&](io::Project& p) {
                 const bool was_auto = p.template_auto;
-                const std::string was = p.template_name;
+                const std::string was = io::ProjectTemplate(p, "");
                 p.template_auto = name.empty();
                 if (!name.empty()) MoveToTemplate(&p, name);
-                return p.template_auto != was_auto || p.template_name != was;
+                return p.template_auto != was_auto || io::ProjectTemplate(p, "") != was;
               });
+}
+
+Status Document::ChooseTemplateFile(const QString& path) {
+  io::Project on_it = project_;
+  on_it.template_file = Absolute(path.toStdString(), QDir::currentPath());
+  std::string error;
+  const Shot* shot = ShotFor(on_it, &error);  // read before the edit, so a file that does not load changes nothing
+  if (!shot) return Error{error};
+  const std::string name = shot->skeleton().name;
+  Edit(tr("Template %1").arg(QFileInfo(path).fileName()), [&](io::Project& p) {
+    const bool was_auto = p.template_auto;
+    const std::string was = io::ProjectTemplate(p, "");
+    p.template_auto = false;
+    MoveToTemplate(&p, name, on_it.template_file);
+    return p.template_auto != was_auto || io::ProjectTemplate(p, "") != was;
+  });
+  return Status::Ok();
 }
 
 void Document::Apply(const io::Project& project) {
@@ -166,7 +187,7 @@ void Document::Apply(const io::Project& project) {
   project_.orbit_yaw_deg = yaw;
   project_.orbit_pitch_deg = pitch;
   // Undo and redo cross template changes too: the edit made that template's shot, which is kept.
-  shot_ = ShotFor(project_.template_name);
+  shot_ = ShotFor(project_);
   KS_CHECK(shot_ != nullptr, "a project's template has no shot");
   shot_->Update(project_);
   LoadCharacter();
@@ -181,7 +202,7 @@ void Document::Apply(const io::Project& project) {
 }
 
 void Document::LoadCharacter() {
-  const std::string key = project_.character + "\n" + project_.character_map + "\n" + project_.template_name;
+  const std::string key = project_.character + "\n" + project_.character_map + "\n" + io::ProjectTemplate(project_, "");
   if (key == character_key_) return;
   character_key_ = key;
   character_.reset();
@@ -208,7 +229,7 @@ Status Document::SetCharacter(const QString& path, const QString& map_path) {
     Result<std::unique_ptr<retarget::CharacterPoser>> poser = ReadCharacterPoser(absolute, map, skeleton());
     if (!poser) return Error{poser.error()};
     character_ = std::move(*poser);
-    character_key_ = absolute + "\n" + map + "\n" + project_.template_name;
+    character_key_ = absolute + "\n" + map + "\n" + io::ProjectTemplate(project_, "");
     character_problem_.clear();
   }
   const QString text =

@@ -43,6 +43,10 @@ class Document : public QObject {
   // pins are dropped), or with an empty name lets the template follow the drawings again. False when nothing
   // changed.
   bool ChooseTemplate(const std::string& name);
+  // Puts the project on the artist's own template, the template file at `path` (`keysketch template
+  // from-drawing`), as ChooseTemplate does; the project holds its path as it holds the character's. Fails, saying
+  // why, when the file does not load; nothing changes then.
+  Status ChooseTemplateFile(const QString& path);
   QUndoStack* undo_stack() { return &undo_; }
   bool modified() const { return !undo_.isClean(); }
 
@@ -80,16 +84,16 @@ class Document : public QObject {
   void pathChanged(const QString& path);
 
  private:
-  // The shot for template `name`, made on first use and kept (a view may hold its skeleton); null when the
-  // template does not load, with `error` saying why.
-  Shot* ShotFor(const std::string& name, std::string* error = nullptr);
+  // The shot for the template io::Project::template_name names (bundled) or `template_file` holds, made on first
+  // use and kept (a view may hold its skeleton); null when the template does not load, with `error` saying why.
+  Shot* ShotFor(const io::Project& project, std::string* error = nullptr);
   // Reads and maps project_'s character when it or the template changed.
   void LoadCharacter();
 
   QString template_dir_;
   std::vector<Skeleton> templates_;
-  std::vector<std::unique_ptr<Shot>> shots_;
-  Shot* shot_ = nullptr;  // the current template's, one of shots_
+  std::vector<std::pair<std::string, std::unique_ptr<Shot>>> shots_;  // by io::ProjectTemplate
+  Shot* shot_ = nullptr;                                              // the current template's, one of shots_
   io::Project project_;
   QString path_;
   QUndoStack undo_;

@@ -63,6 +63,9 @@ class MainWindow : public QMainWindow {
   // file `map_path` (docs/retargeting.md) or, when that is empty, by their names or the tree's shape; an empty
   // path goes back to the template's skeleton. False, with the reason shown, when it does not load.
   bool ChooseCharacter(const QString& path, const QString& map_path = QString());
+  // Puts the project on the artist's own template file (Template › Template File…). False, with the reason shown,
+  // when it does not load.
+  bool ChooseTemplateFile(const QString& path);
   void NewKeyframe();
   // Adopts the suggestion flipping `bone` in the current keyframe: pins the bone to its flipped direction.
   void AdoptFlip(int bone);

@@ -35,7 +35,11 @@ void MainWindow::BuildActions() {
   BuildFileMenu();
   const std::vector<QAction*> tools = BuildEditMenu();
   QAction* add_key = BuildKeyframeMenu();
-  AddTemplateMenu(menuBar(), statusBar(), &document_);
+  AddTemplateMenu(menuBar(), statusBar(), &document_, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Use a template file"), DialogFolder(),
+                                                      tr("KeySketch templates (*.json)"));
+    if (!path.isEmpty()) ChooseTemplateFile(path);
+  });
   BuildViewMenu();
   BuildPlaybackMenu();
   BuildHelpMenu();

@@ -206,6 +206,15 @@ bool MainWindow::ImportFigures(const QStringList& paths) {
   return true;
 }
 
+bool MainWindow::ChooseTemplateFile(const QString& path) {
+  if (const Status chosen = document_.ChooseTemplateFile(path); !chosen) {
+    ShowError(Q(chosen.error()));
+    return false;
+  }
+  ShowStatus(tr("Posing on template %1 from %2").arg(Q(document_.skeleton().name), QFileInfo(path).fileName()));
+  return true;
+}
+
 bool MainWindow::ChooseCharacter(const QString& path, const QString& map_path) {
   QGuiApplication::setOverrideCursor(Qt::WaitCursor);  // a character of many megabytes takes a moment to read
   const Status chosen = document_.SetCharacter(path, map_path);

@@ -1,6 +1,7 @@
 #include "template_menu.h"
 
 #include <QActionGroup>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
@@ -10,7 +11,7 @@
 
 namespace keysketch::app {
 
-void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document) {
+void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document, const std::function<void()>& open_file) {
   QMenu* menu = bar->addMenu(QObject::tr("&Template"));
   auto* group = new QActionGroup(menu);
   QAction* automatic = menu->addAction(QObject::tr("&From the drawing"));
@@ -29,22 +30,39 @@ void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document) {
     QObject::connect(action, &QAction::triggered, document,
                      [document, name = skeleton.name] { document->ChooseTemplate(name); });
   }
+  menu->addSeparator();
+  QAction* file = menu->addAction(QObject::tr("Template F&ile…"));
+  file->setObjectName("template-file");
+  file->setToolTip(QObject::tr("Use your character's own template (keysketch template from-drawing makes one)"));
+  file->setCheckable(true);
+  group->addAction(file);
   auto* label = new QLabel(status);
   label->setObjectName("template-label");
   status->addPermanentWidget(label);
-  auto refresh = [document, menu, automatic, label] {
+  auto refresh = [document, menu, automatic, file, label] {
     const io::Project& p = document->project();
     const QString name = QString::fromStdString(p.template_name);
+    const QString file_name = QFileInfo(QString::fromStdString(p.template_file)).fileName();
     automatic->setChecked(p.template_auto);
+    file->setChecked(!file_name.isEmpty());
     for (QAction* a : menu->actions()) {
-      if (a != automatic && a->isCheckable()) a->setChecked(!p.template_auto && a->objectName() == "template-" + name);
+      if (a != automatic && a != file && a->isCheckable())
+        a->setChecked(!p.template_auto && file_name.isEmpty() && a->objectName() == "template-" + name);
     }
     // The menu's automatic entry names the template it follows, so the choice shows where the artist looks for it.
     automatic->setText(p.template_auto ? QObject::tr("&From the drawing: %1").arg(name)
                                        : QObject::tr("&From the drawing"));
-    label->setText(p.template_auto ? QObject::tr("Template: %1 (from the drawing)").arg(name)
-                                   : QObject::tr("Template: %1").arg(name));
+    file->setText(file_name.isEmpty() ? QObject::tr("Template F&ile…")
+                                      : QObject::tr("Template F&ile: %1…").arg(file_name));
+    label->setText(p.template_auto       ? QObject::tr("Template: %1 (from the drawing)").arg(name)
+                   : file_name.isEmpty() ? QObject::tr("Template: %1").arg(name)
+                                         : QObject::tr("Template: %1 (%2)").arg(name, file_name));
   };
+  // The group checks the entry when it is triggered; a cancelled or failed choice must not leave it checked.
+  QObject::connect(file, &QAction::triggered, document, [open_file, refresh] {
+    open_file();
+    refresh();
+  });
   QObject::connect(document, &Document::changed, menu, refresh);
   refresh();
 }

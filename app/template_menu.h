@@ -3,6 +3,8 @@
 // shown beside the work.
 #pragma once
 
+#include <functional>
+
 class QMenuBar;
 class QStatusBar;
 
@@ -11,7 +13,8 @@ namespace keysketch::app {
 class Document;
 
 // Adds the menu to `bar` and the label to `status`, both kept up to date with the document. The actions are named
-// template-auto and template-NAME, one per bundled template.
-void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document);
+// template-auto, template-NAME (one per bundled template) and template-file, which calls `open_file` to ask for
+// the artist's own template file.
+void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document, const std::function<void()>& open_file);
 
 }  // namespace keysketch::app

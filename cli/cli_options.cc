@@ -121,17 +121,11 @@ std::string TemplateChosen(const Skeleton& skeleton) {
   return "template `" + skeleton.name + "`: the one the drawings fit";
 }
 
-std::string AutoPriorPath(const std::string& template_name) {
-  std::string file = io::TemplateFilePath(template_name, TemplateDir());
-  if (file.size() > 5 && file.compare(file.size() - 5, 5, ".json") == 0) file.resize(file.size() - 5);
-  return file + ".prior.json";
-}
-
 Result<DirectionPrior> LoadPrior(const CommonOptions& options, const Skeleton& skeleton) {
   if (options.prior == "none") return DirectionPrior{};
   std::string path = options.prior;
   if (options.prior == "auto") {
-    path = AutoPriorPath(options.template_name);
+    path = io::PriorFilePath(options.template_name, TemplateDir());
     if (!std::filesystem::exists(path)) return DirectionPrior{};
   }
   Result<DirectionPrior> prior = io::ReadPrior(path, skeleton);
@@ -181,7 +175,7 @@ std::vector<std::string> CommonInputs(const CommonOptions& options) {
   for (const std::string& name : templates) inputs.push_back(io::TemplateFilePath(name, TemplateDir()));
   if (options.lengths != "template" && options.lengths != "longest") inputs.push_back(options.lengths);
   if (options.prior == "auto") {
-    for (const std::string& name : templates) inputs.push_back(AutoPriorPath(name));
+    for (const std::string& name : templates) inputs.push_back(io::PriorFilePath(name, TemplateDir()));
   } else if (options.prior != "none") {
     inputs.push_back(options.prior);
   }

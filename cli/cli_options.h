@@ -53,12 +53,8 @@ std::string TemplateChosen(const Skeleton& skeleton);
 
 Result<SequenceOptions> ToSequenceOptions(const CommonOptions& options);
 
-// The prior --prior auto loads for a template when the file exists: NAME.prior.json beside the template's file
-// (<template dir>/human.prior.json; mychar.prior.json beside mychar.json).
-std::string AutoPriorPath(const std::string& template_name);
-
-// The learned prior to rank with: --prior auto loads AutoPriorPath when it exists; none gives an empty prior;
-// anything else is a prior file.
+// The learned prior to rank with: --prior auto loads the template's io::PriorFilePath when it exists (NAME.prior.json
+// beside the template's file); none gives an empty prior; anything else is a prior file.
 Result<DirectionPrior> LoadPrior(const CommonOptions& options, const Skeleton& skeleton);
 
 // What a command reads besides its figures, for CheckOutput: the template file, a --lengths rest-pose figure and

@@ -33,7 +33,7 @@ int RunEval(EvalOptions o, const std::string& command_line) {
   std::vector<std::string> inputs = FilesIn(o.eval.maps, ".json");
   inputs.push_back(o.eval.clips);
   inputs.push_back(io::TemplateFilePath(o.template_name, TemplateDir()));
-  const std::string prior_path = o.prior == "shipped" ? AutoPriorPath(o.template_name) : o.prior;
+  const std::string prior_path = o.prior == "shipped" ? io::PriorFilePath(o.template_name, TemplateDir()) : o.prior;
   if (o.prior != kLeaveOneOut) inputs.push_back(prior_path);
   for (const std::string& output : {o.json, o.markdown}) {
     if (Status ok = CheckOutput(output, inputs, o.force); !ok) return Fail(ok.error());

@@ -46,12 +46,13 @@ int RunExportProject(const ExportCommandOptions& o) {
   std::string map = o.animation.map;
   if (map.empty() && o.animation.rig.empty()) map = BesideProject(project->character_map, o.input);
   if (!map.empty() && character.empty()) return Fail("--map: " + o.input + " has no character; give --rig too");
-  std::vector<std::string> inputs = {o.input, io::TemplateFilePath(project->template_name, TemplateDir())};
+  const std::string template_to_load = io::ProjectTemplate(*project, o.input);
+  std::vector<std::string> inputs = {o.input, io::TemplateFilePath(template_to_load, TemplateDir())};
   for (const std::string& path : {character, map}) {
     if (!path.empty()) inputs.push_back(path);
   }
   if (Status ok = CheckOutput(o.output, inputs, o.force); !ok) return Fail(ok.error());
-  Result<std::unique_ptr<Shot>> shot = Shot::Create(project->template_name, TemplateDir());
+  Result<std::unique_ptr<Shot>> shot = Shot::Create(template_to_load, TemplateDir());
   if (!shot) return Fail(shot.error());
   const ShotResult& result = (*shot)->Update(*project);
   for (size_t k = 0; k < result.keyframes.size(); ++k) {

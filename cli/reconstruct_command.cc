@@ -181,9 +181,10 @@ int RunReconstructProject(const ReconstructOptions& o) {
   }
   Result<io::Project> project = io::ReadProject(path, TemplateDir());
   if (!project) return Fail(project.error());
-  const std::vector<std::string> inputs = {path, io::TemplateFilePath(project->template_name, TemplateDir())};
+  const std::string template_to_load = io::ProjectTemplate(*project, path);
+  const std::vector<std::string> inputs = {path, io::TemplateFilePath(template_to_load, TemplateDir())};
   if (Status output = CheckOutput(o.output, inputs, o.force); !output) return Fail(output.error());
-  Result<std::unique_ptr<Shot>> shot = Shot::Create(project->template_name, TemplateDir());
+  Result<std::unique_ptr<Shot>> shot = Shot::Create(template_to_load, TemplateDir());
   if (!shot) return Fail(shot.error());
   const Skeleton& skeleton = (*shot)->skeleton();
   const ShotResult& result = (*shot)->Update(*project);

@@ -27,12 +27,6 @@ struct FromDrawingOptions {
   bool force = false;
 };
 
-// CHARACTER.json → CHARACTER.prior.json, where --prior auto looks for a template file's prior.
-std::string PriorPathFor(const std::string& template_path) {
-  fs::path p(template_path);
-  return (p.parent_path() / (p.stem().string() + ".prior.json")).string();
-}
-
 // The drawing's bones beyond the base's tree, named extra_1, extra_2, … in the order they hang from it; each
 // one's rest direction as drawn (the drawing faces the viewer: its right is the character's left, +X).
 std::vector<io::ExtraBone> ExtraBonesOf(const Skeleton& base, const Figure& rest, const RestDrawingMatch& match) {
@@ -86,9 +80,9 @@ int RunFromDrawing(const FromDrawingOptions& o) {
   std::vector<std::string> inputs = {o.drawing};
   for (const Skeleton& s : bundled) {
     inputs.push_back(io::TemplateFilePath(s.name, TemplateDir()));
-    inputs.push_back(TemplateDir() + "/" + s.name + ".prior.json");
+    inputs.push_back(io::PriorFilePath(s.name, TemplateDir()));
   }
-  const std::string prior_out = PriorPathFor(o.output);
+  const std::string prior_out = io::PriorFilePath(o.output, ".");  // where --prior auto looks for it
   for (const std::string& out : {o.output, prior_out}) {
     if (Status ok = CheckOutput(out, inputs, o.force); !ok) return Fail(ok.error());
   }

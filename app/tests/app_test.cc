@@ -21,6 +21,7 @@
 #include <csignal>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <random>
 #include <set>
 
@@ -30,6 +31,7 @@
 #include "keysketch/io/bvh_export.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/project_file.h"
+#include "keysketch/io/template_file.h"
 #include "keysketch/retarget/character.h"
 #include "keysketch/solve/sequence.h"
 #include "main_window.h"
@@ -201,6 +203,72 @@ class AppTest : public QObject {
     QVERIFY(d->evaluation().keyframes[0].posed);
     QDir().mkpath(APP_TEST_ARTEFACT_DIR);
     QVERIFY(w.grab().save(APP_TEST_ARTEFACT_DIR "/stick_figure.png"));
+  }
+
+  // The artist's own template (issue 16): Template › Template File… puts the project on it, undoably; saved, the
+  // project holds the file's path relative to itself, and opened again it is on that template.
+  void anArtistsTemplateFileIsUsedSavedAndReopened() {
+    QTemporaryDir dir;
+    const Skeleton human = testing::LoadBundled("human");
+    std::map<std::string, double> lengths;
+    for (const Bone& b : human.bones) lengths[b.name] = 1.25 * b.rest_length;
+    Result<std::string> hero =
+        io::TemplateWithLengths(io::TemplateFilePath("human", KEYSKETCH_TEMPLATE_DIR), "hero", "longer bones", lengths);
+    QVERIFY2(hero.ok(), hero.ok() ? "" : hero.error().c_str());
+    QVERIFY(QDir(dir.path()).mkpath("characters") && QDir(dir.path()).mkpath("shots"));
+    const QString hero_path = dir.filePath("characters/hero.json");
+    std::ofstream(Std(hero_path)) << *hero;
+
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    Document* d = w.document();
+    std::mt19937 random(5);
+    io::Project project;
+    io::ProjectKeyframe key;
+    key.figure = testing::DrawableStanding(human, 1300, {700, 900}, &random);
+    key.bone_strokes.assign(key.figure.bones.size(), 0);
+    project.keyframes = {key};
+    QVERIFY(d->Reset(project, QString()).ok());
+    QVERIFY(d->evaluation().keyframes[0].posed);
+
+    // A file that does not load changes nothing and says why, naming it.
+    const int steps = d->undo_stack()->count();
+    QVERIFY(!w.ChooseTemplateFile(dir.filePath("characters/nobody.json")));
+    QCOMPARE(d->project().template_name, std::string("human"));
+    QCOMPARE(d->undo_stack()->count(), steps);
+
+    QVERIFY(w.ChooseTemplateFile(hero_path));
+    QCOMPARE(d->project().template_name, std::string("hero"));
+    QCOMPARE(d->project().template_auto, false);
+    QCOMPARE(d->skeleton().name, std::string("hero"));
+    QCOMPARE(d->skeleton().bones[4].rest_length, 1.25 * human.bones[4].rest_length);
+    QVERIFY(d->evaluation().keyframes[0].posed);
+    auto* label = w.findChild<QLabel*>("template-label");
+    QVERIFY(label);
+    QCOMPARE(label->text(), QString("Template: hero (hero.json)"));
+    auto* file = w.findChild<QAction*>("template-file");
+    QVERIFY(file && file->isChecked());
+    QVERIFY(!w.findChild<QAction*>("template-human")->isChecked());
+
+    const QString path = dir.filePath("shots/walk.keysketch");
+    QVERIFY(d->Save(path).ok());
+    std::ifstream saved(Std(path));
+    const std::string text((std::istreambuf_iterator<char>(saved)), std::istreambuf_iterator<char>());
+    QVERIFY2(text.find("\"template_file\": \"../characters/hero.json\"") != std::string::npos, text.c_str());
+    MainWindow again(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(again.document()->Open(path).ok());
+    QCOMPARE(again.document()->skeleton().name, std::string("hero"));
+    QCOMPARE(again.document()->project().template_file, Std(hero_path));
+    QVERIFY(again.document()->evaluation().keyframes[0].posed);
+
+    // Undone, the project is on `human` again, following the drawing.
+    d->undo_stack()->undo();
+    QCOMPARE(d->project().template_name, std::string("human"));
+    QVERIFY(d->project().template_file.empty());
+    QCOMPARE(d->project().template_auto, true);
+    QVERIFY(!file->isChecked());
   }
 
   // The drawing rules people expect (issue 16), Qt-free: a circle is a head, a stroke from a bone's middle splits

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 #include "choices_json.h"
 #include "drawn_joints_json.h"
 #include "json_file.h"
+#include "keysketch/io/file_name.h"
 #include "keysketch/io/message_text.h"
 #include "keysketch/io/template_file.h"
 
@@ -230,20 +232,26 @@ Result<Project> FromJson(const json& j, const std::string& name, const std::stri
   JsonReader r(name);
   if (!r.Object(j, "") ||
       !r.OnlyKnown(j, "",
-                   {"keysketch_project", "template", "template_choice", "fps", "squashiness", "optimize", "lengths",
-                    "character", "character_map", "orbit_view", "keyframes"}) ||
+                   {"keysketch_project", "template", "template_file", "template_choice", "fps", "squashiness",
+                    "optimize", "lengths", "character", "character_map", "orbit_view", "keyframes"}) ||
       !r.Version(j, "keysketch_project", 1)) {
     return Error{r.error()};
   }
   Project project;
   const json* t = r.Member(j, "", "template", true);
   if (!t || !r.String(*t, "/template", &project.template_name)) return Error{r.error()};
-  if (!IsTemplateName(project.template_name)) {
+  if (!ReadPath(r, j, "template_file", "a template file", &project.template_file)) return Error{r.error()};
+  if (!project.template_file.empty() && LowerExtension(project.template_file) != ".json") {
+    r.Fail("/template_file", "expected a template file's path (NAME.json)");
+    return Error{r.error()};
+  }
+  if (project.template_file.empty() && !IsTemplateName(project.template_name)) {
     r.Fail("/template", QuoteForMessage(project.template_name) + " is not a bundled template's name");
     return Error{r.error()};
   }
-  Result<Skeleton> skeleton = LoadSkeleton(project.template_name, template_dir);
-  if (!skeleton) return Error{name + ": /template: " + skeleton.error()};
+  Result<Skeleton> skeleton = LoadSkeleton(ProjectTemplate(project, name), template_dir);
+  if (!skeleton)
+    return Error{name + (project.template_file.empty() ? ": /template: " : ": /template_file: ") + skeleton.error()};
   if (!ReadSettings(r, j, &project) || !ReadOrbitView(r, j, &project) || !ReadKeyframes(r, j, *skeleton, &project)) {
     return Error{r.error()};
   }
@@ -253,6 +261,11 @@ Result<Project> FromJson(const json& j, const std::string& name, const std::stri
 }
 
 }  // namespace
+
+std::string ProjectTemplate(const Project& project, const std::string& project_path) {
+  if (project.template_file.empty()) return project.template_name;
+  return InFolder(project.template_file, std::filesystem::path(project_path).parent_path());
+}
 
 Status ValidateProject(const Project& project, const Skeleton& skeleton, const std::string& name) {
   if (project.template_name != skeleton.name) {
@@ -304,6 +317,7 @@ std::string ProjectToJson(const Project& project, const Skeleton& skeleton) {
   json out;
   out["keysketch_project"] = 1;
   out["template"] = project.template_name;
+  if (!project.template_file.empty()) out["template_file"] = project.template_file;
   out["template_choice"] = project.template_auto ? "auto" : "chosen";
   out["fps"] = project.fps;
   out["squashiness"] = project.squashiness;

@@ -286,6 +286,12 @@ std::string TemplateFilePath(const std::string& name_or_path, const std::string&
   return LooksLikePath(name_or_path) ? name_or_path : template_dir + "/" + name_or_path + ".json";
 }
 
+std::string PriorFilePath(const std::string& name_or_path, const std::string& template_dir) {
+  std::string file = TemplateFilePath(name_or_path, template_dir);
+  if (file.size() > 5 && file.compare(file.size() - 5, 5, ".json") == 0) file.resize(file.size() - 5);
+  return file + ".prior.json";
+}
+
 bool IsTemplateName(const std::string& name) {
   if (name.empty() || name.size() > 64) return false;
   for (char c : name) {

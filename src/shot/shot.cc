@@ -22,8 +22,8 @@ struct Change {
 
 Change Compare(const io::Project& a, const io::Project& b) {
   Change change;
-  if (a.keyframes.size() != b.keyframes.size() || a.template_name != b.template_name || a.fps != b.fps ||
-      a.longest_lengths != b.longest_lengths) {
+  if (a.keyframes.size() != b.keyframes.size() || a.template_name != b.template_name ||
+      a.template_file != b.template_file || a.fps != b.fps || a.longest_lengths != b.longest_lengths) {
     return change;
   }
   change.everything = false;
@@ -43,11 +43,11 @@ int ShotResult::posed_count() const {
   return static_cast<int>(std::count_if(keyframes.begin(), keyframes.end(), [](auto& k) { return k.posed; }));
 }
 
-Result<std::unique_ptr<Shot>> Shot::Create(const std::string& template_name, const std::string& template_dir) {
-  Result<Skeleton> skeleton = io::LoadSkeleton(template_name, template_dir);
+Result<std::unique_ptr<Shot>> Shot::Create(const std::string& template_name_or_path, const std::string& template_dir) {
+  Result<Skeleton> skeleton = io::LoadSkeleton(template_name_or_path, template_dir);
   if (!skeleton) return Error{skeleton.error()};
   DirectionPrior prior;
-  const std::string prior_path = template_dir + "/" + template_name + ".prior.json";
+  const std::string prior_path = io::PriorFilePath(template_name_or_path, template_dir);
   if (std::filesystem::exists(prior_path)) {
     Result<DirectionPrior> read = io::ReadPrior(prior_path, *skeleton);
     if (!read) return Error{read.error()};

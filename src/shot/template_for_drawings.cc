@@ -26,9 +26,10 @@ std::string TemplateForDrawings(const io::Project& project, const std::vector<co
   return chosen ? tried[*chosen]->name : project.template_name;
 }
 
-void MoveToTemplate(io::Project* project, const std::string& name) {
-  if (project->template_name == name) return;
+void MoveToTemplate(io::Project* project, const std::string& name, const std::string& file) {
+  if (project->template_name == name && project->template_file == file) return;
   project->template_name = name;
+  project->template_file = file;
   for (io::ProjectKeyframe& k : project->keyframes) {
     k.labeling.reset();
     k.pins.clear();

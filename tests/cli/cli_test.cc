@@ -281,6 +281,39 @@ TEST(CliTest, TemplateFromARestDrawingOfHumansRestPose) {
   EXPECT_EQ(a["labels"], b["labels"]);
 }
 
+// A project on the character's own template (the app's Template › Template File…) reconstructs and exports on it:
+// the example project moved onto a template made from human's rest pose gives human's poses within its lengths.
+TEST(CliTest, AProjectOnTheArtistsOwnTemplateReconstructsAndExportsOnIt) {
+  testing::TempDir dir;
+  fs::create_directories(dir.path() / "characters");
+  dir.Write("characters/rest.json", RestDrawingText(testing::LoadBundled("human"), 333));
+  ASSERT_EQ(Keysketch(dir, "template from-drawing characters/rest.json -o characters/hero.json").exit_code, 0);
+  const std::string example = std::string(KEYSKETCH_SOURCE_DIR) + "/examples/jumping-jacks.keysketch";
+  json project = json::parse(ReadText(example));
+  project["template"] = "hero";
+  project["template_file"] = "characters/hero.json";
+  dir.Write("hero.keysketch", project.dump());
+  const Output on_hero = Keysketch(dir, "reconstruct hero.keysketch -o hero.json");
+  ASSERT_EQ(on_hero.exit_code, 0) << on_hero.err;
+  EXPECT_THAT(on_hero.out, HasSubstr("template hero"));
+  const Output on_human = Keysketch(dir, "reconstruct " + Quoted(example) + " -o human.json");
+  ASSERT_EQ(on_human.exit_code, 0) << on_human.err;
+  const json a = json::parse(ReadText((dir.path() / "hero.json").string()));
+  const json b = json::parse(ReadText((dir.path() / "human.json").string()));
+  ASSERT_EQ(a["keyframes"].size(), b["keyframes"].size());
+  EXPECT_EQ(a["template"], "hero");
+  const Output exported = Keysketch(dir, "export hero.keysketch -o hero.bvh");
+  ASSERT_EQ(exported.exit_code, 0) << exported.err;
+  EXPECT_TRUE(fs::exists(dir.path() / "hero.bvh"));
+  // A template file that is not there is named, with the place in the project.
+  project["template_file"] = "characters/villain.json";
+  dir.Write("villain.keysketch", project.dump());
+  const Output missing = Keysketch(dir, "reconstruct villain.keysketch");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_THAT(missing.err, HasSubstr("villain.keysketch: /template_file: "));
+  EXPECT_THAT(missing.err, HasSubstr("villain.json"));
+}
+
 TEST(CliTest, TemplateFromARestDrawingThatFitsNoTemplateSaysWhere) {
   testing::TempDir dir;
   const Skeleton stick = testing::LoadBundled("stick");

@@ -5,7 +5,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <map>
+
+#include "keysketch/io/template_file.h"
 #include "synthetic.h"
+#include "temp_dir.h"
 
 namespace keysketch::io {
 namespace {
@@ -160,6 +165,51 @@ TEST(ProjectFile, RefusesBadProjects) {
   EXPECT_THAT(ErrorOf(WithKeyframes(R"([{"frame": 0, "joints": [], "bones": [], "note": ")" + std::string(1001, 'x') +
                                     R"("}])")),
               StartsWith("p.keysketch: /keyframes/0/note: a note is at most 1000 characters"));
+}
+
+// The artist's own template: a copy of human's with longer bones, named hero, in a folder beside the project's.
+TEST(ProjectFile, AnArtistsTemplateFileIsReadFromBesideTheProject) {
+  const testing::TempDir dir;
+  std::map<std::string, double> lengths;
+  for (const Bone& b : Human().bones) lengths[b.name] = 1.25 * b.rest_length;
+  Result<std::string> hero =
+      TemplateWithLengths(TemplateFilePath("human", KEYSKETCH_TEMPLATE_DIR), "hero", "longer bones", lengths);
+  ASSERT_TRUE(hero.ok()) << hero.error();
+  std::filesystem::create_directories(dir.path() / "characters");
+  std::filesystem::create_directories(dir.path() / "shots");
+  dir.Write("characters/hero.json", *hero);
+  Project p = Sample();
+  p.template_name = "hero";
+  p.template_file = "../characters/hero.json";
+  const std::string path = dir.Write("shots/walk.keysketch", ProjectToJson(p, Human()));
+
+  Result<Project> back = ReadProject(path, KEYSKETCH_TEMPLATE_DIR);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back->template_name, "hero");
+  EXPECT_EQ(back->template_file, "../characters/hero.json");  // as written: relative, as the character is
+  EXPECT_EQ(back->keyframes[0].pins, p.keyframes[0].pins);
+  EXPECT_EQ(ProjectTemplate(*back, path), dir / "characters/hero.json");
+  EXPECT_EQ(ProjectTemplate(Sample(), path), "human");
+  Result<Skeleton> skeleton = LoadSkeleton(ProjectTemplate(*back, path), KEYSKETCH_TEMPLATE_DIR);
+  ASSERT_TRUE(skeleton.ok()) << skeleton.error();
+  EXPECT_NEAR(skeleton->bones[3].rest_length, 1.25 * Human().bones[3].rest_length, 1e-9);
+
+  const auto error_of = [&](const std::string& name, const std::string& file) {
+    Project q = Sample();
+    q.template_name = name;
+    q.template_file = file;
+    const std::string bad = dir.Write("shots/bad.keysketch", ProjectToJson(q, Human()));
+    Result<Project> read = ReadProject(bad, KEYSKETCH_TEMPLATE_DIR);
+    EXPECT_FALSE(read.ok());
+    return read.ok() ? std::string() : read.error();
+  };
+  const std::string bad = dir / "shots/bad.keysketch";
+  EXPECT_THAT(error_of("hero", "../characters/hero.txt"),
+              StartsWith(bad + ": /template_file: expected a template file's path (NAME.json)"));
+  EXPECT_THAT(error_of("hero", "hero.json"), StartsWith(bad + ": /template_file: "));  // not beside the project
+  EXPECT_THAT(error_of("human", "../characters/hero.json"),
+              StartsWith(bad + ": /template: the project is for `human`, not `hero`"));
+  EXPECT_THAT(error_of("My hero", "../characters/hero.json"), StartsWith(bad + ": /template: "));
 }
 
 TEST(ProjectFile, RefusesTooManyKeyframes) {

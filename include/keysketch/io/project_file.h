@@ -38,7 +38,10 @@ struct ProjectKeyframe {
 };
 
 struct Project {
-  std::string template_name = "human";  // a bundled template's name
+  std::string template_name = "human";  // the template's name: a bundled one's, or the one in `template_file`
+  // The artist's own template (a template file, NAME.json: `keysketch template from-drawing`), relative to the
+  // project file's folder like `character`; empty: the bundled template `template_name`.
+  std::string template_file;
   bool template_auto = true;  // the template follows the drawings (the one they fit), else the artist chose it
   double fps = 24;
   double squashiness = 0.3;      // [0, 1], eq. 8 (docs/optimization.md)
@@ -58,7 +61,12 @@ struct Project {
   std::vector<ProjectKeyframe> keyframes;
 };
 
-// Reads a project; its template (a bundled name) is loaded from `template_dir`. Messages name the file and the
+// The template a project is for, as LoadSkeleton and Shot::Create take it: its template file as opened from the
+// folder of the project file at `project_path`, else the bundled template's name.
+std::string ProjectTemplate(const Project& project, const std::string& project_path);
+
+// Reads a project; its template (ProjectTemplate: bundled ones from `template_dir`) is loaded to check the
+// keyframes' labels and pins against. Messages name the file and the
 // place: "walk.keysketch: /keyframes/3/pins/l_shin: unknown bone 'l_shin'".
 Result<Project> ReadProject(const std::string& path, const std::string& template_dir);
 // As ReadProject for text in memory; `name` stands for the file in messages.

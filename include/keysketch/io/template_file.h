@@ -49,5 +49,7 @@ struct BundledTemplates {
 BundledTemplates LoadBundledTemplates(const std::string& template_dir);
 // The file LoadSkeleton reads for `name_or_path`: the value itself when it is a path, else the bundled template.
 std::string TemplateFilePath(const std::string& name_or_path, const std::string& template_dir);
+// Where a template's learned prior is looked for: beside its file, NAME.json → NAME.prior.json.
+std::string PriorFilePath(const std::string& name_or_path, const std::string& template_dir);
 
 }  // namespace keysketch::io

@@ -50,8 +50,10 @@ struct ShotResult {
 
 class Shot {
  public:
-  // Loads `template_name` and its prior (`<name>.prior.json` beside it, when there is one) from `template_dir`.
-  static Result<std::unique_ptr<Shot>> Create(const std::string& template_name, const std::string& template_dir);
+  // Loads a template, bundled in `template_dir` or a file (as io::LoadSkeleton takes it: io::ProjectTemplate gives
+  // a project's), and its prior when there is one (io::PriorFilePath: NAME.prior.json beside it).
+  static Result<std::unique_ptr<Shot>> Create(const std::string& template_name_or_path,
+                                              const std::string& template_dir);
   // A shot of a template already loaded, its prior (empty for none) and the ranking's options.
   static std::unique_ptr<Shot> Create(Skeleton skeleton, DirectionPrior prior, ScoringOptions scoring = {});
 

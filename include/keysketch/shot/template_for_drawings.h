@@ -15,9 +15,10 @@ namespace keysketch {
 // mark where the drawings differ from it. A figure still being drawn (in pieces) decides nothing.
 std::string TemplateForDrawings(const io::Project& project, const std::vector<const Skeleton*>& candidates);
 
-// Moves `project` onto the template `name`: the labelings and pins, one per joint and bone of the old template, are
-// dropped. No keyframe loses a choice it could keep: a keyframe that fits the new template did not fit the old one,
-// so it had no pose to label or pin.
-void MoveToTemplate(io::Project* project, const std::string& name);
+// Moves `project` onto the template `name`, bundled or, with `file`, the artist's own (io::Project::template_file):
+// the labelings and pins, one per joint and bone of the old template, are dropped. Following the drawings no
+// keyframe loses a choice it could keep: a keyframe that fits the new template did not fit the old one, so it had
+// no pose to label or pin.
+void MoveToTemplate(io::Project* project, const std::string& name, const std::string& file = "");
 
 }  // namespace keysketch
