@@ -66,6 +66,11 @@ class MainWindow : public QMainWindow {
   // Puts the project on the artist's own template file (Template › Template File…). False, with the reason shown,
   // when it does not load.
   bool ChooseTemplateFile(const QString& path);
+  // Template › New Template From Keyframe: the character's own template from the current keyframe, drawn in its
+  // rest pose (docs/templates.md), written to `path` (its name the file's; its learned prior beside it) and used
+  // for the project. False, with the reason shown, when the drawing fits no bundled template or a file cannot be
+  // written.
+  bool MakeTemplateFromKeyframe(const QString& path);
   void NewKeyframe();
   // Adopts the suggestion flipping `bone` in the current keyframe: pins the bone to its flipped direction.
   void AdoptFlip(int bone);

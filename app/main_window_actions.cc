@@ -35,11 +35,18 @@ void MainWindow::BuildActions() {
   BuildFileMenu();
   const std::vector<QAction*> tools = BuildEditMenu();
   QAction* add_key = BuildKeyframeMenu();
-  AddTemplateMenu(menuBar(), statusBar(), &document_, [this] {
+  TemplateFileActions files;
+  files.open_file = [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Use a template file"), DialogFolder(),
                                                       tr("KeySketch templates (*.json)"));
     if (!path.isEmpty()) ChooseTemplateFile(path);
-  });
+  };
+  files.make_from_keyframe = [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("New template from keyframe"), DialogFolder(),
+                                                      tr("KeySketch templates (*.json)"));
+    if (!path.isEmpty()) MakeTemplateFromKeyframe(path);
+  };
+  AddTemplateMenu(menuBar(), statusBar(), &document_, files);
   BuildViewMenu();
   BuildPlaybackMenu();
   BuildHelpMenu();

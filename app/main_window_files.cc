@@ -18,8 +18,10 @@
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/project_file.h"
+#include "keysketch/io/template_file.h"
 #include "keysketch/scan/scan.h"
 #include "keysketch/shot/shot_export.h"
+#include "keysketch/shot/template_from_drawing.h"
 #include "main_window_helpers.h"
 #include "page_reader.h"
 
@@ -212,6 +214,43 @@ bool MainWindow::ChooseTemplateFile(const QString& path) {
     return false;
   }
   ShowStatus(tr("Posing on template %1 from %2").arg(Q(document_.skeleton().name), QFileInfo(path).fileName()));
+  return true;
+}
+
+bool MainWindow::MakeTemplateFromKeyframe(const QString& path) {
+  const int k = document_.current();
+  if (k < 0 || document_.project().keyframes[k].figure.joints_px.size() < 2) {
+    ShowError(
+        tr("Draw the character in its rest pose first, limbs apart, then make its template from that "
+           "keyframe"));
+    return false;
+  }
+  const std::string source = tr("keyframe %1").arg(k + 1).toStdString();
+  Result<TemplateFromDrawing> made =
+      MakeTemplateFromDrawing(document_.project().keyframes[k].figure, source,
+                              QFileInfo(path).completeBaseName().toStdString(), Std(document_.template_dir()));
+  if (!made) {
+    ShowError(Q(made.error()));
+    return false;
+  }
+  Status written = io::WriteFileAtomically(Std(path), made->template_text);
+  if (written && !made->prior_text.empty())
+    written = io::WriteFileAtomically(io::PriorFilePath(Std(path), "."), made->prior_text);
+  if (!written) {
+    ShowError(Q(written.error()));
+    return false;
+  }
+  if (!ChooseTemplateFile(path)) return false;
+  ShowStatus(made->extra.empty()
+                 ? tr("Made template %1 from keyframe %2, on %3's tree")
+                       .arg(Q(made->made.name))
+                       .arg(k + 1)
+                       .arg(Q(made->base.name))
+                 : tr("Made template %1 from keyframe %2, on %3's tree with bones of its own (%4): they have no "
+                      "joint limits")
+                       .arg(Q(made->made.name))
+                       .arg(k + 1)
+                       .arg(Q(made->base.name), Q(made->ExtraNames())));
   return true;
 }
 

@@ -11,7 +11,7 @@
 
 namespace keysketch::app {
 
-void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document, const std::function<void()>& open_file) {
+void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document, const TemplateFileActions& files) {
   QMenu* menu = bar->addMenu(QObject::tr("&Template"));
   auto* group = new QActionGroup(menu);
   QAction* automatic = menu->addAction(QObject::tr("&From the drawing"));
@@ -36,15 +36,23 @@ void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document, cons
   file->setToolTip(QObject::tr("Use your character's own template (keysketch template from-drawing makes one)"));
   file->setCheckable(true);
   group->addAction(file);
+  QAction* make = menu->addAction(QObject::tr("&New Template From Keyframe…"));
+  make->setObjectName("template-from-keyframe");
+  make->setToolTip(
+      QObject::tr("Make your character's own template from the current keyframe, drawn in its rest "
+                  "pose with the limbs apart, and use it"));
+  QObject::connect(make, &QAction::triggered, document, files.make_from_keyframe);
   auto* label = new QLabel(status);
   label->setObjectName("template-label");
   status->addPermanentWidget(label);
-  auto refresh = [document, menu, automatic, file, label] {
+  auto refresh = [document, menu, automatic, file, make, label] {
     const io::Project& p = document->project();
     const QString name = QString::fromStdString(p.template_name);
     const QString file_name = QFileInfo(QString::fromStdString(p.template_file)).fileName();
     automatic->setChecked(p.template_auto);
     file->setChecked(!file_name.isEmpty());
+    const int k = document->current();
+    make->setEnabled(k >= 0 && document->project().keyframes[k].figure.joints_px.size() >= 2);
     for (QAction* a : menu->actions()) {
       if (a != automatic && a != file && a->isCheckable())
         a->setChecked(!p.template_auto && file_name.isEmpty() && a->objectName() == "template-" + name);
@@ -59,11 +67,12 @@ void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document, cons
                                          : QObject::tr("Template: %1 (%2)").arg(name, file_name));
   };
   // The group checks the entry when it is triggered; a cancelled or failed choice must not leave it checked.
-  QObject::connect(file, &QAction::triggered, document, [open_file, refresh] {
+  QObject::connect(file, &QAction::triggered, document, [open_file = files.open_file, refresh] {
     open_file();
     refresh();
   });
   QObject::connect(document, &Document::changed, menu, refresh);
+  QObject::connect(document, &Document::currentChanged, menu, refresh);
   refresh();
 }
 

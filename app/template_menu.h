@@ -12,9 +12,14 @@ namespace keysketch::app {
 
 class Document;
 
+// What the menu asks of the window: a template file to open, or one to make from the current keyframe.
+struct TemplateFileActions {
+  std::function<void()> open_file, make_from_keyframe;
+};
+
 // Adds the menu to `bar` and the label to `status`, both kept up to date with the document. The actions are named
-// template-auto, template-NAME (one per bundled template) and template-file, which calls `open_file` to ask for
-// the artist's own template file.
-void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document, const std::function<void()>& open_file);
+// template-auto, template-NAME (one per bundled template), template-file (the artist's own template file) and
+// template-from-keyframe.
+void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document, const TemplateFileActions& files);
 
 }  // namespace keysketch::app

@@ -271,6 +271,62 @@ class AppTest : public QObject {
     QVERIFY(!file->isChecked());
   }
 
+  // Template › New Template From Keyframe (issue 16): a keyframe drawn in human's rest pose, with a tail, becomes
+  // the character's own template, written with its prior beside it and used for the project, undoably.
+  void aTemplateIsMadeFromAKeyframeDrawnInItsRestPose() {
+    QTemporaryDir dir;
+    const Skeleton human = testing::LoadBundled("human");
+    std::vector<Eigen::Vector3d> at(human.joint_count(), Eigen::Vector3d::Zero());
+    for (size_t b = 0; b < human.bones.size(); ++b) {
+      const Bone& bone = human.bones[b];
+      at[bone.child_joint] = at[bone.parent_joint] + bone.rest_length * human.rest_pose.direction[b];
+    }
+    io::ProjectKeyframe key;
+    for (const Eigen::Vector3d& p : at) key.figure.joints_px.emplace_back(640 + 400 * p.x(), 500 - 400 * p.y());
+    for (const Bone& b : human.bones) key.figure.bones.emplace_back(b.parent_joint, b.child_joint);
+    const int pelvis = human.FindJoint("pelvis");
+    key.figure.joints_px.push_back(key.figure.joints_px[pelvis] + Eigen::Vector2d(30, 60));  // a tail
+    key.figure.bones.emplace_back(pelvis, human.joint_count());
+    key.bone_strokes.assign(key.figure.bones.size(), 0);
+    io::Project project;
+    project.keyframes = {key};
+
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    Document* d = w.document();
+    QVERIFY(d->Reset(project, QString()).ok());
+    QVERIFY(!d->evaluation().keyframes[0].posed);  // the tail is not human's
+    const QString path = dir.filePath("tailed.json");
+    QVERIFY2(w.MakeTemplateFromKeyframe(path), Std(w.lastError()).c_str());
+    QCOMPARE(d->project().template_name, std::string("tailed"));
+    QCOMPARE(d->project().template_file, Std(path));
+    QCOMPARE(d->skeleton().joint_count(), human.joint_count() + 1);
+    QVERIFY(d->skeleton().FindBone("extra_1") >= 0);
+    // Human's proportions as drawn: every bone's length one scale of human's (the tail takes its share of the whole).
+
+    const double scale = d->skeleton().bones[d->skeleton().FindBone("spine")].rest_length /
+                         human.bones[human.FindBone("spine")].rest_length;
+    for (const Bone& b : human.bones) {
+      const int made = d->skeleton().FindBone(b.name);
+      QVERIFY2(made >= 0 && std::abs(d->skeleton().bones[made].rest_length / b.rest_length / scale - 1) < 0.02,
+               b.name.c_str());
+    }
+    QVERIFY(QFileInfo::exists(dir.filePath("tailed.prior.json")));
+    QVERIFY2(d->evaluation().keyframes[0].posed, d->evaluation().keyframes[0].problem.c_str());
+    d->undo_stack()->undo();
+    QCOMPARE(d->project().template_name, std::string("human"));
+
+    // A keyframe that fits no template, even without a limb or two, makes nothing and says where it differs.
+    io::ProjectKeyframe line;
+    line.figure.joints_px = {{0, 0}, {100, 0}, {200, 0}};
+    line.figure.bones = {{0, 1}, {1, 2}};
+    line.bone_strokes = {0, 0};
+    project.keyframes = {line};
+    QVERIFY(d->Reset(project, QString()).ok());
+    QVERIFY(!w.MakeTemplateFromKeyframe(dir.filePath("line.json")));
+    QVERIFY2(w.lastError().contains("keyframe 1: the figure does not branch yet"), Std(w.lastError()).c_str());
+    QVERIFY(!QFileInfo::exists(dir.filePath("line.json")));
+  }
+
   // The drawing rules people expect (issue 16), Qt-free: a circle is a head, a stroke from a bone's middle splits
   // it, a joint can be added on a bone and two merged.
   void strokesDrawAsPeopleDraw() {

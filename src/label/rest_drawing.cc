@@ -47,34 +47,68 @@ Figure Without(const Figure& figure, const std::vector<bool>& leave_out, std::ve
 struct Fit {
   int base = -1;
   std::vector<bool> extra;  // per drawn joint: beyond the base's tree
+  std::vector<int> kept;    // the drawn joint of each joint of the part that fits
+  Labeling labeling;        // the part's labeling
+  double agreement = 0;     // RestAgreement of that labeling
 };
 
-// The first template the drawing fits whole, else without the fewest of its leaf limbs (one, then two); none
-// when neither.
+// How well a labeled drawing shows the template's rest pose, as a rest drawing does: the sum over the template's
+// bones of the cosine between the drawn direction and the rest direction in the image plane (x right, y up). It
+// tells a drawing from the same drawing upside down, whose tree can fit as well once a limb is left out (a tail
+// taken for the head).
+double RestAgreement(const Skeleton& base, const Figure& part, const Labeling& labeling) {
+  if (!base.has_rest_pose) return 0;
+  std::vector<int> drawn(base.joint_count(), -1);
+  for (size_t j = 0; j < labeling.size(); ++j) drawn[labeling[j]] = static_cast<int>(j);
+  double sum = 0;
+  for (size_t b = 0; b < base.bones.size(); ++b) {
+    const Eigen::Vector2d d =
+        part.joints_px[drawn[base.bones[b].child_joint]] - part.joints_px[drawn[base.bones[b].parent_joint]];
+    const Eigen::Vector2d rest = base.rest_pose.direction[b].head<2>();
+    if (d.norm() > 0 && rest.norm() > 0) sum += Eigen::Vector2d(d.x(), -d.y()).normalized().dot(rest.normalized());
+  }
+  return sum;
+}
+
+// The template the drawing fits without the joints marked `extra`, and its labeling; none when it fits none.
+std::optional<Fit> FitLeaving(const std::vector<const Skeleton*>& templates, const Figure& rest,
+                              const std::string& source, std::vector<bool> extra) {
+  Fit fit;
+  fit.extra = std::move(extra);
+  const Figure part = Without(rest, fit.extra, &fit.kept);
+  Result<int> chosen = ChooseTemplate(templates, {part}, {source});
+  if (!chosen) return std::nullopt;
+  fit.base = *chosen;
+  const Skeleton& base = *templates[fit.base];
+  Result<std::vector<Labeling>> labelings = EnumerateLabelings(base, part, source);
+  if (!labelings || labelings->empty()) return std::nullopt;
+  fit.labeling = (*labelings)[ChooseLabeling(base, part, *labelings, nullptr)];
+  fit.agreement = RestAgreement(base, part, fit.labeling);
+  return fit;
+}
+
+// The template the drawing fits whole, else without the fewest of its leaf limbs (one, then two), the limbs left
+// out those that leave the drawing most like the template's rest pose; none when neither.
 std::optional<Fit> FitWithoutLimbs(const std::vector<const Skeleton*>& templates, const Figure& rest,
                                    const std::string& source) {
+  if (std::optional<Fit> whole = FitLeaving(templates, rest, source, std::vector<bool>(rest.joints_px.size()))) {
+    return whole;
+  }
   const std::vector<std::vector<int>> limbs = LeafLimbs(rest);
-  auto try_leaving = [&](std::initializer_list<size_t> out) -> std::optional<Fit> {
-    Fit fit;
-    fit.extra.assign(rest.joints_px.size(), false);
+  std::optional<Fit> best;
+  auto try_leaving = [&](std::initializer_list<size_t> out) {
+    std::vector<bool> extra(rest.joints_px.size(), false);
     for (size_t l : out) {
-      for (int j : limbs[l]) fit.extra[j] = true;
+      for (int j : limbs[l]) extra[j] = true;
     }
-    std::vector<int> kept;
-    Result<int> chosen = ChooseTemplate(templates, {Without(rest, fit.extra, &kept)}, {source});
-    if (!chosen) return std::nullopt;
-    fit.base = *chosen;
-    return fit;
+    std::optional<Fit> fit = FitLeaving(templates, rest, source, std::move(extra));
+    if (fit && (!best || fit->agreement > best->agreement)) best = std::move(fit);
   };
-  for (size_t a = 0; a < limbs.size(); ++a) {
-    if (std::optional<Fit> fit = try_leaving({a})) return fit;
+  for (size_t a = 0; a < limbs.size(); ++a) try_leaving({a});
+  for (size_t a = 0; a < limbs.size() && !best; ++a) {
+    for (size_t b = a + 1; b < limbs.size(); ++b) try_leaving({a, b});
   }
-  for (size_t a = 0; a < limbs.size(); ++a) {
-    for (size_t b = a + 1; b < limbs.size(); ++b) {
-      if (std::optional<Fit> fit = try_leaving({a, b})) return fit;
-    }
-  }
-  return std::nullopt;
+  return best;
 }
 
 // The drawn bones that touch an extra joint, each from the joint nearer the base's tree, parents first.
@@ -102,20 +136,16 @@ std::vector<std::pair<int, int>> ExtraBones(const Figure& rest, const std::vecto
 Result<RestDrawingMatch> MatchRestDrawing(const std::vector<const Skeleton*>& templates, const Figure& rest,
                                           const std::string& source) {
   if (Status valid = ValidateFigure(rest, source); !valid) return Error{valid.error()};
-  Result<int> whole = ChooseTemplate(templates, {rest}, {source});
-  std::optional<Fit> fit =
-      whole ? Fit{*whole, std::vector<bool>(rest.joints_px.size(), false)} : FitWithoutLimbs(templates, rest, source);
-  if (!fit) return Error{whole.error()};  // where the whole drawing differs from the closest template
+  std::optional<Fit> fit = FitWithoutLimbs(templates, rest, source);
+  if (!fit) {  // where the whole drawing differs from the closest template
+    Result<int> whole = ChooseTemplate(templates, {rest}, {source});
+    return Error{whole ? source + ": the drawing fits no template's tree" : whole.error()};
+  }
   const Skeleton& base = *templates[fit->base];
-  std::vector<int> kept;  // drawn joint of each joint of the part that fits
-  const Figure part = Without(rest, fit->extra, &kept);
-  Result<std::vector<Labeling>> labelings = EnumerateLabelings(base, part, source);
-  if (!labelings) return Error{labelings.error()};
-  const Labeling& labeling = (*labelings)[ChooseLabeling(base, part, *labelings, nullptr)];
   RestDrawingMatch match;
   match.base = fit->base;
   match.labeling.assign(rest.joints_px.size(), -1);
-  for (size_t j = 0; j < labeling.size(); ++j) match.labeling[kept[j]] = labeling[j];
+  for (size_t j = 0; j < fit->labeling.size(); ++j) match.labeling[fit->kept[j]] = fit->labeling[j];
   // Template joint → drawn joint, to measure each template bone on the drawing.
   std::vector<int> drawn(base.joint_count(), -1);
   for (size_t j = 0; j < match.labeling.size(); ++j) {
