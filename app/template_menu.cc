@@ -11,31 +11,36 @@
 
 namespace keysketch::app {
 
+namespace {
+
+// An entry of the menu's exclusive group: checkable, named for tests and scripts.
+QAction* AddChoice(QMenu* menu, QActionGroup* group, const QString& text, const QString& object_name) {
+  QAction* action = menu->addAction(text);
+  action->setObjectName(object_name);
+  action->setCheckable(true);
+  group->addAction(action);
+  return action;
+}
+
+}  // namespace
+
 void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document, const TemplateFileActions& files) {
   QMenu* menu = bar->addMenu(QObject::tr("&Template"));
   auto* group = new QActionGroup(menu);
-  QAction* automatic = menu->addAction(QObject::tr("&From the drawing"));
-  automatic->setObjectName("template-auto");
+  QAction* automatic = AddChoice(menu, group, QObject::tr("&From the drawing"), "template-auto");
   automatic->setToolTip(QObject::tr("Use the template whose joints and limbs the drawing has"));
-  automatic->setCheckable(true);
-  group->addAction(automatic);
   QObject::connect(automatic, &QAction::triggered, document, [document] { document->ChooseTemplate(""); });
   menu->addSeparator();
   for (const Skeleton& skeleton : document->templates()) {
     const QString name = QString::fromStdString(skeleton.name);
-    QAction* action = menu->addAction(QObject::tr("%1 (%2 joints)").arg(name).arg(skeleton.joint_count()));
-    action->setObjectName("template-" + name);
-    action->setCheckable(true);
-    group->addAction(action);
+    QAction* action =
+        AddChoice(menu, group, QObject::tr("%1 (%2 joints)").arg(name).arg(skeleton.joint_count()), "template-" + name);
     QObject::connect(action, &QAction::triggered, document,
                      [document, name = skeleton.name] { document->ChooseTemplate(name); });
   }
   menu->addSeparator();
-  QAction* file = menu->addAction(QObject::tr("Template F&ile…"));
-  file->setObjectName("template-file");
+  QAction* file = AddChoice(menu, group, QObject::tr("Template F&ile…"), "template-file");
   file->setToolTip(QObject::tr("Use your character's own template (keysketch template from-drawing makes one)"));
-  file->setCheckable(true);
-  group->addAction(file);
   QAction* make = menu->addAction(QObject::tr("&New Template From Keyframe…"));
   make->setObjectName("template-from-keyframe");
   make->setToolTip(
@@ -52,7 +57,7 @@ void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document, cons
     automatic->setChecked(p.template_auto);
     file->setChecked(!file_name.isEmpty());
     const int k = document->current();
-    make->setEnabled(k >= 0 && document->project().keyframes[k].figure.joints_px.size() >= 2);
+    make->setEnabled(k >= 0 && p.keyframes[k].figure.joints_px.size() >= 2);
     for (QAction* a : menu->actions()) {
       if (a != automatic && a != file && a->isCheckable())
         a->setChecked(!p.template_auto && file_name.isEmpty() && a->objectName() == "template-" + name);

@@ -63,15 +63,48 @@ std::string TemporaryPrefix(const fs::path& target) {
 
 std::string TemporaryPattern(const std::string& path) { return TemporaryPrefix(path) + "XXXXXX"; }
 
-Status WriteFileAtomically(const std::string& path, const std::string& bytes) {
-  // A link is followed, so the file it names is replaced and the link stays. A device or a pipe (-o /dev/stdout)
-  // is written in place: renaming over it would replace it.
+namespace {
+
+// A link is followed, so the file it names is replaced and the link stays.
+fs::path WriteTarget(const std::string& path) {
   std::error_code ec;
-  fs::path target = path;
   if (fs::is_symlink(fs::symlink_status(path, ec))) {
     const fs::path resolved = fs::weakly_canonical(path, ec);
-    if (!ec) target = resolved;
+    if (!ec) return resolved;
   }
+  return path;
+}
+
+// The new file gets the old one's permissions (and owner, where we may), or what a new file would get under the
+// umask; mkostemp made it 0600. 0, or the errno that stopped it.
+int TakePermissions(int fd, const fs::path& target) {
+  struct stat old {};
+  if (::stat(target.c_str(), &old) == 0 && S_ISREG(old.st_mode)) {
+    // The owner first: fchown may clear set-user-ID bits that fchmod then sets back.
+    if (old.st_uid != ::geteuid() || old.st_gid != ::getegid()) (void)!::fchown(fd, old.st_uid, old.st_gid);
+    return ::fchmod(fd, old.st_mode & 07777) == 0 ? 0 : errno;
+  }
+  return ::fchmod(fd, 0666 & ~CurrentUmask()) == 0 ? 0 : errno;
+}
+
+// Writes `bytes` to `fd` and flushes them to the disk, then closes it: 0, or the errno that stopped it.
+int WriteAndClose(int fd, const std::string& bytes, const std::string& temporary) {
+  const std::string_view all(bytes);
+  bool ok = WriteAll(fd, all.substr(0, all.size() / 2));
+  if (ok) PauseForTest("half", temporary);
+  ok = ok && WriteAll(fd, all.substr(all.size() / 2));
+  int error = ok ? 0 : errno;
+  if (ok && ::fsync(fd) != 0) error = errno;
+  if (::close(fd) != 0 && error == 0) error = errno;
+  return error;
+}
+
+}  // namespace
+
+Status WriteFileAtomically(const std::string& path, const std::string& bytes) {
+  const fs::path target = WriteTarget(path);
+  // A device or a pipe (-o /dev/stdout) is written in place: renaming over it would replace it.
+  std::error_code ec;
   const auto status = fs::status(target, ec);
   if (!ec && fs::exists(status) && !fs::is_regular_file(status) && !fs::is_directory(status)) {
     std::ofstream out(target, std::ios::binary);
@@ -87,31 +120,13 @@ Status WriteFileAtomically(const std::string& path, const std::string& bytes) {
   std::string temporary = TemporaryPattern(target.string());
   const int fd = ::mkostemp(temporary.data(), O_CLOEXEC);
   if (fd < 0) return Error{path + ": cannot write the file" + Reason(errno)};
-  // mkostemp makes it 0600; the new file gets the old one's permissions (and owner, where we may), or what a new
-  // file would get under the umask.
-  struct stat old {};
-  int error = 0;
-  if (::stat(target.c_str(), &old) == 0 && S_ISREG(old.st_mode)) {
-    // The owner first: fchown may clear set-user-ID bits that fchmod then sets back.
-    if (old.st_uid != ::geteuid() || old.st_gid != ::getegid()) (void)!::fchown(fd, old.st_uid, old.st_gid);
-    if (::fchmod(fd, old.st_mode & 07777) != 0) error = errno;
-  } else if (::fchmod(fd, 0666 & ~CurrentUmask()) != 0) {
-    error = errno;
+  int error = TakePermissions(fd, target);
+  if (error != 0) {
+    ::close(fd);
+  } else {
+    error = WriteAndClose(fd, bytes, temporary);
   }
-  const std::string_view all(bytes);
-  bool ok = error == 0 && WriteAll(fd, all.substr(0, all.size() / 2));
-  if (ok) PauseForTest("half", temporary);
-  ok = ok && WriteAll(fd, all.substr(all.size() / 2));
-  if (!ok && error == 0) error = errno;
-  if (ok && ::fsync(fd) != 0) {
-    ok = false;
-    error = errno;
-  }
-  if (::close(fd) != 0 && ok) {
-    ok = false;
-    error = errno;
-  }
-  if (!ok) {
+  if (error != 0) {
     ::unlink(temporary.c_str());
     return Error{path + ": cannot write the file" + Reason(error)};
   }

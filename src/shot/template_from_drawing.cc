@@ -69,8 +69,8 @@ Result<TemplateFromDrawing> MakeTemplateFromDrawing(const Figure& rest, const st
   }
   std::map<std::string, double> lengths;
   for (size_t b = 0; b < base.bones.size(); ++b) lengths[base.bones[b].name] = match->lengths[b];
-  Result<std::string> text = io::TemplateWithLengths(io::TemplateFilePath(base.name, template_dir), name,
-                                                     description, lengths, out.extra);
+  Result<std::string> text =
+      io::TemplateWithLengths(io::TemplateFilePath(base.name, template_dir), name, description, lengths, out.extra);
   if (!text) return Error{text.error()};
   out.template_text = std::move(*text);
   Result<RawTemplate> raw = io::ParseTemplate(out.template_text, name + ".json");
