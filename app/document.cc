@@ -142,7 +142,9 @@ bool Document::Edit(const QString& text, const std::function<bool(io::Project&)>
   if (next.template_auto && !(template_checked_ && SameDrawings(next, project_))) {
     std::vector<const Skeleton*> candidates;
     for (const Skeleton& s : templates_) candidates.push_back(&s);
-    MoveToTemplate(&next, TemplateForDrawings(next, candidates));
+    // The artist's own template stays while the drawings choose no bundled one over it.
+    const std::string name = TemplateForDrawings(next, candidates);
+    MoveToTemplate(&next, name, name == next.template_name ? next.template_file : "");
   }
   const Shot* shot = ShotFor(next);
   if (!shot || !io::ValidateProject(next, shot->skeleton(), "edit").ok()) return false;

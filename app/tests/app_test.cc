@@ -263,6 +263,13 @@ class AppTest : public QObject {
     QCOMPARE(again.document()->project().template_file, Std(hero_path));
     QVERIFY(again.document()->evaluation().keyframes[0].posed);
 
+    // From the drawing again: the drawing fits `human`, which the automatic choice takes over the file.
+    w.findChild<QAction*>("template-auto")->trigger();
+    QCOMPARE(d->project().template_name, std::string("human"));
+    QVERIFY(d->project().template_file.empty());
+    QVERIFY(!file->isChecked());
+    d->undo_stack()->undo();
+    QCOMPARE(d->project().template_name, std::string("hero"));
     // Undone, the project is on `human` again, following the drawing.
     d->undo_stack()->undo();
     QCOMPARE(d->project().template_name, std::string("human"));
