@@ -70,7 +70,7 @@ class MainWindow : public QMainWindow {
   // rest pose (docs/templates.md), written to `path` (its name the file's; its learned prior beside it) and used
   // for the project. False, with the reason shown, when the drawing fits no bundled template or a file cannot be
   // written.
-  bool MakeTemplateFromKeyframe(const QString& path);
+  bool MakeTemplateFromKeyframe(const QString& path);  // ".json" is added to `path` when it lacks it
   void NewKeyframe();
   // Adopts the suggestion flipping `bone` in the current keyframe: pins the bone to its flipped direction.
   void AdoptFlip(int bone);

@@ -236,6 +236,8 @@ class AppTest : public QObject {
     // A file that does not load changes nothing and says why, naming it.
     const int steps = d->undo_stack()->count();
     QVERIFY(!w.ChooseTemplateFile(dir.filePath("characters/nobody.json")));
+    QVERIFY(!w.ChooseTemplateFile(dir.filePath("characters/hero.txt")));
+    QVERIFY2(w.lastError().endsWith("hero.txt: a template file's name ends in .json"), Std(w.lastError()).c_str());
     QCOMPARE(d->project().template_name, std::string("human"));
     QCOMPARE(d->undo_stack()->count(), steps);
 
@@ -303,7 +305,7 @@ class AppTest : public QObject {
     QVERIFY(d->Reset(project, QString()).ok());
     QVERIFY(!d->evaluation().keyframes[0].posed);  // the tail is not human's
     const QString path = dir.filePath("tailed.json");
-    QVERIFY2(w.MakeTemplateFromKeyframe(path), Std(w.lastError()).c_str());
+    QVERIFY2(w.MakeTemplateFromKeyframe(dir.filePath("tailed")), Std(w.lastError()).c_str());  // .json added
     QCOMPARE(d->project().template_name, std::string("tailed"));
     QCOMPARE(d->project().template_file, Std(path));
     QCOMPARE(d->skeleton().joint_count(), human.joint_count() + 1);
