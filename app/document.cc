@@ -8,6 +8,7 @@
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/file_name.h"
 #include "keysketch/io/template_file.h"
+#include "keysketch/io/template_folders.h"
 #include "keysketch/label/template_choice.h"
 #include "keysketch/shot/shot_export.h"
 #include "keysketch/shot/template_for_drawings.h"
@@ -58,11 +59,23 @@ std::string Relative(const std::string& path, const QString& folder) {
 }  // namespace
 
 Document::Document(QString template_dir, QObject* parent) : QObject(parent), template_dir_(std::move(template_dir)) {
-  // A template that does not load is left out of the choice; Reset below says so if it is `human`.
-  templates_ = io::LoadBundledTemplates(template_dir_.toStdString()).templates;
-  std::stable_sort(templates_.begin(), templates_.end(), TriedBefore);
+  ReloadTemplates();
   Status ok = Reset(io::Project{}, QString());
   KS_CHECK(ok.ok(), "an empty project did not load");
+}
+
+void Document::ReloadTemplates() {
+  // A template that does not load is left out of the choice; Reset says so if it is `human`, and the artist's are
+  // listed with their reasons by `keysketch template list`.
+  templates_ = io::LoadTemplatesIn(template_dir_.toStdString()).templates;
+  std::stable_sort(templates_.begin(), templates_.end(), TriedBefore);
+  bundled_count_ = templates_.size();
+  io::FolderTemplates own = io::LoadUserTemplates(template_dir_.toStdString());
+  for (const std::string& problem : own.problems) qWarning("%s", problem.c_str());
+  std::stable_sort(own.templates.begin(), own.templates.end(), TriedBefore);
+  for (Skeleton& s : own.templates) templates_.push_back(std::move(s));
+  template_checked_ = false;  // the drawings may fit one of the new templates
+  emit templatesChanged();
 }
 
 Shot* Document::ShotFor(const io::Project& project, std::string* error) {

@@ -37,8 +37,12 @@ class Document : public QObject {
   const Skeleton& skeleton() const { return shot_->skeleton(); }
   const QString& path() const { return path_; }
   QString template_dir() const { return template_dir_; }
-  // The bundled templates, in the order the automatic choice tries them.
+  // The bundled templates, then the artist's own (io::UserTemplateFolder()), in the order the automatic choice
+  // tries them; `bundled_count()` of them are bundled.
   const std::vector<Skeleton>& templates() const { return templates_; }
+  size_t bundled_count() const { return bundled_count_; }
+  // Reads the artist's templates again (one was made); emits templatesChanged.
+  void ReloadTemplates();
   // Puts the project on template `name` chosen by the artist (one undoable step; the project's labelings and
   // pins are dropped), or with an empty name lets the template follow the drawings again. False when nothing
   // changed.
@@ -82,6 +86,7 @@ class Document : public QObject {
   void changed();  // the project or its evaluation changed
   void currentChanged(int keyframe);
   void pathChanged(const QString& path);
+  void templatesChanged();
 
  private:
   // The shot for the template io::Project::template_name names (bundled) or `template_file` holds, made on first
@@ -92,6 +97,7 @@ class Document : public QObject {
 
   QString template_dir_;
   std::vector<Skeleton> templates_;
+  size_t bundled_count_ = 0;
   std::vector<std::pair<std::string, std::unique_ptr<Shot>>> shots_;  // by io::ProjectTemplate
   Shot* shot_ = nullptr;                                              // the current template's, one of shots_
   io::Project project_;

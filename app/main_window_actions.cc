@@ -3,6 +3,7 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QDir>
 #include <QFileDialog>
 #include <QGuiApplication>
 #include <QInputDialog>
@@ -12,6 +13,7 @@
 #include <QSettings>
 #include <QToolBar>
 
+#include "keysketch/io/data_folder.h"
 #include "keysketch/version.h"
 #include "main_window_helpers.h"
 #include "onion_skin_menu.h"
@@ -42,7 +44,10 @@ void MainWindow::BuildActions() {
     if (!path.isEmpty()) ChooseTemplateFile(path);
   };
   files.make_from_keyframe = [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("New template from keyframe"), DialogFolder(),
+    // Kept with the artist's templates it is listed in the menu and found from the drawing; elsewhere it is a file.
+    const QString own = QString::fromStdString(io::UserTemplateFolder());
+    const QString folder = !own.isEmpty() && QDir().mkpath(own) ? own : DialogFolder();
+    const QString path = QFileDialog::getSaveFileName(this, tr("New template from keyframe"), folder,
                                                       tr("KeySketch templates (*.json)"));
     if (!path.isEmpty()) MakeTemplateFromKeyframe(path);
   };

@@ -14,8 +14,10 @@
 #include <QSettings>
 #include <QStandardPaths>
 #include <QtConcurrent/QtConcurrentRun>
+#include <algorithm>
 
 #include "keysketch/io/atomic_file.h"
+#include "keysketch/io/data_folder.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/project_file.h"
 #include "keysketch/io/template_file.h"
@@ -227,10 +229,17 @@ bool MainWindow::MakeTemplateFromKeyframe(const QString& chosen) {
            "keyframe"));
     return false;
   }
+  // A template made again under a name in use would change the projects on it behind their undo history.
+  const std::string name = QFileInfo(path).completeBaseName().toStdString();
+  const auto& known = document_.templates();
+  if (name == document_.skeleton().name ||
+      std::any_of(known.begin(), known.end(), [&](const Skeleton& s) { return s.name == name; })) {
+    ShowError(tr("There is a template named %1 already: give the new one another name").arg(Q(name)));
+    return false;
+  }
   const std::string source = tr("keyframe %1").arg(k + 1).toStdString();
   Result<TemplateFromDrawing> made =
-      MakeTemplateFromDrawing(document_.project().keyframes[k].figure, source,
-                              QFileInfo(path).completeBaseName().toStdString(), Std(document_.template_dir()));
+      MakeTemplateFromDrawing(document_.project().keyframes[k].figure, source, name, Std(document_.template_dir()));
   if (!made) {
     ShowError(Q(made.error()));
     return false;
@@ -242,7 +251,14 @@ bool MainWindow::MakeTemplateFromKeyframe(const QString& chosen) {
     ShowError(Q(written.error()));
     return false;
   }
-  if (!ChooseTemplateFile(path)) return false;
+  // In the artist's template folder it is one of their templates, chosen by name as a bundled one is.
+  const QString own = QString::fromStdString(io::UserTemplateFolder());
+  if (!own.isEmpty() && QFileInfo(path).absolutePath() == QDir(own).absolutePath()) {
+    document_.ReloadTemplates();
+    document_.ChooseTemplate(made->made.name);
+  } else if (!ChooseTemplateFile(path)) {
+    return false;
+  }
   ShowStatus(made->extra.empty()
                  ? tr("Made template %1 from keyframe %2, on %3's tree")
                        .arg(Q(made->made.name))

@@ -6,6 +6,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QStatusBar>
+#include <QVariant>
 
 #include "document.h"
 
@@ -22,6 +23,26 @@ QAction* AddChoice(QMenu* menu, QActionGroup* group, const QString& text, const 
   return action;
 }
 
+// One entry per template the document knows, bundled then the artist's own, before `end`; the entries made before
+// are removed, so the list follows Document::templatesChanged.
+void FillTemplateChoices(QMenu* menu, QActionGroup* group, QAction* end, Document* document) {
+  for (QAction* a : menu->actions()) {
+    if (a->property("template-choice").toBool()) delete a;
+  }
+  const std::vector<Skeleton>& templates = document->templates();
+  for (size_t i = 0; i < templates.size(); ++i) {
+    const QString name = QString::fromStdString(templates[i].name);
+    const QString text = i < document->bundled_count()
+                             ? QObject::tr("%1 (%2 joints)").arg(name).arg(templates[i].joint_count())
+                             : QObject::tr("%1 (%2 joints, yours)").arg(name).arg(templates[i].joint_count());
+    QAction* action = AddChoice(menu, group, text, "template-" + name);
+    menu->insertAction(end, action);  // addAction put it last: move it into its place
+    action->setProperty("template-choice", true);
+    QObject::connect(action, &QAction::triggered, document,
+                     [document, name = templates[i].name] { document->ChooseTemplate(name); });
+  }
+}
+
 }  // namespace
 
 void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document, const TemplateFileActions& files) {
@@ -31,14 +52,8 @@ void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document, cons
   automatic->setToolTip(QObject::tr("Use the template whose joints and limbs the drawing has"));
   QObject::connect(automatic, &QAction::triggered, document, [document] { document->ChooseTemplate(""); });
   menu->addSeparator();
-  for (const Skeleton& skeleton : document->templates()) {
-    const QString name = QString::fromStdString(skeleton.name);
-    QAction* action =
-        AddChoice(menu, group, QObject::tr("%1 (%2 joints)").arg(name).arg(skeleton.joint_count()), "template-" + name);
-    QObject::connect(action, &QAction::triggered, document,
-                     [document, name = skeleton.name] { document->ChooseTemplate(name); });
-  }
-  menu->addSeparator();
+  QAction* end = menu->addSeparator();
+  FillTemplateChoices(menu, group, end, document);
   QAction* file = AddChoice(menu, group, QObject::tr("Template F&ile…"), "template-file");
   file->setToolTip(QObject::tr("Use your character's own template (keysketch template from-drawing makes one)"));
   QAction* make = menu->addAction(QObject::tr("&New Template From Keyframe…"));
@@ -74,6 +89,10 @@ void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document, cons
   // The group checks the entry when it is triggered; a cancelled or failed choice must not leave it checked.
   QObject::connect(file, &QAction::triggered, document, [open_file = files.open_file, refresh] {
     open_file();
+    refresh();
+  });
+  QObject::connect(document, &Document::templatesChanged, menu, [menu, group, end, document, refresh] {
+    FillTemplateChoices(menu, group, end, document);
     refresh();
   });
   QObject::connect(document, &Document::changed, menu, refresh);

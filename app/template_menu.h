@@ -18,7 +18,7 @@ struct TemplateFileActions {
 };
 
 // Adds the menu to `bar` and the label to `status`, both kept up to date with the document. The actions are named
-// template-auto, template-NAME (one per bundled template), template-file (the artist's own template file) and
+// template-auto, template-NAME (one per template, bundled then the artist's own), template-file (the artist's own template file) and
 // template-from-keyframe.
 void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document, const TemplateFileActions& files);
 

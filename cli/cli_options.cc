@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 
 #include "format.h"
 #include "keysketch/core/limits.h"
@@ -16,6 +17,7 @@
 #include "keysketch/io/message_text.h"
 #include "keysketch/io/prior_file.h"
 #include "keysketch/io/template_file.h"
+#include "keysketch/io/template_folders.h"
 #include "keysketch/label/template_choice.h"
 
 namespace keysketch::cli {
@@ -23,8 +25,8 @@ namespace keysketch::cli {
 void AddCommonOptions(CLI::App* command, CommonOptions* options) {
   command
       ->add_option("-t,--template", options->template_name,
-                   "Template skeleton: auto (the bundled template whose tree the drawings have: human, stick or "
-                   "quadruped), a bundled name, or a template file")
+                   "Template skeleton: auto (the template whose tree the drawings have: bundled human, stick or "
+                   "quadruped, then your own in ~/.local/share/keysketch/templates), a name, or a template file")
       ->capture_default_str();
   command
       ->add_option("--scale", options->scale,
@@ -63,6 +65,25 @@ std::string TemplateDir() {
 
 Result<Skeleton> LoadTemplate(const std::string& name_or_path) { return io::LoadSkeleton(name_or_path, TemplateDir()); }
 
+namespace {
+
+// Bundled templates first, then the artist's own: a drawing whose tree a bundled template has gets it, and the
+// artist's template is the choice for a tree only it has (a tail); one of a bundled tree is chosen by its name.
+Result<std::vector<Skeleton>> AutoCandidates() {
+  io::FolderTemplates bundled = io::LoadTemplatesIn(TemplateDir());
+  // A broken installation stops the command; a broken template of the artist's leaves that one out.
+  if (!bundled.problems.empty()) return Error{bundled.problems.front()};
+  std::stable_sort(bundled.templates.begin(), bundled.templates.end(), TriedBefore);
+  io::FolderTemplates own = io::LoadUserTemplates(TemplateDir());
+  for (const std::string& problem : own.problems) std::cerr << "keysketch: warning: " << problem << "\n";
+  std::stable_sort(own.templates.begin(), own.templates.end(), TriedBefore);
+  std::vector<Skeleton> all = std::move(bundled.templates);
+  for (Skeleton& s : own.templates) all.push_back(std::move(s));
+  return all;
+}
+
+}  // namespace
+
 Result<Skeleton> ReadWithTemplate(CommonOptions* options, const std::function<Result<Drawings>(const Skeleton&)>& read,
                                   Drawings* drawings) {
   if (options->template_name != kAutoTemplate) {
@@ -73,11 +94,10 @@ Result<Skeleton> ReadWithTemplate(CommonOptions* options, const std::function<Re
     *drawings = std::move(*drawn);
     return skeleton;
   }
-  io::BundledTemplates bundled = io::LoadBundledTemplates(TemplateDir());
-  if (!bundled.problems.empty()) return Error{bundled.problems.front()};
-  std::vector<Skeleton> candidates = std::move(bundled.templates);
+  Result<std::vector<Skeleton>> listed = AutoCandidates();
+  if (!listed) return Error{listed.error()};
+  std::vector<Skeleton> candidates = std::move(*listed);
   if (candidates.empty()) return Error{"--template auto: no templates in " + TemplateDir()};
-  std::stable_sort(candidates.begin(), candidates.end(), TriedBefore);
   // Failing all, the nearest is said: the one whose joint count is closest to the drawings' (a drawing that does
   // not read with a template is farthest), and where the drawings differ from it.
   std::string nearest_misfit;
@@ -170,7 +190,10 @@ Result<SequenceOptions> ToSequenceOptions(const CommonOptions& options) {
 
 std::vector<std::string> CommonInputs(const CommonOptions& options) {
   std::vector<std::string> templates = {options.template_name};
-  if (options.template_name == kAutoTemplate) templates = io::BundledTemplateNames(TemplateDir());
+  if (options.template_name == kAutoTemplate) {
+    templates = io::TemplateNamesIn(TemplateDir());
+    for (const std::string& own : io::TemplateNamesIn(io::UserTemplateFolder())) templates.push_back(own);
+  }
   std::vector<std::string> inputs;
   for (const std::string& name : templates) inputs.push_back(io::TemplateFilePath(name, TemplateDir()));
   if (options.lengths != "template" && options.lengths != "longest") inputs.push_back(options.lengths);

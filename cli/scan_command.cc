@@ -153,8 +153,8 @@ Action RegisterScan(CLI::App* app) {
   command->add_option("image", options->image, "Page image: PNG, JPEG, TIFF or BMP")->required();
   command
       ->add_option("-t,--template", options->common.template_name,
-                   "Template: auto (the bundled one the figures fit: human, stick or quadruped), a bundled name or a "
-                   "file: how many joints each figure has, and its labels")
+                   "Template: auto (the one the figures fit: bundled human, stick or quadruped, then your own; "
+                   "docs/templates.md), a name or a file: how many joints each figure has, and its labels")
       ->capture_default_str();
   command->add_option("-o,--output", options->output,
                       "Figure file to write (docs/figures.md); several figures: NAME-1.json, NAME-2.json...; - for "

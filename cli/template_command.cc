@@ -1,13 +1,16 @@
-// keysketch template from-drawing REST.json -o CHARACTER.json: a character's own template from one drawing of it
-// in its rest pose (docs/templates.md).
+// keysketch template from-drawing REST.json --name CHARACTER: a character's own template from one drawing of it in
+// its rest pose, kept with the artist's templates or written where -o says; keysketch template list: the templates
+// a name or --template auto finds (docs/templates.md).
 #include <filesystem>
 #include <iostream>
 
 #include "cli_options.h"
 #include "commands.h"
 #include "keysketch/io/atomic_file.h"
+#include "keysketch/io/data_folder.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/template_file.h"
+#include "keysketch/io/template_folders.h"
 #include "keysketch/shot/template_from_drawing.h"
 
 namespace keysketch::cli {
@@ -17,18 +20,31 @@ namespace fs = std::filesystem;
 
 struct FromDrawingOptions {
   std::string drawing;
-  std::string output;
-  std::string name;  // empty: the output file's stem
+  std::string output;  // empty: NAME.json in the artist's template folder
+  std::string name;    // empty: the output file's stem
   bool force = false;
 };
 
-int RunFromDrawing(const FromDrawingOptions& o) {
+int RunFromDrawing(FromDrawingOptions o) {
+  if (o.output.empty() && o.name.empty()) return Fail("template from-drawing: give the template a --name, or -o FILE");
   const std::string name = o.name.empty() ? fs::path(o.output).stem().string() : o.name;
   if (!io::IsTemplateName(name)) {
     return Fail("--name: '" + name + "' is not a template name (letters, digits, '_' and '-')");
   }
+  if (o.output.empty()) {
+    // Kept with the artist's templates, it is found by its name and by --template auto: a bundled name would hide it.
+    if (std::filesystem::exists(TemplateDir() + "/" + name + ".json")) {
+      return Fail("--name: `" + name + "` is a bundled template's name; choose another");
+    }
+    const std::string folder = io::UserTemplateFolder();
+    if (folder.empty()) return Fail("template from-drawing: no home folder to keep templates in; give -o FILE");
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec) return Fail(folder + ": cannot make the folder: " + ec.message());
+    o.output = folder + "/" + name + ".json";
+  }
   std::vector<std::string> inputs = {o.drawing};
-  for (const std::string& bundled : io::BundledTemplateNames(TemplateDir())) {
+  for (const std::string& bundled : io::TemplateNamesIn(TemplateDir())) {
     inputs.push_back(io::TemplateFilePath(bundled, TemplateDir()));
     inputs.push_back(io::PriorFilePath(bundled, TemplateDir()));
   }
@@ -61,12 +77,33 @@ int RunFromDrawing(const FromDrawingOptions& o) {
   return 0;
 }
 
+int RunList() {
+  io::FolderTemplates bundled = io::LoadTemplatesIn(TemplateDir());
+  io::FolderTemplates own = io::LoadUserTemplates(TemplateDir());
+  const auto print = [](const std::vector<Skeleton>& templates) {
+    for (const Skeleton& s : templates) {
+      std::cout << "  " << s.name << " (" << s.joint_count() << " joints)\n";
+    }
+  };
+  std::cout << "bundled, in " << TemplateDir() << ":\n";
+  print(bundled.templates);
+  const std::string folder = io::UserTemplateFolder();
+  std::cout << "yours, in " << (folder.empty() ? "(no home folder)" : folder) << ":\n";
+  print(own.templates);
+  if (own.templates.empty() && own.problems.empty()) std::cout << "  none yet: keysketch template from-drawing\n";
+  for (const std::string& problem : bundled.problems) std::cerr << "keysketch: warning: " << problem << "\n";
+  for (const std::string& problem : own.problems) std::cerr << "keysketch: warning: " << problem << "\n";
+  return bundled.problems.empty() ? 0 : 2;
+}
+
 }  // namespace
 
 Action RegisterTemplate(CLI::App* app) {
   auto o = std::make_shared<FromDrawingOptions>();
-  CLI::App* command = app->add_subcommand("template", "Make templates (docs/templates.md)");
+  CLI::App* command = app->add_subcommand("template", "List and make templates (docs/templates.md)");
   command->require_subcommand(1);
+  CLI::App* list = command->add_subcommand("list", "The bundled templates and your own, with their joints");
+
   CLI::App* from = command->add_subcommand(
       "from-drawing",
       "A character's own template from one drawing of it in its rest pose, limbs apart: its joints "
@@ -74,11 +111,14 @@ Action RegisterTemplate(CLI::App* app) {
       "limits, rest pose and learned prior. A limb or two beyond that tree (a tail, a third arm) become "
       "bones extra_1, extra_2, ... with no limits");
   from->add_option("drawing", o->drawing, "The rest drawing: a figure file (docs/figures.md)")->required();
-  from->add_option("-o,--output", o->output, "The template file to write, e.g. mychar.json (and mychar.prior.json)")
-      ->required();
-  from->add_option("--name", o->name, "The template's name (default: the output file's name)");
+  from->add_option("--name", o->name,
+                   "The template's name; without -o it is kept with your templates, found by this name and by "
+                   "--template auto");
+  from->add_option("-o,--output", o->output,
+                   "The template file to write instead, e.g. mychar.json (and mychar.prior.json); the name defaults "
+                   "to the file's");
   AddForceOption(from, &o->force);
-  return [o] { return RunFromDrawing(*o); };
+  return [o, list] { return list->parsed() ? RunList() : RunFromDrawing(*o); };
 }
 
 }  // namespace keysketch::cli

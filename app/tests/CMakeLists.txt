@@ -10,7 +10,10 @@ set_tests_properties(app_test PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
 add_executable(monkey_test monkey_test.cc)
 target_link_libraries(monkey_test PRIVATE keysketch_app_lib Qt6::Test keysketch_test_support)
 add_test(NAME app_monkey COMMAND monkey_test)
-set_tests_properties(app_monkey PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 900 LABELS slow)
+# The artist's template folder (XDG_DATA_HOME) is the build's, never the real home's.
+set_tests_properties(app_monkey PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/monkey-user-data" TIMEOUT 900
+  LABELS slow)
 
 # The command line's export of a project against the app's own (--export), byte for byte.
 add_test(NAME project_export

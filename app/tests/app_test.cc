@@ -29,6 +29,7 @@
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/bvh.h"
 #include "keysketch/io/bvh_export.h"
+#include "keysketch/io/data_folder.h"
 #include "keysketch/io/figure_file.h"
 #include "keysketch/io/project_file.h"
 #include "keysketch/io/template_file.h"
@@ -139,6 +140,30 @@ QString WriteSheetOfThree(const Skeleton& human, const QTemporaryDir& dir, const
   return page;
 }
 
+// `s`'s rest pose drawn from the front, `px` pixels to the template unit, as a keyframe.
+io::ProjectKeyframe DrawnRestPose(const Skeleton& s, double px) {
+  std::vector<Eigen::Vector3d> at(s.joint_count(), Eigen::Vector3d::Zero());
+  for (size_t b = 0; b < s.bones.size(); ++b) {
+    const Bone& bone = s.bones[b];
+    at[bone.child_joint] = at[bone.parent_joint] + bone.rest_length * s.rest_pose.direction[b];
+  }
+  io::ProjectKeyframe key;
+  for (const Eigen::Vector3d& p : at) key.figure.joints_px.emplace_back(640 + px * p.x(), 500 - px * p.y());
+  for (const Bone& b : s.bones) key.figure.bones.emplace_back(b.parent_joint, b.child_joint);
+  key.bone_strokes.assign(key.figure.bones.size(), 0);
+  return key;
+}
+
+// `human`'s rest pose drawn with a one-bone tail from the pelvis: a tree no bundled template has.
+io::ProjectKeyframe TailedRestPose(const Skeleton& human) {
+  io::ProjectKeyframe key = DrawnRestPose(human, 400);
+  const int pelvis = human.FindJoint("pelvis");
+  key.figure.joints_px.push_back(key.figure.joints_px[pelvis] + Eigen::Vector2d(30, 60));
+  key.figure.bones.emplace_back(pelvis, human.joint_count());
+  key.bone_strokes.assign(key.figure.bones.size(), 0);
+  return key;
+}
+
 }  // namespace
 
 class AppTest : public QObject {
@@ -149,6 +174,9 @@ class AppTest : public QObject {
     QStandardPaths::setTestModeEnabled(true);  // settings and autosave under a test folder
     QCoreApplication::setOrganizationName("KeySketchTest");
     QCoreApplication::setApplicationName("KeySketchTest");
+    // The artist's own templates (io::UserTemplateFolder()) in a folder of the test's, never the real home's.
+    QVERIFY(user_data_.isValid());
+    qputenv("XDG_DATA_HOME", user_data_.path().toLocal8Bit());
   }
 
   // A stick figure drawn as people draw one by habit (issue 16): a body line, a head, each arm one stroke from the
@@ -285,18 +313,7 @@ class AppTest : public QObject {
   void aTemplateIsMadeFromAKeyframeDrawnInItsRestPose() {
     QTemporaryDir dir;
     const Skeleton human = testing::LoadBundled("human");
-    std::vector<Eigen::Vector3d> at(human.joint_count(), Eigen::Vector3d::Zero());
-    for (size_t b = 0; b < human.bones.size(); ++b) {
-      const Bone& bone = human.bones[b];
-      at[bone.child_joint] = at[bone.parent_joint] + bone.rest_length * human.rest_pose.direction[b];
-    }
-    io::ProjectKeyframe key;
-    for (const Eigen::Vector3d& p : at) key.figure.joints_px.emplace_back(640 + 400 * p.x(), 500 - 400 * p.y());
-    for (const Bone& b : human.bones) key.figure.bones.emplace_back(b.parent_joint, b.child_joint);
-    const int pelvis = human.FindJoint("pelvis");
-    key.figure.joints_px.push_back(key.figure.joints_px[pelvis] + Eigen::Vector2d(30, 60));  // a tail
-    key.figure.bones.emplace_back(pelvis, human.joint_count());
-    key.bone_strokes.assign(key.figure.bones.size(), 0);
+    const io::ProjectKeyframe key = TailedRestPose(human);
     io::Project project;
     project.keyframes = {key};
 
@@ -334,6 +351,61 @@ class AppTest : public QObject {
     QVERIFY(!w.MakeTemplateFromKeyframe(dir.filePath("line.json")));
     QVERIFY2(w.lastError().contains("keyframe 1: the figure does not branch yet"), Std(w.lastError()).c_str());
     QVERIFY(!QFileInfo::exists(dir.filePath("line.json")));
+  }
+
+  // Issue 16, item 2: a template made into the artist's template folder is one of their templates, listed in the
+  // Template menu and chosen by name; a later drawing of that tree, which no bundled template has, chooses it.
+  void anArtistsTemplateInTheirFolderIsListedAndChosenFromTheDrawing() {
+    const Skeleton human = testing::LoadBundled("human");
+    const io::ProjectKeyframe key = TailedRestPose(human);
+    io::Project project;
+    project.keyframes = {key};
+    const QString own = QString::fromStdString(io::UserTemplateFolder());
+    QVERIFY(own.startsWith(user_data_.path()));
+    {
+      MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+      Document* d = w.document();
+      QVERIFY(d->Reset(project, QString()).ok());
+      QVERIFY(QDir().mkpath(own));
+      QVERIFY2(w.MakeTemplateFromKeyframe(own + "/lizard.json"), Std(w.lastError()).c_str());
+      QCOMPARE(d->project().template_name, std::string("lizard"));
+      QCOMPARE(d->project().template_file, std::string());  // by name, as a bundled template
+      QVERIFY2(d->evaluation().keyframes[0].posed, d->evaluation().keyframes[0].problem.c_str());
+      auto* entry = w.findChild<QAction*>("template-lizard");
+      QVERIFY(entry);
+      QVERIFY(entry->text().contains("yours"));
+      QVERIFY(entry->isChecked());
+      // Made again under that name, the projects on it would change behind their undo history: refused.
+      QVERIFY(!w.MakeTemplateFromKeyframe(own + "/lizard.json"));
+      QVERIFY2(w.lastError().contains("There is a template named lizard already"), Std(w.lastError()).c_str());
+    }
+    // The app opened again: listed after the bundled ones, and the tailed drawing chooses it.
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    Document* d = w.document();
+    QCOMPARE(d->templates().size(), d->bundled_count() + 1);
+    QCOMPARE(d->templates().back().name, std::string("lizard"));
+    QVERIFY(w.findChild<QAction*>("template-lizard"));
+    QVERIFY(d->Edit("draw", [&](io::Project& p) {
+      p.keyframes = {key};
+      return true;
+    }));
+    QCOMPARE(d->project().template_name, std::string("lizard"));
+    QVERIFY2(d->evaluation().keyframes[0].posed, d->evaluation().keyframes[0].problem.c_str());
+    auto* label = w.findChild<QLabel*>("template-label");
+    QVERIFY(label);
+    QCOMPARE(label->text(), QString("Template: lizard (from the drawing)"));
+    // Saved and opened again, the project finds it by its name.
+    QTemporaryDir dir;
+    QVERIFY(d->Save(dir.filePath("shot.keysketch")).ok());
+    QVERIFY(d->Open(dir.filePath("shot.keysketch")).ok());
+    QCOMPARE(d->skeleton().name, std::string("lizard"));
+    // A human drawing still gets `human`: the bundled templates are tried first.
+    QVERIFY(d->Edit("draw", [&](io::Project& p) {
+      p.keyframes = {DrawnRestPose(human, 400)};
+      return true;
+    }));
+    QCOMPARE(d->project().template_name, std::string("human"));
+    QVERIFY(QDir(own).removeRecursively());
   }
 
   // The drawing rules people expect (issue 16), Qt-free: a circle is a head, a stroke from a bone's middle splits
@@ -1983,6 +2055,9 @@ class AppTest : public QObject {
     }
     QVERIFY(inked >= static_cast<int>(f.bones.size()) - 1);
   }
+
+ private:
+  QTemporaryDir user_data_;
 };
 
 QTEST_MAIN(AppTest)

@@ -19,6 +19,7 @@ add_library(keysketch_io
   project_file.cc
   prior_file.cc
   template_file.cc
+  template_folders.cc
 )
 target_include_directories(keysketch_io PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(keysketch_io PUBLIC keysketch_core keysketch_animate keysketch_read_file Eigen3::Eigen

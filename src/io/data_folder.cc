@@ -1,5 +1,6 @@
 #include "keysketch/io/data_folder.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <system_error>
 
@@ -14,6 +15,15 @@ std::string DataFolder() {
     if (fs::is_directory(installed / "templates", error)) return installed.string();
   }
   return KEYSKETCH_SOURCE_DIR;
+}
+
+std::string UserTemplateFolder() {
+  const char* data = std::getenv("XDG_DATA_HOME");
+  // The XDG rule: a relative XDG_DATA_HOME is invalid and is ignored.
+  if (data && data[0] == '/') return std::string(data) + "/keysketch/templates";
+  const char* home = std::getenv("HOME");
+  if (home && *home) return std::string(home) + "/.local/share/keysketch/templates";
+  return "";
 }
 
 }  // namespace keysketch::io

@@ -8,6 +8,7 @@
 
 #include "json_file.h"
 #include "keysketch/core/skeleton_builder.h"
+#include "keysketch/io/data_folder.h"
 #include "keysketch/io/message_text.h"
 
 namespace keysketch::io {
@@ -283,7 +284,16 @@ Result<RawTemplate> ReadTemplate(const std::string& path) {
 }
 
 std::string TemplateFilePath(const std::string& name_or_path, const std::string& template_dir) {
-  return LooksLikePath(name_or_path) ? name_or_path : template_dir + "/" + name_or_path + ".json";
+  if (LooksLikePath(name_or_path)) return name_or_path;
+  const std::string bundled = template_dir + "/" + name_or_path + ".json";
+  std::error_code ec;
+  if (std::filesystem::exists(bundled, ec)) return bundled;
+  const std::string user_folder = UserTemplateFolder();
+  if (!user_folder.empty()) {
+    std::string own = user_folder + "/" + name_or_path + ".json";
+    if (std::filesystem::exists(own, ec)) return own;
+  }
+  return bundled;
 }
 
 std::string PriorFilePath(const std::string& name_or_path, const std::string& template_dir) {
@@ -337,38 +347,14 @@ Result<std::string> TemplateWithLengths(const std::string& base_path, const std:
   return text;
 }
 
-std::vector<std::string> BundledTemplateNames(const std::string& template_dir) {
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (std::filesystem::directory_iterator it(template_dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string stem = it->path().stem().string();
-    if (it->path().extension() == ".json" && stem.find('.') == std::string::npos && it->is_regular_file(ec)) {
-      names.push_back(stem);
-    }
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-BundledTemplates LoadBundledTemplates(const std::string& template_dir) {
-  BundledTemplates out;
-  for (const std::string& name : BundledTemplateNames(template_dir)) {
-    Result<Skeleton> skeleton = LoadSkeleton(name, template_dir);
-    if (skeleton) {
-      out.templates.push_back(std::move(*skeleton));
-    } else {
-      out.problems.push_back(skeleton.error());
-    }
-  }
-  return out;
-}
-
 Result<Skeleton> LoadSkeleton(const std::string& name_or_path, const std::string& template_dir) {
   const std::string path = TemplateFilePath(name_or_path, template_dir);
   Result<RawTemplate> raw = ReadTemplate(path);
   if (!raw) {
     if (!LooksLikePath(name_or_path) && raw.error().find("cannot open") != std::string::npos) {
-      return Error{"unknown template '" + name_or_path + "' (no " + path + ")"};
+      const std::string user_folder = UserTemplateFolder();
+      return Error{"unknown template '" + name_or_path + "' (no " + path +
+                   (user_folder.empty() ? "" : ", nor one of yours in " + user_folder) + ")"};
     }
     return Error{raw.error()};
   }

@@ -7,6 +7,7 @@
 #include "keysketch/core/direction_prior.h"
 #include "keysketch/core/skeleton_builder.h"
 #include "keysketch/io/prior_file.h"
+#include "keysketch/io/template_folders.h"
 #include "keysketch/label/rest_drawing.h"
 #include "keysketch/label/template_choice.h"
 
@@ -46,7 +47,7 @@ Result<TemplateFromDrawing> MakeTemplateFromDrawing(const Figure& rest, const st
   if (!io::IsTemplateName(name)) {
     return Error{"'" + name + "' is not a template name (letters, digits, '_' and '-')"};
   }
-  io::BundledTemplates loaded = io::LoadBundledTemplates(template_dir);
+  io::FolderTemplates loaded = io::LoadTemplatesIn(template_dir);
   if (!loaded.problems.empty()) return Error{loaded.problems.front()};
   std::vector<Skeleton> bundled = std::move(loaded.templates);
   std::stable_sort(bundled.begin(), bundled.end(), TriedBefore);

@@ -314,6 +314,58 @@ TEST(CliTest, AProjectOnTheArtistsOwnTemplateReconstructsAndExportsOnIt) {
   EXPECT_THAT(missing.err, HasSubstr("villain.json"));
 }
 
+// A human figure with a two-bone tail from the pelvis, in its rest pose: a tree no bundled template has.
+std::string TailedRestText() {
+  auto joints = kHumanJoints;
+  auto bones = kHumanBones;
+  joints.emplace_back(500, 450);  // 50 px below the pelvis, then 40 px down and to the drawing's right
+  joints.emplace_back(532, 474);
+  bones.emplace_back(0, 15);
+  bones.emplace_back(15, 16);
+  return FigureText(joints, bones);
+}
+
+// Issue 16, item 2: the artist's own templates, kept in their template folder, are found by name and by
+// --template auto, after the bundled ones: a drawing with a tail gets the tailed character, a human drawing `human`.
+TEST(CliTest, AnArtistsOwnTemplateIsKeptFoundByNameAndChosenByTheDrawing) {
+  testing::TempDir dir;
+  dir.Write("tail.json", TailedRestText());
+  dir.Write("stand.json", HumanText());
+  const fs::path own = dir.path() / "user-data" / "keysketch" / "templates";
+  const Output made = Keysketch(dir, "template from-drawing tail.json --name lizard");
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  EXPECT_THAT(made.out, HasSubstr("to " + (own / "lizard.json").string()));
+  EXPECT_TRUE(fs::exists(own / "lizard.prior.json"));
+  const Output listed = Keysketch(dir, "template list");
+  ASSERT_EQ(listed.exit_code, 0) << listed.err;
+  EXPECT_THAT(listed.out, HasSubstr("yours, in " + own.string() + ":\n  lizard (17 joints)\n"));
+  // Chosen from the drawing: the tailed drawing fits no bundled template, and the human one fits `human` first.
+  const Output tailed = Keysketch(dir, "reconstruct tail.json -o tail-poses.json");
+  ASSERT_EQ(tailed.exit_code, 0) << tailed.err;
+  EXPECT_THAT(tailed.out, HasSubstr("tail.json: template lizard, "));
+  const Output human = Keysketch(dir, "reconstruct stand.json -o stand-poses.json");
+  ASSERT_EQ(human.exit_code, 0) << human.err;
+  EXPECT_THAT(human.out, HasSubstr("stand.json: template human, "));
+  // By name, as a bundled one is; the poses file names it, and export finds it again.
+  EXPECT_EQ(Keysketch(dir, "poses -t lizard tail.json").exit_code, 0);
+  const Output exported = Keysketch(dir, "export tail-poses.json -o tail.bvh");
+  ASSERT_EQ(exported.exit_code, 0) << exported.err;
+  EXPECT_THAT(ReadText((dir.path() / "tail.bvh").string()), HasSubstr("JOINT extra_2"));
+  // A bundled name would hide the artist's template: refused. A broken one of theirs is left out with a warning.
+  ExpectOneLineError(Keysketch(dir, "template from-drawing stand.json --name human"),
+                     {"--name: `human` is a bundled template's name"});
+  dir.Write("user-data/keysketch/templates/broken.json", "{");
+  const Output warned = Keysketch(dir, "reconstruct tail.json -o tail-poses-2.json");
+  ASSERT_EQ(warned.exit_code, 0) << warned.err;
+  EXPECT_THAT(warned.err, HasSubstr("keysketch: warning: " + (own / "broken.json").string()));
+  EXPECT_THAT(warned.out, HasSubstr("tail.json: template lizard, "));
+  // Without the artist's folder the tailed drawing fits nothing, and says which templates were tried.
+  fs::remove_all(own);
+  const Output none = Keysketch(dir, "reconstruct tail.json -o tail-poses-3.json");
+  EXPECT_NE(none.exit_code, 0);
+  EXPECT_THAT(none.err, HasSubstr("fit none of the templates (human, quadruped, stick)"));
+}
+
 TEST(CliTest, TemplateFromARestDrawingThatFitsNoTemplateSaysWhere) {
   testing::TempDir dir;
   const Skeleton stick = testing::LoadBundled("stick");
@@ -337,13 +389,7 @@ TEST(CliTest, TemplateFromARestDrawingThatFitsNoTemplateSaysWhere) {
 // tail's bones added, drawn as long as in the drawing, with no limits, saying so; and it poses the drawing.
 TEST(CliTest, TemplateFromARestDrawingWithATailAddsItsBones) {
   testing::TempDir dir;
-  auto joints = kHumanJoints;
-  auto bones = kHumanBones;
-  joints.emplace_back(500, 450);  // 50 px below the pelvis, then 40 px down and to the drawing's right
-  joints.emplace_back(532, 474);
-  bones.emplace_back(0, 15);
-  bones.emplace_back(15, 16);
-  dir.Write("tail.json", FigureText(joints, bones));
+  dir.Write("tail.json", TailedRestText());
   const Output o = Keysketch(dir, "template from-drawing tail.json -o tailed.json");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_THAT(o.out, HasSubstr("`tailed` (17 joints, from `human`)"));
@@ -534,11 +580,13 @@ std::vector<BadInput> BadInputs() {
   }
   cases.push_back({"file that does not exist", "", "", "poses absent.json", {"absent.json: cannot open the file"}});
   cases.push_back({"folder", "", "", "poses .", {".: is a folder, not a file"}});
-  cases.push_back({"unknown template name",
-                   "",
-                   "",
-                   "poses -t robot stand.json",
-                   {std::string("unknown template 'robot' (no ") + KEYSKETCH_TEMPLATE_DIR + "/robot.json)"}});
+  cases.push_back(
+      {"unknown template name",
+       "",
+       "",
+       "poses -t robot stand.json",
+       {std::string("unknown template 'robot' (no ") + KEYSKETCH_TEMPLATE_DIR + "/robot.json, nor one of yours in ",
+        "user-data/keysketch/templates)"}});
   {
     json human = json::parse(ReadText(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.json"));
     human["colour"] = "red";

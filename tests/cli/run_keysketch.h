@@ -38,13 +38,15 @@ inline std::string ReadText(const std::string& path) {
   return text.str();
 }
 
-// Runs `keysketch <args>` in `dir` with the bundled templates; stdout through popen, stderr through a file.
+// Runs `keysketch <args>` in `dir` with the bundled templates and, for the artist's own, `dir`/user-data/keysketch/
+// templates (XDG_DATA_HOME), never the real home's; stdout through popen, stderr through a file.
 // `wrapper` goes before the program, e.g. "timeout 20" for a run that must not block.
 inline Output Keysketch(const testing::TempDir& dir, const std::string& args, const std::string& wrapper = "") {
   const std::string err_file = dir / ".stderr";
   const std::string command =
-      "cd " + Quoted(dir.path().string()) + " && KEYSKETCH_TEMPLATES=" + Quoted(KEYSKETCH_TEMPLATE_DIR) + " " +
-      wrapper + (wrapper.empty() ? "" : " ") + Quoted(KEYSKETCH_CLI) + " " + args + " 2>" + Quoted(err_file);
+      "cd " + Quoted(dir.path().string()) + " && KEYSKETCH_TEMPLATES=" + Quoted(KEYSKETCH_TEMPLATE_DIR) +
+      " XDG_DATA_HOME=" + Quoted(dir / "user-data") + " " + wrapper + (wrapper.empty() ? "" : " ") +
+      Quoted(KEYSKETCH_CLI) + " " + args + " 2>" + Quoted(err_file);
   Output result;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "keysketch/core/skeleton_builder.h"
+#include "keysketch/io/data_folder.h"
 #include "temp_dir.h"
 
 namespace keysketch::io {
@@ -298,7 +299,8 @@ TEST(TemplateFileTest, ReadTemplateNamesThePath) {
 
 TEST(TemplateFileTest, UnknownTemplateName) {
   EXPECT_EQ(LoadSkeleton("robot", KEYSKETCH_TEMPLATE_DIR).error(),
-            std::string("unknown template 'robot' (no ") + KEYSKETCH_TEMPLATE_DIR + "/robot.json)");
+            std::string("unknown template 'robot' (no ") + KEYSKETCH_TEMPLATE_DIR +
+                "/robot.json, nor one of yours in " + UserTemplateFolder() + ")");
 }
 
 TEST(TemplateFileTest, BundledTemplatesLoad) {

@@ -9,4 +9,9 @@ namespace keysketch::io {
 
 std::string DataFolder();
 
+// Where the artist keeps templates of their own characters: $XDG_DATA_HOME/keysketch/templates, else
+// ~/.local/share/keysketch/templates (the XDG base directory rule that Krita, Inkscape and OpenToonz's Linux builds
+// follow for user data). Empty when neither XDG_DATA_HOME nor HOME is set. The folder need not exist.
+std::string UserTemplateFolder();
+
 }  // namespace keysketch::io

@@ -16,8 +16,8 @@ namespace keysketch::io {
 Result<RawTemplate> ReadTemplate(const std::string& path);
 Result<RawTemplate> ParseTemplate(const std::string& json_text, const std::string& name);
 
-// A template by name ("human": <template_dir>/human.json) or by path (anything containing '/' or ending in
-// .json), read and validated.
+// A template by name ("human": <template_dir>/human.json, else the artist's own in UserTemplateFolder()) or by
+// path (anything containing '/' or ending in .json), read and validated.
 Result<Skeleton> LoadSkeleton(const std::string& name_or_path, const std::string& template_dir);
 // A template's name: letters, digits, '_' and '-' only (at most 64), so that a name cannot point at another file.
 bool IsTemplateName(const std::string& name);
@@ -38,16 +38,8 @@ Result<std::string> TemplateWithLengths(const std::string& base_path, const std:
                                         const std::string& description, const std::map<std::string, double>& lengths,
                                         const std::vector<ExtraBone>& extra = {});
 
-// The names of the templates in `template_dir` (NAME.json beside its optional NAME.prior.json), sorted.
-std::vector<std::string> BundledTemplateNames(const std::string& template_dir);
-// Every template in `template_dir`, by name; those that do not load are left out, each with its reason in
-// `problems` (a program that needs them all fails on the first).
-struct BundledTemplates {
-  std::vector<Skeleton> templates;
-  std::vector<std::string> problems;
-};
-BundledTemplates LoadBundledTemplates(const std::string& template_dir);
-// The file LoadSkeleton reads for `name_or_path`: the value itself when it is a path, else the bundled template.
+// The file LoadSkeleton reads for `name_or_path`: the value itself when it is a path; for a name the bundled
+// template, else the artist's own of that name, else (for the message) where the bundled one would be.
 std::string TemplateFilePath(const std::string& name_or_path, const std::string& template_dir);
 // Where a template's learned prior is looked for: beside its file, NAME.json → NAME.prior.json.
 std::string PriorFilePath(const std::string& name_or_path, const std::string& template_dir);

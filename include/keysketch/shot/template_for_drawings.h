@@ -12,7 +12,9 @@ namespace keysketch {
 
 // The project's own template while every whole figure (one tree: ValidateFigure) fits it; else the first of
 // `candidates` (tried in TriedBefore order) that every whole figure fits; else the project's own, for the canvas to
-// mark where the drawings differ from it. A figure still being drawn (in pieces) decides nothing.
+// mark where the drawings differ from it. A figure still being drawn (in pieces) decides nothing. Templates that
+// fit the same figures have one tree and so one joint count: of those, the first in `candidates` wins (the app
+// lists the bundled templates before the artist's).
 std::string TemplateForDrawings(const io::Project& project, const std::vector<const Skeleton*>& candidates);
 
 // Moves `project` onto the template `name`, bundled or, with `file`, the artist's own (io::Project::template_file):
