@@ -243,17 +243,7 @@ BoneSigns PoseSearch::Decode(const Pass& pass, int fixed_bone, int fixed_state) 
     descend(fixed_bone);
     for (int child = fixed_bone; forest_parent_[child] >= 0; child = forest_parent_[child]) {
       const int p = forest_parent_[child];
-      PoseScore best;
-      int best_xp = 0;
-      for (int xp = 0; xp < 2; ++xp) {
-        const PoseScore s = pass.bone[child].psi[xp][state[child]] + pass.bone[p].outside[xp] +
-                            pass.bone[p].inside[xp] - pass.bone[child].up[xp];
-        if (xp == 0 || s.Beats(best)) {
-          best = s;
-          best_xp = xp;
-        }
-      }
-      state[p] = static_cast<int8_t>(best_xp);
+      state[p] = BestParentState(pass, child, state[child]);
       descend(p);
     }
   }
@@ -265,6 +255,62 @@ BoneSigns PoseSearch::Decode(const Pass& pass, int fixed_bone, int fixed_state) 
   }
   BoneSigns signs(n_);
   for (int b = 0; b < n_; ++b) signs[b] = state[b] == 1;
+  return signs;
+}
+
+int8_t PoseSearch::BestParentState(const Pass& pass, int child, int child_state) const {
+  const int p = forest_parent_[child];
+  PoseScore best;
+  int8_t best_xp = 0;
+  for (int8_t xp = 0; xp < 2; ++xp) {
+    const PoseScore s = pass.bone[child].psi[xp][child_state] + pass.bone[p].outside[xp] + pass.bone[p].inside[xp] -
+                        pass.bone[child].up[xp];
+    if (xp == 0 || s.Beats(best)) {
+      best = s;
+      best_xp = xp;
+    }
+  }
+  return best_xp;
+}
+
+PoseSearch::BestPose PoseSearch::DecodeBest(const Pass& pass) const {
+  BestPose best{Decode(pass, -1, 0), std::vector<bool>(n_, false)};
+  for (int b : forest_) {  // parents first
+    const int p = forest_parent_[b];
+    best.settled[b] = p < 0 || (best.settled[p] && BestParentState(pass, b, best.signs[b]) == best.signs[p]);
+  }
+  return best;
+}
+
+// Below the fixed bone, and off its path to its tree's root, a bone's state is its arg_up given its parent's
+// alone; so a bone that keeps its best state keeps its whole subtree's, and only changed bones are followed. Up
+// the path, a bone back in its best state and settled keeps every ancestor's. The torso and the other trees keep
+// theirs: the pass (the torso's state) is best's. The result is Decode's, bit for bit (ties included), in time
+// for what changes rather than for the whole skeleton.
+BoneSigns PoseSearch::DecodeFromBest(const Pass& pass, const BestPose& best, int fixed_bone, int fixed_state,
+                                     std::vector<int>* stack) const {
+  BoneSigns signs = best.signs;
+  auto descend = [&](int from, int decided_child) {
+    for (int c : forest_children_[from]) {
+      if (c != decided_child) stack->push_back(c);
+    }
+    while (!stack->empty()) {
+      const int c = stack->back();
+      stack->pop_back();
+      const bool state = pass.bone[c].arg_up[signs[forest_parent_[c]]] == 1;
+      if (state == signs[c]) continue;
+      signs[c] = state;
+      stack->insert(stack->end(), forest_children_[c].begin(), forest_children_[c].end());
+    }
+  };
+  signs[fixed_bone] = fixed_state == 1;
+  descend(fixed_bone, -1);
+  for (int child = fixed_bone; forest_parent_[child] >= 0; child = forest_parent_[child]) {
+    if (child != fixed_bone && signs[child] == best.signs[child] && best.settled[child]) break;
+    const int p = forest_parent_[child];
+    signs[p] = BestParentState(pass, child, signs[child]) == 1;
+    descend(p, child);
+  }
   return signs;
 }
 
@@ -301,15 +347,22 @@ SearchResult PoseSearch::Run(const BonePins& pins) const {
   auto ranked = [](BoneSigns signs, PoseScore score) {
     return RankedPose{std::move(signs), score, score.within_limits()};
   };
-  const BoneSigns best_signs = Decode(passes[best.torso_state], -1, 0);
+  const BestPose best_pose = DecodeBest(passes[best.torso_state]);
+  const BoneSigns& best_signs = best_pose.signs;
   result.best = ranked(best_signs, best.score);
   result.flips.resize(n_);
+  std::vector<int> stack;
+  stack.reserve(n_);
   for (int b = 0; b < n_; ++b) {
     const int flipped = !best_signs[b];
     const Best& m = marginal[b][flipped];
     PoseScore score = m.score;
     score.penalty -= PinScore(pins[b], flipped).penalty;  // the click overrides this bone's own pin
-    result.flips[b] = {b, ranked(Decode(passes[m.torso_state], b, flipped), score)};
+    const Pass& pass = passes[m.torso_state];
+    BoneSigns signs = m.torso_state == best.torso_state && torso_slot_[b] < 0
+                          ? DecodeFromBest(pass, best_pose, b, flipped, &stack)
+                          : Decode(pass, b, flipped);
+    result.flips[b] = {b, ranked(std::move(signs), score)};
   }
   return result;
 }

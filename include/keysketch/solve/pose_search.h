@@ -73,6 +73,19 @@ class PoseSearch {
   void Forward(uint32_t torso_state, const BonePins& pins, Pass* pass) const;
   void Outward(Pass* pass) const;
   BoneSigns Decode(const Pass& pass, int fixed_bone, int fixed_state) const;
+  // The pass's best pose, and per forest bone whether, in its best state, the walk up from it in Decode gives
+  // every ancestor its best state too (`settled`): where a flip's walk can stop.
+  struct BestPose {
+    BoneSigns signs;
+    std::vector<bool> settled;
+  };
+  BestPose DecodeBest(const Pass& pass) const;
+  // Decode(pass, fixed_bone, fixed_state) for a forest bone, given `best`, the pass's own: only what the fixed
+  // bone reaches is decoded again. `stack` is scratch space.
+  BoneSigns DecodeFromBest(const Pass& pass, const BestPose& best, int fixed_bone, int fixed_state,
+                           std::vector<int>* stack) const;
+  // The state of `child`'s forest parent in the best pose with `child` in `child_state`.
+  int8_t BestParentState(const Pass& pass, int child, int child_state) const;
 
   int n_ = 0;
   std::vector<int> torso_;          // torso bones
