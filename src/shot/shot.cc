@@ -198,7 +198,8 @@ void Shot::Evaluate(const io::Project& project, int first) {
 
 void Shot::Rerank(const io::Project& project, int first) {
   // A keyframe's search depends on its pins and the keyframe before's choice alone: once both are as they were,
-  // its result is too, and the re-ranking moves on without searching again.
+  // its result is too, and the re-ranking moves on without searching again. The labelings follow the poses as
+  // drawn, without pins (Keyframe::drawn_directions): no pin changes them.
   bool previous_changed = false;
   for (size_t k = first; k < result_.keyframes.size(); ++k) {
     KeyframeResult& result = result_.keyframes[k];

@@ -1,6 +1,7 @@
 #include "keysketch/solve/plausible_labeling.h"
 
-#include <limits>
+#include <algorithm>
+#include <optional>
 
 #include "keysketch/solve/pose_search.h"
 
@@ -8,29 +9,39 @@ namespace keysketch {
 
 int ChoosePlausibleLabeling(const Skeleton& skeleton, const Figure& figure, const std::vector<Labeling>& labelings,
                             const std::vector<Eigen::Vector2d>* previous, const std::vector<double>& lengths,
-                            const ScaleOptions& scale, const ScoringOptions& scoring) {
-  std::vector<int64_t> penalty(labelings.size(), std::numeric_limits<int64_t>::max());
-  int64_t least = std::numeric_limits<int64_t>::max();
+                            const ScaleOptions& scale, const ScoringOptions& scoring,
+                            const std::vector<Eigen::Vector3d>& previous_directions, const DirectionPrior* prior) {
+  // Each labeling's best pose, searched without pins. The limits alone decide its penalty; the prior and the
+  // coherence with the pose before only rank.
+  std::vector<std::optional<PoseScore>> best(labelings.size());
+  std::optional<int64_t> least;
   const BonePins free(skeleton.bone_count(), Pin::kFree);
   for (size_t l = 0; l < labelings.size(); ++l) {
     Result<Reconstruction> r = Reconstruct(skeleton, LabeledJoints(figure, labelings[l]), lengths, scale);
     if (!r) continue;
-    const PoseModel model(skeleton, *r, scoring);
+    const PoseModel model(skeleton, *r, scoring, previous_directions, prior);
     Result<PoseSearch> search = PoseSearch::Create(model);
     if (!search) continue;
-    penalty[l] = search->Run(free).best.score.penalty;
-    least = std::min(least, penalty[l]);
+    best[l] = search->Run(free).best.score;
+    least = std::min(least.value_or(best[l]->penalty), best[l]->penalty);
   }
-  std::vector<Labeling> plausible;
-  std::vector<int> index;
+  if (!least) return ChooseLabeling(skeleton, figure, labelings, previous);
+  std::vector<int> plausible;
   for (size_t l = 0; l < labelings.size(); ++l) {
-    if (penalty[l] == least) {
-      plausible.push_back(labelings[l]);
-      index.push_back(static_cast<int>(l));
-    }
+    if (best[l] && best[l]->penalty == *least) plausible.push_back(static_cast<int>(l));
   }
-  if (plausible.empty()) return ChooseLabeling(skeleton, figure, labelings, previous);
-  return index[ChooseLabeling(skeleton, figure, plausible, previous)];
+  if (!previous_directions.empty()) {
+    // The labeling whose best pose follows the pose before best: a figure that turns or crosses its limbs between
+    // keyframes far apart in time fools closeness in 2D, not in 3D.
+    int chosen = plausible.front();
+    for (int l : plausible) {
+      if (best[l]->log_preference > best[chosen]->log_preference) chosen = l;
+    }
+    return chosen;
+  }
+  std::vector<Labeling> candidates;
+  for (int l : plausible) candidates.push_back(labelings[l]);
+  return plausible[ChooseLabeling(skeleton, figure, candidates, previous)];
 }
 
 }  // namespace keysketch

@@ -10,12 +10,20 @@ std::vector<Eigen::Vector3d> Keyframe::JointPositions(const Skeleton& skeleton) 
   return keysketch::JointPositions(reconstruction, skeleton, search.best.signs);
 }
 
-std::vector<Eigen::Vector3d> Keyframe::ChosenDirections(const Skeleton& skeleton) const {
-  std::vector<Eigen::Vector3d> directions = BoneVectors(reconstruction, skeleton, search.best.signs);
+namespace {
+
+std::vector<Eigen::Vector3d> UnitDirections(const Reconstruction& r, const Skeleton& skeleton, const BoneSigns& signs) {
+  std::vector<Eigen::Vector3d> directions = BoneVectors(r, skeleton, signs);
   for (auto& v : directions) {
     if (v.norm() > 0) v.normalize();
   }
   return directions;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> Keyframe::ChosenDirections(const Skeleton& skeleton) const {
+  return UnitDirections(reconstruction, skeleton, search.best.signs);
 }
 
 Result<SearchResult> RankKeyframe(const Skeleton& skeleton, const Keyframe& keyframe, const BonePins& pins,
@@ -132,24 +140,28 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
     return Error{measured.error()};
   }
   // With lengths known, prefer labelings under which some pose keeps the joint limits (a side view cannot tell
-  // left from right in 2D; the knees can).
-  for (size_t k = 0; k < count; ++k) {
-    if (k < choices.size() && choices[k].labeling) continue;
-    Keyframe& key = keyframes[k];
-    key.labeling = ChoosePlausibleLabeling(skeleton, figures[k], key.labelings,
-                                           JointsBefore(keyframes, k, options.before), lengths, scale, options.scoring);
-    if (std::string why = TurnIfChosen(skeleton, choices, k, sources[k], &key); !why.empty()) return Error{why};
-    key.joints_px = LabeledJoints(figures[k], key.labelings[key.labeling]);
+  // left from right in 2D; the knees can), then the one whose best pose follows the keyframe before's in 3D.
+  // Two chains of coherence: each ranking follows the pose before as the artist left it (pins and all), each
+  // labeling the pose before as drawn (no pins), so that a thumbnail click never relabels the keyframes after it.
+  std::vector<Eigen::Vector3d> previous, previous_drawn;
+  if (options.before) {
+    previous = options.before->ChosenDirections(skeleton);
+    previous_drawn = options.before->drawn_directions;
   }
-  // Ranked in order, each with coherence to the one before's chosen pose.
-  std::vector<Eigen::Vector3d> previous;
-  if (options.before) previous = options.before->ChosenDirections(skeleton);
   for (size_t k = 0; k < count; ++k) {
     Keyframe& key = keyframes[k];
+    if (!(k < choices.size() && choices[k].labeling)) {
+      key.labeling =
+          ChoosePlausibleLabeling(skeleton, figures[k], key.labelings, JointsBefore(keyframes, k, options.before),
+                                  lengths, scale, options.scoring, previous_drawn, options.prior);
+      if (std::string why = TurnIfChosen(skeleton, choices, k, sources[k], &key); !why.empty()) return Error{why};
+      key.joints_px = LabeledJoints(figures[k], key.labelings[key.labeling]);
+    }
     Result<Reconstruction> r = Reconstruct(skeleton, key.joints_px, lengths, scale);
     if (!r) return Error{sources[k] + ": " + r.error()};
     key.reconstruction = std::move(*r);
-    key.pins.assign(skeleton.bone_count(), Pin::kFree);
+    const BonePins free(skeleton.bone_count(), Pin::kFree);
+    key.pins = free;
     if (k < choices.size() && !choices[k].pins.empty()) {
       if (choices[k].pins.size() != key.pins.size()) return Error{sources[k] + ": pins for a different template"};
       key.pins = choices[k].pins;
@@ -157,7 +169,16 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
     Result<SearchResult> ranked = RankKeyframe(skeleton, key, key.pins, previous, options.scoring, options.prior);
     if (!ranked) return Error{ranked.error()};
     key.search = std::move(*ranked);
+    // As drawn: the ranking just made when nothing pinned it or the poses before it, else a ranking of its own.
+    if (key.pins == free && previous == previous_drawn) {
+      key.drawn_directions = key.ChosenDirections(skeleton);
+    } else {
+      Result<SearchResult> drawn = RankKeyframe(skeleton, key, free, previous_drawn, options.scoring, options.prior);
+      if (!drawn) return Error{drawn.error()};
+      key.drawn_directions = UnitDirections(key.reconstruction, skeleton, drawn->best.signs);
+    }
     previous = key.ChosenDirections(skeleton);
+    previous_drawn = key.drawn_directions;
   }
   return keyframes;
 }

@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <random>
 
+#include "keysketch/solve/plausible_labeling.h"
 #include "matchers.h"
+#include "mocap_fixture.h"
 #include "synthetic.h"
 
 namespace keysketch {
@@ -92,6 +96,85 @@ TEST(SequenceTest, TurningAKeyframeAroundCarriesOnToTheKeyframesAfterIt) {
     EXPECT_EQ(labels((*hand)[k]), labels((*turned)[k]));
     EXPECT_EQ((*hand)[k].search.best.signs, (*turned)[k].search.best.signs);
   }
+}
+
+// Issue 17, item 1: a keyframe's labeling follows the pose the artist left on the keyframe before, in 3D. On the
+// shared motion capture (16 keyframes a clip from four views, drawn exactly, the first of each pair labeled as
+// the truth), the next keyframe's labeling is chosen with and against the labeling closest in 2D to the keyframe
+// before: a figure that turns or crosses its limbs between keyframes far apart in time fools the 2D closeness.
+TEST(SequenceTest, AKeyframeIsLabeledAsThePoseBeforeItInThreeDimensions) {
+  const Skeleton human = LoadBundled("human");
+  std::string why;
+  const auto clips = testing::LoadSharedMocap(human, 16, &why);
+  if (clips.empty()) GTEST_SKIP() << why;
+  Labeling truth(human.joint_count());
+  for (int j = 0; j < human.joint_count(); ++j) truth[j] = j;
+  int pairs = 0, right_3d = 0, right_2d = 0, right_plausible_2d = 0;
+  const std::vector<double> lengths = RestLengths(human);
+  for (const auto& clip : clips) {
+    for (double azimuth : {0.0, 45.0, 90.0, 135.0}) {
+      std::vector<Figure> figures;
+      for (const auto& frame : clip.frames)
+        figures.push_back(Draw(human, testing::RotateAboutY(frame, azimuth * M_PI / 180), 300));
+      for (size_t k = 1; k < figures.size(); ++k) {
+        std::vector<KeyframeChoice> choices(2);
+        choices[0].labeling = truth;
+        Result<std::vector<Keyframe>> keys =
+            ReconstructSequence(human, {figures[k - 1], figures[k]}, {"before", "now"}, choices, {});
+        ASSERT_TRUE(keys.ok()) << keys.error();
+        const Keyframe& now = (*keys)[1];
+        ++pairs;
+        right_3d += now.labelings[now.labeling] == truth;
+        const std::vector<Eigen::Vector2d> before = LabeledJoints(figures[k - 1], truth);
+        right_2d += now.labelings[ChooseLabeling(human, figures[k], now.labelings, &before)] == truth;
+        // As before the pose was searched first: among the labelings that keep the limits best, the closest in 2D.
+        const int plausible =
+            ChoosePlausibleLabeling(human, figures[k], now.labelings, &before, lengths, {ScaleMode::kRobust}, {});
+        right_plausible_2d += now.labelings[plausible] == truth;
+      }
+    }
+  }
+  std::printf(
+      "  %d keyframe pairs labeled right: %d following the pose before, %d closest in 2D among the most "
+      "plausible, %d closest in 2D\n",
+      pairs, right_3d, right_plausible_2d, right_2d);
+  EXPECT_GE(right_3d, right_plausible_2d + pairs / 40);  // today 1471 against 1395 of 1680
+  EXPECT_GT(right_plausible_2d, right_2d);
+}
+
+// The labelings follow the poses as drawn, not as pinned: a thumbnail click on one keyframe re-ranks the
+// keyframes after it (their poses follow it) but relabels none of them, so no label the artist has seen moves.
+// Side and back views of the shared motion capture, where left and right are hardest to tell.
+TEST(SequenceTest, APinRelabelsNoKeyframeAfterIt) {
+  const Skeleton human = LoadBundled("human");
+  std::string why;
+  const auto clips = testing::LoadSharedMocap(human, 6, &why);
+  if (clips.empty()) GTEST_SKIP() << why;
+  const std::vector<std::string> names = {"a", "b", "c", "d", "e", "f"};
+  int reposed = 0, checked = 0;
+  for (size_t c = 0; c < clips.size(); c += 4) {
+    for (double azimuth : {90.0, 135.0}) {
+      std::vector<Figure> figures;
+      for (const auto& frame : clips[c].frames)
+        figures.push_back(Draw(human, testing::RotateAboutY(frame, azimuth * M_PI / 180), 300));
+      Result<std::vector<Keyframe>> free = ReconstructSequence(human, figures, names, {}, {});
+      ASSERT_TRUE(free.ok()) << free.error();
+      for (int b = 0; b < human.bone_count(); ++b) {
+        std::vector<KeyframeChoice> choices(figures.size());
+        choices[1].pins.assign(human.bone_count(), Pin::kFree);
+        choices[1].pins[b] = (*free)[1].search.best.signs[b] ? Pin::kAway : Pin::kToward;  // its thumbnail, clicked
+        Result<std::vector<Keyframe>> pinned = ReconstructSequence(human, figures, names, choices, {});
+        ASSERT_TRUE(pinned.ok()) << pinned.error();
+        for (size_t k = 2; k < figures.size(); ++k) {
+          EXPECT_EQ((*pinned)[k].labeling, (*free)[k].labeling) << clips[c].name << ", keyframe " << k;
+          reposed += (*pinned)[k].search.best.signs != (*free)[k].search.best.signs;
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(reposed, 0) << "the poses after a click follow it";
+  std::printf("  %d keyframes after a click: %d posed differently, none relabeled\n", checked, reposed);
 }
 
 TEST(SequenceTest, LengthsFromARestDrawingOrTheLongestDrawnBone) {

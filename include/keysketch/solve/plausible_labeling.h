@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "keysketch/core/direction_prior.h"
 #include "keysketch/core/figure.h"
 #include "keysketch/core/skeleton.h"
 #include "keysketch/label/labeling.h"
@@ -15,9 +16,13 @@
 namespace keysketch {
 
 // Index into `labelings` of the labeling to use: among those whose best pose breaks the joint limits least, the
-// one ChooseLabeling prefers (closest to `previous`, else facing the viewer). lengths: one per bone.
+// one whose best pose scores best against `previous_directions` (the keyframe before's pose, unit bone
+// directions) and `prior`; with no pose before, the one ChooseLabeling prefers (closest to `previous`, the
+// keyframe before's labeled joints, else facing the viewer). lengths: one per bone.
 int ChoosePlausibleLabeling(const Skeleton& skeleton, const Figure& figure, const std::vector<Labeling>& labelings,
                             const std::vector<Eigen::Vector2d>* previous, const std::vector<double>& lengths,
-                            const ScaleOptions& scale, const ScoringOptions& scoring);
+                            const ScaleOptions& scale, const ScoringOptions& scoring,
+                            const std::vector<Eigen::Vector3d>& previous_directions = {},
+                            const DirectionPrior* prior = nullptr);
 
 }  // namespace keysketch

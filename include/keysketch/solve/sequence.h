@@ -32,6 +32,9 @@ struct Keyframe {
   Reconstruction reconstruction;
   BonePins pins;
   SearchResult search;  // search.best is the keyframe's pose
+  // The best pose's unit bone directions without pins, ranked coherent with the keyframe before's own: what the
+  // next keyframe's labeling follows. Free of pins, so a thumbnail click relabels no keyframe after it.
+  std::vector<Eigen::Vector3d> drawn_directions;
   std::vector<Eigen::Vector3d> JointPositions(const Skeleton& skeleton) const;
   // The chosen pose's unit bone directions: what the next keyframe's ranking is coherent with.
   std::vector<Eigen::Vector3d> ChosenDirections(const Skeleton& skeleton) const;
