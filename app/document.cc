@@ -78,6 +78,14 @@ void Document::ReloadTemplates() {
   emit templatesChanged();
 }
 
+void Document::FollowDrawings(io::Project* project) const {
+  std::vector<const Skeleton*> candidates;
+  for (const Skeleton& s : templates_) candidates.push_back(&s);
+  // A template file of the artist's stays while the drawings choose no listed one over it.
+  const std::string name = TemplateForDrawings(*project, candidates);
+  MoveToTemplate(project, name, name == project->template_name ? project->template_file : "");
+}
+
 Shot* Document::ShotFor(const io::Project& project, std::string* error) {
   const std::string key = io::ProjectTemplate(project, "");  // template_file is absolute in memory
   for (const auto& [made_for, shot] : shots_) {
@@ -97,6 +105,9 @@ Status Document::Reset(io::Project project, QString path) {
   project.template_file = Absolute(project.template_file, folder);
   project.character = Absolute(project.character, folder);
   project.character_map = Absolute(project.character_map, folder);
+  // Following its drawings, a project opens on the template they fit: a file written elsewhere (by a script, or
+  // before the artist's template was made) may name one they do not.
+  if (project.template_auto) FollowDrawings(&project);
   std::string error;
   Shot* shot = ShotFor(project, &error);
   if (!shot) return Error{error};
@@ -153,11 +164,7 @@ bool Document::Edit(const QString& text, const std::function<bool(io::Project&)>
   if (!change(next)) return false;
   // The template the drawings fit: only drawings can change it, so an edit of pins or settings skips the search.
   if (next.template_auto && !(template_checked_ && SameDrawings(next, project_))) {
-    std::vector<const Skeleton*> candidates;
-    for (const Skeleton& s : templates_) candidates.push_back(&s);
-    // The artist's own template stays while the drawings choose no bundled one over it.
-    const std::string name = TemplateForDrawings(next, candidates);
-    MoveToTemplate(&next, name, name == next.template_name ? next.template_file : "");
+    FollowDrawings(&next);
   }
   const Shot* shot = ShotFor(next);
   if (!shot || !io::ValidateProject(next, shot->skeleton(), "edit").ok()) return false;

@@ -92,6 +92,8 @@ class Document : public QObject {
   // The shot for the template io::Project::template_name names (bundled) or `template_file` holds, made on first
   // use and kept (a view may hold its skeleton); null when the template does not load, with `error` saying why.
   Shot* ShotFor(const io::Project& project, std::string* error = nullptr);
+  // Moves a project that follows its drawings (template_auto) onto the template they fit (TemplateForDrawings).
+  void FollowDrawings(io::Project* project) const;
   // Reads and maps project_'s character when it or the template changed.
   void LoadCharacter();
 

@@ -399,6 +399,16 @@ class AppTest : public QObject {
     QVERIFY(d->Save(dir.filePath("shot.keysketch")).ok());
     QVERIFY(d->Open(dir.filePath("shot.keysketch")).ok());
     QCOMPARE(d->skeleton().name, std::string("lizard"));
+    // A project file that names another template (written by a script, or before the template was made) opens
+    // on the one its drawings fit, as it follows them.
+    io::Project elsewhere = project;
+    elsewhere.template_name = "human";
+    QVERIFY(io::WriteFileAtomically(Std(dir.filePath("elsewhere.keysketch")),
+                                    io::ProjectToJson(elsewhere, testing::LoadBundled("human")))
+                .ok());
+    QVERIFY2(d->Open(dir.filePath("elsewhere.keysketch")).ok(), Std(w.lastError()).c_str());
+    QCOMPARE(d->skeleton().name, std::string("lizard"));
+    QVERIFY(d->evaluation().keyframes[0].posed);
     // A human drawing still gets `human`: the bundled templates are tried first.
     QVERIFY(d->Edit("draw", [&](io::Project& p) {
       p.keyframes = {DrawnRestPose(human, 400)};
