@@ -6,7 +6,9 @@
 #include <random>
 
 #include "keysketch/io/prior_file.h"
+#include "keysketch/label/labeling.h"
 #include "keysketch/solve/brute_force.h"
+#include "keysketch/solve/plausible_labeling.h"
 #include "keysketch/solve/pose_search.h"
 #include "synthetic.h"
 
@@ -62,6 +64,35 @@ void BM_DynamicProgrammeHumanWithPrior(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DynamicProgrammeHumanWithPrior)->Unit(benchmark::kMicrosecond);
+
+// A whole keyframe as a shot poses it for `human`: every labeling of the drawing searched for the one whose best
+// pose follows the keyframe before (ChoosePlausibleLabeling), then the chosen labeling ranked with every flip.
+void BM_KeyframeHumanWithLabelings(benchmark::State& state) {
+  const Skeleton human = testing::LoadBundled("human");
+  std::mt19937 random(42);
+  const std::vector<double> lengths = testing::RestLengths(human);
+  const Figure f = testing::Draw(human, testing::RandomPose(human, lengths, &random, 0.8), 300);
+  Result<DirectionPrior> prior = io::ReadPrior(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.prior.json", human);
+  Result<std::vector<Labeling>> labelings = EnumerateLabelings(human, f, "bench");
+  if (!prior || !labelings) {
+    state.SkipWithError("no prior or labelings");
+    return;
+  }
+  const Reconstruction drawn = *Reconstruct(human, f.joints_px, lengths, {ScaleMode::kRobust});
+  std::vector<Eigen::Vector3d> previous;
+  for (const Eigen::Vector3d& v : BoneVectors(drawn, human, BoneSigns(14, true))) previous.push_back(v.normalized());
+  const BonePins pins(human.bone_count(), Pin::kFree);
+  for (auto _ : state) {
+    const int l =
+        ChoosePlausibleLabeling(human, f, *labelings, nullptr, lengths, {ScaleMode::kRobust}, {}, previous, &*prior);
+    const Reconstruction r = *Reconstruct(human, LabeledJoints(f, (*labelings)[l]), lengths, {ScaleMode::kRobust});
+    const PoseModel model(human, r, {}, previous, &*prior);
+    SearchResult result = PoseSearch::Create(model)->Run(pins);
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["labelings"] = static_cast<double>(labelings->size());
+}
+BENCHMARK(BM_KeyframeHumanWithLabelings)->Unit(benchmark::kMicrosecond);
 
 // The same outputs by scoring all 2^n poses.
 void BM_BruteForce(benchmark::State& state) {

@@ -22,7 +22,7 @@ int ChoosePlausibleLabeling(const Skeleton& skeleton, const Figure& figure, cons
     const PoseModel model(skeleton, *r, scoring, previous_directions, prior);
     Result<PoseSearch> search = PoseSearch::Create(model);
     if (!search) continue;
-    best[l] = search->Run(free).best.score;
+    best[l] = search->BestScore(free);
     least = std::min(least.value_or(best[l]->penalty), best[l]->penalty);
   }
   if (!least) return ChooseLabeling(skeleton, figure, labelings, previous);

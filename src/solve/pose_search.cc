@@ -314,6 +314,17 @@ BoneSigns PoseSearch::DecodeFromBest(const Pass& pass, const BestPose& best, int
   return signs;
 }
 
+PoseScore PoseSearch::BestScore(const BonePins& pins) const {
+  const uint32_t torso_states = uint32_t{1} << torso_.size();
+  PoseScore best;
+  Pass pass;
+  for (uint32_t t = 0; t < torso_states; ++t) {
+    Forward(t, pins, &pass);
+    if (t == 0 || pass.total.Beats(best)) best = pass.total;
+  }
+  return best;
+}
+
 SearchResult PoseSearch::Run(const BonePins& pins) const {
   const uint32_t torso_states = uint32_t{1} << torso_.size();
   // Best over torso states of the whole pose, and of the pose with each bone in each state.

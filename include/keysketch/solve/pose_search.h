@@ -48,6 +48,9 @@ class PoseSearch {
   static Result<PoseSearch> Create(const PoseModel& model);
 
   SearchResult Run(const BonePins& pins) const;
+  // The best pose's score under `pins` alone (Run's best.score): no count, no flips. Choosing a labeling compares
+  // only that, for every labeling of every keyframe.
+  PoseScore BestScore(const BonePins& pins) const;
   // The bones conditioned on (the torso), in bone order.
   const std::vector<int>& torso_bones() const { return torso_; }
 
