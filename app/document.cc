@@ -187,7 +187,7 @@ bool Document::ChooseTemplate(const std::string& name) {
 Status Document::ChooseTemplateFile(const QString& path) {
   // The project file holds only a template file ending in .json (docs/project-file.md): one it could not open
   // again would be work lost.
-  if (io::LowerExtension(path.toStdString()) != ".json")
+  if (!io::IsTemplateFileName(path.toStdString()))
     return Error{path.toStdString() + ": a template file's name ends in .json"};
   io::Project on_it = project_;
   on_it.template_file = Absolute(path.toStdString(), QDir::currentPath());

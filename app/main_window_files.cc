@@ -221,7 +221,7 @@ bool MainWindow::ChooseTemplateFile(const QString& path) {
 
 bool MainWindow::MakeTemplateFromKeyframe(const QString& chosen) {
   // A template file's name ends in .json (a project holds no other): the dialog may give the name without it.
-  const QString path = chosen.endsWith(".json", Qt::CaseInsensitive) ? chosen : chosen + ".json";
+  const QString path = io::IsTemplateFileName(Std(chosen)) ? chosen : chosen + ".json";
   const int k = document_.current();
   if (k < 0 || document_.project().keyframes[k].figure.joints_px.size() < 2) {
     ShowError(

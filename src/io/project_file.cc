@@ -241,7 +241,7 @@ Result<Project> FromJson(const json& j, const std::string& name, const std::stri
   const json* t = r.Member(j, "", "template", true);
   if (!t || !r.String(*t, "/template", &project.template_name)) return Error{r.error()};
   if (!ReadPath(r, j, "template_file", "a template file", &project.template_file)) return Error{r.error()};
-  if (!project.template_file.empty() && LowerExtension(project.template_file) != ".json") {
+  if (!project.template_file.empty() && !IsTemplateFileName(project.template_file)) {
     r.Fail("/template_file", "expected a template file's path (NAME.json)");
     return Error{r.error()};
   }

@@ -9,6 +9,7 @@
 #include "json_file.h"
 #include "keysketch/core/skeleton_builder.h"
 #include "keysketch/io/data_folder.h"
+#include "keysketch/io/file_name.h"
 #include "keysketch/io/message_text.h"
 
 namespace keysketch::io {
@@ -265,9 +266,7 @@ class TemplateParser {
   RawTemplate t_;
 };
 
-bool LooksLikePath(const std::string& s) {
-  return s.find('/') != std::string::npos || (s.size() > 5 && s.compare(s.size() - 5, 5, ".json") == 0);
-}
+bool LooksLikePath(const std::string& s) { return s.find('/') != std::string::npos || IsTemplateFileName(s); }
 
 }  // namespace
 
@@ -298,9 +297,11 @@ std::string TemplateFilePath(const std::string& name_or_path, const std::string&
 
 std::string PriorFilePath(const std::string& name_or_path, const std::string& template_dir) {
   std::string file = TemplateFilePath(name_or_path, template_dir);
-  if (file.size() > 5 && file.compare(file.size() - 5, 5, ".json") == 0) file.resize(file.size() - 5);
+  if (IsTemplateFileName(file)) file.resize(file.size() - 5);
   return file + ".prior.json";
 }
+
+bool IsTemplateFileName(const std::string& path) { return LowerExtension(path) == ".json"; }
 
 bool IsTemplateName(const std::string& name) {
   if (name.empty() || name.size() > 64) return false;

@@ -297,6 +297,17 @@ TEST(TemplateFileTest, ReadTemplateNamesThePath) {
   EXPECT_EQ(LoadSkeleton(pair, "unused").error(), pair + ": /pairs/0: a joint cannot be its own left/right partner");
 }
 
+// One rule for a template file rather than a name, in any case: the project reader, the app and --template agree.
+TEST(TemplateFileTest, ATemplateFileNameEndsInJsonInAnyCase) {
+  EXPECT_TRUE(IsTemplateFileName("hero.json"));
+  EXPECT_TRUE(IsTemplateFileName("characters/HERO.JSON"));
+  EXPECT_FALSE(IsTemplateFileName("hero"));
+  EXPECT_FALSE(IsTemplateFileName("hero.json.bak"));
+  EXPECT_FALSE(IsTemplateFileName(".json"));
+  EXPECT_EQ(TemplateFilePath("Hero.JSON", KEYSKETCH_TEMPLATE_DIR), "Hero.JSON");  // a file, not a name
+  EXPECT_EQ(PriorFilePath("Hero.JSON", KEYSKETCH_TEMPLATE_DIR), "Hero.prior.json");
+}
+
 TEST(TemplateFileTest, UnknownTemplateName) {
   EXPECT_EQ(LoadSkeleton("robot", KEYSKETCH_TEMPLATE_DIR).error(),
             std::string("unknown template 'robot' (no ") + KEYSKETCH_TEMPLATE_DIR +

@@ -21,6 +21,9 @@ Result<RawTemplate> ParseTemplate(const std::string& json_text, const std::strin
 Result<Skeleton> LoadSkeleton(const std::string& name_or_path, const std::string& template_dir);
 // A template's name: letters, digits, '_' and '-' only (at most 64), so that a name cannot point at another file.
 bool IsTemplateName(const std::string& name);
+// A template file's name ends in .json, in any case: what a project's template_file, the app's Template File…
+// and --template take for a file rather than a name.
+bool IsTemplateFileName(const std::string& path);
 
 // A bone the character has beyond its base template's tree (a tail), with the joint at its end: both are `name`.
 struct ExtraBone {
