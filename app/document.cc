@@ -8,8 +8,6 @@
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/file_name.h"
 #include "keysketch/io/template_file.h"
-#include "keysketch/io/template_folders.h"
-#include "keysketch/label/template_choice.h"
 #include "keysketch/shot/shot_export.h"
 #include "keysketch/shot/template_for_drawings.h"
 
@@ -67,13 +65,10 @@ Document::Document(QString template_dir, QObject* parent) : QObject(parent), tem
 void Document::ReloadTemplates() {
   // A template that does not load is left out of the choice; Reset says so if it is `human`, and the artist's are
   // listed with their reasons by `keysketch template list`.
-  templates_ = io::LoadTemplatesIn(template_dir_.toStdString()).templates;
-  std::stable_sort(templates_.begin(), templates_.end(), TriedBefore);
-  bundled_count_ = templates_.size();
-  io::FolderTemplates own = io::LoadUserTemplates(template_dir_.toStdString());
-  for (const std::string& problem : own.problems) qWarning("%s", problem.c_str());
-  std::stable_sort(own.templates.begin(), own.templates.end(), TriedBefore);
-  for (Skeleton& s : own.templates) templates_.push_back(std::move(s));
+  TemplatesToTry loaded = LoadTemplatesToTry(template_dir_.toStdString());
+  for (const std::string& problem : loaded.own_problems) qWarning("%s", problem.c_str());
+  templates_ = std::move(loaded.templates);
+  bundled_count_ = loaded.bundled_count;
   template_checked_ = false;  // the drawings may fit one of the new templates
   emit templatesChanged();
 }

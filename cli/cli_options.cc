@@ -19,6 +19,7 @@
 #include "keysketch/io/template_file.h"
 #include "keysketch/io/template_folders.h"
 #include "keysketch/label/template_choice.h"
+#include "keysketch/shot/template_for_drawings.h"
 
 namespace keysketch::cli {
 
@@ -65,25 +66,6 @@ std::string TemplateDir() {
 
 Result<Skeleton> LoadTemplate(const std::string& name_or_path) { return io::LoadSkeleton(name_or_path, TemplateDir()); }
 
-namespace {
-
-// Bundled templates first, then the artist's own: a drawing whose tree a bundled template has gets it, and the
-// artist's template is the choice for a tree only it has (a tail); one of a bundled tree is chosen by its name.
-Result<std::vector<Skeleton>> AutoCandidates() {
-  io::FolderTemplates bundled = io::LoadTemplatesIn(TemplateDir());
-  // A broken installation stops the command; a broken template of the artist's leaves that one out.
-  if (!bundled.problems.empty()) return Error{bundled.problems.front()};
-  std::stable_sort(bundled.templates.begin(), bundled.templates.end(), TriedBefore);
-  io::FolderTemplates own = io::LoadUserTemplates(TemplateDir());
-  for (const std::string& problem : own.problems) std::cerr << "keysketch: warning: " << problem << "\n";
-  std::stable_sort(own.templates.begin(), own.templates.end(), TriedBefore);
-  std::vector<Skeleton> all = std::move(bundled.templates);
-  for (Skeleton& s : own.templates) all.push_back(std::move(s));
-  return all;
-}
-
-}  // namespace
-
 Result<Skeleton> ReadWithTemplate(CommonOptions* options, const std::function<Result<Drawings>(const Skeleton&)>& read,
                                   Drawings* drawings) {
   if (options->template_name != kAutoTemplate) {
@@ -94,9 +76,13 @@ Result<Skeleton> ReadWithTemplate(CommonOptions* options, const std::function<Re
     *drawings = std::move(*drawn);
     return skeleton;
   }
-  Result<std::vector<Skeleton>> listed = AutoCandidates();
-  if (!listed) return Error{listed.error()};
-  std::vector<Skeleton> candidates = std::move(*listed);
+  // Bundled templates first, then the artist's own: a drawing whose tree a bundled template has gets it, and the
+  // artist's template is the choice for a tree only it has (a tail); one of a bundled tree is chosen by its name.
+  // A broken installation stops the command; a broken template of the artist's leaves that one out.
+  TemplatesToTry listed = LoadTemplatesToTry(TemplateDir());
+  if (!listed.bundled_problems.empty()) return Error{listed.bundled_problems.front()};
+  for (const std::string& problem : listed.own_problems) std::cerr << "keysketch: warning: " << problem << "\n";
+  std::vector<Skeleton> candidates = std::move(listed.templates);
   if (candidates.empty()) return Error{"--template auto: no templates in " + TemplateDir()};
   // Failing all, the nearest is said: the one whose joint count is closest to the drawings' (a drawing that does
   // not read with a template is farthest), and where the drawings differ from it.

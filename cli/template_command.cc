@@ -33,7 +33,7 @@ int RunFromDrawing(FromDrawingOptions o) {
   }
   if (o.output.empty()) {
     // Kept with the artist's templates, it is found by its name and by --template auto: a bundled name would hide it.
-    if (std::filesystem::exists(TemplateDir() + "/" + name + ".json")) {
+    if (io::TemplateIsIn(name, TemplateDir())) {
       return Fail("--name: `" + name + "` is a bundled template's name; choose another");
     }
     const std::string folder = io::UserTemplateFolder();

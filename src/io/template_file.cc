@@ -11,6 +11,7 @@
 #include "keysketch/io/data_folder.h"
 #include "keysketch/io/file_name.h"
 #include "keysketch/io/message_text.h"
+#include "keysketch/io/template_folders.h"
 
 namespace keysketch::io {
 namespace {
@@ -284,15 +285,11 @@ Result<RawTemplate> ReadTemplate(const std::string& path) {
 
 std::string TemplateFilePath(const std::string& name_or_path, const std::string& template_dir) {
   if (LooksLikePath(name_or_path)) return name_or_path;
-  const std::string bundled = template_dir + "/" + name_or_path + ".json";
-  std::error_code ec;
-  if (std::filesystem::exists(bundled, ec)) return bundled;
   const std::string user_folder = UserTemplateFolder();
-  if (!user_folder.empty()) {
-    std::string own = user_folder + "/" + name_or_path + ".json";
-    if (std::filesystem::exists(own, ec)) return own;
+  if (!TemplateIsIn(name_or_path, template_dir) && !user_folder.empty() && TemplateIsIn(name_or_path, user_folder)) {
+    return user_folder + "/" + name_or_path + ".json";
   }
-  return bundled;
+  return template_dir + "/" + name_or_path + ".json";
 }
 
 std::string PriorFilePath(const std::string& name_or_path, const std::string& template_dir) {

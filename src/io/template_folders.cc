@@ -15,8 +15,7 @@ FolderTemplates LoadFolder(const std::string& folder, const std::string& bundled
   FolderTemplates out;
   for (const std::string& name : TemplateNamesIn(folder)) {
     const std::string file = folder + "/" + name + ".json";
-    std::error_code ec;
-    if (!bundled_dir.empty() && std::filesystem::exists(bundled_dir + "/" + name + ".json", ec)) {
+    if (!bundled_dir.empty() && TemplateIsIn(name, bundled_dir)) {
       out.problems.push_back(file + ": left out: `" + name + "` is a bundled template's name; rename the file");
       continue;
     }
@@ -35,6 +34,11 @@ FolderTemplates LoadFolder(const std::string& folder, const std::string& bundled
 }
 
 }  // namespace
+
+bool TemplateIsIn(const std::string& name, const std::string& folder) {
+  std::error_code ec;
+  return std::filesystem::exists(folder + "/" + name + ".json", ec);
+}
 
 std::vector<std::string> TemplateNamesIn(const std::string& folder) {
   std::vector<std::string> names;

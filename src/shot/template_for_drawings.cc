@@ -2,9 +2,21 @@
 
 #include <algorithm>
 
+#include "keysketch/io/template_folders.h"
 #include "keysketch/label/template_choice.h"
 
 namespace keysketch {
+
+TemplatesToTry LoadTemplatesToTry(const std::string& template_dir) {
+  io::FolderTemplates bundled = io::LoadTemplatesIn(template_dir);
+  io::FolderTemplates own = io::LoadUserTemplates(template_dir);
+  std::stable_sort(bundled.templates.begin(), bundled.templates.end(), TriedBefore);
+  std::stable_sort(own.templates.begin(), own.templates.end(), TriedBefore);
+  TemplatesToTry out{std::move(bundled.templates), 0, std::move(bundled.problems), std::move(own.problems)};
+  out.bundled_count = out.templates.size();
+  for (Skeleton& s : own.templates) out.templates.push_back(std::move(s));
+  return out;
+}
 
 std::string TemplateForDrawings(const io::Project& project, const std::vector<const Skeleton*>& candidates) {
   std::vector<Figure> whole;

@@ -19,7 +19,8 @@ int ChoosePlausibleLabeling(const Skeleton& skeleton, const Figure& figure, cons
   for (size_t l = 0; l < labelings.size(); ++l) {
     Result<Reconstruction> r = Reconstruct(skeleton, LabeledJoints(figure, labelings[l]), lengths, scale);
     if (!r) continue;
-    const PoseModel model(skeleton, *r, scoring, previous_directions, prior);
+    // With no pose before, only the penalty is read: the prior would cost a search's worth of factors for nothing.
+    const PoseModel model(skeleton, *r, scoring, previous_directions, previous_directions.empty() ? nullptr : prior);
     Result<PoseSearch> search = PoseSearch::Create(model);
     if (!search) continue;
     best[l] = search->BestScore(free);

@@ -9,6 +9,9 @@
 
 namespace keysketch::io {
 
+// Whether `folder` holds a template named `name` (folder/NAME.json). A bundled one keeps its name: the artist's
+// of that name is left out, and not made.
+bool TemplateIsIn(const std::string& name, const std::string& folder);
 // The names of the templates in `folder` (NAME.json beside its optional NAME.prior.json), sorted.
 std::vector<std::string> TemplateNamesIn(const std::string& folder);
 // Every template in `folder`, by name; those that do not load are left out, each with its reason in `problems` (a

@@ -10,6 +10,16 @@
 
 namespace keysketch {
 
+// The templates the automatic choice tries, in order: the bundled ones in `template_dir`, then the artist's own
+// (io::UserTemplateFolder()), each in TriedBefore order. A template that does not load is left out, with its
+// reason in `bundled_problems` (a broken installation) or `own_problems` (a file of the artist's).
+struct TemplatesToTry {
+  std::vector<Skeleton> templates;
+  size_t bundled_count = 0;  // the first this many are bundled
+  std::vector<std::string> bundled_problems, own_problems;
+};
+TemplatesToTry LoadTemplatesToTry(const std::string& template_dir);
+
 // The project's own template while every whole figure (one tree: ValidateFigure) fits it; else the first of
 // `candidates` (tried in TriedBefore order) that every whole figure fits; else the project's own, for the canvas to
 // mark where the drawings differ from it. A figure still being drawn (in pieces) decides nothing. Templates that
