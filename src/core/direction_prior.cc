@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -31,7 +32,17 @@ double SphericalDensity::LogDensity(const Eigen::Vector3d& d) const {
 }
 
 double SphericalDensity::MaxLogDensity() const {
-  return log_density.empty() ? 0 : *std::max_element(log_density.begin(), log_density.end());
+  if (log_density.empty()) return 0;
+  // Eight running maxima, not std::max_element's one: every keyframe's model reads every density's peak, and one
+  // chain of comparisons waits on each before it (the compiler turns the eight into one vector instruction).
+  std::array<float, 8> peak;
+  peak.fill(log_density[0]);
+  size_t i = 0;
+  for (; i + 8 <= log_density.size(); i += 8) {
+    for (size_t k = 0; k < 8; ++k) peak[k] = log_density[i + k] > peak[k] ? log_density[i + k] : peak[k];
+  }
+  for (; i < log_density.size(); ++i) peak[0] = log_density[i] > peak[0] ? log_density[i] : peak[0];
+  return *std::max_element(peak.begin(), peak.end());
 }
 
 namespace {

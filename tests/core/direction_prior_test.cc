@@ -39,6 +39,23 @@ TEST(DirectionPriorTest, HumanLayoutReadsEachBoneInAFrameTheSearchCanUse) {
   EXPECT_TRUE(layout.terms[human.FindBone("r_forearm")].mirrored);
 }
 
+// The peak is read eight cells at a time: any length, and the peak anywhere, including the last cells.
+TEST(DirectionPriorTest, APeakIsTheLargestLogDensity) {
+  std::mt19937 random(3);
+  std::uniform_real_distribution<float> value(-30, 5);
+  for (const size_t cells : {1, 7, 8, 9, 2592, 2595}) {
+    SphericalDensity d;
+    d.log_density.resize(cells);
+    for (float& v : d.log_density) v = value(random);
+    EXPECT_EQ(d.MaxLogDensity(), *std::max_element(d.log_density.begin(), d.log_density.end())) << cells;
+    d.log_density.back() = 6;
+    EXPECT_EQ(d.MaxLogDensity(), 6) << cells;
+    d.log_density.assign(cells, -4.5F);
+    EXPECT_EQ(d.MaxLogDensity(), -4.5) << cells;
+  }
+  EXPECT_EQ(SphericalDensity{}.MaxLogDensity(), 0);
+}
+
 TEST(DirectionPriorTest, FittedDensitiesIntegrateToOneAndPeakWhereTheDataIs) {
   const Skeleton human = testing::LoadBundled("human");
   DirectionPriorFitter fitter(human);
