@@ -1,11 +1,13 @@
 #include "document.h"
 
+#include <QDateTime>
 #include <QDir>
 #include <QFileInfo>
 #include <QUndoCommand>
 #include <algorithm>
 
 #include "keysketch/io/atomic_file.h"
+#include "keysketch/io/data_folder.h"
 #include "keysketch/io/file_name.h"
 #include "keysketch/io/template_file.h"
 #include "keysketch/shot/shot_export.h"
@@ -49,6 +51,18 @@ bool SameDrawings(const io::Project& a, const io::Project& b) {
                     [](const io::ProjectKeyframe& x, const io::ProjectKeyframe& y) { return x.figure == y.figure; });
 }
 
+// What the artist's template folder holds, as a string that changes when a file there is added, removed or
+// rewritten: names, sizes and times of change.
+QString FolderStamp(const std::string& folder) {
+  if (folder.empty()) return QString();
+  QString stamp;
+  for (const QFileInfo& f : QDir(QString::fromStdString(folder)).entryInfoList(QDir::Files, QDir::Name)) {
+    stamp += f.fileName() + '\n' + QString::number(f.size()) + '\n' +
+             QString::number(f.lastModified().toMSecsSinceEpoch()) + '\n';
+  }
+  return stamp;
+}
+
 std::string Relative(const std::string& path, const QString& folder) {
   if (path.empty()) return path;
   return QDir(folder).relativeFilePath(QString::fromStdString(path)).toStdString();
@@ -65,12 +79,27 @@ Document::Document(QString template_dir, QObject* parent) : QObject(parent), tem
 void Document::ReloadTemplates() {
   // A template that does not load is left out of the choice; Reset says so if it is `human`, and the artist's are
   // listed with their reasons by `keysketch template list`.
+  own_templates_stamp_ = FolderStamp(io::UserTemplateFolder());
   TemplatesToTry loaded = LoadTemplatesToTry(template_dir_.toStdString());
   for (const std::string& problem : loaded.own_problems) qWarning("%s", problem.c_str());
   templates_ = std::move(loaded.templates);
   bundled_count_ = loaded.bundled_count;
   template_checked_ = false;  // the drawings may fit one of the new templates
   emit templatesChanged();
+}
+
+bool Document::ReloadTemplatesIfChanged() {
+  if (FolderStamp(io::UserTemplateFolder()) == own_templates_stamp_) return false;
+  ReloadTemplates();
+  // A project that follows its drawings moves onto a template just made for them, as one step the artist can undo.
+  if (project_.template_auto) {
+    const std::string was = io::ProjectTemplate(project_, "");
+    Edit(tr("Template from the drawing"), [&](io::Project& p) {
+      FollowDrawings(&p);
+      return io::ProjectTemplate(p, "") != was;
+    });
+  }
+  return true;
 }
 
 void Document::FollowDrawings(io::Project* project) const {

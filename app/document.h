@@ -43,6 +43,10 @@ class Document : public QObject {
   size_t bundled_count() const { return bundled_count_; }
   // Reads the artist's templates again (one was made); emits templatesChanged.
   void ReloadTemplates();
+  // Reads them again when their folder changed since (a template made or removed outside the app, by `keysketch
+  // template from-drawing` or in a file manager), and moves a project that follows its drawings onto the one they
+  // now fit. True when the folder had changed.
+  bool ReloadTemplatesIfChanged();
   // Puts the project on template `name` chosen by the artist (one undoable step; the project's labelings and
   // pins are dropped), or with an empty name lets the template follow the drawings again. False when nothing
   // changed.
@@ -100,6 +104,7 @@ class Document : public QObject {
   QString template_dir_;
   std::vector<Skeleton> templates_;
   size_t bundled_count_ = 0;
+  QString own_templates_stamp_;  // the artist's template folder as last read (FolderStamp)
   std::vector<std::pair<std::string, std::unique_ptr<Shot>>> shots_;  // by io::ProjectTemplate
   Shot* shot_ = nullptr;                                              // the current template's, one of shots_
   io::Project project_;

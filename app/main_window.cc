@@ -71,6 +71,10 @@ MainWindow::MainWindow(QString template_dir, QWidget* parent)
     Refresh();
   });
   connect(&document_, &Document::pathChanged, this, &MainWindow::RefreshTitle);
+  // Back from a terminal where `keysketch template from-drawing` made a template: its drawings may fit it now.
+  connect(qApp, &QGuiApplication::applicationStateChanged, this, [this](Qt::ApplicationState state) {
+    if (state == Qt::ApplicationActive) document_.ReloadTemplatesIfChanged();
+  });
   connect(document_.undo_stack(), &QUndoStack::cleanChanged, this, &MainWindow::RefreshTitle);
   // The timer ticks several times a frame and each tick shows the frame whose time it is, so a late tick shows
   // its frame late by a few milliseconds, not by a whole frame.

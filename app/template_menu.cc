@@ -47,6 +47,10 @@ void FillTemplateChoices(QMenu* menu, QActionGroup* group, QAction* end, Documen
 
 void AddTemplateMenu(QMenuBar* bar, QStatusBar* status, Document* document, const TemplateFileActions& files) {
   QMenu* menu = bar->addMenu(QObject::tr("&Template"));
+  menu->setObjectName("template-menu");
+  // A template made outside the app since (on the command line, or copied into the folder) is listed when the
+  // artist looks for it.
+  QObject::connect(menu, &QMenu::aboutToShow, document, [document] { document->ReloadTemplatesIfChanged(); });
   auto* group = new QActionGroup(menu);
   QAction* automatic = AddChoice(menu, group, QObject::tr("&From the drawing"), "template-auto");
   automatic->setToolTip(QObject::tr("Use the template whose joints and limbs the drawing has"));

@@ -34,6 +34,7 @@
 #include "keysketch/io/project_file.h"
 #include "keysketch/io/template_file.h"
 #include "keysketch/retarget/character.h"
+#include "keysketch/shot/template_from_drawing.h"
 #include "keysketch/solve/sequence.h"
 #include "main_window.h"
 #include "onion_skin_menu.h"
@@ -416,6 +417,51 @@ class AppTest : public QObject {
     }));
     QCOMPARE(d->project().template_name, std::string("human"));
     QVERIFY(QDir(own).removeRecursively());
+  }
+
+  // A template made outside the app while it is open (`keysketch template from-drawing` in a terminal) is listed
+  // when the artist opens the Template menu, and a project whose drawings fit it moves onto it, one undo step.
+  void aTemplateMadeWhileTheAppIsOpenIsFoundWhenTheArtistLooks() {
+    const Skeleton human = testing::LoadBundled("human");
+    const io::ProjectKeyframe key = TailedRestPose(human);
+    io::Project project;
+    project.keyframes = {key};
+    const QString own = QString::fromStdString(io::UserTemplateFolder());
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    Document* d = w.document();
+    QVERIFY(d->Reset(project, QString()).ok());
+    QVERIFY(!d->evaluation().keyframes[0].posed);  // the tail fits no template yet
+    auto* menu = w.findChild<QMenu*>("template-menu");
+    QVERIFY(menu);
+    emit menu->aboutToShow();
+    QVERIFY(!d->ReloadTemplatesIfChanged());  // nothing changed: nothing read again
+    // What the command line does: the template and its prior written into the artist's folder.
+    Result<TemplateFromDrawing> made =
+        MakeTemplateFromDrawing(key.figure, "rest.json", "lizard", KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY2(made, made ? "" : made.error().c_str());
+    QVERIFY(QDir().mkpath(own));
+    QVERIFY(io::WriteFileAtomically(Std(own + "/lizard.json"), made->template_text).ok());
+    QVERIFY(io::WriteFileAtomically(Std(own + "/lizard.prior.json"), made->prior_text).ok());
+    QVERIFY(!w.findChild<QAction*>("template-lizard"));
+    const int steps = d->undo_stack()->count();
+    emit menu->aboutToShow();
+    QVERIFY(w.findChild<QAction*>("template-lizard"));
+    QCOMPARE(d->templates().back().name, std::string("lizard"));
+    QCOMPARE(d->project().template_name, std::string("lizard"));
+    QVERIFY2(d->evaluation().keyframes[0].posed, d->evaluation().keyframes[0].problem.c_str());
+    QCOMPARE(d->undo_stack()->count(), steps + 1);
+    QVERIFY(!d->ReloadTemplatesIfChanged());
+    d->undo_stack()->undo();
+    QCOMPARE(d->project().template_name, std::string("human"));
+    d->undo_stack()->redo();
+    QCOMPARE(d->project().template_name, std::string("lizard"));
+    // Removed outside the app, it leaves the menu; the open project keeps it, loaded, while its drawings fit no
+    // other.
+    QVERIFY(QDir(own).removeRecursively());
+    QVERIFY(d->ReloadTemplatesIfChanged());
+    QVERIFY(!w.findChild<QAction*>("template-lizard"));
+    QCOMPARE(d->project().template_name, std::string("lizard"));
+    QVERIFY(d->evaluation().keyframes[0].posed);
   }
 
   // The drawing rules people expect (issue 16), Qt-free: a circle is a head, a stroke from a bone's middle splits
