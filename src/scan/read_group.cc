@@ -47,19 +47,59 @@ struct ClosedInk {
   double max_gap_px = 0;
 };
 
-// The figure is read from its full ink; faint ink (docs/scanning.md) is the evidence that a longer gap is a stroke
-// that lightened. A stroke that fades or skips for a few pixels is closed where its pieces line up: gaps up to 3% of
-// the figure's size, 12% (and 32 stroke widths) where faint ink runs along the gap.
-ClosedInk CloseGaps(const internal::InkGroup& drawn) {
-  ClosedInk out;
-  out.ink = internal::WithoutSpecks(drawn.ink == internal::kInk);
+// The pieces of `ink` that hold some of `strokes`.
+cv::Mat JoinedTo(const cv::Mat& ink, const cv::Mat& strokes) {
   cv::Mat labels;
-  out.pieces = out.pieces_as_drawn = cv::connectedComponents(out.ink, labels, 8, CV_32S) - 1;
+  const int n = cv::connectedComponents(ink, labels, 8, CV_32S);
+  std::vector<unsigned char> keep(static_cast<size_t>(n), 0);
+  for (int y = 0; y < ink.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    const unsigned char* s = strokes.ptr<unsigned char>(y);
+    for (int x = 0; x < ink.cols; ++x) {
+      if (s[x] && l[x] > 0) keep[l[x]] = internal::kInk;
+    }
+  }
+  return internal::PaintPieces(labels, keep);
+}
+
+// `strokes` (the figure's full ink without specks) with its gaps bridged, and with `dashes` to bridge across when
+// given: the dashes no bridge joined to a stroke are dropped again, with the bridges between them.
+ClosedInk Bridged(const cv::Mat& strokes, const cv::Mat& dashes, const internal::InkGroup& drawn) {
+  ClosedInk out;
+  out.ink = dashes.empty() ? strokes.clone() : (strokes | dashes);
+  cv::Mat labels;
+  out.pieces = out.pieces_as_drawn = cv::connectedComponents(strokes, labels, 8, CV_32S) - 1;
   const double size = std::max(drawn.box.width, drawn.box.height);
   out.max_gap_px = 0.03 * size;
   if (out.pieces > 1) {
     out.bridges = internal::BridgeGaps(&out.ink, out.max_gap_px, drawn.ink != 0, 0.12 * size);
+    if (!dashes.empty()) {
+      out.ink = JoinedTo(out.ink, strokes);
+      std::erase_if(out.bridges, [&](const internal::Bridge& b) {
+        return out.ink.at<unsigned char>(cv::Point((b.from + b.to) * 0.5)) == 0;
+      });
+    }
     out.pieces = cv::connectedComponents(out.ink, labels, 8, CV_32S) - 1;
+  }
+  return out;
+}
+
+// The figure is read from its full ink; faint ink (docs/scanning.md) is the evidence that a longer gap is a stroke
+// that lightened. A stroke that fades or skips for a few pixels is closed where its pieces line up: gaps up to 3% of
+// the figure's size, 12% (and 32 stroke widths) where faint ink runs along the gap. A figure still in pieces is
+// tried again with the dashes in its box: a ballpoint that skipped twice close together leaves a dash between the
+// skips too short to be told from a speck by its size.
+ClosedInk CloseGaps(const internal::InkGroup& drawn) {
+  const cv::Mat strokes = internal::WithoutSpecks(drawn.ink == internal::kInk);
+  ClosedInk out = Bridged(strokes, cv::Mat(), drawn);
+  if (out.pieces > 1 && !drawn.dashes.empty()) {
+    // Only the dashes within a gap's reach of the strokes: printed ruling's remains elsewhere in the box would
+    // be pieces for the bridges to try for nothing.
+    cv::Mat paper_distance;
+    cv::distanceTransform(strokes == 0, paper_distance, cv::DIST_L2, cv::DIST_MASK_3);
+    const cv::Mat dashes = JoinedTo(drawn.dashes, drawn.dashes & (paper_distance <= out.max_gap_px));
+    ClosedInk with_dashes = Bridged(strokes, dashes, drawn);
+    if (with_dashes.pieces < out.pieces) out = std::move(with_dashes);
   }
   return out;
 }

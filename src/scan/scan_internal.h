@@ -56,6 +56,9 @@ struct InkGroup {
   cv::Mat ink;
   bool touches_edge = false;  // the box reaches the image's edge: the figure may be cut off, or not be a figure
   cv::Mat darkness;           // BinarizeInk's flattened darkness under the box (a view of the page's), or empty
+  // Specks within the box that may be a stroke's dashes (thin, as long as three strokes' widths, as filled as a
+  // stroke): kInk, or empty when there are none. Not part of `ink`: only a figure its bridges leave broken tries them.
+  cv::Mat dashes;
 };
 
 // Splits the page's ink (nonzero) into figures: 8-connected pieces smaller than 2% of the largest and thinner than a
@@ -86,6 +89,9 @@ std::vector<T> InReadingOrder(std::vector<T> items, BoxOf box_of) {
 // `ink` (nonzero ink) as kInk without its specks: pieces under 2% of its largest and thinner than a dot. Within a figure's full ink, the
 // grain of a stroke that lightened, which the faint ink around it joined to the figure.
 cv::Mat WithoutSpecks(const cv::Mat& ink);
+
+// Each pixel of `labels` (CV_32S pieces, as connectedComponents numbers them) as `value` of its piece.
+cv::Mat PaintPieces(const cv::Mat& labels, const std::vector<unsigned char>& value);
 
 // A gap closed between two pieces of one figure's ink: page pixels (or crop pixels, as the caller's ink is).
 struct Bridge {

@@ -45,6 +45,18 @@ class Specks {
     return Depth(label, box) < dot_depth;
   }
 
+  // A stroke's dash between two skips of the pen close together (a speck by size): a straight piece of line, its
+  // ink's spread along it three times that across it or more (a grain's or a dust speck's is round), and its
+  // length (√12 times the spread along) twice the strokes' width or more.
+  bool IsDash(int label, const cv::Rect& box, int area) {
+    if (area < 12 || largest_ == 0) return false;
+    const cv::Moments m = cv::moments(labels_(box) == label, true);
+    const double a = m.mu20 / m.m00, b = m.mu02 / m.m00, c = m.mu11 / m.m00;
+    const double root = std::sqrt(std::max(0.0, (a - b) * (a - b) / 4 + c * c));
+    const double along = (a + b) / 2 + root, across = (a + b) / 2 - root;  // variances
+    return along >= 9 * std::max(across, 1e-9) && std::sqrt(12 * along) >= 2 * StrokeWidthOfLargest();
+  }
+
  private:
   // Measured when first needed: a page without small pieces (a clean drawing) never pays for it.
   double StrokeWidthOfLargest() {
@@ -75,6 +87,7 @@ class Specks {
 struct Pieces {
   cv::Mat labels;             // CV_32S, 0 paper
   std::vector<int> kept;      // labels of the pieces that may be figures
+  std::vector<int> dashes;    // labels of the specks that may be a stroke's dashes (Specks::IsDash)
   std::vector<cv::Rect> box;  // by label
   std::vector<int> area;      // by label
 };
@@ -112,7 +125,11 @@ Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
     }
   }
   for (int i = 1; i < n; ++i) {
-    if (!full[i] || specks.IsSpeck(i, p.box[i], p.area[i])) continue;  // faint ink alone
+    if (!full[i]) continue;  // faint ink alone
+    if (specks.IsSpeck(i, p.box[i], p.area[i])) {
+      if (specks.IsDash(i, p.box[i], p.area[i])) p.dashes.push_back(i);
+      continue;
+    }
     if (along_edge(i)) {
       if (borders) borders->push_back(p.box[i]);
     } else {
@@ -259,6 +276,19 @@ InkGroup MakeGroup(const Pieces& p, const cv::Mat& ink, const std::vector<int>& 
       if (member[l[x]]) out[x] = in[x];
     }
   }
+  std::vector<char> dash(p.area.size(), 0);
+  bool any = false;
+  for (int d : p.dashes) any |= dash[d] = (p.box[d] & g.box) == p.box[d];
+  if (any) {
+    g.dashes = cv::Mat::zeros(g.box.size(), CV_8U);
+    for (int y = 0; y < g.box.height; ++y) {
+      const int* l = p.labels.ptr<int>(g.box.y + y) + g.box.x;
+      unsigned char* out = g.dashes.ptr<unsigned char>(y);
+      for (int x = 0; x < g.box.width; ++x) {
+        if (dash[l[x]]) out[x] = kInk;
+      }
+    }
+  }
   return g;
 }
 
@@ -283,11 +313,15 @@ cv::Mat WithoutSpecks(const cv::Mat& ink) {
   Specks specks(ink, labels, largest, box(largest), largest > 0 ? area(largest) : 0);
   std::vector<unsigned char> keep(n, 0);
   for (int i = 1; i < n; ++i) keep[i] = specks.IsSpeck(i, box(i), area(i)) ? 0 : kInk;
-  cv::Mat out(ink.size(), CV_8U);
-  for (int y = 0; y < ink.rows; ++y) {
+  return PaintPieces(labels, keep);
+}
+
+cv::Mat PaintPieces(const cv::Mat& labels, const std::vector<unsigned char>& value) {
+  cv::Mat out(labels.size(), CV_8U);
+  for (int y = 0; y < labels.rows; ++y) {
     const int* l = labels.ptr<int>(y);
     unsigned char* o = out.ptr<unsigned char>(y);
-    for (int x = 0; x < ink.cols; ++x) o[x] = keep[l[x]];
+    for (int x = 0; x < labels.cols; ++x) o[x] = value[l[x]];
   }
   return out;
 }

@@ -353,13 +353,17 @@ std::string WithLightenedStrokes(const std::string& page, const Figure& truth, c
 
 // Issue 15, item 1: gaps where a stroke fades (here 1.5% of the figure's height, in three bones) are bridged and
 // the figure reads as drawn; a gap of 6% of paper is a figure in pieces, not a faded stroke, and is refused.
-TEST(Scan, ShortGapsInStrokesAreBridgedLongOnesAreNot) {
-  const Skeleton human = LoadBundled("human");
+// One standing figure 1500 px tall on a clean A4 page at 300 dpi, PNG: for the tests that break its strokes.
+DrawnPage CleanStandingPage(const Skeleton& human) {
   PageStyle style;
   style.effects = false;
   style.jpeg = false;
-  const Figure figure = Standing(human, 1500, {1240, 1754});
-  const DrawnPage page = DrawPage({figure}, style, 3);
+  return DrawPage({Standing(human, 1500, {1240, 1754})}, style, 3);
+}
+
+TEST(Scan, ShortGapsInStrokesAreBridgedLongOnesAreNot) {
+  const Skeleton human = LoadBundled("human");
+  const DrawnPage page = CleanStandingPage(human);
   const std::vector<int> bones = {0, 9, 12};  // the spine, a thigh, a shin: long bones, where strokes fade
   scan::ScanOptions options = HumanOptions(human);
   auto bridged = scan::ScanImageBytes(WithGaps(page.encoded, page.truth[0], bones, 22), "faded.png", options);
@@ -380,6 +384,32 @@ TEST(Scan, ShortGapsInStrokesAreBridgedLongOnesAreNot) {
   EXPECT_TRUE(l.topology);
   EXPECT_TRUE(l.labeling);
   EXPECT_LT(l.sum_error_px / l.joints, 1.0);
+}
+
+// A ballpoint that skips twice close together leaves a dash between the skips, too small to be told from a speck by
+// its size: two 30 px skips 30 px apart on three long bones. Without the dash the gap is 90 px, which is refused
+// above; with it, two short gaps, bridged through the dash.
+TEST(Scan, AStrokeThatSkipsTwiceIsBridgedThroughTheDashBetween) {
+  const Skeleton human = LoadBundled("human");
+  const DrawnPage page = CleanStandingPage(human);
+  cv::Mat image = Decoded(page.encoded);
+  for (int b : {0, 9, 12}) {  // the spine, a thigh, a shin
+    const auto [i, j] = page.truth[0].bones[b];
+    const Eigen::Vector2d mid = 0.5 * (page.truth[0].joints_px[i] + page.truth[0].joints_px[j]);
+    const Eigen::Vector2d along = (page.truth[0].joints_px[j] - page.truth[0].joints_px[i]).normalized();
+    for (const double at : {-30.0, 30.0}) {
+      const Eigen::Vector2d skip = mid + at * along;
+      cv::circle(image, cv::Point(static_cast<int>(skip.x()), static_cast<int>(skip.y())), 15,
+                 cv::Scalar(250, 250, 250), cv::FILLED);
+    }
+  }
+  auto read = scan::ScanImageBytes(AsPng(image), "skips.png", HumanOptions(human));
+  ASSERT_TRUE(read) << read.error();
+  ASSERT_EQ(read->size(), 1u);
+  const Comparison c = Compare(human, (*read)[0], page.truth[0]);
+  EXPECT_TRUE(c.topology);
+  EXPECT_TRUE(c.labeling);
+  EXPECT_LT(c.sum_error_px / c.joints, 1.0);
 }
 
 // A bridge joins the pieces without making ink deeper than the stroke: two pieces of an 8 px line whose ends sit
