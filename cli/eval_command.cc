@@ -22,6 +22,7 @@ struct EvalOptions {
   std::string lengths = "skeleton";
   std::string preferences = "both";
   std::string prior = kLeaveOneOut;
+  std::string errors_on;
   std::string json;
   std::string markdown;
   bool quiet = false;
@@ -73,6 +74,17 @@ int RunEval(EvalOptions o, const std::string& command_line) {
     Result<DirectionPrior> prior = io::ReadPrior(prior_path, *skeleton);
     if (!prior) return Fail("--prior: " + prior.error());
     o.eval.prior = std::move(*prior);
+  }
+  if (!o.errors_on.empty()) {
+    Result<Skeleton> on = LoadTemplate(o.errors_on);
+    if (!on) return Fail("--errors-on: " + on.error());
+    for (const std::string& joint : on->joint_names) {
+      if (skeleton->FindJoint(joint) < 0) {
+        return Fail("--errors-on " + o.errors_on + ": template `" + skeleton->name + "` has no joint `" + joint +
+                    "`; it must have every joint of `" + on->name + "`");
+      }
+    }
+    o.eval.error_joints = on->joint_names;
   }
   if (!o.quiet) o.eval.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   Result<eval::EvaluationReport> report = eval::RunEvaluation(*skeleton, o.eval);
@@ -132,6 +144,9 @@ Action RegisterEval(CLI::App* app) {
                    "ranked by what was learned from it), shipped (the template's own .prior.json, as users get it; "
                    "docs/evaluation.md says which clips it was fitted on) or a prior file")
       ->capture_default_str();
+  command->add_option("--errors-on", o->errors_on,
+                      "Measure every error, and judge the simulated user's clicks, on the joints of this template "
+                      "only (e.g. -t human --errors-on stick, to compare human with stick on the same joints)");
   command->add_flag("!--no-turn-around", o->eval.turn_around,
                     "The simulated user fixes a labeling with right-clicks only, never turning the figure around");
   command->add_option("--json", o->json, "Also write the report as JSON here");

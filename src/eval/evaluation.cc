@@ -162,6 +162,15 @@ void ReportProgress(const EvaluationOptions& o, const EvaluationReport& report, 
 Result<EvaluationReport> RunEvaluation(const Skeleton& skeleton, EvaluationOptions o) {
   std::string why;
   if (!o.Validate(&why)) return Error{why};
+  std::vector<int> error_joints;
+  for (const std::string& name : o.error_joints) {
+    const int j = skeleton.FindJoint(name);
+    if (j < 0) return Error{"template `" + skeleton.name + "` has no joint `" + name + "` to measure errors on"};
+    error_joints.push_back(j);
+  }
+  if (error_joints.empty()) {
+    for (int j = 0; j < skeleton.joint_count(); ++j) error_joints.push_back(j);
+  }
   Result<std::vector<Clip>> clips = LoadClips(skeleton, o);
   if (!clips) return Error{clips.error()};
   EvaluationReport report;
@@ -182,7 +191,8 @@ Result<EvaluationReport> RunEvaluation(const Skeleton& skeleton, EvaluationOptio
     const std::vector<int> keys = SelectKeyframes(clip.frames, skeleton.root_joint, o.keyframes, o.selection);
     for (double elevation : o.elevations_deg) {
       for (double azimuth : o.azimuths_deg) {
-        internal::View view{skeleton, o, prior, clip.name, clip.lengths, skeleton.Diameter(clip.lengths), {}};
+        internal::View view{skeleton, o,           prior, clip.name, clip.lengths, skeleton.Diameter(clip.lengths),
+                            {},       error_joints};
         const Eigen::Matrix3d turn = ViewRotation(elevation, azimuth);
         for (int f : keys) {
           Joints& v = view.truth.emplace_back();

@@ -12,30 +12,32 @@
 namespace keysketch::eval::internal {
 namespace {
 
-// Mean distance between corresponding joints after both sets are centred (the drawing fixes neither depth nor,
-// with drawing error, exact position).
-double MeanJointError(const Joints& a, const Joints& b) {
+// Mean distance between the corresponding joints `joints` after both sets of them are centred (the drawing fixes
+// neither depth nor, with drawing error, exact position).
+double MeanJointError(const Joints& a, const Joints& b, const std::vector<int>& joints) {
   Eigen::Vector3d ca = Eigen::Vector3d::Zero(), cb = Eigen::Vector3d::Zero();
-  for (size_t j = 0; j < a.size(); ++j) {
+  for (const int j : joints) {
     ca += a[j];
     cb += b[j];
   }
-  ca /= a.size();
-  cb /= b.size();
+  const double n = static_cast<double>(joints.size());
+  ca /= n;
+  cb /= n;
   double sum = 0;
-  for (size_t j = 0; j < a.size(); ++j) sum += ((a[j] - ca) - (b[j] - cb)).norm();
-  return sum / a.size();
+  for (const int j : joints) sum += ((a[j] - ca) - (b[j] - cb)).norm();
+  return sum / n;
 }
 
-// Σ over consecutive keyframe pairs of the mean over joints of |depth change − true depth change|, each keyframe's
+// Σ over consecutive keyframe pairs of the mean over `joints` of |depth change − true depth change|, each keyframe's
 // depths centred first (the drawing fixes no depth origin).
-double DepthJitter(const std::vector<Joints>& estimate, const std::vector<Joints>& truth) {
-  auto centred_z = [](const Joints& joints) {
+double DepthJitter(const std::vector<Joints>& estimate, const std::vector<Joints>& truth,
+                   const std::vector<int>& joints) {
+  auto centred_z = [&joints](const Joints& all) {
     double mean = 0;
-    for (const auto& p : joints) mean += p.z();
-    mean /= joints.size();
+    for (const int j : joints) mean += all[j].z();
+    mean /= static_cast<double>(joints.size());
     std::vector<double> z;
-    for (const auto& p : joints) z.push_back(p.z() - mean);
+    for (const int j : joints) z.push_back(all[j].z() - mean);
     return z;
   };
   double sum = 0;
@@ -44,7 +46,7 @@ double DepthJitter(const std::vector<Joints>& estimate, const std::vector<Joints
     const auto t0 = centred_z(truth[k]), t1 = centred_z(truth[k + 1]);
     double step = 0;
     for (size_t j = 0; j < e0.size(); ++j) step += std::abs((e1[j] - e0[j]) - (t1[j] - t0[j]));
-    sum += step / e0.size();
+    sum += step / static_cast<double>(e0.size());
   }
   return sum;
 }
@@ -118,7 +120,7 @@ bool AgreesWith(const BonePins& truth_pins, const BoneSigns& signs) {
 double ErrorOf(const Scene& s, const Reconstruction& r, const BoneSigns& signs, const Joints& truth) {
   Joints p = JointPositions(r, s.view.skeleton, signs);
   for (auto& q : p) q *= s.metres_per_unit;
-  return MeanJointError(p, truth);
+  return MeanJointError(p, truth, s.view.error_joints);
 }
 
 // Clicks the thumbnail that lowers the error most, while it lowers it by more than the click gain, pinning its
@@ -187,10 +189,10 @@ void OptimizeView(Scene* s, Tally* t) {
   }
   t->error_optimized = 0;
   for (size_t k = 0; k < optimized.size(); ++k)
-    t->error_optimized += MeanJointError(optimized[k], view.truth[k]) / view.height;
+    t->error_optimized += MeanJointError(optimized[k], view.truth[k], view.error_joints) / view.height;
   t->steps = static_cast<int>(optimized.size()) - 1;
-  t->jitter_chosen = DepthJitter(chosen, view.truth) / view.height;
-  t->jitter_optimized = DepthJitter(optimized, view.truth) / view.height;
+  t->jitter_chosen = DepthJitter(chosen, view.truth, view.error_joints) / view.height;
+  t->jitter_optimized = DepthJitter(optimized, view.truth, view.error_joints) / view.height;
 }
 
 // The view as a shot: the template with the clip's lengths (or lengths measured on the drawings), every keyframe

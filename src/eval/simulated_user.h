@@ -26,6 +26,7 @@ struct View {
   const std::vector<double>& lengths;  // the clip's median bone lengths, metres
   double height = 1;                   // the figure's size (head to ankle), metres: errors are fractions of it
   std::vector<Joints> truth;           // the keyframes' true poses turned to the view, metres, in time order
+  std::vector<int> error_joints;       // the joints errors are measured on (EvaluationOptions::error_joints)
 };
 
 // The view's tally; the drawings' noise is drawn from `random`, keyframe by keyframe.

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -14,8 +15,9 @@ namespace {
 
 const std::string kMocap = std::string(KEYSKETCH_SHARED_DATA_DIR) + "/mocap";
 
-EvaluationReport Evaluate(const std::string& noise) {
+EvaluationReport Evaluate(const std::string& noise, const std::vector<std::string>& error_joints = {}) {
   EvaluationOptions o;
+  o.error_joints = error_joints;
   o.clips = kMocap;
   o.maps = std::string(KEYSKETCH_SOURCE_DIR) + "/data/mocap_maps";
   o.max_clips = 3;
@@ -63,6 +65,33 @@ TEST(Evaluation, TheSameSeedGivesTheSameTallies) {
   EXPECT_EQ(a.turn_arounds, b.turn_arounds);
   EXPECT_DOUBLE_EQ(a.error_chosen, b.error_chosen);
   EXPECT_DOUBLE_EQ(a.error_optimized, b.error_optimized);
+}
+
+// Errors measured on some of the template's joints (`--errors-on stick`, to compare two templates on the same
+// joints): every joint listed, in any order, measures as all of them do; another template's joints change the
+// errors and the clicks judged by them, never the labeling or the culling; a joint the template lacks is refused.
+TEST(Evaluation, ErrorsMeasuredOnChosenJointsChangeOnlyTheMeasures) {
+  if (!std::filesystem::is_directory(kMocap)) GTEST_SKIP() << "no shared motion capture in " << kMocap;
+  const Skeleton human = testing::LoadBundled("human");
+  const Tally all = Evaluate("careful").total;
+  std::vector<std::string> reversed(human.joint_names.rbegin(), human.joint_names.rend());
+  const Tally listed = Evaluate("careful", reversed).total;
+  EXPECT_EQ(listed.clicks, all.clicks);
+  EXPECT_NEAR(listed.error_default, all.error_default, 1e-9);
+  EXPECT_NEAR(listed.error_chosen, all.error_chosen, 1e-9);
+  const Tally on_stick = Evaluate("careful", testing::LoadBundled("stick").joint_names).total;
+  EXPECT_EQ(on_stick.labeling_cycles, all.labeling_cycles);
+  EXPECT_EQ(on_stick.turn_arounds, all.turn_arounds);
+  EXPECT_DOUBLE_EQ(on_stick.culled, all.culled);
+  EXPECT_EQ(on_stick.default_right, all.default_right);
+  EXPECT_GT(std::abs(on_stick.error_default - all.error_default), 1e-6);
+  EvaluationOptions o;
+  o.clips = kMocap;
+  o.maps = std::string(KEYSKETCH_SOURCE_DIR) + "/data/mocap_maps";
+  o.error_joints = {"tail"};
+  Result<EvaluationReport> refused = RunEvaluation(human, o);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().find("template `human` has no joint `tail`"), std::string::npos) << refused.error();
 }
 
 }  // namespace

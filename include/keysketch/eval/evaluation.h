@@ -41,8 +41,12 @@ struct EvaluationOptions {
   bool learned_prior = true;
   // Given: every clip is ranked with this prior instead (a prior as shipped, for clips it was not fitted on).
   std::optional<DirectionPrior> prior;
-  bool optimize = true;       // optimize each view's chosen keyframes (docs/optimization.md), squashiness 0.3
-  bool turn_around = true;    // the simulated user may turn a figure around (one action) instead of right-clicks
+  bool optimize = true;     // optimize each view's chosen keyframes (docs/optimization.md), squashiness 0.3
+  bool turn_around = true;  // the simulated user may turn a figure around (one action) instead of right-clicks
+  // The joints every error is measured on, and the simulated user judges a click by: all the template's when
+  // empty, else these (names of the template's joints). Another template's joints measure two templates alike: a
+  // mean over fewer joints moves more when one limb is corrected.
+  std::vector<std::string> error_joints;
   double click_gain = 0.005;  // a click must lower the error by this fraction of figure height
   double px_per_m = 250;      // drawing scale
   unsigned seed = 1;
