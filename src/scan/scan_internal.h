@@ -56,8 +56,8 @@ struct InkGroup {
   cv::Mat ink;
   bool touches_edge = false;  // the box reaches the image's edge: the figure may be cut off, or not be a figure
   cv::Mat darkness;           // BinarizeInk's flattened darkness under the box (a view of the page's), or empty
-  // Specks within the box that may be a stroke's dashes (thin, as long as three strokes' widths, as filled as a
-  // stroke): kInk, or empty when there are none. Not part of `ink`: only a figure its bridges leave broken tries them.
+  // Specks within the box that may be a stroke's dashes (straight pieces of line, two strokes' widths long or more):
+  // kInk, or empty when there are none. Not part of `ink`: only a figure its bridges leave broken tries them.
   cv::Mat dashes;
 };
 

@@ -49,7 +49,9 @@ class Specks {
   // ink's spread along it three times that across it or more (a grain's or a dust speck's is round), and its
   // length (√12 times the spread along) twice the strokes' width or more.
   bool IsDash(int label, const cv::Rect& box, int area) {
-    if (area < 12 || largest_ == 0) return false;
+    // A box 64 times its ink is a line 128 widths long, or no line: such a piece is never a dash, and its moments
+    // would cost a pass over the box (a page of long thin scratches).
+    if (area < 12 || largest_ == 0 || box.area() > 64.0 * area) return false;
     const cv::Moments m = cv::moments(labels_(box) == label, true);
     const double a = m.mu20 / m.m00, b = m.mu02 / m.m00, c = m.mu11 / m.m00;
     const double root = std::sqrt(std::max(0.0, (a - b) * (a - b) / 4 + c * c));
