@@ -267,28 +267,22 @@ InkGroup MakeGroup(const Pieces& p, const cv::Mat& ink, const std::vector<int>& 
   g.box = p.box[members[0]];
   for (int m : members) g.box |= p.box[m];
   g.touches_edge = TouchesEdge(g.box, ink.size());
-  std::vector<char> member(p.area.size(), 0);
-  for (int m : members) member[m] = 1;
+  // Each label's part in the group: 1 its ink, 2 a dash within its box (kept apart, for its reading to bridge; a
+  // dash neither groups pieces nor widens the box, so ruling's remains beside a figure cannot), 0 none.
+  std::vector<char> part(p.area.size(), 0);
+  for (int d : p.dashes) part[d] = (p.box[d] & g.box) == p.box[d] ? 2 : 0;
+  const bool dashes = std::find(part.begin(), part.end(), 2) != part.end();
+  for (int m : members) part[m] = 1;
   g.ink = cv::Mat::zeros(g.box.size(), CV_8U);
+  if (dashes) g.dashes = cv::Mat::zeros(g.box.size(), CV_8U);
   for (int y = 0; y < g.box.height; ++y) {
     const int* l = p.labels.ptr<int>(g.box.y + y) + g.box.x;
     const unsigned char* in = ink.ptr<unsigned char>(g.box.y + y) + g.box.x;
     unsigned char* out = g.ink.ptr<unsigned char>(y);
+    unsigned char* dash = dashes ? g.dashes.ptr<unsigned char>(y) : nullptr;
     for (int x = 0; x < g.box.width; ++x) {
-      if (member[l[x]]) out[x] = in[x];
-    }
-  }
-  std::vector<char> dash(p.area.size(), 0);
-  bool any = false;
-  for (int d : p.dashes) any |= dash[d] = (p.box[d] & g.box) == p.box[d];
-  if (any) {
-    g.dashes = cv::Mat::zeros(g.box.size(), CV_8U);
-    for (int y = 0; y < g.box.height; ++y) {
-      const int* l = p.labels.ptr<int>(g.box.y + y) + g.box.x;
-      unsigned char* out = g.dashes.ptr<unsigned char>(y);
-      for (int x = 0; x < g.box.width; ++x) {
-        if (dash[l[x]]) out[x] = kInk;
-      }
+      if (part[l[x]] == 1) out[x] = in[x];
+      if (part[l[x]] == 2) dash[x] = kInk;
     }
   }
   return g;
