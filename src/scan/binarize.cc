@@ -1,5 +1,7 @@
 // Page → ink mask: background flattening, then a threshold.
 #include <algorithm>
+#include <array>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <opencv2/imgproc.hpp>
@@ -14,9 +16,8 @@ namespace {
 cv::Mat Darkness(const cv::Mat& bgr, std::optional<double> ink_hue_deg) {
   cv::Mat darkness;
   if (!ink_hue_deg) {
-    cv::Mat gray;
-    cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
-    cv::subtract(cv::Scalar(255), gray, darkness);
+    cv::cvtColor(bgr, darkness, cv::COLOR_BGR2GRAY);
+    cv::bitwise_not(darkness, darkness);  // 255 - grey, in place: a page-sized buffer fewer to fault in
     return darkness;
   }
   cv::Mat hsv;
@@ -46,28 +47,43 @@ cv::Mat Darkness(const cv::Mat& bgr, std::optional<double> ink_hue_deg) {
 // smudge or an eraser's ghost on a stroke is never a joint; faint marks away from ink are paper.
 constexpr double kFaint = 0.25;
 
+// The box `box` grown by `by` pixels on each side, within an image of `size`.
+cv::Rect Grown(const cv::Rect& box, int by, const cv::Size& size) {
+  const cv::Rect grown(box.x - by, box.y - by, box.width + 2 * by, box.height + 2 * by);
+  return grown & cv::Rect({}, size);
+}
+
 cv::Mat WithFaintInk(const cv::Mat& flat, double level, double faint) {
-  cv::Mat ink, weak;
+  cv::Mat ink;
   cv::threshold(flat, ink, level, kInk, cv::THRESH_BINARY);
-  cv::threshold(flat, weak, faint, 255, cv::THRESH_BINARY);
+  // The rest is worked inside the ink's box, grown by what each step reaches: outside it there is no ink nor ink
+  // near, and a page with one figure on it is mostly outside. The steps give what they give on the whole page.
+  const cv::Rect box = cv::boundingRect(ink);
+  if (box.empty()) return ink;
   // The lines' width, roughly: four times the 3 × 3 erosions that take away half the ink (its median depth). On a
   // whole page erosions cost a few milliseconds where a distance transform costs a hundred and fifty.
   // At most 8 erosions (lines 32 px wide): a page of solid ink must not cost 64 erosions and a huge dilation.
-  const std::int64_t total = cv::countNonZero(ink);
-  if (total == 0) return ink;
-  cv::Mat eroded = ink.clone();
+  // One pixel of paper round the box (where the page has it) erodes the ink at the box's edge as the page does.
+  const std::int64_t total = cv::countNonZero(ink(box));
+  cv::Mat eroded = ink(Grown(box, 1, ink.size())).clone(), next;
   int erosions = 0;
   for (; erosions < 8 && 2 * static_cast<std::int64_t>(cv::countNonZero(eroded)) > total; ++erosions) {
-    cv::erode(eroded, eroded, cv::Mat());
+    cv::erode(eroded, next, cv::Mat());
+    std::swap(eroded, next);
   }
   const int width = std::max(1, 4 * erosions);
+  const cv::Rect reach = Grown(box, width, ink.size());
   cv::Mat near;
-  cv::dilate(ink, near, cv::getStructuringElement(cv::MORPH_RECT, {2 * width + 1, 2 * width + 1}));
-  // Faint where weak and near and not ink: ink is kInk, all bits set, so or-ing kFaintInk into it keeps it.
-  static_assert(kInk == 255);
-  cv::bitwise_and(weak, near, weak);
-  cv::bitwise_and(weak, cv::Scalar(kFaintInk), weak);
-  cv::bitwise_or(ink, weak, ink);
+  cv::dilate(ink(reach), near, cv::getStructuringElement(cv::MORPH_RECT, {2 * width + 1, 2 * width + 1}));
+  // Faint where not ink, weak and near.
+  for (int y = 0; y < reach.height; ++y) {
+    unsigned char* out = ink.ptr<unsigned char>(reach.y + y) + reach.x;
+    const unsigned char* f = flat.ptr<unsigned char>(reach.y + y) + reach.x;
+    const unsigned char* n = near.ptr<unsigned char>(y);
+    for (int x = 0; x < reach.width; ++x) {
+      if (out[x] == 0 && n[x] != 0 && f[x] > faint) out[x] = kFaintInk;
+    }
+  }
   return ink;
 }
 
@@ -89,8 +105,9 @@ cv::Mat Background(const cv::Mat& darkness) {
   return background;
 }
 
-// Flattened darkness: ink's contrast over the local paper, as a fraction of what the paper leaves (division).
-cv::Mat Flatten(const cv::Mat& darkness, const cv::Mat& background) {
+// Flattened darkness, in place: ink's contrast over the local paper, as a fraction of what the paper leaves
+// (division).
+void Flatten(cv::Mat& darkness, const cv::Mat& background) {
   // Every (paper, darkness) pair's value, looked up: a division per pixel was a third of binarizing a page.
   static const std::vector<unsigned char> table = [] {
     std::vector<unsigned char> t(256 * 256);
@@ -101,19 +118,17 @@ cv::Mat Flatten(const cv::Mat& darkness, const cv::Mat& background) {
     }
     return t;
   }();
-  cv::Mat flat(darkness.size(), CV_8U);
-  for (int y = 0; y < flat.rows; ++y) {
-    const unsigned char* d = darkness.ptr<unsigned char>(y);
+  for (int y = 0; y < darkness.rows; ++y) {
+    unsigned char* d = darkness.ptr<unsigned char>(y);
     const unsigned char* b = background.ptr<unsigned char>(y);
-    unsigned char* f = flat.ptr<unsigned char>(y);
     const unsigned char* lookup = table.data();
-    for (int x = 0, cols = flat.cols; x < cols; ++x) f[x] = lookup[b[x] * 256 + d[x]];
+    for (int x = 0, cols = darkness.cols; x < cols; ++x) d[x] = lookup[b[x] * 256 + d[x]];
   }
-  return flat;
 }
 
-// The paper's own noise in the flattened darkness: its median + 6 robust deviations.
-double NoiseFloor(const cv::Mat& flat) {
+using Histogram = std::array<std::int64_t, 256>;
+
+Histogram CountLevels(const cv::Mat& flat) {
   // Counted in four histograms, summed after: a page is mostly one value, and incrementing one counter waits
   // for its last increment.
   std::int64_t counts[4][256] = {};
@@ -126,9 +141,13 @@ double NoiseFloor(const cv::Mat& flat) {
     }
     for (; x < cols; ++x) ++counts[0][f[x]];
   }
-  std::int64_t histogram[256];
+  Histogram histogram;
   for (int v = 0; v < 256; ++v) histogram[v] = counts[0][v] + counts[1][v] + counts[2][v] + counts[3][v];
-  const double total = static_cast<double>(flat.total());
+  return histogram;
+}
+
+// The paper's own noise in the flattened darkness: its median + 6 robust deviations.
+double NoiseFloor(const Histogram& histogram, double total) {
   double seen = 0;
   int median = 0;
   for (; median < 255; ++median) {
@@ -148,14 +167,40 @@ double NoiseFloor(const cv::Mat& flat) {
 
 }  // namespace
 
+double OtsuLevel(const std::array<std::int64_t, 256>& histogram) {
+  // Otsu's method as cv::threshold computes it (the same sums in the same order, so the same level), without the
+  // page-sized mask cv::threshold would also write.
+  double total = 0, mu = 0;
+  for (int i = 0; i < 256; ++i) total += static_cast<double>(histogram[i]);
+  if (total == 0) return 0;
+  const double scale = 1.0 / total;
+  for (int i = 0; i < 256; ++i) mu += i * static_cast<double>(histogram[i]);
+  mu *= scale;
+  double mu1 = 0, q1 = 0, max_sigma = 0, level = 0;
+  for (int i = 0; i < 256; ++i) {
+    const double p = static_cast<double>(histogram[i]) * scale;
+    mu1 *= q1;
+    q1 += p;
+    const double q2 = 1.0 - q1;
+    if (std::min(q1, q2) < FLT_EPSILON || std::max(q1, q2) > 1.0 - FLT_EPSILON) continue;
+    mu1 = (mu1 + i * p) / q1;
+    const double mu2 = (mu - q1 * mu1) / q2;
+    const double sigma = q1 * q2 * (mu1 - mu2) * (mu1 - mu2);
+    if (sigma > max_sigma) {
+      max_sigma = sigma;
+      level = i;
+    }
+  }
+  return level;
+}
+
 cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg, cv::Mat* flattened) {
-  const cv::Mat darkness = Darkness(bgr, ink_hue_deg);
-  cv::Mat flat = Flatten(darkness, Background(darkness));
+  cv::Mat flat = Darkness(bgr, ink_hue_deg);
+  Flatten(flat, Background(flat));
   // Threshold: Otsu, but never inside the paper's own noise.
-  const double noise_floor = NoiseFloor(flat);
-  cv::Mat unused;
-  const double otsu = cv::threshold(flat, unused, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
-  const double level = std::min(200.0, std::max(otsu, noise_floor));
+  const Histogram levels = CountLevels(flat);
+  const double noise_floor = NoiseFloor(levels, static_cast<double>(flat.total()));
+  const double level = std::min(200.0, std::max(OtsuLevel(levels), noise_floor));
   cv::Mat ink = WithFaintInk(flat, level, std::max(noise_floor, kFaint * level));
   if (flattened) *flattened = std::move(flat);
   return ink;

@@ -43,6 +43,10 @@ constexpr unsigned char kInk = 255, kFaintInk = 128;
 // `flattened`, when given, receives the flattened darkness (0 paper .. 255) the mask was thresholded from.
 cv::Mat BinarizeInk(const cv::Mat& bgr, std::optional<double> ink_hue_deg, cv::Mat* flattened = nullptr);
 
+// Otsu's threshold of an 8-bit image from its histogram (counts of each level): the level cv::threshold's
+// THRESH_OTSU gives, 0 for an empty histogram.
+double OtsuLevel(const std::array<std::int64_t, 256>& histogram);
+
 // Takes the printed lines of ruled, squared or margined paper out of `ink` (nonzero ink): straight lines within 6° of
 // the page's axes, thin (at most 0.5% of the page's shorter side), with ink along at least 60% of the page and
 // running into one of its edges (within 3% of it). Only

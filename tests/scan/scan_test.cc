@@ -104,6 +104,40 @@ TEST(Scan, ColouredInkOverASketch) {
   EXPECT_THAT(scan::ScanImageBytes(page.encoded, "red.jpg", options).error(), HasSubstr("the page is empty"));
 }
 
+// The threshold read from the histogram must be the one OpenCV's Otsu gives on the image itself.
+TEST(Scan, OtsuLevelFromTheHistogramIsOpenCvs) {
+  std::mt19937 random(7);
+  const auto check = [](const cv::Mat& image, const std::string& what) {
+    std::array<std::int64_t, 256> histogram{};
+    for (int y = 0; y < image.rows; ++y)
+      for (int x = 0; x < image.cols; ++x) ++histogram[image.at<unsigned char>(y, x)];
+    cv::Mat unused;
+    EXPECT_EQ(scan::internal::OtsuLevel(histogram),
+              cv::threshold(image, unused, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU))
+        << what;
+  };
+  for (int trial = 0; trial < 40; ++trial) {
+    // Paper and ink of random levels, spreads and shares, as flattened pages give.
+    cv::Mat image(97 + trial, 131, CV_8U);
+    std::normal_distribution<double> paper(std::uniform_real_distribution<double>(0, 60)(random),
+                                           std::uniform_real_distribution<double>(1, 20)(random));
+    std::normal_distribution<double> ink(std::uniform_real_distribution<double>(80, 255)(random),
+                                         std::uniform_real_distribution<double>(1, 40)(random));
+    const double share = std::uniform_real_distribution<double>(0.001, 0.5)(random);
+    std::uniform_real_distribution<double> unit;
+    for (int y = 0; y < image.rows; ++y)
+      for (int x = 0; x < image.cols; ++x)
+        image.at<unsigned char>(y, x) =
+            cv::saturate_cast<unsigned char>(unit(random) < share ? ink(random) : paper(random));
+    check(image, "trial " + std::to_string(trial));
+  }
+  check(cv::Mat(20, 20, CV_8U, cv::Scalar(37)), "one level");
+  cv::Mat two(20, 20, CV_8U, cv::Scalar(0));
+  two(cv::Rect(0, 0, 3, 1)).setTo(200);
+  check(two, "two levels, three pixels of one");
+  EXPECT_EQ(scan::internal::OtsuLevel({}), 0);
+}
+
 TEST(Scan, ParsesInkHues) {
   EXPECT_EQ(*scan::ParseInkHue("red"), 0);
   EXPECT_EQ(*scan::ParseInkHue("Blue"), 225);
