@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libceres-dev
   libopencv-imgproc-dev libopencv-imgcodecs-dev
+  libpng-dev libjpeg-dev  # PNG and JPEG pages (src/scan/png_codec.cc, jpeg_codec.cc)
   qt6-base-dev fonts-dejavu-core  # the desktop app (app/); its tests run offscreen
   zlib1g-dev             # the scan CLI test checks the debug PNG with zlib
   clang-14 libclang-rt-14-dev  # the fuzz targets (scripts/fuzz.sh): libFuzzer and clang's sanitizer runtimes

@@ -1,9 +1,10 @@
-// OpenCV's image codecs, loaded when first needed (scan_internal.h, DecodeImage and EncodePng).
+// A page's pixels from its file's bytes (scan_internal.h, DecodeImage): PNG and JPEG, the pages people bring, by
+// libpng and libjpeg-turbo; TIFF, BMP and CMYK JPEG by OpenCV's image codecs, loaded when first needed.
 //
 // Debian's libopencv_imgcodecs brings GDAL, GDCM and some 150 other libraries with it. Linked, they were loaded
 // and relocated at every start of every program with the scan reader in it, scanning or not: `keysketch --version`
-// took 119 ms of CPU with them against 16 ms without (perf stat -r 10). Opened on the first page read, only a scan
-// pays for them. The functions are looked up by their C++ names; the static_asserts below keep the types
+// took 119 ms of CPU with them against 16 ms without (perf stat -r 10). Opened, they cost 78 ms of CPU
+// (dlopen alone, perf stat -r 10): a PNG or JPEG page does not pay for them. The functions are looked up by their C++ names; the static_asserts below keep the types
 // those names stand for the same as the header's.
 #include <dlfcn.h>
 
@@ -20,19 +21,13 @@ namespace keysketch::scan::internal {
 namespace {
 
 using Imdecode = cv::Mat (*)(cv::InputArray, int);
-using Imencode = bool (*)(const cv::String&, cv::InputArray, std::vector<uchar>&, const std::vector<int>&);
 // Unevaluated, so nothing is linked: the cast compiles only while one overload has exactly that type.
 static_assert(std::is_same_v<decltype(static_cast<Imdecode>(&cv::imdecode)), Imdecode>);
-static_assert(std::is_same_v<decltype(&cv::imencode), Imencode>);
-// The Itanium C++ ABI's names of those two (nm -D libopencv_imgcodecs.so).
+// The Itanium C++ ABI's name of it (nm -D libopencv_imgcodecs.so).
 constexpr const char* kImdecodeName = "_ZN2cv8imdecodeERKNS_11_InputArrayEi";
-constexpr const char* kImencodeName =
-    "_ZN2cv8imencodeERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEERKNS_11_InputArrayERSt6vectorIhSaIhEERK"
-    "SB_IiSaIiEE";
 
 struct Codecs {
   Imdecode imdecode = nullptr;
-  Imencode imencode = nullptr;
   std::string error;  // why they could not be loaded, or empty
 };
 
@@ -47,10 +42,9 @@ const Codecs& LoadedCodecs() {
       return c;
     }
     c.imdecode = reinterpret_cast<Imdecode>(dlsym(library, kImdecodeName));
-    c.imencode = reinterpret_cast<Imencode>(dlsym(library, kImencodeName));
-    if (!c.imdecode || !c.imencode) {
+    if (!c.imdecode) {
       c.error = std::string("OpenCV's image codecs (") + KEYSKETCH_IMGCODECS_SONAME +
-                ") lack cv::imdecode or cv::imencode: not the OpenCV this program was built with";
+                ") lack cv::imdecode: not the OpenCV this program was built with";
     }
     return c;
   }();
@@ -59,20 +53,16 @@ const Codecs& LoadedCodecs() {
 
 }  // namespace
 
-Result<cv::Mat> DecodeImage(const cv::Mat& bytes) {
-  const Codecs& codecs = LoadedCodecs();
-  if (!codecs.error.empty()) return Error{codecs.error};
-  return codecs.imdecode(bytes, cv::IMREAD_COLOR);  // applies the EXIF orientation
-}
-
-Result<std::string> EncodePng(const cv::Mat& image, int compression) {
-  const Codecs& codecs = LoadedCodecs();
-  if (!codecs.error.empty()) return Error{codecs.error};
-  std::vector<uchar> png;
-  if (!codecs.imencode(".png", image, png, {cv::IMWRITE_PNG_COMPRESSION, compression})) {
-    return Error{"OpenCV could not encode a PNG image"};
+Result<cv::Mat> DecodeImage(std::string_view bytes, ImageFormat format) {
+  if (format == ImageFormat::kPng) return DecodePng(bytes);
+  if (format == ImageFormat::kJpeg) {
+    Result<cv::Mat> page = DecodeJpeg(bytes);
+    if (!page || !page->empty()) return page;
   }
-  return std::string(png.begin(), png.end());
+  const Codecs& codecs = LoadedCodecs();
+  if (!codecs.error.empty()) return Error{codecs.error};
+  const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
+  return codecs.imdecode(raw, cv::IMREAD_COLOR);  // applies the EXIF orientation
 }
 
 }  // namespace keysketch::scan::internal

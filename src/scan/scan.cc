@@ -216,8 +216,7 @@ Result<std::vector<Figure>> ScanBytes(const std::string& bytes, const std::strin
   if (header.width < kMinPageSide || header.height < kMinPageSide) return small(header.width, header.height);
   cv::Mat page;
   try {
-    const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
-    Result<cv::Mat> decoded = internal::DecodeImage(raw);
+    Result<cv::Mat> decoded = internal::DecodeImage(bytes, header.format);
     if (!decoded) return Error{name + ": " + decoded.error()};
     page = std::move(*decoded);
   } catch (const cv::Exception& e) {

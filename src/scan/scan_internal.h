@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -273,11 +274,17 @@ struct GroupReading {
 // In reading order.
 std::vector<GroupReading> ReadGroups(std::vector<InkGroup> groups, cv::Size page, const ScanOptions& options);
 
-// OpenCV's image codecs, loaded on the first call (image_codec.cc); an error when they cannot be loaded.
-// The image in `bytes` (one row of bytes) as BGR, its EXIF orientation applied, or empty when it is no image the
-// codecs read; throws cv::Exception as cv::imdecode does.
-Result<cv::Mat> DecodeImage(const cv::Mat& bytes);
-// `image` as PNG bytes at zlib's `compression` (0 fastest .. 9 smallest).
+// The page in `bytes`, of `format` by its header, as 8-bit BGR (image_codec.cc): PNG with libpng (transparency over
+// white), JPEG with libjpeg-turbo (EXIF orientation applied), TIFF, BMP and CMYK JPEG with OpenCV's codecs, loaded
+// on first use. An error names what is damaged; empty when OpenCV reads no image; throws cv::Exception as
+// cv::imdecode does.
+Result<cv::Mat> DecodeImage(std::string_view bytes, ImageFormat format);
+// A PNG as 8-bit BGR, as OpenCV's IMREAD_COLOR reads it, but with transparent pixels over white (png_codec.cc).
+Result<cv::Mat> DecodePng(std::string_view bytes);
+// A JPEG as 8-bit BGR turned upright by its EXIF orientation, as OpenCV's imdecode reads it (jpeg_codec.cc);
+// empty for a CMYK or YCCK JPEG, left to OpenCV.
+Result<cv::Mat> DecodeJpeg(std::string_view bytes);
+// `image` (8-bit grey or BGR) as PNG bytes at zlib's `compression` (0 fastest .. 9 smallest).
 Result<std::string> EncodePng(const cv::Mat& image, int compression);
 
 // The debug picture as PNG bytes: the page greyed, lightened and reduced to at most 1600 px a side, the ink that

@@ -1029,6 +1029,112 @@ TEST(Scan, TiltedPhotoIsRectified) {
   EXPECT_GT(plain_sum / read, 5 * rectified_sum / read);
 }
 
+// The page's pixels must be what OpenCV's decoder (the independent reference) gives, for every kind of PNG and JPEG
+// a camera, a scanner or a drawing app writes; transparency is laid over white paper.
+TEST(Scan, PngAndJpegPagesDecodeAsOpenCvReadsThem) {
+  std::mt19937 random(11);
+  cv::Mat colour(61, 83, CV_8UC3);
+  cv::randu(colour, 0, 256);
+  cv::GaussianBlur(colour, colour, {5, 5}, 1.5);  // photo-like, so JPEG keeps some of it
+  cv::Mat grey, wide;
+  cv::cvtColor(colour, grey, cv::COLOR_BGR2GRAY);
+  colour.convertTo(wide, CV_16UC3, 257.0, 3);  // 16 bits whose low byte is not the high byte
+  const auto bytes_of = [](const cv::Mat& image, const std::string& ext, std::vector<int> params = {}) {
+    std::vector<uchar> out;
+    EXPECT_TRUE(cv::imencode(ext, image, out, params));
+    return std::string(out.begin(), out.end());
+  };
+  const auto expect_as_opencv = [](const std::string& bytes, scan::internal::ImageFormat format,
+                                   const std::string& what) {
+    Result<cv::Mat> ours = scan::internal::DecodeImage(bytes, format);
+    ASSERT_TRUE(ours) << what << ": " << ours.error();
+    const cv::Mat theirs = cv::imdecode(
+        cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())), cv::IMREAD_COLOR);
+    ASSERT_EQ(ours->type(), CV_8UC3) << what;
+    ASSERT_EQ(ours->size(), theirs.size()) << what;
+    EXPECT_EQ(cv::norm(*ours, theirs, cv::NORM_INF), 0) << what;
+  };
+  using scan::internal::ImageFormat;
+  expect_as_opencv(bytes_of(colour, ".png"), ImageFormat::kPng, "colour PNG");
+  expect_as_opencv(bytes_of(grey, ".png"), ImageFormat::kPng, "grey PNG");
+  expect_as_opencv(bytes_of(wide, ".png"), ImageFormat::kPng, "16-bit colour PNG");
+  cv::Mat wide_grey;
+  grey.convertTo(wide_grey, CV_16U, 257.0, 5);
+  expect_as_opencv(bytes_of(wide_grey, ".png"), ImageFormat::kPng, "16-bit grey PNG");
+  expect_as_opencv(bytes_of(grey > 128, ".png", {cv::IMWRITE_PNG_BILEVEL, 1}), ImageFormat::kPng, "1-bit PNG");
+  cv::Mat opaque;
+  cv::cvtColor(colour, opaque, cv::COLOR_BGR2BGRA);
+  expect_as_opencv(bytes_of(opaque, ".png"), ImageFormat::kPng, "opaque PNG with alpha");
+  for (const int quality : {40, 95}) {
+    expect_as_opencv(bytes_of(colour, ".jpg", {cv::IMWRITE_JPEG_QUALITY, quality}), ImageFormat::kJpeg,
+                     "JPEG q" + std::to_string(quality));
+  }
+  expect_as_opencv(bytes_of(colour, ".jpg", {cv::IMWRITE_JPEG_PROGRESSIVE, 1}), ImageFormat::kJpeg, "progressive JPEG");
+  expect_as_opencv(bytes_of(grey, ".jpg"), ImageFormat::kJpeg, "grey JPEG");
+  // Every EXIF orientation, big- and little-endian: APP1 "Exif", one IFD entry, tag 0x0112 SHORT 1.
+  const std::string jpeg = bytes_of(colour, ".jpg");
+  for (const bool little : {false, true}) {
+    for (char orientation = 1; orientation <= 8; ++orientation) {
+      const std::string ifd =
+          little ? std::string("II\x2A\x00\x08\x00\x00\x00\x01\x00\x12\x01\x03\x00\x01\x00\x00\x00", 18) + orientation +
+                       std::string(3, '\0') + std::string(4, '\0')
+                 : std::string("MM\x00\x2A\x00\x00\x00\x08\x00\x01\x01\x12\x00\x03\x00\x00\x00\x01\x00", 19) +
+                       orientation + std::string(2, '\0') + std::string(4, '\0');
+      const std::string app1 = "Exif" + std::string(2, '\0') + ifd;
+      const std::string marker = std::string("\xFF\xE1", 2) + static_cast<char>((app1.size() + 2) >> 8) +
+                                 static_cast<char>((app1.size() + 2) & 0xFF) + app1;
+      expect_as_opencv(jpeg.substr(0, 2) + marker + jpeg.substr(2), ImageFormat::kJpeg,
+                       std::string("EXIF orientation ") + char('0' + orientation) + (little ? " II" : " MM"));
+    }
+  }
+  // Transparent ink on no paper, as a drawing app exports it: over white, the ink as drawn.
+  cv::Mat layer(40, 50, CV_8UC4, cv::Scalar(0, 0, 0, 0));
+  cv::line(layer, {5, 5}, {45, 35}, cv::Scalar(20, 30, 40, 255), 3);
+  layer.at<cv::Vec4b>(20, 10) = {100, 0, 200, 128};
+  Result<cv::Mat> over = scan::internal::DecodeImage(bytes_of(layer, ".png"), ImageFormat::kPng);
+  ASSERT_TRUE(over) << over.error();
+  EXPECT_EQ(over->at<cv::Vec3b>(0, 0), cv::Vec3b(255, 255, 255));
+  EXPECT_EQ(over->at<cv::Vec3b>(5, 5), cv::Vec3b(20, 30, 40));
+  EXPECT_EQ(over->at<cv::Vec3b>(20, 10),
+            cv::Vec3b((100 * 128 + 255 * 127 + 127) / 255, 127, (200 * 128 + 255 * 127 + 127) / 255));
+  // Damaged data is refused with libpng's or libjpeg's reason, never half a page.
+  std::string broken = bytes_of(colour, ".png");
+  broken[broken.size() / 2] ^= 0x55;
+  Result<cv::Mat> png = scan::internal::DecodeImage(broken, ImageFormat::kPng);
+  ASSERT_FALSE(png);
+  EXPECT_THAT(png.error(), HasSubstr("the PNG image is damaged ("));
+  Result<cv::Mat> cut = scan::internal::DecodeImage(jpeg.substr(0, 200), ImageFormat::kJpeg);
+  if (!cut) {
+    EXPECT_THAT(cut.error(), HasSubstr("the JPEG image is damaged ("));
+  }
+  Result<cv::Mat> garbage = scan::internal::DecodeImage("\xFF\xD8\xFF\xE0 not a JPEG at all", ImageFormat::kJpeg);
+  ASSERT_FALSE(garbage);
+  EXPECT_THAT(garbage.error(), HasSubstr("the JPEG image is damaged ("));
+}
+
+// A transparent PNG page, as a drawing app exports it, reads as the figure drawn on white paper.
+TEST(Scan, ATransparentPageReadsAsDrawnOnWhitePaper) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;
+  style.effects = false;
+  const DrawnPage page = DrawPage({Standing(human, 1300, {1240, 1754})}, style, 4);
+  const cv::Mat drawn =
+      cv::imdecode(cv::Mat(1, static_cast<int>(page.encoded.size()), CV_8U, const_cast<char*>(page.encoded.data())),
+                   cv::IMREAD_GRAYSCALE);
+  // Ink black with its darkness as opacity; paper fully transparent, and black under it.
+  cv::Mat layer(drawn.size(), CV_8UC4, cv::Scalar(0, 0, 0, 0));
+  for (int y = 0; y < drawn.rows; ++y)
+    for (int x = 0; x < drawn.cols; ++x) layer.at<cv::Vec4b>(y, x)[3] = 255 - drawn.at<unsigned char>(y, x);
+  std::vector<uchar> png;
+  ASSERT_TRUE(cv::imencode(".png", layer, png));
+  auto found = scan::ScanImageBytes(std::string(png.begin(), png.end()), "layer.png", HumanOptions(human));
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 1u);
+  const Comparison c = Compare(human, (*found)[0], page.truth[0]);
+  EXPECT_TRUE(c.topology);
+  EXPECT_LT(c.sum_error_px / c.joints, 1.5);
+}
+
 // A phone photo stored sideways with EXIF orientation 6 (rotate 90 degrees clockwise to view): joints come in
 // the upright picture's pixels.
 TEST(Scan, HonoursExifOrientation) {
