@@ -124,6 +124,36 @@ Shot* Document::ShotFor(const io::Project& project, std::string* error) {
   return shots_.back().second.get();
 }
 
+Status Document::TemplateRewritten(const std::string& name) {
+  std::unique_ptr<Shot> remade;
+  if (shot_->skeleton().name == name) {
+    Result<std::unique_ptr<Shot>> created =
+        Shot::Create(io::ProjectTemplate(project_, ""), template_dir_.toStdString());
+    if (!created) return Error{created.error()};
+    if (Status fits = io::ValidateProject(project_, (*created)->skeleton(), name); !fits) return fits;
+    remade = std::move(*created);
+  }
+  // The old shots stay alive, out of the list: a view may hold their skeleton until it refreshes.
+  for (auto it = shots_.begin(); it != shots_.end();) {
+    if (it->second->skeleton().name != name) {
+      ++it;
+      continue;
+    }
+    replaced_shots_.push_back(std::move(it->second));
+    it = shots_.erase(it);
+  }
+  if (!remade) return Status::Ok();
+  shot_ = remade.get();
+  shots_.emplace_back(io::ProjectTemplate(project_, ""), std::move(remade));
+  template_checked_ = false;
+  shot_->Update(project_);
+  character_key_.clear();  // mapped afresh onto the new skeleton
+  LoadCharacter();
+  emit changed();
+  emit currentChanged(current_);
+  return Status::Ok();
+}
+
 Status Document::Reset(io::Project project, QString path) {
   const QString folder = path.isEmpty() ? QDir::currentPath() : QFileInfo(path).absolutePath();
   project.template_file = Absolute(project.template_file, folder);

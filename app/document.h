@@ -55,6 +55,11 @@ class Document : public QObject {
   // from-drawing`), as ChooseTemplate does; the project holds its path as it holds the character's. Fails, saying
   // why, when the file does not load; nothing changes then.
   Status ChooseTemplateFile(const QString& path);
+  // After template `name`'s file was written again (remade from a drawing): every shot made from it is made
+  // again, the project's own at once, so its keyframes are posed on the new template. The undo history keeps its
+  // steps: they hold keyframes and a template's name, which now stands for the new one. Fails, saying why, when
+  // the new file does not load for the project or its keyframes do not fit it; nothing changes then.
+  Status TemplateRewritten(const std::string& name);
   QUndoStack* undo_stack() { return &undo_; }
   bool modified() const { return !undo_.isClean(); }
 
@@ -107,6 +112,7 @@ class Document : public QObject {
   QString own_templates_stamp_;  // the artist's template folder as last read (FolderStamp)
   std::vector<std::pair<std::string, std::unique_ptr<Shot>>> shots_;  // by io::ProjectTemplate
   Shot* shot_ = nullptr;                                              // the current template's, one of shots_
+  std::vector<std::unique_ptr<Shot>> replaced_shots_;  // made from a template file since rewritten, kept for the views
   io::Project project_;
   QString path_;
   QUndoStack undo_;

@@ -47,9 +47,11 @@ void MainWindow::BuildActions() {
     // Kept with the artist's templates it is listed in the menu and found from the drawing; elsewhere it is a file.
     const QString own = QString::fromStdString(io::UserTemplateFolder());
     const QString folder = !own.isEmpty() && QDir().mkpath(own) ? own : DialogFolder();
-    const QString path = QFileDialog::getSaveFileName(this, tr("New template from keyframe"), folder,
-                                                      tr("KeySketch templates (*.json)"));
-    if (!path.isEmpty()) MakeTemplateFromKeyframe(path);
+    QFileDialog dialog(this, tr("New template from keyframe"), folder, tr("KeySketch templates (*.json)"));
+    dialog.setAcceptMode(QFileDialog::AcceptSave);
+    dialog.setDefaultSuffix("json");  // "hero" is hero.json, and the dialog asks before writing over it
+    if (dialog.exec() == QDialog::Accepted && !dialog.selectedFiles().isEmpty())
+      MakeTemplateFromKeyframe(dialog.selectedFiles().front());
   };
   AddTemplateMenu(menuBar(), statusBar(), &document_, files);
   BuildViewMenu();

@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QEventLoop>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
@@ -229,12 +230,24 @@ bool MainWindow::MakeTemplateFromKeyframe(const QString& chosen) {
            "keyframe"));
     return false;
   }
-  // A template made again under a name in use would change the projects on it behind their undo history.
+  // A name in use is the template of one file: that file may be written again (the template remade, for every
+  // project on it), another may not take its name. A bundled template is never written over.
   const std::string name = QFileInfo(path).completeBaseName().toStdString();
   const auto& known = document_.templates();
-  if (name == document_.skeleton().name ||
-      std::any_of(known.begin(), known.end(), [&](const Skeleton& s) { return s.name == name; })) {
-    ShowError(tr("There is a template named %1 already: give the new one another name").arg(Q(name)));
+  const auto same = std::find_if(known.begin(), known.end(), [&](const Skeleton& s) { return s.name == name; });
+  QString in_use;  // the file of the template named `name`, when there is one
+  if (same != known.end() && static_cast<size_t>(same - known.begin()) < document_.bundled_count()) {
+    ShowError(tr("%1 is one of KeySketch's own templates: give yours another name").arg(Q(name)));
+    return false;
+  }
+  if (same != known.end()) in_use = Q(io::UserTemplateFolder()) + "/" + Q(name) + ".json";
+  if (name == document_.skeleton().name && !document_.project().template_file.empty())
+    in_use = Q(document_.project().template_file);
+  const bool remake = !in_use.isEmpty();
+  if (remake && QFileInfo(in_use).absoluteFilePath() != QFileInfo(path).absoluteFilePath()) {
+    ShowError(tr("There is a template named %1 already, in %2: save over that file to make it again, or give the "
+                 "new one another name")
+                  .arg(Q(name), QDir::toNativeSeparators(in_use)));
     return false;
   }
   const std::string source = tr("keyframe %1").arg(k + 1).toStdString();
@@ -244,12 +257,38 @@ bool MainWindow::MakeTemplateFromKeyframe(const QString& chosen) {
     ShowError(Q(made.error()));
     return false;
   }
-  Status written = io::WriteFileAtomically(Std(path), made->template_text);
-  if (written && !made->prior_text.empty())
-    written = io::WriteFileAtomically(io::PriorFilePath(Std(path), "."), made->prior_text);
+  // Made again, the project's own template must still fit all its keyframes.
+  if (remake && name == document_.skeleton().name) {
+    if (const Status fits = io::ValidateProject(document_.project(), made->made, "the project"); !fits) {
+      ShowError(tr("Template %1 made again from keyframe %2 would not fit the project's other keyframes (%3): give "
+                   "it another name")
+                    .arg(Q(name))
+                    .arg(k + 1)
+                    .arg(Q(fits.error())));
+      return false;
+    }
+  }
+  // The template written over is kept beside it as NAME.json1, as Blender keeps a .blend1: nothing is lost.
+  const std::string prior_path = io::PriorFilePath(Std(path), ".");
+  Status written = Status::Ok();
+  for (const QString& file : {path, Q(prior_path)}) {
+    if (!written || !remake || !QFileInfo::exists(file)) continue;
+    QFile::remove(file + "1");
+    if (!QFile::copy(file, file + "1"))
+      written = Error{Std(tr("%1: cannot keep the template written over as %2; nothing was written")
+                              .arg(QDir::toNativeSeparators(file), QFileInfo(file + "1").fileName()))};
+  }
+  if (written) written = io::WriteFileAtomically(Std(path), made->template_text);
+  if (written && !made->prior_text.empty()) written = io::WriteFileAtomically(prior_path, made->prior_text);
   if (!written) {
     ShowError(Q(written.error()));
     return false;
+  }
+  if (remake) {
+    if (const Status rewritten = document_.TemplateRewritten(name); !rewritten) {
+      ShowError(Q(rewritten.error()));
+      return false;
+    }
   }
   // In the artist's template folder it is one of their templates, chosen by name as a bundled one is.
   const QString own = QString::fromStdString(io::UserTemplateFolder());
@@ -258,6 +297,13 @@ bool MainWindow::MakeTemplateFromKeyframe(const QString& chosen) {
     document_.ChooseTemplate(made->made.name);
   } else if (!ChooseTemplateFile(path)) {
     return false;
+  }
+  if (remake) {
+    ShowStatus(tr("Made template %1 again from keyframe %2; the one written over is kept as %3")
+                   .arg(Q(made->made.name))
+                   .arg(k + 1)
+                   .arg(QFileInfo(path).fileName() + "1"));
+    return true;
   }
   ShowStatus(made->extra.empty()
                  ? tr("Made template %1 from keyframe %2, on %3's tree")

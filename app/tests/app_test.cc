@@ -5,6 +5,7 @@
 #include <QClipboard>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QLabel>
 #include <QListWidget>
 #include <QMenu>
@@ -339,6 +340,11 @@ class AppTest : public QObject {
     }
     QVERIFY(QFileInfo::exists(dir.filePath("tailed.prior.json")));
     QVERIFY2(d->evaluation().keyframes[0].posed, d->evaluation().keyframes[0].problem.c_str());
+    // Made again over its file, the project stays on that file, the old one kept beside it.
+    QVERIFY2(w.MakeTemplateFromKeyframe(path), Std(w.lastError()).c_str());
+    QCOMPARE(d->project().template_file, Std(path));
+    QVERIFY(QFileInfo::exists(path + "1"));
+    QVERIFY2(d->evaluation().keyframes[0].posed, d->evaluation().keyframes[0].problem.c_str());
     d->undo_stack()->undo();
     QCOMPARE(d->project().template_name, std::string("human"));
 
@@ -376,9 +382,6 @@ class AppTest : public QObject {
       QVERIFY(entry);
       QVERIFY(entry->text().contains("yours"));
       QVERIFY(entry->isChecked());
-      // Made again under that name, the projects on it would change behind their undo history: refused.
-      QVERIFY(!w.MakeTemplateFromKeyframe(own + "/lizard.json"));
-      QVERIFY2(w.lastError().contains("There is a template named lizard already"), Std(w.lastError()).c_str());
     }
     // The app opened again: listed after the bundled ones, and the tailed drawing chooses it.
     MainWindow w(KEYSKETCH_TEMPLATE_DIR);
@@ -416,6 +419,68 @@ class AppTest : public QObject {
       return true;
     }));
     QCOMPARE(d->project().template_name, std::string("human"));
+    QVERIFY(QDir(own).removeRecursively());
+  }
+
+  // The character drawn again, its template made again under its name: the file is written over (the old one kept
+  // as NAME.json1, as Blender keeps a .blend1), the project poses on the new lengths and keeps its undo history. A
+  // bundled template's name, or another file's, is refused.
+  void aTemplateMadeAgainReplacesItsFileAndKeepsTheOldOne() {
+    const Skeleton human = testing::LoadBundled("human");
+    io::Project project;
+    project.keyframes = {TailedRestPose(human)};
+    const QString own = QString::fromStdString(io::UserTemplateFolder());
+    QVERIFY(QDir().mkpath(own));
+    const QString path = own + "/gecko.json";
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    Document* d = w.document();
+    QVERIFY(d->Reset(project, QString()).ok());
+    QVERIFY2(w.MakeTemplateFromKeyframe(path), Std(w.lastError()).c_str());
+    QCOMPARE(d->skeleton().name, std::string("gecko"));
+    const auto tail_over_spine = [&] {
+      const Skeleton& s = d->skeleton();
+      return s.bones[s.FindBone("extra_1")].rest_length / s.bones[s.FindBone("spine")].rest_length;
+    };
+    const double tail_before = tail_over_spine();
+    QFile first(path);
+    QVERIFY(first.open(QIODevice::ReadOnly));
+    const QByteArray first_text = first.readAll();
+    first.close();
+
+    // The tail drawn twice as long, as one undoable step.
+    QVERIFY(d->Edit("longer tail", [&](io::Project& p) {
+      auto& joints = p.keyframes[0].figure.joints_px;
+      const Eigen::Vector2d pelvis = joints[human.FindJoint("pelvis")];
+      joints.back() = pelvis + 2 * (joints.back() - pelvis);
+      return true;
+    }));
+    const int steps = d->undo_stack()->count();
+    QVERIFY2(w.MakeTemplateFromKeyframe(path), Std(w.lastError()).c_str());
+    QCOMPARE(d->skeleton().name, std::string("gecko"));
+    QVERIFY2(std::abs(tail_over_spine() / tail_before - 2) < 0.05, std::to_string(tail_over_spine()).c_str());
+    QVERIFY2(d->evaluation().keyframes[0].posed, d->evaluation().keyframes[0].problem.c_str());
+    QCOMPARE(d->templates().back().name, std::string("gecko"));  // the menu's copy is the new one too
+    QCOMPARE(d->templates().back().bones[d->templates().back().FindBone("extra_1")].rest_length,
+             d->skeleton().bones[d->skeleton().FindBone("extra_1")].rest_length);
+    QFile kept(path + "1");
+    QVERIFY(kept.open(QIODevice::ReadOnly));
+    QCOMPARE(kept.readAll(), first_text);
+    QVERIFY(QFileInfo::exists(own + "/gecko.prior.json1"));
+    QVERIFY2(w.statusBar()->currentMessage().contains("kept as gecko.json1"),
+             Std(w.statusBar()->currentMessage()).c_str());
+    // Remaking adds no step: undo takes back the longer tail, posed on the template as it now is.
+    QCOMPARE(d->undo_stack()->count(), steps);
+    d->undo_stack()->undo();
+    QCOMPARE(d->skeleton().name, std::string("gecko"));
+    QVERIFY2(d->evaluation().keyframes[0].posed, d->evaluation().keyframes[0].problem.c_str());
+
+    // Another file under that name, or a bundled template's name, is refused and writes nothing.
+    QTemporaryDir elsewhere;
+    QVERIFY(!w.MakeTemplateFromKeyframe(elsewhere.filePath("gecko.json")));
+    QVERIFY2(w.lastError().contains("There is a template named gecko already, in"), Std(w.lastError()).c_str());
+    QVERIFY(!w.MakeTemplateFromKeyframe(elsewhere.filePath("human.json")));
+    QVERIFY2(w.lastError().contains("human is one of KeySketch's own templates"), Std(w.lastError()).c_str());
+    QVERIFY(QDir(elsewhere.path()).isEmpty());
     QVERIFY(QDir(own).removeRecursively());
   }
 
