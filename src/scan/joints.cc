@@ -107,12 +107,11 @@ cv::Mat DistanceToPaper(const cv::Mat& ink) {
   return dist;
 }
 
+namespace {
+
 // Four times the median depth of ink pixels (along a line of width w the depths run evenly from 0 to w/2; the dots
-// are a small share of a figure's ink).
-double StrokeWidth(const cv::Mat& ink) {
-  cv::Mat padded;
-  cv::copyMakeBorder(ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
-  const cv::Mat depth = DistanceToPaper(padded);
+// are a small share of a figure's ink), from the padded mask and its DistanceToPaper.
+double StrokeWidthFromDepth(const cv::Mat& padded, const cv::Mat& depth) {
   std::vector<float> depths;
   for (int y = 1; y + 1 < padded.rows; ++y) {
     const unsigned char* m = padded.ptr<unsigned char>(y);
@@ -124,6 +123,14 @@ double StrokeWidth(const cv::Mat& ink) {
   if (depths.empty()) return 1;
   std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
   return std::max(1.0, 4.0 * depths[depths.size() / 2]);
+}
+
+}  // namespace
+
+double StrokeWidth(const cv::Mat& ink) {
+  cv::Mat padded;
+  cv::copyMakeBorder(ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  return StrokeWidthFromDepth(padded, DistanceToPaper(padded));
 }
 
 namespace {
@@ -217,6 +224,7 @@ JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
   cv::Mat padded;
   cv::copyMakeBorder(ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
   const cv::Mat dist = DistanceToPaper(padded);
+  result.stroke_width_px = StrokeWidthFromDepth(padded, dist);
   const std::vector<Run> runs = RunsOfCounts(RegionCounts(padded, dist));
   const Run* best = nullptr;
   const Run* longest_other = nullptr;

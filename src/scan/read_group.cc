@@ -161,6 +161,7 @@ internal::JointRegions FindJoints(const internal::InkGroup& drawn, const ClosedI
   if (cv::countNonZero(cores) == cv::countNonZero(closed.ink)) return regions;  // every stroke dark to its edge
   internal::JointRegions cored = internal::FindJointsByDistance(cores, joint_count);
   const bool dotted = cored.ok && cored.spread <= kMaxDotSpread && !DotsRunTogether(closed.ink, cored.centres_px);
+  cored.stroke_width_px = regions.stroke_width_px;  // the lines are read from all the ink
   return dotted ? cored : regions;
 }
 
@@ -170,7 +171,7 @@ std::string ReadBones(const ClosedInk& closed, const internal::JointRegions& reg
                       const ScanOptions& options, Found* fig, Figure* figure) {
   // Gaps along a bone are closed only in a figure whose strokes were seen to break: an unbroken drawing keeps the
   // strict test, where joints drawn close together (a hand by the hip) are never joined across paper.
-  const double width = internal::StrokeWidth(closed.ink);
+  const double width = regions.stroke_width_px;
   const cv::Mat bone_ink = internal::WithBridges(closed.ink, closed.bridges, width);
   fig->bones = internal::FindBones(bone_ink, regions.centres_px, std::max(3.0, regions.threshold_px),
                                    closed.pieces_as_drawn > 1 ? closed.max_gap_px : 0);
@@ -204,13 +205,13 @@ std::string ReadBones(const ClosedInk& closed, const internal::JointRegions& reg
 constexpr const char* kNotTried = "not tried";
 
 // A figure drawn without dots, read from its lines against the template (the dotted reading is the first choice:
-// a dot says where the joint is, a bend only roughly). Empty when read into `fig` and `figure`; kNotTried when
+// a dot says where the joint is, a bend only roughly); `width` is its lines' (StrokeWidth of `closed.ink`). Empty
+// when read into `fig` and `figure`; kNotTried when
 // there is no template to read against, the ink is in pieces or at the page's edge, or it is a dotted figure after
 // all; else why not.
-std::string ReadWithoutDots(const internal::InkGroup& drawn, const ClosedInk& closed, const ScanOptions& options,
-                            Found* fig, Figure* figure) {
+std::string ReadWithoutDots(const internal::InkGroup& drawn, const ClosedInk& closed, double width,
+                            const ScanOptions& options, Found* fig, Figure* figure) {
   if (!options.label_with || closed.pieces != 1 || drawn.touches_edge) return kNotTried;
-  const double width = internal::StrokeWidth(closed.ink);
   const cv::Mat ink = internal::WithBridges(closed.ink, closed.bridges, width);
   const internal::DotlessFigure read =
       internal::ReadDotless(ink, closed.ink, *options.label_with, width, drawn.box.tl());
@@ -267,7 +268,7 @@ std::string ReadGroup(const internal::InkGroup& drawn, const ClosedInk& closed, 
   // Without dots: the thickest ink is line, or too few dots stand out to be a dotted figure.
   const bool lines_only = regions.count >= 2 && regions.spread > kMaxDotSpread;
   if (lines_only || !fig->dotted) {
-    const std::string why = ReadWithoutDots(drawn, closed, options, fig, figure);
+    const std::string why = ReadWithoutDots(drawn, closed, regions.stroke_width_px, options, fig, figure);
     if (why.empty()) return "";
     const std::string without = why == kNotTried ? "" : "; read as a figure without dots, " + why;
     if (lines_only) {

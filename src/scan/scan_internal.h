@@ -129,6 +129,9 @@ struct JointRegions {
   double threshold_px = 0;  // distance-transform threshold that gave them
   int count = 0;            // regions found (== the wanted count on success)
   bool ok = false;
+  // StrokeWidth of the ink they were found in, read from the same distance transform: one figure's transform
+  // is a tenth of reading a page, and reading its bones needs the width too.
+  double stroke_width_px = 1;
 };
 
 // Each pixel's Euclidean distance to the nearest paper (0) pixel, exact, as CV_32F. Pixels past the image are not
