@@ -62,13 +62,14 @@ cv::Mat JoinedTo(const cv::Mat& ink, const cv::Mat& strokes) {
   return internal::PaintPieces(labels, keep);
 }
 
-// `strokes` (the figure's full ink without specks) with its gaps bridged, and with `dashes` to bridge across when
-// given: the dashes no bridge joined to a stroke are dropped again, with the bridges between them.
-ClosedInk Bridged(const cv::Mat& strokes, const cv::Mat& dashes, const internal::InkGroup& drawn) {
+// `strokes` (the figure's full ink without specks, in `pieces` pieces) with its gaps bridged, and with `dashes` to
+// bridge across when given: the dashes no bridge joined to a stroke are dropped again, with the bridges between
+// them.
+ClosedInk Bridged(const cv::Mat& strokes, int pieces, const cv::Mat& dashes, const internal::InkGroup& drawn) {
   ClosedInk out;
   out.ink = dashes.empty() ? strokes.clone() : (strokes | dashes);
   cv::Mat labels;
-  out.pieces = out.pieces_as_drawn = cv::connectedComponents(strokes, labels, 8, CV_32S) - 1;
+  out.pieces = out.pieces_as_drawn = pieces;
   const double size = std::max(drawn.box.width, drawn.box.height);
   out.max_gap_px = 0.03 * size;
   if (out.pieces > 1) {
@@ -90,15 +91,16 @@ ClosedInk Bridged(const cv::Mat& strokes, const cv::Mat& dashes, const internal:
 // tried again with the dashes in its box: a ballpoint that skipped twice close together leaves a dash between the
 // skips too short to be told from a speck by its size.
 ClosedInk CloseGaps(const internal::InkGroup& drawn) {
-  const cv::Mat strokes = internal::WithoutSpecks(drawn.ink == internal::kInk);
-  ClosedInk out = Bridged(strokes, cv::Mat(), drawn);
+  int pieces = 0;
+  const cv::Mat strokes = internal::WithoutSpecks(drawn.ink == internal::kInk, &pieces);
+  ClosedInk out = Bridged(strokes, pieces, cv::Mat(), drawn);
   if (out.pieces > 1 && !drawn.dashes.empty()) {
     // Only the dashes within a gap's reach of the strokes: printed ruling's remains elsewhere in the box would
     // be pieces for the bridges to try for nothing.
     cv::Mat paper_distance;
     cv::distanceTransform(strokes == 0, paper_distance, cv::DIST_L2, cv::DIST_MASK_3);
     const cv::Mat dashes = JoinedTo(drawn.dashes, drawn.dashes & (paper_distance <= out.max_gap_px));
-    ClosedInk with_dashes = Bridged(strokes, dashes, drawn);
+    ClosedInk with_dashes = Bridged(strokes, pieces, dashes, drawn);
     if (with_dashes.pieces < out.pieces) out = std::move(with_dashes);
   }
   return out;

@@ -92,8 +92,9 @@ std::vector<T> InReadingOrder(std::vector<T> items, BoxOf box_of) {
 }
 
 // `ink` (nonzero ink) as kInk without its specks: pieces under 2% of its largest and thinner than a dot. Within a figure's full ink, the
-// grain of a stroke that lightened, which the faint ink around it joined to the figure.
-cv::Mat WithoutSpecks(const cv::Mat& ink);
+// grain of a stroke that lightened, which the faint ink around it joined to the figure. `pieces`, when given,
+// receives the number of 8-connected pieces kept.
+cv::Mat WithoutSpecks(const cv::Mat& ink, int* pieces = nullptr);
 
 // Each pixel of `labels` (CV_32S pieces, as connectedComponents numbers them) as `value` of its piece.
 cv::Mat PaintPieces(const cv::Mat& labels, const std::vector<unsigned char>& value);

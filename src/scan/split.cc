@@ -294,7 +294,7 @@ bool TouchesEdge(const cv::Rect& r, cv::Size page) {
   return r.x == 0 || r.y == 0 || r.x + r.width == page.width || r.y + r.height == page.height;
 }
 
-cv::Mat WithoutSpecks(const cv::Mat& ink) {
+cv::Mat WithoutSpecks(const cv::Mat& ink, int* pieces) {
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(ink, labels, stats, centroids, 8, CV_32S);
   auto area = [&](int i) { return stats.at<int>(i, cv::CC_STAT_AREA); };
@@ -309,6 +309,7 @@ cv::Mat WithoutSpecks(const cv::Mat& ink) {
   Specks specks(ink, labels, largest, box(largest), largest > 0 ? area(largest) : 0);
   std::vector<unsigned char> keep(n, 0);
   for (int i = 1; i < n; ++i) keep[i] = specks.IsSpeck(i, box(i), area(i)) ? 0 : kInk;
+  if (pieces) *pieces = static_cast<int>(std::count(keep.begin() + 1, keep.end(), kInk));
   return PaintPieces(labels, keep);
 }
 
