@@ -104,6 +104,9 @@ std::optional<cv::Point> UnexplainedInk(const cv::Mat& ink, const std::vector<cv
     cv::circle(explained, centres_px[j], static_cast<int>(std::lround(radii_px[j])) + reach, 255, cv::FILLED);
   }
   cv::Mat left = (ink != 0) & (explained == 0);
+  // Too little ink left for any stretch of it to count (a figure read right leaves its lines' bows and blots): no
+  // pieces to label.
+  if (cv::countNonZero(left) <= min_area_px) return std::nullopt;
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(left, labels, stats, centroids, 8, CV_32S);
   int largest = 0;

@@ -154,7 +154,8 @@ std::vector<Level> RegionCounts(const cv::Mat& padded, const cv::Mat& dist) {
   keyed.reserve(cv::countNonZero(padded));
   const float* d = dist.ptr<float>(0);
   const unsigned char* inked = padded.ptr<unsigned char>(0);
-  for (uint32_t i = 0; i < static_cast<uint32_t>(padded.total()); ++i) {
+  const auto pixels = static_cast<uint32_t>(padded.total());  // not inlined: per pixel, 16 M instructions a page
+  for (uint32_t i = 0; i < pixels; ++i) {
     if (!inked[i]) continue;
     uint32_t bits;
     std::memcpy(&bits, &d[i], sizeof bits);
