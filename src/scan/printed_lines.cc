@@ -41,7 +41,8 @@ std::vector<cv::Point> InkSample(const cv::Mat& ink) {
 // The across-line histogram of `points` for lines tilted by `tan` (bin y0 + offset), and its sharpness.
 double Sharpness(const std::vector<cv::Point>& points, double tan, int offset, std::vector<int>* histogram) {
   std::fill(histogram->begin(), histogram->end(), 0);
-  for (const cv::Point& p : points) ++(*histogram)[static_cast<int>(std::lround(p.y - p.x * tan)) + offset];
+  // RoundHalfAway, not std::lround: glibc's is a call, and these histograms make millions of them a page.
+  for (const cv::Point& p : points) ++(*histogram)[RoundHalfAway(p.y - p.x * tan) + offset];
   double score = 0;
   for (int c : *histogram) score += static_cast<double>(c) * c;
   return score;

@@ -33,6 +33,13 @@ struct ImageHeader {
 // directories (classic or BigTIFF) or BMP's info header. Never reads past `bytes`.
 ImageHeader ReadImageHeader(const std::string& bytes);
 
+// std::lround's value (halves away from zero) for |x| < 2^31, inline. x minus its truncation is exact.
+inline int RoundHalfAway(double x) {
+  const int whole = static_cast<int>(x);
+  const double fraction = x - whole;
+  return fraction >= 0.5 ? whole + 1 : fraction <= -0.5 ? whole - 1 : whole;
+}
+
 // Ink mask values: full ink, fainter ink joined to it (a pencil stroke where it lightens), paper.
 constexpr unsigned char kInk = 255, kFaintInk = 128;
 

@@ -104,6 +104,28 @@ TEST(Scan, ColouredInkOverASketch) {
   EXPECT_THAT(scan::ScanImageBytes(page.encoded, "red.jpg", options).error(), HasSubstr("the page is empty"));
 }
 
+TEST(Scan, RoundHalfAwayIsStdLround) {
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> wide(-1e6, 1e6), unit(-3, 3);
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                0.5,
+                                -0.5,
+                                1.5,
+                                -1.5,
+                                2.5,
+                                -2.5,
+                                0.49999999999999994,
+                                -0.49999999999999994,
+                                std::nextafter(0.5, 1.0),
+                                std::nextafter(-0.5, -1.0),
+                                1e9 + 0.5,
+                                -1e9 - 0.5};
+  for (int i = 0; i < 100000; ++i) values.push_back(i % 2 ? wide(random) : unit(random));
+  for (int i = -2000; i <= 2000; ++i) values.push_back(i * 0.25);  // every quarter: halves and near them
+  for (const double x : values) EXPECT_EQ(scan::internal::RoundHalfAway(x), std::lround(x)) << x;
+}
+
 // The threshold read from the histogram must be the one OpenCV's Otsu gives on the image itself.
 TEST(Scan, OtsuLevelFromTheHistogramIsOpenCvs) {
   std::mt19937 random(7);
