@@ -4,8 +4,8 @@
 // Debian's libopencv_imgcodecs brings GDAL, GDCM and some 150 other libraries with it. Linked, they were loaded
 // and relocated at every start of every program with the scan reader in it, scanning or not: `keysketch --version`
 // took 119 ms of CPU with them against 16 ms without (perf stat -r 10). Opened, they cost 78 ms of CPU
-// (dlopen alone, perf stat -r 10): a PNG or JPEG page does not pay for them. The functions are looked up by their C++ names; the static_asserts below keep the types
-// those names stand for the same as the header's.
+// (dlopen alone, perf stat -r 10): a PNG or JPEG page does not pay for them. cv::imdecode is looked up by its C++
+// name; the static_assert below keeps the type that name stands for the same as the header's.
 #include <dlfcn.h>
 
 #include <opencv2/imgcodecs.hpp>

@@ -1,4 +1,6 @@
-keysketch_test(scan_test scan_test.cc LABEL slow keysketch_scan keysketch_scan_pages keysketch_label keysketch_opencv_codecs)
+# zlib writes the palette PNGs OpenCV cannot.
+find_package(ZLIB REQUIRED)
+keysketch_test(scan_test scan_test.cc LABEL slow keysketch_scan keysketch_scan_pages keysketch_label keysketch_opencv_codecs ZLIB::ZLIB)
 keysketch_test(dotless_test dotless_test.cc keysketch_scan keysketch_opencv_codecs)
 # GCC 12 sees a 16-byte SSE store into 8 bytes inside Eigen::umeyama on 2D points (a false positive in Eigen's
 # own code, reported from its inlined intrinsics); the test's shape error uses umeyama.

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <zlib.h>
 #include <Eigen/Geometry>
 #include <chrono>
 #include <filesystem>
@@ -1049,6 +1050,69 @@ TEST(Scan, TiltedPhotoIsRectified) {
   EXPECT_EQ(read, photos);
   EXPECT_LT(rectified_sum / read, 2.0);
   EXPECT_GT(plain_sum / read, 5 * rectified_sum / read);
+}
+
+// A palette PNG, as optimisers (optipng, pngquant) and paint programs write one: a 4-entry palette, one index
+// byte a pixel, with `alpha` per entry when given (a tRNS chunk). Made with zlib, as OpenCV writes no palette.
+std::string PalettePng(const cv::Mat& indices, const std::vector<cv::Vec3b>& rgb, const std::vector<uint8_t>& alpha) {
+  const auto chunk = [](const std::string& type, const std::string& data) {
+    std::string out;
+    for (int k = 3; k >= 0; --k) out += static_cast<char>((data.size() >> (8 * k)) & 0xFF);
+    const std::string body = type + data;
+    out += body;
+    const uLong crc = crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()));
+    for (int k = 3; k >= 0; --k) out += static_cast<char>((crc >> (8 * k)) & 0xFF);
+    return out;
+  };
+  const auto be32 = [](uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+                       static_cast<char>(v)};
+  };
+  std::string ihdr = be32(indices.cols) + be32(indices.rows) + std::string("\x08\x03\x00\x00\x00", 5);
+  std::string plte;
+  for (const cv::Vec3b& c : rgb)
+    plte += std::string{static_cast<char>(c[0]), static_cast<char>(c[1]), static_cast<char>(c[2])};
+  std::string raw;
+  for (int y = 0; y < indices.rows; ++y) {
+    raw += '\0';  // filter: none
+    raw.append(indices.ptr<char>(y), indices.cols);
+  }
+  uLongf packed_size = compressBound(static_cast<uLong>(raw.size()));
+  std::string packed(packed_size, '\0');
+  EXPECT_EQ(compress(reinterpret_cast<Bytef*>(packed.data()), &packed_size, reinterpret_cast<const Bytef*>(raw.data()),
+                     static_cast<uLong>(raw.size())),
+            Z_OK);
+  packed.resize(packed_size);
+  std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("PLTE", plte);
+  if (!alpha.empty()) png += chunk("tRNS", std::string(alpha.begin(), alpha.end()));
+  return png + chunk("IDAT", packed) + chunk("IEND", "");
+}
+
+TEST(Scan, PalettePngPagesDecodeAsOpenCvReadsThemTransparencyOverWhite) {
+  cv::Mat indices(37, 53, CV_8U);
+  cv::randu(indices, 0, 4);
+  const std::vector<cv::Vec3b> rgb = {{250, 248, 240}, {20, 20, 30}, {200, 40, 40}, {90, 160, 90}};
+  const std::string opaque = PalettePng(indices, rgb, {});
+  Result<cv::Mat> ours = scan::internal::DecodeImage(opaque, scan::internal::ImageFormat::kPng);
+  ASSERT_TRUE(ours) << ours.error();
+  const cv::Mat theirs = cv::imdecode(
+      cv::Mat(1, static_cast<int>(opaque.size()), CV_8U, const_cast<char*>(opaque.data())), cv::IMREAD_COLOR);
+  ASSERT_EQ(ours->size(), theirs.size());
+  EXPECT_EQ(cv::norm(*ours, theirs, cv::NORM_INF), 0);
+  // With a tRNS chunk: entry 0 clear paper, entry 2 half clear, the others opaque.
+  const std::vector<uint8_t> alpha = {0, 255, 128, 255};
+  Result<cv::Mat> over =
+      scan::internal::DecodeImage(PalettePng(indices, rgb, alpha), scan::internal::ImageFormat::kPng);
+  ASSERT_TRUE(over) << over.error();
+  for (int y = 0; y < indices.rows; ++y) {
+    for (int x = 0; x < indices.cols; ++x) {
+      const int i = indices.at<uint8_t>(y, x);
+      cv::Vec3b expected;
+      for (int c = 0; c < 3; ++c)
+        expected[2 - c] = static_cast<uint8_t>((rgb[i][c] * alpha[i] + 255 * (255 - alpha[i]) + 127) / 255);
+      ASSERT_EQ(over->at<cv::Vec3b>(y, x), expected) << "at " << x << ", " << y;
+    }
+  }
 }
 
 // The page's pixels must be what OpenCV's decoder (the independent reference) gives, for every kind of PNG and JPEG
