@@ -66,7 +66,8 @@ void BM_DynamicProgrammeHumanWithPrior(benchmark::State& state) {
 BENCHMARK(BM_DynamicProgrammeHumanWithPrior)->Unit(benchmark::kMicrosecond);
 
 // A whole keyframe as a shot poses it for `human`: every labeling of the drawing searched for the one whose best
-// pose follows the keyframe before (ChoosePlausibleLabeling), then the chosen labeling ranked with every flip.
+// pose follows the keyframe before (ChoosePlausibleLabeling), then the chosen labeling ranked with every flip by
+// the search it was chosen with.
 void BM_KeyframeHumanWithLabelings(benchmark::State& state) {
   const Skeleton human = testing::LoadBundled("human");
   std::mt19937 random(42);
@@ -83,11 +84,15 @@ void BM_KeyframeHumanWithLabelings(benchmark::State& state) {
   for (const Eigen::Vector3d& v : BoneVectors(drawn, human, BoneSigns(14, true))) previous.push_back(v.normalized());
   const BonePins pins(human.bone_count(), Pin::kFree);
   for (auto _ : state) {
-    const int l =
-        ChoosePlausibleLabeling(human, f, *labelings, nullptr, lengths, {ScaleMode::kRobust}, {}, previous, &*prior);
-    const Reconstruction r = *Reconstruct(human, LabeledJoints(f, (*labelings)[l]), lengths, {ScaleMode::kRobust});
-    const PoseModel model(human, r, {}, previous, &*prior);
-    SearchResult result = PoseSearch::Create(model)->Run(pins);
+    // As ReconstructSequence does it: the chosen labeling's search, made against the pose before, ranks it.
+    std::unique_ptr<LabelingSearch> chosen;
+    ChoosePlausibleLabeling(human, f, *labelings, nullptr, lengths, {ScaleMode::kRobust}, {}, previous, &*prior,
+                            &chosen);
+    if (!chosen) {
+      state.SkipWithError("no labeling chosen against the pose before");
+      return;
+    }
+    SearchResult result = chosen->search->Run(pins);
     benchmark::DoNotOptimize(result);
   }
   state.counters["labelings"] = static_cast<double>(labelings->size());

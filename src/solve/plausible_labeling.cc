@@ -10,20 +10,27 @@ namespace keysketch {
 int ChoosePlausibleLabeling(const Skeleton& skeleton, const Figure& figure, const std::vector<Labeling>& labelings,
                             const std::vector<Eigen::Vector2d>* previous, const std::vector<double>& lengths,
                             const ScaleOptions& scale, const ScoringOptions& scoring,
-                            const std::vector<Eigen::Vector3d>& previous_directions, const DirectionPrior* prior) {
+                            const std::vector<Eigen::Vector3d>& previous_directions, const DirectionPrior* prior,
+                            std::unique_ptr<LabelingSearch>* chosen_search) {
+  if (chosen_search) chosen_search->reset();
   // Each labeling's best pose, searched without pins. The limits alone decide its penalty; the prior and the
   // coherence with the pose before only rank.
   std::vector<std::optional<PoseScore>> best(labelings.size());
+  std::vector<std::unique_ptr<LabelingSearch>> searches(labelings.size());
   std::optional<int64_t> least;
   const BonePins free(skeleton.bone_count(), Pin::kFree);
   for (size_t l = 0; l < labelings.size(); ++l) {
     Result<Reconstruction> r = Reconstruct(skeleton, LabeledJoints(figure, labelings[l]), lengths, scale);
     if (!r) continue;
+    auto& s = searches[l] = std::make_unique<LabelingSearch>();
+    s->reconstruction = std::move(*r);
     // With no pose before, only the penalty is read: the prior would cost a search's worth of factors for nothing.
-    const PoseModel model(skeleton, *r, scoring, previous_directions, previous_directions.empty() ? nullptr : prior);
-    Result<PoseSearch> search = PoseSearch::Create(model);
+    s->model = std::make_unique<PoseModel>(skeleton, s->reconstruction, scoring, previous_directions,
+                                           previous_directions.empty() ? nullptr : prior);
+    Result<PoseSearch> search = PoseSearch::Create(*s->model);
     if (!search) continue;
-    best[l] = search->BestScore(free);
+    s->search = std::move(*search);
+    best[l] = s->search->BestScore(free);
     least = std::min(least.value_or(best[l]->penalty), best[l]->penalty);
   }
   if (!least) return ChooseLabeling(skeleton, figure, labelings, previous);
@@ -38,6 +45,7 @@ int ChoosePlausibleLabeling(const Skeleton& skeleton, const Figure& figure, cons
     for (int l : plausible) {
       if (best[l]->log_preference > best[chosen]->log_preference) chosen = l;
     }
+    if (chosen_search) *chosen_search = std::move(searches[chosen]);
     return chosen;
   }
   std::vector<Labeling> candidates;

@@ -150,30 +150,43 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
   }
   for (size_t k = 0; k < count; ++k) {
     Keyframe& key = keyframes[k];
+    // The chosen labeling's search against the pose before as drawn, when the choice made one: ranking against
+    // that pose is its Run, not a search made again (a fifth of a keyframe's work).
+    std::unique_ptr<LabelingSearch> chosen;
     if (!(k < choices.size() && choices[k].labeling)) {
       key.labeling =
           ChoosePlausibleLabeling(skeleton, figures[k], key.labelings, JointsBefore(keyframes, k, options.before),
-                                  lengths, scale, options.scoring, previous_drawn, options.prior);
+                                  lengths, scale, options.scoring, previous_drawn, options.prior, &chosen);
+      const int unturned = key.labeling;
       if (std::string why = TurnIfChosen(skeleton, choices, k, sources[k], &key); !why.empty()) return Error{why};
+      if (key.labeling != unturned || (chosen && !chosen->search)) chosen.reset();
       key.joints_px = LabeledJoints(figures[k], key.labelings[key.labeling]);
     }
-    Result<Reconstruction> r = Reconstruct(skeleton, key.joints_px, lengths, scale);
-    if (!r) return Error{sources[k] + ": " + r.error()};
-    key.reconstruction = std::move(*r);
+    if (chosen) {
+      key.reconstruction = chosen->reconstruction;
+    } else {
+      Result<Reconstruction> r = Reconstruct(skeleton, key.joints_px, lengths, scale);
+      if (!r) return Error{sources[k] + ": " + r.error()};
+      key.reconstruction = std::move(*r);
+    }
     const BonePins free(skeleton.bone_count(), Pin::kFree);
     key.pins = free;
     if (k < choices.size() && !choices[k].pins.empty()) {
       if (choices[k].pins.size() != key.pins.size()) return Error{sources[k] + ": pins for a different template"};
       key.pins = choices[k].pins;
     }
-    Result<SearchResult> ranked = RankKeyframe(skeleton, key, key.pins, previous, options.scoring, options.prior);
+    Result<SearchResult> ranked = chosen && previous == previous_drawn
+                                      ? chosen->search->Run(key.pins)
+                                      : RankKeyframe(skeleton, key, key.pins, previous, options.scoring, options.prior);
     if (!ranked) return Error{ranked.error()};
     key.search = std::move(*ranked);
     // As drawn: the ranking just made when nothing pinned it or the poses before it, else a ranking of its own.
     if (key.pins == free && previous == previous_drawn) {
       key.drawn_directions = key.ChosenDirections(skeleton);
     } else {
-      Result<SearchResult> drawn = RankKeyframe(skeleton, key, free, previous_drawn, options.scoring, options.prior);
+      Result<SearchResult> drawn =
+          chosen ? chosen->search->Run(free)
+                 : RankKeyframe(skeleton, key, free, previous_drawn, options.scoring, options.prior);
       if (!drawn) return Error{drawn.error()};
       key.drawn_directions = UnitDirections(key.reconstruction, skeleton, drawn->best.signs);
     }
