@@ -101,19 +101,29 @@ cv::Mat Upright(cv::Mat page, int orientation) {
   return page;
 }
 
+// The decompressor, destroyed however DecodeJpeg returns (allocating the page may throw): the jump stays inside
+// ReadJpeg, so DecodeJpeg's frame is always unwound as C++ unwinds it. Zeroed first, it is safe to destroy
+// whether or not jpeg_create_decompress ran.
+struct Decompressor {
+  jpeg_decompress_struct jpeg;
+  Decompressor() { std::memset(&jpeg, 0, sizeof jpeg); }
+  ~Decompressor() { jpeg_destroy_decompress(&jpeg); }
+  Decompressor(const Decompressor&) = delete;
+  Decompressor& operator=(const Decompressor&) = delete;
+};
+
 }  // namespace
 
 Result<cv::Mat> DecodeJpeg(std::string_view bytes) {
-  jpeg_decompress_struct jpeg;
-  std::memset(&jpeg, 0, sizeof jpeg);
-  Failure failure;
+  Failure failure;  // before the decompressor, which points to it until it is destroyed
+  Decompressor decompressor;
+  jpeg_decompress_struct& jpeg = decompressor.jpeg;
   jpeg.err = jpeg_std_error(&failure.manager);
   failure.manager.error_exit = JumpBack;
   failure.manager.emit_message = Quiet;
   cv::Mat page;
   int orientation = 1;
   const Outcome outcome = ReadJpeg(&jpeg, &failure, bytes, &page, &orientation);
-  jpeg_destroy_decompress(&jpeg);
   if (outcome == Outcome::kFailed) return Error{std::string("the JPEG image is damaged (") + failure.message + ")"};
   if (outcome == Outcome::kNotBgr) return cv::Mat();
   return Upright(std::move(page), orientation);

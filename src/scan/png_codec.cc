@@ -111,16 +111,28 @@ bool WriteImage(png_structp png, png_infop info, const cv::Mat& image, int compr
   return true;
 }
 
+// libpng's structures, destroyed however the function that made them returns (an allocation may throw): the
+// jumps stay inside the functions above, so this frame is always unwound as C++ unwinds it.
+struct Reader {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ~Reader() { png_destroy_read_struct(&png, info ? &info : nullptr, nullptr); }
+};
+
+struct Writer {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ~Writer() { png_destroy_write_struct(&png, info ? &info : nullptr); }
+};
+
 }  // namespace
 
 Result<cv::Mat> DecodePng(std::string_view bytes) {
   Failure failure;
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &failure, KeepError, IgnoreWarning);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) {
-    png_destroy_read_struct(&png, nullptr, nullptr);
-    return Error{"out of memory reading the PNG image"};
-  }
+  Reader reader;
+  png_structp png = reader.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &failure, KeepError, IgnoreWarning);
+  png_infop info = reader.info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) return Error{"out of memory reading the PNG image"};
   Source source{reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()};
   png_set_read_fn(png, &source, ReadFromMemory);
   png_uint_32 width = 0, height = 0;
@@ -137,7 +149,6 @@ Result<cv::Mat> DecodePng(std::string_view bytes) {
     std::snprintf(failure.message, sizeof failure.message, "%d channels after expansion, not 3 or 4", channels);
     read = false;
   }
-  png_destroy_read_struct(&png, &info, nullptr);
   if (!read) return Error{std::string("the PNG image is damaged (") + failure.message + ")"};
   return channels == 4 ? OverWhite(page) : page;
 }
@@ -147,19 +158,16 @@ Result<std::string> EncodePng(const cv::Mat& image, int compression) {
     return Error{"a PNG is written from 8-bit grey or BGR pixels only"};
   }
   Failure failure;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &failure, KeepError, IgnoreWarning);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) {
-    png_destroy_write_struct(&png, nullptr);
-    return Error{"out of memory writing a PNG image"};
-  }
+  Writer writer;
+  png_structp png = writer.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &failure, KeepError, IgnoreWarning);
+  png_infop info = writer.info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) return Error{"out of memory writing a PNG image"};
   std::string bytes;
   Sink sink{&bytes};
   png_set_write_fn(png, &sink, WriteToMemory, FlushNothing);
   std::vector<png_bytep> rows;
   for (int y = 0; y < image.rows; ++y) rows.push_back(const_cast<png_bytep>(image.ptr<unsigned char>(y)));
   const bool written = WriteImage(png, info, image, compression, rows.data());
-  png_destroy_write_struct(&png, &info);
   if (!written) return Error{std::string("could not write the PNG image (") + failure.message + ")"};
   return bytes;
 }
