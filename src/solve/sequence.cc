@@ -151,7 +151,7 @@ Result<std::vector<Keyframe>> ReconstructSequence(const Skeleton& skeleton, cons
   for (size_t k = 0; k < count; ++k) {
     Keyframe& key = keyframes[k];
     // The chosen labeling's search against the pose before as drawn, when the choice made one: ranking against
-    // that pose is its Run, not a search made again (a fifth of a keyframe's work).
+    // that pose is its Run, not a search made again (14% of a keyframe's instructions, docs/pose-search.md).
     std::unique_ptr<LabelingSearch> chosen;
     if (!(k < choices.size() && choices[k].labeling)) {
       key.labeling =
