@@ -241,13 +241,16 @@ bool MainWindow::MakeTemplateFromKeyframe(const QString& chosen) {
     return false;
   }
   if (same != known.end()) in_use = Q(io::UserTemplateFolder()) + "/" + Q(name) + ".json";
-  if (name == document_.skeleton().name && !document_.project().template_file.empty())
-    in_use = Q(document_.project().template_file);
+  const bool projects_file = name == document_.skeleton().name && !document_.project().template_file.empty();
+  if (projects_file) in_use = Q(document_.project().template_file);
   const bool remake = !in_use.isEmpty();
   if (remake && QFileInfo(in_use).absoluteFilePath() != QFileInfo(path).absoluteFilePath()) {
-    ShowError(tr("There is a template named %1 already, in %2: save over that file to make it again, or give the "
-                 "new one another name")
-                  .arg(Q(name), QDir::toNativeSeparators(in_use)));
+    ShowError(projects_file ? tr("This project's template file is named %1 already: save over it to make it again, "
+                                 "or give the new one another name")
+                                  .arg(Q(name))
+                            : tr("There is a template named %1 already in your template folder: save over it "
+                                 "there to make it again, or give the new one another name")
+                                  .arg(Q(name)));
     return false;
   }
   const std::string source = tr("keyframe %1").arg(k + 1).toStdString();
@@ -260,11 +263,10 @@ bool MainWindow::MakeTemplateFromKeyframe(const QString& chosen) {
   // Made again, the project's own template must still fit all its keyframes.
   if (remake && name == document_.skeleton().name) {
     if (const Status fits = io::ValidateProject(document_.project(), made->made, "the project"); !fits) {
-      ShowError(tr("Template %1 made again from keyframe %2 would not fit the project's other keyframes (%3): give "
-                   "it another name")
+      ShowError(tr("Template %1 made again from keyframe %2 would not fit the project's other keyframes: give it "
+                   "another name")
                     .arg(Q(name))
-                    .arg(k + 1)
-                    .arg(Q(fits.error())));
+                    .arg(k + 1));
       return false;
     }
   }
@@ -275,8 +277,8 @@ bool MainWindow::MakeTemplateFromKeyframe(const QString& chosen) {
     if (!written || !remake || !QFileInfo::exists(file)) continue;
     QFile::remove(file + "1");
     if (!QFile::copy(file, file + "1"))
-      written = Error{Std(tr("%1: cannot keep the template written over as %2; nothing was written")
-                              .arg(QDir::toNativeSeparators(file), QFileInfo(file + "1").fileName()))};
+      written = Error{Std(tr("Cannot keep the template written over as %1; nothing was written")
+                              .arg(QFileInfo(file + "1").fileName()))};
   }
   if (written) written = io::WriteFileAtomically(Std(path), made->template_text);
   if (written && !made->prior_text.empty()) written = io::WriteFileAtomically(prior_path, made->prior_text);

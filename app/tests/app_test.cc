@@ -345,6 +345,12 @@ class AppTest : public QObject {
     QCOMPARE(d->project().template_file, Std(path));
     QVERIFY(QFileInfo::exists(path + "1"));
     QVERIFY2(d->evaluation().keyframes[0].posed, d->evaluation().keyframes[0].problem.c_str());
+    // Another file of that name, elsewhere, would be a second template `tailed`: refused, nothing written.
+    QTemporaryDir other;
+    QVERIFY(!w.MakeTemplateFromKeyframe(other.filePath("tailed.json")));
+    QVERIFY2(w.lastError().contains("This project's template file is named tailed already"),
+             Std(w.lastError()).c_str());
+    QVERIFY(QDir(other.path()).isEmpty());
     d->undo_stack()->undo();
     QCOMPARE(d->project().template_name, std::string("human"));
 
@@ -477,7 +483,8 @@ class AppTest : public QObject {
     // Another file under that name, or a bundled template's name, is refused and writes nothing.
     QTemporaryDir elsewhere;
     QVERIFY(!w.MakeTemplateFromKeyframe(elsewhere.filePath("gecko.json")));
-    QVERIFY2(w.lastError().contains("There is a template named gecko already, in"), Std(w.lastError()).c_str());
+    QVERIFY2(w.lastError().contains("There is a template named gecko already in your template folder"),
+             Std(w.lastError()).c_str());
     QVERIFY(!w.MakeTemplateFromKeyframe(elsewhere.filePath("human.json")));
     QVERIFY2(w.lastError().contains("human is one of KeySketch's own templates"), Std(w.lastError()).c_str());
     QVERIFY(QDir(elsewhere.path()).isEmpty());
