@@ -1189,10 +1189,11 @@ TEST(Scan, PngAndJpegPagesDecodeAsOpenCvReadsThem) {
   Result<cv::Mat> png = scan::internal::DecodeImage(broken, ImageFormat::kPng);
   ASSERT_FALSE(png);
   EXPECT_THAT(png.error(), HasSubstr("the PNG image is damaged ("));
+  // Cut inside its tables, before the scan starts: there is no image to read.
+  ASSERT_GT(jpeg.find("\xFF\xDA"), 200u);
   Result<cv::Mat> cut = scan::internal::DecodeImage(jpeg.substr(0, 200), ImageFormat::kJpeg);
-  if (!cut) {
-    EXPECT_THAT(cut.error(), HasSubstr("the JPEG image is damaged ("));
-  }
+  ASSERT_FALSE(cut);
+  EXPECT_THAT(cut.error(), HasSubstr("the JPEG image is damaged ("));
   Result<cv::Mat> garbage = scan::internal::DecodeImage("\xFF\xD8\xFF\xE0 not a JPEG at all", ImageFormat::kJpeg);
   ASSERT_FALSE(garbage);
   EXPECT_THAT(garbage.error(), HasSubstr("the JPEG image is damaged ("));
