@@ -19,6 +19,7 @@ int ChoosePlausibleLabeling(const Skeleton& skeleton, const Figure& figure, cons
   std::vector<std::unique_ptr<LabelingSearch>> searches(labelings.size());
   std::optional<int64_t> least;
   const BonePins free(skeleton.bone_count(), Pin::kFree);
+  SharedFactorTables shared;  // the labelings' models share all but their reconstructions
   for (size_t l = 0; l < labelings.size(); ++l) {
     Result<Reconstruction> r = Reconstruct(skeleton, LabeledJoints(figure, labelings[l]), lengths, scale);
     if (!r) continue;
@@ -27,7 +28,7 @@ int ChoosePlausibleLabeling(const Skeleton& skeleton, const Figure& figure, cons
     // With no pose before, only the penalty is read: the prior would cost a search's worth of factors for nothing.
     s->model = std::make_unique<PoseModel>(skeleton, s->reconstruction, scoring, previous_directions,
                                            previous_directions.empty() ? nullptr : prior);
-    Result<PoseSearch> search = PoseSearch::Create(*s->model);
+    Result<PoseSearch> search = PoseSearch::Create(*s->model, &shared);
     if (!search) continue;
     s->search = std::move(*search);
     best[l] = s->search->BestScore(free);

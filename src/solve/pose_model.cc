@@ -46,12 +46,10 @@ PoseModel::PoseModel(const Skeleton& skeleton, const Reconstruction& reconstruct
       options_(options),
       previous_(std::move(previous_directions)),
       prior_(prior && !prior->empty() && options.prior_weight > 0 ? prior : nullptr),
+      toward_(BoneVectors(reconstruction, skeleton, BoneSigns(skeleton.bone_count(), true))),
       tolerance_{DrawingError(skeleton, reconstruction, options), options.limit_margin_deg * M_PI / 180.0},
-      vector_uncertainty_(skeleton, BoneVectors(reconstruction, skeleton, BoneSigns(skeleton.bone_count(), true)),
-                          tolerance_.drawing_error) {
-  const std::vector<Eigen::Vector3d> vectors =
-      BoneVectors(reconstruction, skeleton, BoneSigns(skeleton.bone_count(), true));
-  for (const Eigen::Vector3d& v : vectors)
+      vector_uncertainty_(skeleton, toward_, tolerance_.drawing_error) {
+  for (const Eigen::Vector3d& v : toward_)
     bone_uncertainty_.push_back(DirectionUncertainty(v, tolerance_.drawing_error));
   tolerance_.bone_uncertainty = &bone_uncertainty_;
   tolerance_.vector_uncertainty = &vector_uncertainty_;
@@ -98,6 +96,13 @@ PoseScore PoseModel::Evaluate(int factor, const std::vector<Eigen::Vector3d>& bo
     }
   }
   return {};
+}
+
+std::vector<double> PoseModel::FactorKey(int factor) const {
+  // Evaluate reads no more: the uncertainties in the tolerance are those of these vectors at this drawing error.
+  std::vector<double> key{tolerance_.drawing_error};
+  for (const int b : factors_[factor].scope) key.insert(key.end(), toward_[b].data(), toward_[b].data() + 3);
+  return key;
 }
 
 PoseScore PoseModel::Score(const BoneSigns& signs) const {

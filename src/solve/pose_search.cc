@@ -1,6 +1,7 @@
 #include "keysketch/solve/pose_search.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace keysketch {
 
@@ -103,12 +104,28 @@ Status PoseSearch::PlaceBones(const Skeleton& skeleton, const std::vector<bool>&
   return {};
 }
 
-Status PoseSearch::AddFactorTables(const PoseModel& model, const std::vector<bool>& torso) {
+const std::vector<PoseScore>* SharedFactorTables::Find(int factor, const std::vector<double>& key) const {
+  if (factor >= static_cast<int>(by_factor_.size())) return nullptr;
+  for (const Entry& e : by_factor_[factor]) {
+    // Bit for bit: −0 and +0 compare equal but may not evaluate alike (atan2 of a bone drawn in the plane).
+    if (e.key.size() == key.size() && std::memcmp(e.key.data(), key.data(), key.size() * sizeof(double)) == 0) {
+      return &e.values;
+    }
+  }
+  return nullptr;
+}
+
+void SharedFactorTables::Add(int factor, std::vector<double> key, std::vector<PoseScore> values) {
+  if (factor >= static_cast<int>(by_factor_.size())) by_factor_.resize(factor + 1);
+  by_factor_[factor].push_back({std::move(key), std::move(values)});
+  ++count_;
+}
+
+Status PoseSearch::AddFactorTables(const PoseModel& model, const std::vector<bool>& torso, SharedFactorTables* shared) {
   const Skeleton& skeleton = model.skeleton();
   const std::vector<Factor>& factors = model.factors();
-  const Reconstruction& r = model.reconstruction();
-  const std::vector<Eigen::Vector3d> toward = BoneVectors(r, skeleton, BoneSigns(n_, true));
-  const std::vector<Eigen::Vector3d> away = BoneVectors(r, skeleton, BoneSigns(n_, false));
+  const std::vector<Eigen::Vector3d>& toward = model.toward();
+  const std::vector<Eigen::Vector3d> away = BoneVectors(model.reconstruction(), skeleton, BoneSigns(n_, false));
   std::vector<Eigen::Vector3d> vectors = toward;
   bone_tables_.assign(n_, {});
   for (size_t fi = 0; fi < factors.size(); ++fi) {
@@ -116,10 +133,21 @@ Status PoseSearch::AddFactorTables(const PoseModel& model, const std::vector<boo
     const int m = static_cast<int>(f.scope.size());
     if (m > 20) return Error{"template `" + skeleton.name + "`: a limit reads " + std::to_string(m) + " bones"};
     Table table;
-    table.values.resize(size_t{1} << m);
-    for (uint32_t a = 0; a < table.values.size(); ++a) {
-      for (int i = 0; i < m; ++i) vectors[f.scope[i]] = (a >> i & 1) ? toward[f.scope[i]] : away[f.scope[i]];
-      table.values[a] = model.Evaluate(static_cast<int>(fi), vectors);
+    std::vector<double> key;
+    const std::vector<PoseScore>* known = nullptr;
+    if (shared) {
+      key = model.FactorKey(static_cast<int>(fi));
+      known = shared->Find(static_cast<int>(fi), key);
+    }
+    if (known) {
+      table.values = *known;
+    } else {
+      table.values.resize(size_t{1} << m);
+      for (uint32_t a = 0; a < table.values.size(); ++a) {
+        for (int i = 0; i < m; ++i) vectors[f.scope[i]] = (a >> i & 1) ? toward[f.scope[i]] : away[f.scope[i]];
+        table.values[a] = model.Evaluate(static_cast<int>(fi), vectors);
+      }
+      if (shared) shared->Add(static_cast<int>(fi), std::move(key), table.values);
     }
     const int anchor = DeepestOutsideTorso(skeleton, torso, f.scope);
     for (int i = 0; i < m; ++i) {
@@ -141,12 +169,12 @@ Status PoseSearch::AddFactorTables(const PoseModel& model, const std::vector<boo
   return {};
 }
 
-Result<PoseSearch> PoseSearch::Create(const PoseModel& model) {
+Result<PoseSearch> PoseSearch::Create(const PoseModel& model, SharedFactorTables* shared) {
   PoseSearch search;
   search.n_ = model.skeleton().bone_count();
   const std::vector<bool> torso = TorsoBones(model.skeleton(), model.factors());
   if (Status placed = search.PlaceBones(model.skeleton(), torso); !placed) return Error{placed.error()};
-  if (Status tabled = search.AddFactorTables(model, torso); !tabled) return Error{tabled.error()};
+  if (Status tabled = search.AddFactorTables(model, torso, shared); !tabled) return Error{tabled.error()};
   return search;
 }
 

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "keysketch/core/direction_prior_fitter.h"
+#include "keysketch/label/labeling.h"
 #include "keysketch/solve/brute_force.h"
 #include "keysketch/solve/pose_search.h"
 #include "synthetic.h"
@@ -105,17 +106,64 @@ void CompareMany(const Skeleton& skeleton, int cases, const DirectionPrior* prio
 }
 
 TEST(PoseSearchTest, HumanMatchesBruteForce) { CompareMany(LoadBundled("human"), 60); }
+// A prior fitted on 200 random standing poses of `human`.
+DirectionPrior StandingPrior(const Skeleton& human, std::mt19937* random) {
+  DirectionPriorFitter fitter(human);
+  for (int i = 0; i < 200; ++i) fitter.AddPose(testing::RandomStandingHuman(human, random, 0.6), 0);
+  return fitter.Fit();
+}
+
 TEST(PoseSearchTest, HumanWithLearnedPriorMatchesBruteForce) {
   const Skeleton human = LoadBundled("human");
-  DirectionPriorFitter fitter(human);
   std::mt19937 random(21);
-  for (int i = 0; i < 200; ++i) fitter.AddPose(testing::RandomStandingHuman(human, &random, 0.6), 0);
-  const DirectionPrior prior = fitter.Fit();
+  const DirectionPrior prior = StandingPrior(human, &random);
   CompareMany(human, 30, &prior);
 }
 TEST(PoseSearchTest, QuadrupedMatchesBruteForce) { CompareMany(LoadBundled("quadruped"), 30); }
 TEST(PoseSearchTest, SyntheticSkeletonsMatchBruteForce) {
   for (int bones : {7, 9, 12, 16}) CompareMany(Build(Centipede(bones)), 20);
+}
+
+// A keyframe's labelings share the tables their factors have in common (SharedFactorTables): each search must give
+// what it gives alone, bit for bit, while the symmetric template's limbs are tabled once for two labelings.
+TEST(PoseSearchTest, LabelingsSharingFactorTablesSearchAsEachAlone) {
+  const Skeleton human = LoadBundled("human");
+  std::mt19937 random(5);
+  const DirectionPrior prior = StandingPrior(human, &random);
+  const std::vector<double> lengths = RestLengths(human);
+  for (int i = 0; i < 12; ++i) {
+    const Figure figure = Draw(human, RandomPose(human, lengths, &random, i % 2 ? 1.0 : 0.4), 200);
+    std::vector<Eigen::Vector3d> previous;
+    for (int b = 0; b < human.bone_count(); ++b) previous.push_back(Eigen::Vector3d::Random().normalized());
+    Result<std::vector<Labeling>> labelings = EnumerateLabelings(human, figure, "test");
+    ASSERT_TRUE(labelings.ok()) << labelings.error();
+    ASSERT_EQ(labelings->size(), 4u);  // arms and legs, each either way
+    SharedFactorTables shared;
+    size_t factors = 0;
+    for (const Labeling& labeling : *labelings) {
+      Result<Reconstruction> r = Reconstruct(human, LabeledJoints(figure, labeling), lengths, {ScaleMode::kRobust});
+      ASSERT_TRUE(r.ok()) << r.error();
+      const PoseModel model(human, *r, ScoringOptions{}, previous, &prior);
+      factors += model.factors().size();
+      Result<PoseSearch> alone = PoseSearch::Create(model);
+      Result<PoseSearch> sharing = PoseSearch::Create(model, &shared);
+      ASSERT_TRUE(alone.ok() && sharing.ok());
+      BonePins pins(human.bone_count(), Pin::kFree);
+      pins[i % human.bone_count()] = Pin::kAway;
+      const SearchResult a = alone->Run(pins), b = sharing->Run(pins);
+      EXPECT_EQ(a.best.signs, b.best.signs);
+      EXPECT_EQ(a.best.score.penalty, b.best.score.penalty);
+      EXPECT_EQ(a.best.score.log_preference, b.best.score.log_preference);
+      EXPECT_EQ(a.valid_count, b.valid_count);
+      ASSERT_EQ(a.flips.size(), b.flips.size());
+      for (size_t f = 0; f < a.flips.size(); ++f) {
+        EXPECT_EQ(a.flips[f].pose.signs, b.flips[f].pose.signs);
+        EXPECT_EQ(a.flips[f].pose.score.log_preference, b.flips[f].pose.score.log_preference);
+      }
+    }
+    // The legs' factors are the same under both arm labelings and the arms' under both leg labelings.
+    EXPECT_LE(shared.size(), static_cast<int>(factors * 3 / 4)) << "drawing " << i;
+  }
 }
 
 TEST(PoseSearchTest, HumanConditionsOnTheTorsoBonesOnly) {

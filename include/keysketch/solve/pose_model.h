@@ -78,8 +78,15 @@ class PoseModel {
   const std::vector<Factor>& factors() const { return factors_; }
   int bone_count() const { return skeleton_.bone_count(); }
 
+  // Every bone's vector pointing toward the viewer (BoneVectors with every sign true), template units.
+  const std::vector<Eigen::Vector3d>& toward() const { return toward_; }
+
   // One factor's contribution for the pose whose bone vectors are given (only the factor's scope is read).
   PoseScore Evaluate(int factor, const std::vector<Eigen::Vector3d>& bone_vectors) const;
+  // What a factor's values depend on beyond what the models of one keyframe's labelings share (skeleton, options,
+  // pose before, prior): the drawing error the limits allow for, and the scope's bones pointing toward the viewer.
+  // Two such models whose keys are equal bit for bit give the factor the same value for every pose.
+  std::vector<double> FactorKey(int factor) const;
   // The whole pose's score, pins ignored (the brute-force definition the search must agree with).
   PoseScore Score(const BoneSigns& signs) const;
   // Each limit's violation in degrees for a pose (0 inside), for reports.
@@ -91,6 +98,7 @@ class PoseModel {
   ScoringOptions options_;
   std::vector<Eigen::Vector3d> previous_;
   const DirectionPrior* prior_;
+  std::vector<Eigen::Vector3d> toward_;
   LimitTolerance tolerance_;
   std::vector<double> bone_uncertainty_;
   VectorUncertaintyCache vector_uncertainty_;

@@ -41,11 +41,33 @@ struct SearchResult {
   std::vector<FlipSuggestion> flips;  // one per bone, in bone order
 };
 
+// Factor tables shared by the searches of one keyframe's labelings, whose models are made with one skeleton,
+// options, pose before and prior. A factor whose inputs are the same in two of them, bit for bit
+// (PoseModel::FactorKey), gets the same values, evaluated once: when a template's left and right bones are as
+// long as each other, a labeling that swaps the arms leaves every factor of the legs as it was.
+class SharedFactorTables {
+ public:
+  // The values stored for this factor and key, or null.
+  const std::vector<PoseScore>* Find(int factor, const std::vector<double>& key) const;
+  void Add(int factor, std::vector<double> key, std::vector<PoseScore> values);
+  int size() const { return count_; }  // tables stored
+
+ private:
+  struct Entry {
+    std::vector<double> key;
+    std::vector<PoseScore> values;
+  };
+  std::vector<std::vector<Entry>> by_factor_;
+  int count_ = 0;
+};
+
 class PoseSearch {
  public:
   // Precomputes the factor tables of one keyframe. Fails when a factor does not fit the tree-plus-torso shape
-  // or the torso needs more than kMaxTorsoBones bones. The model must outlive the search.
-  static Result<PoseSearch> Create(const PoseModel& model);
+  // or the torso needs more than kMaxTorsoBones bones. The model must outlive the search. With `shared`, a
+  // factor's table is taken from it when another model of the keyframe gave the factor the same inputs, and
+  // else added to it.
+  static Result<PoseSearch> Create(const PoseModel& model, SharedFactorTables* shared = nullptr);
 
   SearchResult Run(const BonePins& pins) const;
   // The best pose's score under `pins` alone (Run's best.score): no count, no flips. Choosing a labeling compares
@@ -72,7 +94,7 @@ class PoseSearch {
   // Create's steps: the torso's slots and the forest's tree from `torso` (per bone), then each factor's table on
   // the bone it is anchored to (the torso's tables apart).
   Status PlaceBones(const Skeleton& skeleton, const std::vector<bool>& torso);
-  Status AddFactorTables(const PoseModel& model, const std::vector<bool>& torso);
+  Status AddFactorTables(const PoseModel& model, const std::vector<bool>& torso, SharedFactorTables* shared);
   void Forward(uint32_t torso_state, const BonePins& pins, Pass* pass) const;
   void Outward(Pass* pass) const;
   BoneSigns Decode(const Pass& pass, int fixed_bone, int fixed_state) const;
