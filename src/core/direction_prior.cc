@@ -10,7 +10,48 @@
 
 namespace keysketch {
 
+namespace {
+
+// atan(a) for a in [0, 1], within 1.7e-6 radians (a polynomial; checked on 2 million points).
+double AtanOfUnit(double a) {
+  const double s = a * a;
+  return a *
+         (0.99997726 + s * (-0.33262347 + s * (0.19354346 + s * (-0.11643287 + s * (0.05265332 + s * -0.01172120)))));
+}
+
+// atan2(y, x) within the same error, for y and x not both zero.
+double RoughAtan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  double r = ay <= ax ? AtanOfUnit(ay / ax) : M_PI / 2 - AtanOfUnit(ax / ay);
+  if (x < 0) r = M_PI - r;
+  return y < 0 ? -r : r;
+}
+
+// The bin of value v (in bins) when the rough angle it was made from cannot have crossed a bin's edge: the rough
+// angle is within 1e-5 radians of the exact one, `slack` is that in bins. Else −1.
+int SureBin(double v, double slack) {
+  const double bin = std::floor(v);
+  return v - bin > slack && bin + 1 - v > slack ? static_cast<int>(bin) : -1;
+}
+
+}  // namespace
+
 int SphericalDensity::Cell(const Eigen::Vector3d& d) const {
+  // The search looks up every pose's bone directions: the bins are read from rough angles, and the exact
+  // angles (two atan2 calls, a tenth of choosing a keyframe's labeling) are computed only near a bin's edge.
+  constexpr double kRoughError = 1e-5;  // radians, six times the polynomial's
+  if (const double across = std::sqrt(d.x() * d.x() + d.z() * d.z()); across > 0) {
+    const double rough_polar = RoughAtan2(across, d.y());
+    double rough_azimuth = RoughAtan2(d.x(), d.z());
+    if (rough_azimuth < 0) rough_azimuth += 2 * M_PI;
+    const int p = SureBin(rough_polar / M_PI * polar_bins, kRoughError / M_PI * polar_bins);
+    const int a = SureBin(rough_azimuth / (2 * M_PI) * azimuth_bins, kRoughError / (2 * M_PI) * azimuth_bins);
+    if (p >= 0 && a >= 0 && p < polar_bins && a < azimuth_bins) return p * azimuth_bins + a;
+  }
+  return ExactCell(d);
+}
+
+int SphericalDensity::ExactCell(const Eigen::Vector3d& d) const {
   const double polar = std::atan2(std::hypot(d.x(), d.z()), d.y());  // [0, π]
   double azimuth = std::atan2(d.x(), d.z());                         // (−π, π]
   if (azimuth < 0) azimuth += 2 * M_PI;

@@ -56,6 +56,41 @@ TEST(DirectionPriorTest, APeakIsTheLargestLogDensity) {
   EXPECT_EQ(SphericalDensity{}.MaxLogDensity(), 0);
 }
 
+// Cell reads the bins from rough angles, away from a bin's edge: it must give the exact cell everywhere, also on
+// and just beside every edge, at the poles and on signed zeros, and on grids other than the default.
+TEST(DirectionPriorTest, TheCellIsTheExactCellAlsoBesideTheBinsEdges) {
+  std::mt19937 random(17);
+  std::normal_distribution<double> normal;
+  for (const auto& [polar_bins, azimuth_bins] : {std::pair{36, 72}, std::pair{7, 13}}) {
+    SphericalDensity d;
+    d.polar_bins = polar_bins;
+    d.azimuth_bins = azimuth_bins;
+    int checked = 0;
+    auto check = [&](const Eigen::Vector3d& v) {
+      ASSERT_EQ(d.Cell(v), d.ExactCell(v)) << v.transpose();
+      ++checked;
+    };
+    for (int i = 0; i < 1'000'000; ++i) check(Eigen::Vector3d(normal(random), normal(random), normal(random)));
+    const double offsets[] = {0, 1e-15, -1e-15, 1e-12, -1e-12, 1e-9, -1e-9, 3e-6, -3e-6, 1e-5, -1e-5, 1e-4, -1e-4};
+    for (int p = 0; p <= polar_bins; ++p) {
+      for (int a = 0; a <= azimuth_bins; ++a) {
+        for (const double dp : offsets) {
+          for (const double da : {0.0, 1e-13, -2e-6, 7e-6, 2e-5, -0.01}) {
+            const double polar = p * M_PI / polar_bins + dp, azimuth = a * 2 * M_PI / azimuth_bins + da;
+            check({std::sin(polar) * std::sin(azimuth), std::cos(polar), std::sin(polar) * std::cos(azimuth)});
+          }
+        }
+      }
+    }
+    for (const double x : {0.0, -0.0, 1e-300, -1e-300}) {
+      for (const double z : {0.0, -0.0, 1e-300, -1.0}) {
+        for (const double y : {1.0, -1.0, 0.0, -0.0}) check({x, y, z});
+      }
+    }
+    EXPECT_GT(checked, 1'000'000);
+  }
+}
+
 TEST(DirectionPriorTest, FittedDensitiesIntegrateToOneAndPeakWhereTheDataIs) {
   const Skeleton human = testing::LoadBundled("human");
   DirectionPriorFitter fitter(human);

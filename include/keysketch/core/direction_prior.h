@@ -27,7 +27,10 @@ struct SphericalDensity {
   double LogDensity(const Eigen::Vector3d& d) const;
   // The largest log density: log p(d) − MaxLogDensity() is a preference in (0, 1] on the log scale.
   double MaxLogDensity() const;
+  // The cell d lies in: ExactCell's, by a faster way.
   int Cell(const Eigen::Vector3d& d) const;
+  // The cell of d's polar angle and azimuth, each computed with atan2.
+  int ExactCell(const Eigen::Vector3d& d) const;
   Eigen::Vector3d CellCentre(int cell) const;
 };
 
