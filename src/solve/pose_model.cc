@@ -98,11 +98,10 @@ PoseScore PoseModel::Evaluate(int factor, const std::vector<Eigen::Vector3d>& bo
   return {};
 }
 
-std::vector<double> PoseModel::FactorKey(int factor) const {
+void PoseModel::FactorKey(int factor, std::vector<double>* key) const {
   // Evaluate reads no more: the uncertainties in the tolerance are those of these vectors at this drawing error.
-  std::vector<double> key{tolerance_.drawing_error};
-  for (const int b : factors_[factor].scope) key.insert(key.end(), toward_[b].data(), toward_[b].data() + 3);
-  return key;
+  key->assign(1, tolerance_.drawing_error);
+  for (const int b : factors_[factor].scope) key->insert(key->end(), toward_[b].data(), toward_[b].data() + 3);
 }
 
 PoseScore PoseModel::Score(const BoneSigns& signs) const {

@@ -13,6 +13,7 @@ struct PoseSearch::Pass {
     std::array<PoseScore, 2> inside, up, outside;
     std::array<int8_t, 2> arg_up;
     PoseScore root_value;
+    std::array<double, 2> count_inside{1.0, 1.0};  // poses within the limits below the bone, per its state
   };
   uint32_t torso_state = 0;
   PoseScore torso_score;
@@ -128,15 +129,20 @@ Status PoseSearch::AddFactorTables(const PoseModel& model, const std::vector<boo
   const std::vector<Eigen::Vector3d> away = BoneVectors(model.reconstruction(), skeleton, BoneSigns(n_, false));
   std::vector<Eigen::Vector3d> vectors = toward;
   bone_tables_.assign(n_, {});
+  std::vector<int> anchored(n_, 0);
+  for (const Factor& f : factors) {
+    if (const int anchor = DeepestOutsideTorso(skeleton, torso, f.scope); anchor >= 0) ++anchored[anchor];
+  }
+  for (int b = 0; b < n_; ++b) bone_tables_[b].reserve(anchored[b]);
+  std::vector<double> key;
   for (size_t fi = 0; fi < factors.size(); ++fi) {
     const Factor& f = factors[fi];
     const int m = static_cast<int>(f.scope.size());
     if (m > 20) return Error{"template `" + skeleton.name + "`: a limit reads " + std::to_string(m) + " bones"};
     Table table;
-    std::vector<double> key;
     const std::vector<PoseScore>* known = nullptr;
     if (shared) {
-      key = model.FactorKey(static_cast<int>(fi));
+      model.FactorKey(static_cast<int>(fi), &key);
       known = shared->Find(static_cast<int>(fi), key);
     }
     if (known) {
@@ -147,9 +153,10 @@ Status PoseSearch::AddFactorTables(const PoseModel& model, const std::vector<boo
         for (int i = 0; i < m; ++i) vectors[f.scope[i]] = (a >> i & 1) ? toward[f.scope[i]] : away[f.scope[i]];
         table.values[a] = model.Evaluate(static_cast<int>(fi), vectors);
       }
-      if (shared) shared->Add(static_cast<int>(fi), std::move(key), table.values);
+      if (shared) shared->Add(static_cast<int>(fi), key, table.values);
     }
     const int anchor = DeepestOutsideTorso(skeleton, torso, f.scope);
+    table.torso_bits.reserve(m);
     for (int i = 0; i < m; ++i) {
       const int b = f.scope[i];
       if (torso[b]) {
@@ -203,7 +210,6 @@ void PoseSearch::Forward(uint32_t t, const BonePins& pins, Pass* pass) const {
   }
   PoseScore total = torso_score;
   double count = torso_score.within_limits() ? 1.0 : 0.0;
-  std::vector<std::array<double, 2>> count_inside(n_, {1.0, 1.0});
   for (auto it = forest_.rbegin(); it != forest_.rend(); ++it) {
     const int b = *it;
     const int parent = forest_parent_[b];
@@ -215,13 +221,13 @@ void PoseSearch::Forward(uint32_t t, const BonePins& pins, Pass* pass) const {
       pass->bone[b].arg_up[xp] = s1.Beats(s0) ? 1 : 0;
       pass->bone[b].up[xp] = s1.Beats(s0) ? s1 : s0;
       for (int x = 0; x < 2; ++x) {
-        if (pass->bone[b].psi[xp][x].within_limits()) count_up[xp] += count_inside[b][x];
+        if (pass->bone[b].psi[xp][x].within_limits()) count_up[xp] += pass->bone[b].count_inside[x];
       }
     }
     if (parent >= 0) {
       for (int xp = 0; xp < 2; ++xp) {
         pass->bone[parent].inside[xp] += pass->bone[b].up[xp];
-        count_inside[parent][xp] *= count_up[xp];
+        pass->bone[parent].count_inside[xp] *= count_up[xp];
       }
     } else {
       pass->bone[b].root_value = pass->bone[b].up[0];

@@ -86,7 +86,8 @@ class PoseModel {
   // What a factor's values depend on beyond what the models of one keyframe's labelings share (skeleton, options,
   // pose before, prior): the drawing error the limits allow for, and the scope's bones pointing toward the viewer.
   // Two such models whose keys are equal bit for bit give the factor the same value for every pose.
-  std::vector<double> FactorKey(int factor) const;
+  // Written into `key`, whose storage is reused.
+  void FactorKey(int factor, std::vector<double>* key) const;
   // The whole pose's score, pins ignored (the brute-force definition the search must agree with).
   PoseScore Score(const BoneSigns& signs) const;
   // Each limit's violation in degrees for a pose (0 inside), for reports.
