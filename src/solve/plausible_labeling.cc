@@ -20,14 +20,18 @@ int ChoosePlausibleLabeling(const Skeleton& skeleton, const Figure& figure, cons
   std::optional<int64_t> least;
   const BonePins free(skeleton.bone_count(), Pin::kFree);
   SharedFactorTables shared;  // the labelings' models share all but their reconstructions
+  const PoseModel* first = nullptr;
   for (size_t l = 0; l < labelings.size(); ++l) {
     Result<Reconstruction> r = Reconstruct(skeleton, LabeledJoints(figure, labelings[l]), lengths, scale);
     if (!r) continue;
     auto& s = searches[l] = std::make_unique<LabelingSearch>();
     s->reconstruction = std::move(*r);
     // With no pose before, only the penalty is read: the prior would cost a search's worth of factors for nothing.
-    s->model = std::make_unique<PoseModel>(skeleton, s->reconstruction, scoring, previous_directions,
-                                           previous_directions.empty() ? nullptr : prior);
+    // The labelings' models differ only in their reconstructions: the first one's factors serve them all.
+    s->model = first ? std::make_unique<PoseModel>(*first, s->reconstruction)
+                     : std::make_unique<PoseModel>(skeleton, s->reconstruction, scoring, previous_directions,
+                                                   previous_directions.empty() ? nullptr : prior);
+    if (!first) first = s->model.get();
     Result<PoseSearch> search = PoseSearch::Create(*s->model, &shared);
     if (!search) continue;
     s->search = std::move(*search);

@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "keysketch/io/prior_file.h"
 #include "keysketch/solve/brute_force.h"
 #include "keysketch/solve/pose_model.h"
 #include "synthetic.h"
@@ -68,6 +69,35 @@ TEST(PoseModelTest, ACarelessDrawingKeepsItsTruePoseMoreOften) {
   EXPECT_GT(culled / drawings, 0.3);
   std::printf("truth kept: %d of %d with the fixed error, %d with the measured one; %.1f%% culled\n", kept_fixed,
               drawings, kept_measured, 100 * culled / drawings);
+}
+
+// A model made from another labeling's (PoseModel(same_keyframe, reconstruction)) shares its factors: it must
+// score every pose as a model made afresh for its reconstruction, with the pose before and the prior.
+TEST(PoseModelTest, AModelMadeFromAnotherLabelingsScoresAsOneMadeAfresh) {
+  const Skeleton human = LoadBundled("human");
+  Result<DirectionPrior> prior = io::ReadPrior(std::string(KEYSKETCH_TEMPLATE_DIR) + "/human.prior.json", human);
+  ASSERT_TRUE(prior.ok()) << prior.error();
+  std::mt19937 random(4);
+  const Figure first = Draw(human, RandomStandingHuman(human, &random, 0.6), 200);
+  const Figure second = Draw(human, RandomStandingHuman(human, &random, 0.6), 200);
+  std::vector<Eigen::Vector3d> before;
+  for (int b = 0; b < human.bone_count(); ++b) before.push_back(Eigen::Vector3d::Random().normalized());
+  Result<Reconstruction> a = Reconstruct(human, first.joints_px, RestLengths(human), {ScaleMode::kRobust});
+  Result<Reconstruction> b = Reconstruct(human, second.joints_px, RestLengths(human), {ScaleMode::kRobust});
+  ASSERT_TRUE(a.ok() && b.ok());
+  const PoseModel model_a(human, *a, ScoringOptions{}, before, &*prior);
+  const PoseModel fresh(human, *b, ScoringOptions{}, before, &*prior);
+  const PoseModel shared(model_a, *b);
+  ASSERT_EQ(shared.factors().size(), fresh.factors().size());
+  for (int i = 0; i < 200; ++i) {
+    BoneSigns signs(human.bone_count());
+    for (int bone = 0; bone < human.bone_count(); ++bone) signs[bone] = (random() & 1) != 0;
+    const PoseScore s = shared.Score(signs), f = fresh.Score(signs);
+    EXPECT_EQ(s.penalty, f.penalty);
+    EXPECT_EQ(s.log_preference, f.log_preference);
+  }
+  EXPECT_NE(model_a.Score(BoneSigns(human.bone_count(), true)).log_preference,
+            shared.Score(BoneSigns(human.bone_count(), true)).log_preference);  // the reconstruction is its own
 }
 
 }  // namespace

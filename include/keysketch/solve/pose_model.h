@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -70,12 +71,15 @@ class PoseModel {
   // the model.
   PoseModel(const Skeleton& skeleton, const Reconstruction& reconstruction, const ScoringOptions& options,
             std::vector<Eigen::Vector3d> previous_directions = {}, const DirectionPrior* prior = nullptr);
+  // The model of another labeling of the same keyframe: `same_keyframe`'s skeleton, options, pose before and
+  // prior, with this reconstruction; its factors are shared, not made again.
+  PoseModel(const PoseModel& same_keyframe, const Reconstruction& reconstruction);
   PoseModel(const PoseModel&) = delete;  // tolerance_ points into the model itself
   PoseModel& operator=(const PoseModel&) = delete;
 
   const Skeleton& skeleton() const { return skeleton_; }
   const Reconstruction& reconstruction() const { return reconstruction_; }
-  const std::vector<Factor>& factors() const { return factors_; }
+  const std::vector<Factor>& factors() const { return terms_->factors; }
   int bone_count() const { return skeleton_.bone_count(); }
 
   // Every bone's vector pointing toward the viewer (BoneVectors with every sign true), template units.
@@ -97,14 +101,21 @@ class PoseModel {
   const Skeleton& skeleton_;
   const Reconstruction& reconstruction_;
   ScoringOptions options_;
-  std::vector<Eigen::Vector3d> previous_;
+  // What the models of one keyframe's labelings share.
+  struct Terms {
+    std::vector<Eigen::Vector3d> previous;
+    std::vector<double> prior_peak;  // per density: its largest log density
+    std::vector<Factor> factors;
+  };
+  PoseModel(const Skeleton& skeleton, const Reconstruction& reconstruction, const ScoringOptions& options,
+            const DirectionPrior* prior, std::shared_ptr<const Terms> terms);
+
   const DirectionPrior* prior_;
   std::vector<Eigen::Vector3d> toward_;
   LimitTolerance tolerance_;
   std::vector<double> bone_uncertainty_;
   VectorUncertaintyCache vector_uncertainty_;
-  std::vector<double> prior_peak_;  // per density: its largest log density
-  std::vector<Factor> factors_;
+  std::shared_ptr<const Terms> terms_;
 };
 
 }  // namespace keysketch
