@@ -87,7 +87,10 @@ class Specks {
 
 // The page's pieces of ink: 8-connected components, without specks and border ink.
 struct Pieces {
-  cv::Mat labels;             // CV_32S, 0 paper
+  cv::Mat labels;    // CV_32S, 0 paper: the pieces' box on the page, from `origin`
+  cv::Point origin;  // the page position of labels' first pixel
+  // The labels from page position (x, y) along its row.
+  const int* Labels(int x, int y) const { return labels.ptr<int>(y - origin.y) + (x - origin.x); }
   std::vector<int> kept;      // labels of the pieces that may be figures
   std::vector<int> dashes;    // labels of the specks that may be a stroke's dashes (Specks::IsDash)
   std::vector<cv::Rect> box;  // by label
@@ -96,19 +99,49 @@ struct Pieces {
 
 Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
   Pieces p;
-  cv::Mat stats, centroids;
-  const int n = cv::connectedComponentsWithStats(ink, p.labels, stats, centroids, 8, CV_32S);
-  for (int i = 0; i < n; ++i) {
-    p.box.emplace_back(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                       stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-    p.area.push_back(stats.at<int>(i, cv::CC_STAT_AREA));
+  // Labeled inside the ink's box: labeling costs by the pixel, and the page round a figure is paper. The labels
+  // are the whole page's, in the same order (raster order of each piece's first pixel).
+  cv::Rect inked = cv::boundingRect(ink);
+  if (inked.empty()) inked = cv::Rect({}, ink.size());
+  const cv::Mat ink_inked = ink(inked);
+  const int n = cv::connectedComponents(ink_inked, p.labels, 8, CV_32S);
+  p.origin = inked.tl();
+  const cv::Mat& labels = p.labels;
+  // Each piece's box and area, and whether it has full ink (not faint ink only), counted here: OpenCV's
+  // statistics, with centroids nothing reads, cost four times the labeling. Label 0 (paper) gets none.
+  std::vector<int> left(n, inked.width), top(n, inked.height), right(n, -1), bottom(n, -1);
+  p.area.assign(n, 0);
+  std::vector<char> full(n, 0);
+  for (int y = 0; y < inked.height; ++y) {
+    const unsigned char* in = ink.ptr<unsigned char>(inked.y + y) + inked.x;
+    const int* label = labels.ptr<int>(y);
+    for (int x = 0; x < inked.width; ++x) {
+      const int l = label[x];
+      if (l == 0) continue;
+      ++p.area[l];
+      if (in[x] == kInk) full[l] = 1;
+      left[l] = std::min(left[l], x);
+      right[l] = std::max(right[l], x);
+      top[l] = std::min(top[l], y);
+      bottom[l] = y;
+    }
+  }
+  p.box.emplace_back();
+  for (int i = 1; i < n; ++i) {
+    p.box.emplace_back(inked.x + left[i], inked.y + top[i], right[i] - left[i] + 1, bottom[i] - top[i] + 1);
   }
   // Ink covering half of one of the image's edges is the page's or the scanner's border, a table's edge or a
   // shadow's rim: never a figure (one touches the edge at a few places), and it would swallow the figures near it.
   std::vector<std::array<int, 4>> on_edge(n, {0, 0, 0, 0});  // pixels on the top, bottom, left, right edge
-  const cv::Mat& l = p.labels;
-  for (int x = 0; x < ink.cols; ++x) ++on_edge[l.at<int>(0, x)][0], ++on_edge[l.at<int>(ink.rows - 1, x)][1];
-  for (int y = 0; y < ink.rows; ++y) ++on_edge[l.at<int>(y, 0)][2], ++on_edge[l.at<int>(y, ink.cols - 1)][3];
+  const int last_row = labels.rows - 1, last_column = labels.cols - 1;
+  for (int x = 0; x < labels.cols; ++x) {
+    if (inked.y == 0) ++on_edge[labels.at<int>(0, x)][0];
+    if (inked.y + inked.height == ink.rows) ++on_edge[labels.at<int>(last_row, x)][1];
+  }
+  for (int y = 0; y < labels.rows; ++y) {
+    if (inked.x == 0) ++on_edge[labels.at<int>(y, 0)][2];
+    if (inked.x + inked.width == ink.cols) ++on_edge[labels.at<int>(y, last_column)][3];
+  }
   auto along_edge = [&](int i) {
     const auto& e = on_edge[i];
     return 2 * std::max(e[0], e[1]) >= ink.cols || 2 * std::max(e[2], e[3]) >= ink.rows;
@@ -117,19 +150,12 @@ Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
   for (int i = 1; i < n; ++i) {
     if (!along_edge(i) && (largest == 0 || p.area[i] > p.area[largest])) largest = i;
   }
-  Specks specks(ink, p.labels, largest, p.box[largest], largest > 0 ? p.area[largest] : 0);
-  std::vector<char> full(n, 0);  // the piece has full ink, not faint ink only
-  for (int y = 0; y < ink.rows; ++y) {
-    const unsigned char* in = ink.ptr<unsigned char>(y);
-    const int* label = p.labels.ptr<int>(y);
-    for (int x = 0; x < ink.cols; ++x) {
-      if (in[x] == kInk) full[label[x]] = 1;
-    }
-  }
+  // Specks reads the pieces in the labels' own coordinates.
+  Specks specks(ink_inked, labels, largest, p.box[largest] - p.origin, largest > 0 ? p.area[largest] : 0);
   for (int i = 1; i < n; ++i) {
     if (!full[i]) continue;  // faint ink alone
-    if (specks.IsSpeck(i, p.box[i], p.area[i])) {
-      if (specks.IsDash(i, p.box[i], p.area[i])) p.dashes.push_back(i);
+    if (specks.IsSpeck(i, p.box[i] - p.origin, p.area[i])) {
+      if (specks.IsDash(i, p.box[i] - p.origin, p.area[i])) p.dashes.push_back(i);
       continue;
     }
     if (along_edge(i)) {
@@ -186,7 +212,7 @@ std::vector<Cluster> ClustersByInk(const Pieces& p, const std::vector<int>& memb
   const int f = std::max(1, box.height / 600);
   cv::Mat paper(box.height / f + 1, box.width / f + 1, CV_8U, cv::Scalar(255));
   for (int y = 0; y < box.height; ++y) {
-    const int* l = p.labels.ptr<int>(box.y + y) + box.x;
+    const int* l = p.Labels(box.x, box.y + y);
     for (int x = 0; x < box.width; ++x) {
       if (index_of[l[x]] >= 0) paper.at<unsigned char>(y / f, x / f) = 0;
     }
@@ -198,7 +224,7 @@ std::vector<Cluster> ClustersByInk(const Pieces& p, const std::vector<int>& memb
   std::vector<Cluster> by_label(count);
   std::vector<char> placed(members.size(), 0);
   for (int y = 0; y < box.height; ++y) {
-    const int* l = p.labels.ptr<int>(box.y + y) + box.x;
+    const int* l = p.Labels(box.x, box.y + y);
     for (int x = 0; x < box.width; ++x) {
       const int m = index_of[l[x]];
       if (m < 0 || placed[m]) continue;
@@ -276,7 +302,7 @@ InkGroup MakeGroup(const Pieces& p, const cv::Mat& ink, const std::vector<int>& 
   g.ink = cv::Mat::zeros(g.box.size(), CV_8U);
   if (dashes) g.dashes = cv::Mat::zeros(g.box.size(), CV_8U);
   for (int y = 0; y < g.box.height; ++y) {
-    const int* l = p.labels.ptr<int>(g.box.y + y) + g.box.x;
+    const int* l = p.Labels(g.box.x, g.box.y + y);
     const unsigned char* in = ink.ptr<unsigned char>(g.box.y + y) + g.box.x;
     unsigned char* out = g.ink.ptr<unsigned char>(y);
     unsigned char* dash = dashes ? g.dashes.ptr<unsigned char>(y) : nullptr;
