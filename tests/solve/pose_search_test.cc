@@ -75,6 +75,9 @@ void Compare(const Skeleton& skeleton, std::mt19937* random, double max_angle, b
   EXPECT_EQ(dp.valid_count, brute.valid_count) << where;
   ExpectSameScore(dp.best.score, brute.best.score, where + " best");
   ExpectSameScore(search->BestScore(pins), brute.best.score, where + " best score alone");
+  // BestScore passes over torso states that cannot win: its score is Run's, bit for bit.
+  EXPECT_EQ(search->BestScore(pins).penalty, dp.best.score.penalty) << where;
+  EXPECT_EQ(search->BestScore(pins).log_preference, dp.best.score.log_preference) << where;
   // The pose the DP returns really has the score it claims.
   ExpectSameScore(WithPins(model, dp.best.signs, pins, -1), dp.best.score, where + " best rescored");
   EXPECT_EQ(dp.best.within_limits, brute.best.within_limits) << where;

@@ -95,6 +95,8 @@ class PoseSearch {
   // the bone it is anchored to (the torso's tables apart).
   Status PlaceBones(const Skeleton& skeleton, const std::vector<bool>& torso);
   Status AddFactorTables(const PoseModel& model, const std::vector<bool>& torso, SharedFactorTables* shared);
+  // The torso's own tables and pins in a torso state.
+  PoseScore TorsoScore(uint32_t torso_state, const BonePins& pins) const;
   void Forward(uint32_t torso_state, const BonePins& pins, Pass* pass) const;
   void Outward(Pass* pass) const;
   BoneSigns Decode(const Pass& pass, int fixed_bone, int fixed_state) const;
@@ -120,6 +122,10 @@ class PoseSearch {
   std::vector<std::vector<int>> forest_children_;
   std::vector<Table> torso_tables_;
   std::vector<std::vector<Table>> bone_tables_;  // per bone: factors anchored on it
+  // Over the forest's tables, the sum of each one's least penalty and of its most preference: what any torso
+  // state's best pose adds to the torso's own score at least (penalty) and at most (preference).
+  int64_t forest_least_penalty_ = 0;
+  double forest_most_preference_ = 0;
 };
 
 }  // namespace keysketch
