@@ -87,8 +87,8 @@ class Specks {
 
 // The page's pieces of ink: 8-connected components, without specks and border ink.
 struct Pieces {
-  cv::Mat labels;    // CV_32S, 0 paper: the pieces' box on the page, from `origin`
-  cv::Point origin;  // the page position of labels' first pixel
+  cv::Mat labels;    // CV_32S, 0 paper; covers the ink's box on the page, not the whole page
+  cv::Point origin;  // the page position of labels' first pixel (the box's top left)
   // The labels from page position (x, y) along its row.
   const int* Labels(int x, int y) const { return labels.ptr<int>(y - origin.y) + (x - origin.x); }
   std::vector<int> kept;      // labels of the pieces that may be figures
@@ -99,8 +99,8 @@ struct Pieces {
 
 Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
   Pieces p;
-  // Labeled inside the ink's box: labeling costs by the pixel, and the page round a figure is paper. The labels
-  // are the whole page's, in the same order (raster order of each piece's first pixel).
+  // Labeled inside the ink's box: labeling costs by the pixel, and the page round a figure is paper. The pieces
+  // and their order (raster order of each one's first pixel) are those of labeling the whole page.
   cv::Rect inked = cv::boundingRect(ink);
   if (inked.empty()) inked = cv::Rect({}, ink.size());
   const cv::Mat ink_inked = ink(inked);
