@@ -103,7 +103,7 @@ void BM_Bones(benchmark::State& state) {
   const cv::Mat full = f.group.ink == scan::internal::kInk;
   const auto joints = scan::internal::FindJointsByDistance(full, f.joints);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(scan::internal::FindBones(full, joints.centres_px, joints.threshold_px));
+    benchmark::DoNotOptimize(scan::internal::FindBones(full, joints.centres_px, joints.radii_px, joints.threshold_px));
   }
 }
 

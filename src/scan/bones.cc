@@ -55,10 +55,30 @@ bool BandConnected(const cv::Mat& ink, cv::Point2d a, cv::Point2d b, double h, d
   return start != 0 && start == end;
 }
 
+// Does the band of half-width h from joint a to joint b run through another joint's dot, between the two dots? Its
+// ink would then join a and b through that joint (a hand by the hip), not by a bone of their own: the drawing rule
+// keeps every dot clear of the bones not its own (docs/scanning.md), and a pair in line with a joint between them
+// is two bones, not one.
+bool ThroughAnotherDot(const std::vector<cv::Point2d>& centres, const std::vector<double>& radii, int a, int b,
+                       double h) {
+  const cv::Point2d along = centres[b] - centres[a];
+  const double length = std::hypot(along.x, along.y);
+  if (length < 1) return false;
+  const cv::Point2d u = along / length;
+  for (size_t c = 0; c < centres.size(); ++c) {
+    if (static_cast<int>(c) == a || static_cast<int>(c) == b) continue;
+    const cv::Point2d to = centres[c] - centres[a];
+    const double t = to.dot(u), off = std::abs(to.x * u.y - to.y * u.x);
+    if (t > radii[a] && t < length - radii[b] && off < radii[c] + h) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<std::pair<int, int>> FindBones(const cv::Mat& ink, const std::vector<cv::Point2d>& centres_px,
-                                           double band_half_px, double max_gap_px) {
+                                           const std::vector<double>& radii_px, double band_half_px,
+                                           double max_gap_px) {
   struct Edge {
     double length;
     int a, b;
@@ -67,7 +87,8 @@ std::vector<std::pair<int, int>> FindBones(const cv::Mat& ink, const std::vector
   const int n = static_cast<int>(centres_px.size());
   for (int a = 0; a < n; ++a) {
     for (int b = a + 1; b < n; ++b) {
-      if (BandConnected(ink, centres_px[a], centres_px[b], band_half_px, max_gap_px)) {
+      if (!ThroughAnotherDot(centres_px, radii_px, a, b, band_half_px) &&
+          BandConnected(ink, centres_px[a], centres_px[b], band_half_px, max_gap_px)) {
         const cv::Point2d d = centres_px[b] - centres_px[a];
         edges.push_back({std::hypot(d.x, d.y), a, b});
       }

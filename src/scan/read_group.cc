@@ -175,7 +175,7 @@ std::string ReadBones(const ClosedInk& closed, const internal::JointRegions& reg
   // strict test, where joints drawn close together (a hand by the hip) are never joined across paper.
   const double width = regions.stroke_width_px;
   const cv::Mat bone_ink = internal::WithBridges(closed.ink, closed.bridges, width);
-  fig->bones = internal::FindBones(bone_ink, regions.centres_px, std::max(3.0, regions.threshold_px),
+  fig->bones = internal::FindBones(bone_ink, regions.centres_px, regions.radii_px, std::max(3.0, regions.threshold_px),
                                    closed.pieces_as_drawn > 1 ? closed.max_gap_px : 0);
   for (const cv::Point2d& p : fig->joints) figure->joints_px.emplace_back(p.x, p.y);
   figure->bones = fig->bones;

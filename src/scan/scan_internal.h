@@ -164,10 +164,11 @@ JointRegions FindJointsByErosion(const cv::Mat& ink, int joint_count);
 
 // Bones between joint centres (crop pixels): a pair is joined when the band of half-width `band_half_px` from one
 // centre to the other holds one 8-connected piece of ink joining them, gaps along the band of up to `max_gap_px`
-// closed (together under a quarter of its length); then the longest edge of every cycle is removed (a minimum spanning
-// forest), which drops the spans over collinear joints.
+// closed (together under a quarter of its length), and the band runs through no other joint's dot (radius
+// `radii_px`); then the longest edge of every cycle is removed (a minimum spanning forest).
 std::vector<std::pair<int, int>> FindBones(const cv::Mat& ink, const std::vector<cv::Point2d>& centres_px,
-                                           double band_half_px, double max_gap_px = 0);
+                                           const std::vector<double>& radii_px, double band_half_px,
+                                           double max_gap_px = 0);
 
 // The centre lines of a figure's ink as a graph: nodes where lines end or branch, edges the lines between them.
 struct CentreLines {

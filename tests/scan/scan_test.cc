@@ -443,6 +443,30 @@ TEST(Scan, ShortGapsInStrokesAreBridgedLongOnesAreNot) {
   EXPECT_LT(l.sum_error_px / l.joints, 1.0);
 }
 
+// A hand drawn down by the hip, in line with its forearm and a little over a dot's width from the hip's dot, in a
+// figure whose strokes break (so gaps along a bone are closed): the band from the elbow to the hip runs over the
+// forearm, the wrist's dot and the short paper between the dots. Taken for a bone it closed a cycle through the
+// spine, the longest bone on it, which was dropped and then refused as a line joining no two joints. A band that
+// runs through another joint's dot is no bone of its own.
+TEST(Scan, AHandDrawnByTheHipInLineWithItsForearmIsNotJoinedToIt) {
+  const Skeleton human = LoadBundled("human");
+  Figure figure = Standing(human, 1500, {1240, 1754});
+  const int elbow = human.FindJoint("l_elbow"), wrist = human.FindJoint("l_wrist"), hip = human.FindJoint("l_hip");
+  const Eigen::Vector2d along = (figure.joints_px[hip] - figure.joints_px[elbow]).normalized();
+  PageStyle style;
+  style.effects = false;
+  style.jpeg = false;
+  figure.joints_px[wrist] = figure.joints_px[hip] - 3.5 * style.dot_radius_px * along;
+  const DrawnPage page = DrawPage({figure}, style, 3);
+  const std::vector<int> bones = {0, 9, 12};  // the spine, a thigh, a shin, broken as a pencil lifting
+  auto found = scan::ScanImageBytes(WithGaps(page.encoded, page.truth[0], bones, 22), "hand.png", HumanOptions(human));
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 1u);
+  const Comparison c = Compare(human, (*found)[0], page.truth[0]);
+  EXPECT_TRUE(c.topology);
+  EXPECT_TRUE(c.labeling);
+}
+
 // A ballpoint that skips twice close together leaves a dash between the skips, too small to be told from a speck by
 // its size: two 30 px skips 30 px apart on three long bones. Without the dash the gap is 90 px, which is refused
 // above; with it, two short gaps, bridged through the dash.
