@@ -18,16 +18,22 @@ namespace {
 // dot as deep, π R². Measured on the opened dot, not on {dist > t}, whose area is π (R − t)² for a round dot: a
 // dot only a little deeper than t made that ratio large on dots 1.1 wide for their depth.
 // Only ink pixels are seeds: the distance of paper is not trusted (OpenCV 4.6 gives some of it 1, see below).
-std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& ink, const cv::Mat& dist, double t, int* count,
-                                         std::vector<double>* radii, double* spread) {
+// A region is kept when it holds one of the pixels `peaks` (indices into `ink`): the peaks that stand out.
+std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& ink, const cv::Mat& dist, double t,
+                                         const std::vector<int>& peaks, int* count, std::vector<double>* radii,
+                                         double* spread) {
   const cv::Mat seeds = (dist > t) & ink;
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(seeds, labels, stats, centroids, 8, CV_32S);
-  *count = n - 1;
+  std::vector<bool> kept(static_cast<size_t>(n), false);
+  for (const int p : peaks) kept[static_cast<size_t>(labels.at<int>(p / ink.cols, p % ink.cols))] = true;
+  kept[0] = false;
+  *count = static_cast<int>(std::count(kept.begin(), kept.end(), true));
   const int r = std::max(0, static_cast<int>(std::floor(t)));
   const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * r + 1, 2 * r + 1});
   std::vector<cv::Point2d> out;
   for (int i = 1; i < n; ++i) {
+    if (!kept[static_cast<size_t>(i)]) continue;
     const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT) - r - 1, stats.at<int>(i, cv::CC_STAT_TOP) - r - 1,
                        stats.at<int>(i, cv::CC_STAT_WIDTH) + 2 * r + 2,
                        stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * r + 2);
@@ -135,21 +141,27 @@ double StrokeWidth(const cv::Mat& ink) {
 
 namespace {
 
-struct Level {
-  float value;  // {dist ≥ value} has `count` regions, for thresholds down to the next level
-  int count;
+// One region of the ink's depth: born at its deepest pixel `peak` (depth `top`), it lasts as its own region of
+// {dist > t} for thresholds from `saddle`, where it runs into a deeper region, up to `top` (0-dimensional
+// persistence, the elder rule: of two regions that meet, the shallower one ends).
+struct Peak {
+  float top, saddle;  // saddle 0: it never runs into deeper ink (ink is at least 1 deep)
+  int pixel;          // in `padded`
 };
 
-// The number of regions of {dist ≥ level} at every level of `dist` (of `padded`, the ink with a border of paper),
-// deepest first.
-std::vector<Level> RegionCounts(const cv::Mat& padded, const cv::Mat& dist) {
-  // Union-find over the ink pixels from the deepest down: count(t) = regions of {dist ≥ level} for every level.
+// Does the peak stand `prominence` above its saddle? A region that never runs into deeper ink (a piece of its own)
+// always does.
+bool Stands(const Peak& peak, double prominence) { return peak.saddle == 0 || peak.top - peak.saddle >= prominence; }
+
+// Every region's peak and saddle, from the deepest pixel down (union-find over the ink pixels of `padded`, the ink
+// with a border of paper, whose distance to paper is `dist`).
+std::vector<Peak> Peaks(const cv::Mat& padded, const cv::Mat& dist) {
   // The ink is the mask's, not {dist > 0}: a distance transform that errs on paper must not make it ink.
   const int w = dist.cols, h = dist.rows;
   CV_Assert(padded.isContinuous() && dist.isContinuous());
   // Deepest first, by a radix sort: a page's figure has a million ink pixels, and the order within a level does
-  // not change its count. Distances are not negative, so their bits order as unsigned integers do; inverted, the
-  // deepest come first. Each key carries its pixel's index in the low half.
+  // not change what it joins. Distances are not negative, so their bits order as unsigned integers do; inverted,
+  // the deepest come first. Each key carries its pixel's index in the low half.
   std::vector<uint64_t> keyed;
   keyed.reserve(cv::countNonZero(padded));
   const float* d = dist.ptr<float>(0);
@@ -162,39 +174,37 @@ std::vector<Level> RegionCounts(const cv::Mat& padded, const cv::Mat& dist) {
     keyed.push_back(static_cast<uint64_t>(~bits) << 32 | i);
   }
   boost::sort::spreadsort::integer_sort(keyed.begin(), keyed.end());
-  std::vector<int> order(keyed.size());
-  for (size_t k = 0; k < keyed.size(); ++k) order[k] = static_cast<int>(keyed[k] & 0xffffffffu);
   std::vector<int> parent(dist.total(), -1);
   auto find = [&](int a) {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
   };
-  std::vector<Level> levels;
-  int count = 0;
-  for (size_t k = 0; k < order.size();) {
-    const float value = d[order[k]];
-    for (; k < order.size() && d[order[k]] == value; ++k) {
-      const int p = order[k], px = p % w, py = p / w;
-      parent[p] = p;
-      ++count;
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          // Bounded by coordinates, not by trusting the border to be paper: a row's end is no neighbour of the next.
-          const int qx = px + dx, qy = py + dy;
-          if ((dx == 0 && dy == 0) || qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
-          const int q = qy * w + qx;
-          if (parent[q] < 0) continue;
-          const int a = find(p), b = find(q);
-          if (a != b) {
-            parent[a] = b;
-            --count;
-          }
-        }
+  // A root's region's peak is its first pixel, the root itself: the deeper root stays the root.
+  std::vector<Peak> peaks;
+  for (const uint64_t key : keyed) {
+    const int p = static_cast<int>(key & 0xffffffffu), px = p % w, py = p / w;
+    parent[p] = p;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        // Bounded by coordinates, not by trusting the border to be paper: a row's end is no neighbour of the next.
+        const int qx = px + dx, qy = py + dy;
+        if ((dx == 0 && dy == 0) || qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
+        const int q = qy * w + qx;
+        if (parent[q] < 0) continue;
+        int a = find(p), b = find(q);
+        if (a == b) continue;
+        // The later-sorted root is the shallower (or as deep, sorted after): it ends here.
+        if (d[a] > d[b] || (d[a] == d[b] && a != p && b == p)) std::swap(a, b);
+        if (a != p) peaks.push_back({d[a], d[p], a});
+        parent[a] = b;
       }
     }
-    levels.push_back({value, count});
   }
-  return levels;
+  for (const uint64_t key : keyed) {
+    const int p = static_cast<int>(key & 0xffffffffu);
+    if (parent[p] == p) peaks.push_back({d[p], 0, p});
+  }
+  return peaks;
 }
 
 struct Run {
@@ -202,17 +212,34 @@ struct Run {
   double low = 0, high = 0;
 };
 
-// The levels merged into runs of thresholds with one count.
-std::vector<Run> RunsOfCounts(const std::vector<Level>& levels) {
-  // Thresholds t in [levels[k+1].value, levels[k].value) see levels[k].count regions (t below the shallowest: 0).
+// The thresholds t merged into runs with one count of regions of {dist > t} among the peaks that stand at least
+// `prominence` above their saddles, deepest first. A peak counts for t in [saddle, top).
+std::vector<Run> RunsOfCounts(const std::vector<Peak>& peaks, double prominence) {
+  std::vector<float> tops, saddles;
+  for (const Peak& p : peaks) {
+    if (!Stands(p, prominence)) continue;
+    tops.push_back(p.top);
+    saddles.push_back(p.saddle);
+  }
+  std::vector<float> breaks = tops;
+  breaks.insert(breaks.end(), saddles.begin(), saddles.end());
+  const auto deepest_first = [](float a, float b) { return a > b; };
+  for (std::vector<float>* v : {&tops, &saddles, &breaks}) std::sort(v->begin(), v->end(), deepest_first);
+  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  // For t in [breaks[k+1], breaks[k]) no top or saddle lies strictly inside, so a peak counts when its top is at
+  // least breaks[k] and its saddle not: its saddle at or above breaks[k] means its top is too.
   std::vector<Run> runs;
-  for (size_t k = 0; k < levels.size(); ++k) {
-    const double high = levels[k].value;
-    const double low = k + 1 < levels.size() ? levels[k + 1].value : 0.0;
-    if (!runs.empty() && runs.back().count == levels[k].count) {
+  size_t above_top = 0, above_saddle = 0;
+  for (size_t k = 0; k < breaks.size(); ++k) {
+    const double high = breaks[k], low = k + 1 < breaks.size() ? breaks[k + 1] : 0.0;
+    while (above_top < tops.size() && tops[above_top] >= high) ++above_top;
+    while (above_saddle < saddles.size() && saddles[above_saddle] >= high) ++above_saddle;
+    const int count = static_cast<int>(above_top - above_saddle);
+    if (low >= high) continue;
+    if (!runs.empty() && runs.back().count == count) {
       runs.back().low = low;
     } else {
-      runs.push_back({levels[k].count, low, high});
+      runs.push_back({count, low, high});
     }
   }
   return runs;
@@ -220,13 +247,15 @@ std::vector<Run> RunsOfCounts(const std::vector<Level>& levels) {
 
 }  // namespace
 
-JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
+JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count, double prominence) {
   JointRegions result;
   cv::Mat padded;
   cv::copyMakeBorder(ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
   const cv::Mat dist = DistanceToPaper(padded);
   result.stroke_width_px = StrokeWidthFromDepth(padded, dist);
-  const std::vector<Run> runs = RunsOfCounts(RegionCounts(padded, dist));
+  const std::vector<Peak> peaks = Peaks(padded, dist);
+  const double prominence_px = prominence * result.stroke_width_px / 2;
+  const std::vector<Run> runs = RunsOfCounts(peaks, prominence_px);
   const Run* best = nullptr;
   const Run* longest_other = nullptr;
   for (const Run& run : runs) {
@@ -245,8 +274,12 @@ JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count) {
     return result;
   }
   result.threshold_px = 0.5 * (chosen->low + chosen->high);
+  std::vector<int> standing;
+  for (const Peak& p : peaks) {
+    if (Stands(p, prominence_px) && p.top > result.threshold_px) standing.push_back(p.pixel);
+  }
   result.centres_px =
-      OpenedCentroids(padded, dist, result.threshold_px, &result.count, &result.radii_px, &result.spread);
+      OpenedCentroids(padded, dist, result.threshold_px, standing, &result.count, &result.radii_px, &result.spread);
   for (cv::Point2d& c : result.centres_px) c -= cv::Point2d(1, 1);  // undo the border
   result.ok = result.count == joint_count;
   return result;

@@ -17,6 +17,10 @@ using Found = FoundFigure;
 // lumpy and oval); 1.8 and more where the deepest ink is lines: handwriting, and the real pencil figure drawn
 // without dots (char4, 44), whose thickest ink is where lines cross or the pencil pressed. The limit lies between.
 constexpr double kMaxDotSpread = 1.6;
+// How far a peak of the ink's depth must stand above its saddle, in line half-widths, on a second reading: a dot
+// 2.5 times as wide as its lines (the thinnest the sketchbook draws) stands 1.5 above them, where three lines meet
+// at equal angles the ink stands 0.15 above them.
+constexpr double kStandingPeak = 0.5;
 
 // A figure at the page's edge is whole when all its ink on the edge belongs to joint dots (a dot drawn over the
 // edge); a line running into the edge means the figure goes on beyond it. Empty when whole, else where it runs off.
@@ -156,12 +160,13 @@ bool DotsRunTogether(const cv::Mat& ink, const std::vector<cv::Point2d>& centres
 // strokes (ruling or a light page drew it down to its own darkness), and then every stroke is read with its soft
 // edge, twice as wide, and a dot no wider than the lines beside it: when the dots are not found in the ink, they
 // are looked for again in the strokes' cores. The bones are still read from all the ink.
-internal::JointRegions FindJoints(const internal::InkGroup& drawn, const ClosedInk& closed, int joint_count) {
-  internal::JointRegions regions = internal::FindJointsByDistance(closed.ink, joint_count);
+internal::JointRegions FindJoints(const internal::InkGroup& drawn, const ClosedInk& closed, int joint_count,
+                                  double prominence) {
+  internal::JointRegions regions = internal::FindJointsByDistance(closed.ink, joint_count, prominence);
   if ((regions.ok && regions.spread <= kMaxDotSpread) || drawn.darkness.empty()) return regions;
   const cv::Mat cores = StrokeCores(drawn, closed.ink);
   if (cv::countNonZero(cores) == cv::countNonZero(closed.ink)) return regions;  // every stroke dark to its edge
-  internal::JointRegions cored = internal::FindJointsByDistance(cores, joint_count);
+  internal::JointRegions cored = internal::FindJointsByDistance(cores, joint_count, prominence);
   const bool dotted = cored.ok && cored.spread <= kMaxDotSpread && !DotsRunTogether(closed.ink, cored.centres_px);
   cored.stroke_width_px = regions.stroke_width_px;  // the lines are read from all the ink
   return dotted ? cored : regions;
@@ -258,12 +263,12 @@ std::vector<internal::InkGroup> PiecesAsGroups(const internal::InkGroup& drawn, 
 // its joints by their dots or, without dots, from its lines against the template, and the bones between them. Empty
 // when it worked, else why not.
 std::string ReadGroup(const internal::InkGroup& drawn, const ClosedInk& closed, cv::Size page,
-                      const ScanOptions& options, Found* fig, Figure* figure) {
+                      const ScanOptions& options, double prominence, Found* fig, Figure* figure) {
   fig->box = drawn.box;
   for (const internal::Bridge& b : closed.bridges) {
     fig->bridges.push_back({b.from + cv::Point2d(drawn.box.tl()), b.to + cv::Point2d(drawn.box.tl())});
   }
-  const internal::JointRegions regions = FindJoints(drawn, closed, options.joint_count);
+  const internal::JointRegions regions = FindJoints(drawn, closed, options.joint_count, prominence);
   for (const cv::Point2d& c : regions.centres_px) fig->joints.push_back(c + cv::Point2d(drawn.box.tl()));
   fig->dotted = 2 * regions.count >= options.joint_count && regions.spread <= kMaxDotSpread;
   // Checked first: without dots, every other message would be a consequence of it.
@@ -306,7 +311,19 @@ std::string ReadGroup(const internal::InkGroup& drawn, const ClosedInk& closed, 
 internal::GroupReading Read(internal::InkGroup group, const ClosedInk& closed, cv::Size page,
                             const ScanOptions& options) {
   internal::GroupReading read;
-  read.why = ReadGroup(group, closed, page, options, &read.fig, &read.figure);
+  read.why = ReadGroup(group, closed, page, options, 0, &read.fig, &read.figure);
+  // Every peak of the ink's depth counted as a region, the count wanted can be a level where lines meeting beside a
+  // dot, or a lump on one, stand as a region of their own while a smaller dot is still under the threshold. Read
+  // again counting only the peaks that stand out; when that fails too, the first reading's reason stands.
+  if (!read.why.empty()) {
+    Found fig;
+    Figure figure;
+    if (ReadGroup(group, closed, page, options, kStandingPeak, &fig, &figure).empty()) {
+      read.fig = std::move(fig);
+      read.figure = std::move(figure);
+      read.why.clear();
+    }
+  }
   read.group = std::move(group);
   return read;
 }

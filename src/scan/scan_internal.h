@@ -155,8 +155,10 @@ double StrokeWidth(const cv::Mat& ink);
 // middle of the longest run of levels with the right count is used, when that run is at least a quarter as long as
 // the longest run of any count (a stable reading, not a level where one dot splits). Otherwise ok is false and
 // count is that of the longest run of two or more regions, with its regions. Each centroid is that of the dot as an opening of the ink
-// by the threshold restores it, so the lines' stubs do not pull it.
-JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count);
+// by the threshold restores it, so the lines' stubs do not pull it. With `prominence` above 0, only the regions
+// whose depth stands that many of the lines' half-widths above where they run into a deeper region are counted
+// (a lump on a dot, or the ink where lines meet beside a dot, is none).
+JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count, double prominence = 0);
 
 // The paper's method, for comparison: erodes the ink with a 3×3 disc step by step, counting 8-connected regions
 // each time, until there are `joint_count`; centroids of the eroded regions.

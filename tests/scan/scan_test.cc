@@ -304,6 +304,103 @@ TEST(Scan, DistanceToPaperIsExactOnWideMasks) {
   EXPECT_EQ(cv::norm(scan::internal::DistanceToPaper(narrow), opencv, cv::NORM_INF), 0);
 }
 
+// FindJointsByDistance against a brute-force reference: every level's regions labelled afresh, each counted when
+// its deepest pixel stands `prominence` line half-widths above where it runs into deeper ink (the region holding it
+// a little lower down holds nothing deeper), the runs of counts formed and chosen by the rule in scan_internal.h.
+TEST(Scan, JointRegionsAreTheBruteForceReadingOfEveryLevel) {
+  struct RunOf {
+    int count;
+    double low, high;
+  };
+  cv::RNG random(11);
+  int compared = 0, filtered = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    cv::Mat ink(90, 110, CV_8U, cv::Scalar(0));
+    for (int k = 0; k < 7; ++k) {
+      const cv::Point a(random.uniform(5, 105), random.uniform(5, 85)),
+          b(random.uniform(5, 105), random.uniform(5, 85));
+      cv::line(ink, a, b, 255, random.uniform(3, 6));
+      cv::circle(ink, a, random.uniform(3, 9), 255, cv::FILLED);
+    }
+    cv::Mat padded;
+    cv::copyMakeBorder(ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+    const cv::Mat dist = scan::internal::DistanceToPaper(padded);
+    std::vector<float> levels;
+    for (int i = 0; i < static_cast<int>(padded.total()); ++i) {
+      if (padded.data[i]) levels.push_back(dist.ptr<float>(0)[i]);
+    }
+    std::sort(levels.begin(), levels.end(), std::greater<>());
+    levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+    for (const double prominence : {0.0, 0.5, 1.0}) {
+      const double width = scan::internal::FindJointsByDistance(ink, 2).stroke_width_px;
+      const double prominence_px = prominence * width / 2;
+      // Regions of {dist > t} whose deepest pixel (the first of equals) stands out.
+      auto count_at = [&](double t) {
+        cv::Mat labels;
+        const int n = cv::connectedComponents((dist > t) & padded, labels, 8, CV_32S);
+        int counted = 0;
+        for (int region = 1; region < n; ++region) {
+          int peak = -1;
+          for (int i = 0; i < static_cast<int>(padded.total()); ++i) {
+            if (labels.ptr<int>(0)[i] == region && (peak < 0 || dist.ptr<float>(0)[i] > dist.ptr<float>(0)[peak]))
+              peak = i;
+          }
+          const float top = dist.ptr<float>(0)[peak];
+          bool stands = true;
+          if (prominence_px > 0) {
+            cv::Mat lower;
+            cv::connectedComponents((dist > top - prominence_px) & padded, lower, 8, CV_32S);
+            for (int i = 0; i < static_cast<int>(padded.total()) && stands; ++i) {
+              const float d = dist.ptr<float>(0)[i];
+              stands = !(lower.ptr<int>(0)[i] == lower.ptr<int>(0)[peak] && (d > top || (d == top && i < peak)));
+            }
+          }
+          counted += stands;
+        }
+        return counted;
+      };
+      std::vector<RunOf> runs;
+      for (size_t k = 0; k < levels.size(); ++k) {
+        const double high = levels[k], low = k + 1 < levels.size() ? levels[k + 1] : 0.0;
+        const int count = count_at(low);
+        if (!runs.empty() && runs.back().count == count) {
+          runs.back().low = low;
+        } else {
+          runs.push_back({count, low, high});
+        }
+      }
+      for (int joints = 2; joints <= 9; ++joints) {
+        const RunOf* best = nullptr;
+        const RunOf* longest = nullptr;
+        for (const RunOf& run : runs) {
+          if (run.count == joints && (!best || run.high - run.low > best->high - best->low)) best = &run;
+          if (run.count >= 2 && (!longest || run.high - run.low > longest->high - longest->low)) longest = &run;
+        }
+        const RunOf* chosen = best && 4 * (best->high - best->low) >= longest->high - longest->low ? best : longest;
+        const scan::internal::JointRegions found = scan::internal::FindJointsByDistance(ink, joints, prominence);
+        if (!chosen) {
+          EXPECT_TRUE(found.centres_px.empty());
+          continue;
+        }
+        ++compared;
+        const double threshold = 0.5 * (chosen->low + chosen->high);
+        EXPECT_DOUBLE_EQ(found.threshold_px, threshold)
+            << "trial " << trial << ", " << joints << " joints, prominence " << prominence;
+        EXPECT_EQ(found.count, chosen->count)
+            << "trial " << trial << ", " << joints << " joints, prominence " << prominence;
+        EXPECT_EQ(found.count, static_cast<int>(found.centres_px.size()));
+        EXPECT_EQ(found.ok, found.count == joints);
+        if (prominence > 0) {
+          cv::Mat labels;
+          filtered += cv::connectedComponents((dist > threshold) & padded, labels, 8, CV_32S) - 1 > found.count;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 200);
+  EXPECT_GT(filtered, 20);  // regions left out for standing too little above their saddles
+}
+
 // A page a pixel high or wide once reached cv::resize with an empty size, and OpenCV's assertion (its source
 // path, two lines) was the message. Now it is refused with the smallest side a page may have; at that side the
 // page is read.
