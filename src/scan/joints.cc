@@ -23,8 +23,9 @@ std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& ink, const cv::Mat& dist
                                          const std::vector<int>& peaks, int* count, std::vector<double>* radii,
                                          double* spread) {
   const cv::Mat seeds = (dist > t) & ink;
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(seeds, labels, stats, centroids, 8, CV_32S);
+  cv::Mat labels;
+  const std::vector<PieceBox> regions = LabelPieces(seeds, &labels);
+  const int n = static_cast<int>(regions.size());
   std::vector<bool> kept(static_cast<size_t>(n), false);
   for (const int p : peaks) kept[static_cast<size_t>(labels.at<int>(p / ink.cols, p % ink.cols))] = true;
   kept[0] = false;
@@ -34,9 +35,8 @@ std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& ink, const cv::Mat& dist
   std::vector<cv::Point2d> out;
   for (int i = 1; i < n; ++i) {
     if (!kept[static_cast<size_t>(i)]) continue;
-    const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT) - r - 1, stats.at<int>(i, cv::CC_STAT_TOP) - r - 1,
-                       stats.at<int>(i, cv::CC_STAT_WIDTH) + 2 * r + 2,
-                       stats.at<int>(i, cv::CC_STAT_HEIGHT) + 2 * r + 2);
+    const cv::Rect& seed = regions[static_cast<size_t>(i)].box;
+    const cv::Rect box(seed.x - r - 1, seed.y - r - 1, seed.width + 2 * r + 2, seed.height + 2 * r + 2);
     const cv::Rect inside = box & cv::Rect(0, 0, dist.cols, dist.rows);
     cv::Mat region = labels(inside) == i;
     double deepest = 0;
@@ -46,11 +46,7 @@ std::vector<cv::Point2d> OpenedCentroids(const cv::Mat& ink, const cv::Mat& dist
     cv::dilate(region, dot, disc);
     const cv::Moments m = cv::moments(dot, true);
     *spread = std::max(*spread, m.m00 / (CV_PI * std::max(1.0, deepest * deepest)));
-    if (m.m00 <= 0) {
-      out.emplace_back(centroids.at<double>(i, 0), centroids.at<double>(i, 1));
-    } else {
-      out.emplace_back(inside.x + m.m10 / m.m00, inside.y + m.m01 / m.m00);
-    }
+    out.emplace_back(inside.x + m.m10 / m.m00, inside.y + m.m01 / m.m00);  // the region is not empty, nor its dot
   }
   return out;
 }
@@ -141,13 +137,7 @@ double StrokeWidth(const cv::Mat& ink) {
 
 namespace {
 
-// One region of the ink's depth: born at its deepest pixel `peak` (depth `top`), it lasts as its own region of
-// {dist > t} for thresholds from `saddle`, where it runs into a deeper region, up to `top` (0-dimensional
-// persistence, the elder rule: of two regions that meet, the shallower one ends).
-struct Peak {
-  float top, saddle;  // saddle 0: it never runs into deeper ink (ink is at least 1 deep)
-  int pixel;          // in `padded`
-};
+using Peak = InkDepth::Peak;
 
 // Does the peak stand `prominence` above its saddle? A region that never runs into deeper ink (a piece of its own)
 // always does.
@@ -247,15 +237,18 @@ std::vector<Run> RunsOfCounts(const std::vector<Peak>& peaks, double prominence)
 
 }  // namespace
 
-JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count, double prominence) {
+InkDepth::InkDepth(const cv::Mat& ink) {
+  cv::copyMakeBorder(ink, padded_, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  dist_ = DistanceToPaper(padded_);
+  stroke_width_px_ = StrokeWidthFromDepth(padded_, dist_);
+  peaks_ = Peaks(padded_, dist_);
+}
+
+JointRegions InkDepth::Regions(int joint_count, double prominence) const {
   JointRegions result;
-  cv::Mat padded;
-  cv::copyMakeBorder(ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
-  const cv::Mat dist = DistanceToPaper(padded);
-  result.stroke_width_px = StrokeWidthFromDepth(padded, dist);
-  const std::vector<Peak> peaks = Peaks(padded, dist);
-  const double prominence_px = prominence * result.stroke_width_px / 2;
-  const std::vector<Run> runs = RunsOfCounts(peaks, prominence_px);
+  result.stroke_width_px = stroke_width_px_;
+  const double prominence_px = prominence * stroke_width_px_ / 2;
+  const std::vector<Run> runs = RunsOfCounts(peaks_, prominence_px);
   const Run* best = nullptr;
   const Run* longest_other = nullptr;
   for (const Run& run : runs) {
@@ -275,14 +268,18 @@ JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count, double pr
   }
   result.threshold_px = 0.5 * (chosen->low + chosen->high);
   std::vector<int> standing;
-  for (const Peak& p : peaks) {
+  for (const Peak& p : peaks_) {
     if (Stands(p, prominence_px) && p.top > result.threshold_px) standing.push_back(p.pixel);
   }
   result.centres_px =
-      OpenedCentroids(padded, dist, result.threshold_px, standing, &result.count, &result.radii_px, &result.spread);
+      OpenedCentroids(padded_, dist_, result.threshold_px, standing, &result.count, &result.radii_px, &result.spread);
   for (cv::Point2d& c : result.centres_px) c -= cv::Point2d(1, 1);  // undo the border
   result.ok = result.count == joint_count;
   return result;
+}
+
+JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count, double prominence) {
+  return InkDepth(ink).Regions(joint_count, prominence);
 }
 
 JointRegions FindJointsByErosion(const cv::Mat& ink, int joint_count) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <string>
 
 #include "keysketch/label/figure_difference.h"
@@ -160,13 +161,28 @@ bool DotsRunTogether(const cv::Mat& ink, const std::vector<cv::Point2d>& centres
 // strokes (ruling or a light page drew it down to its own darkness), and then every stroke is read with its soft
 // edge, twice as wide, and a dot no wider than the lines beside it: when the dots are not found in the ink, they
 // are looked for again in the strokes' cores. The bones are still read from all the ink.
+// What a group's second reading shares with its first, made when first needed: the ink's depth and its strokes'
+// cores' (when they differ from the ink), on a page of text most of its reading, and the reason the group does not
+// read without dots, which does not depend on the dots found.
+struct SharedWork {
+  std::optional<internal::InkDepth> ink, cores;
+  bool cores_looked_at = false;
+  std::optional<std::string> without_dots;
+};
+
 internal::JointRegions FindJoints(const internal::InkGroup& drawn, const ClosedInk& closed, int joint_count,
-                                  double prominence) {
-  internal::JointRegions regions = internal::FindJointsByDistance(closed.ink, joint_count, prominence);
+                                  double prominence, SharedWork* shared) {
+  if (!shared->ink) shared->ink.emplace(closed.ink);
+  internal::JointRegions regions = shared->ink->Regions(joint_count, prominence);
   if ((regions.ok && regions.spread <= kMaxDotSpread) || drawn.darkness.empty()) return regions;
-  const cv::Mat cores = StrokeCores(drawn, closed.ink);
-  if (cv::countNonZero(cores) == cv::countNonZero(closed.ink)) return regions;  // every stroke dark to its edge
-  internal::JointRegions cored = internal::FindJointsByDistance(cores, joint_count, prominence);
+  if (!shared->cores_looked_at) {
+    shared->cores_looked_at = true;
+    const cv::Mat cores = StrokeCores(drawn, closed.ink);
+    // Every stroke dark to its edge: the cores are the ink.
+    if (cv::countNonZero(cores) != cv::countNonZero(closed.ink)) shared->cores.emplace(cores);
+  }
+  if (!shared->cores) return regions;
+  internal::JointRegions cored = shared->cores->Regions(joint_count, prominence);
   const bool dotted = cored.ok && cored.spread <= kMaxDotSpread && !DotsRunTogether(closed.ink, cored.centres_px);
   cored.stroke_width_px = regions.stroke_width_px;  // the lines are read from all the ink
   return dotted ? cored : regions;
@@ -263,19 +279,22 @@ std::vector<internal::InkGroup> PiecesAsGroups(const internal::InkGroup& drawn, 
 // its joints by their dots or, without dots, from its lines against the template, and the bones between them. Empty
 // when it worked, else why not.
 std::string ReadGroup(const internal::InkGroup& drawn, const ClosedInk& closed, cv::Size page,
-                      const ScanOptions& options, double prominence, Found* fig, Figure* figure) {
+                      const ScanOptions& options, double prominence, SharedWork* shared, Found* fig, Figure* figure) {
   fig->box = drawn.box;
   for (const internal::Bridge& b : closed.bridges) {
     fig->bridges.push_back({b.from + cv::Point2d(drawn.box.tl()), b.to + cv::Point2d(drawn.box.tl())});
   }
-  const internal::JointRegions regions = FindJoints(drawn, closed, options.joint_count, prominence);
+  const internal::JointRegions regions = FindJoints(drawn, closed, options.joint_count, prominence, shared);
   for (const cv::Point2d& c : regions.centres_px) fig->joints.push_back(c + cv::Point2d(drawn.box.tl()));
   fig->dotted = 2 * regions.count >= options.joint_count && regions.spread <= kMaxDotSpread;
   // Checked first: without dots, every other message would be a consequence of it.
   // Without dots: the thickest ink is line, or too few dots stand out to be a dotted figure.
   const bool lines_only = regions.count >= 2 && regions.spread > kMaxDotSpread;
   if (lines_only || !fig->dotted) {
-    const std::string why = ReadWithoutDots(drawn, closed, regions.stroke_width_px, options, fig, figure);
+    if (!shared->without_dots) {
+      shared->without_dots = ReadWithoutDots(drawn, closed, regions.stroke_width_px, options, fig, figure);
+    }
+    const std::string why = *shared->without_dots;
     if (why.empty()) return "";
     const std::string without = why == kNotTried ? "" : "; read as a figure without dots, " + why;
     if (lines_only) {
@@ -311,14 +330,15 @@ std::string ReadGroup(const internal::InkGroup& drawn, const ClosedInk& closed, 
 internal::GroupReading Read(internal::InkGroup group, const ClosedInk& closed, cv::Size page,
                             const ScanOptions& options) {
   internal::GroupReading read;
-  read.why = ReadGroup(group, closed, page, options, 0, &read.fig, &read.figure);
+  SharedWork shared;
+  read.why = ReadGroup(group, closed, page, options, 0, &shared, &read.fig, &read.figure);
   // Every peak of the ink's depth counted as a region, the count wanted can be a level where lines meeting beside a
   // dot, or a lump on one, stand as a region of their own while a smaller dot is still under the threshold. Read
   // again counting only the peaks that stand out; when that fails too, the first reading's reason stands.
   if (!read.why.empty()) {
     Found fig;
     Figure figure;
-    if (ReadGroup(group, closed, page, options, kStandingPeak, &fig, &figure).empty()) {
+    if (ReadGroup(group, closed, page, options, kStandingPeak, &shared, &fig, &figure).empty()) {
       read.fig = std::move(fig);
       read.figure = std::move(figure);
       read.why.clear();

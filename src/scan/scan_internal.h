@@ -103,6 +103,15 @@ std::vector<T> InReadingOrder(std::vector<T> items, BoxOf box_of) {
 // receives the number of 8-connected pieces kept.
 cv::Mat WithoutSpecks(const cv::Mat& ink, int* pieces = nullptr);
 
+// The 8-connected pieces of `mask` (nonzero): OpenCV's labels into `labels` (CV_32S), and each piece's box and area,
+// counted in one pass over them (index 0, the background, left empty). OpenCV's own statistics add centroids,
+// doubles per pixel, that cost four times the labelling and are not read here.
+struct PieceBox {
+  cv::Rect box;
+  int area = 0;
+};
+std::vector<PieceBox> LabelPieces(const cv::Mat& mask, cv::Mat* labels);
+
 // Each pixel of `labels` (CV_32S pieces, as connectedComponents numbers them) as `value` of its piece.
 cv::Mat PaintPieces(const cv::Mat& labels, const std::vector<unsigned char>& value);
 
@@ -159,6 +168,27 @@ double StrokeWidth(const cv::Mat& ink);
 // whose depth stands that many of the lines' half-widths above where they run into a deeper region are counted
 // (a lump on a dot, or the ink where lines meet beside a dot, is none).
 JointRegions FindJointsByDistance(const cv::Mat& ink, int joint_count, double prominence = 0);
+
+// FindJointsByDistance's work done once for one ink: its distance transform and the peaks of it, each with the
+// depth where it runs into a deeper region, then read at any prominence.
+class InkDepth {
+ public:
+  // One region of the ink's depth: born at its deepest pixel `pixel` (depth `top`), it lasts as its own region of
+  // {dist > t} for thresholds from `saddle`, where it runs into a deeper region, up to `top` (0-dimensional
+  // persistence, the elder rule: of two regions that meet, the shallower one ends).
+  struct Peak {
+    float top, saddle;  // saddle 0: it never runs into deeper ink (ink is at least 1 deep)
+    int pixel;          // in the ink with a border of one pixel
+  };
+
+  explicit InkDepth(const cv::Mat& ink);
+  JointRegions Regions(int joint_count, double prominence) const;
+
+ private:
+  cv::Mat padded_, dist_;  // the ink with a border of paper, its distance to paper
+  double stroke_width_px_ = 1;
+  std::vector<Peak> peaks_;
+};
 
 // The paper's method, for comparison: erodes the ink with a 3×3 disc step by step, counting 8-connected regions
 // each time, until there are `joint_count`; centroids of the eroded regions.

@@ -320,14 +320,33 @@ bool TouchesEdge(const cv::Rect& r, cv::Size page) {
   return r.x == 0 || r.y == 0 || r.x + r.width == page.width || r.y + r.height == page.height;
 }
 
+std::vector<PieceBox> LabelPieces(const cv::Mat& mask, cv::Mat* labels) {
+  const int n = cv::connectedComponents(mask, *labels, 8, CV_32S);
+  std::vector<cv::Point> low(static_cast<size_t>(n), {labels->cols, labels->rows}), high(static_cast<size_t>(n));
+  std::vector<int> area(static_cast<size_t>(n), 0);
+  for (int y = 0; y < labels->rows; ++y) {
+    const int* l = labels->ptr<int>(y);
+    for (int x = 0; x < labels->cols; ++x) {
+      if (l[x] == 0) continue;
+      const auto i = static_cast<size_t>(l[x]);
+      low[i] = {std::min(low[i].x, x), std::min(low[i].y, y)};
+      high[i] = {std::max(high[i].x, x), std::max(high[i].y, y)};
+      ++area[i];
+    }
+  }
+  std::vector<PieceBox> pieces(static_cast<size_t>(n));
+  for (size_t i = 1; i < pieces.size(); ++i) {
+    pieces[i] = {cv::Rect(low[i], high[i] + cv::Point(1, 1)), area[i]};
+  }
+  return pieces;
+}
+
 cv::Mat WithoutSpecks(const cv::Mat& ink, int* pieces) {
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(ink, labels, stats, centroids, 8, CV_32S);
-  auto area = [&](int i) { return stats.at<int>(i, cv::CC_STAT_AREA); };
-  auto box = [&](int i) {
-    return cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                    stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-  };
+  cv::Mat labels;
+  const std::vector<PieceBox> stats = LabelPieces(ink, &labels);
+  const int n = static_cast<int>(stats.size());
+  auto area = [&](int i) { return stats[static_cast<size_t>(i)].area; };
+  auto box = [&](int i) { return stats[static_cast<size_t>(i)].box; };
   int largest = 0;  // 0 (paper) when there is no ink
   for (int i = 1; i < n; ++i) {
     if (largest == 0 || area(i) > area(largest)) largest = i;
