@@ -50,21 +50,25 @@ double Sharpness(const std::vector<cv::Point>& points, double tan, int offset, s
 
 // The tilt (its tangent, y = y0 + x·tan) whose across-line histogram is sharpest, and that histogram (bin
 // y0 + offset): every half degree first, then tenths around the best (a family of lines stands out within a
-// quarter of a degree of its tilt, so the coarse pass does not miss it).
+// quarter of a degree of its tilt, so the coarse pass does not miss it). The coarse pass looks at every fourth
+// point: it only has to land within half a degree, and it is two thirds of the histograms.
 double SharpestTilt(const std::vector<cv::Point>& points, int width, int height, std::vector<int>* histogram,
                     int* offset) {
   *offset = static_cast<int>(std::ceil(width * std::tan(kMaxTiltDeg * M_PI / 180))) + 2;
   std::vector<int> h(height + 2 * *offset);
-  auto best_in = [&](double from, double to, double step) {
+  std::vector<cv::Point> coarse_points;
+  for (size_t i = 0; i < points.size(); i += 4) coarse_points.push_back(points[i]);
+  auto best_in = [&](const std::vector<cv::Point>& among, double from, double to, double step) {
     double best_score = -1, best_deg = from;
     for (double deg = from; deg <= to + 1e-9; deg += step) {
-      const double score = Sharpness(points, std::tan(deg * M_PI / 180), *offset, &h);
+      const double score = Sharpness(among, std::tan(deg * M_PI / 180), *offset, &h);
       if (score > best_score) best_score = score, best_deg = deg;
     }
     return best_deg;
   };
-  const double coarse = best_in(-kMaxTiltDeg, kMaxTiltDeg, 0.5);
-  const double fine = best_in(std::max(-kMaxTiltDeg, coarse - 0.5), std::min(kMaxTiltDeg, coarse + 0.5), kTiltStepDeg);
+  const double coarse = best_in(coarse_points, -kMaxTiltDeg, kMaxTiltDeg, 0.5);
+  const double fine =
+      best_in(points, std::max(-kMaxTiltDeg, coarse - 0.5), std::min(kMaxTiltDeg, coarse + 0.5), kTiltStepDeg);
   Sharpness(points, std::tan(fine * M_PI / 180), *offset, &h);
   *histogram = std::move(h);
   return std::tan(fine * M_PI / 180);
