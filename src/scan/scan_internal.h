@@ -103,12 +103,13 @@ std::vector<T> InReadingOrder(std::vector<T> items, BoxOf box_of) {
 // receives the number of 8-connected pieces kept.
 cv::Mat WithoutSpecks(const cv::Mat& ink, int* pieces = nullptr);
 
-// The 8-connected pieces of `mask` (nonzero): OpenCV's labels into `labels` (CV_32S), and each piece's box and area,
-// counted in one pass over them (index 0, the background, left empty). OpenCV's own statistics add centroids,
-// doubles per pixel, that cost four times the labelling and are not read here.
+// The 8-connected pieces of `mask` (nonzero): OpenCV's labels into `labels` (CV_32S), and each piece's box, area
+// and whether it holds full ink (kInk), counted in one pass over them (index 0, the background, left empty).
+// OpenCV's own statistics add centroids, doubles per pixel, that cost four times the labelling and are not read.
 struct PieceBox {
   cv::Rect box;
   int area = 0;
+  bool full = false;  // some of it is kInk, not faint ink only
 };
 std::vector<PieceBox> LabelPieces(const cv::Mat& mask, cv::Mat* labels);
 

@@ -104,31 +104,13 @@ Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
   cv::Rect inked = cv::boundingRect(ink);
   if (inked.empty()) inked = cv::Rect({}, ink.size());
   const cv::Mat ink_inked = ink(inked);
-  const int n = cv::connectedComponents(ink_inked, p.labels, 8, CV_32S);
+  const std::vector<PieceBox> pieces = LabelPieces(ink_inked, &p.labels);
+  const int n = static_cast<int>(pieces.size());
   p.origin = inked.tl();
   const cv::Mat& labels = p.labels;
-  // Each piece's box and area, and whether it has full ink (not faint ink only), counted here: OpenCV's
-  // statistics, with centroids nothing reads, cost four times the labeling. Label 0 (paper) gets none.
-  std::vector<int> left(n, inked.width), top(n, inked.height), right(n, -1), bottom(n, -1);
-  p.area.assign(n, 0);
-  std::vector<char> full(n, 0);
-  for (int y = 0; y < inked.height; ++y) {
-    const unsigned char* in = ink.ptr<unsigned char>(inked.y + y) + inked.x;
-    const int* label = labels.ptr<int>(y);
-    for (int x = 0; x < inked.width; ++x) {
-      const int l = label[x];
-      if (l == 0) continue;
-      ++p.area[l];
-      if (in[x] == kInk) full[l] = 1;
-      left[l] = std::min(left[l], x);
-      right[l] = std::max(right[l], x);
-      top[l] = std::min(top[l], y);
-      bottom[l] = y;
-    }
-  }
-  p.box.emplace_back();
-  for (int i = 1; i < n; ++i) {
-    p.box.emplace_back(inked.x + left[i], inked.y + top[i], right[i] - left[i] + 1, bottom[i] - top[i] + 1);
+  for (const PieceBox& piece : pieces) {
+    p.box.push_back(piece.box.empty() ? cv::Rect() : piece.box + p.origin);
+    p.area.push_back(piece.area);
   }
   // Ink covering half of one of the image's edges is the page's or the scanner's border, a table's edge or a
   // shadow's rim: never a figure (one touches the edge at a few places), and it would swallow the figures near it.
@@ -153,7 +135,7 @@ Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
   // Specks reads the pieces in the labels' own coordinates.
   Specks specks(ink_inked, labels, largest, p.box[largest] - p.origin, largest > 0 ? p.area[largest] : 0);
   for (int i = 1; i < n; ++i) {
-    if (!full[i]) continue;  // faint ink alone
+    if (!pieces[i].full) continue;  // faint ink alone
     if (specks.IsSpeck(i, p.box[i] - p.origin, p.area[i])) {
       if (specks.IsDash(i, p.box[i] - p.origin, p.area[i])) p.dashes.push_back(i);
       continue;
@@ -324,19 +306,22 @@ std::vector<PieceBox> LabelPieces(const cv::Mat& mask, cv::Mat* labels) {
   const int n = cv::connectedComponents(mask, *labels, 8, CV_32S);
   std::vector<cv::Point> low(static_cast<size_t>(n), {labels->cols, labels->rows}), high(static_cast<size_t>(n));
   std::vector<int> area(static_cast<size_t>(n), 0);
+  std::vector<char> full(static_cast<size_t>(n), 0);
   for (int y = 0; y < labels->rows; ++y) {
     const int* l = labels->ptr<int>(y);
+    const unsigned char* m = mask.ptr<unsigned char>(y);
     for (int x = 0; x < labels->cols; ++x) {
       if (l[x] == 0) continue;
       const auto i = static_cast<size_t>(l[x]);
       low[i] = {std::min(low[i].x, x), std::min(low[i].y, y)};
       high[i] = {std::max(high[i].x, x), std::max(high[i].y, y)};
       ++area[i];
+      if (m[x] == kInk) full[i] = 1;
     }
   }
   std::vector<PieceBox> pieces(static_cast<size_t>(n));
   for (size_t i = 1; i < pieces.size(); ++i) {
-    pieces[i] = {cv::Rect(low[i], high[i] + cv::Point(1, 1)), area[i]};
+    pieces[i] = {cv::Rect(low[i], high[i] + cv::Point(1, 1)), area[i], full[i] != 0};
   }
   return pieces;
 }
