@@ -205,11 +205,9 @@ PoseScore PoseSearch::TorsoScore(uint32_t t, const BonePins& pins) const {
   return score;
 }
 
-void PoseSearch::Forward(uint32_t t, const BonePins& pins, Pass* pass) const {
+void PoseSearch::Forward(uint32_t t, const PoseScore& torso_score, const BonePins& pins, Pass* pass) const {
   pass->torso_state = t;
   pass->bone.assign(n_, {});
-
-  const PoseScore torso_score = TorsoScore(t, pins);
   pass->torso_score = torso_score;
 
   for (int b : forest_) {
@@ -371,11 +369,11 @@ PoseScore PoseSearch::BestScore(const BonePins& pins) const {
   PoseScore best;
   Pass pass;
   for (uint32_t t = 0; t < torso_states; ++t) {
+    const PoseScore torso = TorsoScore(t, pins);
     if (t > 0) {
       // A torso state whose bound cannot beat the best so far is passed over (three in five of them when
       // choosing eval's labelings): the forest adds at least its least penalty and at most its most preference,
       // and the margin is far above the rounding of the sums.
-      const PoseScore torso = TorsoScore(t, pins);
       const int64_t least_penalty = torso.penalty + forest_least_penalty_;
       const double most_preference = torso.log_preference + forest_most_preference_;
       if (least_penalty > best.penalty ||
@@ -384,7 +382,7 @@ PoseScore PoseSearch::BestScore(const BonePins& pins) const {
         continue;
       }
     }
-    Forward(t, pins, &pass);
+    Forward(t, torso, pins, &pass);
     if (t == 0 || pass.total.Beats(best)) best = pass.total;
   }
   return best;
@@ -408,7 +406,7 @@ SearchResult PoseSearch::Run(const BonePins& pins) const {
   };
   for (uint32_t t = 0; t < torso_states; ++t) {
     Pass& pass = passes[t];
-    Forward(t, pins, &pass);
+    Forward(t, TorsoScore(t, pins), pins, &pass);
     Outward(&pass);
     count += pass.count;
     offer(&best, pass.total, t);

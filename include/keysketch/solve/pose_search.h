@@ -97,7 +97,8 @@ class PoseSearch {
   Status AddFactorTables(const PoseModel& model, const std::vector<bool>& torso, SharedFactorTables* shared);
   // The torso's own tables and pins in a torso state.
   PoseScore TorsoScore(uint32_t torso_state, const BonePins& pins) const;
-  void Forward(uint32_t torso_state, const BonePins& pins, Pass* pass) const;
+  // The forest's pass in a torso state whose own score (TorsoScore) is `torso_score`.
+  void Forward(uint32_t torso_state, const PoseScore& torso_score, const BonePins& pins, Pass* pass) const;
   void Outward(Pass* pass) const;
   BoneSigns Decode(const Pass& pass, int fixed_bone, int fixed_state) const;
   // The pass's best pose, and per forest bone whether, in its best state, the walk up from it in Decode gives
