@@ -9,6 +9,7 @@ namespace keysketch::app {
 PageRead ReadPage(const std::string& file, scan::ScanOptions options, const std::vector<Skeleton>& templates) {
   KS_CHECK(!templates.empty(), "a page is read for some template");
   PageRead first;
+  scan::Page opened = scan::Page::FromFile(file);  // decoded once, read for each template
   for (size_t t = 0; t < templates.size(); ++t) {
     PageRead page;
     options.joint_count = templates[t].joint_count();
@@ -17,7 +18,7 @@ PageRead ReadPage(const std::string& file, scan::ScanOptions options, const std:
     options.warnings = &page.warnings;
     options.page_info = &page.info;
     try {
-      page.figures = scan::ScanImageFile(file, options);
+      page.figures = opened.Read(options);
     } catch (const std::bad_alloc&) {
       page.figures = Error{file + ": there is not enough memory to read this page"};
       return page;  // another template's read would run out too

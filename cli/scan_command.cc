@@ -27,6 +27,12 @@ void AddMaxPixelsOption(CLI::App* command, std::int64_t* max_pixels) {
 }
 
 Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, const PageOptions& page_options) {
+  scan::Page page = scan::Page::FromFile(path);
+  return ScanPage(&page, path, skeleton, page_options);
+}
+
+Result<ScannedPage> ScanPage(scan::Page* opened, const std::string& path, const Skeleton& skeleton,
+                             const PageOptions& page_options) {
   const std::string& ink = page_options.ink;
   scan::ScanOptions options;
   options.joint_count = skeleton.joint_count();
@@ -44,7 +50,7 @@ Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, 
     if (!hue) return Error{hue.error()};
     options.ink_hue_deg = *hue;
   }
-  Result<std::vector<Figure>> figures = scan::ScanImageFile(path, options);
+  Result<std::vector<Figure>> figures = opened->Read(options);
   if (!figures) return Error{figures.error()};  // one line: the error alone, without the page's warnings
   for (const std::string& w : warnings) std::cerr << "keysketch: warning: " << w << "\n";
   ScannedPage page;
@@ -93,10 +99,11 @@ int RunScan(const ScanCommandOptions& o) {
   CommonOptions common = o.common;
   Drawings drawn;
   std::optional<ScannedPage> page;
+  scan::Page opened = scan::Page::FromFile(o.image);  // decoded once, read for each template tried
   Result<Skeleton> skeleton = ReadWithTemplate(
       &common,
       [&](const Skeleton& skeleton) -> Result<Drawings> {
-        Result<ScannedPage> read = ScanPage(o.image, skeleton, o.page);
+        Result<ScannedPage> read = ScanPage(&opened, o.image, skeleton, o.page);
         if (!read) return Error{read.error()};
         page = *read;
         return Drawings{read->figures, read->names};

@@ -39,5 +39,8 @@ void AddMaxPixelsOption(CLI::App* command, std::int64_t* max_pixels);
 // Scans `path` for figures of `skeleton`. On success, ink that was not read (a figure at the page's edge, a border)
 // is reported on stderr, one "keysketch: warning: " line each.
 Result<ScannedPage> ScanPage(const std::string& path, const Skeleton& skeleton, const PageOptions& options);
+// As ScanPage for `path` opened as `page`, which keeps what does not depend on the template for the next reading.
+Result<ScannedPage> ScanPage(scan::Page* page, const std::string& path, const Skeleton& skeleton,
+                             const PageOptions& options);
 
 }  // namespace keysketch::cli

@@ -12,7 +12,7 @@ namespace keysketch::scan::internal {
 namespace {
 
 struct Bytes {
-  const std::string& s;
+  std::string_view s;
   bool little = false;
   bool Has(size_t at, size_t n) const { return at <= s.size() && n <= s.size() - at; }
   std::uint64_t U(size_t at, int n) const {  // caller checked Has(at, n)
@@ -25,11 +25,11 @@ struct Bytes {
   }
 };
 
-bool StartsWith(const std::string& s, const char* magic, size_t n) {
+bool StartsWith(std::string_view s, const char* magic, size_t n) {
   return s.size() >= n && s.compare(0, n, magic, n) == 0;
 }
 
-ImageHeader Png(const std::string& s) {
+ImageHeader Png(std::string_view s) {
   ImageHeader h;
   h.format = ImageFormat::kPng;
   const Bytes b{s};
@@ -38,7 +38,7 @@ ImageHeader Png(const std::string& s) {
 }
 
 // Markers up to the first frame header (SOF0–SOF15 but DHT C4, JPG C8, DAC CC); none before the scan: unknown.
-ImageHeader Jpeg(const std::string& s) {
+ImageHeader Jpeg(std::string_view s) {
   ImageHeader h;
   h.format = ImageFormat::kJpeg;
   const Bytes b{s};
@@ -99,7 +99,7 @@ std::string TiffPageSize(const Bytes& b, const TiffLayout& l, std::uint64_t ifd,
   return "";
 }
 
-ImageHeader Tiff(const std::string& s) {
+ImageHeader Tiff(std::string_view s) {
   ImageHeader h;
   h.format = ImageFormat::kTiff;
   Bytes b{s, s[0] == 'I'};
@@ -147,7 +147,7 @@ ImageHeader Tiff(const std::string& s) {
 }
 
 // BITMAPCOREHEADER (12 bytes: 16-bit sizes) or the later headers (32-bit, height negative for top-down rows).
-ImageHeader Bmp(const std::string& s) {
+ImageHeader Bmp(std::string_view s) {
   ImageHeader h;
   h.format = ImageFormat::kBmp;
   const Bytes b{s, true};
@@ -172,18 +172,18 @@ ImageHeader Bmp(const std::string& s) {
 
 }  // namespace
 
-ImageHeader ReadImageHeader(const std::string& bytes) {
+ImageHeader ReadImageHeader(std::string_view bytes) {
   if (StartsWith(bytes, "\x89PNG\r\n\x1A\n", 8)) {
     ImageHeader h = Png(bytes);
     // A PNG ends with its IEND chunk (allowing a little trailing junk).
-    h.truncated = bytes.find("IEND", bytes.size() >= 64 ? bytes.size() - 64 : 0) == std::string::npos;
+    h.truncated = bytes.find("IEND", bytes.size() >= 64 ? bytes.size() - 64 : 0) == std::string_view::npos;
     return h;
   }
   if (StartsWith(bytes, "\xFF\xD8\xFF", 3)) {
     ImageHeader h = Jpeg(bytes);
     // A JPEG ends with its end-of-image marker after the last scan.
     const size_t eoi = bytes.rfind("\xFF\xD9"), sos = bytes.rfind("\xFF\xDA");
-    h.truncated = eoi == std::string::npos || sos == std::string::npos || eoi < sos;
+    h.truncated = eoi == std::string_view::npos || sos == std::string_view::npos || eoi < sos;
     return h;
   }
   if (StartsWith(bytes, "II*\0", 4) || StartsWith(bytes, "MM\0*", 4) || StartsWith(bytes, "II+\0", 4) ||

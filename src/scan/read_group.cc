@@ -25,8 +25,7 @@ constexpr double kStandingPeak = 0.5;
 
 // A figure at the page's edge is whole when all its ink on the edge belongs to joint dots (a dot drawn over the
 // edge); a line running into the edge means the figure goes on beyond it. Empty when whole, else where it runs off.
-std::string RunsOffThePage(const cv::Mat& ink, const cv::Rect& box, const internal::JointRegions& regions,
-                           cv::Size page) {
+std::string RunsOffThePage(const cv::Mat& ink, const cv::Rect& box, const JointRegions& regions, cv::Size page) {
   for (int y = 0; y < box.height; ++y) {
     const unsigned char* row = ink.ptr<unsigned char>(y);
     const bool edge_row = box.y + y == 0 || box.y + y == page.height - 1;
@@ -44,14 +43,6 @@ std::string RunsOffThePage(const cv::Mat& ink, const cv::Rect& box, const intern
   return "";
 }
 
-// A figure's ink as it is read: specks dropped and short gaps closed.
-struct ClosedInk {
-  cv::Mat ink;                            // crop pixels; bridges drawn in half a stroke wide
-  std::vector<internal::Bridge> bridges;  // crop pixels
-  int pieces_as_drawn = 0, pieces = 0;
-  double max_gap_px = 0;
-};
-
 // The pieces of `ink` that hold some of `strokes`.
 cv::Mat JoinedTo(const cv::Mat& ink, const cv::Mat& strokes) {
   cv::Mat labels;
@@ -61,16 +52,16 @@ cv::Mat JoinedTo(const cv::Mat& ink, const cv::Mat& strokes) {
     const int* l = labels.ptr<int>(y);
     const unsigned char* s = strokes.ptr<unsigned char>(y);
     for (int x = 0; x < ink.cols; ++x) {
-      if (s[x] && l[x] > 0) keep[l[x]] = internal::kInk;
+      if (s[x] && l[x] > 0) keep[l[x]] = kInk;
     }
   }
-  return internal::PaintPieces(labels, keep);
+  return PaintPieces(labels, keep);
 }
 
 // `strokes` (the figure's full ink without specks, in `pieces` pieces) with its gaps bridged, and with `dashes` to
 // bridge across when given: the dashes no bridge joined to a stroke are dropped again, with the bridges between
 // them.
-ClosedInk Bridged(const cv::Mat& strokes, int pieces, const cv::Mat& dashes, const internal::InkGroup& drawn) {
+ClosedInk Bridged(const cv::Mat& strokes, int pieces, const cv::Mat& dashes, const InkGroup& drawn) {
   ClosedInk out;
   out.ink = dashes.empty() ? strokes.clone() : (strokes | dashes);
   cv::Mat labels;
@@ -78,12 +69,11 @@ ClosedInk Bridged(const cv::Mat& strokes, int pieces, const cv::Mat& dashes, con
   const double size = std::max(drawn.box.width, drawn.box.height);
   out.max_gap_px = 0.03 * size;
   if (out.pieces > 1) {
-    out.bridges = internal::BridgeGaps(&out.ink, out.max_gap_px, drawn.ink != 0, 0.12 * size);
+    out.bridges = BridgeGaps(&out.ink, out.max_gap_px, drawn.ink != 0, 0.12 * size);
     if (!dashes.empty()) {
       out.ink = JoinedTo(out.ink, strokes);
-      std::erase_if(out.bridges, [&](const internal::Bridge& b) {
-        return out.ink.at<unsigned char>(cv::Point((b.from + b.to) * 0.5)) == 0;
-      });
+      std::erase_if(out.bridges,
+                    [&](const Bridge& b) { return out.ink.at<unsigned char>(cv::Point((b.from + b.to) * 0.5)) == 0; });
     }
     out.pieces = cv::connectedComponents(out.ink, labels, 8, CV_32S) - 1;
   }
@@ -95,9 +85,9 @@ ClosedInk Bridged(const cv::Mat& strokes, int pieces, const cv::Mat& dashes, con
 // the figure's size, 12% (and 32 stroke widths) where faint ink runs along the gap. A figure still in pieces is
 // tried again with the dashes in its box: a ballpoint that skipped twice close together leaves a dash between the
 // skips too short to be told from a speck by its size.
-ClosedInk CloseGaps(const internal::InkGroup& drawn) {
+ClosedInk CloseGaps(const InkGroup& drawn) {
   int pieces = 0;
-  const cv::Mat strokes = internal::WithoutSpecks(drawn.ink == internal::kInk, &pieces);
+  const cv::Mat strokes = WithoutSpecks(drawn.ink == kInk, &pieces);
   ClosedInk out = Bridged(strokes, pieces, cv::Mat(), drawn);
   if (out.pieces > 1 && !drawn.dashes.empty()) {
     // Only the dashes within a gap's reach of the strokes: printed ruling's remains elsewhere in the box would
@@ -113,13 +103,13 @@ ClosedInk CloseGaps(const internal::InkGroup& drawn) {
 
 // The figure's ink where it is at least half as dark as its strokes' cores (the 90th percentile of its darkness):
 // a stroke's edge as a blurred stroke's is, half as dark as its core.
-cv::Mat StrokeCores(const internal::InkGroup& drawn, const cv::Mat& ink) {
+cv::Mat StrokeCores(const InkGroup& drawn, const cv::Mat& ink) {
   std::vector<unsigned char> values;
   for (int y = 0; y < ink.rows; ++y) {
     const unsigned char* in = ink.ptr<unsigned char>(y);
     const unsigned char* d = drawn.darkness.ptr<unsigned char>(y);
     for (int x = 0; x < ink.cols; ++x) {
-      if (in[x] == internal::kInk) values.push_back(d[x]);
+      if (in[x] == kInk) values.push_back(d[x]);
     }
   }
   if (values.empty()) return ink;
@@ -136,7 +126,7 @@ cv::Mat StrokeCores(const internal::InkGroup& drawn, const cv::Mat& ink) {
 bool DotsRunTogether(const cv::Mat& ink, const std::vector<cv::Point2d>& centres) {
   cv::Mat padded;
   cv::copyMakeBorder(ink, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
-  const cv::Mat dist = internal::DistanceToPaper(padded);
+  const cv::Mat dist = DistanceToPaper(padded);
   auto depth = [&](cv::Point2d p) {
     const int x = std::clamp(static_cast<int>(std::lround(p.x)) + 1, 0, dist.cols - 1);
     const int y = std::clamp(static_cast<int>(std::lround(p.y)) + 1, 0, dist.rows - 1);
@@ -160,29 +150,22 @@ bool DotsRunTogether(const cv::Mat& ink, const std::vector<cv::Point2d>& centres
 // The joint dots, from the figure's ink (gaps closed). The page's threshold may lie far below the figure's
 // strokes (ruling or a light page drew it down to its own darkness), and then every stroke is read with its soft
 // edge, twice as wide, and a dot no wider than the lines beside it: when the dots are not found in the ink, they
-// are looked for again in the strokes' cores. The bones are still read from all the ink.
-// What a group's second reading shares with its first, made when first needed: the ink's depth and its strokes'
-// cores' (when they differ from the ink), on a page of text most of its reading, and the reason the group does not
-// read without dots, which does not depend on the dots found.
-struct SharedWork {
-  std::optional<internal::InkDepth> ink, cores;
-  bool cores_looked_at = false;
-  std::optional<std::string> without_dots;
-};
-
-internal::JointRegions FindJoints(const internal::InkGroup& drawn, const ClosedInk& closed, int joint_count,
-                                  double prominence, SharedWork* shared) {
-  if (!shared->ink) shared->ink.emplace(closed.ink);
-  internal::JointRegions regions = shared->ink->Regions(joint_count, prominence);
+// are looked for again in the strokes' cores. The bones are still read from all the ink. The depths, on a page of
+// text most of its reading, are made once in `prepared` for every reading of the group.
+JointRegions FindJoints(PreparedGroup* prepared, int joint_count, double prominence) {
+  const InkGroup& drawn = prepared->group;
+  const ClosedInk& closed = prepared->closed;
+  if (!prepared->depth) prepared->depth.emplace(closed.ink);
+  JointRegions regions = prepared->depth->Regions(joint_count, prominence);
   if ((regions.ok && regions.spread <= kMaxDotSpread) || drawn.darkness.empty()) return regions;
-  if (!shared->cores_looked_at) {
-    shared->cores_looked_at = true;
+  if (!prepared->cores_looked_at) {
+    prepared->cores_looked_at = true;
     const cv::Mat cores = StrokeCores(drawn, closed.ink);
     // Every stroke dark to its edge: the cores are the ink.
-    if (cv::countNonZero(cores) != cv::countNonZero(closed.ink)) shared->cores.emplace(cores);
+    if (cv::countNonZero(cores) != cv::countNonZero(closed.ink)) prepared->cores_depth.emplace(cores);
   }
-  if (!shared->cores) return regions;
-  internal::JointRegions cored = shared->cores->Regions(joint_count, prominence);
+  if (!prepared->cores_depth) return regions;
+  JointRegions cored = prepared->cores_depth->Regions(joint_count, prominence);
   const bool dotted = cored.ok && cored.spread <= kMaxDotSpread && !DotsRunTogether(closed.ink, cored.centres_px);
   cored.stroke_width_px = regions.stroke_width_px;  // the lines are read from all the ink
   return dotted ? cored : regions;
@@ -190,14 +173,14 @@ internal::JointRegions FindJoints(const internal::InkGroup& drawn, const ClosedI
 
 // The bones between the joints found, into `fig` and `figure`; empty when they are the drawing's and make the
 // template's tree, else why not.
-std::string ReadBones(const ClosedInk& closed, const internal::JointRegions& regions, const cv::Rect& box,
+std::string ReadBones(const ClosedInk& closed, const JointRegions& regions, const cv::Rect& box,
                       const ScanOptions& options, Found* fig, Figure* figure) {
   // Gaps along a bone are closed only in a figure whose strokes were seen to break: an unbroken drawing keeps the
   // strict test, where joints drawn close together (a hand by the hip) are never joined across paper.
   const double width = regions.stroke_width_px;
-  const cv::Mat bone_ink = internal::WithBridges(closed.ink, closed.bridges, width);
-  fig->bones = internal::FindBones(bone_ink, regions.centres_px, regions.radii_px, std::max(3.0, regions.threshold_px),
-                                   closed.pieces_as_drawn > 1 ? closed.max_gap_px : 0);
+  const cv::Mat bone_ink = WithBridges(closed.ink, closed.bridges, width);
+  fig->bones = FindBones(bone_ink, regions.centres_px, regions.radii_px, std::max(3.0, regions.threshold_px),
+                         closed.pieces_as_drawn > 1 ? closed.max_gap_px : 0);
   for (const cv::Point2d& p : fig->joints) figure->joints_px.emplace_back(p.x, p.y);
   figure->bones = fig->bones;
   if (figure->bones.size() + 1 != figure->joints_px.size()) {
@@ -208,8 +191,8 @@ std::string ReadBones(const ClosedInk& closed, const internal::JointRegions& reg
   // in its place (a hand drawn by the hip joined to it), a wrong figure. Lines bow and dots are lopsided, so ink
   // within two stroke widths of a bone's segment or a dot is explained; what is left must be a stretch of line
   // six widths long to count.
-  if (const auto at = internal::UnexplainedInk(bone_ink, regions.centres_px, regions.radii_px, fig->bones,
-                                               std::max(regions.threshold_px, 2 * width), 6 * width * width)) {
+  if (const auto at = UnexplainedInk(bone_ink, regions.centres_px, regions.radii_px, fig->bones,
+                                     std::max(regions.threshold_px, 2 * width), 6 * width * width)) {
     return "a line at (x " + std::to_string(box.x + at->x) + ", y " + std::to_string(box.y + at->y) +
            " px) joins no two joints found; every bone must run from dot to dot";
   }
@@ -232,12 +215,11 @@ constexpr const char* kNotTried = "not tried";
 // when read into `fig` and `figure`; kNotTried when
 // there is no template to read against, the ink is in pieces or at the page's edge, or it is a dotted figure after
 // all; else why not.
-std::string ReadWithoutDots(const internal::InkGroup& drawn, const ClosedInk& closed, double width,
-                            const ScanOptions& options, Found* fig, Figure* figure) {
+std::string ReadWithoutDots(const InkGroup& drawn, const ClosedInk& closed, double width, const ScanOptions& options,
+                            Found* fig, Figure* figure) {
   if (!options.label_with || closed.pieces != 1 || drawn.touches_edge) return kNotTried;
-  const cv::Mat ink = internal::WithBridges(closed.ink, closed.bridges, width);
-  const internal::DotlessFigure read =
-      internal::ReadDotless(ink, closed.ink, *options.label_with, width, drawn.box.tl());
+  const cv::Mat ink = WithBridges(closed.ink, closed.bridges, width);
+  const DotlessFigure read = ReadDotless(ink, closed.ink, *options.label_with, width, drawn.box.tl());
   if (!read.why.empty()) return read.why;
   // Its joints are found as bends and line ends, a dot's centre only roughly: the dotted reading's reason stands.
   if (read.dotted) return kNotTried;
@@ -256,45 +238,45 @@ std::string ReadWithoutDots(const internal::InkGroup& drawn, const ClosedInk& cl
 }
 
 // The pieces of `closed` (its ink, gaps closed) as groups of their own, in page pixels.
-std::vector<internal::InkGroup> PiecesAsGroups(const internal::InkGroup& drawn, const ClosedInk& closed,
-                                               cv::Size page) {
+std::vector<InkGroup> PiecesAsGroups(const InkGroup& drawn, const ClosedInk& closed, cv::Size page) {
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(closed.ink, labels, stats, centroids, 8, CV_32S);
-  std::vector<internal::InkGroup> parts;
+  std::vector<InkGroup> parts;
   for (int i = 1; i < n; ++i) {
     const cv::Rect crop(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
                         stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-    internal::InkGroup part;
+    InkGroup part;
     part.box = crop + drawn.box.tl();
-    part.touches_edge = internal::TouchesEdge(part.box, page);
+    part.touches_edge = TouchesEdge(part.box, page);
     part.ink = cv::Mat::zeros(crop.size(), CV_8U);
-    part.ink.setTo(internal::kInk, labels(crop) == i);
+    part.ink.setTo(kInk, labels(crop) == i);
     if (!drawn.darkness.empty()) part.darkness = drawn.darkness(crop);
     parts.push_back(std::move(part));
   }
   return parts;
 }
 
-// Reads one group of ink, its gaps closed in `closed`, as a figure into `fig` (for the debug picture) and `figure`:
-// its joints by their dots or, without dots, from its lines against the template, and the bones between them. Empty
-// when it worked, else why not.
-std::string ReadGroup(const internal::InkGroup& drawn, const ClosedInk& closed, cv::Size page,
-                      const ScanOptions& options, double prominence, SharedWork* shared, Found* fig, Figure* figure) {
+// Reads one group of ink, its gaps closed, as a figure into `fig` (for the debug picture) and `figure`: its joints
+// by their dots or, without dots, from its lines against the template, and the bones between them. The reason the
+// group does not read without dots does not depend on the dots found: made once in `without_dots`. Empty when it
+// worked, else why not.
+std::string ReadGroup(PreparedGroup* prepared, cv::Size page, const ScanOptions& options, double prominence,
+                      std::optional<std::string>* without_dots, Found* fig, Figure* figure) {
+  const InkGroup& drawn = prepared->group;
+  const ClosedInk& closed = prepared->closed;
   fig->box = drawn.box;
-  for (const internal::Bridge& b : closed.bridges) {
+  for (const Bridge& b : closed.bridges) {
     fig->bridges.push_back({b.from + cv::Point2d(drawn.box.tl()), b.to + cv::Point2d(drawn.box.tl())});
   }
-  const internal::JointRegions regions = FindJoints(drawn, closed, options.joint_count, prominence, shared);
+  const JointRegions regions = FindJoints(prepared, options.joint_count, prominence);
   for (const cv::Point2d& c : regions.centres_px) fig->joints.push_back(c + cv::Point2d(drawn.box.tl()));
   fig->dotted = 2 * regions.count >= options.joint_count && regions.spread <= kMaxDotSpread;
   // Checked first: without dots, every other message would be a consequence of it.
   // Without dots: the thickest ink is line, or too few dots stand out to be a dotted figure.
   const bool lines_only = regions.count >= 2 && regions.spread > kMaxDotSpread;
   if (lines_only || !fig->dotted) {
-    if (!shared->without_dots) {
-      shared->without_dots = ReadWithoutDots(drawn, closed, regions.stroke_width_px, options, fig, figure);
-    }
-    const std::string why = *shared->without_dots;
+    if (!*without_dots) *without_dots = ReadWithoutDots(drawn, closed, regions.stroke_width_px, options, fig, figure);
+    const std::string why = **without_dots;
     if (why.empty()) return "";
     const std::string without = why == kNotTried ? "" : "; read as a figure without dots, " + why;
     if (lines_only) {
@@ -327,39 +309,49 @@ std::string ReadGroup(const internal::InkGroup& drawn, const ClosedInk& closed, 
   return "";
 }
 
-internal::GroupReading Read(internal::InkGroup group, const ClosedInk& closed, cv::Size page,
-                            const ScanOptions& options) {
-  internal::GroupReading read;
-  SharedWork shared;
-  read.why = ReadGroup(group, closed, page, options, 0, &shared, &read.fig, &read.figure);
+GroupReading Read(PreparedGroup* prepared, cv::Size page, const ScanOptions& options) {
+  GroupReading read;
+  std::optional<std::string> without_dots;
+  read.why = ReadGroup(prepared, page, options, 0, &without_dots, &read.fig, &read.figure);
   // Every peak of the ink's depth counted as a region, the count wanted can be a level where lines meeting beside a
   // dot, or a lump on one, stand as a region of their own while a smaller dot is still under the threshold. Read
   // again counting only the peaks that stand out; when that fails too, the first reading's reason stands.
   if (!read.why.empty()) {
     Found fig;
     Figure figure;
-    if (ReadGroup(group, closed, page, options, kStandingPeak, &shared, &fig, &figure).empty()) {
+    if (ReadGroup(prepared, page, options, kStandingPeak, &without_dots, &fig, &figure).empty()) {
       read.fig = std::move(fig);
       read.figure = std::move(figure);
       read.why.clear();
     }
   }
-  read.group = std::move(group);
+  read.group = prepared->group;
   return read;
 }
 
 }  // namespace
 
-std::vector<GroupReading> ReadGroups(std::vector<InkGroup> groups, cv::Size page, const ScanOptions& options) {
+std::vector<PreparedGroup> PrepareGroups(std::vector<InkGroup> groups) {
+  std::vector<PreparedGroup> prepared(groups.size());
+  for (size_t g = 0; g < groups.size(); ++g) {
+    prepared[g].closed = CloseGaps(groups[g]);
+    prepared[g].group = std::move(groups[g]);
+  }
+  return prepared;
+}
+
+std::vector<GroupReading> ReadGroups(std::vector<PreparedGroup>* groups, cv::Size page, const ScanOptions& options) {
   std::vector<GroupReading> out;
-  for (InkGroup& group : groups) {
-    const ClosedInk closed = CloseGaps(group);
-    GroupReading whole = Read(std::move(group), closed, page, options);
+  for (PreparedGroup& group : *groups) {
+    GroupReading whole = Read(&group, page, options);
     std::vector<GroupReading> parts;
-    if (!whole.why.empty() && closed.pieces > 1) {
-      for (InkGroup& part : PiecesAsGroups(whole.group, closed, page)) {
-        const ClosedInk part_closed = CloseGaps(part);
-        parts.push_back(Read(std::move(part), part_closed, page, options));
+    if (!whole.why.empty() && group.closed.pieces > 1) {
+      if (!group.pieces_made) {
+        group.pieces_made = true;
+        group.pieces = PrepareGroups(PiecesAsGroups(group.group, group.closed, page));
+      }
+      for (PreparedGroup& part : group.pieces) {
+        parts.push_back(Read(&part, page, options));
         if (!parts.back().why.empty()) break;  // one piece is not a figure: the group is one broken figure
       }
     }

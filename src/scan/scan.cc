@@ -84,14 +84,44 @@ void RecordLostFigures(const std::vector<internal::GroupReading>& groups, const 
   }
 }
 
-Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& name, const ScanOptions& options) {
-  cv::Mat darkness;
-  cv::Mat ink = internal::BinarizeInk(page, options.ink_hue_deg, &darkness);
-  internal::RemovePrintedLines(&ink, darkness);
+}  // namespace
+
+namespace internal {
+
+// What every template's reading of a page shares.
+struct PageWork {
+  std::string error;  // the page cannot be read: the same for every template
+  cv::Mat page, ink;  // the page decoded (and rectified), and its ink after printed lines are taken out
+  ScanPageInfo info;  // its size and rectification, without the refused figures
   std::vector<cv::Rect> borders;
-  std::vector<internal::InkGroup> split = internal::SplitInk(ink, &borders);
-  for (internal::InkGroup& g : split) g.darkness = darkness(g.box);
-  std::vector<internal::GroupReading> groups = internal::ReadGroups(std::move(split), page.size(), options);
+  std::vector<PreparedGroup> groups;
+};
+
+// A page as scan::Page keeps it: where it comes from, and its work for the page options it was prepared for.
+struct PreparedPage {
+  std::string path;   // the file, when read from one
+  std::string bytes;  // the encoded image, when held in memory
+  std::string name;   // for messages
+  std::optional<ScanOptions> prepared_for;
+  PageWork work;
+};
+
+}  // namespace internal
+
+namespace {
+
+bool SamePageOptions(const ScanOptions& a, const ScanOptions& b) {
+  return a.ink_hue_deg == b.ink_hue_deg && a.max_pixels == b.max_pixels &&
+         a.max_pixels_setting == b.max_pixels_setting && a.rectify == b.rectify;
+}
+
+// The figures of the prepared page for `options`' template.
+Result<std::vector<Figure>> ReadPrepared(internal::PreparedPage* prepared, const ScanOptions& options) {
+  const cv::Mat& page = prepared->work.page;
+  const std::string& name = prepared->name;
+  const std::vector<cv::Rect>& borders = prepared->work.borders;
+  if (options.page_info) *options.page_info = prepared->work.info;
+  std::vector<internal::GroupReading> groups = internal::ReadGroups(&prepared->work.groups, page.size(), options);
   std::vector<std::string> warnings;
   for (const cv::Rect& box : borders) {
     warnings.push_back(name + ": ink along the page's edge " + Place(box, 0, 1) +
@@ -135,7 +165,7 @@ Result<std::vector<Figure>> ScanDecoded(const cv::Mat& page, const std::string& 
   }
   if (!options.debug_path.empty()) {
     const std::string written =
-        WriteDebug(page, ink, found, options, error.empty() ? "" : error.substr(name.size() + 2));
+        WriteDebug(page, prepared->work.ink, found, options, error.empty() ? "" : error.substr(name.size() + 2));
     if (error.empty()) error = written;
   }
   if (options.warnings) options.warnings->insert(options.warnings->end(), warnings.begin(), warnings.end());
@@ -185,44 +215,44 @@ std::string OpenCvFailure(const std::string& name, const char* stage, const cv::
   return name + ": cannot " + stage + " the image (OpenCV failed" + where + "; please report it with the image)";
 }
 
-Result<std::vector<Figure>> ScanBytes(const std::string& bytes, const std::string& name, const ScanOptions& options) {
-  if (const std::string why = options.Validate(); !why.empty()) return Error{name + ": " + why};
-  if (bytes.empty()) return Error{name + ": the file is empty"};
-  if (bytes.size() > static_cast<size_t>(MaxFileBytes(options))) return Error{name + ": the file is too large"};
+// The page in `bytes` decoded (and rectified when a photo at an angle) into `prepared`; empty, or why it cannot be
+// read.
+std::string Decode(std::string_view bytes, const ScanOptions& options, internal::PreparedPage* prepared) {
+  const std::string& name = prepared->name;
+  if (bytes.empty()) return name + ": the file is empty";
+  if (bytes.size() > static_cast<size_t>(MaxFileBytes(options))) return name + ": the file is too large";
   // Everything the decoder would allocate for is checked from the header first; only the four formats are read.
   const internal::ImageHeader header = internal::ReadImageHeader(bytes);
-  if (header.format == internal::ImageFormat::kUnknown) {
-    return Error{name + ": not a readable PNG, JPEG, TIFF or BMP image"};
-  }
-  if (!header.malformed.empty()) return Error{name + ": " + header.malformed};
+  if (header.format == internal::ImageFormat::kUnknown) return name + ": not a readable PNG, JPEG, TIFF or BMP image";
+  if (!header.malformed.empty()) return name + ": " + header.malformed;
   const auto over = [&](std::uint64_t width, std::uint64_t height) {
     const bool fits = height == 0 || width <= UINT64_MAX / height;
-    return Error{name + ": the image is " + std::to_string(width) + " × " + std::to_string(height) +
-                 (fits ? " = " + std::to_string(width * height) : std::string()) + " pixels, over the limit of " +
-                 std::to_string(options.max_pixels) +
-                 (options.max_pixels_setting.empty() ? "" : "; " + options.max_pixels_setting + " raises it")};
+    return name + ": the image is " + std::to_string(width) + " × " + std::to_string(height) +
+           (fits ? " = " + std::to_string(width * height) : std::string()) + " pixels, over the limit of " +
+           std::to_string(options.max_pixels) +
+           (options.max_pixels_setting.empty() ? "" : "; " + options.max_pixels_setting + " raises it");
   };
   const auto small = [&](std::uint64_t width, std::uint64_t height) {
-    return Error{name + ": the image is " + std::to_string(width) + " × " + std::to_string(height) +
-                 " pixels; a page must be at least " + std::to_string(kMinPageSide) + " pixels on each side"};
+    return name + ": the image is " + std::to_string(width) + " × " + std::to_string(height) +
+           " pixels; a page must be at least " + std::to_string(kMinPageSide) + " pixels on each side";
   };
   // Compared without multiplying: sides up to 2^64 (BigTIFF) would overflow.
   const auto limit = static_cast<std::uint64_t>(options.max_pixels);
   if (header.width > 0 && (header.width > limit || header.height > limit / header.width)) {
     return over(header.width, header.height);
   }
-  if (header.truncated) return Error{name + ": the image file is truncated"};
-  if (header.width == 0 || header.height == 0) return Error{name + ": the image header gives no width and height"};
+  if (header.truncated) return name + ": the image file is truncated";
+  if (header.width == 0 || header.height == 0) return name + ": the image header gives no width and height";
   if (header.width < kMinPageSide || header.height < kMinPageSide) return small(header.width, header.height);
   cv::Mat page;
   try {
     Result<cv::Mat> decoded = internal::DecodeImage(bytes, header.format);
-    if (!decoded) return Error{name + ": " + decoded.error()};
+    if (!decoded) return name + ": " + decoded.error();
     page = std::move(*decoded);
   } catch (const cv::Exception& e) {
-    return Error{OpenCvFailure(name, "decode", e)};
+    return OpenCvFailure(name, "decode", e);
   }
-  if (page.empty()) return Error{name + ": not a readable PNG, JPEG, TIFF or BMP image (the decoder failed)"};
+  if (page.empty()) return name + ": not a readable PNG, JPEG, TIFF or BMP image (the decoder failed)";
   if (std::int64_t{page.cols} * page.rows > options.max_pixels)
     return over(page.cols, page.rows);  // never, by the header
   // A TIFF's first page, the one decoded, may be smaller than its largest.
@@ -231,26 +261,59 @@ Result<std::vector<Figure>> ScanBytes(const std::string& bytes, const std::strin
     std::optional<internal::PageQuad> quad;
     if (options.rectify) quad = internal::FindPage(page);
     if (quad) page = internal::RectifyPage(page, *quad);
-    if (options.page_info) {
-      *options.page_info = {page.cols, page.rows, quad.has_value(), {}, {}};
-      for (int k = 0; quad && k < 4; ++k) {
-        options.page_info->corners_px[k][0] = quad->corners[k].x;
-        options.page_info->corners_px[k][1] = quad->corners[k].y;
-      }
+    prepared->work.info = {page.cols, page.rows, quad.has_value(), {}, {}};
+    for (int k = 0; quad && k < 4; ++k) {
+      prepared->work.info.corners_px[k][0] = quad->corners[k].x;
+      prepared->work.info.corners_px[k][1] = quad->corners[k].y;
     }
-    return ScanDecoded(page, name, options);
   } catch (const cv::Exception& e) {
-    return Error{OpenCvFailure(name, "process", e)};
+    return OpenCvFailure(name, "process", e);
   }
+  prepared->work.page = std::move(page);
+  return "";
 }
 
-}  // namespace
+// What every template's reading of the page shares, into `prepared`: the page decoded, its ink without printed
+// lines, and the ink split into groups with their gaps closed. Empty, or why the page cannot be read.
+std::string Prepare(std::string_view bytes, const ScanOptions& options, internal::PreparedPage* prepared) {
+  if (std::string why = Decode(bytes, options, prepared); !why.empty()) return why;
+  try {
+    cv::Mat darkness;
+    prepared->work.ink = internal::BinarizeInk(prepared->work.page, options.ink_hue_deg, &darkness);
+    internal::RemovePrintedLines(&prepared->work.ink, darkness);
+    std::vector<internal::InkGroup> split = internal::SplitInk(prepared->work.ink, &prepared->work.borders);
+    for (internal::InkGroup& g : split) g.darkness = darkness(g.box);
+    prepared->work.groups = internal::PrepareGroups(std::move(split));
+  } catch (const cv::Exception& e) {
+    return OpenCvFailure(prepared->name, "process", e);
+  }
+  return "";
+}
 
-Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::string& name,
+// `prepared` read for `options`, prepared first unless it was for the same page options; `bytes` are its encoded
+// image when it is not read from a file.
+Result<std::vector<Figure>> PrepareAndRead(internal::PreparedPage* prepared, std::string_view bytes,
                                            const ScanOptions& options) {
+  const std::string& name = prepared->name;
+  if (const std::string why = options.Validate(); !why.empty()) return Error{name + ": " + why};
   // Nothing OpenCV throws leaves the library: every failure is one line naming the page.
   try {
-    return ScanBytes(bytes, name, options);
+    if (!prepared->prepared_for || !SamePageOptions(*prepared->prepared_for, options)) {
+      prepared->prepared_for.reset();
+      prepared->work = {};
+      const std::string& path = prepared->path;
+      Result<std::string> file = std::string();
+      if (!path.empty()) {
+        // The stated limit (docs/limits.md), or less when the pixel limit says no page can need that many bytes.
+        // Devices and pipes are refused unread (keysketch/io/read_file.h).
+        file = io::ReadFileBounded(path, std::min<std::int64_t>(kMaxImageFileBytes, MaxFileBytes(options)));
+        if (file) bytes = *file;
+      }
+      prepared->work.error = file ? Prepare(bytes, options, prepared) : file.error();
+      prepared->prepared_for = options;
+    }
+    if (!prepared->work.error.empty()) return Error{prepared->work.error};
+    return ReadPrepared(prepared, options);
   } catch (const cv::Exception& e) {
     return Error{OpenCvFailure(name, "read", e)};
   } catch (const std::bad_alloc&) {
@@ -258,13 +321,40 @@ Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::
   }
 }
 
+}  // namespace
+
+Page::Page(std::unique_ptr<internal::PreparedPage> prepared) : prepared_(std::move(prepared)) {}
+Page::Page(Page&&) noexcept = default;
+Page& Page::operator=(Page&&) noexcept = default;
+Page::~Page() = default;
+
+Page Page::FromFile(std::string path) {
+  auto prepared = std::make_unique<internal::PreparedPage>();
+  prepared->name = path;
+  prepared->path = std::move(path);
+  return Page(std::move(prepared));
+}
+
+Page Page::FromBytes(std::string bytes, std::string name) {
+  auto prepared = std::make_unique<internal::PreparedPage>();
+  prepared->bytes = std::move(bytes);
+  prepared->name = std::move(name);
+  return Page(std::move(prepared));
+}
+
+Result<std::vector<Figure>> Page::Read(const ScanOptions& options) {
+  return PrepareAndRead(prepared_.get(), prepared_->bytes, options);
+}
+
+Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::string& name,
+                                           const ScanOptions& options) {
+  internal::PreparedPage prepared;  // the bytes are the caller's: read in place, not copied
+  prepared.name = name;
+  return PrepareAndRead(&prepared, bytes, options);
+}
+
 Result<std::vector<Figure>> ScanImageFile(const std::string& path, const ScanOptions& options) {
-  // The stated limit (docs/limits.md), or less when the pixel limit says no page can need that many bytes. Devices
-  // and pipes are refused unread (keysketch/io/read_file.h).
-  const std::int64_t limit = std::min<std::int64_t>(kMaxImageFileBytes, MaxFileBytes(options));
-  Result<std::string> bytes = io::ReadFileBounded(path, limit);
-  if (!bytes) return Error{bytes.error()};
-  return ScanImageBytes(*bytes, path, options);
+  return Page::FromFile(path).Read(options);
 }
 
 }  // namespace keysketch::scan

@@ -31,7 +31,7 @@ struct ImageHeader {
 
 // The format by its magic number, the size from PNG's IHDR, JPEG's frame header, the largest page of a TIFF's
 // directories (classic or BigTIFF) or BMP's info header. Never reads past `bytes`.
-ImageHeader ReadImageHeader(const std::string& bytes);
+ImageHeader ReadImageHeader(std::string_view bytes);
 
 // std::lround's value (halves away from zero) for |x| < 2^31, inline. x minus its truncation is exact.
 inline int RoundHalfAway(double x) {
@@ -304,6 +304,29 @@ struct FoundFigure {
   bool dotted = false;          // ink with round dots at least half of the template's joints: a figure as drawn
 };
 
+// A figure's ink as it is read: specks dropped and short gaps closed.
+struct ClosedInk {
+  cv::Mat ink;                  // crop pixels; bridges drawn in half a stroke wide
+  std::vector<Bridge> bridges;  // crop pixels
+  int pieces_as_drawn = 0, pieces = 0;
+  double max_gap_px = 0;
+};
+
+// One group of ink with the work on it that does not depend on the template: its gaps closed and, made when first
+// needed, the depth of its ink and of its strokes' cores, and its pieces as groups of their own. A scan::Page keeps
+// it between readings for different templates.
+struct PreparedGroup {
+  InkGroup group;
+  ClosedInk closed;
+  std::optional<InkDepth> depth, cores_depth;
+  bool cores_looked_at = false;
+  bool pieces_made = false;
+  std::vector<PreparedGroup> pieces;
+};
+
+// The groups with their gaps closed (SplitInk's, each a figure or figures drawn close together).
+std::vector<PreparedGroup> PrepareGroups(std::vector<InkGroup> groups);
+
 // One group of ink read: the figure, or why it is not one (a sentence for after the figure's place on the page).
 struct GroupReading {
   InkGroup group;
@@ -316,8 +339,8 @@ struct GroupReading {
 // the template, and the bones between them. Figures drawn so close that their boxes touch come from SplitInk as one
 // group; when a group does not read as a figure and its ink, gaps closed, is in pieces that each read as a whole
 // figure, those pieces are the figures (the pieces of one figure whose strokes broke are never each a whole figure).
-// In reading order.
-std::vector<GroupReading> ReadGroups(std::vector<InkGroup> groups, cv::Size page, const ScanOptions& options);
+// In reading order. What does not depend on the template is made in `groups` when first needed and kept there.
+std::vector<GroupReading> ReadGroups(std::vector<PreparedGroup>* groups, cv::Size page, const ScanOptions& options);
 
 // The page in `bytes`, of `format` by its header, as 8-bit BGR (image_codec.cc): PNG with libpng (transparency over
 // white), JPEG with libjpeg-turbo (EXIF orientation applied), TIFF, BMP and CMYK JPEG with OpenCV's codecs, loaded

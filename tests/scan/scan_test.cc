@@ -105,6 +105,76 @@ TEST(Scan, ColouredInkOverASketch) {
   EXPECT_THAT(scan::ScanImageBytes(page.encoded, "red.jpg", options).error(), HasSubstr("the page is empty"));
 }
 
+// A figure of `skeleton` in its rest pose, seen at a slight angle, `height_px` tall, centred at `centre`.
+Figure AtRest(const Skeleton& skeleton, double height_px, Eigen::Vector2d centre) {
+  std::vector<Eigen::Vector3d> at(static_cast<size_t>(skeleton.joint_count()), Eigen::Vector3d::Zero());
+  for (int b = 0; b < skeleton.bone_count(); ++b) {
+    const Bone& bone = skeleton.bones[b];
+    at[bone.child_joint] = at[bone.parent_joint] + bone.rest_length * skeleton.rest_pose.direction[b];
+  }
+  return PlaceFigure(skeleton, at, 0.3, height_px, centre);
+}
+
+// `--template auto` reads one page for several templates: a Page opened once reads for each as a page read afresh
+// does (its figures, warnings and refused figures), and reads afresh when the page options change.
+TEST(Scan, APageOpenedOnceReadsForEachTemplateAsAFreshReading) {
+  const Skeleton human = LoadBundled("human"), stick = LoadBundled("stick");
+  const Figure drawn_human = Standing(human, 1300, {650, 1754}), drawn_stick = AtRest(stick, 1300, {1850, 1754});
+  ASSERT_TRUE(Drawable(drawn_stick, 20));
+  const DrawnPage page = DrawPage({drawn_human, drawn_stick}, PageStyle{}, 6);
+  scan::Page opened = scan::Page::FromBytes(page.encoded, "two.jpg");
+  struct Reading {
+    Result<std::vector<Figure>> figures = Error{"not read"};
+    std::vector<std::string> warnings;
+    scan::ScanPageInfo info;
+  };
+  const auto read = [&](const Skeleton& skeleton, bool afresh, std::optional<double> hue = std::nullopt) {
+    Reading r;
+    scan::ScanOptions options;
+    options.joint_count = skeleton.joint_count();
+    options.template_name = skeleton.name;
+    options.label_with = &skeleton;
+    options.ink_hue_deg = hue;
+    options.warnings = &r.warnings;
+    options.page_info = &r.info;
+    r.figures = afresh ? scan::ScanImageBytes(page.encoded, "two.jpg", options) : opened.Read(options);
+    return r;
+  };
+  const auto expect_same = [](const Reading& a, const Reading& b) {
+    ASSERT_EQ(a.figures.ok(), b.figures.ok());
+    if (!a.figures) {
+      EXPECT_EQ(a.figures.error(), b.figures.error());
+    } else {
+      ASSERT_EQ(a.figures->size(), b.figures->size());
+      for (size_t k = 0; k < a.figures->size(); ++k) {
+        EXPECT_EQ((*a.figures)[k].joints_px, (*b.figures)[k].joints_px);
+        EXPECT_EQ((*a.figures)[k].bones, (*b.figures)[k].bones);
+      }
+    }
+    EXPECT_EQ(a.warnings, b.warnings);
+    EXPECT_EQ(a.info.refused.size(), b.info.refused.size());
+    EXPECT_EQ(a.info.width_px, b.info.width_px);
+  };
+  // Each template reads its own figure and refuses the other's, with its box.
+  for (const Skeleton* skeleton : {&human, &stick, &human}) {
+    const Reading kept = read(*skeleton, false), fresh = read(*skeleton, true);
+    expect_same(kept, fresh);
+    ASSERT_TRUE(kept.figures) << kept.figures.error();
+    ASSERT_EQ(kept.figures->size(), 1u);
+    const bool is_human = skeleton == &human;
+    const Comparison c = Compare(*skeleton, (*kept.figures)[0], page.truth[is_human ? 0 : 1]);
+    EXPECT_TRUE(c.labeling) << skeleton->name;
+    EXPECT_LT(c.sum_error_px / c.joints, 1.5) << skeleton->name;
+    ASSERT_EQ(kept.info.refused.size(), 1u);
+    EXPECT_EQ(kept.info.refused[0].position, is_human ? 1 : 0);
+  }
+  // Other page options are another preparation: no red ink on the page, then the dark ink again.
+  const Reading red = read(human, false, 0.0);
+  ASSERT_FALSE(red.figures);
+  EXPECT_THAT(red.figures.error(), HasSubstr("the page is empty"));
+  expect_same(read(human, false), read(human, true));
+}
+
 TEST(Scan, RoundHalfAwayIsStdLround) {
   std::mt19937 random(3);
   std::uniform_real_distribution<double> wide(-1e6, 1e6), unit(-3, 3);

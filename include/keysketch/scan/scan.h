@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,9 @@
 #include "keysketch/core/skeleton.h"
 
 namespace keysketch::scan {
+namespace internal {
+struct PreparedPage;
+}
 
 // A figure on a page that could not be read, while others on it were.
 struct RefusedFigure {
@@ -91,6 +95,28 @@ Result<std::vector<Figure>> ScanImageFile(const std::string& path, const ScanOpt
 // As ScanImageFile for an encoded image held in memory; `name` stands for the file in messages.
 Result<std::vector<Figure>> ScanImageBytes(const std::string& bytes, const std::string& name,
                                            const ScanOptions& options);
+
+// A page image opened once and read for one template after another, as `--template auto` tries each in turn.
+// Reading the file, decoding, finding the page in a photo, binarizing, taking out printed ruling, splitting the ink
+// into figures, closing gaps and the ink's depth do not depend on the template: they are done for the first Read
+// and kept. The page's decoded image and ink stay in memory while the Page lives.
+class Page {
+ public:
+  static Page FromFile(std::string path);
+  // An encoded image held in memory; `name` stands for the file in messages.
+  static Page FromBytes(std::string bytes, std::string name);
+  Page(Page&&) noexcept;
+  Page& operator=(Page&&) noexcept;
+  ~Page();
+
+  // As ScanImageFile with `options`. The work kept is for the first Read's page options (ink_hue_deg, max_pixels,
+  // max_pixels_setting, rectify); a Read with other page options starts afresh.
+  Result<std::vector<Figure>> Read(const ScanOptions& options);
+
+ private:
+  explicit Page(std::unique_ptr<internal::PreparedPage> prepared);
+  std::unique_ptr<internal::PreparedPage> prepared_;
+};
 
 // True when the path's extension is one ScanImageFile reads (.png .jpg .jpeg .tif .tiff .bmp, any case).
 bool IsImagePath(const std::string& path);
