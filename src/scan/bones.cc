@@ -9,43 +9,55 @@
 namespace keysketch::scan::internal {
 namespace {
 
+// Whether `image` has a nonzero pixel among the four around `p`: the nearest one alone breaks a thin line that
+// crosses the band at a slant (a pencil stroke one or two pixels wide where it lightened) into pieces.
+bool Marked(const cv::Mat& image, cv::Point2d p) {
+  const int x0 = static_cast<int>(std::floor(p.x)), y0 = static_cast<int>(std::floor(p.y));
+  for (int k = 0; k < 4; ++k) {
+    const int x = x0 + (k & 1), y = y0 + (k >> 1);
+    if (x >= 0 && y >= 0 && x < image.cols && y < image.rows && image.at<unsigned char>(y, x) != 0) return true;
+  }
+  return false;
+}
+
 // True when the band from a to b (half-width h) holds one 8-connected piece of ink from end to end, once gaps
-// along it of up to `max_gap` pixels are closed (a pencil line fading, a ballpoint skipping) — as long as they are
-// under a quarter of the band's length together. The band is resampled into a straight strip, one pixel per step along
-// the segment and across it.
-bool BandConnected(const cv::Mat& ink, cv::Point2d a, cv::Point2d b, double h, double max_gap) {
+// along it of up to `gaps.plain` pixels are closed (a pencil line fading, a ballpoint skipping), and up to
+// `gaps.traced` where `gaps.traces` mark the band's middle in all but `gaps.plain` of them — as long as they are under a
+// quarter of the band's length together. The band is resampled into a straight strip, one pixel per step along the
+// segment and across it.
+bool BandConnected(const cv::Mat& ink, cv::Point2d a, cv::Point2d b, double h, const BoneGaps& gaps_allowed) {
   const cv::Point2d along = b - a;
   const double length = std::hypot(along.x, along.y);
   if (length < 1) return false;
   const cv::Point2d u = along / length, n(-u.y, u.x);
   const int cols = static_cast<int>(std::ceil(length)) + 1;
   const int half = static_cast<int>(std::ceil(h));
-  const int gap_allowed = static_cast<int>(std::floor(max_gap));
+  const int gap_allowed = static_cast<int>(std::floor(gaps_allowed.plain));
+  const int traced_allowed = std::max(gap_allowed, static_cast<int>(std::floor(gaps_allowed.traced)));
+  const cv::Mat& traces = gaps_allowed.traces;
+  // Traces only on the line from dot to dot: faint ink beside a stroke running near the band is not this bone's.
+  const double trace_reach = gaps_allowed.trace_half_width;
   cv::Mat strip(2 * half + 1, cols, CV_8U);
-  int gap = 0, gaps = 0;
+  int gap = 0, plain = 0, gaps = 0;
   for (int i = 0; i < cols; ++i) {
     const cv::Point2d c = a + u * std::min<double>(i, length);
-    bool any = false;
+    bool any = false, traced = false;
     for (int j = -half; j <= half; ++j) {
       const cv::Point2d p = c + n * static_cast<double>(j);
-      // Ink at any of the four pixels around the sample: the nearest one alone breaks a thin line that crosses the
-      // band at a slant (a pencil stroke one or two pixels wide where it lightened) into pieces the strip does not
-      // join.
-      const int x0 = static_cast<int>(std::floor(p.x)), y0 = static_cast<int>(std::floor(p.y));
-      bool on = false;
-      for (int k = 0; k < 4 && !on; ++k) {
-        const int x = x0 + (k & 1), y = y0 + (k >> 1);
-        on = x >= 0 && y >= 0 && x < ink.cols && y < ink.rows && ink.at<unsigned char>(y, x) != 0;
-      }
-      strip.at<unsigned char>(j + half, i) = on ? 255 : 0;
+      const bool on = Marked(ink, p);
+      // A trace (faint ink, a dash) is the stroke's where it lightened or skipped: the strip holds it as ink.
+      const bool trace = !on && !traces.empty() && std::abs(j) <= trace_reach && Marked(traces, p);
+      strip.at<unsigned char>(j + half, i) = on || trace ? 255 : 0;
       any |= on;
+      traced |= trace;
     }
     gap = any ? 0 : gap + 1;
+    plain = any || traced ? 0 : plain + 1;
     gaps += any ? 0 : 1;
     // A gap across the whole band longer than a stroke's skip: no bone (most pairs stop here).
-    if (gap > gap_allowed || 4 * gaps > cols) return false;
+    if (plain > gap_allowed || gap > traced_allowed || 4 * gaps > cols) return false;
   }
-  if (gaps > 0) {  // close the gaps along the band, not across it
+  if (gaps > 0) {  // close the plain gaps along the band, not across it
     cv::morphologyEx(strip, strip, cv::MORPH_CLOSE,
                      cv::getStructuringElement(cv::MORPH_RECT, cv::Size(gap_allowed + 2, 1)));
   }
@@ -78,7 +90,7 @@ bool ThroughAnotherDot(const std::vector<cv::Point2d>& centres, const std::vecto
 
 std::vector<std::pair<int, int>> FindBones(const cv::Mat& ink, const std::vector<cv::Point2d>& centres_px,
                                            const std::vector<double>& radii_px, double band_half_px,
-                                           double max_gap_px) {
+                                           const BoneGaps& gaps) {
   struct Edge {
     double length;
     int a, b;
@@ -88,7 +100,7 @@ std::vector<std::pair<int, int>> FindBones(const cv::Mat& ink, const std::vector
   for (int a = 0; a < n; ++a) {
     for (int b = a + 1; b < n; ++b) {
       if (!ThroughAnotherDot(centres_px, radii_px, a, b, band_half_px) &&
-          BandConnected(ink, centres_px[a], centres_px[b], band_half_px, max_gap_px)) {
+          BandConnected(ink, centres_px[a], centres_px[b], band_half_px, gaps)) {
         const cv::Point2d d = centres_px[b] - centres_px[a];
         edges.push_back({std::hypot(d.x, d.y), a, b});
       }

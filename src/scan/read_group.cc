@@ -68,8 +68,9 @@ ClosedInk Bridged(const cv::Mat& strokes, int pieces, const cv::Mat& dashes, con
   out.pieces = out.pieces_as_drawn = pieces;
   const double size = std::max(drawn.box.width, drawn.box.height);
   out.max_gap_px = 0.03 * size;
+  out.max_faded_px = 0.12 * size;
   if (out.pieces > 1) {
-    out.bridges = BridgeGaps(&out.ink, out.max_gap_px, drawn.ink != 0, 0.12 * size);
+    out.bridges = BridgeGaps(&out.ink, out.max_gap_px, drawn.ink != 0, out.max_faded_px);
     if (!dashes.empty()) {
       out.ink = JoinedTo(out.ink, strokes);
       std::erase_if(out.bridges,
@@ -173,14 +174,25 @@ JointRegions FindJoints(PreparedGroup* prepared, int joint_count, double promine
 
 // The bones between the joints found, into `fig` and `figure`; empty when they are the drawing's and make the
 // template's tree, else why not.
-std::string ReadBones(const ClosedInk& closed, const JointRegions& regions, const cv::Rect& box,
+std::string ReadBones(const InkGroup& drawn, const ClosedInk& closed, const JointRegions& regions,
                       const ScanOptions& options, Found* fig, Figure* figure) {
-  // Gaps along a bone are closed only in a figure whose strokes were seen to break: an unbroken drawing keeps the
-  // strict test, where joints drawn close together (a hand by the hip) are never joined across paper.
+  const cv::Rect& box = drawn.box;
   const double width = regions.stroke_width_px;
   const cv::Mat bone_ink = WithBridges(closed.ink, closed.bridges, width);
-  fig->bones = FindBones(bone_ink, regions.centres_px, regions.radii_px, std::max(3.0, regions.threshold_px),
-                         closed.pieces_as_drawn > 1 ? closed.max_gap_px : 0);
+  // Gaps along a bone are closed only in a figure whose strokes were seen to break: an unbroken drawing keeps the
+  // strict test, where joints drawn close together (a hand by the hip) are never joined across paper. A gap the
+  // bridges did not close because the figure's ink was one piece without it (a forearm crossing the body joins the
+  // elbow to the rest) is closed along the bone as a bridge would have closed it: faint ink or dashes along it
+  // (kept aside as specks) are the stroke's, as far as a faded gap reaches.
+  BoneGaps gaps;
+  if (closed.pieces_as_drawn > 1) {
+    gaps.plain = closed.max_gap_px;
+    gaps.traced = std::min(closed.max_faded_px, 32 * width);
+    gaps.traces = drawn.ink != 0;
+    if (!drawn.dashes.empty()) gaps.traces |= drawn.dashes;
+    gaps.trace_half_width = 2;  // a line drawn straight from dot to dot keeps within a pixel or two of it
+  }
+  fig->bones = FindBones(bone_ink, regions.centres_px, regions.radii_px, std::max(3.0, regions.threshold_px), gaps);
   for (const cv::Point2d& p : fig->joints) figure->joints_px.emplace_back(p.x, p.y);
   figure->bones = fig->bones;
   if (figure->bones.size() + 1 != figure->joints_px.size()) {
@@ -304,7 +316,7 @@ std::string ReadGroup(PreparedGroup* prepared, cv::Size page, const ScanOptions&
       return "a line runs into the page's edge at " + where + ": the figure is cut off";
     }
   }
-  if (std::string why = ReadBones(closed, regions, drawn.box, options, fig, figure); !why.empty()) return why;
+  if (std::string why = ReadBones(drawn, closed, regions, options, fig, figure); !why.empty()) return why;
   fig->ok = true;
   return "";
 }

@@ -195,13 +195,23 @@ class InkDepth {
 // each time, until there are `joint_count`; centroids of the eroded regions.
 JointRegions FindJointsByErosion(const cv::Mat& ink, int joint_count);
 
+// The gaps a bone's line may have (a pencil fading, a ballpoint skipping): up to `plain` pixels of paper, and up to
+// `traced` pixels where `traces` (nonzero at faint ink and dashes, crop pixels) run along the gap within
+// `trace_half_width` of the line from dot to dot, leaving no more than `plain` of paper. None by default: an
+// unbroken drawing keeps the strict test.
+struct BoneGaps {
+  double plain = 0, traced = 0;
+  cv::Mat traces;
+  double trace_half_width = 1;
+};
+
 // Bones between joint centres (crop pixels): a pair is joined when the band of half-width `band_half_px` from one
-// centre to the other holds one 8-connected piece of ink joining them, gaps along the band of up to `max_gap_px`
-// closed (together under a quarter of its length), and the band runs through no other joint's dot (radius
-// `radii_px`); then the longest edge of every cycle is removed (a minimum spanning forest).
+// centre to the other holds one 8-connected piece of ink joining them, its `gaps` closed (together under a quarter
+// of its length), and the band runs through no other joint's dot (radius `radii_px`); then the longest edge of
+// every cycle is removed (a minimum spanning forest).
 std::vector<std::pair<int, int>> FindBones(const cv::Mat& ink, const std::vector<cv::Point2d>& centres_px,
                                            const std::vector<double>& radii_px, double band_half_px,
-                                           double max_gap_px = 0);
+                                           const BoneGaps& gaps = {});
 
 // The centre lines of a figure's ink as a graph: nodes where lines end or branch, edges the lines between them.
 struct CentreLines {
@@ -309,7 +319,8 @@ struct ClosedInk {
   cv::Mat ink;                  // crop pixels; bridges drawn in half a stroke wide
   std::vector<Bridge> bridges;  // crop pixels
   int pieces_as_drawn = 0, pieces = 0;
-  double max_gap_px = 0;
+  double max_gap_px = 0;    // the longest gap of paper a stroke may skip
+  double max_faded_px = 0;  // and the longest where faint ink runs along it
 };
 
 // One group of ink with the work on it that does not depend on the template: its gaps closed and, made when first

@@ -660,6 +660,34 @@ TEST(Scan, AStrokeThatSkipsTwiceIsBridgedThroughTheDashBetween) {
   EXPECT_LT(c.sum_error_px / c.joints, 1.0);
 }
 
+// A bone whose stroke skipped where the figure's ink is one piece anyway (a forearm crossing the body joins the
+// elbow to the rest, so no bridge is made): the gap along the bone, 90 px against 30 allowed, is closed where a dash
+// or faint ink lies on the line from dot to dot, and only there: the same dash drawn 6 px beside the line, as a
+// neighbouring stroke's faint edge lies, closes nothing.
+TEST(Scan, AGapAlongABoneIsClosedThroughTheTracesOnItsLine) {
+  cv::Mat ink(200, 600, CV_8U, cv::Scalar(0));
+  const std::vector<cv::Point2d> dots = {{50, 100}, {550, 100}};
+  for (const cv::Point2d& d : dots) cv::circle(ink, d, 12, 255, cv::FILLED);
+  cv::line(ink, {50, 100}, {300, 100}, 255, 4);
+  cv::line(ink, {390, 100}, {550, 100}, 255, 4);
+  const auto bones_with = [&](int dash_offset) {
+    scan::internal::BoneGaps gaps;
+    gaps.plain = 30;
+    gaps.traced = 120;
+    gaps.traces = cv::Mat(ink.size(), CV_8U, cv::Scalar(0));
+    cv::line(gaps.traces, {320, 100 + dash_offset}, {370, 100 + dash_offset}, 255, 3);  // two 20 px skips
+    gaps.trace_half_width = 2;
+    return scan::internal::FindBones(ink, dots, {12, 12}, 6, gaps).size();
+  };
+  EXPECT_EQ(bones_with(0), 1u);
+  EXPECT_EQ(bones_with(6), 0u);
+  scan::internal::BoneGaps plain;
+  plain.plain = 30;
+  EXPECT_EQ(scan::internal::FindBones(ink, dots, {12, 12}, 6, plain).size(), 0u);
+  plain.plain = 95;
+  EXPECT_EQ(scan::internal::FindBones(ink, dots, {12, 12}, 6, plain).size(), 1u);
+}
+
 // A bridge joins the pieces without making ink deeper than the stroke: two pieces of an 8 px line whose ends sit
 // 3 px apart sideways (a hand that lifted and came down beside the line). A bridge as wide as the stroke made ink
 // 5 px deep there, as deep as a small dot, and the reader took it for a joint.
