@@ -332,4 +332,15 @@ void Document::SetOrbit(double yaw_deg, double pitch_deg) {
 
 QString Document::BaseDir() const { return path_.isEmpty() ? QDir::currentPath() : QFileInfo(path_).absolutePath(); }
 
+std::vector<std::string> Document::FilesRead() const {
+  std::vector<std::string> files = {path_.toStdString(), project_.template_file, project_.character,
+                                    project_.character_map};
+  const QDir base(BaseDir());
+  for (const io::ProjectKeyframe& k : project_.keyframes) {
+    if (!k.image.empty()) files.push_back(base.filePath(QString::fromStdString(k.image)).toStdString());
+  }
+  std::erase_if(files, [](const std::string& f) { return f.empty(); });
+  return files;
+}
+
 }  // namespace keysketch::app

@@ -74,6 +74,9 @@ class Document : public QObject {
 
   // The folder image paths are relative to: the project file's, or the working folder for a new project.
   QString BaseDir() const;
+  // Every file the project reads: its own file, its template file, its keyframes' images, its character and the
+  // character's map. An export or a picture must not be written over any of them.
+  std::vector<std::string> FilesRead() const;
 
   // The user's character (File › Character…), read and mapped onto the template, or null: none is chosen, or it
   // does not load (character_problem() says why, naming the file). The project holds its absolute path in memory

@@ -2,6 +2,7 @@
 // arguments the first run opens the bundled example. `--screenshot out.png` and `--export anim.glb` run it in
 // batch (they work without a display, with QT_QPA_PLATFORM=offscreen).
 #include <QApplication>
+#include <QBuffer>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
@@ -14,7 +15,9 @@
 #include <new>
 #include <optional>
 
+#include "keysketch/io/atomic_file.h"
 #include "keysketch/io/data_folder.h"
+#include "keysketch/io/output_check.h"
 #include "keysketch/scan/scan.h"
 #include "keysketch/version.h"
 #include "main_window.h"
@@ -72,6 +75,7 @@ struct CommandLine {
   QStringList files;
   std::optional<QString> screenshot, export_to, character, map;
   bool no_example = false;
+  bool force = false;
   bool batch() const { return screenshot || export_to; }
 };
 
@@ -96,7 +100,8 @@ CommandLine ParseCommandLine(const QApplication& app) {
                          "Map the character's bones with the bone map in <file> (docs/retargeting.md), as File > "
                          "Character's bone map does; without it, by the bones' names or the tree's shape.",
                          "file");
-  parser.addOptions({screenshot, export_to, no_example, character, map});
+  QCommandLineOption force("force", "Replace a batch output (--export, --screenshot) even when it is read-only.");
+  parser.addOptions({screenshot, export_to, no_example, character, map, force});
   parser.process(app);
   CommandLine c;
   c.files = parser.positionalArguments();
@@ -108,6 +113,7 @@ CommandLine ParseCommandLine(const QApplication& app) {
   c.character = value(character);
   c.map = value(map);
   c.no_example = parser.isSet(no_example);
+  c.force = parser.isSet(force);
   return c;
 }
 
@@ -140,8 +146,43 @@ int OpenFiles(keysketch::app::MainWindow& window, const CommandLine& c) {
   return 0;
 }
 
+// Whether the batch outputs may be written: neither is a file the run reads (the project, its images, the
+// character), nor the other output, nor read-only without --force; the picture is a PNG. Empty, or why not.
+QString CheckBatchOutputs(keysketch::app::MainWindow& window, const CommandLine& c) {
+  std::vector<std::string> inputs = window.document()->FilesRead();
+  for (const QString& f : c.files) inputs.push_back(f.toStdString());
+  for (const auto& f : {c.character, c.map}) {
+    if (f) inputs.push_back(f->toStdString());
+  }
+  if (c.screenshot && c.export_to &&
+      QFileInfo(*c.screenshot).absoluteFilePath() == QFileInfo(*c.export_to).absoluteFilePath()) {
+    return *c.screenshot + ": given for both --export and --screenshot; each needs its own file";
+  }
+  if (c.screenshot && !c.screenshot->endsWith(".png", Qt::CaseInsensitive)) {
+    return *c.screenshot + ": not a PNG file name (.png); the picture of the window is written as PNG";
+  }
+  for (const auto& output : {c.export_to, c.screenshot}) {
+    if (!output) continue;
+    if (const keysketch::Status ok = keysketch::io::CheckOutput(output->toStdString(), inputs, c.force); !ok) {
+      return QString::fromStdString(ok.error());
+    }
+  }
+  return {};
+}
+
+// The picture of the window as PNG, written atomically: a failure leaves the old file as it was.
+QString WriteScreenshot(keysketch::app::MainWindow& window, const QString& path) {
+  QByteArray png;
+  QBuffer buffer(&png);
+  buffer.open(QIODevice::WriteOnly);
+  if (!window.grab().save(&buffer, "PNG")) return path + ": cannot draw the picture of the window";
+  const keysketch::Status written = keysketch::io::WriteFileAtomically(path.toStdString(), png.toStdString());
+  return written ? QString() : QString::fromStdString(written.error());
+}
+
 // The batch work: the export, then the picture of the window. 0, or the exit code of a failure.
 int RunBatch(keysketch::app::MainWindow& window, const CommandLine& c) {
+  if (const QString refused = CheckBatchOutputs(window, c); !refused.isEmpty()) return Fail(refused);
   if (c.export_to) {
     if (!window.ExportAnimation(*c.export_to)) return Fail(window.lastError());
     std::printf("%s\n", qPrintable(window.statusBar()->currentMessage()));
@@ -149,7 +190,7 @@ int RunBatch(keysketch::app::MainWindow& window, const CommandLine& c) {
   if (c.screenshot) {
     window.show();
     QApplication::processEvents();
-    if (!window.grab().save(*c.screenshot)) return Fail(*c.screenshot + ": cannot write the picture");
+    if (const QString failed = WriteScreenshot(window, *c.screenshot); !failed.isEmpty()) return Fail(failed);
     std::printf("wrote a %dx%d picture of the window to %s\n", window.width(), window.height(),
                 qPrintable(*c.screenshot));
   }

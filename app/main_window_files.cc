@@ -20,6 +20,7 @@
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/data_folder.h"
 #include "keysketch/io/figure_file.h"
+#include "keysketch/io/output_check.h"
 #include "keysketch/io/project_file.h"
 #include "keysketch/io/template_file.h"
 #include "keysketch/scan/scan.h"
@@ -338,6 +339,12 @@ bool MainWindow::ChooseCharacter(const QString& path, const QString& map_path) {
 bool MainWindow::ExportAnimation(const QString& path, const ExportOptions& asked) {
   if (!IsAnimationFile(Std(path))) {
     ShowError(tr("%1: not an animation file name (.bvh, .glb or .gltf)").arg(path));
+    return false;
+  }
+  // Never over what the project reads (its character's .glb above all): the Save dialog's question about an
+  // existing file does not say that it is the character.
+  if (const Status ok = io::CheckOutput(Std(path), document_.FilesRead(), /*force=*/true); !ok) {
+    ShowError(Q(ok.error()));
     return false;
   }
   // The project's character, or a refusal: an export on the template's skeleton would not be what was asked for.

@@ -1,10 +1,6 @@
 #include "cli_options.h"
 
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -202,25 +198,6 @@ std::vector<std::string> FilesIn(const std::string& folder, const std::string& e
 
 void AddForceOption(CLI::App* command, bool* force) {
   command->add_flag("--force", *force, "Replace an output file even when it is read-only");
-}
-
-Status CheckOutput(const std::string& output, const std::vector<std::string>& inputs, bool force) {
-  if (output.empty() || output == "-") return Status::Ok();
-  struct stat s {};
-  if (::stat(output.c_str(), &s) != 0) return Status::Ok();  // nothing there yet (or unreachable: the write says)
-  if (!S_ISREG(s.st_mode)) return Status::Ok();              // a folder fails at the write; a device is written to
-  for (const std::string& input : inputs) {
-    std::error_code ec;
-    if (std::filesystem::equivalent(output, input, ec) && !ec) {
-      const std::string same = input == output ? "" : " (" + input + ")";
-      return Error{output + ": is also an input" + same + "; writing it would replace what is read"};
-    }
-  }
-  // Mode bits, not access(2): as root access(W_OK) always succeeds, yet a 0444 file says "do not replace me".
-  const bool read_only =
-      (s.st_mode & 0222) == 0 || (::geteuid() != 0 && ::access(output.c_str(), W_OK) != 0 && errno == EACCES);
-  if (read_only && !force) return Error{output + ": is read-only; pass --force to replace it"};
-  return Status::Ok();
 }
 
 }  // namespace keysketch::cli

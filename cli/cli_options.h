@@ -9,6 +9,7 @@
 #include "keysketch/core/direction_prior.h"
 #include "keysketch/core/result.h"
 #include "keysketch/core/skeleton.h"
+#include "keysketch/io/output_check.h"
 #include "keysketch/solve/sequence.h"
 
 namespace keysketch::cli {
@@ -66,10 +67,6 @@ std::vector<std::string> FilesIn(const std::string& folder, const std::string& e
 // Adds --force (replace a read-only output) to a subcommand that writes files.
 void AddForceOption(CLI::App* command, bool* force);
 
-// Called by every command before it writes `output`: refuses an output that is one of `inputs` (the same file, also
-// through a link or another name: "a.json: is also an input; writing it would replace what is read"), and a
-// read-only output (no write permission bit, as root too) unless `force`. Standard output ("-"), an output that
-// does not exist yet and a device or pipe always pass; so does an empty name (no output).
-Status CheckOutput(const std::string& output, const std::vector<std::string>& inputs, bool force);
+using io::CheckOutput;  // called by every command before it writes a file
 
 }  // namespace keysketch::cli

@@ -63,4 +63,31 @@ refused "has no character; give --rig too" "$keysketch" export "$project" -o "$o
 # --fps is the one setting an export may change, as the app's export dialog does.
 "$keysketch" export "$project" -q -o "$out/30.bvh" --fps 30
 grep -q "^Frame Time: 0.0333" "$out/30.bvh" || fail "--fps 30 did not give 30 fps"
+
+# The batch run writes over nothing it reads, nothing read-only without --force, and nothing at all when it fails.
+app_refused() {
+  local pattern=$1; shift
+  local status=0 err
+  err=$(QT_QPA_PLATFORM=offscreen "$app" "$@" 2>&1 >/dev/null) || status=$?
+  [[ $status == 2 && $err == *"$pattern"* ]] || fail "keysketch-app $* exited $status saying '$err', not '$pattern'"
+}
+cp "$project" "$out/mine.keysketch"
+before=$(md5sum < "$out/mine.keysketch")
+app_refused "not a PNG file name" "$out/mine.keysketch" --screenshot "$out/mine.keysketch"
+cp "$src/examples/scans/a4-ballpoint.jpg" "$out/page.png"
+app_refused "is also an input" "$out/page.png" --screenshot "$out/page.png"
+app_refused "is also an input" "$out/hero/hero.keysketch" --export "$out/hero/mixamo.glb"
+app_refused "is also an input" "$project" --character "$out/hero/mixamo.glb" --export "$out/hero/mixamo.glb"
+app_refused "each needs its own file" "$project" --export "$out/both.png" --screenshot "$out/both.png"
+echo keep > "$out/kept.png"
+chmod 444 "$out/kept.png"
+app_refused "is read-only; pass --force" "$project" --screenshot "$out/kept.png"
+app_refused "cannot write the file" "$project" --screenshot "$out/no-folder/x.png"
+[[ $(md5sum < "$out/mine.keysketch") == "$before" ]] || fail "a refused screenshot changed the project"
+[[ $(cat "$out/kept.png") == keep ]] || fail "a refused screenshot changed a read-only file"
+cmp -s "$src/examples/scans/a4-ballpoint.jpg" "$out/page.png" || fail "a refused screenshot changed its page image"
+cmp -s "$src/fuzz/corpus/character/mixamo.glb" "$out/hero/mixamo.glb" || fail "a refused export changed the character"
+QT_QPA_PLATFORM=offscreen "$app" "$project" --screenshot "$out/kept.png" --force > /dev/null 2>&1 ||
+  fail "--force did not replace a read-only picture"
+[[ $(head -c 8 "$out/kept.png" | od -An -c | tr -d ' ') == '211PNG\r\n032\n' ]] || fail "the picture is not a PNG"
 echo "project_export: 1 passed, 0 failed"

@@ -14,6 +14,7 @@ add_library(keysketch_io
   figure_file.cc
   json_file.cc
   message_text.cc
+  output_check.cc
   mocap_map.cc
   poses_file.cc
   project_file.cc

@@ -1,0 +1,17 @@
+// The check every command and the app's batch run make before writing a file: nothing read is written over.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "keysketch/core/result.h"
+
+namespace keysketch::io {
+
+// Refuses an output that is one of `inputs` (the same file, also through a link or another name: "a.json: is also
+// an input; writing it would replace what is read"), and a read-only output (no write permission bit, as root too)
+// unless `force`. Standard output ("-"), an output that does not exist yet and a device or pipe always pass; so
+// does an empty name (no output).
+Status CheckOutput(const std::string& output, const std::vector<std::string>& inputs, bool force);
+
+}  // namespace keysketch::io

@@ -1,0 +1,30 @@
+#include "keysketch/io/output_check.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <filesystem>
+
+namespace keysketch::io {
+
+Status CheckOutput(const std::string& output, const std::vector<std::string>& inputs, bool force) {
+  if (output.empty() || output == "-") return Status::Ok();
+  struct stat s {};
+  if (::stat(output.c_str(), &s) != 0) return Status::Ok();  // nothing there yet (or unreachable: the write says)
+  if (!S_ISREG(s.st_mode)) return Status::Ok();              // a folder fails at the write; a device is written to
+  for (const std::string& input : inputs) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(output, input, ec) && !ec) {
+      const std::string same = input == output ? "" : " (" + input + ")";
+      return Error{output + ": is also an input" + same + "; writing it would replace what is read"};
+    }
+  }
+  // Mode bits, not access(2): as root access(W_OK) always succeeds, yet a 0444 file says "do not replace me".
+  const bool read_only =
+      (s.st_mode & 0222) == 0 || (::geteuid() != 0 && ::access(output.c_str(), W_OK) != 0 && errno == EACCES);
+  if (read_only && !force) return Error{output + ": is read-only; pass --force to replace it"};
+  return Status::Ok();
+}
+
+}  // namespace keysketch::io
