@@ -1,6 +1,7 @@
 #include "cli_options.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -63,7 +64,7 @@ std::string TemplateDir() {
 Result<Skeleton> LoadTemplate(const std::string& name_or_path) { return io::LoadSkeleton(name_or_path, TemplateDir()); }
 
 Result<Skeleton> ReadWithTemplate(CommonOptions* options, const std::function<Result<Drawings>(const Skeleton&)>& read,
-                                  Drawings* drawings) {
+                                  Drawings* drawings, bool read_closest_last) {
   if (options->template_name != kAutoTemplate) {
     Result<Skeleton> skeleton = LoadTemplate(options->template_name);
     if (!skeleton) return skeleton;
@@ -84,7 +85,7 @@ Result<Skeleton> ReadWithTemplate(CommonOptions* options, const std::function<Re
   // not read with a template is farthest), and where the drawings differ from it.
   std::string nearest_misfit;
   std::string nearest_name;
-  size_t nearest_distance = SIZE_MAX;
+  size_t nearest = 0, nearest_distance = SIZE_MAX;
   std::vector<std::string> names, errors;
   for (Skeleton& candidate : candidates) {
     names.push_back(candidate.name);
@@ -104,6 +105,7 @@ Result<Skeleton> ReadWithTemplate(CommonOptions* options, const std::function<Re
       }
     }
     if (distance < nearest_distance) {
+      nearest = names.size() - 1;
       nearest_distance = distance;
       nearest_misfit = misfit;
       nearest_name = candidate.name;
@@ -114,6 +116,9 @@ Result<Skeleton> ReadWithTemplate(CommonOptions* options, const std::function<Re
   // A file that cannot be read fails alike for every template: that is the message.
   if (std::all_of(errors.begin(), errors.end(), [&](const std::string& e) { return e == errors[0]; })) {
     return Error{errors[0]};
+  }
+  if (read_closest_last && nearest + 1 != candidates.size()) {
+    [[maybe_unused]] const Result<Drawings> again = read(candidates[nearest]);  // its error is the one above
   }
   return Error{"the drawings fit none of the templates (" + all + "); the closest, `" + nearest_name +
                "`: " + nearest_misfit};
@@ -194,6 +199,14 @@ std::vector<std::string> FilesIn(const std::string& folder, const std::string& e
     if (it->path().extension() == extension) files.push_back(it->path().string());
   }
   return files;
+}
+
+Status CheckJsonName(const std::string& output, const std::string& what, const std::string& otherwise) {
+  if (output.empty() || output == "-") return Status::Ok();
+  std::string extension = std::filesystem::path(output).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension == ".json") return Status::Ok();
+  return Error{output + ": not a name for " + what + ", which is JSON (.json)" + otherwise};
 }
 
 void AddForceOption(CLI::App* command, bool* force) {

@@ -45,9 +45,10 @@ struct Drawings {
 // runs with it, its errors as they are. With auto, `read` runs with each bundled template in turn (`human`, then
 // most joints first) and the first whose drawings all fit its tree is chosen: a page read for the wrong joint count
 // fails or gives a tree that does not fit. `options->template_name` becomes the chosen name. None fitting is one
-// line: each template and where the drawings differ from it.
+// line: each template and where the drawings differ from it. With `read_closest_last`, `read` then runs once more
+// with the closest template, the one the message names, so what it leaves behind (a debug picture) is of that one.
 Result<Skeleton> ReadWithTemplate(CommonOptions* options, const std::function<Result<Drawings>(const Skeleton&)>& read,
-                                  Drawings* drawings);
+                                  Drawings* drawings, bool read_closest_last = false);
 
 // "template `stick`: the one the drawings fit", for commands to print when --template auto chose it.
 std::string TemplateChosen(const Skeleton& skeleton);
@@ -68,5 +69,10 @@ std::vector<std::string> FilesIn(const std::string& folder, const std::string& e
 void AddForceOption(CLI::App* command, bool* force);
 
 using io::CheckOutput;  // called by every command before it writes a file
+
+// Refuses a JSON output (`what`: "a figure file") named as something else, a .fbx or a page image: the file would
+// not be what its name says, and a scan named for the page would replace it. Empty and "-" (stdout) pass.
+// `otherwise` is added to the message: what such a name is for ("an animation is written by ...").
+Status CheckJsonName(const std::string& output, const std::string& what, const std::string& otherwise = "");
 
 }  // namespace keysketch::cli

@@ -41,6 +41,7 @@ int RunFitPrior(const FitPriorOptions& o) {
   inputs.push_back(io::TemplateFilePath(o.template_name, TemplateDir()));
   for (const fs::path& file : files) inputs.push_back(file.string());
   if (Status ok = CheckOutput(o.output, inputs, o.force); !ok) return Fail(ok.error());
+  if (Status ok = CheckJsonName(o.output, "a prior file"); !ok) return Fail(ok.error());
   DirectionPriorFitter fitter(*skeleton, o.kernel_deg);
   std::vector<std::string> names;
   for (size_t i = 0; i < files.size(); ++i) {

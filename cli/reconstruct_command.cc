@@ -134,6 +134,11 @@ int RunReconstruct(const ReconstructOptions& o) {
     return Fail(o.output + ": --rig writes an animation; give -o a .glb, .gltf or .bvh file");
   }
   if (Status output = CheckOutput(o.output, Inputs(o), o.force); !output) return Fail(output.error());
+  if (!IsAnimation(FormatOf(o.output))) {
+    if (Status name = CheckJsonName(o.output, "a poses file", "; an animation is .bvh, .glb or .gltf"); !name) {
+      return Fail(name.error());
+    }
+  }
   // Checked before any file is read, and again as pages add figures.
   if (o.figures.size() > static_cast<size_t>(kMaxKeyframes))
     return Fail(OverKeyframeLimit(o.figures[kMaxKeyframes]).message);
@@ -184,6 +189,7 @@ int RunReconstructProject(const ReconstructOptions& o) {
   const std::string template_to_load = io::ProjectTemplate(*project, path);
   const std::vector<std::string> inputs = {path, io::TemplateFilePath(template_to_load, TemplateDir())};
   if (Status output = CheckOutput(o.output, inputs, o.force); !output) return Fail(output.error());
+  if (Status name = CheckJsonName(o.output, "a poses file"); !name) return Fail(name.error());
   Result<std::unique_ptr<Shot>> shot = Shot::Create(template_to_load, TemplateDir());
   if (!shot) return Fail(shot.error());
   const Skeleton& skeleton = (*shot)->skeleton();
@@ -229,8 +235,8 @@ Action RegisterReconstruct(CLI::App* app) {
   AddCommonOptions(command, &options->common);
   command->add_option("--choices", options->choices, "Choices file: labelings and pinned bones (docs/choices.md)");
   command->add_option("-o,--output", options->output,
-                      "Write the result here: .bvh, .glb or .gltf an animation (docs/export.md); any other name the "
-                      "poses file (docs/poses.md), - for stdout");
+                      "Write the result here: .bvh, .glb or .gltf an animation (docs/export.md); .json the poses "
+                      "file (docs/poses.md), - for stdout");
   AddExportOptions(command, &options->animation);
   command->add_option("--ink", options->page.ink, "For page images: read only ink of this colour (see keysketch scan)");
   AddMaxPixelsOption(command, &options->page.max_pixels);

@@ -64,7 +64,9 @@ Result<ScannedPage> ScanPage(scan::Page* opened, const std::string& path, const 
     page.rectified = note.str();
   }
   for (size_t k = 0; k < page.figures.size(); ++k) {
-    page.names.push_back(page.figures.size() == 1 ? path : path + "#" + std::to_string(k + 1));
+    const int place = info.places > 1 ? info.positions[k] + 1 : 0;
+    page.places.push_back(place);
+    page.names.push_back(place == 0 ? path : path + "#" + std::to_string(place));
   }
   return page;
 }
@@ -80,11 +82,11 @@ struct ScanCommandOptions {
   bool strict = false;
 };
 
-// out.json for one figure; out-1.json, out-2.json... for several.
-std::string OutputPath(const std::string& output, size_t k, size_t count) {
-  if (count == 1) return output;
+// out.json for a page of one figure; out-k.json for the figure in place k (ScannedPage::places) of several.
+std::string OutputPath(const std::string& output, int place) {
+  if (place == 0) return output;
   const std::filesystem::path p(output);
-  return (p.parent_path() / (p.stem().string() + "-" + std::to_string(k + 1) + p.extension().string())).string();
+  return (p.parent_path() / (p.stem().string() + "-" + std::to_string(place) + p.extension().string())).string();
 }
 
 int RunScan(const ScanCommandOptions& o) {
@@ -92,6 +94,10 @@ int RunScan(const ScanCommandOptions& o) {
   inputs.push_back(o.image);
   for (const std::string& output : {o.output, o.page.debug_path}) {
     if (Status ok = CheckOutput(output, inputs, o.force); !ok) return Fail(ok.error());
+  }
+  if (Status ok = CheckJsonName(o.output, "a figure file"); !ok) return Fail(ok.error());
+  if (io::SameFile(o.output, o.page.debug_path)) {
+    return Fail(o.output + ": given for both -o and --debug; give each its own file");
   }
   std::error_code absent_before;
   const std::string& debug = o.page.debug_path;
@@ -108,7 +114,7 @@ int RunScan(const ScanCommandOptions& o) {
         page = *read;
         return Drawings{read->figures, read->names};
       },
-      &drawn);
+      &drawn, /*read_closest_last=*/!debug.empty());
   if (!skeleton) {
     std::error_code missing;
     const auto after = fs::last_write_time(debug, missing);
@@ -126,9 +132,14 @@ int RunScan(const ScanCommandOptions& o) {
     std::cout << io::FigureToJson(page->figures[0]);
     return 0;
   }
-  // Several figures write NAME-1.json, NAME-2.json...: each is checked before any is written.
+  // Several figures write NAME-1.json, NAME-2.json...: each is checked before any is written, and none may be the
+  // debug picture just drawn.
   for (size_t k = 0; !o.output.empty() && k < count; ++k) {
-    if (Status ok = CheckOutput(OutputPath(o.output, k, count), inputs, o.force); !ok) return Fail(ok.error());
+    const std::string path = OutputPath(o.output, page->places[k]);
+    if (Status ok = CheckOutput(path, inputs, o.force); !ok) return Fail(ok.error());
+    if (io::SameFile(path, debug)) {
+      return Fail(path + ": is also the --debug picture; give each its own file");
+    }
   }
   if (!page->rectified.empty()) std::cout << page->rectified << "\n";
   if (o.common.template_name == kAutoTemplate) std::cout << TemplateChosen(*skeleton) << "\n";
@@ -136,7 +147,7 @@ int RunScan(const ScanCommandOptions& o) {
     std::cout << page->names[k] << ": " << page->figures[k].joints_px.size() << " joints, "
               << page->figures[k].bones.size() << " bones";
     if (!o.output.empty()) {
-      const std::string path = OutputPath(o.output, k, count);
+      const std::string path = OutputPath(o.output, page->places[k]);
       if (Status written = io::WriteFileAtomically(path, io::FigureToJson(page->figures[k])); !written) {
         return Fail(written.error());
       }
@@ -164,8 +175,8 @@ Action RegisterScan(CLI::App* app) {
                    "docs/templates.md), a name or a file: how many joints each figure has, and its labels")
       ->capture_default_str();
   command->add_option("-o,--output", options->output,
-                      "Figure file to write (docs/figures.md); several figures: NAME-1.json, NAME-2.json...; - for "
-                      "stdout");
+                      "Figure file to write (.json, docs/figures.md); several figures: NAME-1.json, NAME-2.json..., "
+                      "numbered as the warnings number them; - for stdout");
   command->add_option("--debug", options->page.debug_path,
                       "Draw the ink, joints, bones and labels found over the page (PNG)");
   command->add_option("--ink", options->page.ink,

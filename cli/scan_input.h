@@ -18,12 +18,14 @@ class App;
 namespace keysketch::cli {
 
 // The figures on one page image, in reading order, each named for messages and reports: the path itself when the
-// page holds one figure, "path#k" (k from 1) when it holds several.
+// page holds one figure, "path#k" when it holds several, read or refused, k its place among them from 1 ("figure k of n" in
+// the warnings), so a figure keeps its number when one before it is refused.
 struct ScannedPage {
   std::vector<Figure> figures;
   std::vector<std::string> names;
-  std::string rectified;  // when the page was a photo at an angle: one line saying from where it was rectified
-  int refused = 0;        // figures on the page that could not be read (each a warning on stderr)
+  std::vector<int> places;  // per figure: its k (from 1), or 0 when the page holds one figure
+  std::string rectified;    // when the page was a photo at an angle: one line saying from where it was rectified
+  int refused = 0;          // figures on the page that could not be read (each a warning on stderr)
 };
 
 // How page images are read, as the commands that read them are told.

@@ -27,8 +27,13 @@ struct FromDrawingOptions {
 
 int RunFromDrawing(FromDrawingOptions o) {
   if (o.output.empty() && o.name.empty()) return Fail("template from-drawing: give the template a --name, or -o FILE");
+  if (Status ok = CheckJsonName(o.output, "a template file"); !ok) return Fail(ok.error());
   const std::string name = o.name.empty() ? fs::path(o.output).stem().string() : o.name;
   if (!io::IsTemplateName(name)) {
+    if (o.name.empty()) {
+      return Fail(o.output + ": the template is named by the file, and '" + name +
+                  "' is not a template name (letters, digits, '_' and '-'); give --name");
+    }
     return Fail("--name: '" + name + "' is not a template name (letters, digits, '_' and '-')");
   }
   if (o.output.empty()) {
@@ -42,6 +47,11 @@ int RunFromDrawing(FromDrawingOptions o) {
     fs::create_directories(folder, ec);
     if (ec) return Fail(folder + ": cannot make the folder: " + ec.message());
     o.output = folder + "/" + name + ".json";
+    // One of the artist's templates is their character: made again only when asked.
+    if (fs::exists(o.output) && !o.force) {
+      return Fail("--name: `" + name + "` is already one of your templates (" + o.output +
+                  "); pass --force to make it again from this drawing");
+    }
   }
   std::vector<std::string> inputs = {o.drawing};
   for (const std::string& bundled : io::TemplateNamesIn(TemplateDir())) {
@@ -117,7 +127,8 @@ Action RegisterTemplate(CLI::App* app) {
   from->add_option("-o,--output", o->output,
                    "The template file to write instead, e.g. mychar.json (and mychar.prior.json); the name defaults "
                    "to the file's");
-  AddForceOption(from, &o->force);
+  from->add_flag("--force", o->force,
+                 "Make again the template of your own of that --name, and replace a read-only output");
   return [o, list] { return list->parsed() ? RunList() : RunFromDrawing(*o); };
 }
 

@@ -8,11 +8,21 @@
 
 namespace keysketch::io {
 
+bool SameFile(const std::string& a, const std::string& b) {
+  if (a.empty() || b.empty() || a == "-" || b == "-") return false;
+  std::error_code ec;
+  const auto absolute_a = std::filesystem::absolute(a, ec).lexically_normal();
+  const auto absolute_b = std::filesystem::absolute(b, ec).lexically_normal();
+  if (absolute_a == absolute_b) return true;
+  return std::filesystem::equivalent(a, b, ec) && !ec;
+}
+
 Status CheckOutput(const std::string& output, const std::vector<std::string>& inputs, bool force) {
   if (output.empty() || output == "-") return Status::Ok();
   struct stat s {};
   if (::stat(output.c_str(), &s) != 0) return Status::Ok();  // nothing there yet (or unreachable: the write says)
-  if (!S_ISREG(s.st_mode)) return Status::Ok();              // a folder fails at the write; a device is written to
+  if (S_ISDIR(s.st_mode)) return Error{output + ": is a folder; give a file name"};
+  if (!S_ISREG(s.st_mode)) return Status::Ok();  // a device or a pipe is written to
   for (const std::string& input : inputs) {
     std::error_code ec;
     if (std::filesystem::equivalent(output, input, ec) && !ec) {

@@ -67,21 +67,13 @@ std::string WriteDebug(const cv::Mat& page, const cv::Mat& ink, const std::vecto
   return "";
 }
 
-// The figures lost into `info`: each one refused inside the page, and each at its edge drawn with dots or as wide
-// and tall as a figure (cut off by it). Other ink at the edge (a sliver of the table round a photographed page) is
-// no figure. `reasons` are per group, each beginning with the page's `name`.
-void RecordLostFigures(const std::vector<internal::GroupReading>& groups, const std::vector<Found>& found,
-                       const std::vector<std::string>& reasons, cv::Size page, const std::string& name,
-                       ScanPageInfo* info) {
+// Whether a group not read is a figure lost: refused inside the page, or at its edge drawn with dots or as wide and
+// tall as a figure (cut off by it). Other ink at the edge (a sliver of the table round a photographed page) is no
+// figure.
+bool IsLostFigure(const internal::GroupReading& read, cv::Size page) {
   const int figure_side = std::max(page.width, page.height) / 20;  // 175 px at A4 300 dpi
-  for (size_t g = 0; g < found.size(); ++g) {
-    const cv::Rect& box = groups[g].group.box;
-    const bool figure_sized = std::min(box.width, box.height) >= figure_side;
-    const bool lost = !found[g].ok && (!groups[g].group.touches_edge || found[g].dotted || figure_sized);
-    if (!lost) continue;
-    info->refused.push_back(
-        {static_cast<int>(g), box.x, box.y, box.width, box.height, reasons[g].substr(name.size() + 2)});
-  }
+  const cv::Rect& box = read.group.box;
+  return !read.group.touches_edge || read.fig.dotted || std::min(box.width, box.height) >= figure_side;
 }
 
 }  // namespace
@@ -129,28 +121,43 @@ Result<std::vector<Figure>> ReadPrepared(internal::PreparedPage* prepared, const
   }
   std::vector<Found> found;
   std::vector<Figure> figures;
+  std::vector<int> positions;
   std::string error;
   if (groups.empty()) {
     error = borders.empty() ? name + ": no ink found: the page is empty" : warnings.front() + "; no other ink found";
     if (!borders.empty()) warnings.erase(warnings.begin());
   }
   // Each figure is read or refused on its own: one bad figure on a sheet does not lose the good ones. The page
-  // fails only when none reads, with the first figure's reason (a figure inside the page before edge ink).
+  // fails only when none reads, with the first figure's reason (a figure inside the page before edge ink). The
+  // figures are numbered in reading order, "figure 3 of 6", read or not; ink at the edge that is no figure is not.
+  std::vector<bool> is_figure(groups.size());
+  int figure_count = 0;
+  for (size_t g = 0; g < groups.size(); ++g) {
+    is_figure[g] = groups[g].why.empty() || IsLostFigure(groups[g], page.size());
+    figure_count += is_figure[g] ? 1 : 0;
+  }
+  std::vector<RefusedFigure> refused;
   std::string first_failure;
-  std::vector<std::string> reasons;  // per group read: why it is not a figure, or empty
-  for (size_t g = 0; g < groups.size() && error.empty(); ++g) {
+  for (size_t g = 0, number = 0; g < groups.size() && error.empty(); ++g) {
     internal::GroupReading& read = groups[g];
-    const std::string place = name + ": " + Place(read.group.box, static_cast<int>(g), static_cast<int>(groups.size()));
-    const std::string why = read.why.empty() ? "" : place + ": " + read.why;
-    reasons.push_back(why);
-    if (why.empty()) {
+    const cv::Rect& box = read.group.box;
+    const int k = is_figure[g] ? static_cast<int>(number++) : -1;
+    const std::string place = is_figure[g] ? Place(box, k, figure_count) : "ink at the page's edge " + Place(box, 0, 1);
+    if (read.why.empty()) {
       figures.push_back(std::move(read.figure));
-    } else if (read.group.touches_edge) {
-      // Edge ink may be a figure cut off by the page or something that is not a figure: reported, not lost.
-      warnings.push_back(why + "; it touches the page's edge and is not read");
+      positions.push_back(k);
     } else {
-      warnings.push_back(why + "; it is not read");
-      if (first_failure.empty()) first_failure = why;
+      const std::string why = name + ": " + place + ": " + read.why;
+      if (is_figure[g]) refused.push_back({k, box.x, box.y, box.width, box.height, place + ": " + read.why});
+      if (!is_figure[g]) {
+        warnings.push_back(why + "; it is not read");
+      } else if (read.group.touches_edge) {
+        // Edge ink may be a figure cut off by the page or something that is not a figure: reported, not lost.
+        warnings.push_back(why + "; it touches the page's edge and is not read");
+      } else {
+        warnings.push_back(why + "; it is not read");
+        if (first_failure.empty()) first_failure = why;
+      }
     }
     found.push_back(std::move(read.fig));
   }
@@ -170,7 +177,11 @@ Result<std::vector<Figure>> ReadPrepared(internal::PreparedPage* prepared, const
   }
   if (options.warnings) options.warnings->insert(options.warnings->end(), warnings.begin(), warnings.end());
   if (!error.empty()) return Error{error};
-  if (options.page_info) RecordLostFigures(groups, found, reasons, page.size(), name, options.page_info);
+  if (options.page_info) {
+    options.page_info->refused = std::move(refused);
+    options.page_info->positions = std::move(positions);
+    options.page_info->places = figure_count;
+  }
   return figures;
 }
 
@@ -261,7 +272,10 @@ std::string Decode(std::string_view bytes, const ScanOptions& options, internal:
     std::optional<internal::PageQuad> quad;
     if (options.rectify) quad = internal::FindPage(page);
     if (quad) page = internal::RectifyPage(page, *quad);
-    prepared->work.info = {page.cols, page.rows, quad.has_value(), {}, {}};
+    prepared->work.info = {};
+    prepared->work.info.width_px = page.cols;
+    prepared->work.info.height_px = page.rows;
+    prepared->work.info.rectified = quad.has_value();
     for (int k = 0; quad && k < 4; ++k) {
       prepared->work.info.corners_px[k][0] = quad->corners[k].x;
       prepared->work.info.corners_px[k][1] = quad->corners[k].y;

@@ -354,6 +354,15 @@ TEST(CliTest, AnArtistsOwnTemplateIsKeptFoundByNameAndChosenByTheDrawing) {
   // A bundled name would hide the artist's template: refused. A broken one of theirs is left out with a warning.
   ExpectOneLineError(Keysketch(dir, "template from-drawing stand.json --name human"),
                      {"--name: `human` is a bundled template's name"});
+  // The artist's template is their character: made again from another drawing only with --force.
+  const std::string lizard = ReadText((own / "lizard.json").string());
+  ExpectOneLineError(Keysketch(dir, "template from-drawing stand.json --name lizard"),
+                     {"--name: `lizard` is already one of your templates", "pass --force"});
+  EXPECT_EQ(ReadText((own / "lizard.json").string()), lizard);
+  ExpectOneLineError(Keysketch(dir, "template from-drawing stand.json -o my.v2.json"),
+                     {"my.v2.json: the template is named by the file, and 'my.v2' is not a template name", "--name"});
+  ExpectOneLineError(Keysketch(dir, "template from-drawing stand.json -o mine.txt"),
+                     {"mine.txt: not a name for a template file, which is JSON (.json)"});
   dir.Write("user-data/keysketch/templates/broken.json", "{");
   const Output warned = Keysketch(dir, "reconstruct tail.json -o tail-poses-2.json");
   ASSERT_EQ(warned.exit_code, 0) << warned.err;
@@ -805,9 +814,9 @@ TEST(CliTest, UnwritableOutputLeavesNoFile) {
   ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o nowhere/out.json"),
                      {"nowhere/out.json: cannot write the file"});
   EXPECT_FALSE(fs::exists(dir / "nowhere"));
-  // Onto a folder: the rename fails, and the temporary is removed.
+  // Onto a folder: refused before any work, saying so (the rename would fail with "Device or resource busy").
   fs::create_directory(dir / "taken");
-  ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o taken"), {"taken: cannot write the file ("});
+  ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o taken"), {"taken: is a folder; give a file name"});
   EXPECT_TRUE(fs::is_directory(dir / "taken"));
   EXPECT_TRUE(fs::is_empty(dir / "taken"));
   EXPECT_EQ(Listing(dir), (std::vector<std::string>{"a.json", "taken"}));  // no temporary left

@@ -264,6 +264,23 @@ TEST(ScanCli, SoftPencilSheetReadsEachFigureToItsTruth) { ExpectSharedPageReadsT
 
 // Issue 15, item 4: a sheet of three whose middle figure has no left forearm is read but for that figure: a warning
 // names it with its box and reason, the others are written, and the exit status says some were refused.
+// A scan writes over no other output of its own, nor a page: the debug picture and a figure file are never one
+// file, and a figure file is named .json.
+TEST(ScanCli, NoOutputReplacesAnother) {
+  testing::TempDir dir;
+  const std::string page = Quoted(kScans + "sheet-of-six.jpg");
+  dir.Write("other.jpg", "a page");
+  ExpectOneLineError(Keysketch(dir, "scan " + page + " -o other.jpg"),
+                     {"other.jpg: not a name for a figure file, which is JSON (.json)"});
+  EXPECT_EQ(ReadText((dir.path() / "other.jpg").string()), "a page");
+  ExpectOneLineError(Keysketch(dir, "scan " + page + " -o d.json --debug d.json"),
+                     {"d.json: given for both -o and --debug"});
+  ExpectOneLineError(Keysketch(dir, "scan " + page + " -o x.json --debug x-3.json"),
+                     {"x-3.json: is also the --debug picture"});
+  EXPECT_FALSE(fs::exists(dir.path() / "x-1.json"));
+  ExpectOneLineError(Keysketch(dir, "scan " + page + " -o ."), {".: is a folder; give a file name"});
+}
+
 TEST(ScanCli, ASheetWithAnUnreadableFigureKeepsTheOthers) {
   const Skeleton human = testing::LoadBundled("human");
   testing::PageStyle style;  // A4 landscape, three figures across
@@ -284,8 +301,9 @@ TEST(ScanCli, ASheetWithAnUnreadableFigureKeepsTheOthers) {
   EXPECT_THAT(o.err, HasSubstr("in 2 pieces of ink"));
   EXPECT_THAT(o.err, HasSubstr("; it is not read"));
   EXPECT_THAT(o.out, HasSubstr("sheet.jpg#1: 15 joints, 14 bones -> fig-1.json"));
-  EXPECT_THAT(o.out, HasSubstr("sheet.jpg#2: 15 joints, 14 bones -> fig-2.json"));
-  EXPECT_FALSE(fs::exists(dir.path() / "fig-3.json"));
+  // Each file is numbered as the warnings number the figures: the refused second leaves fig-2.json unwritten.
+  EXPECT_THAT(o.out, HasSubstr("sheet.jpg#3: 15 joints, 14 bones -> fig-3.json"));
+  EXPECT_FALSE(fs::exists(dir.path() / "fig-2.json"));
   // --strict refuses the page whole, and writes nothing.
   testing::TempDir strict_dir;
   strict_dir.Write("sheet.jpg", sheet);

@@ -23,10 +23,12 @@ message=$("$keysketch" export "$out/poses.json" -o "$out/export.gltf")
 "$keysketch" export "$out/poses.json" -q -o "$out/timed.bvh" --fps 30 --timing 0,10,20,35,40,50,65,70 --interpolation spline
 head -c 4 "$out/reconstruct.glb" | grep -q glTF || fail "reconstruct.glb is no GLB"
 grep -q "^HIERARCHY" "$out/reconstruct.bvh" || fail "reconstruct.bvh is no BVH"
-# Any name but .bvh/.glb/.gltf gets the poses file, as before export existed.
-"$keysketch" reconstruct "${figures[@]}" --lengths longest -q -o "$out/poses.txt"
-grep -q '"keysketch_poses": 1' "$out/poses.txt" || fail "reconstruct -o poses.txt did not write the poses file"
-rm "$out/poses.txt"
+grep -q '"keysketch_poses": 1' "$out/poses.json" || fail "reconstruct -o poses.json did not write the poses file"
+# A name that is neither an animation's nor JSON's is refused, not given JSON under it.
+if "$keysketch" reconstruct "${figures[@]}" -q -o "$out/anim.fbx" 2> "$out/err.txt"; then fail "reconstruct -o anim.fbx wrote"; fi
+grep -q "anim.fbx: not a name for a poses file, which is JSON (.json); an animation is .bvh, .glb or .gltf" "$out/err.txt" ||
+  fail "reconstruct -o anim.fbx said: $(cat "$out/err.txt")"
+[[ ! -e $out/anim.fbx ]] || fail "reconstruct -o anim.fbx left a file"
 grep -q "CHANNELS 3 Zrotation Xrotation Yrotation" "$out/timed.bvh" || fail "timed.bvh states no rotation order"
 grep -q "^Frame Time: 0.0333" "$out/timed.bvh" || fail "timed.bvh is not at 30 fps"
 

@@ -14,4 +14,8 @@ namespace keysketch::io {
 // does an empty name (no output).
 Status CheckOutput(const std::string& output, const std::vector<std::string>& inputs, bool force);
 
+// Whether two names are one file: the same path once made absolute and normal, or one existing file through a link
+// or another name. Two outputs of one run must not be.
+bool SameFile(const std::string& a, const std::string& b);
+
 }  // namespace keysketch::io

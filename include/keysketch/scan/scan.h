@@ -39,6 +39,10 @@ struct ScanPageInfo {
   // longer side across both ways. Other ink at the edge (a border, a sliver of the table round a photographed
   // page) is only a warning.
   std::vector<RefusedFigure> refused;
+  // Each figure returned: its place among the page's figures (as RefusedFigure::position), and how many figures
+  // the page holds, read or refused ("figure 3 of 6" in the warnings; ink at the edge that is no figure is not one).
+  std::vector<int> positions;
+  int places = 0;
 };
 
 // Pages with a side shorter than this are refused: none can hold a figure, and OpenCV's reductions fail on them.
