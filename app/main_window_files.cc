@@ -380,8 +380,9 @@ bool MainWindow::ExportAnimation(const QString& path, const ExportOptions& asked
                                .arg(path);
   QStringList left_out;
   for (int k : shot->left_out) left_out << QString::number(k + 1);
-  ShowStatus(left_out.isEmpty()
-                 ? exported
+  ShowStatus(left_out.isEmpty() ? exported
+             : left_out.size() == 1
+                 ? tr("%1; keyframe %2 has no pose yet and was left out").arg(exported, left_out[0])
                  : tr("%1; keyframes %2 have no pose yet and were left out").arg(exported, left_out.join(", ")));
   return true;
 }

@@ -85,7 +85,9 @@ int WriteReconstruction(const ReconstructOptions& o, const Skeleton& skeleton, c
     return 0;
   }
   if (Status written = io::WriteFileAtomically(o.output, json); !written) return Fail(written.error());
-  if (!o.quiet) std::cout << "wrote " << keys.size() << " keyframes to " << o.output << "\n";
+  if (!o.quiet)
+    std::cout << "wrote " << keys.size() << (keys.size() == 1 ? " keyframe" : " keyframes") << " to " << o.output
+              << "\n";
   return 0;
 }
 

@@ -128,8 +128,8 @@ FigureDifference BranchCountDifference(const Trees& t) {
   d.joints = t.drawn_branches;
   d.message = t.drawn_branches.empty()
                   ? "the figure does not branch yet; " + t.name + "'s limbs meet at " + Words(where)
-                  : "limbs meet at " + std::to_string(t.drawn_branches.size()) + " joints of the figure; " + t.name +
-                        "'s meet at " + std::to_string(t.model_branches.size()) + ": " + Words(where);
+                  : "limbs meet at " + Joints(t.drawn_branches.size()) + " of the figure; " + t.name + "'s meet at " +
+                        std::to_string(t.model_branches.size()) + ": " + Words(where);
   if (t.drawn_branches.empty()) {
     d.message += " (the figure has " + Joints(t.body.joints.size()) + ", " + t.name + " " +
                  Joints(t.skeleton.joint_count()) + ")";

@@ -142,6 +142,7 @@ ImageHeader Tiff(std::string_view s) {
       h.width = width, h.height = height;
     }
     ifd = b.U(ifd + count_size + entries * entry_size, static_cast<int>(next_size));
+    h.pages = page;
   }
   return h;
 }

@@ -304,8 +304,9 @@ std::string ReadGroup(PreparedGroup* prepared, cv::Size page, const ScanOptions&
   if (closed.pieces > 1) {
     return "the figure is in " + std::to_string(closed.pieces) +
            " pieces of ink; every bone must be one unbroken line" +
-           (fig->bridges.empty() ? std::string()
-                                 : " (" + std::to_string(fig->bridges.size()) + " short gaps were closed)");
+           (fig->bridges.empty()       ? std::string()
+            : fig->bridges.size() == 1 ? " (1 short gap was closed)"
+                                       : " (" + std::to_string(fig->bridges.size()) + " short gaps were closed)");
   }
   if (!regions.ok) {
     return "found " + std::to_string(regions.count) + " joint regions, template `" + options.template_name + "` has " +

@@ -83,6 +83,7 @@ namespace internal {
 // What every template's reading of a page shares.
 struct PageWork {
   std::string error;  // the page cannot be read: the same for every template
+  int pages = 1;      // a TIFF's: only the first is read
   cv::Mat page, ink;  // the page decoded (and rectified), and its ink after printed lines are taken out
   ScanPageInfo info;  // its size and rectification, without the refused figures
   std::vector<cv::Rect> borders;
@@ -174,6 +175,14 @@ Result<std::vector<Figure>> ReadPrepared(internal::PreparedPage* prepared, const
     const std::string written =
         WriteDebug(page, prepared->work.ink, found, options, error.empty() ? "" : error.substr(name.size() + 2));
     if (error.empty()) error = written;
+  }
+  if (const int pages = prepared->work.pages; pages > 1) {
+    const std::string note = "the TIFF file holds " + std::to_string(pages) + " pages; only the first is read";
+    if (error.empty()) {
+      warnings.insert(warnings.begin(), name + ": " + note + " (save each page as an image of its own)");
+    } else {
+      error += " (" + note + ")";
+    }
   }
   if (options.warnings) options.warnings->insert(options.warnings->end(), warnings.begin(), warnings.end());
   if (!error.empty()) return Error{error};
@@ -267,7 +276,11 @@ std::string Decode(std::string_view bytes, const ScanOptions& options, internal:
   if (std::int64_t{page.cols} * page.rows > options.max_pixels)
     return over(page.cols, page.rows);  // never, by the header
   // A TIFF's first page, the one decoded, may be smaller than its largest.
-  if (page.cols < kMinPageSide || page.rows < kMinPageSide) return small(page.cols, page.rows);
+  const std::string pages = std::to_string(header.pages);
+  if (page.cols < kMinPageSide || page.rows < kMinPageSide) {
+    return small(page.cols, page.rows) + (header.pages > 1 ? " (its first of " + pages + " pages, the one read)" : "");
+  }
+  prepared->work.pages = header.pages;
   try {
     std::optional<internal::PageQuad> quad;
     if (options.rectify) quad = internal::FindPage(page);

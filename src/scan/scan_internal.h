@@ -27,6 +27,7 @@ struct ImageHeader {
   std::uint64_t width = 0, height = 0;  // 0: not found in the header
   bool truncated = false;  // PNG without IEND, JPEG without its end marker after the last scan, BMP short of its rows
   std::string malformed;   // why the header cannot be trusted (a TIFF tag listed twice), one line; empty when fine
+  int pages = 1;           // a TIFF's pages (directories); the decoder reads the first
 };
 
 // The format by its magic number, the size from PNG's IHDR, JPEG's frame header, the largest page of a TIFF's

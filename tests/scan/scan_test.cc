@@ -321,6 +321,42 @@ std::string Tiff(const std::vector<std::vector<std::pair<int, std::uint32_t>>>& 
   return t;
 }
 
+// A TIFF of several pages is read from its first, and says so: a warning when it reads, and the error's note when
+// the first page is not a figure (the pages after it are not tried).
+TEST(Scan, OnlyATiffsFirstPageIsReadAndThatIsSaid) {
+  const Skeleton human = LoadBundled("human");
+  PageStyle style;
+  style.effects = false;
+  style.jpeg = false;
+  const std::string page_png = DrawPage({Standing(human, 1500, {1240, 1754})}, style, 1).encoded;
+  const cv::Mat drawn = cv::imdecode(std::vector<unsigned char>(page_png.begin(), page_png.end()), cv::IMREAD_COLOR);
+  const cv::Mat blank(1000, 800, CV_8UC3, cv::Scalar(255, 255, 255));
+  testing::TempDir dir;
+  const auto tiff = [&](const std::vector<cv::Mat>& pages) {
+    const std::string path = dir / "pages.tif";
+    EXPECT_TRUE(cv::imwritemulti(path, pages));
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  std::vector<std::string> warnings;
+  scan::ScanOptions options = HumanOptions(human);
+  options.warnings = &warnings;
+  const auto read = scan::ScanImageBytes(tiff({drawn, blank}), "two.tif", options);
+  ASSERT_TRUE(read) << read.error();
+  EXPECT_EQ(read->size(), 1u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0],
+            "two.tif: the TIFF file holds 2 pages; only the first is read (save each page as an image "
+            "of its own)");
+  const auto blank_first = scan::ScanImageBytes(tiff({blank, drawn}), "two.tif", HumanOptions(human));
+  ExpectCleanError(blank_first, "two.tif");
+  EXPECT_THAT(blank_first.error(),
+              HasSubstr("the page is empty (the TIFF file holds 2 pages; only the first is read)"));
+  warnings.clear();
+  ASSERT_TRUE(scan::ScanImageBytes(tiff({drawn}), "one.tif", options));
+  EXPECT_TRUE(warnings.empty());
+}
+
 // A decompression bomb: the directory lists ImageWidth and ImageLength twice, 30000 then 100. libtiff decodes with
 // the first while a check of the last passed it (issue 13: 11 s and 2.7 GB for a 270 KB file before it was
 // refused). Refused from the header, as is a small first page hiding a huge later one, and directories in a loop.
