@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "format.h"
 #include "keysketch/core/limits.h"
@@ -40,16 +42,16 @@ void AddCommonOptions(CLI::App* command, CommonOptions* options) {
       ->add_option("--drawing-error", options->drawing_error,
                    "How far a drawn joint may be off, as a fraction of the figure's size; widens joint limits")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 0.5));
+      ->check(Between(0.0, 0.5));
   command
       ->add_option("--measured-error", options->measured_error_share,
                    "The drawing error is at least this share of the figure's own: the mean length by which its "
                    "stretched bones exceed the template's (0: the fixed error alone)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 10.0));
+      ->check(Between(0.0, 10.0));
   command->add_option("--margin", options->margin_deg, "Degrees of slack added to every joint limit")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 90.0));
+      ->check(Between(0.0, 90.0));
   command
       ->add_option("--prior", options->prior,
                    "Learned bone-direction prior: auto (the template's .prior.json when bundled), none, or a file")
@@ -207,6 +209,22 @@ Status CheckJsonName(const std::string& output, const std::string& what, const s
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (extension == ".json") return Status::Ok();
   return Error{output + ": not a name for " + what + ", which is JSON (.json)" + otherwise};
+}
+
+CLI::Validator Between(double lo, double hi) {
+  std::ostringstream range;
+  range << lo << " to " << hi;
+  const std::string bounds = range.str();
+  return CLI::Validator(
+      [lo, hi, bounds](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) {
+          return "Value " + text + " not in range " + bounds;
+        }
+        return "";
+      },
+      "NUMBER in [" + bounds + "]");
 }
 
 void AddForceOption(CLI::App* command, bool* force) {

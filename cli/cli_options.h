@@ -65,6 +65,10 @@ std::vector<std::string> CommonInputs(const CommonOptions& options);
 // The files of `folder` (not below it) ending in `extension`, as a reader of the whole folder reads them.
 std::vector<std::string> FilesIn(const std::string& folder, const std::string& extension);
 
+// A number option's check: from `lo` to `hi` and a number. CLI::Range lets NaN by, which is below no bound and
+// above none.
+CLI::Validator Between(double lo, double hi);
+
 // Adds --force (replace a read-only output) to a subcommand that writes files.
 void AddForceOption(CLI::App* command, bool* force);
 

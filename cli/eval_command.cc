@@ -39,6 +39,8 @@ int RunEval(EvalOptions o, const std::string& command_line) {
   for (const std::string& output : {o.json, o.markdown}) {
     if (Status ok = CheckOutput(output, inputs, o.force); !ok) return Fail(ok.error());
   }
+  if (io::SameFile(o.json, o.markdown))
+    return Fail(o.json + ": given for both --json and --markdown; give each its own file");
   Result<Skeleton> skeleton = LoadTemplate(o.template_name);
   if (!skeleton) return Fail(skeleton.error());
   if (o.selection == "even") {
@@ -127,7 +129,7 @@ Action RegisterEval(CLI::App* app) {
   command->add_option("--drawing-error", o->eval.scoring.drawing_error, "As for poses")->capture_default_str();
   command->add_option("--measured-error", o->eval.scoring.measured_error_share, "As for poses")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 10.0));
+      ->check(Between(0.0, 10.0));
   command->add_option("--margin", o->eval.scoring.limit_margin_deg, "As for poses")->capture_default_str();
   command
       ->add_option("--preferences", o->preferences,

@@ -23,7 +23,7 @@ bool ParseInt(const std::string& s, int* out) {
 void AddExportOptions(CLI::App* command, ExportOptions* options) {
   command->add_option("--fps", options->fps, "Frames per second of the animation (.bvh, .glb, .gltf)")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 1000.0));
+      ->check(Between(1.0, 1000.0));
   command
       ->add_option("--timing", options->timing,
                    "Each keyframe's frame number: N for every N frames from frame 0, or one number per keyframe, "

@@ -47,6 +47,10 @@ int RunFitPrior(const FitPriorOptions& o) {
   for (size_t i = 0; i < files.size(); ++i) {
     Result<io::BvhClip> clip = io::ReadBvh(files[i].string());
     if (!clip) return Fail(clip.error());
+    if (clip->frame_count() == 0) {  // nothing to learn from; a folder's other clips still count
+      std::cerr << "keysketch: warning: " << files[i].string() << ": the clip has no frames; it is left out\n";
+      continue;
+    }
     Result<io::MocapMap> map = io::SelectMocapMap(*maps, *clip, files[i].string());
     if (!map) return Fail(map.error());
     for (int f = 0; f < clip->frame_count(); f += o.stride) {
@@ -57,10 +61,12 @@ int RunFitPrior(const FitPriorOptions& o) {
     names.push_back(files[i].filename().string());
     std::cerr << "[" << i + 1 << "/" << files.size() << "] " << files[i].string() << "\n";
   }
+  if (names.empty()) return Fail("fit-prior: none of the clips has a frame; no prior is written");
   if (Status written = io::WriteFileAtomically(o.output, io::PriorToJson(fitter.Fit(), *skeleton, names)); !written) {
     return Fail(written.error());
   }
-  std::cout << "fitted the `" << skeleton->name << "` prior to " << files.size() << " clips: " << o.output << "\n";
+  std::cout << "fitted the `" << skeleton->name << "` prior to " << names.size()
+            << (names.size() == 1 ? " clip: " : " clips: ") << o.output << "\n";
   return 0;
 }
 
@@ -77,7 +83,7 @@ Action RegisterFitPrior(CLI::App* app) {
   command->add_option("--maps", o->maps, "Folder of joint maps (docs/mocap-maps.md)")->capture_default_str();
   command->add_option("--kernel", o->kernel_deg, "Kernel spread, degrees")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 90.0));
+      ->check(Between(1.0, 90.0));
   command->add_option("--stride", o->stride, "Use every Nth frame")->capture_default_str()->check(CLI::Range(1, 1000));
   AddForceOption(command, &o->force);
   return [o] { return RunFitPrior(*o); };

@@ -124,10 +124,19 @@ int main(int argc, char** argv) {
     // Like every other error: one line, "keysketch: " first.
     std::string message = e.what();
     for (char& c : message) c = c == '\n' ? ' ' : c;
+    // CLI11 prints a range's ends as doubles: "not in range 1.000000 to 1000.000000".
+    for (size_t at; (at = message.find(".000000")) != std::string::npos;) message.erase(at, 7);
     std::string help = "keysketch";
     for (const CLI::App* sub : app.get_subcommands()) help += " " + sub->get_name();
+    if (app.get_subcommands().empty()) {
+      std::string commands;
+      for (const CLI::App* sub : app.get_subcommands({})) commands += (commands.empty() ? "" : ", ") + sub->get_name();
+      const std::string first = argc > 1 ? argv[1] : "";
+      message = !first.empty() && first[0] != '-' ? "'" + first + "' is not a command; the commands are " + commands
+                                                  : "give a command: " + commands;
+    }
     std::cerr << "keysketch: " << message << " (see " << help << " --help)\n";
-    return e.get_exit_code();
+    return 2;  // bad input, as every other refusal: CLI11's own codes (105, 106...) mean nothing to a script
   }
   for (const CLI::App* sub : app.get_subcommands()) {
     // Every reader is bounded, but a bound is not a promise that memory is there: running out is one line and

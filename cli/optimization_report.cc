@@ -11,9 +11,9 @@ void PrintOptimization(std::ostream& out, const OptimizationResult& r, bool verb
   if (!r.converged) {
     out << "warning: " << r.message << "; keeping the unoptimized poses\n";
   } else {
-    out << Format("optimized %d keyframes (squashiness %.2f): cost %.4g -> %.4g in %d iterations, %.1f ms\n",
-                  size.keyframes, r.squashiness, r.Total(r.cost_before), r.Total(r.cost_after), r.iterations,
-                  1e3 * r.seconds);
+    out << Format("optimized %d %s (squashiness %.2f): cost %.4g -> %.4g in %d iterations, %.1f ms\n", size.keyframes,
+                  size.keyframes == 1 ? "keyframe" : "keyframes", r.squashiness, r.Total(r.cost_before),
+                  r.Total(r.cost_after), r.iterations, 1e3 * r.seconds);
   }
   if (!verbose) return;
   out << Format("  %-26s %12s %12s\n", "term (w*E, template units^2)", "before", "after");

@@ -249,19 +249,19 @@ Action RegisterReconstruct(CLI::App* app) {
       ->add_option("--squash", options->optimizer.squashiness,
                    "Squashiness of the bones in the optimization: 0 rigid (template lengths), 1 follow the drawing")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(Between(0.0, 1.0));
   command
       ->add_option("--coincidence", options->optimizer.coincidence_epsilon,
                    "A joint drawn within this fraction of the figure's height of its place in the next keyframe keeps "
                    "its depth (eq. 6, planted feet)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 0.99));
+      ->check(Between(0.0, 0.99));
   command
       ->add_option("--touch", options->optimizer.touch_epsilon,
                    "Two joints drawn within this fraction of the figure's height in one keyframe share a depth "
                    "(eq. 6, hands together)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 0.99));
+      ->check(Between(0.0, 0.99));
   command->add_flag("--no-optimize", options->no_optimize,
                     "Keep the chosen poses as reconstructed: no optimization over the keyframes");
   command->add_flag("-v,--verbose", options->verbose,

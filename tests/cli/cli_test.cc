@@ -625,7 +625,7 @@ std::vector<BadInput> BadInputs() {
   cases.push_back(
       {"--margin out of range", "", "", "poses stand.json --margin 100", {"--margin", "(see keysketch poses --help)"}});
   cases.push_back({"no figure", "", "", "poses", {"figure is required"}});
-  cases.push_back({"no subcommand", "", "", "", {"A subcommand is required"}});
+  cases.push_back({"no subcommand", "", "", "", {"give a command: poses, export, reconstruct"}});
   // Issue 13, items 5-7: numbers out of range, keys given twice, and what a message may quote.
   {
     std::string text = HumanText();
@@ -963,6 +963,26 @@ TEST(CliTest, WriteErrorsOnStandardOutputAreReported) {
 
 // Issue 13: `reconstruct a.json b.json -o a.json` replaced a drawing with the poses. Every input of every command
 // that writes is refused as its output, also through a link; nothing is read or written.
+// A command line the parser refuses exits 2 like every other bad input (README), not with the parser's own codes
+// (105, 106, 109), and names what is wrong in words.
+TEST(CliTest, UsageErrorsExitWithTwo) {
+  testing::TempDir dir;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"bogus", "'bogus' is not a command; the commands are poses, export, reconstruct"},
+      {"", "give a command"},
+      {"reconstruct --fps 0 a.json", "--fps: Value 0 not in range 1 to 1000"},
+      {"reconstruct --fps nan a.json", "--fps: Value nan not in range 1 to 1000"},  // NaN is below no bound
+      {"poses a.json --drawing-error nan", "--drawing-error: Value nan not in range 0 to 0.5"},
+      {"poses", "figure is required"},
+  };
+  for (const auto& [command, message] : cases) {
+    SCOPED_TRACE(command);
+    const Output o = Keysketch(dir, command);
+    EXPECT_EQ(o.exit_code, 2);
+    ExpectOneLineError(o, {message});
+  }
+}
+
 TEST(CliTest, AnOutputThatIsAnInputIsRefused) {
   testing::TempDir dir;
   dir.Write("a.json", HumanText());
@@ -990,6 +1010,7 @@ TEST(CliTest, AnOutputThatIsAnInputIsRefused) {
       {"export poses.bvh -t human -o poses.bvh", "poses.bvh: is also an input"},
       {"fit-prior clip.bvh -o clip.bvh", "clip.bvh: is also an input"},
       {"eval clip.bvh --json clip.bvh", "clip.bvh: is also an input"},
+      {"eval clip.bvh --json report.txt --markdown ./report.txt", "report.txt: given for both --json and --markdown"},
   };
   std::vector<std::pair<std::string, std::string>> before;
   for (const std::string& name : Listing(dir)) before.emplace_back(name, ReadText(dir / name));
