@@ -117,8 +117,11 @@ Action RegisterEval(CLI::App* app) {
   command->add_option("--keyframe-selection", o->selection, "extremes (most different poses) or even")
       ->capture_default_str();
   command->add_option("--azimuths", o->eval.azimuths_deg, "View azimuths about the vertical, degrees")
-      ->capture_default_str();
-  command->add_option("--elevations", o->eval.elevations_deg, "View elevations, degrees")->capture_default_str();
+      ->capture_default_str()
+      ->check(Between(-360.0, 360.0));
+  command->add_option("--elevations", o->eval.elevations_deg, "View elevations, degrees")
+      ->capture_default_str()
+      ->check(Between(-90.0, 90.0));
   command->add_option("--noise", o->eval.noise_preset, "Drawing noise: exact, careful or sloppy")
       ->capture_default_str();
   command->add_option("--lengths", o->lengths, "Template lengths: skeleton (the clip's own) or longest (drawn)")
@@ -126,11 +129,15 @@ Action RegisterEval(CLI::App* app) {
   command->add_option("--seed", o->eval.seed, "Random seed for the drawing noise")->capture_default_str();
   command->add_option("--max-clips", o->eval.max_clips, "Evaluate only the first N clips (0: all)")
       ->capture_default_str();
-  command->add_option("--drawing-error", o->eval.scoring.drawing_error, "As for poses")->capture_default_str();
+  command->add_option("--drawing-error", o->eval.scoring.drawing_error, "As for poses")
+      ->capture_default_str()
+      ->check(Between(0.0, 0.5));
   command->add_option("--measured-error", o->eval.scoring.measured_error_share, "As for poses")
       ->capture_default_str()
       ->check(Between(0.0, 10.0));
-  command->add_option("--margin", o->eval.scoring.limit_margin_deg, "As for poses")->capture_default_str();
+  command->add_option("--margin", o->eval.scoring.limit_margin_deg, "As for poses")
+      ->capture_default_str()
+      ->check(Between(0.0, 90.0));
   command
       ->add_option("--preferences", o->preferences,
                    "Ranking: both (the paper's preferences and a learned prior), paper (preferred angle, balance, "

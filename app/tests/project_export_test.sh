@@ -82,7 +82,7 @@ app_refused "each needs its own file" "$project" --export "$out/both.png" --scre
 echo keep > "$out/kept.png"
 chmod 444 "$out/kept.png"
 app_refused "is read-only; pass --force" "$project" --screenshot "$out/kept.png"
-app_refused "cannot write the file" "$project" --screenshot "$out/no-folder/x.png"
+app_refused "no-folder does not exist" "$project" --screenshot "$out/no-folder/x.png"
 [[ $(md5sum < "$out/mine.keysketch") == "$before" ]] || fail "a refused screenshot changed the project"
 [[ $(cat "$out/kept.png") == keep ]] || fail "a refused screenshot changed a read-only file"
 cmp -s "$src/examples/scans/a4-ballpoint.jpg" "$out/page.png" || fail "a refused screenshot changed its page image"

@@ -275,6 +275,23 @@ const nlohmann::json* JsonReader::Member(const nlohmann::json& j, const std::str
 
 bool JsonReader::OnlyKnown(const nlohmann::json& j, const std::string& place,
                            std::initializer_list<const char*> known) {
+  // Another KeySketch file given for this one (a figure for a template): its kind, not its first field, is the
+  // problem.
+  const auto kind = [](std::string key) {
+    key.erase(0, std::string("keysketch_").size());
+    for (char& c : key) c = c == '_' ? ' ' : c;
+    return key;
+  };
+  const auto is_kind_key = [](const std::string& key) { return key.rfind("keysketch_", 0) == 0; };
+  for (const char* expected : known) {
+    if (!place.empty() || !is_kind_key(expected) || j.contains(expected)) continue;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (!is_kind_key(it.key()) || !error_.empty()) continue;
+      error_ =
+          file_ + ": this is a KeySketch " + ForMessage(kind(it.key())) + " file, not a " + kind(expected) + " file";
+      return false;
+    }
+  }
   for (auto it = j.begin(); it != j.end(); ++it) {
     bool ok = false;
     for (const char* k : known) ok = ok || it.key() == k;

@@ -20,7 +20,15 @@ bool SameFile(const std::string& a, const std::string& b) {
 Status CheckOutput(const std::string& output, const std::vector<std::string>& inputs, bool force) {
   if (output.empty() || output == "-") return Status::Ok();
   struct stat s {};
-  if (::stat(output.c_str(), &s) != 0) return Status::Ok();  // nothing there yet (or unreachable: the write says)
+  if (::stat(output.c_str(), &s) != 0) {
+    // Nothing there yet. A folder that is missing is said now, not after the work (the write would say it too).
+    const std::filesystem::path folder = std::filesystem::path(output).parent_path();
+    std::error_code ec;
+    if (errno == ENOENT && !folder.empty() && !std::filesystem::exists(folder, ec) && !ec) {
+      return Error{output + ": the folder " + folder.string() + " does not exist"};
+    }
+    return Status::Ok();  // or unreachable: the write says why
+  }
   if (S_ISDIR(s.st_mode)) return Error{output + ": is a folder; give a file name"};
   if (!S_ISREG(s.st_mode)) return Status::Ok();  // a device or a pipe is written to
   for (const std::string& input : inputs) {

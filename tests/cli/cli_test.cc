@@ -812,7 +812,7 @@ TEST(CliTest, UnwritableOutputLeavesNoFile) {
   dir.Write("a.json", HumanText());
   // Into a folder that does not exist.
   ExpectOneLineError(Keysketch(dir, "reconstruct -q a.json -o nowhere/out.json"),
-                     {"nowhere/out.json: cannot write the file"});
+                     {"nowhere/out.json: the folder nowhere does not exist"});
   EXPECT_FALSE(fs::exists(dir / "nowhere"));
   // Onto a folder: refused before any work, saying so (the rename would fail with "Device or resource busy").
   fs::create_directory(dir / "taken");

@@ -104,7 +104,7 @@ expect_refusal fresh.bvh "broken.json: /keyframes/7/joints/r_ankle: missing" "$k
 echo "not a folder" >file.txt
 expect_refusal file.txt/anim.bvh "file.txt/anim.bvh: cannot write the file (Not a directory)" \
   "$keysketch" export poses.json -o file.txt/anim.bvh
-expect_refusal none/anim.glb "none/anim.glb: cannot write the file (No such file or directory)" \
+expect_refusal none/anim.glb "none/anim.glb: the folder none does not exist" \
   "$keysketch" export poses.json -o none/anim.glb
 [[ $(cat file.txt) == "not a folder" && ! -e none ]] || fail "an unwritable target changed what was there"
 echo "interrupted_write: $passed passed, 0 failed"

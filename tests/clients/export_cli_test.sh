@@ -47,7 +47,7 @@ expect_refusal "$out/bad.glb" "8 keyframes" "$keysketch" export "$out/poses.json
 expect_refusal "$out/bad.glb" "--timing" "$keysketch" export "$out/poses.json" -o "$out/bad.glb" --timing often
 expect_refusal "$out/bad.fbx" "not an animation file" "$keysketch" export "$out/poses.json" -o "$out/bad.fbx"
 expect_refusal "$out/bad.glb" "missing.json" "$keysketch" export "$out/missing.json" -o "$out/bad.glb"
-expect_refusal "$out/none/bad.glb" "cannot write" "$keysketch" export "$out/poses.json" -o "$out/none/bad.glb"
+expect_refusal "$out/none/bad.glb" "none does not exist" "$keysketch" export "$out/poses.json" -o "$out/none/bad.glb"
 
 "$fixtures" --expect "$out/poses.json" 24 12 linear "$out" reconstruct.glb reconstruct.bvh export.gltf \
   project.glb project.bvh

@@ -61,6 +61,15 @@ TEST(FigureFileTest, TrailingCommaGivesLineAndColumn) {
             "literal");
 }
 
+// Another KeySketch file given for a figure is named for what it is, not by its first field's place.
+TEST(FigureFileTest, AnotherKindOfKeySketchFileIsNamed) {
+  EXPECT_EQ(ErrorOf(R"({"keysketch_template": 1, "name": "human", "joints": []})"),
+            "fig.json: this is a KeySketch template file, not a figure file");
+  EXPECT_EQ(ErrorOf(R"({"keysketch_poses": 1, "keyframes": []})"),
+            "fig.json: this is a KeySketch poses file, not a figure file");
+  EXPECT_EQ(ErrorOf(R"({"keysketch_figure": 1, "keysketch_poses": 1})"), "fig.json: /keysketch_poses: unknown field");
+}
+
 TEST(FigureFileTest, EmptyFile) {
   EXPECT_EQ(ErrorOf(""),
             "fig.json:1:1: not valid JSON: syntax error while parsing value - unexpected end of input; expected '[', "

@@ -10,8 +10,8 @@ namespace keysketch::io {
 
 // Refuses an output that is one of `inputs` (the same file, also through a link or another name: "a.json: is also
 // an input; writing it would replace what is read"), and a read-only output (no write permission bit, as root too)
-// unless `force`. Standard output ("-"), an output that does not exist yet and a device or pipe always pass; so
-// does an empty name (no output).
+// unless `force`, a folder, and an output in a folder that does not exist. Standard output ("-"), an output that
+// does not exist yet and a device or pipe pass; so does an empty name (no output).
 Status CheckOutput(const std::string& output, const std::vector<std::string>& inputs, bool force);
 
 // Whether two names are one file: the same path once made absolute and normal, or one existing file through a link
