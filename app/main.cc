@@ -126,7 +126,12 @@ int OpenFiles(keysketch::app::MainWindow& window, const CommandLine& c) {
     for (const QString& f : c.files) {
       if (f.endsWith(".keysketch", Qt::CaseInsensitive)) {
         if (c.files.size() > 1) return Fail("give one project, or images and figure files, not both");
-        if (!window.OpenProject(f)) return Fail(window.lastError());
+        // Opened from a file manager, a project that does not open must not close the app unseen: the window
+        // stays, saying why (ShowError's dialog); only a batch run stops.
+        if (!window.OpenProject(f)) {
+          if (c.batch()) return Fail(window.lastError());
+          Fail(window.lastError());  // said on the terminal too, for whoever started it there
+        }
       } else if (keysketch::scan::IsImagePath(f.toStdString())) {
         images << f;
       } else if (f.endsWith(".json", Qt::CaseInsensitive)) {
@@ -135,7 +140,10 @@ int OpenFiles(keysketch::app::MainWindow& window, const CommandLine& c) {
         return Fail(f + ": not a project, page image or figure file");
       }
     }
-    if (!figures.isEmpty() && !window.ImportFigures(figures)) return Fail(window.lastError());
+    if (!figures.isEmpty() && !window.ImportFigures(figures)) {
+      if (c.batch()) return Fail(window.lastError());
+      Fail(window.lastError());
+    }
     if (!images.isEmpty() && !window.ImportImages(images) && c.batch()) return Fail(window.lastError());
   } else if (!c.batch() && window.RecoverAutosave()) {
     // Work lost in a crash came back; a project opened by name offers its own (MainWindow::OpenProject).
