@@ -125,7 +125,15 @@ Result<std::vector<Figure>> ReadPrepared(internal::PreparedPage* prepared, const
   std::vector<int> positions;
   std::string error;
   if (groups.empty()) {
-    error = borders.empty() ? name + ": no ink found: the page is empty" : warnings.front() + "; no other ink found";
+    // Ink is what is darker than the paper around it: a page dark all over (a lens cap on, a negative) holds no
+    // paper to find it against, and is not an empty page.
+    const cv::Scalar mean = cv::mean(page);
+    const double brightness = (mean[0] + mean[1] + mean[2]) / 3;
+    const std::string nothing = brightness < 64 ? name + ": no paper found: the image is dark all over (brightness " +
+                                                      std::to_string(static_cast<int>(std::lround(brightness))) +
+                                                      " of 255); a page is light paper with dark ink on it"
+                                                : name + ": no ink found: the page is empty";
+    error = borders.empty() ? nothing : warnings.front() + "; no other ink found";
     if (!borders.empty()) warnings.erase(warnings.begin());
   }
   // Each figure is read or refused on its own: one bad figure on a sheet does not lose the good ones. The page

@@ -22,7 +22,13 @@ Result<ShotAnimation> AnimateShot(const Skeleton& skeleton, const io::Project& p
     joints.push_back(result.keyframes[k].optimized);
     animation.key_frames.push_back(project.keyframes[k].frame);
   }
-  if (joints.empty()) return Error{name + ": no keyframe has a pose yet; nothing to export"};
+  if (joints.empty()) {
+    // Why the first keyframe has none says what to fix: the output is not the problem.
+    const std::string why = result.keyframes.empty() || result.keyframes[0].problem.empty()
+                                ? ""
+                                : " (keyframe 1: " + result.keyframes[0].problem + ")";
+    return Error{name + ": nothing to export: no keyframe has a pose yet" + why};
+  }
   const int first = options.first_frame.value_or(animation.key_frames.front());
   const int last = options.last_frame.value_or(animation.key_frames.back());
   if (first > last || first < animation.key_frames.front() || last > animation.key_frames.back()) {

@@ -580,6 +580,20 @@ std::string AsPng(const cv::Mat& image) {
   return std::string(png.begin(), png.end());
 }
 
+// A page with no ink on it is empty; an image dark all over holds no paper to find ink on, and says so.
+TEST(Scan, AnImageDarkAllOverIsNoEmptyPage) {
+  const Skeleton human = LoadBundled("human");
+  const auto read = [&](int grey) {
+    return scan::ScanImageBytes(AsPng(cv::Mat(600, 400, CV_8UC3, cv::Scalar(grey, grey, grey))), "page.png",
+                                HumanOptions(human));
+  };
+  const auto white = read(255), black = read(10);
+  ExpectCleanError(white, "page.png");
+  EXPECT_THAT(white.error(), HasSubstr("no ink found: the page is empty"));
+  ExpectCleanError(black, "page.png");
+  EXPECT_THAT(black.error(), HasSubstr("no paper found: the image is dark all over (brightness 10 of 255)"));
+}
+
 std::string WithGaps(const std::string& page, const Figure& truth, const std::vector<int>& bones, double gap_px) {
   cv::Mat image = Decoded(page);
   for (int b : bones) {
