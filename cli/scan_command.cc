@@ -1,4 +1,5 @@
 // keysketch scan IMAGE: read the stick figures on a scanned or photographed page and write them as figure files.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -82,6 +83,32 @@ struct ScanCommandOptions {
   bool strict = false;
 };
 
+// The files named as `output`'s figures (out.json, out-1.json, out-2.json...) in its folder that are not in
+// `written`: left by an earlier scan of another page, they would be read as this one's.
+std::vector<std::string> EarlierFigureFiles(const std::string& output, const std::vector<std::string>& written) {
+  const fs::path p(output);
+  const fs::path folder = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  const std::string stem = p.stem().string(), extension = p.extension().string();
+  std::vector<std::string> earlier;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    bool ours = name == p.filename().string();
+    if (!ours && name.size() > stem.size() + 1 + extension.size() && name.rfind(stem + "-", 0) == 0 &&
+        name.compare(name.size() - extension.size(), extension.size(), extension) == 0) {
+      const std::string number = name.substr(stem.size() + 1, name.size() - stem.size() - 1 - extension.size());
+      ours = std::all_of(number.begin(), number.end(), [](char c) { return c >= '0' && c <= '9'; });
+    }
+    const std::string path = (p.parent_path() / name).string();
+    if (ours &&
+        std::none_of(written.begin(), written.end(), [&](const std::string& w) { return io::SameFile(w, path); })) {
+      earlier.push_back(path);
+    }
+  }
+  std::sort(earlier.begin(), earlier.end());
+  return earlier;
+}
+
 // out.json for a page of one figure; out-k.json for the figure in place k (ScannedPage::places) of several.
 std::string OutputPath(const std::string& output, int place) {
   if (place == 0) return output;
@@ -156,6 +183,17 @@ int RunScan(const ScanCommandOptions& o) {
     std::cout << "\n";
   }
   if (!debug.empty()) std::cout << "what was found is drawn in " << debug << "\n";
+  if (!o.output.empty()) {
+    std::vector<std::string> written;
+    for (size_t k = 0; k < count; ++k) written.push_back(OutputPath(o.output, page->places[k]));
+    if (const std::vector<std::string> earlier = EarlierFigureFiles(o.output, written); !earlier.empty()) {
+      std::string list;
+      for (const std::string& e : earlier) list += (list.empty() ? "" : ", ") + e;
+      std::cerr << "keysketch: warning: " << list << (earlier.size() == 1 ? " is" : " are")
+                << " not from this page (an earlier scan's, or a refused figure's number): remove "
+                << (earlier.size() == 1 ? "it" : "them") << " before reading these figure files together\n";
+    }
+  }
   return page->refused > 0 ? kSomeFiguresRefused : 0;
 }
 

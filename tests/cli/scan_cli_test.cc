@@ -281,6 +281,20 @@ TEST(ScanCli, NoOutputReplacesAnother) {
   ExpectOneLineError(Keysketch(dir, "scan " + page + " -o ."), {".: is a folder; give a file name"});
 }
 
+// Figure files of an earlier scan under the same name are not this page's: they are kept, and named in a warning,
+// since reading f*.json would take them for this page's figures.
+TEST(ScanCli, FigureFilesOfAnEarlierScanAreNamed) {
+  testing::TempDir dir;
+  ASSERT_EQ(Keysketch(dir, "scan " + Quoted(kScans + "sheet-of-six.jpg") + " -o f.json").exit_code, 0);
+  const Output one = Keysketch(dir, "scan " + Quoted(kScans + "a4-ballpoint.jpg") + " -o f.json");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_THAT(one.err, HasSubstr("keysketch: warning: f-1.json, f-2.json, f-3.json, f-4.json, f-5.json, f-6.json are "
+                                 "not from this page"));
+  EXPECT_TRUE(fs::exists(dir.path() / "f-6.json"));
+  const Output again = Keysketch(dir, "scan " + Quoted(kScans + "sheet-of-six.jpg") + " -o f.json");
+  EXPECT_THAT(again.err, HasSubstr("keysketch: warning: f.json is not from this page"));
+}
+
 TEST(ScanCli, ASheetWithAnUnreadableFigureKeepsTheOthers) {
   const Skeleton human = testing::LoadBundled("human");
   testing::PageStyle style;  // A4 landscape, three figures across
