@@ -63,8 +63,22 @@ class StdoutBuffer : public std::streambuf {
 
  private:
   bool Flush() {
-    const char* p = pbase();
-    size_t n = static_cast<size_t>(pptr() - pbase());
+    // A name from the command line or a file (a page called "\x1b[31m.png") must not drive the terminal: control
+    // bytes but line breaks and tabs are written as escapes, as messages write them. Nothing printed here is binary
+    // (files, and /dev/stdout as -o, are written by WriteFileAtomically), and JSON escapes its own.
+    std::string shown;
+    shown.reserve(static_cast<size_t>(pptr() - pbase()));
+    for (const char* c = pbase(); c < pptr(); ++c) {
+      const auto byte = static_cast<unsigned char>(*c);
+      if ((byte < 0x20 && byte != '\n' && byte != '\t') || byte == 0x7f) {
+        static const char kHex[] = "0123456789abcdef";
+        shown += {'\\', 'x', kHex[byte >> 4], kHex[byte & 15]};
+      } else {
+        shown += *c;
+      }
+    }
+    const char* p = shown.data();
+    size_t n = shown.size();
     setp(buffer_, buffer_ + sizeof buffer_);
     while (n > 0 && error_ == 0) {
       const ssize_t written = ::write(STDOUT_FILENO, p, n);

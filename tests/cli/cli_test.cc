@@ -965,6 +965,16 @@ TEST(CliTest, WriteErrorsOnStandardOutputAreReported) {
 // that writes is refused as its output, also through a link; nothing is read or written.
 // A command line the parser refuses exits 2 like every other bad input (README), not with the parser's own codes
 // (105, 106, 109), and names what is wrong in words.
+// A name with control bytes is printed escaped on standard output as in messages: it cannot drive the terminal.
+TEST(CliTest, ControlBytesInANameAreEscapedOnStandardOutput) {
+  testing::TempDir dir;
+  dir.Write("a\x1b[31m.json", HumanText());
+  const Output o = Keysketch(dir, "poses 'a\x1b[31m.json'");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("a\\x1b[31m.json: template human"));
+  EXPECT_EQ(o.out.find('\x1b'), std::string::npos);
+}
+
 TEST(CliTest, UsageErrorsExitWithTwo) {
   testing::TempDir dir;
   const std::vector<std::pair<std::string, std::string>> cases = {
