@@ -41,7 +41,8 @@ class SnapshotCommand : public QUndoCommand {
   int merge_id_;
 };
 
-// The character's path in memory is absolute; on disk it is relative to the project file's folder.
+// The paths a project holds (its template file, character, map and keyframes' page images) are absolute in memory
+// and relative to the project file's folder on disk: saved to another folder, the project still finds them.
 std::string Absolute(const std::string& path, const QString& folder) {
   return io::InFolder(path, QDir(folder).absolutePath().toStdString());
 }
@@ -159,6 +160,9 @@ Status Document::Reset(io::Project project, QString path) {
   project.template_file = Absolute(project.template_file, folder);
   project.character = Absolute(project.character, folder);
   project.character_map = Absolute(project.character_map, folder);
+  for (io::ProjectKeyframe& k : project.keyframes) {
+    if (!k.image.empty()) k.image = Absolute(k.image, folder);
+  }
   // Following its drawings, a project opens on the template they fit: a file written elsewhere (by a script, or
   // before the artist's template was made) may name one they do not.
   if (project.template_auto) FollowDrawings(&project);
@@ -193,6 +197,7 @@ Status Document::WriteCopy(const QString& path) const {
   on_disk.template_file = Relative(on_disk.template_file, folder);
   on_disk.character = Relative(on_disk.character, folder);
   on_disk.character_map = Relative(on_disk.character_map, folder);
+  for (io::ProjectKeyframe& k : on_disk.keyframes) k.image = Relative(k.image, folder);
   return io::WriteFileAtomically(path.toStdString(), io::ProjectToJson(on_disk, skeleton()));
 }
 

@@ -48,10 +48,30 @@ bool MainWindow::OpenProject(const QString& path) {
   if (!recovered) autosave_.Own(lost && QFile::exists(lost->autosave) ? QString() : path);
   AddRecent(path);
   SetFrame(document_.project().keyframes.empty() ? 0 : document_.project().keyframes.front().frame);
+  // A scan the project traces over that is gone (moved, renamed, a folder or a device in its place) leaves the
+  // drawing as it was; the artist is told which, not left with a blank page behind it.
+  QStringList missing;
+  const QDir base(document_.BaseDir());
+  const std::vector<io::ProjectKeyframe>& keyframes = document_.project().keyframes;
+  for (size_t k = 0; k < keyframes.size(); ++k) {
+    if (keyframes[k].image.empty()) continue;
+    const QFileInfo image(base.filePath(Q(keyframes[k].image)));
+    if (!image.isFile() || !image.isReadable()) {
+      missing << tr("keyframe %1's %2").arg(k + 1).arg(base.relativeFilePath(Q(keyframes[k].image)));
+    }
+  }
+  QStringList problems;
   if (!document_.character_problem().isEmpty()) {
-    ShowError(tr("Opened %1, but its character does not load: %2").arg(path, document_.character_problem()));
+    problems << tr("its character does not load: %1").arg(document_.character_problem());
+  }
+  if (!missing.isEmpty()) {
+    problems << tr("these page images are not there to trace over (the drawings are kept): %1").arg(missing.join(", "));
+  }
+  if (!problems.isEmpty()) {
+    ShowError(tr("Opened %1, but %2").arg(path, problems.join("; and ")));
   } else {
-    ShowStatus(tr("Opened %1: %2 keyframes").arg(path).arg(document_.project().keyframes.size()));
+    ShowStatus(keyframes.size() == 1 ? tr("Opened %1: 1 keyframe").arg(path)
+                                     : tr("Opened %1: %2 keyframes").arg(path).arg(keyframes.size()));
   }
   return true;
 }
@@ -108,7 +128,7 @@ std::vector<io::ProjectKeyframe> MainWindow::PageKeyframes(PageRead* page, const
   // Each figure read is a keyframe; each refused keeps its place as a keyframe with no drawing, the page to draw
   // it over and the reason, so the keys after it keep their timing.
   std::vector<io::ProjectKeyframe> keyframes;
-  const QString image = QDir(document_.BaseDir()).relativeFilePath(QFileInfo(path).absoluteFilePath());
+  const QString image = QFileInfo(path).absoluteFilePath();  // relative to the project's folder when saved
   std::vector<Figure>& read = *page->figures;
   const std::vector<scan::RefusedFigure>& refused = page->info.refused;
   const size_t total = read.size() + refused.size();

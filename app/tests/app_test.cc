@@ -660,6 +660,36 @@ class AppTest : public QObject {
     QVERIFY(w.document()->evaluation().keyframes[0].posed);
   }
 
+  // A project whose page image is gone opens with its drawing, and says which image is missing.
+  void aProjectWhosePageImageIsGoneSaysSo() {
+    const Skeleton stick = testing::LoadBundled("stick");
+    QTemporaryDir dir;
+    const QString page = dir.filePath("stick.jpg");
+    std::ofstream(Std(page), std::ios::binary)
+        << testing::DrawPage({testing::HabitualStickFigureOnA4(stick)}, testing::PageStyle{}, 5).encoded;
+    MainWindow w(KEYSKETCH_TEMPLATE_DIR);
+    w.SetBatch(true);
+    QVERIFY(w.ImportImages({page}));
+    // Saved into a folder of its own, away from the page and the working folder, the project still finds it.
+    QVERIFY(QDir(dir.path()).mkpath("a/b"));
+    const QString project = dir.filePath("a/b/p.keysketch");
+    QVERIFY(w.SaveProject(project));
+    Result<io::Project> on_disk = io::ReadProject(Std(project), KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(on_disk.ok());
+    QCOMPARE(on_disk->keyframes[0].image, std::string("../../stick.jpg"));
+    MainWindow whole(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(whole.OpenProject(project));
+    QVERIFY2(whole.lastError().isEmpty(), qPrintable(whole.lastError()));
+    QVERIFY(QFile::remove(page));
+    QVERIFY(QDir().mkdir(page));  // a folder where the scan was
+    MainWindow gone(KEYSKETCH_TEMPLATE_DIR);
+    QVERIFY(gone.OpenProject(project));
+    QVERIFY2(gone.lastError().contains("not there to trace over") &&
+                 gone.lastError().contains("keyframe 1's ../../stick.jpg"),
+             qPrintable(gone.lastError()));
+    QCOMPARE(static_cast<int>(gone.document()->project().keyframes[0].figure.joints_px.size()), 11);
+  }
+
   // The same drawn without dots: imported from its lines (docs/scanning.md, step 6) onto `stick`, and posed.
   void aStickFigureDrawnWithoutDotsImportsFromItsLines() {
     const Figure figure = testing::BentStickFigureOnA4(testing::LoadBundled("stick"));
@@ -1424,7 +1454,7 @@ class AppTest : public QObject {
     timer.start();
     w.canvas()->repaint();  // reads the image
     QVERIFY(timer.elapsed() < 5000);
-    QCOMPARE(w.document()->project().keyframes[0].image, std::string("page.png"));
+    QCOMPARE(w.document()->project().keyframes[0].image, Std(dir.filePath("page.png")));
   }
 
   // The largest page an import reads is a setting: a page over it is refused before it is decoded, in words.
