@@ -162,11 +162,12 @@ QString CheckBatchOutputs(keysketch::app::MainWindow& window, const CommandLine&
   for (const auto& f : {c.character, c.map}) {
     if (f) inputs.push_back(f->toStdString());
   }
-  if (c.screenshot && c.export_to &&
-      QFileInfo(*c.screenshot).absoluteFilePath() == QFileInfo(*c.export_to).absoluteFilePath()) {
+  if (c.screenshot && c.export_to && keysketch::io::SameFile(c.screenshot->toStdString(), c.export_to->toStdString())) {
     return *c.screenshot + ": given for both --export and --screenshot; each needs its own file";
   }
-  if (c.screenshot && !c.screenshot->endsWith(".png", Qt::CaseInsensitive)) {
+  const QFileInfo picture(c.screenshot.value_or(QString()));
+  const bool device = picture.exists() && !picture.isFile() && !picture.isDir();  // --screenshot /dev/stdout
+  if (c.screenshot && !device && !c.screenshot->endsWith(".png", Qt::CaseInsensitive)) {
     return *c.screenshot + ": not a PNG file name (.png); the picture of the window is written as PNG";
   }
   for (const auto& output : {c.export_to, c.screenshot}) {

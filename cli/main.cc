@@ -138,11 +138,9 @@ int main(int argc, char** argv) {
     // Like every other error: one line, "keysketch: " first.
     std::string message = e.what();
     for (char& c : message) c = c == '\n' ? ' ' : c;
-    // CLI11 prints a range's ends as doubles: "not in range 1.000000 to 1000.000000".
-    for (size_t at; (at = message.find(".000000")) != std::string::npos;) message.erase(at, 7);
     std::string help = "keysketch";
     for (const CLI::App* sub : app.get_subcommands()) help += " " + sub->get_name();
-    if (app.get_subcommands().empty()) {
+    if (app.get_subcommands().empty() && message.find("A subcommand is required") != std::string::npos) {
       std::string commands;
       for (const CLI::App* sub : app.get_subcommands({})) commands += (commands.empty() ? "" : ", ") + sub->get_name();
       const std::string first = argc > 1 ? argv[1] : "";

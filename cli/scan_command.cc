@@ -97,7 +97,9 @@ std::vector<std::string> EarlierFigureFiles(const std::string& output, const std
     if (!ours && name.size() > stem.size() + 1 + extension.size() && name.rfind(stem + "-", 0) == 0 &&
         name.compare(name.size() - extension.size(), extension.size(), extension) == 0) {
       const std::string number = name.substr(stem.size() + 1, name.size() - stem.size() - 1 - extension.size());
-      ours = std::all_of(number.begin(), number.end(), [](char c) { return c >= '0' && c <= '9'; });
+      // A figure's number: 1 to 999 as OutputPath writes it (a sheet holds a few dozen at most; out-2024.json is not one).
+      ours = number.size() <= 3 && number[0] != '0' &&
+             std::all_of(number.begin(), number.end(), [](char c) { return c >= '0' && c <= '9'; });
     }
     const std::string path = (p.parent_path() / name).string();
     if (ours &&

@@ -5,15 +5,25 @@
 
 #include <cerrno>
 #include <filesystem>
+#include <optional>
 
 namespace keysketch::io {
 
 bool SameFile(const std::string& a, const std::string& b) {
   if (a.empty() || b.empty() || a == "-" || b == "-") return false;
+  // Links followed as far as the names exist: two names of one file to be written, through a linked folder too.
+  const auto canonical = [](const std::string& name) -> std::optional<std::filesystem::path> {
+    std::error_code ec;
+    const std::filesystem::path absolute = std::filesystem::absolute(name, ec);
+    if (ec || absolute.empty()) return std::nullopt;  // no working folder to resolve it in
+    std::filesystem::path resolved = std::filesystem::weakly_canonical(absolute, ec);
+    if (ec) return std::nullopt;
+    return resolved;
+  };
+  const auto canonical_a = canonical(a), canonical_b = canonical(b);
+  if (!canonical_a || !canonical_b) return false;
+  if (canonical_a == canonical_b) return true;
   std::error_code ec;
-  const auto absolute_a = std::filesystem::absolute(a, ec).lexically_normal();
-  const auto absolute_b = std::filesystem::absolute(b, ec).lexically_normal();
-  if (absolute_a == absolute_b) return true;
   return std::filesystem::equivalent(a, b, ec) && !ec;
 }
 

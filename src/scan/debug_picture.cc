@@ -57,7 +57,8 @@ cv::Mat FaintPage(const cv::Mat& page, const cv::Mat& ink, const cv::Size& size)
   return picture;
 }
 
-// Figure `f` (from 0): its box and number, bones, bridged gaps and labeled joints.
+// Figure `f` (from 0): its box and number (the warnings', none for edge ink that is no figure), bones, bridged gaps
+// and labeled joints.
 void DrawFigure(cv::Mat& picture, const Pen& pen, const FoundFigure& fig, size_t f,
                 const std::vector<std::vector<std::string>>& labels) {
   const double unit = pen.unit;
@@ -65,8 +66,10 @@ void DrawFigure(cv::Mat& picture, const Pen& pen, const FoundFigure& fig, size_t
   const cv::Scalar colour = fig.ok ? cv::Scalar(200, 60, 0) : cv::Scalar(0, 0, 230);
   const cv::Rect box(pen.At(fig.box.tl()), pen.At(fig.box.br()));
   cv::rectangle(picture, box, colour, thick);
-  cv::putText(picture, std::to_string(f + 1), box.tl() + cv::Point(0, -static_cast<int>(4 * unit)),
-              cv::FONT_HERSHEY_SIMPLEX, 0.8 * unit, colour, thick, cv::LINE_AA);
+  if (fig.number >= 0) {
+    cv::putText(picture, std::to_string(fig.number + 1), box.tl() + cv::Point(0, -static_cast<int>(4 * unit)),
+                cv::FONT_HERSHEY_SIMPLEX, 0.8 * unit, colour, thick, cv::LINE_AA);
+  }
   for (const auto& [a, b] : fig.bones)
     cv::line(picture, pen.At(fig.joints[a]), pen.At(fig.joints[b]), colour, thick, cv::LINE_AA);
   for (const Bridge& gap : fig.bridges) {  // gaps closed in the ink, ringed in orange so they are easy to find

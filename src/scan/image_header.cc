@@ -76,10 +76,10 @@ struct TiffLayout {
   size_t count_size, entry_size, value_at, next_size;
 };
 
-// Page `page`'s ImageWidth and ImageLength (0 when not given) from its directory's `entries` entries at `ifd`;
-// why the directory is malformed, or empty.
+// Page `page`'s ImageWidth and ImageLength (0 when not given) and NewSubfileType (0 when not given) from its
+// directory's `entries` entries at `ifd`; why the directory is malformed, or empty.
 std::string TiffPageSize(const Bytes& b, const TiffLayout& l, std::uint64_t ifd, std::uint64_t entries, int page,
-                         std::uint64_t* width, std::uint64_t* height) {
+                         std::uint64_t* width, std::uint64_t* height, std::uint64_t* subfile_type) {
   std::bitset<65536> tags;
   for (std::uint64_t e = 0; e < entries; ++e) {
     const size_t at = ifd + l.count_size + e * l.entry_size;
@@ -93,8 +93,8 @@ std::string TiffPageSize(const Bytes& b, const TiffLayout& l, std::uint64_t ifd,
     }
     tags.set(tag);
     const int n = type == 3 ? 2 : type == 4 ? 4 : type == 16 ? 8 : 0;  // SHORT, LONG, LONG8
-    if (n == 0 || (tag != 256 && tag != 257)) continue;
-    (tag == 256 ? *width : *height) = b.U(at + l.value_at, n);
+    if (n == 0 || (tag != 256 && tag != 257 && tag != 254)) continue;
+    (tag == 256 ? *width : tag == 257 ? *height : *subfile_type) = b.U(at + l.value_at, n);
   }
   return "";
 }
@@ -131,8 +131,8 @@ ImageHeader Tiff(std::string_view s) {
       h.malformed = "the TIFF file's directories overlap (page " + std::to_string(page) + ")";
       return h;
     }
-    std::uint64_t width = 0, height = 0;
-    h.malformed = TiffPageSize(b, layout, ifd, entries, page, &width, &height);
+    std::uint64_t width = 0, height = 0, subfile_type = 0;
+    h.malformed = TiffPageSize(b, layout, ifd, entries, page, &width, &height, &subfile_type);
     if (!h.malformed.empty()) return h;
     // The largest page, compared without multiplying exactly (BigTIFF sides may overflow a 64-bit product). A
     // first page without a size leaves the file sizeless, which is refused; a later one holds nothing to decode.
@@ -142,7 +142,9 @@ ImageHeader Tiff(std::string_view s) {
       h.width = width, h.height = height;
     }
     ifd = b.U(ifd + count_size + entries * entry_size, static_cast<int>(next_size));
-    h.pages = page;
+    // A page of its own: sized, and neither a reduced copy of another (a scanner's thumbnail, bit 0) nor a mask
+    // (bit 2).
+    if (page > 1 && width > 0 && height > 0 && (subfile_type & 5) == 0) ++h.pages;
   }
   return h;
 }

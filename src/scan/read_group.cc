@@ -160,10 +160,10 @@ JointRegions FindJoints(PreparedGroup* prepared, int joint_count, double promine
   JointRegions regions = prepared->depth->Regions(joint_count, prominence);
   if ((regions.ok && regions.spread <= kMaxDotSpread) || drawn.darkness.empty()) return regions;
   if (!prepared->cores_looked_at) {
-    prepared->cores_looked_at = true;
     const cv::Mat cores = StrokeCores(drawn, closed.ink);
     // Every stroke dark to its edge: the cores are the ink.
     if (cv::countNonZero(cores) != cv::countNonZero(closed.ink)) prepared->cores_depth.emplace(cores);
+    prepared->cores_looked_at = true;  // only once made: a reading that threw leaves it for the next template
   }
   if (!prepared->cores_depth) return regions;
   JointRegions cored = prepared->cores_depth->Regions(joint_count, prominence);
@@ -360,8 +360,8 @@ std::vector<GroupReading> ReadGroups(std::vector<PreparedGroup>* groups, cv::Siz
     std::vector<GroupReading> parts;
     if (!whole.why.empty() && group.closed.pieces > 1) {
       if (!group.pieces_made) {
-        group.pieces_made = true;
         group.pieces = PrepareGroups(PiecesAsGroups(group.group, group.closed, page));
+        group.pieces_made = true;
       }
       for (PreparedGroup& part : group.pieces) {
         parts.push_back(Read(&part, page, options));

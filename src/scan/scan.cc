@@ -168,6 +168,7 @@ Result<std::vector<Figure>> ReadPrepared(internal::PreparedPage* prepared, const
         if (first_failure.empty()) first_failure = why;
       }
     }
+    read.fig.number = k;
     found.push_back(std::move(read.fig));
   }
   if (error.empty() && figures.empty()) {

@@ -313,6 +313,7 @@ struct FoundFigure {
   std::vector<Bridge> bridges;  // page pixels: gaps closed in its ink (drawn in orange)
   bool ok = false;              // read as a figure; else drawn in red
   bool dotted = false;          // ink with round dots at least half of the template's joints: a figure as drawn
+  int number = -1;              // its place among the page's figures, from 0, as the warnings number it; -1: no figure
 };
 
 // A figure's ink as it is read: specks dropped and short gaps closed.

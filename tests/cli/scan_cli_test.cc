@@ -279,6 +279,8 @@ TEST(ScanCli, NoOutputReplacesAnother) {
                      {"x-3.json: is also the --debug picture"});
   EXPECT_FALSE(fs::exists(dir.path() / "x-1.json"));
   ExpectOneLineError(Keysketch(dir, "scan " + page + " -o ."), {".: is a folder; give a file name"});
+  // A device or a pipe is written in place, whatever its name.
+  EXPECT_EQ(Keysketch(dir, "scan " + Quoted(kScans + "a4-ballpoint.jpg") + " -o /dev/null").exit_code, 0);
 }
 
 // Figure files of an earlier scan under the same name are not this page's: they are kept, and named in a warning,
