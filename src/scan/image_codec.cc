@@ -53,10 +53,10 @@ const Codecs& LoadedCodecs() {
 
 }  // namespace
 
-Result<cv::Mat> DecodeImage(std::string_view bytes, ImageFormat format) {
+Result<cv::Mat> DecodeImage(std::string_view bytes, ImageFormat format, std::string* damage) {
   if (format == ImageFormat::kPng) return DecodePng(bytes);
   if (format == ImageFormat::kJpeg) {
-    Result<cv::Mat> page = DecodeJpeg(bytes);
+    Result<cv::Mat> page = DecodeJpeg(bytes, damage);
     if (!page || !page->empty()) return page;
   }
   const Codecs& codecs = LoadedCodecs();

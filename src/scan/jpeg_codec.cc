@@ -6,6 +6,8 @@
 #include <cstdio>  // jpeglib.h uses FILE without including it
 
 #include <jpeglib.h>
+// jerror.h after jpeglib.h, which it needs
+#include <jerror.h>
 
 #include <csetjmp>
 #include <cstdint>
@@ -21,6 +23,7 @@ struct Failure {
   jpeg_error_mgr manager;  // first: libjpeg's pointer to it is a pointer to the whole
   std::jmp_buf jump;
   char message[JMSG_LENGTH_MAX] = "";
+  char damage[JMSG_LENGTH_MAX] = "";  // the first warning that the data is damaged, or empty
 };
 
 [[noreturn]] void JumpBack(j_common_ptr jpeg) {
@@ -29,7 +32,13 @@ struct Failure {
   std::longjmp(failure->jump, 1);
 }
 
-void Quiet(j_common_ptr, int) {}  // warnings (a corrupt segment libjpeg read round) are not printed
+// Warnings are not printed; the first that says the data is damaged (a segment libjpeg read round, leaving grey) is
+// kept. Bytes between segments (JWRN_EXTRANEOUS_DATA, which some cameras write) damage nothing.
+void Quiet(j_common_ptr jpeg, int level) {
+  auto* failure = reinterpret_cast<Failure*>(jpeg->err);
+  if (level >= 0 || failure->damage[0] != '\0' || jpeg->err->msg_code == JWRN_EXTRANEOUS_DATA) return;
+  (*jpeg->err->format_message)(jpeg, failure->damage);
+}
 
 enum class Outcome { kRead, kFailed, kNotBgr };
 
@@ -114,7 +123,7 @@ struct Decompressor {
 
 }  // namespace
 
-Result<cv::Mat> DecodeJpeg(std::string_view bytes) {
+Result<cv::Mat> DecodeJpeg(std::string_view bytes, std::string* damage) {
   Failure failure;  // before the decompressor, which points to it until it is destroyed
   Decompressor decompressor;
   jpeg_decompress_struct& jpeg = decompressor.jpeg;
@@ -126,6 +135,7 @@ Result<cv::Mat> DecodeJpeg(std::string_view bytes) {
   const Outcome outcome = ReadJpeg(&jpeg, &failure, bytes, &page, &orientation);
   if (outcome == Outcome::kFailed) return Error{std::string("the JPEG image is damaged (") + failure.message + ")"};
   if (outcome == Outcome::kNotBgr) return cv::Mat();
+  if (damage) *damage = failure.damage;
   return Upright(std::move(page), orientation);
 }
 

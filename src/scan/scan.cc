@@ -82,10 +82,11 @@ namespace internal {
 
 // What every template's reading of a page shares.
 struct PageWork {
-  std::string error;  // the page cannot be read: the same for every template
-  int pages = 1;      // a TIFF's: only the first is read
-  cv::Mat page, ink;  // the page decoded (and rectified), and its ink after printed lines are taken out
-  ScanPageInfo info;  // its size and rectification, without the refused figures
+  std::string error;   // the page cannot be read: the same for every template
+  int pages = 1;       // a TIFF's: only the first is read
+  std::string damage;  // the decoder's word that the data is damaged in places, or empty
+  cv::Mat page, ink;   // the page decoded (and rectified), and its ink after printed lines are taken out
+  ScanPageInfo info;   // its size and rectification, without the refused figures
   std::vector<cv::Rect> borders;
   std::vector<PreparedGroup> groups;
 };
@@ -185,6 +186,15 @@ Result<std::vector<Figure>> ReadPrepared(internal::PreparedPage* prepared, const
         WriteDebug(page, prepared->work.ink, found, options, error.empty() ? "" : error.substr(name.size() + 2));
     if (error.empty()) error = written;
   }
+  // A damaged JPEG decodes with grey where its data was lost: what is read there may be wrong or missing.
+  if (const std::string& damage = prepared->work.damage; !damage.empty()) {
+    const std::string note = "the image's data is damaged in places (" + damage + "), shown grey there";
+    if (error.empty()) {
+      warnings.insert(warnings.begin(), name + ": " + note + "; check the figures read against the page");
+    } else {
+      error += " (" + note + ")";
+    }
+  }
   if (const int pages = prepared->work.pages; pages > 1) {
     const std::string note = "the TIFF file holds " + std::to_string(pages) + " pages; only the first is read";
     if (error.empty()) {
@@ -275,7 +285,7 @@ std::string Decode(std::string_view bytes, const ScanOptions& options, internal:
   if (header.width < kMinPageSide || header.height < kMinPageSide) return small(header.width, header.height);
   cv::Mat page;
   try {
-    Result<cv::Mat> decoded = internal::DecodeImage(bytes, header.format);
+    Result<cv::Mat> decoded = internal::DecodeImage(bytes, header.format, &prepared->work.damage);
     if (!decoded) return name + ": " + decoded.error();
     page = std::move(*decoded);
   } catch (const cv::Exception& e) {

@@ -358,13 +358,14 @@ std::vector<GroupReading> ReadGroups(std::vector<PreparedGroup>* groups, cv::Siz
 // The page in `bytes`, of `format` by its header, as 8-bit BGR (image_codec.cc): PNG with libpng (transparency over
 // white), JPEG with libjpeg-turbo (EXIF orientation applied), TIFF, BMP and CMYK JPEG with OpenCV's codecs, loaded
 // on first use. An error names what is damaged; empty when OpenCV reads no image; throws cv::Exception as
-// cv::imdecode does.
-Result<cv::Mat> DecodeImage(std::string_view bytes, ImageFormat format);
+// cv::imdecode does. `damage`, when given, is set to libjpeg's warning when a JPEG's data was damaged in places (the
+// decoder fills them with grey), else left empty.
+Result<cv::Mat> DecodeImage(std::string_view bytes, ImageFormat format, std::string* damage = nullptr);
 // A PNG as 8-bit BGR, as OpenCV's IMREAD_COLOR reads it, but with transparent pixels over white (png_codec.cc).
 Result<cv::Mat> DecodePng(std::string_view bytes);
 // A JPEG as 8-bit BGR turned upright by its EXIF orientation, as OpenCV's imdecode reads it (jpeg_codec.cc);
-// empty for a CMYK or YCCK JPEG, left to OpenCV.
-Result<cv::Mat> DecodeJpeg(std::string_view bytes);
+// empty for a CMYK or YCCK JPEG, left to OpenCV. `damage` as for DecodeImage.
+Result<cv::Mat> DecodeJpeg(std::string_view bytes, std::string* damage = nullptr);
 // `image` (8-bit grey or BGR) as PNG bytes at zlib's `compression` (0 fastest .. 9 smallest).
 Result<std::string> EncodePng(const cv::Mat& image, int compression);
 

@@ -590,6 +590,25 @@ std::string AsPng(const cv::Mat& image) {
   return std::string(png.begin(), png.end());
 }
 
+// A JPEG whose data is damaged in the middle decodes with grey there: the reader says so, read or not, and an
+// undamaged one says nothing.
+TEST(Scan, AJpegDamagedInTheMiddleSaysSo) {
+  const Skeleton human = LoadBundled("human");
+  const DrawnPage page = DrawPage({Standing(human, 1500, {1240, 1754})}, PageStyle{}, 1);  // a JPEG
+  std::vector<std::string> warnings;
+  scan::ScanOptions options = HumanOptions(human);
+  options.warnings = &warnings;
+  ASSERT_TRUE(scan::ScanImageBytes(page.encoded, "whole.jpg", options));
+  EXPECT_TRUE(warnings.empty()) << warnings[0];
+  std::string damaged = page.encoded;
+  std::fill(damaged.begin() + static_cast<std::ptrdiff_t>(damaged.size() / 2),
+            damaged.begin() + static_cast<std::ptrdiff_t>(damaged.size() / 2 + 2000), '\0');
+  const auto read = scan::ScanImageBytes(damaged, "damaged.jpg", options);
+  const std::string said = read ? (warnings.empty() ? std::string() : warnings[0]) : read.error();
+  EXPECT_THAT(said, HasSubstr("damaged.jpg: "));
+  EXPECT_THAT(said, HasSubstr("the image's data is damaged in places (Corrupt JPEG data"));
+}
+
 // A page with no ink on it is empty; an image dark all over holds no paper to find ink on, and says so.
 TEST(Scan, AnImageDarkAllOverIsNoEmptyPage) {
   const Skeleton human = LoadBundled("human");
