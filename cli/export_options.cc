@@ -4,6 +4,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli_options.h"
+
 #include "keysketch/io/atomic_file.h"
 #include "keysketch/io/file_name.h"
 #include "keysketch/io/gltf_export.h"
