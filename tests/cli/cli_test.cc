@@ -961,10 +961,6 @@ TEST(CliTest, WriteErrorsOnStandardOutputAreReported) {
   EXPECT_EQ(json::parse(ReadText(dir / "tables.json"))["keyframes"].size(), 1u);
 }
 
-// Issue 13: `reconstruct a.json b.json -o a.json` replaced a drawing with the poses. Every input of every command
-// that writes is refused as its output, also through a link; nothing is read or written.
-// A command line the parser refuses exits 2 like every other bad input (README), not with the parser's own codes
-// (105, 106, 109), and names what is wrong in words.
 // A name with control bytes is printed escaped on standard output as in messages: it cannot drive the terminal.
 TEST(CliTest, ControlBytesInANameAreEscapedOnStandardOutput) {
   testing::TempDir dir;
@@ -975,6 +971,8 @@ TEST(CliTest, ControlBytesInANameAreEscapedOnStandardOutput) {
   EXPECT_EQ(o.out.find('\x1b'), std::string::npos);
 }
 
+// A command line the parser refuses exits 2 like every other bad input (README), not with the parser's own codes
+// (105, 106, 109), and names what is wrong in words.
 TEST(CliTest, UsageErrorsExitWithTwo) {
   testing::TempDir dir;
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -993,6 +991,8 @@ TEST(CliTest, UsageErrorsExitWithTwo) {
   }
 }
 
+// Issue 13: `reconstruct a.json b.json -o a.json` replaced a drawing with the poses. Every input of every command
+// that writes is refused as its output, also through a link; nothing is read or written.
 TEST(CliTest, AnOutputThatIsAnInputIsRefused) {
   testing::TempDir dir;
   dir.Write("a.json", HumanText());

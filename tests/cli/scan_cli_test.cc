@@ -262,8 +262,6 @@ TEST(ScanCli, TwoDotsDrawnOverEachOtherAreRefused) {
 // dot stands apart from its stroke and is small beside a whole figure: kept for its depth (docs/scanning.md).
 TEST(ScanCli, SoftPencilSheetReadsEachFigureToItsTruth) { ExpectSharedPageReadsToTruth({"pencil-sheet.png", ""}); }
 
-// Issue 15, item 4: a sheet of three whose middle figure has no left forearm is read but for that figure: a warning
-// names it with its box and reason, the others are written, and the exit status says some were refused.
 // A scan writes over no other output of its own, nor a page: the debug picture and a figure file are never one
 // file, and a figure file is named .json.
 TEST(ScanCli, NoOutputReplacesAnother) {
@@ -297,6 +295,8 @@ TEST(ScanCli, FigureFilesOfAnEarlierScanAreNamed) {
   EXPECT_THAT(again.err, HasSubstr("keysketch: warning: f.json is not from this page"));
 }
 
+// Issue 15, item 4: a sheet of three whose middle figure has no left forearm is read but for that figure: a warning
+// names it with its box and reason, the others are written, and the exit status says some were refused.
 TEST(ScanCli, ASheetWithAnUnreadableFigureKeepsTheOthers) {
   const Skeleton human = testing::LoadBundled("human");
   testing::PageStyle style;  // A4 landscape, three figures across

@@ -357,9 +357,6 @@ TEST(Scan, OnlyATiffsFirstPageIsReadAndThatIsSaid) {
   EXPECT_TRUE(warnings.empty());
 }
 
-// A decompression bomb: the directory lists ImageWidth and ImageLength twice, 30000 then 100. libtiff decodes with
-// the first while a check of the last passed it (issue 13: 11 s and 2.7 GB for a 270 KB file before it was
-// refused). Refused from the header, as is a small first page hiding a huge later one, and directories in a loop.
 // A TIFF's pages are its sized directories that are neither a reduced copy (a scanner's thumbnail) nor a mask.
 TEST(Scan, ATiffsThumbnailIsNoPage) {
   using scan::internal::ReadImageHeader;
@@ -370,6 +367,9 @@ TEST(Scan, ATiffsThumbnailIsNoPage) {
   EXPECT_EQ(ReadImageHeader(Tiff({{{256, 100}, {257, 100}}, {{254, 0}}})).pages, 1);
 }
 
+// A decompression bomb: the directory lists ImageWidth and ImageLength twice, 30000 then 100. libtiff decodes with
+// the first while a check of the last passed it (issue 13: 11 s and 2.7 GB for a 270 KB file before it was
+// refused). Refused from the header, as is a small first page hiding a huge later one, and directories in a loop.
 TEST(Scan, TiffSizeListedTwiceOrOnALaterPageIsRefused) {
   const Skeleton human = LoadBundled("human");
   const scan::ScanOptions options = HumanOptions(human);
