@@ -165,10 +165,10 @@ QString CheckBatchOutputs(keysketch::app::MainWindow& window, const CommandLine&
   if (c.screenshot && c.export_to && keysketch::io::SameFile(c.screenshot->toStdString(), c.export_to->toStdString())) {
     return *c.screenshot + ": given for both --export and --screenshot; each needs its own file";
   }
-  const QFileInfo picture(c.screenshot.value_or(QString()));
-  const bool device = picture.exists() && !picture.isFile() && !picture.isDir();  // --screenshot /dev/stdout
-  if (c.screenshot && !device && !c.screenshot->endsWith(".png", Qt::CaseInsensitive)) {
-    return *c.screenshot + ": not a PNG file name (.png); the picture of the window is written as PNG";
+  if (c.screenshot) {
+    const keysketch::Status named = keysketch::io::CheckOutputName(
+        c.screenshot->toStdString(), ".png", "not a PNG file name (.png); the picture of the window is written as PNG");
+    if (!named) return QString::fromStdString(named.error());
   }
   for (const auto& output : {c.export_to, c.screenshot}) {
     if (!output) continue;

@@ -1,7 +1,6 @@
 #include "cli_options.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -204,17 +203,7 @@ std::vector<std::string> FilesIn(const std::string& folder, const std::string& e
 }
 
 Status CheckJsonName(const std::string& output, const std::string& what, const std::string& otherwise) {
-  if (output.empty() || output == "-") return Status::Ok();
-  std::error_code ec;
-  const auto status = std::filesystem::status(output, ec);
-  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
-      !std::filesystem::is_directory(status)) {
-    return Status::Ok();  // a device or a pipe (-o /dev/stdout, >(jq .)) is written in place, whatever its name
-  }
-  std::string extension = std::filesystem::path(output).extension().string();
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (extension == ".json") return Status::Ok();
-  return Error{output + ": not a name for " + what + ", which is JSON (.json)" + otherwise};
+  return io::CheckOutputName(output, ".json", "not a name for " + what + ", which is JSON (.json)" + otherwise);
 }
 
 CLI::Validator Between(double lo, double hi) {

@@ -3,11 +3,26 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <filesystem>
 #include <optional>
 
 namespace keysketch::io {
+
+Status CheckOutputName(const std::string& output, const std::string& extension, const std::string& refusal) {
+  if (output.empty() || output == "-") return Status::Ok();
+  std::error_code ec;
+  const auto status = std::filesystem::status(output, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+      !std::filesystem::is_directory(status)) {
+    return Status::Ok();
+  }
+  std::string has = std::filesystem::path(output).extension().string();
+  for (char& c : has) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (has == extension) return Status::Ok();
+  return Error{output + ": " + refusal};
+}
 
 bool SameFile(const std::string& a, const std::string& b) {
   if (a.empty() || b.empty() || a == "-" || b == "-") return false;

@@ -186,22 +186,22 @@ Result<std::vector<Figure>> ReadPrepared(internal::PreparedPage* prepared, const
         WriteDebug(page, prepared->work.ink, found, options, error.empty() ? "" : error.substr(name.size() + 2));
     if (error.empty()) error = written;
   }
+  // What the file itself leaves out: a warning first when the page reads, else part of its reason.
+  const auto about_the_file = [&](const std::string& note, const std::string& advice) {
+    if (error.empty()) {
+      warnings.insert(warnings.begin(), name + ": " + note + advice);
+    } else {
+      error += " (" + note + ")";
+    }
+  };
   // A damaged JPEG decodes with grey where its data was lost: what is read there may be wrong or missing.
   if (const std::string& damage = prepared->work.damage; !damage.empty()) {
-    const std::string note = "the image's data is damaged in places (" + damage + "), shown grey there";
-    if (error.empty()) {
-      warnings.insert(warnings.begin(), name + ": " + note + "; check the figures read against the page");
-    } else {
-      error += " (" + note + ")";
-    }
+    about_the_file("the image's data is damaged in places (" + damage + "), shown grey there",
+                   "; check the figures read against the page");
   }
   if (const int pages = prepared->work.pages; pages > 1) {
-    const std::string note = "the TIFF file holds " + std::to_string(pages) + " pages; only the first is read";
-    if (error.empty()) {
-      warnings.insert(warnings.begin(), name + ": " + note + " (save each page as an image of its own)");
-    } else {
-      error += " (" + note + ")";
-    }
+    about_the_file("the TIFF file holds " + std::to_string(pages) + " pages; only the first is read",
+                   " (save each page as an image of its own)");
   }
   if (options.warnings) options.warnings->insert(options.warnings->end(), warnings.begin(), warnings.end());
   if (!error.empty()) return Error{error};
