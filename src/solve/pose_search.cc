@@ -1,8 +1,11 @@
 #include "keysketch/solve/pose_search.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
+#include <span>
 
 namespace keysketch {
 
@@ -106,22 +109,34 @@ Status PoseSearch::PlaceBones(const Skeleton& skeleton, const std::vector<bool>&
   return {};
 }
 
-const std::vector<PoseScore>* SharedFactorTables::Find(int factor, const std::vector<double>& key) const {
+const PoseScore* SharedFactorTables::Find(int factor, const std::vector<double>& key) const {
   if (factor >= static_cast<int>(by_factor_.size())) return nullptr;
   for (const Entry& e : by_factor_[factor]) {
     // Bit for bit: −0 and +0 compare equal but may not evaluate alike (atan2 of a bone drawn in the plane).
     if (e.key.size() == key.size() && std::memcmp(e.key.data(), key.data(), key.size() * sizeof(double)) == 0) {
-      return &e.values;
+      return e.values.data();
     }
   }
   return nullptr;
 }
 
-void SharedFactorTables::Add(int factor, std::vector<double> key, std::vector<PoseScore> values) {
+const PoseScore* SharedFactorTables::Add(int factor, std::vector<double> key, std::vector<PoseScore> values) {
   if (factor >= static_cast<int>(by_factor_.size())) by_factor_.resize(factor + 1);
-  by_factor_[factor].push_back({std::move(key), std::move(values)});
+  std::vector<Entry>& entries = by_factor_[factor];
+  entries.push_back({std::move(key), std::move(values)});
   ++count_;
+  return entries.back().values.data();
 }
+
+// One factor's values over its scope's 2^m states (bit i = state of scope[i]), and where the torso's state, the
+// anchor's and its forest parent's are read in the index.
+struct PoseSearch::FactorTable {
+  const PoseScore* values = nullptr;
+  std::array<uint32_t, kMaxTorsoBones> slot_bit{};  // per torso slot: its index bit, 0 when not read
+  uint32_t torso_slots = 0;                         // the torso slots read, one bit each
+  uint32_t anchor_bit = 0;                          // index bit of the anchor bone, 0 for a torso table
+  uint32_t parent_bit = 0;                          // index bit of the anchor's forest parent, 0 when not read
+};
 
 Status PoseSearch::AddFactorTables(const PoseModel& model, const std::vector<bool>& torso, SharedFactorTables* shared) {
   const Skeleton& skeleton = model.skeleton();
@@ -129,64 +144,115 @@ Status PoseSearch::AddFactorTables(const PoseModel& model, const std::vector<boo
   const std::vector<Eigen::Vector3d>& toward = model.toward();
   const std::vector<Eigen::Vector3d> away = BoneVectors(model.reconstruction(), skeleton, BoneSigns(n_, false));
   std::vector<Eigen::Vector3d> vectors = toward;
-  bone_tables_.assign(n_, {});
-  std::vector<int> anchored(n_, 0);
-  for (const Factor& f : factors) {
-    if (const int anchor = DeepestOutsideTorso(skeleton, torso, f.scope); anchor >= 0) ++anchored[anchor];
-  }
-  for (int b = 0; b < n_; ++b) bone_tables_[b].reserve(anchored[b]);
+  std::vector<FactorTable> tables(factors.size());
+  std::vector<std::vector<PoseScore>> own(shared ? 0 : factors.size());  // values no other search keeps
+  std::vector<int> anchors(factors.size());
   std::vector<double> key;
   for (size_t fi = 0; fi < factors.size(); ++fi) {
     const Factor& f = factors[fi];
     const int m = static_cast<int>(f.scope.size());
     if (m > 20) return Error{"template `" + skeleton.name + "`: a limit reads " + std::to_string(m) + " bones"};
-    Table table;
-    const std::vector<PoseScore>* known = nullptr;
+    FactorTable& table = tables[fi];
     if (shared) {
       model.FactorKey(static_cast<int>(fi), &key);
-      known = shared->Find(static_cast<int>(fi), key);
+      table.values = shared->Find(static_cast<int>(fi), key);
     }
-    if (known) {
-      table.values = *known;
-    } else {
-      table.values.resize(size_t{1} << m);
-      for (uint32_t a = 0; a < table.values.size(); ++a) {
+    if (!table.values) {
+      std::vector<PoseScore> values(size_t{1} << m);
+      for (uint32_t a = 0; a < values.size(); ++a) {
         for (int i = 0; i < m; ++i) vectors[f.scope[i]] = (a >> i & 1) ? toward[f.scope[i]] : away[f.scope[i]];
-        table.values[a] = model.Evaluate(static_cast<int>(fi), vectors);
+        values[a] = model.Evaluate(static_cast<int>(fi), vectors);
       }
-      if (shared) shared->Add(static_cast<int>(fi), key, table.values);
+      table.values =
+          shared ? shared->Add(static_cast<int>(fi), key, std::move(values)) : (own[fi] = std::move(values)).data();
     }
-    const int anchor = DeepestOutsideTorso(skeleton, torso, f.scope);
-    table.torso_bits.reserve(m);
+    const int anchor = anchors[fi] = DeepestOutsideTorso(skeleton, torso, f.scope);
     for (int i = 0; i < m; ++i) {
       const int b = f.scope[i];
       if (torso[b]) {
-        table.torso_bits.emplace_back(torso_slot_[b], i);
+        table.slot_bit[torso_slot_[b]] = 1u << i;
+        table.torso_slots |= 1u << torso_slot_[b];
       } else if (b == anchor) {
         table.anchor_bit = 1u << i;
       } else {
         table.parent_bit = 1u << i;
       }
     }
-    if (anchor < 0) {
-      torso_tables_.push_back(std::move(table));
-    } else {
-      bone_tables_[anchor].push_back(std::move(table));
-    }
   }
-  for (int b : forest_) {
-    for (const Table& table : bone_tables_[b]) {
-      int64_t least = table.values.front().penalty;
-      double most = table.values.front().log_preference;
-      for (const PoseScore& v : table.values) {
-        least = std::min(least, v.penalty);
-        most = std::max(most, v.log_preference);
-      }
-      forest_least_penalty_ += least;
-      forest_most_preference_ += most;
-    }
+
+  // The factors by the bone they are anchored on, the torso's first, each in factor order.
+  std::vector<int> by_anchor(factors.size());
+  std::vector<uint32_t> anchor_start(n_ + 2, 0);
+  for (int anchor : anchors) ++anchor_start[anchor + 2];
+  for (int b = 0; b <= n_; ++b) anchor_start[b + 1] += anchor_start[b];
+  {
+    std::vector<uint32_t> next(anchor_start.begin(), anchor_start.end() - 1);
+    for (size_t fi = 0; fi < factors.size(); ++fi) by_anchor[next[anchors[fi] + 1]++] = static_cast<int>(fi);
   }
+  auto anchored = [&](int b) {  // b = −1: the torso's
+    return std::span<const int>(by_anchor.data() + anchor_start[b + 1], by_anchor.data() + anchor_start[b + 2]);
+  };
+
+  SumTorsoFactors(tables, anchored(-1));
+  psi_start_.assign(n_, 0);
+  psi_slot_start_.assign(n_ + 1, 0);
+  psi_slots_.clear();
+  psi_.clear();
+  for (int b = 0; b < n_; ++b) {
+    psi_slot_start_[b] = static_cast<uint32_t>(psi_slots_.size());
+    if (!torso[b]) SumBoneFactors(b, tables, anchored(b));
+  }
+  psi_slot_start_[n_] = static_cast<uint32_t>(psi_slots_.size());
   return {};
+}
+
+// The torso's states in Gray code order, so that from one to the next each table's index changes in one bit.
+void PoseSearch::SumTorsoFactors(const std::vector<FactorTable>& tables, std::span<const int> factors) {
+  const uint32_t torso_states = uint32_t{1} << torso_.size();
+  torso_sum_.assign(torso_states, {});
+  std::vector<uint32_t> index(factors.size(), 0);
+  for (uint32_t g = 0; g < torso_states; ++g) {
+    PoseScore& sum = torso_sum_[g ^ (g >> 1)];
+    for (size_t i = 0; i < factors.size(); ++i) {
+      const FactorTable& table = tables[factors[i]];
+      if (g > 0) index[i] ^= table.slot_bit[std::countr_zero(g)];
+      sum += table.values[index[i]];
+    }
+  }
+}
+
+void PoseSearch::SumBoneFactors(int b, const std::vector<FactorTable>& tables, std::span<const int> factors) {
+  uint32_t read = 0;  // the torso slots the bone's factors read
+  for (int fi : factors) read |= tables[fi].torso_slots;
+  for (int slot = 0; slot < static_cast<int>(torso_.size()); ++slot) {
+    if (read >> slot & 1) psi_slots_.push_back(slot);
+  }
+  const std::span<const int> slots(psi_slots_.data() + psi_slot_start_[b], psi_slots_.data() + psi_slots_.size());
+  const int k = static_cast<int>(slots.size());
+  psi_start_[b] = static_cast<uint32_t>(psi_.size());
+  psi_.resize(psi_.size() + (size_t{4} << k));
+  PoseScore* psi = &psi_[psi_start_[b]];
+  std::vector<uint32_t> index(factors.size(), 0);
+  for (uint32_t g = 0; g < (1u << k); ++g) {  // Gray code over the slots read, as for the torso
+    PoseScore* sums = psi + 4 * (g ^ (g >> 1));
+    for (size_t i = 0; i < factors.size(); ++i) {
+      const FactorTable& table = tables[factors[i]];
+      if (g > 0) index[i] ^= table.slot_bit[slots[std::countr_zero(g)]];
+      for (int xp = 0; xp < 2; ++xp) {
+        for (int x = 0; x < 2; ++x) {
+          sums[2 * xp + x] += table.values[index[i] | (x ? table.anchor_bit : 0) | (xp ? table.parent_bit : 0)];
+        }
+      }
+    }
+  }
+  int64_t least = psi[0].penalty;
+  double most = psi[0].log_preference;
+  for (uint32_t i = 0; i < (4u << k); ++i) {
+    least = std::min(least, psi[i].penalty);
+    most = std::max(most, psi[i].log_preference);
+  }
+  forest_least_penalty_ += least;
+  forest_most_preference_ += most;
 }
 
 Result<PoseSearch> PoseSearch::Create(const PoseModel& model, SharedFactorTables* shared) {
@@ -199,29 +265,28 @@ Result<PoseSearch> PoseSearch::Create(const PoseModel& model, SharedFactorTables
 }
 
 PoseScore PoseSearch::TorsoScore(uint32_t t, const BonePins& pins) const {
-  PoseScore score;
-  for (const Table& table : torso_tables_) score += table.values[table.TorsoIndex(t)];
+  PoseScore score = torso_sum_[t];
   for (size_t i = 0; i < torso_.size(); ++i) score += PinScore(pins[torso_[i]], t >> i & 1);
   return score;
 }
 
 void PoseSearch::Forward(uint32_t t, const PoseScore& torso_score, const BonePins& pins, Pass* pass) const {
   pass->torso_state = t;
-  pass->bone.assign(n_, {});
+  pass->bone.resize(n_);
   pass->torso_score = torso_score;
 
   for (int b : forest_) {
+    uint32_t s = 0;
+    for (uint32_t i = psi_slot_start_[b]; i < psi_slot_start_[b + 1]; ++i) {
+      s |= (t >> psi_slots_[i] & 1u) << (i - psi_slot_start_[b]);
+    }
+    const PoseScore* factors = &psi_[psi_start_[b] + 4 * s];
+    // Only the sums over the children start afresh: the rest is written below (torso bones' entries are unread).
+    pass->bone[b].inside = {};
+    pass->bone[b].count_inside = {1.0, 1.0};
     auto& psi = pass->bone[b].psi;
     for (int xp = 0; xp < 2; ++xp) {
-      for (int x = 0; x < 2; ++x) psi[xp][x] = PinScore(pins[b], x);
-    }
-    for (const Table& table : bone_tables_[b]) {
-      const uint32_t base = table.TorsoIndex(t);
-      for (int xp = 0; xp < 2; ++xp) {
-        for (int x = 0; x < 2; ++x) {
-          psi[xp][x] += table.values[base | (x ? table.anchor_bit : 0) | (xp ? table.parent_bit : 0)];
-        }
-      }
+      for (int x = 0; x < 2; ++x) psi[xp][x] = PinScore(pins[b], x) + factors[2 * xp + x];
     }
   }
   PoseScore total = torso_score;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -47,15 +48,16 @@ struct SearchResult {
 // long as each other, a labeling that swaps the arms leaves every factor of the legs as it was.
 class SharedFactorTables {
  public:
-  // The values stored for this factor and key, or null.
-  const std::vector<PoseScore>* Find(int factor, const std::vector<double>& key) const;
-  void Add(int factor, std::vector<double> key, std::vector<PoseScore> values);
+  // The values stored for this factor and key, or null. They stay where they are as long as this lives.
+  const PoseScore* Find(int factor, const std::vector<double>& key) const;
+  // Stores the values and returns where they are.
+  const PoseScore* Add(int factor, std::vector<double> key, std::vector<PoseScore> values);
   int size() const { return count_; }  // tables stored
 
  private:
   struct Entry {
     std::vector<double> key;
-    std::vector<PoseScore> values;
+    std::vector<PoseScore> values;  // its buffer stays put when entries grow
   };
   std::vector<std::vector<Entry>> by_factor_;
   int count_ = 0;
@@ -77,25 +79,19 @@ class PoseSearch {
   const std::vector<int>& torso_bones() const { return torso_; }
 
  private:
-  struct Table {
-    std::vector<PoseScore> values;                // 2^|scope|, bit i = state of scope[i]
-    std::vector<std::pair<int, int>> torso_bits;  // (slot in the torso state, bit of the index) per torso bone
-    uint32_t anchor_bit = 0;                      // index bit of the anchor bone, 0 for a torso table
-    uint32_t parent_bit = 0;                      // index bit of the anchor's forest parent, 0 when not read
-    uint32_t TorsoIndex(uint32_t torso_state) const {
-      uint32_t a = 0;
-      for (auto [slot, bit] : torso_bits) a |= (torso_state >> slot & 1u) << bit;
-      return a;
-    }
-  };
   struct Pass;
+  struct FactorTable;
 
   PoseSearch() = default;
-  // Create's steps: the torso's slots and the forest's tree from `torso` (per bone), then each factor's table on
-  // the bone it is anchored to (the torso's tables apart).
+  // Create's steps: the torso's slots and the forest's tree from `torso` (per bone), then each factor's table,
+  // summed into the torso's or into the bone it is anchored to.
   Status PlaceBones(const Skeleton& skeleton, const std::vector<bool>& torso);
   Status AddFactorTables(const PoseModel& model, const std::vector<bool>& torso, SharedFactorTables* shared);
-  // The torso's own tables and pins in a torso state.
+  // AddFactorTables' sums: the torso's own factors for every torso state, and one forest bone's for every state
+  // of the torso slots they read (appended to psi_).
+  void SumTorsoFactors(const std::vector<FactorTable>& tables, std::span<const int> factors);
+  void SumBoneFactors(int bone, const std::vector<FactorTable>& tables, std::span<const int> factors);
+  // The torso's own factors and pins in a torso state.
   PoseScore TorsoScore(uint32_t torso_state, const BonePins& pins) const;
   // The forest's pass in a torso state whose own score (TorsoScore) is `torso_score`.
   void Forward(uint32_t torso_state, const PoseScore& torso_score, const BonePins& pins, Pass* pass) const;
@@ -121,9 +117,17 @@ class PoseSearch {
   std::vector<int> forest_;         // non-torso bones, parents first
   std::vector<int> forest_parent_;  // per bone: parent bone when both are in the forest, else −1
   std::vector<std::vector<int>> forest_children_;
-  std::vector<Table> torso_tables_;
-  std::vector<std::vector<Table>> bone_tables_;  // per bone: factors anchored on it
-  // Over the forest's tables, the sum of each one's least penalty and of its most preference: what any torso
+  // Per torso state, the torso's own factors summed (pins apart).
+  std::vector<PoseScore> torso_sum_;
+  // Per forest bone, the factors anchored on it summed (pins apart) for each state of the torso bones they read,
+  // of the bone and of its forest parent: psi_[psi_start_[b] + 4 * s + 2 * xp + x], where s packs the states of
+  // the torso slots psi_slots_[psi_slot_start_[b] ...] (one bit each, in order). Summed once here, not in each
+  // torso state's pass: most bones read 3 of the torso's 2^5 states.
+  std::vector<PoseScore> psi_;
+  std::vector<uint32_t> psi_start_;
+  std::vector<int> psi_slots_;
+  std::vector<uint32_t> psi_slot_start_;  // per bone, and one past the last
+  // Over the forest's bones, the sum of each one's least penalty and of its most preference: what any torso
   // state's best pose adds to the torso's own score at least (penalty) and at most (preference).
   int64_t forest_least_penalty_ = 0;
   double forest_most_preference_ = 0;
