@@ -1,6 +1,8 @@
 #include "keysketch/core/skeleton.h"
 
 #include <algorithm>
+#include <utility>
+#include <vector>
 
 namespace keysketch {
 
@@ -21,22 +23,34 @@ bool Skeleton::HasRestLengths() const {
 }
 
 double Skeleton::Diameter(const std::vector<double>& lengths) const {
-  // Two passes of "farthest joint" find a tree's longest path.
-  std::vector<std::vector<std::pair<int, double>>> adjacent(joint_count());
-  for (int b = 0; b < bone_count(); ++b) {
-    adjacent[bones[b].parent_joint].push_back({bones[b].child_joint, lengths[b]});
-    adjacent[bones[b].child_joint].push_back({bones[b].parent_joint, lengths[b]});
+  // Two passes of "farthest joint" find a tree's longest path. Every reconstruction reads it: the neighbours are
+  // laid out flat (each joint's in bone order), not in a list per joint.
+  const int n = joint_count();
+  std::vector<int> first(n + 1, 0);
+  for (const Bone& bone : bones) ++first[bone.parent_joint + 1], ++first[bone.child_joint + 1];
+  for (int j = 0; j < n; ++j) first[j + 1] += first[j];
+  std::vector<std::pair<int, double>> adjacent(first[n]);
+  {
+    std::vector<int> next(first.begin(), first.end() - 1);
+    for (int b = 0; b < bone_count(); ++b) {
+      adjacent[next[bones[b].parent_joint]++] = {bones[b].child_joint, lengths[b]};
+      adjacent[next[bones[b].child_joint]++] = {bones[b].parent_joint, lengths[b]};
+    }
   }
+  std::vector<double> dist(n);
+  std::vector<int> stack;
+  stack.reserve(n);
   auto farthest = [&](int start) {
-    std::vector<double> dist(joint_count(), -1);
-    std::vector<int> stack{start};
+    std::fill(dist.begin(), dist.end(), -1.0);
+    stack.assign(1, start);
     dist[start] = 0;
     int best = start;
     while (!stack.empty()) {
       int j = stack.back();
       stack.pop_back();
       if (dist[j] > dist[best]) best = j;
-      for (auto [k, len] : adjacent[j]) {
+      for (int i = first[j]; i < first[j + 1]; ++i) {
+        const auto [k, len] = adjacent[i];
         if (dist[k] < 0) {
           dist[k] = dist[j] + len;
           stack.push_back(k);
