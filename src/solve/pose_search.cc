@@ -281,7 +281,8 @@ void PoseSearch::Forward(uint32_t t, const PoseScore& torso_score, const BonePin
       s |= (t >> psi_slots_[i] & 1u) << (i - psi_slot_start_[b]);
     }
     const PoseScore* factors = &psi_[psi_start_[b] + 4 * s];
-    // Only the sums over the children start afresh: the rest is written below (torso bones' entries are unread).
+    // Only the sums over the children start afresh. What else a pass reads is written below; what it leaves (a
+    // root's up[1], a torso bone's entry) is never read.
     pass->bone[b].inside = {};
     pass->bone[b].count_inside = {1.0, 1.0};
     auto& psi = pass->bone[b].psi;

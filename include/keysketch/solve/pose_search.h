@@ -122,7 +122,7 @@ class PoseSearch {
   // Per forest bone, the factors anchored on it summed (pins apart) for each state of the torso bones they read,
   // of the bone and of its forest parent: psi_[psi_start_[b] + 4 * s + 2 * xp + x], where s packs the states of
   // the torso slots psi_slots_[psi_slot_start_[b] ...] (one bit each, in order). Summed once here, not in each
-  // torso state's pass: most bones read 3 of the torso's 2^5 states.
+  // torso state's pass: most of `human`'s bones read 3 of its 5 torso slots, 2^3 of its 2^5 states.
   std::vector<PoseScore> psi_;
   std::vector<uint32_t> psi_start_;
   std::vector<int> psi_slots_;
