@@ -351,7 +351,7 @@ BoneSigns PoseSearch::Decode(const Pass& pass, int fixed_bone, int fixed_state) 
       stack.pop_back();
       if (state[c] >= 0) continue;
       state[c] = pass.bone[c].arg_up[state[forest_parent_[c]]];
-      stack.insert(stack.end(), forest_children_[c].begin(), forest_children_[c].end());
+      for (int child : forest_children_[c]) stack.push_back(child);  // not insert: a range's set-up costs more
     }
   };
   if (fixed_bone >= 0 && torso_slot_[fixed_bone] < 0) {
@@ -416,7 +416,7 @@ BoneSigns PoseSearch::DecodeFromBest(const Pass& pass, const BestPose& best, int
       const bool state = pass.bone[c].arg_up[signs[forest_parent_[c]]] == 1;
       if (state == signs[c]) continue;
       signs[c] = state;
-      stack->insert(stack->end(), forest_children_[c].begin(), forest_children_[c].end());
+      for (int child : forest_children_[c]) stack->push_back(child);  // as in Decode
     }
   };
   signs[fixed_bone] = fixed_state == 1;
