@@ -11,6 +11,11 @@ namespace {
 
 // A bend this sharp or sharper is a joint; drawn limbs that are nearly straight are refused, not guessed.
 constexpr double kMinBendDeg = 25;
+// A gentler bend is a joint too when its corner stands this many line widths off the straight line between its
+// neighbours (an arm bent 10° over 300 px bows 25 px): the drawing shows it, where a hand's wobble on a straight
+// stroke stays within a width. Never under kMinGentleBendDeg, which a long straight stroke's drift can reach.
+constexpr double kMinBowWidths = 2;
+constexpr double kMinGentleBendDeg = 10;
 
 double SegmentDistance(cv::Point2d p, cv::Point2d a, cv::Point2d b) {
   const cv::Point2d ab = b - a;
@@ -84,7 +89,9 @@ bool ClearBends(const std::vector<cv::Point2d>& line, const std::vector<cv::Poin
   for (size_t k = 1; k + 1 < corners.size(); ++k) {
     const cv::Point2d in = corners[k] - corners[k - 1], out = corners[k + 1] - corners[k];
     const double turn = std::acos(std::clamp(in.dot(out) / std::max(cv::norm(in) * cv::norm(out), 1e-12), -1.0, 1.0));
-    if (std::min(cv::norm(in), cv::norm(out)) < 3 * width || turn < kMinBendDeg * M_PI / 180) return false;
+    if (std::min(cv::norm(in), cv::norm(out)) < 3 * width || turn < kMinGentleBendDeg * M_PI / 180) return false;
+    const double bow = SegmentDistance(corners[k], corners[k - 1], corners[k + 1]);
+    if (turn < kMinBendDeg * M_PI / 180 && bow < kMinBowWidths * width) return false;
   }
   return true;
 }

@@ -261,7 +261,8 @@ std::string TreeMismatch(const CentreLines& lines, const TemplateChains& chains,
 // dynamic programme over the points, then each bend moved to where the lines fitted to its two pieces meet (when
 // within 2 stroke widths of `width`). Empty when the line has too few points.
 std::vector<cv::Point2d> Bends(const std::vector<cv::Point2d>& points, int count, double width);
-// Does the line turn by 25° or more at each bend, with pieces 3 stroke widths long or longer?
+// Does the line turn by 25° or more at each bend (or by 10° with the bend 2 stroke widths off the line between its
+// neighbours), with pieces 3 stroke widths long or longer?
 bool ClearBends(const std::vector<cv::Point2d>& line, const std::vector<cv::Point2d>& bends, double width);
 
 // A figure drawn without dots, read against the template `skeleton`'s tree: its joints are where the centre

@@ -98,6 +98,29 @@ TEST(ScanDotless, AStraightLimbIsRefusedUntilItsJointIsDotted) {
   ExpectTheDrawing((*found)[0], drawing, 0.6 * drawing.line_width);
 }
 
+// A knee bent by `degrees` from the thigh's line, the shin 390 px long.
+StickDrawing WithLeftKneeBentBy(double degrees) {
+  StickDrawing drawing;
+  const cv::Point2d pelvis = drawing.joints["pelvis"], knee = drawing.joints["l_knee"];
+  const double along = std::atan2(knee.y - pelvis.y, knee.x - pelvis.x) + degrees * M_PI / 180;
+  drawing.joints["l_ankle"] = knee + 390 * cv::Point2d(std::cos(along), std::sin(along));
+  return drawing;
+}
+
+TEST(ScanDotless, AGentleBendIsAJointWhereItBowsTheLineFarOffStraight) {
+  const Skeleton stick = LoadBundled("stick");
+  // 12° over a thigh and shin 400 px long: the knee stands 40 px (7 line widths) off the line from hip to ankle.
+  const StickDrawing bent = WithLeftKneeBentBy(12);
+  Result<std::vector<Figure>> found = Scan(bent, stick);
+  ASSERT_TRUE(found) << found.error();
+  ASSERT_EQ(found->size(), 1u);
+  ExpectTheDrawing((*found)[0], bent, 2 * bent.line_width);
+  // 7° bows it 25 px, but a stroke's drift reaches that: still read as straight.
+  found = Scan(WithLeftKneeBentBy(7), stick);
+  ASSERT_FALSE(found);
+  EXPECT_THAT(found.error(), HasSubstr("runs straight where template `stick` has 1 joint"));
+}
+
 // `human` has collar bones and a pelvis: a stick figure's arm, one bend from neck to wrist, has a joint too few.
 TEST(ScanDotless, AStickFigureIsNotReadAsAnotherTemplate) {
   Result<std::vector<Figure>> found = Scan(StickDrawing{}, LoadBundled("human"));
