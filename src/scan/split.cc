@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
@@ -149,6 +150,20 @@ Pieces FindPieces(const cv::Mat& ink, std::vector<cv::Rect>* borders) {
   return p;
 }
 
+// The box of a group's pieces.
+cv::Rect BoxOf(const Pieces& p, const std::vector<int>& members) {
+  cv::Rect box = p.box[members[0]];
+  for (int m : members) box |= p.box[m];
+  return box;
+}
+
+// The distance between two boxes, 0 when they touch.
+double BoxGap(const cv::Rect& a, const cv::Rect& b) {
+  const int dx = std::max({0, a.x - (b.x + b.width), b.x - (a.x + a.width)});
+  const int dy = std::max({0, a.y - (b.y + b.height), b.y - (a.y + a.height)});
+  return std::hypot(dx, dy);
+}
+
 // The groups of pieces whose boxes, grown by 10%, touch (ink at the edge joins only boxes it overlaps as drawn, so a
 // shadow's rim or a cut-off figure does not swallow a figure): for each group, its pieces' labels.
 std::vector<std::vector<int>> GroupByBoxes(const Pieces& p, cv::Size page) {
@@ -176,6 +191,71 @@ std::vector<std::vector<int>> GroupByBoxes(const Pieces& p, cv::Size page) {
     groups[group_of_root[root]].push_back(p.kept[a]);
   }
   return groups;
+}
+
+// A piece of a figure whose stroke faded or skipped for longer than the boxes' growth is a group of its own: a
+// raised forearm cut from its elbow, on a sheet read as a figure and refused. A group this much smaller than the
+// tallest (both sides under kFragmentShare of its height) that holds a dot (its deepest ink kFragmentDot times
+// as deep as its median: a wrist's dot on a forearm, not a remnant of ruling) joins the group whose pieces' boxes
+// come nearest, when they come within kFragmentReach of that group's height (the reach a faded stroke is bridged
+// over).
+constexpr double kFragmentShare = 0.35;
+constexpr double kFragmentReach = 0.12;
+constexpr double kFragmentDot = 3;
+
+bool HoldsADot(const Pieces& p, const std::vector<int>& members, const cv::Rect& box) {
+  cv::Mat mask = cv::Mat::zeros(box.height + 2, box.width + 2, CV_8U);
+  for (int y = 0; y < box.height; ++y) {
+    const int* l = p.Labels(box.x, box.y + y);
+    unsigned char* m = mask.ptr<unsigned char>(y + 1) + 1;
+    for (int x = 0; x < box.width; ++x) {
+      if (std::find(members.begin(), members.end(), l[x]) != members.end()) m[x] = 255;
+    }
+  }
+  const cv::Mat depth = DistanceToPaper(mask);
+  std::vector<float> depths;
+  for (int y = 0; y < mask.rows; ++y) {
+    for (int x = 0; x < mask.cols; ++x) {
+      if (mask.at<unsigned char>(y, x)) depths.push_back(depth.at<float>(y, x));
+    }
+  }
+  if (depths.empty()) return false;
+  std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
+  const float median = depths[depths.size() / 2];
+  return *std::max_element(depths.begin(), depths.end()) >= kFragmentDot * median;
+}
+
+std::vector<std::vector<int>> JoinFragments(const Pieces& p, std::vector<std::vector<int>> groups, cv::Size page) {
+  std::vector<cv::Rect> boxes;
+  int tallest = 0;
+  for (const std::vector<int>& g : groups) {
+    boxes.push_back(BoxOf(p, g));
+    tallest = std::max(tallest, boxes.back().height);
+  }
+  auto fragment = [&](size_t g) { return std::max(boxes[g].width, boxes[g].height) < kFragmentShare * tallest; };
+  // Ink at the page's edge is left alone, as GroupByBoxes leaves it: a shadow's rim is no figure's.
+  std::vector<int> into(groups.size(), -1);
+  for (size_t f = 0; f < groups.size(); ++f) {
+    if (!fragment(f) || TouchesEdge(boxes[f], page) || !HoldsADot(p, groups[f], boxes[f])) continue;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (size_t g = 0; g < groups.size(); ++g) {
+      if (fragment(g)) continue;
+      for (int a : groups[f]) {
+        for (int b : groups[g]) {
+          const double d = BoxGap(p.box[a], p.box[b]);
+          if (d <= kFragmentReach * boxes[g].height && d < nearest) nearest = d, into[f] = static_cast<int>(g);
+        }
+      }
+    }
+  }
+  std::vector<std::vector<int>> joined;
+  for (size_t g = 0; g < groups.size(); ++g) {
+    if (into[g] >= 0) groups[into[g]].insert(groups[into[g]].end(), groups[g].begin(), groups[g].end());
+  }
+  for (size_t g = 0; g < groups.size(); ++g) {
+    if (into[g] < 0) joined.push_back(std::move(groups[g]));
+  }
+  return joined;
 }
 
 struct Cluster {
@@ -232,8 +312,7 @@ std::vector<Cluster> ClustersByInk(const Pieces& p, const std::vector<int>& memb
 // are never two figures side by side, each nearly as tall as the whole.
 std::vector<std::vector<int>> SeparateFigures(const Pieces& p, const std::vector<int>& members) {
   if (members.size() < 2) return {members};
-  cv::Rect box = p.box[members[0]];
-  for (int m : members) box |= p.box[m];
+  const cv::Rect box = BoxOf(p, members);
   const std::vector<Cluster> clusters = ClustersByInk(p, members, box, 0.04 * box.height);
   int largest = 0;
   for (const Cluster& c : clusters) largest = std::max(largest, c.area);
@@ -251,18 +330,14 @@ std::vector<std::vector<int>> SeparateFigures(const Pieces& p, const std::vector
       if (10 * across > std::min(ra.width, rb.width)) return {members};
     }
   }
-  auto gap = [](const cv::Rect& a, const cv::Rect& b) {
-    const int dx = std::max({0, a.x - (b.x + b.width), b.x - (a.x + a.width)});
-    const int dy = std::max({0, a.y - (b.y + b.height), b.y - (a.y + a.height)});
-    return std::hypot(dx, dy);
-  };
   std::vector<std::vector<int>> out;
   for (int f : figures) out.push_back(clusters[f].members);
   for (size_t c = 0; c < clusters.size(); ++c) {
     if (std::find(figures.begin(), figures.end(), static_cast<int>(c)) != figures.end()) continue;
     size_t best = 0;
     for (size_t f = 1; f < figures.size(); ++f) {
-      if (gap(clusters[c].box, clusters[figures[f]].box) < gap(clusters[c].box, clusters[figures[best]].box)) best = f;
+      if (BoxGap(clusters[c].box, clusters[figures[f]].box) < BoxGap(clusters[c].box, clusters[figures[best]].box))
+        best = f;
     }
     out[best].insert(out[best].end(), clusters[c].members.begin(), clusters[c].members.end());
   }
@@ -272,8 +347,7 @@ std::vector<std::vector<int>> SeparateFigures(const Pieces& p, const std::vector
 // The group of `members`: its box, and its ink cropped to the box.
 InkGroup MakeGroup(const Pieces& p, const cv::Mat& ink, const std::vector<int>& members) {
   InkGroup g;
-  g.box = p.box[members[0]];
-  for (int m : members) g.box |= p.box[m];
+  g.box = BoxOf(p, members);
   g.touches_edge = TouchesEdge(g.box, ink.size());
   // Each label's part in the group: 1 its ink, 2 a dash within its box (kept apart, for its reading to bridge; a
   // dash neither groups pieces nor widens the box, so ruling's remains beside a figure cannot), 0 none.
@@ -385,7 +459,7 @@ std::vector<InkGroup> SplitInk(const cv::Mat& ink, std::vector<cv::Rect>* border
   // dots a reader can tell apart.
   const int smallest = std::max(ink.cols, ink.rows) / 50;
   std::vector<InkGroup> groups;
-  for (const std::vector<int>& group : GroupByBoxes(pieces, ink.size())) {
+  for (const std::vector<int>& group : JoinFragments(pieces, GroupByBoxes(pieces, ink.size()), ink.size())) {
     for (const std::vector<int>& figure : SeparateFigures(pieces, group)) {
       InkGroup g = MakeGroup(pieces, ink, figure);
       if (std::max(g.box.width, g.box.height) >= smallest) groups.push_back(std::move(g));

@@ -1001,6 +1001,35 @@ void ExpectEachReadsToItsTruth(const Skeleton& human, const std::vector<Figure>&
   }
 }
 
+// A forearm whose stroke faded for longer than the pieces' boxes grow (43 px from the elbow's dot) is a piece of
+// its figure, not a figure of its own that a sheet would report and refuse; a remnant of ruling as near, a line
+// with no dot on it, is not joined to the figure.
+TEST(Scan, AForearmCutFromItsElbowJoinsItsFigureARemnantOfRulingDoesNot) {
+  cv::Mat ink(1200, 1000, CV_8U, cv::Scalar(0));
+  auto stroke = [&](cv::Point a, cv::Point b, int width) { cv::line(ink, a, b, scan::internal::kInk, width); };
+  auto dot = [&](cv::Point c) { cv::circle(ink, c, 14, scan::internal::kInk, cv::FILLED); };
+  stroke({400, 300}, {400, 1100}, 6);  // the spine and a leg, one piece
+  for (const cv::Point c : {cv::Point(400, 300), cv::Point(400, 700), cv::Point(400, 1100)}) dot(c);
+  stroke({424, 700}, {600, 700}, 6);  // the upper arm, its own piece: a 10 px skip beside the spine's dot
+  dot({600, 700});
+  stroke({600, 643}, {600, 510}, 6);  // the forearm, 43 px of paper above the elbow's dot
+  dot({600, 510});
+  stroke({700, 650}, {850, 650}, 3);  // ruling's remnant, 86 px beside the forearm, 92 px from the upper arm
+  const std::vector<scan::internal::InkGroup> groups = scan::internal::SplitInk(ink);
+  auto holding = [&](cv::Point p) {  // the group whose ink is at p
+    for (size_t g = 0; g < groups.size(); ++g) {
+      if (groups[g].box.contains(p) && groups[g].ink.at<unsigned char>(p - groups[g].box.tl()) != 0) {
+        return static_cast<int>(g);
+      }
+    }
+    return -1;
+  };
+  ASSERT_GE(holding({400, 300}), 0);
+  EXPECT_EQ(holding({600, 510}), holding({400, 300})) << "the forearm is not in its figure's group";
+  EXPECT_GE(holding({850, 650}), 0) << "the remnant was dropped, not kept apart";
+  EXPECT_NE(holding({850, 650}), holding({400, 300})) << "the remnant joined the figure";
+}
+
 // Issue 15, item 4: figures drawn close together on a sheet, their boxes (grown by a tenth, as pieces of one figure
 // are grouped) touching, are still told apart by their ink, and each reads to its truth.
 TEST(Scan, FiguresDrawnCloseTogetherAreToldApart) {
