@@ -301,23 +301,29 @@ std::string ReadGroup(PreparedGroup* prepared, cv::Size page, const ScanOptions&
              "` has " + std::to_string(options.joint_count) + without;
     }
   }
+  // Ink still in pieces once the gaps are bridged is read only when its bones join the dots anyway, closing a
+  // gap along a bone through the traces on its line (ReadBones); else that is the reason.
+  std::string broken;
   if (closed.pieces > 1) {
-    return "the figure is in " + std::to_string(closed.pieces) +
-           " pieces of ink; every bone must be one unbroken line" +
-           (fig->bridges.empty()       ? std::string()
-            : fig->bridges.size() == 1 ? " (1 short gap was closed)"
-                                       : " (" + std::to_string(fig->bridges.size()) + " short gaps were closed)");
+    broken = "the figure is in " + std::to_string(closed.pieces) +
+             " pieces of ink; every bone must be one unbroken line" +
+             (fig->bridges.empty()       ? std::string()
+              : fig->bridges.size() == 1 ? " (1 short gap was closed)"
+                                         : " (" + std::to_string(fig->bridges.size()) + " short gaps were closed)");
   }
   if (!regions.ok) {
-    return "found " + std::to_string(regions.count) + " joint regions, template `" + options.template_name + "` has " +
-           std::to_string(options.joint_count);
+    return !broken.empty() ? broken
+                           : "found " + std::to_string(regions.count) + " joint regions, template `" +
+                                 options.template_name + "` has " + std::to_string(options.joint_count);
   }
   if (drawn.touches_edge) {
     if (const std::string where = RunsOffThePage(closed.ink, drawn.box, regions, page); !where.empty()) {
-      return "a line runs into the page's edge at " + where + ": the figure is cut off";
+      return !broken.empty() ? broken : "a line runs into the page's edge at " + where + ": the figure is cut off";
     }
   }
-  if (std::string why = ReadBones(drawn, closed, regions, options, fig, figure); !why.empty()) return why;
+  if (std::string why = ReadBones(drawn, closed, regions, options, fig, figure); !why.empty()) {
+    return !broken.empty() ? broken : why;
+  }
   fig->ok = true;
   return "";
 }

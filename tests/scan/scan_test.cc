@@ -689,6 +689,46 @@ TEST(Scan, ShortGapsInStrokesAreBridgedLongOnesAreNot) {
   EXPECT_LT(l.sum_error_px / l.joints, 1.0);
 }
 
+// A stroke that lightened and then lifted: a gap of 50 px on a shin (45 bridged), faint ink along 26 px of it
+// from the stroke's ends and 24 px of paper between. Too little faint ink for a faded bridge (nine tenths) and too
+// long a gap for a plain one, the figure stays in two pieces; yet its bone runs from dot to dot through the faint
+// ink, leaving less paper than a plain bridge closes, so it reads. The same faint ink 8 px beside the line is no stroke's: refused as in
+// pieces. Drawn as the reader's ink mask (full and faint ink), so that which ink is faint is exact.
+TEST(Scan, AFigureInPiecesReadsWhenItsBonesJoinThemThroughFaintInkOnTheLine) {
+  const Skeleton human = LoadBundled("human");
+  const Figure truth = Standing(human, 1500, {1240, 1754});
+  const int shin = 12;
+  const auto [knee, ankle] = truth.bones[shin];
+  const Eigen::Vector2d along = (truth.joints_px[ankle] - truth.joints_px[knee]).normalized();
+  const Eigen::Vector2d mid = 0.5 * (truth.joints_px[knee] + truth.joints_px[ankle]);
+  auto at = [](const Eigen::Vector2d& p) { return cv::Point2d(p.x(), p.y()); };
+  const auto read_with_faint_ink = [&](double beside_px) {
+    cv::Mat ink(3508, 2480, CV_8U, cv::Scalar(0));
+    for (const auto& [i, j] : truth.bones)
+      cv::line(ink, at(truth.joints_px[i]), at(truth.joints_px[j]), scan::internal::kInk, 6);
+    for (const Eigen::Vector2d& j : truth.joints_px) cv::circle(ink, at(j), 16, scan::internal::kInk, cv::FILLED);
+    cv::circle(ink, at(mid), 25, 0, cv::FILLED);  // 50 px of the shin's 233 gone
+    const Eigen::Vector2d off = mid + beside_px * Eigen::Vector2d(-along.y(), along.x());
+    for (const double side : {-1.0, 1.0}) {
+      cv::line(ink, at(off + side * 12 * along), at(off + side * 27 * along), scan::internal::kFaintInk, 5);
+    }
+    std::vector<scan::internal::PreparedGroup> groups = scan::internal::PrepareGroups(scan::internal::SplitInk(ink));
+    scan::ScanOptions options = HumanOptions(human);
+    options.label_with = &human;
+    return scan::internal::ReadGroups(&groups, ink.size(), options);
+  };
+  const std::vector<scan::internal::GroupReading> read = read_with_faint_ink(0);
+  ASSERT_EQ(read.size(), 1u);
+  ASSERT_EQ(read[0].why, "");
+  const Comparison c = Compare(human, read[0].figure, truth);
+  EXPECT_TRUE(c.topology);
+  EXPECT_TRUE(c.labeling);
+  EXPECT_LT(c.sum_error_px / c.joints, 1.0);
+  const std::vector<scan::internal::GroupReading> beside = read_with_faint_ink(8);
+  ASSERT_EQ(beside.size(), 1u);
+  EXPECT_THAT(beside[0].why, HasSubstr("in 2 pieces of ink"));
+}
+
 // A hand drawn down by the hip, in line with its forearm and a little over a dot's width from the hip's dot, in a
 // figure whose strokes break (so gaps along a bone are closed): the band from the elbow to the hip runs over the
 // forearm, the wrist's dot and the short paper between the dots. Taken for a bone it closed a cycle through the
