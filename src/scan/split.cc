@@ -233,9 +233,9 @@ std::vector<std::vector<int>> JoinFragments(const Pieces& p, std::vector<std::ve
     tallest = std::max(tallest, boxes.back().height);
   }
   auto fragment = [&](size_t g) { return std::max(boxes[g].width, boxes[g].height) < kFragmentShare * tallest; };
-  // Ink at the page's edge is left alone, as GroupByBoxes leaves it: a shadow's rim is no figure's.
-  std::vector<int> into(groups.size(), -1);
+  std::vector<int> into(groups.size(), -1);  // the group each fragment joins, or −1
   for (size_t f = 0; f < groups.size(); ++f) {
+    // Ink at the page's edge is left alone, as GroupByBoxes leaves it: a shadow's rim is no figure's.
     if (!fragment(f) || TouchesEdge(boxes[f], page) || !HoldsADot(p, groups[f], boxes[f])) continue;
     double nearest = std::numeric_limits<double>::infinity();
     for (size_t g = 0; g < groups.size(); ++g) {
