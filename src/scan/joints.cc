@@ -109,8 +109,6 @@ cv::Mat DistanceToPaper(const cv::Mat& ink) {
   return dist;
 }
 
-namespace {
-
 // Four times the median depth of ink pixels (along a line of width w the depths run evenly from 0 to w/2; the dots
 // are a small share of a figure's ink), from the padded mask and its DistanceToPaper.
 double StrokeWidthFromDepth(const cv::Mat& padded, const cv::Mat& depth) {
@@ -126,8 +124,6 @@ double StrokeWidthFromDepth(const cv::Mat& padded, const cv::Mat& depth) {
   std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
   return std::max(1.0, 4.0 * depths[depths.size() / 2]);
 }
-
-}  // namespace
 
 double StrokeWidth(const cv::Mat& ink) {
   cv::Mat padded;

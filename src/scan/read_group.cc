@@ -311,19 +311,17 @@ std::string ReadGroup(PreparedGroup* prepared, cv::Size page, const ScanOptions&
               : fig->bridges.size() == 1 ? " (1 short gap was closed)"
                                          : " (" + std::to_string(fig->bridges.size()) + " short gaps were closed)");
   }
+  const auto refused = [&](const std::string& why) { return broken.empty() ? why : broken; };
   if (!regions.ok) {
-    return !broken.empty() ? broken
-                           : "found " + std::to_string(regions.count) + " joint regions, template `" +
-                                 options.template_name + "` has " + std::to_string(options.joint_count);
+    return refused("found " + std::to_string(regions.count) + " joint regions, template `" + options.template_name +
+                   "` has " + std::to_string(options.joint_count));
   }
   if (drawn.touches_edge) {
     if (const std::string where = RunsOffThePage(closed.ink, drawn.box, regions, page); !where.empty()) {
-      return !broken.empty() ? broken : "a line runs into the page's edge at " + where + ": the figure is cut off";
+      return refused("a line runs into the page's edge at " + where + ": the figure is cut off");
     }
   }
-  if (std::string why = ReadBones(drawn, closed, regions, options, fig, figure); !why.empty()) {
-    return !broken.empty() ? broken : why;
-  }
+  if (std::string why = ReadBones(drawn, closed, regions, options, fig, figure); !why.empty()) return refused(why);
   fig->ok = true;
   return "";
 }

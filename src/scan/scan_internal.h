@@ -160,6 +160,9 @@ cv::Mat DistanceToPaper(const cv::Mat& ink);
 
 // The width of the ink's lines, at least 1 px: the dots are a small share of a figure's or a page's ink.
 double StrokeWidth(const cv::Mat& ink);
+// The same from `padded` (the ink with a border of paper) and its DistanceToPaper, made already: four times the
+// median depth of its ink.
+double StrokeWidthFromDepth(const cv::Mat& padded, const cv::Mat& depth);
 
 // Thresholds the ink's distance transform (computed once) at the level where the number of regions equals
 // `joint_count`: all levels are evaluated in one union-find pass over the ink pixels sorted by distance, and the

@@ -204,25 +204,14 @@ constexpr double kFragmentReach = 0.12;
 constexpr double kFragmentDot = 3;
 
 bool HoldsADot(const Pieces& p, const std::vector<int>& members, const cv::Rect& box) {
-  cv::Mat mask = cv::Mat::zeros(box.height + 2, box.width + 2, CV_8U);
-  for (int y = 0; y < box.height; ++y) {
-    const int* l = p.Labels(box.x, box.y + y);
-    unsigned char* m = mask.ptr<unsigned char>(y + 1) + 1;
-    for (int x = 0; x < box.width; ++x) {
-      if (std::find(members.begin(), members.end(), l[x]) != members.end()) m[x] = 255;
-    }
-  }
+  std::vector<unsigned char> value(p.area.size(), 0);
+  for (int m : members) value[m] = kInk;
+  cv::Mat mask;
+  cv::copyMakeBorder(PaintPieces(p.labels(box - p.origin), value), mask, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
   const cv::Mat depth = DistanceToPaper(mask);
-  std::vector<float> depths;
-  for (int y = 0; y < mask.rows; ++y) {
-    for (int x = 0; x < mask.cols; ++x) {
-      if (mask.at<unsigned char>(y, x)) depths.push_back(depth.at<float>(y, x));
-    }
-  }
-  if (depths.empty()) return false;
-  std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
-  const float median = depths[depths.size() / 2];
-  return *std::max_element(depths.begin(), depths.end()) >= kFragmentDot * median;
+  double deepest = 0;
+  cv::minMaxLoc(depth, nullptr, &deepest, nullptr, nullptr, mask);
+  return deepest >= kFragmentDot / 4 * StrokeWidthFromDepth(mask, depth);  // the width is 4 median depths
 }
 
 std::vector<std::vector<int>> JoinFragments(const Pieces& p, std::vector<std::vector<int>> groups, cv::Size page) {
